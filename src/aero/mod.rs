@@ -1,0 +1,7 @@
+//! Propeller aerodynamics: section polars, tip loss, and the strip analysis that combines
+//! them into thrust and power (`model.md` §§2-5, 7).
+
+pub mod goldstein;
+pub mod section;
+pub mod strip;
+pub mod tiploss;

@@ -1,0 +1,97 @@
+//! A blade at a condition, with every result in the units people read: the record that
+//! `analyze` and `optimize` print (`model.md` §5: `eta = J CT/CP`, `CQ = CP/(2 pi)`,
+//! `T = CT rho n^2 D^4`, `P = CP rho n^3 D^5`).
+
+use crate::aero::strip::{Blade, StripModel};
+use crate::units::{HORSEPOWER, KNOT};
+use serde::Serialize;
+
+/// One station of the result table (angles in degrees).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StationRow {
+    pub x: f64,
+    pub beta_deg: f64,
+    /// `beta(x) - beta(1)`.
+    pub twist_deg: f64,
+    pub alpha_deg: f64,
+    pub alpha_i_deg: f64,
+    pub phi_deg: f64,
+    pub mach: f64,
+    pub g0: f64,
+    pub cl: f64,
+    pub cd: f64,
+    pub dct_dx: f64,
+    pub dcp_dx: f64,
+}
+
+/// A blade at a condition.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct OperatingPoint {
+    pub advance_ratio: f64,
+    pub rpm: f64,
+    pub altitude_m: f64,
+    pub density: f64,
+    pub speed_of_sound: f64,
+    pub airspeed_m_s: f64,
+    pub airspeed_kt: f64,
+    pub ct: f64,
+    pub cp: f64,
+    pub cq: f64,
+    pub efficiency: f64,
+    pub thrust_n: f64,
+    pub power_w: f64,
+    pub power_hp: f64,
+    pub beta75_deg: f64,
+    pub tip_loss: &'static str,
+    pub compressibility: &'static str,
+    pub stations: Vec<StationRow>,
+}
+
+impl OperatingPoint {
+    /// Analyses `blade` (its angles at the model's stations) at the model's condition.
+    pub fn evaluate(model: &StripModel, blade: &Blade) -> Self {
+        let c = model.coefficients(&blade.beta, 0.0);
+        let cond = &model.condition;
+        let d = model.propeller.diameter;
+        let j = cond.advance_ratio;
+        let power_w = c.cp * cond.power_scale(d);
+        let stations = model
+            .states(&blade.beta, 0.0)
+            .into_iter()
+            .map(|s| StationRow {
+                x: s.x,
+                beta_deg: s.blade_angle.to_degrees(),
+                twist_deg: (s.blade_angle - blade.beta_tip).to_degrees(),
+                alpha_deg: s.angle_of_attack.to_degrees(),
+                alpha_i_deg: s.induced_angle.to_degrees(),
+                phi_deg: s.helix_angle.to_degrees(),
+                mach: s.mach,
+                g0: s.tip_loss,
+                cl: s.cl,
+                cd: s.cd,
+                dct_dx: s.dct_dx,
+                dcp_dx: s.dcp_dx,
+            })
+            .collect();
+        Self {
+            advance_ratio: j,
+            rpm: cond.rpm,
+            altitude_m: cond.atmosphere.altitude,
+            density: cond.atmosphere.density,
+            speed_of_sound: cond.atmosphere.speed_of_sound,
+            airspeed_m_s: cond.airspeed(d),
+            airspeed_kt: cond.airspeed(d) / KNOT,
+            ct: c.ct,
+            cp: c.cp,
+            cq: c.cq(),
+            efficiency: c.efficiency(j),
+            thrust_n: c.ct * cond.thrust_scale(d),
+            power_w,
+            power_hp: power_w / HORSEPOWER,
+            beta75_deg: blade.beta_75.to_degrees(),
+            tip_loss: model.options.tip_loss.name(),
+            compressibility: model.options.compressibility.name(),
+            stations,
+        }
+    }
+}

@@ -1,0 +1,176 @@
+//! The command-line grammar.
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use proptrade::aero::section::Compressibility;
+use proptrade::aero::tiploss::TipLoss;
+use std::path::PathBuf;
+
+/// Propeller blade-twist optimisation and mission trade studies
+/// (Dorfling & Rokhsaz, J. Aircraft 2015).
+///
+/// Quantities take units: lengths m, cm, mm, ft, in; speeds m/s, km/h, kt, mph, ft/s;
+/// power W, kW, hp; force N, lbf; angles deg, rad. Write them as "110 in" or 110in.
+#[derive(Debug, Parser)]
+#[command(name = "proptrade", version, about, long_about)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Analyse the blade of a propeller file at one condition (optionally re-pitched).
+    Analyze(AnalyzeArgs),
+    /// Optimise the twist at one condition by the Euler-Lagrange equation.
+    Optimize(OptimizeArgs),
+    /// Print Goldstein's tip-loss factor G0 = K/K_Betz over the span.
+    Goldstein(GoldsteinArgs),
+}
+
+/// Output format.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+pub enum Format {
+    /// A readable summary and station table.
+    #[default]
+    Table,
+    /// One JSON object.
+    Json,
+    /// The station table as CSV.
+    Csv,
+}
+
+/// The operating condition.
+#[derive(Debug, Args)]
+pub struct ConditionArgs {
+    /// Advance ratio J = V/(n D).
+    #[arg(long, short = 'J', required_unless_present = "speed", conflicts_with = "speed")]
+    pub advance_ratio: Option<f64>,
+    /// Airspeed, instead of the advance ratio (e.g. "300 kt").
+    #[arg(long)]
+    pub speed: Option<String>,
+    /// Rotational speed [rev/min].
+    #[arg(long)]
+    pub rpm: f64,
+    /// Geometric altitude, ISA 1976 (e.g. "15000 ft").
+    #[arg(long, default_value = "0 ft")]
+    pub altitude: String,
+}
+
+/// Model options (`model.md`).
+#[derive(Debug, Args)]
+pub struct ModelArgs {
+    /// Tip-loss model.
+    #[arg(long, value_enum, default_value_t = TipLoss::Goldstein)]
+    pub tip_loss: TipLoss,
+    /// Compressibility correction of the lift slope (none also drops the drag rise).
+    #[arg(long, value_enum, default_value_t = Compressibility::Kaplan)]
+    pub compressibility: Compressibility,
+    /// Number of Gauss-Legendre stations on [x_hub, 1].
+    #[arg(long, default_value_t = proptrade::aero::strip::DEFAULT_STATIONS)]
+    pub stations: usize,
+}
+
+#[derive(Debug, Args)]
+#[group(id = "pitch", multiple = false)]
+pub struct PitchArgs {
+    /// Set the blade angle at x = 0.75 (e.g. "26 deg").
+    #[arg(long, group = "pitch")]
+    pub pitch: Option<String>,
+    /// Re-pitch to this power coefficient CP.
+    #[arg(long, group = "pitch")]
+    pub power_coefficient: Option<f64>,
+    /// Re-pitch to this thrust coefficient CT.
+    #[arg(long, group = "pitch")]
+    pub thrust_coefficient: Option<f64>,
+    /// Re-pitch to this shaft power (e.g. "850 hp").
+    #[arg(long, group = "pitch")]
+    pub power: Option<String>,
+    /// Re-pitch to this thrust (e.g. "800 lbf").
+    #[arg(long, group = "pitch")]
+    pub thrust: Option<String>,
+}
+
+#[derive(Debug, Args)]
+pub struct AnalyzeArgs {
+    /// Propeller file (TOML) with blade angles `beta` in [propeller.span].
+    pub propeller: PathBuf,
+    #[command(flatten)]
+    pub condition: ConditionArgs,
+    #[command(flatten)]
+    pub pitch: PitchArgs,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+}
+
+#[derive(Debug, Args)]
+#[group(id = "objective", multiple = false)]
+pub struct ObjectiveArgs {
+    /// Maximum efficiency, unconstrained (the default).
+    #[arg(long, group = "objective")]
+    pub max_efficiency: bool,
+    /// Maximum thrust at this power coefficient CP.
+    #[arg(long, group = "objective")]
+    pub power_coefficient: Option<f64>,
+    /// Maximum thrust at this shaft power (e.g. "850 hp").
+    #[arg(long, group = "objective")]
+    pub power: Option<String>,
+    /// Minimum power at this thrust coefficient CT.
+    #[arg(long, group = "objective")]
+    pub thrust_coefficient: Option<f64>,
+    /// Minimum power at this thrust (e.g. "800 lbf").
+    #[arg(long, group = "objective")]
+    pub thrust: Option<String>,
+    /// The family member at this Lagrange multiplier lambda (> 0).
+    #[arg(long, group = "objective")]
+    pub multiplier: Option<f64>,
+    /// The family member at Lock's multiplier lambda_L: lambda = 1/(J + 2 pi lambda_L).
+    #[arg(long, group = "objective")]
+    pub lock_multiplier: Option<f64>,
+}
+
+#[derive(Debug, Args)]
+pub struct OptimizeArgs {
+    /// Propeller file (TOML); blade angles in it are ignored.
+    pub propeller: PathBuf,
+    #[command(flatten)]
+    pub condition: ConditionArgs,
+    #[command(flatten)]
+    pub objective: ObjectiveArgs,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+    /// Write the optimised blade as a propeller file that `analyze` reads back.
+    #[arg(long, value_name = "OUT.toml")]
+    pub write_blade: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+#[group(id = "wake", required = true, multiple = false)]
+pub struct WakeArgs {
+    /// Inverse wake pitch 1/l, as in Tibery & Wrench's tables.
+    #[arg(long, group = "wake")]
+    pub inv_pitch: Option<f64>,
+    /// Wake pitch l = J/pi.
+    #[arg(long, group = "wake")]
+    pub pitch: Option<f64>,
+    /// Advance ratio J (l = J/pi).
+    #[arg(long, short = 'J', group = "wake")]
+    pub advance_ratio: Option<f64>,
+}
+
+#[derive(Debug, Args)]
+pub struct GoldsteinArgs {
+    /// Number of blades B (>= 2).
+    #[arg(long)]
+    pub blades: u32,
+    #[command(flatten)]
+    pub wake: WakeArgs,
+    /// Stations x to print; default 0.1, 0.2, ..., 0.9, 0.95, 0.975, 1.
+    #[arg(long, value_delimiter = ',')]
+    pub x: Option<Vec<f64>>,
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+}

@@ -1,0 +1,246 @@
+//! One function per command: read the inputs, call the library, print.
+
+use super::args::{AnalyzeArgs, ConditionArgs, Format, GoldsteinArgs, ModelArgs, OptimizeArgs};
+use proptrade::aero::goldstein;
+use proptrade::aero::strip::{Condition, ModelOptions, PitchTarget, StripModel};
+use proptrade::aero::tiploss;
+use proptrade::analysis::OperatingPoint;
+use proptrade::optimize::{self, Objective};
+use proptrade::propeller::Propeller;
+use proptrade::report::{self, table};
+use proptrade::units::{self, Kind};
+use proptrade::{InputError, Result};
+use serde::Serialize;
+
+fn quantity(flag: &str, text: &str, kind: Kind) -> Result<f64> {
+    Ok(units::parse(flag, text, kind).map_err(InputError::from)?)
+}
+
+fn condition(args: &ConditionArgs, propeller: &Propeller) -> Result<Condition> {
+    let altitude = quantity("--altitude", &args.altitude, Kind::Length)?;
+    match (&args.speed, args.advance_ratio) {
+        (Some(speed), _) => {
+            let v = quantity("--speed", speed, Kind::Speed)?;
+            if v <= 0.0 {
+                return Err(InputError::field("--speed", format!("{speed} must be positive")).into());
+            }
+            Condition::from_speed(v, args.rpm, altitude, propeller.diameter)
+        }
+        (None, Some(j)) => Condition::new(j, args.rpm, altitude),
+        (None, None) => Err(InputError::field("--advance-ratio", "give --advance-ratio or --speed".into()).into()),
+    }
+}
+
+fn options(args: &ModelArgs) -> ModelOptions {
+    ModelOptions {
+        tip_loss: args.tip_loss,
+        compressibility: args.compressibility,
+        stations: args.stations,
+    }
+}
+
+fn print_point(title: &str, op: &OperatingPoint, format: Format, extra: impl Serialize) -> Result<()> {
+    match format {
+        Format::Table => {
+            print!("{}", report::summary_text(title, op));
+            println!();
+            print!("{}", table::to_text(&report::station_frame(op)?));
+        }
+        Format::Json => {
+            #[derive(Serialize)]
+            struct Out<'a, E: Serialize> {
+                #[serde(flatten)]
+                extra: E,
+                #[serde(flatten)]
+                point: &'a OperatingPoint,
+            }
+            let out = Out { extra, point: op };
+            println!("{}", serde_json::to_string_pretty(&out).map_err(|e| proptrade::Error::output("JSON", e))?);
+        }
+        Format::Csv => print!("{}", table::to_csv(&report::station_frame(op)?)?),
+    }
+    Ok(())
+}
+
+/// `proptrade analyze`.
+pub fn analyze(args: &AnalyzeArgs) -> Result<()> {
+    let propeller = Propeller::load(&args.propeller)?;
+    let cond = condition(&args.condition, &propeller)?;
+    let model = StripModel::new(&propeller, &cond, &options(&args.model))?;
+    let blade = model.table_blade()?;
+    let p = &args.pitch;
+    let d = propeller.diameter;
+    let target = if let Some(pitch) = &p.pitch {
+        Some(PitchTarget::BladeAngle75(quantity("--pitch", pitch, Kind::Angle)?))
+    } else if let Some(cp) = p.power_coefficient {
+        Some(PitchTarget::PowerCoefficient(cp))
+    } else if let Some(ct) = p.thrust_coefficient {
+        Some(PitchTarget::ThrustCoefficient(ct))
+    } else if let Some(power) = &p.power {
+        Some(PitchTarget::PowerCoefficient(quantity("--power", power, Kind::Power)? / cond.power_scale(d)))
+    } else if let Some(thrust) = &p.thrust {
+        Some(PitchTarget::ThrustCoefficient(quantity("--thrust", thrust, Kind::Force)? / cond.thrust_scale(d)))
+    } else {
+        None
+    };
+    let blade = match target {
+        Some(t) => blade.shifted(model.collective_shift(&blade, t)?),
+        None => blade,
+    };
+    let op = OperatingPoint::evaluate(&model, &blade);
+    #[derive(Serialize)]
+    struct Extra<'a> {
+        propeller: &'a str,
+    }
+    print_point(
+        &format!("{} — analysis", propeller.name),
+        &op,
+        args.format,
+        Extra { propeller: &propeller.name },
+    )
+}
+
+/// `proptrade optimize`.
+pub fn optimize(args: &OptimizeArgs) -> Result<()> {
+    let propeller = Propeller::load(&args.propeller)?;
+    let cond = condition(&args.condition, &propeller)?;
+    let model = StripModel::new(&propeller, &cond, &options(&args.model))?;
+    let o = &args.objective;
+    let d = propeller.diameter;
+    let objective = if let Some(cp) = o.power_coefficient {
+        Objective::MaxThrust { power_coefficient: cp }
+    } else if let Some(power) = &o.power {
+        Objective::MaxThrust {
+            power_coefficient: quantity("--power", power, Kind::Power)? / cond.power_scale(d),
+        }
+    } else if let Some(ct) = o.thrust_coefficient {
+        Objective::MinPower { thrust_coefficient: ct }
+    } else if let Some(thrust) = &o.thrust {
+        Objective::MinPower {
+            thrust_coefficient: quantity("--thrust", thrust, Kind::Force)? / cond.thrust_scale(d),
+        }
+    } else if let Some(lambda) = o.multiplier {
+        Objective::Multiplier { lambda }
+    } else if let Some(lambda_lock) = o.lock_multiplier {
+        Objective::LockMultiplier { lambda_lock }
+    } else {
+        Objective::MaxEfficiency
+    };
+    let design = optimize::optimize(&model, objective)?;
+    let op = OperatingPoint::evaluate(&model, &design.blade);
+    if let Some(path) = &args.write_blade {
+        let blade = &design.blade;
+        let mut stations = vec![propeller.hub_ratio];
+        stations.extend(&blade.x);
+        stations.push(1.0);
+        let mut beta = vec![blade.beta_hub];
+        beta.extend(&blade.beta);
+        beta.push(blade.beta_tip);
+        let mut written = propeller.with_blade_angles(&stations, &beta);
+        written.name = format!("{} (optimised: {}, J = {})", propeller.name, objective.mode(), cond.advance_ratio);
+        report::write_atomic(path, &written.to_toml())?;
+    }
+    #[derive(Serialize)]
+    struct Extra<'a> {
+        propeller: &'a str,
+        mode: &'static str,
+        multiplier: f64,
+        beta_hub_deg: f64,
+        beta_tip_deg: f64,
+        total_twist_deg: f64,
+    }
+    let blade = &design.blade;
+    print_point(
+        &format!(
+            "{} — optimum twist ({}), lambda = {}",
+            propeller.name,
+            objective.mode(),
+            table::format_number(design.multiplier)
+        ),
+        &op,
+        args.format,
+        Extra {
+            propeller: &propeller.name,
+            mode: objective.mode(),
+            multiplier: design.multiplier,
+            beta_hub_deg: blade.beta_hub.to_degrees(),
+            beta_tip_deg: blade.beta_tip.to_degrees(),
+            total_twist_deg: (blade.beta_hub - blade.beta_tip).to_degrees(),
+        },
+    )
+}
+
+/// `proptrade goldstein`.
+pub fn goldstein(args: &GoldsteinArgs) -> Result<()> {
+    let w = &args.wake;
+    let pitch = match (w.inv_pitch, w.pitch, w.advance_ratio) {
+        (Some(inv), _, _) if inv > 0.0 => 1.0 / inv,
+        (Some(inv), _, _) => {
+            return Err(InputError::field("--inv-pitch", format!("{inv} must be positive")).into());
+        }
+        (_, Some(l), _) => l,
+        (_, _, Some(j)) => j / std::f64::consts::PI,
+        _ => unreachable!("clap requires one of the wake arguments"),
+    };
+    let solution = goldstein::cached(args.blades, pitch)?;
+    let xs = args.x.clone().unwrap_or_else(|| {
+        vec![0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95, 0.975, 1.0]
+    });
+    if let Some(bad) = xs.iter().find(|x| !(**x > 0.0 && **x <= 1.0)) {
+        return Err(InputError::field("--x", format!("{bad} must be in (0, 1]")).into());
+    }
+    let j = pitch * std::f64::consts::PI;
+    let df = table::frame(vec![
+        table::float_column("x", xs.iter().copied()),
+        table::float_column("goldstein_g0", xs.iter().map(|&x| solution.factor(x))),
+        table::float_column("goldstein_k", xs.iter().map(|&x| solution.circulation(x))),
+        table::float_column("prandtl_g0", xs.iter().map(|&x| tiploss::prandtl(f64::from(args.blades), j, x))),
+    ])?;
+    match args.format {
+        Format::Table => {
+            println!(
+                "Goldstein factor G0 = K/K_Betz, B = {}, l = {} (1/l = {}, J = {})",
+                args.blades,
+                table::format_number(pitch),
+                table::format_number(1.0 / pitch),
+                table::format_number(j)
+            );
+            print!("{}", table::to_text(&df));
+        }
+        Format::Csv => print!("{}", table::to_csv(&df)?),
+        Format::Json => {
+            #[derive(Serialize)]
+            struct Row {
+                x: f64,
+                goldstein_g0: f64,
+                goldstein_k: f64,
+                prandtl_g0: f64,
+            }
+            #[derive(Serialize)]
+            struct Out {
+                blades: u32,
+                pitch: f64,
+                inv_pitch: f64,
+                advance_ratio: f64,
+                points: Vec<Row>,
+            }
+            let out = Out {
+                blades: args.blades,
+                pitch,
+                inv_pitch: 1.0 / pitch,
+                advance_ratio: j,
+                points: xs
+                    .iter()
+                    .map(|&x| Row {
+                        x,
+                        goldstein_g0: solution.factor(x),
+                        goldstein_k: solution.circulation(x),
+                        prandtl_g0: tiploss::prandtl(f64::from(args.blades), j, x),
+                    })
+                    .collect(),
+            };
+            println!("{}", serde_json::to_string_pretty(&out).map_err(|e| proptrade::Error::output("JSON", e))?);
+        }
+    }
+    Ok(())
+}

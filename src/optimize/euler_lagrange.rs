@@ -1,0 +1,114 @@
+//! The pointwise Euler-Lagrange equation of the twist optimisation (`model.md` §6).
+//!
+//! Neither integrand depends on `d beta/dx`, so the Euler-Lagrange equation of
+//! "maximise `CT - lambda CP`" holds station by station (Eq. 32):
+//!
+//! `tau [A cos phi - Q sin phi] = lambda xi [A sin phi + Q cos phi]`,
+//! `A = 1 - b Cd`, `Q = b Cl + dCd/dCl`, `phi = phi0 + b Cl`,
+//!
+//! which is `R(Cl) = dh/dCl = 0` for `h(Cl) = Tc - lambda Pc` (Eqs. 25, 26 with the common
+//! factor `dCl/dbeta` cancelled). Writing `D = tau cos phi - lambda xi sin phi` and
+//! `F = tau sin phi + lambda xi cos phi`, `R = A D - Q F` and
+//! `dR/dCl = -b D (Cd' + Q) - F (A b + b + Cd'')`.
+//!
+//! The station's optimum is the local maximum of `h` nearest `Cl = 0`: from `Cl = 0` step
+//! in the direction in which `h` rises (the sign of `R(0)`) until `R` changes sign, then
+//! solve in that bracket by safeguarded Newton. Far from it the small-angle model has
+//! spurious roots (`phi0 + b Cl` wrapping towards 90 deg); no sign change for `|Cl| < 3`
+//! is an error naming the station.
+
+use crate::aero::strip::Station;
+use crate::numerics::{self, Bracket};
+
+/// Largest `|Cl|` searched for a station optimum.
+pub const LIFT_REACH: f64 = 3.0;
+/// Step of the bracketing search in `Cl`.
+const LIFT_STEP: f64 = 0.1;
+/// Absolute tolerance on `Cl`.
+const LIFT_TOL: f64 = 1e-14;
+
+/// The Euler-Lagrange residual of a station at one lift coefficient, with what the outer
+/// solves need.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Residual {
+    /// `R = dTc/dCl - lambda dPc/dCl`.
+    pub value: f64,
+    /// `dR/dCl`.
+    pub slope: f64,
+    /// `dTc/dCl = tau [A cos phi - Q sin phi]`.
+    pub dtc: f64,
+    /// `dPc/dCl = xi [A sin phi + Q cos phi]`.
+    pub dpc: f64,
+}
+
+/// `R(Cl)` and its derivatives at multiplier `lambda`.
+#[inline]
+pub fn residual(station: &Station, cl: f64, lambda: f64) -> Residual {
+    let b = station.induced_angle_per_lift;
+    let drag = station.polar.eval(cl);
+    let (s, c) = (station.advance_angle + b * cl).sin_cos();
+    let a = 1.0 - b * drag.cd;
+    let q = b * cl + drag.slope;
+    let dtc = station.tau * (a * c - q * s);
+    let dpc = station.xi * (a * s + q * c);
+    let d = station.tau * c - lambda * station.xi * s;
+    let f = station.tau * s + lambda * station.xi * c;
+    Residual {
+        value: dtc - lambda * dpc,
+        slope: -b * d * (drag.slope + q) - f * (a * b + b + drag.curvature),
+        dtc,
+        dpc,
+    }
+}
+
+/// The optimal lift coefficient of `station` at multiplier `lambda`, or `None` when `R`
+/// does not change sign for `|Cl| < 3`. `guess` (for example the solution at a nearby
+/// multiplier) only seeds the Newton iteration inside the bracket.
+pub fn optimal_lift(station: &Station, lambda: f64, guess: Option<f64>) -> Option<f64> {
+    let r0 = residual(station, 0.0, lambda).value;
+    if r0 == 0.0 {
+        return Some(0.0);
+    }
+    let step = if r0 > 0.0 { LIFT_STEP } else { -LIFT_STEP };
+    let bracket: Bracket = numerics::first_sign_change(
+        |cl| residual(station, cl, lambda).value,
+        0.0,
+        r0,
+        step,
+        LIFT_REACH,
+    )?;
+    let root = numerics::safeguarded_newton(
+        |cl| {
+            let r = residual(station, cl, lambda);
+            (r.value, r.slope)
+        },
+        bracket,
+        guess,
+        LIFT_TOL,
+    );
+    root.is_finite().then_some(root)
+}
+
+/// Blade angle at the tip, `x = 1`, in the limit of the stations' solutions.
+///
+/// As `x -> 1`, `G0 -> 0` and `b -> infinity` while `alpha_i = b Cl` stays finite
+/// (`model.md` §6). With `Cl -> 0` the equation divided by `tau` becomes
+/// `cos phi - lambda pi sin phi = (alpha_i + Cd'(0)) (sin phi + lambda pi cos phi)` with
+/// `phi = phi0 + alpha_i`, and `beta(1) = phi + alpha_ZL`. The product `b Cd` is left out
+/// of `A`: it reaches 1 only where `G0 < sigma Cd / (8 sin phi0)`, within about `1e-7 R` of
+/// the tip, so this is the limit that the solution at every quadrature station tends to
+/// (the strict limit `x = 1` would jump to `tan(phi) = 1/(lambda pi)`).
+pub fn tip_blade_angle(tip: &Station, lambda: f64) -> Option<f64> {
+    let phi0 = tip.advance_angle;
+    let lp = lambda * std::f64::consts::PI * tip.x;
+    let slope0 = tip.polar.eval(0.0).slope;
+    let g = |alpha_i: f64| {
+        let (s, c) = (phi0 + alpha_i).sin_cos();
+        (c - lp * s) - (alpha_i + slope0) * (s + lp * c)
+    };
+    let g0 = g(0.0);
+    let step = if g0 > 0.0 { 0.01 } else { -0.01 };
+    let bracket = numerics::first_sign_change(g, 0.0, g0, step, std::f64::consts::FRAC_PI_2)?;
+    let alpha_i = numerics::brent(g, bracket, 1e-14)?;
+    Some(phi0 + alpha_i + tip.zero_lift_angle)
+}

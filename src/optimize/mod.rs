@@ -1,0 +1,285 @@
+//! Optimum twist by the calculus of variations (`model.md` §6): for a Lagrange multiplier
+//! `lambda` every station takes the lift coefficient that maximises `Tc - lambda Pc`
+//! ([`euler_lagrange`]); one scalar equation in `lambda` then picks the member of this
+//! family that the objective asks for.
+//!
+//! Along the family `dCl_i/dlambda = (dPc/dCl)_i / (dR/dCl)_i` (implicit differentiation of
+//! `R_i(Cl_i, lambda) = 0`, since `dR/dlambda = -dPc/dCl`), so
+//! `dCP/dlambda = sum w_i (dPc/dCl)_i dCl_i/dlambda` and, because `dTc/dCl = lambda dPc/dCl`
+//! at every station, `dCT/dlambda = lambda dCP/dlambda`. The outer equations are solved by
+//! safeguarded Newton with these exact derivatives inside a bracket in `lambda`.
+
+pub mod euler_lagrange;
+
+use crate::aero::strip::{Blade, Coefficients, StripError, StripModel};
+use crate::numerics::{self, Bracket};
+use serde::Serialize;
+use thiserror::Error;
+
+/// Errors of the optimiser.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum OptimizeError {
+    #[error("no optimum lift coefficient at station x = {x:.4} for multiplier lambda = {lambda:.6}: dh/dCl keeps its sign for |Cl| < 3 (the small-angle model has no physical optimum there)")]
+    NoStationOptimum { x: f64, lambda: f64 },
+    #[error("the Lagrange multiplier must be positive, got {0}")]
+    Multiplier(f64),
+    #[error("Lock's multiplier must be positive, got {0}")]
+    LockMultiplier(f64),
+    #[error("{quantity} = {target:.6} is not reachable by an optimum blade at this condition: the optimum family spans {min:.6} to {max:.6} (lambda from {lambda_max:.4} down to 0)")]
+    Unreachable {
+        quantity: &'static str,
+        target: f64,
+        min: f64,
+        max: f64,
+        lambda_max: f64,
+    },
+    #[error("the optimum family produces no thrust at this condition (CT = {0:.6} even at lambda = 0)")]
+    NoThrust(f64),
+    #[error("the maximum-efficiency solve did not converge to a thrusting blade (CT = {ct:.6}, CP = {cp:.6})")]
+    NoEfficiencyOptimum { ct: f64, cp: f64 },
+    #[error(transparent)]
+    Strip(#[from] StripError),
+}
+
+/// What the twist is optimised for.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(tag = "mode", rename_all = "kebab-case")]
+pub enum Objective {
+    /// Maximum efficiency, unconstrained (Eq. 27): `lambda = CT/CP`.
+    MaxEfficiency,
+    /// Maximum thrust at a power coefficient (Eq. 29).
+    MaxThrust { power_coefficient: f64 },
+    /// Minimum power at a thrust coefficient (the loiter case).
+    MinPower { thrust_coefficient: f64 },
+    /// The family member at a given multiplier.
+    Multiplier { lambda: f64 },
+    /// The family member at Lock's multiplier: `lambda = 1/(J + 2 pi lambda_L)` (Eq. 36).
+    LockMultiplier { lambda_lock: f64 },
+}
+
+impl Objective {
+    /// Short name of the mode, as in the JSON output.
+    pub fn mode(&self) -> &'static str {
+        match self {
+            Objective::MaxEfficiency => "max-efficiency",
+            Objective::MaxThrust { .. } => "max-thrust",
+            Objective::MinPower { .. } => "min-power",
+            Objective::Multiplier { .. } => "multiplier",
+            Objective::LockMultiplier { .. } => "lock-multiplier",
+        }
+    }
+}
+
+/// Lock's multiplier converted to the paper's (Eq. 36): `lambda = 1/(J + 2 pi lambda_L)`.
+pub fn lock_to_multiplier(advance_ratio: f64, lambda_lock: f64) -> f64 {
+    1.0 / (advance_ratio + 2.0 * std::f64::consts::PI * lambda_lock)
+}
+
+/// An optimised blade at its design condition.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Design {
+    pub objective: Objective,
+    /// Lagrange multiplier `lambda`.
+    pub multiplier: f64,
+    pub coefficients: Coefficients,
+    /// Optimal lift coefficient at each station.
+    pub lift: Vec<f64>,
+    pub blade: Blade,
+}
+
+/// One member of the optimum family: `CT`, `CP` and `dCP/dlambda`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Member {
+    ct: f64,
+    cp: f64,
+    dcp: f64,
+}
+
+/// The optimiser bound to one strip model.
+pub struct Optimizer<'a> {
+    model: &'a StripModel,
+    /// Scratch: lift coefficients of the last member evaluated (warm starts).
+    lift: Vec<f64>,
+}
+
+impl<'a> Optimizer<'a> {
+    pub fn new(model: &'a StripModel) -> Self {
+        Self {
+            model,
+            lift: vec![0.0; model.stations.len()],
+        }
+    }
+
+    /// Solves every station at `lambda`; allocation-free.
+    fn member(&mut self, lambda: f64) -> Result<Member, OptimizeError> {
+        let (mut ct, mut cp, mut dcp) = (0.0, 0.0, 0.0);
+        for (s, cl) in self.model.stations.iter().zip(self.lift.iter_mut()) {
+            let root = euler_lagrange::optimal_lift(s, lambda, Some(*cl))
+                .ok_or(OptimizeError::NoStationOptimum { x: s.x, lambda })?;
+            *cl = root;
+            let (tc, pc) = s.integrands(root);
+            let r = euler_lagrange::residual(s, root, lambda);
+            ct += s.weight * tc;
+            cp += s.weight * pc;
+            if r.slope != 0.0 {
+                dcp += s.weight * r.dpc * r.dpc / r.slope;
+            }
+        }
+        Ok(Member { ct, cp, dcp })
+    }
+
+    /// Solves `g(lambda) = 0` in `[lo, hi]` by safeguarded Newton, `g` given with its
+    /// derivative from a family member.
+    fn solve_lambda(
+        &mut self,
+        lo: f64,
+        hi: f64,
+        g: impl Fn(&Member, f64) -> (f64, f64),
+    ) -> Result<f64, OptimizeError> {
+        let m_lo = self.member(lo)?;
+        let m_hi = self.member(hi)?;
+        let bracket = Bracket {
+            a: lo,
+            fa: g(&m_lo, lo).0,
+            b: hi,
+            fb: g(&m_hi, hi).0,
+        };
+        let mut failure = None;
+        let root = numerics::safeguarded_newton(
+            |lambda| match self.member(lambda) {
+                Ok(m) => g(&m, lambda),
+                Err(e) => {
+                    failure.get_or_insert(e);
+                    (0.0, 1.0)
+                }
+            },
+            bracket,
+            None,
+            1e-14,
+        );
+        match failure {
+            Some(e) => Err(e),
+            None => Ok(root),
+        }
+    }
+
+    /// The multiplier at which the family's thrust vanishes: the upper end of the useful
+    /// family. At `lambda = 1/J` every symmetric section is at zero lift and the thrust is
+    /// negative (profile drag), so the root is bracketed in `[0, 1/J]` (widened if a
+    /// cambered polar needs it).
+    fn zero_thrust_multiplier(&mut self, ct0: f64) -> Result<f64, OptimizeError> {
+        if ct0 <= 0.0 {
+            return Err(OptimizeError::NoThrust(ct0));
+        }
+        let mut hi = 1.0 / self.model.advance_ratio();
+        for _ in 0..8 {
+            if self.member(hi)?.ct <= 0.0 {
+                return self.solve_lambda(0.0, hi, |m, lambda| (m.ct, lambda * m.dcp));
+            }
+            hi *= 1.5;
+        }
+        Err(OptimizeError::NoThrust(ct0))
+    }
+
+    /// Optimises for `objective`.
+    pub fn optimize(&mut self, objective: Objective) -> Result<Design, OptimizeError> {
+        let j = self.model.advance_ratio();
+        let lambda = match objective {
+            Objective::Multiplier { lambda } => {
+                if !(lambda > 0.0 && lambda.is_finite()) {
+                    return Err(OptimizeError::Multiplier(lambda));
+                }
+                lambda
+            }
+            Objective::LockMultiplier { lambda_lock } => {
+                if !(lambda_lock > 0.0 && lambda_lock.is_finite()) {
+                    return Err(OptimizeError::LockMultiplier(lambda_lock));
+                }
+                lock_to_multiplier(j, lambda_lock)
+            }
+            Objective::MaxEfficiency => {
+                // g = lambda CP - CT, g' = CP + lambda CP' - CT' = CP.
+                let zero = self.member(0.0)?;
+                let hi = self.zero_thrust_multiplier(zero.ct)?;
+                let lambda = self.solve_lambda(0.0, hi, |m, lambda| (lambda * m.cp - m.ct, m.cp))?;
+                let m = self.member(lambda)?;
+                if m.ct <= 0.0 || m.cp <= 0.0 {
+                    return Err(OptimizeError::NoEfficiencyOptimum { ct: m.ct, cp: m.cp });
+                }
+                lambda
+            }
+            Objective::MaxThrust { power_coefficient } => {
+                let zero = self.member(0.0)?;
+                let hi = self.zero_thrust_multiplier(zero.ct)?;
+                let end = self.member(hi)?;
+                if !(end.cp..=zero.cp).contains(&power_coefficient) {
+                    return Err(OptimizeError::Unreachable {
+                        quantity: "power coefficient CP",
+                        target: power_coefficient,
+                        min: end.cp,
+                        max: zero.cp,
+                        lambda_max: hi,
+                    });
+                }
+                self.solve_lambda(0.0, hi, |m, _| (m.cp - power_coefficient, m.dcp))?
+            }
+            Objective::MinPower { thrust_coefficient } => {
+                let zero = self.member(0.0)?;
+                let hi = self.zero_thrust_multiplier(zero.ct)?;
+                if !(thrust_coefficient > 0.0 && thrust_coefficient <= zero.ct) {
+                    return Err(OptimizeError::Unreachable {
+                        quantity: "thrust coefficient CT",
+                        target: thrust_coefficient,
+                        min: 0.0,
+                        max: zero.ct,
+                        lambda_max: hi,
+                    });
+                }
+                self.solve_lambda(0.0, hi, |m, lambda| (m.ct - thrust_coefficient, lambda * m.dcp))?
+            }
+        };
+        self.design_at(objective, lambda)
+    }
+
+    /// The design at multiplier `lambda`: station lifts, blade angles and the reference
+    /// angles at the hub, at x = 0.75 and at the tip.
+    fn design_at(&mut self, objective: Objective, lambda: f64) -> Result<Design, OptimizeError> {
+        let m = self.member(lambda)?;
+        let model = self.model;
+        let blade_angle_at = |x: f64| -> Result<f64, OptimizeError> {
+            let s = model.station_at(x)?;
+            if s.tip_loss > 0.0 && s.induced_angle_per_lift.is_finite() {
+                let cl = euler_lagrange::optimal_lift(&s, lambda, None)
+                    .ok_or(OptimizeError::NoStationOptimum { x, lambda })?;
+                Ok(s.blade_angle_at_lift(cl))
+            } else {
+                euler_lagrange::tip_blade_angle(&s, lambda)
+                    .ok_or(OptimizeError::NoStationOptimum { x, lambda })
+            }
+        };
+        let blade = Blade {
+            x: model.nodes(),
+            beta: model
+                .stations
+                .iter()
+                .zip(&self.lift)
+                .map(|(s, &cl)| s.blade_angle_at_lift(cl))
+                .collect(),
+            beta_hub: blade_angle_at(model.propeller.hub_ratio)?,
+            beta_75: blade_angle_at(0.75)?,
+            beta_tip: blade_angle_at(1.0)?,
+        };
+        Ok(Design {
+            objective,
+            multiplier: lambda,
+            coefficients: Coefficients { ct: m.ct, cp: m.cp },
+            lift: self.lift.clone(),
+            blade,
+        })
+    }
+}
+
+/// Optimises the blade of `model` for `objective`.
+pub fn optimize(model: &StripModel, objective: Objective) -> Result<Design, OptimizeError> {
+    Optimizer::new(model).optimize(objective)
+}

@@ -1,0 +1,542 @@
+//! The propeller: blade count, radius, hub, section constants and the spanwise tables
+//! over `x = r/R` (`model.md` §1), read from a TOML file.
+//!
+//! ```toml
+//! [propeller]
+//! name = "Beech 1900D, paper blade"
+//! blades = 4
+//! diameter = "110 in"
+//! hub_ratio = 0.2            # r_hub / R
+//! lift_slope = 6.3           # per rad, incompressible (default 6.3, the paper's)
+//! zero_lift_angle = "0 deg"  # default 0
+//! cl_at_min_drag = 0.0       # default 0 (symmetric sections)
+//! korn_factor = 0.87         # default 0.87 (NACA 6-series)
+//! [propeller.span]           # x = r/R; each other key is a scalar or an array as long as x
+//! x = [0.2, 1.0]
+//! chord_over_radius = 0.163636   # or chord = "9 in"
+//! thickness_ratio = [0.40, 0.05]
+//! cd_min = [0.012, 0.006]
+//! beta = ["60 deg", "20 deg"]    # optional: blade angles, needed by `analyze`
+//! ```
+
+use crate::error::InputError;
+use crate::units::{self, Kind};
+use std::path::Path;
+use toml::Value;
+
+/// Section properties at one spanwise position, interpolated from the span tables.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Section {
+    /// Chord over tip radius `c/R`.
+    pub chord_over_radius: f64,
+    /// Thickness ratio `t/c`.
+    pub thickness_ratio: f64,
+    /// Minimum drag coefficient `Cd_min`.
+    pub cd_min: f64,
+    /// Lift coefficient at minimum drag `Cl_minCd`.
+    pub cl_min_drag: f64,
+}
+
+/// A propeller as the model sees it; SI units, angles in radians.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Propeller {
+    pub name: String,
+    pub blades: u32,
+    /// Tip diameter `D` [m].
+    pub diameter: f64,
+    /// `x_hub = r_hub / R`.
+    pub hub_ratio: f64,
+    /// Incompressible lift slope `Cl_alpha` [1/rad].
+    pub lift_slope: f64,
+    /// Zero-lift angle `alpha_ZL` [rad].
+    pub zero_lift_angle: f64,
+    /// Korn technology factor `kappa`.
+    pub korn_factor: f64,
+    /// Stations of the span tables, increasing, covering `[x_hub, 1]`.
+    pub x: Vec<f64>,
+    pub chord_over_radius: Vec<f64>,
+    pub thickness_ratio: Vec<f64>,
+    pub cd_min: Vec<f64>,
+    pub cl_min_drag: Vec<f64>,
+    /// Blade angles at `x` [rad], if the file gives them.
+    pub beta: Option<Vec<f64>>,
+    /// Free-text notes carried in the file (sources, choices).
+    pub notes: Option<String>,
+}
+
+/// Linear interpolation in a table `(xs, ys)` with increasing `xs`; clamps outside.
+pub fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
+    let n = xs.len();
+    if n == 1 || x <= xs[0] {
+        return ys[0];
+    }
+    if x >= xs[n - 1] {
+        return ys[n - 1];
+    }
+    let k = xs.partition_point(|&v| v <= x) - 1;
+    let w = (x - xs[k]) / (xs[k + 1] - xs[k]);
+    ys[k] + w * (ys[k + 1] - ys[k])
+}
+
+impl Propeller {
+    /// Tip radius `R` [m].
+    pub fn radius(&self) -> f64 {
+        0.5 * self.diameter
+    }
+
+    /// Section properties at `x`.
+    pub fn section(&self, x: f64) -> Section {
+        Section {
+            chord_over_radius: interpolate(&self.x, &self.chord_over_radius, x),
+            thickness_ratio: interpolate(&self.x, &self.thickness_ratio, x),
+            cd_min: interpolate(&self.x, &self.cd_min, x),
+            cl_min_drag: interpolate(&self.x, &self.cl_min_drag, x),
+        }
+    }
+
+    /// Local solidity `sigma = B c / (pi R)` (relative to the tip radius, `model.md` §1).
+    pub fn solidity(&self, x: f64) -> f64 {
+        f64::from(self.blades) * interpolate(&self.x, &self.chord_over_radius, x)
+            / std::f64::consts::PI
+    }
+
+    /// Blade angle at `x` from the file's table, if any.
+    pub fn blade_angle(&self, x: f64) -> Option<f64> {
+        self.beta.as_ref().map(|b| interpolate(&self.x, b, x))
+    }
+
+    /// Reads and validates a propeller file.
+    pub fn load(path: &Path) -> Result<Self, InputError> {
+        let text = std::fs::read_to_string(path).map_err(|e| InputError::Io {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
+        let value: toml::Table = text.parse().map_err(|e: toml::de::Error| InputError::Toml {
+            path: path.display().to_string(),
+            message: e.message().to_string(),
+            line: e.span().map(|s| text[..s.start].lines().count().max(1)),
+        })?;
+        let table = value.get("propeller").ok_or_else(|| {
+            InputError::field("propeller", "missing table [propeller]".to_string())
+        })?;
+        let default_name = path
+            .file_stem()
+            .map(|s| s.to_string_lossy().to_string())
+            .unwrap_or_default();
+        Self::from_toml(table, "propeller", &default_name)
+    }
+
+    /// Builds a propeller from its `[propeller]` table; `prefix` names fields in errors.
+    pub fn from_toml(value: &Value, prefix: &str, default_name: &str) -> Result<Self, InputError> {
+        let table = value
+            .as_table()
+            .ok_or_else(|| InputError::field(prefix, "must be a table".to_string()))?;
+        let reader = TableReader::new(table, prefix);
+        reader.only(&[
+            "name",
+            "blades",
+            "diameter",
+            "hub_ratio",
+            "lift_slope",
+            "zero_lift_angle",
+            "cl_at_min_drag",
+            "korn_factor",
+            "span",
+            "notes",
+        ])?;
+        let name = reader
+            .string("name")?
+            .unwrap_or_else(|| default_name.to_string());
+        let blades = reader.integer("blades")?.ok_or_else(|| reader.missing("blades"))?;
+        if !(1..=64).contains(&blades) {
+            return Err(reader.invalid("blades", format!("{blades} must be a whole number from 1 to 64")));
+        }
+        let diameter = reader
+            .quantity("diameter", Kind::Length)?
+            .ok_or_else(|| reader.missing("diameter"))?;
+        if diameter <= 0.0 {
+            return Err(reader.invalid("diameter", "must be positive".to_string()));
+        }
+        let hub_ratio = reader.number("hub_ratio")?.ok_or_else(|| reader.missing("hub_ratio"))?;
+        if !(hub_ratio > 0.0 && hub_ratio < 1.0) {
+            return Err(reader.invalid(
+                "hub_ratio",
+                format!("{hub_ratio} must be r_hub/R, above 0 and below 1 (for example 0.2)"),
+            ));
+        }
+        let lift_slope = reader.number("lift_slope")?.unwrap_or(6.3);
+        if lift_slope <= 0.0 {
+            return Err(reader.invalid("lift_slope", format!("{lift_slope} must be positive (per radian, about 2 pi)")));
+        }
+        let zero_lift_angle = reader.quantity("zero_lift_angle", Kind::Angle)?.unwrap_or(0.0);
+        let cl_at_min_drag = reader.number("cl_at_min_drag")?.unwrap_or(0.0);
+        let korn_factor = reader.number("korn_factor")?.unwrap_or(0.87);
+        if !(0.5..=1.2).contains(&korn_factor) {
+            return Err(reader.invalid(
+                "korn_factor",
+                format!("{korn_factor} must be about 0.87 (NACA 6-series) to 0.95 (supercritical)"),
+            ));
+        }
+        let notes = reader.string("notes")?;
+
+        let span_value = table.get("span").ok_or_else(|| reader.missing("span"))?;
+        let span_prefix = format!("{prefix}.span");
+        let span_table = span_value
+            .as_table()
+            .ok_or_else(|| InputError::field(&span_prefix, "must be a table".to_string()))?;
+        let span = TableReader::new(span_table, &span_prefix);
+        span.only(&[
+            "x",
+            "chord_over_radius",
+            "chord",
+            "thickness_ratio",
+            "cd_min",
+            "cl_at_min_drag",
+            "beta",
+        ])?;
+        let x = span.number_array("x")?.ok_or_else(|| span.missing("x"))?;
+        if x.is_empty() {
+            return Err(span.invalid("x", "needs at least one station".to_string()));
+        }
+        for (i, w) in x.windows(2).enumerate() {
+            if w[1] <= w[0] {
+                return Err(span.invalid(
+                    "x",
+                    format!("must be strictly increasing (x[{}] = {} is not above x[{}] = {})", i + 1, w[1], i, w[0]),
+                ));
+            }
+        }
+        let (first, last) = (x[0], x[x.len() - 1]);
+        if first > hub_ratio + 1e-12 || last < 1.0 - 1e-12 || first < 0.0 || last > 1.0 + 1e-12 {
+            return Err(span.invalid(
+                "x",
+                format!("runs from {first} to {last}; it must cover [hub_ratio, 1] = [{hub_ratio}, 1] and stay within [0, 1]"),
+            ));
+        }
+        let n = x.len();
+        let chord_over_radius = match (span.spread("chord_over_radius", n)?, span.spread_quantity("chord", Kind::Length, n)?) {
+            (Some(c), None) => c,
+            (None, Some(c)) => c.iter().map(|c| c / (0.5 * diameter)).collect(),
+            (Some(_), Some(_)) => {
+                return Err(span.invalid("chord", "give chord or chord_over_radius, not both".to_string()));
+            }
+            (None, None) => return Err(span.missing("chord_over_radius (or chord)")),
+        };
+        if let Some(i) = chord_over_radius.iter().position(|&c| c <= 0.0 || !c.is_finite()) {
+            return Err(span.invalid("chord", format!("must be positive at every station; x = {} has c/R = {}", x[i], chord_over_radius[i])));
+        }
+        let thickness_ratio = span.spread("thickness_ratio", n)?.ok_or_else(|| span.missing("thickness_ratio"))?;
+        if let Some(i) = thickness_ratio.iter().position(|&t| !(0.0..1.0).contains(&t)) {
+            return Err(span.invalid("thickness_ratio", format!("must be in [0, 1); x = {} has {}", x[i], thickness_ratio[i])));
+        }
+        let cd_min = span.spread("cd_min", n)?.ok_or_else(|| span.missing("cd_min"))?;
+        if let Some(i) = cd_min.iter().position(|&c| !(0.0..0.5).contains(&c)) {
+            return Err(span.invalid("cd_min", format!("must be in [0, 0.5); x = {} has {}", x[i], cd_min[i])));
+        }
+        let cl_min_drag = span.spread("cl_at_min_drag", n)?.unwrap_or_else(|| vec![cl_at_min_drag; n]);
+        let beta = span.spread_quantity("beta", Kind::Angle, n)?;
+        Ok(Self {
+            name,
+            blades: blades as u32,
+            diameter,
+            hub_ratio,
+            lift_slope,
+            zero_lift_angle,
+            korn_factor,
+            x,
+            chord_over_radius,
+            thickness_ratio,
+            cd_min,
+            cl_min_drag,
+            beta,
+            notes,
+        })
+    }
+
+    /// This propeller with blade angles `beta` [rad] at stations `stations` merged into
+    /// its span tables. The other tables are re-sampled at the union of the old and new
+    /// stations, which reproduces them exactly (every old break point is kept).
+    pub fn with_blade_angles(&self, stations: &[f64], beta: &[f64]) -> Self {
+        let mut x: Vec<f64> = self.x.iter().chain(stations.iter()).copied().collect();
+        x.sort_by(f64::total_cmp);
+        x.dedup_by(|a, b| (*a - *b).abs() < 1e-14);
+        let sample = |table: &[f64]| x.iter().map(|&v| interpolate(&self.x, table, v)).collect();
+        Self {
+            chord_over_radius: sample(&self.chord_over_radius),
+            thickness_ratio: sample(&self.thickness_ratio),
+            cd_min: sample(&self.cd_min),
+            cl_min_drag: sample(&self.cl_min_drag),
+            beta: Some(x.iter().map(|&v| interpolate(stations, beta, v)).collect()),
+            x,
+            ..self.clone()
+        }
+    }
+
+    /// The propeller as a TOML document in the input format (angles in degrees, full
+    /// precision so that a round trip reproduces the analysis).
+    pub fn to_toml(&self) -> String {
+        let fmt_array = |v: &[f64]| {
+            let items: Vec<String> = v.iter().map(|a| format!("{a:?}")).collect();
+            format!("[{}]", items.join(", "))
+        };
+        let mut out = String::new();
+        out.push_str("[propeller]\n");
+        out.push_str(&format!("name = {}\n", Value::String(self.name.clone())));
+        if let Some(n) = &self.notes {
+            out.push_str(&format!("notes = {}\n", Value::String(n.clone())));
+        }
+        out.push_str(&format!("blades = {}\n", self.blades));
+        out.push_str(&format!("diameter = \"{:?} m\"\n", self.diameter));
+        out.push_str(&format!("hub_ratio = {:?}\n", self.hub_ratio));
+        out.push_str(&format!("lift_slope = {:?}\n", self.lift_slope));
+        out.push_str(&format!("zero_lift_angle = \"{:?} rad\"\n", self.zero_lift_angle));
+        out.push_str(&format!("korn_factor = {:?}\n", self.korn_factor));
+        out.push_str("\n[propeller.span]\n");
+        out.push_str(&format!("x = {}\n", fmt_array(&self.x)));
+        out.push_str(&format!("chord_over_radius = {}\n", fmt_array(&self.chord_over_radius)));
+        out.push_str(&format!("thickness_ratio = {}\n", fmt_array(&self.thickness_ratio)));
+        out.push_str(&format!("cd_min = {}\n", fmt_array(&self.cd_min)));
+        out.push_str(&format!("cl_at_min_drag = {}\n", fmt_array(&self.cl_min_drag)));
+        if let Some(beta) = &self.beta {
+            let items: Vec<String> = beta.iter().map(|b| format!("\"{b:?} rad\"")).collect();
+            out.push_str(&format!("beta = [{}]\n", items.join(", ")));
+        }
+        out
+    }
+}
+
+/// Reads typed fields from a TOML table, naming `prefix.key` in every error.
+pub(crate) struct TableReader<'a> {
+    table: &'a toml::Table,
+    prefix: String,
+}
+
+impl<'a> TableReader<'a> {
+    pub(crate) fn new(table: &'a toml::Table, prefix: &str) -> Self {
+        Self {
+            table,
+            prefix: prefix.to_string(),
+        }
+    }
+
+    pub(crate) fn name(&self, key: &str) -> String {
+        if self.prefix.is_empty() {
+            key.to_string()
+        } else {
+            format!("{}.{key}", self.prefix)
+        }
+    }
+
+    pub(crate) fn missing(&self, key: &str) -> InputError {
+        InputError::field(&self.name(key), "missing (required)".to_string())
+    }
+
+    pub(crate) fn invalid(&self, key: &str, message: String) -> InputError {
+        InputError::field(&self.name(key), message)
+    }
+
+    /// Fails on keys other than `allowed` (most often a typo).
+    pub(crate) fn only(&self, allowed: &[&str]) -> Result<(), InputError> {
+        match self.table.keys().find(|k| !allowed.contains(&k.as_str())) {
+            Some(k) => Err(self.invalid(k, format!("unknown key; expected one of: {}", allowed.join(", ")))),
+            None => Ok(()),
+        }
+    }
+
+    pub(crate) fn string(&self, key: &str) -> Result<Option<String>, InputError> {
+        match self.table.get(key) {
+            None => Ok(None),
+            Some(Value::String(s)) => Ok(Some(s.clone())),
+            Some(other) => Err(self.invalid(key, format!("must be a string, found {}", other.type_str()))),
+        }
+    }
+
+    pub(crate) fn integer(&self, key: &str) -> Result<Option<i64>, InputError> {
+        match self.table.get(key) {
+            None => Ok(None),
+            Some(Value::Integer(i)) => Ok(Some(*i)),
+            Some(Value::Float(f)) if f.fract() == 0.0 => Ok(Some(*f as i64)),
+            Some(other) => Err(self.invalid(key, format!("must be a whole number, found {}", describe(other)))),
+        }
+    }
+
+    pub(crate) fn number(&self, key: &str) -> Result<Option<f64>, InputError> {
+        match self.table.get(key) {
+            None => Ok(None),
+            Some(v) => number_value(v)
+                .map(Some)
+                .ok_or_else(|| self.invalid(key, format!("must be a number, found {}", describe(v)))),
+        }
+    }
+
+    /// A quantity written with its unit, as a string (`"110 in"`).
+    pub(crate) fn quantity(&self, key: &str, kind: Kind) -> Result<Option<f64>, InputError> {
+        match self.table.get(key) {
+            None => Ok(None),
+            Some(v) => quantity_value(&self.name(key), v, kind).map(Some),
+        }
+    }
+
+    pub(crate) fn number_array(&self, key: &str) -> Result<Option<Vec<f64>>, InputError> {
+        match self.table.get(key) {
+            None => Ok(None),
+            Some(Value::Array(items)) => items
+                .iter()
+                .enumerate()
+                .map(|(i, v)| {
+                    number_value(v).ok_or_else(|| {
+                        InputError::field(&format!("{}[{i}]", self.name(key)), format!("must be a number, found {}", describe(v)))
+                    })
+                })
+                .collect::<Result<Vec<_>, _>>()
+                .map(Some),
+            Some(v) => Err(self.invalid(key, format!("must be an array of numbers, found {}", describe(v)))),
+        }
+    }
+
+    /// A scalar or an array of `n` numbers, as `n` values.
+    pub(crate) fn spread(&self, key: &str, n: usize) -> Result<Option<Vec<f64>>, InputError> {
+        match self.table.get(key) {
+            None => Ok(None),
+            Some(Value::Array(_)) => {
+                let v = self.number_array(key)?.unwrap_or_default();
+                self.check_length(key, v.len(), n)?;
+                Ok(Some(v))
+            }
+            Some(_) => Ok(self.number(key)?.map(|s| vec![s; n])),
+        }
+    }
+
+    /// A scalar or an array of `n` quantities with units, as `n` SI values.
+    pub(crate) fn spread_quantity(&self, key: &str, kind: Kind, n: usize) -> Result<Option<Vec<f64>>, InputError> {
+        match self.table.get(key) {
+            None => Ok(None),
+            Some(Value::Array(items)) => {
+                self.check_length(key, items.len(), n)?;
+                items
+                    .iter()
+                    .enumerate()
+                    .map(|(i, v)| quantity_value(&format!("{}[{i}]", self.name(key)), v, kind))
+                    .collect::<Result<Vec<_>, _>>()
+                    .map(Some)
+            }
+            Some(v) => Ok(Some(vec![quantity_value(&self.name(key), v, kind)?; n])),
+        }
+    }
+
+    fn check_length(&self, key: &str, len: usize, n: usize) -> Result<(), InputError> {
+        if len == n {
+            Ok(())
+        } else {
+            Err(self.invalid(key, format!("has {len} values but x has {n}; give one value per station or a single scalar")))
+        }
+    }
+}
+
+fn number_value(v: &Value) -> Option<f64> {
+    match v {
+        Value::Float(f) if f.is_finite() => Some(*f),
+        Value::Integer(i) => Some(*i as f64),
+        _ => None,
+    }
+}
+
+fn describe(v: &Value) -> String {
+    match v {
+        Value::String(s) => format!("the string \"{s}\""),
+        other => format!("{} {other}", other.type_str()),
+    }
+}
+
+pub(crate) fn quantity_value(field: &str, v: &Value, kind: Kind) -> Result<f64, InputError> {
+    match v {
+        Value::String(s) => Ok(units::parse(field, s, kind)?),
+        Value::Integer(_) | Value::Float(_) => Err(InputError::field(
+            field,
+            format!("the number {v} needs a unit: write it as a string such as \"{v} {}\"", default_unit(kind)),
+        )),
+        other => Err(InputError::field(field, format!("must be a quantity string with a unit, found {}", other.type_str()))),
+    }
+}
+
+fn default_unit(kind: Kind) -> &'static str {
+    match kind {
+        Kind::Length => "m",
+        Kind::Speed => "kt",
+        Kind::Power => "hp",
+        Kind::Force => "N",
+        Kind::Weight => "lb",
+        Kind::Area => "m2",
+        Kind::Angle => "deg",
+        Kind::Duration => "h",
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(text: &str) -> Result<Propeller, InputError> {
+        let table: toml::Table = text.parse().unwrap();
+        Propeller::from_toml(&table["propeller"], "propeller", "test")
+    }
+
+    const BASE: &str = r#"
+[propeller]
+blades = 4
+diameter = "110 in"
+hub_ratio = 0.2
+[propeller.span]
+x = [0.2, 1.0]
+chord = "9 in"
+thickness_ratio = [0.40, 0.05]
+cd_min = 0.008
+beta = ["60 deg", "20 deg"]
+"#;
+
+    #[test]
+    fn reads_the_input_format() {
+        let p = parse(BASE).unwrap();
+        assert_eq!(p.blades, 4);
+        assert!((p.diameter - 2.794).abs() < 1e-12);
+        // 9 in on a 55 in radius.
+        assert!((p.chord_over_radius[0] - 9.0 / 55.0).abs() < 1e-12);
+        // t/c halfway: 0.225 at x = 0.6.
+        assert!((p.section(0.6).thickness_ratio - 0.225).abs() < 1e-12);
+        assert!((p.blade_angle(0.6).unwrap() - 40f64.to_radians()).abs() < 1e-12);
+        assert_eq!(p.lift_slope, 6.3);
+        assert_eq!(p.korn_factor, 0.87);
+    }
+
+    #[test]
+    fn round_trips_through_toml() {
+        let p = parse(BASE).unwrap();
+        let q = p.with_blade_angles(&[0.5, 0.7], &[0.6, 0.4]);
+        let back = parse(&q.to_toml()).unwrap();
+        assert_eq!(back.x, q.x);
+        assert_eq!(back.beta, q.beta);
+        assert_eq!(back.chord_over_radius, q.chord_over_radius);
+        // Re-sampled tables still describe the same line.
+        assert!((back.section(0.35).thickness_ratio - p.section(0.35).thickness_ratio).abs() < 1e-15);
+    }
+
+    #[test]
+    fn bad_inputs_name_the_field() {
+        let cases = [
+            (BASE.replace("hub_ratio = 0.2", "hub_ratio = 1.0"), "propeller.hub_ratio"),
+            (BASE.replace("blades = 4", "blades = 0"), "propeller.blades"),
+            (BASE.replace("\"110 in\"", "\"110 parsec\""), "propeller.diameter"),
+            (BASE.replace("\"110 in\"", "\"110 kt\""), "propeller.diameter"),
+            (BASE.replace("\"110 in\"", "110"), "propeller.diameter"),
+            (BASE.replace("x = [0.2, 1.0]", "x = [0.6, 0.2]"), "propeller.span.x"),
+            (BASE.replace("[0.40, 0.05]", "[0.40, 0.2, 0.05]"), "propeller.span.thickness_ratio"),
+            (BASE.replace("\"9 in\"", "\"-9 in\""), "propeller.span.chord"),
+            (BASE.replace("diameter = \"110 in\"\n", ""), "propeller.diameter"),
+            (BASE.replace("cd_min", "cdmin"), "propeller.span.cdmin"),
+        ];
+        for (text, field) in cases {
+            let e = parse(&text).unwrap_err().to_string();
+            assert!(e.contains(field), "{e} should name {field}");
+        }
+    }
+}

@@ -1,0 +1,86 @@
+//! Everything that turns results into tables, text, files and plots. Only this layer knows
+//! about DataFrames and the file system.
+
+pub mod table;
+
+use crate::analysis::OperatingPoint;
+use polars::prelude::DataFrame;
+use table::{float_column, format_number, frame};
+
+/// The station table of an operating point, one row per quadrature station.
+pub fn station_frame(op: &OperatingPoint) -> crate::Result<DataFrame> {
+    let s = &op.stations;
+    let col = |name: &str, f: fn(&crate::analysis::StationRow) -> f64| {
+        float_column(name, s.iter().map(f))
+    };
+    frame(vec![
+        col("x", |r| r.x),
+        col("beta_deg", |r| r.beta_deg),
+        col("twist_deg", |r| r.twist_deg),
+        col("alpha_deg", |r| r.alpha_deg),
+        col("alpha_i_deg", |r| r.alpha_i_deg),
+        col("phi_deg", |r| r.phi_deg),
+        col("mach", |r| r.mach),
+        col("g0", |r| r.g0),
+        col("cl", |r| r.cl),
+        col("cd", |r| r.cd),
+        col("dct_dx", |r| r.dct_dx),
+        col("dcp_dx", |r| r.dcp_dx),
+    ])
+}
+
+/// A readable summary of an operating point: condition, coefficients, dimensional results.
+pub fn summary_text(title: &str, op: &OperatingPoint) -> String {
+    let n = format_number;
+    let lines = [
+        format!("{title}"),
+        format!(
+            "  condition   J = {}  {} rpm  altitude {} m  ({} kt)  rho = {} kg/m3  a = {} m/s",
+            n(op.advance_ratio),
+            n(op.rpm),
+            n(op.altitude_m),
+            n(op.airspeed_kt),
+            n(op.density),
+            n(op.speed_of_sound)
+        ),
+        format!(
+            "  model       tip loss {}, compressibility {}, {} stations",
+            op.tip_loss,
+            op.compressibility,
+            op.stations.len()
+        ),
+        format!(
+            "  CT = {}  CP = {}  CQ = {}  efficiency = {}",
+            n(op.ct),
+            n(op.cp),
+            n(op.cq),
+            n(op.efficiency)
+        ),
+        format!(
+            "  thrust {} N ({} lbf)  power {} kW ({} hp)  beta_0.75 = {} deg",
+            n(op.thrust_n),
+            n(op.thrust_n / crate::units::POUND_FORCE),
+            n(op.power_w / 1000.0),
+            n(op.power_hp),
+            n(op.beta75_deg)
+        ),
+    ];
+    lines.join("\n") + "\n"
+}
+
+/// Writes `contents` to `path` atomically: a temporary file beside it, then a rename, so
+/// that a failure never leaves a partial file that looks complete.
+pub fn write_atomic(path: &std::path::Path, contents: &str) -> crate::Result<()> {
+    use std::io::Write;
+    let context = || format!("writing {}", path.display());
+    let dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => std::path::Path::new("."),
+    };
+    let mut file = tempfile::NamedTempFile::new_in(dir).map_err(|e| crate::Error::output(context(), e))?;
+    file.write_all(contents.as_bytes())
+        .map_err(|e| crate::Error::output(context(), e))?;
+    file.persist(path)
+        .map_err(|e| crate::Error::output(context(), e.error))?;
+    Ok(())
+}

@@ -1,0 +1,155 @@
+//! Tables as polars DataFrames, and their text forms: an aligned console table,
+//! Markdown, CSV and Parquet. The only module that formats cells.
+
+use polars::prelude::{AnyValue, Column, DataFrame};
+use polars_io::SerWriter;
+use polars_io::csv::write::CsvWriter;
+use polars_io::parquet::write::ParquetWriter;
+use std::path::Path;
+
+/// A column of floats.
+pub fn float_column(name: &str, values: impl IntoIterator<Item = f64>) -> Column {
+    Column::new(name.into(), values.into_iter().collect::<Vec<f64>>())
+}
+
+/// A column of strings.
+pub fn text_column<S: AsRef<str>>(name: &str, values: impl IntoIterator<Item = S>) -> Column {
+    Column::new(
+        name.into(),
+        values
+            .into_iter()
+            .map(|s| s.as_ref().to_string())
+            .collect::<Vec<String>>(),
+    )
+}
+
+/// A frame from columns of equal length.
+pub fn frame(columns: Vec<Column>) -> crate::Result<DataFrame> {
+    DataFrame::new_infer_height(columns).map_err(|e| crate::Error::output("building a table", e))
+}
+
+/// A number for people: 6 significant digits, no exponent for everyday magnitudes.
+pub fn format_number(v: f64) -> String {
+    if v == 0.0 {
+        return "0".to_string();
+    }
+    if !v.is_finite() {
+        return v.to_string();
+    }
+    let magnitude = v.abs().log10().floor() as i32;
+    if !(-4..=7).contains(&magnitude) {
+        return format!("{v:.5e}");
+    }
+    let decimals = (5 - magnitude).clamp(0, 10) as usize;
+    format!("{v:.decimals$}")
+}
+
+fn cell(v: AnyValue<'_>) -> String {
+    match v {
+        AnyValue::Float64(x) => format_number(x),
+        AnyValue::Float32(x) => format_number(f64::from(x)),
+        AnyValue::String(s) => s.to_string(),
+        AnyValue::StringOwned(s) => s.to_string(),
+        AnyValue::Null => String::new(),
+        other => other.to_string(),
+    }
+}
+
+fn cells(df: &DataFrame) -> (Vec<String>, Vec<Vec<String>>) {
+    let header: Vec<String> = df.get_column_names().iter().map(|s| s.to_string()).collect();
+    let rows = (0..df.height())
+        .map(|i| {
+            df.columns()
+                .iter()
+                .map(|c| c.get(i).map(cell).unwrap_or_default())
+                .collect()
+        })
+        .collect();
+    (header, rows)
+}
+
+/// An aligned plain-text table (numbers right-aligned).
+pub fn to_text(df: &DataFrame) -> String {
+    let (header, rows) = cells(df);
+    let widths: Vec<usize> = (0..header.len())
+        .map(|j| {
+            rows.iter()
+                .map(|r| r[j].chars().count())
+                .chain(std::iter::once(header[j].chars().count()))
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
+    let line = |r: &[String]| {
+        r.iter()
+            .zip(&widths)
+            .map(|(c, w)| format!("{c:>w$}"))
+            .collect::<Vec<_>>()
+            .join("  ")
+    };
+    let mut out = line(&header);
+    out.push('\n');
+    for r in &rows {
+        out.push_str(&line(r));
+        out.push('\n');
+    }
+    out
+}
+
+/// A GitHub-flavoured Markdown table.
+pub fn to_markdown(df: &DataFrame) -> String {
+    let (header, rows) = cells(df);
+    let mut out = format!("| {} |\n", header.join(" | "));
+    out.push_str(&format!(
+        "|{}\n",
+        header.iter().map(|_| "---:|").collect::<String>()
+    ));
+    for r in rows {
+        out.push_str(&format!("| {} |\n", r.join(" | ")));
+    }
+    out
+}
+
+/// CSV with a header line, full precision.
+pub fn to_csv(df: &DataFrame) -> crate::Result<String> {
+    let mut buf = Vec::new();
+    let mut df = df.clone();
+    CsvWriter::new(&mut buf)
+        .finish(&mut df)
+        .map_err(|e| crate::Error::output("writing CSV", e))?;
+    String::from_utf8(buf).map_err(|e| crate::Error::output("writing CSV", e))
+}
+
+/// Writes `df` as Parquet to `path`.
+pub fn write_parquet(df: &DataFrame, path: &Path) -> crate::Result<()> {
+    let context = || format!("writing {}", path.display());
+    let file = std::fs::File::create(path).map_err(|e| crate::Error::output(context(), e))?;
+    let mut df = df.clone();
+    ParquetWriter::new(file)
+        .finish(&mut df)
+        .map_err(|e| crate::Error::output(context(), e))?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn formats_tables() {
+        let df = frame(vec![
+            text_column("name", ["a", "bb"]),
+            float_column("v", [1.5, 1234.5678]),
+        ])
+        .unwrap();
+        let text = to_text(&df);
+        assert!(text.contains("1.50000"));
+        assert!(text.contains("1234.57"));
+        let md = to_markdown(&df);
+        assert!(md.starts_with("| name | v |"));
+        let csv = to_csv(&df).unwrap();
+        assert!(csv.starts_with("name,v\n"));
+        assert!(csv.contains("bb,1234.5678"));
+        assert_eq!(format_number(0.000_012_345), "1.23450e-5");
+    }
+}

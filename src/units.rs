@@ -1,0 +1,296 @@
+//! Quantities with units at the edges of the program.
+//!
+//! Every dimensional input is written as a number followed by a unit (`"110 in"`,
+//! `"300 kt"`, `"850 hp"`); [`parse`] turns it into SI (m, m/s, W, N, m², rad, s)
+//! and names the field when the unit is unknown or of the wrong kind. Inside the
+//! engine everything is SI and angles are radians; degrees appear only in output.
+//!
+//! Conversion factors are the exact international definitions (1 in = 0.0254 m,
+//! 1 ft = 0.3048 m, 1 kt = 1852/3600 m/s, 1 lb = 0.45359237 kg, g0 = 9.80665 m/s²,
+//! 1 hp = 550 ft·lbf/s = 745.69987 W), as quoted in `model.md` section 8.
+
+use std::fmt;
+use thiserror::Error;
+
+/// Standard gravity [m/s²], used to turn a mass into a weight.
+pub const STANDARD_GRAVITY: f64 = 9.80665;
+/// One international foot [m].
+pub const FOOT: f64 = 0.3048;
+/// One inch [m].
+pub const INCH: f64 = 0.0254;
+/// One international knot [m/s].
+pub const KNOT: f64 = 1852.0 / 3600.0;
+/// One pound-force [N].
+pub const POUND_FORCE: f64 = 0.453_592_37 * STANDARD_GRAVITY;
+/// One mechanical horsepower, 550 ft·lbf/s [W].
+pub const HORSEPOWER: f64 = 550.0 * FOOT * POUND_FORCE;
+
+/// The physical kind of a quantity; each kind has its own set of accepted units.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    Length,
+    Speed,
+    Power,
+    Force,
+    /// A weight: a force, or a mass that is turned into its weight under standard gravity.
+    Weight,
+    Area,
+    Angle,
+    Duration,
+}
+
+impl Kind {
+    fn units(self) -> &'static [(&'static str, f64)] {
+        match self {
+            Kind::Length => &[
+                ("m", 1.0),
+                ("cm", 0.01),
+                ("mm", 0.001),
+                ("km", 1000.0),
+                ("ft", FOOT),
+                ("in", INCH),
+            ],
+            Kind::Speed => &[
+                ("m/s", 1.0),
+                ("km/h", 1.0 / 3.6),
+                ("kt", KNOT),
+                ("kts", KNOT),
+                ("knots", KNOT),
+                ("mph", 1609.344 / 3600.0),
+                ("ft/s", FOOT),
+            ],
+            Kind::Power => &[("W", 1.0), ("kW", 1000.0), ("MW", 1.0e6), ("hp", HORSEPOWER)],
+            Kind::Force => &[("N", 1.0), ("kN", 1000.0), ("lbf", POUND_FORCE)],
+            Kind::Weight => &[
+                ("N", 1.0),
+                ("kN", 1000.0),
+                ("lbf", POUND_FORCE),
+                ("kg", STANDARD_GRAVITY),
+                ("lb", POUND_FORCE),
+            ],
+            Kind::Area => &[
+                ("m2", 1.0),
+                ("m^2", 1.0),
+                ("ft2", FOOT * FOOT),
+                ("ft^2", FOOT * FOOT),
+                ("in2", INCH * INCH),
+                ("in^2", INCH * INCH),
+            ],
+            Kind::Angle => &[
+                ("rad", 1.0),
+                ("deg", std::f64::consts::PI / 180.0),
+                ("°", std::f64::consts::PI / 180.0),
+            ],
+            Kind::Duration => &[
+                ("s", 1.0),
+                ("min", 60.0),
+                ("h", 3600.0),
+                ("hr", 3600.0),
+            ],
+        }
+    }
+
+    fn accepted(self) -> String {
+        let names: Vec<&str> = self.units().iter().map(|(u, _)| *u).collect();
+        names.join(", ")
+    }
+
+    fn all() -> [Kind; 8] {
+        [
+            Kind::Length,
+            Kind::Speed,
+            Kind::Power,
+            Kind::Force,
+            Kind::Weight,
+            Kind::Area,
+            Kind::Angle,
+            Kind::Duration,
+        ]
+    }
+}
+
+impl fmt::Display for Kind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let s = match self {
+            Kind::Length => "length",
+            Kind::Speed => "speed",
+            Kind::Power => "power",
+            Kind::Force => "force",
+            Kind::Weight => "weight",
+            Kind::Area => "area",
+            Kind::Angle => "angle",
+            Kind::Duration => "duration",
+        };
+        f.write_str(s)
+    }
+}
+
+/// Why a quantity string could not be read; always names the field.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum UnitError {
+    #[error("{field}: '{text}' is not a number followed by a unit (for example \"{example}\")")]
+    Malformed {
+        field: String,
+        text: String,
+        example: String,
+    },
+    #[error("{field}: '{text}' has no unit; a {kind} needs one of: {accepted}")]
+    MissingUnit {
+        field: String,
+        text: String,
+        kind: Kind,
+        accepted: String,
+    },
+    #[error("{field}: '{unit}' is a unit of {found}, but a {kind} is expected ({accepted})")]
+    WrongKind {
+        field: String,
+        unit: String,
+        found: Kind,
+        kind: Kind,
+        accepted: String,
+    },
+    #[error("{field}: unknown unit '{unit}' for a {kind}; use one of: {accepted}")]
+    UnknownUnit {
+        field: String,
+        unit: String,
+        kind: Kind,
+        accepted: String,
+    },
+}
+
+fn example(kind: Kind) -> &'static str {
+    match kind {
+        Kind::Length => "110 in",
+        Kind::Speed => "300 kt",
+        Kind::Power => "850 hp",
+        Kind::Force => "800 lbf",
+        Kind::Weight => "7394 lb",
+        Kind::Area => "193.75 ft2",
+        Kind::Angle => "26 deg",
+        Kind::Duration => "3 h",
+    }
+}
+
+/// Splits `"110 in"` / `"220kt"` into the number and the unit text.
+fn split_number(text: &str) -> Option<(f64, &str)> {
+    let t = text.trim();
+    let end = t
+        .char_indices()
+        .find(|&(i, c)| {
+            !(c.is_ascii_digit()
+                || c == '.'
+                || c == '+'
+                || c == '-'
+                || ((c == 'e' || c == 'E')
+                    && t[i + 1..]
+                        .chars()
+                        .next()
+                        .is_some_and(|n| n.is_ascii_digit() || n == '-' || n == '+')))
+        })
+        .map_or(t.len(), |(i, _)| i);
+    let value: f64 = t[..end].parse().ok()?;
+    Some((value, t[end..].trim()))
+}
+
+/// Parses `text` as a quantity of `kind` and returns it in SI units.
+///
+/// `field` is the name reported in errors (for example `propeller.diameter`).
+pub fn parse(field: &str, text: &str, kind: Kind) -> Result<f64, UnitError> {
+    let Some((value, unit)) = split_number(text) else {
+        return Err(UnitError::Malformed {
+            field: field.to_string(),
+            text: text.to_string(),
+            example: example(kind).to_string(),
+        });
+    };
+    if !value.is_finite() {
+        return Err(UnitError::Malformed {
+            field: field.to_string(),
+            text: text.to_string(),
+            example: example(kind).to_string(),
+        });
+    }
+    if unit.is_empty() {
+        return Err(UnitError::MissingUnit {
+            field: field.to_string(),
+            text: text.to_string(),
+            kind,
+            accepted: kind.accepted(),
+        });
+    }
+    if let Some((_, factor)) = kind.units().iter().find(|(u, _)| *u == unit) {
+        return Ok(value * factor);
+    }
+    if let Some(found) = Kind::all()
+        .into_iter()
+        .find(|k| k.units().iter().any(|(u, _)| *u == unit))
+    {
+        return Err(UnitError::WrongKind {
+            field: field.to_string(),
+            unit: unit.to_string(),
+            found,
+            kind,
+            accepted: kind.accepted(),
+        });
+    }
+    Err(UnitError::UnknownUnit {
+        field: field.to_string(),
+        unit: unit.to_string(),
+        kind,
+        accepted: kind.accepted(),
+    })
+}
+
+/// Radians to degrees, for output only.
+pub fn to_degrees(radians: f64) -> f64 {
+    radians.to_degrees()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    #[test]
+    fn converts_the_paper_units() {
+        // Hand values: 110 in = 2.794 m; 300 kt = 154.333 m/s; 850 hp = 633.84 kW.
+        assert_relative_eq!(parse("d", "110 in", Kind::Length).unwrap(), 2.794);
+        assert_relative_eq!(
+            parse("v", "300 kt", Kind::Speed).unwrap(),
+            154.333_333,
+            max_relative = 1e-8
+        );
+        assert_relative_eq!(
+            parse("p", "850 hp", Kind::Power).unwrap(),
+            850.0 * 745.699_87,
+            max_relative = 1e-8
+        );
+        assert_relative_eq!(
+            parse("w", "7394 lb", Kind::Weight).unwrap(),
+            7394.0 * 4.448_221_6,
+            max_relative = 1e-8
+        );
+        assert_relative_eq!(
+            parse("s", "193.75 ft2", Kind::Area).unwrap(),
+            18.000_0,
+            max_relative = 1e-4
+        );
+        assert_relative_eq!(parse("a", "180 deg", Kind::Angle).unwrap(), std::f64::consts::PI);
+        assert_relative_eq!(parse("t", "3 h", Kind::Duration).unwrap(), 10800.0);
+        assert_relative_eq!(parse("h", "15000ft", Kind::Length).unwrap(), 4572.0);
+        assert_relative_eq!(parse("x", "-1.5e3 m", Kind::Length).unwrap(), -1500.0);
+    }
+
+    #[test]
+    fn errors_name_the_field_and_the_problem() {
+        let e = parse("propeller.diameter", "110 furlong", Kind::Length).unwrap_err();
+        assert!(matches!(e, UnitError::UnknownUnit { .. }));
+        assert!(e.to_string().contains("propeller.diameter"));
+        let e = parse("segment.speed", "300 hp", Kind::Speed).unwrap_err();
+        assert!(matches!(e, UnitError::WrongKind { found: Kind::Power, .. }));
+        let e = parse("propeller.diameter", "110", Kind::Length).unwrap_err();
+        assert!(matches!(e, UnitError::MissingUnit { .. }));
+        let e = parse("propeller.diameter", "big", Kind::Length).unwrap_err();
+        assert!(matches!(e, UnitError::Malformed { .. }));
+    }
+}
