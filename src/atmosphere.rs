@@ -26,7 +26,9 @@ const G0: f64 = crate::units::STANDARD_GRAVITY;
 
 /// An altitude outside the modelled layers.
 #[derive(Debug, Clone, PartialEq, Error)]
-#[error("altitude {altitude_m:.0} m is outside the ISA model (valid: {MIN_ALTITUDE:.0} m to {MAX_ALTITUDE:.0} m)")]
+#[error(
+    "altitude {altitude_m:.0} m is outside the ISA model (valid: {MIN_ALTITUDE:.0} m to {MAX_ALTITUDE:.0} m)"
+)]
 pub struct AltitudeError {
     pub altitude_m: f64,
 }

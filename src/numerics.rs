@@ -13,7 +13,10 @@ pub fn gauss_legendre(n: usize, a: f64, b: f64) -> (Vec<f64>, Vec<f64>) {
     pairs.sort_by(|p, q| p.0.total_cmp(&q.0));
     let half = 0.5 * (b - a);
     let mid = 0.5 * (b + a);
-    pairs.iter().map(|&(t, w)| (mid + half * t, half * w)).unzip()
+    pairs
+        .iter()
+        .map(|&(t, w)| (mid + half * t, half * w))
+        .unzip()
 }
 
 /// A bracket `[a, b]` with `f(a)` and `f(b)` of opposite signs (or one of them zero).
@@ -129,7 +132,11 @@ mod tests {
         let (x, w) = gauss_legendre(5, 0.2, 1.0);
         // 2n - 1 = 9: the integral of x^9 from 0.2 to 1 is (1 - 0.2^10)/10.
         let integral: f64 = x.iter().zip(&w).map(|(x, w)| w * x.powi(9)).sum();
-        assert_relative_eq!(integral, (1.0 - 0.2f64.powi(10)) / 10.0, max_relative = 1e-14);
+        assert_relative_eq!(
+            integral,
+            (1.0 - 0.2f64.powi(10)) / 10.0,
+            max_relative = 1e-14
+        );
         assert!(x.windows(2).all(|p| p[0] < p[1]));
         assert!(x[0] > 0.2 && x[4] < 1.0);
     }

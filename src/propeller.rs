@@ -111,11 +111,13 @@ impl Propeller {
             path: path.display().to_string(),
             message: e.to_string(),
         })?;
-        let value: toml::Table = text.parse().map_err(|e: toml::de::Error| InputError::Toml {
-            path: path.display().to_string(),
-            message: e.message().to_string(),
-            line: e.span().map(|s| text[..s.start].lines().count().max(1)),
-        })?;
+        let value: toml::Table = text
+            .parse()
+            .map_err(|e: toml::de::Error| InputError::Toml {
+                path: path.display().to_string(),
+                message: e.message().to_string(),
+                line: e.span().map(|s| text[..s.start].lines().count().max(1)),
+            })?;
         let table = value.get("propeller").ok_or_else(|| {
             InputError::field("propeller", "missing table [propeller]".to_string())
         })?;
@@ -147,9 +149,14 @@ impl Propeller {
         let name = reader
             .string("name")?
             .unwrap_or_else(|| default_name.to_string());
-        let blades = reader.integer("blades")?.ok_or_else(|| reader.missing("blades"))?;
+        let blades = reader
+            .integer("blades")?
+            .ok_or_else(|| reader.missing("blades"))?;
         if !(1..=64).contains(&blades) {
-            return Err(reader.invalid("blades", format!("{blades} must be a whole number from 1 to 64")));
+            return Err(reader.invalid(
+                "blades",
+                format!("{blades} must be a whole number from 1 to 64"),
+            ));
         }
         let diameter = reader
             .quantity("diameter", Kind::Length)?
@@ -157,7 +164,9 @@ impl Propeller {
         if diameter <= 0.0 {
             return Err(reader.invalid("diameter", "must be positive".to_string()));
         }
-        let hub_ratio = reader.number("hub_ratio")?.ok_or_else(|| reader.missing("hub_ratio"))?;
+        let hub_ratio = reader
+            .number("hub_ratio")?
+            .ok_or_else(|| reader.missing("hub_ratio"))?;
         if !(hub_ratio > 0.0 && hub_ratio < 1.0) {
             return Err(reader.invalid(
                 "hub_ratio",
@@ -166,9 +175,14 @@ impl Propeller {
         }
         let lift_slope = reader.number("lift_slope")?.unwrap_or(6.3);
         if lift_slope <= 0.0 {
-            return Err(reader.invalid("lift_slope", format!("{lift_slope} must be positive (per radian, about 2 pi)")));
+            return Err(reader.invalid(
+                "lift_slope",
+                format!("{lift_slope} must be positive (per radian, about 2 pi)"),
+            ));
         }
-        let zero_lift_angle = reader.quantity("zero_lift_angle", Kind::Angle)?.unwrap_or(0.0);
+        let zero_lift_angle = reader
+            .quantity("zero_lift_angle", Kind::Angle)?
+            .unwrap_or(0.0);
         let cl_at_min_drag = reader.number("cl_at_min_drag")?.unwrap_or(0.0);
         let korn_factor = reader.number("korn_factor")?.unwrap_or(0.87);
         if !(0.5..=1.2).contains(&korn_factor) {
@@ -202,7 +216,13 @@ impl Propeller {
             if w[1] <= w[0] {
                 return Err(span.invalid(
                     "x",
-                    format!("must be strictly increasing (x[{}] = {} is not above x[{}] = {})", i + 1, w[1], i, w[0]),
+                    format!(
+                        "must be strictly increasing (x[{}] = {} is not above x[{}] = {})",
+                        i + 1,
+                        w[1],
+                        i,
+                        w[0]
+                    ),
                 ));
             }
         }
@@ -214,26 +234,56 @@ impl Propeller {
             ));
         }
         let n = x.len();
-        let chord_over_radius = match (span.spread("chord_over_radius", n)?, span.spread_quantity("chord", Kind::Length, n)?) {
+        let chord_over_radius = match (
+            span.spread("chord_over_radius", n)?,
+            span.spread_quantity("chord", Kind::Length, n)?,
+        ) {
             (Some(c), None) => c,
             (None, Some(c)) => c.iter().map(|c| c / (0.5 * diameter)).collect(),
             (Some(_), Some(_)) => {
-                return Err(span.invalid("chord", "give chord or chord_over_radius, not both".to_string()));
+                return Err(span.invalid(
+                    "chord",
+                    "give chord or chord_over_radius, not both".to_string(),
+                ));
             }
             (None, None) => return Err(span.missing("chord_over_radius (or chord)")),
         };
-        if let Some(i) = chord_over_radius.iter().position(|&c| c <= 0.0 || !c.is_finite()) {
-            return Err(span.invalid("chord", format!("must be positive at every station; x = {} has c/R = {}", x[i], chord_over_radius[i])));
+        if let Some(i) = chord_over_radius
+            .iter()
+            .position(|&c| c <= 0.0 || !c.is_finite())
+        {
+            return Err(span.invalid(
+                "chord",
+                format!(
+                    "must be positive at every station; x = {} has c/R = {}",
+                    x[i], chord_over_radius[i]
+                ),
+            ));
         }
-        let thickness_ratio = span.spread("thickness_ratio", n)?.ok_or_else(|| span.missing("thickness_ratio"))?;
-        if let Some(i) = thickness_ratio.iter().position(|&t| !(0.0..1.0).contains(&t)) {
-            return Err(span.invalid("thickness_ratio", format!("must be in [0, 1); x = {} has {}", x[i], thickness_ratio[i])));
+        let thickness_ratio = span
+            .spread("thickness_ratio", n)?
+            .ok_or_else(|| span.missing("thickness_ratio"))?;
+        if let Some(i) = thickness_ratio
+            .iter()
+            .position(|&t| !(0.0..1.0).contains(&t))
+        {
+            return Err(span.invalid(
+                "thickness_ratio",
+                format!("must be in [0, 1); x = {} has {}", x[i], thickness_ratio[i]),
+            ));
         }
-        let cd_min = span.spread("cd_min", n)?.ok_or_else(|| span.missing("cd_min"))?;
+        let cd_min = span
+            .spread("cd_min", n)?
+            .ok_or_else(|| span.missing("cd_min"))?;
         if let Some(i) = cd_min.iter().position(|&c| !(0.0..0.5).contains(&c)) {
-            return Err(span.invalid("cd_min", format!("must be in [0, 0.5); x = {} has {}", x[i], cd_min[i])));
+            return Err(span.invalid(
+                "cd_min",
+                format!("must be in [0, 0.5); x = {} has {}", x[i], cd_min[i]),
+            ));
         }
-        let cl_min_drag = span.spread("cl_at_min_drag", n)?.unwrap_or_else(|| vec![cl_at_min_drag; n]);
+        let cl_min_drag = span
+            .spread("cl_at_min_drag", n)?
+            .unwrap_or_else(|| vec![cl_at_min_drag; n]);
         let beta = span.spread_quantity("beta", Kind::Angle, n)?;
         Ok(Self {
             name,
@@ -257,6 +307,10 @@ impl Propeller {
     /// its span tables. The other tables are re-sampled at the union of the old and new
     /// stations, which reproduces them exactly (every old break point is kept).
     pub fn with_blade_angles(&self, stations: &[f64], beta: &[f64]) -> Self {
+        let mut pairs: Vec<(f64, f64)> =
+            stations.iter().copied().zip(beta.iter().copied()).collect();
+        pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let (stations, beta): (Vec<f64>, Vec<f64>) = pairs.into_iter().unzip();
         let mut x: Vec<f64> = self.x.iter().chain(stations.iter()).copied().collect();
         x.sort_by(f64::total_cmp);
         x.dedup_by(|a, b| (*a - *b).abs() < 1e-14);
@@ -266,7 +320,11 @@ impl Propeller {
             thickness_ratio: sample(&self.thickness_ratio),
             cd_min: sample(&self.cd_min),
             cl_min_drag: sample(&self.cl_min_drag),
-            beta: Some(x.iter().map(|&v| interpolate(stations, beta, v)).collect()),
+            beta: Some(
+                x.iter()
+                    .map(|&v| interpolate(&stations, &beta, v))
+                    .collect(),
+            ),
             x,
             ..self.clone()
         }
@@ -289,14 +347,26 @@ impl Propeller {
         out.push_str(&format!("diameter = \"{:?} m\"\n", self.diameter));
         out.push_str(&format!("hub_ratio = {:?}\n", self.hub_ratio));
         out.push_str(&format!("lift_slope = {:?}\n", self.lift_slope));
-        out.push_str(&format!("zero_lift_angle = \"{:?} rad\"\n", self.zero_lift_angle));
+        out.push_str(&format!(
+            "zero_lift_angle = \"{:?} rad\"\n",
+            self.zero_lift_angle
+        ));
         out.push_str(&format!("korn_factor = {:?}\n", self.korn_factor));
         out.push_str("\n[propeller.span]\n");
         out.push_str(&format!("x = {}\n", fmt_array(&self.x)));
-        out.push_str(&format!("chord_over_radius = {}\n", fmt_array(&self.chord_over_radius)));
-        out.push_str(&format!("thickness_ratio = {}\n", fmt_array(&self.thickness_ratio)));
+        out.push_str(&format!(
+            "chord_over_radius = {}\n",
+            fmt_array(&self.chord_over_radius)
+        ));
+        out.push_str(&format!(
+            "thickness_ratio = {}\n",
+            fmt_array(&self.thickness_ratio)
+        ));
         out.push_str(&format!("cd_min = {}\n", fmt_array(&self.cd_min)));
-        out.push_str(&format!("cl_at_min_drag = {}\n", fmt_array(&self.cl_min_drag)));
+        out.push_str(&format!(
+            "cl_at_min_drag = {}\n",
+            fmt_array(&self.cl_min_drag)
+        ));
         if let Some(beta) = &self.beta {
             let items: Vec<String> = beta.iter().map(|b| format!("\"{b:?} rad\"")).collect();
             out.push_str(&format!("beta = [{}]\n", items.join(", ")));
@@ -338,7 +408,10 @@ impl<'a> TableReader<'a> {
     /// Fails on keys other than `allowed` (most often a typo).
     pub(crate) fn only(&self, allowed: &[&str]) -> Result<(), InputError> {
         match self.table.keys().find(|k| !allowed.contains(&k.as_str())) {
-            Some(k) => Err(self.invalid(k, format!("unknown key; expected one of: {}", allowed.join(", ")))),
+            Some(k) => Err(self.invalid(
+                k,
+                format!("unknown key; expected one of: {}", allowed.join(", ")),
+            )),
             None => Ok(()),
         }
     }
@@ -347,7 +420,9 @@ impl<'a> TableReader<'a> {
         match self.table.get(key) {
             None => Ok(None),
             Some(Value::String(s)) => Ok(Some(s.clone())),
-            Some(other) => Err(self.invalid(key, format!("must be a string, found {}", other.type_str()))),
+            Some(other) => {
+                Err(self.invalid(key, format!("must be a string, found {}", other.type_str())))
+            }
         }
     }
 
@@ -356,16 +431,19 @@ impl<'a> TableReader<'a> {
             None => Ok(None),
             Some(Value::Integer(i)) => Ok(Some(*i)),
             Some(Value::Float(f)) if f.fract() == 0.0 => Ok(Some(*f as i64)),
-            Some(other) => Err(self.invalid(key, format!("must be a whole number, found {}", describe(other)))),
+            Some(other) => Err(self.invalid(
+                key,
+                format!("must be a whole number, found {}", describe(other)),
+            )),
         }
     }
 
     pub(crate) fn number(&self, key: &str) -> Result<Option<f64>, InputError> {
         match self.table.get(key) {
             None => Ok(None),
-            Some(v) => number_value(v)
-                .map(Some)
-                .ok_or_else(|| self.invalid(key, format!("must be a number, found {}", describe(v)))),
+            Some(v) => number_value(v).map(Some).ok_or_else(|| {
+                self.invalid(key, format!("must be a number, found {}", describe(v)))
+            }),
         }
     }
 
@@ -385,12 +463,18 @@ impl<'a> TableReader<'a> {
                 .enumerate()
                 .map(|(i, v)| {
                     number_value(v).ok_or_else(|| {
-                        InputError::field(&format!("{}[{i}]", self.name(key)), format!("must be a number, found {}", describe(v)))
+                        InputError::field(
+                            &format!("{}[{i}]", self.name(key)),
+                            format!("must be a number, found {}", describe(v)),
+                        )
                     })
                 })
                 .collect::<Result<Vec<_>, _>>()
                 .map(Some),
-            Some(v) => Err(self.invalid(key, format!("must be an array of numbers, found {}", describe(v)))),
+            Some(v) => Err(self.invalid(
+                key,
+                format!("must be an array of numbers, found {}", describe(v)),
+            )),
         }
     }
 
@@ -408,7 +492,12 @@ impl<'a> TableReader<'a> {
     }
 
     /// A scalar or an array of `n` quantities with units, as `n` SI values.
-    pub(crate) fn spread_quantity(&self, key: &str, kind: Kind, n: usize) -> Result<Option<Vec<f64>>, InputError> {
+    pub(crate) fn spread_quantity(
+        &self,
+        key: &str,
+        kind: Kind,
+        n: usize,
+    ) -> Result<Option<Vec<f64>>, InputError> {
         match self.table.get(key) {
             None => Ok(None),
             Some(Value::Array(items)) => {
@@ -428,7 +517,12 @@ impl<'a> TableReader<'a> {
         if len == n {
             Ok(())
         } else {
-            Err(self.invalid(key, format!("has {len} values but x has {n}; give one value per station or a single scalar")))
+            Err(self.invalid(
+                key,
+                format!(
+                    "has {len} values but x has {n}; give one value per station or a single scalar"
+                ),
+            ))
         }
     }
 }
@@ -453,9 +547,18 @@ pub(crate) fn quantity_value(field: &str, v: &Value, kind: Kind) -> Result<f64, 
         Value::String(s) => Ok(units::parse(field, s, kind)?),
         Value::Integer(_) | Value::Float(_) => Err(InputError::field(
             field,
-            format!("the number {v} needs a unit: write it as a string such as \"{v} {}\"", default_unit(kind)),
+            format!(
+                "the number {v} needs a unit: write it as a string such as \"{v} {}\"",
+                default_unit(kind)
+            ),
         )),
-        other => Err(InputError::field(field, format!("must be a quantity string with a unit, found {}", other.type_str()))),
+        other => Err(InputError::field(
+            field,
+            format!(
+                "must be a quantity string with a unit, found {}",
+                other.type_str()
+            ),
+        )),
     }
 }
 
@@ -517,21 +620,44 @@ beta = ["60 deg", "20 deg"]
         assert_eq!(back.beta, q.beta);
         assert_eq!(back.chord_over_radius, q.chord_over_radius);
         // Re-sampled tables still describe the same line.
-        assert!((back.section(0.35).thickness_ratio - p.section(0.35).thickness_ratio).abs() < 1e-15);
+        assert!(
+            (back.section(0.35).thickness_ratio - p.section(0.35).thickness_ratio).abs() < 1e-15
+        );
     }
 
     #[test]
     fn bad_inputs_name_the_field() {
         let cases = [
-            (BASE.replace("hub_ratio = 0.2", "hub_ratio = 1.0"), "propeller.hub_ratio"),
+            (
+                BASE.replace("hub_ratio = 0.2", "hub_ratio = 1.0"),
+                "propeller.hub_ratio",
+            ),
             (BASE.replace("blades = 4", "blades = 0"), "propeller.blades"),
-            (BASE.replace("\"110 in\"", "\"110 parsec\""), "propeller.diameter"),
-            (BASE.replace("\"110 in\"", "\"110 kt\""), "propeller.diameter"),
+            (
+                BASE.replace("\"110 in\"", "\"110 parsec\""),
+                "propeller.diameter",
+            ),
+            (
+                BASE.replace("\"110 in\"", "\"110 kt\""),
+                "propeller.diameter",
+            ),
             (BASE.replace("\"110 in\"", "110"), "propeller.diameter"),
-            (BASE.replace("x = [0.2, 1.0]", "x = [0.6, 0.2]"), "propeller.span.x"),
-            (BASE.replace("[0.40, 0.05]", "[0.40, 0.2, 0.05]"), "propeller.span.thickness_ratio"),
-            (BASE.replace("\"9 in\"", "\"-9 in\""), "propeller.span.chord"),
-            (BASE.replace("diameter = \"110 in\"\n", ""), "propeller.diameter"),
+            (
+                BASE.replace("x = [0.2, 1.0]", "x = [0.6, 0.2]"),
+                "propeller.span.x",
+            ),
+            (
+                BASE.replace("[0.40, 0.05]", "[0.40, 0.2, 0.05]"),
+                "propeller.span.thickness_ratio",
+            ),
+            (
+                BASE.replace("\"9 in\"", "\"-9 in\""),
+                "propeller.span.chord",
+            ),
+            (
+                BASE.replace("diameter = \"110 in\"\n", ""),
+                "propeller.diameter",
+            ),
             (BASE.replace("cd_min", "cdmin"), "propeller.span.cdmin"),
         ];
         for (text, field) in cases {

@@ -59,7 +59,12 @@ impl Kind {
                 ("mph", 1609.344 / 3600.0),
                 ("ft/s", FOOT),
             ],
-            Kind::Power => &[("W", 1.0), ("kW", 1000.0), ("MW", 1.0e6), ("hp", HORSEPOWER)],
+            Kind::Power => &[
+                ("W", 1.0),
+                ("kW", 1000.0),
+                ("MW", 1.0e6),
+                ("hp", HORSEPOWER),
+            ],
             Kind::Force => &[("N", 1.0), ("kN", 1000.0), ("lbf", POUND_FORCE)],
             Kind::Weight => &[
                 ("N", 1.0),
@@ -81,12 +86,7 @@ impl Kind {
                 ("deg", std::f64::consts::PI / 180.0),
                 ("°", std::f64::consts::PI / 180.0),
             ],
-            Kind::Duration => &[
-                ("s", 1.0),
-                ("min", 60.0),
-                ("h", 3600.0),
-                ("hr", 3600.0),
-            ],
+            Kind::Duration => &[("s", 1.0), ("min", 60.0), ("h", 3600.0), ("hr", 3600.0)],
         }
     }
 
@@ -275,7 +275,10 @@ mod tests {
             18.000_0,
             max_relative = 1e-4
         );
-        assert_relative_eq!(parse("a", "180 deg", Kind::Angle).unwrap(), std::f64::consts::PI);
+        assert_relative_eq!(
+            parse("a", "180 deg", Kind::Angle).unwrap(),
+            std::f64::consts::PI
+        );
         assert_relative_eq!(parse("t", "3 h", Kind::Duration).unwrap(), 10800.0);
         assert_relative_eq!(parse("h", "15000ft", Kind::Length).unwrap(), 4572.0);
         assert_relative_eq!(parse("x", "-1.5e3 m", Kind::Length).unwrap(), -1500.0);
@@ -287,7 +290,13 @@ mod tests {
         assert!(matches!(e, UnitError::UnknownUnit { .. }));
         assert!(e.to_string().contains("propeller.diameter"));
         let e = parse("segment.speed", "300 hp", Kind::Speed).unwrap_err();
-        assert!(matches!(e, UnitError::WrongKind { found: Kind::Power, .. }));
+        assert!(matches!(
+            e,
+            UnitError::WrongKind {
+                found: Kind::Power,
+                ..
+            }
+        ));
         let e = parse("propeller.diameter", "110", Kind::Length).unwrap_err();
         assert!(matches!(e, UnitError::MissingUnit { .. }));
         let e = parse("propeller.diameter", "big", Kind::Length).unwrap_err();

@@ -26,11 +26,12 @@
 use nalgebra::{DMatrix, DVector};
 use std::collections::HashMap;
 use std::f64::consts::FRAC_PI_2;
+
 use std::sync::{Arc, OnceLock, RwLock};
 use thiserror::Error;
 
-/// Panels on the lifting line. Converged: the factor at 128 panels differs from 64 by
-/// less than 0.05% for x <= 0.95 (see the convergence test).
+/// Panels on the lifting line. Converged: the factor differs from 256 panels by less than
+/// 0.1% for 0.5 <= x <= 0.95 and 0.5% near the axis (see the convergence test).
 pub const DEFAULT_PANELS: usize = 64;
 
 /// The smallest and largest wake pitch accepted.
@@ -194,20 +195,25 @@ impl GoldsteinSolution {
     }
 
     /// The tip-loss factor `G0(x) = K(x)/K_Betz(x)` for `0 <= x <= 1`; zero at the tip.
+    ///
+    /// Interpolates `G0 / cos(theta)` linearly in `theta = asin(x)`: with
+    /// `cos(theta) = sqrt(1 - x^2)` this quotient stays smooth and finite at the tip, where
+    /// `G0 ~ sqrt(1 - x)`; beyond the outermost control point it is extrapolated linearly.
     pub fn factor(&self, x: f64) -> f64 {
-        let t = x.clamp(0.0, 1.0).asin();
+        let x = x.clamp(0.0, 1.0);
+        let t = x.asin();
         let n = self.theta.len();
-        if t <= self.theta[0] {
+        let shape = |k: usize| self.factor[k] / self.theta[k].cos();
+        let k = if t <= self.theta[0] {
             return self.factor[0];
-        }
-        if t >= self.theta[n - 1] {
-            // Gamma vanishes linearly in theta at the tip.
-            let w = (FRAC_PI_2 - t) / (FRAC_PI_2 - self.theta[n - 1]);
-            return self.factor[n - 1] * w.max(0.0);
-        }
-        let k = self.theta.partition_point(|&v| v <= t) - 1;
+        } else if t >= self.theta[n - 1] {
+            n - 2
+        } else {
+            self.theta.partition_point(|&v| v <= t) - 1
+        };
         let w = (t - self.theta[k]) / (self.theta[k + 1] - self.theta[k]);
-        self.factor[k] * (1.0 - w) + self.factor[k + 1] * w
+        let h = shape(k) * (1.0 - w) + shape(k + 1) * w;
+        (h * (1.0 - x * x).sqrt()).max(0.0)
     }
 
     /// Goldstein's circulation function `K(x) = G0(x) x^2/(x^2 + l^2)`.
@@ -241,4 +247,37 @@ pub fn cached(blades: u32, pitch: f64) -> Result<Arc<GoldsteinSolution>, Goldste
         map.entry(key).or_insert_with(|| solution.clone());
     }
     Ok(solution)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn converged_in_the_number_of_panels() {
+        // The default 64 panels against 256: within 0.1% for 0.5 <= x <= 0.95, 0.3% at 0.975,
+        // and 0.5% at x = 0.2, where G0 = K/K_Betz climbs steeply towards the axis for l = 1.
+        for (b, l) in [(2, 1.0), (4, 0.125), (3, 0.4)] {
+            let coarse = GoldsteinSolution::solve(b, l, DEFAULT_PANELS).unwrap();
+            let fine = GoldsteinSolution::solve(b, l, 256).unwrap();
+            for x in [0.2, 0.5, 0.8, 0.95, 0.975] {
+                let tol = match x {
+                    x if x < 0.3 => 5e-3,
+                    x if x > 0.96 => 3e-3,
+                    _ => 1e-3,
+                };
+                let (c, f) = (coarse.factor(x), fine.factor(x));
+                assert!((c / f - 1.0).abs() < tol, "B={b} l={l} x={x}: {c} vs {f}");
+            }
+        }
+    }
+
+    #[test]
+    fn cache_returns_the_same_solution() {
+        let a = cached(3, 0.3).unwrap();
+        let b = cached(3, 0.3).unwrap();
+        assert!(Arc::ptr_eq(&a, &b));
+        assert!(cached(1, 0.3).is_err());
+        assert!(cached(3, 50.0).is_err());
+    }
 }

@@ -76,6 +76,9 @@ pub struct DragPolar {
     pub mach: f64,
     /// Whether Korn's drag rise is modelled.
     pub drag_rise: bool,
+    /// Whether the section has drag at all; `false` gives the inviscid reference
+    /// (`Cd = 0`), used for the Betz limit.
+    pub viscous: bool,
 }
 
 /// Drag coefficient and its first two derivatives with respect to `Cl`.
@@ -101,6 +104,13 @@ impl DragPolar {
     /// Above `M_DD` (Eq. 12) add `1.1 u^3`, `u = (M - M_DD)/(1 - M_DD)`, whose slope is
     /// `0.33 (M - M_DD)^2 (1 - M)/(1 - M_DD)^4` (Eq. 28) since `dM_DD/dCl = -1/10`.
     pub fn eval(&self, cl: f64) -> DragValue {
+        if !self.viscous {
+            return DragValue {
+                cd: 0.0,
+                slope: 0.0,
+                curvature: 0.0,
+            };
+        }
         let d = self.cl_min_drag - cl;
         let d2 = d * d;
         let mut value = DragValue {
@@ -158,6 +168,7 @@ mod tests {
             korn_factor: 0.87,
             mach: 0.3,
             drag_rise: true,
+            viscous: true,
         };
         // Below M_DD = 0.87 - 0.1 - 0.07 = 0.70: Cd = 0.1 (0.2 - 0.7)^4 + 0.008 = 0.01425.
         let v = polar.eval(0.7);
@@ -168,7 +179,11 @@ mod tests {
         let fast = DragPolar { mach: 0.8, ..polar };
         let v = fast.eval(0.5);
         let u: f64 = 0.08 / 0.28;
-        assert_relative_eq!(v.cd, 0.1 * 0.3f64.powi(4) + 0.008 + 1.1 * u.powi(3), max_relative = 1e-12);
+        assert_relative_eq!(
+            v.cd,
+            0.1 * 0.3f64.powi(4) + 0.008 + 1.1 * u.powi(3),
+            max_relative = 1e-12
+        );
         assert_relative_eq!(v.cd, 0.034_466, max_relative = 1e-4);
     }
 
@@ -182,13 +197,24 @@ mod tests {
                 korn_factor: 0.87,
                 mach,
                 drag_rise: true,
+                viscous: true,
             };
             for cl in [-0.4, 0.2, 0.6, 1.1] {
                 let h = 1e-6;
                 let (lo, hi) = (polar.eval(cl - h), polar.eval(cl + h));
                 let v = polar.eval(cl);
-                assert_relative_eq!(v.slope, (hi.cd - lo.cd) / (2.0 * h), epsilon = 1e-7, max_relative = 1e-6);
-                assert_relative_eq!(v.curvature, (hi.slope - lo.slope) / (2.0 * h), epsilon = 1e-6, max_relative = 1e-5);
+                assert_relative_eq!(
+                    v.slope,
+                    (hi.cd - lo.cd) / (2.0 * h),
+                    epsilon = 1e-7,
+                    max_relative = 1e-6
+                );
+                assert_relative_eq!(
+                    v.curvature,
+                    (hi.slope - lo.slope) / (2.0 * h),
+                    epsilon = 1e-6,
+                    max_relative = 1e-5
+                );
             }
         }
     }

@@ -29,11 +29,15 @@ pub enum StripError {
     Rpm(f64),
     #[error("stations = {0} must be from 4 to 2000")]
     Stations(usize),
-    #[error("section at x = {x:.4} is at Mach {mach:.3}: the model needs subsonic sections (M < 1); lower the rpm or the airspeed")]
+    #[error(
+        "section at x = {x:.4} is at Mach {mach:.3}: the model needs subsonic sections (M < 1); lower the rpm or the airspeed"
+    )]
     Supersonic { x: f64, mach: f64 },
     #[error("the blade has no blade angles: add `beta` to [propeller.span]")]
     NoBladeAngles,
-    #[error("no collective pitch meets {quantity} = {target:.6}: between blade-angle shifts of -{reach} and +{reach} deg it ranges from {min:.6} to {max:.6}")]
+    #[error(
+        "no collective pitch meets {quantity} = {target:.6}: between blade-angle shifts of -{reach} and +{reach} deg it ranges from {min:.6} to {max:.6}"
+    )]
     Unreachable {
         quantity: &'static str,
         target: f64,
@@ -202,6 +206,7 @@ impl Station {
                 korn_factor: propeller.korn_factor,
                 mach,
                 drag_rise: compressibility.has_drag_rise(),
+                viscous: true,
             },
         })
     }
@@ -217,7 +222,10 @@ impl Station {
     /// Blade angle that gives lift coefficient `cl`: `beta = phi0 + b Cl + alpha_ZL + Cl/a`.
     #[inline]
     pub fn blade_angle_at_lift(&self, cl: f64) -> f64 {
-        self.advance_angle + self.induced_angle_per_lift * cl + self.zero_lift_angle + cl / self.lift_slope
+        self.advance_angle
+            + self.induced_angle_per_lift * cl
+            + self.zero_lift_angle
+            + cl / self.lift_slope
     }
 
     /// Thrust and power integrands `(Tc, Pc)` at lift coefficient `cl` (Eqs. 2, 5).
@@ -319,11 +327,16 @@ pub struct StripModel {
     pub options: ModelOptions,
     pub stations: Vec<Station>,
     tip_loss: TipLossFactor,
+    inviscid: bool,
 }
 
 impl StripModel {
     /// Builds the stations: Gauss-Legendre on `[x_hub, 1]`, `options.stations` nodes.
-    pub fn new(propeller: &Propeller, condition: &Condition, options: &ModelOptions) -> crate::Result<Self> {
+    pub fn new(
+        propeller: &Propeller,
+        condition: &Condition,
+        options: &ModelOptions,
+    ) -> crate::Result<Self> {
         if !(4..=2000).contains(&options.stations) {
             return Err(StripError::Stations(options.stations).into());
         }
@@ -335,7 +348,16 @@ impl StripModel {
         let stations = xs
             .iter()
             .zip(&ws)
-            .map(|(&x, &w)| Station::new(propeller, condition, &tip_loss, options.compressibility, x, w))
+            .map(|(&x, &w)| {
+                Station::new(
+                    propeller,
+                    condition,
+                    &tip_loss,
+                    options.compressibility,
+                    x,
+                    w,
+                )
+            })
             .collect::<Result<Vec<_>, _>>()?;
         Ok(Self {
             propeller: propeller.clone(),
@@ -343,7 +365,18 @@ impl StripModel {
             options: *options,
             stations,
             tip_loss,
+            inviscid: false,
         })
+    }
+
+    /// The same model without section drag (`Cd = 0`): the inviscid reference in which the
+    /// optimum satisfies Betz's condition.
+    pub fn inviscid(mut self) -> Self {
+        for s in &mut self.stations {
+            s.polar.viscous = false;
+        }
+        self.inviscid = true;
+        self
     }
 
     /// Advance ratio of the condition.
@@ -353,14 +386,16 @@ impl StripModel {
 
     /// A station off the quadrature rule (weight 0), for `x_hub <= x < 1`.
     pub fn station_at(&self, x: f64) -> Result<Station, StripError> {
-        Station::new(
+        let mut s = Station::new(
             &self.propeller,
             &self.condition,
             &self.tip_loss,
             self.options.compressibility,
             x,
             0.0,
-        )
+        )?;
+        s.polar.viscous = !self.inviscid;
+        Ok(s)
     }
 
     /// Quadrature nodes `x_i`.
@@ -374,7 +409,11 @@ impl StripModel {
         let beta_at = |x: f64| p.blade_angle(x).ok_or(StripError::NoBladeAngles);
         Ok(Blade {
             x: self.nodes(),
-            beta: self.stations.iter().map(|s| beta_at(s.x)).collect::<Result<_, _>>()?,
+            beta: self
+                .stations
+                .iter()
+                .map(|s| beta_at(s.x))
+                .collect::<Result<_, _>>()?,
             beta_hub: beta_at(p.hub_ratio)?,
             beta_75: beta_at(0.75)?,
             beta_tip: beta_at(1.0)?,
@@ -424,13 +463,20 @@ impl StripModel {
         let f_start = residual(start);
         let step = 0.5f64.to_radians();
         let found = if f_start == 0.0 {
-            Some(Bracket { a: start, fa: 0.0, b: start, fb: 0.0 })
+            Some(Bracket {
+                a: start,
+                fa: 0.0,
+                b: start,
+                fb: 0.0,
+            })
         } else {
             numerics::first_sign_change(residual, start, f_start, step, 2.0 * reach)
         };
         let unreachable = || {
             let samples = (0..=180).map(|k| value(-reach + 2.0 * reach * k as f64 / 180.0));
-            let (min, max) = samples.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| (lo.min(v), hi.max(v)));
+            let (min, max) = samples.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+                (lo.min(v), hi.max(v))
+            });
             StripError::Unreachable {
                 quantity,
                 target: goal,

@@ -43,7 +43,12 @@ pub enum Format {
 #[derive(Debug, Args)]
 pub struct ConditionArgs {
     /// Advance ratio J = V/(n D).
-    #[arg(long, short = 'J', required_unless_present = "speed", conflicts_with = "speed")]
+    #[arg(
+        long,
+        short = 'J',
+        required_unless_present = "speed",
+        conflicts_with = "speed"
+    )]
     pub advance_ratio: Option<f64>,
     /// Airspeed, instead of the advance ratio (e.g. "300 kt").
     #[arg(long)]
@@ -71,22 +76,22 @@ pub struct ModelArgs {
 }
 
 #[derive(Debug, Args)]
-#[group(id = "pitch", multiple = false)]
+#[group(id = "pitch_target", multiple = false)]
 pub struct PitchArgs {
     /// Set the blade angle at x = 0.75 (e.g. "26 deg").
-    #[arg(long, group = "pitch")]
+    #[arg(long)]
     pub pitch: Option<String>,
     /// Re-pitch to this power coefficient CP.
-    #[arg(long, group = "pitch")]
+    #[arg(long)]
     pub power_coefficient: Option<f64>,
     /// Re-pitch to this thrust coefficient CT.
-    #[arg(long, group = "pitch")]
+    #[arg(long)]
     pub thrust_coefficient: Option<f64>,
     /// Re-pitch to this shaft power (e.g. "850 hp").
-    #[arg(long, group = "pitch")]
+    #[arg(long)]
     pub power: Option<String>,
     /// Re-pitch to this thrust (e.g. "800 lbf").
-    #[arg(long, group = "pitch")]
+    #[arg(long)]
     pub thrust: Option<String>,
 }
 
@@ -108,25 +113,25 @@ pub struct AnalyzeArgs {
 #[group(id = "objective", multiple = false)]
 pub struct ObjectiveArgs {
     /// Maximum efficiency, unconstrained (the default).
-    #[arg(long, group = "objective")]
+    #[arg(long)]
     pub max_efficiency: bool,
     /// Maximum thrust at this power coefficient CP.
-    #[arg(long, group = "objective")]
+    #[arg(long)]
     pub power_coefficient: Option<f64>,
     /// Maximum thrust at this shaft power (e.g. "850 hp").
-    #[arg(long, group = "objective")]
+    #[arg(long)]
     pub power: Option<String>,
     /// Minimum power at this thrust coefficient CT.
-    #[arg(long, group = "objective")]
+    #[arg(long)]
     pub thrust_coefficient: Option<f64>,
     /// Minimum power at this thrust (e.g. "800 lbf").
-    #[arg(long, group = "objective")]
+    #[arg(long)]
     pub thrust: Option<String>,
     /// The family member at this Lagrange multiplier lambda (> 0).
-    #[arg(long, group = "objective")]
+    #[arg(long)]
     pub multiplier: Option<f64>,
     /// The family member at Lock's multiplier lambda_L: lambda = 1/(J + 2 pi lambda_L).
-    #[arg(long, group = "objective")]
+    #[arg(long)]
     pub lock_multiplier: Option<f64>,
 }
 
@@ -151,13 +156,13 @@ pub struct OptimizeArgs {
 #[group(id = "wake", required = true, multiple = false)]
 pub struct WakeArgs {
     /// Inverse wake pitch 1/l, as in Tibery & Wrench's tables.
-    #[arg(long, group = "wake")]
+    #[arg(long)]
     pub inv_pitch: Option<f64>,
     /// Wake pitch l = J/pi.
-    #[arg(long, group = "wake")]
+    #[arg(long)]
     pub pitch: Option<f64>,
     /// Advance ratio J (l = J/pi).
-    #[arg(long, short = 'J', group = "wake")]
+    #[arg(long, short = 'J')]
     pub advance_ratio: Option<f64>,
 }
 
@@ -173,4 +178,15 @@ pub struct GoldsteinArgs {
     pub x: Option<Vec<f64>>,
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn command_line_definition_is_consistent() {
+        Cli::command().debug_assert();
+    }
 }

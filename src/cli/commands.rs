@@ -22,12 +22,18 @@ fn condition(args: &ConditionArgs, propeller: &Propeller) -> Result<Condition> {
         (Some(speed), _) => {
             let v = quantity("--speed", speed, Kind::Speed)?;
             if v <= 0.0 {
-                return Err(InputError::field("--speed", format!("{speed} must be positive")).into());
+                return Err(
+                    InputError::field("--speed", format!("{speed} must be positive")).into(),
+                );
             }
             Condition::from_speed(v, args.rpm, altitude, propeller.diameter)
         }
         (None, Some(j)) => Condition::new(j, args.rpm, altitude),
-        (None, None) => Err(InputError::field("--advance-ratio", "give --advance-ratio or --speed".into()).into()),
+        (None, None) => Err(InputError::field(
+            "--advance-ratio",
+            "give --advance-ratio or --speed".into(),
+        )
+        .into()),
     }
 }
 
@@ -39,12 +45,19 @@ fn options(args: &ModelArgs) -> ModelOptions {
     }
 }
 
-fn print_point(title: &str, op: &OperatingPoint, format: Format, extra: impl Serialize) -> Result<()> {
-    match format {
+fn print_point(
+    title: &str,
+    op: &OperatingPoint,
+    format: Format,
+    extra: impl Serialize,
+) -> Result<String> {
+    Ok(match format {
         Format::Table => {
-            print!("{}", report::summary_text(title, op));
-            println!();
-            print!("{}", table::to_text(&report::station_frame(op)?));
+            format!(
+                "{}\n{}",
+                report::summary_text(title, op),
+                table::to_text(&report::station_frame(op)?)
+            )
         }
         Format::Json => {
             #[derive(Serialize)]
@@ -55,15 +68,20 @@ fn print_point(title: &str, op: &OperatingPoint, format: Format, extra: impl Ser
                 point: &'a OperatingPoint,
             }
             let out = Out { extra, point: op };
-            println!("{}", serde_json::to_string_pretty(&out).map_err(|e| proptrade::Error::output("JSON", e))?);
+            to_json(&out)?
         }
-        Format::Csv => print!("{}", table::to_csv(&report::station_frame(op)?)?),
-    }
-    Ok(())
+        Format::Csv => table::to_csv(&report::station_frame(op)?)?,
+    })
+}
+
+fn to_json(value: &impl Serialize) -> Result<String> {
+    serde_json::to_string_pretty(value)
+        .map(|s| s + "\n")
+        .map_err(|e| proptrade::Error::output("JSON", e))
 }
 
 /// `proptrade analyze`.
-pub fn analyze(args: &AnalyzeArgs) -> Result<()> {
+pub fn analyze(args: &AnalyzeArgs) -> Result<String> {
     let propeller = Propeller::load(&args.propeller)?;
     let cond = condition(&args.condition, &propeller)?;
     let model = StripModel::new(&propeller, &cond, &options(&args.model))?;
@@ -71,15 +89,23 @@ pub fn analyze(args: &AnalyzeArgs) -> Result<()> {
     let p = &args.pitch;
     let d = propeller.diameter;
     let target = if let Some(pitch) = &p.pitch {
-        Some(PitchTarget::BladeAngle75(quantity("--pitch", pitch, Kind::Angle)?))
+        Some(PitchTarget::BladeAngle75(quantity(
+            "--pitch",
+            pitch,
+            Kind::Angle,
+        )?))
     } else if let Some(cp) = p.power_coefficient {
         Some(PitchTarget::PowerCoefficient(cp))
     } else if let Some(ct) = p.thrust_coefficient {
         Some(PitchTarget::ThrustCoefficient(ct))
     } else if let Some(power) = &p.power {
-        Some(PitchTarget::PowerCoefficient(quantity("--power", power, Kind::Power)? / cond.power_scale(d)))
+        Some(PitchTarget::PowerCoefficient(
+            quantity("--power", power, Kind::Power)? / cond.power_scale(d),
+        ))
     } else if let Some(thrust) = &p.thrust {
-        Some(PitchTarget::ThrustCoefficient(quantity("--thrust", thrust, Kind::Force)? / cond.thrust_scale(d)))
+        Some(PitchTarget::ThrustCoefficient(
+            quantity("--thrust", thrust, Kind::Force)? / cond.thrust_scale(d),
+        ))
     } else {
         None
     };
@@ -96,25 +122,31 @@ pub fn analyze(args: &AnalyzeArgs) -> Result<()> {
         &format!("{} — analysis", propeller.name),
         &op,
         args.format,
-        Extra { propeller: &propeller.name },
+        Extra {
+            propeller: &propeller.name,
+        },
     )
 }
 
 /// `proptrade optimize`.
-pub fn optimize(args: &OptimizeArgs) -> Result<()> {
+pub fn optimize(args: &OptimizeArgs) -> Result<String> {
     let propeller = Propeller::load(&args.propeller)?;
     let cond = condition(&args.condition, &propeller)?;
     let model = StripModel::new(&propeller, &cond, &options(&args.model))?;
     let o = &args.objective;
     let d = propeller.diameter;
     let objective = if let Some(cp) = o.power_coefficient {
-        Objective::MaxThrust { power_coefficient: cp }
+        Objective::MaxThrust {
+            power_coefficient: cp,
+        }
     } else if let Some(power) = &o.power {
         Objective::MaxThrust {
             power_coefficient: quantity("--power", power, Kind::Power)? / cond.power_scale(d),
         }
     } else if let Some(ct) = o.thrust_coefficient {
-        Objective::MinPower { thrust_coefficient: ct }
+        Objective::MinPower {
+            thrust_coefficient: ct,
+        }
     } else if let Some(thrust) = &o.thrust {
         Objective::MinPower {
             thrust_coefficient: quantity("--thrust", thrust, Kind::Force)? / cond.thrust_scale(d),
@@ -130,14 +162,17 @@ pub fn optimize(args: &OptimizeArgs) -> Result<()> {
     let op = OperatingPoint::evaluate(&model, &design.blade);
     if let Some(path) = &args.write_blade {
         let blade = &design.blade;
-        let mut stations = vec![propeller.hub_ratio];
+        let mut stations = vec![propeller.hub_ratio, 0.75, 1.0];
         stations.extend(&blade.x);
-        stations.push(1.0);
-        let mut beta = vec![blade.beta_hub];
+        let mut beta = vec![blade.beta_hub, blade.beta_75, blade.beta_tip];
         beta.extend(&blade.beta);
-        beta.push(blade.beta_tip);
         let mut written = propeller.with_blade_angles(&stations, &beta);
-        written.name = format!("{} (optimised: {}, J = {})", propeller.name, objective.mode(), cond.advance_ratio);
+        written.name = format!(
+            "{} (optimised: {}, J = {})",
+            propeller.name,
+            objective.mode(),
+            cond.advance_ratio
+        );
         report::write_atomic(path, &written.to_toml())?;
     }
     #[derive(Serialize)]
@@ -171,7 +206,7 @@ pub fn optimize(args: &OptimizeArgs) -> Result<()> {
 }
 
 /// `proptrade goldstein`.
-pub fn goldstein(args: &GoldsteinArgs) -> Result<()> {
+pub fn goldstein(args: &GoldsteinArgs) -> Result<String> {
     let w = &args.wake;
     let pitch = match (w.inv_pitch, w.pitch, w.advance_ratio) {
         (Some(inv), _, _) if inv > 0.0 => 1.0 / inv,
@@ -184,7 +219,9 @@ pub fn goldstein(args: &GoldsteinArgs) -> Result<()> {
     };
     let solution = goldstein::cached(args.blades, pitch)?;
     let xs = args.x.clone().unwrap_or_else(|| {
-        vec![0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95, 0.975, 1.0]
+        vec![
+            0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95, 0.975, 1.0,
+        ]
     });
     if let Some(bad) = xs.iter().find(|x| !(**x > 0.0 && **x <= 1.0)) {
         return Err(InputError::field("--x", format!("{bad} must be in (0, 1]")).into());
@@ -194,20 +231,24 @@ pub fn goldstein(args: &GoldsteinArgs) -> Result<()> {
         table::float_column("x", xs.iter().copied()),
         table::float_column("goldstein_g0", xs.iter().map(|&x| solution.factor(x))),
         table::float_column("goldstein_k", xs.iter().map(|&x| solution.circulation(x))),
-        table::float_column("prandtl_g0", xs.iter().map(|&x| tiploss::prandtl(f64::from(args.blades), j, x))),
+        table::float_column(
+            "prandtl_g0",
+            xs.iter()
+                .map(|&x| tiploss::prandtl(f64::from(args.blades), j, x)),
+        ),
     ])?;
-    match args.format {
+    Ok(match args.format {
         Format::Table => {
-            println!(
+            format!(
                 "Goldstein factor G0 = K/K_Betz, B = {}, l = {} (1/l = {}, J = {})",
                 args.blades,
                 table::format_number(pitch),
                 table::format_number(1.0 / pitch),
                 table::format_number(j)
-            );
-            print!("{}", table::to_text(&df));
+            ) + "\n"
+                + &table::to_text(&df)
         }
-        Format::Csv => print!("{}", table::to_csv(&df)?),
+        Format::Csv => table::to_csv(&df)?,
         Format::Json => {
             #[derive(Serialize)]
             struct Row {
@@ -239,8 +280,7 @@ pub fn goldstein(args: &GoldsteinArgs) -> Result<()> {
                     })
                     .collect(),
             };
-            println!("{}", serde_json::to_string_pretty(&out).map_err(|e| proptrade::Error::output("JSON", e))?);
+            to_json(&out)?
         }
-    }
-    Ok(())
+    })
 }

@@ -7,9 +7,23 @@ pub use args::Cli;
 
 /// Runs one command.
 pub fn run(cli: Cli) -> proptrade::Result<()> {
-    match cli.command {
-        args::Command::Analyze(a) => commands::analyze(&a),
-        args::Command::Optimize(a) => commands::optimize(&a),
-        args::Command::Goldstein(a) => commands::goldstein(&a),
+    let text = match cli.command {
+        args::Command::Analyze(a) => commands::analyze(&a)?,
+        args::Command::Optimize(a) => commands::optimize(&a)?,
+        args::Command::Goldstein(a) => commands::goldstein(&a)?,
+    };
+    emit(&text);
+    Ok(())
+}
+
+/// Writes a command's output to stdout; a closed pipe (`| head`) ends the program quietly.
+fn emit(text: &str) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    if let Err(e) = out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        if e.kind() != std::io::ErrorKind::BrokenPipe {
+            eprintln!("error: writing the output: {e}");
+            std::process::exit(1);
+        }
     }
 }

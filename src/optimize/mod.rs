@@ -19,13 +19,17 @@ use thiserror::Error;
 /// Errors of the optimiser.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum OptimizeError {
-    #[error("no optimum lift coefficient at station x = {x:.4} for multiplier lambda = {lambda:.6}: dh/dCl keeps its sign for |Cl| < 3 (the small-angle model has no physical optimum there)")]
+    #[error(
+        "no optimum lift coefficient at station x = {x:.4} for multiplier lambda = {lambda:.6}: dh/dCl keeps its sign for |Cl| < 3 (the small-angle model has no physical optimum there)"
+    )]
     NoStationOptimum { x: f64, lambda: f64 },
     #[error("the Lagrange multiplier must be positive, got {0}")]
     Multiplier(f64),
     #[error("Lock's multiplier must be positive, got {0}")]
     LockMultiplier(f64),
-    #[error("{quantity} = {target:.6} is not reachable by an optimum blade at this condition: the optimum family spans {min:.6} to {max:.6} (lambda from {lambda_max:.4} down to 0)")]
+    #[error(
+        "{quantity} = {target:.6} is not reachable by an optimum blade at this condition: the optimum family spans {min:.6} to {max:.6} (lambda from {lambda_max:.4} down to 0)"
+    )]
     Unreachable {
         quantity: &'static str,
         target: f64,
@@ -33,9 +37,13 @@ pub enum OptimizeError {
         max: f64,
         lambda_max: f64,
     },
-    #[error("the optimum family produces no thrust at this condition (CT = {0:.6} even at lambda = 0)")]
+    #[error(
+        "the optimum family produces no thrust at this condition (CT = {0:.6} even at lambda = 0)"
+    )]
     NoThrust(f64),
-    #[error("the maximum-efficiency solve did not converge to a thrusting blade (CT = {ct:.6}, CP = {cp:.6})")]
+    #[error(
+        "the maximum-efficiency solve did not converge to a thrusting blade (CT = {ct:.6}, CP = {cp:.6})"
+    )]
     NoEfficiencyOptimum { ct: f64, cp: f64 },
     #[error(transparent)]
     Strip(#[from] StripError),
@@ -201,7 +209,8 @@ impl<'a> Optimizer<'a> {
                 // g = lambda CP - CT, g' = CP + lambda CP' - CT' = CP.
                 let zero = self.member(0.0)?;
                 let hi = self.zero_thrust_multiplier(zero.ct)?;
-                let lambda = self.solve_lambda(0.0, hi, |m, lambda| (lambda * m.cp - m.ct, m.cp))?;
+                let lambda =
+                    self.solve_lambda(0.0, hi, |m, lambda| (lambda * m.cp - m.ct, m.cp))?;
                 let m = self.member(lambda)?;
                 if m.ct <= 0.0 || m.cp <= 0.0 {
                     return Err(OptimizeError::NoEfficiencyOptimum { ct: m.ct, cp: m.cp });
@@ -235,7 +244,9 @@ impl<'a> Optimizer<'a> {
                         lambda_max: hi,
                     });
                 }
-                self.solve_lambda(0.0, hi, |m, lambda| (m.ct - thrust_coefficient, lambda * m.dcp))?
+                self.solve_lambda(0.0, hi, |m, lambda| {
+                    (m.ct - thrust_coefficient, lambda * m.dcp)
+                })?
             }
         };
         self.design_at(objective, lambda)

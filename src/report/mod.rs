@@ -33,7 +33,7 @@ pub fn station_frame(op: &OperatingPoint) -> crate::Result<DataFrame> {
 pub fn summary_text(title: &str, op: &OperatingPoint) -> String {
     let n = format_number;
     let lines = [
-        format!("{title}"),
+        title.to_string(),
         format!(
             "  condition   J = {}  {} rpm  altitude {} m  ({} kt)  rho = {} kg/m3  a = {} m/s",
             n(op.advance_ratio),
@@ -77,7 +77,8 @@ pub fn write_atomic(path: &std::path::Path, contents: &str) -> crate::Result<()>
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => std::path::Path::new("."),
     };
-    let mut file = tempfile::NamedTempFile::new_in(dir).map_err(|e| crate::Error::output(context(), e))?;
+    let mut file =
+        tempfile::NamedTempFile::new_in(dir).map_err(|e| crate::Error::output(context(), e))?;
     file.write_all(contents.as_bytes())
         .map_err(|e| crate::Error::output(context(), e))?;
     file.persist(path)

@@ -56,7 +56,11 @@ fn cell(v: AnyValue<'_>) -> String {
 }
 
 fn cells(df: &DataFrame) -> (Vec<String>, Vec<Vec<String>>) {
-    let header: Vec<String> = df.get_column_names().iter().map(|s| s.to_string()).collect();
+    let header: Vec<String> = df
+        .get_column_names()
+        .iter()
+        .map(|s| s.to_string())
+        .collect();
     let rows = (0..df.height())
         .map(|i| {
             df.columns()

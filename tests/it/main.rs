@@ -1,1 +1,9 @@
-fn main(){}
+//! Integration tests: the library against independent references, and the binary on the
+//! bundled files. One test binary, so that polars is linked once.
+
+mod analyze;
+mod bad_input;
+mod common;
+mod goldstein;
+mod optimizer;
+mod paper;

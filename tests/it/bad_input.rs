@@ -1,0 +1,210 @@
+//! Bad input through the binary: exit code 2, a one-line message that names the problem,
+//! no panic, and nothing on stdout that looks like a result.
+
+use crate::common::{beech_path, run};
+
+const PROP: &str = r#"
+[propeller]
+blades = 4
+diameter = "110 in"
+hub_ratio = 0.2
+[propeller.span]
+x = [0.2, 1.0]
+chord = "9 in"
+thickness_ratio = [0.40, 0.05]
+cd_min = [0.014, 0.006]
+beta = ["60 deg", "20 deg"]
+"#;
+
+/// Runs `analyze` (or `optimize`) on a propeller text and checks the failure.
+fn fails(prop_text: &str, command: &str, extra: &[&str], expect: &[&str]) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("p.toml");
+    std::fs::write(&path, prop_text).unwrap();
+    let mut args = vec![command, path.to_str().unwrap()];
+    args.extend_from_slice(extra);
+    let out = run(&args);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+    assert!(out.stdout.is_empty(), "stdout not empty for {args:?}");
+    assert!(!stderr.contains("panicked"), "panic for {args:?}: {stderr}");
+    assert_eq!(stderr.trim().lines().count(), 1, "one line: {stderr}");
+    for e in expect {
+        assert!(
+            stderr.contains(e),
+            "{args:?}: '{stderr}' should mention '{e}'"
+        );
+    }
+}
+
+const TAKEOFF: [&str; 4] = ["-J", "0.7173", "--rpm", "1725"];
+
+#[test]
+fn propeller_file_errors_name_the_field() {
+    let cases: Vec<(String, Vec<&str>)> = vec![
+        (
+            PROP.replace("diameter = \"110 in\"\n", ""),
+            vec!["propeller.diameter", "missing"],
+        ),
+        (
+            PROP.replace("\"110 in\"", "\"110 furlong\""),
+            vec!["propeller.diameter", "unknown unit"],
+        ),
+        (
+            PROP.replace("\"110 in\"", "\"110 hp\""),
+            vec!["propeller.diameter", "power"],
+        ),
+        (
+            PROP.replace("hub_ratio = 0.2", "hub_ratio = 1.0"),
+            vec!["propeller.hub_ratio"],
+        ),
+        (
+            PROP.replace("x = [0.2, 1.0]", "x = [1.0, 0.2]"),
+            vec!["propeller.span.x", "increasing"],
+        ),
+        (
+            PROP.replace("[0.40, 0.05]", "[0.40, 0.2, 0.05]"),
+            vec!["propeller.span.thickness_ratio", "3 values"],
+        ),
+        (
+            PROP.replace("\"9 in\"", "\"-9 in\""),
+            vec!["propeller.span.chord", "positive"],
+        ),
+        (
+            PROP.replace("blades = 4", "blades = 0"),
+            vec!["propeller.blades"],
+        ),
+        (
+            PROP.replace("blades = 4", "blades = [4"),
+            vec!["malformed TOML"],
+        ),
+        (
+            PROP.replace("cd_min", "cdmin"),
+            vec!["propeller.span.cdmin", "unknown key"],
+        ),
+        (
+            PROP.replace("\"110 in\"", "110"),
+            vec!["propeller.diameter", "unit"],
+        ),
+        (
+            PROP.replace("x = [0.2, 1.0]", "x = [0.3, 1.0]"),
+            vec!["propeller.span.x", "cover"],
+        ),
+    ];
+    for (text, expect) in cases {
+        fails(&text, "analyze", &TAKEOFF, &expect);
+    }
+}
+
+#[test]
+fn condition_and_target_errors() {
+    fails(
+        PROP,
+        "analyze",
+        &["-J", "0", "--rpm", "1725"],
+        &["advance ratio"],
+    );
+    fails(
+        PROP,
+        "analyze",
+        &["--advance-ratio=-1", "--rpm", "1725"],
+        &["advance ratio"],
+    );
+    fails(
+        PROP,
+        "analyze",
+        &["-J", "0.7", "--rpm", "1725", "--altitude", "30 km"],
+        &["altitude"],
+    );
+    fails(
+        PROP,
+        "analyze",
+        &["-J", "0.7", "--rpm", "1725", "--altitude", "3 kt"],
+        &["--altitude", "speed"],
+    );
+    // Tip speed 9000 rpm * pi * 2.794 m / 60 = 1317 m/s: supersonic sections.
+    fails(
+        PROP,
+        "analyze",
+        &["-J", "0.7", "--rpm", "9000"],
+        &["Mach", "x = "],
+    );
+    fails(
+        PROP,
+        "analyze",
+        &["-J", "0.7173", "--rpm", "1725", "--power-coefficient", "50"],
+        &["power coefficient", "ranges from"],
+    );
+    fails(
+        PROP,
+        "analyze",
+        &["-J", "0.7173", "--rpm", "1725", "--stations", "1"],
+        &["stations"],
+    );
+    fails(
+        &PROP.replace("beta = [\"60 deg\", \"20 deg\"]\n", ""),
+        "analyze",
+        &TAKEOFF,
+        &["beta"],
+    );
+}
+
+#[test]
+fn optimizer_errors() {
+    fails(
+        PROP,
+        "optimize",
+        &["-J", "0.7173", "--rpm", "1725", "--power-coefficient", "5"],
+        &["power coefficient", "spans"],
+    );
+    fails(
+        PROP,
+        "optimize",
+        &["-J", "0.7173", "--rpm", "1725", "--thrust-coefficient", "3"],
+        &["thrust coefficient", "spans"],
+    );
+    fails(
+        PROP,
+        "optimize",
+        &["-J", "0.7173", "--rpm", "1725", "--thrust-coefficient=-0.1"],
+        &["thrust coefficient"],
+    );
+    fails(
+        PROP,
+        "optimize",
+        &["-J", "0.7173", "--rpm", "1725", "--multiplier", "0"],
+        &["multiplier must be positive"],
+    );
+    fails(
+        PROP,
+        "optimize",
+        &["-J", "0.7173", "--rpm", "1725", "--multiplier=-1"],
+        &["multiplier must be positive"],
+    );
+    fails(
+        PROP,
+        "optimize",
+        &["-J", "0.7173", "--rpm", "1725", "--power", "9000 hp"],
+        &["power coefficient"],
+    );
+}
+
+#[test]
+fn missing_file_and_unknown_flag() {
+    let out = run(&["analyze", "no/such/file.toml", "-J", "1", "--rpm", "1500"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("no/such/file.toml"));
+    let beech = beech_path();
+    let out = run(&[
+        "analyze",
+        beech.to_str().unwrap(),
+        "-J",
+        "1",
+        "--rpm",
+        "1500",
+        "--tip-loss",
+        "magic",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(out.stdout.is_empty());
+}

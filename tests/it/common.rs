@@ -1,0 +1,97 @@
+//! Helpers shared by the integration tests.
+
+use proptrade::aero::strip::{Condition, ModelOptions, StripModel};
+use proptrade::propeller::Propeller;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// The repository root.
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+/// A file of `../shared/data`.
+pub fn shared_data(name: &str) -> PathBuf {
+    root().join("../shared/data").join(name)
+}
+
+/// The bundled Beech 1900D propeller file.
+pub fn beech_path() -> PathBuf {
+    root().join("missions/props/beech1900d.toml")
+}
+
+pub fn beech() -> Propeller {
+    Propeller::load(&beech_path()).expect("bundled propeller loads")
+}
+
+/// Reads a CSV of `../shared/data` (lines starting with '#' are comments) as header + rows.
+pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
+    let text = std::fs::read_to_string(path).expect("reference data");
+    let mut lines = text
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.trim().is_empty());
+    let header = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_string)
+        .collect();
+    let rows = lines
+        .map(|l| l.split(',').map(str::to_string).collect())
+        .collect();
+    (header, rows)
+}
+
+/// The Table 2 conditions of the paper: (name, J, rpm, altitude m, CP0).
+pub fn table2() -> Vec<(String, f64, f64, f64, f64)> {
+    let (_, rows) = read_csv(&shared_data("table2_beech1900d_conditions.csv"));
+    rows.iter()
+        .map(|r| {
+            (
+                r[0].clone(),
+                r[1].parse().unwrap(),
+                r[2].parse().unwrap(),
+                r[3].parse::<f64>().unwrap() * 0.3048,
+                r[4].parse().unwrap(),
+            )
+        })
+        .collect()
+}
+
+pub fn model(
+    propeller: &Propeller,
+    j: f64,
+    rpm: f64,
+    altitude: f64,
+    options: ModelOptions,
+) -> StripModel {
+    let cond = Condition::new(j, rpm, altitude).unwrap();
+    StripModel::new(propeller, &cond, &options).unwrap()
+}
+
+/// Runs the binary with `args`.
+pub fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_proptrade"))
+        .args(args)
+        .current_dir(root())
+        .output()
+        .expect("binary runs")
+}
+
+/// Runs the binary and parses its JSON output; panics with stderr on failure.
+pub fn run_json(args: &[&str]) -> serde_json::Value {
+    let out = run(args);
+    assert!(
+        out.status.success(),
+        "proptrade {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("JSON output")
+}
+
+/// A field of a JSON object as f64.
+pub fn num(v: &serde_json::Value, key: &str) -> f64 {
+    v[key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key} missing in {v}"))
+}
