@@ -16,6 +16,7 @@ pub mod atmosphere;
 pub mod error;
 pub mod numerics;
 pub mod optimize;
+pub mod paper;
 pub mod propeller;
 pub mod report;
 pub mod units;

@@ -25,6 +25,8 @@ pub enum Command {
     Optimize(OptimizeArgs),
     /// Print Goldstein's tip-loss factor G0 = K/K_Betz over the span.
     Goldstein(GoldsteinArgs),
+    /// Reproduce the paper's single-condition results (Tables 1, 3; Figs. 3-6) as a report.
+    Paper(PaperArgs),
 }
 
 /// Output format.
@@ -178,6 +180,20 @@ pub struct GoldsteinArgs {
     pub x: Option<Vec<f64>>,
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
+}
+
+#[derive(Debug, Args)]
+pub struct PaperArgs {
+    /// Propeller file (TOML), e.g. missions/props/beech1900d.toml.
+    pub propeller: PathBuf,
+    /// Folder with the paper's tables (table1/2/3 CSV files).
+    #[arg(long, default_value = "../shared/data")]
+    pub data: PathBuf,
+    /// Output folder for the report (replaced atomically).
+    #[arg(long, default_value = "reports/paper")]
+    pub out: PathBuf,
+    #[command(flatten)]
+    pub model: ModelArgs,
 }
 
 #[cfg(test)]

@@ -1,6 +1,8 @@
 //! One function per command: read the inputs, call the library, print.
 
-use super::args::{AnalyzeArgs, ConditionArgs, Format, GoldsteinArgs, ModelArgs, OptimizeArgs};
+use super::args::{
+    AnalyzeArgs, ConditionArgs, Format, GoldsteinArgs, ModelArgs, OptimizeArgs, PaperArgs,
+};
 use proptrade::aero::goldstein;
 use proptrade::aero::strip::{Condition, ModelOptions, PitchTarget, StripModel};
 use proptrade::aero::tiploss;
@@ -283,4 +285,14 @@ pub fn goldstein(args: &GoldsteinArgs) -> Result<String> {
             to_json(&out)?
         }
     })
+}
+
+/// `proptrade paper`.
+pub fn paper(args: &PaperArgs) -> Result<String> {
+    let propeller = Propeller::load(&args.propeller)?;
+    let conditions = proptrade::paper::read_conditions(&args.data)?;
+    let reference = proptrade::paper::read_reference(&args.data)?;
+    let results = proptrade::paper::reproduce(&propeller, &conditions, &options(&args.model))?;
+    let dir = report::paper::write(&propeller, &results, &reference, &args.out)?;
+    Ok(format!("wrote {}\n", dir.join("paper.md").display()))
 }

@@ -11,6 +11,7 @@ pub fn run(cli: Cli) -> proptrade::Result<()> {
         args::Command::Analyze(a) => commands::analyze(&a)?,
         args::Command::Optimize(a) => commands::optimize(&a)?,
         args::Command::Goldstein(a) => commands::goldstein(&a)?,
+        args::Command::Paper(a) => commands::paper(&a)?,
     };
     emit(&text);
     Ok(())

@@ -1,6 +1,9 @@
 //! Everything that turns results into tables, text, files and plots. Only this layer knows
 //! about DataFrames and the file system.
 
+pub mod output;
+pub mod paper;
+pub mod plot;
 pub mod table;
 
 use crate::analysis::OperatingPoint;
@@ -84,4 +87,19 @@ pub fn write_atomic(path: &std::path::Path, contents: &str) -> crate::Result<()>
     file.persist(path)
         .map_err(|e| crate::Error::output(context(), e.error))?;
     Ok(())
+}
+
+/// Twist `beta(x) - beta(1)` [deg] from the hub to the tip: the hub, every station, and
+/// the tip at zero (the paper's convention for twist plots).
+pub fn twist_points(blade: &crate::aero::strip::Blade, hub_ratio: f64) -> Vec<(f64, f64)> {
+    std::iter::once((hub_ratio, (blade.beta_hub - blade.beta_tip).to_degrees()))
+        .chain(
+            blade
+                .x
+                .iter()
+                .zip(blade.twist())
+                .map(|(&x, t)| (x, t.to_degrees())),
+        )
+        .chain(std::iter::once((1.0, 0.0)))
+        .collect()
 }

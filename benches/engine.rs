@@ -1,0 +1,48 @@
+//! Benchmarks of the engine's hot paths (criterion): one analysis at 40 stations, one
+//! Goldstein solve for a new (B, l), one constrained optimisation at 40 stations with the
+//! tip-loss factor cached. Run: `cargo bench --bench engine`.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use proptrade::aero::goldstein::{DEFAULT_PANELS, GoldsteinSolution};
+use proptrade::aero::strip::{Condition, ModelOptions, StripModel};
+use proptrade::optimize::{self, Objective};
+use proptrade::propeller::Propeller;
+use std::hint::black_box;
+use std::path::Path;
+
+fn beech_takeoff() -> StripModel {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("missions/props/beech1900d.toml");
+    let propeller = Propeller::load(&path).unwrap();
+    let condition = Condition::new(0.7173, 1725.0, 0.0).unwrap();
+    StripModel::new(&propeller, &condition, &ModelOptions::default()).unwrap()
+}
+
+fn engine(c: &mut Criterion) {
+    let model = beech_takeoff();
+    let blade = model.table_blade().unwrap();
+    c.bench_function("analysis_40_stations", |b| {
+        b.iter(|| model.coefficients(black_box(&blade.beta), black_box(0.01)))
+    });
+    c.bench_function("goldstein_solve_b4_l0.23", |b| {
+        b.iter(|| {
+            GoldsteinSolution::solve(black_box(4), black_box(0.2283), DEFAULT_PANELS).unwrap()
+        })
+    });
+    c.bench_function("optimize_max_thrust_40_stations", |b| {
+        b.iter(|| {
+            optimize::optimize(
+                &model,
+                Objective::MaxThrust {
+                    power_coefficient: black_box(0.1729),
+                },
+            )
+            .unwrap()
+        })
+    });
+    c.bench_function("optimize_max_efficiency_40_stations", |b| {
+        b.iter(|| optimize::optimize(&model, black_box(Objective::MaxEfficiency)).unwrap())
+    });
+}
+
+criterion_group!(benches, engine);
+criterion_main!(benches);
