@@ -61,6 +61,11 @@ fn cases(stations: usize) -> Vec<(&'static str, StripModel)> {
     ]
 }
 
+/// A scalar function of the station angles.
+type Scalar<'a> = &'a dyn Fn(&[f64]) -> f64;
+/// An equality constraint: the function and its target value.
+type Constraint<'a> = Option<(Scalar<'a>, f64)>;
+
 /// Central-difference gradient.
 fn gradient(f: &dyn Fn(&[f64]) -> f64, x: &[f64], h: f64) -> DVector<f64> {
     let mut y = x.to_vec();
@@ -116,7 +121,7 @@ fn hessian(f: &dyn Fn(&[f64]) -> f64, x: &[f64], h: f64) -> DMatrix<f64> {
 /// backtracking line search on the KKT residual. Returns the station angles.
 fn brute_force(
     objective: &dyn Fn(&[f64]) -> f64,
-    constraint: Option<(&dyn Fn(&[f64]) -> f64, f64)>,
+    constraint: Constraint<'_>,
     start: &[f64],
 ) -> Vec<f64> {
     let n = start.len();
@@ -185,7 +190,7 @@ fn brute_force(
 /// A start independent of the optimiser: the blade with the same lift coefficient `c0`
 /// at every station (from the analysis's own lift-angle relation), `c0` chosen by a
 /// one-dimensional solve to meet the constraint, or by a scan for the best efficiency.
-fn start(m: &StripModel, fix: Option<(&dyn Fn(&[f64]) -> f64, f64)>) -> Vec<f64> {
+fn start(m: &StripModel, fix: Constraint<'_>) -> Vec<f64> {
     let uniform = |c0: f64| -> Vec<f64> {
         m.stations
             .iter()
