@@ -44,6 +44,8 @@ pub enum Error {
     Optimize(#[from] crate::optimize::OptimizeError),
     #[error("{context}: {message}")]
     Output { context: String, message: String },
+    #[error("segment[{segment}]: {source}")]
+    Segment { segment: String, source: Box<Error> },
 }
 
 impl Error {
@@ -52,7 +54,16 @@ impl Error {
     pub fn exit_code(&self) -> i32 {
         match self {
             Error::Output { .. } => 1,
+            Error::Segment { source, .. } => source.exit_code(),
             _ => 2,
+        }
+    }
+
+    /// This error, said of segment `segment`.
+    pub fn in_segment(self, segment: &str) -> Self {
+        Error::Segment {
+            segment: segment.to_string(),
+            source: Box::new(self),
         }
     }
 

@@ -376,20 +376,20 @@ impl Propeller {
 }
 
 /// Reads typed fields from a TOML table, naming `prefix.key` in every error.
-pub(crate) struct TableReader<'a> {
+pub struct TableReader<'a> {
     table: &'a toml::Table,
     prefix: String,
 }
 
 impl<'a> TableReader<'a> {
-    pub(crate) fn new(table: &'a toml::Table, prefix: &str) -> Self {
+    pub fn new(table: &'a toml::Table, prefix: &str) -> Self {
         Self {
             table,
             prefix: prefix.to_string(),
         }
     }
 
-    pub(crate) fn name(&self, key: &str) -> String {
+    pub fn name(&self, key: &str) -> String {
         if self.prefix.is_empty() {
             key.to_string()
         } else {
@@ -397,16 +397,16 @@ impl<'a> TableReader<'a> {
         }
     }
 
-    pub(crate) fn missing(&self, key: &str) -> InputError {
+    pub fn missing(&self, key: &str) -> InputError {
         InputError::field(&self.name(key), "missing (required)".to_string())
     }
 
-    pub(crate) fn invalid(&self, key: &str, message: String) -> InputError {
+    pub fn invalid(&self, key: &str, message: String) -> InputError {
         InputError::field(&self.name(key), message)
     }
 
     /// Fails on keys other than `allowed` (most often a typo).
-    pub(crate) fn only(&self, allowed: &[&str]) -> Result<(), InputError> {
+    pub fn only(&self, allowed: &[&str]) -> Result<(), InputError> {
         match self.table.keys().find(|k| !allowed.contains(&k.as_str())) {
             Some(k) => Err(self.invalid(
                 k,
@@ -416,7 +416,7 @@ impl<'a> TableReader<'a> {
         }
     }
 
-    pub(crate) fn string(&self, key: &str) -> Result<Option<String>, InputError> {
+    pub fn string(&self, key: &str) -> Result<Option<String>, InputError> {
         match self.table.get(key) {
             None => Ok(None),
             Some(Value::String(s)) => Ok(Some(s.clone())),
@@ -426,7 +426,7 @@ impl<'a> TableReader<'a> {
         }
     }
 
-    pub(crate) fn integer(&self, key: &str) -> Result<Option<i64>, InputError> {
+    pub fn integer(&self, key: &str) -> Result<Option<i64>, InputError> {
         match self.table.get(key) {
             None => Ok(None),
             Some(Value::Integer(i)) => Ok(Some(*i)),
@@ -438,7 +438,7 @@ impl<'a> TableReader<'a> {
         }
     }
 
-    pub(crate) fn number(&self, key: &str) -> Result<Option<f64>, InputError> {
+    pub fn number(&self, key: &str) -> Result<Option<f64>, InputError> {
         match self.table.get(key) {
             None => Ok(None),
             Some(v) => number_value(v).map(Some).ok_or_else(|| {
@@ -448,14 +448,14 @@ impl<'a> TableReader<'a> {
     }
 
     /// A quantity written with its unit, as a string (`"110 in"`).
-    pub(crate) fn quantity(&self, key: &str, kind: Kind) -> Result<Option<f64>, InputError> {
+    pub fn quantity(&self, key: &str, kind: Kind) -> Result<Option<f64>, InputError> {
         match self.table.get(key) {
             None => Ok(None),
             Some(v) => quantity_value(&self.name(key), v, kind).map(Some),
         }
     }
 
-    pub(crate) fn number_array(&self, key: &str) -> Result<Option<Vec<f64>>, InputError> {
+    pub fn number_array(&self, key: &str) -> Result<Option<Vec<f64>>, InputError> {
         match self.table.get(key) {
             None => Ok(None),
             Some(Value::Array(items)) => items
@@ -479,7 +479,7 @@ impl<'a> TableReader<'a> {
     }
 
     /// A scalar or an array of `n` numbers, as `n` values.
-    pub(crate) fn spread(&self, key: &str, n: usize) -> Result<Option<Vec<f64>>, InputError> {
+    pub fn spread(&self, key: &str, n: usize) -> Result<Option<Vec<f64>>, InputError> {
         match self.table.get(key) {
             None => Ok(None),
             Some(Value::Array(_)) => {
@@ -492,7 +492,7 @@ impl<'a> TableReader<'a> {
     }
 
     /// A scalar or an array of `n` quantities with units, as `n` SI values.
-    pub(crate) fn spread_quantity(
+    pub fn spread_quantity(
         &self,
         key: &str,
         kind: Kind,

@@ -441,9 +441,13 @@ impl StripModel {
             .collect()
     }
 
-    /// The collective shift [rad] that makes `blade` meet `target`: the lowest pitch that
-    /// meets it, found by stepping the shift up from -45 deg to the first sign change and
-    /// solving there with Brent's method.
+    /// The collective shift [rad] that makes `blade` meet `target`: the propulsive solution
+    /// nearest the blade's own pitch. The shift is stepped outwards from zero in both
+    /// directions (0.5 deg steps, up to 45 deg); a sign change counts only where the
+    /// constrained quantity *rises* with pitch and the blade gives positive thrust there,
+    /// and it is solved by Brent's method. Far from its pitch the quartic polar has
+    /// spurious branches (a windmilling blade at a large negative shift absorbs power again
+    /// through drag), which this rules out.
     pub fn collective_shift(&self, blade: &Blade, target: PitchTarget) -> Result<f64, StripError> {
         let (quantity, goal) = match target {
             PitchTarget::BladeAngle75(b) => return Ok(b - blade.beta_75),
@@ -459,33 +463,48 @@ impl StripModel {
         };
         let reach = PITCH_REACH_DEG.to_radians();
         let residual = |shift: f64| value(shift) - goal;
-        let start = -reach;
-        let f_start = residual(start);
-        let step = 0.5f64.to_radians();
-        let found = if f_start == 0.0 {
-            Some(Bracket {
-                a: start,
-                fa: 0.0,
-                b: start,
-                fb: 0.0,
-            })
-        } else {
-            numerics::first_sign_change(residual, start, f_start, step, 2.0 * reach)
-        };
-        let unreachable = || {
-            let samples = (0..=180).map(|k| value(-reach + 2.0 * reach * k as f64 / 180.0));
-            let (min, max) = samples.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-                (lo.min(v), hi.max(v))
-            });
-            StripError::Unreachable {
-                quantity,
-                target: goal,
-                min,
-                max,
-                reach: PITCH_REACH_DEG,
+        // A rising crossing in [lo, hi] (lo < hi), solved and checked for thrust.
+        let solve = |lo: f64, flo: f64, hi: f64, fhi: f64| -> Option<f64> {
+            if !(flo < 0.0 && fhi >= 0.0) {
+                return None;
             }
+            let root = numerics::brent(
+                residual,
+                Bracket {
+                    a: lo,
+                    fa: flo,
+                    b: hi,
+                    fb: fhi,
+                },
+                1e-13,
+            )?;
+            (self.coefficients(&blade.beta, root).ct > 0.0).then_some(root)
         };
-        let bracket = found.ok_or_else(unreachable)?;
-        numerics::brent(residual, bracket, 1e-13).ok_or_else(unreachable)
+        let f0 = residual(0.0);
+        if f0 == 0.0 && self.coefficients(&blade.beta, 0.0).ct > 0.0 {
+            return Ok(0.0);
+        }
+        let step = 0.5f64.to_radians();
+        let steps = (reach / step).round() as usize;
+        let (mut up, mut down) = ((0.0, f0), (0.0, f0));
+        for k in 1..=steps {
+            let (a, b) = (step * k as f64, -step * k as f64);
+            let (fa, fb) = (residual(a), residual(b));
+            if let Some(root) = solve(up.0, up.1, a, fa).or_else(|| solve(b, fb, down.0, down.1)) {
+                return Ok(root);
+            }
+            (up, down) = ((a, fa), (b, fb));
+        }
+        let samples = (0..=180).map(|k| value(-reach + 2.0 * reach * k as f64 / 180.0));
+        let (min, max) = samples.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
+        Err(StripError::Unreachable {
+            quantity,
+            target: goal,
+            min,
+            max,
+            reach: PITCH_REACH_DEG,
+        })
     }
 }

@@ -27,6 +27,8 @@ pub enum Command {
     Goldstein(GoldsteinArgs),
     /// Reproduce the paper's single-condition results (Tables 1, 3; Figs. 3-6) as a report.
     Paper(PaperArgs),
+    /// Run a mission study: one optimum blade per segment, every blade at every segment.
+    Mission(MissionArgs),
 }
 
 /// Output format.
@@ -194,6 +196,43 @@ pub struct PaperArgs {
     pub out: PathBuf,
     #[command(flatten)]
     pub model: ModelArgs,
+}
+
+/// Model options that override a mission file's [model] table.
+#[derive(Debug, Args)]
+pub struct ModelOverrides {
+    /// Tip-loss model (default: the mission's [model], else goldstein).
+    #[arg(long, value_enum)]
+    pub tip_loss: Option<TipLoss>,
+    /// Compressibility correction (default: the mission's [model], else kaplan).
+    #[arg(long, value_enum)]
+    pub compressibility: Option<Compressibility>,
+    /// Gauss-Legendre stations (default: the mission's [model], else 40).
+    #[arg(long)]
+    pub stations: Option<usize>,
+}
+
+/// Output format of a study.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+pub enum StudyFormat {
+    /// Readable tables.
+    #[default]
+    Table,
+    /// One JSON object (segments, cross, energy).
+    Json,
+}
+
+#[derive(Debug, Args)]
+pub struct MissionArgs {
+    /// Mission file (TOML), e.g. missions/tbm850-loiter-dash.toml.
+    pub mission: PathBuf,
+    /// Write tables (CSV, Parquet, Markdown), SVG plots and report.md to this folder.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    #[arg(long, value_enum, default_value_t = StudyFormat::Table)]
+    pub format: StudyFormat,
+    #[command(flatten)]
+    pub model: ModelOverrides,
 }
 
 #[cfg(test)]

@@ -1,7 +1,8 @@
 //! One function per command: read the inputs, call the library, print.
 
 use super::args::{
-    AnalyzeArgs, ConditionArgs, Format, GoldsteinArgs, ModelArgs, OptimizeArgs, PaperArgs,
+    AnalyzeArgs, ConditionArgs, Format, GoldsteinArgs, MissionArgs, ModelArgs, ModelOverrides,
+    OptimizeArgs, PaperArgs, StudyFormat,
 };
 use proptrade::aero::goldstein;
 use proptrade::aero::strip::{Condition, ModelOptions, PitchTarget, StripModel};
@@ -295,4 +296,44 @@ pub fn paper(args: &PaperArgs) -> Result<String> {
     let results = proptrade::paper::reproduce(&propeller, &conditions, &options(&args.model))?;
     let dir = report::paper::write(&propeller, &results, &reference, &args.out)?;
     Ok(format!("wrote {}\n", dir.join("paper.md").display()))
+}
+
+/// A mission with the command line's model overrides applied.
+fn load_mission(
+    path: &std::path::Path,
+    overrides: &ModelOverrides,
+) -> Result<proptrade::mission::Mission> {
+    let mut mission = proptrade::mission::file::load(path)?;
+    if let Some(t) = overrides.tip_loss {
+        mission.options.tip_loss = t;
+    }
+    if let Some(c) = overrides.compressibility {
+        mission.options.compressibility = c;
+    }
+    if let Some(n) = overrides.stations {
+        mission.options.stations = n;
+    }
+    Ok(mission)
+}
+
+/// `proptrade mission`.
+pub fn mission(args: &MissionArgs) -> Result<String> {
+    let mission = load_mission(&args.mission, &args.model)?;
+    let study = proptrade::mission::study::run(&mission)?;
+    let written = match &args.out {
+        Some(out) => Some(report::mission::write(&study, out)?),
+        None => None,
+    };
+    let mut text = match args.format {
+        StudyFormat::Table => report::mission::text_summary(&study)?,
+        StudyFormat::Json => to_json(&report::mission::json_summary(&study))?,
+    };
+    if let Some(dir) = written {
+        if args.format == StudyFormat::Table {
+            text.push_str(&format!("\nwrote {}\n", dir.join("report.md").display()));
+        } else {
+            eprintln!("wrote {}", dir.join("report.md").display());
+        }
+    }
+    Ok(text)
 }

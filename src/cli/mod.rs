@@ -12,6 +12,7 @@ pub fn run(cli: Cli) -> proptrade::Result<()> {
         args::Command::Optimize(a) => commands::optimize(&a)?,
         args::Command::Goldstein(a) => commands::goldstein(&a)?,
         args::Command::Paper(a) => commands::paper(&a)?,
+        args::Command::Mission(a) => commands::mission(&a)?,
     };
     emit(&text);
     Ok(())

@@ -1,6 +1,7 @@
 //! Everything that turns results into tables, text, files and plots. Only this layer knows
 //! about DataFrames and the file system.
 
+pub mod mission;
 pub mod output;
 pub mod paper;
 pub mod plot;

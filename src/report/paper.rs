@@ -284,18 +284,26 @@ fn markdown(
         options.stations
     ));
     s.push_str("## The blade: what the paper leaves open\n\n");
-    s.push_str(
+    let (first, last) = (propeller.x[0], propeller.x[propeller.x.len() - 1]);
+    s.push_str(&format!(
         "The paper gives 4 blades, 110 in diameter, a constant 9 in chord, t/c falling linearly from 0.40 at \
          the root to 0.05 at the tip, symmetric sections with Cl_alpha = 6.3/rad (Table 2, Fig. 2). It does not \
-         state the hub radius, and Fig. 2's Cd_min curve is not tabulated (its axis runs 0 to 0.027). We chose \
-         **hub_ratio = 0.2** and **Cd_min linear in x from 0.014 at the hub to 0.006 at the tip**. These two \
-         choices were *fitted*: Cd_min sets the level of the efficiency and of CT and CP at the optimum, and \
-         a grid over the root and tip values (0.012-0.016, 0.004-0.007) and hub ratios 0.15 and 0.2 was \
-         searched for the smallest worst-case deviation from Table 3. The hub ratio 0.2 also gives the \
-         40-45 deg of total twist the text describes (0.15 gives 47-49 deg). Table 3 is therefore a \
-         calibration, not an independent check; the independent checks of the optimiser are the \
-         brute-force, KKT and Betz tests of the test suite.\n\n",
-    );
+         state the hub radius, and Fig. 2's Cd_min curve is not tabulated (its axis runs 0 to 0.027). This blade \
+         has **hub_ratio = {}** and **Cd_min from {} at x = {} to {} at x = {}** (linear in x). For the bundled \
+         blade these two choices were *fitted*: Cd_min sets the level of the efficiency and of CT and CP at \
+         the optimum. A grid over the hub and tip values of Cd_min (0.012-0.018 and 0.004-0.007) and hub ratios \
+         0.15 and 0.2 was searched for the smallest worst-case deviation from Table 3 of this blade and from \
+         the dash CD0 of Table 5 (the same blade scaled to 91 in, `missions/tbm850-loiter-dash.toml`): \
+         Cd_min alone trades Table 3 against the dash thrust, whose Korn drag rise at the tip (M = 0.84) \
+         costs about 0.8% of thrust. The hub ratio 0.2 also gives the 40-45 deg of total twist the text \
+         describes (0.15 gives 47-49 deg). Table 3 is therefore a calibration, not an independent check; the \
+         independent checks of the optimiser are the brute-force, KKT and Betz tests of the test suite.\n\n",
+        propeller.hub_ratio,
+        format_number(propeller.cd_min[0]),
+        first,
+        format_number(propeller.cd_min[propeller.cd_min.len() - 1]),
+        last
+    ));
     s.push_str("## Table 3: unconstrained optima at the Table 2 conditions\n\n");
     s.push_str(&to_markdown(table3));
     s.push_str(&format!(

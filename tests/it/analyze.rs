@@ -196,9 +196,10 @@ fn one_station_against_hand_values() {
     // beta = 30 deg: Cl = 6.3 (0.523 599 - 0.487 762)/(1 + 0.092 619 * 6.3) = 0.142 579.
     let cl = s.lift_at_blade_angle(30f64.to_radians());
     assert_relative_eq!(cl, 0.142_579, max_relative = 1e-5);
-    // Cd_min at 0.6 = 0.014 + (0.006 - 0.014) * 0.5 = 0.010: Cd = 0.1 Cl^4 + 0.010 = 0.010 041.
+    // Cd_min at 0.6 = 0.012 + (0.0065 - 0.012) * 0.5 = 0.009 25:
+    // Cd = 0.1 Cl^4 + 0.009 25 = 0.009 291 33.
     let state = s.state(cl);
-    assert_relative_eq!(state.cd, 0.010_041_33, max_relative = 1e-6);
+    assert_relative_eq!(state.cd, 0.009_291_33, max_relative = 1e-6);
     // Round trip: the blade angle that gives this lift is the one we set.
     assert_relative_eq!(
         s.blade_angle_at_lift(cl),

@@ -1,0 +1,99 @@
+//! The aircraft's drag polar (`model.md` §8, the paper's Section III.C):
+//! `CL = W/(q S)`, `q = rho v^2/2`, `CDi = CL^2/(pi e AR)` (Eq. 37), `CD = CD0 + CDi`
+//! (Eq. 38); maximum endurance (Eqs. 39-40) maximises `CL^(3/2)/CD`, i.e.
+//! `CL^2/(pi e AR) = 3 CD0`.
+
+use std::f64::consts::PI;
+
+/// An aircraft as the mission layer sees it (SI).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Aircraft {
+    /// Weight [N].
+    pub weight: f64,
+    /// Wing area [m²].
+    pub wing_area: f64,
+    pub aspect_ratio: f64,
+    /// Oswald efficiency `e` (paper: 0.8).
+    pub oswald_efficiency: f64,
+    /// Zero-lift drag coefficient, when given rather than derived from a dash.
+    pub cd0: Option<f64>,
+}
+
+/// The aircraft's aerodynamic state in level flight at one airspeed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FlightState {
+    /// Airspeed [m/s].
+    pub airspeed: f64,
+    pub cl: f64,
+    pub cd0: f64,
+    pub cdi: f64,
+    pub cd: f64,
+    /// Drag = required thrust [N].
+    pub drag: f64,
+}
+
+impl Aircraft {
+    /// `pi e AR`.
+    fn span_factor(&self) -> f64 {
+        PI * self.oswald_efficiency * self.aspect_ratio
+    }
+
+    /// Dynamic pressure times wing area, `q S` [N].
+    pub fn dynamic_force(&self, density: f64, airspeed: f64) -> f64 {
+        0.5 * density * airspeed * airspeed * self.wing_area
+    }
+
+    /// Lift coefficient in level flight, `CL = W/(q S)`.
+    pub fn lift_coefficient(&self, density: f64, airspeed: f64) -> f64 {
+        self.weight / self.dynamic_force(density, airspeed)
+    }
+
+    /// Induced drag coefficient `CDi = CL^2/(pi e AR)` (Eq. 37).
+    pub fn induced_drag_coefficient(&self, cl: f64) -> f64 {
+        cl * cl / self.span_factor()
+    }
+
+    /// Level flight at `airspeed` with zero-lift drag `cd0`.
+    pub fn level_flight(&self, density: f64, airspeed: f64, cd0: f64) -> FlightState {
+        let cl = self.lift_coefficient(density, airspeed);
+        let cdi = self.induced_drag_coefficient(cl);
+        let cd = cd0 + cdi;
+        FlightState {
+            airspeed,
+            cl,
+            cd0,
+            cdi,
+            cd,
+            drag: cd * self.dynamic_force(density, airspeed),
+        }
+    }
+
+    /// The zero-lift drag coefficient implied by a thrust `thrust` [N] in level flight at
+    /// `airspeed` (the dash segment: thrust = drag): `CD0 = T/(q S) - CDi`.
+    pub fn cd0_from_thrust(&self, density: f64, airspeed: f64, thrust: f64) -> FlightState {
+        let cl = self.lift_coefficient(density, airspeed);
+        let cdi = self.induced_drag_coefficient(cl);
+        let cd = thrust / self.dynamic_force(density, airspeed);
+        FlightState {
+            airspeed,
+            cl,
+            cd0: cd - cdi,
+            cdi,
+            cd,
+            drag: thrust,
+        }
+    }
+
+    /// Lift coefficient of maximum endurance, `CL = sqrt(3 CD0 pi e AR)` (Eqs. 39-40).
+    pub fn endurance_lift_coefficient(&self, cd0: f64) -> f64 {
+        (3.0 * cd0 * self.span_factor()).sqrt()
+    }
+
+    /// Level flight at the maximum-endurance condition: the airspeed follows from
+    /// `W = q S CL`, and the drag is `4 CD0 q S`.
+    pub fn endurance(&self, density: f64, cd0: f64) -> FlightState {
+        let cl = self.endurance_lift_coefficient(cd0);
+        let airspeed = (2.0 * self.weight / (density * self.wing_area * cl)).sqrt();
+        self.level_flight(density, airspeed, cd0)
+    }
+}

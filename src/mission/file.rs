@@ -1,0 +1,447 @@
+//! The mission file (TOML):
+//!
+//! ```toml
+//! name = "TBM 850 loiter-dash"
+//! propeller = "props/tbm850.toml"   # a path relative to this file, or an inline [propeller] table
+//! [aircraft]
+//! weight = "7394 lb"
+//! wing_area = "193.75 ft2"
+//! aspect_ratio = 8.216
+//! oswald_efficiency = 0.8            # default 0.8 (the paper's)
+//! # cd0 = 0.013                      # optional: given, or derived from a dash segment
+//! [model]                            # optional: tip_loss, compressibility, stations
+//! [[segment]]
+//! name = "dash"
+//! kind = "dash"                      # dash | loiter | power | thrust | max-efficiency
+//! speed = "300 kt"                   # or advance_ratio (loiter: neither)
+//! rpm = 2000
+//! altitude = "0 ft"
+//! power = "850 hp"                   # or power_coefficient (dash, power)
+//! # thrust = "800 lbf" | thrust_coefficient = 0.05 | level_flight = true   (thrust)
+//! duration = "1 h"                   # optional, for mission energy
+//! # evaluate = "thrust" | "power"    # constraint for other blades here
+//! # weight = 1.0                     # weight in a multi-point objective
+//! ```
+
+use super::{Aircraft, Airspeed, Evaluate, Mission, PowerSpec, Segment, SegmentKind, ThrustSpec};
+use crate::aero::section::Compressibility;
+use crate::aero::strip::ModelOptions;
+use crate::aero::tiploss::TipLoss;
+use crate::error::InputError;
+use crate::propeller::{Propeller, TableReader};
+use crate::units::Kind;
+use std::path::Path;
+use toml::Value;
+
+/// Reads and validates a mission file.
+pub fn load(path: &Path) -> crate::Result<Mission> {
+    let text = std::fs::read_to_string(path).map_err(|e| InputError::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    })?;
+    let table: toml::Table = text
+        .parse()
+        .map_err(|e: toml::de::Error| InputError::Toml {
+            path: path.display().to_string(),
+            message: e.message().to_string(),
+            line: e.span().map(|s| text[..s.start].lines().count().max(1)),
+        })?;
+    let base = path.parent().unwrap_or(Path::new("."));
+    let default_name = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().to_string())
+        .unwrap_or_default();
+    from_table(&table, base, &default_name)
+}
+
+/// Builds a mission from a parsed file; `base` resolves a propeller path.
+pub fn from_table(table: &toml::Table, base: &Path, default_name: &str) -> crate::Result<Mission> {
+    let top = TableReader::new(table, "");
+    top.only(&["name", "propeller", "aircraft", "model", "segment", "notes"])?;
+    let name = top
+        .string("name")?
+        .unwrap_or_else(|| default_name.to_string());
+    let propeller = match table.get("propeller") {
+        None => return Err(top.missing("propeller").into()),
+        Some(Value::String(p)) => {
+            let path = base.join(p);
+            Propeller::load(&path).map_err(|e| match e {
+                InputError::Io { message, .. } => InputError::field(
+                    "propeller",
+                    format!(
+                        "cannot read '{}' (paths are relative to the mission file): {message}",
+                        path.display()
+                    ),
+                ),
+                other => other,
+            })?
+        }
+        Some(v @ Value::Table(_)) => Propeller::from_toml(v, "propeller", &name)?,
+        Some(_) => {
+            return Err(top
+                .invalid(
+                    "propeller",
+                    "must be a path to a propeller file or a [propeller] table".into(),
+                )
+                .into());
+        }
+    };
+    let aircraft = match table.get("aircraft") {
+        None => None,
+        Some(Value::Table(t)) => Some(aircraft(t)?),
+        Some(_) => return Err(top.invalid("aircraft", "must be a table".into()).into()),
+    };
+    let options = match table.get("model") {
+        None => ModelOptions::default(),
+        Some(Value::Table(t)) => model_options(t)?,
+        Some(_) => return Err(top.invalid("model", "must be a table".into()).into()),
+    };
+    let raw_segments = match table.get("segment") {
+        Some(Value::Array(items)) if !items.is_empty() => items,
+        Some(_) => {
+            return Err(top
+                .invalid("segment", "must be one or more [[segment]] tables".into())
+                .into());
+        }
+        None => return Err(top.missing("segment ([[segment]] tables)").into()),
+    };
+    let mut segments = Vec::new();
+    for (i, raw) in raw_segments.iter().enumerate() {
+        let Value::Table(t) = raw else {
+            return Err(
+                InputError::field(&format!("segment[{i}]"), "must be a table".into()).into(),
+            );
+        };
+        let seg = segment(t, i, aircraft.as_ref())?;
+        if segments.iter().any(|s: &Segment| s.name == seg.name) {
+            return Err(InputError::field(
+                &format!("segment[{}].name", seg.name),
+                "is used by two segments; names must be unique".into(),
+            )
+            .into());
+        }
+        segments.push(seg);
+    }
+    let has_dash = segments.iter().any(|s| s.kind == SegmentKind::Dash);
+    let has_cd0 = aircraft.as_ref().is_some_and(|a| a.cd0.is_some());
+    for s in &segments {
+        let needs_cd0 = s.kind == SegmentKind::Loiter || s.thrust == Some(ThrustSpec::LevelFlight);
+        if needs_cd0 && !has_cd0 && !has_dash {
+            return Err(InputError::field(
+                &format!("segment[{}]", s.name),
+                format!(
+                    "a {} segment needs the aircraft's CD0: give aircraft.cd0, or add a dash segment that derives it",
+                    if s.kind == SegmentKind::Loiter { "loiter" } else { "level-flight" }
+                ),
+            )
+            .into());
+        }
+    }
+    // With both a given CD0 and a dash, the given CD0 wins; the dash still reports the CD0
+    // its thrust implies.
+    Ok(Mission {
+        name,
+        propeller,
+        aircraft,
+        segments,
+        options,
+    })
+}
+
+fn aircraft(t: &toml::Table) -> Result<Aircraft, InputError> {
+    let r = TableReader::new(t, "aircraft");
+    r.only(&[
+        "weight",
+        "wing_area",
+        "aspect_ratio",
+        "oswald_efficiency",
+        "cd0",
+        "name",
+    ])?;
+    let weight = r
+        .quantity("weight", Kind::Weight)?
+        .ok_or_else(|| r.missing("weight"))?;
+    let wing_area = r
+        .quantity("wing_area", Kind::Area)?
+        .ok_or_else(|| r.missing("wing_area"))?;
+    let aspect_ratio = r
+        .number("aspect_ratio")?
+        .ok_or_else(|| r.missing("aspect_ratio"))?;
+    let oswald_efficiency = r.number("oswald_efficiency")?.unwrap_or(0.8);
+    let cd0 = r.number("cd0")?;
+    for (key, v) in [
+        ("weight", weight),
+        ("wing_area", wing_area),
+        ("aspect_ratio", aspect_ratio),
+    ] {
+        if v <= 0.0 {
+            return Err(r.invalid(key, format!("{v} must be positive")));
+        }
+    }
+    if !(oswald_efficiency > 0.0 && oswald_efficiency <= 1.0) {
+        return Err(r.invalid(
+            "oswald_efficiency",
+            format!("{oswald_efficiency} must be in (0, 1]"),
+        ));
+    }
+    if let Some(c) = cd0
+        && !(c > 0.0 && c < 1.0)
+    {
+        return Err(r.invalid("cd0", format!("{c} must be in (0, 1)")));
+    }
+    Ok(Aircraft {
+        weight,
+        wing_area,
+        aspect_ratio,
+        oswald_efficiency,
+        cd0,
+    })
+}
+
+fn model_options(t: &toml::Table) -> Result<ModelOptions, InputError> {
+    let r = TableReader::new(t, "model");
+    r.only(&["tip_loss", "compressibility", "stations"])?;
+    let mut o = ModelOptions::default();
+    if let Some(s) = r.string("tip_loss")? {
+        o.tip_loss = match s.as_str() {
+            "goldstein" => TipLoss::Goldstein,
+            "prandtl" => TipLoss::Prandtl,
+            "none" => TipLoss::None,
+            _ => {
+                return Err(r.invalid(
+                    "tip_loss",
+                    format!("'{s}' is not one of goldstein, prandtl, none"),
+                ));
+            }
+        };
+    }
+    if let Some(s) = r.string("compressibility")? {
+        o.compressibility = match s.as_str() {
+            "kaplan" => Compressibility::Kaplan,
+            "prandtl-glauert" => Compressibility::PrandtlGlauert,
+            "none" => Compressibility::None,
+            _ => {
+                return Err(r.invalid(
+                    "compressibility",
+                    format!("'{s}' is not one of kaplan, prandtl-glauert, none"),
+                ));
+            }
+        };
+    }
+    if let Some(n) = r.integer("stations")? {
+        if !(4..=2000).contains(&n) {
+            return Err(r.invalid("stations", format!("{n} must be from 4 to 2000")));
+        }
+        o.stations = n as usize;
+    }
+    Ok(o)
+}
+
+fn segment(
+    t: &toml::Table,
+    index: usize,
+    aircraft: Option<&Aircraft>,
+) -> Result<Segment, InputError> {
+    let label = match t.get("name") {
+        Some(Value::String(s)) => s.clone(),
+        _ => index.to_string(),
+    };
+    let r = TableReader::new(t, &format!("segment[{label}]"));
+    r.only(&[
+        "name",
+        "kind",
+        "speed",
+        "advance_ratio",
+        "rpm",
+        "altitude",
+        "power",
+        "power_coefficient",
+        "thrust",
+        "thrust_coefficient",
+        "level_flight",
+        "duration",
+        "evaluate",
+        "weight",
+    ])?;
+    let name = r.string("name")?.ok_or_else(|| r.missing("name"))?;
+    let kind_text = r.string("kind")?.ok_or_else(|| r.missing("kind"))?;
+    let kind = match kind_text.as_str() {
+        "dash" => SegmentKind::Dash,
+        "loiter" => SegmentKind::Loiter,
+        "power" => SegmentKind::Power,
+        "thrust" => SegmentKind::Thrust,
+        "max-efficiency" => SegmentKind::MaxEfficiency,
+        other => {
+            return Err(r.invalid(
+                "kind",
+                format!(
+                    "unknown kind '{other}'; use dash, loiter, power, thrust or max-efficiency"
+                ),
+            ));
+        }
+    };
+    let rpm = r.number("rpm")?.ok_or_else(|| r.missing("rpm"))?;
+    if !(rpm > 0.0) {
+        return Err(r.invalid("rpm", format!("{rpm} must be positive (rev/min)")));
+    }
+    let altitude = r
+        .quantity("altitude", Kind::Length)?
+        .ok_or_else(|| r.missing("altitude"))?;
+    let speed = r.quantity("speed", Kind::Speed)?;
+    let advance_ratio = r.number("advance_ratio")?;
+    if let Some(v) = speed
+        && v <= 0.0
+    {
+        return Err(r.invalid("speed", format!("{v} m/s must be positive")));
+    }
+    if let Some(j) = advance_ratio
+        && j <= 0.0
+    {
+        return Err(r.invalid("advance_ratio", format!("{j} must be positive")));
+    }
+    let airspeed = match (kind, speed, advance_ratio) {
+        (SegmentKind::Loiter, None, None) => Airspeed::Endurance,
+        (SegmentKind::Loiter, _, _) => {
+            return Err(r.invalid(
+                "speed",
+                "a loiter flies at its maximum-endurance airspeed, which proptrade computes; remove speed/advance_ratio".into(),
+            ));
+        }
+        (_, Some(_), Some(_)) => {
+            return Err(r.invalid("speed", "give speed or advance_ratio, not both".into()));
+        }
+        (_, Some(v), None) => Airspeed::Speed(v),
+        (_, None, Some(j)) => Airspeed::AdvanceRatio(j),
+        (_, None, None) => return Err(r.missing("speed (or advance_ratio)")),
+    };
+    let power = match (
+        r.quantity("power", Kind::Power)?,
+        r.number("power_coefficient")?,
+    ) {
+        (Some(_), Some(_)) => {
+            return Err(r.invalid("power", "give power or power_coefficient, not both".into()));
+        }
+        (Some(p), None) => Some(PowerSpec::Power(p)),
+        (None, Some(c)) => Some(PowerSpec::Coefficient(c)),
+        (None, None) => None,
+    };
+    if let Some(PowerSpec::Power(p) | PowerSpec::Coefficient(p)) = power
+        && p <= 0.0
+    {
+        return Err(r.invalid("power", format!("{p} must be positive")));
+    }
+    let level_flight = match t.get("level_flight") {
+        None => false,
+        Some(Value::Boolean(b)) => *b,
+        Some(_) => return Err(r.invalid("level_flight", "must be true or false".into())),
+    };
+    let thrust = match (
+        r.quantity("thrust", Kind::Force)?,
+        r.number("thrust_coefficient")?,
+        level_flight,
+    ) {
+        (Some(t), None, false) => Some(ThrustSpec::Thrust(t)),
+        (None, Some(c), false) => Some(ThrustSpec::Coefficient(c)),
+        (None, None, true) => Some(ThrustSpec::LevelFlight),
+        (None, None, false) => None,
+        _ => {
+            return Err(r.invalid(
+                "thrust",
+                "give one of thrust, thrust_coefficient or level_flight = true".into(),
+            ));
+        }
+    };
+    if let Some(ThrustSpec::Thrust(v) | ThrustSpec::Coefficient(v)) = thrust
+        && v <= 0.0
+    {
+        return Err(r.invalid("thrust", format!("{v} must be positive")));
+    }
+    let (power, thrust) = match kind {
+        SegmentKind::Dash | SegmentKind::Power => {
+            let p = power.ok_or_else(|| r.missing("power (or power_coefficient)"))?;
+            if thrust.is_some() {
+                return Err(r.invalid(
+                    "thrust",
+                    format!("a {kind_text} segment is set by its power; remove the thrust"),
+                ));
+            }
+            if kind == SegmentKind::Dash && aircraft.is_none() {
+                return Err(r.invalid(
+                    "kind",
+                    "a dash segment needs an [aircraft] table (its thrust is the drag)".into(),
+                ));
+            }
+            (Some(p), None)
+        }
+        SegmentKind::Loiter => {
+            if aircraft.is_none() {
+                return Err(r.invalid("kind", "a loiter segment needs an [aircraft] table".into()));
+            }
+            if power.is_some() || thrust.is_some() {
+                return Err(r.invalid(
+                    "power",
+                    "a loiter's thrust is the drag at maximum endurance; remove power/thrust"
+                        .into(),
+                ));
+            }
+            (None, Some(ThrustSpec::Endurance))
+        }
+        SegmentKind::Thrust => {
+            let th = thrust.ok_or_else(|| {
+                r.missing("thrust (or thrust_coefficient, or level_flight = true)")
+            })?;
+            if power.is_some() {
+                return Err(r.invalid(
+                    "power",
+                    "a thrust segment is set by its thrust; remove the power".into(),
+                ));
+            }
+            if th == ThrustSpec::LevelFlight && aircraft.is_none() {
+                return Err(r.invalid("level_flight", "needs an [aircraft] table".into()));
+            }
+            (None, Some(th))
+        }
+        SegmentKind::MaxEfficiency => {
+            if power.is_some() || thrust.is_some() {
+                return Err(r.invalid(
+                    "power",
+                    "a max-efficiency segment is unconstrained; remove power/thrust".into(),
+                ));
+            }
+            (None, None)
+        }
+    };
+    let duration = r.quantity("duration", Kind::Duration)?;
+    if let Some(d) = duration
+        && d < 0.0
+    {
+        return Err(r.invalid("duration", format!("{d} s must not be negative")));
+    }
+    let evaluate = match r.string("evaluate")?.as_deref() {
+        Some("thrust") => Evaluate::Thrust,
+        Some("power") => Evaluate::Power,
+        Some(other) => {
+            return Err(r.invalid("evaluate", format!("'{other}' is not thrust or power")));
+        }
+        None => match kind {
+            SegmentKind::Dash | SegmentKind::Loiter | SegmentKind::Thrust => Evaluate::Thrust,
+            SegmentKind::Power | SegmentKind::MaxEfficiency => Evaluate::Power,
+        },
+    };
+    let weight = r.number("weight")?.unwrap_or(1.0);
+    if !(weight >= 0.0) {
+        return Err(r.invalid("weight", format!("{weight} must not be negative")));
+    }
+    Ok(Segment {
+        name,
+        kind,
+        airspeed,
+        rpm,
+        altitude,
+        power,
+        thrust,
+        duration,
+        evaluate,
+        weight,
+    })
+}

@@ -1,0 +1,132 @@
+//! The mission layer (`model.md` §§7-8): an aircraft and its flight segments become thrust
+//! or power constraints; one blade is optimised per segment and every blade is flown at
+//! every segment.
+//!
+//! - [`aircraft`]: the aircraft's drag polar and the maximum-endurance condition.
+//! - [`file`]: the mission file (TOML) and its validation.
+//! - [`study`]: designs, cross-evaluation and mission energy.
+
+pub mod aircraft;
+pub mod file;
+pub mod study;
+
+pub use aircraft::{Aircraft, FlightState};
+
+use crate::aero::strip::ModelOptions;
+use crate::propeller::Propeller;
+use serde::Serialize;
+
+/// What a segment is, and so which optimum its blade is designed for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum SegmentKind {
+    /// Speed and power given: maximum thrust at that power; the thrust is the drag and
+    /// fixes the aircraft's `CD0`.
+    Dash,
+    /// Maximum endurance: `CL^2/(pi e AR) = 3 CD0` gives the airspeed and the drag;
+    /// minimum power at that thrust.
+    Loiter,
+    /// Power (or `CP`) given: maximum thrust at that power (the paper's Table 2).
+    Power,
+    /// Thrust (or `CT`, or the aircraft's level-flight drag) given: minimum power.
+    Thrust,
+    /// Unconstrained maximum efficiency.
+    MaxEfficiency,
+}
+
+impl SegmentKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            SegmentKind::Dash => "dash",
+            SegmentKind::Loiter => "loiter",
+            SegmentKind::Power => "power",
+            SegmentKind::Thrust => "thrust",
+            SegmentKind::MaxEfficiency => "max-efficiency",
+        }
+    }
+}
+
+/// The constraint under which other blades are flown at a segment.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Evaluate {
+    /// Re-pitch to the segment's thrust; compare power.
+    Thrust,
+    /// Re-pitch to the segment's power; compare thrust.
+    Power,
+}
+
+impl Evaluate {
+    pub fn name(self) -> &'static str {
+        match self {
+            Evaluate::Thrust => "thrust",
+            Evaluate::Power => "power",
+        }
+    }
+}
+
+/// How a segment's airspeed is set.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Airspeed {
+    /// Airspeed [m/s].
+    Speed(f64),
+    AdvanceRatio(f64),
+    /// The maximum-endurance airspeed (loiter).
+    Endurance,
+}
+
+/// A power requirement.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PowerSpec {
+    /// Shaft power [W].
+    Power(f64),
+    Coefficient(f64),
+}
+
+/// A thrust requirement.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum ThrustSpec {
+    /// Thrust [N].
+    Thrust(f64),
+    Coefficient(f64),
+    /// The aircraft's drag in level flight at the segment's airspeed.
+    LevelFlight,
+    /// The aircraft's drag at maximum endurance (loiter).
+    Endurance,
+}
+
+/// One flight segment, validated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Segment {
+    pub name: String,
+    pub kind: SegmentKind,
+    pub airspeed: Airspeed,
+    pub rpm: f64,
+    /// Geometric altitude [m].
+    pub altitude: f64,
+    pub power: Option<PowerSpec>,
+    pub thrust: Option<ThrustSpec>,
+    /// Time spent in the segment [s], for mission energy.
+    pub duration: Option<f64>,
+    /// The constraint other blades meet here.
+    pub evaluate: Evaluate,
+    /// Weight of the segment in a multi-point objective (default 1).
+    pub weight: f64,
+}
+
+/// A mission: the propeller, the aircraft (optional), the segments and the model options.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mission {
+    pub name: String,
+    pub propeller: Propeller,
+    pub aircraft: Option<Aircraft>,
+    pub segments: Vec<Segment>,
+    pub options: ModelOptions,
+}
+
+impl Mission {
+    /// The segment called `name`.
+    pub fn segment(&self, name: &str) -> Option<&Segment> {
+        self.segments.iter().find(|s| s.name == name)
+    }
+}

@@ -1,0 +1,317 @@
+//! The mission study: one optimum blade per segment, then every blade flown at every
+//! segment, re-pitched to meet that segment's constraint (`model.md` §§7-8).
+
+use super::{
+    Airspeed, Evaluate, FlightState, Mission, PowerSpec, Segment, SegmentKind, ThrustSpec,
+};
+use crate::aero::strip::{Blade, Coefficients, Condition, PitchTarget, StripModel};
+use crate::atmosphere::Atmosphere;
+use crate::optimize::{self, Design, Objective};
+use rayon::prelude::*;
+
+/// Where the aircraft's zero-lift drag coefficient came from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Cd0Source {
+    Given,
+    /// Derived from the thrust of the named dash segment.
+    Dash(String),
+}
+
+/// A segment with its optimum blade.
+#[derive(Debug, Clone)]
+pub struct SegmentDesign {
+    pub segment: Segment,
+    pub model: StripModel,
+    pub objective: Objective,
+    pub design: Design,
+    /// The aircraft in level flight at this segment, where the aircraft defines it.
+    pub flight: Option<FlightState>,
+    /// What other blades must meet here.
+    pub target: PitchTarget,
+}
+
+impl SegmentDesign {
+    /// Airspeed [m/s].
+    pub fn airspeed(&self) -> f64 {
+        self.model.condition.airspeed(self.model.propeller.diameter)
+    }
+
+    /// Thrust [N] and shaft power [W] of coefficients `c` at this segment.
+    pub fn dimensional(&self, c: Coefficients) -> (f64, f64) {
+        let cond = &self.model.condition;
+        let d = self.model.propeller.diameter;
+        (c.ct * cond.thrust_scale(d), c.cp * cond.power_scale(d))
+    }
+}
+
+/// One blade flown at one segment.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CrossValues {
+    /// Collective shift from the blade's design pitch [rad].
+    pub shift: f64,
+    pub coefficients: Coefficients,
+    pub efficiency: f64,
+    pub thrust: f64,
+    pub power: f64,
+    /// Blade angle at 0.75 after re-pitching [rad].
+    pub beta_75: f64,
+}
+
+/// The cross-evaluation of blade `blade` (designed at that segment index) at segment
+/// `segment`; `Err` holds why no pitch meets the constraint.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CrossPoint {
+    pub blade: usize,
+    pub segment: usize,
+    pub result: Result<CrossValues, String>,
+}
+
+/// Mission energy of one blade (or of the variable-twist blade).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Energy {
+    /// The fixed blade's design segment, or `None` for the variable-twist blade that takes
+    /// each segment's own optimum.
+    pub blade: Option<usize>,
+    /// `sum t_k P_k` [J].
+    pub shaft_energy: f64,
+    /// Lost energy `sum t_k (P_k - T_k V_k)` [J] (Lock's power loss, Eq. 33, times time).
+    pub lost_energy: f64,
+    /// False when the blade cannot fly some timed segment.
+    pub feasible: bool,
+}
+
+/// Everything a mission study computes.
+#[derive(Debug, Clone)]
+pub struct Study {
+    pub name: String,
+    pub designs: Vec<SegmentDesign>,
+    pub cross: Vec<CrossPoint>,
+    pub cd0: Option<(f64, Cd0Source)>,
+    /// Present when at least one segment has a duration.
+    pub energy: Vec<Energy>,
+}
+
+impl Study {
+    /// The cross point of `blade` at `segment`.
+    pub fn at(&self, blade: usize, segment: usize) -> &CrossPoint {
+        &self.cross[blade * self.designs.len() + segment]
+    }
+}
+
+fn condition(mission: &Mission, segment: &Segment, airspeed: f64) -> crate::Result<Condition> {
+    Condition::from_speed(
+        airspeed,
+        segment.rpm,
+        segment.altitude,
+        mission.propeller.diameter,
+    )
+}
+
+/// Designs one segment; `cd0` is known for every segment but dashes when the aircraft
+/// needs it.
+fn design_segment(
+    mission: &Mission,
+    segment: &Segment,
+    cd0: Option<f64>,
+) -> crate::Result<SegmentDesign> {
+    let atmosphere = Atmosphere::at(segment.altitude)?;
+    let rho = atmosphere.density;
+    let d = mission.propeller.diameter;
+    let aircraft = mission.aircraft.as_ref();
+    let endurance = match (segment.airspeed, aircraft, cd0) {
+        (Airspeed::Endurance, Some(a), Some(c)) => Some(a.endurance(rho, c)),
+        _ => None,
+    };
+    let cond = match segment.airspeed {
+        Airspeed::Speed(v) => condition(mission, segment, v)?,
+        Airspeed::AdvanceRatio(j) => Condition::new(j, segment.rpm, segment.altitude)?,
+        Airspeed::Endurance => {
+            let state = endurance.expect("loiter has an aircraft and a CD0 (checked when loading)");
+            condition(mission, segment, state.airspeed)?
+        }
+    };
+    let v = cond.airspeed(d);
+    let model = StripModel::new(&mission.propeller, &cond, &mission.options)?;
+    let level = match (aircraft, cd0) {
+        (Some(a), Some(c)) => Some(a.level_flight(rho, v, c)),
+        _ => None,
+    };
+    let objective = match (segment.kind, segment.power, segment.thrust) {
+        (SegmentKind::MaxEfficiency, _, _) => Objective::MaxEfficiency,
+        (_, Some(PowerSpec::Power(p)), _) => Objective::MaxThrust {
+            power_coefficient: p / cond.power_scale(d),
+        },
+        (_, Some(PowerSpec::Coefficient(c)), _) => Objective::MaxThrust {
+            power_coefficient: c,
+        },
+        (_, _, Some(ThrustSpec::Thrust(t))) => Objective::MinPower {
+            thrust_coefficient: t / cond.thrust_scale(d),
+        },
+        (_, _, Some(ThrustSpec::Coefficient(c))) => Objective::MinPower {
+            thrust_coefficient: c,
+        },
+        (_, _, Some(ThrustSpec::LevelFlight)) => Objective::MinPower {
+            thrust_coefficient: level.expect("level flight has an aircraft and a CD0").drag
+                / cond.thrust_scale(d),
+        },
+        (_, _, Some(ThrustSpec::Endurance)) => Objective::MinPower {
+            thrust_coefficient: endurance.expect("loiter state").drag / cond.thrust_scale(d),
+        },
+        _ => unreachable!("segments are validated when loading"),
+    };
+    let design = optimize::optimize(&model, objective)?;
+    let flight = match (segment.kind, aircraft) {
+        (SegmentKind::Dash, Some(a)) => {
+            let thrust = design.coefficients.ct * cond.thrust_scale(d);
+            Some(a.cd0_from_thrust(rho, v, thrust))
+        }
+        (SegmentKind::Loiter, _) => endurance,
+        _ => level,
+    };
+    let target = match segment.evaluate {
+        Evaluate::Thrust => PitchTarget::ThrustCoefficient(design.coefficients.ct),
+        Evaluate::Power => PitchTarget::PowerCoefficient(design.coefficients.cp),
+    };
+    Ok(SegmentDesign {
+        segment: segment.clone(),
+        model,
+        objective,
+        design,
+        flight,
+        target,
+    })
+}
+
+/// Flies `blade` at the segment of `design`, re-pitched to its target.
+pub fn fly(design: &SegmentDesign, blade: &Blade) -> Result<CrossValues, String> {
+    let m = &design.model;
+    let shift = m
+        .collective_shift(blade, design.target)
+        .map_err(|e| e.to_string())?;
+    let c = m.coefficients(&blade.beta, shift);
+    let (thrust, power) = design.dimensional(c);
+    Ok(CrossValues {
+        shift,
+        coefficients: c,
+        efficiency: c.efficiency(m.advance_ratio()),
+        thrust,
+        power,
+        beta_75: blade.beta_75 + shift,
+    })
+}
+
+/// Mission energy of flying `values[k]` (one per segment) over the timed segments.
+pub fn energy_of(
+    designs: &[SegmentDesign],
+    values: &[Option<&CrossValues>],
+    blade: Option<usize>,
+) -> Energy {
+    let mut e = Energy {
+        blade,
+        shaft_energy: 0.0,
+        lost_energy: 0.0,
+        feasible: true,
+    };
+    for (d, v) in designs.iter().zip(values) {
+        let Some(t) = d.segment.duration else {
+            continue;
+        };
+        match v {
+            Some(v) => {
+                e.shaft_energy += t * v.power;
+                e.lost_energy += t * (v.power - v.thrust * d.airspeed());
+            }
+            None => e.feasible = false,
+        }
+    }
+    e
+}
+
+/// Runs the study: designs (dash segments first, since they fix CD0), then the
+/// cross-evaluation of every (blade, segment) pair in parallel. Results do not depend on
+/// the number of threads: every pair is computed independently and collected in order.
+pub fn run(mission: &Mission) -> crate::Result<Study> {
+    let given = mission.aircraft.as_ref().and_then(|a| a.cd0);
+    let is_dash = |s: &Segment| s.kind == SegmentKind::Dash;
+    let dashes: Vec<SegmentDesign> = mission
+        .segments
+        .par_iter()
+        .filter(|s| is_dash(s))
+        .map(|s| design_segment(mission, s, given).map_err(|e| e.in_segment(&s.name)))
+        .collect::<crate::Result<_>>()?;
+    let cd0 = match (given, dashes.first()) {
+        (Some(c), _) => Some((c, Cd0Source::Given)),
+        (None, Some(d)) => d
+            .flight
+            .map(|f| (f.cd0, Cd0Source::Dash(d.segment.name.clone()))),
+        (None, None) => None,
+    };
+    if let Some((c, Cd0Source::Dash(name))) = &cd0
+        && *c <= 0.0
+    {
+        return Err(crate::InputError::field(
+            &format!("segment[{name}]"),
+            format!("the dash thrust is less than the induced drag alone (CD0 = {c:.5}); raise the dash power or lower the speed"),
+        )
+        .into());
+    }
+    let others: Vec<SegmentDesign> = mission
+        .segments
+        .par_iter()
+        .filter(|s| !is_dash(s))
+        .map(|s| {
+            design_segment(mission, s, cd0.as_ref().map(|c| c.0)).map_err(|e| e.in_segment(&s.name))
+        })
+        .collect::<crate::Result<_>>()?;
+    // Back into file order.
+    let (mut dash_iter, mut other_iter) = (dashes.into_iter(), others.into_iter());
+    let designs: Vec<SegmentDesign> = mission
+        .segments
+        .iter()
+        .map(|s| {
+            if is_dash(s) {
+                dash_iter.next()
+            } else {
+                other_iter.next()
+            }
+            .expect("one design per segment")
+        })
+        .collect();
+
+    let n = designs.len();
+    let cross: Vec<CrossPoint> = (0..n * n)
+        .into_par_iter()
+        .map(|k| {
+            let (blade, segment) = (k / n, k % n);
+            CrossPoint {
+                blade,
+                segment,
+                result: fly(&designs[segment], &designs[blade].design.blade),
+            }
+        })
+        .collect();
+
+    let timed = designs.iter().any(|d| d.segment.duration.is_some());
+    let energy = if timed {
+        let of_blade = |b: usize| -> Vec<Option<&CrossValues>> {
+            (0..n)
+                .map(|s| cross[b * n + s].result.as_ref().ok())
+                .collect()
+        };
+        let own: Vec<Option<&CrossValues>> = (0..n)
+            .map(|s| cross[s * n + s].result.as_ref().ok())
+            .collect();
+        std::iter::once(energy_of(&designs, &own, None))
+            .chain((0..n).map(|b| energy_of(&designs, &of_blade(b), Some(b))))
+            .collect()
+    } else {
+        Vec::new()
+    };
+    Ok(Study {
+        name: mission.name.clone(),
+        designs,
+        cross,
+        cd0,
+        energy,
+    })
+}

@@ -1,0 +1,627 @@
+//! Tables, plots, JSON and the Markdown report of a mission study.
+
+use super::output::OutputDir;
+use super::plot::{self, Series};
+use super::table::{float_column, format_number, frame, text_column, to_markdown, to_text};
+use super::twist_points;
+use crate::mission::study::{Cd0Source, CrossValues, Study};
+use crate::units::{HORSEPOWER, KNOT, POUND_FORCE};
+use polars::frame::PivotColumnNaming;
+use polars::prelude::*;
+use serde::Serialize;
+use std::path::{Path, PathBuf};
+
+const KWH: f64 = 3.6e6;
+
+/// Per-segment design summary: one row per segment.
+pub fn designs_frame(study: &Study) -> crate::Result<DataFrame> {
+    let d = &study.designs;
+    let f = |name: &str, g: &dyn Fn(&crate::mission::study::SegmentDesign) -> f64| {
+        float_column(name, d.iter().map(g))
+    };
+    let opt = |name: &str, g: &dyn Fn(&crate::mission::FlightState) -> f64| {
+        Column::new(
+            name.into(),
+            d.iter()
+                .map(|s| s.flight.as_ref().map(g))
+                .collect::<Vec<Option<f64>>>(),
+        )
+    };
+    let j = |s: &crate::mission::study::SegmentDesign| s.model.advance_ratio();
+    frame(vec![
+        text_column("segment", d.iter().map(|s| s.segment.name.as_str())),
+        text_column("kind", d.iter().map(|s| s.segment.kind.name())),
+        text_column("design", d.iter().map(|s| s.objective.mode())),
+        text_column("evaluate", d.iter().map(|s| s.segment.evaluate.name())),
+        f("advance_ratio", &j),
+        f("rpm", &|s| s.segment.rpm),
+        f("altitude_m", &|s| s.segment.altitude),
+        f("speed_kt", &|s| s.airspeed() / KNOT),
+        f("multiplier", &|s| s.design.multiplier),
+        f("ct", &|s| s.design.coefficients.ct),
+        f("cp", &|s| s.design.coefficients.cp),
+        f("efficiency", &|s| s.design.coefficients.efficiency(j(s))),
+        f("beta75_deg", &|s| s.design.blade.beta_75.to_degrees()),
+        f("total_twist_deg", &|s| {
+            (s.design.blade.beta_hub - s.design.blade.beta_tip).to_degrees()
+        }),
+        f("thrust_n", &|s| s.dimensional(s.design.coefficients).0),
+        f("thrust_lbf", &|s| {
+            s.dimensional(s.design.coefficients).0 / POUND_FORCE
+        }),
+        f("power_kw", &|s| {
+            s.dimensional(s.design.coefficients).1 / 1000.0
+        }),
+        f("power_hp", &|s| {
+            s.dimensional(s.design.coefficients).1 / HORSEPOWER
+        }),
+        opt("cl", &|f| f.cl),
+        opt("cd0", &|f| f.cd0),
+        opt("cdi", &|f| f.cdi),
+        opt("cd", &|f| f.cd),
+    ])
+}
+
+/// The long cross-evaluation table: one row per (blade, segment).
+pub fn cross_frame(study: &Study) -> crate::Result<DataFrame> {
+    let names: Vec<&str> = study
+        .designs
+        .iter()
+        .map(|d| d.segment.name.as_str())
+        .collect();
+    let c = &study.cross;
+    let own =
+        |p: &crate::mission::study::CrossPoint| study.at(p.segment, p.segment).result.as_ref().ok();
+    let val = |name: &str, g: &dyn Fn(&CrossValues) -> f64| {
+        Column::new(
+            name.into(),
+            c.iter()
+                .map(|p| p.result.as_ref().ok().map(g))
+                .collect::<Vec<Option<f64>>>(),
+        )
+    };
+    let diff = |name: &str, g: &dyn Fn(&CrossValues) -> f64| {
+        Column::new(
+            name.into(),
+            c.iter()
+                .map(|p| match (p.result.as_ref().ok(), own(p)) {
+                    (Some(v), Some(o)) => Some(g(v) - g(o)),
+                    _ => None,
+                })
+                .collect::<Vec<Option<f64>>>(),
+        )
+    };
+    frame(vec![
+        text_column("blade", c.iter().map(|p| names[p.blade])),
+        text_column("segment", c.iter().map(|p| names[p.segment])),
+        text_column(
+            "constraint",
+            c.iter()
+                .map(|p| study.designs[p.segment].segment.evaluate.name()),
+        ),
+        val("ct", &|v| v.coefficients.ct),
+        val("cp", &|v| v.coefficients.cp),
+        val("efficiency", &|v| v.efficiency),
+        val("thrust_n", &|v| v.thrust),
+        val("power_kw", &|v| v.power / 1000.0),
+        val("power_hp", &|v| v.power / HORSEPOWER),
+        val("beta75_deg", &|v| v.beta_75.to_degrees()),
+        val("shift_deg", &|v| v.shift.to_degrees()),
+        diff("d_efficiency", &|v| v.efficiency),
+        diff("d_power_hp", &|v| v.power / HORSEPOWER),
+        diff("d_thrust_n", &|v| v.thrust),
+        text_column(
+            "note",
+            c.iter()
+                .map(|p| p.result.as_ref().err().cloned().unwrap_or_default()),
+        ),
+    ])
+}
+
+/// The Fig. 7/8 matrix of `value`: rows = operating segment, columns = design blade,
+/// pivoted from the long table with polars.
+pub fn matrix(study: &Study, cross: &DataFrame, value: &str) -> crate::Result<DataFrame> {
+    let blades = frame(vec![text_column(
+        "blade",
+        study.designs.iter().map(|d| d.segment.name.as_str()),
+    )])?;
+    cross
+        .clone()
+        .lazy()
+        .select([col("segment"), col("blade"), col(value)])
+        .pivot(
+            cols(["blade"]),
+            std::sync::Arc::new(blades),
+            cols(["segment"]),
+            cols([value]),
+            element().first(),
+            true,
+            "_".into(),
+            PivotColumnNaming::Auto,
+        )
+        .collect()
+        .map_err(|e| crate::Error::output("pivoting the cross-evaluation", e))
+}
+
+/// Mission energy per blade, with the variable-twist blade first.
+pub fn energy_frame(study: &Study) -> crate::Result<Option<DataFrame>> {
+    if study.energy.is_empty() {
+        return Ok(None);
+    }
+    let names: Vec<String> = study
+        .energy
+        .iter()
+        .map(|e| match e.blade {
+            None => "variable twist".to_string(),
+            Some(b) => format!("fixed: {}", study.designs[b].segment.name),
+        })
+        .collect();
+    let variable = &study.energy[0];
+    let opt = |e: &crate::mission::study::Energy, v: f64| e.feasible.then_some(v);
+    // Percent against the variable-twist blade; round-off below 1e-9 % shows as 0.
+    let percent = |v: f64, reference: f64| {
+        let p = 100.0 * (v / reference - 1.0);
+        if p.abs() < 1e-9 { 0.0 } else { p }
+    };
+    Ok(Some(frame(vec![
+        text_column("blade", &names),
+        Column::new(
+            "shaft_energy_kwh".into(),
+            study
+                .energy
+                .iter()
+                .map(|e| opt(e, e.shaft_energy / KWH))
+                .collect::<Vec<_>>(),
+        ),
+        Column::new(
+            "lost_energy_kwh".into(),
+            study
+                .energy
+                .iter()
+                .map(|e| opt(e, e.lost_energy / KWH))
+                .collect::<Vec<_>>(),
+        ),
+        Column::new(
+            "shaft_energy_vs_variable_percent".into(),
+            study
+                .energy
+                .iter()
+                .map(|e| opt(e, percent(e.shaft_energy, variable.shaft_energy)))
+                .collect::<Vec<_>>(),
+        ),
+        Column::new(
+            "lost_energy_vs_variable_percent".into(),
+            study
+                .energy
+                .iter()
+                .map(|e| opt(e, percent(e.lost_energy, variable.lost_energy)))
+                .collect::<Vec<_>>(),
+        ),
+    ])?))
+}
+
+/// Twist of every designed blade (station rows, one column per blade), for CSV.
+fn twist_frame(study: &Study) -> crate::Result<DataFrame> {
+    let hub = study.designs[0].model.propeller.hub_ratio;
+    let first = twist_points(&study.designs[0].design.blade, hub);
+    let mut columns = vec![float_column("x", first.iter().map(|p| p.0))];
+    for d in &study.designs {
+        columns.push(float_column(
+            &format!("twist_deg_{}", d.segment.name),
+            twist_points(&d.design.blade, hub).into_iter().map(|p| p.1),
+        ));
+    }
+    frame(columns)
+}
+
+/// Largest twist difference between two designed blades, and where: (blade a, blade b, deg, x).
+pub fn largest_twist_difference(study: &Study) -> Option<(String, String, f64, f64)> {
+    let hub = study.designs.first()?.model.propeller.hub_ratio;
+    let mut best: Option<(String, String, f64, f64)> = None;
+    for (i, a) in study.designs.iter().enumerate() {
+        for b in &study.designs[i + 1..] {
+            let (pa, pb) = (
+                twist_points(&a.design.blade, hub),
+                twist_points(&b.design.blade, hub),
+            );
+            for (p, q) in pa.iter().zip(&pb) {
+                let diff = (p.1 - q.1).abs();
+                if best.as_ref().is_none_or(|x| diff > x.2) {
+                    best = Some((a.segment.name.clone(), b.segment.name.clone(), diff, p.0));
+                }
+            }
+        }
+    }
+    best
+}
+
+fn values_grid(study: &Study, g: impl Fn(&CrossValues) -> f64) -> Vec<Vec<f64>> {
+    let n = study.designs.len();
+    (0..n)
+        .map(|s| {
+            (0..n)
+                .map(|b| study.at(b, s).result.as_ref().map_or(f64::NAN, &g))
+                .collect()
+        })
+        .collect()
+}
+
+/// The text printed by `proptrade mission` (format table).
+pub fn text_summary(study: &Study) -> crate::Result<String> {
+    let designs = designs_frame(study)?;
+    let cross = cross_frame(study)?;
+    let mut s = format!("{}\n\n", study.name);
+    if let Some((c, source)) = &study.cd0 {
+        s.push_str(&format!(
+            "CD0 = {} ({})\n\n",
+            format_number(*c),
+            describe_cd0(source)
+        ));
+    }
+    s.push_str("Designs (one optimum blade per segment)\n");
+    let short = designs.select([
+        "segment",
+        "design",
+        "evaluate",
+        "advance_ratio",
+        "speed_kt",
+        "ct",
+        "cp",
+        "efficiency",
+        "beta75_deg",
+        "thrust_n",
+        "power_hp",
+    ]);
+    s.push_str(&to_text(
+        &short.map_err(|e| crate::Error::output("table", e))?,
+    ));
+    s.push_str("\nEfficiency: rows = operating segment, columns = blade designed for\n");
+    s.push_str(&to_text(&matrix(study, &cross, "efficiency")?));
+    s.push_str("\nShaft power [hp]\n");
+    s.push_str(&to_text(&matrix(study, &cross, "power_hp")?));
+    if let Some(e) = energy_frame(study)? {
+        s.push_str("\nMission energy\n");
+        s.push_str(&to_text(&e));
+    }
+    let infeasible: Vec<String> = study
+        .cross
+        .iter()
+        .filter_map(|p| {
+            p.result.as_ref().err().map(|e| {
+                format!(
+                    "  blade {} at {}: {e}",
+                    study.designs[p.blade].segment.name, study.designs[p.segment].segment.name
+                )
+            })
+        })
+        .collect();
+    if !infeasible.is_empty() {
+        s.push_str("\nPairs that no pitch can fly:\n");
+        s.push_str(&infeasible.join("\n"));
+        s.push('\n');
+    }
+    Ok(s)
+}
+
+fn describe_cd0(source: &Cd0Source) -> String {
+    match source {
+        Cd0Source::Given => "given in the mission file".into(),
+        Cd0Source::Dash(name) => format!("derived from the thrust of segment '{name}'"),
+    }
+}
+
+/// The JSON summary of `proptrade mission --format json`.
+#[derive(Serialize)]
+pub struct JsonSummary {
+    pub name: String,
+    pub cd0: Option<f64>,
+    pub segments: Vec<JsonSegment>,
+    pub cross: Vec<JsonCross>,
+    pub energy: Vec<JsonEnergy>,
+}
+
+#[derive(Serialize)]
+pub struct JsonSegment {
+    pub name: String,
+    pub kind: &'static str,
+    pub design: &'static str,
+    pub evaluate: &'static str,
+    pub advance_ratio: f64,
+    pub rpm: f64,
+    pub altitude_m: f64,
+    pub speed_kt: f64,
+    pub ct: f64,
+    pub cp: f64,
+    pub efficiency: f64,
+    pub multiplier: f64,
+    pub beta75_deg: f64,
+    pub total_twist_deg: f64,
+    pub thrust_n: f64,
+    pub power_hp: f64,
+    pub power_kw: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cl: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cd0: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cdi: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cd: Option<f64>,
+    pub duration_s: Option<f64>,
+}
+
+#[derive(Serialize)]
+pub struct JsonCross {
+    pub blade: String,
+    pub segment: String,
+    pub feasible: bool,
+    pub ct: Option<f64>,
+    pub cp: Option<f64>,
+    pub efficiency: Option<f64>,
+    pub thrust_n: Option<f64>,
+    pub power_hp: Option<f64>,
+    pub beta75_deg: Option<f64>,
+    pub note: Option<String>,
+}
+
+#[derive(Serialize)]
+pub struct JsonEnergy {
+    pub blade: String,
+    pub feasible: bool,
+    pub shaft_energy_j: f64,
+    pub lost_energy_j: f64,
+}
+
+/// Builds the JSON summary.
+pub fn json_summary(study: &Study) -> JsonSummary {
+    let names: Vec<String> = study
+        .designs
+        .iter()
+        .map(|d| d.segment.name.clone())
+        .collect();
+    JsonSummary {
+        name: study.name.clone(),
+        cd0: study.cd0.as_ref().map(|c| c.0),
+        segments: study
+            .designs
+            .iter()
+            .map(|d| {
+                let j = d.model.advance_ratio();
+                let (thrust, power) = d.dimensional(d.design.coefficients);
+                JsonSegment {
+                    name: d.segment.name.clone(),
+                    kind: d.segment.kind.name(),
+                    design: d.objective.mode(),
+                    evaluate: d.segment.evaluate.name(),
+                    advance_ratio: j,
+                    rpm: d.segment.rpm,
+                    altitude_m: d.segment.altitude,
+                    speed_kt: d.airspeed() / KNOT,
+                    ct: d.design.coefficients.ct,
+                    cp: d.design.coefficients.cp,
+                    efficiency: d.design.coefficients.efficiency(j),
+                    multiplier: d.design.multiplier,
+                    beta75_deg: d.design.blade.beta_75.to_degrees(),
+                    total_twist_deg: (d.design.blade.beta_hub - d.design.blade.beta_tip)
+                        .to_degrees(),
+                    thrust_n: thrust,
+                    power_hp: power / HORSEPOWER,
+                    power_kw: power / 1000.0,
+                    cl: d.flight.map(|f| f.cl),
+                    cd0: d.flight.map(|f| f.cd0),
+                    cdi: d.flight.map(|f| f.cdi),
+                    cd: d.flight.map(|f| f.cd),
+                    duration_s: d.segment.duration,
+                }
+            })
+            .collect(),
+        cross: study
+            .cross
+            .iter()
+            .map(|p| {
+                let v = p.result.as_ref().ok();
+                JsonCross {
+                    blade: names[p.blade].clone(),
+                    segment: names[p.segment].clone(),
+                    feasible: v.is_some(),
+                    ct: v.map(|v| v.coefficients.ct),
+                    cp: v.map(|v| v.coefficients.cp),
+                    efficiency: v.map(|v| v.efficiency),
+                    thrust_n: v.map(|v| v.thrust),
+                    power_hp: v.map(|v| v.power / HORSEPOWER),
+                    beta75_deg: v.map(|v| v.beta_75.to_degrees()),
+                    note: p.result.as_ref().err().cloned(),
+                }
+            })
+            .collect(),
+        energy: study
+            .energy
+            .iter()
+            .map(|e| JsonEnergy {
+                blade: e
+                    .blade
+                    .map_or("variable twist".to_string(), |b| names[b].clone()),
+                feasible: e.feasible,
+                shaft_energy_j: e.shaft_energy,
+                lost_energy_j: e.lost_energy,
+            })
+            .collect(),
+    }
+}
+
+/// Writes tables, plots and `report.md` for `study` into `out` (atomically).
+pub fn write(study: &Study, out: &Path) -> crate::Result<PathBuf> {
+    let dir = OutputDir::create(out)?;
+    let designs = designs_frame(study)?;
+    let cross = cross_frame(study)?;
+    let eff = matrix(study, &cross, "efficiency")?;
+    let power = matrix(study, &cross, "power_hp")?;
+    let thrust = matrix(study, &cross, "thrust_n")?;
+    dir.write_table(
+        "designs",
+        "Designs: one optimum blade per segment",
+        &designs,
+    )?;
+    dir.write_table(
+        "cross",
+        "Cross-evaluation: every blade at every segment",
+        &cross,
+    )?;
+    dir.write_table(
+        "efficiency_matrix",
+        "Efficiency (rows: operating segment, columns: blade)",
+        &eff,
+    )?;
+    dir.write_table(
+        "power_hp_matrix",
+        "Shaft power [hp] (rows: operating segment, columns: blade)",
+        &power,
+    )?;
+    dir.write_table(
+        "thrust_n_matrix",
+        "Thrust [N] (rows: operating segment, columns: blade)",
+        &thrust,
+    )?;
+    let twist = twist_frame(study)?;
+    dir.write_table("twist", "Twist distributions, tips at zero", &twist)?;
+    let energy = energy_frame(study)?;
+    if let Some(e) = &energy {
+        dir.write_table("energy", "Mission energy", e)?;
+    }
+
+    let hub = study.designs[0].model.propeller.hub_ratio;
+    let names: Vec<String> = study
+        .designs
+        .iter()
+        .map(|d| d.segment.name.clone())
+        .collect();
+    let series: Vec<Series> = study
+        .designs
+        .iter()
+        .map(|d| Series {
+            name: format!("{} blade", d.segment.name),
+            points: twist_points(&d.design.blade, hub),
+        })
+        .collect();
+    dir.write(
+        "twist.svg",
+        &plot::line_chart(
+            &format!("{}: optimum twist per segment, tips at zero", study.name),
+            "x = r/R",
+            "twist [deg]",
+            &series,
+        )?,
+    )?;
+    dir.write(
+        "efficiency_matrix.svg",
+        &plot::heat_map(
+            "Efficiency of each blade at each segment",
+            "operating segment",
+            "blade designed for",
+            &names,
+            &names,
+            &values_grid(study, |v| v.efficiency),
+            4,
+        )?,
+    )?;
+    dir.write(
+        "beta75.svg",
+        &plot::heat_map(
+            "Blade pitch beta_0.75 [deg] of each blade at each segment",
+            "operating segment",
+            "blade designed for",
+            &names,
+            &names,
+            &values_grid(study, |v| v.beta_75.to_degrees()),
+            2,
+        )?,
+    )?;
+    dir.write(
+        "report.md",
+        &markdown(study, &designs, &eff, &power, energy.as_ref())?,
+    )?;
+    dir.commit()
+}
+
+fn markdown(
+    study: &Study,
+    designs: &DataFrame,
+    eff: &DataFrame,
+    power: &DataFrame,
+    energy: Option<&DataFrame>,
+) -> crate::Result<String> {
+    let o = study.designs[0].model.options;
+    let p = &study.designs[0].model.propeller;
+    let mut s = format!("# Mission study: {}\n\n", study.name);
+    s.push_str(&format!(
+        "Propeller: {} ({} blades, D = {} m, hub ratio {}). Model: tip loss {}, compressibility {}, {} stations. \
+         Generated by `proptrade mission`; every number below comes from the model.\n\n",
+        p.name,
+        p.blades,
+        format_number(p.diameter),
+        p.hub_ratio,
+        o.tip_loss.name(),
+        o.compressibility.name(),
+        o.stations
+    ));
+    if let Some((c, source)) = &study.cd0 {
+        s.push_str(&format!(
+            "Aircraft zero-lift drag: CD0 = {} ({}).\n\n",
+            format_number(*c),
+            describe_cd0(source)
+        ));
+    }
+    s.push_str("## Designs\n\nOne blade per segment, optimised for the segment's own constraint (`design`); other blades are flown there under `evaluate`.\n\n");
+    s.push_str(&to_markdown(designs));
+    s.push_str("\n![twist](twist.svg)\n\n");
+    if let Some((a, b, diff, x)) = largest_twist_difference(study) {
+        s.push_str(&format!(
+            "Largest twist difference between two designed blades: {:.2} deg, between the {a} and {b} blades at x = {:.3}.\n\n",
+            diff, x
+        ));
+    }
+    s.push_str("## Cross-evaluation\n\nEvery blade re-pitched (constant-speed propeller) to meet each segment's constraint. Rows: operating segment; columns: the segment the blade was designed for.\n\n### Efficiency\n\n");
+    s.push_str(&to_markdown(eff));
+    s.push_str("\n![efficiency](efficiency_matrix.svg)\n\n### Shaft power [hp]\n\n");
+    s.push_str(&to_markdown(power));
+    s.push_str("\n![pitch](beta75.svg)\n\n");
+    let n = study.designs.len();
+    for k in 0..n {
+        let row: Vec<(usize, f64)> = (0..n)
+            .filter_map(|b| {
+                study
+                    .at(b, k)
+                    .result
+                    .as_ref()
+                    .ok()
+                    .map(|v| (b, v.efficiency))
+            })
+            .collect();
+        if let Some(best) = row.iter().max_by(|x, y| x.1.total_cmp(&y.1)) {
+            let worst = row
+                .iter()
+                .min_by(|x, y| x.1.total_cmp(&y.1))
+                .expect("non-empty");
+            s.push_str(&format!(
+                "- At {}: the best blade is the {} blade (efficiency {}); the spread to the {} blade is {:.2}%.\n",
+                study.designs[k].segment.name,
+                study.designs[best.0].segment.name,
+                format_number(best.1),
+                study.designs[worst.0].segment.name,
+                100.0 * (best.1 / worst.1 - 1.0)
+            ));
+        }
+    }
+    if let Some(e) = energy {
+        s.push_str("\n## Mission energy\n\nShaft energy `sum t P` and lost energy `sum t (P - T V)` over the timed segments, for each fixed blade (re-pitched in every segment) and for a variable-twist blade that takes each segment's own optimum.\n\n");
+        s.push_str(&to_markdown(e));
+    }
+    s.push_str("\n## Files\n\n`designs`, `cross` (long form), `efficiency_matrix`, `power_hp_matrix`, `thrust_n_matrix`, `twist`");
+    if energy.is_some() {
+        s.push_str(", `energy`");
+    }
+    s.push_str(
+        " as CSV, Parquet and Markdown; `twist.svg`, `efficiency_matrix.svg`, `beta75.svg`.\n",
+    );
+    Ok(s)
+}
