@@ -23,7 +23,7 @@ use crate::numerics::{self, Bracket};
 /// Largest `|Cl|` searched for a station optimum.
 pub const LIFT_REACH: f64 = 3.0;
 /// Step of the bracketing search in `Cl`.
-const LIFT_STEP: f64 = 0.1;
+const LIFT_STEP: f64 = 0.2;
 /// Absolute tolerance on `Cl`.
 const LIFT_TOL: f64 = 1e-14;
 

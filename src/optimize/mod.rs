@@ -137,20 +137,18 @@ impl<'a> Optimizer<'a> {
     }
 
     /// Solves `g(lambda) = 0` in `[lo, hi]` by safeguarded Newton, `g` given with its
-    /// derivative from a family member.
+    /// derivative from a family member; the members at both ends are already known.
     fn solve_lambda(
         &mut self,
-        lo: f64,
-        hi: f64,
+        (lo, m_lo): (f64, &Member),
+        (hi, m_hi): (f64, &Member),
         g: impl Fn(&Member, f64) -> (f64, f64),
     ) -> Result<f64, OptimizeError> {
-        let m_lo = self.member(lo)?;
-        let m_hi = self.member(hi)?;
         let bracket = Bracket {
             a: lo,
-            fa: g(&m_lo, lo).0,
+            fa: g(m_lo, lo).0,
             b: hi,
-            fb: g(&m_hi, hi).0,
+            fb: g(m_hi, hi).0,
         };
         let mut failure = None;
         let root = numerics::safeguarded_newton(
@@ -171,22 +169,33 @@ impl<'a> Optimizer<'a> {
         }
     }
 
-    /// The multiplier at which the family's thrust vanishes: the upper end of the useful
-    /// family. At `lambda = 1/J` every symmetric section is at zero lift and the thrust is
-    /// negative (profile drag), so the root is bracketed in `[0, 1/J]` (widened if a
-    /// cambered polar needs it).
-    fn zero_thrust_multiplier(&mut self, ct0: f64) -> Result<f64, OptimizeError> {
-        if ct0 <= 0.0 {
-            return Err(OptimizeError::NoThrust(ct0));
+    /// A multiplier at which the family gives no thrust, so that `[0, hi]` brackets every
+    /// propulsive member. At `lambda = 1/J` every symmetric section is at zero lift and the
+    /// thrust is negative (profile drag); a cambered polar may need it widened.
+    fn upper_multiplier(&mut self, zero: &Member) -> Result<(f64, Member), OptimizeError> {
+        if zero.ct <= 0.0 {
+            return Err(OptimizeError::NoThrust(zero.ct));
         }
         let mut hi = 1.0 / self.model.advance_ratio();
         for _ in 0..8 {
-            if self.member(hi)?.ct <= 0.0 {
-                return self.solve_lambda(0.0, hi, |m, lambda| (m.ct, lambda * m.dcp));
+            let m = self.member(hi)?;
+            if m.ct <= 0.0 {
+                return Ok((hi, m));
             }
             hi *= 1.5;
         }
-        Err(OptimizeError::NoThrust(ct0))
+        Err(OptimizeError::NoThrust(zero.ct))
+    }
+
+    /// The multiplier at which the family's thrust vanishes (the end of the useful family),
+    /// for stating the reachable range.
+    fn zero_thrust_multiplier(
+        &mut self,
+        zero: &Member,
+        hi: (f64, &Member),
+    ) -> Result<(f64, Member), OptimizeError> {
+        let lambda = self.solve_lambda((0.0, zero), hi, |m, lambda| (m.ct, lambda * m.dcp))?;
+        Ok((lambda, self.member(lambda)?))
     }
 
     /// Optimises for `objective`.
@@ -206,11 +215,13 @@ impl<'a> Optimizer<'a> {
                 lock_to_multiplier(j, lambda_lock)
             }
             Objective::MaxEfficiency => {
-                // g = lambda CP - CT, g' = CP + lambda CP' - CT' = CP.
+                // g = lambda CP - CT < 0 at lambda = 0, > 0 where CT <= 0 < CP;
+                // g' = CP + lambda CP' - CT' = CP.
                 let zero = self.member(0.0)?;
-                let hi = self.zero_thrust_multiplier(zero.ct)?;
-                let lambda =
-                    self.solve_lambda(0.0, hi, |m, lambda| (lambda * m.cp - m.ct, m.cp))?;
+                let (hi, m_hi) = self.upper_multiplier(&zero)?;
+                let lambda = self.solve_lambda((0.0, &zero), (hi, &m_hi), |m, lambda| {
+                    (lambda * m.cp - m.ct, m.cp)
+                })?;
                 let m = self.member(lambda)?;
                 if m.ct <= 0.0 || m.cp <= 0.0 {
                     return Err(OptimizeError::NoEfficiencyOptimum { ct: m.ct, cp: m.cp });
@@ -219,32 +230,44 @@ impl<'a> Optimizer<'a> {
             }
             Objective::MaxThrust { power_coefficient } => {
                 let zero = self.member(0.0)?;
-                let hi = self.zero_thrust_multiplier(zero.ct)?;
-                let end = self.member(hi)?;
-                if !(end.cp..=zero.cp).contains(&power_coefficient) {
-                    return Err(OptimizeError::Unreachable {
-                        quantity: "power coefficient CP",
-                        target: power_coefficient,
-                        min: end.cp,
-                        max: zero.cp,
-                        lambda_max: hi,
-                    });
+                let (hi, m_hi) = self.upper_multiplier(&zero)?;
+                let unreachable = |s: &mut Self| -> OptimizeError {
+                    match s.zero_thrust_multiplier(&zero, (hi, &m_hi)) {
+                        Ok((lambda_max, end)) => OptimizeError::Unreachable {
+                            quantity: "power coefficient CP",
+                            target: power_coefficient,
+                            min: end.cp,
+                            max: zero.cp,
+                            lambda_max,
+                        },
+                        Err(e) => e,
+                    }
+                };
+                if !(power_coefficient <= zero.cp && power_coefficient > m_hi.cp) {
+                    return Err(unreachable(self));
                 }
-                self.solve_lambda(0.0, hi, |m, _| (m.cp - power_coefficient, m.dcp))?
+                let lambda = self.solve_lambda((0.0, &zero), (hi, &m_hi), |m, _| {
+                    (m.cp - power_coefficient, m.dcp)
+                })?;
+                if self.member(lambda)?.ct <= 0.0 {
+                    return Err(unreachable(self));
+                }
+                lambda
             }
             Objective::MinPower { thrust_coefficient } => {
                 let zero = self.member(0.0)?;
-                let hi = self.zero_thrust_multiplier(zero.ct)?;
+                let (hi, m_hi) = self.upper_multiplier(&zero)?;
                 if !(thrust_coefficient > 0.0 && thrust_coefficient <= zero.ct) {
+                    let lambda_max = self.zero_thrust_multiplier(&zero, (hi, &m_hi))?.0;
                     return Err(OptimizeError::Unreachable {
                         quantity: "thrust coefficient CT",
                         target: thrust_coefficient,
                         min: 0.0,
                         max: zero.ct,
-                        lambda_max: hi,
+                        lambda_max,
                     });
                 }
-                self.solve_lambda(0.0, hi, |m, lambda| {
+                self.solve_lambda((0.0, &zero), (hi, &m_hi), |m, lambda| {
                     (m.ct - thrust_coefficient, lambda * m.dcp)
                 })?
             }
