@@ -281,7 +281,7 @@ fn segment(
         }
     };
     let rpm = r.number("rpm")?.ok_or_else(|| r.missing("rpm"))?;
-    if !(rpm > 0.0) {
+    if !(rpm > 0.0 && rpm.is_finite()) {
         return Err(r.invalid("rpm", format!("{rpm} must be positive (rev/min)")));
     }
     let altitude = r
@@ -429,7 +429,7 @@ fn segment(
         },
     };
     let weight = r.number("weight")?.unwrap_or(1.0);
-    if !(weight >= 0.0) {
+    if !(weight >= 0.0 && weight.is_finite()) {
         return Err(r.invalid("weight", format!("{weight} must not be negative")));
     }
     Ok(Segment {

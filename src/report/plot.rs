@@ -117,7 +117,8 @@ pub fn heat_map(
             .build_cartesian_2d(0f64..nc as f64, 0f64..nr as f64)
             .map_err(plot_error)?;
         let column_names = columns.to_vec();
-        let row_names = rows.to_vec();
+        // Row 0 is drawn at the top.
+        let row_names: Vec<String> = rows.iter().rev().cloned().collect();
         chart
             .configure_mesh()
             .disable_mesh()

@@ -5,5 +5,7 @@ mod analyze;
 mod bad_input;
 mod common;
 mod goldstein;
+mod mission;
 mod optimizer;
 mod paper;
+mod reports;

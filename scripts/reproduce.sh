@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Regenerates the committed reference outputs under reports/ from the bundled inputs.
+# The test suite (tests/it/reports.rs) fails when these are stale: run this script and
+# commit the result after any change that moves a number.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+run() { cargo run --quiet -- "$@"; }
+run mission missions/tbm850-loiter-dash.toml --out reports/tbm850-loiter-dash > /dev/null
+run mission missions/beech1900d-takeoff-climb-cruise.toml --out reports/beech1900d-takeoff-climb-cruise > /dev/null
+run paper missions/props/beech1900d.toml --data ../shared/data --out reports/paper > /dev/null
+echo "reports regenerated: reports/tbm850-loiter-dash, reports/beech1900d-takeoff-climb-cruise, reports/paper"

@@ -1,0 +1,373 @@
+//! The mission layer: Table 5, the aircraft arithmetic by hand, the structure of Figs. 7
+//! and 8, the cross-evaluation's invariants, and bad mission files through the binary.
+
+use crate::common::{num, read_csv, root, run, run_json, shared_data};
+use approx::assert_relative_eq;
+use proptrade::mission::{Aircraft, file, study};
+
+fn tbm() -> study::Study {
+    let m = file::load(&root().join("missions/tbm850-loiter-dash.toml")).unwrap();
+    study::run(&m).unwrap()
+}
+
+fn beech() -> study::Study {
+    let m = file::load(&root().join("missions/beech1900d-takeoff-climb-cruise.toml")).unwrap();
+    study::run(&m).unwrap()
+}
+
+#[test]
+fn tbm850_matches_table5() {
+    let (header, rows) = read_csv(&shared_data("table5_loiter_dash.csv"));
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let row = |cond: &str| rows.iter().find(|r| r[0] == cond).unwrap();
+    let get = |cond: &str, name: &str| -> f64 { row(cond)[col(name)].parse().unwrap() };
+    let s = tbm();
+    let dash = &s.designs[0];
+    let loiter = &s.designs[1];
+    let within = |ours: f64, theirs: f64, tol: f64, what: &str| {
+        assert!(
+            (ours / theirs - 1.0).abs() < tol,
+            "{what}: {ours} vs {theirs} (tolerance {tol})"
+        );
+    };
+    // Inputs of the paper turned into coefficients and the aircraft's polar: 1%.
+    within(dash.model.advance_ratio(), get("dash", "J"), 0.01, "dash J");
+    within(
+        dash.design.coefficients.cp,
+        get("dash", "CP"),
+        0.01,
+        "dash CP",
+    );
+    within(
+        dash.flight.unwrap().cdi,
+        get("dash", "CD_i"),
+        0.01 + 0.00005 / 0.0008,
+        "dash CD_i",
+    );
+    let (cd0, _) = s.cd0.clone().unwrap();
+    within(cd0, get("dash", "CD_0"), 0.01, "CD0");
+    within(
+        loiter.airspeed() / 0.514_444,
+        get("loiter", "v_kt"),
+        0.01,
+        "loiter airspeed",
+    );
+    within(
+        loiter.model.advance_ratio(),
+        get("loiter", "J"),
+        0.01,
+        "loiter J",
+    );
+    within(
+        loiter.design.coefficients.ct,
+        get("loiter", "CT"),
+        0.01,
+        "loiter CT",
+    );
+    within(
+        loiter.flight.unwrap().cd,
+        get("loiter", "CD_tot"),
+        0.01,
+        "loiter CD_tot",
+    );
+    within(
+        loiter.flight.unwrap().cdi,
+        get("loiter", "CD_i"),
+        0.01,
+        "loiter CD_i",
+    );
+    // These depend on the blade's unknown Cd_min: 3%.
+    within(
+        dash.design.coefficients.ct,
+        get("dash", "CT"),
+        0.03,
+        "dash CT",
+    );
+    within(
+        loiter.design.coefficients.cp,
+        get("loiter", "CP"),
+        0.03,
+        "loiter CP",
+    );
+}
+
+#[test]
+fn aircraft_arithmetic_by_hand() {
+    // A second aircraft with its own numbers: W = 10 kN, S = 15 m^2, AR = 10, e = 0.85,
+    // CD0 = 0.025, rho = 1.0 kg/m^3, v = 50 m/s.
+    let a = Aircraft {
+        weight: 10_000.0,
+        wing_area: 15.0,
+        aspect_ratio: 10.0,
+        oswald_efficiency: 0.85,
+        cd0: Some(0.025),
+    };
+    // q = 1250 Pa, qS = 18 750 N: CL = 0.533 333; CDi = CL^2/(pi 0.85 10) = 0.010 651 9;
+    // drag = (0.025 + 0.010 652) 18 750 = 668.474 N.
+    let f = a.level_flight(1.0, 50.0, 0.025);
+    assert_relative_eq!(f.cl, 0.533_333_3, max_relative = 1e-6);
+    assert_relative_eq!(f.cdi, 0.010_651_94, max_relative = 1e-6);
+    assert_relative_eq!(f.drag, 668.4739, max_relative = 1e-6);
+    // Endurance: CL = sqrt(3 0.025 26.7035) = 1.415 19; v = sqrt(2 W/(rho S CL)) = 30.6946 m/s;
+    // CDi = 3 CD0 = 0.075; drag = 4 CD0 q S = 706.618 N.
+    let e = a.endurance(1.0, 0.025);
+    assert_relative_eq!(e.cl, 1.415_191, max_relative = 1e-6);
+    assert_relative_eq!(e.airspeed, 30.694_59, max_relative = 1e-6);
+    assert_relative_eq!(e.cdi, 0.075, max_relative = 1e-12);
+    assert_relative_eq!(e.drag, 706.6184, max_relative = 1e-6);
+    // The dash inverse: the thrust that flies at 50 m/s implies the CD0 we started from.
+    let back = a.cd0_from_thrust(1.0, 50.0, f.drag);
+    assert_relative_eq!(back.cd0, 0.025, max_relative = 1e-12);
+}
+
+fn efficiency(s: &study::Study, blade: usize, segment: usize) -> f64 {
+    s.at(blade, segment).result.as_ref().unwrap().efficiency
+}
+
+fn power_hp(s: &study::Study, blade: usize, segment: usize) -> f64 {
+    s.at(blade, segment).result.as_ref().unwrap().power / proptrade::units::HORSEPOWER
+}
+
+#[test]
+fn each_row_is_best_at_its_own_blade() {
+    for s in [tbm(), beech()] {
+        let n = s.designs.len();
+        for k in 0..n {
+            for b in 0..n {
+                assert!(
+                    efficiency(&s, b, k) <= efficiency(&s, k, k) + 1e-12,
+                    "{}: blade {b} beats the own blade at segment {k}",
+                    s.name
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn loiter_and_dash_blades_differ_as_the_paper_says() {
+    // figure_claims.md, Fig. 8: the loiter blade is about 4% more efficient in loiter, the
+    // dash blade about 3.5% more efficient at dash; the dash blade needs about 10 hp more to
+    // loiter and about 35 hp less at dash. We check the directions and that the sizes are
+    // "a few percent" (1-8%) and "some hp" (3-30 hp in loiter, 10-80 hp at dash).
+    let s = tbm();
+    let (dash, loiter) = (0, 1);
+    let at_loiter = efficiency(&s, loiter, loiter) / efficiency(&s, dash, loiter) - 1.0;
+    let at_dash = efficiency(&s, dash, dash) / efficiency(&s, loiter, dash) - 1.0;
+    assert!(
+        (0.01..0.08).contains(&at_loiter),
+        "loiter advantage {at_loiter}"
+    );
+    assert!((0.01..0.08).contains(&at_dash), "dash advantage {at_dash}");
+    let more_to_loiter = power_hp(&s, dash, loiter) - power_hp(&s, loiter, loiter);
+    let less_at_dash = power_hp(&s, loiter, dash) - power_hp(&s, dash, dash);
+    assert!((3.0..30.0).contains(&more_to_loiter), "{more_to_loiter} hp");
+    assert!((10.0..80.0).contains(&less_at_dash), "{less_at_dash} hp");
+    // Fig. 9: almost the same total twist; the largest difference, about 8 deg, near 0.5R.
+    let (_, _, diff, x) = proptrade::report::mission::largest_twist_difference(&s).unwrap();
+    assert!(
+        (2.0..15.0).contains(&diff),
+        "largest twist difference {diff} deg at x = {x}"
+    );
+}
+
+#[test]
+fn beech_rows_vary_little_and_cruise_spreads_most() {
+    // Fig. 7: CT and efficiency vary little along each row; the largest spread is in
+    // cruise, about 2% between the takeoff- and cruise-optimised blades.
+    let s = beech();
+    let spread = |k: usize| {
+        let e: Vec<f64> = (0..3).map(|b| efficiency(&s, b, k)).collect();
+        e.iter().cloned().fold(f64::MIN, f64::max) / e.iter().cloned().fold(f64::MAX, f64::min)
+            - 1.0
+    };
+    let cruise = spread(2);
+    assert!(cruise > spread(0) && cruise > spread(1));
+    assert!((0.01..0.04).contains(&cruise), "cruise spread {cruise}");
+    let takeoff_blade_in_cruise = efficiency(&s, 0, 2);
+    assert_relative_eq!(
+        efficiency(&s, 2, 2) / takeoff_blade_in_cruise - 1.0,
+        cruise,
+        max_relative = 1e-12
+    );
+}
+
+#[test]
+fn every_blade_reproduces_its_design_point() {
+    for s in [tbm(), beech()] {
+        for (k, d) in s.designs.iter().enumerate() {
+            let v = s.at(k, k).result.as_ref().unwrap();
+            assert!(
+                v.shift.abs() < 1e-10,
+                "{}: own blade re-pitched by {}",
+                d.segment.name,
+                v.shift
+            );
+            assert!((v.coefficients.ct - d.design.coefficients.ct).abs() < 1e-12);
+            assert!((v.coefficients.cp - d.design.coefficients.cp).abs() < 1e-12);
+        }
+    }
+}
+
+#[test]
+fn cross_evaluation_does_not_depend_on_the_thread_count() {
+    let m = file::load(&root().join("missions/tbm850-loiter-dash.toml")).unwrap();
+    let with = |threads: usize| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap()
+            .install(|| study::run(&m).unwrap())
+    };
+    let (one, two) = (with(1), with(2));
+    assert_eq!(one.cross, two.cross);
+    assert_eq!(one.energy, two.energy);
+}
+
+#[test]
+fn mission_command_writes_tables_plots_and_json() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("study");
+    let mission = root().join("missions/tbm850-loiter-dash.toml");
+    let v = run_json(&[
+        "mission",
+        mission.to_str().unwrap(),
+        "--format",
+        "json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    for s in v["segments"].as_array().unwrap() {
+        for key in [
+            "name",
+            "kind",
+            "advance_ratio",
+            "rpm",
+            "altitude_m",
+            "speed_kt",
+            "ct",
+            "cp",
+            "efficiency",
+            "multiplier",
+            "beta75_deg",
+            "thrust_n",
+            "power_hp",
+            "cl",
+            "cd0",
+            "cdi",
+            "cd",
+        ] {
+            assert!(!s[key].is_null(), "segment key {key}");
+        }
+    }
+    let cross = v["cross"].as_array().unwrap();
+    assert_eq!(cross.len(), 4);
+    for c in cross {
+        for key in [
+            "blade",
+            "segment",
+            "ct",
+            "cp",
+            "efficiency",
+            "power_hp",
+            "beta75_deg",
+        ] {
+            assert!(!c[key].is_null(), "cross key {key}");
+        }
+    }
+    assert_relative_eq!(
+        num(&v["segments"][0], "power_hp"),
+        850.0,
+        max_relative = 1e-9
+    );
+    for f in [
+        "report.md",
+        "designs.csv",
+        "designs.parquet",
+        "designs.md",
+        "cross.csv",
+        "cross.parquet",
+        "efficiency_matrix.csv",
+        "efficiency_matrix.md",
+        "energy.csv",
+        "twist.svg",
+        "efficiency_matrix.svg",
+        "beta75.svg",
+    ] {
+        assert!(out.join(f).exists(), "{f} missing");
+    }
+    let matrix = std::fs::read_to_string(out.join("efficiency_matrix.csv")).unwrap();
+    assert!(matrix.starts_with("segment,dash,loiter"));
+}
+
+/// A mission file that fails: exit 2, the segment and field named, no output directory.
+fn mission_fails(text: &str, expect: &[&str]) {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("props")).unwrap();
+    std::fs::copy(
+        root().join("missions/props/tbm850.toml"),
+        dir.path().join("props/tbm850.toml"),
+    )
+    .unwrap();
+    let path = dir.path().join("m.toml");
+    std::fs::write(&path, text).unwrap();
+    let out = dir.path().join("study");
+    let o = run(&[
+        "mission",
+        path.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{stderr}");
+    assert!(o.stdout.is_empty());
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    for e in expect {
+        assert!(stderr.contains(e), "'{stderr}' should mention '{e}'");
+    }
+    let leftovers: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert!(
+        !out.exists() && leftovers.len() == 2,
+        "output left behind: {leftovers:?}"
+    );
+}
+
+#[test]
+fn bad_mission_files_name_the_segment_and_field() {
+    let base = std::fs::read_to_string(root().join("missions/tbm850-loiter-dash.toml")).unwrap();
+    mission_fails(
+        &base.replace("kind = \"loiter\"", "kind = \"orbit\""),
+        &["segment[loiter].kind", "orbit"],
+    );
+    mission_fails(
+        &base.replace("kind = \"dash\"", "kind = \"power\""),
+        &["segment[loiter]", "CD0"],
+    );
+    mission_fails(
+        &base.replacen("rpm = 2000\n", "", 1),
+        &["segment[dash].rpm", "missing"],
+    );
+    mission_fails(
+        &base.replace("duration = \"3 h\"", "duration = \"-3 h\""),
+        &["segment[loiter].duration"],
+    );
+    mission_fails(
+        &base.replace("power = \"850 hp\"", "power = \"85000 hp\""),
+        &["segment[dash]", "power coefficient"],
+    );
+    mission_fails(
+        &base.replace("power = \"850 hp\"", "power = \"850 kt\""),
+        &["segment[dash].power", "speed"],
+    );
+    mission_fails(
+        &base.replace("props/tbm850.toml", "props/missing.toml"),
+        &["propeller", "missing.toml"],
+    );
+    mission_fails(
+        &base.replace("wing_area = \"193.75 ft2\"\n", ""),
+        &["aircraft.wing_area", "missing"],
+    );
+}
