@@ -148,6 +148,20 @@ pub struct Station {
     pub polar: DragPolar,
 }
 
+/// Integrands and their lift derivatives at one lift coefficient.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LiftSensitivities {
+    pub tc: f64,
+    pub pc: f64,
+    /// `dTc/dCl`.
+    pub dtc: f64,
+    /// `dPc/dCl`.
+    pub dpc: f64,
+    /// Helix angle `phi = phi0 + b Cl`.
+    pub phi: f64,
+    pub drag: super::section::DragValue,
+}
+
 /// The full state of a station at one lift coefficient (angles in radians).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct StationState {
@@ -237,6 +251,33 @@ impl Station {
         (self.tau * (cl * c - cd * s), self.xi * (cl * s + cd * c))
     }
 
+    /// `dTc/dCl = tau [A cos phi - Q sin phi]` and `dPc/dCl = xi [A sin phi + Q cos phi]`
+    /// with `A = 1 - b Cd`, `Q = b Cl + dCd/dCl` (Eqs. 25, 26 without the factor
+    /// `dCl/dbeta`), and the drag's slope and curvature.
+    #[inline]
+    pub fn lift_sensitivities(&self, cl: f64) -> LiftSensitivities {
+        let b = self.induced_angle_per_lift;
+        let drag = self.polar.eval(cl);
+        let phi = self.advance_angle + b * cl;
+        let (s, c) = phi.sin_cos();
+        let a = 1.0 - b * drag.cd;
+        let q = b * cl + drag.slope;
+        LiftSensitivities {
+            tc: self.tau * (cl * c - drag.cd * s),
+            pc: self.xi * (cl * s + drag.cd * c),
+            dtc: self.tau * (a * c - q * s),
+            dpc: self.xi * (a * s + q * c),
+            phi,
+            drag,
+        }
+    }
+
+    /// `dCl/dbeta = a/(1 + b a)` of the linear coupling (§5).
+    #[inline]
+    pub fn lift_per_blade_angle(&self) -> f64 {
+        self.lift_slope / (1.0 + self.induced_angle_per_lift * self.lift_slope)
+    }
+
     /// Everything about the station at lift coefficient `cl`.
     pub fn state(&self, cl: f64) -> StationState {
         let cd = self.polar.eval(cl).cd;
@@ -306,6 +347,28 @@ impl Blade {
             beta_hub: self.beta_hub + shift,
             beta_75: self.beta_75 + shift,
             beta_tip: self.beta_tip + shift,
+        }
+    }
+
+    /// A blade defined by its angles at stations `x` alone (for example the result of a
+    /// multi-point optimisation): `beta_75` interpolated, `beta_hub` and `beta_tip`
+    /// extrapolated linearly from the two nearest stations.
+    pub fn from_stations(x: Vec<f64>, beta: Vec<f64>, hub_ratio: f64) -> Self {
+        let n = x.len();
+        let line = |i: usize, j: usize, at: f64| {
+            beta[i] + (beta[j] - beta[i]) * (at - x[i]) / (x[j] - x[i])
+        };
+        let (beta_hub, beta_tip) = if n >= 2 {
+            (line(0, 1, hub_ratio), line(n - 2, n - 1, 1.0))
+        } else {
+            (beta[0], beta[0])
+        };
+        Self {
+            beta_75: crate::propeller::interpolate(&x, &beta, 0.75),
+            beta_hub,
+            beta_tip,
+            x,
+            beta,
         }
     }
 
@@ -430,6 +493,66 @@ impl StripModel {
             cp += s.weight * pc;
         }
         Coefficients { ct, cp }
+    }
+
+    /// `CT`, `CP` and their derivatives with respect to the collective shift, at blade
+    /// angles `beta` turned by `shift`. Allocation-free.
+    pub fn coefficients_and_slopes(
+        &self,
+        beta: &[f64],
+        shift: f64,
+    ) -> (Coefficients, Coefficients) {
+        let (mut c, mut d) = (
+            Coefficients { ct: 0.0, cp: 0.0 },
+            Coefficients { ct: 0.0, cp: 0.0 },
+        );
+        for (s, b) in self.stations.iter().zip(beta) {
+            let l = s.lift_sensitivities(s.lift_at_blade_angle(b + shift));
+            let k = s.weight * s.lift_per_blade_angle();
+            c.ct += s.weight * l.tc;
+            c.cp += s.weight * l.pc;
+            d.ct += k * l.dtc;
+            d.cp += k * l.dpc;
+        }
+        (c, d)
+    }
+
+    /// The collective shift meeting `target`, by Newton's method from `guess` (a nearby
+    /// solution, e.g. the last one of an outer iteration); falls back to
+    /// [`collective_shift`](Self::collective_shift) when Newton does not settle on a
+    /// propulsive solution where the constrained quantity rises with pitch.
+    pub fn collective_shift_near(
+        &self,
+        blade: &Blade,
+        target: PitchTarget,
+        guess: f64,
+    ) -> Result<f64, StripError> {
+        let pick = |c: &Coefficients| match target {
+            PitchTarget::PowerCoefficient(_) => c.cp,
+            _ => c.ct,
+        };
+        let goal = match target {
+            PitchTarget::BladeAngle75(b) => return Ok(b - blade.beta_75),
+            PitchTarget::PowerCoefficient(v) | PitchTarget::ThrustCoefficient(v) => v,
+        };
+        let mut shift = guess;
+        for _ in 0..20 {
+            let (c, d) = self.coefficients_and_slopes(&blade.beta, shift);
+            let (f, df) = (pick(&c) - goal, pick(&d));
+            if df.is_nan() || df <= 0.0 {
+                break;
+            }
+            let step = (f / df).clamp(-0.05, 0.05);
+            shift -= step;
+            if step.abs() < 1e-14 {
+                let c = self.coefficients(&blade.beta, shift);
+                if c.ct > 0.0 && (pick(&c) - goal).abs() <= 1e-12 * goal.abs().max(1e-3) {
+                    return Ok(shift);
+                }
+                break;
+            }
+        }
+        self.collective_shift(blade, target)
     }
 
     /// Station states of blade angles `beta` turned by `shift`.

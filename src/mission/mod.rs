@@ -9,6 +9,7 @@
 pub mod aircraft;
 pub mod file;
 pub mod study;
+pub mod verdict;
 
 pub use aircraft::{Aircraft, FlightState};
 

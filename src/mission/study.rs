@@ -89,6 +89,8 @@ pub struct Study {
     pub cd0: Option<(f64, Cd0Source)>,
     /// Present when at least one segment has a duration.
     pub energy: Vec<Energy>,
+    /// Fixed against variable twist; `Err` says why there is none.
+    pub verdict: Result<super::verdict::Verdict, String>,
 }
 
 impl Study {
@@ -219,7 +221,7 @@ pub fn energy_of(
         match v {
             Some(v) => {
                 e.shaft_energy += t * v.power;
-                e.lost_energy += t * (v.power - v.thrust * d.airspeed());
+                e.lost_energy += t * super::verdict::lost_power(d, v);
             }
             None => e.feasible = false,
         }
@@ -307,11 +309,15 @@ pub fn run(mission: &Mission) -> crate::Result<Study> {
     } else {
         Vec::new()
     };
+    let results: Vec<Result<CrossValues, String>> =
+        cross.iter().map(|p| p.result.clone()).collect();
+    let verdict = super::verdict::verdict(&designs, &results).map_err(|e| e.to_string());
     Ok(Study {
         name: mission.name.clone(),
         designs,
         cross,
         cd0,
         energy,
+        verdict,
     })
 }

@@ -45,19 +45,17 @@ pub struct Residual {
 #[inline]
 pub fn residual(station: &Station, cl: f64, lambda: f64) -> Residual {
     let b = station.induced_angle_per_lift;
-    let drag = station.polar.eval(cl);
-    let (s, c) = (station.advance_angle + b * cl).sin_cos();
-    let a = 1.0 - b * drag.cd;
-    let q = b * cl + drag.slope;
-    let dtc = station.tau * (a * c - q * s);
-    let dpc = station.xi * (a * s + q * c);
+    let l = station.lift_sensitivities(cl);
+    let (s, c) = l.phi.sin_cos();
+    let a = 1.0 - b * l.drag.cd;
+    let q = b * cl + l.drag.slope;
     let d = station.tau * c - lambda * station.xi * s;
     let f = station.tau * s + lambda * station.xi * c;
     Residual {
-        value: dtc - lambda * dpc,
-        slope: -b * d * (drag.slope + q) - f * (a * b + b + drag.curvature),
-        dtc,
-        dpc,
+        value: l.dtc - lambda * l.dpc,
+        slope: -b * d * (l.drag.slope + q) - f * (a * b + b + l.drag.curvature),
+        dtc: l.dtc,
+        dpc: l.dpc,
     }
 }
 

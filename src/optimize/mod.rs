@@ -10,6 +10,7 @@
 //! safeguarded Newton with these exact derivatives inside a bracket in `lambda`.
 
 pub mod euler_lagrange;
+pub mod multipoint;
 
 use crate::aero::strip::{Blade, Coefficients, StripError, StripModel};
 use crate::numerics::{self, Bracket};

@@ -200,6 +200,88 @@ pub fn energy_frame(study: &Study) -> crate::Result<Option<DataFrame>> {
     ])?))
 }
 
+/// Whether the mission is timed (losses in kWh) or not (lost power in kW, one second
+/// per segment).
+fn loss_unit(study: &Study) -> (&'static str, f64) {
+    if study.designs.iter().any(|d| d.segment.duration.is_some()) {
+        ("kwh", KWH)
+    } else {
+        ("kw", 1000.0)
+    }
+}
+
+/// The verdict table: per segment and for the mission, the loss and efficiency of the
+/// variable-twist blade, the best fixed blade and every single-segment blade.
+pub fn verdict_frame(study: &Study) -> crate::Result<Option<DataFrame>> {
+    let Ok(v) = &study.verdict else {
+        return Ok(None);
+    };
+    let n = study.designs.len();
+    let (unit, per) = loss_unit(study);
+    let mut labels: Vec<String> = study
+        .designs
+        .iter()
+        .map(|d| d.segment.name.clone())
+        .collect();
+    labels.push("mission".into());
+    // (loss, useful) of a blade flown at each segment, and the mission totals.
+    let rows = |flown: Vec<Option<&CrossValues>>| -> (Vec<Option<f64>>, Vec<Option<f64>>) {
+        let mut loss = Vec::new();
+        let mut eff = Vec::new();
+        let (mut total_loss, mut total_power, mut ok) = (0.0, 0.0, true);
+        for (k, f) in flown.into_iter().enumerate() {
+            let d = &study.designs[k];
+            match f {
+                Some(c) => {
+                    let l = v.factors[k] * crate::mission::verdict::lost_power(d, c);
+                    loss.push(Some(l / per));
+                    eff.push(Some(c.efficiency));
+                    total_loss += l;
+                    total_power += v.factors[k] * c.power;
+                }
+                None => {
+                    loss.push(None);
+                    eff.push(None);
+                    ok = false;
+                }
+            }
+        }
+        loss.push(ok.then_some(total_loss / per));
+        // Mission propulsive efficiency: useful energy over shaft energy.
+        eff.push((ok && total_power != 0.0).then(|| 1.0 - total_loss / total_power));
+        (loss, eff)
+    };
+    let mut columns = vec![text_column("scope", &labels)];
+    let mut add = |name: &str, (loss, eff): (Vec<Option<f64>>, Vec<Option<f64>>)| {
+        columns.push(Column::new(format!("{name}_loss_{unit}").into(), loss));
+        columns.push(Column::new(format!("{name}_efficiency").into(), eff));
+    };
+    add(
+        "variable_twist",
+        rows(
+            (0..n)
+                .map(|k| study.at(k, k).result.as_ref().ok())
+                .collect(),
+        ),
+    );
+    add(
+        "best_fixed",
+        rows(v.fixed_at.iter().map(|r| r.as_ref().ok()).collect()),
+    );
+    for b in 0..n {
+        let name = format!("blade_{}", study.designs[b].segment.name);
+        add(
+            &name,
+            rows(
+                (0..n)
+                    .map(|k| study.at(b, k).result.as_ref().ok())
+                    .collect(),
+            ),
+        );
+    }
+    Ok(Some(frame(columns)?))
+}
+
 /// Twist of every designed blade (station rows, one column per blade), for CSV.
 fn twist_frame(study: &Study) -> crate::Result<DataFrame> {
     let hub = study.designs[0].model.propeller.hub_ratio;
@@ -283,6 +365,7 @@ pub fn text_summary(study: &Study) -> crate::Result<String> {
         s.push_str("\nMission energy\n");
         s.push_str(&to_text(&e));
     }
+    s.push_str(&verdict_text(study)?);
     let infeasible: Vec<String> = study
         .cross
         .iter()
@@ -303,6 +386,32 @@ pub fn text_summary(study: &Study) -> crate::Result<String> {
     Ok(s)
 }
 
+/// The verdict in a few lines.
+pub fn verdict_text(study: &Study) -> crate::Result<String> {
+    let mut s = String::new();
+    match &study.verdict {
+        Ok(v) => {
+            let (unit, per) = loss_unit(study);
+            let unit = if unit == "kwh" {
+                "kWh"
+            } else {
+                "kW (one second per segment)"
+            };
+            s.push_str(&format!(
+                "\nVerdict: variable twist loses {} {unit}, the best fixed blade {} {unit}: variable twist saves {:.3}% of the lost energy\n",
+                format_number(v.variable_twist_loss / per),
+                format_number(v.best_fixed_loss / per),
+                v.saving_percent
+            ));
+            if let Some(df) = verdict_frame(study)? {
+                s.push_str(&to_text(&df));
+            }
+        }
+        Err(e) => s.push_str(&format!("\nVerdict: none ({e})\n")),
+    }
+    Ok(s)
+}
+
 fn describe_cd0(source: &Cd0Source) -> String {
     match source {
         Cd0Source::Given => "given in the mission file".into(),
@@ -318,6 +427,34 @@ pub struct JsonSummary {
     pub segments: Vec<JsonSegment>,
     pub cross: Vec<JsonCross>,
     pub energy: Vec<JsonEnergy>,
+    pub verdict: Option<JsonVerdict>,
+}
+
+#[derive(Serialize)]
+pub struct JsonVerdict {
+    pub variable_twist_loss_j: f64,
+    pub best_fixed_loss_j: f64,
+    pub saving_percent: f64,
+    pub start_blade: String,
+    pub best_fixed_beta75_deg: f64,
+    pub best_fixed_twist_deg: Vec<(f64, f64)>,
+    pub blades: Vec<JsonBladeLoss>,
+    pub segments: Vec<JsonVerdictSegment>,
+}
+
+#[derive(Serialize)]
+pub struct JsonBladeLoss {
+    pub blade: String,
+    pub loss_j: Option<f64>,
+}
+
+#[derive(Serialize)]
+pub struct JsonVerdictSegment {
+    pub segment: String,
+    pub variable_twist_efficiency: f64,
+    pub best_fixed_efficiency: Option<f64>,
+    pub best_fixed_power_hp: Option<f64>,
+    pub best_fixed_beta75_deg: Option<f64>,
 }
 
 #[derive(Serialize)]
@@ -446,6 +583,44 @@ pub fn json_summary(study: &Study) -> JsonSummary {
                 lost_energy_j: e.lost_energy,
             })
             .collect(),
+        verdict: study.verdict.as_ref().ok().map(|v| JsonVerdict {
+            variable_twist_loss_j: v.variable_twist_loss,
+            best_fixed_loss_j: v.best_fixed_loss,
+            saving_percent: v.saving_percent,
+            start_blade: names[v.start_blade].clone(),
+            best_fixed_beta75_deg: v.fixed.blade.beta_75.to_degrees(),
+            best_fixed_twist_deg: twist_points(
+                &v.fixed.blade,
+                study.designs[0].model.propeller.hub_ratio,
+            ),
+            blades: v
+                .blade_losses
+                .iter()
+                .enumerate()
+                .map(|(b, l)| JsonBladeLoss {
+                    blade: names[b].clone(),
+                    loss_j: *l,
+                })
+                .collect(),
+            segments: study
+                .designs
+                .iter()
+                .enumerate()
+                .map(|(k, d)| {
+                    let f = v.fixed_at[k].as_ref().ok();
+                    JsonVerdictSegment {
+                        segment: d.segment.name.clone(),
+                        variable_twist_efficiency: d
+                            .design
+                            .coefficients
+                            .efficiency(d.model.advance_ratio()),
+                        best_fixed_efficiency: f.map(|f| f.efficiency),
+                        best_fixed_power_hp: f.map(|f| f.power / HORSEPOWER),
+                        best_fixed_beta75_deg: f.map(|f| f.beta_75.to_degrees()),
+                    }
+                })
+                .collect(),
+        }),
     }
 }
 
@@ -495,7 +670,7 @@ pub fn write(study: &Study, out: &Path) -> crate::Result<PathBuf> {
         .iter()
         .map(|d| d.segment.name.clone())
         .collect();
-    let series: Vec<Series> = study
+    let mut series: Vec<Series> = study
         .designs
         .iter()
         .map(|d| Series {
@@ -503,6 +678,14 @@ pub fn write(study: &Study, out: &Path) -> crate::Result<PathBuf> {
             points: twist_points(&d.design.blade, hub),
         })
         .collect();
+    let verdict = verdict_frame(study)?;
+    if let (Some(v), Ok(fixed)) = (&verdict, &study.verdict) {
+        dir.write_table("verdict", "Fixed against variable twist", v)?;
+        series.push(Series {
+            name: "best fixed blade".into(),
+            points: twist_points(&fixed.fixed.blade, hub),
+        });
+    }
     dir.write(
         "twist.svg",
         &plot::line_chart(
@@ -538,7 +721,14 @@ pub fn write(study: &Study, out: &Path) -> crate::Result<PathBuf> {
     )?;
     dir.write(
         "report.md",
-        &markdown(study, &designs, &eff, &power, energy.as_ref())?,
+        &markdown(
+            study,
+            &designs,
+            &eff,
+            &power,
+            energy.as_ref(),
+            verdict.as_ref(),
+        )?,
     )?;
     dir.commit()
 }
@@ -549,6 +739,7 @@ fn markdown(
     eff: &DataFrame,
     power: &DataFrame,
     energy: Option<&DataFrame>,
+    verdict: Option<&DataFrame>,
 ) -> crate::Result<String> {
     let o = study.designs[0].model.options;
     let p = &study.designs[0].model.propeller;
@@ -616,7 +807,33 @@ fn markdown(
         s.push_str("\n## Mission energy\n\nShaft energy `sum t P` and lost energy `sum t (P - T V)` over the timed segments, for each fixed blade (re-pitched in every segment) and for a variable-twist blade that takes each segment's own optimum.\n\n");
         s.push_str(&to_markdown(e));
     }
-    s.push_str("\n## Files\n\n`designs`, `cross` (long form), `efficiency_matrix`, `power_hp_matrix`, `thrust_n_matrix`, `twist`");
+    s.push_str("\n## Fixed or variable twist?\n\n");
+    match (&study.verdict, verdict) {
+        (Ok(v), Some(table)) => {
+            let (unit, per) = loss_unit(study);
+            let unit = if unit == "kwh" {
+                "kWh"
+            } else {
+                "kW, one second per segment"
+            };
+            s.push_str(&format!(
+                "The best single fixed-twist blade for the whole mission (one twist shape, re-pitched in every segment to meet \
+                 its constraint; L-BFGS on the lost energy `sum w t (P - T V)` with analytic gradients, started from the {} blade, \
+                 {} iterations) loses {} {unit}; the variable-twist blade that takes each segment's own optimum loses {} {unit}. \
+                 **Variable twist saves {:.3}% of the lost energy** against the best fixed blade.\n\n",
+                study.designs[v.start_blade].segment.name,
+                v.fixed.iterations,
+                format_number(v.best_fixed_loss / per),
+                format_number(v.variable_twist_loss / per),
+                v.saving_percent
+            ));
+            s.push_str(&to_markdown(table));
+            s.push_str("\nThe twist plot above includes the best fixed blade.\n");
+        }
+        (Err(e), _) => s.push_str(&format!("No verdict: {e}\n")),
+        _ => {}
+    }
+    s.push_str("\n## Files\n\n`designs`, `cross` (long form), `efficiency_matrix`, `power_hp_matrix`, `thrust_n_matrix`, `twist`, `verdict`");
     if energy.is_some() {
         s.push_str(", `energy`");
     }

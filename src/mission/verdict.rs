@@ -1,0 +1,133 @@
+//! Fixed against variable twist: the best single fixed-twist blade for the whole mission
+//! (re-pitched in every segment), against the variable-twist blade that takes each
+//! segment's own Euler-Lagrange optimum.
+//!
+//! Both are scored by the mission's lost energy `sum_k w_k t_k (P_k - T_k V_k)` (Lock's
+//! power loss, Eq. 33, times the segment's duration `t_k` and weight `w_k`); with no
+//! durations in the file every segment counts one second. Under a thrust constraint this
+//! is the power spent above the useful `T V`; under a power constraint, the thrust power
+//! not obtained.
+
+use super::study::{CrossValues, SegmentDesign, fly};
+use crate::optimize::multipoint::{self, FixedTwist, OperatingPoint};
+
+/// The verdict of a mission.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Verdict {
+    /// Time weight `w_k t_k` [s] of each segment.
+    pub factors: Vec<f64>,
+    /// Mission loss of the variable-twist blade [J].
+    pub variable_twist_loss: f64,
+    /// Mission loss of the best fixed blade [J].
+    pub best_fixed_loss: f64,
+    /// `100 (best fixed - variable) / best fixed`.
+    pub saving_percent: f64,
+    /// Mission loss of each single-segment blade [J] (`None`: cannot fly some segment).
+    pub blade_losses: Vec<Option<f64>>,
+    /// The best fixed blade and its optimiser's record.
+    pub fixed: FixedTwist,
+    /// The best fixed blade flown at each segment.
+    pub fixed_at: Vec<Result<CrossValues, String>>,
+    /// The single-segment blade the optimisation started from.
+    pub start_blade: usize,
+}
+
+/// Lost power `P - T V` [W] of a flown blade at a segment.
+pub fn lost_power(design: &SegmentDesign, v: &CrossValues) -> f64 {
+    v.power - v.thrust * design.airspeed()
+}
+
+/// Segment time weights: `w_k t_k`, or `w_k` (one second each) when no segment is timed.
+pub fn factors(designs: &[SegmentDesign]) -> Vec<f64> {
+    let timed = designs.iter().any(|d| d.segment.duration.is_some());
+    designs
+        .iter()
+        .map(|d| {
+            d.segment.weight
+                * if timed {
+                    d.segment.duration.unwrap_or(0.0)
+                } else {
+                    1.0
+                }
+        })
+        .collect()
+}
+
+/// Mission loss of a blade flown at every segment (`None` if some pair is infeasible).
+pub fn mission_loss(
+    designs: &[SegmentDesign],
+    factors: &[f64],
+    flown: &[Result<&CrossValues, &String>],
+) -> Option<f64> {
+    designs
+        .iter()
+        .zip(factors)
+        .zip(flown)
+        .map(|((d, f), v)| v.as_ref().ok().map(|v| f * lost_power(d, v)))
+        .sum()
+}
+
+/// Computes the verdict from the designs and the cross-evaluation (`cross[b * n + k]` is
+/// blade `b` at segment `k`).
+pub fn verdict(
+    designs: &[SegmentDesign],
+    cross: &[Result<CrossValues, String>],
+) -> crate::Result<Verdict> {
+    let n = designs.len();
+    let factors = factors(designs);
+    let row = |b: usize| -> Vec<Result<&CrossValues, &String>> {
+        (0..n).map(|k| cross[b * n + k].as_ref()).collect()
+    };
+    let own: Vec<Result<&CrossValues, &String>> =
+        (0..n).map(|k| cross[k * n + k].as_ref()).collect();
+    let variable_twist_loss = mission_loss(designs, &factors, &own).ok_or_else(|| {
+        crate::Error::output(
+            "the verdict",
+            "a segment's own blade cannot fly its own segment",
+        )
+    })?;
+    let blade_losses: Vec<Option<f64>> = (0..n)
+        .map(|b| mission_loss(designs, &factors, &row(b)))
+        .collect();
+    let start_blade = blade_losses
+        .iter()
+        .enumerate()
+        .filter_map(|(b, l)| l.map(|l| (b, l)))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .map(|(b, _)| b)
+        .ok_or_else(|| {
+            crate::InputError::field(
+                "segment",
+                "no single-segment blade can fly every segment, so there is no feasible start for the best fixed blade".into(),
+            )
+        })?;
+    let points: Vec<OperatingPoint<'_>> = designs
+        .iter()
+        .zip(&factors)
+        .map(|(d, &f)| OperatingPoint {
+            model: &d.model,
+            target: d.target,
+            factor: f,
+        })
+        .collect();
+    let fixed = multipoint::best_fixed_twist(&points, &designs[start_blade].design.blade)?;
+    let fixed_at: Vec<Result<CrossValues, String>> =
+        designs.iter().map(|d| fly(d, &fixed.blade)).collect();
+    let flown: Vec<Result<&CrossValues, &String>> = fixed_at.iter().map(|r| r.as_ref()).collect();
+    let best_fixed_loss = mission_loss(designs, &factors, &flown).unwrap_or(fixed.loss);
+    let saving_percent = if best_fixed_loss != 0.0 {
+        100.0 * (best_fixed_loss - variable_twist_loss) / best_fixed_loss
+    } else {
+        0.0
+    };
+    Ok(Verdict {
+        factors,
+        variable_twist_loss,
+        best_fixed_loss,
+        saving_percent,
+        blade_losses,
+        fixed,
+        fixed_at,
+        start_blade,
+    })
+}

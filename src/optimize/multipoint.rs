@@ -1,0 +1,228 @@
+//! Multi-point design of one fixed twist for several operating points.
+//!
+//! A constant-speed propeller keeps one twist shape `beta_i` (the station angles) and
+//! re-pitches it in every segment `k` by a collective shift `delta_k(beta)` that meets the
+//! segment's constraint `c_k(beta + delta_k) = target_k` exactly (thrust or power). The
+//! objective is the mission's lost energy
+//!
+//! `L(beta) = sum_k f_k (P_k - T_k V_k) = sum_k f_k rho n^3 D^5 (CP_k - J_k CT_k)`,
+//!
+//! Lock's power loss (Eq. 33) times the segment's time and weight `f_k`. Its gradient is
+//! analytic: with the station derivatives `dTc/dbeta`, `dPc/dbeta` (Eqs. 25-26 times
+//! `dCl/dbeta`) at the shifted angles, `l_i = dPc_i/dbeta - J dTc_i/dbeta`, and the implicit
+//! shift `d delta_k/d beta_i = -w_i c'_i / sum_j w_j c'_j` (`c' = dPc/dbeta` or `dTc/dbeta`),
+//!
+//! `dL/dbeta_i = sum_k f_k rho n^3 D^5 [w_i l_i + (sum_j w_j l_j) d delta_k/d beta_i]`.
+//!
+//! The objective is invariant under a common shift of all `beta_i` (the collectives absorb
+//! it), and the gradient is orthogonal to that direction. It is minimised by L-BFGS (the
+//! `argmin` crate) with a More-Thuente line search, started from a given blade; the line
+//! search only accepts decreases, so the result is never worse than the start.
+
+use crate::aero::strip::{Blade, PitchTarget, StripError, StripModel};
+use argmin::core::{CostFunction, Executor, Gradient, State};
+use argmin::solver::linesearch::MoreThuenteLineSearch;
+use argmin::solver::quasinewton::LBFGS;
+use std::sync::Mutex;
+
+/// One operating point of a multi-point objective.
+#[derive(Debug, Clone, Copy)]
+pub struct OperatingPoint<'a> {
+    pub model: &'a StripModel,
+    /// The constraint the re-pitched blade meets.
+    pub target: PitchTarget,
+    /// Weight of the point's lost power [s]: segment time times its weight.
+    pub factor: f64,
+}
+
+/// The best fixed twist found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FixedTwist {
+    pub blade: Blade,
+    /// Collective shift per point [rad].
+    pub shifts: Vec<f64>,
+    /// `L` [J].
+    pub loss: f64,
+    /// `L` of the starting blade [J].
+    pub start_loss: f64,
+    pub iterations: u64,
+}
+
+/// Where a point's gradient goes: the running gradient and per-station scratch.
+type GradientOut<'s> = Option<(&'s mut [f64], &'s mut [(f64, f64)])>;
+
+/// Lost power `f (P - T V)` [W] of one point, and its gradient in the station angles
+/// added into `gradient` when given (`scratch` holds `w_i l_i` and `w_i c'_i`); `None`
+/// when no pitch meets the constraint. `shift` is the warm start and the result.
+fn point_loss(
+    p: &OperatingPoint<'_>,
+    blade: &Blade,
+    shift: &mut f64,
+    gradient: GradientOut<'_>,
+) -> Option<f64> {
+    let m = p.model;
+    *shift = m.collective_shift_near(blade, p.target, *shift).ok()?;
+    let j = m.advance_ratio();
+    let scale = m.condition.power_scale(m.propeller.diameter) * p.factor;
+    let Some((gradient, scratch)) = gradient else {
+        let c = m.coefficients(&blade.beta, *shift);
+        return Some(scale * (c.cp - j * c.ct));
+    };
+    let (mut cpl, mut sum_l, mut sum_c) = (0.0, 0.0, 0.0);
+    for ((s, b), slot) in m.stations.iter().zip(&blade.beta).zip(scratch.iter_mut()) {
+        let sens = s.lift_sensitivities(s.lift_at_blade_angle(b + *shift));
+        let dcl = s.lift_per_blade_angle();
+        let (dtc, dpc) = (sens.dtc * dcl, sens.dpc * dcl);
+        let constrained = match p.target {
+            PitchTarget::PowerCoefficient(_) => dpc,
+            _ => dtc,
+        };
+        *slot = (s.weight * (dpc - j * dtc), s.weight * constrained);
+        cpl += s.weight * (sens.pc - j * sens.tc);
+        sum_l += slot.0;
+        sum_c += slot.1;
+    }
+    for (g, (l, c)) in gradient.iter_mut().zip(scratch.iter()) {
+        *g += scale * (l - sum_l * c / sum_c);
+    }
+    Some(scale * cpl)
+}
+
+/// The L-BFGS problem: cost and gradient of `L / L0`.
+struct Problem<'a, 'b> {
+    points: &'b [OperatingPoint<'a>],
+    template: Blade,
+    shifts: Mutex<Vec<f64>>,
+    normaliser: f64,
+}
+
+impl Problem<'_, '_> {
+    /// Cost and (optionally) gradient; `None` when some point cannot be met.
+    fn evaluate(&self, beta: &[f64], want_gradient: bool) -> Option<(f64, Vec<f64>)> {
+        let n = beta.len();
+        let blade = Blade {
+            beta: beta.to_vec(),
+            ..self.template.clone()
+        };
+        let mut gradient = vec![0.0; n];
+        let mut scratch = vec![(0.0, 0.0); n];
+        let mut shifts = self.shifts.lock().expect("shift lock");
+        let mut trial = shifts.clone();
+        let mut total = 0.0;
+        for (p, shift) in self.points.iter().zip(trial.iter_mut()) {
+            let g = want_gradient.then_some((&mut gradient[..], &mut scratch[..]));
+            total += point_loss(p, &blade, shift, g)?;
+        }
+        *shifts = trial;
+        Some((
+            total / self.normaliser,
+            gradient.into_iter().map(|g| g / self.normaliser).collect(),
+        ))
+    }
+}
+
+/// An infeasible shape costs 1e3 times the start with a zero gradient, which the line
+/// search rejects (the start is feasible).
+const INFEASIBLE: f64 = 1e3;
+
+impl CostFunction for Problem<'_, '_> {
+    type Param = Vec<f64>;
+    type Output = f64;
+    fn cost(&self, beta: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+        Ok(self.evaluate(beta, false).map_or(INFEASIBLE, |r| r.0))
+    }
+}
+
+impl Gradient for Problem<'_, '_> {
+    type Param = Vec<f64>;
+    type Gradient = Vec<f64>;
+    fn gradient(&self, beta: &Vec<f64>) -> Result<Vec<f64>, argmin::core::Error> {
+        Ok(self
+            .evaluate(beta, true)
+            .map_or_else(|| vec![0.0; beta.len()], |r| r.1))
+    }
+}
+
+/// Lost energy `L` [J] of `blade`'s angles and its gradient, with collective shifts
+/// warm-started from `shifts` (and updated). `None` when some point cannot be met.
+pub fn loss_and_gradient(
+    points: &[OperatingPoint<'_>],
+    blade: &Blade,
+    shifts: &mut [f64],
+) -> Option<(f64, Vec<f64>)> {
+    let problem = Problem {
+        points,
+        template: blade.clone(),
+        shifts: Mutex::new(shifts.to_vec()),
+        normaliser: 1.0,
+    };
+    let result = problem.evaluate(&blade.beta, true)?;
+    shifts.copy_from_slice(&problem.shifts.lock().expect("shift lock"));
+    Some(result)
+}
+
+/// Minimises the lost energy over one twist shape, starting from `start`.
+pub fn best_fixed_twist(
+    points: &[OperatingPoint<'_>],
+    start: &Blade,
+) -> Result<FixedTwist, StripError> {
+    let mut shifts = vec![0.0; points.len()];
+    for (p, s) in points.iter().zip(shifts.iter_mut()) {
+        *s = p.model.collective_shift(start, p.target)?;
+    }
+    let (start_loss, _) =
+        loss_and_gradient(points, start, &mut shifts).ok_or(StripError::NoBladeAngles)?;
+    let problem = Problem {
+        points,
+        template: start.clone(),
+        shifts: Mutex::new(shifts.clone()),
+        normaliser: start_loss.abs().max(1e-12),
+    };
+    let solver = LBFGS::new(MoreThuenteLineSearch::new(), 10)
+        .with_tolerance_grad(1e-10)
+        .and_then(|s| s.with_tolerance_cost(1e-15))
+        .expect("valid L-BFGS tolerances");
+    let outcome = Executor::new(problem, solver)
+        .configure(|state| state.param(start.beta.clone()).max_iters(300))
+        .run();
+    let (beta, iterations) = match outcome {
+        Ok(res) => {
+            let state = res.state();
+            let beta = state
+                .get_best_param()
+                .cloned()
+                .unwrap_or_else(|| start.beta.clone());
+            (beta, state.get_iter())
+        }
+        // A failed line search leaves the start, which is feasible.
+        Err(_) => (start.beta.clone(), 0),
+    };
+    let hub = points[0].model.propeller.hub_ratio;
+    let candidate = Blade::from_stations(start.x.clone(), beta, hub);
+    let blade = match loss_and_gradient(points, &candidate, &mut shifts) {
+        Some((loss, _)) if loss <= start_loss => candidate,
+        _ => start.clone(),
+    };
+    let mut final_shifts = vec![0.0; points.len()];
+    for (p, s) in points.iter().zip(final_shifts.iter_mut()) {
+        *s = p.model.collective_shift(&blade, p.target)?;
+    }
+    let loss = points
+        .iter()
+        .zip(&final_shifts)
+        .map(|(p, &shift)| {
+            let m = p.model;
+            let c = m.coefficients(&blade.beta, shift);
+            p.factor
+                * m.condition.power_scale(m.propeller.diameter)
+                * (c.cp - m.advance_ratio() * c.ct)
+        })
+        .sum();
+    Ok(FixedTwist {
+        blade,
+        shifts: final_shifts,
+        loss,
+        start_loss,
+        iterations,
+    })
+}

@@ -1,0 +1,128 @@
+//! The best fixed-twist blade (multi-point design) and the verdict.
+
+use crate::common::root;
+use approx::assert_relative_eq;
+use proptrade::mission::{file, study};
+use proptrade::optimize::multipoint::{self, OperatingPoint};
+
+fn study_of(name: &str) -> study::Study {
+    let m = file::load(&root().join("missions").join(name)).unwrap();
+    study::run(&m).unwrap()
+}
+
+fn points(s: &study::Study) -> Vec<OperatingPoint<'_>> {
+    let factors = proptrade::mission::verdict::factors(&s.designs);
+    s.designs
+        .iter()
+        .zip(factors)
+        .map(|(d, factor)| OperatingPoint {
+            model: &d.model,
+            target: d.target,
+            factor,
+        })
+        .collect()
+}
+
+#[test]
+fn one_segment_gives_back_its_euler_lagrange_blade() {
+    // The loiter alone, started from the dash blade: L-BFGS over the twist shape must land
+    // on the loiter's E-L blade (same CT, CP to 1e-5), and likewise for the dash.
+    let s = study_of("tbm850-loiter-dash.toml");
+    let all = points(&s);
+    for (k, other) in [(1usize, 0usize), (0, 1)] {
+        let fixed =
+            multipoint::best_fixed_twist(&all[k..=k], &s.designs[other].design.blade).unwrap();
+        let d = &s.designs[k];
+        let c = d.model.coefficients(&fixed.blade.beta, fixed.shifts[0]);
+        let own = d.design.coefficients;
+        assert_relative_eq!(c.ct, own.ct, max_relative = 1e-5);
+        assert_relative_eq!(c.cp, own.cp, max_relative = 1e-5);
+        assert!(fixed.loss < fixed.start_loss);
+    }
+}
+
+#[test]
+fn best_fixed_lies_between_variable_twist_and_every_single_blade() {
+    for name in [
+        "tbm850-loiter-dash.toml",
+        "beech1900d-takeoff-climb-cruise.toml",
+    ] {
+        let s = study_of(name);
+        let v = s.verdict.as_ref().unwrap();
+        for (b, l) in v.blade_losses.iter().enumerate() {
+            let l = l.expect("every bundled blade flies every segment");
+            assert!(
+                v.best_fixed_loss <= l * (1.0 + 1e-12),
+                "{name}: blade {b} beats the best fixed blade"
+            );
+        }
+        assert!(
+            v.best_fixed_loss >= v.variable_twist_loss * (1.0 - 1e-12),
+            "{name}: fixed beats variable"
+        );
+        assert!(v.saving_percent >= 0.0);
+        // The optimiser's own figure and the cross-evaluation's agree.
+        assert_relative_eq!(v.fixed.loss, v.best_fixed_loss, max_relative = 1e-9);
+    }
+}
+
+#[test]
+fn gradient_matches_finite_differences() {
+    let s = study_of("tbm850-loiter-dash.toml");
+    let pts = points(&s);
+    // A blade between the two designs, so that neither segment is at its optimum.
+    let a = &s.designs[0].design.blade;
+    let b = &s.designs[1].design.blade;
+    let mut blade = a.clone();
+    for (i, beta) in blade.beta.iter_mut().enumerate() {
+        *beta = 0.5 * (a.beta[i] + b.beta[i]) + 0.01 * (i as f64 * 0.7).sin();
+    }
+    let mut shifts = vec![0.0; pts.len()];
+    for (p, sh) in pts.iter().zip(shifts.iter_mut()) {
+        *sh = p.model.collective_shift(&blade, p.target).unwrap();
+    }
+    let (_, gradient) = multipoint::loss_and_gradient(&pts, &blade, &mut shifts).unwrap();
+    let h = 1e-6;
+    let scale = gradient.iter().fold(0.0f64, |m, g| m.max(g.abs()));
+    for i in (0..blade.beta.len()).step_by(3) {
+        let mut up = blade.clone();
+        up.beta[i] += h;
+        let mut down = blade.clone();
+        down.beta[i] -= h;
+        let (mut s1, mut s2) = (shifts.clone(), shifts.clone());
+        let (lu, _) = multipoint::loss_and_gradient(&pts, &up, &mut s1).unwrap();
+        let (ld, _) = multipoint::loss_and_gradient(&pts, &down, &mut s2).unwrap();
+        let fd = (lu - ld) / (2.0 * h);
+        // Central differences: error ~h^2 L''' plus round-off ~1e-16 L/h; 1e-5 of the
+        // largest gradient component covers both.
+        assert!(
+            (fd - gradient[i]).abs() <= 1e-5 * scale,
+            "station {i}: FD {fd} vs analytic {}",
+            gradient[i]
+        );
+    }
+    // A common shift of every angle changes nothing (the collectives absorb it).
+    let sum: f64 = gradient.iter().sum();
+    assert!(sum.abs() <= 1e-8 * scale * gradient.len() as f64);
+}
+
+#[test]
+fn verdict_is_in_the_json() {
+    let mission = root().join("missions/tbm850-loiter-dash.toml");
+    let v = crate::common::run_json(&["mission", mission.to_str().unwrap(), "--format", "json"]);
+    let verdict = &v["verdict"];
+    for key in [
+        "variable_twist_loss_j",
+        "best_fixed_loss_j",
+        "saving_percent",
+    ] {
+        assert!(verdict[key].is_number(), "{key}");
+    }
+    let blades = verdict["blades"].as_array().unwrap();
+    assert_eq!(blades.len(), 2);
+    assert!(
+        blades
+            .iter()
+            .all(|b| b["blade"].is_string() && b["loss_j"].is_number())
+    );
+}
