@@ -20,6 +20,7 @@ pub mod optimize;
 pub mod paper;
 pub mod propeller;
 pub mod report;
+pub mod sweep;
 pub mod units;
 
 pub use error::{Error, InputError, Result};

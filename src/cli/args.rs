@@ -29,6 +29,8 @@ pub enum Command {
     Paper(PaperArgs),
     /// Run a mission study: one optimum blade per segment, every blade at every segment.
     Mission(MissionArgs),
+    /// Sweep mission fields over a grid: each point a full study with its verdict.
+    Sweep(SweepArgs),
 }
 
 /// Output format.
@@ -227,6 +229,30 @@ pub struct MissionArgs {
     /// Mission file (TOML), e.g. missions/tbm850-loiter-dash.toml.
     pub mission: PathBuf,
     /// Write tables (CSV, Parquet, Markdown), SVG plots and report.md to this folder.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    #[arg(long, value_enum, default_value_t = StudyFormat::Table)]
+    pub format: StudyFormat,
+    #[command(flatten)]
+    pub model: ModelOverrides,
+}
+
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// Mission file (TOML).
+    pub mission: PathBuf,
+    /// A field to vary: SEGMENT.FIELD=START..END:COUNT (or aircraft.FIELD=...), e.g.
+    /// dash.speed=220kt..320kt:11, loiter.duration=1h..6h:6, dash.altitude=0ft..25000ft:6.
+    /// Repeat for a grid over several fields.
+    #[arg(long, required = true)]
+    pub vary: Vec<String>,
+    /// Worker threads (default: every core).
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Run only every N-th point, starting at point I-1: I/N with 1 <= I <= N.
+    #[arg(long, value_name = "I/N")]
+    pub shard: Option<String>,
+    /// Write sweep.csv, sweep.parquet, sweep.md and saving.svg to this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
     #[arg(long, value_enum, default_value_t = StudyFormat::Table)]

@@ -2,7 +2,7 @@
 
 use super::args::{
     AnalyzeArgs, ConditionArgs, Format, GoldsteinArgs, MissionArgs, ModelArgs, ModelOverrides,
-    OptimizeArgs, PaperArgs, StudyFormat,
+    OptimizeArgs, PaperArgs, StudyFormat, SweepArgs,
 };
 use proptrade::aero::goldstein;
 use proptrade::aero::strip::{Condition, ModelOptions, PitchTarget, StripModel};
@@ -333,6 +333,69 @@ pub fn mission(args: &MissionArgs) -> Result<String> {
             text.push_str(&format!("\nwrote {}\n", dir.join("report.md").display()));
         } else {
             eprintln!("wrote {}", dir.join("report.md").display());
+        }
+    }
+    Ok(text)
+}
+
+/// `proptrade sweep`.
+pub fn sweep(args: &SweepArgs) -> Result<String> {
+    use proptrade::sweep;
+    let mut template = sweep::Template::load(&args.mission)?;
+    if args.model.tip_loss.is_some()
+        || args.model.compressibility.is_some()
+        || args.model.stations.is_some()
+    {
+        template.override_model(
+            args.model.tip_loss,
+            args.model.compressibility,
+            args.model.stations,
+        );
+    }
+    let segments = template.segment_names();
+    let varies = args
+        .vary
+        .iter()
+        .map(|v| sweep::parse_vary(v, &segments))
+        .collect::<std::result::Result<Vec<_>, _>>()?;
+    let shard = args.shard.as_deref().map(sweep::parse_shard).transpose()?;
+    // The first point must make a valid mission: a vary of a field the segment cannot
+    // take is an input error, not a failed point.
+    let first: Vec<f64> = varies.iter().map(|v| v.values[0]).collect();
+    template.mission(&varies, &first)?;
+    let total = sweep::grid(&varies)
+        .len()
+        .div_ceil(shard.map_or(1, |s| s.1));
+    let threads = match args.threads {
+        Some(0) => return Err(InputError::field("--threads", "must be at least 1".into()).into()),
+        Some(n) => n,
+        None => std::thread::available_parallelism().map_or(1, |n| n.get()),
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| proptrade::Error::output("starting worker threads", e))?;
+    let bar = indicatif::ProgressBar::new(total as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} points  {elapsed} elapsed, {eta} left",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    let points = pool.install(|| sweep::run(&template, &varies, shard, &|| bar.inc(1)));
+    bar.finish_and_clear();
+    let df = report::sweep::frame_of(&points, &varies, &segments)?;
+    let mut text = match args.format {
+        StudyFormat::Table => table::to_text(&df),
+        StudyFormat::Json => to_json(&table::to_json_records(&df))?,
+    };
+    if let Some(out) = &args.out {
+        let dir = report::sweep::write(&df, &points, &varies, out)?;
+        let note = format!("wrote {}", dir.join("sweep.csv").display());
+        if args.format == StudyFormat::Table {
+            text.push_str(&format!("\n{note}\n"));
+        } else {
+            eprintln!("{note}");
         }
     }
     Ok(text)

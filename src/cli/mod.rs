@@ -13,6 +13,7 @@ pub fn run(cli: Cli) -> proptrade::Result<()> {
         args::Command::Goldstein(a) => commands::goldstein(&a)?,
         args::Command::Paper(a) => commands::paper(&a)?,
         args::Command::Mission(a) => commands::mission(&a)?,
+        args::Command::Sweep(a) => commands::sweep(&a)?,
     };
     emit(&text);
     Ok(())

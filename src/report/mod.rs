@@ -5,6 +5,7 @@ pub mod mission;
 pub mod output;
 pub mod paper;
 pub mod plot;
+pub mod sweep;
 pub mod table;
 
 use crate::analysis::OperatingPoint;

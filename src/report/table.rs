@@ -72,6 +72,29 @@ fn cells(df: &DataFrame) -> (Vec<String>, Vec<Vec<String>>) {
     (header, rows)
 }
 
+/// The rows of `df` as JSON objects (column name to value; nulls as `null`).
+pub fn to_json_records(df: &DataFrame) -> serde_json::Value {
+    let names = df.get_column_names();
+    let rows = (0..df.height())
+        .map(|i| {
+            let mut row = serde_json::Map::new();
+            for (name, c) in names.iter().zip(df.columns()) {
+                let v = match c.get(i) {
+                    Ok(AnyValue::Float64(x)) if x.is_finite() => serde_json::json!(x),
+                    Ok(AnyValue::UInt64(x)) => serde_json::json!(x),
+                    Ok(AnyValue::Int64(x)) => serde_json::json!(x),
+                    Ok(AnyValue::String(s)) => serde_json::json!(s),
+                    Ok(AnyValue::StringOwned(s)) => serde_json::json!(s.as_str()),
+                    _ => serde_json::Value::Null,
+                };
+                row.insert(name.to_string(), v);
+            }
+            serde_json::Value::Object(row)
+        })
+        .collect();
+    serde_json::Value::Array(rows)
+}
+
 /// An aligned plain-text table (numbers right-aligned).
 pub fn to_text(df: &DataFrame) -> String {
     let (header, rows) = cells(df);

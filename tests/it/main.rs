@@ -10,3 +10,4 @@ mod mission;
 mod optimizer;
 mod paper;
 mod reports;
+mod sweep;

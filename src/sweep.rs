@@ -1,0 +1,389 @@
+//! Parameter sweeps: a full grid over mission fields, each point a complete mission study
+//! (designs, cross-evaluation, best fixed blade, verdict), run in parallel with rayon.
+//!
+//! A field is varied as `SEGMENT.FIELD=START..END:COUNT` (or `aircraft.FIELD=...`), for
+//! example `dash.speed=220kt..320kt:11`. Points are numbered in grid order (the last
+//! `--vary` changes fastest); a shard `I/N` runs the points whose number is `I-1` modulo
+//! `N`, so that the parts of a large sweep can run on different machines and their tables
+//! be concatenated. Results never depend on the number of threads: every point is
+//! independent and results are collected in point order.
+
+use crate::error::InputError;
+use crate::mission::{file, study};
+use crate::units::{self, Kind};
+use rayon::prelude::*;
+use std::path::{Path, PathBuf};
+use toml::Value;
+
+/// How a field is written in the mission file.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum FieldType {
+    /// A quantity with a unit; written back in SI with this unit symbol.
+    Quantity(Kind, &'static str),
+    Number,
+}
+
+const SEGMENT_FIELDS: [(&str, FieldType); 10] = [
+    ("speed", FieldType::Quantity(Kind::Speed, "m/s")),
+    ("altitude", FieldType::Quantity(Kind::Length, "m")),
+    ("power", FieldType::Quantity(Kind::Power, "W")),
+    ("thrust", FieldType::Quantity(Kind::Force, "N")),
+    ("duration", FieldType::Quantity(Kind::Duration, "s")),
+    ("rpm", FieldType::Number),
+    ("advance_ratio", FieldType::Number),
+    ("power_coefficient", FieldType::Number),
+    ("thrust_coefficient", FieldType::Number),
+    ("weight", FieldType::Number),
+];
+
+const AIRCRAFT_FIELDS: [(&str, FieldType); 5] = [
+    ("weight", FieldType::Quantity(Kind::Weight, "N")),
+    ("wing_area", FieldType::Quantity(Kind::Area, "m2")),
+    ("aspect_ratio", FieldType::Number),
+    ("oswald_efficiency", FieldType::Number),
+    ("cd0", FieldType::Number),
+];
+
+/// One varied field.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Vary {
+    /// The segment's name, or `aircraft`.
+    pub table: String,
+    pub field: String,
+    /// Column label, with the unit of `START` (e.g. `dash.speed_kt`).
+    pub label: String,
+    /// Values in the file's SI units.
+    pub values: Vec<f64>,
+    /// The same values in the unit of `START`, for tables.
+    pub shown: Vec<f64>,
+    field_type: FieldType,
+}
+
+fn vary_error(spec: &str, message: String) -> InputError {
+    InputError::field(&format!("--vary {spec}"), message)
+}
+
+/// Parses `SEGMENT.FIELD=START..END:COUNT` against the mission's segment names.
+pub fn parse_vary(spec: &str, segments: &[String]) -> Result<Vary, InputError> {
+    let (target, range) = spec.split_once('=').ok_or_else(|| {
+        vary_error(
+            spec,
+            "expected SEGMENT.FIELD=START..END:COUNT, e.g. dash.speed=220kt..320kt:11".into(),
+        )
+    })?;
+    let (table, field) = target.rsplit_once('.').ok_or_else(|| {
+        vary_error(
+            spec,
+            format!("'{target}' is not SEGMENT.FIELD (or aircraft.FIELD)"),
+        )
+    })?;
+    let fields: &[(&str, FieldType)] = if table == "aircraft" {
+        &AIRCRAFT_FIELDS
+    } else {
+        if !segments.iter().any(|s| s == table) {
+            return Err(vary_error(
+                spec,
+                format!(
+                    "no segment '{table}'; the mission has: {}",
+                    segments.join(", ")
+                ),
+            ));
+        }
+        &SEGMENT_FIELDS
+    };
+    let field_type = fields
+        .iter()
+        .find(|(n, _)| *n == field)
+        .map(|(_, t)| *t)
+        .ok_or_else(|| {
+            let names: Vec<&str> = fields.iter().map(|(n, _)| *n).collect();
+            vary_error(
+                spec,
+                format!(
+                    "'{field}' cannot be varied; use one of: {}",
+                    names.join(", ")
+                ),
+            )
+        })?;
+    let (bounds, count) = range
+        .rsplit_once(':')
+        .ok_or_else(|| vary_error(spec, "missing ':COUNT' (the number of grid values)".into()))?;
+    let count: usize = count
+        .trim()
+        .parse()
+        .map_err(|_| vary_error(spec, format!("COUNT '{count}' is not a whole number")))?;
+    if count < 1 {
+        return Err(vary_error(spec, "COUNT must be at least 1".into()));
+    }
+    let (start, end) = bounds
+        .split_once("..")
+        .ok_or_else(|| vary_error(spec, "expected START..END".into()))?;
+    let name = format!("--vary {target}");
+    let (lo, hi, unit_factor, unit) = match field_type {
+        FieldType::Quantity(kind, _) => {
+            let lo = units::parse(&name, start, kind)?;
+            let hi = units::parse(&name, end, kind)?;
+            let unit = start
+                .trim()
+                .trim_start_matches(|c: char| c.is_ascii_digit() || ".+-eE".contains(c))
+                .trim();
+            let factor = units::parse(&name, &format!("1 {unit}"), kind)?;
+            (lo, hi, factor, unit.replace('/', "_per_").replace('^', ""))
+        }
+        FieldType::Number => {
+            let parse = |t: &str| {
+                t.trim()
+                    .parse::<f64>()
+                    .map_err(|_| vary_error(spec, format!("'{t}' is not a number")))
+            };
+            (parse(start)?, parse(end)?, 1.0, String::new())
+        }
+    };
+    if hi < lo {
+        return Err(vary_error(
+            spec,
+            format!("END {end} is below START {start}"),
+        ));
+    }
+    if count > 1 && hi == lo {
+        return Err(vary_error(
+            spec,
+            "START and END are equal: use COUNT = 1".into(),
+        ));
+    }
+    let values: Vec<f64> = (0..count)
+        .map(|k| {
+            if count == 1 {
+                lo
+            } else {
+                lo + (hi - lo) * k as f64 / (count - 1) as f64
+            }
+        })
+        .collect();
+    let shown = values.iter().map(|v| v / unit_factor).collect();
+    let label = if unit.is_empty() {
+        target.to_string()
+    } else {
+        format!("{target}_{unit}")
+    };
+    Ok(Vary {
+        table: table.to_string(),
+        field: field.to_string(),
+        label,
+        values,
+        shown,
+        field_type,
+    })
+}
+
+/// A shard `I/N` (1-based `I`).
+pub fn parse_shard(text: &str) -> Result<(usize, usize), InputError> {
+    let bad = || {
+        InputError::field(
+            "--shard",
+            format!("'{text}' is not I/N with 1 <= I <= N (e.g. 2/4)"),
+        )
+    };
+    let (i, n) = text.split_once('/').ok_or_else(bad)?;
+    let (i, n): (usize, usize) = (
+        i.trim().parse().map_err(|_| bad())?,
+        n.trim().parse().map_err(|_| bad())?,
+    );
+    if n == 0 || i == 0 || i > n {
+        return Err(bad());
+    }
+    Ok((i, n))
+}
+
+/// A parsed mission file ready to be varied.
+#[derive(Debug, Clone)]
+pub struct Template {
+    table: toml::Table,
+    base: PathBuf,
+    name: String,
+}
+
+impl Template {
+    /// Reads a mission file as a template (the file is also validated as it is).
+    pub fn load(path: &Path) -> crate::Result<Self> {
+        let mission = file::load(path)?;
+        let text = std::fs::read_to_string(path).map_err(|e| InputError::Io {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        })?;
+        let table: toml::Table = text
+            .parse()
+            .map_err(|e: toml::de::Error| InputError::Toml {
+                path: path.display().to_string(),
+                message: e.message().to_string(),
+                line: None,
+            })?;
+        Ok(Self {
+            table,
+            base: path.parent().unwrap_or(Path::new(".")).to_path_buf(),
+            name: mission.name,
+        })
+    }
+
+    /// Overrides the mission's [model] options (command-line flags).
+    pub fn override_model(
+        &mut self,
+        tip_loss: Option<crate::aero::tiploss::TipLoss>,
+        compressibility: Option<crate::aero::section::Compressibility>,
+        stations: Option<usize>,
+    ) {
+        let model = self
+            .table
+            .entry("model")
+            .or_insert_with(|| Value::Table(toml::Table::new()));
+        if let Some(m) = model.as_table_mut() {
+            if let Some(t) = tip_loss {
+                m.insert("tip_loss".into(), Value::String(t.name().into()));
+            }
+            if let Some(c) = compressibility {
+                m.insert("compressibility".into(), Value::String(c.name().into()));
+            }
+            if let Some(n) = stations {
+                m.insert("stations".into(), Value::Integer(n as i64));
+            }
+        }
+    }
+
+    /// Names of the mission's segments.
+    pub fn segment_names(&self) -> Vec<String> {
+        match self.table.get("segment") {
+            Some(Value::Array(items)) => items
+                .iter()
+                .filter_map(|s| s.get("name").and_then(Value::as_str).map(str::to_string))
+                .collect(),
+            _ => Vec::new(),
+        }
+    }
+
+    /// The mission with the varied fields set to grid values `values` (one per vary).
+    pub fn mission(
+        &self,
+        varies: &[Vary],
+        values: &[f64],
+    ) -> crate::Result<crate::mission::Mission> {
+        let mut table = self.table.clone();
+        for (v, &x) in varies.iter().zip(values) {
+            let value = match v.field_type {
+                FieldType::Quantity(_, unit) => Value::String(format!("{x:?} {unit}")),
+                FieldType::Number => Value::Float(x),
+            };
+            let slot = if v.table == "aircraft" {
+                table.get_mut("aircraft").and_then(Value::as_table_mut)
+            } else {
+                table
+                    .get_mut("segment")
+                    .and_then(Value::as_array_mut)
+                    .and_then(|a| {
+                        a.iter_mut().find(|s| {
+                            s.get("name").and_then(Value::as_str) == Some(v.table.as_str())
+                        })
+                    })
+                    .and_then(Value::as_table_mut)
+            };
+            let slot = slot.ok_or_else(|| {
+                InputError::field(
+                    &format!("--vary {}", v.label),
+                    format!("the mission has no [{}] table", v.table),
+                )
+            })?;
+            slot.insert(v.field.clone(), value);
+        }
+        file::from_table(&table, &self.base, &self.name)
+    }
+}
+
+/// The grid's points: every combination, the last vary fastest.
+pub fn grid(varies: &[Vary]) -> Vec<Vec<usize>> {
+    let mut points = vec![Vec::new()];
+    for v in varies {
+        points = points
+            .into_iter()
+            .flat_map(|p| {
+                (0..v.values.len()).map(move |k| {
+                    let mut q = p.clone();
+                    q.push(k);
+                    q
+                })
+            })
+            .collect();
+    }
+    points
+}
+
+/// What a point of the sweep found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointResult {
+    pub variable_twist_loss: f64,
+    pub best_fixed_loss: f64,
+    pub saving_percent: f64,
+    /// Mission loss of each single-segment blade, in segment order.
+    pub blade_losses: Vec<Option<f64>>,
+    pub cd0: Option<f64>,
+    /// Whether losses are energies (timed mission) or powers (one second per segment).
+    pub timed: bool,
+}
+
+/// One grid point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepPoint {
+    /// Number of the point in the full grid.
+    pub index: usize,
+    /// Grid values of the varied fields (shown units).
+    pub shown: Vec<f64>,
+    pub result: Result<PointResult, String>,
+}
+
+/// Runs one point.
+pub fn run_point(template: &Template, varies: &[Vary], index: usize, at: &[usize]) -> SweepPoint {
+    let values: Vec<f64> = varies.iter().zip(at).map(|(v, &k)| v.values[k]).collect();
+    let shown = varies.iter().zip(at).map(|(v, &k)| v.shown[k]).collect();
+    let result = template
+        .mission(varies, &values)
+        .and_then(|m| study::run(&m))
+        .map_err(|e| e.to_string())
+        .and_then(|s| {
+            let timed = s.designs.iter().any(|d| d.segment.duration.is_some());
+            let v = s.verdict?;
+            Ok(PointResult {
+                variable_twist_loss: v.variable_twist_loss,
+                best_fixed_loss: v.best_fixed_loss,
+                saving_percent: v.saving_percent,
+                blade_losses: v.blade_losses,
+                cd0: s.cd0.map(|c| c.0),
+                timed,
+            })
+        });
+    SweepPoint {
+        index,
+        shown,
+        result,
+    }
+}
+
+/// Runs the points of `shard` (all points without one) in parallel on the current rayon
+/// pool; `tick` is called once per finished point (for a progress bar).
+pub fn run(
+    template: &Template,
+    varies: &[Vary],
+    shard: Option<(usize, usize)>,
+    tick: &(dyn Fn() + Sync),
+) -> Vec<SweepPoint> {
+    let points: Vec<(usize, Vec<usize>)> = grid(varies)
+        .into_iter()
+        .enumerate()
+        .filter(|(i, _)| shard.is_none_or(|(k, n)| i % n == k - 1))
+        .collect();
+    points
+        .par_iter()
+        .map(|(i, at)| {
+            let p = run_point(template, varies, *i, at);
+            tick();
+            p
+        })
+        .collect()
+}

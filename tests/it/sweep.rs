@@ -1,0 +1,110 @@
+//! Sweeps: grid, thread independence, shards, bad specs.
+
+use crate::common::{root, run};
+use proptrade::sweep;
+
+fn mission() -> String {
+    root()
+        .join("missions/tbm850-loiter-dash.toml")
+        .to_str()
+        .unwrap()
+        .to_string()
+}
+
+fn sweep_csv(extra: &[&str]) -> String {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("s");
+    let m = mission();
+    let mut args = vec![
+        "sweep",
+        m.as_str(),
+        "--vary",
+        "dash.speed=240kt..300kt:4",
+        "--vary",
+        "loiter.duration=1h..5h:3",
+    ];
+    args.extend_from_slice(extra);
+    args.extend_from_slice(&["--out", out.to_str().unwrap()]);
+    let o = run(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(out.join("sweep.parquet").exists() && out.join("saving.svg").exists());
+    std::fs::read_to_string(out.join("sweep.csv")).unwrap()
+}
+
+#[test]
+fn identical_with_one_and_two_threads() {
+    let one = sweep_csv(&["--threads", "1"]);
+    let two = sweep_csv(&["--threads", "2"]);
+    assert_eq!(one, two);
+    assert_eq!(one.lines().count(), 1 + 12);
+    assert!(one.lines().skip(1).all(|l| l.ends_with(",ok")));
+}
+
+#[test]
+fn shards_recombine_to_the_full_sweep() {
+    let full = sweep_csv(&[]);
+    let mut header = None;
+    let mut rows: Vec<(u64, String)> = Vec::new();
+    for shard in ["1/3", "2/3", "3/3"] {
+        let part = sweep_csv(&["--shard", shard]);
+        let mut lines = part.lines();
+        let h = lines.next().unwrap().to_string();
+        assert_eq!(header.get_or_insert(h.clone()), &h);
+        rows.extend(lines.map(|l| (l.split(',').next().unwrap().parse().unwrap(), l.to_string())));
+    }
+    rows.sort();
+    let recombined: Vec<String> = std::iter::once(header.unwrap())
+        .chain(rows.into_iter().map(|r| r.1))
+        .collect();
+    assert_eq!(recombined.join("\n") + "\n", full);
+}
+
+#[test]
+fn grid_order_and_values() {
+    let segments = vec!["dash".to_string(), "loiter".to_string()];
+    let a = sweep::parse_vary("dash.speed=220kt..320kt:11", &segments).unwrap();
+    assert_eq!(a.label, "dash.speed_kt");
+    assert_eq!(a.values.len(), 11);
+    assert!((a.shown[1] - 230.0).abs() < 1e-9);
+    assert!((a.values[0] - 220.0 * 1852.0 / 3600.0).abs() < 1e-9);
+    let b = sweep::parse_vary("loiter.duration=1h..6h:6", &segments).unwrap();
+    let g = sweep::grid(&[a, b]);
+    assert_eq!(g.len(), 66);
+    assert_eq!(g[1], vec![0, 1]);
+    assert_eq!(g[6], vec![1, 0]);
+    assert_eq!(sweep::parse_shard("2/4").unwrap(), (2, 4));
+    assert!(sweep::parse_shard("5/4").is_err() && sweep::parse_shard("0/4").is_err());
+}
+
+#[test]
+fn bad_vary_specs_exit_2() {
+    let m = mission();
+    for (spec, expect) in [
+        ("dsh.speed=220kt..320kt:3", "no segment 'dsh'"),
+        ("dash.sped=220kt..320kt:3", "cannot be varied"),
+        ("dash.speed=220hp..320hp:3", "power"),
+        ("dash.speed=220kt..320kt:0", "COUNT"),
+        ("dash.speed=320kt..220kt:3", "below START"),
+        ("dash.speed=220kt..320kt", "COUNT"),
+        ("dash.speed", "SEGMENT.FIELD=START..END:COUNT"),
+        ("loiter.speed=100kt..120kt:3", "loiter"),
+    ] {
+        let o = run(&["sweep", m.as_str(), "--vary", spec]);
+        let stderr = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{spec}: {stderr}");
+        assert!(o.stdout.is_empty());
+        assert!(
+            stderr.contains(expect),
+            "{spec}: '{stderr}' should mention '{expect}'"
+        );
+    }
+    let o = run(&[
+        "sweep",
+        m.as_str(),
+        "--vary",
+        "dash.speed=220kt..320kt:2",
+        "--shard",
+        "3/2",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+}
