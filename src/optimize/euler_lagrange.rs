@@ -39,6 +39,9 @@ pub struct Residual {
     pub dtc: f64,
     /// `dPc/dCl = xi [A sin phi + Q cos phi]`.
     pub dpc: f64,
+    /// The integrands `Tc`, `Pc` themselves.
+    pub tc: f64,
+    pub pc: f64,
 }
 
 /// `R(Cl)` and its derivatives at multiplier `lambda`.
@@ -56,6 +59,8 @@ pub fn residual(station: &Station, cl: f64, lambda: f64) -> Residual {
         slope: -b * d * (l.drag.slope + q) - f * (a * b + b + l.drag.curvature),
         dtc: l.dtc,
         dpc: l.dpc,
+        tc: l.tc,
+        pc: l.pc,
     }
 }
 

@@ -109,6 +109,8 @@ pub struct Optimizer<'a> {
     model: &'a StripModel,
     /// Scratch: lift coefficients of the last member evaluated (warm starts).
     lift: Vec<f64>,
+    /// The last member evaluated and its multiplier (`lift` holds its lifts).
+    last: Option<(f64, Member)>,
 }
 
 impl<'a> Optimizer<'a> {
@@ -116,25 +118,33 @@ impl<'a> Optimizer<'a> {
         Self {
             model,
             lift: vec![0.0; model.stations.len()],
+            last: None,
         }
     }
 
     /// Solves every station at `lambda`; allocation-free.
     fn member(&mut self, lambda: f64) -> Result<Member, OptimizeError> {
+        if let Some((l, m)) = self.last
+            && l == lambda
+        {
+            return Ok(m);
+        }
+        self.last = None;
         let (mut ct, mut cp, mut dcp) = (0.0, 0.0, 0.0);
         for (s, cl) in self.model.stations.iter().zip(self.lift.iter_mut()) {
             let root = euler_lagrange::optimal_lift(s, lambda, Some(*cl))
                 .ok_or(OptimizeError::NoStationOptimum { x: s.x, lambda })?;
             *cl = root;
-            let (tc, pc) = s.integrands(root);
             let r = euler_lagrange::residual(s, root, lambda);
-            ct += s.weight * tc;
-            cp += s.weight * pc;
+            ct += s.weight * r.tc;
+            cp += s.weight * r.pc;
             if r.slope != 0.0 {
                 dcp += s.weight * r.dpc * r.dpc / r.slope;
             }
         }
-        Ok(Member { ct, cp, dcp })
+        let m = Member { ct, cp, dcp };
+        self.last = Some((lambda, m));
+        Ok(m)
     }
 
     /// Solves `g(lambda) = 0` in `[lo, hi]` by safeguarded Newton, `g` given with its

@@ -1,0 +1,44 @@
+//! Benchmarks of the mission layer (criterion): one complete TBM 850 study (designs,
+//! cross-evaluation, best fixed blade) and sweep throughput with 1 and 2 threads.
+//! Run: `cargo bench --bench mission`.
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use proptrade::mission::{file, study};
+use proptrade::sweep;
+use std::hint::black_box;
+use std::path::Path;
+
+fn mission_path() -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("missions/tbm850-loiter-dash.toml")
+}
+
+fn mission(c: &mut Criterion) {
+    let m = file::load(&mission_path()).unwrap();
+    c.bench_function("mission_study_tbm850", |b| {
+        b.iter(|| study::run(black_box(&m)).unwrap())
+    });
+
+    let template = sweep::Template::load(&mission_path()).unwrap();
+    let names = template.segment_names();
+    let varies = vec![
+        sweep::parse_vary("dash.speed=220kt..320kt:10", &names).unwrap(),
+        sweep::parse_vary("loiter.duration=1h..6h:4", &names).unwrap(),
+    ];
+    let points = sweep::grid(&varies).len() as u64;
+    let mut group = c.benchmark_group("sweep_40_points");
+    group.throughput(Throughput::Elements(points));
+    group.sample_size(20);
+    for threads in [1, 2] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        group.bench_function(format!("{threads}_threads"), |b| {
+            b.iter(|| pool.install(|| sweep::run(&template, &varies, None, &|| {})))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, mission);
+criterion_main!(benches);
