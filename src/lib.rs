@@ -14,6 +14,7 @@ pub mod aero;
 pub mod analysis;
 pub mod atmosphere;
 pub mod error;
+pub mod input;
 pub mod mission;
 pub mod numerics;
 pub mod optimize;

@@ -206,21 +206,13 @@ pub struct Template {
 impl Template {
     /// Reads a mission file as a template (the file is also validated as it is).
     pub fn load(path: &Path) -> crate::Result<Self> {
-        let mission = file::load(path)?;
-        let text = std::fs::read_to_string(path).map_err(|e| InputError::Io {
-            path: path.display().to_string(),
-            message: e.to_string(),
-        })?;
-        let table: toml::Table = text
-            .parse()
-            .map_err(|e: toml::de::Error| InputError::Toml {
-                path: path.display().to_string(),
-                message: e.message().to_string(),
-                line: None,
-            })?;
+        let table = crate::input::read_table(path)?;
+        let base = path.parent().unwrap_or(Path::new(".")).to_path_buf();
+        let name = file::default_name(path);
+        let mission = file::from_table(&table, &base, &name)?;
         Ok(Self {
             table,
-            base: path.parent().unwrap_or(Path::new(".")).to_path_buf(),
+            base,
             name: mission.name,
         })
     }

@@ -28,30 +28,24 @@ use crate::aero::section::Compressibility;
 use crate::aero::strip::ModelOptions;
 use crate::aero::tiploss::TipLoss;
 use crate::error::InputError;
-use crate::propeller::{Propeller, TableReader};
+use crate::input::{TableReader, read_table};
+use crate::propeller::Propeller;
 use crate::units::Kind;
 use std::path::Path;
 use toml::Value;
 
 /// Reads and validates a mission file.
 pub fn load(path: &Path) -> crate::Result<Mission> {
-    let text = std::fs::read_to_string(path).map_err(|e| InputError::Io {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    })?;
-    let table: toml::Table = text
-        .parse()
-        .map_err(|e: toml::de::Error| InputError::Toml {
-            path: path.display().to_string(),
-            message: e.message().to_string(),
-            line: e.span().map(|s| text[..s.start].lines().count().max(1)),
-        })?;
+    let table = read_table(path)?;
     let base = path.parent().unwrap_or(Path::new("."));
-    let default_name = path
-        .file_stem()
+    from_table(&table, base, &default_name(path))
+}
+
+/// The mission's name when the file gives none: the file's stem.
+pub fn default_name(path: &Path) -> String {
+    path.file_stem()
         .map(|s| s.to_string_lossy().to_string())
-        .unwrap_or_default();
-    from_table(&table, base, &default_name)
+        .unwrap_or_default()
 }
 
 /// Builds a mission from a parsed file; `base` resolves a propeller path.

@@ -105,3 +105,20 @@ pub fn twist_points(blade: &crate::aero::strip::Blade, hub_ratio: f64) -> Vec<(f
         .chain(std::iter::once((1.0, 0.0)))
         .collect()
 }
+
+/// One sentence naming the propeller and the model options, for report headers.
+pub fn describe_setup(
+    propeller: &crate::propeller::Propeller,
+    options: &crate::aero::strip::ModelOptions,
+) -> String {
+    format!(
+        "**{}** ({} blades, D = {} m, hub ratio {}); model: tip loss {}, compressibility {}, {} Gauss-Legendre stations",
+        propeller.name,
+        propeller.blades,
+        table::format_number(propeller.diameter),
+        propeller.hub_ratio,
+        options.tip_loss.name(),
+        options.compressibility.name(),
+        options.stations
+    )
+}

@@ -1,0 +1,219 @@
+//! Reading TOML input files: typed fields with units, and errors that name the field.
+
+use crate::error::InputError;
+use crate::units::{self, Kind};
+use std::path::Path;
+use toml::Value;
+
+/// Reads and parses a TOML file; errors name the file (and the line of a syntax error).
+pub fn read_table(path: &Path) -> Result<toml::Table, InputError> {
+    let text = std::fs::read_to_string(path).map_err(|e| InputError::Io {
+        path: path.display().to_string(),
+        message: e.to_string(),
+    })?;
+    text.parse().map_err(|e: toml::de::Error| InputError::Toml {
+        path: path.display().to_string(),
+        message: e.message().to_string(),
+        line: e.span().map(|s| text[..s.start].lines().count().max(1)),
+    })
+}
+
+/// Reads typed fields from a TOML table, naming `prefix.key` in every error.
+pub struct TableReader<'a> {
+    table: &'a toml::Table,
+    prefix: String,
+}
+
+impl<'a> TableReader<'a> {
+    pub fn new(table: &'a toml::Table, prefix: &str) -> Self {
+        Self {
+            table,
+            prefix: prefix.to_string(),
+        }
+    }
+
+    pub fn name(&self, key: &str) -> String {
+        if self.prefix.is_empty() {
+            key.to_string()
+        } else {
+            format!("{}.{key}", self.prefix)
+        }
+    }
+
+    pub fn missing(&self, key: &str) -> InputError {
+        InputError::field(&self.name(key), "missing (required)".to_string())
+    }
+
+    pub fn invalid(&self, key: &str, message: String) -> InputError {
+        InputError::field(&self.name(key), message)
+    }
+
+    /// Fails on keys other than `allowed` (most often a typo).
+    pub fn only(&self, allowed: &[&str]) -> Result<(), InputError> {
+        match self.table.keys().find(|k| !allowed.contains(&k.as_str())) {
+            Some(k) => Err(self.invalid(
+                k,
+                format!("unknown key; expected one of: {}", allowed.join(", ")),
+            )),
+            None => Ok(()),
+        }
+    }
+
+    pub fn string(&self, key: &str) -> Result<Option<String>, InputError> {
+        match self.table.get(key) {
+            None => Ok(None),
+            Some(Value::String(s)) => Ok(Some(s.clone())),
+            Some(other) => {
+                Err(self.invalid(key, format!("must be a string, found {}", other.type_str())))
+            }
+        }
+    }
+
+    pub fn integer(&self, key: &str) -> Result<Option<i64>, InputError> {
+        match self.table.get(key) {
+            None => Ok(None),
+            Some(Value::Integer(i)) => Ok(Some(*i)),
+            Some(Value::Float(f)) if f.fract() == 0.0 => Ok(Some(*f as i64)),
+            Some(other) => Err(self.invalid(
+                key,
+                format!("must be a whole number, found {}", describe(other)),
+            )),
+        }
+    }
+
+    pub fn number(&self, key: &str) -> Result<Option<f64>, InputError> {
+        match self.table.get(key) {
+            None => Ok(None),
+            Some(v) => number_value(v).map(Some).ok_or_else(|| {
+                self.invalid(key, format!("must be a number, found {}", describe(v)))
+            }),
+        }
+    }
+
+    /// A quantity written with its unit, as a string (`"110 in"`).
+    pub fn quantity(&self, key: &str, kind: Kind) -> Result<Option<f64>, InputError> {
+        match self.table.get(key) {
+            None => Ok(None),
+            Some(v) => quantity_value(&self.name(key), v, kind).map(Some),
+        }
+    }
+
+    pub fn number_array(&self, key: &str) -> Result<Option<Vec<f64>>, InputError> {
+        match self.table.get(key) {
+            None => Ok(None),
+            Some(Value::Array(items)) => items
+                .iter()
+                .enumerate()
+                .map(|(i, v)| {
+                    number_value(v).ok_or_else(|| {
+                        InputError::field(
+                            &format!("{}[{i}]", self.name(key)),
+                            format!("must be a number, found {}", describe(v)),
+                        )
+                    })
+                })
+                .collect::<Result<Vec<_>, _>>()
+                .map(Some),
+            Some(v) => Err(self.invalid(
+                key,
+                format!("must be an array of numbers, found {}", describe(v)),
+            )),
+        }
+    }
+
+    /// A scalar or an array of `n` numbers, as `n` values.
+    pub fn spread(&self, key: &str, n: usize) -> Result<Option<Vec<f64>>, InputError> {
+        match self.table.get(key) {
+            None => Ok(None),
+            Some(Value::Array(_)) => {
+                let v = self.number_array(key)?.unwrap_or_default();
+                self.check_length(key, v.len(), n)?;
+                Ok(Some(v))
+            }
+            Some(_) => Ok(self.number(key)?.map(|s| vec![s; n])),
+        }
+    }
+
+    /// A scalar or an array of `n` quantities with units, as `n` SI values.
+    pub fn spread_quantity(
+        &self,
+        key: &str,
+        kind: Kind,
+        n: usize,
+    ) -> Result<Option<Vec<f64>>, InputError> {
+        match self.table.get(key) {
+            None => Ok(None),
+            Some(Value::Array(items)) => {
+                self.check_length(key, items.len(), n)?;
+                items
+                    .iter()
+                    .enumerate()
+                    .map(|(i, v)| quantity_value(&format!("{}[{i}]", self.name(key)), v, kind))
+                    .collect::<Result<Vec<_>, _>>()
+                    .map(Some)
+            }
+            Some(v) => Ok(Some(vec![quantity_value(&self.name(key), v, kind)?; n])),
+        }
+    }
+
+    fn check_length(&self, key: &str, len: usize, n: usize) -> Result<(), InputError> {
+        if len == n {
+            Ok(())
+        } else {
+            Err(self.invalid(
+                key,
+                format!(
+                    "has {len} values but x has {n}; give one value per station or a single scalar"
+                ),
+            ))
+        }
+    }
+}
+
+fn number_value(v: &Value) -> Option<f64> {
+    match v {
+        Value::Float(f) if f.is_finite() => Some(*f),
+        Value::Integer(i) => Some(*i as f64),
+        _ => None,
+    }
+}
+
+fn describe(v: &Value) -> String {
+    match v {
+        Value::String(s) => format!("the string \"{s}\""),
+        other => format!("{} {other}", other.type_str()),
+    }
+}
+
+pub(crate) fn quantity_value(field: &str, v: &Value, kind: Kind) -> Result<f64, InputError> {
+    match v {
+        Value::String(s) => Ok(units::parse(field, s, kind)?),
+        Value::Integer(_) | Value::Float(_) => Err(InputError::field(
+            field,
+            format!(
+                "the number {v} needs a unit: write it as a string such as \"{v} {}\"",
+                default_unit(kind)
+            ),
+        )),
+        other => Err(InputError::field(
+            field,
+            format!(
+                "must be a quantity string with a unit, found {}",
+                other.type_str()
+            ),
+        )),
+    }
+}
+
+fn default_unit(kind: Kind) -> &'static str {
+    match kind {
+        Kind::Length => "m",
+        Kind::Speed => "kt",
+        Kind::Power => "hp",
+        Kind::Force => "N",
+        Kind::Weight => "lb",
+        Kind::Area => "m2",
+        Kind::Angle => "deg",
+        Kind::Duration => "h",
+    }
+}
