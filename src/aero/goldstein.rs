@@ -273,6 +273,26 @@ mod tests {
     }
 
     #[test]
+    fn solves_over_the_required_range_of_blades_and_pitch() {
+        // B >= 2 and l in [0.05, 2] (the range): finite, positive inboard, zero at
+        // the tip, and below 1 close to the tip where the sheets lose circulation.
+        for b in [2, 3, 4, 6, 8, 12] {
+            for l in [0.05, 0.1, 0.5, 1.0, 2.0] {
+                let s = GoldsteinSolution::solve(b, l, DEFAULT_PANELS).unwrap();
+                for x in [0.1, 0.3, 0.5, 0.7, 0.9, 0.99] {
+                    let g = s.factor(x);
+                    assert!(
+                        g.is_finite() && g > 0.0 && g < 10.0,
+                        "B={b} l={l} x={x}: {g}"
+                    );
+                }
+                assert!(s.factor(0.99) < 1.0);
+                assert_eq!(s.factor(1.0), 0.0);
+            }
+        }
+    }
+
+    #[test]
     fn cache_returns_the_same_solution() {
         let a = cached(3, 0.3).unwrap();
         let b = cached(3, 0.3).unwrap();

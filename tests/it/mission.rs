@@ -371,3 +371,74 @@ fn bad_mission_files_name_the_segment_and_field() {
         &["aircraft.wing_area", "missing"],
     );
 }
+
+#[test]
+fn inline_propeller_model_table_and_overrides() {
+    // The propeller inline, a [model] table, a thrust segment given by its thrust, and a
+    // max-efficiency segment; then the command line overrides the model.
+    let prop = std::fs::read_to_string(root().join("missions/props/tbm850.toml")).unwrap();
+    let prop = prop
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let text = format!(
+        r#"name = "inline"
+[model]
+tip_loss = "prandtl"
+stations = 24
+[[segment]]
+name = "climb"
+kind = "thrust"
+speed = "150 kt"
+rpm = 2000
+altitude = "5000 ft"
+thrust = "700 lbf"
+[[segment]]
+name = "best"
+kind = "max-efficiency"
+advance_ratio = 1.5
+rpm = 1900
+altitude = "10000 ft"
+{prop}
+"#
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("m.toml");
+    std::fs::write(&path, text).unwrap();
+    let m = file::load(&path).unwrap();
+    assert_eq!(
+        m.options.tip_loss,
+        proptrade::aero::tiploss::TipLoss::Prandtl
+    );
+    assert_eq!(m.options.stations, 24);
+    let s = study::run(&m).unwrap();
+    let climb = &s.designs[0];
+    assert_relative_eq!(
+        climb.dimensional(climb.design.coefficients).0,
+        700.0 * 4.448_221_615_260_5,
+        max_relative = 1e-9
+    );
+    assert_eq!(climb.segment.evaluate, proptrade::mission::Evaluate::Thrust);
+    assert_eq!(
+        s.designs[1].segment.evaluate,
+        proptrade::mission::Evaluate::Power
+    );
+    let v = run_json(&[
+        "mission",
+        path.to_str().unwrap(),
+        "--format",
+        "json",
+        "--tip-loss",
+        "goldstein",
+        "--stations",
+        "32",
+    ]);
+    assert_eq!(v["segments"].as_array().unwrap().len(), 2);
+    // The override changes the answer: Goldstein is not Prandtl.
+    assert!(
+        (num(&v["segments"][1], "efficiency") - s.designs[1].design.coefficients.efficiency(1.5))
+            .abs()
+            > 1e-6
+    );
+}
