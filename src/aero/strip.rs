@@ -19,6 +19,8 @@ use thiserror::Error;
 
 /// Default number of quadrature stations.
 pub const DEFAULT_STATIONS: usize = 40;
+/// Numbers of quadrature stations accepted.
+pub const STATION_RANGE: std::ops::RangeInclusive<usize> = 4..=2000;
 
 /// Errors of the strip analysis.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -35,6 +37,8 @@ pub enum StripError {
     Supersonic { x: f64, mach: f64 },
     #[error("the blade has no blade angles: add `beta` to [propeller.span]")]
     NoBladeAngles,
+    #[error("no collective pitch meets every segment's constraint with this twist")]
+    NoFixedTwistPitch,
     #[error(
         "no collective pitch meets {quantity} = {target:.6}: between blade-angle shifts of -{reach} and +{reach} deg it ranges from {min:.6} to {max:.6}"
     )]
@@ -400,7 +404,7 @@ impl StripModel {
         condition: &Condition,
         options: &ModelOptions,
     ) -> crate::Result<Self> {
-        if !(4..=2000).contains(&options.stations) {
+        if !STATION_RANGE.contains(&options.stations) {
             return Err(StripError::Stations(options.stations).into());
         }
         let tip_loss = options

@@ -223,8 +223,12 @@ fn model_options(t: &toml::Table) -> Result<ModelOptions, InputError> {
         };
     }
     if let Some(n) = r.integer("stations")? {
-        if !(4..=2000).contains(&n) {
-            return Err(r.invalid("stations", format!("{n} must be from 4 to 2000")));
+        let range = crate::aero::strip::STATION_RANGE;
+        if n < 0 || !range.contains(&(n as usize)) {
+            return Err(r.invalid(
+                "stations",
+                format!("{n} must be from {} to {}", range.start(), range.end()),
+            ));
         }
         o.stations = n as usize;
     }

@@ -171,7 +171,7 @@ pub fn best_fixed_twist(
         *s = p.model.collective_shift(start, p.target)?;
     }
     let (start_loss, _) =
-        loss_and_gradient(points, start, &mut shifts).ok_or(StripError::NoBladeAngles)?;
+        loss_and_gradient(points, start, &mut shifts).ok_or(StripError::NoFixedTwistPitch)?;
     let problem = Problem {
         points,
         template: start.clone(),
