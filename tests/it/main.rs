@@ -9,5 +9,6 @@ mod goldstein;
 mod mission;
 mod optimizer;
 mod paper;
+mod readme;
 mod reports;
 mod sweep;

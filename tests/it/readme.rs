@@ -1,0 +1,70 @@
+//! Every `cargo run -- ...` command in the README runs and succeeds (outputs redirected to
+//! a temporary folder), so that a new user's first commands work.
+
+use crate::common::{root, run};
+
+/// Splits a command line into words, honouring double quotes.
+fn words(line: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    let mut word = String::new();
+    let mut quoted = false;
+    let mut any = false;
+    for c in line.chars() {
+        match c {
+            '"' => {
+                quoted = !quoted;
+                any = true;
+            }
+            c if c.is_whitespace() && !quoted => {
+                if any {
+                    out.push(std::mem::take(&mut word));
+                    any = false;
+                }
+            }
+            c => {
+                word.push(c);
+                any = true;
+            }
+        }
+    }
+    if any {
+        out.push(word);
+    }
+    out
+}
+
+#[test]
+fn readme_commands_run() {
+    let text = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let joined = text.replace("\\\n", " ");
+    let commands: Vec<&str> = joined
+        .lines()
+        .map(str::trim)
+        .filter(|l| l.starts_with("cargo run -- "))
+        .collect();
+    assert!(
+        commands.len() >= 6,
+        "README lists {} commands",
+        commands.len()
+    );
+    let dir = tempfile::tempdir().unwrap();
+    for (k, c) in commands.iter().enumerate() {
+        let mut args = words(c.trim_start_matches("cargo run -- "));
+        for i in 0..args.len() {
+            if i > 0 && (args[i - 1] == "--out" || args[i - 1] == "--write-blade") {
+                args[i] = dir
+                    .path()
+                    .join(format!("out{k}"))
+                    .to_string_lossy()
+                    .to_string();
+            }
+        }
+        let refs: Vec<&str> = args.iter().map(String::as_str).collect();
+        let o = run(&refs);
+        assert!(
+            o.status.success(),
+            "README command failed: {c}\n{}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+    }
+}
