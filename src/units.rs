@@ -241,11 +241,6 @@ pub fn parse(field: &str, text: &str, kind: Kind) -> Result<f64, UnitError> {
     })
 }
 
-/// Radians to degrees, for output only.
-pub fn to_degrees(radians: f64) -> f64 {
-    radians.to_degrees()
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;

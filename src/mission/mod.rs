@@ -124,10 +124,3 @@ pub struct Mission {
     pub segments: Vec<Segment>,
     pub options: ModelOptions,
 }
-
-impl Mission {
-    /// The segment called `name`.
-    pub fn segment(&self, name: &str) -> Option<&Segment> {
-        self.segments.iter().find(|s| s.name == name)
-    }
-}
