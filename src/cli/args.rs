@@ -220,7 +220,7 @@ pub enum StudyFormat {
     /// Readable tables.
     #[default]
     Table,
-    /// One JSON object (segments, cross, energy).
+    /// JSON for other tools (mission: segments, cross, energy, verdict; sweep: one object per point).
     Json,
 }
 

@@ -341,22 +341,32 @@ pub fn text_summary(study: &Study) -> crate::Result<String> {
         ));
     }
     s.push_str("Designs (one optimum blade per segment)\n");
-    let short = designs.select([
+    let pick = |names: &[&str]| -> crate::Result<String> {
+        let part = designs
+            .select(names.iter().copied())
+            .map_err(|e| crate::Error::output("table", e))?;
+        Ok(to_text(&part))
+    };
+    s.push_str(&pick(&[
         "segment",
         "design",
         "evaluate",
         "advance_ratio",
-        "speed_kt",
+        "rpm",
+        "altitude_m",
+        "multiplier",
         "ct",
         "cp",
         "efficiency",
         "beta75_deg",
         "thrust_n",
         "power_hp",
-    ]);
-    s.push_str(&to_text(
-        &short.map_err(|e| crate::Error::output("table", e))?,
-    ));
+        "power_kw",
+    ])?);
+    if study.designs.iter().any(|d| d.flight.is_some()) {
+        s.push_str("\nAircraft at each segment\n");
+        s.push_str(&pick(&["segment", "speed_kt", "cl", "cd0", "cdi", "cd"])?);
+    }
     s.push_str("\nEfficiency: rows = operating segment, columns = blade designed for\n");
     s.push_str(&to_text(&matrix(study, &cross, "efficiency")?));
     s.push_str("\nShaft power [hp]\n");
