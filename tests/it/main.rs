@@ -11,4 +11,5 @@ mod optimizer;
 mod paper;
 mod readme;
 mod reports;
+mod robustness;
 mod sweep;
