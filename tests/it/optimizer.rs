@@ -465,3 +465,17 @@ fn written_blade_reproduces_the_design_through_analyze() {
     assert!((num(&design, "cp") - 0.2435).abs() < 1e-9);
     assert!((num(&design, "beta75_deg") - num(&analysis, "beta75_deg")).abs() < 1e-9);
 }
+
+#[test]
+fn tip_angle_is_the_limit_of_the_stations() {
+    // model.md §6: the tip angle is the limit of the solution. The last Gauss station
+    // (x = 0.9993 at 40 stations) is within 0.5 deg of it, while the strict x = 1 limit
+    // with drag, tan(phi) = 1/(lambda pi), would be several degrees away.
+    for (label, m) in cases(40) {
+        let d = optimize::optimize(&m, Objective::MaxEfficiency).unwrap();
+        let last = *d.blade.beta.last().unwrap();
+        assert!((d.blade.beta_tip - last).abs() < 0.5f64.to_radians(), "{label}: tip {} vs last station {}", d.blade.beta_tip, last);
+        let strict = (1.0 / (d.multiplier * std::f64::consts::PI)).atan();
+        assert!((strict - d.blade.beta_tip).abs() > 1f64.to_radians() || label.contains("no tip loss"));
+    }
+}
