@@ -153,6 +153,7 @@ impl<'a> Optimizer<'a> {
         &mut self,
         (lo, m_lo): (f64, &Member),
         (hi, m_hi): (f64, &Member),
+        guess: Option<f64>,
         g: impl Fn(&Member, f64) -> (f64, f64),
     ) -> Result<f64, OptimizeError> {
         let bracket = Bracket {
@@ -171,7 +172,7 @@ impl<'a> Optimizer<'a> {
                 }
             },
             bracket,
-            None,
+            guess,
             1e-14,
         );
         match failure {
@@ -205,7 +206,8 @@ impl<'a> Optimizer<'a> {
         zero: &Member,
         hi: (f64, &Member),
     ) -> Result<(f64, Member), OptimizeError> {
-        let lambda = self.solve_lambda((0.0, zero), hi, |m, lambda| (m.ct, lambda * m.dcp))?;
+        let lambda =
+            self.solve_lambda((0.0, zero), hi, None, |m, lambda| (m.ct, lambda * m.dcp))?;
         Ok((lambda, self.member(lambda)?))
     }
 
@@ -230,7 +232,9 @@ impl<'a> Optimizer<'a> {
                 // g' = CP + lambda CP' - CT' = CP.
                 let zero = self.member(0.0)?;
                 let (hi, m_hi) = self.upper_multiplier(&zero)?;
-                let lambda = self.solve_lambda((0.0, &zero), (hi, &m_hi), |m, lambda| {
+                // At the optimum lambda = eta/J: start from a typical efficiency of 0.8.
+                let guess = Some((0.8 / j).min(0.9 * hi));
+                let lambda = self.solve_lambda((0.0, &zero), (hi, &m_hi), guess, |m, lambda| {
                     (lambda * m.cp - m.ct, m.cp)
                 })?;
                 let m = self.member(lambda)?;
@@ -257,7 +261,7 @@ impl<'a> Optimizer<'a> {
                 if !(power_coefficient <= zero.cp && power_coefficient > m_hi.cp) {
                     return Err(unreachable(self));
                 }
-                let lambda = self.solve_lambda((0.0, &zero), (hi, &m_hi), |m, _| {
+                let lambda = self.solve_lambda((0.0, &zero), (hi, &m_hi), None, |m, _| {
                     (m.cp - power_coefficient, m.dcp)
                 })?;
                 if self.member(lambda)?.ct <= 0.0 {
@@ -278,7 +282,7 @@ impl<'a> Optimizer<'a> {
                         lambda_max,
                     });
                 }
-                self.solve_lambda((0.0, &zero), (hi, &m_hi), |m, lambda| {
+                self.solve_lambda((0.0, &zero), (hi, &m_hi), None, |m, lambda| {
                     (m.ct - thrust_coefficient, lambda * m.dcp)
                 })?
             }

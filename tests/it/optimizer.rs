@@ -474,8 +474,15 @@ fn tip_angle_is_the_limit_of_the_stations() {
     for (label, m) in cases(40) {
         let d = optimize::optimize(&m, Objective::MaxEfficiency).unwrap();
         let last = *d.blade.beta.last().unwrap();
-        assert!((d.blade.beta_tip - last).abs() < 0.5f64.to_radians(), "{label}: tip {} vs last station {}", d.blade.beta_tip, last);
+        assert!(
+            (d.blade.beta_tip - last).abs() < 0.5f64.to_radians(),
+            "{label}: tip {} vs last station {}",
+            d.blade.beta_tip,
+            last
+        );
         let strict = (1.0 / (d.multiplier * std::f64::consts::PI)).atan();
-        assert!((strict - d.blade.beta_tip).abs() > 1f64.to_radians() || label.contains("no tip loss"));
+        assert!(
+            (strict - d.blade.beta_tip).abs() > 1f64.to_radians() || label.contains("no tip loss")
+        );
     }
 }
