@@ -1,9 +1,39 @@
 //! The committed reference outputs under reports/ are what the current code produces:
 //! each is regenerated into a temporary folder and compared file by file (text files:
-//! CSV, Markdown, SVG). When this fails, run scripts/reproduce.sh and commit.
+//! CSV, Markdown, SVG). Words must match exactly and numbers to 1e-5 relative: a real
+//! change of the model moves them far more, while the last bits of libm's transcendental
+//! functions, which may differ between processors, do not. When this fails, run
+//! scripts/reproduce.sh and commit.
 
 use crate::common::{root, run};
 use std::path::Path;
+
+/// Splits text into words and numbers.
+fn tokens(text: &str) -> Vec<&str> {
+    text.split(|c: char| c.is_whitespace() || ",|\"<>=():;#*`![]{}/".contains(c))
+        .filter(|t| !t.is_empty())
+        .collect()
+}
+
+/// Compares two texts: equal words, and numbers within 1e-5 relative (1e-12 absolute).
+fn same(fresh: &str, old: &str) -> Result<(), String> {
+    let (a, b) = (tokens(fresh), tokens(old));
+    if a.len() != b.len() {
+        return Err(format!("{} tokens against {}", a.len(), b.len()));
+    }
+    for (x, y) in a.iter().zip(&b) {
+        match (x.parse::<f64>(), y.parse::<f64>()) {
+            (Ok(u), Ok(v)) => {
+                if (u - v).abs() > 1e-5 * u.abs().max(v.abs()) + 1e-12 {
+                    return Err(format!("{x} against {y}"));
+                }
+            }
+            _ if x == y => {}
+            _ => return Err(format!("'{x}' against '{y}'")),
+        }
+    }
+    Ok(())
+}
 
 fn assert_fresh(args: &[&str], committed: &str) {
     let dir = tempfile::tempdir().unwrap();
@@ -27,11 +57,12 @@ fn assert_fresh(args: &[&str], committed: &str) {
                 committed.display()
             )
         });
-        assert!(
-            fresh == old,
-            "{}/{name} is stale: run scripts/reproduce.sh and commit",
-            committed.display()
-        );
+        if let Err(why) = same(&fresh, &old) {
+            panic!(
+                "{}/{name} is stale ({why}): run scripts/reproduce.sh and commit",
+                committed.display()
+            );
+        }
         compared += 1;
     }
     assert!(compared >= 5);
