@@ -495,6 +495,8 @@ pub struct JsonSegment {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cd: Option<f64>,
     pub duration_s: Option<f64>,
+    /// `(x, beta(x) - beta(1))` [deg] from the hub to the tip.
+    pub twist_deg: Vec<(f64, f64)>,
 }
 
 #[derive(Serialize)]
@@ -559,6 +561,7 @@ pub fn json_summary(study: &Study) -> JsonSummary {
                     cdi: d.flight.map(|f| f.cdi),
                     cd: d.flight.map(|f| f.cd),
                     duration_s: d.segment.duration,
+                    twist_deg: twist_points(&d.design.blade, d.model.propeller.hub_ratio),
                 }
             })
             .collect(),
