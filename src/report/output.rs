@@ -1,8 +1,19 @@
 //! An output directory that appears complete or not at all: files are written into a
 //! temporary directory beside the destination, which is renamed into place at the end.
+//! An existing destination is replaced only if it is empty or was written by proptrade
+//! (it holds the marker file [`MARKER`]); any other folder is left alone and the run fails
+//! with an error, so that `--out` can never delete a user's folder.
 
 use polars::prelude::DataFrame;
 use std::path::{Path, PathBuf};
+
+/// The file that marks a folder as proptrade's output.
+pub const MARKER: &str = ".proptrade-output";
+
+/// Whether `dir` may be replaced: empty, or marked as proptrade's output.
+fn replaceable(dir: &Path) -> bool {
+    dir.join(MARKER).is_file() || std::fs::read_dir(dir).is_ok_and(|mut d| d.next().is_none())
+}
 
 /// A directory being written.
 pub struct OutputDir {
@@ -17,6 +28,16 @@ fn failed(context: &Path, e: impl ToString) -> crate::Error {
 impl OutputDir {
     /// Starts writing the directory `destination` (created with its parents if needed).
     pub fn create(destination: &Path) -> crate::Result<Self> {
+        if destination.exists() && !(destination.is_dir() && replaceable(destination)) {
+            return Err(crate::InputError::field(
+                "--out",
+                format!(
+                    "{} exists and was not written by proptrade; choose a new folder (proptrade replaces only its own output folders)",
+                    destination.display()
+                ),
+            )
+            .into());
+        }
         let parent = match destination.parent() {
             Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
             _ => PathBuf::from("."),
@@ -30,6 +51,11 @@ impl OutputDir {
             .prefix(&format!(".{name}.partial-"))
             .tempdir_in(&parent)
             .map_err(|e| failed(destination, e))?;
+        std::fs::write(
+            staging.path().join(MARKER),
+            "This folder was written by proptrade; a new run with the same --out replaces it.\n",
+        )
+        .map_err(|e| failed(destination, e))?;
         Ok(Self {
             destination: destination.to_path_buf(),
             staging,
@@ -60,9 +86,8 @@ impl OutputDir {
     /// Moves the finished directory into place, replacing an older one.
     pub fn commit(self) -> crate::Result<PathBuf> {
         let dest = self.destination.clone();
-        let staged = self.staging.keep();
         if dest.exists() {
-            let old = staged.with_file_name(format!(
+            let old = dest.with_file_name(format!(
                 ".{}.old-{}",
                 dest.file_name()
                     .map(|n| n.to_string_lossy().to_string())
@@ -70,10 +95,16 @@ impl OutputDir {
                 std::process::id()
             ));
             std::fs::rename(&dest, &old).map_err(|e| failed(&dest, e))?;
-            std::fs::rename(&staged, &dest).map_err(|e| failed(&dest, e))?;
+            if let Err(e) = std::fs::rename(self.staging.path(), &dest) {
+                // Put the old output back; the staging folder is removed on drop.
+                let _ = std::fs::rename(&old, &dest);
+                return Err(failed(&dest, e));
+            }
+            let _ = self.staging.keep();
             std::fs::remove_dir_all(&old).map_err(|e| failed(&old, e))?;
         } else {
-            std::fs::rename(&staged, &dest).map_err(|e| failed(&dest, e))?;
+            std::fs::rename(self.staging.path(), &dest).map_err(|e| failed(&dest, e))?;
+            let _ = self.staging.keep();
         }
         Ok(dest)
     }
@@ -102,5 +133,18 @@ mod tests {
         drop(abandoned);
         let leftovers: Vec<_> = std::fs::read_dir(root.path()).unwrap().collect();
         assert_eq!(leftovers.len(), 1);
+        // A folder that proptrade did not write is never replaced.
+        let precious = root.path().join("precious");
+        std::fs::create_dir(&precious).unwrap();
+        std::fs::write(precious.join("thesis.tex"), "years of work").unwrap();
+        assert!(OutputDir::create(&precious).is_err());
+        assert!(precious.join("thesis.tex").exists());
+        // A file is not a folder to replace either; an empty folder is fine.
+        std::fs::write(root.path().join("file"), "x").unwrap();
+        assert!(OutputDir::create(&root.path().join("file")).is_err());
+        let empty = root.path().join("empty");
+        std::fs::create_dir(&empty).unwrap();
+        OutputDir::create(&empty).unwrap().commit().unwrap();
+        assert!(empty.join(MARKER).exists());
     }
 }

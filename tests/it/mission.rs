@@ -442,3 +442,36 @@ altitude = "10000 ft"
             > 1e-6
     );
 }
+
+#[test]
+fn out_never_replaces_a_folder_proptrade_did_not_write() {
+    let dir = tempfile::tempdir().unwrap();
+    let precious = dir.path().join("thesis");
+    std::fs::create_dir(&precious).unwrap();
+    std::fs::write(precious.join("chapter1.tex"), "years of work").unwrap();
+    let mission = root().join("missions/tbm850-loiter-dash.toml");
+    let o = run(&[
+        "mission",
+        mission.to_str().unwrap(),
+        "--out",
+        precious.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("--out"));
+    assert!(o.stdout.is_empty());
+    assert_eq!(
+        std::fs::read_to_string(precious.join("chapter1.tex")).unwrap(),
+        "years of work"
+    );
+    // Its own earlier output is replaced.
+    let own = dir.path().join("study");
+    for _ in 0..2 {
+        let o = run(&[
+            "mission",
+            mission.to_str().unwrap(),
+            "--out",
+            own.to_str().unwrap(),
+        ]);
+        assert!(o.status.success());
+    }
+}
