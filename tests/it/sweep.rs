@@ -108,3 +108,26 @@ fn bad_vary_specs_exit_2() {
     ]);
     assert_eq!(o.status.code(), Some(2));
 }
+
+#[test]
+fn json_has_one_object_per_point() {
+    let m = mission();
+    let v = crate::common::run_json(&[
+        "sweep",
+        m.as_str(),
+        "--vary",
+        "loiter.duration=1h..3h:3",
+        "--format",
+        "json",
+    ]);
+    let rows = v.as_array().unwrap();
+    assert_eq!(rows.len(), 3);
+    for (k, r) in rows.iter().enumerate() {
+        assert_eq!(r["point"], k as u64);
+        assert!(r["saving_percent"].is_number() && r["loiter.duration_h"].is_number());
+        assert_eq!(r["status"], "ok");
+    }
+    // Longer loiter, more loss for the variable-twist blade too.
+    let loss = |r: &serde_json::Value| r["variable_twist_loss_kwh"].as_f64().unwrap();
+    assert!(loss(&rows[0]) < loss(&rows[1]) && loss(&rows[1]) < loss(&rows[2]));
+}
