@@ -486,3 +486,34 @@ fn tip_angle_is_the_limit_of_the_stations() {
         );
     }
 }
+
+#[test]
+fn inviscid_optimum_has_betz_light_loading_efficiency() {
+    // Betz's optimum rotor sheds a rigid helical wake displaced at w; the E-L condition
+    // x tan(phi0 + 2 alpha_i) = 1/(lambda pi) is that wake with w/V = 1/(lambda J) - 1.
+    // At light loading its ideal efficiency is eta = 1 - w/(2V) + O((w/V)^2), for any
+    // number of blades (Theodorsen's eta_i expanded to first order). Without drag or
+    // compressibility, proptrade's optimum must follow it; the bar |1 - eta - w/2V| <
+    // 0.5 (w/V)^2 is the size of the second-order term.
+    for tip_loss in [TipLoss::None, TipLoss::Goldstein] {
+        for j in [1.0, 2.0, 3.0] {
+            let options = ModelOptions {
+                tip_loss,
+                compressibility: Compressibility::None,
+                stations: 80,
+            };
+            let m = model(&beech(), j, 1200.0, 0.0, options).inviscid();
+            for lj in [0.95, 0.98, 0.99] {
+                let d = optimize::optimize(&m, Objective::Multiplier { lambda: lj / j }).unwrap();
+                let eta = d.coefficients.efficiency(j);
+                let w = 1.0 / lj - 1.0;
+                let err = (1.0 - eta - 0.5 * w).abs();
+                assert!(
+                    err < 0.5 * w * w,
+                    "{tip_loss:?} J={j} lambda J={lj}: eta {eta}, Betz {}",
+                    1.0 - 0.5 * w
+                );
+            }
+        }
+    }
+}
