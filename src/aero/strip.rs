@@ -249,7 +249,12 @@ impl Station {
     /// Thrust and power integrands `(Tc, Pc)` at lift coefficient `cl` (Eqs. 2, 5).
     #[inline]
     pub fn integrands(&self, cl: f64) -> (f64, f64) {
-        let cd = self.polar.eval(cl).cd;
+        self.integrands_with_drag(cl, self.polar.eval(cl).cd)
+    }
+
+    /// `(Tc, Pc)` at lift coefficient `cl` with its drag coefficient `cd` already known.
+    #[inline]
+    fn integrands_with_drag(&self, cl: f64, cd: f64) -> (f64, f64) {
         let phi = self.advance_angle + self.induced_angle_per_lift * cl;
         let (s, c) = phi.sin_cos();
         (self.tau * (cl * c - cd * s), self.xi * (cl * s + cd * c))
@@ -286,7 +291,7 @@ impl Station {
     pub fn state(&self, cl: f64) -> StationState {
         let cd = self.polar.eval(cl).cd;
         let induced = self.induced_angle_per_lift * cl;
-        let (dct_dx, dcp_dx) = self.integrands(cl);
+        let (dct_dx, dcp_dx) = self.integrands_with_drag(cl, cd);
         StationState {
             x: self.x,
             blade_angle: self.blade_angle_at_lift(cl),

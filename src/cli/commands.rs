@@ -320,12 +320,13 @@ fn load_mission(
 pub fn mission(args: &MissionArgs) -> Result<String> {
     let mission = load_mission(&args.mission, &args.model)?;
     let study = proptrade::mission::study::run(&mission)?;
+    let tables = report::mission::Tables::build(&study)?;
     let written = match &args.out {
-        Some(out) => Some(report::mission::write(&study, out)?),
+        Some(out) => Some(report::mission::write(&study, &tables, out)?),
         None => None,
     };
     let mut text = match args.format {
-        StudyFormat::Table => report::mission::text_summary(&study)?,
+        StudyFormat::Table => report::mission::text_summary(&study, &tables)?,
         StudyFormat::Json => to_json(&report::mission::json_summary(&study))?,
     };
     if let Some(dir) = written {

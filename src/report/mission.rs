@@ -328,10 +328,38 @@ fn values_grid(study: &Study, g: impl Fn(&CrossValues) -> f64) -> Vec<Vec<f64>> 
         .collect()
 }
 
+/// Every table of a study, built once and shared by the printed summary, the files and
+/// the report.
+pub struct Tables {
+    pub designs: DataFrame,
+    pub cross: DataFrame,
+    pub efficiency: DataFrame,
+    pub power_hp: DataFrame,
+    pub thrust_n: DataFrame,
+    pub twist: DataFrame,
+    pub energy: Option<DataFrame>,
+    pub verdict: Option<DataFrame>,
+}
+
+impl Tables {
+    pub fn build(study: &Study) -> crate::Result<Self> {
+        let cross = cross_frame(study)?;
+        Ok(Self {
+            designs: designs_frame(study)?,
+            efficiency: matrix(study, &cross, "efficiency")?,
+            power_hp: matrix(study, &cross, "power_hp")?,
+            thrust_n: matrix(study, &cross, "thrust_n")?,
+            twist: twist_frame(study)?,
+            energy: energy_frame(study)?,
+            verdict: verdict_frame(study)?,
+            cross,
+        })
+    }
+}
+
 /// The text printed by `proptrade mission` (format table).
-pub fn text_summary(study: &Study) -> crate::Result<String> {
-    let designs = designs_frame(study)?;
-    let cross = cross_frame(study)?;
+pub fn text_summary(study: &Study, tables: &Tables) -> crate::Result<String> {
+    let designs = &tables.designs;
     let mut s = format!("{}\n\n", study.name);
     if let Some((c, source)) = &study.cd0 {
         s.push_str(&format!(
@@ -368,14 +396,14 @@ pub fn text_summary(study: &Study) -> crate::Result<String> {
         s.push_str(&pick(&["segment", "speed_kt", "cl", "cd0", "cdi", "cd"])?);
     }
     s.push_str("\nEfficiency: rows = operating segment, columns = blade designed for\n");
-    s.push_str(&to_text(&matrix(study, &cross, "efficiency")?));
+    s.push_str(&to_text(&tables.efficiency));
     s.push_str("\nShaft power [hp]\n");
-    s.push_str(&to_text(&matrix(study, &cross, "power_hp")?));
-    if let Some(e) = energy_frame(study)? {
+    s.push_str(&to_text(&tables.power_hp));
+    if let Some(e) = &tables.energy {
         s.push_str("\nMission energy\n");
-        s.push_str(&to_text(&e));
+        s.push_str(&to_text(e));
     }
-    s.push_str(&verdict_text(study)?);
+    s.push_str(&verdict_text(study, tables.verdict.as_ref()));
     let infeasible: Vec<String> = study
         .cross
         .iter()
@@ -397,7 +425,7 @@ pub fn text_summary(study: &Study) -> crate::Result<String> {
 }
 
 /// The verdict in a few lines.
-pub fn verdict_text(study: &Study) -> crate::Result<String> {
+pub fn verdict_text(study: &Study, table: Option<&DataFrame>) -> String {
     let mut s = String::new();
     match &study.verdict {
         Ok(v) => {
@@ -413,13 +441,13 @@ pub fn verdict_text(study: &Study) -> crate::Result<String> {
                 format_number(v.best_fixed_loss / per),
                 v.saving_percent
             ));
-            if let Some(df) = verdict_frame(study)? {
-                s.push_str(&to_text(&df));
+            if let Some(df) = table {
+                s.push_str(&to_text(df));
             }
         }
         Err(e) => s.push_str(&format!("\nVerdict: none ({e})\n")),
     }
-    Ok(s)
+    s
 }
 
 fn describe_cd0(source: &Cd0Source) -> String {
@@ -638,42 +666,40 @@ pub fn json_summary(study: &Study) -> JsonSummary {
 }
 
 /// Writes tables, plots and `report.md` for `study` into `out` (atomically).
-pub fn write(study: &Study, out: &Path) -> crate::Result<PathBuf> {
+pub fn write(study: &Study, tables: &Tables, out: &Path) -> crate::Result<PathBuf> {
     let dir = OutputDir::create(out)?;
-    let designs = designs_frame(study)?;
-    let cross = cross_frame(study)?;
-    let eff = matrix(study, &cross, "efficiency")?;
-    let power = matrix(study, &cross, "power_hp")?;
-    let thrust = matrix(study, &cross, "thrust_n")?;
-    dir.write_table(
-        "designs",
-        "Designs: one optimum blade per segment",
-        &designs,
-    )?;
-    dir.write_table(
-        "cross",
-        "Cross-evaluation: every blade at every segment",
-        &cross,
-    )?;
-    dir.write_table(
-        "efficiency_matrix",
-        "Efficiency (rows: operating segment, columns: blade)",
-        &eff,
-    )?;
-    dir.write_table(
-        "power_hp_matrix",
-        "Shaft power [hp] (rows: operating segment, columns: blade)",
-        &power,
-    )?;
-    dir.write_table(
-        "thrust_n_matrix",
-        "Thrust [N] (rows: operating segment, columns: blade)",
-        &thrust,
-    )?;
-    let twist = twist_frame(study)?;
-    dir.write_table("twist", "Twist distributions, tips at zero", &twist)?;
-    let energy = energy_frame(study)?;
-    if let Some(e) = &energy {
+    let t = tables;
+    for (stem, title, df) in [
+        (
+            "designs",
+            "Designs: one optimum blade per segment",
+            &t.designs,
+        ),
+        (
+            "cross",
+            "Cross-evaluation: every blade at every segment",
+            &t.cross,
+        ),
+        (
+            "efficiency_matrix",
+            "Efficiency (rows: operating segment, columns: blade)",
+            &t.efficiency,
+        ),
+        (
+            "power_hp_matrix",
+            "Shaft power [hp] (rows: operating segment, columns: blade)",
+            &t.power_hp,
+        ),
+        (
+            "thrust_n_matrix",
+            "Thrust [N] (rows: operating segment, columns: blade)",
+            &t.thrust_n,
+        ),
+        ("twist", "Twist distributions, tips at zero", &t.twist),
+    ] {
+        dir.write_table(stem, title, df)?;
+    }
+    if let Some(e) = &t.energy {
         dir.write_table("energy", "Mission energy", e)?;
     }
 
@@ -691,8 +717,7 @@ pub fn write(study: &Study, out: &Path) -> crate::Result<PathBuf> {
             points: twist_points(&d.design.blade, hub),
         })
         .collect();
-    let verdict = verdict_frame(study)?;
-    if let (Some(v), Ok(fixed)) = (&verdict, &study.verdict) {
+    if let (Some(v), Ok(fixed)) = (&t.verdict, &study.verdict) {
         dir.write_table("verdict", "Fixed against variable twist", v)?;
         series.push(Series {
             name: "best fixed blade".into(),
@@ -732,28 +757,13 @@ pub fn write(study: &Study, out: &Path) -> crate::Result<PathBuf> {
             2,
         )?,
     )?;
-    dir.write(
-        "report.md",
-        &markdown(
-            study,
-            &designs,
-            &eff,
-            &power,
-            energy.as_ref(),
-            verdict.as_ref(),
-        )?,
-    )?;
+    dir.write("report.md", &markdown(study, t)?)?;
     dir.commit()
 }
 
-fn markdown(
-    study: &Study,
-    designs: &DataFrame,
-    eff: &DataFrame,
-    power: &DataFrame,
-    energy: Option<&DataFrame>,
-    verdict: Option<&DataFrame>,
-) -> crate::Result<String> {
+fn markdown(study: &Study, t: &Tables) -> crate::Result<String> {
+    let (designs, eff, power) = (&t.designs, &t.efficiency, &t.power_hp);
+    let (energy, verdict) = (t.energy.as_ref(), t.verdict.as_ref());
     let o = study.designs[0].model.options;
     let p = &study.designs[0].model.propeller;
     let mut s = format!("# Mission study: {}\n\n", study.name);

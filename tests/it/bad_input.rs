@@ -3,18 +3,10 @@
 
 use crate::common::{beech_path, run};
 
-const PROP: &str = r#"
-[propeller]
-blades = 4
-diameter = "110 in"
-hub_ratio = 0.2
-[propeller.span]
-x = [0.2, 1.0]
-chord = "9 in"
-thickness_ratio = [0.40, 0.05]
-cd_min = [0.014, 0.006]
-beta = ["60 deg", "20 deg"]
-"#;
+/// The bundled Beech blade: every case below edits one line of it.
+fn prop() -> String {
+    std::fs::read_to_string(beech_path()).unwrap()
+}
 
 /// Runs `analyze` (or `optimize`) on a propeller text and checks the failure.
 fn fails(prop_text: &str, command: &str, extra: &[&str], expect: &[&str]) {
@@ -43,51 +35,51 @@ const TAKEOFF: [&str; 4] = ["-J", "0.7173", "--rpm", "1725"];
 fn propeller_file_errors_name_the_field() {
     let cases: Vec<(String, Vec<&str>)> = vec![
         (
-            PROP.replace("diameter = \"110 in\"\n", ""),
+            prop().replace("diameter = \"110 in\"\n", ""),
             vec!["propeller.diameter", "missing"],
         ),
         (
-            PROP.replace("\"110 in\"", "\"110 furlong\""),
+            prop().replace("\"110 in\"", "\"110 furlong\""),
             vec!["propeller.diameter", "unknown unit"],
         ),
         (
-            PROP.replace("\"110 in\"", "\"110 hp\""),
+            prop().replace("\"110 in\"", "\"110 hp\""),
             vec!["propeller.diameter", "power"],
         ),
         (
-            PROP.replace("hub_ratio = 0.2", "hub_ratio = 1.0"),
+            prop().replace("hub_ratio = 0.2", "hub_ratio = 1.0"),
             vec!["propeller.hub_ratio"],
         ),
         (
-            PROP.replace("x = [0.2, 1.0]", "x = [1.0, 0.2]"),
+            prop().replace("x = [0.2, 1.0]", "x = [1.0, 0.2]"),
             vec!["propeller.span.x", "increasing"],
         ),
         (
-            PROP.replace("[0.40, 0.05]", "[0.40, 0.2, 0.05]"),
+            prop().replace("[0.40, 0.05]", "[0.40, 0.2, 0.05]"),
             vec!["propeller.span.thickness_ratio", "3 values"],
         ),
         (
-            PROP.replace("\"9 in\"", "\"-9 in\""),
+            prop().replace("\"9 in\"", "\"-9 in\""),
             vec!["propeller.span.chord", "positive"],
         ),
         (
-            PROP.replace("blades = 4", "blades = 0"),
+            prop().replace("blades = 4", "blades = 0"),
             vec!["propeller.blades"],
         ),
         (
-            PROP.replace("blades = 4", "blades = [4"),
+            prop().replace("blades = 4", "blades = [4"),
             vec!["malformed TOML"],
         ),
         (
-            PROP.replace("cd_min", "cdmin"),
+            prop().replace("cd_min", "cdmin"),
             vec!["propeller.span.cdmin", "unknown key"],
         ),
         (
-            PROP.replace("\"110 in\"", "110"),
+            prop().replace("\"110 in\"", "110"),
             vec!["propeller.diameter", "unit"],
         ),
         (
-            PROP.replace("x = [0.2, 1.0]", "x = [0.3, 1.0]"),
+            prop().replace("x = [0.2, 1.0]", "x = [0.3, 1.0]"),
             vec!["propeller.span.x", "cover"],
         ),
     ];
@@ -99,50 +91,50 @@ fn propeller_file_errors_name_the_field() {
 #[test]
 fn condition_and_target_errors() {
     fails(
-        PROP,
+        &prop(),
         "analyze",
         &["-J", "0", "--rpm", "1725"],
         &["advance ratio"],
     );
     fails(
-        PROP,
+        &prop(),
         "analyze",
         &["--advance-ratio=-1", "--rpm", "1725"],
         &["advance ratio"],
     );
     fails(
-        PROP,
+        &prop(),
         "analyze",
         &["-J", "0.7", "--rpm", "1725", "--altitude", "30 km"],
         &["altitude"],
     );
     fails(
-        PROP,
+        &prop(),
         "analyze",
         &["-J", "0.7", "--rpm", "1725", "--altitude", "3 kt"],
         &["--altitude", "speed"],
     );
     // Tip speed 9000 rpm * pi * 2.794 m / 60 = 1317 m/s: supersonic sections.
     fails(
-        PROP,
+        &prop(),
         "analyze",
         &["-J", "0.7", "--rpm", "9000"],
         &["Mach", "x = "],
     );
     fails(
-        PROP,
+        &prop(),
         "analyze",
         &["-J", "0.7173", "--rpm", "1725", "--power-coefficient", "50"],
         &["power coefficient", "ranges from"],
     );
     fails(
-        PROP,
+        &prop(),
         "analyze",
         &["-J", "0.7173", "--rpm", "1725", "--stations", "1"],
         &["stations"],
     );
     fails(
-        &PROP.replace("beta = [\"60 deg\", \"20 deg\"]\n", ""),
+        &prop().replace("beta = [\"60 deg\", \"20 deg\"]\n", ""),
         "analyze",
         &TAKEOFF,
         &["beta"],
@@ -152,37 +144,37 @@ fn condition_and_target_errors() {
 #[test]
 fn optimizer_errors() {
     fails(
-        PROP,
+        &prop(),
         "optimize",
         &["-J", "0.7173", "--rpm", "1725", "--power-coefficient", "5"],
         &["power coefficient", "spans"],
     );
     fails(
-        PROP,
+        &prop(),
         "optimize",
         &["-J", "0.7173", "--rpm", "1725", "--thrust-coefficient", "3"],
         &["thrust coefficient", "spans"],
     );
     fails(
-        PROP,
+        &prop(),
         "optimize",
         &["-J", "0.7173", "--rpm", "1725", "--thrust-coefficient=-0.1"],
         &["thrust coefficient"],
     );
     fails(
-        PROP,
+        &prop(),
         "optimize",
         &["-J", "0.7173", "--rpm", "1725", "--multiplier", "0"],
         &["multiplier must be positive"],
     );
     fails(
-        PROP,
+        &prop(),
         "optimize",
         &["-J", "0.7173", "--rpm", "1725", "--multiplier=-1"],
         &["multiplier must be positive"],
     );
     fails(
-        PROP,
+        &prop(),
         "optimize",
         &["-J", "0.7173", "--rpm", "1725", "--power", "9000 hp"],
         &["power coefficient"],

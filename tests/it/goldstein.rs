@@ -108,7 +108,13 @@ fn command_prints_the_factor() {
             .find(|p| (num(p, "x") - x).abs() < 1e-12)
             .unwrap()
     };
-    // Tibery & Wrench: B = 4, 1/l = 4, x = 0.7: 0.92502.
-    assert!((num(at(0.7), "goldstein_g0") / 0.92502 - 1.0).abs() < 0.01);
+    // Tibery & Wrench's value for B = 4, 1/l = 4, x = 0.7, read from the reference CSV.
+    let (_, rows) = read_csv(&shared_data("goldstein_tibery_wrench.csv"));
+    let reference: f64 = rows
+        .iter()
+        .find(|r| r[0] == "4" && r[1] == "4" && r[2] == "0.7")
+        .map(|r| r[3].parse().unwrap())
+        .unwrap();
+    assert!((num(at(0.7), "goldstein_g0") / reference - 1.0).abs() < 0.01);
     assert_eq!(num(at(1.0), "goldstein_g0"), 0.0);
 }
