@@ -1,5 +1,5 @@
 //! A blade at a condition, with every result in the units people read: the record that
-//! `analyze` and `optimize` print (`model.md` §5: `eta = J CT/CP`, `CQ = CP/(2 pi)`,
+//! `analyze` and `optimize` print (`docs/model.md` §5: `eta = J CT/CP`, `CQ = CP/(2 pi)`,
 //! `T = CT rho n^2 D^4`, `P = CP rho n^3 D^5`).
 
 use crate::aero::strip::{Blade, StripModel};

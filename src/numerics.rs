@@ -5,7 +5,7 @@ use std::num::NonZeroUsize;
 
 /// Gauss-Legendre nodes and weights on `[a, b]`, increasing nodes (Bogaert's method via
 /// the `gauss-quad` crate). The rule has no node at either end, which suits the
-/// `sqrt(1 - x)` behaviour of the circulation at the tip (`model.md` §5).
+/// `sqrt(1 - x)` behaviour of the circulation at the tip (`docs/model.md` §5).
 pub fn gauss_legendre(n: usize, a: f64, b: f64) -> (Vec<f64>, Vec<f64>) {
     let n = NonZeroUsize::new(n.max(1)).expect("n >= 1");
     let rule = gauss_quad::legendre::GaussLegendre::new(n);

@@ -1,6 +1,7 @@
 //! Reproduction of the paper's single-condition results (Tables 1 and 3, Figs. 3-6) for a
-//! propeller at the Table 2 conditions. The reference numbers are read from the data
-//! files; every number proptrade reports beside them comes from the model.
+//! propeller at the Table 2 conditions. The reference numbers come from `data/paper/`
+//! (compiled in) or a folder given by the user; every number proptrade reports beside them
+//! comes from the model (`docs/model.md`).
 
 use crate::aero::strip::{Condition, ModelOptions, StripModel};
 use crate::error::InputError;
@@ -30,72 +31,114 @@ pub struct Reference {
     pub table1: Vec<(f64, f64, f64, String, f64, f64)>,
 }
 
-/// Reads a data CSV: `#` lines are comments, the first other line is the header.
-pub fn read_csv(path: &Path) -> crate::Result<Vec<Vec<String>>> {
-    let text = std::fs::read_to_string(path).map_err(|e| InputError::Io {
-        path: path.display().to_string(),
-        message: e.to_string(),
-    })?;
-    Ok(text
+/// Where the paper's reference tables come from.
+#[derive(Debug, Clone, Copy)]
+pub enum DataSource<'a> {
+    /// The tables of `data/paper/`, compiled into the binary.
+    Bundled,
+    /// A folder holding files of the same names (`proptrade paper --data DIR`).
+    Folder(&'a Path),
+}
+
+/// The paper's tables as shipped in `data/paper/` (sources in each file's header).
+const BUNDLED: [(&str, &str); 3] = [
+    (
+        "table1_lock_comparison.csv",
+        include_str!("../data/paper/table1_lock_comparison.csv"),
+    ),
+    (
+        "table2_beech1900d_conditions.csv",
+        include_str!("../data/paper/table2_beech1900d_conditions.csv"),
+    ),
+    (
+        "table3_unconstrained.csv",
+        include_str!("../data/paper/table3_unconstrained.csv"),
+    ),
+];
+
+/// The rows of one reference table: `#` lines are comments, the first other line is the
+/// header. Errors name the file (or the bundled table).
+fn table(source: DataSource, name: &str) -> crate::Result<(String, Vec<Vec<String>>)> {
+    let (label, text) = match source {
+        DataSource::Bundled => {
+            let text = BUNDLED
+                .iter()
+                .find(|(n, _)| *n == name)
+                .map(|(_, t)| (*t).to_string())
+                .expect("every table read here is bundled");
+            (format!("bundled data/paper/{name}"), text)
+        }
+        DataSource::Folder(dir) => {
+            let path = dir.join(name);
+            let text = std::fs::read_to_string(&path).map_err(|e| InputError::Io {
+                path: path.display().to_string(),
+                message: e.to_string(),
+            })?;
+            (path.display().to_string(), text)
+        }
+    };
+    let rows = text
         .lines()
         .filter(|l| !l.starts_with('#') && !l.trim().is_empty())
         .skip(1)
         .map(|l| l.split(',').map(|c| c.trim().to_string()).collect())
-        .collect())
+        .collect();
+    Ok((label, rows))
 }
 
-fn cell(path: &Path, row: &[String], k: usize) -> crate::Result<f64> {
+fn cell(label: &str, row: &[String], k: usize) -> crate::Result<f64> {
     row.get(k).and_then(|c| c.parse().ok()).ok_or_else(|| {
-        InputError::field(
-            &path.display().to_string(),
-            format!("row {row:?}: column {k} is not a number"),
-        )
-        .into()
+        InputError::field(label, format!("row {row:?}: column {k} is not a number")).into()
     })
 }
 
-/// Table 2 conditions from `table2_beech1900d_conditions.csv` in `data_dir`.
-pub fn read_conditions(data_dir: &Path) -> crate::Result<Vec<PaperCondition>> {
-    let path = data_dir.join("table2_beech1900d_conditions.csv");
-    read_csv(&path)?
-        .iter()
+fn text_cell(label: &str, row: &[String], k: usize) -> crate::Result<String> {
+    row.get(k).cloned().ok_or_else(|| {
+        InputError::field(label, format!("row {row:?}: column {k} is missing")).into()
+    })
+}
+
+/// Table 2 conditions (`table2_beech1900d_conditions.csv`).
+pub fn read_conditions(source: DataSource) -> crate::Result<Vec<PaperCondition>> {
+    let (label, rows) = table(source, "table2_beech1900d_conditions.csv")?;
+    rows.iter()
         .map(|r| {
             Ok(PaperCondition {
-                name: r[0].clone(),
-                advance_ratio: cell(&path, r, 1)?,
-                rpm: cell(&path, r, 2)?,
-                altitude: cell(&path, r, 3)? * crate::units::FOOT,
-                power_coefficient: cell(&path, r, 4)?,
+                name: text_cell(&label, r, 0)?,
+                advance_ratio: cell(&label, r, 1)?,
+                rpm: cell(&label, r, 2)?,
+                altitude: cell(&label, r, 3)? * crate::units::FOOT,
+                power_coefficient: cell(&label, r, 4)?,
             })
         })
         .collect()
 }
 
-/// Tables 1 and 3 from `data_dir`.
-pub fn read_reference(data_dir: &Path) -> crate::Result<Reference> {
-    let p3 = data_dir.join("table3_unconstrained.csv");
-    let table3 = read_csv(&p3)?
+/// Tables 1 and 3.
+pub fn read_reference(source: DataSource) -> crate::Result<Reference> {
+    let (l3, rows3) = table(source, "table3_unconstrained.csv")?;
+    let table3 = rows3
         .iter()
         .map(|r| {
             Ok((
-                r[0].clone(),
-                cell(&p3, r, 1)?,
-                cell(&p3, r, 2)?,
-                cell(&p3, r, 3)?,
+                text_cell(&l3, r, 0)?,
+                cell(&l3, r, 1)?,
+                cell(&l3, r, 2)?,
+                cell(&l3, r, 3)?,
             ))
         })
         .collect::<crate::Result<_>>()?;
-    let p1 = data_dir.join("table1_lock_comparison.csv");
-    let table1 = read_csv(&p1)?
+    let (l1, rows1) = table(source, "table1_lock_comparison.csv")?;
+    let table1 = rows1
         .iter()
         .map(|r| {
             Ok((
-                cell(&p1, r, 0)?,
-                cell(&p1, r, 1)?,
-                cell(&p1, r, 2)?,
-                r.get(3).cloned().unwrap_or_default(),
-                cell(&p1, r, 4)?,
-                cell(&p1, r, 5)?,
+                cell(&l1, r, 0)?,
+                cell(&l1, r, 1)?,
+                cell(&l1, r, 2)?,
+                text_cell(&l1, r, 3)?,
+                cell(&l1, r, 4)?,
+                cell(&l1, r, 5)?,
             ))
         })
         .collect::<crate::Result<_>>()?;

@@ -1,5 +1,5 @@
 //! The propeller: blade count, radius, hub, section constants and the spanwise tables
-//! over `x = r/R` (`model.md` §1), read from a TOML file.
+//! over `x = r/R` (`docs/model.md` §1), read from a TOML file.
 //!
 //! ```toml
 //! [propeller]
@@ -95,7 +95,7 @@ impl Propeller {
         }
     }
 
-    /// Local solidity `sigma = B c / (pi R)` (relative to the tip radius, `model.md` §1).
+    /// Local solidity `sigma = B c / (pi R)` (relative to the tip radius, `docs/model.md` §1).
     pub fn solidity(&self, x: f64) -> f64 {
         f64::from(self.blades) * interpolate(&self.x, &self.chord_over_radius, x)
             / std::f64::consts::PI

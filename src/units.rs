@@ -7,7 +7,7 @@
 //!
 //! Conversion factors are the exact international definitions (1 in = 0.0254 m,
 //! 1 ft = 0.3048 m, 1 kt = 1852/3600 m/s, 1 lb = 0.45359237 kg, g0 = 9.80665 m/s²,
-//! 1 hp = 550 ft·lbf/s = 745.69987 W), as quoted in `model.md` section 8.
+//! 1 hp = 550 ft·lbf/s = 745.69987 W), as quoted in `docs/model.md` section 8.
 
 use std::fmt;
 use thiserror::Error;

@@ -1,5 +1,5 @@
 //! Goldstein's circulation function `K(x; B, l)` for `B` rigid helical vortex sheets, and
-//! the tip-loss factor `G0 = K / K_Betz` with `K_Betz = x^2/(x^2 + l^2)` (`model.md` §3).
+//! the tip-loss factor `G0 = K / K_Betz` with `K_Betz = x^2/(x^2 + l^2)` (`docs/model.md` §3).
 //!
 //! # Method
 //! A lifting line on each of the `B` blades, from the axis to the tip, carries a

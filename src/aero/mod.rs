@@ -1,5 +1,5 @@
 //! Propeller aerodynamics: section polars, tip loss, and the strip analysis that combines
-//! them into thrust and power (`model.md` §§2-5, 7).
+//! them into thrust and power (`docs/model.md` §§2-5, 7).
 
 pub mod goldstein;
 pub mod section;

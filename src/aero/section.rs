@@ -1,5 +1,5 @@
 //! Section aerodynamics: pure functions of the lift coefficient, the section Mach number
-//! and the thickness ratio (`model.md` sections 3 and 4).
+//! and the thickness ratio (`docs/model.md` sections 3 and 4).
 //!
 //! - Lift: `Cl = Cl_alpha Kc(M, t/c) (alpha - alpha_ZL)` (Eq. 9 with Eq. 11), where `Kc` is
 //!   Kaplan's compressibility correction of the lift slope.
@@ -11,7 +11,7 @@ use serde::{Deserialize, Serialize};
 /// Ratio of specific heats of air, in Kaplan's correction.
 const GAMMA: f64 = 1.4;
 
-/// Which compressibility correction scales the incompressible lift slope (`model.md` §3).
+/// Which compressibility correction scales the incompressible lift slope (`docs/model.md` §3).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
 #[serde(rename_all = "kebab-case")]
 pub enum Compressibility {

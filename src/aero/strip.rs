@@ -1,5 +1,5 @@
 //! Blade-element strip theory with Goldstein's vortex theory: one blade at one operating
-//! condition (`model.md` §§2, 3, 5, 7).
+//! condition (`docs/model.md` §§2, 3, 5, 7).
 //!
 //! Per station (Eqs. 3, 6, 8): `phi0 = atan(J/(pi x))`, `tau = (sigma pi/8)(J^2 + pi^2 x^2)`,
 //! `xi = pi x tau`, `b = sigma/(8 x G0 sin(phi0))`, `M = n D sqrt(J^2 + pi^2 x^2)/a`.
@@ -53,7 +53,7 @@ pub enum StripError {
     Goldstein(#[from] super::goldstein::GoldsteinError),
 }
 
-/// Options of the model that the user selects (`model.md`: every *option*).
+/// Options of the model that the user selects (`docs/model.md`: every *option*).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ModelOptions {
     pub tip_loss: TipLoss,
@@ -327,7 +327,7 @@ impl Coefficients {
     }
 }
 
-/// What a collective pitch change must meet (`model.md` §7).
+/// What a collective pitch change must meet (`docs/model.md` §7).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum PitchTarget {
     PowerCoefficient(f64),

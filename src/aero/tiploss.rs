@@ -1,4 +1,4 @@
-//! The tip-loss factor `G0(x)` of the vortex theory (`model.md` §3), normalised so that
+//! The tip-loss factor `G0(x)` of the vortex theory (`docs/model.md` §3), normalised so that
 //! it tends to 1 for many blades: `Cl = 8 x G0 sin(phi0) alpha_i / sigma` (Eq. 8).
 
 use super::goldstein::{self, GoldsteinError, GoldsteinSolution};
@@ -73,7 +73,7 @@ impl TipLossFactor {
 }
 
 /// Prandtl's tip-loss factor `(2/pi) arccos(exp(-B (1 - x) / (2 x sin(phi0))))`,
-/// `phi0 = atan(J/(pi x))` (`model.md` §3).
+/// `phi0 = atan(J/(pi x))` (`docs/model.md` §3).
 pub fn prandtl(blades: f64, advance_ratio: f64, x: f64) -> f64 {
     let sin_phi0 = (advance_ratio / (PI * x)).atan().sin();
     let f = blades * (1.0 - x) / (2.0 * x * sin_phi0);

@@ -67,7 +67,7 @@ pub struct ConditionArgs {
     pub altitude: String,
 }
 
-/// Model options (`model.md`).
+/// Model options (`docs/model.md`).
 #[derive(Debug, Args)]
 pub struct ModelArgs {
     /// Tip-loss model.
@@ -190,11 +190,12 @@ pub struct GoldsteinArgs {
 pub struct PaperArgs {
     /// Propeller file (TOML), e.g. missions/props/beech1900d.toml.
     pub propeller: PathBuf,
-    /// Folder with the paper's tables (table1/2/3 CSV files).
-    #[arg(long, default_value = "../shared/data")]
-    pub data: PathBuf,
+    /// Folder with the paper's tables (table1/2/3 CSV files, as in the repository's
+    /// data/paper/); default: the copies compiled into proptrade.
+    #[arg(long)]
+    pub data: Option<PathBuf>,
     /// Output folder for the report (replaced atomically).
-    #[arg(long, default_value = "reports/paper")]
+    #[arg(long, default_value = "out/paper")]
     pub out: PathBuf,
     #[command(flatten)]
     pub model: ModelArgs,

@@ -9,6 +9,7 @@ use proptrade::aero::strip::{Condition, ModelOptions, PitchTarget, StripModel};
 use proptrade::aero::tiploss;
 use proptrade::analysis::OperatingPoint;
 use proptrade::optimize::{self, Objective};
+use proptrade::paper::DataSource;
 use proptrade::propeller::Propeller;
 use proptrade::report::{self, table};
 use proptrade::units::{self, Kind};
@@ -291,8 +292,12 @@ pub fn goldstein(args: &GoldsteinArgs) -> Result<String> {
 /// `proptrade paper`.
 pub fn paper(args: &PaperArgs) -> Result<String> {
     let propeller = Propeller::load(&args.propeller)?;
-    let conditions = proptrade::paper::read_conditions(&args.data)?;
-    let reference = proptrade::paper::read_reference(&args.data)?;
+    let source = match &args.data {
+        Some(dir) => DataSource::Folder(dir),
+        None => DataSource::Bundled,
+    };
+    let conditions = proptrade::paper::read_conditions(source)?;
+    let reference = proptrade::paper::read_reference(source)?;
     let results = proptrade::paper::reproduce(&propeller, &conditions, &options(&args.model))?;
     let dir = report::paper::write(&propeller, &results, &reference, &args.out)?;
     Ok(format!("wrote {}\n", dir.join("paper.md").display()))

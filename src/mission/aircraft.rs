@@ -1,4 +1,4 @@
-//! The aircraft's drag polar (`model.md` §8, the paper's Section III.C):
+//! The aircraft's drag polar (`docs/model.md` §8, the paper's Section III.C):
 //! `CL = W/(q S)`, `q = rho v^2/2`, `CDi = CL^2/(pi e AR)` (Eq. 37), `CD = CD0 + CDi`
 //! (Eq. 38); maximum endurance (Eqs. 39-40) maximises `CL^(3/2)/CD`, i.e.
 //! `CL^2/(pi e AR) = 3 CD0`.

@@ -1,4 +1,4 @@
-//! The mission layer (`model.md` §§7-8): an aircraft and its flight segments become thrust
+//! The mission layer (`docs/model.md` §§7-8): an aircraft and its flight segments become thrust
 //! or power constraints; one blade is optimised per segment and every blade is flown at
 //! every segment.
 //!

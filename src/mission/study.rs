@@ -1,5 +1,5 @@
 //! The mission study: one optimum blade per segment, then every blade flown at every
-//! segment, re-pitched to meet that segment's constraint (`model.md` §§7-8).
+//! segment, re-pitched to meet that segment's constraint (`docs/model.md` §§7-8).
 
 use super::{
     Airspeed, Evaluate, FlightState, Mission, PowerSpec, Segment, SegmentKind, ThrustSpec,

@@ -1,4 +1,4 @@
-//! The pointwise Euler-Lagrange equation of the twist optimisation (`model.md` §6).
+//! The pointwise Euler-Lagrange equation of the twist optimisation (`docs/model.md` §6).
 //!
 //! Neither integrand depends on `d beta/dx`, so the Euler-Lagrange equation of
 //! "maximise `CT - lambda CP`" holds station by station (Eq. 32):
@@ -95,7 +95,7 @@ pub fn optimal_lift(station: &Station, lambda: f64, guess: Option<f64>) -> Optio
 /// Blade angle at the tip, `x = 1`, in the limit of the stations' solutions.
 ///
 /// As `x -> 1`, `G0 -> 0` and `b -> infinity` while `alpha_i = b Cl` stays finite
-/// (`model.md` §6). With `Cl -> 0` the equation divided by `tau` becomes
+/// (`docs/model.md` §6). With `Cl -> 0` the equation divided by `tau` becomes
 /// `cos phi - lambda pi sin phi = (alpha_i + Cd'(0)) (sin phi + lambda pi cos phi)` with
 /// `phi = phi0 + alpha_i`, and `beta(1) = phi + alpha_ZL`. The product `b Cd` is left out
 /// of `A`: it reaches 1 only where `G0 < sigma Cd / (8 sin phi0)`, within about `1e-7 R` of

@@ -1,4 +1,4 @@
-//! Optimum twist by the calculus of variations (`model.md` §6): for a Lagrange multiplier
+//! Optimum twist by the calculus of variations (`docs/model.md` §6): for a Lagrange multiplier
 //! `lambda` every station takes the lift coefficient that maximises `Tc - lambda Pc`
 //! ([`euler_lagrange`]); one scalar equation in `lambda` then picks the member of this
 //! family that the objective asks for.

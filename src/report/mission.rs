@@ -85,7 +85,12 @@ pub fn cross_frame(study: &Study) -> crate::Result<DataFrame> {
             name.into(),
             c.iter()
                 .map(|p| match (p.result.as_ref().ok(), own(p)) {
-                    (Some(v), Some(o)) => Some(g(v) - g(o)),
+                    // A difference within the pitch solver's tolerance (1e-10 of the
+                    // value) is the segment's constraint, met: print it as 0, not as noise.
+                    (Some(v), Some(o)) => {
+                        let d = g(v) - g(o);
+                        Some(if d.abs() <= 1e-10 * g(o).abs() { 0.0 } else { d })
+                    }
                     _ => None,
                 })
                 .collect::<Vec<Option<f64>>>(),

@@ -10,9 +10,9 @@ pub fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// A file of `../shared/data`.
-pub fn shared_data(name: &str) -> PathBuf {
-    root().join("../shared/data").join(name)
+/// A reference file of the repository's `data/` folder, e.g. `paper/table3_unconstrained.csv`.
+pub fn reference_data(name: &str) -> PathBuf {
+    root().join("data").join(name)
 }
 
 /// The bundled Beech 1900D propeller file.
@@ -24,7 +24,7 @@ pub fn beech() -> Propeller {
     Propeller::load(&beech_path()).expect("bundled propeller loads")
 }
 
-/// Reads a CSV of `../shared/data` (lines starting with '#' are comments) as header + rows.
+/// Reads a CSV of `data/` (lines starting with '#' are comments) as header + rows.
 pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
     let text = std::fs::read_to_string(path).expect("reference data");
     let mut lines = text
@@ -44,7 +44,7 @@ pub fn read_csv(path: &Path) -> (Vec<String>, Vec<Vec<String>>) {
 
 /// The Table 2 conditions of the paper: (name, J, rpm, altitude m, CP0).
 pub fn table2() -> Vec<(String, f64, f64, f64, f64)> {
-    let (_, rows) = read_csv(&shared_data("table2_beech1900d_conditions.csv"));
+    let (_, rows) = read_csv(&reference_data("paper/table2_beech1900d_conditions.csv"));
     rows.iter()
         .map(|r| {
             (
@@ -69,11 +69,16 @@ pub fn model(
     StripModel::new(propeller, &cond, &options).unwrap()
 }
 
-/// Runs the binary with `args`.
+/// Runs the binary with `args` from the repository root.
 pub fn run(args: &[&str]) -> Output {
+    run_in(&root(), args)
+}
+
+/// Runs the binary with `args` from the folder `cwd`.
+pub fn run_in(cwd: &Path, args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_proptrade"))
         .args(args)
-        .current_dir(root())
+        .current_dir(cwd)
         .output()
         .expect("binary runs")
 }

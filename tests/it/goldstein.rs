@@ -1,13 +1,13 @@
 //! Goldstein's factor against Tibery & Wrench (1964) and its limits.
 
-use crate::common::{num, read_csv, run_json, shared_data};
+use crate::common::{num, read_csv, reference_data, run_json};
 use proptrade::aero::goldstein::{self, GoldsteinSolution};
 use proptrade::aero::tiploss::prandtl;
 use rayon::prelude::*;
 
 #[test]
 fn matches_tibery_and_wrench() {
-    let (header, rows) = read_csv(&shared_data("goldstein_tibery_wrench.csv"));
+    let (header, rows) = read_csv(&reference_data("goldstein/tibery_wrench.csv"));
     assert_eq!(header, ["B", "inv_l", "x", "G"]);
     assert!(rows.len() >= 90);
     let mut worst = (0.0f64, 0.0f64);
@@ -109,7 +109,7 @@ fn command_prints_the_factor() {
             .unwrap()
     };
     // Tibery & Wrench's value for B = 4, 1/l = 4, x = 0.7, read from the reference CSV.
-    let (_, rows) = read_csv(&shared_data("goldstein_tibery_wrench.csv"));
+    let (_, rows) = read_csv(&reference_data("goldstein/tibery_wrench.csv"));
     let reference: f64 = rows
         .iter()
         .find(|r| r[0] == "4" && r[1] == "4" && r[2] == "0.7")

@@ -1,7 +1,7 @@
 //! The mission layer: Table 5, the aircraft arithmetic by hand, the structure of Figs. 7
 //! and 8, the cross-evaluation's invariants, and bad mission files through the binary.
 
-use crate::common::{num, read_csv, root, run, run_json, shared_data};
+use crate::common::{num, read_csv, reference_data, root, run, run_json};
 use approx::assert_relative_eq;
 use proptrade::mission::{Aircraft, file, study};
 
@@ -17,7 +17,7 @@ fn beech() -> study::Study {
 
 #[test]
 fn tbm850_matches_table5() {
-    let (header, rows) = read_csv(&shared_data("table5_loiter_dash.csv"));
+    let (header, rows) = read_csv(&reference_data("paper/table5_loiter_dash.csv"));
     let col = |name: &str| header.iter().position(|h| h == name).unwrap();
     let row = |cond: &str| rows.iter().find(|r| r[0] == cond).unwrap();
     let get = |cond: &str, name: &str| -> f64 { row(cond)[col(name)].parse().unwrap() };

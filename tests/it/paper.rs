@@ -1,7 +1,7 @@
 //! The paper's single-condition results (Tables 2-3, Figs. 3, 6 as the text describes
 //! them), through the library and through `proptrade paper`.
 
-use crate::common::{beech, beech_path, model, read_csv, root, run, shared_data, table2};
+use crate::common::{beech, beech_path, model, read_csv, reference_data, root, run_in, table2};
 use proptrade::aero::strip::ModelOptions;
 use proptrade::optimize::{self, Objective};
 
@@ -10,7 +10,7 @@ fn table3_within_two_percent() {
     // Calibration check, not an independent one: the bundled blade's hub ratio and Cd_min
     // (which the paper does not give) were fitted to Table 3 (reports/paper/paper.md).
     // It guards the calibration against model changes.
-    let (_, rows) = read_csv(&shared_data("table3_unconstrained.csv"));
+    let (_, rows) = read_csv(&reference_data("paper/table3_unconstrained.csv"));
     for ((name, j, rpm, alt, _), row) in table2().into_iter().zip(rows) {
         assert_eq!(name, row[0]);
         let m = model(&beech(), j, rpm, alt, ModelOptions::default());
@@ -67,20 +67,17 @@ fn twist_is_as_the_text_describes() {
     }
 }
 
+/// `proptrade paper` needs nothing beside the binary: run from a folder that holds no
+/// repository files, with the bundled tables and with `--data` pointing at a copy of them.
 #[test]
 fn paper_command_writes_the_report() {
     let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("paper");
-    let data = root().join("../shared/data");
     let beech = beech_path();
-    let o = run(&[
-        "paper",
-        beech.to_str().unwrap(),
-        "--data",
-        data.to_str().unwrap(),
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let bundled = dir.path().join("bundled");
+    let o = run_in(
+        dir.path(),
+        &["paper", beech.to_str().unwrap(), "--out", "bundled"],
+    );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     for f in [
         "paper.md",
@@ -92,8 +89,40 @@ fn paper_command_writes_the_report() {
         "fig6_twist_constrained.svg",
         "lock_multiplier.csv",
     ] {
-        assert!(out.join(f).exists(), "{f} missing");
+        assert!(bundled.join(f).exists(), "{f} missing");
     }
-    let md = std::fs::read_to_string(out.join("paper.md")).unwrap();
+    let md = std::fs::read_to_string(bundled.join("paper.md")).unwrap();
     assert!(md.contains("hub_ratio = 0.2") && md.contains("Table 3"));
+
+    // --data reads the same tables from a folder: the same report.
+    let data = root().join("data/paper");
+    let o = run_in(
+        dir.path(),
+        &[
+            "paper",
+            beech.to_str().unwrap(),
+            "--data",
+            data.to_str().unwrap(),
+            "--out",
+            "folder",
+        ],
+    );
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let from_folder = std::fs::read_to_string(dir.path().join("folder/paper.md")).unwrap();
+    assert_eq!(md, from_folder);
+
+    // A --data folder without the tables is an input error naming the file.
+    let o = run_in(
+        dir.path(),
+        &[
+            "paper",
+            beech.to_str().unwrap(),
+            "--data",
+            ".",
+            "--out",
+            "x",
+        ],
+    );
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("table2_beech1900d_conditions.csv"));
 }

@@ -98,14 +98,5 @@ fn beech_report_is_fresh() {
 #[test]
 fn paper_report_is_fresh() {
     let p = root().join("missions/props/beech1900d.toml");
-    let data = root().join("../shared/data");
-    assert_fresh(
-        &[
-            "paper",
-            p.to_str().unwrap(),
-            "--data",
-            data.to_str().unwrap(),
-        ],
-        "reports/paper",
-    );
+    assert_fresh(&["paper", p.to_str().unwrap()], "reports/paper");
 }

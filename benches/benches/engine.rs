@@ -1,6 +1,6 @@
 //! Benchmarks of the engine's hot paths (criterion): one analysis at 40 stations, one
 //! Goldstein solve for a new (B, l), one constrained optimisation at 40 stations with the
-//! tip-loss factor cached. Run: `cargo bench --bench engine`.
+//! tip-loss factor cached. Run: `cargo bench -p proptrade-bench --bench engine`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use proptrade::aero::goldstein::{DEFAULT_PANELS, GoldsteinSolution};
@@ -11,7 +11,7 @@ use std::hint::black_box;
 use std::path::Path;
 
 fn beech_takeoff() -> StripModel {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("missions/props/beech1900d.toml");
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../missions/props/beech1900d.toml");
     let propeller = Propeller::load(&path).unwrap();
     let condition = Condition::new(0.7173, 1725.0, 0.0).unwrap();
     StripModel::new(&propeller, &condition, &ModelOptions::default()).unwrap()

@@ -1,6 +1,6 @@
 //! Benchmarks of the mission layer (criterion): one complete TBM 850 study (designs,
 //! cross-evaluation, best fixed blade) and sweep throughput with 1 and 2 threads.
-//! Run: `cargo bench --bench mission`.
+//! Run: `cargo bench -p proptrade-bench --bench mission`.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use proptrade::mission::{file, study};
@@ -9,7 +9,7 @@ use std::hint::black_box;
 use std::path::Path;
 
 fn mission_path() -> std::path::PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("missions/tbm850-loiter-dash.toml")
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../missions/tbm850-loiter-dash.toml")
 }
 
 fn mission(c: &mut Criterion) {

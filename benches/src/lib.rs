@@ -1,0 +1,1 @@
+//! Empty: this crate only holds the criterion benchmarks of `proptrade` (see `benches/`).
