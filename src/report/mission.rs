@@ -89,7 +89,11 @@ pub fn cross_frame(study: &Study) -> crate::Result<DataFrame> {
                     // value) is the segment's constraint, met: print it as 0, not as noise.
                     (Some(v), Some(o)) => {
                         let d = g(v) - g(o);
-                        Some(if d.abs() <= 1e-10 * g(o).abs() { 0.0 } else { d })
+                        Some(if d.abs() <= 1e-10 * g(o).abs() {
+                            0.0
+                        } else {
+                            d
+                        })
                     }
                     _ => None,
                 })

@@ -217,3 +217,61 @@ fn one_station_against_hand_values() {
         max_relative = 1e-14
     );
 }
+
+/// Every bundled propeller file carries blade angles, so `analyze` runs on each.
+#[test]
+fn every_bundled_propeller_can_be_analysed() {
+    let dir = crate::common::root().join("missions/props");
+    let mut seen = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "toml") {
+            continue;
+        }
+        let v = run_json(&[
+            "analyze",
+            path.to_str().unwrap(),
+            "--advance-ratio",
+            "1.0",
+            "--rpm",
+            "2000",
+            "--format",
+            "json",
+        ]);
+        let eta = num(&v, "efficiency");
+        assert!(
+            eta > 0.0 && eta < 1.0,
+            "{}: efficiency {eta}",
+            path.display()
+        );
+        seen += 1;
+    }
+    assert!(seen >= 2);
+}
+
+/// The TBM blade's angles are the dash optimum (max thrust at 850 hp, 300 kt, 2000 rpm) read
+/// off at ten stations: flown at that power it can give no more thrust than the optimum
+/// (which is the maximum over all twists), and the linear interpolation between the ten
+/// stations costs little: within 0.2% of the optimum's thrust.
+#[test]
+fn tbm_blade_is_its_dash_optimum() {
+    let path = crate::common::root().join("missions/props/tbm850.toml");
+    let p = path.to_str().unwrap();
+    let condition = [
+        "--speed", "300 kt", "--rpm", "2000", "--power", "850 hp", "--format", "json",
+    ];
+    let mut optimize = vec!["optimize", p];
+    optimize.extend_from_slice(&condition);
+    let mut analyze = vec!["analyze", p];
+    analyze.extend_from_slice(&condition);
+    let best = num(&run_json(&optimize), "thrust_n");
+    let flown = num(&run_json(&analyze), "thrust_n");
+    assert!(
+        flown <= best * (1.0 + 1e-9),
+        "{flown} N above the optimum {best} N"
+    );
+    assert!(
+        flown > best * 0.998,
+        "{flown} N against the optimum {best} N"
+    );
+}
