@@ -1,9 +1,36 @@
 //! Reading TOML input files: typed fields with units, and errors that name the field.
 
-use crate::error::InputError;
 use crate::units::{self, Kind};
 use std::path::Path;
+use thiserror::Error;
 use toml::Value;
+
+/// A problem with an input file or a command-line value; always names the field.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum InputError {
+    #[error("{path}: cannot read the file: {message}")]
+    Io { path: String, message: String },
+    #[error("{path}{}: malformed TOML: {message}", line.map(|l| format!(", line {l}")).unwrap_or_default())]
+    Toml {
+        path: String,
+        message: String,
+        line: Option<usize>,
+    },
+    #[error("{field}: {message}")]
+    Field { field: String, message: String },
+    #[error(transparent)]
+    Unit(#[from] crate::units::UnitError),
+}
+
+impl InputError {
+    /// A field-level error: `field` is the dotted path (`propeller.span.x`).
+    pub fn field(field: &str, message: String) -> Self {
+        InputError::Field {
+            field: field.to_string(),
+            message,
+        }
+    }
+}
 
 /// Reads and parses a TOML file; errors name the file (and the line of a syntax error).
 pub fn read_table(path: &Path) -> Result<toml::Table, InputError> {

@@ -24,4 +24,5 @@ pub mod report;
 pub mod sweep;
 pub mod units;
 
-pub use error::{Error, InputError, Result};
+pub use error::{Error, Result};
+pub use input::InputError;

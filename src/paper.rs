@@ -4,7 +4,7 @@
 //! comes from the model (`docs/model.md`).
 
 use crate::aero::strip::{Condition, ModelOptions, StripModel};
-use crate::error::InputError;
+use crate::input::InputError;
 use crate::optimize::{self, Design, Objective, lock_to_multiplier};
 use crate::propeller::Propeller;
 use rayon::prelude::*;
@@ -29,6 +29,24 @@ pub struct Reference {
     pub table3: Vec<(String, f64, f64, f64)>,
     /// Table 1: (v mph, J, lambda_L, method, CQ, eta).
     pub table1: Vec<(f64, f64, f64, String, f64, f64)>,
+}
+
+/// Why the paper's results cannot be reproduced.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PaperError {
+    /// A reference table cannot be read.
+    #[error(transparent)]
+    Data(#[from] InputError),
+    #[error("condition {condition}: {source}")]
+    Strip {
+        condition: String,
+        source: crate::aero::strip::StripError,
+    },
+    #[error("condition {condition}: {source}")]
+    Optimize {
+        condition: String,
+        source: crate::optimize::OptimizeError,
+    },
 }
 
 /// Where the paper's reference tables come from.
@@ -58,7 +76,7 @@ const BUNDLED: [(&str, &str); 3] = [
 
 /// The rows of one reference table: `#` lines are comments, the first other line is the
 /// header. Errors name the file (or the bundled table).
-fn table(source: DataSource, name: &str) -> crate::Result<(String, Vec<Vec<String>>)> {
+fn table(source: DataSource, name: &str) -> Result<(String, Vec<Vec<String>>), InputError> {
     let (label, text) = match source {
         DataSource::Bundled => {
             let text = BUNDLED
@@ -86,20 +104,20 @@ fn table(source: DataSource, name: &str) -> crate::Result<(String, Vec<Vec<Strin
     Ok((label, rows))
 }
 
-fn cell(label: &str, row: &[String], k: usize) -> crate::Result<f64> {
-    row.get(k).and_then(|c| c.parse().ok()).ok_or_else(|| {
-        InputError::field(label, format!("row {row:?}: column {k} is not a number")).into()
-    })
+fn cell(label: &str, row: &[String], k: usize) -> Result<f64, InputError> {
+    row.get(k)
+        .and_then(|c| c.parse().ok())
+        .ok_or_else(|| InputError::field(label, format!("row {row:?}: column {k} is not a number")))
 }
 
-fn text_cell(label: &str, row: &[String], k: usize) -> crate::Result<String> {
-    row.get(k).cloned().ok_or_else(|| {
-        InputError::field(label, format!("row {row:?}: column {k} is missing")).into()
-    })
+fn text_cell(label: &str, row: &[String], k: usize) -> Result<String, InputError> {
+    row.get(k)
+        .cloned()
+        .ok_or_else(|| InputError::field(label, format!("row {row:?}: column {k} is missing")))
 }
 
 /// Table 2 conditions (`table2_beech1900d_conditions.csv`).
-pub fn read_conditions(source: DataSource) -> crate::Result<Vec<PaperCondition>> {
+pub fn read_conditions(source: DataSource) -> Result<Vec<PaperCondition>, InputError> {
     let (label, rows) = table(source, "table2_beech1900d_conditions.csv")?;
     rows.iter()
         .map(|r| {
@@ -115,7 +133,7 @@ pub fn read_conditions(source: DataSource) -> crate::Result<Vec<PaperCondition>>
 }
 
 /// Tables 1 and 3.
-pub fn read_reference(source: DataSource) -> crate::Result<Reference> {
+pub fn read_reference(source: DataSource) -> Result<Reference, InputError> {
     let (l3, rows3) = table(source, "table3_unconstrained.csv")?;
     let table3 = rows3
         .iter()
@@ -127,7 +145,7 @@ pub fn read_reference(source: DataSource) -> crate::Result<Reference> {
                 cell(&l3, r, 3)?,
             ))
         })
-        .collect::<crate::Result<_>>()?;
+        .collect::<Result<_, InputError>>()?;
     let (l1, rows1) = table(source, "table1_lock_comparison.csv")?;
     let table1 = rows1
         .iter()
@@ -141,7 +159,7 @@ pub fn read_reference(source: DataSource) -> crate::Result<Reference> {
                 cell(&l1, r, 5)?,
             ))
         })
-        .collect::<crate::Result<_>>()?;
+        .collect::<Result<_, InputError>>()?;
     Ok(Reference { table3, table1 })
 }
 
@@ -170,19 +188,29 @@ pub fn reproduce(
     propeller: &Propeller,
     conditions: &[PaperCondition],
     options: &ModelOptions,
-) -> crate::Result<Vec<ConditionResult>> {
+) -> Result<Vec<ConditionResult>, PaperError> {
     conditions
         .par_iter()
         .map(|c| {
-            let condition = Condition::new(c.advance_ratio, c.rpm, c.altitude)?;
-            let model = StripModel::new(propeller, &condition, options)?;
-            let unconstrained = optimize::optimize(&model, Objective::MaxEfficiency)?;
+            let strip = |source| PaperError::Strip {
+                condition: c.name.clone(),
+                source,
+            };
+            let optimizer = |source| PaperError::Optimize {
+                condition: c.name.clone(),
+                source,
+            };
+            let condition = Condition::new(c.advance_ratio, c.rpm, c.altitude).map_err(strip)?;
+            let model = StripModel::new(propeller, &condition, options).map_err(strip)?;
+            let unconstrained =
+                optimize::optimize(&model, Objective::MaxEfficiency).map_err(optimizer)?;
             let constrained = optimize::optimize(
                 &model,
                 Objective::MaxThrust {
                     power_coefficient: c.power_coefficient,
                 },
-            )?;
+            )
+            .map_err(optimizer)?;
             // Members that the small-angle model cannot optimise at every station are
             // left out of the curve (the report says which range it covers).
             let pitch_curve = pitch_curve_multipliers()

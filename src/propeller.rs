@@ -19,7 +19,7 @@
 //! beta = ["60 deg", "20 deg"]    # optional: blade angles, needed by `analyze`
 //! ```
 
-use crate::error::InputError;
+use crate::input::InputError;
 use crate::input::{TableReader, read_table};
 use crate::units::Kind;
 use std::path::Path;

@@ -8,12 +8,28 @@
 //! be concatenated. Results never depend on the number of threads: every point is
 //! independent and results are collected in point order.
 
-use crate::error::InputError;
-use crate::mission::{file, study};
+use crate::input::InputError;
+use crate::mission::{MissionError, NoVerdict, file, study};
 use crate::units::{self, Kind};
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 use toml::Value;
+
+/// Why a sweep cannot start.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum SweepError {
+    #[error(transparent)]
+    Input(#[from] InputError),
+}
+
+/// Why one point of a sweep has no result (the sweep goes on with the others).
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PointFailure {
+    #[error(transparent)]
+    Mission(#[from] MissionError),
+    #[error(transparent)]
+    NoVerdict(#[from] NoVerdict),
+}
 
 /// How a field is written in the mission file.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -205,7 +221,7 @@ pub struct Template {
 
 impl Template {
     /// Reads a mission file as a template (the file is also validated as it is).
-    pub fn load(path: &Path) -> crate::Result<Self> {
+    pub fn load(path: &Path) -> Result<Self, SweepError> {
         let table = crate::input::read_table(path)?;
         let base = path.parent().unwrap_or(Path::new(".")).to_path_buf();
         let name = file::default_name(path);
@@ -257,7 +273,7 @@ impl Template {
         &self,
         varies: &[Vary],
         values: &[f64],
-    ) -> crate::Result<crate::mission::Mission> {
+    ) -> Result<crate::mission::Mission, InputError> {
         let mut table = self.table.clone();
         for (v, &x) in varies.iter().zip(values) {
             let value = match v.field_type {
@@ -327,7 +343,7 @@ pub struct SweepPoint {
     pub index: usize,
     /// Grid values of the varied fields (shown units).
     pub shown: Vec<f64>,
-    pub result: Result<PointResult, String>,
+    pub result: Result<PointResult, PointFailure>,
 }
 
 /// Runs one point.
@@ -336,8 +352,9 @@ pub fn run_point(template: &Template, varies: &[Vary], index: usize, at: &[usize
     let shown = varies.iter().zip(at).map(|(v, &k)| v.shown[k]).collect();
     let result = template
         .mission(varies, &values)
+        .map_err(MissionError::from)
         .and_then(|m| study::run(&m))
-        .map_err(|e| e.to_string())
+        .map_err(PointFailure::from)
         .and_then(|s| {
             let timed = s.designs.iter().any(|d| d.segment.duration.is_some());
             let v = s.verdict?;

@@ -37,8 +37,6 @@ pub enum StripError {
     Supersonic { x: f64, mach: f64 },
     #[error("the blade has no blade angles: add `beta` to [propeller.span]")]
     NoBladeAngles,
-    #[error("no collective pitch meets every segment's constraint with this twist")]
-    NoFixedTwistPitch,
     #[error(
         "no collective pitch meets {quantity} = {target:.6}: between blade-angle shifts of -{reach} and +{reach} deg it ranges from {min:.6} to {max:.6}"
     )]
@@ -51,6 +49,8 @@ pub enum StripError {
     },
     #[error(transparent)]
     Goldstein(#[from] super::goldstein::GoldsteinError),
+    #[error(transparent)]
+    Altitude(#[from] crate::atmosphere::AltitudeError),
 }
 
 /// Options of the model that the user selects (`docs/model.md`: every *option*).
@@ -83,12 +83,12 @@ pub struct Condition {
 
 impl Condition {
     /// A condition at advance ratio `advance_ratio`, `rpm` rev/min, geometric altitude [m].
-    pub fn new(advance_ratio: f64, rpm: f64, altitude: f64) -> crate::Result<Self> {
+    pub fn new(advance_ratio: f64, rpm: f64, altitude: f64) -> Result<Self, StripError> {
         if !(advance_ratio > 0.0 && advance_ratio.is_finite()) {
-            return Err(StripError::AdvanceRatio(advance_ratio).into());
+            return Err(StripError::AdvanceRatio(advance_ratio));
         }
         if !(rpm > 0.0 && rpm.is_finite()) {
-            return Err(StripError::Rpm(rpm).into());
+            return Err(StripError::Rpm(rpm));
         }
         Ok(Self {
             advance_ratio,
@@ -98,9 +98,14 @@ impl Condition {
     }
 
     /// A condition at airspeed `speed` [m/s] for a propeller of diameter `diameter` [m].
-    pub fn from_speed(speed: f64, rpm: f64, altitude: f64, diameter: f64) -> crate::Result<Self> {
+    pub fn from_speed(
+        speed: f64,
+        rpm: f64,
+        altitude: f64,
+        diameter: f64,
+    ) -> Result<Self, StripError> {
         if !(rpm > 0.0 && rpm.is_finite()) {
-            return Err(StripError::Rpm(rpm).into());
+            return Err(StripError::Rpm(rpm));
         }
         Self::new(speed / (rpm / 60.0 * diameter), rpm, altitude)
     }
@@ -408,9 +413,9 @@ impl StripModel {
         propeller: &Propeller,
         condition: &Condition,
         options: &ModelOptions,
-    ) -> crate::Result<Self> {
+    ) -> Result<Self, StripError> {
         if !STATION_RANGE.contains(&options.stations) {
-            return Err(StripError::Stations(options.stations).into());
+            return Err(StripError::Stations(options.stations));
         }
         let tip_loss = options
             .tip_loss

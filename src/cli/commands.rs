@@ -30,9 +30,14 @@ fn condition(args: &ConditionArgs, propeller: &Propeller) -> Result<Condition> {
                     InputError::field("--speed", format!("{speed} must be positive")).into(),
                 );
             }
-            Condition::from_speed(v, args.rpm, altitude, propeller.diameter)
+            Ok(Condition::from_speed(
+                v,
+                args.rpm,
+                altitude,
+                propeller.diameter,
+            )?)
         }
-        (None, Some(j)) => Condition::new(j, args.rpm, altitude),
+        (None, Some(j)) => Ok(Condition::new(j, args.rpm, altitude)?),
         (None, None) => Err(InputError::field(
             "--advance-ratio",
             "give --advance-ratio or --speed".into(),
@@ -81,7 +86,7 @@ fn print_point(
 fn to_json(value: &impl Serialize) -> Result<String> {
     serde_json::to_string_pretty(value)
         .map(|s| s + "\n")
-        .map_err(|e| proptrade::Error::output("JSON", e))
+        .map_err(|e| proptrade::report::ReportError::output("JSON", e).into())
 }
 
 /// `proptrade analyze`.
@@ -380,7 +385,7 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
-        .map_err(|e| proptrade::Error::output("starting worker threads", e))?;
+        .map_err(|e| proptrade::report::ReportError::output("starting worker threads", e))?;
     let bar = indicatif::ProgressBar::new(total as u64);
     bar.set_style(
         indicatif::ProgressStyle::with_template(

@@ -27,7 +27,7 @@ use super::{Aircraft, Airspeed, Evaluate, Mission, PowerSpec, Segment, SegmentKi
 use crate::aero::section::Compressibility;
 use crate::aero::strip::ModelOptions;
 use crate::aero::tiploss::TipLoss;
-use crate::error::InputError;
+use crate::input::InputError;
 use crate::input::{TableReader, read_table};
 use crate::propeller::Propeller;
 use crate::units::Kind;
@@ -35,7 +35,7 @@ use std::path::Path;
 use toml::Value;
 
 /// Reads and validates a mission file.
-pub fn load(path: &Path) -> crate::Result<Mission> {
+pub fn load(path: &Path) -> Result<Mission, InputError> {
     let table = read_table(path)?;
     let base = path.parent().unwrap_or(Path::new("."));
     from_table(&table, base, &default_name(path))
@@ -49,7 +49,11 @@ pub fn default_name(path: &Path) -> String {
 }
 
 /// Builds a mission from a parsed file; `base` resolves a propeller path.
-pub fn from_table(table: &toml::Table, base: &Path, default_name: &str) -> crate::Result<Mission> {
+pub fn from_table(
+    table: &toml::Table,
+    base: &Path,
+    default_name: &str,
+) -> Result<Mission, InputError> {
     let top = TableReader::new(table, "");
     top.only(&["name", "propeller", "aircraft", "model", "segment", "notes"])?;
     let name = top

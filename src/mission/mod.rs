@@ -4,14 +4,19 @@
 //!
 //! - [`aircraft`]: the aircraft's drag polar and the maximum-endurance condition.
 //! - [`file`]: the mission file (TOML) and its validation.
+//! - [`flight`]: a segment with its optimum blade; any blade flown there.
 //! - [`study`]: designs, cross-evaluation and mission energy.
+//! - [`verdict`]: the best fixed blade against variable twist.
 
 pub mod aircraft;
+mod error;
 pub mod file;
+pub mod flight;
 pub mod study;
 pub mod verdict;
 
 pub use aircraft::{Aircraft, FlightState};
+pub use error::{CrossFailure, MissionError, NoVerdict};
 
 use crate::aero::strip::ModelOptions;
 use crate::propeller::Propeller;

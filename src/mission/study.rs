@@ -1,12 +1,15 @@
 //! The mission study: one optimum blade per segment, then every blade flown at every
 //! segment, re-pitched to meet that segment's constraint (`docs/model.md` §§7-8).
 
+use super::flight::{CrossValues, SegmentDesign, fly, lost_power};
+use super::verdict::{self, Verdict};
 use super::{
-    Airspeed, Evaluate, FlightState, Mission, PowerSpec, Segment, SegmentKind, ThrustSpec,
+    Airspeed, CrossFailure, Evaluate, Mission, MissionError, NoVerdict, PowerSpec, Segment,
+    SegmentKind, ThrustSpec,
 };
-use crate::aero::strip::{Blade, Coefficients, Condition, PitchTarget, StripModel};
+use crate::aero::strip::{Condition, PitchTarget, StripModel};
 use crate::atmosphere::Atmosphere;
-use crate::optimize::{self, Design, Objective};
+use crate::optimize::{self, Objective};
 use rayon::prelude::*;
 
 /// Where the aircraft's zero-lift drag coefficient came from.
@@ -17,53 +20,13 @@ pub enum Cd0Source {
     Dash(String),
 }
 
-/// A segment with its optimum blade.
-#[derive(Debug, Clone)]
-pub struct SegmentDesign {
-    pub segment: Segment,
-    pub model: StripModel,
-    pub objective: Objective,
-    pub design: Design,
-    /// The aircraft in level flight at this segment, where the aircraft defines it.
-    pub flight: Option<FlightState>,
-    /// What other blades must meet here.
-    pub target: PitchTarget,
-}
-
-impl SegmentDesign {
-    /// Airspeed [m/s].
-    pub fn airspeed(&self) -> f64 {
-        self.model.condition.airspeed(self.model.propeller.diameter)
-    }
-
-    /// Thrust [N] and shaft power [W] of coefficients `c` at this segment.
-    pub fn dimensional(&self, c: Coefficients) -> (f64, f64) {
-        let cond = &self.model.condition;
-        let d = self.model.propeller.diameter;
-        (c.ct * cond.thrust_scale(d), c.cp * cond.power_scale(d))
-    }
-}
-
-/// One blade flown at one segment.
-#[derive(Debug, Clone, PartialEq)]
-pub struct CrossValues {
-    /// Collective shift from the blade's design pitch [rad].
-    pub shift: f64,
-    pub coefficients: Coefficients,
-    pub efficiency: f64,
-    pub thrust: f64,
-    pub power: f64,
-    /// Blade angle at 0.75 after re-pitching [rad].
-    pub beta_75: f64,
-}
-
 /// The cross-evaluation of blade `blade` (designed at that segment index) at segment
 /// `segment`; `Err` holds why no pitch meets the constraint.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CrossPoint {
     pub blade: usize,
     pub segment: usize,
-    pub result: Result<CrossValues, String>,
+    pub result: Result<CrossValues, CrossFailure>,
 }
 
 /// Mission energy of one blade (or of the variable-twist blade).
@@ -90,7 +53,7 @@ pub struct Study {
     /// Present when at least one segment has a duration.
     pub energy: Vec<Energy>,
     /// Fixed against variable twist; `Err` says why there is none.
-    pub verdict: Result<super::verdict::Verdict, String>,
+    pub verdict: Result<Verdict, NoVerdict>,
 }
 
 impl Study {
@@ -100,13 +63,17 @@ impl Study {
     }
 }
 
-fn condition(mission: &Mission, segment: &Segment, airspeed: f64) -> crate::Result<Condition> {
-    Condition::from_speed(
+fn condition(
+    mission: &Mission,
+    segment: &Segment,
+    airspeed: f64,
+) -> Result<Condition, MissionError> {
+    Ok(Condition::from_speed(
         airspeed,
         segment.rpm,
         segment.altitude,
         mission.propeller.diameter,
-    )
+    )?)
 }
 
 /// Designs one segment; `cd0` is known for every segment but dashes when the aircraft
@@ -115,7 +82,7 @@ fn design_segment(
     mission: &Mission,
     segment: &Segment,
     cd0: Option<f64>,
-) -> crate::Result<SegmentDesign> {
+) -> Result<SegmentDesign, MissionError> {
     let atmosphere = Atmosphere::at(segment.altitude)?;
     let rho = atmosphere.density;
     let d = mission.propeller.diameter;
@@ -184,24 +151,6 @@ fn design_segment(
     })
 }
 
-/// Flies `blade` at the segment of `design`, re-pitched to its target.
-pub fn fly(design: &SegmentDesign, blade: &Blade) -> Result<CrossValues, String> {
-    let m = &design.model;
-    let shift = m
-        .collective_shift(blade, design.target)
-        .map_err(|e| e.to_string())?;
-    let c = m.coefficients(&blade.beta, shift);
-    let (thrust, power) = design.dimensional(c);
-    Ok(CrossValues {
-        shift,
-        coefficients: c,
-        efficiency: c.efficiency(m.advance_ratio()),
-        thrust,
-        power,
-        beta_75: blade.beta_75 + shift,
-    })
-}
-
 /// Mission energy of flying `values[k]` (one per segment) over the timed segments.
 pub fn energy_of(
     designs: &[SegmentDesign],
@@ -221,7 +170,7 @@ pub fn energy_of(
         match v {
             Some(v) => {
                 e.shaft_energy += t * v.power;
-                e.lost_energy += t * super::verdict::lost_power(d, v);
+                e.lost_energy += t * lost_power(d, v);
             }
             None => e.feasible = false,
         }
@@ -232,7 +181,7 @@ pub fn energy_of(
 /// Runs the study: designs (dash segments first, since they fix CD0), then the
 /// cross-evaluation of every (blade, segment) pair in parallel. Results do not depend on
 /// the number of threads: every pair is computed independently and collected in order.
-pub fn run(mission: &Mission) -> crate::Result<Study> {
+pub fn run(mission: &Mission) -> Result<Study, MissionError> {
     let given = mission.aircraft.as_ref().and_then(|a| a.cd0);
     let is_dash = |s: &Segment| s.kind == SegmentKind::Dash;
     let dashes: Vec<SegmentDesign> = mission
@@ -240,7 +189,7 @@ pub fn run(mission: &Mission) -> crate::Result<Study> {
         .par_iter()
         .filter(|s| is_dash(s))
         .map(|s| design_segment(mission, s, given).map_err(|e| e.in_segment(&s.name)))
-        .collect::<crate::Result<_>>()?;
+        .collect::<Result<_, MissionError>>()?;
     let cd0 = match (given, dashes.first()) {
         (Some(c), _) => Some((c, Cd0Source::Given)),
         (None, Some(d)) => d
@@ -251,11 +200,10 @@ pub fn run(mission: &Mission) -> crate::Result<Study> {
     if let Some((c, Cd0Source::Dash(name))) = &cd0
         && *c <= 0.0
     {
-        return Err(crate::InputError::field(
-            &format!("segment[{name}]"),
-            format!("the dash thrust is less than the induced drag alone (CD0 = {c:.5}); raise the dash power or lower the speed"),
-        )
-        .into());
+        return Err(MissionError::NonPositiveCd0 {
+            segment: name.clone(),
+            cd0: *c,
+        });
     }
     let others: Vec<SegmentDesign> = mission
         .segments
@@ -264,7 +212,7 @@ pub fn run(mission: &Mission) -> crate::Result<Study> {
         .map(|s| {
             design_segment(mission, s, cd0.as_ref().map(|c| c.0)).map_err(|e| e.in_segment(&s.name))
         })
-        .collect::<crate::Result<_>>()?;
+        .collect::<Result<_, MissionError>>()?;
     // Back into file order.
     let (mut dash_iter, mut other_iter) = (dashes.into_iter(), others.into_iter());
     let designs: Vec<SegmentDesign> = mission
@@ -309,9 +257,9 @@ pub fn run(mission: &Mission) -> crate::Result<Study> {
     } else {
         Vec::new()
     };
-    let results: Vec<Result<CrossValues, String>> =
+    let results: Vec<Result<CrossValues, CrossFailure>> =
         cross.iter().map(|p| p.result.clone()).collect();
-    let verdict = super::verdict::verdict(&designs, &results).map_err(|e| e.to_string());
+    let verdict = verdict::verdict(&designs, &results);
     Ok(Study {
         name: mission.name.clone(),
         designs,

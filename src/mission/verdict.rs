@@ -8,7 +8,8 @@
 //! is the power spent above the useful `T V`; under a power constraint, the thrust power
 //! not obtained.
 
-use super::study::{CrossValues, SegmentDesign, fly};
+use super::flight::{CrossValues, SegmentDesign, fly, lost_power};
+use super::{CrossFailure, NoVerdict};
 use crate::optimize::multipoint::{self, FixedTwist, OperatingPoint};
 
 /// The verdict of a mission.
@@ -27,14 +28,9 @@ pub struct Verdict {
     /// The best fixed blade and its optimiser's record.
     pub fixed: FixedTwist,
     /// The best fixed blade flown at each segment.
-    pub fixed_at: Vec<Result<CrossValues, String>>,
+    pub fixed_at: Vec<Result<CrossValues, CrossFailure>>,
     /// The single-segment blade the optimisation started from.
     pub start_blade: usize,
-}
-
-/// Lost power `P - T V` [W] of a flown blade at a segment.
-pub fn lost_power(design: &SegmentDesign, v: &CrossValues) -> f64 {
-    v.power - v.thrust * design.airspeed()
 }
 
 /// Segment time weights: `w_k t_k`, or `w_k` (one second each) when no segment is timed.
@@ -57,7 +53,7 @@ pub fn factors(designs: &[SegmentDesign]) -> Vec<f64> {
 pub fn mission_loss(
     designs: &[SegmentDesign],
     factors: &[f64],
-    flown: &[Result<&CrossValues, &String>],
+    flown: &[Result<&CrossValues, &CrossFailure>],
 ) -> Option<f64> {
     designs
         .iter()
@@ -71,21 +67,17 @@ pub fn mission_loss(
 /// blade `b` at segment `k`).
 pub fn verdict(
     designs: &[SegmentDesign],
-    cross: &[Result<CrossValues, String>],
-) -> crate::Result<Verdict> {
+    cross: &[Result<CrossValues, CrossFailure>],
+) -> Result<Verdict, NoVerdict> {
     let n = designs.len();
     let factors = factors(designs);
-    let row = |b: usize| -> Vec<Result<&CrossValues, &String>> {
+    let row = |b: usize| -> Vec<Result<&CrossValues, &CrossFailure>> {
         (0..n).map(|k| cross[b * n + k].as_ref()).collect()
     };
-    let own: Vec<Result<&CrossValues, &String>> =
+    let own: Vec<Result<&CrossValues, &CrossFailure>> =
         (0..n).map(|k| cross[k * n + k].as_ref()).collect();
-    let variable_twist_loss = mission_loss(designs, &factors, &own).ok_or_else(|| {
-        crate::Error::output(
-            "the verdict",
-            "a segment's own blade cannot fly its own segment",
-        )
-    })?;
+    let variable_twist_loss =
+        mission_loss(designs, &factors, &own).ok_or(NoVerdict::OwnBladeCannotFly)?;
     let blade_losses: Vec<Option<f64>> = (0..n)
         .map(|b| mission_loss(designs, &factors, &row(b)))
         .collect();
@@ -95,12 +87,7 @@ pub fn verdict(
         .filter_map(|(b, l)| l.map(|l| (b, l)))
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .map(|(b, _)| b)
-        .ok_or_else(|| {
-            crate::InputError::field(
-                "segment",
-                "no single-segment blade can fly every segment, so there is no feasible start for the best fixed blade".into(),
-            )
-        })?;
+        .ok_or(NoVerdict::NoFeasibleStart)?;
     let points: Vec<OperatingPoint<'_>> = designs
         .iter()
         .zip(&factors)
@@ -111,9 +98,10 @@ pub fn verdict(
         })
         .collect();
     let fixed = multipoint::best_fixed_twist(&points, &designs[start_blade].design.blade)?;
-    let fixed_at: Vec<Result<CrossValues, String>> =
+    let fixed_at: Vec<Result<CrossValues, CrossFailure>> =
         designs.iter().map(|d| fly(d, &fixed.blade)).collect();
-    let flown: Vec<Result<&CrossValues, &String>> = fixed_at.iter().map(|r| r.as_ref()).collect();
+    let flown: Vec<Result<&CrossValues, &CrossFailure>> =
+        fixed_at.iter().map(|r| r.as_ref()).collect();
     let best_fixed_loss = mission_loss(designs, &factors, &flown).unwrap_or(fixed.loss);
     let saving_percent = if best_fixed_loss != 0.0 {
         100.0 * (best_fixed_loss - variable_twist_loss) / best_fixed_loss

@@ -42,6 +42,8 @@ pub enum OptimizeError {
         "the optimum family produces no thrust at this condition (CT = {0:.6} even at lambda = 0)"
     )]
     NoThrust(f64),
+    #[error("no collective pitch meets every operating point's constraint with this twist")]
+    NoCommonPitch,
     #[error(
         "the maximum-efficiency solve did not converge to a thrusting blade (CT = {ct:.6}, CP = {cp:.6})"
     )]

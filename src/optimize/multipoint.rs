@@ -19,7 +19,7 @@
 //! `argmin` crate) with a More-Thuente line search, started from a given blade; the line
 //! search only accepts decreases, so the result is never worse than the start.
 
-use crate::aero::strip::{Blade, PitchTarget, StripError, StripModel};
+use crate::aero::strip::{Blade, PitchTarget, StripModel};
 use argmin::core::{CostFunction, Executor, Gradient, State};
 use argmin::solver::linesearch::MoreThuenteLineSearch;
 use argmin::solver::quasinewton::LBFGS;
@@ -165,13 +165,13 @@ pub fn loss_and_gradient(
 pub fn best_fixed_twist(
     points: &[OperatingPoint<'_>],
     start: &Blade,
-) -> Result<FixedTwist, StripError> {
+) -> Result<FixedTwist, super::OptimizeError> {
     let mut shifts = vec![0.0; points.len()];
     for (p, s) in points.iter().zip(shifts.iter_mut()) {
         *s = p.model.collective_shift(start, p.target)?;
     }
     let (start_loss, _) =
-        loss_and_gradient(points, start, &mut shifts).ok_or(StripError::NoFixedTwistPitch)?;
+        loss_and_gradient(points, start, &mut shifts).ok_or(super::OptimizeError::NoCommonPitch)?;
     let problem = Problem {
         points,
         template: start.clone(),

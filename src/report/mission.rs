@@ -4,7 +4,8 @@ use super::output::OutputDir;
 use super::plot::{self, Series};
 use super::table::{float_column, format_number, frame, text_column, to_markdown, to_text};
 use super::twist_points;
-use crate::mission::study::{Cd0Source, CrossValues, Study};
+use crate::mission::flight::{CrossValues, SegmentDesign, lost_power};
+use crate::mission::study::{Cd0Source, Study};
 use crate::units::{HORSEPOWER, KNOT, POUND_FORCE};
 use polars::frame::PivotColumnNaming;
 use polars::prelude::*;
@@ -14,11 +15,9 @@ use std::path::{Path, PathBuf};
 const KWH: f64 = 3.6e6;
 
 /// Per-segment design summary: one row per segment.
-pub fn designs_frame(study: &Study) -> crate::Result<DataFrame> {
+pub fn designs_frame(study: &Study) -> crate::report::ReportResult<DataFrame> {
     let d = &study.designs;
-    let f = |name: &str, g: &dyn Fn(&crate::mission::study::SegmentDesign) -> f64| {
-        float_column(name, d.iter().map(g))
-    };
+    let f = |name: &str, g: &dyn Fn(&SegmentDesign) -> f64| float_column(name, d.iter().map(g));
     let opt = |name: &str, g: &dyn Fn(&crate::mission::FlightState) -> f64| {
         Column::new(
             name.into(),
@@ -27,7 +26,7 @@ pub fn designs_frame(study: &Study) -> crate::Result<DataFrame> {
                 .collect::<Vec<Option<f64>>>(),
         )
     };
-    let j = |s: &crate::mission::study::SegmentDesign| s.model.advance_ratio();
+    let j = |s: &SegmentDesign| s.model.advance_ratio();
     frame(vec![
         text_column("segment", d.iter().map(|s| s.segment.name.as_str())),
         text_column("kind", d.iter().map(|s| s.segment.kind.name())),
@@ -63,7 +62,7 @@ pub fn designs_frame(study: &Study) -> crate::Result<DataFrame> {
 }
 
 /// The long cross-evaluation table: one row per (blade, segment).
-pub fn cross_frame(study: &Study) -> crate::Result<DataFrame> {
+pub fn cross_frame(study: &Study) -> crate::report::ReportResult<DataFrame> {
     let names: Vec<&str> = study
         .designs
         .iter()
@@ -121,15 +120,24 @@ pub fn cross_frame(study: &Study) -> crate::Result<DataFrame> {
         diff("d_thrust_n", &|v| v.thrust),
         text_column(
             "note",
-            c.iter()
-                .map(|p| p.result.as_ref().err().cloned().unwrap_or_default()),
+            c.iter().map(|p| {
+                p.result
+                    .as_ref()
+                    .err()
+                    .map(ToString::to_string)
+                    .unwrap_or_default()
+            }),
         ),
     ])
 }
 
 /// The Fig. 7/8 matrix of `value`: rows = operating segment, columns = design blade,
 /// pivoted from the long table with polars.
-pub fn matrix(study: &Study, cross: &DataFrame, value: &str) -> crate::Result<DataFrame> {
+pub fn matrix(
+    study: &Study,
+    cross: &DataFrame,
+    value: &str,
+) -> crate::report::ReportResult<DataFrame> {
     let blades = frame(vec![text_column(
         "blade",
         study.designs.iter().map(|d| d.segment.name.as_str()),
@@ -149,11 +157,11 @@ pub fn matrix(study: &Study, cross: &DataFrame, value: &str) -> crate::Result<Da
             PivotColumnNaming::Auto,
         )
         .collect()
-        .map_err(|e| crate::Error::output("pivoting the cross-evaluation", e))
+        .map_err(|e| crate::report::ReportError::output("pivoting the cross-evaluation", e))
 }
 
 /// Mission energy per blade, with the variable-twist blade first.
-pub fn energy_frame(study: &Study) -> crate::Result<Option<DataFrame>> {
+pub fn energy_frame(study: &Study) -> crate::report::ReportResult<Option<DataFrame>> {
     if study.energy.is_empty() {
         return Ok(None);
     }
@@ -221,7 +229,7 @@ fn loss_unit(study: &Study) -> (&'static str, f64) {
 
 /// The verdict table: per segment and for the mission, the loss and efficiency of the
 /// variable-twist blade, the best fixed blade and every single-segment blade.
-pub fn verdict_frame(study: &Study) -> crate::Result<Option<DataFrame>> {
+pub fn verdict_frame(study: &Study) -> crate::report::ReportResult<Option<DataFrame>> {
     let Ok(v) = &study.verdict else {
         return Ok(None);
     };
@@ -242,7 +250,7 @@ pub fn verdict_frame(study: &Study) -> crate::Result<Option<DataFrame>> {
             let d = &study.designs[k];
             match f {
                 Some(c) => {
-                    let l = v.factors[k] * crate::mission::verdict::lost_power(d, c);
+                    let l = v.factors[k] * lost_power(d, c);
                     loss.push(Some(l / per));
                     eff.push(Some(c.efficiency));
                     total_loss += l;
@@ -292,7 +300,7 @@ pub fn verdict_frame(study: &Study) -> crate::Result<Option<DataFrame>> {
 }
 
 /// Twist of every designed blade (station rows, one column per blade), for CSV.
-fn twist_frame(study: &Study) -> crate::Result<DataFrame> {
+fn twist_frame(study: &Study) -> crate::report::ReportResult<DataFrame> {
     let hub = study.designs[0].model.propeller.hub_ratio;
     let first = twist_points(&study.designs[0].design.blade, hub);
     let mut columns = vec![float_column("x", first.iter().map(|p| p.0))];
@@ -351,7 +359,7 @@ pub struct Tables {
 }
 
 impl Tables {
-    pub fn build(study: &Study) -> crate::Result<Self> {
+    pub fn build(study: &Study) -> crate::report::ReportResult<Self> {
         let cross = cross_frame(study)?;
         Ok(Self {
             designs: designs_frame(study)?,
@@ -367,7 +375,7 @@ impl Tables {
 }
 
 /// The text printed by `proptrade mission` (format table).
-pub fn text_summary(study: &Study, tables: &Tables) -> crate::Result<String> {
+pub fn text_summary(study: &Study, tables: &Tables) -> crate::report::ReportResult<String> {
     let designs = &tables.designs;
     let mut s = format!("{}\n\n", study.name);
     if let Some((c, source)) = &study.cd0 {
@@ -378,10 +386,10 @@ pub fn text_summary(study: &Study, tables: &Tables) -> crate::Result<String> {
         ));
     }
     s.push_str("Designs (one optimum blade per segment)\n");
-    let pick = |names: &[&str]| -> crate::Result<String> {
+    let pick = |names: &[&str]| -> crate::report::ReportResult<String> {
         let part = designs
             .select(names.iter().copied())
-            .map_err(|e| crate::Error::output("table", e))?;
+            .map_err(|e| crate::report::ReportError::output("table", e))?;
         Ok(to_text(&part))
     };
     s.push_str(&pick(&[
@@ -617,7 +625,7 @@ pub fn json_summary(study: &Study) -> JsonSummary {
                     thrust_n: v.map(|v| v.thrust),
                     power_hp: v.map(|v| v.power / HORSEPOWER),
                     beta75_deg: v.map(|v| v.beta_75.to_degrees()),
-                    note: p.result.as_ref().err().cloned(),
+                    note: p.result.as_ref().err().map(ToString::to_string),
                 }
             })
             .collect(),
@@ -675,7 +683,7 @@ pub fn json_summary(study: &Study) -> JsonSummary {
 }
 
 /// Writes tables, plots and `report.md` for `study` into `out` (atomically).
-pub fn write(study: &Study, tables: &Tables, out: &Path) -> crate::Result<PathBuf> {
+pub fn write(study: &Study, tables: &Tables, out: &Path) -> crate::report::ReportResult<PathBuf> {
     let dir = OutputDir::create(out)?;
     let t = tables;
     for (stem, title, df) in [
@@ -770,7 +778,7 @@ pub fn write(study: &Study, tables: &Tables, out: &Path) -> crate::Result<PathBu
     dir.commit()
 }
 
-fn markdown(study: &Study, t: &Tables) -> crate::Result<String> {
+fn markdown(study: &Study, t: &Tables) -> crate::report::ReportResult<String> {
     let (designs, eff, power) = (&t.designs, &t.efficiency, &t.power_hp);
     let (energy, verdict) = (t.energy.as_ref(), t.verdict.as_ref());
     let o = study.designs[0].model.options;

@@ -1,6 +1,7 @@
 //! Everything that turns results into tables, text, files and plots. Only this layer knows
 //! about DataFrames and the file system.
 
+mod error;
 pub mod mission;
 pub mod output;
 pub mod paper;
@@ -8,12 +9,14 @@ pub mod plot;
 pub mod sweep;
 pub mod table;
 
+pub use error::{ReportError, ReportResult};
+
 use crate::analysis::OperatingPoint;
 use polars::prelude::DataFrame;
 use table::{float_column, format_number, frame};
 
 /// The station table of an operating point, one row per quadrature station.
-pub fn station_frame(op: &OperatingPoint) -> crate::Result<DataFrame> {
+pub fn station_frame(op: &OperatingPoint) -> crate::report::ReportResult<DataFrame> {
     let s = &op.stations;
     let col = |name: &str, f: fn(&crate::analysis::StationRow) -> f64| {
         float_column(name, s.iter().map(f))
@@ -75,19 +78,19 @@ pub fn summary_text(title: &str, op: &OperatingPoint) -> String {
 
 /// Writes `contents` to `path` atomically: a temporary file beside it, then a rename, so
 /// that a failure never leaves a partial file that looks complete.
-pub fn write_atomic(path: &std::path::Path, contents: &str) -> crate::Result<()> {
+pub fn write_atomic(path: &std::path::Path, contents: &str) -> crate::report::ReportResult<()> {
     use std::io::Write;
     let context = || format!("writing {}", path.display());
     let dir = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => std::path::Path::new("."),
     };
-    let mut file =
-        tempfile::NamedTempFile::new_in(dir).map_err(|e| crate::Error::output(context(), e))?;
+    let mut file = tempfile::NamedTempFile::new_in(dir)
+        .map_err(|e| crate::report::ReportError::output(context(), e))?;
     file.write_all(contents.as_bytes())
-        .map_err(|e| crate::Error::output(context(), e))?;
+        .map_err(|e| crate::report::ReportError::output(context(), e))?;
     file.persist(path)
-        .map_err(|e| crate::Error::output(context(), e.error))?;
+        .map_err(|e| crate::report::ReportError::output(context(), e.error))?;
     Ok(())
 }
 

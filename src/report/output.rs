@@ -21,15 +21,15 @@ pub struct OutputDir {
     staging: tempfile::TempDir,
 }
 
-fn failed(context: &Path, e: impl ToString) -> crate::Error {
-    crate::Error::output(format!("writing {}", context.display()), e)
+fn failed(context: &Path, e: impl ToString) -> crate::report::ReportError {
+    crate::report::ReportError::output(format!("writing {}", context.display()), e)
 }
 
 impl OutputDir {
     /// Starts writing the directory `destination` (created with its parents if needed).
-    pub fn create(destination: &Path) -> crate::Result<Self> {
+    pub fn create(destination: &Path) -> crate::report::ReportResult<Self> {
         if destination.exists() && !(destination.is_dir() && replaceable(destination)) {
-            return Err(crate::InputError::field(
+            return Err(crate::input::InputError::field(
                 "--out",
                 format!(
                     "{} exists and was not written by proptrade; choose a new folder (proptrade replaces only its own output folders)",
@@ -68,13 +68,18 @@ impl OutputDir {
     }
 
     /// Writes a text file `name` into the directory.
-    pub fn write(&self, name: &str, contents: &str) -> crate::Result<()> {
+    pub fn write(&self, name: &str, contents: &str) -> crate::report::ReportResult<()> {
         let path = self.staging.path().join(name);
         std::fs::write(&path, contents).map_err(|e| failed(&self.destination.join(name), e))
     }
 
     /// Writes a table as `stem.csv`, `stem.parquet` and `stem.md`.
-    pub fn write_table(&self, stem: &str, title: &str, df: &DataFrame) -> crate::Result<()> {
+    pub fn write_table(
+        &self,
+        stem: &str,
+        title: &str,
+        df: &DataFrame,
+    ) -> crate::report::ReportResult<()> {
         self.write(&format!("{stem}.csv"), &super::table::to_csv(df)?)?;
         self.write(
             &format!("{stem}.md"),
@@ -84,7 +89,7 @@ impl OutputDir {
     }
 
     /// Moves the finished directory into place, replacing an older one.
-    pub fn commit(self) -> crate::Result<PathBuf> {
+    pub fn commit(self) -> crate::report::ReportResult<PathBuf> {
         let dest = self.destination.clone();
         if dest.exists() {
             let old = dest.with_file_name(format!(

@@ -18,7 +18,7 @@ pub fn write(
     results: &[ConditionResult],
     reference: &Reference,
     out: &Path,
-) -> crate::Result<PathBuf> {
+) -> crate::report::ReportResult<PathBuf> {
     let dir = OutputDir::create(out)?;
     let j = |r: &ConditionResult| r.condition.advance_ratio;
     let names: Vec<&str> = results.iter().map(|r| r.condition.name.as_str()).collect();

@@ -37,8 +37,8 @@ fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
-fn plot_error(e: impl std::fmt::Display) -> crate::Error {
-    crate::Error::output("drawing a plot", e)
+fn plot_error(e: impl std::fmt::Display) -> crate::report::ReportError {
+    crate::report::ReportError::output("drawing a plot", e)
 }
 
 /// A line chart with a legend.
@@ -47,7 +47,7 @@ pub fn line_chart(
     x_label: &str,
     y_label: &str,
     series: &[Series],
-) -> crate::Result<String> {
+) -> crate::report::ReportResult<String> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
@@ -102,7 +102,7 @@ pub fn heat_map(
     columns: &[String],
     values: &[Vec<f64>],
     decimals: usize,
-) -> crate::Result<String> {
+) -> crate::report::ReportResult<String> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();

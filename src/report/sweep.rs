@@ -15,7 +15,7 @@ pub fn frame_of(
     points: &[SweepPoint],
     varies: &[Vary],
     segments: &[String],
-) -> crate::Result<DataFrame> {
+) -> crate::report::ReportResult<DataFrame> {
     let timed = points
         .iter()
         .find_map(|p| p.result.as_ref().ok().map(|r| r.timed))
@@ -54,7 +54,7 @@ pub fn frame_of(
         "status",
         points.iter().map(|p| match &p.result {
             Ok(_) => "ok".to_string(),
-            Err(e) => e.clone(),
+            Err(e) => e.to_string(),
         }),
     ));
     frame(columns)
@@ -62,7 +62,7 @@ pub fn frame_of(
 
 /// The saving against the first varied field (one curve per value of a second), or a heat
 /// map over the first two varied fields.
-pub fn saving_plot(points: &[SweepPoint], varies: &[Vary]) -> crate::Result<String> {
+pub fn saving_plot(points: &[SweepPoint], varies: &[Vary]) -> crate::report::ReportResult<String> {
     let saving = |p: &SweepPoint| p.result.as_ref().map_or(f64::NAN, |r| r.saving_percent);
     match varies {
         [] => plot::line_chart("Variable-twist saving", "point", "saving [%]", &[]),
@@ -110,7 +110,7 @@ pub fn write(
     points: &[SweepPoint],
     varies: &[Vary],
     out: &Path,
-) -> crate::Result<PathBuf> {
+) -> crate::report::ReportResult<PathBuf> {
     let dir = OutputDir::create(out)?;
     dir.write("sweep.csv", &super::table::to_csv(df)?)?;
     write_parquet(df, &dir.staging().join("sweep.parquet"))?;

@@ -24,8 +24,9 @@ pub fn text_column<S: AsRef<str>>(name: &str, values: impl IntoIterator<Item = S
 }
 
 /// A frame from columns of equal length.
-pub fn frame(columns: Vec<Column>) -> crate::Result<DataFrame> {
-    DataFrame::new_infer_height(columns).map_err(|e| crate::Error::output("building a table", e))
+pub fn frame(columns: Vec<Column>) -> crate::report::ReportResult<DataFrame> {
+    DataFrame::new_infer_height(columns)
+        .map_err(|e| crate::report::ReportError::output("building a table", e))
 }
 
 /// A number for people: 6 significant digits, no exponent for everyday magnitudes.
@@ -138,23 +139,24 @@ pub fn to_markdown(df: &DataFrame) -> String {
 }
 
 /// CSV with a header line, full precision.
-pub fn to_csv(df: &DataFrame) -> crate::Result<String> {
+pub fn to_csv(df: &DataFrame) -> crate::report::ReportResult<String> {
     let mut buf = Vec::new();
     let mut df = df.clone();
     CsvWriter::new(&mut buf)
         .finish(&mut df)
-        .map_err(|e| crate::Error::output("writing CSV", e))?;
-    String::from_utf8(buf).map_err(|e| crate::Error::output("writing CSV", e))
+        .map_err(|e| crate::report::ReportError::output("writing CSV", e))?;
+    String::from_utf8(buf).map_err(|e| crate::report::ReportError::output("writing CSV", e))
 }
 
 /// Writes `df` as Parquet to `path`.
-pub fn write_parquet(df: &DataFrame, path: &Path) -> crate::Result<()> {
+pub fn write_parquet(df: &DataFrame, path: &Path) -> crate::report::ReportResult<()> {
     let context = || format!("writing {}", path.display());
-    let file = std::fs::File::create(path).map_err(|e| crate::Error::output(context(), e))?;
+    let file = std::fs::File::create(path)
+        .map_err(|e| crate::report::ReportError::output(context(), e))?;
     let mut df = df.clone();
     ParquetWriter::new(file)
         .finish(&mut df)
-        .map_err(|e| crate::Error::output(context(), e))?;
+        .map_err(|e| crate::report::ReportError::output(context(), e))?;
     Ok(())
 }
 

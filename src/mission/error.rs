@@ -1,0 +1,60 @@
+//! Errors and typed outcomes of the mission layer.
+
+use crate::aero::strip::StripError;
+use crate::atmosphere::AltitudeError;
+use crate::input::InputError;
+use crate::optimize::OptimizeError;
+use thiserror::Error;
+
+/// Why a mission study cannot be run.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum MissionError {
+    #[error(transparent)]
+    Input(#[from] InputError),
+    #[error(transparent)]
+    Altitude(#[from] AltitudeError),
+    #[error(transparent)]
+    Strip(#[from] StripError),
+    #[error(transparent)]
+    Optimize(#[from] OptimizeError),
+    #[error(
+        "segment[{segment}]: the dash thrust is less than the induced drag alone (CD0 = {cd0:.5}); raise the dash power or lower the speed"
+    )]
+    NonPositiveCd0 { segment: String, cd0: f64 },
+    #[error("segment[{segment}]: {source}")]
+    Segment {
+        segment: String,
+        source: Box<MissionError>,
+    },
+}
+
+impl MissionError {
+    /// This error, said of segment `segment`.
+    pub fn in_segment(self, segment: &str) -> Self {
+        MissionError::Segment {
+            segment: segment.to_string(),
+            source: Box::new(self),
+        }
+    }
+}
+
+/// Why a blade cannot fly a segment (a cell of the cross-evaluation).
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum CrossFailure {
+    /// No collective pitch meets the segment's constraint.
+    #[error(transparent)]
+    NoPitch(#[from] StripError),
+}
+
+/// Why a study has no verdict (fixed against variable twist).
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum NoVerdict {
+    #[error("a segment's own blade cannot fly its own segment")]
+    OwnBladeCannotFly,
+    #[error(
+        "no single-segment blade can fly every segment, so there is no feasible start for the best fixed blade"
+    )]
+    NoFeasibleStart,
+    #[error("the best fixed blade: {0}")]
+    Optimizer(#[from] OptimizeError),
+}

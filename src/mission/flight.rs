@@ -1,0 +1,67 @@
+//! A blade flown at a segment: the segment with its optimum blade, and any blade
+//! re-pitched to the segment's constraint (`docs/model.md` §7).
+
+use super::{CrossFailure, FlightState, Segment};
+use crate::aero::strip::{Blade, Coefficients, PitchTarget, StripModel};
+use crate::optimize::{Design, Objective};
+
+/// A segment with its optimum blade.
+#[derive(Debug, Clone)]
+pub struct SegmentDesign {
+    pub segment: Segment,
+    pub model: StripModel,
+    pub objective: Objective,
+    pub design: Design,
+    /// The aircraft in level flight at this segment, where the aircraft defines it.
+    pub flight: Option<FlightState>,
+    /// What other blades must meet here.
+    pub target: PitchTarget,
+}
+
+impl SegmentDesign {
+    /// Airspeed [m/s].
+    pub fn airspeed(&self) -> f64 {
+        self.model.condition.airspeed(self.model.propeller.diameter)
+    }
+
+    /// Thrust [N] and shaft power [W] of coefficients `c` at this segment.
+    pub fn dimensional(&self, c: Coefficients) -> (f64, f64) {
+        let cond = &self.model.condition;
+        let d = self.model.propeller.diameter;
+        (c.ct * cond.thrust_scale(d), c.cp * cond.power_scale(d))
+    }
+}
+
+/// One blade flown at one segment.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CrossValues {
+    /// Collective shift from the blade's design pitch [rad].
+    pub shift: f64,
+    pub coefficients: Coefficients,
+    pub efficiency: f64,
+    pub thrust: f64,
+    pub power: f64,
+    /// Blade angle at 0.75 after re-pitching [rad].
+    pub beta_75: f64,
+}
+
+/// Flies `blade` at the segment of `design`, re-pitched to its target.
+pub fn fly(design: &SegmentDesign, blade: &Blade) -> Result<CrossValues, CrossFailure> {
+    let m = &design.model;
+    let shift = m.collective_shift(blade, design.target)?;
+    let c = m.coefficients(&blade.beta, shift);
+    let (thrust, power) = design.dimensional(c);
+    Ok(CrossValues {
+        shift,
+        coefficients: c,
+        efficiency: c.efficiency(m.advance_ratio()),
+        thrust,
+        power,
+        beta_75: blade.beta_75 + shift,
+    })
+}
+
+/// Lost power `P - T V` [W] of a flown blade at a segment (Lock's power loss, Eq. 33).
+pub fn lost_power(design: &SegmentDesign, v: &CrossValues) -> f64 {
+    v.power - v.thrust * design.airspeed()
+}
