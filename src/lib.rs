@@ -16,6 +16,7 @@ pub mod atmosphere;
 pub mod error;
 pub mod input;
 pub mod mission;
+pub mod names;
 pub mod numerics;
 pub mod optimize;
 pub mod paper;

@@ -6,14 +6,11 @@
 //! - Drag: the quartic polar `Cd = 0.1 (Cl_minCd - Cl)^4 + Cd_min` (Eq. 10) plus Korn's drag
 //!   rise `1.1 ((M - M_DD)/(1 - M_DD))^3` above `M_DD = kappa - t/c - Cl/10` (Eqs. 12-13).
 
-use serde::{Deserialize, Serialize};
-
 /// Ratio of specific heats of air, in Kaplan's correction.
 const GAMMA: f64 = 1.4;
 
 /// Which compressibility correction scales the incompressible lift slope (`docs/model.md` §3).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Compressibility {
     /// Kaplan's thickness-dependent correction (Eq. 11), with Korn drag rise.
     #[default]
@@ -23,6 +20,12 @@ pub enum Compressibility {
     /// Incompressible: `Kc = 1` and no drag rise.
     None,
 }
+
+crate::named!(Compressibility {
+    Kaplan => "kaplan",
+    PrandtlGlauert => "prandtl-glauert",
+    None => "none",
+});
 
 impl Compressibility {
     /// Lift-slope factor `Kc = Cl_compressible / Cl_incompressible` at Mach `mach` for a
@@ -49,15 +52,6 @@ impl Compressibility {
     /// Whether Korn's drag rise applies (every option but `none`).
     pub fn has_drag_rise(self) -> bool {
         self != Compressibility::None
-    }
-
-    /// The option's name as written in input files and on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            Compressibility::Kaplan => "kaplan",
-            Compressibility::PrandtlGlauert => "prandtl-glauert",
-            Compressibility::None => "none",
-        }
     }
 }
 

@@ -2,13 +2,12 @@
 //! it tends to 1 for many blades: `Cl = 8 x G0 sin(phi0) alpha_i / sigma` (Eq. 8).
 
 use super::goldstein::{self, GoldsteinError, GoldsteinSolution};
-use serde::{Deserialize, Serialize};
+
 use std::f64::consts::{FRAC_2_PI, PI};
 use std::sync::Arc;
 
 /// Which tip-loss model the strip theory uses.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, clap::ValueEnum)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum TipLoss {
     /// Goldstein's factor `K/K_Betz` for `B` rigid helical sheets of pitch `l = J/pi`,
     /// computed by a helical lifting line (see [`goldstein`]).
@@ -20,16 +19,13 @@ pub enum TipLoss {
     None,
 }
 
-impl TipLoss {
-    /// The option's name as written in input files and on the command line.
-    pub fn name(self) -> &'static str {
-        match self {
-            TipLoss::Goldstein => "goldstein",
-            TipLoss::Prandtl => "prandtl",
-            TipLoss::None => "none",
-        }
-    }
+crate::named!(TipLoss {
+    Goldstein => "goldstein",
+    Prandtl => "prandtl",
+    None => "none",
+});
 
+impl TipLoss {
     /// The factor for `blades` blades at advance ratio `advance_ratio`, ready to evaluate at
     /// any `x`. Goldstein solutions come from the process-wide cache.
     pub fn at_condition(

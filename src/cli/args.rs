@@ -3,7 +3,16 @@
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use proptrade::aero::section::Compressibility;
 use proptrade::aero::tiploss::TipLoss;
+use proptrade::names::Named;
 use std::path::PathBuf;
+
+/// A clap parser for a library option written as a word: the valid names (listed by
+/// `--help`) come from the option's own table of names.
+fn named<T: Named + Clone + Send + Sync>() -> impl clap::builder::TypedValueParser<Value = T> {
+    use clap::builder::TypedValueParser;
+    clap::builder::PossibleValuesParser::new(T::names())
+        .map(|s| T::from_name(&s).expect("clap accepted one of the names"))
+}
 
 /// Propeller blade-twist optimisation and mission trade studies
 /// (Dorfling & Rokhsaz, J. Aircraft 2015).
@@ -71,10 +80,10 @@ pub struct ConditionArgs {
 #[derive(Debug, Args)]
 pub struct ModelArgs {
     /// Tip-loss model.
-    #[arg(long, value_enum, default_value_t = TipLoss::Goldstein)]
+    #[arg(long, value_parser = named::<TipLoss>(), default_value_t = TipLoss::Goldstein)]
     pub tip_loss: TipLoss,
     /// Compressibility correction of the lift slope (none also drops the drag rise).
-    #[arg(long, value_enum, default_value_t = Compressibility::Kaplan)]
+    #[arg(long, value_parser = named::<Compressibility>(), default_value_t = Compressibility::Kaplan)]
     pub compressibility: Compressibility,
     /// Number of Gauss-Legendre stations on [x_hub, 1].
     #[arg(long, default_value_t = proptrade::aero::strip::DEFAULT_STATIONS)]
@@ -205,10 +214,10 @@ pub struct PaperArgs {
 #[derive(Debug, Args)]
 pub struct ModelOverrides {
     /// Tip-loss model (default: the mission's [model], else goldstein).
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = named::<TipLoss>())]
     pub tip_loss: Option<TipLoss>,
     /// Compressibility correction (default: the mission's [model], else kaplan).
-    #[arg(long, value_enum)]
+    #[arg(long, value_parser = named::<Compressibility>())]
     pub compressibility: Option<Compressibility>,
     /// Gauss-Legendre stations (default: the mission's [model], else 40).
     #[arg(long)]

@@ -29,6 +29,7 @@ use crate::aero::strip::ModelOptions;
 use crate::aero::tiploss::TipLoss;
 use crate::input::InputError;
 use crate::input::{TableReader, read_table};
+use crate::names::Named;
 use crate::propeller::Propeller;
 use crate::units::Kind;
 use std::path::Path;
@@ -201,30 +202,11 @@ fn model_options(t: &toml::Table) -> Result<ModelOptions, InputError> {
     r.only(&["tip_loss", "compressibility", "stations"])?;
     let mut o = ModelOptions::default();
     if let Some(s) = r.string("tip_loss")? {
-        o.tip_loss = match s.as_str() {
-            "goldstein" => TipLoss::Goldstein,
-            "prandtl" => TipLoss::Prandtl,
-            "none" => TipLoss::None,
-            _ => {
-                return Err(r.invalid(
-                    "tip_loss",
-                    format!("'{s}' is not one of goldstein, prandtl, none"),
-                ));
-            }
-        };
+        o.tip_loss = TipLoss::from_name(&s).map_err(|m| r.invalid("tip_loss", m))?;
     }
     if let Some(s) = r.string("compressibility")? {
-        o.compressibility = match s.as_str() {
-            "kaplan" => Compressibility::Kaplan,
-            "prandtl-glauert" => Compressibility::PrandtlGlauert,
-            "none" => Compressibility::None,
-            _ => {
-                return Err(r.invalid(
-                    "compressibility",
-                    format!("'{s}' is not one of kaplan, prandtl-glauert, none"),
-                ));
-            }
-        };
+        o.compressibility =
+            Compressibility::from_name(&s).map_err(|m| r.invalid("compressibility", m))?;
     }
     if let Some(n) = r.integer("stations")? {
         let range = crate::aero::strip::STATION_RANGE;
@@ -267,21 +249,7 @@ fn segment(
     ])?;
     let name = r.string("name")?.ok_or_else(|| r.missing("name"))?;
     let kind_text = r.string("kind")?.ok_or_else(|| r.missing("kind"))?;
-    let kind = match kind_text.as_str() {
-        "dash" => SegmentKind::Dash,
-        "loiter" => SegmentKind::Loiter,
-        "power" => SegmentKind::Power,
-        "thrust" => SegmentKind::Thrust,
-        "max-efficiency" => SegmentKind::MaxEfficiency,
-        other => {
-            return Err(r.invalid(
-                "kind",
-                format!(
-                    "unknown kind '{other}'; use dash, loiter, power, thrust or max-efficiency"
-                ),
-            ));
-        }
-    };
+    let kind = SegmentKind::from_name(&kind_text).map_err(|m| r.invalid("kind", m))?;
     let rpm = r.number("rpm")?.ok_or_else(|| r.missing("rpm"))?;
     if !(rpm > 0.0 && rpm.is_finite()) {
         return Err(r.invalid("rpm", format!("{rpm} must be positive (rev/min)")));
@@ -419,12 +387,8 @@ fn segment(
     {
         return Err(r.invalid("duration", format!("{d} s must not be negative")));
     }
-    let evaluate = match r.string("evaluate")?.as_deref() {
-        Some("thrust") => Evaluate::Thrust,
-        Some("power") => Evaluate::Power,
-        Some(other) => {
-            return Err(r.invalid("evaluate", format!("'{other}' is not thrust or power")));
-        }
+    let evaluate = match r.string("evaluate")? {
+        Some(text) => Evaluate::from_name(&text).map_err(|m| r.invalid("evaluate", m))?,
         None => match kind {
             SegmentKind::Dash | SegmentKind::Loiter | SegmentKind::Thrust => Evaluate::Thrust,
             SegmentKind::Power | SegmentKind::MaxEfficiency => Evaluate::Power,

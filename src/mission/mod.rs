@@ -20,11 +20,9 @@ pub use error::{CrossFailure, MissionError, NoVerdict};
 
 use crate::aero::strip::ModelOptions;
 use crate::propeller::Propeller;
-use serde::Serialize;
 
 /// What a segment is, and so which optimum its blade is designed for.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SegmentKind {
     /// Speed and power given: maximum thrust at that power; the thrust is the drag and
     /// fixes the aircraft's `CD0`.
@@ -40,21 +38,16 @@ pub enum SegmentKind {
     MaxEfficiency,
 }
 
-impl SegmentKind {
-    pub fn name(self) -> &'static str {
-        match self {
-            SegmentKind::Dash => "dash",
-            SegmentKind::Loiter => "loiter",
-            SegmentKind::Power => "power",
-            SegmentKind::Thrust => "thrust",
-            SegmentKind::MaxEfficiency => "max-efficiency",
-        }
-    }
-}
+crate::named!(SegmentKind {
+    Dash => "dash",
+    Loiter => "loiter",
+    Power => "power",
+    Thrust => "thrust",
+    MaxEfficiency => "max-efficiency",
+});
 
 /// The constraint under which other blades are flown at a segment.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Evaluate {
     /// Re-pitch to the segment's thrust; compare power.
     Thrust,
@@ -62,14 +55,10 @@ pub enum Evaluate {
     Power,
 }
 
-impl Evaluate {
-    pub fn name(self) -> &'static str {
-        match self {
-            Evaluate::Thrust => "thrust",
-            Evaluate::Power => "power",
-        }
-    }
-}
+crate::named!(Evaluate {
+    Thrust => "thrust",
+    Power => "power",
+});
 
 /// How a segment's airspeed is set.
 #[derive(Debug, Clone, Copy, PartialEq)]
