@@ -1,0 +1,75 @@
+//! A blade's angles at the model's stations, and the thrust and power coefficients of a
+//! blade at a condition.
+
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// Thrust and power coefficients of a blade at a condition.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Coefficients {
+    pub ct: f64,
+    pub cp: f64,
+}
+
+impl Coefficients {
+    /// Efficiency `eta = J CT / CP` (Eq. 7).
+    pub fn efficiency(&self, advance_ratio: f64) -> f64 {
+        advance_ratio * self.ct / self.cp
+    }
+
+    /// Torque coefficient `CQ = CP / (2 pi)`.
+    pub fn cq(&self) -> f64 {
+        self.cp / (2.0 * PI)
+    }
+}
+
+/// A blade's angles at the model's stations, plus the reference angles at the hub,
+/// at x = 0.75 (the pitch) and at the tip (the twist datum). Radians.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Blade {
+    pub x: Vec<f64>,
+    pub beta: Vec<f64>,
+    pub beta_hub: f64,
+    pub beta_75: f64,
+    pub beta_tip: f64,
+}
+
+impl Blade {
+    /// The same twist turned by `shift` [rad] (a constant-speed propeller re-pitching).
+    pub fn shifted(&self, shift: f64) -> Self {
+        Self {
+            x: self.x.clone(),
+            beta: self.beta.iter().map(|b| b + shift).collect(),
+            beta_hub: self.beta_hub + shift,
+            beta_75: self.beta_75 + shift,
+            beta_tip: self.beta_tip + shift,
+        }
+    }
+
+    /// A blade defined by its angles at stations `x` alone (for example the result of a
+    /// multi-point optimisation): `beta_75` interpolated, `beta_hub` and `beta_tip`
+    /// extrapolated linearly from the two nearest stations.
+    pub fn from_stations(x: Vec<f64>, beta: Vec<f64>, hub_ratio: f64) -> Self {
+        let n = x.len();
+        let line = |i: usize, j: usize, at: f64| {
+            beta[i] + (beta[j] - beta[i]) * (at - x[i]) / (x[j] - x[i])
+        };
+        let (beta_hub, beta_tip) = if n >= 2 {
+            (line(0, 1, hub_ratio), line(n - 2, n - 1, 1.0))
+        } else {
+            (beta[0], beta[0])
+        };
+        Self {
+            beta_75: crate::propeller::interpolate(&x, &beta, 0.75),
+            beta_hub,
+            beta_tip,
+            x,
+            beta,
+        }
+    }
+
+    /// Twist `beta(x) - beta(1)` at the stations [rad].
+    pub fn twist(&self) -> impl Iterator<Item = f64> + '_ {
+        self.beta.iter().map(|b| b - self.beta_tip)
+    }
+}

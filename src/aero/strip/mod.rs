@@ -1,0 +1,299 @@
+//! Blade-element strip theory with Goldstein's vortex theory: one blade at one operating
+//! condition (`docs/model.md` §§2, 3, 5, 7).
+//!
+//! Per station (Eqs. 3, 6, 8): `phi0 = atan(J/(pi x))`, `tau = (sigma pi/8)(J^2 + pi^2 x^2)`,
+//! `xi = pi x tau`, `b = sigma/(8 x G0 sin(phi0))`, `M = n D sqrt(J^2 + pi^2 x^2)/a`.
+//! Given a blade angle the lift is linear (Eqs. 8, 9, 14, 15):
+//! `Cl = a (beta - phi0 - alpha_ZL)/(1 + b a)` with `a = Cl_alpha Kc`, `alpha_i = b Cl`,
+//! `phi = phi0 + alpha_i`; the integrands are `Tc = tau (Cl cos phi - Cd sin phi)` and
+//! `Pc = xi (Cl sin phi + Cd cos phi)` (Eqs. 2, 5), integrated by Gauss-Legendre quadrature.
+//!
+//! - [`condition`]: the operating condition; [`station`]: one blade element;
+//!   [`blade`]: blade angles and coefficients; [`pitch`]: collective pitch solvers;
+//!   this module: the options, the errors and the model over all stations.
+
+use super::section::Compressibility;
+use super::tiploss::{TipLoss, TipLossFactor};
+use crate::numerics;
+use crate::propeller::Propeller;
+use serde::Serialize;
+use thiserror::Error;
+
+pub mod blade;
+pub mod condition;
+pub mod pitch;
+pub mod station;
+
+pub use blade::{Blade, Coefficients};
+pub use condition::Condition;
+pub use pitch::PitchTarget;
+pub use station::{LiftSensitivities, Station, StationState};
+
+/// Default number of quadrature stations.
+pub const DEFAULT_STATIONS: usize = 40;
+/// Numbers of quadrature stations accepted.
+pub const STATION_RANGE: std::ops::RangeInclusive<usize> = 4..=2000;
+
+/// Errors of the strip analysis.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum StripError {
+    #[error("advance ratio J = {0} must be positive (J = V/(n D))")]
+    AdvanceRatio(f64),
+    #[error("rpm = {0} must be positive")]
+    Rpm(f64),
+    #[error("stations = {0} must be from 4 to 2000")]
+    Stations(usize),
+    #[error(
+        "section at x = {x:.4} is at Mach {mach:.3}: the model needs subsonic sections (M < 1); lower the rpm or the airspeed"
+    )]
+    Supersonic { x: f64, mach: f64 },
+    #[error("the blade has no blade angles: add `beta` to [propeller.span]")]
+    NoBladeAngles,
+    #[error(
+        "no collective pitch meets {quantity} = {target:.6}: between blade-angle shifts of -{reach} and +{reach} deg it ranges from {min:.6} to {max:.6}"
+    )]
+    Unreachable {
+        quantity: &'static str,
+        target: f64,
+        min: f64,
+        max: f64,
+        reach: f64,
+    },
+    #[error(transparent)]
+    Goldstein(#[from] super::goldstein::GoldsteinError),
+    #[error(transparent)]
+    Altitude(#[from] crate::atmosphere::AltitudeError),
+}
+
+/// Options of the model that the user selects (`docs/model.md`: every *option*).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ModelOptions {
+    pub tip_loss: TipLoss,
+    pub compressibility: Compressibility,
+    pub stations: usize,
+}
+
+impl Default for ModelOptions {
+    fn default() -> Self {
+        Self {
+            tip_loss: TipLoss::Goldstein,
+            compressibility: Compressibility::Kaplan,
+            stations: DEFAULT_STATIONS,
+        }
+    }
+}
+
+/// One propeller at one condition: the stations of the quadrature rule, ready to
+/// analyse any blade or to optimise one.
+#[derive(Debug, Clone)]
+pub struct StripModel {
+    pub propeller: Propeller,
+    pub condition: Condition,
+    pub options: ModelOptions,
+    pub stations: Vec<Station>,
+    tip_loss: TipLossFactor,
+    inviscid: bool,
+}
+
+impl StripModel {
+    /// Builds the stations: Gauss-Legendre on `[x_hub, 1]`, `options.stations` nodes.
+    pub fn new(
+        propeller: &Propeller,
+        condition: &Condition,
+        options: &ModelOptions,
+    ) -> Result<Self, StripError> {
+        if !STATION_RANGE.contains(&options.stations) {
+            return Err(StripError::Stations(options.stations));
+        }
+        let tip_loss = options
+            .tip_loss
+            .at_condition(propeller.blades, condition.advance_ratio)
+            .map_err(StripError::from)?;
+        let (xs, ws) = numerics::gauss_legendre(options.stations, propeller.hub_ratio, 1.0);
+        let stations = xs
+            .iter()
+            .zip(&ws)
+            .map(|(&x, &w)| {
+                Station::new(
+                    propeller,
+                    condition,
+                    &tip_loss,
+                    options.compressibility,
+                    x,
+                    w,
+                )
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(Self {
+            propeller: propeller.clone(),
+            condition: *condition,
+            options: *options,
+            stations,
+            tip_loss,
+            inviscid: false,
+        })
+    }
+
+    /// The same model without section drag (`Cd = 0`): the inviscid reference in which the
+    /// optimum satisfies Betz's condition.
+    pub fn inviscid(mut self) -> Self {
+        for s in &mut self.stations {
+            s.polar.viscous = false;
+        }
+        self.inviscid = true;
+        self
+    }
+
+    /// Advance ratio of the condition.
+    pub fn advance_ratio(&self) -> f64 {
+        self.condition.advance_ratio
+    }
+
+    /// A station off the quadrature rule (weight 0), for `x_hub <= x < 1`.
+    pub fn station_at(&self, x: f64) -> Result<Station, StripError> {
+        let mut s = Station::new(
+            &self.propeller,
+            &self.condition,
+            &self.tip_loss,
+            self.options.compressibility,
+            x,
+            0.0,
+        )?;
+        s.polar.viscous = !self.inviscid;
+        Ok(s)
+    }
+
+    /// Quadrature nodes `x_i`.
+    pub fn nodes(&self) -> Vec<f64> {
+        self.stations.iter().map(|s| s.x).collect()
+    }
+
+    /// The propeller file's blade, sampled at the stations.
+    pub fn table_blade(&self) -> Result<Blade, StripError> {
+        let p = &self.propeller;
+        let beta_at = |x: f64| p.blade_angle(x).ok_or(StripError::NoBladeAngles);
+        Ok(Blade {
+            x: self.nodes(),
+            beta: self
+                .stations
+                .iter()
+                .map(|s| beta_at(s.x))
+                .collect::<Result<_, _>>()?,
+            beta_hub: beta_at(p.hub_ratio)?,
+            beta_75: beta_at(0.75)?,
+            beta_tip: beta_at(1.0)?,
+        })
+    }
+
+    /// `CT` and `CP` of blade angles `beta` (at the stations) turned by `shift` [rad].
+    /// Allocation-free.
+    pub fn coefficients(&self, beta: &[f64], shift: f64) -> Coefficients {
+        let (mut ct, mut cp) = (0.0, 0.0);
+        for (s, b) in self.stations.iter().zip(beta) {
+            let (tc, pc) = s.integrands(s.lift_at_blade_angle(b + shift));
+            ct += s.weight * tc;
+            cp += s.weight * pc;
+        }
+        Coefficients { ct, cp }
+    }
+
+    /// `CT`, `CP` and their derivatives with respect to the collective shift, at blade
+    /// angles `beta` turned by `shift`. Allocation-free.
+    pub fn coefficients_and_slopes(
+        &self,
+        beta: &[f64],
+        shift: f64,
+    ) -> (Coefficients, Coefficients) {
+        let (mut c, mut d) = (
+            Coefficients { ct: 0.0, cp: 0.0 },
+            Coefficients { ct: 0.0, cp: 0.0 },
+        );
+        for (s, b) in self.stations.iter().zip(beta) {
+            let l = s.lift_sensitivities(s.lift_at_blade_angle(b + shift));
+            let k = s.weight * s.lift_per_blade_angle();
+            c.ct += s.weight * l.tc;
+            c.cp += s.weight * l.pc;
+            d.ct += k * l.dtc;
+            d.cp += k * l.dpc;
+        }
+        (c, d)
+    }
+
+    /// Station states of blade angles `beta` turned by `shift`.
+    pub fn states(&self, beta: &[f64], shift: f64) -> Vec<StationState> {
+        self.stations
+            .iter()
+            .zip(beta)
+            .map(|(s, b)| s.state(s.lift_at_blade_angle(b + shift)))
+            .collect()
+    }
+}
+
+/// The bundled Beech 1900D blade at the paper's take-off condition, for unit tests.
+#[cfg(test)]
+pub(crate) fn beech_takeoff_model() -> StripModel {
+    let table: toml::Table = include_str!("../../../missions/props/beech1900d.toml")
+        .parse()
+        .expect("bundled propeller is TOML");
+    let propeller = Propeller::from_toml(&table["propeller"], "propeller", "beech")
+        .expect("bundled propeller is valid");
+    let condition = Condition::new(0.7173, 1725.0, 0.0).expect("valid condition");
+    StripModel::new(&propeller, &condition, &ModelOptions::default()).expect("subsonic")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn coefficients_and_slopes_agree_with_finite_differences() {
+        let model = beech_takeoff_model();
+        let blade = model.table_blade().unwrap();
+        let (c, d) = model.coefficients_and_slopes(&blade.beta, 0.01);
+        assert_eq!(c, model.coefficients(&blade.beta, 0.01));
+        // Central difference with h = 1e-6 rad: truncation error O(h^2) ~ 1e-12 relative,
+        // round-off ~ 1e-16/1e-6 = 1e-10 relative; 1e-7 leaves a wide margin.
+        let h = 1e-6;
+        let (up, down) = (
+            model.coefficients(&blade.beta, 0.01 + h),
+            model.coefficients(&blade.beta, 0.01 - h),
+        );
+        let fd_ct = (up.ct - down.ct) / (2.0 * h);
+        let fd_cp = (up.cp - down.cp) / (2.0 * h);
+        assert!(
+            (d.ct - fd_ct).abs() < 1e-7 * fd_ct.abs(),
+            "{} {fd_ct}",
+            d.ct
+        );
+        assert!(
+            (d.cp - fd_cp).abs() < 1e-7 * fd_cp.abs(),
+            "{} {fd_cp}",
+            d.cp
+        );
+    }
+
+    #[test]
+    fn stations_are_the_gauss_legendre_rule_on_the_blade() {
+        let model = beech_takeoff_model();
+        let total: f64 = model.stations.iter().map(|s| s.weight).sum();
+        // The weights integrate 1 over [x_hub, 1] exactly (to round-off).
+        assert!((total - (1.0 - model.propeller.hub_ratio)).abs() < 1e-13);
+        assert!(
+            model
+                .stations
+                .iter()
+                .all(|s| s.x > model.propeller.hub_ratio && s.x < 1.0)
+        );
+    }
+
+    #[test]
+    fn too_few_stations_are_refused() {
+        let model = beech_takeoff_model();
+        let options = ModelOptions {
+            stations: 3,
+            ..ModelOptions::default()
+        };
+        let err = StripModel::new(&model.propeller, &model.condition, &options).unwrap_err();
+        assert_eq!(err, StripError::Stations(3));
+    }
+}

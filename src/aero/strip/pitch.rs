@@ -1,0 +1,174 @@
+//! Collective pitch: the shift of a whole blade that meets a power or thrust coefficient
+//! (`docs/model.md` §7), as a constant-speed propeller re-pitches.
+
+use super::{Blade, Coefficients, StripError, StripModel};
+use crate::numerics::{self, Bracket};
+
+/// What a collective pitch change must meet (`docs/model.md` §7).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PitchTarget {
+    PowerCoefficient(f64),
+    ThrustCoefficient(f64),
+    /// Blade angle at x = 0.75 [rad].
+    BladeAngle75(f64),
+}
+
+/// Largest collective shift tried when solving for a pitch [deg].
+const PITCH_REACH_DEG: f64 = 45.0;
+
+impl StripModel {
+    /// The collective shift meeting `target`, by Newton's method from `guess` (a nearby
+    /// solution, e.g. the last one of an outer iteration); falls back to
+    /// [`collective_shift`](Self::collective_shift) when Newton does not settle on a
+    /// propulsive solution where the constrained quantity rises with pitch.
+    pub fn collective_shift_near(
+        &self,
+        blade: &Blade,
+        target: PitchTarget,
+        guess: f64,
+    ) -> Result<f64, StripError> {
+        let pick = |c: &Coefficients| match target {
+            PitchTarget::PowerCoefficient(_) => c.cp,
+            _ => c.ct,
+        };
+        let goal = match target {
+            PitchTarget::BladeAngle75(b) => return Ok(b - blade.beta_75),
+            PitchTarget::PowerCoefficient(v) | PitchTarget::ThrustCoefficient(v) => v,
+        };
+        let mut shift = guess;
+        for _ in 0..20 {
+            let (c, d) = self.coefficients_and_slopes(&blade.beta, shift);
+            let (f, df) = (pick(&c) - goal, pick(&d));
+            if df.is_nan() || df <= 0.0 {
+                break;
+            }
+            let step = (f / df).clamp(-0.05, 0.05);
+            shift -= step;
+            if step.abs() < 1e-14 {
+                let c = self.coefficients(&blade.beta, shift);
+                if c.ct > 0.0 && (pick(&c) - goal).abs() <= 1e-12 * goal.abs().max(1e-3) {
+                    return Ok(shift);
+                }
+                break;
+            }
+        }
+        self.collective_shift(blade, target)
+    }
+
+    /// The collective shift [rad] that makes `blade` meet `target`: the propulsive solution
+    /// nearest the blade's own pitch. The shift is stepped outwards from zero in both
+    /// directions (0.5 deg steps, up to 45 deg); a sign change counts only where the
+    /// constrained quantity *rises* with pitch and the blade gives positive thrust there,
+    /// and it is solved by Brent's method. Far from its pitch the quartic polar has
+    /// spurious branches (a windmilling blade at a large negative shift absorbs power again
+    /// through drag), which this rules out.
+    pub fn collective_shift(&self, blade: &Blade, target: PitchTarget) -> Result<f64, StripError> {
+        let (quantity, goal) = match target {
+            PitchTarget::BladeAngle75(b) => return Ok(b - blade.beta_75),
+            PitchTarget::PowerCoefficient(cp) => ("power coefficient CP", cp),
+            PitchTarget::ThrustCoefficient(ct) => ("thrust coefficient CT", ct),
+        };
+        let value = |shift: f64| {
+            let c = self.coefficients(&blade.beta, shift);
+            match target {
+                PitchTarget::PowerCoefficient(_) => c.cp,
+                _ => c.ct,
+            }
+        };
+        let reach = PITCH_REACH_DEG.to_radians();
+        let residual = |shift: f64| value(shift) - goal;
+        // A rising crossing in [lo, hi] (lo < hi), solved and checked for thrust.
+        let solve = |lo: f64, flo: f64, hi: f64, fhi: f64| -> Option<f64> {
+            if !(flo < 0.0 && fhi >= 0.0) {
+                return None;
+            }
+            let root = numerics::brent(
+                residual,
+                Bracket {
+                    a: lo,
+                    fa: flo,
+                    b: hi,
+                    fb: fhi,
+                },
+                1e-13,
+            )?;
+            (self.coefficients(&blade.beta, root).ct > 0.0).then_some(root)
+        };
+        let f0 = residual(0.0);
+        if f0 == 0.0 && self.coefficients(&blade.beta, 0.0).ct > 0.0 {
+            return Ok(0.0);
+        }
+        let step = 0.5f64.to_radians();
+        let steps = (reach / step).round() as usize;
+        let (mut up, mut down) = ((0.0, f0), (0.0, f0));
+        for k in 1..=steps {
+            let (a, b) = (step * k as f64, -step * k as f64);
+            let (fa, fb) = (residual(a), residual(b));
+            if let Some(root) = solve(up.0, up.1, a, fa).or_else(|| solve(b, fb, down.0, down.1)) {
+                return Ok(root);
+            }
+            (up, down) = ((a, fa), (b, fb));
+        }
+        let samples = (0..=180).map(|k| value(-reach + 2.0 * reach * k as f64 / 180.0));
+        let (min, max) = samples.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
+        Err(StripError::Unreachable {
+            quantity,
+            target: goal,
+            min,
+            max,
+            reach: PITCH_REACH_DEG,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::aero::strip::beech_takeoff_model;
+
+    #[test]
+    fn collective_shift_meets_the_target_and_newton_agrees() {
+        let model = beech_takeoff_model();
+        let blade = model.table_blade().unwrap();
+        let own = model.coefficients(&blade.beta, 0.0);
+        for (target, value) in [
+            (PitchTarget::PowerCoefficient(own.cp * 1.2), own.cp * 1.2),
+            (PitchTarget::ThrustCoefficient(own.ct * 0.8), own.ct * 0.8),
+        ] {
+            let shift = model.collective_shift(&blade, target).unwrap();
+            let c = model.coefficients(&blade.beta, shift);
+            let got = match target {
+                PitchTarget::PowerCoefficient(_) => c.cp,
+                _ => c.ct,
+            };
+            assert!((got - value).abs() < 1e-10 * value, "{got} against {value}");
+            assert!(c.ct > 0.0);
+            let near = model
+                .collective_shift_near(&blade, target, shift + 0.01)
+                .unwrap();
+            assert!((near - shift).abs() < 1e-9, "{near} against {shift}");
+        }
+    }
+
+    #[test]
+    fn blade_angle_target_is_a_plain_shift() {
+        let model = beech_takeoff_model();
+        let blade = model.table_blade().unwrap();
+        let shift = model
+            .collective_shift(&blade, PitchTarget::BladeAngle75(blade.beta_75 + 0.1))
+            .unwrap();
+        assert!((shift - 0.1).abs() < 1e-15);
+    }
+
+    #[test]
+    fn an_unreachable_power_states_the_range() {
+        let model = beech_takeoff_model();
+        let blade = model.table_blade().unwrap();
+        match model.collective_shift(&blade, PitchTarget::PowerCoefficient(50.0)) {
+            Err(StripError::Unreachable { min, max, .. }) => assert!(min < max && max < 50.0),
+            other => panic!("expected Unreachable, got {other:?}"),
+        }
+    }
+}

@@ -1,0 +1,235 @@
+//! One blade-element station at one condition: the constants of Eqs. 3, 6 and 8, the
+//! linear lift coupling (§5) and the integrands with their lift derivatives (Eqs. 2, 5,
+//! 25, 26).
+
+use super::{Condition, StripError};
+use crate::aero::section::{Compressibility, DragPolar, DragValue};
+use crate::aero::tiploss::TipLossFactor;
+use crate::propeller::Propeller;
+use serde::Serialize;
+use std::f64::consts::PI;
+
+/// Per-station constants of the strip model at one condition.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Station {
+    /// `x = r/R`.
+    pub x: f64,
+    /// Quadrature weight (zero for a station evaluated off the rule, such as x = 0.75).
+    pub weight: f64,
+    /// Advance helix angle `phi0` [rad].
+    pub advance_angle: f64,
+    /// `tau = (sigma pi/8)(J^2 + pi^2 x^2)` (Eq. 3).
+    pub tau: f64,
+    /// `xi = pi x tau` (Eq. 6).
+    pub xi: f64,
+    /// `b = sigma / (8 x G0 sin(phi0))`: induced angle per unit lift coefficient (Eq. 8).
+    pub induced_angle_per_lift: f64,
+    /// Compressible lift slope `Cl_alpha Kc` [1/rad].
+    pub lift_slope: f64,
+    /// Zero-lift angle [rad].
+    pub zero_lift_angle: f64,
+    /// Tip-loss factor `G0`.
+    pub tip_loss: f64,
+    /// Drag polar at the station's Mach number.
+    pub polar: DragPolar,
+}
+
+/// Integrands and their lift derivatives at one lift coefficient.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LiftSensitivities {
+    pub tc: f64,
+    pub pc: f64,
+    /// `dTc/dCl`.
+    pub dtc: f64,
+    /// `dPc/dCl`.
+    pub dpc: f64,
+    /// Helix angle `phi = phi0 + b Cl`.
+    pub phi: f64,
+    pub drag: DragValue,
+}
+
+/// The full state of a station at one lift coefficient (angles in radians).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct StationState {
+    pub x: f64,
+    pub blade_angle: f64,
+    pub angle_of_attack: f64,
+    pub induced_angle: f64,
+    pub helix_angle: f64,
+    pub mach: f64,
+    pub tip_loss: f64,
+    pub cl: f64,
+    pub cd: f64,
+    /// `dCT/dx = Tc`.
+    pub dct_dx: f64,
+    /// `dCP/dx = Pc`.
+    pub dcp_dx: f64,
+}
+
+impl Station {
+    /// The station at `x` (`x < 1`) for `propeller` at `condition`.
+    pub fn new(
+        propeller: &Propeller,
+        condition: &Condition,
+        tip_loss: &TipLossFactor,
+        compressibility: Compressibility,
+        x: f64,
+        weight: f64,
+    ) -> Result<Self, StripError> {
+        let j = condition.advance_ratio;
+        let section = propeller.section(x);
+        let sigma = propeller.solidity(x);
+        let helical = j * j + PI * PI * x * x;
+        let mach = condition.revs_per_second() * propeller.diameter * helical.sqrt()
+            / condition.atmosphere.speed_of_sound;
+        if mach >= 1.0 {
+            return Err(StripError::Supersonic { x, mach });
+        }
+        let advance_angle = (j / (PI * x)).atan();
+        let tau = sigma * PI / 8.0 * helical;
+        let g0 = tip_loss.factor(x);
+        let kc = compressibility.lift_factor(mach, section.thickness_ratio);
+        Ok(Self {
+            x,
+            weight,
+            advance_angle,
+            tau,
+            xi: PI * x * tau,
+            induced_angle_per_lift: sigma / (8.0 * x * g0 * advance_angle.sin()),
+            lift_slope: propeller.lift_slope * kc,
+            zero_lift_angle: propeller.zero_lift_angle,
+            tip_loss: g0,
+            polar: DragPolar {
+                cd_min: section.cd_min,
+                cl_min_drag: section.cl_min_drag,
+                thickness: section.thickness_ratio,
+                korn_factor: propeller.korn_factor,
+                mach,
+                drag_rise: compressibility.has_drag_rise(),
+                viscous: true,
+            },
+        })
+    }
+
+    /// Lift coefficient of the section set at blade angle `beta` (linear coupling, §5).
+    #[inline]
+    pub fn lift_at_blade_angle(&self, beta: f64) -> f64 {
+        let a = self.lift_slope;
+        a * (beta - self.advance_angle - self.zero_lift_angle)
+            / (1.0 + self.induced_angle_per_lift * a)
+    }
+
+    /// Blade angle that gives lift coefficient `cl`: `beta = phi0 + b Cl + alpha_ZL + Cl/a`.
+    #[inline]
+    pub fn blade_angle_at_lift(&self, cl: f64) -> f64 {
+        self.advance_angle
+            + self.induced_angle_per_lift * cl
+            + self.zero_lift_angle
+            + cl / self.lift_slope
+    }
+
+    /// Thrust and power integrands `(Tc, Pc)` at lift coefficient `cl` (Eqs. 2, 5).
+    #[inline]
+    pub fn integrands(&self, cl: f64) -> (f64, f64) {
+        self.integrands_with_drag(cl, self.polar.eval(cl).cd)
+    }
+
+    /// `(Tc, Pc)` at lift coefficient `cl` with its drag coefficient `cd` already known.
+    #[inline]
+    fn integrands_with_drag(&self, cl: f64, cd: f64) -> (f64, f64) {
+        let phi = self.advance_angle + self.induced_angle_per_lift * cl;
+        let (s, c) = phi.sin_cos();
+        (self.tau * (cl * c - cd * s), self.xi * (cl * s + cd * c))
+    }
+
+    /// `dTc/dCl = tau [A cos phi - Q sin phi]` and `dPc/dCl = xi [A sin phi + Q cos phi]`
+    /// with `A = 1 - b Cd`, `Q = b Cl + dCd/dCl` (Eqs. 25, 26 without the factor
+    /// `dCl/dbeta`), and the drag's slope and curvature.
+    #[inline]
+    pub fn lift_sensitivities(&self, cl: f64) -> LiftSensitivities {
+        let b = self.induced_angle_per_lift;
+        let drag = self.polar.eval(cl);
+        let phi = self.advance_angle + b * cl;
+        let (s, c) = phi.sin_cos();
+        let a = 1.0 - b * drag.cd;
+        let q = b * cl + drag.slope;
+        LiftSensitivities {
+            tc: self.tau * (cl * c - drag.cd * s),
+            pc: self.xi * (cl * s + drag.cd * c),
+            dtc: self.tau * (a * c - q * s),
+            dpc: self.xi * (a * s + q * c),
+            phi,
+            drag,
+        }
+    }
+
+    /// `dCl/dbeta = a/(1 + b a)` of the linear coupling (§5).
+    #[inline]
+    pub fn lift_per_blade_angle(&self) -> f64 {
+        self.lift_slope / (1.0 + self.induced_angle_per_lift * self.lift_slope)
+    }
+
+    /// Everything about the station at lift coefficient `cl`.
+    pub fn state(&self, cl: f64) -> StationState {
+        let cd = self.polar.eval(cl).cd;
+        let induced = self.induced_angle_per_lift * cl;
+        let (dct_dx, dcp_dx) = self.integrands_with_drag(cl, cd);
+        StationState {
+            x: self.x,
+            blade_angle: self.blade_angle_at_lift(cl),
+            angle_of_attack: self.zero_lift_angle + cl / self.lift_slope,
+            induced_angle: induced,
+            helix_angle: self.advance_angle + induced,
+            mach: self.polar.mach,
+            tip_loss: self.tip_loss,
+            cl,
+            cd,
+            dct_dx,
+            dcp_dx,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::aero::strip::beech_takeoff_model;
+
+    #[test]
+    fn lift_and_blade_angle_are_inverse() {
+        let model = beech_takeoff_model();
+        for s in &model.stations {
+            for cl in [-0.5, 0.0, 0.3, 1.2] {
+                let beta = s.blade_angle_at_lift(cl);
+                assert!((s.lift_at_blade_angle(beta) - cl).abs() < 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn lift_sensitivities_are_the_derivatives_of_the_integrands() {
+        let model = beech_takeoff_model();
+        let h = 1e-6;
+        for s in &model.stations {
+            for cl in [0.1, 0.5, 1.0] {
+                let l = s.lift_sensitivities(cl);
+                let (tp, pp) = s.integrands(cl + h);
+                let (tm, pm) = s.integrands(cl - h);
+                // Central differences: error ~ h^2 f''' + eps/h, far below 1e-6 of the scale.
+                let scale = s.tau.max(s.xi);
+                assert!((l.dtc - (tp - tm) / (2.0 * h)).abs() < 1e-6 * scale);
+                assert!((l.dpc - (pp - pm) / (2.0 * h)).abs() < 1e-6 * scale);
+                assert_eq!((l.tc, l.pc), s.integrands(cl));
+            }
+        }
+    }
+
+    #[test]
+    fn state_is_consistent_with_the_angles() {
+        let model = beech_takeoff_model();
+        let s = &model.stations[10];
+        let st = s.state(0.4);
+        // Eqs. 14, 15: phi = phi0 + alpha_i, beta = phi + alpha.
+        assert!((st.helix_angle - (s.advance_angle + st.induced_angle)).abs() < 1e-15);
+        assert!((st.blade_angle - (st.helix_angle + st.angle_of_attack)).abs() < 1e-14);
+    }
+}
