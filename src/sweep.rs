@@ -356,7 +356,7 @@ pub fn run_point(template: &Template, varies: &[Vary], index: usize, at: &[usize
         .and_then(|m| study::run(&m))
         .map_err(PointFailure::from)
         .and_then(|s| {
-            let timed = s.designs.iter().any(|d| d.segment.duration.is_some());
+            let timed = s.is_timed();
             let v = s.verdict?;
             Ok(PointResult {
                 variable_twist_loss: v.variable_twist_loss,

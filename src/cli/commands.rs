@@ -209,7 +209,7 @@ pub fn optimize(args: &OptimizeArgs) -> Result<String> {
             multiplier: design.multiplier,
             beta_hub_deg: blade.beta_hub.to_degrees(),
             beta_tip_deg: blade.beta_tip.to_degrees(),
-            total_twist_deg: (blade.beta_hub - blade.beta_tip).to_degrees(),
+            total_twist_deg: blade.total_twist().to_degrees(),
         },
     )
 }
@@ -337,7 +337,7 @@ pub fn mission(args: &MissionArgs) -> Result<String> {
     };
     let mut text = match args.format {
         StudyFormat::Table => report::mission::text_summary(&study, &tables)?,
-        StudyFormat::Json => to_json(&report::mission::json_summary(&study))?,
+        StudyFormat::Json => to_json(&report::mission::json_summary(&study, &tables.rows))?,
     };
     if let Some(dir) = written {
         if args.format == StudyFormat::Table {

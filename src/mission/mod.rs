@@ -109,6 +109,12 @@ pub struct Segment {
     pub weight: f64,
 }
 
+/// Whether a mission's energy is counted in time: true when some segment has a
+/// duration (otherwise every segment counts one second).
+pub fn is_timed<'a>(segments: impl IntoIterator<Item = &'a Segment>) -> bool {
+    segments.into_iter().any(|s| s.duration.is_some())
+}
+
 /// A mission: the propeller, the aircraft (optional), the segments and the model options.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mission {

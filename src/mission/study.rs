@@ -47,6 +47,8 @@ pub struct Energy {
 #[derive(Debug, Clone)]
 pub struct Study {
     pub name: String,
+    pub propeller: crate::propeller::Propeller,
+    pub options: crate::aero::strip::ModelOptions,
     pub designs: Vec<SegmentDesign>,
     pub cross: Vec<CrossPoint>,
     pub cd0: Option<(f64, Cd0Source)>,
@@ -57,6 +59,11 @@ pub struct Study {
 }
 
 impl Study {
+    /// Whether the mission's energy is counted in time (some segment has a duration).
+    pub fn is_timed(&self) -> bool {
+        super::is_timed(self.designs.iter().map(|d| &d.segment))
+    }
+
     /// The cross point of `blade` at `segment`.
     pub fn at(&self, blade: usize, segment: usize) -> &CrossPoint {
         &self.cross[blade * self.designs.len() + segment]
@@ -241,7 +248,7 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         })
         .collect();
 
-    let timed = designs.iter().any(|d| d.segment.duration.is_some());
+    let timed = super::is_timed(designs.iter().map(|d| &d.segment));
     let energy = if timed {
         let of_blade = |b: usize| -> Vec<Option<&CrossValues>> {
             (0..n)
@@ -262,6 +269,8 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
     let verdict = verdict::verdict(&designs, &results);
     Ok(Study {
         name: mission.name.clone(),
+        propeller: mission.propeller.clone(),
+        options: mission.options,
         designs,
         cross,
         cd0,

@@ -35,7 +35,7 @@ pub struct Verdict {
 
 /// Segment time weights: `w_k t_k`, or `w_k` (one second each) when no segment is timed.
 pub fn factors(designs: &[SegmentDesign]) -> Vec<f64> {
-    let timed = designs.iter().any(|d| d.segment.duration.is_some());
+    let timed = super::is_timed(designs.iter().map(|d| &d.segment));
     designs
         .iter()
         .map(|d| {

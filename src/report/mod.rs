@@ -97,7 +97,7 @@ pub fn write_atomic(path: &std::path::Path, contents: &str) -> crate::report::Re
 /// Twist `beta(x) - beta(1)` [deg] from the hub to the tip: the hub, every station, and
 /// the tip at zero (the paper's convention for twist plots).
 pub fn twist_points(blade: &crate::aero::strip::Blade, hub_ratio: f64) -> Vec<(f64, f64)> {
-    std::iter::once((hub_ratio, (blade.beta_hub - blade.beta_tip).to_degrees()))
+    std::iter::once((hub_ratio, blade.total_twist().to_degrees()))
         .chain(
             blade
                 .x

@@ -245,7 +245,7 @@ pub fn write(
 }
 
 fn total_twist(d: &crate::optimize::Design) -> f64 {
-    (d.blade.beta_hub - d.blade.beta_tip).to_degrees()
+    d.blade.total_twist().to_degrees()
 }
 
 /// Twist between the hub and x = 0.4 (the paper's "inboard of 0.4R").

@@ -68,6 +68,11 @@ impl Blade {
         }
     }
 
+    /// Total twist `beta(x_hub) - beta(1)` [rad].
+    pub fn total_twist(&self) -> f64 {
+        self.beta_hub - self.beta_tip
+    }
+
     /// Twist `beta(x) - beta(1)` at the stations [rad].
     pub fn twist(&self) -> impl Iterator<Item = f64> + '_ {
         self.beta.iter().map(|b| b - self.beta_tip)

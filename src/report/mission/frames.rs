@@ -1,0 +1,278 @@
+//! The tables of a mission study as DataFrames, built from its [`Rows`]: designs, the
+//! long cross-evaluation and its matrices (pivoted with polars), energy, verdict, twist.
+
+use super::rows::{CrossRow, DesignRow, EnergyRow, LossUnit, Rows};
+use crate::mission::flight::{CrossValues, lost_power};
+use crate::mission::study::Study;
+use crate::report::table::{float_column, frame, text_column};
+use crate::report::{ReportError, ReportResult, twist_points};
+use polars::frame::PivotColumnNaming;
+use polars::prelude::*;
+
+/// Per-segment design summary: one row per segment.
+fn designs_frame(rows: &[DesignRow]) -> ReportResult<DataFrame> {
+    let f = |name: &str, g: &dyn Fn(&DesignRow) -> f64| float_column(name, rows.iter().map(g));
+    let opt = |name: &str, g: &dyn Fn(&DesignRow) -> Option<f64>| {
+        Column::new(name.into(), rows.iter().map(g).collect::<Vec<_>>())
+    };
+    frame(vec![
+        text_column("segment", rows.iter().map(|r| r.segment.as_str())),
+        text_column("kind", rows.iter().map(|r| r.kind)),
+        text_column("design", rows.iter().map(|r| r.design)),
+        text_column("evaluate", rows.iter().map(|r| r.evaluate)),
+        f("advance_ratio", &|r| r.advance_ratio),
+        f("rpm", &|r| r.rpm),
+        f("altitude_m", &|r| r.altitude_m),
+        f("speed_kt", &|r| r.speed_kt),
+        f("multiplier", &|r| r.multiplier),
+        f("ct", &|r| r.ct),
+        f("cp", &|r| r.cp),
+        f("efficiency", &|r| r.efficiency),
+        f("beta75_deg", &|r| r.beta75_deg),
+        f("total_twist_deg", &|r| r.total_twist_deg),
+        f("thrust_n", &|r| r.thrust_n),
+        f("thrust_lbf", &|r| r.thrust_lbf),
+        f("power_kw", &|r| r.power_kw),
+        f("power_hp", &|r| r.power_hp),
+        opt("cl", &|r| r.cl),
+        opt("cd0", &|r| r.cd0),
+        opt("cdi", &|r| r.cdi),
+        opt("cd", &|r| r.cd),
+    ])
+}
+
+/// The long cross-evaluation table: one row per (blade, segment).
+fn cross_frame(rows: &[CrossRow]) -> ReportResult<DataFrame> {
+    let val = |name: &str, g: &dyn Fn(&CrossRow) -> Option<f64>| {
+        Column::new(name.into(), rows.iter().map(g).collect::<Vec<_>>())
+    };
+    frame(vec![
+        text_column("blade", rows.iter().map(|r| r.blade.as_str())),
+        text_column("segment", rows.iter().map(|r| r.segment.as_str())),
+        text_column("constraint", rows.iter().map(|r| r.constraint)),
+        val("ct", &|r| r.ct),
+        val("cp", &|r| r.cp),
+        val("efficiency", &|r| r.efficiency),
+        val("thrust_n", &|r| r.thrust_n),
+        val("power_kw", &|r| r.power_kw),
+        val("power_hp", &|r| r.power_hp),
+        val("beta75_deg", &|r| r.beta75_deg),
+        val("shift_deg", &|r| r.shift_deg),
+        val("d_efficiency", &|r| r.d_efficiency),
+        val("d_power_hp", &|r| r.d_power_hp),
+        val("d_thrust_n", &|r| r.d_thrust_n),
+        text_column("note", rows.iter().map(|r| r.note.as_deref().unwrap_or(""))),
+    ])
+}
+
+/// The Fig. 7/8 matrix of `value`: rows = operating segment, columns = design blade,
+/// pivoted from the long table with polars.
+pub fn matrix(study: &Study, cross: &DataFrame, value: &str) -> ReportResult<DataFrame> {
+    let blades = frame(vec![text_column(
+        "blade",
+        study.designs.iter().map(|d| d.segment.name.as_str()),
+    )])?;
+    cross
+        .clone()
+        .lazy()
+        .select([col("segment"), col("blade"), col(value)])
+        .pivot(
+            cols(["blade"]),
+            std::sync::Arc::new(blades),
+            cols(["segment"]),
+            cols([value]),
+            element().first(),
+            true,
+            "_".into(),
+            PivotColumnNaming::Auto,
+        )
+        .collect()
+        .map_err(|e| ReportError::output("pivoting the cross-evaluation", e))
+}
+
+/// Mission energy per blade, with the variable-twist blade first.
+fn energy_frame(rows: &[EnergyRow]) -> ReportResult<Option<DataFrame>> {
+    let Some(variable) = rows.first() else {
+        return Ok(None);
+    };
+    let kwh = LossUnit::KilowattHour.scale();
+    let opt = |e: &EnergyRow, v: f64| e.feasible.then_some(v);
+    // Percent against the variable-twist blade; round-off below 1e-9 % shows as 0.
+    let percent = |v: f64, reference: f64| {
+        let p = 100.0 * (v / reference - 1.0);
+        if p.abs() < 1e-9 { 0.0 } else { p }
+    };
+    let column = |name: &str, g: &dyn Fn(&EnergyRow) -> f64| {
+        Column::new(
+            name.into(),
+            rows.iter().map(|e| opt(e, g(e))).collect::<Vec<_>>(),
+        )
+    };
+    Ok(Some(frame(vec![
+        text_column("blade", rows.iter().map(|e| e.label.as_str())),
+        column("shaft_energy_kwh", &|e| e.shaft_energy_j / kwh),
+        column("lost_energy_kwh", &|e| e.lost_energy_j / kwh),
+        column("shaft_energy_vs_variable_percent", &|e| {
+            percent(e.shaft_energy_j, variable.shaft_energy_j)
+        }),
+        column("lost_energy_vs_variable_percent", &|e| {
+            percent(e.lost_energy_j, variable.lost_energy_j)
+        }),
+    ])?))
+}
+
+/// The verdict table: per segment and for the mission, the loss and efficiency of the
+/// variable-twist blade, the best fixed blade and every single-segment blade.
+pub fn verdict_frame(study: &Study) -> ReportResult<Option<DataFrame>> {
+    let Ok(v) = &study.verdict else {
+        return Ok(None);
+    };
+    let n = study.designs.len();
+    let unit = LossUnit::of(study);
+    let (suffix, per) = (unit.column_suffix(), unit.scale());
+    let mut labels: Vec<String> = study
+        .designs
+        .iter()
+        .map(|d| d.segment.name.clone())
+        .collect();
+    labels.push("mission".into());
+    // (loss, useful) of a blade flown at each segment, and the mission totals.
+    let rows = |flown: Vec<Option<&CrossValues>>| -> (Vec<Option<f64>>, Vec<Option<f64>>) {
+        let mut loss = Vec::new();
+        let mut eff = Vec::new();
+        let (mut total_loss, mut total_power, mut ok) = (0.0, 0.0, true);
+        for (k, f) in flown.into_iter().enumerate() {
+            let d = &study.designs[k];
+            match f {
+                Some(c) => {
+                    let l = v.factors[k] * lost_power(d, c);
+                    loss.push(Some(l / per));
+                    eff.push(Some(c.efficiency));
+                    total_loss += l;
+                    total_power += v.factors[k] * c.power;
+                }
+                None => {
+                    loss.push(None);
+                    eff.push(None);
+                    ok = false;
+                }
+            }
+        }
+        loss.push(ok.then_some(total_loss / per));
+        // Mission propulsive efficiency: useful energy over shaft energy.
+        eff.push((ok && total_power != 0.0).then(|| 1.0 - total_loss / total_power));
+        (loss, eff)
+    };
+    let mut columns = vec![text_column("scope", &labels)];
+    let mut add = |name: &str, (loss, eff): (Vec<Option<f64>>, Vec<Option<f64>>)| {
+        columns.push(Column::new(format!("{name}_loss_{suffix}").into(), loss));
+        columns.push(Column::new(format!("{name}_efficiency").into(), eff));
+    };
+    add(
+        "variable_twist",
+        rows(
+            (0..n)
+                .map(|k| study.at(k, k).result.as_ref().ok())
+                .collect(),
+        ),
+    );
+    add(
+        "best_fixed",
+        rows(v.fixed_at.iter().map(|r| r.as_ref().ok()).collect()),
+    );
+    for b in 0..n {
+        let name = format!("blade_{}", study.designs[b].segment.name);
+        add(
+            &name,
+            rows(
+                (0..n)
+                    .map(|k| study.at(b, k).result.as_ref().ok())
+                    .collect(),
+            ),
+        );
+    }
+    Ok(Some(frame(columns)?))
+}
+
+/// Twist of every designed blade (station rows, one column per blade), for CSV.
+fn twist_frame(study: &Study) -> ReportResult<DataFrame> {
+    let hub = study.propeller.hub_ratio;
+    let first = study
+        .designs
+        .first()
+        .map_or_else(Vec::new, |d| twist_points(&d.design.blade, hub));
+    let mut columns = vec![float_column("x", first.iter().map(|p| p.0))];
+    for d in &study.designs {
+        columns.push(float_column(
+            &format!("twist_deg_{}", d.segment.name),
+            twist_points(&d.design.blade, hub).into_iter().map(|p| p.1),
+        ));
+    }
+    frame(columns)
+}
+
+/// Largest twist difference between two designed blades, and where: (blade a, blade b, deg, x).
+pub fn largest_twist_difference(study: &Study) -> Option<(String, String, f64, f64)> {
+    let hub = study.propeller.hub_ratio;
+    let mut best: Option<(String, String, f64, f64)> = None;
+    for (i, a) in study.designs.iter().enumerate() {
+        for b in &study.designs[i + 1..] {
+            let (pa, pb) = (
+                twist_points(&a.design.blade, hub),
+                twist_points(&b.design.blade, hub),
+            );
+            for (p, q) in pa.iter().zip(&pb) {
+                let diff = (p.1 - q.1).abs();
+                if best.as_ref().is_none_or(|x| diff > x.2) {
+                    best = Some((a.segment.name.clone(), b.segment.name.clone(), diff, p.0));
+                }
+            }
+        }
+    }
+    best
+}
+
+/// The values `g` of every (segment, blade) pair: rows = segment, columns = blade; NaN
+/// where the blade cannot fly the segment.
+pub fn values_grid(study: &Study, g: impl Fn(&CrossValues) -> f64) -> Vec<Vec<f64>> {
+    let n = study.designs.len();
+    (0..n)
+        .map(|s| {
+            (0..n)
+                .map(|b| study.at(b, s).result.as_ref().map_or(f64::NAN, &g))
+                .collect()
+        })
+        .collect()
+}
+
+/// Every table of a study, built once and shared by the printed summary, the files and
+/// the report.
+pub struct Tables {
+    pub rows: Rows,
+    pub designs: DataFrame,
+    pub cross: DataFrame,
+    pub efficiency: DataFrame,
+    pub power_hp: DataFrame,
+    pub thrust_n: DataFrame,
+    pub twist: DataFrame,
+    pub energy: Option<DataFrame>,
+    pub verdict: Option<DataFrame>,
+}
+
+impl Tables {
+    pub fn build(study: &Study) -> ReportResult<Self> {
+        let rows = Rows::of(study);
+        let cross = cross_frame(&rows.cross)?;
+        Ok(Self {
+            designs: designs_frame(&rows.designs)?,
+            efficiency: matrix(study, &cross, "efficiency")?,
+            power_hp: matrix(study, &cross, "power_hp")?,
+            thrust_n: matrix(study, &cross, "thrust_n")?,
+            twist: twist_frame(study)?,
+            energy: energy_frame(&rows.energy)?,
+            verdict: verdict_frame(study)?,
+            cross,
+            rows,
+        })
+    }
+}

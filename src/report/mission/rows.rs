@@ -1,0 +1,245 @@
+//! The rows of a mission study's tables, computed once from the study: the CSV, Parquet
+//! and Markdown tables, the JSON and the terminal text all read these, so that they cannot
+//! disagree about a number.
+
+use crate::mission::flight::{CrossValues, SegmentDesign};
+use crate::mission::study::{CrossPoint, Study};
+use crate::report::twist_points;
+use crate::units::{HORSEPOWER, KNOT, POUND_FORCE};
+use serde::Serialize;
+
+/// One segment's optimum blade (the `designs` table, the JSON `segments`).
+#[derive(Debug, Clone, Serialize)]
+pub struct DesignRow {
+    #[serde(rename = "name")]
+    pub segment: String,
+    pub kind: &'static str,
+    pub design: &'static str,
+    pub evaluate: &'static str,
+    pub advance_ratio: f64,
+    pub rpm: f64,
+    pub altitude_m: f64,
+    pub speed_kt: f64,
+    pub ct: f64,
+    pub cp: f64,
+    pub efficiency: f64,
+    pub multiplier: f64,
+    pub beta75_deg: f64,
+    pub total_twist_deg: f64,
+    pub thrust_n: f64,
+    #[serde(skip)]
+    pub thrust_lbf: f64,
+    pub power_hp: f64,
+    pub power_kw: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cl: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cd0: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cdi: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cd: Option<f64>,
+    pub duration_s: Option<f64>,
+    /// `(x, beta(x) - beta(1))` [deg] from the hub to the tip.
+    pub twist_deg: Vec<(f64, f64)>,
+}
+
+impl DesignRow {
+    fn of(d: &SegmentDesign, hub_ratio: f64) -> Self {
+        let j = d.model.advance_ratio();
+        let c = d.design.coefficients;
+        let (thrust, power) = d.dimensional(c);
+        Self {
+            segment: d.segment.name.clone(),
+            kind: d.segment.kind.name(),
+            design: d.objective.mode(),
+            evaluate: d.segment.evaluate.name(),
+            advance_ratio: j,
+            rpm: d.segment.rpm,
+            altitude_m: d.segment.altitude,
+            speed_kt: d.airspeed() / KNOT,
+            ct: c.ct,
+            cp: c.cp,
+            efficiency: c.efficiency(j),
+            multiplier: d.design.multiplier,
+            beta75_deg: d.design.blade.beta_75.to_degrees(),
+            total_twist_deg: d.design.blade.total_twist().to_degrees(),
+            thrust_n: thrust,
+            thrust_lbf: thrust / POUND_FORCE,
+            power_hp: power / HORSEPOWER,
+            power_kw: power / 1000.0,
+            cl: d.flight.map(|f| f.cl),
+            cd0: d.flight.map(|f| f.cd0),
+            cdi: d.flight.map(|f| f.cdi),
+            cd: d.flight.map(|f| f.cd),
+            duration_s: d.segment.duration,
+            twist_deg: twist_points(&d.design.blade, hub_ratio),
+        }
+    }
+}
+
+/// One blade flown at one segment (the `cross` table, the JSON `cross`).
+#[derive(Debug, Clone, Serialize)]
+pub struct CrossRow {
+    pub blade: String,
+    pub segment: String,
+    /// The constraint the blade meets there (`thrust` or `power`).
+    #[serde(skip)]
+    pub constraint: &'static str,
+    pub feasible: bool,
+    pub ct: Option<f64>,
+    pub cp: Option<f64>,
+    pub efficiency: Option<f64>,
+    pub thrust_n: Option<f64>,
+    #[serde(skip)]
+    pub power_kw: Option<f64>,
+    pub power_hp: Option<f64>,
+    pub beta75_deg: Option<f64>,
+    #[serde(skip)]
+    pub shift_deg: Option<f64>,
+    /// Differences from the segment's own blade there.
+    #[serde(skip)]
+    pub d_efficiency: Option<f64>,
+    #[serde(skip)]
+    pub d_power_hp: Option<f64>,
+    #[serde(skip)]
+    pub d_thrust_n: Option<f64>,
+    /// Why the blade cannot fly the segment.
+    pub note: Option<String>,
+}
+
+impl CrossRow {
+    fn of(study: &Study, p: &CrossPoint) -> Self {
+        let name = |k: usize| study.designs[k].segment.name.clone();
+        let v = p.result.as_ref().ok();
+        let own = study.at(p.segment, p.segment).result.as_ref().ok();
+        // A difference within the pitch solver's tolerance (1e-10 of the value) is the
+        // segment's constraint, met: it is reported as 0, not as noise.
+        let diff = |g: &dyn Fn(&CrossValues) -> f64| match (v, own) {
+            (Some(v), Some(o)) => {
+                let d = g(v) - g(o);
+                Some(if d.abs() <= 1e-10 * g(o).abs() {
+                    0.0
+                } else {
+                    d
+                })
+            }
+            _ => None,
+        };
+        Self {
+            blade: name(p.blade),
+            segment: name(p.segment),
+            constraint: study.designs[p.segment].segment.evaluate.name(),
+            feasible: v.is_some(),
+            ct: v.map(|v| v.coefficients.ct),
+            cp: v.map(|v| v.coefficients.cp),
+            efficiency: v.map(|v| v.efficiency),
+            thrust_n: v.map(|v| v.thrust),
+            power_kw: v.map(|v| v.power / 1000.0),
+            power_hp: v.map(|v| v.power / HORSEPOWER),
+            beta75_deg: v.map(|v| v.beta_75.to_degrees()),
+            shift_deg: v.map(|v| v.shift.to_degrees()),
+            d_efficiency: diff(&|v| v.efficiency),
+            d_power_hp: diff(&|v| v.power / HORSEPOWER),
+            d_thrust_n: diff(&|v| v.thrust),
+            note: p.result.as_ref().err().map(ToString::to_string),
+        }
+    }
+}
+
+/// Mission energy of one blade (the `energy` table, the JSON `energy`).
+#[derive(Debug, Clone, Serialize)]
+pub struct EnergyRow {
+    /// The blade's design segment, or `variable twist`.
+    pub blade: String,
+    /// The same, as the energy table labels it (`fixed: dash`).
+    #[serde(skip)]
+    pub label: String,
+    pub feasible: bool,
+    pub shaft_energy_j: f64,
+    pub lost_energy_j: f64,
+}
+
+/// Every row of a study.
+#[derive(Debug, Clone)]
+pub struct Rows {
+    pub designs: Vec<DesignRow>,
+    pub cross: Vec<CrossRow>,
+    pub energy: Vec<EnergyRow>,
+}
+
+impl Rows {
+    pub fn of(study: &Study) -> Self {
+        let hub = study.propeller.hub_ratio;
+        Self {
+            designs: study
+                .designs
+                .iter()
+                .map(|d| DesignRow::of(d, hub))
+                .collect(),
+            cross: study.cross.iter().map(|p| CrossRow::of(study, p)).collect(),
+            energy: study
+                .energy
+                .iter()
+                .map(|e| {
+                    let (blade, label) = match e.blade {
+                        None => ("variable twist".to_string(), "variable twist".to_string()),
+                        Some(b) => {
+                            let name = &study.designs[b].segment.name;
+                            (name.clone(), format!("fixed: {name}"))
+                        }
+                    };
+                    EnergyRow {
+                        blade,
+                        label,
+                        feasible: e.feasible,
+                        shaft_energy_j: e.shaft_energy,
+                        lost_energy_j: e.lost_energy,
+                    }
+                })
+                .collect(),
+        }
+    }
+}
+
+/// The unit of a mission's losses: energy when the mission is timed, else power (every
+/// segment counts one second).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LossUnit {
+    KilowattHour,
+    Kilowatt,
+}
+
+impl LossUnit {
+    pub fn of(study: &Study) -> Self {
+        if study.is_timed() {
+            LossUnit::KilowattHour
+        } else {
+            LossUnit::Kilowatt
+        }
+    }
+
+    /// SI units (J or W) per unit.
+    pub fn scale(self) -> f64 {
+        match self {
+            LossUnit::KilowattHour => 3.6e6,
+            LossUnit::Kilowatt => 1000.0,
+        }
+    }
+
+    /// The suffix of column names (`_kwh`, `_kw`).
+    pub fn column_suffix(self) -> &'static str {
+        match self {
+            LossUnit::KilowattHour => "kwh",
+            LossUnit::Kilowatt => "kw",
+        }
+    }
+
+    /// The unit as prose.
+    pub fn prose(self) -> &'static str {
+        match self {
+            LossUnit::KilowattHour => "kWh",
+            LossUnit::Kilowatt => "kW (one second per segment)",
+        }
+    }
+}
