@@ -8,7 +8,7 @@ use proptrade::aero::goldstein;
 use proptrade::aero::strip::{Condition, ModelOptions, PitchTarget, StripModel};
 use proptrade::aero::tiploss;
 use proptrade::analysis::OperatingPoint;
-use proptrade::optimize::{self, Objective};
+use proptrade::optimize::{self, Objective, Requirement};
 use proptrade::paper::DataSource;
 use proptrade::propeller::Propeller;
 use proptrade::report::{self, table};
@@ -89,6 +89,25 @@ fn to_json(value: &impl Serialize) -> Result<String> {
         .map_err(|e| proptrade::report::ReportError::output("JSON", e).into())
 }
 
+/// The power or thrust of the flags `--power`, `--power-coefficient`, `--thrust`,
+/// `--thrust-coefficient` (clap lets at most one through).
+fn requirement(
+    power: Option<&str>,
+    power_coefficient: Option<f64>,
+    thrust: Option<&str>,
+    thrust_coefficient: Option<f64>,
+) -> Result<Option<Requirement>> {
+    Ok(
+        match (power, power_coefficient, thrust, thrust_coefficient) {
+            (Some(p), ..) => Some(Requirement::Power(quantity("--power", p, Kind::Power)?)),
+            (_, Some(cp), ..) => Some(Requirement::PowerCoefficient(cp)),
+            (_, _, Some(t), _) => Some(Requirement::Thrust(quantity("--thrust", t, Kind::Force)?)),
+            (.., Some(ct)) => Some(Requirement::ThrustCoefficient(ct)),
+            _ => None,
+        },
+    )
+}
+
 /// `proptrade analyze`.
 pub fn analyze(args: &AnalyzeArgs) -> Result<String> {
     let propeller = Propeller::load(&args.propeller)?;
@@ -96,27 +115,19 @@ pub fn analyze(args: &AnalyzeArgs) -> Result<String> {
     let model = StripModel::new(&propeller, &cond, &options(&args.model))?;
     let blade = model.table_blade()?;
     let p = &args.pitch;
-    let d = propeller.diameter;
-    let target = if let Some(pitch) = &p.pitch {
-        Some(PitchTarget::BladeAngle75(quantity(
+    let target = match &p.pitch {
+        Some(pitch) => Some(PitchTarget::BladeAngle75(quantity(
             "--pitch",
             pitch,
             Kind::Angle,
-        )?))
-    } else if let Some(cp) = p.power_coefficient {
-        Some(PitchTarget::PowerCoefficient(cp))
-    } else if let Some(ct) = p.thrust_coefficient {
-        Some(PitchTarget::ThrustCoefficient(ct))
-    } else if let Some(power) = &p.power {
-        Some(PitchTarget::PowerCoefficient(
-            quantity("--power", power, Kind::Power)? / cond.power_scale(d),
-        ))
-    } else if let Some(thrust) = &p.thrust {
-        Some(PitchTarget::ThrustCoefficient(
-            quantity("--thrust", thrust, Kind::Force)? / cond.thrust_scale(d),
-        ))
-    } else {
-        None
+        )?)),
+        None => requirement(
+            p.power.as_deref(),
+            p.power_coefficient,
+            p.thrust.as_deref(),
+            p.thrust_coefficient,
+        )?
+        .map(|r| r.pitch_target(&model)),
     };
     let blade = match target {
         Some(t) => blade.shifted(model.collective_shift(&blade, t)?),
@@ -143,23 +154,14 @@ pub fn optimize(args: &OptimizeArgs) -> Result<String> {
     let cond = condition(&args.condition, &propeller)?;
     let model = StripModel::new(&propeller, &cond, &options(&args.model))?;
     let o = &args.objective;
-    let d = propeller.diameter;
-    let objective = if let Some(cp) = o.power_coefficient {
-        Objective::MaxThrust {
-            power_coefficient: cp,
-        }
-    } else if let Some(power) = &o.power {
-        Objective::MaxThrust {
-            power_coefficient: quantity("--power", power, Kind::Power)? / cond.power_scale(d),
-        }
-    } else if let Some(ct) = o.thrust_coefficient {
-        Objective::MinPower {
-            thrust_coefficient: ct,
-        }
-    } else if let Some(thrust) = &o.thrust {
-        Objective::MinPower {
-            thrust_coefficient: quantity("--thrust", thrust, Kind::Force)? / cond.thrust_scale(d),
-        }
+    let required = requirement(
+        o.power.as_deref(),
+        o.power_coefficient,
+        o.thrust.as_deref(),
+        o.thrust_coefficient,
+    )?;
+    let objective = if let Some(r) = required {
+        r.objective(&model)
     } else if let Some(lambda) = o.multiplier {
         Objective::Multiplier { lambda }
     } else if let Some(lambda_lock) = o.lock_multiplier {

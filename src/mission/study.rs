@@ -9,7 +9,7 @@ use super::{
 };
 use crate::aero::strip::{Condition, PitchTarget, StripModel};
 use crate::atmosphere::Atmosphere;
-use crate::optimize::{self, Objective};
+use crate::optimize::{self, Objective, Requirement};
 use rayon::prelude::*;
 
 /// Where the aircraft's zero-lift drag coefficient came from.
@@ -112,28 +112,19 @@ fn design_segment(
         (Some(a), Some(c)) => Some(a.level_flight(rho, v, c)),
         _ => None,
     };
-    let objective = match (segment.kind, segment.power, segment.thrust) {
-        (SegmentKind::MaxEfficiency, _, _) => Objective::MaxEfficiency,
-        (_, Some(PowerSpec::Power(p)), _) => Objective::MaxThrust {
-            power_coefficient: p / cond.power_scale(d),
-        },
-        (_, Some(PowerSpec::Coefficient(c)), _) => Objective::MaxThrust {
-            power_coefficient: c,
-        },
-        (_, _, Some(ThrustSpec::Thrust(t))) => Objective::MinPower {
-            thrust_coefficient: t / cond.thrust_scale(d),
-        },
-        (_, _, Some(ThrustSpec::Coefficient(c))) => Objective::MinPower {
-            thrust_coefficient: c,
-        },
-        (_, _, Some(ThrustSpec::LevelFlight)) => Objective::MinPower {
-            thrust_coefficient: level.expect("level flight has an aircraft and a CD0").drag
-                / cond.thrust_scale(d),
-        },
-        (_, _, Some(ThrustSpec::Endurance)) => Objective::MinPower {
-            thrust_coefficient: endurance.expect("loiter state").drag / cond.thrust_scale(d),
-        },
-        _ => unreachable!("segments are validated when loading"),
+    let requirement = match (segment.power, segment.thrust) {
+        (Some(PowerSpec::Power(p)), _) => Some(Requirement::Power(p)),
+        (Some(PowerSpec::Coefficient(c)), _) => Some(Requirement::PowerCoefficient(c)),
+        (_, Some(ThrustSpec::Thrust(t))) => Some(Requirement::Thrust(t)),
+        (_, Some(ThrustSpec::Coefficient(c))) => Some(Requirement::ThrustCoefficient(c)),
+        (_, Some(ThrustSpec::LevelFlight)) => level.map(|f| Requirement::Thrust(f.drag)),
+        (_, Some(ThrustSpec::Endurance)) => endurance.map(|f| Requirement::Thrust(f.drag)),
+        (None, None) => None,
+    };
+    let objective = match (segment.kind, requirement) {
+        (SegmentKind::MaxEfficiency, _) => Objective::MaxEfficiency,
+        (_, Some(r)) => r.objective(&model),
+        (_, None) => unreachable!("segments are validated when loading"),
     };
     let design = optimize::optimize(&model, objective)?;
     let flight = match (segment.kind, aircraft) {

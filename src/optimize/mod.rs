@@ -11,6 +11,9 @@
 
 pub mod euler_lagrange;
 pub mod multipoint;
+mod requirement;
+
+pub use requirement::Requirement;
 
 use crate::aero::strip::{Blade, Coefficients, StripError, StripModel};
 use crate::numerics::{self, Bracket};
