@@ -26,7 +26,7 @@ pub struct StationRow {
 
 /// A blade at a condition.
 #[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct OperatingPoint {
+pub struct BladePerformance {
     pub advance_ratio: f64,
     pub rpm: f64,
     pub altitude_m: f64,
@@ -47,7 +47,7 @@ pub struct OperatingPoint {
     pub stations: Vec<StationRow>,
 }
 
-impl OperatingPoint {
+impl BladePerformance {
     /// Analyses `blade` (its angles at the model's stations) at the model's condition.
     pub fn evaluate(model: &StripModel, blade: &Blade) -> Self {
         let c = model.coefficients(&blade.beta, 0.0);

@@ -49,7 +49,7 @@ const SEGMENT_FIELDS: [(&str, FieldType); 10] = [
     ("advance_ratio", FieldType::Number),
     ("power_coefficient", FieldType::Number),
     ("thrust_coefficient", FieldType::Number),
-    ("weight", FieldType::Number),
+    ("weighting", FieldType::Number),
 ];
 
 const AIRCRAFT_FIELDS: [(&str, FieldType); 5] = [

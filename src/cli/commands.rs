@@ -7,7 +7,7 @@ use super::args::{
 use proptrade::aero::goldstein;
 use proptrade::aero::strip::{Condition, ModelOptions, PitchTarget, StripModel};
 use proptrade::aero::tiploss;
-use proptrade::analysis::OperatingPoint;
+use proptrade::analysis::BladePerformance;
 use proptrade::optimize::{self, Objective, Requirement};
 use proptrade::paper::DataSource;
 use proptrade::propeller::Propeller;
@@ -56,7 +56,7 @@ fn options(args: &ModelArgs) -> ModelOptions {
 
 fn print_point(
     title: &str,
-    op: &OperatingPoint,
+    op: &BladePerformance,
     format: Format,
     extra: impl Serialize,
 ) -> Result<String> {
@@ -74,7 +74,7 @@ fn print_point(
                 #[serde(flatten)]
                 extra: E,
                 #[serde(flatten)]
-                point: &'a OperatingPoint,
+                point: &'a BladePerformance,
             }
             let out = Out { extra, point: op };
             to_json(&out)?
@@ -133,7 +133,7 @@ pub fn analyze(args: &AnalyzeArgs) -> Result<String> {
         Some(t) => blade.shifted(model.collective_shift(&blade, t)?),
         None => blade,
     };
-    let op = OperatingPoint::evaluate(&model, &blade);
+    let op = BladePerformance::evaluate(&model, &blade);
     #[derive(Serialize)]
     struct Extra<'a> {
         propeller: &'a str,
@@ -170,7 +170,7 @@ pub fn optimize(args: &OptimizeArgs) -> Result<String> {
         Objective::MaxEfficiency
     };
     let design = optimize::optimize(&model, objective)?;
-    let op = OperatingPoint::evaluate(&model, &design.blade);
+    let op = BladePerformance::evaluate(&model, &design.blade);
     if let Some(path) = &args.write_blade {
         let blade = &design.blade;
         let mut stations = vec![propeller.hub_ratio, 0.75, 1.0];

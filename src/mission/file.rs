@@ -20,10 +20,12 @@
 //! # thrust = "800 lbf" | thrust_coefficient = 0.05 | level_flight = true   (thrust)
 //! duration = "1 h"                   # optional, for mission energy
 //! # evaluate = "thrust" | "power"    # constraint for other blades here
-//! # weight = 1.0                     # weight in a multi-point objective
+//! # weighting = 1.0                  # the segment's factor in the mission's lost energy
 //! ```
 
-use super::{Aircraft, Airspeed, Evaluate, Mission, PowerSpec, Segment, SegmentKind, ThrustSpec};
+use super::{
+    Aircraft, Airspeed, CrossConstraint, Mission, PowerSpec, Segment, SegmentKind, ThrustSpec,
+};
 use crate::aero::section::Compressibility;
 use crate::aero::strip::ModelOptions;
 use crate::aero::tiploss::TipLoss;
@@ -245,6 +247,7 @@ fn segment(
         "level_flight",
         "duration",
         "evaluate",
+        "weighting",
         "weight",
     ])?;
     let name = r.string("name")?.ok_or_else(|| r.missing("name"))?;
@@ -388,15 +391,28 @@ fn segment(
         return Err(r.invalid("duration", format!("{d} s must not be negative")));
     }
     let evaluate = match r.string("evaluate")? {
-        Some(text) => Evaluate::from_name(&text).map_err(|m| r.invalid("evaluate", m))?,
+        Some(text) => CrossConstraint::from_name(&text).map_err(|m| r.invalid("evaluate", m))?,
         None => match kind {
-            SegmentKind::Dash | SegmentKind::Loiter | SegmentKind::Thrust => Evaluate::Thrust,
-            SegmentKind::Power | SegmentKind::MaxEfficiency => Evaluate::Power,
+            SegmentKind::Dash | SegmentKind::Loiter | SegmentKind::Thrust => {
+                CrossConstraint::Thrust
+            }
+            SegmentKind::Power | SegmentKind::MaxEfficiency => CrossConstraint::Power,
         },
     };
-    let weight = r.number("weight")?.unwrap_or(1.0);
-    if !(weight >= 0.0 && weight.is_finite()) {
-        return Err(r.invalid("weight", format!("{weight} must not be negative")));
+    // `weight` is the older spelling of `weighting`.
+    let key = match (r.number("weighting")?, r.number("weight")?) {
+        (Some(_), Some(_)) => {
+            return Err(r.invalid(
+                "weighting",
+                "give weighting or its older spelling weight, not both".into(),
+            ));
+        }
+        (_, Some(_)) => "weight",
+        _ => "weighting",
+    };
+    let weighting = r.number(key)?.unwrap_or(1.0);
+    if !(weighting >= 0.0 && weighting.is_finite()) {
+        return Err(r.invalid(key, format!("{weighting} must not be negative")));
     }
     Ok(Segment {
         name,
@@ -408,6 +424,6 @@ fn segment(
         thrust,
         duration,
         evaluate,
-        weight,
+        weighting,
     })
 }

@@ -48,14 +48,14 @@ crate::named!(SegmentKind {
 
 /// The constraint under which other blades are flown at a segment.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Evaluate {
+pub enum CrossConstraint {
     /// Re-pitch to the segment's thrust; compare power.
     Thrust,
     /// Re-pitch to the segment's power; compare thrust.
     Power,
 }
 
-crate::named!(Evaluate {
+crate::named!(CrossConstraint {
     Thrust => "thrust",
     Power => "power",
 });
@@ -104,9 +104,10 @@ pub struct Segment {
     /// Time spent in the segment [s], for mission energy.
     pub duration: Option<f64>,
     /// The constraint other blades meet here.
-    pub evaluate: Evaluate,
-    /// Weight of the segment in a multi-point objective (default 1).
-    pub weight: f64,
+    pub evaluate: CrossConstraint,
+    /// The segment's factor in the mission's lost energy (default 1; not the aircraft's
+    /// weight).
+    pub weighting: f64,
 }
 
 /// Whether a mission's energy is counted in time: true when some segment has a

@@ -4,7 +4,7 @@
 use super::flight::{CrossValues, SegmentDesign, fly, lost_power};
 use super::verdict::{self, Verdict};
 use super::{
-    Airspeed, CrossFailure, Evaluate, Mission, MissionError, NoVerdict, PowerSpec, Segment,
+    Airspeed, CrossConstraint, CrossFailure, Mission, MissionError, NoVerdict, PowerSpec, Segment,
     SegmentKind, ThrustSpec,
 };
 use crate::aero::strip::{Condition, PitchTarget, StripModel};
@@ -136,8 +136,8 @@ fn design_segment(
         _ => level,
     };
     let target = match segment.evaluate {
-        Evaluate::Thrust => PitchTarget::ThrustCoefficient(design.coefficients.ct),
-        Evaluate::Power => PitchTarget::PowerCoefficient(design.coefficients.cp),
+        CrossConstraint::Thrust => PitchTarget::ThrustCoefficient(design.coefficients.ct),
+        CrossConstraint::Power => PitchTarget::PowerCoefficient(design.coefficients.cp),
     };
     Ok(SegmentDesign {
         segment: segment.clone(),

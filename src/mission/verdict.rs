@@ -3,19 +3,19 @@
 //! segment's own Euler-Lagrange optimum.
 //!
 //! Both are scored by the mission's lost energy `sum_k w_k t_k (P_k - T_k V_k)` (Lock's
-//! power loss, Eq. 33, times the segment's duration `t_k` and weight `w_k`); with no
+//! power loss, Eq. 33, times the segment's duration `t_k` and weighting `w_k`); with no
 //! durations in the file every segment counts one second. Under a thrust constraint this
 //! is the power spent above the useful `T V`; under a power constraint, the thrust power
 //! not obtained.
 
 use super::flight::{CrossValues, SegmentDesign, fly, lost_power};
 use super::{CrossFailure, NoVerdict};
-use crate::optimize::multipoint::{self, FixedTwist, OperatingPoint};
+use crate::optimize::multipoint::{self, ConstrainedPoint, FixedTwist};
 
 /// The verdict of a mission.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Verdict {
-    /// Time weight `w_k t_k` [s] of each segment.
+    /// Time factor `w_k t_k` [s] of each segment (duration times weighting).
     pub factors: Vec<f64>,
     /// Mission loss of the variable-twist blade [J].
     pub variable_twist_loss: f64,
@@ -33,13 +33,13 @@ pub struct Verdict {
     pub start_blade: usize,
 }
 
-/// Segment time weights: `w_k t_k`, or `w_k` (one second each) when no segment is timed.
+/// Segment time factors: `w_k t_k`, or `w_k` (one second each) when no segment is timed.
 pub fn factors(designs: &[SegmentDesign]) -> Vec<f64> {
     let timed = super::is_timed(designs.iter().map(|d| &d.segment));
     designs
         .iter()
         .map(|d| {
-            d.segment.weight
+            d.segment.weighting
                 * if timed {
                     d.segment.duration.unwrap_or(0.0)
                 } else {
@@ -88,10 +88,10 @@ pub fn verdict(
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .map(|(b, _)| b)
         .ok_or(NoVerdict::NoFeasibleStart)?;
-    let points: Vec<OperatingPoint<'_>> = designs
+    let points: Vec<ConstrainedPoint<'_>> = designs
         .iter()
         .zip(&factors)
-        .map(|(d, &f)| OperatingPoint {
+        .map(|(d, &f)| ConstrainedPoint {
             model: &d.model,
             target: d.target,
             factor: f,

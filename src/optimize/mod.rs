@@ -141,10 +141,10 @@ impl<'a> Optimizer<'a> {
                 .ok_or(OptimizeError::NoStationOptimum { x: s.x, lambda })?;
             *cl = root;
             let r = euler_lagrange::residual(s, root, lambda);
-            ct += s.weight * r.tc;
-            cp += s.weight * r.pc;
+            ct += s.quadrature_weight * r.tc;
+            cp += s.quadrature_weight * r.pc;
             if r.slope != 0.0 {
-                dcp += s.weight * r.dpc * r.dpc / r.slope;
+                dcp += s.quadrature_weight * r.dpc * r.dpc / r.slope;
             }
         }
         let m = Member { ct, cp, dcp };

@@ -25,9 +25,10 @@ use argmin::solver::linesearch::MoreThuenteLineSearch;
 use argmin::solver::quasinewton::LBFGS;
 use std::sync::Mutex;
 
-/// One operating point of a multi-point objective.
+/// One term of a multi-point objective: a condition (the model), the constraint the blade
+/// meets there, and the term's factor (time times weighting).
 #[derive(Debug, Clone, Copy)]
-pub struct OperatingPoint<'a> {
+pub struct ConstrainedPoint<'a> {
     pub model: &'a StripModel,
     /// The constraint the re-pitched blade meets.
     pub target: PitchTarget,
@@ -55,7 +56,7 @@ type GradientOut<'s> = Option<(&'s mut [f64], &'s mut [(f64, f64)])>;
 /// added into `gradient` when given (`scratch` holds `w_i l_i` and `w_i c'_i`); `None`
 /// when no pitch meets the constraint. `shift` is the warm start and the result.
 fn point_loss(
-    p: &OperatingPoint<'_>,
+    p: &ConstrainedPoint<'_>,
     blade: &Blade,
     shift: &mut f64,
     gradient: GradientOut<'_>,
@@ -77,8 +78,11 @@ fn point_loss(
             PitchTarget::PowerCoefficient(_) => dpc,
             _ => dtc,
         };
-        *slot = (s.weight * (dpc - j * dtc), s.weight * constrained);
-        cpl += s.weight * (sens.pc - j * sens.tc);
+        *slot = (
+            s.quadrature_weight * (dpc - j * dtc),
+            s.quadrature_weight * constrained,
+        );
+        cpl += s.quadrature_weight * (sens.pc - j * sens.tc);
         sum_l += slot.0;
         sum_c += slot.1;
     }
@@ -90,7 +94,7 @@ fn point_loss(
 
 /// The L-BFGS problem: cost and gradient of `L / L0`.
 struct Problem<'a, 'b> {
-    points: &'b [OperatingPoint<'a>],
+    points: &'b [ConstrainedPoint<'a>],
     template: Blade,
     shifts: Mutex<Vec<f64>>,
     normaliser: f64,
@@ -146,7 +150,7 @@ impl Gradient for Problem<'_, '_> {
 /// Lost energy `L` [J] of `blade`'s angles and its gradient, with collective shifts
 /// warm-started from `shifts` (and updated). `None` when some point cannot be met.
 pub fn loss_and_gradient(
-    points: &[OperatingPoint<'_>],
+    points: &[ConstrainedPoint<'_>],
     blade: &Blade,
     shifts: &mut [f64],
 ) -> Option<(f64, Vec<f64>)> {
@@ -163,7 +167,7 @@ pub fn loss_and_gradient(
 
 /// Minimises the lost energy over one twist shape, starting from `start`.
 pub fn best_fixed_twist(
-    points: &[OperatingPoint<'_>],
+    points: &[ConstrainedPoint<'_>],
     start: &Blade,
 ) -> Result<FixedTwist, super::OptimizeError> {
     let mut shifts = vec![0.0; points.len()];

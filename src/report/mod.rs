@@ -11,12 +11,12 @@ pub mod table;
 
 pub use error::{ReportError, ReportResult};
 
-use crate::analysis::OperatingPoint;
+use crate::analysis::BladePerformance;
 use polars::prelude::DataFrame;
 use table::{float_column, format_number, frame};
 
 /// The station table of an operating point, one row per quadrature station.
-pub fn station_frame(op: &OperatingPoint) -> crate::report::ReportResult<DataFrame> {
+pub fn station_frame(op: &BladePerformance) -> crate::report::ReportResult<DataFrame> {
     let s = &op.stations;
     let col = |name: &str, f: fn(&crate::analysis::StationRow) -> f64| {
         float_column(name, s.iter().map(f))
@@ -38,7 +38,7 @@ pub fn station_frame(op: &OperatingPoint) -> crate::report::ReportResult<DataFra
 }
 
 /// A readable summary of an operating point: condition, coefficients, dimensional results.
-pub fn summary_text(title: &str, op: &OperatingPoint) -> String {
+pub fn summary_text(title: &str, op: &BladePerformance) -> String {
     let n = format_number;
     let lines = [
         title.to_string(),

@@ -3,19 +3,19 @@
 use crate::common::root;
 use approx::assert_relative_eq;
 use proptrade::mission::{file, study};
-use proptrade::optimize::multipoint::{self, OperatingPoint};
+use proptrade::optimize::multipoint::{self, ConstrainedPoint};
 
 fn study_of(name: &str) -> study::Study {
     let m = file::load(&root().join("missions").join(name)).unwrap();
     study::run(&m).unwrap()
 }
 
-fn points(s: &study::Study) -> Vec<OperatingPoint<'_>> {
+fn points(s: &study::Study) -> Vec<ConstrainedPoint<'_>> {
     let factors = proptrade::mission::verdict::factors(&s.designs);
     s.designs
         .iter()
         .zip(factors)
-        .map(|(d, factor)| OperatingPoint {
+        .map(|(d, factor)| ConstrainedPoint {
             model: &d.model,
             target: d.target,
             factor,

@@ -370,6 +370,17 @@ fn bad_mission_files_name_the_segment_and_field() {
         &base.replace("wing_area = \"193.75 ft2\"\n", ""),
         &["aircraft.wing_area", "missing"],
     );
+    mission_fails(
+        &base.replace(
+            "duration = \"3 h\"",
+            "duration = \"3 h\"\nweighting = 2.0\nweight = 2.0",
+        ),
+        &["segment[loiter].weighting", "not both"],
+    );
+    mission_fails(
+        &base.replace("duration = \"3 h\"", "duration = \"3 h\"\nweighting = -1.0"),
+        &["segment[loiter].weighting", "negative"],
+    );
 }
 
 #[test]
@@ -419,10 +430,13 @@ altitude = "10000 ft"
         700.0 * 4.448_221_615_260_5,
         max_relative = 1e-9
     );
-    assert_eq!(climb.segment.evaluate, proptrade::mission::Evaluate::Thrust);
+    assert_eq!(
+        climb.segment.evaluate,
+        proptrade::mission::CrossConstraint::Thrust
+    );
     assert_eq!(
         s.designs[1].segment.evaluate,
-        proptrade::mission::Evaluate::Power
+        proptrade::mission::CrossConstraint::Power
     );
     let v = run_json(&[
         "mission",

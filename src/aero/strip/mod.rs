@@ -191,8 +191,8 @@ impl StripModel {
         let (mut ct, mut cp) = (0.0, 0.0);
         for (s, b) in self.stations.iter().zip(beta) {
             let (tc, pc) = s.integrands(s.lift_at_blade_angle(b + shift));
-            ct += s.weight * tc;
-            cp += s.weight * pc;
+            ct += s.quadrature_weight * tc;
+            cp += s.quadrature_weight * pc;
         }
         Coefficients { ct, cp }
     }
@@ -210,9 +210,9 @@ impl StripModel {
         );
         for (s, b) in self.stations.iter().zip(beta) {
             let l = s.lift_sensitivities(s.lift_at_blade_angle(b + shift));
-            let k = s.weight * s.lift_per_blade_angle();
-            c.ct += s.weight * l.tc;
-            c.cp += s.weight * l.pc;
+            let k = s.quadrature_weight * s.lift_per_blade_angle();
+            c.ct += s.quadrature_weight * l.tc;
+            c.cp += s.quadrature_weight * l.pc;
             d.ct += k * l.dtc;
             d.cp += k * l.dpc;
         }
@@ -275,7 +275,7 @@ mod tests {
     #[test]
     fn stations_are_the_gauss_legendre_rule_on_the_blade() {
         let model = beech_takeoff_model();
-        let total: f64 = model.stations.iter().map(|s| s.weight).sum();
+        let total: f64 = model.stations.iter().map(|s| s.quadrature_weight).sum();
         // The weights integrate 1 over [x_hub, 1] exactly (to round-off).
         assert!((total - (1.0 - model.propeller.hub_ratio)).abs() < 1e-13);
         assert!(

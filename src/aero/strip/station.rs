@@ -15,7 +15,7 @@ pub struct Station {
     /// `x = r/R`.
     pub x: f64,
     /// Quadrature weight (zero for a station evaluated off the rule, such as x = 0.75).
-    pub weight: f64,
+    pub quadrature_weight: f64,
     /// Advance helix angle `phi0` [rad].
     pub advance_angle: f64,
     /// `tau = (sigma pi/8)(J^2 + pi^2 x^2)` (Eq. 3).
@@ -74,7 +74,7 @@ impl Station {
         tip_loss: &TipLossFactor,
         compressibility: Compressibility,
         x: f64,
-        weight: f64,
+        quadrature_weight: f64,
     ) -> Result<Self, StripError> {
         let j = condition.advance_ratio;
         let section = propeller.section(x);
@@ -91,7 +91,7 @@ impl Station {
         let kc = compressibility.lift_factor(mach, section.thickness_ratio);
         Ok(Self {
             x,
-            weight,
+            quadrature_weight,
             advance_angle,
             tau,
             xi: PI * x * tau,
