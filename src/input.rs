@@ -86,6 +86,11 @@ impl<'a> TableReader<'a> {
         }
     }
 
+    /// The raw value of `key`, if present.
+    pub fn value(&self, key: &str) -> Option<&'a Value> {
+        self.table.get(key)
+    }
+
     pub fn string(&self, key: &str) -> Result<Option<String>, InputError> {
         match self.table.get(key) {
             None => Ok(None),

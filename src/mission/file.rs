@@ -23,6 +23,7 @@
 //! # weighting = 1.0                  # the segment's factor in the mission's lost energy
 //! ```
 
+use super::fields::{aircraft_field, segment_field};
 use super::{
     Aircraft, Airspeed, CrossConstraint, Mission, PowerSpec, Segment, SegmentKind, ThrustSpec,
 };
@@ -33,7 +34,6 @@ use crate::input::InputError;
 use crate::input::{TableReader, read_table};
 use crate::names::Named;
 use crate::propeller::Propeller;
-use crate::units::Kind;
 use std::path::Path;
 use toml::Value;
 
@@ -159,43 +159,17 @@ fn aircraft(t: &toml::Table) -> Result<Aircraft, InputError> {
         "cd0",
         "name",
     ])?;
-    let weight = r
-        .quantity("weight", Kind::Weight)?
-        .ok_or_else(|| r.missing("weight"))?;
-    let wing_area = r
-        .quantity("wing_area", Kind::Area)?
-        .ok_or_else(|| r.missing("wing_area"))?;
-    let aspect_ratio = r
-        .number("aspect_ratio")?
-        .ok_or_else(|| r.missing("aspect_ratio"))?;
-    let oswald_efficiency = r.number("oswald_efficiency")?.unwrap_or(0.8);
-    let cd0 = r.number("cd0")?;
-    for (key, v) in [
-        ("weight", weight),
-        ("wing_area", wing_area),
-        ("aspect_ratio", aspect_ratio),
-    ] {
-        if v <= 0.0 {
-            return Err(r.invalid(key, format!("{v} must be positive")));
-        }
-    }
-    if !(oswald_efficiency > 0.0 && oswald_efficiency <= 1.0) {
-        return Err(r.invalid(
-            "oswald_efficiency",
-            format!("{oswald_efficiency} must be in (0, 1]"),
-        ));
-    }
-    if let Some(c) = cd0
-        && !(c > 0.0 && c < 1.0)
-    {
-        return Err(r.invalid("cd0", format!("{c} must be in (0, 1)")));
-    }
+    let required = |name: &str| {
+        aircraft_field(name)
+            .read(&r)?
+            .ok_or_else(|| r.missing(name))
+    };
     Ok(Aircraft {
-        weight,
-        wing_area,
-        aspect_ratio,
-        oswald_efficiency,
-        cd0,
+        weight: required("weight")?,
+        wing_area: required("wing_area")?,
+        aspect_ratio: required("aspect_ratio")?,
+        oswald_efficiency: aircraft_field("oswald_efficiency").read(&r)?.unwrap_or(0.8),
+        cd0: aircraft_field("cd0").read(&r)?,
     })
 }
 
@@ -253,26 +227,40 @@ fn segment(
     let name = r.string("name")?.ok_or_else(|| r.missing("name"))?;
     let kind_text = r.string("kind")?.ok_or_else(|| r.missing("kind"))?;
     let kind = SegmentKind::from_name(&kind_text).map_err(|m| r.invalid("kind", m))?;
-    let rpm = r.number("rpm")?.ok_or_else(|| r.missing("rpm"))?;
-    if !(rpm > 0.0 && rpm.is_finite()) {
-        return Err(r.invalid("rpm", format!("{rpm} must be positive (rev/min)")));
-    }
-    let altitude = r
-        .quantity("altitude", Kind::Length)?
-        .ok_or_else(|| r.missing("altitude"))?;
-    let speed = r.quantity("speed", Kind::Speed)?;
-    let advance_ratio = r.number("advance_ratio")?;
-    if let Some(v) = speed
-        && v <= 0.0
-    {
-        return Err(r.invalid("speed", format!("{v} m/s must be positive")));
-    }
-    if let Some(j) = advance_ratio
-        && j <= 0.0
-    {
-        return Err(r.invalid("advance_ratio", format!("{j} must be positive")));
-    }
-    let airspeed = match (kind, speed, advance_ratio) {
+    let field = |name: &str| segment_field(name).read(&r);
+    let rpm = field("rpm")?.ok_or_else(|| r.missing("rpm"))?;
+    let altitude = field("altitude")?.ok_or_else(|| r.missing("altitude"))?;
+    let airspeed = airspeed(&r, kind)?;
+    let (power, thrust) = constraint(&r, kind, aircraft)?;
+    let evaluate = match r.string("evaluate")? {
+        Some(text) => CrossConstraint::from_name(&text).map_err(|m| r.invalid("evaluate", m))?,
+        None => match kind {
+            SegmentKind::Dash | SegmentKind::Loiter | SegmentKind::Thrust => {
+                CrossConstraint::Thrust
+            }
+            SegmentKind::Power | SegmentKind::MaxEfficiency => CrossConstraint::Power,
+        },
+    };
+    Ok(Segment {
+        name,
+        kind,
+        airspeed,
+        rpm,
+        altitude,
+        power,
+        thrust,
+        duration: field("duration")?,
+        evaluate,
+        weighting: weighting(&r)?,
+    })
+}
+
+/// How the segment's airspeed is set: a speed, an advance ratio, or (loiter) the
+/// maximum-endurance speed.
+fn airspeed(r: &TableReader, kind: SegmentKind) -> Result<Airspeed, InputError> {
+    let speed = segment_field("speed").read(r)?;
+    let advance_ratio = segment_field("advance_ratio").read(r)?;
+    Ok(match (kind, speed, advance_ratio) {
         (SegmentKind::Loiter, None, None) => Airspeed::Endurance,
         (SegmentKind::Loiter, _, _) => {
             return Err(r.invalid(
@@ -286,11 +274,17 @@ fn segment(
         (_, Some(v), None) => Airspeed::Speed(v),
         (_, None, Some(j)) => Airspeed::AdvanceRatio(j),
         (_, None, None) => return Err(r.missing("speed (or advance_ratio)")),
-    };
-    let power = match (
-        r.quantity("power", Kind::Power)?,
-        r.number("power_coefficient")?,
-    ) {
+    })
+}
+
+/// The power or thrust the segment is designed for, as its kind requires.
+fn constraint(
+    r: &TableReader,
+    kind: SegmentKind,
+    aircraft: Option<&Aircraft>,
+) -> Result<(Option<PowerSpec>, Option<ThrustSpec>), InputError> {
+    let field = |name: &str| segment_field(name).read(r);
+    let power = match (field("power")?, field("power_coefficient")?) {
         (Some(_), Some(_)) => {
             return Err(r.invalid("power", "give power or power_coefficient, not both".into()));
         }
@@ -298,21 +292,12 @@ fn segment(
         (None, Some(c)) => Some(PowerSpec::Coefficient(c)),
         (None, None) => None,
     };
-    if let Some(PowerSpec::Power(p) | PowerSpec::Coefficient(p)) = power
-        && p <= 0.0
-    {
-        return Err(r.invalid("power", format!("{p} must be positive")));
-    }
-    let level_flight = match t.get("level_flight") {
+    let level_flight = match r.value("level_flight") {
         None => false,
         Some(Value::Boolean(b)) => *b,
         Some(_) => return Err(r.invalid("level_flight", "must be true or false".into())),
     };
-    let thrust = match (
-        r.quantity("thrust", Kind::Force)?,
-        r.number("thrust_coefficient")?,
-        level_flight,
-    ) {
+    let thrust = match (field("thrust")?, field("thrust_coefficient")?, level_flight) {
         (Some(t), None, false) => Some(ThrustSpec::Thrust(t)),
         (None, Some(c), false) => Some(ThrustSpec::Coefficient(c)),
         (None, None, true) => Some(ThrustSpec::LevelFlight),
@@ -324,12 +309,8 @@ fn segment(
             ));
         }
     };
-    if let Some(ThrustSpec::Thrust(v) | ThrustSpec::Coefficient(v)) = thrust
-        && v <= 0.0
-    {
-        return Err(r.invalid("thrust", format!("{v} must be positive")));
-    }
-    let (power, thrust) = match kind {
+    let kind_text = kind.name();
+    Ok(match kind {
         SegmentKind::Dash | SegmentKind::Power => {
             let p = power.ok_or_else(|| r.missing("power (or power_coefficient)"))?;
             if thrust.is_some() {
@@ -383,47 +364,18 @@ fn segment(
             }
             (None, None)
         }
-    };
-    let duration = r.quantity("duration", Kind::Duration)?;
-    if let Some(d) = duration
-        && d < 0.0
-    {
-        return Err(r.invalid("duration", format!("{d} s must not be negative")));
-    }
-    let evaluate = match r.string("evaluate")? {
-        Some(text) => CrossConstraint::from_name(&text).map_err(|m| r.invalid("evaluate", m))?,
-        None => match kind {
-            SegmentKind::Dash | SegmentKind::Loiter | SegmentKind::Thrust => {
-                CrossConstraint::Thrust
-            }
-            SegmentKind::Power | SegmentKind::MaxEfficiency => CrossConstraint::Power,
-        },
-    };
-    // `weight` is the older spelling of `weighting`.
-    let key = match (r.number("weighting")?, r.number("weight")?) {
-        (Some(_), Some(_)) => {
-            return Err(r.invalid(
-                "weighting",
-                "give weighting or its older spelling weight, not both".into(),
-            ));
-        }
-        (_, Some(_)) => "weight",
-        _ => "weighting",
-    };
-    let weighting = r.number(key)?.unwrap_or(1.0);
-    if !(weighting >= 0.0 && weighting.is_finite()) {
-        return Err(r.invalid(key, format!("{weighting} must not be negative")));
-    }
-    Ok(Segment {
-        name,
-        kind,
-        airspeed,
-        rpm,
-        altitude,
-        power,
-        thrust,
-        duration,
-        evaluate,
-        weighting,
     })
+}
+
+/// The segment's weighting (default 1); `weight` is its older spelling.
+fn weighting(r: &TableReader) -> Result<f64, InputError> {
+    let field = segment_field("weighting");
+    match (field.read(r)?, field.read_as(r, "weight")?) {
+        (Some(_), Some(_)) => Err(r.invalid(
+            "weighting",
+            "give weighting or its older spelling weight, not both".into(),
+        )),
+        (Some(w), None) | (None, Some(w)) => Ok(w),
+        (None, None) => Ok(1.0),
+    }
 }

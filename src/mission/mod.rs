@@ -10,6 +10,7 @@
 
 pub mod aircraft;
 mod error;
+pub mod fields;
 pub mod file;
 pub mod flight;
 pub mod study;

@@ -1,0 +1,203 @@
+//! The numeric fields of a mission: one table per place (segment, aircraft) giving each
+//! field's name, its kind of quantity and the values it accepts. The mission reader reads
+//! and checks every field through it, and a sweep sets the same fields on a parsed
+//! [`Mission`](super::Mission) through it, so that a swept value is held to the same rules
+//! as a value in the file.
+
+use super::{Aircraft, Airspeed, PowerSpec, Segment, ThrustSpec};
+use crate::input::{InputError, TableReader};
+use crate::units::Kind;
+
+/// The values a field accepts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Accepts {
+    /// Any finite value (an altitude: the atmosphere checks its own range).
+    Finite,
+    Positive,
+    NonNegative,
+    /// `0 < v <= 1`.
+    UpToOne,
+    /// `0 < v < 1`.
+    BelowOne,
+}
+
+/// One numeric field.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Field {
+    pub name: &'static str,
+    /// The kind of quantity (written with a unit), or `None` for a plain number.
+    pub kind: Option<Kind>,
+    /// The SI unit in which messages state a value (empty for numbers).
+    pub si_unit: &'static str,
+    pub accepts: Accepts,
+}
+
+impl Field {
+    const fn quantity(
+        name: &'static str,
+        kind: Kind,
+        si_unit: &'static str,
+        accepts: Accepts,
+    ) -> Self {
+        Self {
+            name,
+            kind: Some(kind),
+            si_unit,
+            accepts,
+        }
+    }
+
+    const fn number(name: &'static str, accepts: Accepts) -> Self {
+        Self {
+            name,
+            kind: None,
+            si_unit: "",
+            accepts,
+        }
+    }
+
+    /// `Ok` if the field accepts `v` (in SI), else what would be valid.
+    pub fn check(&self, v: f64) -> Result<(), String> {
+        let ok = v.is_finite()
+            && match self.accepts {
+                Accepts::Finite => true,
+                Accepts::Positive => v > 0.0,
+                Accepts::NonNegative => v >= 0.0,
+                Accepts::UpToOne => v > 0.0 && v <= 1.0,
+                Accepts::BelowOne => v > 0.0 && v < 1.0,
+            };
+        if ok {
+            return Ok(());
+        }
+        let shown = if self.si_unit.is_empty() {
+            format!("{v}")
+        } else {
+            format!("{v} {}", self.si_unit)
+        };
+        Err(match self.accepts {
+            Accepts::Finite => format!("{shown} must be a finite number"),
+            Accepts::Positive => format!("{shown} must be positive"),
+            Accepts::NonNegative => format!("{shown} must not be negative"),
+            Accepts::UpToOne => format!("{shown} must be in (0, 1]"),
+            Accepts::BelowOne => format!("{shown} must be in (0, 1)"),
+        })
+    }
+
+    /// Reads the field from `r` (with its unit, if a quantity) and checks its value.
+    pub fn read(&self, r: &TableReader) -> Result<Option<f64>, InputError> {
+        self.read_as(r, self.name)
+    }
+
+    /// As [`read`](Self::read), under another key (an older spelling).
+    pub fn read_as(&self, r: &TableReader, key: &str) -> Result<Option<f64>, InputError> {
+        let v = match self.kind {
+            Some(kind) => r.quantity(key, kind)?,
+            None => r.number(key)?,
+        };
+        if let Some(v) = v {
+            self.check(v).map_err(|m| r.invalid(key, m))?;
+        }
+        Ok(v)
+    }
+}
+
+/// The numeric fields of a `[[segment]]`.
+pub const SEGMENT_FIELDS: [Field; 10] = [
+    Field::quantity("speed", Kind::Speed, "m/s", Accepts::Positive),
+    Field::quantity("altitude", Kind::Length, "m", Accepts::Finite),
+    Field::quantity("power", Kind::Power, "W", Accepts::Positive),
+    Field::quantity("thrust", Kind::Force, "N", Accepts::Positive),
+    Field::quantity("duration", Kind::Duration, "s", Accepts::NonNegative),
+    Field::number("rpm", Accepts::Positive),
+    Field::number("advance_ratio", Accepts::Positive),
+    Field::number("power_coefficient", Accepts::Positive),
+    Field::number("thrust_coefficient", Accepts::Positive),
+    Field::number("weighting", Accepts::NonNegative),
+];
+
+/// The numeric fields of `[aircraft]`.
+pub const AIRCRAFT_FIELDS: [Field; 5] = [
+    Field::quantity("weight", Kind::Weight, "N", Accepts::Positive),
+    Field::quantity("wing_area", Kind::Area, "m2", Accepts::Positive),
+    Field::number("aspect_ratio", Accepts::Positive),
+    Field::number("oswald_efficiency", Accepts::UpToOne),
+    Field::number("cd0", Accepts::BelowOne),
+];
+
+/// The field `name` of `fields`.
+pub fn find(fields: &'static [Field], name: &str) -> Option<&'static Field> {
+    fields.iter().find(|f| f.name == name)
+}
+
+/// The segment field `name`, which the reader knows exists.
+pub(super) fn segment_field(name: &str) -> &'static Field {
+    find(&SEGMENT_FIELDS, name).expect("a field of SEGMENT_FIELDS")
+}
+
+/// The aircraft field `name`, which the reader knows exists.
+pub(super) fn aircraft_field(name: &str) -> &'static Field {
+    find(&AIRCRAFT_FIELDS, name).expect("a field of AIRCRAFT_FIELDS")
+}
+
+/// Sets field `name` of `segment` to `v` (SI, already checked). A field that sets how the
+/// segment flies (speed, advance ratio, power, thrust) can only be changed where the
+/// segment uses it; the message says what the segment uses instead.
+pub fn set_segment(segment: &mut Segment, name: &str, v: f64) -> Result<(), String> {
+    let uses = |what: &str| Err(format!("segment {} has no {name}: it {what}", segment.name));
+    match name {
+        "altitude" => segment.altitude = v,
+        "rpm" => segment.rpm = v,
+        "duration" => segment.duration = Some(v),
+        "weighting" => segment.weighting = v,
+        "speed" | "advance_ratio" => match (&mut segment.airspeed, name) {
+            (Airspeed::Speed(s), "speed") | (Airspeed::AdvanceRatio(s), "advance_ratio") => *s = v,
+            (Airspeed::Speed(_), _) => return uses("is given a speed"),
+            (Airspeed::AdvanceRatio(_), _) => return uses("is given an advance_ratio"),
+            (Airspeed::Endurance, _) => return uses("flies at its maximum-endurance speed"),
+        },
+        "power" | "power_coefficient" => match (&mut segment.power, name) {
+            (Some(PowerSpec::Power(p)), "power")
+            | (Some(PowerSpec::Coefficient(p)), "power_coefficient") => *p = v,
+            (Some(_), _) => return uses("is given the other of power and power_coefficient"),
+            (None, _) => return uses("is not set by a power"),
+        },
+        "thrust" | "thrust_coefficient" => match (&mut segment.thrust, name) {
+            (Some(ThrustSpec::Thrust(t)), "thrust")
+            | (Some(ThrustSpec::Coefficient(t)), "thrust_coefficient") => *t = v,
+            _ => return uses("is not given this thrust field"),
+        },
+        _ => return Err(format!("'{name}' is not a segment field")),
+    }
+    Ok(())
+}
+
+/// Sets field `name` of `aircraft` to `v` (SI, already checked).
+pub fn set_aircraft(aircraft: &mut Aircraft, name: &str, v: f64) -> Result<(), String> {
+    match name {
+        "weight" => aircraft.weight = v,
+        "wing_area" => aircraft.wing_area = v,
+        "aspect_ratio" => aircraft.aspect_ratio = v,
+        "oswald_efficiency" => aircraft.oswald_efficiency = v,
+        "cd0" => aircraft.cd0 = Some(v),
+        _ => return Err(format!("'{name}' is not an aircraft field")),
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn checks_state_what_is_valid() {
+        let rpm = segment_field("rpm");
+        assert_eq!(rpm.check(0.0), Err("0 must be positive".into()));
+        assert!(rpm.check(f64::NAN).is_err());
+        assert_eq!(
+            segment_field("duration").check(-3.0),
+            Err("-3 s must not be negative".into())
+        );
+        assert!(aircraft_field("oswald_efficiency").check(1.0).is_ok());
+        assert!(aircraft_field("cd0").check(1.0).is_err());
+    }
+}
