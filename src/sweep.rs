@@ -9,11 +9,11 @@
 //! independent and results are collected in point order.
 
 use crate::input::InputError;
-use crate::mission::{MissionError, NoVerdict, file, study};
-use crate::units::{self, Kind};
+use crate::mission::fields::{self, AIRCRAFT_FIELDS, Field, SEGMENT_FIELDS};
+use crate::mission::{Mission, MissionError, NoVerdict, file, study};
+use crate::units;
 use rayon::prelude::*;
-use std::path::{Path, PathBuf};
-use toml::Value;
+use std::path::Path;
 
 /// Why a sweep cannot start.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -31,35 +31,6 @@ pub enum PointFailure {
     NoVerdict(#[from] NoVerdict),
 }
 
-/// How a field is written in the mission file.
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum FieldType {
-    /// A quantity with a unit; written back in SI with this unit symbol.
-    Quantity(Kind, &'static str),
-    Number,
-}
-
-const SEGMENT_FIELDS: [(&str, FieldType); 10] = [
-    ("speed", FieldType::Quantity(Kind::Speed, "m/s")),
-    ("altitude", FieldType::Quantity(Kind::Length, "m")),
-    ("power", FieldType::Quantity(Kind::Power, "W")),
-    ("thrust", FieldType::Quantity(Kind::Force, "N")),
-    ("duration", FieldType::Quantity(Kind::Duration, "s")),
-    ("rpm", FieldType::Number),
-    ("advance_ratio", FieldType::Number),
-    ("power_coefficient", FieldType::Number),
-    ("thrust_coefficient", FieldType::Number),
-    ("weighting", FieldType::Number),
-];
-
-const AIRCRAFT_FIELDS: [(&str, FieldType); 5] = [
-    ("weight", FieldType::Quantity(Kind::Weight, "N")),
-    ("wing_area", FieldType::Quantity(Kind::Area, "m2")),
-    ("aspect_ratio", FieldType::Number),
-    ("oswald_efficiency", FieldType::Number),
-    ("cd0", FieldType::Number),
-];
-
 /// One varied field.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Vary {
@@ -72,7 +43,6 @@ pub struct Vary {
     pub values: Vec<f64>,
     /// The same values in the unit of `START`, for tables.
     pub shown: Vec<f64>,
-    field_type: FieldType,
 }
 
 fn vary_error(spec: &str, message: String) -> InputError {
@@ -93,7 +63,7 @@ pub fn parse_vary(spec: &str, segments: &[String]) -> Result<Vary, InputError> {
             format!("'{target}' is not SEGMENT.FIELD (or aircraft.FIELD)"),
         )
     })?;
-    let fields: &[(&str, FieldType)] = if table == "aircraft" {
+    let fields: &'static [Field] = if table == "aircraft" {
         &AIRCRAFT_FIELDS
     } else {
         if !segments.iter().any(|s| s == table) {
@@ -107,20 +77,16 @@ pub fn parse_vary(spec: &str, segments: &[String]) -> Result<Vary, InputError> {
         }
         &SEGMENT_FIELDS
     };
-    let field_type = fields
-        .iter()
-        .find(|(n, _)| *n == field)
-        .map(|(_, t)| *t)
-        .ok_or_else(|| {
-            let names: Vec<&str> = fields.iter().map(|(n, _)| *n).collect();
-            vary_error(
-                spec,
-                format!(
-                    "'{field}' cannot be varied; use one of: {}",
-                    names.join(", ")
-                ),
-            )
-        })?;
+    let field_spec = fields::find(fields, field).ok_or_else(|| {
+        let names: Vec<&str> = fields.iter().map(|f| f.name).collect();
+        vary_error(
+            spec,
+            format!(
+                "'{field}' cannot be varied; use one of: {}",
+                names.join(", ")
+            ),
+        )
+    })?;
     let (bounds, count) = range
         .rsplit_once(':')
         .ok_or_else(|| vary_error(spec, "missing ':COUNT' (the number of grid values)".into()))?;
@@ -135,8 +101,8 @@ pub fn parse_vary(spec: &str, segments: &[String]) -> Result<Vary, InputError> {
         .split_once("..")
         .ok_or_else(|| vary_error(spec, "expected START..END".into()))?;
     let name = format!("--vary {target}");
-    let (lo, hi, unit_factor, unit) = match field_type {
-        FieldType::Quantity(kind, _) => {
+    let (lo, hi, unit_factor, unit) = match field_spec.kind {
+        Some(kind) => {
             let lo = units::parse(&name, start, kind)?;
             let hi = units::parse(&name, end, kind)?;
             let unit = start
@@ -146,7 +112,7 @@ pub fn parse_vary(spec: &str, segments: &[String]) -> Result<Vary, InputError> {
             let factor = units::parse(&name, &format!("1 {unit}"), kind)?;
             (lo, hi, factor, unit.replace('/', "_per_").replace('^', ""))
         }
-        FieldType::Number => {
+        None => {
             let parse = |t: &str| {
                 t.trim()
                     .parse::<f64>()
@@ -188,7 +154,6 @@ pub fn parse_vary(spec: &str, segments: &[String]) -> Result<Vary, InputError> {
         label,
         values,
         shown,
-        field_type,
     })
 }
 
@@ -211,26 +176,23 @@ pub fn parse_shard(text: &str) -> Result<(usize, usize), InputError> {
     Ok((i, n))
 }
 
-/// A parsed mission file ready to be varied.
+/// A mission, read and validated once, ready to be varied.
 #[derive(Debug, Clone)]
 pub struct Template {
-    table: toml::Table,
-    base: PathBuf,
-    name: String,
+    mission: Mission,
 }
 
 impl Template {
-    /// Reads a mission file as a template (the file is also validated as it is).
+    /// Reads and validates a mission file (and its propeller file).
     pub fn load(path: &Path) -> Result<Self, SweepError> {
-        let table = crate::input::read_table(path)?;
-        let base = path.parent().unwrap_or(Path::new(".")).to_path_buf();
-        let name = file::default_name(path);
-        let mission = file::from_table(&table, &base, &name)?;
         Ok(Self {
-            table,
-            base,
-            name: mission.name,
+            mission: file::load(path)?,
         })
+    }
+
+    /// The mission as read.
+    pub fn base(&self) -> &Mission {
+        &self.mission
     }
 
     /// Overrides the mission's [model] options (command-line flags).
@@ -240,68 +202,50 @@ impl Template {
         compressibility: Option<crate::aero::section::Compressibility>,
         stations: Option<usize>,
     ) {
-        let model = self
-            .table
-            .entry("model")
-            .or_insert_with(|| Value::Table(toml::Table::new()));
-        if let Some(m) = model.as_table_mut() {
-            if let Some(t) = tip_loss {
-                m.insert("tip_loss".into(), Value::String(t.name().into()));
-            }
-            if let Some(c) = compressibility {
-                m.insert("compressibility".into(), Value::String(c.name().into()));
-            }
-            if let Some(n) = stations {
-                m.insert("stations".into(), Value::Integer(n as i64));
-            }
-        }
+        let o = &mut self.mission.options;
+        o.tip_loss = tip_loss.unwrap_or(o.tip_loss);
+        o.compressibility = compressibility.unwrap_or(o.compressibility);
+        o.stations = stations.unwrap_or(o.stations);
     }
 
     /// Names of the mission's segments.
     pub fn segment_names(&self) -> Vec<String> {
-        match self.table.get("segment") {
-            Some(Value::Array(items)) => items
-                .iter()
-                .filter_map(|s| s.get("name").and_then(Value::as_str).map(str::to_string))
-                .collect(),
-            _ => Vec::new(),
-        }
+        self.mission
+            .segments
+            .iter()
+            .map(|s| s.name.clone())
+            .collect()
     }
 
-    /// The mission with the varied fields set to grid values `values` (one per vary).
-    pub fn mission(
-        &self,
-        varies: &[Vary],
-        values: &[f64],
-    ) -> Result<crate::mission::Mission, InputError> {
-        let mut table = self.table.clone();
+    /// The mission with the varied fields set to grid values `values` (one per vary, in
+    /// SI), each checked as the mission reader checks it.
+    pub fn mission(&self, varies: &[Vary], values: &[f64]) -> Result<Mission, InputError> {
+        let mut m = self.mission.clone();
         for (v, &x) in varies.iter().zip(values) {
-            let value = match v.field_type {
-                FieldType::Quantity(_, unit) => Value::String(format!("{x:?} {unit}")),
-                FieldType::Number => Value::Float(x),
-            };
-            let slot = if v.table == "aircraft" {
-                table.get_mut("aircraft").and_then(Value::as_table_mut)
-            } else {
-                table
-                    .get_mut("segment")
-                    .and_then(Value::as_array_mut)
-                    .and_then(|a| {
-                        a.iter_mut().find(|s| {
-                            s.get("name").and_then(Value::as_str) == Some(v.table.as_str())
-                        })
+            let error =
+                |message: String| InputError::field(&format!("--vary {}", v.label), message);
+            let set = if v.table == "aircraft" {
+                fields::find(&AIRCRAFT_FIELDS, &v.field)
+                    .ok_or_else(|| format!("'{}' is not an aircraft field", v.field))
+                    .and_then(|f| f.check(x))
+                    .and_then(|()| match m.aircraft.as_mut() {
+                        Some(a) => fields::set_aircraft(a, &v.field, x),
+                        None => Err("the mission has no [aircraft] table".into()),
                     })
-                    .and_then(Value::as_table_mut)
+            } else {
+                fields::find(&SEGMENT_FIELDS, &v.field)
+                    .ok_or_else(|| format!("'{}' is not a segment field", v.field))
+                    .and_then(|f| f.check(x))
+                    .and_then(
+                        |()| match m.segments.iter_mut().find(|s| s.name == v.table) {
+                            Some(s) => fields::set_segment(s, &v.field, x),
+                            None => Err(format!("the mission has no segment '{}'", v.table)),
+                        },
+                    )
             };
-            let slot = slot.ok_or_else(|| {
-                InputError::field(
-                    &format!("--vary {}", v.label),
-                    format!("the mission has no [{}] table", v.table),
-                )
-            })?;
-            slot.insert(v.field.clone(), value);
+            set.map_err(error)?;
         }
-        file::from_table(&table, &self.base, &self.name)
+        Ok(m)
     }
 }
 
