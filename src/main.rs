@@ -1,4 +1,5 @@
-//! The `proptrade` command line: parse, call the library, print. No numerics here.
+//! The `proptrade` command line: parse the flags, run the command (`cli`), print its output
+//! or its error; the exit code follows the error's kind (`Error::exit_code`).
 
 mod cli;
 

@@ -63,5 +63,6 @@ pub fn fly(design: &SegmentDesign, blade: &Blade) -> Result<CrossValues, CrossFa
 
 /// Lost power `P - T V` [W] of a flown blade at a segment (Lock's power loss, Eq. 33).
 pub fn lost_power(design: &SegmentDesign, v: &CrossValues) -> f64 {
-    v.power - v.thrust * design.airspeed()
+    let m = &design.model;
+    v.coefficients.lost_power(m.advance_ratio()) * m.condition.power_scale(m.propeller.diameter)
 }

@@ -32,7 +32,7 @@ pub struct ConstrainedPoint<'a> {
     pub model: &'a StripModel,
     /// The constraint the re-pitched blade meets.
     pub target: PitchTarget,
-    /// Weight of the point's lost power [s]: segment time times its weight.
+    /// Factor of the point's lost power [s]: segment time times its weighting.
     pub factor: f64,
 }
 
@@ -67,7 +67,7 @@ fn point_loss(
     let scale = m.condition.power_scale(m.propeller.diameter) * p.factor;
     let Some((gradient, scratch)) = gradient else {
         let c = m.coefficients(&blade.beta, *shift);
-        return Some(scale * (c.cp - j * c.ct));
+        return Some(scale * c.lost_power(j));
     };
     let (mut cpl, mut sum_l, mut sum_c) = (0.0, 0.0, 0.0);
     for ((s, b), slot) in m.stations.iter().zip(&blade.beta).zip(scratch.iter_mut()) {

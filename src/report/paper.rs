@@ -282,21 +282,26 @@ fn markdown(
         "The paper gives 4 blades, 110 in diameter, a constant 9 in chord, t/c falling linearly from 0.40 at \
          the root to 0.05 at the tip, symmetric sections with Cl_alpha = 6.3/rad (Table 2, Fig. 2). It does not \
          state the hub radius, and Fig. 2's Cd_min curve is not tabulated (its axis runs 0 to 0.027). This blade \
-         has **hub_ratio = {}** and **Cd_min from {} at x = {} to {} at x = {}** (linear in x). For the bundled \
-         blade these two choices were *fitted*: Cd_min sets the level of the efficiency and of CT and CP at \
-         the optimum. A grid over the hub and tip values of Cd_min (0.012-0.018 and 0.004-0.007) and hub ratios \
-         0.15 and 0.2 was searched for the smallest worst-case deviation from Table 3 of this blade and from \
-         the dash CD0 of Table 5 (the same blade scaled to 91 in, `missions/tbm850-loiter-dash.toml`): \
-         Cd_min alone trades Table 3 against the dash thrust, whose Korn drag rise at the tip (M = 0.84) \
-         costs about 0.8% of thrust. The hub ratio 0.2 also gives the 40-45 deg of total twist the text \
-         describes (0.15 gives 47-49 deg). Table 3 is therefore a calibration, not an independent check; the \
-         independent checks of the optimiser are the brute-force, KKT and Betz tests of the test suite.\n\n",
+         has **hub_ratio = {}** and **Cd_min from {} at x = {} to {} at x = {}** (linear in x), as its \
+         propeller file gives them.",
         propeller.hub_ratio,
         format_number(propeller.cd_min[0]),
         first,
         format_number(propeller.cd_min[propeller.cd_min.len() - 1]),
         last
     ));
+    if is_bundled_calibration(propeller) {
+        s.push_str(
+            " These are the values of the bundled blade, which were *fitted*: Cd_min sets the level of the \
+             efficiency and of CT and CP at the optimum. A grid over the hub and tip values of Cd_min \
+             (0.012-0.018 and 0.004-0.007) and hub ratios 0.15 and 0.2 was searched for the smallest worst-case \
+             deviation from Table 3 of this blade and from the dash CD0 of Table 5 (the same blade scaled to \
+             91 in, `missions/tbm850-loiter-dash.toml`). Table 3 is therefore a calibration, not an independent \
+             check; the independent checks of the optimiser are the brute-force, KKT and Betz tests of the test \
+             suite.",
+        );
+    }
+    s.push_str("\n\n");
     s.push_str("## Table 3: unconstrained optima at the Table 2 conditions\n\n");
     s.push_str(&to_markdown(table3));
     s.push_str(&format!(
@@ -349,15 +354,16 @@ fn markdown(
             ));
         }
     }
-    s.push_str(
-        "\nThe paper's text (its figure is not in our copy, nor does the text name the condition) puts \
-         beta_0.75 at about 45 deg near lambda = 0 and about 5 deg at lambda = 2, falling monotonically, and \
-         says the multiplier's effect on the twist itself is slight. proptrade reproduces the monotonic fall \
-         and the slight change of twist shape (Fig. 4), but over a narrower range of pitch than the paper \
-         states; we have not found the cause (the members with lambda J > 1 windmill, so their pitch depends \
-         on how far the quartic polar is trusted at negative lift). The table `pitch_vs_multiplier` lists \
-         the curve.\n\n",
-    );
+    let monotonic = results
+        .iter()
+        .all(|r| r.pitch_curve.windows(2).all(|w| w[1].1 <= w[0].1));
+    s.push_str(&format!(
+        "\nThe paper's text puts beta_0.75 at about 45 deg near lambda = 0 and about 5 deg at lambda = 2, \
+         falling monotonically, and says the multiplier changes the twist itself only slightly. Here the pitch \
+         falls {} with lambda over the members that every station can be optimised for (listed above, and in \
+         the table `pitch_vs_multiplier`); Fig. 4 shows the twist shapes.\n\n",
+        if monotonic { "monotonically" } else { "but not monotonically" }
+    ));
     s.push_str("## Table 1 (Lock et al.): the multiplier conversion only\n\n");
     s.push_str(
         "Table 1 compares with Lock's blade, whose geometry we do not have, so its CQ and efficiency cannot be \
@@ -370,4 +376,12 @@ fn markdown(
          Parquet and Markdown; the SVG figures above.\n",
     );
     s
+}
+
+/// Whether `propeller` carries the calibrated values of the bundled paper blade
+/// (`missions/props/beech1900d.toml`: hub ratio 0.2, Cd_min 0.012 to 0.0065), for which
+/// the report can say how they were chosen.
+fn is_bundled_calibration(propeller: &Propeller) -> bool {
+    let cd = &propeller.cd_min;
+    propeller.hub_ratio == 0.2 && cd.first() == Some(&0.012) && cd.last() == Some(&0.0065)
 }

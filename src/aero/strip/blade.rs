@@ -17,6 +17,12 @@ impl Coefficients {
         advance_ratio * self.ct / self.cp
     }
 
+    /// Lock's power-loss coefficient `CPL = CP - J CT` (Eq. 33): the shaft power not
+    /// turned into thrust power, `P - T V = CPL rho n^3 D^5`.
+    pub fn lost_power(&self, advance_ratio: f64) -> f64 {
+        self.cp - advance_ratio * self.ct
+    }
+
     /// Torque coefficient `CQ = CP / (2 pi)`.
     pub fn cq(&self) -> f64 {
         self.cp / (2.0 * PI)
