@@ -3,9 +3,10 @@
 use super::output::OutputDir;
 use super::plot::{self, Series};
 use super::table::{float_column, format_number, frame, text_column, to_markdown};
-use super::twist_points;
+use super::{ReportResult, twist_points};
 use crate::paper::{self, ConditionResult, Reference};
 use crate::propeller::Propeller;
+use polars::prelude::DataFrame;
 use std::path::{Path, PathBuf};
 
 fn pct(ours: f64, theirs: f64) -> f64 {
@@ -18,11 +19,52 @@ pub fn write(
     results: &[ConditionResult],
     reference: &Reference,
     out: &Path,
-) -> crate::report::ReportResult<PathBuf> {
+) -> ReportResult<PathBuf> {
     let dir = OutputDir::create(out)?;
+    let (table3, worst3) = table3_frame(results, reference)?;
+    dir.write_table(
+        "table3_unconstrained",
+        "Table 3: unconstrained optima",
+        &table3,
+    )?;
+    let constrained = constrained_frame(results)?;
+    dir.write_table(
+        "constrained",
+        "Maximum thrust at the Table 2 power coefficients",
+        &constrained,
+    )?;
+    dir.write_table(
+        "pitch_vs_multiplier",
+        "Blade pitch against the Lagrange multiplier (Fig. 5)",
+        &pitch_frame(results)?,
+    )?;
+    let lock = lock_frame(reference)?;
+    dir.write_table(
+        "lock_multiplier",
+        "Table 1: Lock's multiplier converted by Eq. (36)",
+        &lock,
+    )?;
+    write_plots(&dir, propeller, results)?;
+    let report = markdown(
+        propeller,
+        results,
+        reference,
+        &table3,
+        &constrained,
+        &lock,
+        worst3,
+    );
+    dir.write("paper.md", &report)?;
+    dir.commit()
+}
+
+/// Table 3 beside the paper's, and the largest deviation from it [%].
+fn table3_frame(
+    results: &[ConditionResult],
+    reference: &Reference,
+) -> ReportResult<(DataFrame, f64)> {
     let j = |r: &ConditionResult| r.condition.advance_ratio;
     let names: Vec<&str> = results.iter().map(|r| r.condition.name.as_str()).collect();
-
     // Table 3, side by side.
     let paper3 = |name: &str| reference.table3.iter().find(|t| t.0 == name);
     let table3 = frame(vec![
@@ -85,13 +127,14 @@ pub fn write(
             })
         })
         .fold(0.0f64, f64::max);
-    dir.write_table(
-        "table3_unconstrained",
-        "Table 3: unconstrained optima",
-        &table3,
-    )?;
+    Ok((table3, worst3))
+}
 
-    let constrained = frame(vec![
+/// Maximum thrust at the Table 2 power coefficients.
+fn constrained_frame(results: &[ConditionResult]) -> ReportResult<DataFrame> {
+    let j = |r: &ConditionResult| r.condition.advance_ratio;
+    let names: Vec<&str> = results.iter().map(|r| r.condition.name.as_str()).collect();
+    frame(vec![
         text_column("condition", &names),
         float_column(
             "cp_target",
@@ -123,13 +166,11 @@ pub fn write(
             "twist_inboard_of_0.4_deg",
             results.iter().map(|r| inboard_twist(r, &r.constrained)),
         ),
-    ])?;
-    dir.write_table(
-        "constrained",
-        "Maximum thrust at the Table 2 power coefficients",
-        &constrained,
-    )?;
+    ])
+}
 
+/// The pitch against the multiplier (Fig. 5), one row per (condition, lambda).
+fn pitch_frame(results: &[ConditionResult]) -> ReportResult<DataFrame> {
     let curve_rows: Vec<(&str, f64, f64)> = results
         .iter()
         .flat_map(|r| {
@@ -138,31 +179,30 @@ pub fn write(
                 .map(move |&(l, b)| (r.condition.name.as_str(), l, b.to_degrees()))
         })
         .collect();
-    let curve = frame(vec![
+    frame(vec![
         text_column("condition", curve_rows.iter().map(|r| r.0)),
         float_column("multiplier", curve_rows.iter().map(|r| r.1)),
         float_column("beta75_deg", curve_rows.iter().map(|r| r.2)),
-    ])?;
-    dir.write_table(
-        "pitch_vs_multiplier",
-        "Blade pitch against the Lagrange multiplier (Fig. 5)",
-        &curve,
-    )?;
+    ])
+}
 
+/// Table 1's multipliers converted by Eq. (36).
+fn lock_frame(reference: &Reference) -> ReportResult<DataFrame> {
     let lock = paper::lock_conversion(reference);
-    let lock_frame = frame(vec![
+    frame(vec![
         float_column("v_mph", lock.iter().map(|r| r.0)),
         float_column("advance_ratio", lock.iter().map(|r| r.1)),
         float_column("lambda_lock", lock.iter().map(|r| r.2)),
         float_column("multiplier", lock.iter().map(|r| r.3)),
-    ])?;
-    dir.write_table(
-        "lock_multiplier",
-        "Table 1: Lock's multiplier converted by Eq. (36)",
-        &lock_frame,
-    )?;
+    ])
+}
 
-    // Plots.
+/// Figs. 3-6 as SVG.
+fn write_plots(
+    dir: &OutputDir,
+    propeller: &Propeller,
+    results: &[ConditionResult],
+) -> ReportResult<()> {
     let hub = propeller.hub_ratio;
     let twist_series = |pick: fn(&ConditionResult) -> &crate::optimize::Design| -> Vec<Series> {
         results
@@ -231,17 +271,7 @@ pub fn write(
         )?;
     }
 
-    let report = markdown(
-        propeller,
-        results,
-        reference,
-        &table3,
-        &constrained,
-        &lock_frame,
-        worst3,
-    );
-    dir.write("paper.md", &report)?;
-    dir.commit()
+    Ok(())
 }
 
 fn total_twist(d: &crate::optimize::Design) -> f64 {
@@ -263,9 +293,9 @@ fn markdown(
     propeller: &Propeller,
     results: &[ConditionResult],
     reference: &Reference,
-    table3: &polars::prelude::DataFrame,
-    constrained: &polars::prelude::DataFrame,
-    lock: &polars::prelude::DataFrame,
+    table3: &DataFrame,
+    constrained: &DataFrame,
+    lock: &DataFrame,
     worst3: f64,
 ) -> String {
     let options = results.first().map(|r| r.model.options).unwrap_or_default();
@@ -276,6 +306,49 @@ fn markdown(
          other number is computed by proptrade.\n\n",
         super::describe_setup(propeller, &options)
     ));
+    s.push_str(&blade_section(propeller));
+    s.push_str(&table3_section(results, reference, table3, worst3));
+    s.push_str("## Twist (Figs. 3 and 6)\n\n");
+    s.push_str(
+        "![Fig. 3](fig3_twist_unconstrained.svg)\n\n![Fig. 6](fig6_twist_constrained.svg)\n\n",
+    );
+    s.push_str(
+        "The text: all blades have 40 to 45 deg of twist, large blade angles at the root; inboard of 0.4R the \
+         constrained climb blade has about 17 deg of twist and cruise about 13 deg. proptrade's totals and \
+         inboard twists are in the tables (columns `total_twist_deg`, `twist_inboard_of_0.4_deg`).\n\n",
+    );
+    s.push_str("## Constrained optima: maximum thrust at the Table 2 power coefficients\n\n");
+    s.push_str(&to_markdown(constrained));
+    s.push_str(
+        "\nEach constrained optimum is less efficient than the unconstrained one at the same condition, as the \
+         paper finds.\n\n",
+    );
+    s.push_str(&pitch_section(results));
+    s.push_str("## Table 1 (Lock et al.): the multiplier conversion only\n\n");
+    s.push_str(
+        "Table 1 compares with Lock's blade, whose geometry we do not have, so its CQ and efficiency cannot be \
+         reproduced. What carries over is Eq. (36), the conversion of Lock's multiplier to the paper's, \
+         lambda = 1/(J + 2 pi lambda_L):\n\n",
+    );
+    s.push_str(&to_markdown(lock));
+    s.push_str(
+        "\n## Files\n\n`table3_unconstrained`, `constrained`, `pitch_vs_multiplier`, `lock_multiplier` as CSV, \
+         Parquet and Markdown; the SVG figures above.\n",
+    );
+    s
+}
+
+/// Whether `propeller` carries the calibrated values of the bundled paper blade
+/// (`missions/props/beech1900d.toml`: hub ratio 0.2, Cd_min 0.012 to 0.0065), for which
+/// the report can say how they were chosen.
+fn is_bundled_calibration(propeller: &Propeller) -> bool {
+    let cd = &propeller.cd_min;
+    propeller.hub_ratio == 0.2 && cd.first() == Some(&0.012) && cd.last() == Some(&0.0065)
+}
+
+/// What the paper leaves open about the blade, and what this propeller has.
+fn blade_section(propeller: &Propeller) -> String {
+    let mut s = String::new();
     s.push_str("## The blade: what the paper leaves open\n\n");
     let (first, last) = (propeller.x[0], propeller.x[propeller.x.len() - 1]);
     s.push_str(&format!(
@@ -302,6 +375,17 @@ fn markdown(
         );
     }
     s.push_str("\n\n");
+    s
+}
+
+/// Table 3 beside the paper's, with the deviations.
+fn table3_section(
+    results: &[ConditionResult],
+    reference: &Reference,
+    table3: &DataFrame,
+    worst3: f64,
+) -> String {
+    let mut s = String::new();
     s.push_str("## Table 3: unconstrained optima at the Table 2 conditions\n\n");
     s.push_str(&to_markdown(table3));
     s.push_str(&format!(
@@ -321,25 +405,23 @@ fn markdown(
             ));
         }
     }
-    s.push_str(
-        "\nAs the paper notes, the unconstrained optima absorb far less power than the Table 2 conditions \
-         require (compare CP with CP0 below).\n\n",
-    );
-    s.push_str("## Twist (Figs. 3 and 6)\n\n");
-    s.push_str(
-        "![Fig. 3](fig3_twist_unconstrained.svg)\n\n![Fig. 6](fig6_twist_constrained.svg)\n\n",
-    );
-    s.push_str(
-        "The text: all blades have 40 to 45 deg of twist, large blade angles at the root; inboard of 0.4R the \
-         constrained climb blade has about 17 deg of twist and cruise about 13 deg. proptrade's totals and \
-         inboard twists are in the tables (columns `total_twist_deg`, `twist_inboard_of_0.4_deg`).\n\n",
-    );
-    s.push_str("## Constrained optima: maximum thrust at the Table 2 power coefficients\n\n");
-    s.push_str(&to_markdown(constrained));
-    s.push_str(
-        "\nEach constrained optimum is less efficient than the unconstrained one at the same condition, as the \
-         paper finds.\n\n",
-    );
+    if results
+        .iter()
+        .all(|r| r.unconstrained.coefficients.cp < r.condition.power_coefficient)
+    {
+        s.push_str(
+            "\nAs the paper notes, the unconstrained optima absorb less power than the Table 2 conditions \
+             require (compare CP with `cp_target` below).\n\n",
+        );
+    } else {
+        s.push_str("\n");
+    }
+    s
+}
+
+/// The pitch against the multiplier (Figs. 4 and 5).
+fn pitch_section(results: &[ConditionResult]) -> String {
+    let mut s = String::new();
     s.push_str("## The multiplier sets the pitch (Figs. 4 and 5)\n\n");
     s.push_str("![Fig. 5](fig5_pitch_vs_multiplier.svg)\n\n![Fig. 4](fig4_twist_family.svg)\n\n");
     for r in results {
@@ -364,24 +446,5 @@ fn markdown(
          the table `pitch_vs_multiplier`); Fig. 4 shows the twist shapes.\n\n",
         if monotonic { "monotonically" } else { "but not monotonically" }
     ));
-    s.push_str("## Table 1 (Lock et al.): the multiplier conversion only\n\n");
-    s.push_str(
-        "Table 1 compares with Lock's blade, whose geometry we do not have, so its CQ and efficiency cannot be \
-         reproduced. What carries over is Eq. (36), the conversion of Lock's multiplier to the paper's, \
-         lambda = 1/(J + 2 pi lambda_L):\n\n",
-    );
-    s.push_str(&to_markdown(lock));
-    s.push_str(
-        "\n## Files\n\n`table3_unconstrained`, `constrained`, `pitch_vs_multiplier`, `lock_multiplier` as CSV, \
-         Parquet and Markdown; the SVG figures above.\n",
-    );
     s
-}
-
-/// Whether `propeller` carries the calibrated values of the bundled paper blade
-/// (`missions/props/beech1900d.toml`: hub ratio 0.2, Cd_min 0.012 to 0.0065), for which
-/// the report can say how they were chosen.
-fn is_bundled_calibration(propeller: &Propeller) -> bool {
-    let cd = &propeller.cd_min;
-    propeller.hub_ratio == 0.2 && cd.first() == Some(&0.012) && cd.last() == Some(&0.0065)
 }
