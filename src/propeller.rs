@@ -185,97 +185,20 @@ impl Propeller {
         let notes = reader.string("notes")?;
 
         let span_value = table.get("span").ok_or_else(|| reader.missing("span"))?;
-        let span_prefix = format!("{prefix}.span");
-        let span_table = span_value
-            .as_table()
-            .ok_or_else(|| InputError::field(&span_prefix, "must be a table".to_string()))?;
-        let span = TableReader::new(span_table, &span_prefix);
-        span.only(&[
-            "x",
-            "chord_over_radius",
-            "chord",
-            "thickness_ratio",
-            "cd_min",
-            "cl_at_min_drag",
-            "beta",
-        ])?;
-        let x = span.number_array("x")?.ok_or_else(|| span.missing("x"))?;
-        if x.is_empty() {
-            return Err(span.invalid("x", "needs at least one station".to_string()));
-        }
-        for (i, w) in x.windows(2).enumerate() {
-            if w[1] <= w[0] {
-                return Err(span.invalid(
-                    "x",
-                    format!(
-                        "must be strictly increasing (x[{}] = {} is not above x[{}] = {})",
-                        i + 1,
-                        w[1],
-                        i,
-                        w[0]
-                    ),
-                ));
-            }
-        }
-        let (first, last) = (x[0], x[x.len() - 1]);
-        if first > hub_ratio + 1e-12 || last < 1.0 - 1e-12 || first < 0.0 || last > 1.0 + 1e-12 {
-            return Err(span.invalid(
-                "x",
-                format!("runs from {first} to {last}; it must cover [hub_ratio, 1] = [{hub_ratio}, 1] and stay within [0, 1]"),
-            ));
-        }
-        let n = x.len();
-        let chord_over_radius = match (
-            span.spread("chord_over_radius", n)?,
-            span.spread_quantity("chord", Kind::Length, n)?,
-        ) {
-            (Some(c), None) => c,
-            (None, Some(c)) => c.iter().map(|c| c / (0.5 * diameter)).collect(),
-            (Some(_), Some(_)) => {
-                return Err(span.invalid(
-                    "chord",
-                    "give chord or chord_over_radius, not both".to_string(),
-                ));
-            }
-            (None, None) => return Err(span.missing("chord_over_radius (or chord)")),
-        };
-        if let Some(i) = chord_over_radius
-            .iter()
-            .position(|&c| c <= 0.0 || !c.is_finite())
-        {
-            return Err(span.invalid(
-                "chord",
-                format!(
-                    "must be positive at every station; x = {} has c/R = {}",
-                    x[i], chord_over_radius[i]
-                ),
-            ));
-        }
-        let thickness_ratio = span
-            .spread("thickness_ratio", n)?
-            .ok_or_else(|| span.missing("thickness_ratio"))?;
-        if let Some(i) = thickness_ratio
-            .iter()
-            .position(|&t| !(0.0..1.0).contains(&t))
-        {
-            return Err(span.invalid(
-                "thickness_ratio",
-                format!("must be in [0, 1); x = {} has {}", x[i], thickness_ratio[i]),
-            ));
-        }
-        let cd_min = span
-            .spread("cd_min", n)?
-            .ok_or_else(|| span.missing("cd_min"))?;
-        if let Some(i) = cd_min.iter().position(|&c| !(0.0..0.5).contains(&c)) {
-            return Err(span.invalid(
-                "cd_min",
-                format!("must be in [0, 0.5); x = {} has {}", x[i], cd_min[i]),
-            ));
-        }
-        let cl_min_drag = span
-            .spread("cl_at_min_drag", n)?
-            .unwrap_or_else(|| vec![cl_at_min_drag; n]);
-        let beta = span.spread_quantity("beta", Kind::Angle, n)?;
+        let SpanTables {
+            x,
+            chord_over_radius,
+            thickness_ratio,
+            cd_min,
+            cl_min_drag,
+            beta,
+        } = span_tables(
+            span_value,
+            &format!("{prefix}.span"),
+            hub_ratio,
+            diameter,
+            cl_at_min_drag,
+        )?;
         Ok(Self {
             name,
             blades: blades as u32,
@@ -364,6 +287,124 @@ impl Propeller {
         }
         out
     }
+}
+
+/// The spanwise tables of a propeller, each with one value per station `x`.
+struct SpanTables {
+    x: Vec<f64>,
+    chord_over_radius: Vec<f64>,
+    thickness_ratio: Vec<f64>,
+    cd_min: Vec<f64>,
+    cl_min_drag: Vec<f64>,
+    beta: Option<Vec<f64>>,
+}
+
+/// Reads and checks `[propeller.span]` (named `prefix` in errors).
+fn span_tables(
+    value: &Value,
+    prefix: &str,
+    hub_ratio: f64,
+    diameter: f64,
+    cl_at_min_drag: f64,
+) -> Result<SpanTables, InputError> {
+    let span_table = value
+        .as_table()
+        .ok_or_else(|| InputError::field(prefix, "must be a table".to_string()))?;
+    let span = TableReader::new(span_table, prefix);
+    span.only(&[
+        "x",
+        "chord_over_radius",
+        "chord",
+        "thickness_ratio",
+        "cd_min",
+        "cl_at_min_drag",
+        "beta",
+    ])?;
+    let x = span.number_array("x")?.ok_or_else(|| span.missing("x"))?;
+    if x.is_empty() {
+        return Err(span.invalid("x", "needs at least one station".to_string()));
+    }
+    for (i, w) in x.windows(2).enumerate() {
+        if w[1] <= w[0] {
+            return Err(span.invalid(
+                "x",
+                format!(
+                    "must be strictly increasing (x[{}] = {} is not above x[{}] = {})",
+                    i + 1,
+                    w[1],
+                    i,
+                    w[0]
+                ),
+            ));
+        }
+    }
+    let (first, last) = (x[0], x[x.len() - 1]);
+    if first > hub_ratio + 1e-12 || last < 1.0 - 1e-12 || first < 0.0 || last > 1.0 + 1e-12 {
+        return Err(span.invalid(
+            "x",
+            format!("runs from {first} to {last}; it must cover [hub_ratio, 1] = [{hub_ratio}, 1] and stay within [0, 1]"),
+        ));
+    }
+    let n = x.len();
+    let chord_over_radius = match (
+        span.spread("chord_over_radius", n)?,
+        span.spread_quantity("chord", Kind::Length, n)?,
+    ) {
+        (Some(c), None) => c,
+        (None, Some(c)) => c.iter().map(|c| c / (0.5 * diameter)).collect(),
+        (Some(_), Some(_)) => {
+            return Err(span.invalid(
+                "chord",
+                "give chord or chord_over_radius, not both".to_string(),
+            ));
+        }
+        (None, None) => return Err(span.missing("chord_over_radius (or chord)")),
+    };
+    if let Some(i) = chord_over_radius
+        .iter()
+        .position(|&c| c <= 0.0 || !c.is_finite())
+    {
+        return Err(span.invalid(
+            "chord",
+            format!(
+                "must be positive at every station; x = {} has c/R = {}",
+                x[i], chord_over_radius[i]
+            ),
+        ));
+    }
+    let thickness_ratio = span
+        .spread("thickness_ratio", n)?
+        .ok_or_else(|| span.missing("thickness_ratio"))?;
+    if let Some(i) = thickness_ratio
+        .iter()
+        .position(|&t| !(0.0..1.0).contains(&t))
+    {
+        return Err(span.invalid(
+            "thickness_ratio",
+            format!("must be in [0, 1); x = {} has {}", x[i], thickness_ratio[i]),
+        ));
+    }
+    let cd_min = span
+        .spread("cd_min", n)?
+        .ok_or_else(|| span.missing("cd_min"))?;
+    if let Some(i) = cd_min.iter().position(|&c| !(0.0..0.5).contains(&c)) {
+        return Err(span.invalid(
+            "cd_min",
+            format!("must be in [0, 0.5); x = {} has {}", x[i], cd_min[i]),
+        ));
+    }
+    let cl_min_drag = span
+        .spread("cl_at_min_drag", n)?
+        .unwrap_or_else(|| vec![cl_at_min_drag; n]);
+    let beta = span.spread_quantity("beta", Kind::Angle, n)?;
+    Ok(SpanTables {
+        x,
+        chord_over_radius,
+        thickness_ratio,
+        cd_min,
+        cl_min_drag,
+        beta,
+    })
 }
 
 #[cfg(test)]

@@ -87,6 +87,29 @@ pub fn parse_vary(spec: &str, segments: &[String]) -> Result<Vary, InputError> {
             ),
         )
     })?;
+    let (values, shown, unit) = grid_values(spec, target, range, field_spec)?;
+    let label = if unit.is_empty() {
+        target.to_string()
+    } else {
+        format!("{target}_{unit}")
+    };
+    Ok(Vary {
+        table: table.to_string(),
+        field: field.to_string(),
+        label,
+        values,
+        shown,
+    })
+}
+
+/// The `START..END:COUNT` part of a vary: the values in SI, the same in the unit of
+/// `START`, and that unit as a column-name suffix.
+fn grid_values(
+    spec: &str,
+    target: &str,
+    range: &str,
+    field_spec: &Field,
+) -> Result<(Vec<f64>, Vec<f64>, String), InputError> {
     let (bounds, count) = range
         .rsplit_once(':')
         .ok_or_else(|| vary_error(spec, "missing ':COUNT' (the number of grid values)".into()))?;
@@ -143,18 +166,7 @@ pub fn parse_vary(spec: &str, segments: &[String]) -> Result<Vary, InputError> {
         })
         .collect();
     let shown = values.iter().map(|v| v / unit_factor).collect();
-    let label = if unit.is_empty() {
-        target.to_string()
-    } else {
-        format!("{target}_{unit}")
-    };
-    Ok(Vary {
-        table: table.to_string(),
-        field: field.to_string(),
-        label,
-        values,
-        shown,
-    })
+    Ok((values, shown, unit))
 }
 
 /// A shard `I/N` (1-based `I`).
