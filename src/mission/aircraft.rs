@@ -97,3 +97,46 @@ impl Aircraft {
         self.level_flight(density, airspeed, cd0)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tbm() -> Aircraft {
+        Aircraft {
+            weight: 7394.0 * 4.4482216152605,
+            wing_area: 193.75 * 0.09290304,
+            aspect_ratio: 8.216,
+            oswald_efficiency: 0.8,
+            cd0: None,
+        }
+    }
+
+    #[test]
+    fn endurance_maximises_cl_to_the_three_halves_over_cd() {
+        let a = tbm();
+        let (rho, cd0) = (1.225, 0.0129);
+        let best = a.endurance(rho, cd0);
+        // Eqs. 39-40: at the optimum the induced drag is three times CD0.
+        assert!((best.cdi - 3.0 * cd0).abs() < 1e-14);
+        let merit = |v: f64| {
+            let s = a.level_flight(rho, v, cd0);
+            s.cl.powf(1.5) / s.cd
+        };
+        for dv in [-1.0, 1.0] {
+            assert!(merit(best.airspeed + dv) < merit(best.airspeed));
+        }
+        // Drag is 4 CD0 q S, and lift equals weight.
+        let qs = a.dynamic_force(rho, best.airspeed);
+        assert!((best.drag - 4.0 * cd0 * qs).abs() < 1e-9 * best.drag);
+        assert!((best.cl * qs - a.weight).abs() < 1e-9 * a.weight);
+    }
+
+    #[test]
+    fn cd0_from_thrust_inverts_level_flight() {
+        let a = tbm();
+        let state = a.level_flight(1.0, 140.0, 0.02);
+        let back = a.cd0_from_thrust(1.0, 140.0, state.drag);
+        assert!((back.cd0 - 0.02).abs() < 1e-14);
+    }
+}

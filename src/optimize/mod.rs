@@ -337,3 +337,41 @@ impl<'a> Optimizer<'a> {
 pub fn optimize(model: &StripModel, objective: Objective) -> Result<Design, OptimizeError> {
     Optimizer::new(model).optimize(objective)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::aero::strip::beech_takeoff_model;
+
+    /// The family's exact derivative `dCP/dlambda` (implicit differentiation of every
+    /// station's equation) and `dCT/dlambda = lambda dCP/dlambda` against central
+    /// differences of re-solved members. h = 1e-5 gives truncation ~1e-10 and the station
+    /// roots converge to ~1e-14, so 1e-6 of the derivative's size is a safe tolerance.
+    #[test]
+    fn family_derivatives_match_finite_differences() {
+        let model = beech_takeoff_model();
+        let mut opt = Optimizer::new(&model);
+        for lambda in [0.3, 0.6, 1.0] {
+            let m = opt.member(lambda).unwrap();
+            let h = 1e-5;
+            let up = opt.member(lambda + h).unwrap();
+            let down = opt.member(lambda - h).unwrap();
+            let fd_cp = (up.cp - down.cp) / (2.0 * h);
+            let fd_ct = (up.ct - down.ct) / (2.0 * h);
+            assert!(
+                (m.dcp - fd_cp).abs() < 1e-6 * fd_cp.abs(),
+                "{} {fd_cp}",
+                m.dcp
+            );
+            assert!((lambda * m.dcp - fd_ct).abs() < 1e-6 * fd_ct.abs());
+            // CT and CP fall as lambda rises (Fig. 5).
+            assert!(m.dcp < 0.0);
+        }
+    }
+
+    #[test]
+    fn lock_multiplier_follows_eq_36() {
+        // lambda = 1/(J + 2 pi lambda_L): at J = 1, lambda_L = 1/(2 pi) gives 1/2.
+        assert!((lock_to_multiplier(1.0, 0.5 / std::f64::consts::PI) - 0.5).abs() < 1e-15);
+    }
+}
