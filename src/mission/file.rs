@@ -63,7 +63,7 @@ pub fn from_table(
         .string("name")?
         .unwrap_or_else(|| default_name.to_string());
     let propeller = match table.get("propeller") {
-        None => return Err(top.missing("propeller").into()),
+        None => return Err(top.missing("propeller")),
         Some(Value::String(p)) => {
             let path = base.join(p);
             Propeller::load(&path).map_err(|e| match e {
@@ -79,47 +79,43 @@ pub fn from_table(
         }
         Some(v @ Value::Table(_)) => Propeller::from_toml(v, "propeller", &name)?,
         Some(_) => {
-            return Err(top
-                .invalid(
-                    "propeller",
-                    "must be a path to a propeller file or a [propeller] table".into(),
-                )
-                .into());
+            return Err(top.invalid(
+                "propeller",
+                "must be a path to a propeller file or a [propeller] table".into(),
+            ));
         }
     };
     let aircraft = match table.get("aircraft") {
         None => None,
         Some(Value::Table(t)) => Some(aircraft(t)?),
-        Some(_) => return Err(top.invalid("aircraft", "must be a table".into()).into()),
+        Some(_) => return Err(top.invalid("aircraft", "must be a table".into())),
     };
     let options = match table.get("model") {
         None => ModelOptions::default(),
         Some(Value::Table(t)) => model_options(t)?,
-        Some(_) => return Err(top.invalid("model", "must be a table".into()).into()),
+        Some(_) => return Err(top.invalid("model", "must be a table".into())),
     };
     let raw_segments = match table.get("segment") {
         Some(Value::Array(items)) if !items.is_empty() => items,
         Some(_) => {
-            return Err(top
-                .invalid("segment", "must be one or more [[segment]] tables".into())
-                .into());
+            return Err(top.invalid("segment", "must be one or more [[segment]] tables".into()));
         }
-        None => return Err(top.missing("segment ([[segment]] tables)").into()),
+        None => return Err(top.missing("segment ([[segment]] tables)")),
     };
     let mut segments = Vec::new();
     for (i, raw) in raw_segments.iter().enumerate() {
         let Value::Table(t) = raw else {
-            return Err(
-                InputError::field(&format!("segment[{i}]"), "must be a table".into()).into(),
-            );
+            return Err(InputError::field(
+                &format!("segment[{i}]"),
+                "must be a table".into(),
+            ));
         };
         let seg = segment(t, i, aircraft.as_ref())?;
         if segments.iter().any(|s: &Segment| s.name == seg.name) {
             return Err(InputError::field(
                 &format!("segment[{}].name", seg.name),
                 "is used by two segments; names must be unique".into(),
-            )
-            .into());
+            ));
         }
         segments.push(seg);
     }
@@ -132,10 +128,13 @@ pub fn from_table(
                 &format!("segment[{}]", s.name),
                 format!(
                     "a {} segment needs the aircraft's CD0: give aircraft.cd0, or add a dash segment that derives it",
-                    if s.kind == SegmentKind::Loiter { "loiter" } else { "level-flight" }
+                    if s.kind == SegmentKind::Loiter {
+                        "loiter"
+                    } else {
+                        "level-flight"
+                    }
                 ),
-            )
-            .into());
+            ));
         }
     }
     // With both a given CD0 and a dash, the given CD0 wins; the dash still reports the CD0

@@ -414,7 +414,7 @@ fn table3_section(
              require (compare CP with `cp_target` below).\n\n",
         );
     } else {
-        s.push_str("\n");
+        s.push('\n');
     }
     s
 }
