@@ -29,7 +29,7 @@ pub struct Bracket {
 }
 
 /// Steps from `start` by `step` (either sign) until `f` changes sign, at most until
-/// `|x - start| > reach`. Returns the first bracket found: the root nearest `start` in the
+/// `|x - start| = reach` (the last step is shortened to end there). Returns the first bracket found: the root nearest `start` in the
 /// direction of `step`, up to the step's resolution.
 pub fn first_sign_change(
     mut f: impl FnMut(f64) -> f64,
@@ -41,7 +41,7 @@ pub fn first_sign_change(
     let (mut a, mut fa) = (start, f_start);
     let steps = (reach / step.abs()).ceil() as usize;
     for k in 1..=steps {
-        let b = start + step * k as f64;
+        let b = start + (step * k as f64).clamp(-reach, reach);
         let fb = f(b);
         if !fb.is_finite() {
             return None;

@@ -22,8 +22,14 @@ use crate::numerics::{self, Bracket};
 
 /// Largest `|Cl|` searched for a station optimum.
 pub const LIFT_REACH: f64 = 3.0;
-/// Step of the bracketing search in `Cl`.
+/// Largest step of the bracketing search in `Cl`.
 const LIFT_STEP: f64 = 0.2;
+/// Largest step of the bracketing search in the induced angle `b Cl` [rad] (3 deg): near
+/// the tip `b` is large, and a fixed step in `Cl` would move the helix angle by radians.
+const INDUCED_STEP: f64 = 0.05;
+/// How close to 90 deg the helix angle `phi = phi0 + b Cl` may come [rad] (1 deg): past
+/// 90 deg the small-angle model has only spurious, wrapped roots.
+const HELIX_MARGIN: f64 = 0.017_453_292_519_943_295;
 /// Absolute tolerance on `Cl`.
 const LIFT_TOL: f64 = 1e-14;
 
@@ -65,20 +71,32 @@ pub fn residual(station: &Station, cl: f64, lambda: f64) -> Residual {
 }
 
 /// The optimal lift coefficient of `station` at multiplier `lambda`, or `None` when `R`
-/// does not change sign for `|Cl| < 3`. `guess` (for example the solution at a nearby
+/// does not change sign for `|Cl| < 3` with the helix angle inside +-89 deg. `guess` (for example the solution at a nearby
 /// multiplier) only seeds the Newton iteration inside the bracket.
 pub fn optimal_lift(station: &Station, lambda: f64, guess: Option<f64>) -> Option<f64> {
     let r0 = residual(station, 0.0, lambda).value;
     if r0 == 0.0 {
         return Some(0.0);
     }
-    let step = if r0 > 0.0 { LIFT_STEP } else { -LIFT_STEP };
+    // Search in steps of at most 0.2 in Cl and 3 deg in the induced angle, out to |Cl| = 3
+    // or to where the helix angle would reach +-89 deg, whichever comes first.
+    let b = station.induced_angle_per_lift;
+    let phi0 = station.advance_angle;
+    let half_pi = std::f64::consts::FRAC_PI_2 - HELIX_MARGIN;
+    let (step, reach) = if r0 > 0.0 {
+        (LIFT_STEP.min(INDUCED_STEP / b), LIFT_REACH.min((half_pi - phi0) / b))
+    } else {
+        (-LIFT_STEP.min(INDUCED_STEP / b), LIFT_REACH.min((half_pi + phi0) / b))
+    };
+    if !(reach > 0.0 && step.is_finite() && step != 0.0) {
+        return None;
+    }
     let bracket: Bracket = numerics::first_sign_change(
         |cl| residual(station, cl, lambda).value,
         0.0,
         r0,
         step,
-        LIFT_REACH,
+        reach,
     )?;
     let root = numerics::safeguarded_newton(
         |cl| {
