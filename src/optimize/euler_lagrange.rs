@@ -84,9 +84,15 @@ pub fn optimal_lift(station: &Station, lambda: f64, guess: Option<f64>) -> Optio
     let phi0 = station.advance_angle;
     let half_pi = std::f64::consts::FRAC_PI_2 - HELIX_MARGIN;
     let (step, reach) = if r0 > 0.0 {
-        (LIFT_STEP.min(INDUCED_STEP / b), LIFT_REACH.min((half_pi - phi0) / b))
+        (
+            LIFT_STEP.min(INDUCED_STEP / b),
+            LIFT_REACH.min((half_pi - phi0) / b),
+        )
     } else {
-        (-LIFT_STEP.min(INDUCED_STEP / b), LIFT_REACH.min((half_pi + phi0) / b))
+        (
+            -LIFT_STEP.min(INDUCED_STEP / b),
+            LIFT_REACH.min((half_pi + phi0) / b),
+        )
     };
     if !(reach > 0.0 && step.is_finite() && step != 0.0) {
         return None;

@@ -4,6 +4,7 @@
 mod analyze;
 mod bad_input;
 mod common;
+mod convergence;
 mod fixed_twist;
 mod goldstein;
 mod mission;
