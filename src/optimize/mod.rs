@@ -32,7 +32,7 @@ pub enum OptimizeError {
     #[error("Lock's multiplier must be positive, got {0}")]
     LockMultiplier(f64),
     #[error(
-        "{quantity} = {target:.6} is not reachable by an optimum blade at this condition: the optimum family spans {min:.6} to {max:.6} (lambda from {lambda_max:.4} down to 0)"
+        "{quantity} = {target:.6} is not reachable by an optimum blade at this condition: the optimum family spans {min:.6} to {max:.6} (lambda from {lambda_max:.4} down to {lambda_min:.4})"
     )]
     Unreachable {
         quantity: &'static str,
@@ -40,11 +40,12 @@ pub enum OptimizeError {
         min: f64,
         max: f64,
         lambda_max: f64,
+        lambda_min: f64,
     },
     #[error(
-        "the optimum family produces no thrust at this condition (CT = {0:.6} even at lambda = 0)"
+        "the optimum family produces no thrust at this condition (CT = {ct:.6} already at its first member, lambda = {lambda:.4})"
     )]
-    NoThrust(f64),
+    NoThrust { ct: f64, lambda: f64 },
     #[error("no collective pitch meets every operating point's constraint with this twist")]
     NoCommonPitch,
     #[error(
@@ -104,6 +105,8 @@ pub struct Design {
 /// One member of the optimum family: `CT`, `CP` and `dCP/dlambda`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Member {
+    /// The member's multiplier.
+    lambda: f64,
     ct: f64,
     cp: f64,
     dcp: f64,
@@ -147,7 +150,12 @@ impl<'a> Optimizer<'a> {
                 dcp += s.quadrature_weight * r.dpc * r.dpc / r.slope;
             }
         }
-        let m = Member { ct, cp, dcp };
+        let m = Member {
+            lambda,
+            ct,
+            cp,
+            dcp,
+        };
         self.last = Some((lambda, m));
         Ok(m)
     }
@@ -186,34 +194,133 @@ impl<'a> Optimizer<'a> {
         }
     }
 
-    /// A multiplier at which the family gives no thrust, so that `[0, hi]` brackets every
-    /// propulsive member. At `lambda = 1/J` every symmetric section is at zero lift and the
-    /// thrust is negative (profile drag); a cambered polar may need it widened.
-    fn upper_multiplier(&mut self, zero: &Member) -> Result<(f64, Member), OptimizeError> {
-        if zero.ct <= 0.0 {
-            return Err(OptimizeError::NoThrust(zero.ct));
-        }
-        let mut hi = 1.0 / self.model.advance_ratio();
-        for _ in 0..8 {
-            let m = self.member(hi)?;
-            if m.ct <= 0.0 {
-                return Ok((hi, m));
+    /// The family's first member: `lambda = 0` (the most thrust and power), or, where some
+    /// station has no physical optimum there (a tip in strong drag rise, where thrust
+    /// would grow until the helix angle wraps), the smallest multiplier on a grid of
+    /// `lambda J` in steps of 0.01 up to 1 at which every station has one, refined by
+    /// bisection to where the stations' optima begin.
+    fn lowest_member(&mut self) -> Result<Member, OptimizeError> {
+        let first = match self.member(0.0) {
+            Ok(m) => return Ok(m),
+            Err(e) => e,
+        };
+        let j = self.model.advance_ratio();
+        for k in 1..=100 {
+            let lambda = 0.01 * f64::from(k) / j;
+            if let Ok(found) = self.member(lambda) {
+                // Bisect down to where the stations' optima begin (to 1e-12 in lambda J).
+                let (mut fails, mut works, mut member) = (lambda - 0.01 / j, lambda, found);
+                while (works - fails) * j > 1e-12 {
+                    let mid = 0.5 * (fails + works);
+                    match self.member(mid) {
+                        Ok(m) => (works, member) = (mid, m),
+                        Err(_) => fails = mid,
+                    }
+                }
+                return Ok(member);
             }
-            hi *= 1.5;
         }
-        Err(OptimizeError::NoThrust(zero.ct))
+        Err(first)
     }
 
-    /// The multiplier at which the family's thrust vanishes (the end of the useful family),
-    /// for stating the reachable range.
-    fn zero_thrust_multiplier(
+    /// The first member, past `zero`, at which `done` holds, so that `[zero, hi]` brackets
+    /// what the objective asks for: the multiplier starts at `1/J` (where every symmetric
+    /// section is at zero lift) and grows by 1.5 up to 40 times. With cambered sections the
+    /// minimum-power blade may still give thrust as `lambda` grows without bound; then the
+    /// last member tried is returned and the caller finds `done` false.
+    fn upper_member(
         &mut self,
         zero: &Member,
-        hi: (f64, &Member),
-    ) -> Result<(f64, Member), OptimizeError> {
+        done: impl Fn(&Member) -> bool,
+    ) -> Result<Member, OptimizeError> {
+        if zero.ct <= 0.0 {
+            return Err(OptimizeError::NoThrust {
+                ct: zero.ct,
+                lambda: zero.lambda,
+            });
+        }
+        let mut hi = (1.0 / self.model.advance_ratio()).max(1.5 * zero.lambda);
+        let mut last = *zero;
+        for _ in 0..40 {
+            let m = self.member(hi)?;
+            if done(&m) {
+                return Ok(m);
+            }
+            last = m;
+            hi *= 1.5;
+        }
+        Ok(last)
+    }
+
+    /// The end of the useful family for stating the reachable range: the multiplier at
+    /// which the thrust vanishes when `hi` has none, else `hi` itself.
+    fn family_end(&mut self, zero: &Member, hi: &Member) -> Result<Member, OptimizeError> {
+        if hi.ct > 0.0 {
+            return Ok(*hi);
+        }
         let lambda =
-            self.solve_lambda((0.0, zero), hi, None, |m, lambda| (m.ct, lambda * m.dcp))?;
-        Ok((lambda, self.member(lambda)?))
+            self.solve_lambda((zero.lambda, zero), (hi.lambda, hi), None, |m, lambda| {
+                (m.ct, lambda * m.dcp)
+            })?;
+        self.member(lambda)
+    }
+
+    /// The multiplier of the most efficient propulsive member (Eq. 27). Along the family
+    /// `d eta/d lambda = J CP' (lambda CP - CT)/CP^2` with `CP' < 0`, so every maximum of
+    /// the efficiency is a rising root of `g = lambda CP - CT`. With strong drag rise (tip
+    /// Mach above about 0.9) or at very low J the family has several; the scan over
+    /// `[0, hi]` in 32 steps brackets each, each is solved by safeguarded Newton
+    /// (`g' = CP`), and the most efficient one with `CT > 0` and `CP > 0` is taken (the
+    /// family's first member counts too when the efficiency falls from it).
+    fn max_efficiency_multiplier(
+        &mut self,
+        zero: &Member,
+        m_hi: &Member,
+    ) -> Result<f64, OptimizeError> {
+        let hi = m_hi.lambda;
+        const SCAN: usize = 32;
+        let j = self.model.advance_ratio();
+        let g = |m: &Member, lambda: f64| (lambda * m.cp - m.ct, m.cp);
+        let mut best: Option<(f64, f64)> = None;
+        let mut last = (zero.ct, zero.cp);
+        // Where the family starts above lambda = 0 and its efficiency already falls there,
+        // its first member is the most efficient one the model can optimise.
+        if g(zero, zero.lambda).0 >= 0.0 && zero.ct > 0.0 && zero.cp > 0.0 {
+            best = Some((j * zero.ct / zero.cp, zero.lambda));
+        }
+        let mut prev = (zero.lambda, *zero);
+        for k in 1..=SCAN {
+            let lambda = zero.lambda + (hi - zero.lambda) * k as f64 / SCAN as f64;
+            let m = if k == SCAN {
+                *m_hi
+            } else {
+                match self.member(lambda) {
+                    Ok(m) => m,
+                    // Members without an optimum at every station are not part of the
+                    // family the scan compares.
+                    Err(_) => continue,
+                }
+            };
+            if g(&prev.1, prev.0).0 < 0.0
+                && g(&m, lambda).0 >= 0.0
+                && let Ok(root) = self.solve_lambda((prev.0, &prev.1), (lambda, &m), None, g)
+                && let Ok(r) = self.member(root)
+            {
+                last = (r.ct, r.cp);
+                if r.ct > 0.0 && r.cp > 0.0 {
+                    let eta = j * r.ct / r.cp;
+                    if best.is_none_or(|(e, _)| eta > e) {
+                        best = Some((eta, root));
+                    }
+                }
+            }
+            prev = (lambda, m);
+        }
+        best.map(|(_, lambda)| lambda)
+            .ok_or(OptimizeError::NoEfficiencyOptimum {
+                ct: last.0,
+                cp: last.1,
+            })
     }
 
     /// Optimises for `objective`.
@@ -233,32 +340,22 @@ impl<'a> Optimizer<'a> {
                 lock_to_multiplier(j, lambda_lock)
             }
             Objective::MaxEfficiency => {
-                // g = lambda CP - CT < 0 at lambda = 0, > 0 where CT <= 0 < CP;
-                // g' = CP + lambda CP' - CT' = CP.
-                let zero = self.member(0.0)?;
-                let (hi, m_hi) = self.upper_multiplier(&zero)?;
-                // At the optimum lambda = eta/J: start from a typical efficiency of 0.8.
-                let guess = Some((0.8 / j).min(0.9 * hi));
-                let lambda = self.solve_lambda((0.0, &zero), (hi, &m_hi), guess, |m, lambda| {
-                    (lambda * m.cp - m.ct, m.cp)
-                })?;
-                let m = self.member(lambda)?;
-                if m.ct <= 0.0 || m.cp <= 0.0 {
-                    return Err(OptimizeError::NoEfficiencyOptimum { ct: m.ct, cp: m.cp });
-                }
-                lambda
+                let zero = self.lowest_member()?;
+                let m_hi = self.upper_member(&zero, |m| m.lambda * m.cp - m.ct >= 0.0)?;
+                self.max_efficiency_multiplier(&zero, &m_hi)?
             }
             Objective::MaxThrust { power_coefficient } => {
-                let zero = self.member(0.0)?;
-                let (hi, m_hi) = self.upper_multiplier(&zero)?;
+                let zero = self.lowest_member()?;
+                let m_hi = self.upper_member(&zero, |m| m.cp < power_coefficient || m.ct <= 0.0)?;
                 let unreachable = |s: &mut Self| -> OptimizeError {
-                    match s.zero_thrust_multiplier(&zero, (hi, &m_hi)) {
-                        Ok((lambda_max, end)) => OptimizeError::Unreachable {
+                    match s.family_end(&zero, &m_hi) {
+                        Ok(end) => OptimizeError::Unreachable {
                             quantity: "power coefficient CP",
                             target: power_coefficient,
                             min: end.cp,
                             max: zero.cp,
-                            lambda_max,
+                            lambda_max: end.lambda,
+                            lambda_min: zero.lambda,
                         },
                         Err(e) => e,
                     }
@@ -266,30 +363,38 @@ impl<'a> Optimizer<'a> {
                 if !(power_coefficient <= zero.cp && power_coefficient > m_hi.cp) {
                     return Err(unreachable(self));
                 }
-                let lambda = self.solve_lambda((0.0, &zero), (hi, &m_hi), None, |m, _| {
-                    (m.cp - power_coefficient, m.dcp)
-                })?;
+                let lambda =
+                    self.solve_lambda((zero.lambda, &zero), (m_hi.lambda, &m_hi), None, |m, _| {
+                        (m.cp - power_coefficient, m.dcp)
+                    })?;
                 if self.member(lambda)?.ct <= 0.0 {
                     return Err(unreachable(self));
                 }
                 lambda
             }
             Objective::MinPower { thrust_coefficient } => {
-                let zero = self.member(0.0)?;
-                let (hi, m_hi) = self.upper_multiplier(&zero)?;
-                if !(thrust_coefficient > 0.0 && thrust_coefficient <= zero.ct) {
-                    let lambda_max = self.zero_thrust_multiplier(&zero, (hi, &m_hi))?.0;
+                let zero = self.lowest_member()?;
+                let m_hi = self.upper_member(&zero, |m| m.ct < thrust_coefficient)?;
+                if !(thrust_coefficient > 0.0
+                    && thrust_coefficient <= zero.ct
+                    && thrust_coefficient > m_hi.ct)
+                {
+                    let end = self.family_end(&zero, &m_hi)?;
                     return Err(OptimizeError::Unreachable {
                         quantity: "thrust coefficient CT",
                         target: thrust_coefficient,
-                        min: 0.0,
+                        min: end.ct.max(0.0),
                         max: zero.ct,
-                        lambda_max,
+                        lambda_max: end.lambda,
+                        lambda_min: zero.lambda,
                     });
                 }
-                self.solve_lambda((0.0, &zero), (hi, &m_hi), None, |m, lambda| {
-                    (m.ct - thrust_coefficient, lambda * m.dcp)
-                })?
+                self.solve_lambda(
+                    (zero.lambda, &zero),
+                    (m_hi.lambda, &m_hi),
+                    None,
+                    |m, lambda| (m.ct - thrust_coefficient, lambda * m.dcp),
+                )?
             }
         };
         self.design_at(objective, lambda)

@@ -517,3 +517,86 @@ fn inviscid_optimum_has_betz_light_loading_efficiency() {
         }
     }
 }
+
+/// `--max-efficiency` returns the most efficient member of the whole propulsive family,
+/// also where the family has several efficiency maxima (strong drag rise near the tip,
+/// very low J; issue 11 case 2). Reference: a scan of 400 members, each an independent
+/// Euler-Lagrange solve at a fixed multiplier; the optimum must be at least as efficient
+/// as every one of them (1e-9: the multiplier solve converges to 1e-14).
+#[test]
+fn max_efficiency_is_the_global_maximum_over_the_family() {
+    let p = beech();
+    // Tip Mach 0.95, 0.93, 0.92 (drag rise), low J, and the paper's take-off.
+    for (j, rpm) in [
+        (0.12, 2200.0),
+        (0.2, 2100.0),
+        (0.5, 2050.0),
+        (0.1, 1500.0),
+        (0.7173, 1725.0),
+    ] {
+        let m = model(&p, j, rpm, 0.0, ModelOptions::default());
+        let best = optimize::optimize(&m, Objective::MaxEfficiency).unwrap();
+        let eta = best.coefficients.efficiency(j);
+        let mut scanned = 0;
+        for k in 1..=400 {
+            let lambda = 1.5 / j * f64::from(k) / 400.0;
+            let Ok(d) = optimize::optimize(&m, Objective::Multiplier { lambda }) else {
+                continue;
+            };
+            let c = d.coefficients;
+            if c.ct > 0.0 && c.cp > 0.0 {
+                scanned += 1;
+                let e = c.efficiency(j);
+                assert!(
+                    e <= eta + 1e-9,
+                    "J = {j}, {rpm} rpm: lambda = {lambda} gives efficiency {e} above the optimum's {eta}"
+                );
+            }
+        }
+        assert!(scanned > 50, "J = {j}: only {scanned} propulsive members");
+        assert!(eta > 0.0 && eta < 1.0);
+    }
+}
+
+/// Cambered sections at low J (issue 11 case 3): the minimum-power blade keeps some thrust
+/// however large the multiplier, so the family never reaches CT = 0; every mode must
+/// still find its optimum instead of claiming that the family gives no thrust.
+#[test]
+fn cambered_blade_at_low_advance_ratio_optimises_in_every_mode() {
+    let text = std::fs::read_to_string(beech_path())
+        .unwrap()
+        .replace("cl_at_min_drag = 0.0", "cl_at_min_drag = 0.55");
+    let table: toml::Table = text.parse().unwrap();
+    let p = Propeller::from_toml(&table["propeller"], "propeller", "camber").unwrap();
+    let m = model(&p, 0.12, 1725.0, 0.0, ModelOptions::default());
+    for objective in [
+        Objective::MaxEfficiency,
+        Objective::MaxThrust {
+            power_coefficient: 0.05,
+        },
+        Objective::MinPower {
+            thrust_coefficient: 0.05,
+        },
+    ] {
+        let d = optimize::optimize(&m, objective).unwrap();
+        let eta = d.coefficients.efficiency(0.12);
+        assert!(
+            d.coefficients.ct > 0.0 && eta > 0.0 && eta < 1.0,
+            "{objective:?}: {eta}"
+        );
+    }
+    // A thrust below what the family keeps at any multiplier is out of reach, and the
+    // error says so with the range.
+    let err = optimize::optimize(
+        &m,
+        Objective::MinPower {
+            thrust_coefficient: 1e-6,
+        },
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(
+        err.contains("not reachable") && err.contains("spans"),
+        "{err}"
+    );
+}
