@@ -37,7 +37,12 @@ pub struct BladePerformance {
     pub ct: f64,
     pub cp: f64,
     pub cq: f64,
-    pub efficiency: f64,
+    /// `J CT/CP`; `None` unless the blade is propulsive (see `regime`).
+    pub efficiency: Option<f64>,
+    /// `propulsive`, `braking` (CT <= 0) or `windmilling` (CP <= 0).
+    pub regime: &'static str,
+    /// Helical tip Mach number `n D sqrt(J^2 + pi^2)/a`.
+    pub tip_mach: f64,
     pub thrust_n: f64,
     pub power_w: f64,
     pub power_hp: f64,
@@ -84,7 +89,9 @@ impl BladePerformance {
             ct: c.ct,
             cp: c.cp,
             cq: c.cq(),
-            efficiency: c.efficiency(j),
+            efficiency: c.propulsive_efficiency(j),
+            regime: c.regime().name(),
+            tip_mach: cond.tip_mach(d),
             thrust_n: c.ct * cond.thrust_scale(d),
             power_w,
             power_hp: power_w / HORSEPOWER,

@@ -32,12 +32,37 @@ impl InputError {
     }
 }
 
-/// Reads and parses a TOML file; errors name the file (and the line of a syntax error).
-pub fn read_table(path: &Path) -> Result<toml::Table, InputError> {
-    let text = std::fs::read_to_string(path).map_err(|e| InputError::Io {
+/// Largest input file read [bytes]: every real input is a few kB; this refuses a device
+/// or a wrong file before it is read into memory.
+pub const MAX_INPUT_BYTES: u64 = 16 * 1024 * 1024;
+
+/// Reads a text input file of at most [`MAX_INPUT_BYTES`]; errors name the file.
+pub fn read_text(path: &Path) -> Result<String, InputError> {
+    use std::io::Read;
+    let io = |e: std::io::Error| InputError::Io {
         path: path.display().to_string(),
         message: e.to_string(),
-    })?;
+    };
+    let file = std::fs::File::open(path).map_err(io)?;
+    let mut text = String::new();
+    file.take(MAX_INPUT_BYTES + 1)
+        .read_to_string(&mut text)
+        .map_err(io)?;
+    if text.len() as u64 > MAX_INPUT_BYTES {
+        return Err(InputError::Io {
+            path: path.display().to_string(),
+            message: format!(
+                "larger than {} MiB; this is not a proptrade input file",
+                MAX_INPUT_BYTES / (1024 * 1024)
+            ),
+        });
+    }
+    Ok(text)
+}
+
+/// Reads and parses a TOML file; errors name the file (and the line of a syntax error).
+pub fn read_table(path: &Path) -> Result<toml::Table, InputError> {
+    let text = read_text(path)?;
     text.parse().map_err(|e: toml::de::Error| InputError::Toml {
         path: path.display().to_string(),
         message: e.message().to_string(),
@@ -105,7 +130,10 @@ impl<'a> TableReader<'a> {
         match self.table.get(key) {
             None => Ok(None),
             Some(Value::Integer(i)) => Ok(Some(*i)),
-            Some(Value::Float(f)) if f.fract() == 0.0 => Ok(Some(*f as i64)),
+            // Whole floats within i64's exact range (2^53); larger ones are not counts.
+            Some(Value::Float(f)) if f.fract() == 0.0 && f.abs() < 9.007_199_254_740_992e15 => {
+                Ok(Some(*f as i64))
+            }
             Some(other) => Err(self.invalid(
                 key,
                 format!("must be a whole number, found {}", describe(other)),

@@ -88,10 +88,7 @@ fn table(source: DataSource, name: &str) -> Result<(String, Vec<Vec<String>>), I
         }
         DataSource::Folder(dir) => {
             let path = dir.join(name);
-            let text = std::fs::read_to_string(&path).map_err(|e| InputError::Io {
-                path: path.display().to_string(),
-                message: e.to_string(),
-            })?;
+            let text = crate::input::read_text(&path)?;
             (path.display().to_string(), text)
         }
     };
@@ -216,16 +213,14 @@ pub fn reproduce(
             let pitch_curve = pitch_curve_multipliers()
                 .into_iter()
                 .filter_map(|lambda| {
-                    optimize::optimize(&model, Objective::Multiplier { lambda })
+                    optimize::family_member(&model, lambda)
                         .ok()
                         .map(|d| (lambda, d.blade.beta_75))
                 })
                 .collect();
             let family = [0.25, 0.5, 1.0, 1.5]
                 .into_iter()
-                .filter_map(|lambda| {
-                    optimize::optimize(&model, Objective::Multiplier { lambda }).ok()
-                })
+                .filter_map(|lambda| optimize::family_member(&model, lambda).ok())
                 .collect();
             Ok(ConditionResult {
                 condition: c.clone(),

@@ -109,6 +109,12 @@ impl Propeller {
     /// Reads and validates a propeller file.
     pub fn load(path: &Path) -> Result<Self, InputError> {
         let value = read_table(path)?;
+        if let Some(k) = value.keys().find(|k| k.as_str() != "propeller") {
+            return Err(InputError::field(
+                k,
+                "is outside [propeller] (a key written above the [propeller] line?); a propeller file holds only the [propeller] table".into(),
+            ));
+        }
         let table = value.get("propeller").ok_or_else(|| {
             InputError::field("propeller", "missing table [propeller]".to_string())
         })?;
@@ -143,10 +149,10 @@ impl Propeller {
         let blades = reader
             .integer("blades")?
             .ok_or_else(|| reader.missing("blades"))?;
-        if !(1..=64).contains(&blades) {
+        if !(1..=20).contains(&blades) {
             return Err(reader.invalid(
                 "blades",
-                format!("{blades} must be a whole number from 1 to 64"),
+                format!("{blades} must be a whole number from 1 to 20"),
             ));
         }
         let diameter = reader
@@ -165,16 +171,33 @@ impl Propeller {
             ));
         }
         let lift_slope = reader.number("lift_slope")?.unwrap_or(6.3);
-        if lift_slope <= 0.0 {
+        if !(lift_slope > 0.0 && lift_slope <= MAX_LIFT_SLOPE) {
             return Err(reader.invalid(
                 "lift_slope",
-                format!("{lift_slope} must be positive (per radian, about 2 pi)"),
+                format!(
+                    "{lift_slope} must be in (0, {MAX_LIFT_SLOPE:.3}] per radian (thin-airfoil theory gives 2 pi; thick sections up to 1.5 times that)"
+                ),
             ));
         }
         let zero_lift_angle = reader
             .quantity("zero_lift_angle", Kind::Angle)?
             .unwrap_or(0.0);
+        if zero_lift_angle.abs() > MAX_ZERO_LIFT_ANGLE_DEG.to_radians() {
+            return Err(reader.invalid(
+                "zero_lift_angle",
+                format!(
+                    "{:.4} deg must be within +-{MAX_ZERO_LIFT_ANGLE_DEG} deg (an airfoil's zero-lift angle)",
+                    zero_lift_angle.to_degrees()
+                ),
+            ));
+        }
         let cl_at_min_drag = reader.number("cl_at_min_drag")?.unwrap_or(0.0);
+        check_cl_at_min_drag(
+            &reader,
+            "cl_at_min_drag",
+            std::slice::from_ref(&cl_at_min_drag),
+            &[0.0],
+        )?;
         let korn_factor = reader.number("korn_factor")?.unwrap_or(0.87);
         if !(0.5..=1.2).contains(&korn_factor) {
             return Err(reader.invalid(
@@ -289,6 +312,38 @@ impl Propeller {
     }
 }
 
+/// Largest incompressible lift slope accepted [1/rad]: 1.5 times thin-airfoil theory's 2 pi.
+pub const MAX_LIFT_SLOPE: f64 = 1.5 * 2.0 * std::f64::consts::PI;
+/// Largest zero-lift angle accepted [deg]: cambered airfoils reach about -8 deg.
+pub const MAX_ZERO_LIFT_ANGLE_DEG: f64 = 15.0;
+/// Range of the lift coefficient of minimum drag accepted (airfoil design lift coefficients).
+pub const CL_MIN_DRAG_RANGE: (f64, f64) = (-0.5, 1.5);
+/// Largest blade angle accepted [deg].
+pub const MAX_BLADE_ANGLE_DEG: f64 = 90.0;
+/// Largest chord accepted, as `c/R`.
+pub const MAX_CHORD_OVER_RADIUS: f64 = 1.0;
+
+/// Checks lift coefficients of minimum drag (one per station `x`, or one for the blade).
+fn check_cl_at_min_drag(
+    r: &TableReader,
+    key: &str,
+    values: &[f64],
+    x: &[f64],
+) -> Result<(), InputError> {
+    let (lo, hi) = CL_MIN_DRAG_RANGE;
+    match values.iter().position(|v| !(lo..=hi).contains(v)) {
+        Some(i) => Err(r.invalid(
+            key,
+            format!(
+                "{} at x = {} must be within [{lo}, {hi}] (an airfoil's design lift coefficient)",
+                values[i],
+                x.get(i).copied().unwrap_or(0.0)
+            ),
+        )),
+        None => Ok(()),
+    }
+}
+
 /// The spanwise tables of a propeller, each with one value per station `x`.
 struct SpanTables {
     x: Vec<f64>,
@@ -362,12 +417,12 @@ fn span_tables(
     };
     if let Some(i) = chord_over_radius
         .iter()
-        .position(|&c| c <= 0.0 || !c.is_finite())
+        .position(|&c| !(c > 0.0 && c <= MAX_CHORD_OVER_RADIUS))
     {
         return Err(span.invalid(
             "chord",
             format!(
-                "must be positive at every station; x = {} has c/R = {}",
+                "must be positive and at most the tip radius (c/R <= {MAX_CHORD_OVER_RADIUS}) at every station; x = {} has c/R = {}",
                 x[i], chord_over_radius[i]
             ),
         ));
@@ -396,7 +451,22 @@ fn span_tables(
     let cl_min_drag = span
         .spread("cl_at_min_drag", n)?
         .unwrap_or_else(|| vec![cl_at_min_drag; n]);
+    check_cl_at_min_drag(&span, "cl_at_min_drag", &cl_min_drag, &x)?;
     let beta = span.spread_quantity("beta", Kind::Angle, n)?;
+    if let Some(b) = &beta
+        && let Some(i) = b
+            .iter()
+            .position(|v| !(v.abs() < MAX_BLADE_ANGLE_DEG.to_radians()))
+    {
+        return Err(span.invalid(
+            "beta",
+            format!(
+                "{:.4} deg at x = {} must be within +-{MAX_BLADE_ANGLE_DEG} deg",
+                b[i].to_degrees(),
+                x[i]
+            ),
+        ));
+    }
     Ok(SpanTables {
         x,
         chord_over_radius,

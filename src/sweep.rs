@@ -117,8 +117,11 @@ fn grid_values(
         .trim()
         .parse()
         .map_err(|_| vary_error(spec, format!("COUNT '{count}' is not a whole number")))?;
-    if count < 1 {
-        return Err(vary_error(spec, "COUNT must be at least 1".into()));
+    if !(1..=MAX_POINTS).contains(&count) {
+        return Err(vary_error(
+            spec,
+            format!("COUNT must be from 1 to {MAX_POINTS} (the most points a sweep may have)"),
+        ));
     }
     let (start, end) = bounds
         .split_once("..")
@@ -261,22 +264,55 @@ impl Template {
     }
 }
 
-/// The grid's points: every combination, the last vary fastest.
-pub fn grid(varies: &[Vary]) -> Vec<Vec<usize>> {
-    let mut points = vec![Vec::new()];
-    for v in varies {
-        points = points
-            .into_iter()
-            .flat_map(|p| {
-                (0..v.values.len()).map(move |k| {
-                    let mut q = p.clone();
-                    q.push(k);
-                    q
-                })
-            })
-            .collect();
+/// Most points a sweep may have: at the TBM study's 1.3 ms per point on two cores this
+/// is about 11 minutes; larger studies are split into shards across machines.
+pub const MAX_POINTS: usize = 1_000_000;
+
+/// Checks a set of varied fields: no field varied twice, and at most [`MAX_POINTS`] grid
+/// points. Returns the number of points.
+pub fn check_grid(varies: &[Vary]) -> Result<usize, InputError> {
+    for (i, v) in varies.iter().enumerate() {
+        if let Some(w) = varies[..i]
+            .iter()
+            .find(|w| w.table == v.table && w.field == v.field)
+        {
+            return Err(InputError::field(
+                &format!("--vary {}.{}", v.table, v.field),
+                format!(
+                    "is varied twice ({} and {}); vary each field once",
+                    w.label, v.label
+                ),
+            ));
+        }
     }
-    points
+    varies
+        .iter()
+        .try_fold(1usize, |n, v| n.checked_mul(v.values.len()))
+        .filter(|&n| n <= MAX_POINTS)
+        .ok_or_else(|| {
+            InputError::field(
+                "--vary",
+                format!(
+                    "the grid has more than {MAX_POINTS} points; use fewer values or run it in parts with --shard"
+                ),
+            )
+        })
+}
+
+/// The grid coordinates of point `index` (the last vary fastest).
+pub fn point_at(varies: &[Vary], mut index: usize) -> Vec<usize> {
+    let mut at = vec![0; varies.len()];
+    for (k, v) in varies.iter().enumerate().rev() {
+        let n = v.values.len();
+        at[k] = index % n;
+        index /= n;
+    }
+    at
+}
+
+/// The number of grid points (checked by [`check_grid`]).
+pub fn grid_size(varies: &[Vary]) -> usize {
+    varies.iter().map(|v| v.values.len()).product()
 }
 
 /// What a point of the sweep found.
@@ -338,15 +374,13 @@ pub fn run(
     shard: Option<(usize, usize)>,
     tick: &(dyn Fn() + Sync),
 ) -> Vec<SweepPoint> {
-    let points: Vec<(usize, Vec<usize>)> = grid(varies)
-        .into_iter()
-        .enumerate()
-        .filter(|(i, _)| shard.is_none_or(|(k, n)| i % n == k - 1))
+    let points: Vec<usize> = (0..grid_size(varies))
+        .filter(|i| shard.is_none_or(|(k, n)| i % n == k - 1))
         .collect();
     points
         .par_iter()
-        .map(|(i, at)| {
-            let p = run_point(template, varies, *i, at);
+        .map(|&i| {
+            let p = run_point(template, varies, i, &point_at(varies, i));
             tick();
             p
         })

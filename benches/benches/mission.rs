@@ -24,7 +24,7 @@ fn mission(c: &mut Criterion) {
         sweep::parse_vary("dash.speed=220kt..320kt:10", &names).unwrap(),
         sweep::parse_vary("loiter.duration=1h..6h:4", &names).unwrap(),
     ];
-    let points = sweep::grid(&varies).len() as u64;
+    let points = sweep::grid_size(&varies) as u64;
     let mut group = c.benchmark_group("sweep_40_points");
     group.throughput(Throughput::Elements(points));
     group.sample_size(20);

@@ -71,8 +71,8 @@ pub struct ConditionArgs {
     /// Rotational speed [rev/min].
     #[arg(long)]
     pub rpm: f64,
-    /// Geometric altitude, ISA 1976 (e.g. "15000 ft").
-    #[arg(long, default_value = "0 ft")]
+    /// Geometric altitude, ISA 1976, -2 km to 20 km (e.g. "15000 ft", "-500 m").
+    #[arg(long, default_value = "0 ft", allow_hyphen_values = true)]
     pub altitude: String,
 }
 
@@ -93,8 +93,8 @@ pub struct ModelArgs {
 #[derive(Debug, Args)]
 #[group(id = "pitch_target", multiple = false)]
 pub struct PitchArgs {
-    /// Set the blade angle at x = 0.75 (e.g. "26 deg").
-    #[arg(long)]
+    /// Set the blade angle at x = 0.75 (e.g. "26 deg", "-5 deg").
+    #[arg(long, allow_hyphen_values = true)]
     pub pitch: Option<String>,
     /// Re-pitch to this power coefficient CP.
     #[arg(long)]
@@ -165,6 +165,9 @@ pub struct OptimizeArgs {
     /// Write the optimised blade as a propeller file that `analyze` reads back.
     #[arg(long, value_name = "OUT.toml")]
     pub write_blade: Option<PathBuf>,
+    /// Let --write-blade replace an existing file.
+    #[arg(long, requires = "write_blade")]
+    pub force: bool,
 }
 
 #[derive(Debug, Args)]

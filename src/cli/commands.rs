@@ -116,11 +116,18 @@ pub fn analyze(args: &AnalyzeArgs) -> Result<String> {
     let blade = model.table_blade()?;
     let p = &args.pitch;
     let target = match &p.pitch {
-        Some(pitch) => Some(PitchTarget::BladeAngle75(quantity(
-            "--pitch",
-            pitch,
-            Kind::Angle,
-        )?)),
+        Some(pitch) => {
+            let beta = quantity("--pitch", pitch, Kind::Angle)?;
+            let limit = proptrade::propeller::MAX_BLADE_ANGLE_DEG;
+            if !(beta.abs() < limit.to_radians()) {
+                return Err(InputError::field(
+                    "--pitch",
+                    format!("{pitch} must be within +-{limit} deg (the blade angle at x = 0.75)"),
+                )
+                .into());
+            }
+            Some(PitchTarget::BladeAngle75(beta))
+        }
         None => requirement(
             p.power.as_deref(),
             p.power_coefficient,
@@ -152,6 +159,25 @@ pub fn analyze(args: &AnalyzeArgs) -> Result<String> {
 pub fn optimize(args: &OptimizeArgs) -> Result<String> {
     let propeller = Propeller::load(&args.propeller)?;
     let cond = condition(&args.condition, &propeller)?;
+    if let Some(path) = &args.write_blade {
+        if path.is_dir() {
+            return Err(InputError::field(
+                "--write-blade",
+                format!(
+                    "{} is a folder; give a file name such as blade.toml",
+                    path.display()
+                ),
+            )
+            .into());
+        }
+        if path.exists() && !args.force {
+            return Err(InputError::field(
+                "--write-blade",
+                format!("{} exists; add --force to replace it", path.display()),
+            )
+            .into());
+        }
+    }
     let model = StripModel::new(&propeller, &cond, &options(&args.model))?;
     let o = &args.objective;
     let required = requirement(
@@ -298,6 +324,7 @@ pub fn goldstein(args: &GoldsteinArgs) -> Result<String> {
 
 /// `proptrade paper`.
 pub fn paper(args: &PaperArgs) -> Result<String> {
+    report::output::check(&args.out)?;
     let propeller = Propeller::load(&args.propeller)?;
     let source = match &args.data {
         Some(dir) => DataSource::Folder(dir),
@@ -308,6 +335,19 @@ pub fn paper(args: &PaperArgs) -> Result<String> {
     let results = proptrade::paper::reproduce(&propeller, &conditions, &options(&args.model))?;
     let dir = report::paper::write(&propeller, &results, &reference, &args.out)?;
     Ok(format!("wrote {}\n", dir.join("paper.md").display()))
+}
+
+/// `--stations` within the accepted range (checked here, so that no segment is blamed).
+fn check_stations(n: usize) -> Result<()> {
+    let range = proptrade::aero::strip::STATION_RANGE;
+    if !range.contains(&n) {
+        return Err(InputError::field(
+            "--stations",
+            format!("{n} must be from {} to {}", range.start(), range.end()),
+        )
+        .into());
+    }
+    Ok(())
 }
 
 /// A mission with the command line's model overrides applied.
@@ -323,6 +363,7 @@ fn load_mission(
         mission.options.compressibility = c;
     }
     if let Some(n) = overrides.stations {
+        check_stations(n)?;
         mission.options.stations = n;
     }
     Ok(mission)
@@ -330,6 +371,9 @@ fn load_mission(
 
 /// `proptrade mission`.
 pub fn mission(args: &MissionArgs) -> Result<String> {
+    if let Some(out) = &args.out {
+        report::output::check(out)?;
+    }
     let mission = load_mission(&args.mission, &args.model)?;
     let study = proptrade::mission::study::run(&mission)?;
     let tables = report::mission::Tables::build(&study)?;
@@ -354,6 +398,12 @@ pub fn mission(args: &MissionArgs) -> Result<String> {
 /// `proptrade sweep`.
 pub fn sweep(args: &SweepArgs) -> Result<String> {
     use proptrade::sweep;
+    if let Some(out) = &args.out {
+        report::output::check(out)?;
+    }
+    if let Some(n) = args.model.stations {
+        check_stations(n)?;
+    }
     let mut template = sweep::Template::load(&args.mission)?;
     if args.model.tip_loss.is_some()
         || args.model.compressibility.is_some()
@@ -371,17 +421,23 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
         .iter()
         .map(|v| sweep::parse_vary(v, &segments))
         .collect::<std::result::Result<Vec<_>, _>>()?;
+    let size = sweep::check_grid(&varies)?;
     let shard = args.shard.as_deref().map(sweep::parse_shard).transpose()?;
     // The first point must make a valid mission: a vary of a field the segment cannot
     // take is an input error, not a failed point.
     let first: Vec<f64> = varies.iter().map(|v| v.values[0]).collect();
     template.mission(&varies, &first)?;
-    let total = sweep::grid(&varies)
-        .len()
-        .div_ceil(shard.map_or(1, |s| s.1));
+    let total = size.div_ceil(shard.map_or(1, |s| s.1));
+    const MAX_THREADS: usize = 256;
     let threads = match args.threads {
-        Some(0) => return Err(InputError::field("--threads", "must be at least 1".into()).into()),
-        Some(n) => n,
+        Some(n) if (1..=MAX_THREADS).contains(&n) => n,
+        Some(n) => {
+            return Err(InputError::field(
+                "--threads",
+                format!("{n} must be from 1 to {MAX_THREADS}"),
+            )
+            .into());
+        }
         None => std::thread::available_parallelism().map_or(1, |n| n.get()),
     };
     let pool = rayon::ThreadPoolBuilder::new()

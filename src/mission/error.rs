@@ -55,6 +55,4 @@ pub enum NoVerdict {
         "no single-segment blade can fly every segment, so there is no feasible start for the best fixed blade"
     )]
     NoFeasibleStart,
-    #[error("the best fixed blade: {0}")]
-    Optimizer(#[from] OptimizeError),
 }

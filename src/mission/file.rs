@@ -24,6 +24,7 @@
 //! ```
 
 use super::fields::{aircraft_field, segment_field};
+use super::is_timed;
 use super::{
     Aircraft, Airspeed, CrossConstraint, Mission, PowerSpec, Segment, SegmentKind, ThrustSpec,
 };
@@ -137,8 +138,22 @@ pub fn from_table(
             ));
         }
     }
-    // With both a given CD0 and a dash, the given CD0 wins; the dash still reports the CD0
-    // its thrust implies.
+    // One source of CD0 per study: given, or derived from the (first) dash.
+    if has_cd0 && let Some(dash) = segments.iter().find(|s| s.kind == SegmentKind::Dash) {
+        return Err(InputError::field(
+            "aircraft.cd0",
+            format!(
+                "is given, and segment[{}] derives CD0 from its thrust: give one or the other",
+                dash.name
+            ),
+        ));
+    }
+    if is_timed(&segments) && segments.iter().all(|s| s.duration.unwrap_or(0.0) == 0.0) {
+        return Err(InputError::field(
+            "segment.duration",
+            "every duration is 0 s: give some segment a positive duration, or none at all (then every segment counts one second)".into(),
+        ));
+    }
     Ok(Mission {
         name,
         propeller,

@@ -195,13 +195,16 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
             .map(|f| (f.cd0, Cd0Source::Dash(d.segment.name.clone()))),
         (None, None) => None,
     };
-    if let Some((c, Cd0Source::Dash(name))) = &cd0
-        && *c <= 0.0
-    {
-        return Err(MissionError::NonPositiveCd0 {
-            segment: name.clone(),
-            cd0: *c,
-        });
+    // Every dash's thrust must exceed the induced drag (the first dash fixes CD0).
+    for d in &dashes {
+        if let Some(f) = d.flight
+            && f.cd0 <= 0.0
+        {
+            return Err(MissionError::NonPositiveCd0 {
+                segment: d.segment.name.clone(),
+                cd0: f.cd0,
+            });
+        }
     }
     let others: Vec<SegmentDesign> = mission
         .segments

@@ -97,9 +97,33 @@ pub fn verdict(
             factor: f,
         })
         .collect();
-    let fixed = multipoint::best_fixed_twist(&points, &designs[start_blade].design.blade)?;
-    let fixed_at: Vec<Result<CrossValues, CrossFailure>> =
-        designs.iter().map(|d| fly(d, &fixed.blade)).collect();
+    let start = &designs[start_blade].design.blade;
+    let fly_all = |blade: &crate::aero::strip::Blade| -> Vec<Result<CrossValues, CrossFailure>> {
+        designs.iter().map(|d| fly(d, blade)).collect()
+    };
+    // The optimised blade, if it flies every segment; else the start blade, which does
+    // (that is how it was chosen), so that a verdict is never lost to the optimiser.
+    let optimised = multipoint::best_fixed_twist(&points, start)
+        .ok()
+        .map(|f| {
+            let at = fly_all(&f.blade);
+            (f, at)
+        })
+        .filter(|(_, at)| at.iter().all(Result::is_ok));
+    let (fixed, fixed_at) = match optimised {
+        Some(found) => found,
+        None => {
+            let loss = blade_losses[start_blade].unwrap_or(0.0);
+            let fixed = FixedTwist {
+                blade: start.clone(),
+                shifts: Vec::new(),
+                loss,
+                start_loss: loss,
+                iterations: 0,
+            };
+            (fixed, fly_all(start))
+        }
+    };
     let flown: Vec<Result<&CrossValues, &CrossFailure>> =
         fixed_at.iter().map(|r| r.as_ref()).collect();
     let best_fixed_loss = mission_loss(designs, &factors, &flown).unwrap_or(fixed.loss);

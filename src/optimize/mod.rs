@@ -46,6 +46,16 @@ pub enum OptimizeError {
         "the optimum family produces no thrust at this condition (CT = {ct:.6} already at its first member, lambda = {lambda:.4})"
     )]
     NoThrust { ct: f64, lambda: f64 },
+    #[error(
+        "lambda = {lambda:.6} gives a blade that is not propulsive (CT = {ct:.6}, CP = {cp:.6}); the propulsive family spans lambda from {lambda_min:.4} to {lambda_max:.4}"
+    )]
+    NotPropulsive {
+        lambda: f64,
+        ct: f64,
+        cp: f64,
+        lambda_min: f64,
+        lambda_max: f64,
+    },
     #[error("no collective pitch meets every operating point's constraint with this twist")]
     NoCommonPitch,
     #[error(
@@ -397,7 +407,34 @@ impl<'a> Optimizer<'a> {
                 )?
             }
         };
-        self.design_at(objective, lambda)
+        let design = self.design_at(objective, lambda)?;
+        let c = design.coefficients;
+        if matches!(
+            objective,
+            Objective::Multiplier { .. } | Objective::LockMultiplier { .. }
+        ) && !(c.ct > 0.0 && c.cp > 0.0)
+        {
+            let zero = self.lowest_member()?;
+            let m_hi = self.upper_member(&zero, |m| m.ct <= 0.0)?;
+            let end = self.family_end(&zero, &m_hi)?;
+            return Err(OptimizeError::NotPropulsive {
+                lambda,
+                ct: c.ct,
+                cp: c.cp,
+                lambda_min: zero.lambda,
+                lambda_max: end.lambda,
+            });
+        }
+        Ok(design)
+    }
+
+    /// The family's member at `lambda` whatever it does (also braking or windmilling),
+    /// for plotting the whole family (the paper's Figs. 4-5).
+    pub fn member_design(&mut self, lambda: f64) -> Result<Design, OptimizeError> {
+        if !(lambda > 0.0 && lambda.is_finite()) {
+            return Err(OptimizeError::Multiplier(lambda));
+        }
+        self.design_at(Objective::Multiplier { lambda }, lambda)
     }
 
     /// The design at multiplier `lambda`: station lifts, blade angles and the reference
@@ -441,6 +478,11 @@ impl<'a> Optimizer<'a> {
 /// Optimises the blade of `model` for `objective`.
 pub fn optimize(model: &StripModel, objective: Objective) -> Result<Design, OptimizeError> {
     Optimizer::new(model).optimize(objective)
+}
+
+/// The family's member at `lambda`, propulsive or not (see [`Optimizer::member_design`]).
+pub fn family_member(model: &StripModel, lambda: f64) -> Result<Design, OptimizeError> {
+    Optimizer::new(model).member_design(lambda)
 }
 
 #[cfg(test)]

@@ -58,11 +58,15 @@ pub fn summary_text(title: &str, op: &BladePerformance) -> String {
             op.stations.len()
         ),
         format!(
-            "  CT = {}  CP = {}  CQ = {}  efficiency = {}",
+            "  CT = {}  CP = {}  CQ = {}  efficiency = {}  tip Mach {}",
             n(op.ct),
             n(op.cp),
             n(op.cq),
-            n(op.efficiency)
+            match op.efficiency {
+                Some(e) => n(e),
+                None => format!("none ({}: CT or CP not positive)", op.regime),
+            },
+            n(op.tip_mach)
         ),
         format!(
             "  thrust {} N ({} lbf)  power {} kW ({} hp)  beta_0.75 = {} deg",

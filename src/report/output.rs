@@ -25,19 +25,55 @@ fn failed(context: &Path, e: impl ToString) -> crate::report::ReportError {
     crate::report::ReportError::output(format!("writing {}", context.display()), e)
 }
 
+/// Checks, before any work, that `destination` may be written: absent, empty, or
+/// proptrade's own output.
+pub fn check(destination: &Path) -> crate::report::ReportResult<()> {
+    if destination.exists() && !(destination.is_dir() && replaceable(destination)) {
+        return Err(crate::input::InputError::field(
+            "--out",
+            format!(
+                "{} exists and was not written by proptrade; choose a new folder (proptrade replaces only its own output folders)",
+                destination.display()
+            ),
+        )
+        .into());
+    }
+    Ok(())
+}
+
+/// Cleans up after a run of the same destination that was killed: a replaced output
+/// (`.NAME.old-PID`) is put back if the new one never arrived, or removed if it did; an
+/// unfinished staging folder (`.NAME.partial-*`) older than `started` is removed.
+fn recover(parent: &Path, name: &str, destination: &Path, started: std::time::SystemTime) {
+    let Ok(entries) = std::fs::read_dir(parent) else {
+        return;
+    };
+    for entry in entries.flatten() {
+        let file = entry.file_name().to_string_lossy().to_string();
+        let path = entry.path();
+        let ours = path.join(MARKER).is_file();
+        if file.starts_with(&format!(".{name}.old-")) && ours {
+            if destination.exists() {
+                let _ = std::fs::remove_dir_all(&path);
+            } else {
+                let _ = std::fs::rename(&path, destination);
+            }
+        } else if file.starts_with(&format!(".{name}.partial-"))
+            && entry
+                .metadata()
+                .and_then(|m| m.modified())
+                .is_ok_and(|t| t < started)
+        {
+            let _ = std::fs::remove_dir_all(&path);
+        }
+    }
+}
+
 impl OutputDir {
     /// Starts writing the directory `destination` (created with its parents if needed).
     pub fn create(destination: &Path) -> crate::report::ReportResult<Self> {
-        if destination.exists() && !(destination.is_dir() && replaceable(destination)) {
-            return Err(crate::input::InputError::field(
-                "--out",
-                format!(
-                    "{} exists and was not written by proptrade; choose a new folder (proptrade replaces only its own output folders)",
-                    destination.display()
-                ),
-            )
-            .into());
-        }
+        let started = std::time::SystemTime::now();
+        check(destination)?;
         let parent = match destination.parent() {
             Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
             _ => PathBuf::from("."),
@@ -47,6 +83,8 @@ impl OutputDir {
             .file_name()
             .map(|n| n.to_string_lossy().to_string())
             .unwrap_or_else(|| "out".into());
+        recover(&parent, &name, destination, started);
+        check(destination)?;
         let staging = tempfile::Builder::new()
             .prefix(&format!(".{name}.partial-"))
             .tempdir_in(&parent)

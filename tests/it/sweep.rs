@@ -68,10 +68,12 @@ fn grid_order_and_values() {
     assert!((a.shown[1] - 230.0).abs() < 1e-9);
     assert!((a.values[0] - 220.0 * 1852.0 / 3600.0).abs() < 1e-9);
     let b = sweep::parse_vary("loiter.duration=1h..6h:6", &segments).unwrap();
-    let g = sweep::grid(&[a, b]);
-    assert_eq!(g.len(), 66);
-    assert_eq!(g[1], vec![0, 1]);
-    assert_eq!(g[6], vec![1, 0]);
+    let varies = [a, b];
+    assert_eq!(sweep::check_grid(&varies).unwrap(), 66);
+    assert_eq!(sweep::grid_size(&varies), 66);
+    assert_eq!(sweep::point_at(&varies, 1), vec![0, 1]);
+    assert_eq!(sweep::point_at(&varies, 6), vec![1, 0]);
+    assert_eq!(sweep::point_at(&varies, 65), vec![10, 5]);
     assert_eq!(sweep::parse_shard("2/4").unwrap(), (2, 4));
     assert!(sweep::parse_shard("5/4").is_err() && sweep::parse_shard("0/4").is_err());
 }

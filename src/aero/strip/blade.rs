@@ -11,10 +11,44 @@ pub struct Coefficients {
     pub cp: f64,
 }
 
+/// What a blade does to the flow at a condition.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Regime {
+    /// `CT > 0`, `CP > 0`: it absorbs power and gives thrust.
+    Propulsive,
+    /// `CT <= 0`, `CP > 0`: it absorbs power and drags.
+    Braking,
+    /// `CP <= 0`: the flow drives it.
+    Windmilling,
+}
+
+crate::named!(Regime {
+    Propulsive => "propulsive",
+    Braking => "braking",
+    Windmilling => "windmilling",
+});
+
 impl Coefficients {
-    /// Efficiency `eta = J CT / CP` (Eq. 7).
+    /// Efficiency `eta = J CT / CP` (Eq. 7), for a blade known to be propulsive (designs,
+    /// blades re-pitched to a propulsive solution); see [`propulsive_efficiency`](Self::propulsive_efficiency).
     pub fn efficiency(&self, advance_ratio: f64) -> f64 {
         advance_ratio * self.ct / self.cp
+    }
+
+    /// The regime the coefficients describe.
+    pub fn regime(&self) -> Regime {
+        if self.cp <= 0.0 {
+            Regime::Windmilling
+        } else if self.ct <= 0.0 {
+            Regime::Braking
+        } else {
+            Regime::Propulsive
+        }
+    }
+
+    /// Efficiency `eta = J CT / CP` where it means something: `None` unless propulsive.
+    pub fn propulsive_efficiency(&self, advance_ratio: f64) -> Option<f64> {
+        (self.regime() == Regime::Propulsive).then(|| self.efficiency(advance_ratio))
     }
 
     /// Lock's power-loss coefficient `CPL = CP - J CT` (Eq. 33): the shaft power not

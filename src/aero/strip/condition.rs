@@ -53,6 +53,14 @@ impl Condition {
         self.advance_ratio * self.revs_per_second() * diameter
     }
 
+    /// Helical Mach number at the tip, `n D sqrt(J^2 + pi^2)/a` (the induced velocity left
+    /// out, as in the section Mach numbers).
+    pub fn tip_mach(&self, diameter: f64) -> f64 {
+        let j = self.advance_ratio;
+        self.revs_per_second() * diameter * (j * j + std::f64::consts::PI.powi(2)).sqrt()
+            / self.atmosphere.speed_of_sound
+    }
+
     /// `rho n^2 D^4`: thrust [N] per unit `CT`.
     pub fn thrust_scale(&self, diameter: f64) -> f64 {
         let n = self.revs_per_second();

@@ -24,7 +24,7 @@ pub mod condition;
 pub mod pitch;
 pub mod station;
 
-pub use blade::{Blade, Coefficients};
+pub use blade::{Blade, Coefficients, Regime};
 pub use condition::Condition;
 pub use pitch::PitchTarget;
 pub use station::{LiftSensitivities, Station, StationState};
@@ -104,6 +104,14 @@ impl StripModel {
     ) -> Result<Self, StripError> {
         if !STATION_RANGE.contains(&options.stations) {
             return Err(StripError::Stations(options.stations));
+        }
+        // The tip is the fastest section: refuse a supersonic tip whatever the stations.
+        let tip_mach = condition.tip_mach(propeller.diameter);
+        if tip_mach >= 1.0 {
+            return Err(StripError::Supersonic {
+                x: 1.0,
+                mach: tip_mach,
+            });
         }
         let tip_loss = options
             .tip_loss

@@ -16,6 +16,8 @@ pub struct JsonSummary {
     pub cross: Vec<CrossRow>,
     pub energy: Vec<EnergyRow>,
     pub verdict: Option<JsonVerdict>,
+    /// Why there is no verdict, when there is none.
+    pub no_verdict: Option<String>,
 }
 
 #[derive(Serialize)]
@@ -58,6 +60,7 @@ pub fn json_summary(study: &Study, rows: &Rows) -> JsonSummary {
         segments: rows.designs.clone(),
         cross: rows.cross.clone(),
         energy: rows.energy.clone(),
+        no_verdict: study.verdict.as_ref().err().map(ToString::to_string),
         verdict: study.verdict.as_ref().ok().map(|v| JsonVerdict {
             variable_twist_loss_j: v.variable_twist_loss,
             best_fixed_loss_j: v.best_fixed_loss,
