@@ -40,9 +40,11 @@ pub const PITCH_RANGE: (f64, f64) = (0.02, 5.0);
 /// A `(B, l)` outside what the solver handles.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum GoldsteinError {
-    #[error("Goldstein factor needs at least 2 blades, got {0}")]
+    #[error(
+        "Goldstein factor needs at least 2 blades, got {0} (a single blade has no helical wake of sheets; use Prandtl's tip loss)"
+    )]
     TooFewBlades(u32),
-    #[error("Goldstein wake pitch l = J/pi = {0:.4} is outside {lo}..{hi} (advance ratio J = {j:.4}); for such a wake use --tip-loss prandtl", lo = PITCH_RANGE.0, hi = PITCH_RANGE.1, j = .0 * std::f64::consts::PI)]
+    #[error("Goldstein wake pitch l = J/pi = {0:.4} is outside {lo}..{hi} (advance ratio J = {j:.4}); for such a wake use Prandtl's tip loss (tip_loss = \"prandtl\", or --tip-loss prandtl where the command has it)", lo = PITCH_RANGE.0, hi = PITCH_RANGE.1, j = .0 * std::f64::consts::PI)]
     PitchOutOfRange(f64),
     #[error("Goldstein lifting-line system is singular for B = {0}, l = {1}")]
     Singular(u32, f64),

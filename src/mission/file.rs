@@ -239,6 +239,17 @@ fn segment(
         "weight",
     ])?;
     let name = r.string("name")?.ok_or_else(|| r.missing("name"))?;
+    // Names become table columns and sweep prefixes beside these words.
+    const RESERVED: [&str; 3] = ["segment", "aircraft", "mission"];
+    if name.trim().is_empty() || RESERVED.contains(&name.as_str()) {
+        return Err(r.invalid(
+            "name",
+            format!(
+                "'{name}' cannot name a segment: use a word other than {} (and not empty)",
+                RESERVED.join(", ")
+            ),
+        ));
+    }
     let kind_text = r.string("kind")?.ok_or_else(|| r.missing("kind"))?;
     let kind = SegmentKind::from_name(&kind_text).map_err(|m| r.invalid("kind", m))?;
     let field = |name: &str| segment_field(name).read(&r);

@@ -2,7 +2,7 @@
 
 use super::output::OutputDir;
 use super::plot::{self, Series};
-use super::table::{float_column, format_number, frame, text_column, to_markdown};
+use super::table::{float_column, format_number, frame, opt_column, text_column, to_markdown};
 use super::{ReportResult, twist_points};
 use crate::paper::{self, ConditionResult, Reference};
 use crate::propeller::Propeller;
@@ -62,7 +62,7 @@ pub fn write(
 fn table3_frame(
     results: &[ConditionResult],
     reference: &Reference,
-) -> ReportResult<(DataFrame, f64)> {
+) -> ReportResult<(DataFrame, Option<f64>)> {
     let j = |r: &ConditionResult| r.condition.advance_ratio;
     let names: Vec<&str> = results.iter().map(|r| r.condition.name.as_str()).collect();
     // Table 3, side by side.
@@ -73,21 +73,21 @@ fn table3_frame(
             "ct",
             results.iter().map(|r| r.unconstrained.coefficients.ct),
         ),
-        float_column(
+        opt_column(
             "ct_paper",
             results
                 .iter()
-                .map(|r| paper3(&r.condition.name).map_or(f64::NAN, |t| t.1)),
+                .map(|r| paper3(&r.condition.name).map(|t| t.1)),
         ),
         float_column(
             "cp",
             results.iter().map(|r| r.unconstrained.coefficients.cp),
         ),
-        float_column(
+        opt_column(
             "cp_paper",
             results
                 .iter()
-                .map(|r| paper3(&r.condition.name).map_or(f64::NAN, |t| t.2)),
+                .map(|r| paper3(&r.condition.name).map(|t| t.2)),
         ),
         float_column(
             "efficiency",
@@ -95,11 +95,11 @@ fn table3_frame(
                 .iter()
                 .map(|r| r.unconstrained.coefficients.efficiency(j(r))),
         ),
-        float_column(
+        opt_column(
             "efficiency_paper",
             results
                 .iter()
-                .map(|r| paper3(&r.condition.name).map_or(f64::NAN, |t| t.3)),
+                .map(|r| paper3(&r.condition.name).map(|t| t.3)),
         ),
         float_column(
             "multiplier",
@@ -126,7 +126,7 @@ fn table3_frame(
                     .fold(0.0f64, |m, v| m.max(v.abs()))
             })
         })
-        .fold(0.0f64, f64::max);
+        .reduce(f64::max);
     Ok((table3, worst3))
 }
 
@@ -296,7 +296,7 @@ fn markdown(
     table3: &DataFrame,
     constrained: &DataFrame,
     lock: &DataFrame,
-    worst3: f64,
+    worst3: Option<f64>,
 ) -> String {
     let options = results.first().map(|r| r.model.options).unwrap_or_default();
     let mut s = String::new();
@@ -383,15 +383,19 @@ fn table3_section(
     results: &[ConditionResult],
     reference: &Reference,
     table3: &DataFrame,
-    worst3: f64,
+    worst3: Option<f64>,
 ) -> String {
     let mut s = String::new();
     s.push_str("## Table 3: unconstrained optima at the Table 2 conditions\n\n");
     s.push_str(&to_markdown(table3));
-    s.push_str(&format!(
-        "\nLargest deviation from Table 3 over CT, CP and efficiency: **{:.2}%** (aim: within 2%).\n\n",
-        worst3
-    ));
+    match worst3 {
+        Some(w) => s.push_str(&format!(
+            "\nLargest deviation from Table 3 over CT, CP and efficiency: **{w:.2}%** (aim: within 2%).\n\n"
+        )),
+        None => s.push_str(
+            "\nNone of these conditions is in Table 3, so there is nothing to compare with.\n\n",
+        ),
+    }
     for r in results {
         if let Some(t) = reference.table3.iter().find(|t| t.0 == r.condition.name) {
             let c = r.unconstrained.coefficients;

@@ -13,6 +13,14 @@ pub fn float_column(name: &str, values: impl IntoIterator<Item = f64>) -> Column
 }
 
 /// A column of strings.
+/// A column of numbers that may be absent (written as empty/null, never NaN).
+pub fn opt_column(name: &str, values: impl IntoIterator<Item = Option<f64>>) -> Column {
+    Column::new(
+        name.into(),
+        values.into_iter().collect::<Vec<Option<f64>>>(),
+    )
+}
+
 pub fn text_column<S: AsRef<str>>(name: &str, values: impl IntoIterator<Item = S>) -> Column {
     Column::new(
         name.into(),

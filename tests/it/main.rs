@@ -10,6 +10,7 @@ mod goldstein;
 mod mission;
 mod optimizer;
 mod paper;
+mod physical;
 mod readme;
 mod reports;
 mod robustness;

@@ -1,0 +1,442 @@
+//! Every answer physical or refused (issue 11): each numbered case through the binary,
+//! with the exit code and the message the user gets.
+
+use crate::common::{beech_path, root, run, run_json};
+use std::path::Path;
+
+/// Runs the binary and checks exit 2 with a one-line message mentioning `expect`.
+fn refused(args: &[&str], expect: &[&str]) {
+    let out = run(args);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+    assert!(out.stdout.is_empty(), "{args:?}: stdout not empty");
+    assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+    for e in expect {
+        assert!(
+            stderr.contains(e),
+            "{args:?}: '{stderr}' should mention '{e}'"
+        );
+    }
+}
+
+fn beech() -> String {
+    beech_path().to_str().unwrap().to_string()
+}
+
+/// A file in a temporary folder (kept alive by the returned guard).
+fn file_with(name: &str, text: &str) -> (tempfile::TempDir, String) {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join(name);
+    std::fs::write(&path, text).unwrap();
+    let p = path.to_str().unwrap().to_string();
+    (dir, p)
+}
+
+fn beech_with(from: &str, to: &str) -> (tempfile::TempDir, String) {
+    let text = std::fs::read_to_string(beech_path()).unwrap();
+    assert!(text.contains(from), "{from}");
+    file_with("p.toml", &text.replacen(from, to, 1))
+}
+
+/// A TBM mission with its propeller beside it, edited.
+fn tbm_mission_with(from: &str, to: &str) -> (tempfile::TempDir, String) {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("props")).unwrap();
+    std::fs::copy(
+        root().join("missions/props/tbm850.toml"),
+        dir.path().join("props/tbm850.toml"),
+    )
+    .unwrap();
+    let text = std::fs::read_to_string(root().join("missions/tbm850-loiter-dash.toml")).unwrap();
+    assert!(text.contains(from), "{from}");
+    let path = dir.path().join("m.toml");
+    std::fs::write(&path, text.replacen(from, to, 1)).unwrap();
+    let p = path.to_str().unwrap().to_string();
+    (dir, p)
+}
+
+/// Case 1: at 300 stations no station's blade angle wraps past 90 deg.
+#[test]
+fn case_1_no_wrapped_station() {
+    let v = run_json(&[
+        "optimize",
+        &beech(),
+        "-J",
+        "0.7173",
+        "--rpm",
+        "1725",
+        "--stations",
+        "300",
+        "--format",
+        "json",
+    ]);
+    for s in v["stations"].as_array().unwrap() {
+        let beta = s["beta_deg"].as_f64().unwrap();
+        assert!(beta.abs() < 90.0, "x = {}: beta {beta}", s["x"]);
+    }
+}
+
+/// Case 4: a windmilling blade gets no efficiency; a multiplier outside the propulsive
+/// family is refused with the range.
+#[test]
+fn case_4_windmilling_has_no_efficiency() {
+    let v = run_json(&[
+        "analyze",
+        &beech(),
+        "-J",
+        "1.4",
+        "--rpm",
+        "1725",
+        "--pitch",
+        "29 deg",
+        "--format",
+        "json",
+    ]);
+    assert!(v["cp"].as_f64().unwrap() < 0.0);
+    assert!(v["efficiency"].is_null(), "{}", v["efficiency"]);
+    assert_eq!(v["regime"], "windmilling");
+    assert!(v["tip_mach"].as_f64().unwrap() > 0.5);
+    refused(
+        &[
+            "optimize",
+            &beech(),
+            "-J",
+            "0.7173",
+            "--rpm",
+            "1725",
+            "--multiplier",
+            "1e9",
+        ],
+        &["not propulsive", "spans lambda"],
+    );
+}
+
+/// Case 5: no NaN with exit 0.
+#[test]
+fn case_5_no_nan() {
+    refused(
+        &[
+            "analyze",
+            &beech(),
+            "-J",
+            "0.7173",
+            "--rpm",
+            "1725",
+            "--pitch",
+            "1e80 deg",
+        ],
+        &["--pitch", "90 deg"],
+    );
+    let (_d, m) = tbm_mission_with("duration = \"1 h\"", "duration = \"0 h\"");
+    let text = std::fs::read_to_string(&m)
+        .unwrap()
+        .replace("\"3 h\"", "\"0 h\"");
+    std::fs::write(&m, text).unwrap();
+    refused(&["mission", &m], &["duration", "0 s"]);
+    // The paper report for conditions that Table 3 lacks says so, and prints no NaN.
+    let data = tempfile::tempdir().unwrap();
+    let paper = root().join("data/paper");
+    for f in ["table1_lock_comparison.csv", "table3_unconstrained.csv"] {
+        std::fs::copy(paper.join(f), data.path().join(f)).unwrap();
+    }
+    let t2 = std::fs::read_to_string(paper.join("table2_beech1900d_conditions.csv")).unwrap();
+    std::fs::write(
+        data.path().join("table2_beech1900d_conditions.csv"),
+        t2.replace("takeoff,", "hover,")
+            .replace("climb,", "descent,")
+            .replace("cruise,", "ferry,"),
+    )
+    .unwrap();
+    let out = data.path().join("out");
+    let o = run(&[
+        "paper",
+        &beech(),
+        "--data",
+        data.path().to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in std::fs::read_dir(&out).unwrap() {
+        let p = f.unwrap().path();
+        if p.extension().is_some_and(|e| e == "md" || e == "csv") {
+            let text = std::fs::read_to_string(&p).unwrap();
+            assert!(!text.contains("NaN"), "{}", p.display());
+        }
+    }
+    let md = std::fs::read_to_string(out.join("paper.md")).unwrap();
+    assert!(md.contains("None of these conditions is in Table 3"));
+}
+
+/// Case 7: one CD0 source, and every dash's CD0 positive.
+#[test]
+fn case_7_cd0_is_positive_and_single() {
+    let (_d, m) = tbm_mission_with("aspect_ratio = 8.216", "aspect_ratio = 8.216\ncd0 = 0.02");
+    refused(&["mission", &m], &["aircraft.cd0", "one or the other"]);
+    let second = "\n[[segment]]\nname = \"slow\"\nkind = \"dash\"\nspeed = \"90 kt\"\nrpm = 2000\naltitude = \"0 ft\"\npower = \"60 hp\"\n";
+    let (_d, m) = tbm_mission_with(
+        "duration = \"3 h\"",
+        &format!("duration = \"3 h\"\n{second}"),
+    );
+    refused(&["mission", &m], &["segment[slow]", "CD0"]);
+}
+
+/// Case 8: a supersonic tip is refused at any number of stations.
+#[test]
+fn case_8_supersonic_tip_refused_at_any_station_count() {
+    for n in ["4", "40"] {
+        refused(
+            &[
+                "optimize",
+                &beech(),
+                "-J",
+                "0.7",
+                "--rpm",
+                "2450",
+                "--stations",
+                n,
+            ],
+            &["x = 1.0000", "Mach"],
+        );
+    }
+}
+
+/// Case 9: blade angles and section constants out of physical range.
+#[test]
+fn case_9_physical_ranges() {
+    let cases = [
+        (
+            "beta = [\"60 deg\", \"20 deg\"]",
+            "beta = [\"600 deg\", \"20 deg\"]",
+            "beta",
+        ),
+        (
+            "zero_lift_angle = \"0 deg\"",
+            "zero_lift_angle = \"1000 deg\"",
+            "zero_lift_angle",
+        ),
+        (
+            "cl_at_min_drag = 0.0",
+            "cl_at_min_drag = 1e6",
+            "cl_at_min_drag",
+        ),
+        ("lift_slope = 6.3", "lift_slope = 1e10", "lift_slope"),
+        ("chord = \"9 in\"", "chord_over_radius = 100", "chord"),
+        ("blades = 4", "blades = 1e30", "blades"),
+    ];
+    for (from, to, field) in cases {
+        let (_d, p) = beech_with(from, to);
+        refused(&["analyze", &p, "-J", "0.7173", "--rpm", "1725"], &[field]);
+    }
+    refused(
+        &[
+            "analyze",
+            &beech(),
+            "-J",
+            "0.7173",
+            "--rpm",
+            "1725",
+            "--pitch",
+            "1000 deg",
+        ],
+        &["--pitch"],
+    );
+}
+
+/// Case 10: a key above [propeller] is refused, not ignored.
+#[test]
+fn case_10_key_outside_the_propeller_table() {
+    let text = std::fs::read_to_string(beech_path()).unwrap();
+    let (_d, p) = file_with("p.toml", &format!("korn_factor = 0.95\n{text}"));
+    refused(
+        &["analyze", &p, "-J", "0.7173", "--rpm", "1725"],
+        &["korn_factor", "outside [propeller]"],
+    );
+}
+
+/// Case 11: a segment named like a table column is refused up front.
+#[test]
+fn case_11_reserved_segment_name() {
+    let (_d, m) = tbm_mission_with("name = \"loiter\"", "name = \"segment\"");
+    refused(
+        &["mission", &m],
+        &["segment[segment].name", "cannot name a segment"],
+    );
+}
+
+/// Cases 12-13: a field varied twice, huge grids and thread counts, before any work.
+#[test]
+fn case_12_13_sweep_limits() {
+    let m = root().join("missions/tbm850-loiter-dash.toml");
+    let m = m.to_str().unwrap();
+    refused(
+        &[
+            "sweep",
+            m,
+            "--vary",
+            "dash.speed=200kt..300kt:3",
+            "--vary",
+            "dash.speed=100m/s..150m/s:2",
+        ],
+        &["varied twice"],
+    );
+    refused(
+        &[
+            "sweep",
+            m,
+            "--vary",
+            "dash.speed=200kt..300kt:18446744073709551615",
+        ],
+        &["COUNT"],
+    );
+    refused(
+        &[
+            "sweep",
+            m,
+            "--vary",
+            "dash.speed=200kt..300kt:100000",
+            "--vary",
+            "loiter.duration=1h..3h:100000",
+        ],
+        &["more than 1000000 points"],
+    );
+    refused(
+        &[
+            "sweep",
+            m,
+            "--vary",
+            "dash.speed=200kt..300kt:2",
+            "--threads",
+            "100000",
+        ],
+        &["--threads"],
+    );
+}
+
+/// Case 14: negative altitudes, --stations named, huge counts, devices as input.
+#[test]
+fn case_14_command_line_details() {
+    let v = run_json(&[
+        "analyze",
+        &beech(),
+        "-J",
+        "0.7173",
+        "--rpm",
+        "1725",
+        "--altitude",
+        "-500 m",
+        "--format",
+        "json",
+    ]);
+    assert!(v["density"].as_f64().unwrap() > 1.225);
+    let m = root().join("missions/tbm850-loiter-dash.toml");
+    refused(
+        &["mission", m.to_str().unwrap(), "--stations", "0"],
+        &["--stations"],
+    );
+    if Path::new("/dev/zero").exists() {
+        refused(
+            &["analyze", "/dev/zero", "-J", "1", "--rpm", "2000"],
+            &["MiB"],
+        );
+    }
+}
+
+/// Case 15: an --out folder that is not proptrade's is refused before the work.
+#[test]
+fn case_15_out_refused_before_work() {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::write(dir.path().join("thesis.tex"), "mine").unwrap();
+    let m = root().join("missions/tbm850-loiter-dash.toml");
+    let start = std::time::Instant::now();
+    refused(
+        &[
+            "sweep",
+            m.to_str().unwrap(),
+            "--vary",
+            "dash.speed=200kt..300kt:400",
+            "--out",
+            dir.path().to_str().unwrap(),
+        ],
+        &["--out", "not written by proptrade"],
+    );
+    // 400 points take seconds; the refusal comes first (generous bound for slow machines).
+    assert!(start.elapsed().as_secs_f64() < 2.0);
+    assert_eq!(
+        std::fs::read_to_string(dir.path().join("thesis.tex")).unwrap(),
+        "mine"
+    );
+}
+
+/// Case 16: a run killed between the two renames of a replace is recovered by the next.
+#[test]
+fn case_16_crashed_replace_is_recovered() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("study");
+    let m = root().join("missions/tbm850-loiter-dash.toml");
+    let args = [
+        "mission",
+        m.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    assert!(run(&args).status.success());
+    // Simulate the kill: the old output moved aside, no new one in place, a stale partial.
+    let old = dir.path().join(".study.old-99999");
+    std::fs::rename(&out, &old).unwrap();
+    std::fs::create_dir(dir.path().join(".study.partial-stale")).unwrap();
+    let stale = std::time::SystemTime::now() - std::time::Duration::from_secs(3600);
+    std::fs::File::open(dir.path().join(".study.partial-stale"))
+        .unwrap()
+        .set_modified(stale)
+        .unwrap();
+    assert!(run(&args).status.success());
+    let left: Vec<String> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().to_string())
+        .collect();
+    assert_eq!(left, vec!["study".to_string()], "{left:?}");
+    assert!(out.join("report.md").is_file());
+}
+
+/// Case 17: --write-blade never overwrites without --force, and a folder is refused.
+#[test]
+fn case_17_write_blade_is_careful() {
+    let dir = tempfile::tempdir().unwrap();
+    let target = dir.path().join("thesis.tex");
+    std::fs::write(&target, "mine").unwrap();
+    let base = [
+        "optimize".to_string(),
+        beech(),
+        "-J".into(),
+        "0.7173".into(),
+        "--rpm".into(),
+        "1725".into(),
+        "--write-blade".into(),
+    ];
+    let with = |extra: &[&str]| -> Vec<String> {
+        base.iter()
+            .cloned()
+            .chain(extra.iter().map(|s| s.to_string()))
+            .collect()
+    };
+    let args = with(&[target.to_str().unwrap()]);
+    refused(
+        &args.iter().map(String::as_str).collect::<Vec<_>>(),
+        &["--write-blade", "--force"],
+    );
+    assert_eq!(std::fs::read_to_string(&target).unwrap(), "mine");
+    let args = with(&[dir.path().to_str().unwrap()]);
+    refused(
+        &args.iter().map(String::as_str).collect::<Vec<_>>(),
+        &["--write-blade", "folder"],
+    );
+    let args = with(&[target.to_str().unwrap(), "--force"]);
+    let o = run(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(
+        std::fs::read_to_string(&target)
+            .unwrap()
+            .contains("[propeller]")
+    );
+}
