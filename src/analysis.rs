@@ -49,6 +49,8 @@ pub struct BladePerformance {
     pub beta75_deg: f64,
     pub tip_loss: &'static str,
     pub compressibility: &'static str,
+    /// Where the result lies outside the model's comfort (see `aero::warning`).
+    pub warnings: Vec<String>,
     pub stations: Vec<StationRow>,
 }
 
@@ -98,6 +100,11 @@ impl BladePerformance {
             beta75_deg: blade.beta_75.to_degrees(),
             tip_loss: model.options.tip_loss.name(),
             compressibility: model.options.compressibility.name(),
+            warnings: model
+                .warnings(&blade.beta, 0.0)
+                .iter()
+                .map(ToString::to_string)
+                .collect(),
             stations,
         }
     }

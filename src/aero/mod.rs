@@ -5,3 +5,4 @@ pub mod goldstein;
 pub mod section;
 pub mod strip;
 pub mod tiploss;
+pub mod warning;

@@ -60,6 +60,9 @@ fn print_point(
     format: Format,
     extra: impl Serialize,
 ) -> Result<String> {
+    if format != Format::Json {
+        warn(&op.warnings);
+    }
     Ok(match format {
         Format::Table => {
             format!(
@@ -81,6 +84,13 @@ fn print_point(
         }
         Format::Csv => table::to_csv(&report::station_frame(op)?)?,
     })
+}
+
+/// Prints warnings on stderr (for the table and CSV formats; JSON carries them).
+fn warn(warnings: &[String]) {
+    for w in warnings {
+        eprintln!("warning: {w}");
+    }
 }
 
 fn to_json(value: &impl Serialize) -> Result<String> {
@@ -119,7 +129,7 @@ pub fn analyze(args: &AnalyzeArgs) -> Result<String> {
         Some(pitch) => {
             let beta = quantity("--pitch", pitch, Kind::Angle)?;
             let limit = proptrade::propeller::MAX_BLADE_ANGLE_DEG;
-            if !(beta.abs() < limit.to_radians()) {
+            if beta.is_nan() || beta.abs() >= limit.to_radians() {
                 return Err(InputError::field(
                     "--pitch",
                     format!("{pitch} must be within +-{limit} deg (the blade angle at x = 0.75)"),
@@ -382,7 +392,16 @@ pub fn mission(args: &MissionArgs) -> Result<String> {
         None => None,
     };
     let mut text = match args.format {
-        StudyFormat::Table => report::mission::text_summary(&study, &tables)?,
+        StudyFormat::Table => {
+            warn(
+                &study
+                    .warnings
+                    .iter()
+                    .map(ToString::to_string)
+                    .collect::<Vec<_>>(),
+            );
+            report::mission::text_summary(&study, &tables)?
+        }
         StudyFormat::Json => to_json(&report::mission::json_summary(&study, &tables.rows))?,
     };
     if let Some(dir) = written {

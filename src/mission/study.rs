@@ -8,6 +8,7 @@ use super::{
     SegmentKind, ThrustSpec,
 };
 use crate::aero::strip::{Condition, PitchTarget, StripModel};
+use crate::aero::warning::{HIGH_AIRCRAFT_LIFT, Warning};
 use crate::atmosphere::Atmosphere;
 use crate::optimize::{self, Objective, Requirement};
 use rayon::prelude::*;
@@ -56,6 +57,8 @@ pub struct Study {
     pub energy: Vec<Energy>,
     /// Fixed against variable twist; `Err` says why there is none.
     pub verdict: Result<Verdict, NoVerdict>,
+    /// Where the designs lie outside the model's comfort (see `aero::warning`).
+    pub warnings: Vec<Warning>,
 }
 
 impl Study {
@@ -147,6 +150,30 @@ fn design_segment(
         flight,
         target,
     })
+}
+
+/// The warnings of a segment's own design: its blade's sections and tip, and the
+/// aircraft's lift coefficient.
+fn segment_warnings(d: &SegmentDesign) -> Vec<Warning> {
+    let name = &d.segment.name;
+    let mut out: Vec<Warning> = d
+        .model
+        .warnings(&d.design.blade.beta, 0.0)
+        .into_iter()
+        .map(|w| Warning::InSegment {
+            segment: name.clone(),
+            warning: Box::new(w),
+        })
+        .collect();
+    if let Some(f) = d.flight
+        && f.cl > HIGH_AIRCRAFT_LIFT
+    {
+        out.push(Warning::AircraftLift {
+            segment: name.clone(),
+            cl: f.cl,
+        });
+    }
+    out
 }
 
 /// Mission energy of flying `values[k]` (one per segment) over the timed segments.
@@ -261,7 +288,9 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
     let results: Vec<Result<CrossValues, CrossFailure>> =
         cross.iter().map(|p| p.result.clone()).collect();
     let verdict = verdict::verdict(&designs, &results);
+    let warnings = designs.iter().flat_map(segment_warnings).collect();
     Ok(Study {
+        warnings,
         name: mission.name.clone(),
         propeller: mission.propeller.clone(),
         options: mission.options,

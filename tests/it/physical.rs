@@ -440,3 +440,43 @@ fn case_17_write_blade_is_careful() {
             .contains("[propeller]")
     );
 }
+
+/// Warnings travel with every result: JSON `warnings` arrays, stderr for tables.
+#[test]
+fn warnings_are_reported() {
+    let v = run_json(&[
+        "analyze",
+        &beech(),
+        "-J",
+        "0.7173",
+        "--rpm",
+        "1725",
+        "--pitch",
+        "45 deg",
+        "--format",
+        "json",
+    ]);
+    let w: Vec<String> = v["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|w| w.as_str().unwrap().to_string())
+        .collect();
+    assert!(w.iter().any(|w| w.contains("Cl =")), "{w:?}");
+    let o = run(&[
+        "analyze",
+        &beech(),
+        "-J",
+        "0.7173",
+        "--rpm",
+        "1725",
+        "--pitch",
+        "45 deg",
+    ]);
+    assert!(o.status.success());
+    assert!(String::from_utf8_lossy(&o.stderr).contains("warning: "));
+    let m = root().join("missions/tbm850-loiter-dash.toml");
+    let v = run_json(&["mission", m.to_str().unwrap(), "--format", "json"]);
+    assert!(v["warnings"].is_array());
+    assert!(v["segments"][0]["name"].is_string());
+}

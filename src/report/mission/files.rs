@@ -190,6 +190,12 @@ fn markdown(study: &Study, t: &Tables) -> ReportResult<String> {
         (Err(e), _) => s.push_str(&format!("No verdict: {e}\n")),
         _ => {}
     }
+    if !study.warnings.is_empty() {
+        s.push_str("\n## Warnings\n\nWhere the designs lie outside the model's comfort (results computed, to be read with care):\n\n");
+        for w in &study.warnings {
+            s.push_str(&format!("- {w}\n"));
+        }
+    }
     s.push_str("\n## Files\n\n`designs`, `cross` (long form), `efficiency_matrix`, `power_hp_matrix`, `thrust_n_matrix`, `twist`, `verdict`");
     if energy.is_some() {
         s.push_str(", `energy`");

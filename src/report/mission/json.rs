@@ -18,6 +18,8 @@ pub struct JsonSummary {
     pub verdict: Option<JsonVerdict>,
     /// Why there is no verdict, when there is none.
     pub no_verdict: Option<String>,
+    /// Where the designs lie outside the model's comfort.
+    pub warnings: Vec<String>,
 }
 
 #[derive(Serialize)]
@@ -61,6 +63,7 @@ pub fn json_summary(study: &Study, rows: &Rows) -> JsonSummary {
         cross: rows.cross.clone(),
         energy: rows.energy.clone(),
         no_verdict: study.verdict.as_ref().err().map(ToString::to_string),
+        warnings: study.warnings.iter().map(ToString::to_string).collect(),
         verdict: study.verdict.as_ref().ok().map(|v| JsonVerdict {
             variable_twist_loss_j: v.variable_twist_loss,
             best_fixed_loss_j: v.best_fixed_loss,

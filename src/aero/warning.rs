@@ -1,0 +1,106 @@
+//! Warnings: results that the model computes but that a reader should look at twice,
+//! because they lie where the model is least trustworthy. They never stop a run; every
+//! command's output carries them (`warnings` in JSON, stderr for tables, `report.md`).
+
+use super::strip::StripModel;
+
+/// Largest `|Cl|` before a station is flagged: beyond it real sections approach stall,
+/// which the quartic polar does not model.
+pub const HIGH_LIFT: f64 = 1.5;
+/// Helical tip Mach number above which the tip is flagged (strong drag rise, shocks).
+pub const HIGH_TIP_MACH: f64 = 0.9;
+/// Aircraft lift coefficient above which a loiter or level-flight segment is flagged
+/// (near stall for an unflapped wing).
+pub const HIGH_AIRCRAFT_LIFT: f64 = 1.5;
+
+/// One warning.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Warning {
+    /// A section above Korn's drag-divergence Mach number.
+    DragDivergence { x: f64, mach: f64, mdd: f64 },
+    /// A section lift coefficient beyond [`HIGH_LIFT`].
+    HighLift { x: f64, cl: f64 },
+    /// A helical tip Mach number beyond [`HIGH_TIP_MACH`].
+    TipMach { mach: f64 },
+    /// An aircraft lift coefficient beyond [`HIGH_AIRCRAFT_LIFT`] in a segment.
+    AircraftLift { segment: String, cl: f64 },
+    /// A warning of one segment of a mission.
+    InSegment {
+        segment: String,
+        warning: Box<Warning>,
+    },
+}
+
+impl std::fmt::Display for Warning {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Warning::DragDivergence { x, mach, mdd } => write!(
+                f,
+                "section at x = {x:.3} is at Mach {mach:.3}, above its drag-divergence Mach {mdd:.3}: Korn's drag rise applies there"
+            ),
+            Warning::HighLift { x, cl } => write!(
+                f,
+                "section at x = {x:.3} works at Cl = {cl:.2}, beyond {HIGH_LIFT}: real sections stall there, the quartic polar does not"
+            ),
+            Warning::TipMach { mach } => write!(
+                f,
+                "helical tip Mach {mach:.3} is above {HIGH_TIP_MACH}: expect shocks and noise the model does not capture"
+            ),
+            Warning::AircraftLift { segment, cl } => write!(
+                f,
+                "segment {segment}: the aircraft flies at CL = {cl:.2}, above {HIGH_AIRCRAFT_LIFT}, near stall"
+            ),
+            Warning::InSegment { segment, warning } => write!(f, "segment {segment}: {warning}"),
+        }
+    }
+}
+
+impl StripModel {
+    /// The warnings of blade angles `beta` (at the stations) turned by `shift`: the tip
+    /// Mach number, and, for the first station that shows each, drag divergence and high
+    /// lift.
+    pub fn warnings(&self, beta: &[f64], shift: f64) -> Vec<Warning> {
+        let mut out = Vec::new();
+        let tip = self.condition.tip_mach(self.propeller.diameter);
+        if tip > HIGH_TIP_MACH {
+            out.push(Warning::TipMach { mach: tip });
+        }
+        let (mut divergence, mut lift) = (None, None);
+        for (s, b) in self.stations.iter().zip(beta) {
+            let cl = s.lift_at_blade_angle(b + shift);
+            let mdd = s.polar.drag_divergence_mach(cl);
+            if s.polar.drag_rise && s.polar.mach > mdd && divergence.is_none() {
+                divergence = Some(Warning::DragDivergence {
+                    x: s.x,
+                    mach: s.polar.mach,
+                    mdd,
+                });
+            }
+            if cl.abs() > HIGH_LIFT && lift.is_none() {
+                lift = Some(Warning::HighLift { x: s.x, cl });
+            }
+        }
+        out.extend(divergence);
+        out.extend(lift);
+        out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::aero::strip::beech_takeoff_model;
+
+    #[test]
+    fn a_blade_pitched_far_up_warns_of_high_lift() {
+        let model = beech_takeoff_model();
+        let blade = model.table_blade().unwrap();
+        assert!(model.warnings(&blade.beta, 0.0).is_empty());
+        let w = model.warnings(&blade.beta, 0.4);
+        let high = w.iter().find(|w| matches!(w, Warning::HighLift { .. }));
+        assert!(
+            high.is_some_and(|h| h.to_string().contains("Cl =")),
+            "{w:?}"
+        );
+    }
+}

@@ -1,0 +1,409 @@
+//! The optimiser: the family of Euler-Lagrange optima over the multiplier `lambda`, and
+//! the scalar searches in `lambda` that pick the member each objective asks for
+//! (`docs/model.md` §6).
+
+use super::{Design, Objective, OptimizeError, euler_lagrange, lock_to_multiplier};
+use crate::aero::strip::{Blade, Coefficients, StripModel};
+use crate::numerics::{self, Bracket};
+
+/// One member of the optimum family: `CT`, `CP` and `dCP/dlambda`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Member {
+    /// The member's multiplier.
+    lambda: f64,
+    ct: f64,
+    cp: f64,
+    dcp: f64,
+}
+
+/// The optimiser bound to one strip model.
+pub struct Optimizer<'a> {
+    model: &'a StripModel,
+    /// Scratch: lift coefficients of the last member evaluated (warm starts).
+    lift: Vec<f64>,
+    /// The last member evaluated and its multiplier (`lift` holds its lifts).
+    last: Option<(f64, Member)>,
+}
+
+impl<'a> Optimizer<'a> {
+    pub fn new(model: &'a StripModel) -> Self {
+        Self {
+            model,
+            lift: vec![0.0; model.stations.len()],
+            last: None,
+        }
+    }
+
+    /// Solves every station at `lambda`; allocation-free.
+    fn member(&mut self, lambda: f64) -> Result<Member, OptimizeError> {
+        if let Some((l, m)) = self.last
+            && l == lambda
+        {
+            return Ok(m);
+        }
+        self.last = None;
+        let (mut ct, mut cp, mut dcp) = (0.0, 0.0, 0.0);
+        for (s, cl) in self.model.stations.iter().zip(self.lift.iter_mut()) {
+            let root = euler_lagrange::optimal_lift(s, lambda, Some(*cl))
+                .ok_or(OptimizeError::NoStationOptimum { x: s.x, lambda })?;
+            *cl = root;
+            let r = euler_lagrange::residual(s, root, lambda);
+            ct += s.quadrature_weight * r.tc;
+            cp += s.quadrature_weight * r.pc;
+            if r.slope != 0.0 {
+                dcp += s.quadrature_weight * r.dpc * r.dpc / r.slope;
+            }
+        }
+        let m = Member {
+            lambda,
+            ct,
+            cp,
+            dcp,
+        };
+        self.last = Some((lambda, m));
+        Ok(m)
+    }
+
+    /// Solves `g(lambda) = 0` in `[lo, hi]` by safeguarded Newton, `g` given with its
+    /// derivative from a family member; the members at both ends are already known.
+    fn solve_lambda(
+        &mut self,
+        (lo, m_lo): (f64, &Member),
+        (hi, m_hi): (f64, &Member),
+        guess: Option<f64>,
+        g: impl Fn(&Member, f64) -> (f64, f64),
+    ) -> Result<f64, OptimizeError> {
+        let bracket = Bracket {
+            a: lo,
+            fa: g(m_lo, lo).0,
+            b: hi,
+            fb: g(m_hi, hi).0,
+        };
+        let mut failure = None;
+        let root = numerics::safeguarded_newton(
+            |lambda| match self.member(lambda) {
+                Ok(m) => g(&m, lambda),
+                Err(e) => {
+                    failure.get_or_insert(e);
+                    (0.0, 1.0)
+                }
+            },
+            bracket,
+            guess,
+            1e-14,
+        );
+        match failure {
+            Some(e) => Err(e),
+            None => Ok(root),
+        }
+    }
+
+    /// The family's first member: `lambda = 0` (the most thrust and power), or, where some
+    /// station has no physical optimum there (a tip in strong drag rise, where thrust
+    /// would grow until the helix angle wraps), the smallest multiplier on a grid of
+    /// `lambda J` in steps of 0.01 up to 1 at which every station has one, refined by
+    /// bisection to where the stations' optima begin.
+    fn lowest_member(&mut self) -> Result<Member, OptimizeError> {
+        let first = match self.member(0.0) {
+            Ok(m) => return Ok(m),
+            Err(e) => e,
+        };
+        let j = self.model.advance_ratio();
+        for k in 1..=100 {
+            let lambda = 0.01 * f64::from(k) / j;
+            if let Ok(found) = self.member(lambda) {
+                // Bisect down to where the stations' optima begin (to 1e-12 in lambda J).
+                let (mut fails, mut works, mut member) = (lambda - 0.01 / j, lambda, found);
+                while (works - fails) * j > 1e-12 {
+                    let mid = 0.5 * (fails + works);
+                    match self.member(mid) {
+                        Ok(m) => (works, member) = (mid, m),
+                        Err(_) => fails = mid,
+                    }
+                }
+                return Ok(member);
+            }
+        }
+        Err(first)
+    }
+
+    /// The first member, past `zero`, at which `done` holds, so that `[zero, hi]` brackets
+    /// what the objective asks for: the multiplier starts at `1/J` (where every symmetric
+    /// section is at zero lift) and grows by 1.5 up to 40 times. With cambered sections the
+    /// minimum-power blade may still give thrust as `lambda` grows without bound; then the
+    /// last member tried is returned and the caller finds `done` false.
+    fn upper_member(
+        &mut self,
+        zero: &Member,
+        done: impl Fn(&Member) -> bool,
+    ) -> Result<Member, OptimizeError> {
+        if zero.ct <= 0.0 {
+            return Err(OptimizeError::NoThrust {
+                ct: zero.ct,
+                lambda: zero.lambda,
+            });
+        }
+        let mut hi = (1.0 / self.model.advance_ratio()).max(1.5 * zero.lambda);
+        let mut last = *zero;
+        for _ in 0..40 {
+            let m = self.member(hi)?;
+            if done(&m) {
+                return Ok(m);
+            }
+            last = m;
+            hi *= 1.5;
+        }
+        Ok(last)
+    }
+
+    /// The end of the useful family for stating the reachable range: the multiplier at
+    /// which the thrust vanishes when `hi` has none, else `hi` itself.
+    fn family_end(&mut self, zero: &Member, hi: &Member) -> Result<Member, OptimizeError> {
+        if hi.ct > 0.0 {
+            return Ok(*hi);
+        }
+        let lambda =
+            self.solve_lambda((zero.lambda, zero), (hi.lambda, hi), None, |m, lambda| {
+                (m.ct, lambda * m.dcp)
+            })?;
+        self.member(lambda)
+    }
+
+    /// The multiplier of the most efficient propulsive member (Eq. 27). Along the family
+    /// `d eta/d lambda = J CP' (lambda CP - CT)/CP^2` with `CP' < 0`, so every maximum of
+    /// the efficiency is a rising root of `g = lambda CP - CT`. With strong drag rise (tip
+    /// Mach above about 0.9) or at very low J the family has several; the scan over
+    /// `[0, hi]` in 32 steps brackets each, each is solved by safeguarded Newton
+    /// (`g' = CP`), and the most efficient one with `CT > 0` and `CP > 0` is taken (the
+    /// family's first member counts too when the efficiency falls from it).
+    fn max_efficiency_multiplier(
+        &mut self,
+        zero: &Member,
+        m_hi: &Member,
+    ) -> Result<f64, OptimizeError> {
+        let hi = m_hi.lambda;
+        const SCAN: usize = 32;
+        let j = self.model.advance_ratio();
+        let g = |m: &Member, lambda: f64| (lambda * m.cp - m.ct, m.cp);
+        let mut best: Option<(f64, f64)> = None;
+        let mut last = (zero.ct, zero.cp);
+        // Where the family starts above lambda = 0 and its efficiency already falls there,
+        // its first member is the most efficient one the model can optimise.
+        if g(zero, zero.lambda).0 >= 0.0 && zero.ct > 0.0 && zero.cp > 0.0 {
+            best = Some((j * zero.ct / zero.cp, zero.lambda));
+        }
+        let mut prev = (zero.lambda, *zero);
+        for k in 1..=SCAN {
+            let lambda = zero.lambda + (hi - zero.lambda) * k as f64 / SCAN as f64;
+            let m = if k == SCAN {
+                *m_hi
+            } else {
+                match self.member(lambda) {
+                    Ok(m) => m,
+                    // Members without an optimum at every station are not part of the
+                    // family the scan compares.
+                    Err(_) => continue,
+                }
+            };
+            if g(&prev.1, prev.0).0 < 0.0
+                && g(&m, lambda).0 >= 0.0
+                && let Ok(root) = self.solve_lambda((prev.0, &prev.1), (lambda, &m), None, g)
+                && let Ok(r) = self.member(root)
+            {
+                last = (r.ct, r.cp);
+                if r.ct > 0.0 && r.cp > 0.0 {
+                    let eta = j * r.ct / r.cp;
+                    if best.is_none_or(|(e, _)| eta > e) {
+                        best = Some((eta, root));
+                    }
+                }
+            }
+            prev = (lambda, m);
+        }
+        best.map(|(_, lambda)| lambda)
+            .ok_or(OptimizeError::NoEfficiencyOptimum {
+                ct: last.0,
+                cp: last.1,
+            })
+    }
+
+    /// Optimises for `objective`.
+    pub fn optimize(&mut self, objective: Objective) -> Result<Design, OptimizeError> {
+        let j = self.model.advance_ratio();
+        let lambda = match objective {
+            Objective::Multiplier { lambda } => {
+                if !(lambda > 0.0 && lambda.is_finite()) {
+                    return Err(OptimizeError::Multiplier(lambda));
+                }
+                lambda
+            }
+            Objective::LockMultiplier { lambda_lock } => {
+                if !(lambda_lock > 0.0 && lambda_lock.is_finite()) {
+                    return Err(OptimizeError::LockMultiplier(lambda_lock));
+                }
+                lock_to_multiplier(j, lambda_lock)
+            }
+            Objective::MaxEfficiency => {
+                let zero = self.lowest_member()?;
+                let m_hi = self.upper_member(&zero, |m| m.lambda * m.cp - m.ct >= 0.0)?;
+                self.max_efficiency_multiplier(&zero, &m_hi)?
+            }
+            Objective::MaxThrust { power_coefficient } => {
+                let zero = self.lowest_member()?;
+                let m_hi = self.upper_member(&zero, |m| m.cp < power_coefficient || m.ct <= 0.0)?;
+                let unreachable = |s: &mut Self| -> OptimizeError {
+                    match s.family_end(&zero, &m_hi) {
+                        Ok(end) => OptimizeError::Unreachable {
+                            quantity: "power coefficient CP",
+                            target: power_coefficient,
+                            min: end.cp,
+                            max: zero.cp,
+                            lambda_max: end.lambda,
+                            lambda_min: zero.lambda,
+                        },
+                        Err(e) => e,
+                    }
+                };
+                if !(power_coefficient <= zero.cp && power_coefficient > m_hi.cp) {
+                    return Err(unreachable(self));
+                }
+                let lambda =
+                    self.solve_lambda((zero.lambda, &zero), (m_hi.lambda, &m_hi), None, |m, _| {
+                        (m.cp - power_coefficient, m.dcp)
+                    })?;
+                if self.member(lambda)?.ct <= 0.0 {
+                    return Err(unreachable(self));
+                }
+                lambda
+            }
+            Objective::MinPower { thrust_coefficient } => {
+                let zero = self.lowest_member()?;
+                let m_hi = self.upper_member(&zero, |m| m.ct < thrust_coefficient)?;
+                if !(thrust_coefficient > 0.0
+                    && thrust_coefficient <= zero.ct
+                    && thrust_coefficient > m_hi.ct)
+                {
+                    let end = self.family_end(&zero, &m_hi)?;
+                    return Err(OptimizeError::Unreachable {
+                        quantity: "thrust coefficient CT",
+                        target: thrust_coefficient,
+                        min: end.ct.max(0.0),
+                        max: zero.ct,
+                        lambda_max: end.lambda,
+                        lambda_min: zero.lambda,
+                    });
+                }
+                self.solve_lambda(
+                    (zero.lambda, &zero),
+                    (m_hi.lambda, &m_hi),
+                    None,
+                    |m, lambda| (m.ct - thrust_coefficient, lambda * m.dcp),
+                )?
+            }
+        };
+        let design = self.design_at(objective, lambda)?;
+        let c = design.coefficients;
+        if matches!(
+            objective,
+            Objective::Multiplier { .. } | Objective::LockMultiplier { .. }
+        ) && !(c.ct > 0.0 && c.cp > 0.0)
+        {
+            let zero = self.lowest_member()?;
+            let m_hi = self.upper_member(&zero, |m| m.ct <= 0.0)?;
+            let end = self.family_end(&zero, &m_hi)?;
+            return Err(OptimizeError::NotPropulsive {
+                lambda,
+                ct: c.ct,
+                cp: c.cp,
+                lambda_min: zero.lambda,
+                lambda_max: end.lambda,
+            });
+        }
+        Ok(design)
+    }
+
+    /// The family's member at `lambda` whatever it does (also braking or windmilling),
+    /// for plotting the whole family (the paper's Figs. 4-5).
+    pub fn member_design(&mut self, lambda: f64) -> Result<Design, OptimizeError> {
+        if !(lambda > 0.0 && lambda.is_finite()) {
+            return Err(OptimizeError::Multiplier(lambda));
+        }
+        self.design_at(Objective::Multiplier { lambda }, lambda)
+    }
+
+    /// The design at multiplier `lambda`: station lifts, blade angles and the reference
+    /// angles at the hub, at x = 0.75 and at the tip.
+    fn design_at(&mut self, objective: Objective, lambda: f64) -> Result<Design, OptimizeError> {
+        let m = self.member(lambda)?;
+        let model = self.model;
+        let blade_angle_at = |x: f64| -> Result<f64, OptimizeError> {
+            let s = model.station_at(x)?;
+            if s.tip_loss > 0.0 && s.induced_angle_per_lift.is_finite() {
+                let cl = euler_lagrange::optimal_lift(&s, lambda, None)
+                    .ok_or(OptimizeError::NoStationOptimum { x, lambda })?;
+                Ok(s.blade_angle_at_lift(cl))
+            } else {
+                euler_lagrange::tip_blade_angle(&s, lambda)
+                    .ok_or(OptimizeError::NoStationOptimum { x, lambda })
+            }
+        };
+        let blade = Blade {
+            x: model.nodes(),
+            beta: model
+                .stations
+                .iter()
+                .zip(&self.lift)
+                .map(|(s, &cl)| s.blade_angle_at_lift(cl))
+                .collect(),
+            beta_hub: blade_angle_at(model.propeller.hub_ratio)?,
+            beta_75: blade_angle_at(0.75)?,
+            beta_tip: blade_angle_at(1.0)?,
+        };
+        Ok(Design {
+            objective,
+            multiplier: lambda,
+            coefficients: Coefficients { ct: m.ct, cp: m.cp },
+            lift: self.lift.clone(),
+            blade,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::aero::strip::beech_takeoff_model;
+    use crate::optimize::lock_to_multiplier;
+
+    /// The family's exact derivative `dCP/dlambda` (implicit differentiation of every
+    /// station's equation) and `dCT/dlambda = lambda dCP/dlambda` against central
+    /// differences of re-solved members. h = 1e-5 gives truncation ~1e-10 and the station
+    /// roots converge to ~1e-14, so 1e-6 of the derivative's size is a safe tolerance.
+    #[test]
+    fn family_derivatives_match_finite_differences() {
+        let model = beech_takeoff_model();
+        let mut opt = Optimizer::new(&model);
+        for lambda in [0.3, 0.6, 1.0] {
+            let m = opt.member(lambda).unwrap();
+            let h = 1e-5;
+            let up = opt.member(lambda + h).unwrap();
+            let down = opt.member(lambda - h).unwrap();
+            let fd_cp = (up.cp - down.cp) / (2.0 * h);
+            let fd_ct = (up.ct - down.ct) / (2.0 * h);
+            assert!(
+                (m.dcp - fd_cp).abs() < 1e-6 * fd_cp.abs(),
+                "{} {fd_cp}",
+                m.dcp
+            );
+            assert!((lambda * m.dcp - fd_ct).abs() < 1e-6 * fd_ct.abs());
+            // CT and CP fall as lambda rises (Fig. 5).
+            assert!(m.dcp < 0.0);
+        }
+    }
+
+    #[test]
+    fn lock_multiplier_follows_eq_36() {
+        // lambda = 1/(J + 2 pi lambda_L): at J = 1, lambda_L = 1/(2 pi) gives 1/2.
+        assert!((lock_to_multiplier(1.0, 0.5 / std::f64::consts::PI) - 0.5).abs() < 1e-15);
+    }
+}
