@@ -11,6 +11,7 @@ mod mission;
 mod optimizer;
 mod paper;
 mod physical;
+mod properties;
 mod readme;
 mod reports;
 mod robustness;

@@ -1,0 +1,273 @@
+//! Property-based tests (proptest) over random propellers, conditions, missions and
+//! command lines: every result physical or refused. `cargo test` runs a few hundred
+//! cases; `cargo test --test it soak -- --ignored` runs a larger sample.
+
+use crate::common::{root, run};
+use proptest::prelude::*;
+use proptrade::aero::strip::{Condition, ModelOptions, StripModel};
+use proptrade::mission::{file, study};
+use proptrade::optimize::{self, Objective};
+use proptrade::propeller::Propeller;
+
+/// A propeller file's text from drawn parameters (within the ranges the reader accepts).
+#[allow(clippy::too_many_arguments)]
+fn propeller_text(
+    blades: u32,
+    diameter: f64,
+    hub: f64,
+    chord: (f64, f64),
+    thickness: (f64, f64),
+    cd_min: f64,
+    cl_md: f64,
+    beta: (f64, f64),
+) -> String {
+    format!(
+        r#"
+[propeller]
+blades = {blades}
+diameter = "{diameter} m"
+hub_ratio = {hub}
+cl_at_min_drag = {cl_md}
+[propeller.span]
+x = [{hub}, 1.0]
+chord_over_radius = [{}, {}]
+thickness_ratio = [{}, {}]
+cd_min = {cd_min}
+beta = ["{} deg", "{} deg"]
+"#,
+        chord.0, chord.1, thickness.0, thickness.1, beta.0, beta.1
+    )
+}
+
+fn propeller() -> impl Strategy<Value = Propeller> {
+    (
+        2u32..7,
+        1.5f64..4.0,
+        0.1f64..0.35,
+        (0.05f64..0.2, 0.03f64..0.12),
+        (0.12f64..0.4, 0.04f64..0.1),
+        0.005f64..0.02,
+        0.0f64..0.4,
+        (40.0f64..75.0, 5.0f64..40.0),
+    )
+        .prop_map(|(b, d, hub, c, t, cd, cl, beta)| {
+            let text = propeller_text(b, d, hub, c, t, cd, cl, beta);
+            let table: toml::Table = text.parse().unwrap();
+            Propeller::from_toml(&table["propeller"], "propeller", "random").unwrap()
+        })
+}
+
+/// A model at a drawn condition, or `None` where the condition is refused (a supersonic
+/// tip is a typed error, not a number).
+fn model_at(p: &Propeller, j: f64, rpm: f64, altitude: f64) -> Option<StripModel> {
+    let options = ModelOptions {
+        stations: 24,
+        ..ModelOptions::default()
+    };
+    StripModel::new(p, &Condition::new(j, rpm, altitude).ok()?, &options).ok()
+}
+
+fn check_analysis(p: &Propeller, j: f64, rpm: f64, altitude: f64) -> Result<(), TestCaseError> {
+    let Some(m) = model_at(p, j, rpm, altitude) else {
+        return Ok(());
+    };
+    let blade = m.table_blade().unwrap();
+    let c = m.coefficients(&blade.beta, 0.0);
+    prop_assert!(c.ct.is_finite() && c.cp.is_finite());
+    if let Some(eta) = c.propulsive_efficiency(j) {
+        prop_assert!(eta > 0.0 && eta < 1.0, "propulsive efficiency {}", eta);
+    }
+    Ok(())
+}
+
+/// The maximum-efficiency optimum is at least as efficient as any re-pitch of itself (the
+/// optimum is the best over all twists and pitches at the condition), and physical.
+fn check_optimum(p: &Propeller, j: f64, rpm: f64, altitude: f64) -> Result<(), TestCaseError> {
+    let Some(m) = model_at(p, j, rpm, altitude) else {
+        return Ok(());
+    };
+    let Ok(d) = optimize::optimize(&m, Objective::MaxEfficiency) else {
+        return Ok(());
+    };
+    let eta = d.coefficients.efficiency(j);
+    prop_assert!(eta > 0.0 && eta < 1.0, "optimum efficiency {}", eta);
+    for (st, (&cl, &beta)) in m.stations.iter().zip(d.lift.iter().zip(&d.blade.beta)) {
+        let phi = st.advance_angle + st.induced_angle_per_lift * cl;
+        prop_assert!(
+            phi.abs() < std::f64::consts::FRAC_PI_2,
+            "x = {}: phi {}",
+            st.x,
+            phi
+        );
+        prop_assert!(beta.is_finite());
+    }
+    for shift_deg in [-5.0f64, -2.0, -0.5, 0.5, 2.0, 5.0] {
+        let c = m.coefficients(&d.blade.beta, shift_deg.to_radians());
+        if let Some(e) = c.propulsive_efficiency(j) {
+            // 1e-9: the multiplier solve converges to 1e-14 in lambda.
+            prop_assert!(
+                e <= eta + 1e-9,
+                "re-pitch {} deg: {} > {}",
+                shift_deg,
+                e,
+                eta
+            );
+        }
+    }
+    Ok(())
+}
+
+/// A mission study either runs with finite numbers or is refused; it never panics.
+fn check_mission(
+    weight_lb: f64,
+    dash_kt: f64,
+    dash_hp: f64,
+    loiter_h: f64,
+    altitude_ft: f64,
+) -> Result<(), TestCaseError> {
+    let text = std::fs::read_to_string(root().join("missions/tbm850-loiter-dash.toml"))
+        .unwrap()
+        .replace("\"7394 lb\"", &format!("\"{weight_lb} lb\""))
+        .replace("\"300 kt\"", &format!("\"{dash_kt} kt\""))
+        .replace("\"850 hp\"", &format!("\"{dash_hp} hp\""))
+        .replace("\"3 h\"", &format!("\"{loiter_h} h\""))
+        .replace(
+            "altitude = \"0 ft\"",
+            &format!("altitude = \"{altitude_ft} ft\""),
+        );
+    let table: toml::Table = text.parse().unwrap();
+    let Ok(mission) = file::from_table(&table, &root().join("missions"), "m") else {
+        return Ok(());
+    };
+    let Ok(s) = study::run(&mission) else {
+        return Ok(());
+    };
+    for d in &s.designs {
+        let eta = d.design.coefficients.efficiency(d.model.advance_ratio());
+        prop_assert!(eta > 0.0 && eta < 1.0, "{}: {}", d.segment.name, eta);
+    }
+    for p in &s.cross {
+        if let Ok(v) = &p.result {
+            prop_assert!(v.efficiency > 0.0 && v.efficiency < 1.0);
+            prop_assert!(v.power.is_finite() && v.thrust > 0.0);
+        }
+    }
+    if let Ok(v) = &s.verdict {
+        prop_assert!(v.saving_percent.is_finite());
+        prop_assert!(v.best_fixed_loss.is_finite() && v.variable_twist_loss.is_finite());
+    }
+    if let Some((cd0, _)) = &s.cd0 {
+        prop_assert!(*cd0 > 0.0);
+    }
+    Ok(())
+}
+
+/// The binary on drawn command lines exits 0 or 2, never panics, never prints NaN.
+fn check_command_line(j: f64, rpm: f64, pitch: f64, altitude: f64) -> Result<(), TestCaseError> {
+    let prop = root().join("missions/props/beech1900d.toml");
+    let (j, rpm, pitch, alt) = (
+        format!("{j}"),
+        format!("{rpm}"),
+        format!("{pitch} deg"),
+        format!("{altitude} m"),
+    );
+    let args = [
+        "analyze",
+        prop.to_str().unwrap(),
+        "-J",
+        &j,
+        "--rpm",
+        &rpm,
+        "--pitch",
+        &pitch,
+        "--altitude",
+        &alt,
+        "--format",
+        "json",
+    ];
+    let o = run(&args);
+    let code = o.status.code();
+    prop_assert!(code == Some(0) || code == Some(2), "{:?}: {:?}", args, code);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    prop_assert!(!stderr.contains("panicked"), "{}", stderr);
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    prop_assert!(
+        !stdout.contains("NaN") && !stdout.contains("inf"),
+        "{}",
+        stdout
+    );
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(120))]
+
+    #[test]
+    fn analysis_is_finite_and_efficiency_physical(
+        p in propeller(), j in 0.05f64..4.0, rpm in 500.0f64..3000.0, alt in -1000.0f64..15000.0
+    ) {
+        check_analysis(&p, j, rpm, alt)?;
+    }
+
+    #[test]
+    fn optimum_beats_its_own_re_pitches(
+        p in propeller(), j in 0.1f64..3.5, rpm in 800.0f64..2600.0, alt in 0.0f64..9000.0
+    ) {
+        check_optimum(&p, j, rpm, alt)?;
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(40))]
+
+    #[test]
+    fn missions_are_physical_or_refused(
+        w in 3000.0f64..12000.0, v in 100.0f64..400.0, hp in 100.0f64..1500.0,
+        h in 0.0f64..8.0, alt in 0.0f64..25000.0
+    ) {
+        check_mission(w, v, hp, h, alt)?;
+    }
+
+    #[test]
+    fn command_lines_exit_0_or_2(
+        j in -1.0f64..5.0, rpm in -100.0f64..4000.0, pitch in -120.0f64..120.0,
+        alt in -5000.0f64..30000.0
+    ) {
+        check_command_line(j, rpm, pitch, alt)?;
+    }
+}
+
+/// The larger sample (about 10 minutes on two cores): run before a release.
+#[test]
+#[ignore]
+fn soak() {
+    let config = ProptestConfig::with_cases(4000);
+    let mut runner = proptest::test_runner::TestRunner::new(config.clone());
+    runner
+        .run(
+            &(
+                propeller(),
+                0.05f64..4.0,
+                500.0f64..3000.0,
+                -1000.0f64..15000.0,
+            ),
+            |(p, j, rpm, alt)| {
+                check_analysis(&p, j, rpm, alt)?;
+                check_optimum(&p, j, rpm, alt)
+            },
+        )
+        .unwrap();
+    let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig::with_cases(400));
+    runner
+        .run(
+            &(
+                3000.0f64..12000.0,
+                100.0f64..400.0,
+                100.0f64..1500.0,
+                0.0f64..8.0,
+                0.0f64..25000.0,
+            ),
+            |(w, v, hp, h, alt)| check_mission(w, v, hp, h, alt),
+        )
+        .unwrap();
+}
