@@ -251,8 +251,10 @@ pub(crate) fn quantity_value(field: &str, v: &Value, kind: Kind) -> Result<f64, 
         Value::Integer(_) | Value::Float(_) => Err(InputError::field(
             field,
             format!(
-                "the number {v} needs a unit: write it as a string such as \"{v} {}\"",
-                default_unit(kind)
+                "the number {v} needs a unit: write it as a string with one, such as \"{v} {}\" ({} units: {})",
+                default_unit(kind),
+                kind,
+                kind.unit_list()
             ),
         )),
         other => Err(InputError::field(

@@ -40,6 +40,22 @@ pub enum Kind {
 }
 
 impl Kind {
+    /// The kind's name with its article ("a length", "an area", "an angle").
+    pub fn with_article(self) -> String {
+        let name = self.to_string();
+        let article = if name.starts_with(['a', 'e', 'i', 'o', 'u']) {
+            "an"
+        } else {
+            "a"
+        };
+        format!("{article} {name}")
+    }
+
+    /// The accepted unit symbols, comma-separated.
+    pub fn unit_list(self) -> String {
+        self.accepted()
+    }
+
     fn units(self) -> &'static [(&'static str, f64)] {
         match self {
             Kind::Length => &[
@@ -134,14 +150,14 @@ pub enum UnitError {
         text: String,
         example: String,
     },
-    #[error("{field}: '{text}' has no unit; a {kind} needs one of: {accepted}")]
+    #[error("{field}: '{text}' has no unit; {} needs one of: {accepted}", .kind.with_article())]
     MissingUnit {
         field: String,
         text: String,
         kind: Kind,
         accepted: String,
     },
-    #[error("{field}: '{unit}' is a unit of {found}, but a {kind} is expected ({accepted})")]
+    #[error("{field}: '{unit}' is a unit of {found}, but {} is expected ({accepted})", .kind.with_article())]
     WrongKind {
         field: String,
         unit: String,
@@ -149,7 +165,7 @@ pub enum UnitError {
         kind: Kind,
         accepted: String,
     },
-    #[error("{field}: unknown unit '{unit}' for a {kind}; use one of: {accepted}")]
+    #[error("{field}: unknown unit '{unit}' for {}; use one of: {accepted}", .kind.with_article())]
     UnknownUnit {
         field: String,
         unit: String,

@@ -17,8 +17,9 @@ fn named<T: Named + Clone + Send + Sync>() -> impl clap::builder::TypedValuePars
 /// Propeller blade-twist optimisation and mission trade studies
 /// (Dorfling & Rokhsaz, J. Aircraft 2015).
 ///
-/// Quantities take units: lengths m, cm, mm, ft, in; speeds m/s, km/h, kt, mph, ft/s;
-/// power W, kW, hp; force N, lbf; angles deg, rad. Write them as "110 in" or 110in.
+/// Quantities take units: lengths m, cm, mm, km, ft, in; speeds m/s, km/h, kt, mph, ft/s;
+/// power W, kW, hp; force N, kN, lbf; weight N, lbf, lb, kg; area m2, ft2; angles deg,
+/// rad; durations s, min, h. Write them as "110 in" or 110in.
 #[derive(Debug, Parser)]
 #[command(name = "proptrade", version, about, long_about)]
 pub struct Cli {
@@ -58,14 +59,9 @@ pub enum Format {
 #[derive(Debug, Args)]
 pub struct ConditionArgs {
     /// Advance ratio J = V/(n D).
-    #[arg(
-        long,
-        short = 'J',
-        required_unless_present = "speed",
-        conflicts_with = "speed"
-    )]
+    #[arg(long, short = 'J', conflicts_with = "speed")]
     pub advance_ratio: Option<f64>,
-    /// Airspeed, instead of the advance ratio (e.g. "300 kt").
+    /// Airspeed, instead of the advance ratio (e.g. "300 kt"); one of the two is needed.
     #[arg(long)]
     pub speed: Option<String>,
     /// Rotational speed [rev/min].
@@ -120,6 +116,7 @@ pub struct AnalyzeArgs {
     pub pitch: PitchArgs,
     #[command(flatten)]
     pub model: ModelArgs,
+    /// Output: a readable table, JSON for other tools, or the station table as CSV.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
 }
@@ -160,6 +157,7 @@ pub struct OptimizeArgs {
     pub objective: ObjectiveArgs,
     #[command(flatten)]
     pub model: ModelArgs,
+    /// Output: a readable table, JSON for other tools, or the station table as CSV.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
     /// Write the optimised blade as a propeller file that `analyze` reads back.
@@ -176,8 +174,8 @@ pub struct WakeArgs {
     /// Inverse wake pitch 1/l, as in Tibery & Wrench's tables.
     #[arg(long)]
     pub inv_pitch: Option<f64>,
-    /// Wake pitch l = J/pi.
-    #[arg(long)]
+    /// Wake pitch l = J/pi (pitch of the helical sheets over 2 pi R; not a blade angle).
+    #[arg(long = "wake-pitch", alias = "pitch")]
     pub pitch: Option<f64>,
     /// Advance ratio J (l = J/pi).
     #[arg(long, short = 'J')]
@@ -194,6 +192,7 @@ pub struct GoldsteinArgs {
     /// Stations x to print; default 0.1, 0.2, ..., 0.9, 0.95, 0.975, 1.
     #[arg(long, value_delimiter = ',')]
     pub x: Option<Vec<f64>>,
+    /// Output: a readable table, JSON for other tools, or the station table as CSV.
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
 }
@@ -244,6 +243,7 @@ pub struct MissionArgs {
     /// Write tables (CSV, Parquet, Markdown), SVG plots and report.md to this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Output: readable tables, or JSON for other tools.
     #[arg(long, value_enum, default_value_t = StudyFormat::Table)]
     pub format: StudyFormat,
     #[command(flatten)]
@@ -268,6 +268,7 @@ pub struct SweepArgs {
     /// Write sweep.csv, sweep.parquet, sweep.md and saving.svg to this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// Output: readable tables, or JSON for other tools.
     #[arg(long, value_enum, default_value_t = StudyFormat::Table)]
     pub format: StudyFormat,
     #[command(flatten)]

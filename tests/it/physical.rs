@@ -480,3 +480,31 @@ fn warnings_are_reported() {
     assert!(v["warnings"].is_array());
     assert!(v["segments"][0]["name"].is_string());
 }
+
+/// Case 14b: the help and the messages say what a user needs.
+#[test]
+fn case_14b_help_and_messages() {
+    let help = String::from_utf8_lossy(&run(&["--help"]).stdout).to_string();
+    for unit in ["lb", "kg", "ft2", "min", " h."] {
+        assert!(help.contains(unit), "top-level help lacks {unit}");
+    }
+    let analyze = String::from_utf8_lossy(&run(&["analyze", "--help"]).stdout).to_string();
+    assert!(
+        analyze.contains("Output: a readable table"),
+        "--format undocumented"
+    );
+    assert!(!analyze.contains("[`"), "rustdoc syntax in help");
+    let goldstein = String::from_utf8_lossy(&run(&["goldstein", "--help"]).stdout).to_string();
+    assert!(goldstein.contains("--wake-pitch") && goldstein.contains("not a blade angle"));
+    refused(
+        &["analyze", &beech(), "--rpm", "1725"],
+        &["--advance-ratio", "--speed"],
+    );
+    let (_d, p) = beech_with("diameter = \"110 in\"", "diameter = 106");
+    refused(
+        &["analyze", &p, "-J", "1", "--rpm", "1000"],
+        &["needs a unit", "in"],
+    );
+    let (_d, m) = tbm_mission_with("wing_area = \"193.75 ft2\"", "wing_area = \"193.75 kt\"");
+    refused(&["mission", &m], &["an area"]);
+}
