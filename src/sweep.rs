@@ -326,6 +326,8 @@ pub struct PointResult {
     pub cd0: Option<f64>,
     /// Whether losses are energies (timed mission) or powers (one second per segment).
     pub timed: bool,
+    /// The study's warnings.
+    pub warnings: Vec<String>,
 }
 
 /// One grid point.
@@ -349,6 +351,7 @@ pub fn run_point(template: &Template, varies: &[Vary], index: usize, at: &[usize
         .map_err(PointFailure::from)
         .and_then(|s| {
             let timed = s.is_timed();
+            let warnings = s.warnings.iter().map(ToString::to_string).collect();
             let v = s.verdict?;
             Ok(PointResult {
                 variable_twist_loss: v.variable_twist_loss,
@@ -357,6 +360,7 @@ pub fn run_point(template: &Template, varies: &[Vary], index: usize, at: &[usize
                 blade_losses: v.blade_losses,
                 cd0: s.cd0.map(|c| c.0),
                 timed,
+                warnings,
             })
         });
     SweepPoint {

@@ -58,6 +58,10 @@ pub enum OptimizeError {
         lambda_min: f64,
         lambda_max: f64,
     },
+    #[error(
+        "no efficiency optimum the model can trust: the efficiency rises towards members below lambda = {lambda_min:.4}, where some station has no physical optimum (strong drag rise near the tip, or very low J); lower the rpm or raise the airspeed"
+    )]
+    EfficiencyBeyondFamily { lambda_min: f64 },
     #[error("no collective pitch meets every operating point's constraint with this twist")]
     NoCommonPitch,
     #[error(

@@ -185,13 +185,13 @@ impl<'a> Optimizer<'a> {
         const SCAN: usize = 32;
         let j = self.model.advance_ratio();
         let g = |m: &Member, lambda: f64| (lambda * m.cp - m.ct, m.cp);
-        let mut best: Option<(f64, f64)> = None;
         let mut last = (zero.ct, zero.cp);
         // Where the family starts above lambda = 0 and its efficiency already falls there,
-        // its first member is the most efficient one the model can optimise.
-        if g(zero, zero.lambda).0 >= 0.0 && zero.ct > 0.0 && zero.cp > 0.0 {
-            best = Some((j * zero.ct / zero.cp, zero.lambda));
-        }
+        // the maximum lies among members the model cannot optimise: the first member is a
+        // candidate only to be refused if nothing inside the family beats it.
+        let boundary = (g(zero, zero.lambda).0 >= 0.0 && zero.ct > 0.0 && zero.cp > 0.0)
+            .then(|| (j * zero.ct / zero.cp, zero.lambda));
+        let mut best: Option<(f64, f64)> = boundary;
         let mut prev = (zero.lambda, *zero);
         for k in 1..=SCAN {
             let lambda = zero.lambda + (hi - zero.lambda) * k as f64 / SCAN as f64;
@@ -220,11 +220,16 @@ impl<'a> Optimizer<'a> {
             }
             prev = (lambda, m);
         }
-        best.map(|(_, lambda)| lambda)
-            .ok_or(OptimizeError::NoEfficiencyOptimum {
+        match best {
+            Some(b) if Some(b) == boundary => Err(OptimizeError::EfficiencyBeyondFamily {
+                lambda_min: zero.lambda,
+            }),
+            Some((_, lambda)) => Ok(lambda),
+            None => Err(OptimizeError::NoEfficiencyOptimum {
                 ct: last.0,
                 cp: last.1,
-            })
+            }),
+        }
     }
 
     /// Optimises for `objective`.

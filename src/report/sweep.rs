@@ -51,6 +51,15 @@ pub fn frame_of(
     }
     columns.push(opt("cd0".into(), &|r| r.cd0));
     columns.push(super::table::text_column(
+        "warnings",
+        points.iter().map(|p| {
+            p.result
+                .as_ref()
+                .map(|r| r.warnings.join("; "))
+                .unwrap_or_default()
+        }),
+    ));
+    columns.push(super::table::text_column(
         "status",
         points.iter().map(|p| match &p.result {
             Ok(_) => "ok".to_string(),

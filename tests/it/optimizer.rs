@@ -535,7 +535,13 @@ fn max_efficiency_is_the_global_maximum_over_the_family() {
         (0.7173, 1725.0),
     ] {
         let m = model(&p, j, rpm, 0.0, ModelOptions::default());
-        let best = optimize::optimize(&m, Objective::MaxEfficiency).unwrap();
+        let best = match optimize::optimize(&m, Objective::MaxEfficiency) {
+            Ok(best) => best,
+            // Where the efficiency keeps rising towards members that no station can be
+            // optimised for, there is no optimum to trust, and the optimiser says so.
+            Err(optimize::OptimizeError::EfficiencyBeyondFamily { .. }) => continue,
+            Err(e) => panic!("J = {j}, {rpm} rpm: {e}"),
+        };
         let eta = best.coefficients.efficiency(j);
         let mut scanned = 0;
         for k in 1..=400 {

@@ -508,3 +508,60 @@ fn case_14b_help_and_messages() {
     let (_d, m) = tbm_mission_with("wing_area = \"193.75 ft2\"", "wing_area = \"193.75 kt\"");
     refused(&["mission", &m], &["an area"]);
 }
+
+/// Cases 2 and 3 through the binary: the efficiency optimum is the best member of the
+/// family (no --multiplier beats it), and a cambered blade at low J optimises in every
+/// mode.
+#[test]
+fn case_2_3_global_optimum_and_camber() {
+    let base = ["-J", "0.2", "--rpm", "2100", "--format", "json"];
+    let mut args = vec!["optimize".to_string(), beech()];
+    args.extend(base.iter().map(|s| s.to_string()));
+    let argv = |extra: &[&str]| -> Vec<String> {
+        args.iter()
+            .cloned()
+            .chain(extra.iter().map(|s| s.to_string()))
+            .collect()
+    };
+    fn as_str(v: &[String]) -> Vec<&str> {
+        v.iter().map(String::as_str).collect()
+    }
+    let best = run_json(&as_str(&argv(&[])))["efficiency"]
+        .as_f64()
+        .unwrap();
+    for lambda in ["0.5", "1.0", "1.5", "2.0", "3.0", "4.0"] {
+        let o = run(&as_str(&argv(&["--multiplier", lambda])));
+        if o.status.success() {
+            let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+            let e = v["efficiency"].as_f64().unwrap();
+            assert!(
+                e <= best + 1e-9,
+                "lambda {lambda}: {e} above the optimum {best}"
+            );
+        }
+    }
+    let (_d, p) = beech_with("cl_at_min_drag = 0.0", "cl_at_min_drag = 0.55");
+    for mode in [
+        &[][..],
+        &["--power-coefficient", "0.05"],
+        &["--thrust-coefficient", "0.05"],
+    ] {
+        let mut a = vec![
+            "optimize",
+            p.as_str(),
+            "-J",
+            "0.12",
+            "--rpm",
+            "1725",
+            "--format",
+            "json",
+        ];
+        a.extend_from_slice(mode);
+        let v = run_json(&a);
+        let e = v["efficiency"].as_f64().unwrap();
+        assert!(e > 0.0 && e < 1.0, "{mode:?}: {e}");
+    }
+    let m = root().join("missions/tbm850-loiter-dash.toml");
+    let v = run_json(&["mission", m.to_str().unwrap(), "--format", "json"]);
+    assert!(v["segments"][0]["tip_mach"].as_f64().unwrap() > 0.5);
+}

@@ -24,6 +24,7 @@ fn designs_frame(rows: &[DesignRow]) -> ReportResult<DataFrame> {
         f("rpm", &|r| r.rpm),
         f("altitude_m", &|r| r.altitude_m),
         f("speed_kt", &|r| r.speed_kt),
+        f("tip_mach", &|r| r.tip_mach),
         f("multiplier", &|r| r.multiplier),
         f("ct", &|r| r.ct),
         f("cp", &|r| r.cp),

@@ -20,6 +20,8 @@ pub struct DesignRow {
     pub rpm: f64,
     pub altitude_m: f64,
     pub speed_kt: f64,
+    /// Helical tip Mach number.
+    pub tip_mach: f64,
     pub ct: f64,
     pub cp: f64,
     pub efficiency: f64,
@@ -58,6 +60,7 @@ impl DesignRow {
             rpm: d.segment.rpm,
             altitude_m: d.segment.altitude,
             speed_kt: d.airspeed() / KNOT,
+            tip_mach: d.model.condition.tip_mach(d.model.propeller.diameter),
             ct: c.ct,
             cp: c.cp,
             efficiency: c.efficiency(j),
