@@ -149,7 +149,7 @@ impl Gradient for Problem<'_, '_> {
 
 /// Lost energy `L` [J] of `blade`'s angles and its gradient, with collective shifts
 /// warm-started from `shifts` (and updated). `None` when some point cannot be met.
-pub fn loss_and_gradient(
+fn loss_and_gradient(
     points: &[ConstrainedPoint<'_>],
     blade: &Blade,
     shifts: &mut [f64],
@@ -229,4 +229,69 @@ pub fn best_fixed_twist(
         start_loss,
         iterations,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::aero::strip::{Condition, ModelOptions, beech_takeoff_model};
+    use crate::optimize::{self, Objective};
+
+    /// The analytic gradient of the lost energy against central differences, at a blade
+    /// between two designs (so that neither point is at its optimum).
+    #[test]
+    fn gradient_matches_finite_differences() {
+        let takeoff = beech_takeoff_model();
+        let cruise_condition = Condition::new(2.0, 1600.0, 3000.0).unwrap();
+        let cruise = StripModel::new(
+            &takeoff.propeller,
+            &cruise_condition,
+            &ModelOptions::default(),
+        )
+        .unwrap();
+        let a = optimize::optimize(&takeoff, Objective::MaxEfficiency).unwrap();
+        let b = optimize::optimize(&cruise, Objective::MaxEfficiency).unwrap();
+        let points = [
+            ConstrainedPoint {
+                model: &takeoff,
+                target: PitchTarget::PowerCoefficient(a.coefficients.cp),
+                factor: 3600.0,
+            },
+            ConstrainedPoint {
+                model: &cruise,
+                target: PitchTarget::ThrustCoefficient(b.coefficients.ct),
+                factor: 7200.0,
+            },
+        ];
+        let mut blade = a.blade.clone();
+        for (i, beta) in blade.beta.iter_mut().enumerate() {
+            *beta = 0.5 * (a.blade.beta[i] + b.blade.beta[i]) + 0.01 * (i as f64 * 0.7).sin();
+        }
+        let mut shifts: Vec<f64> = points
+            .iter()
+            .map(|p| p.model.collective_shift(&blade, p.target).unwrap())
+            .collect();
+        let (_, gradient) = loss_and_gradient(&points, &blade, &mut shifts).unwrap();
+        let h = 1e-6;
+        let scale = gradient.iter().fold(0.0f64, |m, g| m.max(g.abs()));
+        for i in (0..blade.beta.len()).step_by(3) {
+            let (mut up, mut down) = (blade.clone(), blade.clone());
+            up.beta[i] += h;
+            down.beta[i] -= h;
+            let (mut s1, mut s2) = (shifts.clone(), shifts.clone());
+            let (lu, _) = loss_and_gradient(&points, &up, &mut s1).unwrap();
+            let (ld, _) = loss_and_gradient(&points, &down, &mut s2).unwrap();
+            let fd = (lu - ld) / (2.0 * h);
+            // Central differences: error ~h^2 times the third derivative plus round-off
+            // ~1e-16 L/h; 1e-5 of the largest gradient component covers both.
+            assert!(
+                (fd - gradient[i]).abs() <= 1e-5 * scale,
+                "station {i}: FD {fd} vs analytic {}",
+                gradient[i]
+            );
+        }
+        // A common shift of every angle changes nothing (the collectives absorb it).
+        let sum: f64 = gradient.iter().sum();
+        assert!(sum.abs() <= 1e-8 * scale * gradient.len() as f64);
+    }
 }

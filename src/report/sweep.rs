@@ -7,8 +7,6 @@ use crate::sweep::{SweepPoint, Vary};
 use polars::prelude::*;
 use std::path::{Path, PathBuf};
 
-const KWH: f64 = 3.6e6;
-
 /// One row per point: the point number, the varied values, then the verdict columns
 /// (empty where the point failed, with the reason in `status`).
 pub fn frame_of(
@@ -20,7 +18,12 @@ pub fn frame_of(
         .iter()
         .find_map(|p| p.result.as_ref().ok().map(|r| r.timed))
         .unwrap_or(true);
-    let (unit, per) = if timed { ("kwh", KWH) } else { ("kw", 1000.0) };
+    let loss = if timed {
+        super::mission::rows::LossUnit::KilowattHour
+    } else {
+        super::mission::rows::LossUnit::Kilowatt
+    };
+    let (unit, per) = (loss.column_suffix(), loss.scale());
     let mut columns = vec![Column::new(
         "point".into(),
         points.iter().map(|p| p.index as u64).collect::<Vec<u64>>(),

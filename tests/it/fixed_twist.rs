@@ -67,46 +67,6 @@ fn best_fixed_lies_between_variable_twist_and_every_single_blade() {
 }
 
 #[test]
-fn gradient_matches_finite_differences() {
-    let s = study_of("tbm850-loiter-dash.toml");
-    let pts = points(&s);
-    // A blade between the two designs, so that neither segment is at its optimum.
-    let a = &s.designs[0].design.blade;
-    let b = &s.designs[1].design.blade;
-    let mut blade = a.clone();
-    for (i, beta) in blade.beta.iter_mut().enumerate() {
-        *beta = 0.5 * (a.beta[i] + b.beta[i]) + 0.01 * (i as f64 * 0.7).sin();
-    }
-    let mut shifts = vec![0.0; pts.len()];
-    for (p, sh) in pts.iter().zip(shifts.iter_mut()) {
-        *sh = p.model.collective_shift(&blade, p.target).unwrap();
-    }
-    let (_, gradient) = multipoint::loss_and_gradient(&pts, &blade, &mut shifts).unwrap();
-    let h = 1e-6;
-    let scale = gradient.iter().fold(0.0f64, |m, g| m.max(g.abs()));
-    for i in (0..blade.beta.len()).step_by(3) {
-        let mut up = blade.clone();
-        up.beta[i] += h;
-        let mut down = blade.clone();
-        down.beta[i] -= h;
-        let (mut s1, mut s2) = (shifts.clone(), shifts.clone());
-        let (lu, _) = multipoint::loss_and_gradient(&pts, &up, &mut s1).unwrap();
-        let (ld, _) = multipoint::loss_and_gradient(&pts, &down, &mut s2).unwrap();
-        let fd = (lu - ld) / (2.0 * h);
-        // Central differences: error ~h^2 L''' plus round-off ~1e-16 L/h; 1e-5 of the
-        // largest gradient component covers both.
-        assert!(
-            (fd - gradient[i]).abs() <= 1e-5 * scale,
-            "station {i}: FD {fd} vs analytic {}",
-            gradient[i]
-        );
-    }
-    // A common shift of every angle changes nothing (the collectives absorb it).
-    let sum: f64 = gradient.iter().sum();
-    assert!(sum.abs() <= 1e-8 * scale * gradient.len() as f64);
-}
-
-#[test]
 fn verdict_is_in_the_json() {
     let mission = root().join("missions/tbm850-loiter-dash.toml");
     let v = crate::common::run_json(&["mission", mission.to_str().unwrap(), "--format", "json"]);
