@@ -237,11 +237,12 @@ proptest! {
     }
 }
 
-/// The larger sample (about 10 minutes on two cores): run before a release.
+/// The larger sample (40,000 blades and conditions, 2,000 missions; about 20 seconds):
+/// run before a release.
 #[test]
 #[ignore]
 fn soak() {
-    let config = ProptestConfig::with_cases(4000);
+    let config = ProptestConfig::with_cases(40_000);
     let mut runner = proptest::test_runner::TestRunner::new(config.clone());
     runner
         .run(
@@ -257,7 +258,7 @@ fn soak() {
             },
         )
         .unwrap();
-    let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig::with_cases(400));
+    let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig::with_cases(2_000));
     runner
         .run(
             &(
