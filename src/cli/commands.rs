@@ -310,9 +310,13 @@ pub fn goldstein(args: &GoldsteinArgs) -> Result<String> {
                 pitch: f64,
                 inv_pitch: f64,
                 advance_ratio: f64,
+                /// Empty: the lifting line has no regime to warn of; kept so that every
+                /// command's JSON has `warnings`.
+                warnings: Vec<String>,
                 points: Vec<Row>,
             }
             let out = Out {
+                warnings: Vec::new(),
                 blades: args.blades,
                 pitch,
                 inv_pitch: 1.0 / pitch,

@@ -117,6 +117,29 @@ fn check_optimum(p: &Propeller, j: f64, rpm: f64, altitude: f64) -> Result<(), T
     Ok(())
 }
 
+/// Results converge with the stations: the efficiency optimum at 40 and at 160 stations
+/// agree to 1e-3 (the quadrature error of the sqrt(1 - x) tip falls as N^-1.5).
+fn check_convergence(p: &Propeller, j: f64, rpm: f64, altitude: f64) -> Result<(), TestCaseError> {
+    let at = |n: usize| -> Option<f64> {
+        let options = ModelOptions {
+            stations: n,
+            ..ModelOptions::default()
+        };
+        let m = StripModel::new(p, &Condition::new(j, rpm, altitude).ok()?, &options).ok()?;
+        let d = optimize::optimize(&m, Objective::MaxEfficiency).ok()?;
+        Some(d.coefficients.efficiency(j))
+    };
+    if let (Some(coarse), Some(fine)) = (at(40), at(160)) {
+        prop_assert!(
+            (coarse - fine).abs() <= 1e-3 * fine,
+            "efficiency {} at 40 stations, {} at 160",
+            coarse,
+            fine
+        );
+    }
+    Ok(())
+}
+
 /// A mission study either runs with finite numbers or is refused; it never panics.
 fn check_mission(
     weight_lb: f64,
@@ -207,6 +230,13 @@ proptest! {
         p in propeller(), j in 0.05f64..4.0, rpm in 500.0f64..3000.0, alt in -1000.0f64..15000.0
     ) {
         check_analysis(&p, j, rpm, alt)?;
+    }
+
+    #[test]
+    fn results_converge_with_stations(
+        p in propeller(), j in 0.2f64..3.0, rpm in 800.0f64..2200.0, alt in 0.0f64..9000.0
+    ) {
+        check_convergence(&p, j, rpm, alt)?;
     }
 
     #[test]
