@@ -70,12 +70,12 @@ pub fn model(
 }
 
 /// Runs the binary with `args` from the repository root.
-pub fn run(args: &[&str]) -> Output {
+pub fn run<S: AsRef<std::ffi::OsStr>>(args: &[S]) -> Output {
     run_in(&root(), args)
 }
 
 /// Runs the binary with `args` from the folder `cwd`.
-pub fn run_in(cwd: &Path, args: &[&str]) -> Output {
+pub fn run_in<S: AsRef<std::ffi::OsStr>>(cwd: &Path, args: &[S]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_proptrade"))
         .args(args)
         .current_dir(cwd)
@@ -84,7 +84,7 @@ pub fn run_in(cwd: &Path, args: &[&str]) -> Output {
 }
 
 /// Runs the binary and parses its JSON output; panics with stderr on failure.
-pub fn run_json(args: &[&str]) -> serde_json::Value {
+pub fn run_json<S: AsRef<std::ffi::OsStr> + std::fmt::Debug>(args: &[S]) -> serde_json::Value {
     let out = run(args);
     assert!(
         out.status.success(),
@@ -99,4 +99,19 @@ pub fn num(v: &serde_json::Value, key: &str) -> f64 {
     v[key]
         .as_f64()
         .unwrap_or_else(|| panic!("{key} missing in {v}"))
+}
+
+/// A mission file with text `text` in a fresh temporary folder, with the bundled TBM
+/// propeller beside it (`props/tbm850.toml`), as the bundled mission refers to it.
+pub fn mission_in_tempdir(text: &str) -> (tempfile::TempDir, PathBuf) {
+    let dir = tempfile::tempdir().unwrap();
+    std::fs::create_dir(dir.path().join("props")).unwrap();
+    std::fs::copy(
+        root().join("missions/props/tbm850.toml"),
+        dir.path().join("props/tbm850.toml"),
+    )
+    .unwrap();
+    let path = dir.path().join("m.toml");
+    std::fs::write(&path, text).unwrap();
+    (dir, path)
 }

@@ -14,5 +14,4 @@ mod physical;
 mod properties;
 mod readme;
 mod reports;
-mod robustness;
 mod sweep;

@@ -302,15 +302,7 @@ fn mission_command_writes_tables_plots_and_json() {
 
 /// A mission file that fails: exit 2, the segment and field named, no output directory.
 fn mission_fails(text: &str, expect: &[&str]) {
-    let dir = tempfile::tempdir().unwrap();
-    std::fs::create_dir(dir.path().join("props")).unwrap();
-    std::fs::copy(
-        root().join("missions/props/tbm850.toml"),
-        dir.path().join("props/tbm850.toml"),
-    )
-    .unwrap();
-    let path = dir.path().join("m.toml");
-    std::fs::write(&path, text).unwrap();
+    let (dir, path) = crate::common::mission_in_tempdir(text);
     let out = dir.path().join("study");
     let o = run(&[
         "mission",

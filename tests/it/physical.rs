@@ -1,12 +1,13 @@
 //! Every answer physical or refused (issue 11): each numbered case through the binary,
 //! with the exit code and the message the user gets.
 
-use crate::common::{beech_path, root, run, run_json};
+use crate::common::{beech_path, mission_in_tempdir, root, run, run_json};
 use std::path::Path;
 
 /// Runs the binary and checks exit 2 with a one-line message mentioning `expect`.
-fn refused(args: &[&str], expect: &[&str]) {
-    let out = run(args);
+fn refused<S: AsRef<str>>(args: &[S], expect: &[&str]) {
+    let args: Vec<&str> = args.iter().map(AsRef::as_ref).collect();
+    let out = run(&args);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
     assert!(out.stdout.is_empty(), "{args:?}: stdout not empty");
@@ -21,6 +22,15 @@ fn refused(args: &[&str], expect: &[&str]) {
 
 fn beech() -> String {
     beech_path().to_str().unwrap().to_string()
+}
+
+/// `COMMAND beech -J 0.7173 --rpm 1725 EXTRA...`: the paper's take-off condition.
+fn takeoff(command: &str, extra: &[&str]) -> Vec<String> {
+    [command, &beech(), "-J", "0.7173", "--rpm", "1725"]
+        .iter()
+        .chain(extra)
+        .map(|s| s.to_string())
+        .collect()
 }
 
 /// A file in a temporary folder (kept alive by the returned guard).
@@ -40,36 +50,19 @@ fn beech_with(from: &str, to: &str) -> (tempfile::TempDir, String) {
 
 /// A TBM mission with its propeller beside it, edited.
 fn tbm_mission_with(from: &str, to: &str) -> (tempfile::TempDir, String) {
-    let dir = tempfile::tempdir().unwrap();
-    std::fs::create_dir(dir.path().join("props")).unwrap();
-    std::fs::copy(
-        root().join("missions/props/tbm850.toml"),
-        dir.path().join("props/tbm850.toml"),
-    )
-    .unwrap();
     let text = std::fs::read_to_string(root().join("missions/tbm850-loiter-dash.toml")).unwrap();
     assert!(text.contains(from), "{from}");
-    let path = dir.path().join("m.toml");
-    std::fs::write(&path, text.replacen(from, to, 1)).unwrap();
-    let p = path.to_str().unwrap().to_string();
-    (dir, p)
+    let (dir, path) = mission_in_tempdir(&text.replacen(from, to, 1));
+    (dir, path.to_str().unwrap().to_string())
 }
 
 /// Case 1: at 300 stations no station's blade angle wraps past 90 deg.
 #[test]
 fn case_1_no_wrapped_station() {
-    let v = run_json(&[
+    let v = run_json(&takeoff(
         "optimize",
-        &beech(),
-        "-J",
-        "0.7173",
-        "--rpm",
-        "1725",
-        "--stations",
-        "300",
-        "--format",
-        "json",
-    ]);
+        &["--stations", "300", "--format", "json"],
+    ));
     for s in v["stations"].as_array().unwrap() {
         let beta = s["beta_deg"].as_f64().unwrap();
         assert!(beta.abs() < 90.0, "x = {}: beta {beta}", s["x"]);
@@ -97,16 +90,7 @@ fn case_4_windmilling_has_no_efficiency() {
     assert_eq!(v["regime"], "windmilling");
     assert!(v["tip_mach"].as_f64().unwrap() > 0.5);
     refused(
-        &[
-            "optimize",
-            &beech(),
-            "-J",
-            "0.7173",
-            "--rpm",
-            "1725",
-            "--multiplier",
-            "1e9",
-        ],
+        &takeoff("optimize", &["--multiplier", "1e9"]),
         &["not propulsive", "spans lambda"],
     );
 }
@@ -115,16 +99,7 @@ fn case_4_windmilling_has_no_efficiency() {
 #[test]
 fn case_5_no_nan() {
     refused(
-        &[
-            "analyze",
-            &beech(),
-            "-J",
-            "0.7173",
-            "--rpm",
-            "1725",
-            "--pitch",
-            "1e80 deg",
-        ],
+        &takeoff("analyze", &["--pitch", "1e80 deg"]),
         &["--pitch", "90 deg"],
     );
     let (_d, m) = tbm_mission_with("duration = \"1 h\"", "duration = \"0 h\"");
@@ -228,19 +203,7 @@ fn case_9_physical_ranges() {
         let (_d, p) = beech_with(from, to);
         refused(&["analyze", &p, "-J", "0.7173", "--rpm", "1725"], &[field]);
     }
-    refused(
-        &[
-            "analyze",
-            &beech(),
-            "-J",
-            "0.7173",
-            "--rpm",
-            "1725",
-            "--pitch",
-            "1000 deg",
-        ],
-        &["--pitch"],
-    );
+    refused(&takeoff("analyze", &["--pitch", "1000 deg"]), &["--pitch"]);
 }
 
 /// Case 10: a key above [propeller] is refused, not ignored.
@@ -316,18 +279,10 @@ fn case_12_13_sweep_limits() {
 /// Case 14: negative altitudes, --stations named, huge counts, devices as input.
 #[test]
 fn case_14_command_line_details() {
-    let v = run_json(&[
+    let v = run_json(&takeoff(
         "analyze",
-        &beech(),
-        "-J",
-        "0.7173",
-        "--rpm",
-        "1725",
-        "--altitude",
-        "-500 m",
-        "--format",
-        "json",
-    ]);
+        &["--altitude", "-500 m", "--format", "json"],
+    ));
     assert!(v["density"].as_f64().unwrap() > 1.225);
     let m = root().join("missions/tbm850-loiter-dash.toml");
     refused(
@@ -420,19 +375,16 @@ fn case_17_write_blade_is_careful() {
             .chain(extra.iter().map(|s| s.to_string()))
             .collect()
     };
-    let args = with(&[target.to_str().unwrap()]);
     refused(
-        &args.iter().map(String::as_str).collect::<Vec<_>>(),
+        &with(&[target.to_str().unwrap()]),
         &["--write-blade", "--force"],
     );
     assert_eq!(std::fs::read_to_string(&target).unwrap(), "mine");
-    let args = with(&[dir.path().to_str().unwrap()]);
     refused(
-        &args.iter().map(String::as_str).collect::<Vec<_>>(),
+        &with(&[dir.path().to_str().unwrap()]),
         &["--write-blade", "folder"],
     );
-    let args = with(&[target.to_str().unwrap(), "--force"]);
-    let o = run(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    let o = run(&with(&[target.to_str().unwrap(), "--force"]));
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(
         std::fs::read_to_string(&target)
@@ -444,18 +396,10 @@ fn case_17_write_blade_is_careful() {
 /// Warnings travel with every result: JSON `warnings` arrays, stderr for tables.
 #[test]
 fn warnings_are_reported() {
-    let v = run_json(&[
+    let v = run_json(&takeoff(
         "analyze",
-        &beech(),
-        "-J",
-        "0.7173",
-        "--rpm",
-        "1725",
-        "--pitch",
-        "45 deg",
-        "--format",
-        "json",
-    ]);
+        &["--pitch", "45 deg", "--format", "json"],
+    ));
     let w: Vec<String> = v["warnings"]
         .as_array()
         .unwrap()
@@ -463,16 +407,7 @@ fn warnings_are_reported() {
         .map(|w| w.as_str().unwrap().to_string())
         .collect();
     assert!(w.iter().any(|w| w.contains("Cl =")), "{w:?}");
-    let o = run(&[
-        "analyze",
-        &beech(),
-        "-J",
-        "0.7173",
-        "--rpm",
-        "1725",
-        "--pitch",
-        "45 deg",
-    ]);
+    let o = run(&takeoff("analyze", &["--pitch", "45 deg"]));
     assert!(o.status.success());
     assert!(String::from_utf8_lossy(&o.stderr).contains("warning: "));
     let m = root().join("missions/tbm850-loiter-dash.toml");
@@ -523,14 +458,9 @@ fn case_2_3_global_optimum_and_camber() {
             .chain(extra.iter().map(|s| s.to_string()))
             .collect()
     };
-    fn as_str(v: &[String]) -> Vec<&str> {
-        v.iter().map(String::as_str).collect()
-    }
-    let best = run_json(&as_str(&argv(&[])))["efficiency"]
-        .as_f64()
-        .unwrap();
+    let best = run_json(&argv(&[]))["efficiency"].as_f64().unwrap();
     for lambda in ["0.5", "1.0", "1.5", "2.0", "3.0", "4.0"] {
-        let o = run(&as_str(&argv(&["--multiplier", lambda])));
+        let o = run(&argv(&["--multiplier", lambda]));
         if o.status.success() {
             let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
             let e = v["efficiency"].as_f64().unwrap();

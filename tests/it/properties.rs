@@ -117,6 +117,53 @@ fn check_optimum(p: &Propeller, j: f64, rpm: f64, altitude: f64) -> Result<(), T
     Ok(())
 }
 
+/// Every objective either succeeds with finite numbers or returns a typed error, and a
+/// re-pitch to a power is propulsive.
+fn check_objectives(
+    p: &Propeller,
+    (j, rpm, altitude): (f64, f64, f64),
+    (lambda, cp, ct, repitch_cp): (f64, f64, f64, f64),
+) -> Result<(), TestCaseError> {
+    let Some(m) = model_at(p, j, rpm, altitude) else {
+        return Ok(());
+    };
+    for objective in [
+        Objective::MaxEfficiency,
+        Objective::Multiplier { lambda },
+        Objective::MaxThrust {
+            power_coefficient: cp,
+        },
+        Objective::MinPower {
+            thrust_coefficient: ct,
+        },
+    ] {
+        if let Ok(d) = optimize::optimize(&m, objective) {
+            let b = &d.blade;
+            let c = d.coefficients;
+            prop_assert!(
+                c.ct > 0.0 && c.cp > 0.0 && d.multiplier.is_finite(),
+                "{:?}",
+                objective
+            );
+            prop_assert!(
+                b.beta
+                    .iter()
+                    .chain([&b.beta_hub, &b.beta_75, &b.beta_tip])
+                    .all(|v| v.is_finite()),
+                "{:?}: non-finite blade",
+                objective
+            );
+        }
+    }
+    let blade = m.table_blade().unwrap();
+    let target = proptrade::aero::strip::PitchTarget::PowerCoefficient(repitch_cp);
+    if let Ok(shift) = m.collective_shift(&blade, target) {
+        let c = m.coefficients(&blade.beta, shift);
+        prop_assert!(shift.is_finite() && c.ct > 0.0 && c.cp.is_finite());
+    }
+    Ok(())
+}
+
 /// Results converge with the stations: the efficiency optimum at 40 and at 160 stations
 /// agree to 1e-3 (the quadrature error of the sqrt(1 - x) tip falls as N^-1.5).
 fn check_convergence(p: &Propeller, j: f64, rpm: f64, altitude: f64) -> Result<(), TestCaseError> {
@@ -230,6 +277,14 @@ proptest! {
         p in propeller(), j in 0.05f64..4.0, rpm in 500.0f64..3000.0, alt in -1000.0f64..15000.0
     ) {
         check_analysis(&p, j, rpm, alt)?;
+    }
+
+    #[test]
+    fn every_objective_is_finite_or_refused(
+        p in propeller(), j in 0.3f64..3.5, rpm in 800.0f64..2600.0, alt in 0.0f64..9000.0,
+        lambda in 0.05f64..1.5, cp in 0.02f64..0.6, ct in 0.01f64..0.2, rcp in 0.02f64..0.5
+    ) {
+        check_objectives(&p, (j, rpm, alt), (lambda, cp, ct, rcp))?;
     }
 
     #[test]
