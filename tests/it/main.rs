@@ -10,6 +10,7 @@ mod goldstein;
 mod mission;
 mod optimizer;
 mod paper;
+mod parametric;
 mod physical;
 mod properties;
 mod readme;

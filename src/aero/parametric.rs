@@ -1,0 +1,294 @@
+//! XROTOR 7.55's parametric section model (subroutine CLCDCM of Drela and Youngren's
+//! XROTOR, restated in `docs/model.md` §4b): Prandtl-Glauert lift with a smooth stall
+//! limiter and Mach-reduced stall bounds, a quadratic profile drag scaled with the
+//! Reynolds number, post-stall drag and compressibility drag.
+//!
+//! The lift is a function of the linear lift `t = CLA = a PG (alpha - alpha_0)`. The
+//! limiter makes `Cl(t)` strictly increasing (its slope never falls below
+//! `lift_slope_stall / lift_slope > 0`), so each `Cl` has exactly one angle of attack:
+//! the optimiser, which works in `Cl`, recovers `t` by a safeguarded Newton solve.
+
+use super::section::DragValue;
+use crate::numerics::{self, Bracket};
+
+/// XROTOR's hard-wired constants (CDMFACTOR, CLMFACTOR, MEXP, CDMDD, CDMSTALL).
+const CDM_FACTOR: f64 = 10.0;
+const CLM_FACTOR: f64 = 0.25;
+const M_EXP: f64 = 3.0;
+const CDM_DD: f64 = 0.002;
+const CDM_STALL: f64 = 0.1;
+/// XROTOR limits `M^2` to 0.99 in the Prandtl-Glauert factor.
+const MACH2_LIMIT: f64 = 0.99;
+
+/// The twelve constants of a parametric section (XROTOR's names in brackets).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ParametricSection {
+    /// Zero-lift angle [rad] (A0).
+    pub zero_lift_angle: f64,
+    /// Incompressible lift slope [1/rad] (DCLDA).
+    pub lift_slope: f64,
+    /// Post-stall lift slope [1/rad] (DCLDA_STALL).
+    pub lift_slope_stall: f64,
+    /// Cl width of the stall transition (DCL_STALL).
+    pub stall_width: f64,
+    /// Stall lift coefficients, incompressible (CLMAX, CLMIN).
+    pub cl_max: f64,
+    pub cl_min: f64,
+    /// Minimum profile drag (CDMIN).
+    pub cd_min: f64,
+    /// Cl at minimum drag (CLDMIN).
+    pub cl_at_min_drag: f64,
+    /// d(Cd)/d(Cl^2) (DCDCL2).
+    pub drag_curvature: f64,
+    /// Critical Mach number (MCRIT).
+    pub mach_crit: f64,
+    /// Reference Reynolds number and exponent of the profile-drag scaling (REREF, REXP).
+    pub reynolds_ref: f64,
+    pub reynolds_exponent: f64,
+}
+
+/// A parametric section at one Mach and Reynolds number, ready to evaluate.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ParametricPolar {
+    pub section: ParametricSection,
+    /// Section Mach number used by the stall bounds and the compressibility drag (0 when
+    /// compressibility is off).
+    pub mach: f64,
+    /// Prandtl-Glauert factor `1/sqrt(1 - M^2)` (1 when compressibility is off).
+    pub pg: f64,
+    /// Profile-drag Reynolds factor `(Re/Re_ref)^exp` (1 for Re <= 0).
+    pub reynolds_factor: f64,
+    /// Mach-reduced stall bounds `CLMAX'`, `CLMIN'`.
+    pub cl_max_eff: f64,
+    pub cl_min_eff: f64,
+    /// Whether the section has drag at all (`false`: the inviscid reference).
+    pub viscous: bool,
+}
+
+/// Lift and its first two derivatives in the linear lift `t`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Lift {
+    cl: f64,
+    /// `dCl/dt`.
+    d1: f64,
+    /// `d2Cl/dt2`.
+    d2: f64,
+    /// The limiter `CLLIM` and its first two derivatives in `t`.
+    lim: f64,
+    lim_t: f64,
+    lim_tt: f64,
+}
+
+impl ParametricSection {
+    /// The section at Mach `mach` and Reynolds number `reynolds`; `compressible = false`
+    /// drops the Prandtl-Glauert factor, the Mach reduction of the stall bounds and the
+    /// compressibility drag.
+    pub fn at(&self, mach: f64, reynolds: f64, compressible: bool) -> ParametricPolar {
+        let m = if compressible { mach } else { 0.0 };
+        let pg = 1.0 / (1.0 - (m * m).min(MACH2_LIMIT)).sqrt();
+        let dm_stall = (CDM_STALL / CDM_FACTOR).powf(1.0 / M_EXP);
+        let reach = (self.mach_crit + dm_stall - m) / CLM_FACTOR;
+        let reynolds_factor = if reynolds > 0.0 {
+            (reynolds / self.reynolds_ref).powf(self.reynolds_exponent)
+        } else {
+            1.0
+        };
+        ParametricPolar {
+            section: *self,
+            mach: m,
+            pg,
+            reynolds_factor,
+            cl_max_eff: self.cl_max.min(reach.max(0.0) + self.cl_at_min_drag),
+            cl_min_eff: self.cl_min.max((-reach).min(0.0) + self.cl_at_min_drag),
+            viscous: true,
+        }
+    }
+}
+
+impl ParametricPolar {
+    fn lift_at_linear(&self, t: f64) -> Lift {
+        let s = &self.section;
+        let w = s.stall_width;
+        let ecmax = ((t - self.cl_max_eff) / w).min(200.0).exp();
+        let ecmin = ((self.cl_min_eff - t) / w).min(200.0).exp();
+        let lim = w * ((1.0 + ecmax) / (1.0 + ecmin)).ln();
+        let (smax, smin) = (ecmax / (1.0 + ecmax), ecmin / (1.0 + ecmin));
+        let lim_t = smax + smin;
+        let lim_tt = (smax * (1.0 - smax) - smin * (1.0 - smin)) / w;
+        let k = 1.0 - s.lift_slope_stall / s.lift_slope;
+        Lift {
+            cl: t - k * lim,
+            d1: 1.0 - k * lim_t,
+            d2: -k * lim_tt,
+            lim,
+            lim_t,
+            lim_tt,
+        }
+    }
+
+    /// `da/dt`: the linear lift per radian of angle of attack.
+    fn linear_slope(&self) -> f64 {
+        self.section.lift_slope * self.pg
+    }
+
+    /// Lift coefficient and `dCl/dalpha` at angle of attack `alpha` [rad].
+    pub fn lift(&self, alpha: f64) -> (f64, f64) {
+        let t = self.linear_slope() * (alpha - self.section.zero_lift_angle);
+        let l = self.lift_at_linear(t);
+        (l.cl, l.d1 * self.linear_slope())
+    }
+
+    /// The linear lift `t` at which the lift coefficient is `cl` (Newton inside a bracket:
+    /// `Cl(t)` is strictly increasing with slope between `lift_slope_stall/lift_slope` and 1).
+    fn linear_at_lift(&self, cl: f64) -> f64 {
+        let f = |t: f64| self.lift_at_linear(t).cl - cl;
+        // Cl(t) lies within the limiter's reach of t: |Cl - t| <= k |lim|, so start at cl
+        // and widen until the sign changes.
+        let (mut lo, mut hi) = (cl - 1.0, cl + 1.0);
+        let mut width = 1.0;
+        while f(lo) > 0.0 && width < 1e6 {
+            width *= 4.0;
+            lo = cl - width;
+        }
+        width = 1.0;
+        while f(hi) < 0.0 && width < 1e6 {
+            width *= 4.0;
+            hi = cl + width;
+        }
+        let bracket = Bracket {
+            a: lo,
+            fa: f(lo),
+            b: hi,
+            fb: f(hi),
+        };
+        numerics::safeguarded_newton(
+            |t| {
+                let l = self.lift_at_linear(t);
+                (l.cl - cl, l.d1)
+            },
+            bracket,
+            Some(cl),
+            1e-14,
+        )
+    }
+
+    /// The angle of attack [rad] at which the lift coefficient is `cl`.
+    pub fn alpha_at_lift(&self, cl: f64) -> f64 {
+        self.linear_at_lift(cl) / self.linear_slope() + self.section.zero_lift_angle
+    }
+
+    /// `dCl/dalpha` at lift coefficient `cl`.
+    pub fn slope_at_lift(&self, cl: f64) -> f64 {
+        self.lift_at_linear(self.linear_at_lift(cl)).d1 * self.linear_slope()
+    }
+
+    /// Whether the section is stalled at `cl` (beyond the Mach-reduced bounds).
+    pub fn is_stalled(&self, cl: f64) -> bool {
+        cl > self.cl_max_eff || cl < self.cl_min_eff
+    }
+
+    /// `Cd`, `dCd/dCl` and `d2Cd/dCl2` at lift coefficient `cl`: profile drag scaled with
+    /// the Reynolds number, post-stall drag `2 ((1 - f) CLLIM/(PG a))^2` and
+    /// compressibility drag `10 (M - M_crit,eff)^3` above
+    /// `M_crit,eff = MCRIT - 0.25 |Cl - CLDMIN| - 0.0585`.
+    pub fn drag(&self, cl: f64) -> DragValue {
+        if !self.viscous {
+            return DragValue {
+                cd: 0.0,
+                slope: 0.0,
+                curvature: 0.0,
+            };
+        }
+        let s = &self.section;
+        let t = self.linear_at_lift(cl);
+        let l = self.lift_at_linear(t);
+        // Every term as a function of t, then to Cl by the chain rule.
+        let r = self.reynolds_factor;
+        let d = cl - s.cl_at_min_drag;
+        let (mut cd, mut cd_t, mut cd_tt) = (
+            (s.cd_min + s.drag_curvature * d * d) * r,
+            2.0 * s.drag_curvature * d * l.d1 * r,
+            2.0 * s.drag_curvature * (l.d1 * l.d1 + d * l.d2) * r,
+        );
+        let k = (1.0 - s.lift_slope_stall / s.lift_slope) / (self.pg * s.lift_slope);
+        let k2 = k * k;
+        cd += 2.0 * k2 * l.lim * l.lim;
+        cd_t += 4.0 * k2 * l.lim * l.lim_t;
+        cd_tt += 4.0 * k2 * (l.lim_t * l.lim_t + l.lim * l.lim_tt);
+        let dm_dd = (CDM_DD / CDM_FACTOR).powf(1.0 / M_EXP);
+        let u = self.mach - (s.mach_crit - CLM_FACTOR * d.abs() - dm_dd);
+        if self.mach > 0.0 && u > 0.0 {
+            let sign = d.signum();
+            let (u_t, u_tt) = (CLM_FACTOR * sign * l.d1, CLM_FACTOR * sign * l.d2);
+            cd += CDM_FACTOR * u * u * u;
+            cd_t += 3.0 * CDM_FACTOR * u * u * u_t;
+            cd_tt += CDM_FACTOR * (6.0 * u * u_t * u_t + 3.0 * u * u * u_tt);
+        }
+        let slope = cd_t / l.d1;
+        DragValue {
+            cd,
+            slope,
+            curvature: (cd_tt - slope * l.d2) / (l.d1 * l.d1),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// XROTOR's aero set 1 (the data of `data/xrotor/`).
+    pub(crate) fn aero_set_1() -> ParametricSection {
+        ParametricSection {
+            zero_lift_angle: (-2.0f64).to_radians(),
+            lift_slope: 6.0,
+            lift_slope_stall: 0.1,
+            stall_width: 0.1,
+            cl_max: 1.3,
+            cl_min: -0.5,
+            cd_min: 0.008,
+            cl_at_min_drag: 0.4,
+            drag_curvature: 0.02,
+            mach_crit: 0.75,
+            reynolds_ref: 1e6,
+            reynolds_exponent: -0.4,
+        }
+    }
+
+    #[test]
+    fn attached_lift_is_prandtl_glauert_and_inverts() {
+        let p = aero_set_1().at(0.5, 1e6, true);
+        let pg = 1.0 / (0.75f64).sqrt();
+        let (cl, slope) = p.lift(0.0);
+        // Between the stall bounds the limiter is small (e^-7.4 from CLMIN' = -0.5 at
+        // t = 0.24): Cl = 6 PG (0 + 2 deg) to 1e-4, the slope to 0.1%.
+        assert!((cl - 6.0 * pg * 2f64.to_radians()).abs() < 1e-4);
+        assert!((slope - 6.0 * pg).abs() < 1e-3 * 6.0 * pg);
+        for cl in [-0.8, -0.2, 0.3, 1.0, 1.4, 2.0] {
+            let a = p.alpha_at_lift(cl);
+            assert!((p.lift(a).0 - cl).abs() < 1e-12, "{cl}");
+        }
+    }
+
+    #[test]
+    fn drag_derivatives_match_finite_differences() {
+        let p = aero_set_1().at(0.7, 4e5, true);
+        let h = 1e-5;
+        for cl in [-0.4, 0.1, 0.6, 1.1, 1.35] {
+            let d = p.drag(cl);
+            let (up, down) = (p.drag(cl + h), p.drag(cl - h));
+            let fd1 = (up.cd - down.cd) / (2.0 * h);
+            let fd2 = (up.cd - 2.0 * d.cd + down.cd) / (h * h);
+            assert!(
+                (d.slope - fd1).abs() < 1e-6 * (1.0 + fd1.abs()),
+                "{cl}: {} {fd1}",
+                d.slope
+            );
+            assert!(
+                (d.curvature - fd2).abs() < 1e-3 * (1.0 + fd2.abs()),
+                "{cl}: {} {fd2}",
+                d.curvature
+            );
+        }
+    }
+}
