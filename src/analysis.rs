@@ -17,6 +17,10 @@ pub struct StationRow {
     pub alpha_i_deg: f64,
     pub phi_deg: f64,
     pub mach: f64,
+    /// Reynolds number `rho V0 c/mu`.
+    pub reynolds: f64,
+    /// Beyond the section's stall bounds (parametric sections).
+    pub stalled: bool,
     pub g0: f64,
     pub cl: f64,
     pub cd: f64,
@@ -73,6 +77,8 @@ impl BladePerformance {
                 alpha_i_deg: s.induced_angle.to_degrees(),
                 phi_deg: s.helix_angle.to_degrees(),
                 mach: s.mach,
+                reynolds: s.reynolds,
+                stalled: s.stalled,
                 g0: s.tip_loss,
                 cl: s.cl,
                 cd: s.cd,

@@ -49,6 +49,13 @@ pub struct Atmosphere {
 }
 
 impl Atmosphere {
+    /// Dynamic viscosity [Pa s] by Sutherland's law, `mu = 1.458e-6 T^1.5/(T + 110.4)`
+    /// (the 1976 standard's constants).
+    pub fn viscosity(&self) -> f64 {
+        let t = self.temperature;
+        1.458e-6 * t * t.sqrt() / (t + 110.4)
+    }
+
     /// ISA 1976 at geometric altitude `altitude` [m].
     pub fn at(altitude: f64) -> Result<Self, AltitudeError> {
         if !(MIN_ALTITUDE..=MAX_ALTITUDE).contains(&altitude) || !altitude.is_finite() {

@@ -10,6 +10,7 @@
 
 use super::section::DragValue;
 use crate::numerics::{self, Bracket};
+pub use crate::propeller::ParametricSection;
 
 /// XROTOR's hard-wired constants (CDMFACTOR, CLMFACTOR, MEXP, CDMDD, CDMSTALL).
 const CDM_FACTOR: f64 = 10.0;
@@ -19,33 +20,6 @@ const CDM_DD: f64 = 0.002;
 const CDM_STALL: f64 = 0.1;
 /// XROTOR limits `M^2` to 0.99 in the Prandtl-Glauert factor.
 const MACH2_LIMIT: f64 = 0.99;
-
-/// The twelve constants of a parametric section (XROTOR's names in brackets).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ParametricSection {
-    /// Zero-lift angle [rad] (A0).
-    pub zero_lift_angle: f64,
-    /// Incompressible lift slope [1/rad] (DCLDA).
-    pub lift_slope: f64,
-    /// Post-stall lift slope [1/rad] (DCLDA_STALL).
-    pub lift_slope_stall: f64,
-    /// Cl width of the stall transition (DCL_STALL).
-    pub stall_width: f64,
-    /// Stall lift coefficients, incompressible (CLMAX, CLMIN).
-    pub cl_max: f64,
-    pub cl_min: f64,
-    /// Minimum profile drag (CDMIN).
-    pub cd_min: f64,
-    /// Cl at minimum drag (CLDMIN).
-    pub cl_at_min_drag: f64,
-    /// d(Cd)/d(Cl^2) (DCDCL2).
-    pub drag_curvature: f64,
-    /// Critical Mach number (MCRIT).
-    pub mach_crit: f64,
-    /// Reference Reynolds number and exponent of the profile-drag scaling (REREF, REXP).
-    pub reynolds_ref: f64,
-    pub reynolds_exponent: f64,
-}
 
 /// A parametric section at one Mach and Reynolds number, ready to evaluate.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -20,6 +20,8 @@ pub enum Warning {
     DragDivergence { x: f64, mach: f64, mdd: f64 },
     /// A section lift coefficient beyond [`HIGH_LIFT`].
     HighLift { x: f64, cl: f64 },
+    /// A section beyond its stall bounds (parametric sections).
+    Stalled { x: f64, cl: f64 },
     /// A helical tip Mach number beyond [`HIGH_TIP_MACH`].
     TipMach { mach: f64 },
     /// An aircraft lift coefficient beyond [`HIGH_AIRCRAFT_LIFT`] in a segment.
@@ -41,6 +43,10 @@ impl std::fmt::Display for Warning {
             Warning::HighLift { x, cl } => write!(
                 f,
                 "section at x = {x:.3} works at Cl = {cl:.2}, beyond {HIGH_LIFT}: real sections stall there, the quartic polar does not"
+            ),
+            Warning::Stalled { x, cl } => write!(
+                f,
+                "section at x = {x:.3} is stalled (Cl = {cl:.3}, beyond its Mach-reduced stall bounds)"
             ),
             Warning::TipMach { mach } => write!(
                 f,
@@ -65,21 +71,29 @@ impl StripModel {
         if tip > HIGH_TIP_MACH {
             out.push(Warning::TipMach { mach: tip });
         }
-        let (mut divergence, mut lift) = (None, None);
+        let (mut divergence, mut lift, mut stalled) = (None, None, None);
         for (s, b) in self.stations.iter().zip(beta) {
             let cl = s.lift_at_blade_angle(b + shift);
             let mdd = s.polar.drag_divergence_mach(cl);
-            if s.polar.drag_rise && s.polar.mach > mdd && divergence.is_none() {
+            if s.parametric.is_none()
+                && s.polar.drag_rise
+                && s.polar.mach > mdd
+                && divergence.is_none()
+            {
                 divergence = Some(Warning::DragDivergence {
                     x: s.x,
                     mach: s.polar.mach,
                     mdd,
                 });
             }
+            if s.is_stalled(cl) && stalled.is_none() {
+                stalled = Some(Warning::Stalled { x: s.x, cl });
+            }
             if cl.abs() > HIGH_LIFT && lift.is_none() {
                 lift = Some(Warning::HighLift { x: s.x, cl });
             }
         }
+        out.extend(stalled);
         out.extend(divergence);
         out.extend(lift);
         out

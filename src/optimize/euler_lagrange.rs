@@ -71,39 +71,52 @@ pub fn residual(station: &Station, cl: f64, lambda: f64) -> Residual {
 }
 
 /// The optimal lift coefficient of `station` at multiplier `lambda`, or `None` when `R`
-/// does not change sign for `|Cl| < 3` with the helix angle inside +-89 deg. `guess` (for example the solution at a nearby
+/// does not change sign for `|Cl| < 3` with the helix angle inside +-89 deg. A section with
+/// stall bounds (parametric) is searched only between them; where `h` still rises at a
+/// bound, the bound is the optimum. `guess` (for example the solution at a nearby
 /// multiplier) only seeds the Newton iteration inside the bracket.
 pub fn optimal_lift(station: &Station, lambda: f64, guess: Option<f64>) -> Option<f64> {
-    let r0 = residual(station, 0.0, lambda).value;
+    // A section with stall bounds (parametric) starts inside them and stops at them.
+    let bounds = station.lift_bounds();
+    let start = bounds.map_or(0.0, |(lo, hi)| 0.0f64.clamp(lo, hi));
+    let r0 = residual(station, start, lambda).value;
     if r0 == 0.0 {
-        return Some(0.0);
+        return Some(start);
     }
     // Search in steps of at most 0.2 in Cl and 3 deg in the induced angle, out to |Cl| = 3
     // or to where the helix angle would reach +-89 deg, whichever comes first.
     let b = station.induced_angle_per_lift;
-    let phi0 = station.advance_angle;
+    let phi0 = station.advance_angle + b * start;
     let half_pi = std::f64::consts::FRAC_PI_2 - HELIX_MARGIN;
-    let (step, reach) = if r0 > 0.0 {
+    let (step, mut reach) = if r0 > 0.0 {
         (
             LIFT_STEP.min(INDUCED_STEP / b),
-            LIFT_REACH.min((half_pi - phi0) / b),
+            (LIFT_REACH - start).min((half_pi - phi0) / b),
         )
     } else {
         (
             -LIFT_STEP.min(INDUCED_STEP / b),
-            LIFT_REACH.min((half_pi + phi0) / b),
+            (LIFT_REACH + start).min((half_pi + phi0) / b),
         )
     };
-    if !(reach > 0.0 && step.is_finite() && step != 0.0) {
-        return None;
+    // The stall bound, when it comes first, ends the search: if h still rises there, the
+    // bound is the station's optimum.
+    let bound = bounds.map(|(lo, hi)| if r0 > 0.0 { hi } else { lo });
+    if let Some(edge) = bound {
+        reach = reach.min((edge - start).abs());
     }
-    let bracket: Bracket = numerics::first_sign_change(
+    if !(reach > 0.0 && step.is_finite() && step != 0.0) {
+        return bound.filter(|_| reach == 0.0);
+    }
+    let Some(bracket) = numerics::first_sign_change(
         |cl| residual(station, cl, lambda).value,
-        0.0,
+        start,
         r0,
         step,
         reach,
-    )?;
+    ) else {
+        return bound.filter(|edge| (edge - start).abs() <= reach + 1e-15);
+    };
     let root = numerics::safeguarded_newton(
         |cl| {
             let r = residual(station, cl, lambda);
@@ -128,7 +141,7 @@ pub fn optimal_lift(station: &Station, lambda: f64, guess: Option<f64>) -> Optio
 pub fn tip_blade_angle(tip: &Station, lambda: f64) -> Option<f64> {
     let phi0 = tip.advance_angle;
     let lp = lambda * std::f64::consts::PI * tip.x;
-    let slope0 = tip.polar.eval(0.0).slope;
+    let slope0 = tip.drag(0.0).slope;
     let g = |alpha_i: f64| {
         let (s, c) = (phi0 + alpha_i).sin_cos();
         (c - lp * s) - (alpha_i + slope0) * (s + lp * c)
@@ -137,5 +150,5 @@ pub fn tip_blade_angle(tip: &Station, lambda: f64) -> Option<f64> {
     let step = if g0 > 0.0 { 0.01 } else { -0.01 };
     let bracket = numerics::first_sign_change(g, 0.0, g0, step, std::f64::consts::FRAC_PI_2)?;
     let alpha_i = numerics::brent(g, bracket, 1e-14)?;
-    Some(phi0 + alpha_i + tip.zero_lift_angle)
+    Some(phi0 + alpha_i + tip.alpha_at_lift(0.0))
 }

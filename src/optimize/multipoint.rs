@@ -71,8 +71,9 @@ fn point_loss(
     };
     let (mut cpl, mut sum_l, mut sum_c) = (0.0, 0.0, 0.0);
     for ((s, b), slot) in m.stations.iter().zip(&blade.beta).zip(scratch.iter_mut()) {
-        let sens = s.lift_sensitivities(s.lift_at_blade_angle(b + *shift));
-        let dcl = s.lift_per_blade_angle();
+        let cl = s.lift_at_blade_angle(b + *shift);
+        let sens = s.lift_sensitivities(cl);
+        let dcl = s.lift_per_blade_angle(cl);
         let (dtc, dpc) = (sens.dtc * dcl, sens.dpc * dcl);
         let constrained = match p.target {
             PitchTarget::PowerCoefficient(_) => dpc,

@@ -19,7 +19,10 @@
 //! beta = ["60 deg", "20 deg"]    # optional: blade angles, needed by `analyze`
 //! ```
 
+mod polar;
 mod span;
+
+pub use polar::ParametricSection;
 
 pub use span::{
     CL_MIN_DRAG_RANGE, MAX_BLADE_ANGLE_DEG, MAX_CHORD_OVER_RADIUS, MAX_LIFT_SLOPE,
@@ -71,6 +74,9 @@ pub struct Propeller {
     pub beta: Option<Vec<f64>>,
     /// Free-text notes carried in the file (sources, choices).
     pub notes: Option<String>,
+    /// A parametric (XROTOR) section for the whole blade (`[propeller.polar]` with
+    /// `kind = "parametric"`); `None` is the paper's quartic polar with linear lift.
+    pub parametric: Option<ParametricSection>,
 }
 
 /// Linear interpolation in a table `(xs, ys)` with increasing `xs`; clamps outside.
@@ -149,6 +155,7 @@ impl Propeller {
             "cl_at_min_drag",
             "korn_factor",
             "span",
+            "polar",
             "notes",
         ])?;
         let name = reader
@@ -230,7 +237,12 @@ impl Propeller {
             diameter,
             cl_at_min_drag,
         )?;
+        let parametric = match table.get("polar") {
+            Some(v) => polar::read_polar(v, &format!("{prefix}.polar"))?,
+            None => None,
+        };
         Ok(Self {
+            parametric,
             name,
             blades: blades as u32,
             diameter,
@@ -315,6 +327,9 @@ impl Propeller {
         if let Some(beta) = &self.beta {
             let items: Vec<String> = beta.iter().map(|b| format!("\"{b:?} rad\"")).collect();
             out.push_str(&format!("beta = [{}]\n", items.join(", ")));
+        }
+        if let Some(p) = &self.parametric {
+            out.push_str(&p.to_toml());
         }
         out
     }

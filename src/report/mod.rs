@@ -29,6 +29,7 @@ pub fn station_frame(op: &BladePerformance) -> crate::report::ReportResult<DataF
         col("alpha_i_deg", |r| r.alpha_i_deg),
         col("phi_deg", |r| r.phi_deg),
         col("mach", |r| r.mach),
+        col("reynolds", |r| r.reynolds),
         col("g0", |r| r.g0),
         col("cl", |r| r.cl),
         col("cd", |r| r.cd),

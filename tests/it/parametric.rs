@@ -55,3 +55,155 @@ fn section_matches_xrotor_at_its_own_points() {
     assert!(rows.len() >= 800, "{} rows", rows.len());
     eprintln!("worst |dCl| {:.2e}, |dCd| {:.2e}", worst.0, worst.1);
 }
+
+/// XROTOR's blade (`data/xrotor/oper_blades.csv`) with aero set `aero`, pitched by
+/// `offset_deg`, as a propeller file.
+fn xrotor_propeller(blades: u32, aero: u32, offset_deg: f64) -> proptrade::propeller::Propeller {
+    let (_, rows) = read_csv(&reference_data("xrotor/oper_blades.csv"));
+    let mine: Vec<(f64, f64, f64)> = rows
+        .iter()
+        .filter(|r| r[0] == blades.to_string())
+        .map(|r| {
+            (
+                r[1].parse().unwrap(),
+                r[2].parse().unwrap(),
+                r[3].parse().unwrap(),
+            )
+        })
+        .collect();
+    // XROTOR's stations are panel mid-points; the tables reach the hub and the tip with
+    // the nearest station's values.
+    let mut x = vec![0.05];
+    let mut c = vec![mine[0].1];
+    let mut beta = vec![mine[0].2];
+    for &(r, ch, b) in &mine {
+        x.push(r);
+        c.push(ch);
+        beta.push(b);
+    }
+    x.push(1.0);
+    c.push(mine.last().unwrap().1);
+    beta.push(mine.last().unwrap().2);
+    let list = |v: &[f64]| {
+        v.iter()
+            .map(|a| format!("{a:?}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let angles = beta
+        .iter()
+        .map(|b| format!("\"{:?} deg\"", b + offset_deg))
+        .collect::<Vec<_>>()
+        .join(", ");
+    let s = aero_set(aero);
+    let text = format!(
+        r#"
+[propeller]
+blades = {blades}
+diameter = "2 m"
+hub_ratio = 0.05
+[propeller.span]
+x = [{}]
+chord_over_radius = [{}]
+thickness_ratio = 0.1
+cd_min = 0.01
+beta = [{angles}]
+[propeller.polar]
+kind = "parametric"
+zero_lift_angle = "-2 deg"
+lift_slope = {:?}
+lift_slope_stall = {:?}
+stall_width = {:?}
+cl_max = {:?}
+cl_min = {:?}
+cd_min = {:?}
+cl_at_min_drag = {:?}
+drag_curvature = {:?}
+mach_crit = {:?}
+reynolds_ref = {:?}
+reynolds_exponent = {:?}
+"#,
+        list(&x),
+        list(&c),
+        s.lift_slope,
+        s.lift_slope_stall,
+        s.stall_width,
+        s.cl_max,
+        s.cl_min,
+        s.cd_min,
+        s.cl_at_min_drag,
+        s.drag_curvature,
+        s.mach_crit,
+        s.reynolds_ref,
+        s.reynolds_exponent
+    );
+    let table: toml::Table = text.parse().unwrap();
+    proptrade::propeller::Propeller::from_toml(&table["propeller"], "propeller", "xrotor").unwrap()
+}
+
+/// proptrade's analysis of XROTOR's blades with XROTOR's section model, against XROTOR's
+/// own OPER results, on the attached (no stalled station), propulsive runs. Measured: the
+/// loaded runs (XROTOR CT from 0.036 to 0.15) agree within 1.3% in CT and CP and 0.3 points
+/// of efficiency. The four nearly unloaded runs (J 1.6 at +4 deg, CT about 0.003, where CT
+/// is a small difference of lift and drag) differ by up to 6% in CT and 5% in CP: there
+/// XROTOR's Re and Mach from the total local speed (induced velocity included) move the
+/// profile and compressibility drag (Cd_comp reaches 0.13 at 2520 rpm), which proptrade
+/// takes from the helical speed as the paper does. They are printed, not asserted.
+#[test]
+fn analysis_matches_xrotor_oper() {
+    use proptrade::aero::strip::{Condition, ModelOptions, StripModel};
+    let (header, rows) = read_csv(&reference_data("xrotor/oper_runs.csv"));
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let mut worst = (0.0f64, 0.0f64, 0.0f64);
+    let mut compared = 0;
+    for r in &rows {
+        let num = |name: &str| r[col(name)].parse::<f64>().unwrap();
+        if num("n_stalled") > 0.0 || num("CT") <= 0.0 {
+            continue;
+        }
+        let loaded = num("CT") >= 0.01;
+        let p = xrotor_propeller(
+            num("blades") as u32,
+            num("aero_set") as u32,
+            num("pitch_offset_deg"),
+        );
+        let cond = Condition::new(num("J"), num("rpm"), 0.0).unwrap();
+        let options = ModelOptions {
+            stations: 80,
+            ..ModelOptions::default()
+        };
+        let m = StripModel::new(&p, &cond, &options).unwrap();
+        let blade = m.table_blade().unwrap();
+        let c = m.coefficients(&blade.beta, 0.0);
+        let eta = c.efficiency(num("J"));
+        let dct = (c.ct / num("CT") - 1.0).abs();
+        let dcp = (c.cp / num("CP") - 1.0).abs();
+        let deta = (eta - num("efficiency")).abs();
+        eprintln!(
+            "B {} aero {} {} rpm J {} +{} deg: CT {:+.2}% CP {:+.2}% eta {:+.4}",
+            r[0],
+            r[1],
+            r[2],
+            r[3],
+            r[4],
+            100.0 * (c.ct / num("CT") - 1.0),
+            100.0 * (c.cp / num("CP") - 1.0),
+            eta - num("efficiency")
+        );
+        if loaded {
+            worst = (worst.0.max(dct), worst.1.max(dcp), worst.2.max(deta));
+            compared += 1;
+        }
+    }
+    eprintln!(
+        "worst of the loaded runs: CT {:.2}%, CP {:.2}%, efficiency {:.4}",
+        100.0 * worst.0,
+        100.0 * worst.1,
+        worst.2
+    );
+    assert!(compared >= 10, "{compared} runs compared");
+    assert!(
+        worst.0 < 0.02 && worst.1 < 0.02 && worst.2 < 0.01,
+        "{worst:?}"
+    );
+}

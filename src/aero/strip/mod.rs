@@ -146,7 +146,7 @@ impl StripModel {
     /// optimum satisfies Betz's condition.
     pub fn inviscid(mut self) -> Self {
         for s in &mut self.stations {
-            s.polar.viscous = false;
+            s.make_inviscid(true);
         }
         self.inviscid = true;
         self
@@ -167,7 +167,7 @@ impl StripModel {
             x,
             0.0,
         )?;
-        s.polar.viscous = !self.inviscid;
+        s.make_inviscid(self.inviscid);
         Ok(s)
     }
 
@@ -217,8 +217,9 @@ impl StripModel {
             Coefficients { ct: 0.0, cp: 0.0 },
         );
         for (s, b) in self.stations.iter().zip(beta) {
-            let l = s.lift_sensitivities(s.lift_at_blade_angle(b + shift));
-            let k = s.quadrature_weight * s.lift_per_blade_angle();
+            let cl = s.lift_at_blade_angle(b + shift);
+            let l = s.lift_sensitivities(cl);
+            let k = s.quadrature_weight * s.lift_per_blade_angle(cl);
             c.ct += s.quadrature_weight * l.tc;
             c.cp += s.quadrature_weight * l.pc;
             d.ct += k * l.dtc;

@@ -3,8 +3,10 @@
 //! 25, 26).
 
 use super::{Condition, StripError};
+use crate::aero::parametric::ParametricPolar;
 use crate::aero::section::{Compressibility, DragPolar, DragValue};
 use crate::aero::tiploss::TipLossFactor;
+use crate::numerics::{self, Bracket};
 use crate::propeller::Propeller;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -30,8 +32,13 @@ pub struct Station {
     pub zero_lift_angle: f64,
     /// Tip-loss factor `G0`.
     pub tip_loss: f64,
-    /// Drag polar at the station's Mach number.
+    /// Drag polar at the station's Mach number (the quartic model).
     pub polar: DragPolar,
+    /// The parametric (XROTOR) section at the station's Mach and Reynolds numbers, when the
+    /// propeller has one; it then replaces the linear lift and the quartic polar.
+    pub parametric: Option<ParametricPolar>,
+    /// Reynolds number `rho V0 c/mu` (V0 the helical speed, as for the Mach number).
+    pub reynolds: f64,
 }
 
 /// Integrands and their lift derivatives at one lift coefficient.
@@ -57,6 +64,9 @@ pub struct StationState {
     pub induced_angle: f64,
     pub helix_angle: f64,
     pub mach: f64,
+    pub reynolds: f64,
+    /// Beyond the section's stall bounds (parametric sections only).
+    pub stalled: bool,
     pub tip_loss: f64,
     pub cl: f64,
     pub cd: f64,
@@ -89,7 +99,16 @@ impl Station {
         let tau = sigma * PI / 8.0 * helical;
         let g0 = tip_loss.factor(x);
         let kc = compressibility.lift_factor(mach, section.thickness_ratio);
+        let atmosphere = &condition.atmosphere;
+        let speed = condition.revs_per_second() * propeller.diameter * helical.sqrt();
+        let chord = section.chord_over_radius * 0.5 * propeller.diameter;
+        let reynolds = atmosphere.density * speed * chord / atmosphere.viscosity();
+        let parametric = propeller
+            .parametric
+            .map(|p| p.at(mach, reynolds, compressibility != Compressibility::None));
         Ok(Self {
+            parametric,
+            reynolds,
             x,
             quadrature_weight,
             advance_angle,
@@ -111,27 +130,115 @@ impl Station {
         })
     }
 
-    /// Lift coefficient of the section set at blade angle `beta` (linear coupling, §5).
+    /// Lift coefficient of the section set at blade angle `beta`: the linear coupling (§5)
+    /// for the paper's section; for a parametric section the root of
+    /// `F(alpha) = b Cl(alpha) + alpha - (beta - phi0)`, which is strictly increasing
+    /// (`F' = b Cl' + 1 > 0`), so the root is unique and a bracketed Newton solve finds it.
     #[inline]
     pub fn lift_at_blade_angle(&self, beta: f64) -> f64 {
-        let a = self.lift_slope;
-        a * (beta - self.advance_angle - self.zero_lift_angle)
-            / (1.0 + self.induced_angle_per_lift * a)
+        match &self.parametric {
+            None => {
+                let a = self.lift_slope;
+                a * (beta - self.advance_angle - self.zero_lift_angle)
+                    / (1.0 + self.induced_angle_per_lift * a)
+            }
+            Some(p) => self.parametric_lift(p, beta),
+        }
     }
 
-    /// Blade angle that gives lift coefficient `cl`: `beta = phi0 + b Cl + alpha_ZL + Cl/a`.
+    fn parametric_lift(&self, p: &ParametricPolar, beta: f64) -> f64 {
+        let b = self.induced_angle_per_lift;
+        let target = beta - self.advance_angle;
+        let f = |alpha: f64| {
+            let (cl, slope) = p.lift(alpha);
+            (b * cl + alpha - target, b * slope + 1.0)
+        };
+        // At alpha = target the induced angle is zero; F rises with alpha, so step away
+        // from there (0.1 rad, widening) until F changes sign.
+        let f0 = f(target).0;
+        let step = if f0 > 0.0 { -0.1 } else { 0.1 };
+        let (mut a, mut fa) = (target, f0);
+        let mut width = step;
+        let mut bracket = None;
+        for _ in 0..60 {
+            let next = target + width;
+            let fb = f(next).0;
+            if (fa > 0.0) != (fb > 0.0) || fb == 0.0 {
+                bracket = Some(if a < next {
+                    Bracket { a, fa, b: next, fb }
+                } else {
+                    Bracket {
+                        a: next,
+                        fa: fb,
+                        b: a,
+                        fb: fa,
+                    }
+                });
+                break;
+            }
+            (a, fa) = (next, fb);
+            width *= 1.5;
+        }
+        let Some(bracket) = bracket else {
+            return if f0 == 0.0 {
+                p.lift(target).0
+            } else {
+                f64::NAN
+            };
+        };
+        let alpha = numerics::safeguarded_newton(f, bracket, None, 1e-14);
+        p.lift(alpha).0
+    }
+
+    /// The angle of attack [rad] at lift coefficient `cl`.
+    #[inline]
+    pub fn alpha_at_lift(&self, cl: f64) -> f64 {
+        match &self.parametric {
+            None => self.zero_lift_angle + cl / self.lift_slope,
+            Some(p) => p.alpha_at_lift(cl),
+        }
+    }
+
+    /// Blade angle that gives lift coefficient `cl`: `beta = phi0 + b Cl + alpha(Cl)`
+    /// (`alpha = alpha_ZL + Cl/a` for the paper's section).
     #[inline]
     pub fn blade_angle_at_lift(&self, cl: f64) -> f64 {
-        self.advance_angle
-            + self.induced_angle_per_lift * cl
-            + self.zero_lift_angle
-            + cl / self.lift_slope
+        self.advance_angle + self.induced_angle_per_lift * cl + self.alpha_at_lift(cl)
+    }
+
+    /// The section's drag and its derivatives in `Cl`.
+    #[inline]
+    pub fn drag(&self, cl: f64) -> DragValue {
+        match &self.parametric {
+            None => self.polar.eval(cl),
+            Some(p) => p.drag(cl),
+        }
+    }
+
+    /// The lift coefficients the optimiser may use: the Mach-reduced stall bounds of a
+    /// parametric section; none for the paper's section (its search is bounded by
+    /// `|Cl| < 3` and the helix angle).
+    pub fn lift_bounds(&self) -> Option<(f64, f64)> {
+        self.parametric.map(|p| (p.cl_min_eff, p.cl_max_eff))
+    }
+
+    /// Whether the section is beyond its stall bounds at `cl` (parametric sections).
+    pub fn is_stalled(&self, cl: f64) -> bool {
+        self.parametric.is_some_and(|p| p.is_stalled(cl))
+    }
+
+    /// Drops the section's drag (the inviscid reference).
+    pub fn make_inviscid(&mut self, inviscid: bool) {
+        self.polar.viscous = !inviscid;
+        if let Some(p) = &mut self.parametric {
+            p.viscous = !inviscid;
+        }
     }
 
     /// Thrust and power integrands `(Tc, Pc)` at lift coefficient `cl` (Eqs. 2, 5).
     #[inline]
     pub fn integrands(&self, cl: f64) -> (f64, f64) {
-        self.integrands_with_drag(cl, self.polar.eval(cl).cd)
+        self.integrands_with_drag(cl, self.drag(cl).cd)
     }
 
     /// `(Tc, Pc)` at lift coefficient `cl` with its drag coefficient `cd` already known.
@@ -148,7 +255,7 @@ impl Station {
     #[inline]
     pub fn lift_sensitivities(&self, cl: f64) -> LiftSensitivities {
         let b = self.induced_angle_per_lift;
-        let drag = self.polar.eval(cl);
+        let drag = self.drag(cl);
         let phi = self.advance_angle + b * cl;
         let (s, c) = phi.sin_cos();
         let a = 1.0 - b * drag.cd;
@@ -163,24 +270,31 @@ impl Station {
         }
     }
 
-    /// `dCl/dbeta = a/(1 + b a)` of the linear coupling (§5).
+    /// `dCl/dbeta = a/(1 + b a)` at lift coefficient `cl`, `a = dCl/dalpha` there (a
+    /// constant for the paper's linear lift).
     #[inline]
-    pub fn lift_per_blade_angle(&self) -> f64 {
-        self.lift_slope / (1.0 + self.induced_angle_per_lift * self.lift_slope)
+    pub fn lift_per_blade_angle(&self, cl: f64) -> f64 {
+        let a = match &self.parametric {
+            None => self.lift_slope,
+            Some(p) => p.slope_at_lift(cl),
+        };
+        a / (1.0 + self.induced_angle_per_lift * a)
     }
 
     /// Everything about the station at lift coefficient `cl`.
     pub fn state(&self, cl: f64) -> StationState {
-        let cd = self.polar.eval(cl).cd;
+        let cd = self.drag(cl).cd;
         let induced = self.induced_angle_per_lift * cl;
         let (dct_dx, dcp_dx) = self.integrands_with_drag(cl, cd);
         StationState {
             x: self.x,
             blade_angle: self.blade_angle_at_lift(cl),
-            angle_of_attack: self.zero_lift_angle + cl / self.lift_slope,
+            angle_of_attack: self.alpha_at_lift(cl),
             induced_angle: induced,
             helix_angle: self.advance_angle + induced,
             mach: self.polar.mach,
+            reynolds: self.reynolds,
+            stalled: self.is_stalled(cl),
             tip_loss: self.tip_loss,
             cl,
             cd,

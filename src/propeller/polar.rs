@@ -1,0 +1,171 @@
+//! The section polar of a propeller file: `[propeller.polar]`, `kind = "quartic"` (the
+//! paper's, the default) or `kind = "parametric"` (XROTOR's twelve constants,
+//! `docs/model.md` §4b; evaluated in `aero::parametric`).
+
+use crate::input::{InputError, TableReader};
+use crate::units::Kind;
+use toml::Value;
+
+/// The twelve constants of a parametric section (XROTOR's names in brackets).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ParametricSection {
+    /// Zero-lift angle [rad] (A0).
+    pub zero_lift_angle: f64,
+    /// Incompressible lift slope [1/rad] (DCLDA).
+    pub lift_slope: f64,
+    /// Post-stall lift slope [1/rad] (DCLDA_STALL).
+    pub lift_slope_stall: f64,
+    /// Cl width of the stall transition (DCL_STALL).
+    pub stall_width: f64,
+    /// Stall lift coefficients, incompressible (CLMAX, CLMIN).
+    pub cl_max: f64,
+    pub cl_min: f64,
+    /// Minimum profile drag (CDMIN).
+    pub cd_min: f64,
+    /// Cl at minimum drag (CLDMIN).
+    pub cl_at_min_drag: f64,
+    /// d(Cd)/d(Cl^2) (DCDCL2).
+    pub drag_curvature: f64,
+    /// Critical Mach number (MCRIT).
+    pub mach_crit: f64,
+    /// Reference Reynolds number and exponent of the profile-drag scaling (REREF, REXP).
+    pub reynolds_ref: f64,
+    pub reynolds_exponent: f64,
+}
+
+impl ParametricSection {
+    /// The `[propeller.polar]` table of this section (full precision, for round trips).
+    pub fn to_toml(&self) -> String {
+        format!(
+            "\n[propeller.polar]\nkind = \"parametric\"\nzero_lift_angle = \"{:?} rad\"\nlift_slope = {:?}\nlift_slope_stall = {:?}\nstall_width = {:?}\ncl_max = {:?}\ncl_min = {:?}\ncd_min = {:?}\ncl_at_min_drag = {:?}\ndrag_curvature = {:?}\nmach_crit = {:?}\nreynolds_ref = {:?}\nreynolds_exponent = {:?}\n",
+            self.zero_lift_angle,
+            self.lift_slope,
+            self.lift_slope_stall,
+            self.stall_width,
+            self.cl_max,
+            self.cl_min,
+            self.cd_min,
+            self.cl_at_min_drag,
+            self.drag_curvature,
+            self.mach_crit,
+            self.reynolds_ref,
+            self.reynolds_exponent
+        )
+    }
+}
+
+/// Reads `[propeller.polar]` (named `prefix` in errors): `None` for the quartic polar.
+pub(super) fn read_polar(
+    value: &Value,
+    prefix: &str,
+) -> Result<Option<ParametricSection>, InputError> {
+    let table = value
+        .as_table()
+        .ok_or_else(|| InputError::field(prefix, "must be a table".into()))?;
+    let r = TableReader::new(table, prefix);
+    let kind = r.string("kind")?.unwrap_or_else(|| "quartic".into());
+    match kind.as_str() {
+        "quartic" => {
+            r.only(&["kind"])?;
+            Ok(None)
+        }
+        "parametric" => {
+            const KEYS: [&str; 13] = [
+                "kind",
+                "zero_lift_angle",
+                "lift_slope",
+                "lift_slope_stall",
+                "stall_width",
+                "cl_max",
+                "cl_min",
+                "cd_min",
+                "cl_at_min_drag",
+                "drag_curvature",
+                "mach_crit",
+                "reynolds_ref",
+                "reynolds_exponent",
+            ];
+            r.only(&KEYS)?;
+            let number = |key: &str| r.number(key)?.ok_or_else(|| r.missing(key));
+            let zero_lift_angle = r
+                .quantity("zero_lift_angle", Kind::Angle)?
+                .ok_or_else(|| r.missing("zero_lift_angle"))?;
+            let p = ParametricSection {
+                zero_lift_angle,
+                lift_slope: number("lift_slope")?,
+                lift_slope_stall: number("lift_slope_stall")?,
+                stall_width: number("stall_width")?,
+                cl_max: number("cl_max")?,
+                cl_min: number("cl_min")?,
+                cd_min: number("cd_min")?,
+                cl_at_min_drag: number("cl_at_min_drag")?,
+                drag_curvature: number("drag_curvature")?,
+                mach_crit: number("mach_crit")?,
+                reynolds_ref: number("reynolds_ref")?,
+                reynolds_exponent: number("reynolds_exponent")?,
+            };
+            check(&r, &p)?;
+            Ok(Some(p))
+        }
+        "table" => Err(r.invalid(
+            "kind",
+            "\"table\" (XFOIL polar files) is not supported by this version; use \"quartic\" or \"parametric\"".into(),
+        )),
+        other => Err(r.invalid(
+            "kind",
+            format!("'{other}' is not one of quartic, parametric"),
+        )),
+    }
+}
+
+/// The physical ranges of the parametric constants.
+fn check(r: &TableReader, p: &ParametricSection) -> Result<(), InputError> {
+    let bad = |key: &str, v: f64, valid: &str| Err(r.invalid(key, format!("{v} must be {valid}")));
+    if !(p.lift_slope > 0.0 && p.lift_slope <= super::MAX_LIFT_SLOPE) {
+        return bad("lift_slope", p.lift_slope, "in (0, 3 pi] per radian");
+    }
+    if !(p.lift_slope_stall > 0.0 && p.lift_slope_stall < p.lift_slope) {
+        return bad(
+            "lift_slope_stall",
+            p.lift_slope_stall,
+            "positive and below lift_slope",
+        );
+    }
+    if !(p.stall_width > 0.0 && p.stall_width <= 1.0) {
+        return bad("stall_width", p.stall_width, "in (0, 1]");
+    }
+    if !(p.cl_min < p.cl_at_min_drag
+        && p.cl_at_min_drag < p.cl_max
+        && p.cl_max <= 3.0
+        && p.cl_min >= -3.0)
+    {
+        return bad(
+            "cl_max",
+            p.cl_max,
+            "above cl_at_min_drag, which must be above cl_min (all within +-3)",
+        );
+    }
+    if !(p.cd_min > 0.0 && p.cd_min < 0.5) {
+        return bad("cd_min", p.cd_min, "in (0, 0.5)");
+    }
+    if !(p.drag_curvature >= 0.0 && p.drag_curvature < 1.0) {
+        return bad("drag_curvature", p.drag_curvature, "in [0, 1)");
+    }
+    if !(p.mach_crit > 0.0 && p.mach_crit < 1.0) {
+        return bad("mach_crit", p.mach_crit, "in (0, 1)");
+    }
+    if !(p.reynolds_ref > 0.0 && p.reynolds_ref.is_finite()) {
+        return bad("reynolds_ref", p.reynolds_ref, "positive");
+    }
+    if !(p.reynolds_exponent > -2.0 && p.reynolds_exponent <= 0.0) {
+        return bad("reynolds_exponent", p.reynolds_exponent, "in (-2, 0]");
+    }
+    if p.zero_lift_angle.abs() > super::MAX_ZERO_LIFT_ANGLE_DEG.to_radians() {
+        return bad(
+            "zero_lift_angle",
+            p.zero_lift_angle.to_degrees(),
+            "within +-15 deg",
+        );
+    }
+    Ok(())
+}
