@@ -21,6 +21,8 @@ pub struct StationRow {
     pub reynolds: f64,
     /// Beyond the section's stall bounds (parametric sections).
     pub stalled: bool,
+    /// At a stall bound (where the optimiser stops; parametric sections).
+    pub at_lift_bound: bool,
     pub g0: f64,
     pub cl: f64,
     pub cd: f64,
@@ -79,6 +81,7 @@ impl BladePerformance {
                 mach: s.mach,
                 reynolds: s.reynolds,
                 stalled: s.stalled,
+                at_lift_bound: s.at_lift_bound,
                 g0: s.tip_loss,
                 cl: s.cl,
                 cd: s.cd,

@@ -22,6 +22,8 @@ pub enum Warning {
     HighLift { x: f64, cl: f64 },
     /// A section beyond its stall bounds (parametric sections).
     Stalled { x: f64, cl: f64 },
+    /// A section at a stall bound (the optimiser's limit; parametric sections).
+    AtLiftBound { x: f64, cl: f64 },
     /// A helical tip Mach number beyond [`HIGH_TIP_MACH`].
     TipMach { mach: f64 },
     /// An aircraft lift coefficient beyond [`HIGH_AIRCRAFT_LIFT`] in a segment.
@@ -47,6 +49,10 @@ impl std::fmt::Display for Warning {
             Warning::Stalled { x, cl } => write!(
                 f,
                 "section at x = {x:.3} is stalled (Cl = {cl:.3}, beyond its Mach-reduced stall bounds)"
+            ),
+            Warning::AtLiftBound { x, cl } => write!(
+                f,
+                "section at x = {x:.3} works at its stall bound (Cl = {cl:.3}): the optimum would lift more if the section could"
             ),
             Warning::TipMach { mach } => write!(
                 f,
@@ -88,6 +94,8 @@ impl StripModel {
             }
             if s.is_stalled(cl) && stalled.is_none() {
                 stalled = Some(Warning::Stalled { x: s.x, cl });
+            } else if s.is_at_lift_bound(cl) && stalled.is_none() {
+                stalled = Some(Warning::AtLiftBound { x: s.x, cl });
             }
             if cl.abs() > HIGH_LIFT && lift.is_none() {
                 lift = Some(Warning::HighLift { x: s.x, cl });

@@ -34,6 +34,30 @@ cd_min = [0.012, 0.008, 0.007]
 
 /// Test cases: (label, model). Brute force runs at 16 stations (the KKT equivalence of
 /// model.md §6 holds for any quadrature rule).
+/// The Beech blade with XROTOR's parametric section (aero set 1 of data/xrotor): nonlinear
+/// lift, stall bounds, Reynolds-scaled drag.
+fn parametric_blade() -> Propeller {
+    let text = std::fs::read_to_string(beech_path()).unwrap()
+        + r#"
+[propeller.polar]
+kind = "parametric"
+zero_lift_angle = "-2 deg"
+lift_slope = 6.0
+lift_slope_stall = 0.1
+stall_width = 0.1
+cl_max = 1.3
+cl_min = -0.5
+cd_min = 0.008
+cl_at_min_drag = 0.4
+drag_curvature = 0.02
+mach_crit = 0.75
+reynolds_ref = 1e6
+reynolds_exponent = -0.4
+"#;
+    let table: toml::Table = text.parse().unwrap();
+    Propeller::from_toml(&table["propeller"], "propeller", "parametric").unwrap()
+}
+
 fn cases(stations: usize) -> Vec<(&'static str, StripModel)> {
     let o = |tip_loss| ModelOptions {
         tip_loss,
@@ -57,6 +81,28 @@ fn cases(stations: usize) -> Vec<(&'static str, StripModel)> {
         (
             "cambered, no tip loss",
             model(&cambered_blade(), 0.9, 1800.0, 0.0, o(TipLoss::None)),
+        ),
+        (
+            "parametric, take-off",
+            model(
+                &parametric_blade(),
+                0.7173,
+                1725.0,
+                0.0,
+                o(TipLoss::Goldstein),
+            ),
+        ),
+        // Below the sections' effective critical Mach: XROTOR's compressibility drag has a
+        // kink at Cl = CLDMIN (|Cl - CLDMIN|), which a Newton brute force cannot cross.
+        (
+            "parametric, cruise",
+            model(
+                &parametric_blade(),
+                2.0663,
+                1200.0,
+                0.0,
+                o(TipLoss::Goldstein),
+            ),
         ),
     ]
 }
@@ -304,6 +350,18 @@ fn kkt_conditions_hold_by_finite_differences() {
             let lambda = d.multiplier;
             let mut beta = d.blade.beta.clone();
             for i in 0..beta.len() {
+                // XROTOR's compressibility drag has a kink at Cl = CLDMIN (|Cl - CLDMIN|):
+                // a station sitting on it is a nonsmooth optimum, with no equality to test.
+                // A station at its stall bound is a bounded optimum: no equality either.
+                let kink = m.stations[i]
+                    .parametric
+                    .is_some_and(|p| (d.lift[i] - p.section.cl_at_min_drag).abs() < 1e-9);
+                let at_bound = m.stations[i]
+                    .lift_bounds()
+                    .is_some_and(|(lo, hi)| d.lift[i] <= lo + 1e-12 || d.lift[i] >= hi - 1e-12);
+                if kink || at_bound {
+                    continue;
+                }
                 let h = 1e-6;
                 let b0 = beta[i];
                 beta[i] = b0 + h;
@@ -314,9 +372,11 @@ fn kkt_conditions_hold_by_finite_differences() {
                 let dct = (up.ct - down.ct) / (2.0 * h);
                 let dcp = (up.cp - down.cp) / (2.0 * h);
                 // Central differences are good to ~1e-10 here; the bar is 1e-6 of the
-                // station's own thrust sensitivity.
+                // station's own thrust sensitivity, plus 1e-10 for the nested root of a
+                // nonlinear (parametric) lift, solved to 1e-14 in alpha: its noise over the
+                // 1e-6 step is ~1e-8 of Cl, times the station's weight and tau.
                 assert!(
-                    (dct - lambda * dcp).abs() <= 1e-6 * dct.abs().max(1e-8),
+                    (dct - lambda * dcp).abs() <= 1e-6 * dct.abs().max(1e-8) + 1e-10,
                     "{label} station {i}: dCT {dct} vs lambda dCP {}",
                     lambda * dcp
                 );
@@ -471,7 +531,12 @@ fn tip_angle_is_the_limit_of_the_stations() {
     // model.md §6: the tip angle is the limit of the solution. The last Gauss station
     // (x = 0.9993 at 40 stations) is within 0.5 deg of it, while the strict x = 1 limit
     // with drag, tan(phi) = 1/(lambda pi), would be several degrees away.
-    for (label, m) in cases(40) {
+    // The limit assumes Cl -> 0 at the tip with a smooth polar; XROTOR's parametric
+    // section (kinked compressibility drag at Cl = CLDMIN) converges to it more slowly.
+    for (label, m) in cases(40)
+        .into_iter()
+        .filter(|(l, _)| !l.starts_with("parametric"))
+    {
         let d = optimize::optimize(&m, Objective::MaxEfficiency).unwrap();
         let last = *d.blade.beta.last().unwrap();
         assert!(

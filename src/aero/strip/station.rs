@@ -67,6 +67,8 @@ pub struct StationState {
     pub reynolds: f64,
     /// Beyond the section's stall bounds (parametric sections only).
     pub stalled: bool,
+    /// At a stall bound, where the optimiser stops (parametric sections only).
+    pub at_lift_bound: bool,
     pub tip_loss: f64,
     pub cl: f64,
     pub cd: f64,
@@ -222,6 +224,12 @@ impl Station {
         self.parametric.map(|p| (p.cl_min_eff, p.cl_max_eff))
     }
 
+    /// Whether `cl` is at one of the section's stall bounds (within 1e-12).
+    pub fn is_at_lift_bound(&self, cl: f64) -> bool {
+        self.lift_bounds()
+            .is_some_and(|(lo, hi)| cl <= lo + 1e-12 || cl >= hi - 1e-12)
+    }
+
     /// Whether the section is beyond its stall bounds at `cl` (parametric sections).
     pub fn is_stalled(&self, cl: f64) -> bool {
         self.parametric.is_some_and(|p| p.is_stalled(cl))
@@ -295,6 +303,7 @@ impl Station {
             mach: self.polar.mach,
             reynolds: self.reynolds,
             stalled: self.is_stalled(cl),
+            at_lift_bound: self.is_at_lift_bound(cl),
             tip_loss: self.tip_loss,
             cl,
             cd,
