@@ -207,3 +207,78 @@ fn analysis_matches_xrotor_oper() {
         "{worst:?}"
     );
 }
+
+/// XROTOR's minimum-induced-loss designs (data/xrotor/design_mil.csv): with XROTOR's chord,
+/// a parametric section and no drag, proptrade's minimum-power optimum at XROTOR's thrust
+/// coefficient absorbs XROTOR's power coefficient.
+#[test]
+fn min_power_optimum_matches_xrotor_mil_designs() {
+    use proptrade::aero::strip::{Condition, ModelOptions, StripModel};
+    use proptrade::optimize::{self, Objective};
+    let (header, rows) = read_csv(&reference_data("xrotor/design_mil.csv"));
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let mut cases: Vec<&str> = rows.iter().map(|r| r[0].as_str()).collect();
+    cases.dedup();
+    let mut worst = 0.0f64;
+    for case in &cases {
+        let mine: Vec<&Vec<String>> = rows.iter().filter(|r| r[0] == *case).collect();
+        let num = |r: &Vec<String>, name: &str| r[col(name)].parse::<f64>().unwrap();
+        let first = mine[0];
+        let (blades, j, ct, cp) = (
+            num(first, "blades"),
+            num(first, "advance_ratio"),
+            num(first, "ct"),
+            num(first, "cp"),
+        );
+        let mut x = vec![0.05];
+        let mut c = vec![num(mine[0], "chord_over_radius")];
+        for r in &mine {
+            x.push(num(r, "x"));
+            c.push(num(r, "chord_over_radius"));
+        }
+        if *x.last().unwrap() < 1.0 {
+            x.push(1.0);
+            c.push(*c.last().unwrap());
+        }
+        let list = |v: &[f64]| {
+            v.iter()
+                .map(|a| format!("{a:?}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
+        let text = format!(
+            "[propeller]\nblades = {blades}\ndiameter = \"2 m\"\nhub_ratio = 0.05\n[propeller.span]\nx = [{}]\nchord_over_radius = [{}]\nthickness_ratio = 0.1\ncd_min = 0.01\n{}",
+            list(&x),
+            list(&c),
+            "[propeller.polar]\nkind = \"parametric\"\nzero_lift_angle = \"0 deg\"\nlift_slope = 6.28\nlift_slope_stall = 0.1\nstall_width = 0.1\ncl_max = 1.5\ncl_min = -1.0\ncd_min = 0.008\ncl_at_min_drag = 0.0\ndrag_curvature = 0.0\nmach_crit = 0.9\nreynolds_ref = 1e6\nreynolds_exponent = 0.0\n"
+        );
+        let table: toml::Table = text.parse().unwrap();
+        let p = proptrade::propeller::Propeller::from_toml(&table["propeller"], "propeller", case)
+            .unwrap();
+        let options = ModelOptions {
+            stations: 80,
+            ..ModelOptions::default()
+        };
+        let cond = Condition::new(j, 1200.0, 0.0).unwrap();
+        let m = StripModel::new(&p, &cond, &options).unwrap().inviscid();
+        let d = optimize::optimize(
+            &m,
+            Objective::MinPower {
+                thrust_coefficient: ct,
+            },
+        )
+        .unwrap();
+        let dev = (d.coefficients.cp / cp - 1.0).abs();
+        eprintln!(
+            "{case}: CP {:.7} against XROTOR {cp:.7} ({:+.4}%)",
+            d.coefficients.cp,
+            100.0 * (d.coefficients.cp / cp - 1.0)
+        );
+        worst = worst.max(dev);
+    }
+    assert_eq!(cases.len(), 12);
+    // The bar is 0.1%. Measured: at most 0.08%, for two blades at CT = 0.1 (the most
+    // heavily loaded designs, where proptrade's small-induced-angle relation, Eq. 8,
+    // departs most from XROTOR's full velocity triangle); 0.01% or less for four blades.
+    assert!(worst < 1e-3, "worst CP deviation {:.4}%", 100.0 * worst);
+}
