@@ -35,6 +35,8 @@ pub enum Command {
     Optimize(OptimizeArgs),
     /// Print Goldstein's tip-loss factor G0 = K/K_Betz over the span.
     Goldstein(GoldsteinArgs),
+    /// Print and plot the section polar the engine uses at one station and condition.
+    Polar(PolarArgs),
     /// Reproduce the paper's single-condition results (Tables 1, 3; Figs. 3-6) as a report.
     Paper(PaperArgs),
     /// Run a mission study: one optimum blade per segment, every blade at every segment.
@@ -180,6 +182,28 @@ pub struct WakeArgs {
     /// Advance ratio J (l = J/pi).
     #[arg(long, short = 'J')]
     pub advance_ratio: Option<f64>,
+}
+
+#[derive(Debug, Args)]
+pub struct PolarArgs {
+    /// Propeller file (TOML).
+    pub propeller: PathBuf,
+    /// Station x = r/R (between the hub ratio and 1).
+    #[arg(long, default_value_t = 0.75)]
+    pub x: f64,
+    #[command(flatten)]
+    pub condition: ConditionArgs,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Angles of attack: from, to and step [deg].
+    #[arg(long, num_args = 3, value_names = ["FROM", "TO", "STEP"], default_values_t = [-10.0, 25.0, 0.5], allow_hyphen_values = true)]
+    pub alpha: Vec<f64>,
+    /// Output: a readable table, JSON for other tools, or CSV.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+    /// Also write the table and the SVG plots into this folder.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
 }
 
 #[derive(Debug, Args)]

@@ -2,7 +2,7 @@
 
 use super::args::{
     AnalyzeArgs, ConditionArgs, Format, GoldsteinArgs, MissionArgs, ModelArgs, ModelOverrides,
-    OptimizeArgs, PaperArgs, StudyFormat, SweepArgs,
+    OptimizeArgs, PaperArgs, PolarArgs, StudyFormat, SweepArgs,
 };
 use proptrade::aero::goldstein;
 use proptrade::aero::strip::{Condition, ModelOptions, PitchTarget, StripModel};
@@ -250,6 +250,83 @@ pub fn optimize(args: &OptimizeArgs) -> Result<String> {
             total_twist_deg: blade.total_twist().to_degrees(),
         },
     )
+}
+
+/// `proptrade polar`.
+pub fn polar(args: &PolarArgs) -> Result<String> {
+    if let Some(out) = &args.out {
+        report::output::check(out)?;
+    }
+    let propeller = Propeller::load(&args.propeller)?;
+    if !(args.x >= propeller.hub_ratio && args.x < 1.0) {
+        return Err(InputError::field(
+            "--x",
+            format!(
+                "{} must be from the hub ratio {} to below 1",
+                args.x, propeller.hub_ratio
+            ),
+        )
+        .into());
+    }
+    let (from, to, step) = (args.alpha[0], args.alpha[1], args.alpha[2]);
+    if !(from < to && step > 0.0 && (to - from) / step <= 10_000.0 && from >= -90.0 && to <= 90.0) {
+        return Err(InputError::field(
+            "--alpha",
+            "give FROM TO STEP in deg with -90 <= FROM < TO <= 90 and at most 10000 steps".into(),
+        )
+        .into());
+    }
+    let cond = condition(&args.condition, &propeller)?;
+    let model = StripModel::new(&propeller, &cond, &options(&args.model))?;
+    let station = model.station_at(args.x)?;
+    let points = report::polar::sample(&station, from, to, step);
+    let where_ = report::polar::describe(&station);
+    let title = format!("{}: section at {where_}", propeller.name);
+    let written = match &args.out {
+        Some(out) => Some(report::polar::write(&points, &where_, out)?),
+        None => None,
+    };
+    let mut text = match args.format {
+        Format::Table => format!(
+            "{title}\n{}",
+            table::to_text(&report::polar::frame_of(&points)?)
+        ),
+        Format::Csv => table::to_csv(&report::polar::frame_of(&points)?)?,
+        Format::Json => {
+            #[derive(Serialize)]
+            struct Out<'a> {
+                propeller: &'a str,
+                x: f64,
+                mach: f64,
+                reynolds: f64,
+                kind: &'static str,
+                warnings: Vec<String>,
+                points: &'a [report::polar::PolarPoint],
+            }
+            to_json(&Out {
+                propeller: &propeller.name,
+                x: station.x,
+                mach: station.polar.mach,
+                reynolds: station.reynolds,
+                kind: if station.parametric.is_some() {
+                    "parametric"
+                } else {
+                    "quartic"
+                },
+                warnings: Vec::new(),
+                points: &points,
+            })?
+        }
+    };
+    if let Some(dir) = written {
+        let note = format!("wrote {}", dir.display());
+        if args.format == Format::Table {
+            text.push_str(&format!("\n{note}\n"));
+        } else {
+            eprintln!("{note}");
+        }
+    }
+    Ok(text)
 }
 
 /// `proptrade goldstein`.

@@ -11,6 +11,7 @@ pub fn run(cli: Cli) -> proptrade::Result<()> {
         args::Command::Analyze(a) => commands::analyze(&a)?,
         args::Command::Optimize(a) => commands::optimize(&a)?,
         args::Command::Goldstein(a) => commands::goldstein(&a)?,
+        args::Command::Polar(a) => commands::polar(&a)?,
         args::Command::Paper(a) => commands::paper(&a)?,
         args::Command::Mission(a) => commands::mission(&a)?,
         args::Command::Sweep(a) => commands::sweep(&a)?,

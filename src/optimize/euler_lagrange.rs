@@ -18,7 +18,7 @@
 //! is an error naming the station.
 
 use crate::aero::strip::Station;
-use crate::numerics::{self, Bracket};
+use crate::numerics;
 
 /// Largest `|Cl|` searched for a station optimum.
 pub const LIFT_REACH: f64 = 3.0;

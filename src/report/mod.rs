@@ -6,6 +6,7 @@ pub mod mission;
 pub mod output;
 pub mod paper;
 pub mod plot;
+pub mod polar;
 pub mod sweep;
 pub mod table;
 

@@ -282,3 +282,58 @@ fn min_power_optimum_matches_xrotor_mil_designs() {
     // departs most from XROTOR's full velocity triangle); 0.01% or less for four blades.
     assert!(worst < 1e-3, "worst CP deviation {:.4}%", 100.0 * worst);
 }
+
+/// `proptrade polar` prints the section the engine uses at a station: for the bundled
+/// parametric blade, Cl and Cd equal the section model evaluated at the station's Mach and
+/// Reynolds number (taken from the JSON), and the plots are written.
+#[test]
+fn polar_command_shows_the_engines_section() {
+    use crate::common::{root, run, run_json};
+    let prop = root().join("missions/props/beech1900d-parametric.toml");
+    let p = prop.to_str().unwrap();
+    let args = [
+        "polar", p, "--x", "0.6", "-J", "0.7173", "--rpm", "1725", "--format", "json",
+    ];
+    let v = run_json(&args);
+    assert_eq!(v["kind"], "parametric");
+    let (mach, re) = (v["mach"].as_f64().unwrap(), v["reynolds"].as_f64().unwrap());
+    assert!(
+        mach > 0.3 && mach < 0.6 && re > 1e6 && re < 1e7,
+        "{mach} {re}"
+    );
+    let polar = aero_set(1).at(mach, re, true);
+    for point in v["points"].as_array().unwrap() {
+        let alpha = point["alpha_deg"].as_f64().unwrap();
+        let (cl, _) = polar.lift(alpha.to_radians());
+        assert!(
+            (point["cl"].as_f64().unwrap() - cl).abs() < 1e-12,
+            "alpha {alpha}"
+        );
+        assert!((point["cd"].as_f64().unwrap() - polar.drag(cl).cd).abs() < 1e-12);
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("polar");
+    let o = run(&[
+        "polar",
+        p,
+        "-J",
+        "0.7173",
+        "--rpm",
+        "1725",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in [
+        "polar.csv",
+        "polar.parquet",
+        "cl_alpha.svg",
+        "cd_alpha.svg",
+        "drag_polar.svg",
+    ] {
+        assert!(out.join(f).is_file(), "{f}");
+    }
+    let bad = run(&["polar", p, "--x", "1.5", "-J", "0.7173", "--rpm", "1725"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--x"));
+}

@@ -192,6 +192,16 @@ impl Station {
         p.lift(alpha).0
     }
 
+    /// The section's lift and drag coefficients at angle of attack `alpha` [rad], as the
+    /// engine uses them at this station (its Mach and Reynolds numbers).
+    pub fn section_at_alpha(&self, alpha: f64) -> (f64, f64) {
+        let cl = match &self.parametric {
+            None => self.lift_slope * (alpha - self.zero_lift_angle),
+            Some(p) => p.lift(alpha).0,
+        };
+        (cl, self.drag(cl).cd)
+    }
+
     /// The angle of attack [rad] at lift coefficient `cl`.
     #[inline]
     pub fn alpha_at_lift(&self, cl: f64) -> f64 {
