@@ -2,6 +2,7 @@
 
 mod args;
 mod commands;
+mod sections;
 
 pub use args::Cli;
 
@@ -10,8 +11,8 @@ pub fn run(cli: Cli) -> proptrade::Result<()> {
     let text = match cli.command {
         args::Command::Analyze(a) => commands::analyze(&a)?,
         args::Command::Optimize(a) => commands::optimize(&a)?,
-        args::Command::Goldstein(a) => commands::goldstein(&a)?,
-        args::Command::Polar(a) => commands::polar(&a)?,
+        args::Command::Goldstein(a) => sections::goldstein(&a)?,
+        args::Command::Polar(a) => sections::polar(&a)?,
         args::Command::Paper(a) => commands::paper(&a)?,
         args::Command::Mission(a) => commands::mission(&a)?,
         args::Command::Sweep(a) => commands::sweep(&a)?,

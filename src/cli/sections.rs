@@ -1,0 +1,173 @@
+//! The section-level commands: `polar` (the section polar a station uses) and
+//! `goldstein` (the tip-loss factor).
+
+use super::args::{Format, GoldsteinArgs, PolarArgs};
+use super::commands::{condition, options, to_json};
+use proptrade::aero::goldstein;
+use proptrade::aero::strip::StripModel;
+use proptrade::aero::tiploss;
+use proptrade::propeller::Propeller;
+use proptrade::report::{self, table};
+use proptrade::{InputError, Result};
+use serde::Serialize;
+
+/// `proptrade polar`.
+pub fn polar(args: &PolarArgs) -> Result<String> {
+    if let Some(out) = &args.out {
+        report::output::check(out)?;
+    }
+    let propeller = Propeller::load(&args.propeller)?;
+    if !(args.x >= propeller.hub_ratio && args.x < 1.0) {
+        return Err(InputError::field(
+            "--x",
+            format!(
+                "{} must be from the hub ratio {} to below 1",
+                args.x, propeller.hub_ratio
+            ),
+        )
+        .into());
+    }
+    let (from, to, step) = (args.alpha[0], args.alpha[1], args.alpha[2]);
+    if !(from < to && step > 0.0 && (to - from) / step <= 10_000.0 && from >= -90.0 && to <= 90.0) {
+        return Err(InputError::field(
+            "--alpha",
+            "give FROM TO STEP in deg with -90 <= FROM < TO <= 90 and at most 10000 steps".into(),
+        )
+        .into());
+    }
+    let cond = condition(&args.condition, &propeller)?;
+    let model = StripModel::new(&propeller, &cond, &options(&args.model))?;
+    let station = model.station_at(args.x)?;
+    let points = report::polar::sample(&station, from, to, step);
+    let where_ = report::polar::describe(&station);
+    let title = format!("{}: section at {where_}", propeller.name);
+    let written = match &args.out {
+        Some(out) => Some(report::polar::write(&points, &where_, out)?),
+        None => None,
+    };
+    let mut text = match args.format {
+        Format::Table => format!(
+            "{title}\n{}",
+            table::to_text(&report::polar::frame_of(&points)?)
+        ),
+        Format::Csv => table::to_csv(&report::polar::frame_of(&points)?)?,
+        Format::Json => {
+            #[derive(Serialize)]
+            struct Out<'a> {
+                propeller: &'a str,
+                x: f64,
+                mach: f64,
+                reynolds: f64,
+                kind: &'static str,
+                warnings: Vec<String>,
+                points: &'a [report::polar::PolarPoint],
+            }
+            to_json(&Out {
+                propeller: &propeller.name,
+                x: station.x,
+                mach: station.polar.mach,
+                reynolds: station.reynolds,
+                kind: if station.parametric.is_some() {
+                    "parametric"
+                } else {
+                    "quartic"
+                },
+                warnings: Vec::new(),
+                points: &points,
+            })?
+        }
+    };
+    if let Some(dir) = written {
+        let note = format!("wrote {}", dir.display());
+        if args.format == Format::Table {
+            text.push_str(&format!("\n{note}\n"));
+        } else {
+            eprintln!("{note}");
+        }
+    }
+    Ok(text)
+}
+
+/// `proptrade goldstein`.
+pub fn goldstein(args: &GoldsteinArgs) -> Result<String> {
+    let w = &args.wake;
+    let pitch = match (w.inv_pitch, w.pitch, w.advance_ratio) {
+        (Some(inv), _, _) if inv > 0.0 => 1.0 / inv,
+        (Some(inv), _, _) => {
+            return Err(InputError::field("--inv-pitch", format!("{inv} must be positive")).into());
+        }
+        (_, Some(l), _) => l,
+        (_, _, Some(j)) => j / std::f64::consts::PI,
+        _ => unreachable!("clap requires one of the wake arguments"),
+    };
+    let solution = goldstein::cached(args.blades, pitch)?;
+    let xs = args.x.clone().unwrap_or_else(|| {
+        vec![
+            0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95, 0.975, 1.0,
+        ]
+    });
+    if let Some(bad) = xs.iter().find(|x| !(**x > 0.0 && **x <= 1.0)) {
+        return Err(InputError::field("--x", format!("{bad} must be in (0, 1]")).into());
+    }
+    let j = pitch * std::f64::consts::PI;
+    let df = table::frame(vec![
+        table::float_column("x", xs.iter().copied()),
+        table::float_column("goldstein_g0", xs.iter().map(|&x| solution.factor(x))),
+        table::float_column("goldstein_k", xs.iter().map(|&x| solution.circulation(x))),
+        table::float_column(
+            "prandtl_g0",
+            xs.iter()
+                .map(|&x| tiploss::prandtl(f64::from(args.blades), j, x)),
+        ),
+    ])?;
+    Ok(match args.format {
+        Format::Table => {
+            format!(
+                "Goldstein factor G0 = K/K_Betz, B = {}, l = {} (1/l = {}, J = {})",
+                args.blades,
+                table::format_number(pitch),
+                table::format_number(1.0 / pitch),
+                table::format_number(j)
+            ) + "\n"
+                + &table::to_text(&df)
+        }
+        Format::Csv => table::to_csv(&df)?,
+        Format::Json => {
+            #[derive(Serialize)]
+            struct Row {
+                x: f64,
+                goldstein_g0: f64,
+                goldstein_k: f64,
+                prandtl_g0: f64,
+            }
+            #[derive(Serialize)]
+            struct Out {
+                blades: u32,
+                pitch: f64,
+                inv_pitch: f64,
+                advance_ratio: f64,
+                /// Empty: the lifting line has no regime to warn of; kept so that every
+                /// command's JSON has `warnings`.
+                warnings: Vec<String>,
+                points: Vec<Row>,
+            }
+            let out = Out {
+                warnings: Vec::new(),
+                blades: args.blades,
+                pitch,
+                inv_pitch: 1.0 / pitch,
+                advance_ratio: j,
+                points: xs
+                    .iter()
+                    .map(|&x| Row {
+                        x,
+                        goldstein_g0: solution.factor(x),
+                        goldstein_k: solution.circulation(x),
+                        prandtl_g0: tiploss::prandtl(f64::from(args.blades), j, x),
+                    })
+                    .collect(),
+            };
+            to_json(&out)?
+        }
+    })
+}
