@@ -21,6 +21,7 @@
 
 mod polar;
 mod span;
+pub mod xfoil;
 
 pub use polar::ParametricSection;
 
