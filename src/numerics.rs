@@ -153,3 +153,86 @@ mod tests {
         assert!(first_sign_change(|x| x * x + 1.0, 0.0, 1.0, 0.1, 3.0).is_none());
     }
 }
+
+/// Slopes of the monotone piecewise-cubic Hermite interpolant of `(x, y)` (Fritsch and
+/// Carlson 1980, with the three-point end slopes of Fritsch and Butland): C1, no overshoot
+/// where the data are monotone. `x` strictly increasing, at least two points.
+pub fn pchip_slopes(x: &[f64], y: &[f64]) -> Vec<f64> {
+    let n = x.len();
+    let h: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
+    let d: Vec<f64> = (0..n - 1).map(|i| (y[i + 1] - y[i]) / h[i]).collect();
+    if n == 2 {
+        return vec![d[0], d[0]];
+    }
+    let mut m = vec![0.0; n];
+    for i in 1..n - 1 {
+        if d[i - 1] * d[i] > 0.0 {
+            let (w1, w2) = (2.0 * h[i] + h[i - 1], h[i] + 2.0 * h[i - 1]);
+            m[i] = (w1 + w2) / (w1 / d[i - 1] + w2 / d[i]);
+        }
+    }
+    let end = |h0: f64, h1: f64, d0: f64, d1: f64| {
+        let s = ((2.0 * h0 + h1) * d0 - h0 * d1) / (h0 + h1);
+        if s * d0 <= 0.0 {
+            0.0
+        } else if d0 * d1 <= 0.0 && s.abs() > 3.0 * d0.abs() {
+            3.0 * d0
+        } else {
+            s
+        }
+    };
+    m[0] = end(h[0], h[1], d[0], d[1]);
+    m[n - 1] = end(h[n - 2], h[n - 3], d[n - 2], d[n - 3]);
+    m
+}
+
+/// The cubic Hermite interpolant of `(x, y)` with slopes `m` at `at` (within `x`'s range):
+/// its value and first two derivatives.
+pub fn hermite(x: &[f64], y: &[f64], m: &[f64], at: f64) -> (f64, f64, f64) {
+    let i = match x.partition_point(|&v| v <= at) {
+        0 => 0,
+        k if k >= x.len() => x.len() - 2,
+        k => k - 1,
+    };
+    let h = x[i + 1] - x[i];
+    let t = (at - x[i]) / h;
+    let (t2, t3) = (t * t, t * t * t);
+    let (y0, y1, m0, m1) = (y[i], y[i + 1], m[i] * h, m[i + 1] * h);
+    let v = (2.0 * t3 - 3.0 * t2 + 1.0) * y0
+        + (t3 - 2.0 * t2 + t) * m0
+        + (-2.0 * t3 + 3.0 * t2) * y1
+        + (t3 - t2) * m1;
+    let d1 = (6.0 * t2 - 6.0 * t) * y0
+        + (3.0 * t2 - 4.0 * t + 1.0) * m0
+        + (-6.0 * t2 + 6.0 * t) * y1
+        + (3.0 * t2 - 2.0 * t) * m1;
+    let d2 = (12.0 * t - 6.0) * y0 + (6.0 * t - 4.0) * m0 + (-12.0 * t + 6.0) * y1 + (6.0 * t - 2.0) * m1;
+    (v, d1 / h, d2 / (h * h))
+}
+
+#[cfg(test)]
+mod pchip_tests {
+    use super::*;
+
+    #[test]
+    fn pchip_interpolates_is_monotone_and_reproduces_lines() {
+        let x = [0.0, 1.0, 2.0, 3.0, 4.0];
+        let y = [0.0, 0.1, 0.9, 1.0, 1.0];
+        let m = pchip_slopes(&x, &y);
+        let mut last = f64::NEG_INFINITY;
+        for k in 0..=400 {
+            let at = 4.0 * f64::from(k) / 400.0;
+            let (v, d1, _) = hermite(&x, &y, &m, at);
+            assert!(v >= last - 1e-15 && d1 >= -1e-12, "overshoot at {at}");
+            last = v;
+        }
+        for (i, &xi) in x.iter().enumerate() {
+            assert!((hermite(&x, &y, &m, xi).0 - y[i]).abs() < 1e-15);
+        }
+        // A straight line is reproduced exactly, with its slope.
+        let y: Vec<f64> = x.iter().map(|v| 2.0 * v + 1.0).collect();
+        let m = pchip_slopes(&x, &y);
+        let (v, d1, d2) = hermite(&x, &y, &m, 2.7);
+        assert!((v - 6.4).abs() < 1e-14 && (d1 - 2.0).abs() < 1e-14 && d2.abs() < 1e-12);
+    }
+}

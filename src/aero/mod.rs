@@ -5,5 +5,6 @@ pub mod goldstein;
 pub mod parametric;
 pub mod section;
 pub mod strip;
+pub mod table;
 pub mod tiploss;
 pub mod warning;

@@ -107,10 +107,21 @@ impl DragPolar {
         }
         let d = self.cl_min_drag - cl;
         let d2 = d * d;
+        let rise = self.drag_rise(cl);
+        DragValue {
+            cd: 0.1 * d2 * d2 + self.cd_min + rise.cd,
+            slope: -0.4 * d2 * d + rise.slope,
+            curvature: 1.2 * d2 + rise.curvature,
+        }
+    }
+
+    /// Korn's drag rise alone (Eqs. 12-13, 28): `1.1 u^3` above `M_DD`, with its slope
+    /// and curvature in `Cl`; zero below `M_DD` or when the option has no drag rise.
+    pub fn drag_rise(&self, cl: f64) -> DragValue {
         let mut value = DragValue {
-            cd: 0.1 * d2 * d2 + self.cd_min,
-            slope: -0.4 * d2 * d,
-            curvature: 1.2 * d2,
+            cd: 0.0,
+            slope: 0.0,
+            curvature: 0.0,
         };
         if self.drag_rise {
             let mdd = self.drag_divergence_mach(cl);
@@ -120,9 +131,9 @@ impl DragPolar {
                 let span = 1.0 - mdd;
                 let u = over / span;
                 let span4 = span * span * span * span;
-                value.cd += 1.1 * u * u * u;
-                value.slope += 0.33 * over * over * (1.0 - m) / span4;
-                value.curvature +=
+                value.cd = 1.1 * u * u * u;
+                value.slope = 0.33 * over * over * (1.0 - m) / span4;
+                value.curvature =
                     0.033 * (1.0 - m) * (2.0 * over / span4 - 4.0 * over * over / (span4 * span));
             }
         }

@@ -78,7 +78,7 @@ pub fn from_table(
                 other => other,
             })?
         }
-        Some(v @ Value::Table(_)) => Propeller::from_toml(v, "propeller", &name)?,
+        Some(v @ Value::Table(_)) => Propeller::from_toml_in(v, "propeller", &name, base)?,
         Some(_) => {
             return Err(top.invalid(
                 "propeller",

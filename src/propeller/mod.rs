@@ -23,7 +23,7 @@ mod polar;
 mod span;
 pub mod xfoil;
 
-pub use polar::ParametricSection;
+pub use polar::{ParametricSection, TableCurve, TableData};
 
 pub use span::{
     CL_MIN_DRAG_RANGE, MAX_BLADE_ANGLE_DEG, MAX_CHORD_OVER_RADIUS, MAX_LIFT_SLOPE,
@@ -78,6 +78,9 @@ pub struct Propeller {
     /// A parametric (XROTOR) section for the whole blade (`[propeller.polar]` with
     /// `kind = "parametric"`); `None` is the paper's quartic polar with linear lift.
     pub parametric: Option<ParametricSection>,
+    /// Tabulated polars (`kind = "table"`: XFOIL or CSV files, one per Reynolds number),
+    /// for the whole blade.
+    pub table: Option<std::sync::Arc<TableData>>,
 }
 
 /// Linear interpolation in a table `(xs, ys)` with increasing `xs`; clamps outside.
@@ -137,11 +140,22 @@ impl Propeller {
             .file_stem()
             .map(|s| s.to_string_lossy().to_string())
             .unwrap_or_default();
-        Self::from_toml(table, "propeller", &default_name)
+        let base = path.parent().unwrap_or(Path::new("."));
+        Self::from_toml_in(table, "propeller", &default_name, base)
     }
 
     /// Builds a propeller from its `[propeller]` table; `prefix` names fields in errors.
     pub fn from_toml(value: &Value, prefix: &str, default_name: &str) -> Result<Self, InputError> {
+        Self::from_toml_in(value, prefix, default_name, Path::new("."))
+    }
+
+    /// As [`from_toml`](Self::from_toml), with polar files relative to `base`.
+    pub fn from_toml_in(
+        value: &Value,
+        prefix: &str,
+        default_name: &str,
+        base: &Path,
+    ) -> Result<Self, InputError> {
         let table = value
             .as_table()
             .ok_or_else(|| InputError::field(prefix, "must be a table".to_string()))?;
@@ -238,12 +252,13 @@ impl Propeller {
             diameter,
             cl_at_min_drag,
         )?;
-        let parametric = match table.get("polar") {
-            Some(v) => polar::read_polar(v, &format!("{prefix}.polar"))?,
-            None => None,
+        let (parametric, table) = match table.get("polar") {
+            Some(v) => polar::read_polar(v, &format!("{prefix}.polar"), base)?,
+            None => (None, None),
         };
         Ok(Self {
             parametric,
+            table,
             name,
             blades: blades as u32,
             diameter,

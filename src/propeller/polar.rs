@@ -1,6 +1,7 @@
 //! The section polar of a propeller file: `[propeller.polar]`, `kind = "quartic"` (the
 //! paper's, the default) or `kind = "parametric"` (XROTOR's twelve constants,
-//! `docs/model.md` §4b; evaluated in `aero::parametric`).
+//! `docs/model.md` §4b; evaluated in `aero::parametric`) or `kind = "table"` (XFOIL or CSV
+//! polar files, one per Reynolds number; evaluated in `aero::table`).
 
 use crate::input::{InputError, TableReader};
 use crate::units::Kind;
@@ -54,11 +55,103 @@ impl ParametricSection {
     }
 }
 
-/// Reads `[propeller.polar]` (named `prefix` in errors): `None` for the quartic polar.
+/// One tabulated polar with its monotone-cubic slopes: angles [rad], `Cl`, `Cd`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TableCurve {
+    pub alpha: Vec<f64>,
+    pub cl: Vec<f64>,
+    pub cd: Vec<f64>,
+    /// `dCl/dalpha` and `dCd/dalpha` at the table's angles (PCHIP, `numerics::pchip_slopes`).
+    pub dcl: Vec<f64>,
+    pub dcd: Vec<f64>,
+}
+
+/// Tabulated polars, one per Reynolds number, in increasing Reynolds number.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TableData {
+    pub reynolds: Vec<f64>,
+    pub curves: Vec<TableCurve>,
+    /// The files, as the propeller file names them (for messages and round trips).
+    pub files: Vec<String>,
+}
+
+/// Reads `kind = "table"`: `files` (relative to `base`) and, where the files do not state
+/// it, `reynolds`.
+fn read_table(r: &TableReader, base: &std::path::Path) -> Result<TableData, InputError> {
+    r.only(&["kind", "files", "reynolds"])?;
+    let files: Vec<String> = match r.value("files") {
+        Some(Value::Array(items)) if !items.is_empty() => items
+            .iter()
+            .map(|v| v.as_str().map(str::to_string))
+            .collect::<Option<_>>()
+            .ok_or_else(|| r.invalid("files", "must be a list of file names".into()))?,
+        Some(_) => {
+            return Err(r.invalid("files", "must be a non-empty list of file names".into()));
+        }
+        None => return Err(r.missing("files")),
+    };
+    let given = r.number_array("reynolds")?;
+    if let Some(g) = &given
+        && g.len() != files.len()
+    {
+        return Err(r.invalid(
+            "reynolds",
+            format!("has {} values for {} files", g.len(), files.len()),
+        ));
+    }
+    let mut polars = Vec::new();
+    for (i, f) in files.iter().enumerate() {
+        let path = base.join(f);
+        let text = crate::input::read_text(&path)?;
+        let table = super::xfoil::parse(&text)
+            .map_err(|m| r.invalid("files", format!("{}: {m}", path.display())))?;
+        let re = given.as_ref().map(|g| g[i]).or(table.reynolds).ok_or_else(|| {
+            r.invalid(
+                "reynolds",
+                format!("{f} does not state its Reynolds number; give reynolds = [...]"),
+            )
+        })?;
+        if !(re > 0.0 && re.is_finite()) {
+            return Err(r.invalid("reynolds", format!("{re} must be positive")));
+        }
+        polars.push((re, f.clone(), table.rows));
+    }
+    polars.sort_by(|a, b| a.0.total_cmp(&b.0));
+    if polars.windows(2).any(|w| w[0].0 == w[1].0) {
+        return Err(r.invalid("reynolds", "two files have the same Reynolds number".into()));
+    }
+    let curves = polars
+        .iter()
+        .map(|(_, _, rows)| {
+            let alpha: Vec<f64> = rows.iter().map(|r| r.0.to_radians()).collect();
+            let cl: Vec<f64> = rows.iter().map(|r| r.1).collect();
+            let cd: Vec<f64> = rows.iter().map(|r| r.2).collect();
+            TableCurve {
+                dcl: crate::numerics::pchip_slopes(&alpha, &cl),
+                dcd: crate::numerics::pchip_slopes(&alpha, &cd),
+                alpha,
+                cl,
+                cd,
+            }
+        })
+        .collect();
+    Ok(TableData {
+        reynolds: polars.iter().map(|p| p.0).collect(),
+        files: polars.iter().map(|p| p.1.clone()).collect(),
+        curves,
+    })
+}
+
+/// What `[propeller.polar]` gives: a parametric section, tabulated polars, or neither
+/// (the quartic polar).
+pub(super) type PolarChoice = (Option<ParametricSection>, Option<std::sync::Arc<TableData>>);
+
+/// Reads `[propeller.polar]` (named `prefix` in errors); files are relative to `base`.
 pub(super) fn read_polar(
     value: &Value,
     prefix: &str,
-) -> Result<Option<ParametricSection>, InputError> {
+    base: &std::path::Path,
+) -> Result<PolarChoice, InputError> {
     let table = value
         .as_table()
         .ok_or_else(|| InputError::field(prefix, "must be a table".into()))?;
@@ -67,7 +160,7 @@ pub(super) fn read_polar(
     match kind.as_str() {
         "quartic" => {
             r.only(&["kind"])?;
-            Ok(None)
+            Ok((None, None))
         }
         "parametric" => {
             const KEYS: [&str; 13] = [
@@ -105,15 +198,12 @@ pub(super) fn read_polar(
                 reynolds_exponent: number("reynolds_exponent")?,
             };
             check(&r, &p)?;
-            Ok(Some(p))
+            Ok((Some(p), None))
         }
-        "table" => Err(r.invalid(
-            "kind",
-            "\"table\" (XFOIL polar files) is not supported by this version; use \"quartic\" or \"parametric\"".into(),
-        )),
+        "table" => Ok((None, Some(std::sync::Arc::new(read_table(&r, base)?)))),
         other => Err(r.invalid(
             "kind",
-            format!("'{other}' is not one of quartic, parametric"),
+            format!("'{other}' is not one of quartic, parametric, table"),
         )),
     }
 }

@@ -1,0 +1,265 @@
+//! Tabulated section polars (XFOIL or CSV files, one per Reynolds number) at one station:
+//! monotone cubic (PCHIP) in the angle of attack, linear in log Re between the two nearest
+//! files (clamped, with a warning, outside their range), Viterna-Corrigan extrapolation
+//! beyond the table's angles (with a warning), lift scaled for Mach by the model's
+//! compressibility option and Korn's drag rise added (`docs/model.md` §4c).
+
+use super::section::{DragPolar, DragValue};
+use crate::numerics::{self, Bracket};
+use crate::propeller::{TableCurve, TableData};
+use std::sync::Arc;
+
+/// Blade aspect ratio of the Viterna-Corrigan extrapolation, `Cd_max = 1.11 + 0.018 AR`
+/// (AR = 10, as CCBlade's examples; the deep-stall drag is not sensitive to it).
+const VITERNA_ASPECT_RATIO: f64 = 10.0;
+
+/// Lift and drag with their first two derivatives in the angle of attack.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Point {
+    cl: [f64; 3],
+    cd: [f64; 3],
+}
+
+/// A tabulated polar at one station's Reynolds and Mach numbers.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TablePolar {
+    data: Arc<TableData>,
+    /// The two curves blended and the weight of the second (linear in log Re).
+    lo: usize,
+    hi: usize,
+    weight: f64,
+    /// Where the station's Reynolds number lies outside the files' range (clamped).
+    pub reynolds_clamped: bool,
+    /// Lift factor for Mach (the model's compressibility option, e.g. Kaplan's `Kc`).
+    lift_factor: f64,
+    /// Korn's drag rise at the station (its quartic part unused).
+    rise: DragPolar,
+    /// The attached branch: the angles of the blended table's minimum and maximum lift.
+    pub alpha_lo: f64,
+    pub alpha_hi: f64,
+    /// The table's common angle range (beyond it: Viterna-Corrigan).
+    pub alpha_min: f64,
+    pub alpha_max: f64,
+    pub viscous: bool,
+}
+
+impl TablePolar {
+    /// The table at Reynolds number `reynolds`, with lift factor `lift_factor` and the
+    /// drag rise of `rise` (whose `mach`, `thickness`, `korn_factor` and `drag_rise` are used).
+    pub fn new(data: Arc<TableData>, reynolds: f64, lift_factor: f64, rise: DragPolar) -> Self {
+        let re = &data.reynolds;
+        let n = re.len();
+        let (lo, hi, weight, clamped) = if n == 1 {
+            (0, 0, 0.0, false)
+        } else if reynolds <= re[0] {
+            (0, 1, 0.0, reynolds < re[0])
+        } else if reynolds >= re[n - 1] {
+            (n - 2, n - 1, 1.0, reynolds > re[n - 1])
+        } else {
+            let k = re.partition_point(|&r| r <= reynolds) - 1;
+            let w = (reynolds.ln() - re[k].ln()) / (re[k + 1].ln() - re[k].ln());
+            (k, k + 1, w, false)
+        };
+        let (a, b) = (&data.curves[lo], &data.curves[hi]);
+        let alpha_min = a.alpha[0].max(b.alpha[0]);
+        let alpha_max = a.alpha[a.alpha.len() - 1].min(b.alpha[b.alpha.len() - 1]);
+        let mut polar = Self {
+            data: data.clone(),
+            lo,
+            hi,
+            weight,
+            reynolds_clamped: clamped,
+            lift_factor,
+            rise,
+            alpha_lo: alpha_min,
+            alpha_hi: alpha_max,
+            alpha_min,
+            alpha_max,
+            viscous: true,
+        };
+        // The attached branch: from the minimum to the maximum of the blended lift over the
+        // table's own angles (both files'), the maximum taken above the minimum.
+        let mut angles: Vec<f64> = a
+            .alpha
+            .iter()
+            .chain(&b.alpha)
+            .copied()
+            .filter(|&x| x >= alpha_min && x <= alpha_max)
+            .collect();
+        angles.sort_by(f64::total_cmp);
+        let lift = |x: f64| polar.point(x).cl[0];
+        let lowest = angles
+            .iter()
+            .copied()
+            .min_by(|x, y| lift(*x).total_cmp(&lift(*y)))
+            .unwrap_or(alpha_min);
+        let highest = angles
+            .iter()
+            .copied()
+            .filter(|&x| x > lowest)
+            .max_by(|x, y| lift(*x).total_cmp(&lift(*y)))
+            .unwrap_or(alpha_max);
+        polar.alpha_lo = lowest;
+        polar.alpha_hi = highest;
+        polar
+    }
+
+    fn curve_point(c: &TableCurve, alpha: f64) -> Point {
+        let (l, l1, l2) = numerics::hermite(&c.alpha, &c.cl, &c.dcl, alpha);
+        let (d, d1, d2) = numerics::hermite(&c.alpha, &c.cd, &c.dcd, alpha);
+        Point {
+            cl: [l, l1, l2],
+            cd: [d, d1, d2],
+        }
+    }
+
+    /// The blended table (incompressible, no drag rise) within its angle range.
+    fn table_point(&self, alpha: f64) -> Point {
+        let a = Self::curve_point(&self.data.curves[self.lo], alpha);
+        if self.lo == self.hi || self.weight == 0.0 {
+            return a;
+        }
+        let b = Self::curve_point(&self.data.curves[self.hi], alpha);
+        let w = self.weight;
+        let mix = |x: [f64; 3], y: [f64; 3]| {
+            [
+                (1.0 - w) * x[0] + w * y[0],
+                (1.0 - w) * x[1] + w * y[1],
+                (1.0 - w) * x[2] + w * y[2],
+            ]
+        };
+        Point {
+            cl: mix(a.cl, b.cl),
+            cd: mix(a.cd, b.cd),
+        }
+    }
+
+    /// Viterna-Corrigan beyond the table's end at `(alpha_s, cl_s, cd_s)`, for
+    /// `alpha > alpha_s` up to 90 deg.
+    fn viterna(alpha: f64, alpha_s: f64, cl_s: f64, cd_s: f64) -> Point {
+        let cd_max = 1.11 + 0.018 * VITERNA_ASPECT_RATIO;
+        let (ss, cs) = alpha_s.sin_cos();
+        let b1 = cd_max;
+        let a1 = b1 / 2.0;
+        let b2 = (cd_s - cd_max * ss * ss) / cs;
+        let a2 = (cl_s - cd_max * ss * cs) * ss / (cs * cs);
+        let (s, c) = alpha.sin_cos();
+        let cl = a1 * (2.0 * alpha).sin() + a2 * c * c / s;
+        let dcl = 2.0 * a1 * (2.0 * alpha).cos() - a2 * c * (2.0 * s * s + c * c) / (s * s);
+        let cd = b1 * s * s + b2 * c;
+        let dcd = 2.0 * b1 * s * c - b2 * s;
+        Point {
+            cl: [cl, dcl, 0.0],
+            cd: [cd, dcd, 0.0],
+        }
+    }
+
+    /// Lift and drag (incompressible table values) at any angle in +-90 deg.
+    fn point(&self, alpha: f64) -> Point {
+        if alpha > self.alpha_max {
+            let end = self.table_point(self.alpha_max);
+            Self::viterna(alpha.min(1.5), self.alpha_max, end.cl[0], end.cd[0])
+        } else if alpha < self.alpha_min {
+            // Mirrored: the same formulas for -alpha from the start of the table.
+            let end = self.table_point(self.alpha_min);
+            let m = Self::viterna((-alpha).min(1.5), -self.alpha_min, -end.cl[0], end.cd[0]);
+            Point {
+                cl: [-m.cl[0], m.cl[1], 0.0],
+                cd: [m.cd[0], -m.cd[1], 0.0],
+            }
+        } else {
+            self.table_point(alpha)
+        }
+    }
+
+    /// Whether `alpha` lies beyond the table's angles (extrapolated).
+    pub fn is_extrapolated(&self, alpha: f64) -> bool {
+        alpha < self.alpha_min || alpha > self.alpha_max
+    }
+
+    /// Whether `alpha` lies beyond the attached branch.
+    pub fn is_stalled_at(&self, alpha: f64) -> bool {
+        alpha < self.alpha_lo || alpha > self.alpha_hi
+    }
+
+    /// Lift coefficient and `dCl/dalpha` at `alpha` (Mach-scaled).
+    pub fn lift(&self, alpha: f64) -> (f64, f64) {
+        let p = self.point(alpha);
+        (self.lift_factor * p.cl[0], self.lift_factor * p.cl[1])
+    }
+
+    /// Drag coefficient at `alpha` (with the drag rise at its lift).
+    pub fn drag_at_alpha(&self, alpha: f64) -> f64 {
+        if !self.viscous {
+            return 0.0;
+        }
+        let p = self.point(alpha);
+        p.cd[0] + self.rise_at(self.lift_factor * p.cl[0]).cd
+    }
+
+    fn rise_at(&self, cl: f64) -> DragValue {
+        self.rise.drag_rise(cl)
+    }
+
+    /// The attached branch's lift coefficients, the optimiser's bounds.
+    pub fn bounds(&self) -> (f64, f64) {
+        (self.lift(self.alpha_lo).0, self.lift(self.alpha_hi).0)
+    }
+
+    /// The angle on the attached branch at which the lift coefficient is `cl` (clamped
+    /// to the branch).
+    pub fn alpha_at_lift(&self, cl: f64) -> f64 {
+        let (lo, hi) = self.bounds();
+        if cl <= lo {
+            return self.alpha_lo;
+        }
+        if cl >= hi {
+            return self.alpha_hi;
+        }
+        let f = |a: f64| {
+            let (l, dl) = self.lift(a);
+            (l - cl, dl)
+        };
+        let bracket = Bracket {
+            a: self.alpha_lo,
+            fa: lo - cl,
+            b: self.alpha_hi,
+            fb: hi - cl,
+        };
+        numerics::safeguarded_newton(f, bracket, None, 1e-14)
+    }
+
+    /// `dCl/dalpha` at lift coefficient `cl` on the attached branch.
+    pub fn slope_at_lift(&self, cl: f64) -> f64 {
+        self.lift(self.alpha_at_lift(cl)).1
+    }
+
+    /// `Cd`, `dCd/dCl`, `d2Cd/dCl2` at `cl` on the attached branch.
+    pub fn drag(&self, cl: f64) -> DragValue {
+        if !self.viscous {
+            return DragValue {
+                cd: 0.0,
+                slope: 0.0,
+                curvature: 0.0,
+            };
+        }
+        let alpha = self.alpha_at_lift(cl);
+        let p = self.point(alpha);
+        let k = self.lift_factor;
+        let (l1, l2) = (k * p.cl[1], k * p.cl[2]);
+        let rise = self.rise_at(cl);
+        if l1 <= 0.0 {
+            return DragValue {
+                cd: p.cd[0] + rise.cd,
+                slope: rise.slope,
+                curvature: rise.curvature,
+            };
+        }
+        let slope = p.cd[1] / l1;
+        DragValue {
+            cd: p.cd[0] + rise.cd,
+            slope: slope + rise.slope,
+            curvature: (p.cd[2] - slope * l2) / (l1 * l1) + rise.curvature,
+        }
+    }
+}
