@@ -105,12 +105,16 @@ fn read_table(r: &TableReader, base: &std::path::Path) -> Result<TableData, Inpu
         let text = crate::input::read_text(&path)?;
         let table = super::xfoil::parse(&text)
             .map_err(|m| r.invalid("files", format!("{}: {m}", path.display())))?;
-        let re = given.as_ref().map(|g| g[i]).or(table.reynolds).ok_or_else(|| {
-            r.invalid(
-                "reynolds",
-                format!("{f} does not state its Reynolds number; give reynolds = [...]"),
-            )
-        })?;
+        let re = given
+            .as_ref()
+            .map(|g| g[i])
+            .or(table.reynolds)
+            .ok_or_else(|| {
+                r.invalid(
+                    "reynolds",
+                    format!("{f} does not state its Reynolds number; give reynolds = [...]"),
+                )
+            })?;
         if !(re > 0.0 && re.is_finite()) {
             return Err(r.invalid("reynolds", format!("{re} must be positive")));
         }

@@ -337,3 +337,79 @@ fn polar_command_shows_the_engines_section() {
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--x"));
 }
+
+/// A table polar sampled from a parametric section (every 0.25 deg, no Re or Mach
+/// dependence on either side) reproduces the parametric analysis and optimum within 0.2%:
+/// the monotone cubic between samples is the only difference.
+#[test]
+fn table_sampled_from_a_parametric_section_reproduces_it() {
+    use proptrade::aero::section::Compressibility;
+    use proptrade::aero::strip::{Condition, ModelOptions, StripModel};
+    use proptrade::optimize::{self, Objective};
+    let mut section = aero_set(1);
+    section.reynolds_exponent = 0.0;
+    let polar = section.at(0.0, 1e6, false);
+    let dir = tempfile::tempdir().unwrap();
+    let mut csv = String::from("alpha_deg,cl,cd\n");
+    for k in 0..=120 {
+        let alpha = -10.0 + 0.25 * f64::from(k);
+        let (cl, _) = polar.lift(alpha.to_radians());
+        csv.push_str(&format!("{alpha},{cl:?},{:?}\n", polar.drag(cl).cd));
+    }
+    std::fs::write(dir.path().join("sampled.csv"), csv).unwrap();
+    let beech = std::fs::read_to_string(crate::common::beech_path()).unwrap();
+    let parametric_text = beech.clone()
+        + &format!(
+            "[propeller.polar]\nkind = \"parametric\"\nzero_lift_angle = \"-2 deg\"\nlift_slope = 6.0\nlift_slope_stall = 0.1\nstall_width = 0.1\ncl_max = 1.3\ncl_min = -0.5\ncd_min = 0.008\ncl_at_min_drag = 0.4\ndrag_curvature = 0.02\nmach_crit = 0.75\nreynolds_ref = 1e6\nreynolds_exponent = 0.0\n"
+        );
+    let table_text = beech
+        + "[propeller.polar]\nkind = \"table\"\nfiles = [\"sampled.csv\"]\nreynolds = [1e6]\n";
+    let load = |text: &str| {
+        let table: toml::Table = text.parse().unwrap();
+        proptrade::propeller::Propeller::from_toml_in(
+            &table["propeller"],
+            "propeller",
+            "p",
+            dir.path(),
+        )
+        .unwrap()
+    };
+    let (pp, tp) = (load(&parametric_text), load(&table_text));
+    let options = ModelOptions {
+        compressibility: Compressibility::None,
+        ..ModelOptions::default()
+    };
+    for (j, rpm) in [(0.7173, 1725.0), (1.5, 1500.0)] {
+        let cond = Condition::new(j, rpm, 0.0).unwrap();
+        let (mp, mt) = (
+            StripModel::new(&pp, &cond, &options).unwrap(),
+            StripModel::new(&tp, &cond, &options).unwrap(),
+        );
+        let (bp, bt) = (mp.table_blade().unwrap(), mt.table_blade().unwrap());
+        let (cp_, ct_) = (
+            mp.coefficients(&bp.beta, 0.0),
+            mt.coefficients(&bt.beta, 0.0),
+        );
+        assert!(
+            (ct_.ct / cp_.ct - 1.0).abs() < 2e-3,
+            "J {j}: CT {} vs {}",
+            ct_.ct,
+            cp_.ct
+        );
+        assert!(
+            (ct_.cp / cp_.cp - 1.0).abs() < 2e-3,
+            "J {j}: CP {} vs {}",
+            ct_.cp,
+            cp_.cp
+        );
+        let (dp, dt) = (
+            optimize::optimize(&mp, Objective::MaxEfficiency).unwrap(),
+            optimize::optimize(&mt, Objective::MaxEfficiency).unwrap(),
+        );
+        let (ep, et) = (dp.coefficients.efficiency(j), dt.coefficients.efficiency(j));
+        assert!(
+            (et / ep - 1.0).abs() < 2e-3,
+            "J {j}: optimum efficiency {et} vs {ep}"
+        );
+    }
+}

@@ -198,7 +198,13 @@ impl StripModel {
     pub fn coefficients(&self, beta: &[f64], shift: f64) -> Coefficients {
         let (mut ct, mut cp) = (0.0, 0.0);
         for (s, b) in self.stations.iter().zip(beta) {
-            let (tc, pc) = s.integrands(s.lift_at_blade_angle(b + shift));
+            let (tc, pc) = if s.table.is_some() {
+                // A table in stall: the drag at the angle found, off the attached branch.
+                let (cl, cd, _) = s.lift_and_drag_at_blade_angle(b + shift);
+                s.integrands_with_drag(cl, cd)
+            } else {
+                s.integrands(s.lift_at_blade_angle(b + shift))
+            };
             ct += s.quadrature_weight * tc;
             cp += s.quadrature_weight * pc;
         }
@@ -233,7 +239,7 @@ impl StripModel {
         self.stations
             .iter()
             .zip(beta)
-            .map(|(s, b)| s.state(s.lift_at_blade_angle(b + shift)))
+            .map(|(s, b)| s.state_at_blade_angle(b + shift))
             .collect()
     }
 }

@@ -5,6 +5,7 @@
 use super::{Condition, StripError};
 use crate::aero::parametric::ParametricPolar;
 use crate::aero::section::{Compressibility, DragPolar, DragValue};
+use crate::aero::table::TablePolar;
 use crate::aero::tiploss::TipLossFactor;
 use crate::numerics::{self, Bracket};
 use crate::propeller::Propeller;
@@ -12,7 +13,7 @@ use serde::Serialize;
 use std::f64::consts::PI;
 
 /// Per-station constants of the strip model at one condition.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Station {
     /// `x = r/R`.
     pub x: f64,
@@ -37,6 +38,9 @@ pub struct Station {
     /// The parametric (XROTOR) section at the station's Mach and Reynolds numbers, when the
     /// propeller has one; it then replaces the linear lift and the quartic polar.
     pub parametric: Option<ParametricPolar>,
+    /// Tabulated polars (XFOIL or CSV) at the station's Reynolds and Mach numbers, when
+    /// the propeller has them; they then replace the linear lift and the quartic polar.
+    pub table: Option<TablePolar>,
     /// Reynolds number `rho V0 c/mu` (V0 the helical speed, as for the Mach number).
     pub reynolds: f64,
 }
@@ -108,8 +112,22 @@ impl Station {
         let parametric = propeller
             .parametric
             .map(|p| p.at(mach, reynolds, compressibility != Compressibility::None));
+        let rise = DragPolar {
+            cd_min: 0.0,
+            cl_min_drag: 0.0,
+            thickness: section.thickness_ratio,
+            korn_factor: propeller.korn_factor,
+            mach,
+            drag_rise: compressibility.has_drag_rise(),
+            viscous: true,
+        };
+        let table = propeller
+            .table
+            .as_ref()
+            .map(|t| TablePolar::new(t.clone(), reynolds, kc, rise));
         Ok(Self {
             parametric,
+            table,
             reynolds,
             x,
             quadrature_weight,
@@ -138,21 +156,82 @@ impl Station {
     /// (`F' = b Cl' + 1 > 0`), so the root is unique and a bracketed Newton solve finds it.
     #[inline]
     pub fn lift_at_blade_angle(&self, beta: f64) -> f64 {
-        match &self.parametric {
-            None => {
-                let a = self.lift_slope;
-                a * (beta - self.advance_angle - self.zero_lift_angle)
-                    / (1.0 + self.induced_angle_per_lift * a)
-            }
-            Some(p) => self.parametric_lift(p, beta),
+        if let Some(p) = &self.parametric {
+            return self.nonlinear_lift(&|a| p.lift(a), beta).0;
         }
+        if let Some(t) = &self.table {
+            return self.table_lift(t, beta).0;
+        }
+        let a = self.lift_slope;
+        a * (beta - self.advance_angle - self.zero_lift_angle)
+            / (1.0 + self.induced_angle_per_lift * a)
     }
 
-    fn parametric_lift(&self, p: &ParametricPolar, beta: f64) -> f64 {
+    /// Lift and drag coefficients and the angle of attack of the section set at blade
+    /// angle `beta`: as [`lift_at_blade_angle`](Self::lift_at_blade_angle), with the drag
+    /// taken at the angle found, which, for a table in stall, is off the attached branch.
+    pub fn lift_and_drag_at_blade_angle(&self, beta: f64) -> (f64, f64, f64) {
+        if let Some(t) = &self.table {
+            let (cl, alpha) = self.table_lift(t, beta);
+            return (cl, t.drag_at_alpha(alpha), alpha);
+        }
+        let cl = self.lift_at_blade_angle(beta);
+        (cl, self.drag(cl).cd, self.alpha_at_lift(cl))
+    }
+
+    /// A table's lift at `beta`: the root of `F(alpha) = b Cl(alpha) + alpha - (beta - phi0)`
+    /// on the attached branch, where `F` rises; in stall (where a table's lift may fall and
+    /// `F` have several roots) the root reached by stepping out from the attached branch,
+    /// the one continuous with it.
+    fn table_lift(&self, t: &TablePolar, beta: f64) -> (f64, f64) {
         let b = self.induced_angle_per_lift;
         let target = beta - self.advance_angle;
         let f = |alpha: f64| {
-            let (cl, slope) = p.lift(alpha);
+            let (cl, slope) = t.lift(alpha);
+            (b * cl + alpha - target, b * slope + 1.0)
+        };
+        let (flo, fhi) = (f(t.alpha_lo).0, f(t.alpha_hi).0);
+        let bracket = if flo <= 0.0 && fhi >= 0.0 {
+            Some(Bracket {
+                a: t.alpha_lo,
+                fa: flo,
+                b: t.alpha_hi,
+                fb: fhi,
+            })
+        } else {
+            let (start, f0, step) = if fhi < 0.0 {
+                (t.alpha_hi, fhi, 0.01)
+            } else {
+                (t.alpha_lo, flo, -0.01)
+            };
+            let limit = 1.5 - start.abs().min(1.5);
+            numerics::first_sign_change(|a| f(a).0, start, f0, step, limit.max(0.01)).map(|br| {
+                if br.a < br.b {
+                    br
+                } else {
+                    Bracket {
+                        a: br.b,
+                        fa: br.fb,
+                        b: br.a,
+                        fb: br.fa,
+                    }
+                }
+            })
+        };
+        match bracket {
+            Some(br) => {
+                let alpha = numerics::safeguarded_newton(f, br, None, 1e-14);
+                (t.lift(alpha).0, alpha)
+            }
+            None => (f64::NAN, f64::NAN),
+        }
+    }
+
+    fn nonlinear_lift(&self, lift: &dyn Fn(f64) -> (f64, f64), beta: f64) -> (f64, f64) {
+        let b = self.induced_angle_per_lift;
+        let target = beta - self.advance_angle;
+        let f = |alpha: f64| {
+            let (cl, slope) = lift(alpha);
             (b * cl + alpha - target, b * slope + 1.0)
         };
         // At alpha = target the induced angle is zero; F rises with alpha, so step away
@@ -183,18 +262,21 @@ impl Station {
         }
         let Some(bracket) = bracket else {
             return if f0 == 0.0 {
-                p.lift(target).0
+                (lift(target).0, target)
             } else {
-                f64::NAN
+                (f64::NAN, f64::NAN)
             };
         };
         let alpha = numerics::safeguarded_newton(f, bracket, None, 1e-14);
-        p.lift(alpha).0
+        (lift(alpha).0, alpha)
     }
 
     /// The section's lift and drag coefficients at angle of attack `alpha` [rad], as the
     /// engine uses them at this station (its Mach and Reynolds numbers).
     pub fn section_at_alpha(&self, alpha: f64) -> (f64, f64) {
+        if let Some(t) = &self.table {
+            return (t.lift(alpha).0, t.drag_at_alpha(alpha));
+        }
         let cl = match &self.parametric {
             None => self.lift_slope * (alpha - self.zero_lift_angle),
             Some(p) => p.lift(alpha).0,
@@ -205,9 +287,10 @@ impl Station {
     /// The angle of attack [rad] at lift coefficient `cl`.
     #[inline]
     pub fn alpha_at_lift(&self, cl: f64) -> f64 {
-        match &self.parametric {
-            None => self.zero_lift_angle + cl / self.lift_slope,
-            Some(p) => p.alpha_at_lift(cl),
+        match (&self.parametric, &self.table) {
+            (Some(p), _) => p.alpha_at_lift(cl),
+            (None, Some(t)) => t.alpha_at_lift(cl),
+            (None, None) => self.zero_lift_angle + cl / self.lift_slope,
         }
     }
 
@@ -221,9 +304,10 @@ impl Station {
     /// The section's drag and its derivatives in `Cl`.
     #[inline]
     pub fn drag(&self, cl: f64) -> DragValue {
-        match &self.parametric {
-            None => self.polar.eval(cl),
-            Some(p) => p.drag(cl),
+        match (&self.parametric, &self.table) {
+            (Some(p), _) => p.drag(cl),
+            (None, Some(t)) => t.drag(cl),
+            (None, None) => self.polar.eval(cl),
         }
     }
 
@@ -231,7 +315,11 @@ impl Station {
     /// parametric section; none for the paper's section (its search is bounded by
     /// `|Cl| < 3` and the helix angle).
     pub fn lift_bounds(&self) -> Option<(f64, f64)> {
-        self.parametric.map(|p| (p.cl_min_eff, p.cl_max_eff))
+        match (&self.parametric, &self.table) {
+            (Some(p), _) => Some((p.cl_min_eff, p.cl_max_eff)),
+            (None, Some(t)) => Some(t.bounds()),
+            (None, None) => None,
+        }
     }
 
     /// Whether `cl` is at one of the section's stall bounds (within 1e-12).
@@ -251,6 +339,9 @@ impl Station {
         if let Some(p) = &mut self.parametric {
             p.viscous = !inviscid;
         }
+        if let Some(t) = &mut self.table {
+            t.viscous = !inviscid;
+        }
     }
 
     /// Thrust and power integrands `(Tc, Pc)` at lift coefficient `cl` (Eqs. 2, 5).
@@ -261,7 +352,7 @@ impl Station {
 
     /// `(Tc, Pc)` at lift coefficient `cl` with its drag coefficient `cd` already known.
     #[inline]
-    fn integrands_with_drag(&self, cl: f64, cd: f64) -> (f64, f64) {
+    pub fn integrands_with_drag(&self, cl: f64, cd: f64) -> (f64, f64) {
         let phi = self.advance_angle + self.induced_angle_per_lift * cl;
         let (s, c) = phi.sin_cos();
         (self.tau * (cl * c - cd * s), self.xi * (cl * s + cd * c))
@@ -292,22 +383,37 @@ impl Station {
     /// constant for the paper's linear lift).
     #[inline]
     pub fn lift_per_blade_angle(&self, cl: f64) -> f64 {
-        let a = match &self.parametric {
-            None => self.lift_slope,
-            Some(p) => p.slope_at_lift(cl),
+        let a = match (&self.parametric, &self.table) {
+            (Some(p), _) => p.slope_at_lift(cl),
+            (None, Some(t)) => t.slope_at_lift(cl),
+            (None, None) => self.lift_slope,
         };
         a / (1.0 + self.induced_angle_per_lift * a)
     }
 
+    /// Everything about the station set at blade angle `beta` (also a table in stall).
+    pub fn state_at_blade_angle(&self, beta: f64) -> StationState {
+        if self.table.is_none() {
+            return self.state(self.lift_at_blade_angle(beta));
+        }
+        let (cl, cd, alpha) = self.lift_and_drag_at_blade_angle(beta);
+        let mut st = self.state_with(cl, cd, alpha);
+        st.stalled = self.table.as_ref().is_some_and(|t| t.is_stalled_at(alpha));
+        st
+    }
+
     /// Everything about the station at lift coefficient `cl`.
     pub fn state(&self, cl: f64) -> StationState {
-        let cd = self.drag(cl).cd;
+        self.state_with(cl, self.drag(cl).cd, self.alpha_at_lift(cl))
+    }
+
+    fn state_with(&self, cl: f64, cd: f64, alpha: f64) -> StationState {
         let induced = self.induced_angle_per_lift * cl;
         let (dct_dx, dcp_dx) = self.integrands_with_drag(cl, cd);
         StationState {
             x: self.x,
             blade_angle: self.blade_angle_at_lift(cl),
-            angle_of_attack: self.alpha_at_lift(cl),
+            angle_of_attack: alpha,
             induced_angle: induced,
             helix_angle: self.advance_angle + induced,
             mach: self.polar.mach,
