@@ -172,6 +172,12 @@ impl TablePolar {
         }
     }
 
+    /// The Reynolds numbers of the first and last files.
+    pub fn reynolds_range(&self) -> (f64, f64) {
+        let re = &self.data.reynolds;
+        (re[0], re[re.len() - 1])
+    }
+
     /// Whether `alpha` lies beyond the table's angles (extrapolated).
     pub fn is_extrapolated(&self, alpha: f64) -> bool {
         alpha < self.alpha_min || alpha > self.alpha_max

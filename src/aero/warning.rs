@@ -24,6 +24,15 @@ pub enum Warning {
     Stalled { x: f64, cl: f64 },
     /// A section at a stall bound (the optimiser's limit; parametric sections).
     AtLiftBound { x: f64, cl: f64 },
+    /// A station's Reynolds number outside the range of its polar files (clamped).
+    ReynoldsOutsideTable {
+        x: f64,
+        reynolds: f64,
+        lo: f64,
+        hi: f64,
+    },
+    /// A station beyond its table's angles (Viterna-Corrigan extrapolation).
+    BeyondTable { x: f64, alpha_deg: f64 },
     /// A helical tip Mach number beyond [`HIGH_TIP_MACH`].
     TipMach { mach: f64 },
     /// An aircraft lift coefficient beyond [`HIGH_AIRCRAFT_LIFT`] in a segment.
@@ -54,6 +63,19 @@ impl std::fmt::Display for Warning {
                 f,
                 "section at x = {x:.3} works at its stall bound (Cl = {cl:.3}): the optimum would lift more if the section could"
             ),
+            Warning::ReynoldsOutsideTable {
+                x,
+                reynolds,
+                lo,
+                hi,
+            } => write!(
+                f,
+                "section at x = {x:.3} is at Re {reynolds:.3e}, outside its polar files ({lo:.3e} to {hi:.3e}): the nearest file is used"
+            ),
+            Warning::BeyondTable { x, alpha_deg } => write!(
+                f,
+                "section at x = {x:.3} works at {alpha_deg:.2} deg, beyond its polar table: Viterna-Corrigan extrapolation"
+            ),
             Warning::TipMach { mach } => write!(
                 f,
                 "helical tip Mach {mach:.3} is above {HIGH_TIP_MACH}: expect shocks and noise the model does not capture"
@@ -78,8 +100,29 @@ impl StripModel {
             out.push(Warning::TipMach { mach: tip });
         }
         let (mut divergence, mut lift, mut stalled) = (None, None, None);
+        let (mut clamped, mut beyond) = (None, None);
         for (s, b) in self.stations.iter().zip(beta) {
-            let cl = s.lift_at_blade_angle(b + shift);
+            let (cl, _, alpha) = s.lift_and_drag_at_blade_angle(b + shift);
+            if let Some(t) = &s.table {
+                if t.reynolds_clamped && clamped.is_none() {
+                    let (lo, hi) = t.reynolds_range();
+                    clamped = Some(Warning::ReynoldsOutsideTable {
+                        x: s.x,
+                        reynolds: s.reynolds,
+                        lo,
+                        hi,
+                    });
+                }
+                if t.is_extrapolated(alpha) && beyond.is_none() {
+                    beyond = Some(Warning::BeyondTable {
+                        x: s.x,
+                        alpha_deg: alpha.to_degrees(),
+                    });
+                }
+                if t.is_stalled_at(alpha) && stalled.is_none() {
+                    stalled = Some(Warning::Stalled { x: s.x, cl });
+                }
+            }
             let mdd = s.polar.drag_divergence_mach(cl);
             if s.parametric.is_none()
                 && s.polar.drag_rise
@@ -97,10 +140,13 @@ impl StripModel {
             } else if s.is_at_lift_bound(cl) && stalled.is_none() {
                 stalled = Some(Warning::AtLiftBound { x: s.x, cl });
             }
-            if cl.abs() > HIGH_LIFT && lift.is_none() {
+            let quartic = s.parametric.is_none() && s.table.is_none();
+            if quartic && cl.abs() > HIGH_LIFT && lift.is_none() {
                 lift = Some(Warning::HighLift { x: s.x, cl });
             }
         }
+        out.extend(clamped);
+        out.extend(beyond);
         out.extend(stalled);
         out.extend(divergence);
         out.extend(lift);

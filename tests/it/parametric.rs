@@ -413,3 +413,38 @@ fn table_sampled_from_a_parametric_section_reproduces_it() {
         );
     }
 }
+
+/// The bundled propellers with a parametric section and with XFOIL tables fly the bundled
+/// Beech mission: every design physical, every station of every design on its attached
+/// branch or reported at its bound, a verdict.
+#[test]
+fn bundled_polar_propellers_fly_the_beech_mission() {
+    use crate::common::root;
+    use proptrade::mission::{file, study};
+    let text =
+        std::fs::read_to_string(root().join("missions/beech1900d-takeoff-climb-cruise.toml"))
+            .unwrap();
+    for prop in [
+        "props/beech1900d-parametric.toml",
+        "props/beech1900d-naca4412.toml",
+    ] {
+        let edited = text.replace("props/beech1900d.toml", prop);
+        assert_ne!(edited, text);
+        let table: toml::Table = edited.parse().unwrap();
+        let mission = file::from_table(&table, &root().join("missions"), "m").unwrap();
+        let s = study::run(&mission).unwrap_or_else(|e| panic!("{prop}: {e}"));
+        for d in &s.designs {
+            let eta = d.design.coefficients.efficiency(d.model.advance_ratio());
+            assert!(eta > 0.5 && eta < 0.95, "{prop} {}: {eta}", d.segment.name);
+            for (st, &cl) in d.model.stations.iter().zip(&d.design.lift) {
+                let (lo, hi) = st.lift_bounds().unwrap();
+                assert!(
+                    cl >= lo - 1e-12 && cl <= hi + 1e-12,
+                    "{prop}: x {} Cl {cl}",
+                    st.x
+                );
+            }
+        }
+        assert!(s.verdict.is_ok(), "{prop}: {:?}", s.verdict.as_ref().err());
+    }
+}
