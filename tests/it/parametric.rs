@@ -359,9 +359,7 @@ fn table_sampled_from_a_parametric_section_reproduces_it() {
     std::fs::write(dir.path().join("sampled.csv"), csv).unwrap();
     let beech = std::fs::read_to_string(crate::common::beech_path()).unwrap();
     let parametric_text = beech.clone()
-        + &format!(
-            "[propeller.polar]\nkind = \"parametric\"\nzero_lift_angle = \"-2 deg\"\nlift_slope = 6.0\nlift_slope_stall = 0.1\nstall_width = 0.1\ncl_max = 1.3\ncl_min = -0.5\ncd_min = 0.008\ncl_at_min_drag = 0.4\ndrag_curvature = 0.02\nmach_crit = 0.75\nreynolds_ref = 1e6\nreynolds_exponent = 0.0\n"
-        );
+        + "[propeller.polar]\nkind = \"parametric\"\nzero_lift_angle = \"-2 deg\"\nlift_slope = 6.0\nlift_slope_stall = 0.1\nstall_width = 0.1\ncl_max = 1.3\ncl_min = -0.5\ncd_min = 0.008\ncl_at_min_drag = 0.4\ndrag_curvature = 0.02\nmach_crit = 0.75\nreynolds_ref = 1e6\nreynolds_exponent = 0.0\n";
     let table_text = beech
         + "[propeller.polar]\nkind = \"table\"\nfiles = [\"sampled.csv\"]\nreynolds = [1e6]\n";
     let load = |text: &str| {
