@@ -67,10 +67,10 @@ pub fn polar(args: &PolarArgs) -> Result<String> {
                 x: station.x,
                 mach: station.polar.mach,
                 reynolds: station.reynolds,
-                kind: if station.parametric.is_some() {
-                    "parametric"
-                } else {
-                    "quartic"
+                kind: match (&station.parametric, &station.table) {
+                    (Some(_), _) => "parametric",
+                    (None, Some(_)) => "table",
+                    (None, None) => "quartic",
                 },
                 warnings: Vec::new(),
                 points: &points,

@@ -58,6 +58,11 @@ reynolds_exponent = -0.4
     Propeller::from_toml(&table["propeller"], "propeller", "parametric").unwrap()
 }
 
+/// The Beech blade with the bundled NACA 4412 XFOIL tables (four Reynolds numbers).
+fn table_blade() -> Propeller {
+    Propeller::load(&crate::common::root().join("missions/props/beech1900d-naca4412.toml")).unwrap()
+}
+
 fn cases(stations: usize) -> Vec<(&'static str, StripModel)> {
     let o = |tip_loss| ModelOptions {
         tip_loss,
@@ -81,6 +86,10 @@ fn cases(stations: usize) -> Vec<(&'static str, StripModel)> {
         (
             "cambered, no tip loss",
             model(&cambered_blade(), 0.9, 1800.0, 0.0, o(TipLoss::None)),
+        ),
+        (
+            "table, take-off",
+            model(&table_blade(), 0.7173, 1725.0, 0.0, o(TipLoss::Goldstein)),
         ),
         (
             "parametric, take-off",
