@@ -167,11 +167,7 @@ impl ParametricPolar {
     /// `M_crit,eff = MCRIT - 0.25 |Cl - CLDMIN| - 0.0585`.
     pub fn drag(&self, cl: f64) -> DragValue {
         if !self.viscous {
-            return DragValue {
-                cd: 0.0,
-                slope: 0.0,
-                curvature: 0.0,
-            };
+            return DragValue::ZERO;
         }
         let s = &self.section;
         let t = self.linear_at_lift(cl);
@@ -212,21 +208,8 @@ mod tests {
     use super::*;
 
     /// XROTOR's aero set 1 (the data of `data/xrotor/`).
-    pub(crate) fn aero_set_1() -> ParametricSection {
-        ParametricSection {
-            zero_lift_angle: (-2.0f64).to_radians(),
-            lift_slope: 6.0,
-            lift_slope_stall: 0.1,
-            stall_width: 0.1,
-            cl_max: 1.3,
-            cl_min: -0.5,
-            cd_min: 0.008,
-            cl_at_min_drag: 0.4,
-            drag_curvature: 0.02,
-            mach_crit: 0.75,
-            reynolds_ref: 1e6,
-            reynolds_exponent: -0.4,
-        }
+    fn aero_set_1() -> ParametricSection {
+        ParametricSection::default()
     }
 
     #[test]

@@ -86,6 +86,15 @@ pub struct DragValue {
     pub curvature: f64,
 }
 
+impl DragValue {
+    /// No drag (the inviscid reference).
+    pub const ZERO: DragValue = DragValue {
+        cd: 0.0,
+        slope: 0.0,
+        curvature: 0.0,
+    };
+}
+
 impl DragPolar {
     /// Korn's drag-divergence Mach number `M_DD = kappa - t/c - Cl/10` (Eq. 13).
     pub fn drag_divergence_mach(&self, cl: f64) -> f64 {
@@ -99,11 +108,7 @@ impl DragPolar {
     /// `0.33 (M - M_DD)^2 (1 - M)/(1 - M_DD)^4` (Eq. 28) since `dM_DD/dCl = -1/10`.
     pub fn eval(&self, cl: f64) -> DragValue {
         if !self.viscous {
-            return DragValue {
-                cd: 0.0,
-                slope: 0.0,
-                curvature: 0.0,
-            };
+            return DragValue::ZERO;
         }
         let d = self.cl_min_drag - cl;
         let d2 = d * d;
@@ -118,11 +123,7 @@ impl DragPolar {
     /// Korn's drag rise alone (Eqs. 12-13, 28): `1.1 u^3` above `M_DD`, with its slope
     /// and curvature in `Cl`; zero below `M_DD` or when the option has no drag rise.
     pub fn drag_rise(&self, cl: f64) -> DragValue {
-        let mut value = DragValue {
-            cd: 0.0,
-            slope: 0.0,
-            curvature: 0.0,
-        };
+        let mut value = DragValue::ZERO;
         if self.drag_rise {
             let mdd = self.drag_divergence_mach(cl);
             let m = self.mach;

@@ -243,11 +243,7 @@ impl TablePolar {
     /// `Cd`, `dCd/dCl`, `d2Cd/dCl2` at `cl` on the attached branch.
     pub fn drag(&self, cl: f64) -> DragValue {
         if !self.viscous {
-            return DragValue {
-                cd: 0.0,
-                slope: 0.0,
-                curvature: 0.0,
-            };
+            return DragValue::ZERO;
         }
         let alpha = self.alpha_at_lift(cl);
         let p = self.point(alpha);

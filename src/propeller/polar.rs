@@ -34,6 +34,27 @@ pub struct ParametricSection {
     pub reynolds_exponent: f64,
 }
 
+impl Default for ParametricSection {
+    /// The section of proptrade's comparison with XROTOR 7.55 (its aero set 1 in
+    /// `data/xrotor/`): a generic cambered section, zero lift at -2 deg, Cl_max 1.3.
+    fn default() -> Self {
+        Self {
+            zero_lift_angle: (-2.0f64).to_radians(),
+            lift_slope: 6.0,
+            lift_slope_stall: 0.1,
+            stall_width: 0.1,
+            cl_max: 1.3,
+            cl_min: -0.5,
+            cd_min: 0.008,
+            cl_at_min_drag: 0.4,
+            drag_curvature: 0.02,
+            mach_crit: 0.75,
+            reynolds_ref: 1e6,
+            reynolds_exponent: -0.4,
+        }
+    }
+}
+
 impl ParametricSection {
     /// The `[propeller.polar]` table of this section (full precision, for round trips).
     pub fn to_toml(&self) -> String {

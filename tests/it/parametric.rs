@@ -6,19 +6,16 @@ use crate::common::{read_csv, reference_data};
 use proptrade::aero::parametric::ParametricSection;
 
 fn aero_set(n: u32) -> ParametricSection {
-    ParametricSection {
-        zero_lift_angle: (-2.0f64).to_radians(),
-        lift_slope: 6.0,
-        lift_slope_stall: 0.1,
-        stall_width: 0.1,
-        cl_max: if n == 1 { 1.3 } else { 1.0 },
-        cl_min: -0.5,
-        cd_min: 0.008,
-        cl_at_min_drag: 0.4,
-        drag_curvature: 0.02,
-        mach_crit: 0.75,
-        reynolds_ref: 1e6,
-        reynolds_exponent: if n == 1 { -0.4 } else { -0.2 },
+    // Set 1 is the section's default; set 2 differs in Cl_max and the Re exponent.
+    let one = ParametricSection::default();
+    if n == 1 {
+        one
+    } else {
+        ParametricSection {
+            cl_max: 1.0,
+            reynolds_exponent: -0.2,
+            ..one
+        }
     }
 }
 
