@@ -265,3 +265,72 @@ impl TablePolar {
         }
     }
 }
+
+/// The polar at station `x` of a blade with sections along the span: the two sections
+/// around `x` (or the nearest one), each at the station's Mach and Reynolds numbers,
+/// sampled every 0.25 deg from -30 to 30 deg, their coefficients blended linearly in `x`
+/// and tabulated (so that the station handles it as any table, with Viterna-Corrigan
+/// beyond the samples). `lift_factor` and `rise` are the model's Mach correction and drag
+/// rise for table sections; a parametric section brings its own (`compressible`).
+pub fn blended_sections(
+    sections: &[crate::propeller::SpanSection],
+    x: f64,
+    mach: f64,
+    reynolds: f64,
+    compressible: bool,
+    lift_factor: f64,
+    rise: DragPolar,
+) -> TablePolar {
+    use crate::propeller::SectionPolarData;
+    let k = sections.partition_point(|s| s.x <= x);
+    let (a, b, w) = if k == 0 {
+        (0, 0, 0.0)
+    } else if k >= sections.len() {
+        (sections.len() - 1, sections.len() - 1, 0.0)
+    } else {
+        let (lo, hi) = (&sections[k - 1], &sections[k]);
+        (k - 1, k, (x - lo.x) / (hi.x - lo.x))
+    };
+    let evaluate = |s: &crate::propeller::SpanSection| -> Box<dyn Fn(f64) -> (f64, f64)> {
+        match &s.polar {
+            SectionPolarData::Parametric(p) => {
+                let p = p.at(mach, reynolds, compressible);
+                Box::new(move |alpha| {
+                    let cl = p.lift(alpha).0;
+                    (cl, p.drag(cl).cd)
+                })
+            }
+            SectionPolarData::Table(d) => {
+                let t = TablePolar::new(d.clone(), reynolds, lift_factor, rise);
+                Box::new(move |alpha| (t.lift(alpha).0, t.drag_at_alpha(alpha)))
+            }
+        }
+    };
+    let (fa, fb) = (evaluate(&sections[a]), evaluate(&sections[b]));
+    let alpha: Vec<f64> = (0..=240)
+        .map(|i| (-30.0 + 0.25 * f64::from(i)).to_radians())
+        .collect();
+    let (mut cl, mut cd) = (Vec::with_capacity(241), Vec::with_capacity(241));
+    for &al in &alpha {
+        let ((la, da), (lb, db)) = (fa(al), fb(al));
+        cl.push((1.0 - w) * la + w * lb);
+        cd.push((1.0 - w) * da + w * db);
+    }
+    let curve = TableCurve {
+        dcl: numerics::pchip_slopes(&alpha, &cl),
+        dcd: numerics::pchip_slopes(&alpha, &cd),
+        alpha,
+        cl,
+        cd,
+    };
+    let data = TableData {
+        reynolds: vec![reynolds.max(1.0)],
+        curves: vec![curve],
+        files: Vec::new(),
+    };
+    let no_rise = DragPolar {
+        drag_rise: false,
+        ..rise
+    };
+    TablePolar::new(Arc::new(data), reynolds.max(1.0), 1.0, no_rise)
+}

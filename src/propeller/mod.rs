@@ -23,7 +23,7 @@ mod polar;
 mod span;
 pub mod xfoil;
 
-pub use polar::{ParametricSection, TableCurve, TableData};
+pub use polar::{ParametricSection, SectionPolarData, SpanSection, TableCurve, TableData};
 
 pub use span::{
     CL_MIN_DRAG_RANGE, MAX_BLADE_ANGLE_DEG, MAX_CHORD_OVER_RADIUS, MAX_LIFT_SLOPE,
@@ -81,6 +81,9 @@ pub struct Propeller {
     /// Tabulated polars (`kind = "table"`: XFOIL or CSV files, one per Reynolds number),
     /// for the whole blade.
     pub table: Option<std::sync::Arc<TableData>>,
+    /// Sections along the span (`[[propeller.section]]`), in increasing `x`; between two,
+    /// the coefficients are blended linearly in `x`.
+    pub sections: Vec<SpanSection>,
 }
 
 /// Linear interpolation in a table `(xs, ys)` with increasing `xs`; clamps outside.
@@ -171,6 +174,7 @@ impl Propeller {
             "korn_factor",
             "span",
             "polar",
+            "section",
             "notes",
         ])?;
         let name = reader
@@ -252,13 +256,27 @@ impl Propeller {
             diameter,
             cl_at_min_drag,
         )?;
-        let (parametric, table) = match table.get("polar") {
+        let (parametric, table_polar) = match table.get("polar") {
             Some(v) => polar::read_polar(v, &format!("{prefix}.polar"), base)?,
             None => (None, None),
         };
+        let sections = match table.get("section") {
+            None => Vec::new(),
+            Some(v) => {
+                if parametric.is_some() || table_polar.is_some() {
+                    return Err(InputError::field(
+                        &format!("{prefix}.section"),
+                        "give [propeller.polar] for the whole blade or [[propeller.section]] tables, not both".into(),
+                    ));
+                }
+                polar::read_sections(v, &format!("{prefix}.section"), base, hub_ratio)?
+            }
+        };
+        let table = table_polar;
         Ok(Self {
             parametric,
             table,
+            sections,
             name,
             blades: blades as u32,
             diameter,
@@ -346,6 +364,16 @@ impl Propeller {
         }
         if let Some(p) = &self.parametric {
             out.push_str(&p.to_toml());
+        }
+        if let Some(t) = &self.table {
+            out.push_str(&format!("\n[propeller.polar]\n{}", t.toml_keys()));
+        }
+        for s in &self.sections {
+            out.push_str(&format!(
+                "\n[[propeller.section]]\nx = {:?}\n{}",
+                s.x,
+                s.polar.toml_keys()
+            ));
         }
         out
     }

@@ -55,11 +55,43 @@ impl Default for ParametricSection {
     }
 }
 
+impl TableData {
+    /// The keys of this table polar (for `[propeller.polar]` or a section), for round trips.
+    pub fn toml_keys(&self) -> String {
+        let files: Vec<String> = self
+            .files
+            .iter()
+            .map(|f| Value::String(f.clone()).to_string())
+            .collect();
+        let re: Vec<String> = self.reynolds.iter().map(|r| format!("{r:?}")).collect();
+        format!(
+            "kind = \"table\"\nfiles = [{}]\nreynolds = [{}]\n",
+            files.join(", "),
+            re.join(", ")
+        )
+    }
+}
+
+impl SectionPolarData {
+    /// The keys of this section's polar, for round trips.
+    pub fn toml_keys(&self) -> String {
+        match self {
+            SectionPolarData::Parametric(p) => p.toml_keys(),
+            SectionPolarData::Table(t) => t.toml_keys(),
+        }
+    }
+}
+
 impl ParametricSection {
     /// The `[propeller.polar]` table of this section (full precision, for round trips).
     pub fn to_toml(&self) -> String {
+        format!("\n[propeller.polar]\n{}", self.toml_keys())
+    }
+
+    /// The keys of this section's polar.
+    pub fn toml_keys(&self) -> String {
         format!(
-            "\n[propeller.polar]\nkind = \"parametric\"\nzero_lift_angle = \"{:?} rad\"\nlift_slope = {:?}\nlift_slope_stall = {:?}\nstall_width = {:?}\ncl_max = {:?}\ncl_min = {:?}\ncd_min = {:?}\ncl_at_min_drag = {:?}\ndrag_curvature = {:?}\nmach_crit = {:?}\nreynolds_ref = {:?}\nreynolds_exponent = {:?}\n",
+            "kind = \"parametric\"\nzero_lift_angle = \"{:?} rad\"\nlift_slope = {:?}\nlift_slope_stall = {:?}\nstall_width = {:?}\ncl_max = {:?}\ncl_min = {:?}\ncd_min = {:?}\ncl_at_min_drag = {:?}\ndrag_curvature = {:?}\nmach_crit = {:?}\nreynolds_ref = {:?}\nreynolds_exponent = {:?}\n",
             self.zero_lift_angle,
             self.lift_slope,
             self.lift_slope_stall,
@@ -92,7 +124,7 @@ pub struct TableCurve {
 pub struct TableData {
     pub reynolds: Vec<f64>,
     pub curves: Vec<TableCurve>,
-    /// The files, as the propeller file names them (for messages and round trips).
+    /// The files, resolved (absolute where possible), for messages and round trips.
     pub files: Vec<String>,
 }
 
@@ -139,7 +171,8 @@ fn read_table(r: &TableReader, base: &std::path::Path) -> Result<TableData, Inpu
         if !(re > 0.0 && re.is_finite()) {
             return Err(r.invalid("reynolds", format!("{re} must be positive")));
         }
-        polars.push((re, f.clone(), table.rows));
+        let resolved = std::fs::canonicalize(&path).unwrap_or(path);
+        polars.push((re, resolved.display().to_string(), table.rows));
     }
     polars.sort_by(|a, b| a.0.total_cmp(&b.0));
     if polars.windows(2).any(|w| w[0].0 == w[1].0) {
@@ -165,6 +198,78 @@ fn read_table(r: &TableReader, base: &std::path::Path) -> Result<TableData, Inpu
         files: polars.iter().map(|p| p.1.clone()).collect(),
         curves,
     })
+}
+
+/// The polar of one `[[propeller.section]]`.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SectionPolarData {
+    Parametric(ParametricSection),
+    Table(std::sync::Arc<TableData>),
+}
+
+/// A section at station `x` along the span.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpanSection {
+    pub x: f64,
+    pub polar: SectionPolarData,
+}
+
+/// Reads `[[propeller.section]]`: each table an `x` and a polar (`kind = "parametric"` or
+/// `"table"`), in increasing `x` within `[hub_ratio, 1]`.
+pub(super) fn read_sections(
+    value: &Value,
+    prefix: &str,
+    base: &std::path::Path,
+    hub_ratio: f64,
+) -> Result<Vec<SpanSection>, InputError> {
+    let items = value.as_array().filter(|a| !a.is_empty()).ok_or_else(|| {
+        InputError::field(
+            prefix,
+            "must be one or more [[propeller.section]] tables".into(),
+        )
+    })?;
+    let mut out: Vec<SpanSection> = Vec::new();
+    for (i, item) in items.iter().enumerate() {
+        let name = format!("{prefix}[{i}]");
+        let mut t = item
+            .as_table()
+            .cloned()
+            .ok_or_else(|| InputError::field(&name, "must be a table".into()))?;
+        let x = match t.remove("x") {
+            Some(Value::Float(v)) => v,
+            Some(Value::Integer(v)) => v as f64,
+            _ => {
+                return Err(InputError::field(
+                    &format!("{name}.x"),
+                    "missing: the section's station x = r/R".into(),
+                ));
+            }
+        };
+        if !(x >= hub_ratio - 1e-12 && x <= 1.0 + 1e-12) {
+            return Err(InputError::field(
+                &format!("{name}.x"),
+                format!("{x} must be within [hub_ratio, 1] = [{hub_ratio}, 1]"),
+            ));
+        }
+        if out.last().is_some_and(|s| s.x >= x) {
+            return Err(InputError::field(
+                &format!("{name}.x"),
+                "sections must be in increasing x".into(),
+            ));
+        }
+        let polar = match read_polar(&Value::Table(t), &name, base)? {
+            (Some(p), _) => SectionPolarData::Parametric(p),
+            (None, Some(d)) => SectionPolarData::Table(d),
+            (None, None) => {
+                return Err(InputError::field(
+                    &format!("{name}.kind"),
+                    "a section needs kind = \"parametric\" or \"table\" (the quartic polar is the default of the whole blade)".into(),
+                ));
+            }
+        };
+        out.push(SpanSection { x, polar });
+    }
+    Ok(out)
 }
 
 /// What `[propeller.polar]` gives: a parametric section, tabulated polars, or neither

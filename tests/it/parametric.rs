@@ -443,3 +443,116 @@ fn bundled_polar_propellers_fly_the_beech_mission() {
         assert!(s.verdict.is_ok(), "{prop}: {:?}", s.verdict.as_ref().err());
     }
 }
+
+/// `[[propeller.section]]`: sections along the span, coefficients blended linearly in x.
+/// Two equal parametric sections reproduce `[propeller.polar]` with that section (within
+/// the 0.2% of the 0.25 deg sampling); halfway between two different sections the polar is
+/// the mean of theirs; a written blade reads back with its sections.
+#[test]
+fn sections_along_the_span_blend_linearly() {
+    use crate::common::{beech_path, run, run_json};
+    use proptrade::aero::strip::{Condition, ModelOptions, StripModel};
+    let beech = std::fs::read_to_string(beech_path()).unwrap();
+    let keys = "kind = \"parametric\"\nzero_lift_angle = \"-2 deg\"\nlift_slope = 6.0\nlift_slope_stall = 0.1\nstall_width = 0.1\ncl_max = 1.3\ncl_min = -0.5\ncd_min = 0.008\ncl_at_min_drag = 0.4\ndrag_curvature = 0.02\nmach_crit = 0.75\nreynolds_ref = 1e6\nreynolds_exponent = -0.4\n";
+    let whole = format!("{beech}[propeller.polar]\n{keys}");
+    let two = format!(
+        "{beech}[[propeller.section]]\nx = 0.2\n{keys}[[propeller.section]]\nx = 1.0\n{keys}"
+    );
+    let load = |text: &str| {
+        let t: toml::Table = text.parse().unwrap();
+        proptrade::propeller::Propeller::from_toml(&t["propeller"], "propeller", "p").unwrap()
+    };
+    let cond = Condition::new(0.7173, 1725.0, 0.0).unwrap();
+    let (mw, ms) = (
+        StripModel::new(&load(&whole), &cond, &ModelOptions::default()).unwrap(),
+        StripModel::new(&load(&two), &cond, &ModelOptions::default()).unwrap(),
+    );
+    let (cw, cs) = (
+        mw.coefficients(&mw.table_blade().unwrap().beta, 0.0),
+        ms.coefficients(&ms.table_blade().unwrap().beta, 0.0),
+    );
+    assert!(
+        (cs.ct / cw.ct - 1.0).abs() < 2e-3 && (cs.cp / cw.cp - 1.0).abs() < 2e-3,
+        "{cs:?} {cw:?}"
+    );
+
+    // Different sections: the second with Cl_max 1.0 and cd_min 0.012.
+    let other = keys
+        .replace("cl_max = 1.3", "cl_max = 1.0")
+        .replace("cd_min = 0.008", "cd_min = 0.012");
+    let mixed = format!(
+        "{beech}[[propeller.section]]\nx = 0.4\n{keys}[[propeller.section]]\nx = 0.8\n{other}"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("mixed.toml");
+    std::fs::write(&path, &mixed).unwrap();
+    let p = path.to_str().unwrap();
+    let polar_at = |x: &str| {
+        run_json(&[
+            "polar", p, "--x", x, "-J", "0.7173", "--rpm", "1725", "--format", "json",
+        ])
+    };
+    let mid = polar_at("0.6");
+    let (mach, re) = (
+        mid["mach"].as_f64().unwrap(),
+        mid["reynolds"].as_f64().unwrap(),
+    );
+    let a = aero_set(1).at(mach, re, true);
+    let b = ParametricSection {
+        cl_max: 1.0,
+        cd_min: 0.012,
+        ..aero_set(1)
+    }
+    .at(mach, re, true);
+    for point in mid["points"].as_array().unwrap() {
+        let alpha = point["alpha_deg"].as_f64().unwrap().to_radians();
+        let (la, lb) = (a.lift(alpha).0, b.lift(alpha).0);
+        let mean_cl = 0.5 * (la + lb);
+        let mean_cd = 0.5 * (a.drag(la).cd + b.drag(lb).cd);
+        assert!(
+            (point["cl"].as_f64().unwrap() - mean_cl).abs() < 1e-9,
+            "{alpha}"
+        );
+        assert!(
+            (point["cd"].as_f64().unwrap() - mean_cd).abs() < 1e-9,
+            "{alpha}"
+        );
+    }
+    // Inboard of the first section, the first section alone.
+    let inboard = polar_at("0.3");
+    let (m3, r3) = (
+        inboard["mach"].as_f64().unwrap(),
+        inboard["reynolds"].as_f64().unwrap(),
+    );
+    let a3 = aero_set(1).at(m3, r3, true);
+    let p0 = &inboard["points"][20];
+    let alpha = p0["alpha_deg"].as_f64().unwrap().to_radians();
+    assert!((p0["cl"].as_f64().unwrap() - a3.lift(alpha).0).abs() < 1e-9);
+
+    // Round trip through --write-blade keeps the sections.
+    let written = dir.path().join("written.toml");
+    let o = run(&[
+        "optimize",
+        p,
+        "-J",
+        "0.7173",
+        "--rpm",
+        "1725",
+        "--write-blade",
+        written.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&written).unwrap();
+    assert_eq!(text.matches("[[propeller.section]]").count(), 2, "{text}");
+    let back = run_json(&[
+        "analyze",
+        written.to_str().unwrap(),
+        "-J",
+        "0.7173",
+        "--rpm",
+        "1725",
+        "--format",
+        "json",
+    ]);
+    assert!(back["efficiency"].as_f64().unwrap() > 0.5);
+}

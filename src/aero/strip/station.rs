@@ -121,10 +121,22 @@ impl Station {
             drag_rise: compressibility.has_drag_rise(),
             viscous: true,
         };
-        let table = propeller
-            .table
-            .as_ref()
-            .map(|t| TablePolar::new(t.clone(), reynolds, kc, rise));
+        let table = if propeller.sections.is_empty() {
+            propeller
+                .table
+                .as_ref()
+                .map(|t| TablePolar::new(t.clone(), reynolds, kc, rise))
+        } else {
+            Some(crate::aero::table::blended_sections(
+                &propeller.sections,
+                x,
+                mach,
+                reynolds,
+                compressibility != Compressibility::None,
+                kc,
+                rise,
+            ))
+        };
         Ok(Self {
             parametric,
             table,
