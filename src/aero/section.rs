@@ -106,6 +106,7 @@ impl DragPolar {
     /// Polar (Eq. 10): `0.1 (Cl_minCd - Cl)^4 + Cd_min`, slope `-0.4 (Cl_minCd - Cl)^3`.
     /// Above `M_DD` (Eq. 12) add `1.1 u^3`, `u = (M - M_DD)/(1 - M_DD)`, whose slope is
     /// `0.33 (M - M_DD)^2 (1 - M)/(1 - M_DD)^4` (Eq. 28) since `dM_DD/dCl = -1/10`.
+    #[inline]
     pub fn eval(&self, cl: f64) -> DragValue {
         if !self.viscous {
             return DragValue::ZERO;
@@ -122,6 +123,7 @@ impl DragPolar {
 
     /// Korn's drag rise alone (Eqs. 12-13, 28): `1.1 u^3` above `M_DD`, with its slope
     /// and curvature in `Cl`; zero below `M_DD` or when the option has no drag rise.
+    #[inline]
     pub fn drag_rise(&self, cl: f64) -> DragValue {
         let mut value = DragValue::ZERO;
         if self.drag_rise {

@@ -364,6 +364,7 @@ fn kkt_conditions_hold_by_finite_differences() {
                 // A station at its stall bound is a bounded optimum: no equality either.
                 let kink = m.stations[i]
                     .parametric
+                    .as_ref()
                     .is_some_and(|p| (d.lift[i] - p.section.cl_at_min_drag).abs() < 1e-9);
                 let at_bound = m.stations[i]
                     .lift_bounds()

@@ -37,10 +37,10 @@ pub struct Station {
     pub polar: DragPolar,
     /// The parametric (XROTOR) section at the station's Mach and Reynolds numbers, when the
     /// propeller has one; it then replaces the linear lift and the quartic polar.
-    pub parametric: Option<ParametricPolar>,
+    pub parametric: Option<Box<ParametricPolar>>,
     /// Tabulated polars (XFOIL or CSV) at the station's Reynolds and Mach numbers, when
     /// the propeller has them; they then replace the linear lift and the quartic polar.
-    pub table: Option<TablePolar>,
+    pub table: Option<Box<TablePolar>>,
     /// Reynolds number `rho V0 c/mu` (V0 the helical speed, as for the Mach number).
     pub reynolds: f64,
 }
@@ -109,9 +109,10 @@ impl Station {
         let speed = condition.revs_per_second() * propeller.diameter * helical.sqrt();
         let chord = section.chord_over_radius * 0.5 * propeller.diameter;
         let reynolds = atmosphere.density * speed * chord / atmosphere.viscosity();
+        // Boxed: the paper's stations, the hot path, stay small.
         let parametric = propeller
             .parametric
-            .map(|p| p.at(mach, reynolds, compressibility != Compressibility::None));
+            .map(|p| Box::new(p.at(mach, reynolds, compressibility != Compressibility::None)));
         let rise = DragPolar {
             cd_min: 0.0,
             cl_min_drag: 0.0,
@@ -125,9 +126,9 @@ impl Station {
             propeller
                 .table
                 .as_ref()
-                .map(|t| TablePolar::new(t.clone(), reynolds, kc, rise))
+                .map(|t| Box::new(TablePolar::new(t.clone(), reynolds, kc, rise)))
         } else {
-            Some(crate::aero::table::blended_sections(
+            Some(Box::new(crate::aero::table::blended_sections(
                 &propeller.sections,
                 x,
                 mach,
@@ -135,7 +136,7 @@ impl Station {
                 compressibility != Compressibility::None,
                 kc,
                 rise,
-            ))
+            )))
         };
         Ok(Self {
             parametric,
@@ -168,15 +169,26 @@ impl Station {
     /// (`F' = b Cl' + 1 > 0`), so the root is unique and a bracketed Newton solve finds it.
     #[inline]
     pub fn lift_at_blade_angle(&self, beta: f64) -> f64 {
-        if let Some(p) = &self.parametric {
-            return self.nonlinear_lift(&|a| p.lift(a), beta).0;
-        }
-        if let Some(t) = &self.table {
-            return self.table_lift(t, beta).0;
+        if self.parametric.is_some() || self.table.is_some() {
+            return self.section_lift_at_blade_angle(beta);
         }
         let a = self.lift_slope;
         a * (beta - self.advance_angle - self.zero_lift_angle)
             / (1.0 + self.induced_angle_per_lift * a)
+    }
+
+    /// The lift of a parametric or tabulated section at `beta` (kept out of the paper's
+    /// hot path).
+    #[cold]
+    #[inline(never)]
+    fn section_lift_at_blade_angle(&self, beta: f64) -> f64 {
+        if let Some(p) = &self.parametric {
+            return self.nonlinear_lift(&|a| p.lift(a), beta).0;
+        }
+        match &self.table {
+            Some(t) => self.table_lift(t, beta).0,
+            None => f64::NAN,
+        }
     }
 
     /// Lift and drag coefficients and the angle of attack of the section set at blade
@@ -316,6 +328,15 @@ impl Station {
     /// The section's drag and its derivatives in `Cl`.
     #[inline]
     pub fn drag(&self, cl: f64) -> DragValue {
+        if self.parametric.is_none() && self.table.is_none() {
+            return self.polar.eval(cl);
+        }
+        self.section_drag(cl)
+    }
+
+    #[cold]
+    #[inline(never)]
+    fn section_drag(&self, cl: f64) -> DragValue {
         match (&self.parametric, &self.table) {
             (Some(p), _) => p.drag(cl),
             (None, Some(t)) => t.drag(cl),
@@ -342,7 +363,7 @@ impl Station {
 
     /// Whether the section is beyond its stall bounds at `cl` (parametric sections).
     pub fn is_stalled(&self, cl: f64) -> bool {
-        self.parametric.is_some_and(|p| p.is_stalled(cl))
+        self.parametric.as_ref().is_some_and(|p| p.is_stalled(cl))
     }
 
     /// Drops the section's drag (the inviscid reference).
