@@ -21,6 +21,7 @@ use thiserror::Error;
 
 pub mod blade;
 pub mod condition;
+mod nonlinear;
 pub mod pitch;
 pub mod station;
 

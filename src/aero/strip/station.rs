@@ -7,7 +7,6 @@ use crate::aero::parametric::ParametricPolar;
 use crate::aero::section::{Compressibility, DragPolar, DragValue};
 use crate::aero::table::TablePolar;
 use crate::aero::tiploss::TipLossFactor;
-use crate::numerics::{self, Bracket};
 use crate::propeller::Propeller;
 use serde::Serialize;
 use std::f64::consts::PI;
@@ -177,20 +176,6 @@ impl Station {
             / (1.0 + self.induced_angle_per_lift * a)
     }
 
-    /// The lift of a parametric or tabulated section at `beta` (kept out of the paper's
-    /// hot path).
-    #[cold]
-    #[inline(never)]
-    fn section_lift_at_blade_angle(&self, beta: f64) -> f64 {
-        if let Some(p) = &self.parametric {
-            return self.nonlinear_lift(&|a| p.lift(a), beta).0;
-        }
-        match &self.table {
-            Some(t) => self.table_lift(t, beta).0,
-            None => f64::NAN,
-        }
-    }
-
     /// Lift and drag coefficients and the angle of attack of the section set at blade
     /// angle `beta`: as [`lift_at_blade_angle`](Self::lift_at_blade_angle), with the drag
     /// taken at the angle found, which, for a table in stall, is off the attached branch.
@@ -201,111 +186,6 @@ impl Station {
         }
         let cl = self.lift_at_blade_angle(beta);
         (cl, self.drag(cl).cd, self.alpha_at_lift(cl))
-    }
-
-    /// A table's lift at `beta`: the root of `F(alpha) = b Cl(alpha) + alpha - (beta - phi0)`
-    /// on the attached branch, where `F` rises; in stall (where a table's lift may fall and
-    /// `F` have several roots) the root reached by stepping out from the attached branch,
-    /// the one continuous with it.
-    fn table_lift(&self, t: &TablePolar, beta: f64) -> (f64, f64) {
-        let b = self.induced_angle_per_lift;
-        let target = beta - self.advance_angle;
-        let f = |alpha: f64| {
-            let (cl, slope) = t.lift(alpha);
-            (b * cl + alpha - target, b * slope + 1.0)
-        };
-        let (flo, fhi) = (f(t.alpha_lo).0, f(t.alpha_hi).0);
-        let bracket = if flo <= 0.0 && fhi >= 0.0 {
-            Some(Bracket {
-                a: t.alpha_lo,
-                fa: flo,
-                b: t.alpha_hi,
-                fb: fhi,
-            })
-        } else {
-            let (start, f0, step) = if fhi < 0.0 {
-                (t.alpha_hi, fhi, 0.01)
-            } else {
-                (t.alpha_lo, flo, -0.01)
-            };
-            let limit = 1.5 - start.abs().min(1.5);
-            numerics::first_sign_change(|a| f(a).0, start, f0, step, limit.max(0.01)).map(|br| {
-                if br.a < br.b {
-                    br
-                } else {
-                    Bracket {
-                        a: br.b,
-                        fa: br.fb,
-                        b: br.a,
-                        fb: br.fa,
-                    }
-                }
-            })
-        };
-        match bracket {
-            Some(br) => {
-                let alpha = numerics::safeguarded_newton(f, br, None, 1e-14);
-                (t.lift(alpha).0, alpha)
-            }
-            None => (f64::NAN, f64::NAN),
-        }
-    }
-
-    fn nonlinear_lift(&self, lift: &dyn Fn(f64) -> (f64, f64), beta: f64) -> (f64, f64) {
-        let b = self.induced_angle_per_lift;
-        let target = beta - self.advance_angle;
-        let f = |alpha: f64| {
-            let (cl, slope) = lift(alpha);
-            (b * cl + alpha - target, b * slope + 1.0)
-        };
-        // At alpha = target the induced angle is zero; F rises with alpha, so step away
-        // from there (0.1 rad, widening) until F changes sign.
-        let f0 = f(target).0;
-        let step = if f0 > 0.0 { -0.1 } else { 0.1 };
-        let (mut a, mut fa) = (target, f0);
-        let mut width = step;
-        let mut bracket = None;
-        for _ in 0..60 {
-            let next = target + width;
-            let fb = f(next).0;
-            if (fa > 0.0) != (fb > 0.0) || fb == 0.0 {
-                bracket = Some(if a < next {
-                    Bracket { a, fa, b: next, fb }
-                } else {
-                    Bracket {
-                        a: next,
-                        fa: fb,
-                        b: a,
-                        fb: fa,
-                    }
-                });
-                break;
-            }
-            (a, fa) = (next, fb);
-            width *= 1.5;
-        }
-        let Some(bracket) = bracket else {
-            return if f0 == 0.0 {
-                (lift(target).0, target)
-            } else {
-                (f64::NAN, f64::NAN)
-            };
-        };
-        let alpha = numerics::safeguarded_newton(f, bracket, None, 1e-14);
-        (lift(alpha).0, alpha)
-    }
-
-    /// The section's lift and drag coefficients at angle of attack `alpha` [rad], as the
-    /// engine uses them at this station (its Mach and Reynolds numbers).
-    pub fn section_at_alpha(&self, alpha: f64) -> (f64, f64) {
-        if let Some(t) = &self.table {
-            return (t.lift(alpha).0, t.drag_at_alpha(alpha));
-        }
-        let cl = match &self.parametric {
-            None => self.lift_slope * (alpha - self.zero_lift_angle),
-            Some(p) => p.lift(alpha).0,
-        };
-        (cl, self.drag(cl).cd)
     }
 
     /// The angle of attack [rad] at lift coefficient `cl`.
