@@ -57,6 +57,24 @@ fn propeller() -> impl Strategy<Value = Propeller> {
         })
 }
 
+/// A propeller with a drawn parametric (XROTOR) section.
+fn parametric_propeller() -> impl Strategy<Value = Propeller> {
+    (
+        propeller(),
+        (-4.0f64..0.0, 5.0f64..7.0, 0.05f64..0.5, 0.05f64..0.3),
+        (0.9f64..1.6, -0.8f64..-0.2, 0.005f64..0.015, 0.1f64..0.6),
+        (0.0f64..0.05, 0.6f64..0.85, -0.5f64..0.0),
+    )
+        .prop_map(|(p, (a0, a, a_s, w), (clmax, clmin, cdmin, clmd), (k, mcrit, rexp))| {
+            let text = format!(
+                "{}[propeller.polar]\nkind = \"parametric\"\nzero_lift_angle = \"{a0} deg\"\nlift_slope = {a}\nlift_slope_stall = {a_s}\nstall_width = {w}\ncl_max = {clmax}\ncl_min = {clmin}\ncd_min = {cdmin}\ncl_at_min_drag = {clmd}\ndrag_curvature = {k}\nmach_crit = {mcrit}\nreynolds_ref = 1e6\nreynolds_exponent = {rexp}\n",
+                p.to_toml()
+            );
+            let table: toml::Table = text.parse().unwrap();
+            Propeller::from_toml(&table["propeller"], "propeller", "random parametric").unwrap()
+        })
+}
+
 /// A model at a drawn condition, or `None` where the condition is refused (a supersonic
 /// tip is a typed error, not a number).
 fn model_at(p: &Propeller, j: f64, rpm: f64, altitude: f64) -> Option<StripModel> {
@@ -280,6 +298,15 @@ proptest! {
     }
 
     #[test]
+    fn parametric_sections_are_physical_or_refused(
+        p in parametric_propeller(), j in 0.2f64..3.0, rpm in 800.0f64..2400.0,
+        alt in 0.0f64..9000.0
+    ) {
+        check_analysis(&p, j, rpm, alt)?;
+        check_objectives(&p, (j, rpm, alt), (0.5, 0.1, 0.05, 0.1))?;
+    }
+
+    #[test]
     fn every_objective_is_finite_or_refused(
         p in propeller(), j in 0.3f64..3.5, rpm in 800.0f64..2600.0, alt in 0.0f64..9000.0,
         lambda in 0.05f64..1.5, cp in 0.02f64..0.6, ct in 0.01f64..0.2, rcp in 0.02f64..0.5
@@ -304,6 +331,19 @@ proptest! {
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(40))]
+
+    #[test]
+    fn tabulated_sections_are_physical_or_refused(
+        j in 0.2f64..3.0, rpm in 800.0f64..2400.0, alt in 0.0f64..9000.0,
+        lambda in 0.05f64..1.5, cp in 0.02f64..0.6, ct in 0.01f64..0.2
+    ) {
+        static NACA4412: std::sync::LazyLock<Propeller> = std::sync::LazyLock::new(|| {
+            Propeller::load(&root().join("missions/props/beech1900d-naca4412.toml")).unwrap()
+        });
+        check_analysis(&NACA4412, j, rpm, alt)?;
+        check_objectives(&NACA4412, (j, rpm, alt), (lambda, cp, ct, cp))?;
+    }
+
 
     #[test]
     fn missions_are_physical_or_refused(
