@@ -206,17 +206,14 @@ pub fn optimize(args: &OptimizeArgs) -> Result<String> {
     let design = optimize::optimize(&model, objective)?;
     let op = BladePerformance::evaluate(&model, &design.blade);
     if let Some(path) = &args.write_blade {
-        let blade = &design.blade;
-        let mut stations = vec![propeller.hub_ratio, 0.75, 1.0];
-        stations.extend(&blade.x);
-        let mut beta = vec![blade.beta_hub, blade.beta_75, blade.beta_tip];
-        beta.extend(&blade.beta);
-        let mut written = propeller.with_blade_angles(&stations, &beta);
-        written.name = format!(
-            "{} (optimised: {}, J = {})",
-            propeller.name,
-            objective.mode(),
-            cond.advance_ratio
+        let written = design.blade.as_propeller(
+            &propeller,
+            format!(
+                "{} (optimised: {}, J = {:.4})",
+                propeller.name,
+                objective.mode(),
+                cond.advance_ratio
+            ),
         );
         report::write_atomic(path, &written.to_toml())?;
     }

@@ -57,6 +57,9 @@ pub struct Propeller {
     pub blades: u32,
     /// Tip diameter `D` [m].
     pub diameter: f64,
+    /// The diameter as the file wrote it (`"110 in"`), so that a written blade keeps the
+    /// user's units.
+    pub diameter_text: Option<String>,
     /// `x_hub = r_hub / R`.
     pub hub_ratio: f64,
     /// Incompressible lift slope `Cl_alpha` [1/rad].
@@ -192,6 +195,10 @@ impl Propeller {
         let diameter = reader
             .quantity("diameter", Kind::Length)?
             .ok_or_else(|| reader.missing("diameter"))?;
+        let diameter_text = table
+            .get("diameter")
+            .and_then(Value::as_str)
+            .map(str::to_string);
         if diameter <= 0.0 {
             return Err(reader.invalid("diameter", "must be positive".to_string()));
         }
@@ -280,6 +287,7 @@ impl Propeller {
             name,
             blades: blades as u32,
             diameter,
+            diameter_text,
             hub_ratio,
             lift_slope,
             zero_lift_angle,
@@ -335,12 +343,15 @@ impl Propeller {
             out.push_str(&format!("notes = {}\n", Value::String(n.clone())));
         }
         out.push_str(&format!("blades = {}\n", self.blades));
-        out.push_str(&format!("diameter = \"{:?} m\"\n", self.diameter));
+        match &self.diameter_text {
+            Some(t) => out.push_str(&format!("diameter = {}\n", Value::String(t.clone()))),
+            None => out.push_str(&format!("diameter = \"{:?} m\"\n", self.diameter)),
+        }
         out.push_str(&format!("hub_ratio = {:?}\n", self.hub_ratio));
         out.push_str(&format!("lift_slope = {:?}\n", self.lift_slope));
         out.push_str(&format!(
-            "zero_lift_angle = \"{:?} rad\"\n",
-            self.zero_lift_angle
+            "zero_lift_angle = \"{:?} deg\"\n",
+            self.zero_lift_angle.to_degrees()
         ));
         out.push_str(&format!("korn_factor = {:?}\n", self.korn_factor));
         out.push_str("\n[propeller.span]\n");
@@ -359,7 +370,10 @@ impl Propeller {
             fmt_array(&self.cl_min_drag)
         ));
         if let Some(beta) = &self.beta {
-            let items: Vec<String> = beta.iter().map(|b| format!("\"{b:?} rad\"")).collect();
+            let items: Vec<String> = beta
+                .iter()
+                .map(|b| format!("\"{:?} deg\"", b.to_degrees()))
+                .collect();
             out.push_str(&format!("beta = [{}]\n", items.join(", ")));
         }
         if let Some(p) = &self.parametric {
@@ -421,7 +435,13 @@ beta = ["60 deg", "20 deg"]
         let q = p.with_blade_angles(&[0.5, 0.7], &[0.6, 0.4]);
         let back = parse(&q.to_toml()).unwrap();
         assert_eq!(back.x, q.x);
-        assert_eq!(back.beta, q.beta);
+        // Angles are written in degrees: the conversion back rounds in the last bit.
+        let (b, qb) = (back.beta.clone().unwrap(), q.beta.clone().unwrap());
+        assert!(
+            b.iter()
+                .zip(&qb)
+                .all(|(u, v)| (u - v).abs() <= 1e-15 * v.abs().max(1.0))
+        );
         assert_eq!(back.chord_over_radius, q.chord_over_radius);
         // Re-sampled tables still describe the same line.
         assert!(

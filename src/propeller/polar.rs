@@ -91,8 +91,8 @@ impl ParametricSection {
     /// The keys of this section's polar.
     pub fn toml_keys(&self) -> String {
         format!(
-            "kind = \"parametric\"\nzero_lift_angle = \"{:?} rad\"\nlift_slope = {:?}\nlift_slope_stall = {:?}\nstall_width = {:?}\ncl_max = {:?}\ncl_min = {:?}\ncd_min = {:?}\ncl_at_min_drag = {:?}\ndrag_curvature = {:?}\nmach_crit = {:?}\nreynolds_ref = {:?}\nreynolds_exponent = {:?}\n",
-            self.zero_lift_angle,
+            "kind = \"parametric\"\nzero_lift_angle = \"{:?} deg\"\nlift_slope = {:?}\nlift_slope_stall = {:?}\nstall_width = {:?}\ncl_max = {:?}\ncl_min = {:?}\ncd_min = {:?}\ncl_at_min_drag = {:?}\ndrag_curvature = {:?}\nmach_crit = {:?}\nreynolds_ref = {:?}\nreynolds_exponent = {:?}\n",
+            self.zero_lift_angle.to_degrees(),
             self.lift_slope,
             self.lift_slope_stall,
             self.stall_width,

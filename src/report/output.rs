@@ -108,6 +108,9 @@ impl OutputDir {
     /// Writes a text file `name` into the directory.
     pub fn write(&self, name: &str, contents: &str) -> crate::report::ReportResult<()> {
         let path = self.staging.path().join(name);
+        if let Some(parent) = path.parent() {
+            std::fs::create_dir_all(parent).map_err(|e| failed(&self.destination.join(name), e))?;
+        }
         std::fs::write(&path, contents).map_err(|e| failed(&self.destination.join(name), e))
     }
 

@@ -481,3 +481,51 @@ fn out_never_replaces_a_folder_proptrade_did_not_write() {
         assert!(o.status.success());
     }
 }
+
+/// `mission --out` writes every designed blade and the best fixed blade as propeller files
+/// (`blades/NAME.toml`, angles in degrees, the input's diameter units); each designed blade,
+/// analysed at its segment's condition, gives its design's CT and CP again (to 1e-9: the
+/// angles pass through degrees and the blade is re-sampled at the stations).
+#[test]
+fn mission_writes_its_blades_and_they_read_back() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("study");
+    let m = root().join("missions/tbm850-loiter-dash.toml");
+    let v = run_json(&[
+        "mission",
+        m.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--format",
+        "json",
+    ]);
+    assert!(out.join("blades/best-fixed.toml").is_file());
+    for seg in v["segments"].as_array().unwrap() {
+        let name = seg["name"].as_str().unwrap();
+        let file = out.join(format!("blades/{name}.toml"));
+        let text = std::fs::read_to_string(&file).unwrap();
+        assert!(
+            text.contains("diameter = \"91 in\"") && text.contains(" deg\""),
+            "{text}"
+        );
+        let a = run_json(&[
+            "analyze",
+            file.to_str().unwrap(),
+            "-J",
+            &format!("{}", num(seg, "advance_ratio")),
+            "--rpm",
+            &format!("{}", num(seg, "rpm")),
+            "--altitude",
+            &format!("{} m", num(seg, "altitude_m")),
+            "--format",
+            "json",
+        ]);
+        for key in ["ct", "cp"] {
+            let (got, want) = (num(&a, key), num(seg, key));
+            assert!(
+                (got / want - 1.0).abs() < 1e-9,
+                "{name} {key}: {got} vs {want}"
+            );
+        }
+    }
+}

@@ -113,6 +113,22 @@ impl Blade {
         self.beta_hub - self.beta_tip
     }
 
+    /// `propeller` with this blade's angles (at the hub, the stations, x = 0.75 and the tip)
+    /// in its span tables, named `name`: a propeller file that `analyze` reads back.
+    pub fn as_propeller(
+        &self,
+        propeller: &crate::propeller::Propeller,
+        name: String,
+    ) -> crate::propeller::Propeller {
+        let mut stations = vec![propeller.hub_ratio, 0.75, 1.0];
+        stations.extend(&self.x);
+        let mut beta = vec![self.beta_hub, self.beta_75, self.beta_tip];
+        beta.extend(&self.beta);
+        let mut p = propeller.with_blade_angles(&stations, &beta);
+        p.name = name;
+        p
+    }
+
     /// Twist `beta(x) - beta(1)` at the stations [rad].
     pub fn twist(&self) -> impl Iterator<Item = f64> + '_ {
         self.beta.iter().map(|b| b - self.beta_tip)

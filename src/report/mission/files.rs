@@ -103,8 +103,58 @@ pub fn write(study: &Study, tables: &Tables, out: &Path) -> ReportResult<PathBuf
             2,
         )?,
     )?;
+    write_blades(&dir, study)?;
     dir.write("report.md", &markdown(study, t)?)?;
     dir.commit()
+}
+
+/// A file name from a segment name (letters, digits, `-` and `_` kept).
+fn file_stem(name: &str) -> String {
+    name.chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '-'
+            }
+        })
+        .collect()
+}
+
+/// Every designed blade and the best fixed blade as propeller files `blades/NAME.toml`
+/// that `analyze` reads back.
+fn write_blades(dir: &OutputDir, study: &Study) -> ReportResult<()> {
+    let p = &study.propeller;
+    for d in &study.designs {
+        let name = &d.segment.name;
+        let blade = d
+            .design
+            .blade
+            .as_propeller(p, format!("{}, blade for segment {name}", p.name));
+        let header = format!(
+            "# Written by proptrade mission ({}): the {} optimum of segment {name} at J = {:.4},\n# {} rpm; angles in degrees.\n",
+            study.name,
+            d.objective.mode(),
+            d.model.advance_ratio(),
+            d.segment.rpm
+        );
+        dir.write(
+            &format!("blades/{}.toml", file_stem(name)),
+            &(header + &blade.to_toml()),
+        )?;
+    }
+    if let Ok(v) = &study.verdict {
+        let blade = v
+            .fixed
+            .blade
+            .as_propeller(p, format!("{}, best fixed blade", p.name));
+        let header = format!(
+            "# Written by proptrade mission ({}): the best single fixed-twist blade for the whole\n# mission (re-pitched in every segment); angles in degrees at its start pitch.\n",
+            study.name
+        );
+        dir.write("blades/best-fixed.toml", &(header + &blade.to_toml()))?;
+    }
+    Ok(())
 }
 
 fn markdown(study: &Study, t: &Tables) -> ReportResult<String> {
@@ -201,7 +251,7 @@ fn markdown(study: &Study, t: &Tables) -> ReportResult<String> {
         s.push_str(", `energy`");
     }
     s.push_str(
-        " as CSV, Parquet and Markdown; `twist.svg`, `efficiency_matrix.svg`, `beta75.svg`.\n",
+        " as CSV, Parquet and Markdown; `twist.svg`, `efficiency_matrix.svg`, `beta75.svg`; `blades/`: every designed blade and the best fixed blade as propeller files that `analyze` reads.\n",
     );
     Ok(s)
 }
