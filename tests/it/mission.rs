@@ -529,3 +529,17 @@ fn mission_writes_its_blades_and_they_read_back() {
         }
     }
 }
+
+/// Losses of a mission whose segments carry weightings are labelled as weighted.
+#[test]
+fn weighted_losses_are_labelled_weighted() {
+    let text = std::fs::read_to_string(root().join("missions/tbm850-loiter-dash.toml")).unwrap();
+    let (_d, path) = crate::common::mission_in_tempdir(
+        &text.replace("duration = \"3 h\"", "duration = \"3 h\"\nweighting = 2.0"),
+    );
+    let o = run(&["mission", path.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(out.contains("weighted kWh"), "{out}");
+    assert!(out.contains("_loss_weighted_kwh"), "{out}");
+}

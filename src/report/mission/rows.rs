@@ -206,35 +206,42 @@ impl Rows {
 }
 
 /// The unit of a mission's losses: energy when the mission is timed, else power (every
-/// segment counts one second).
+/// segment counts one second); "weighted" when some segment's weighting is not 1, since the
+/// losses are then durations times weightings, not plain energies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum LossUnit {
     KilowattHour,
     Kilowatt,
+    WeightedKilowattHour,
+    WeightedKilowatt,
 }
 
 impl LossUnit {
     pub fn of(study: &Study) -> Self {
-        if study.is_timed() {
-            LossUnit::KilowattHour
-        } else {
-            LossUnit::Kilowatt
+        let weighted = study.designs.iter().any(|d| d.segment.weighting != 1.0);
+        match (study.is_timed(), weighted) {
+            (true, false) => LossUnit::KilowattHour,
+            (false, false) => LossUnit::Kilowatt,
+            (true, true) => LossUnit::WeightedKilowattHour,
+            (false, true) => LossUnit::WeightedKilowatt,
         }
     }
 
     /// SI units (J or W) per unit.
     pub fn scale(self) -> f64 {
         match self {
-            LossUnit::KilowattHour => 3.6e6,
-            LossUnit::Kilowatt => 1000.0,
+            LossUnit::KilowattHour | LossUnit::WeightedKilowattHour => 3.6e6,
+            LossUnit::Kilowatt | LossUnit::WeightedKilowatt => 1000.0,
         }
     }
 
-    /// The suffix of column names (`_kwh`, `_kw`).
+    /// The suffix of column names (`_kwh`, `_kw`, `_weighted_kwh`, `_weighted_kw`).
     pub fn column_suffix(self) -> &'static str {
         match self {
             LossUnit::KilowattHour => "kwh",
             LossUnit::Kilowatt => "kw",
+            LossUnit::WeightedKilowattHour => "weighted_kwh",
+            LossUnit::WeightedKilowatt => "weighted_kw",
         }
     }
 
@@ -243,6 +250,8 @@ impl LossUnit {
         match self {
             LossUnit::KilowattHour => "kWh",
             LossUnit::Kilowatt => "kW (one second per segment)",
+            LossUnit::WeightedKilowattHour => "weighted kWh (duration times weighting)",
+            LossUnit::WeightedKilowatt => "weighted kW (one second per segment, times weighting)",
         }
     }
 }
