@@ -125,34 +125,35 @@ fn file_stem(name: &str) -> String {
 /// that `analyze` reads back.
 fn write_blades(dir: &OutputDir, study: &Study) -> ReportResult<()> {
     let p = &study.propeller;
+    let write = |stem: &str, blade: &crate::aero::strip::Blade, name: String, about: String| {
+        let file = blade.as_propeller(p, name).to_toml();
+        let header = format!(
+            "# Written by proptrade mission ({}): {about}.\n",
+            study.name
+        );
+        dir.write(&format!("blades/{stem}.toml"), &(header + &file))
+    };
     for d in &study.designs {
         let name = &d.segment.name;
-        let blade = d
-            .design
-            .blade
-            .as_propeller(p, format!("{}, blade for segment {name}", p.name));
-        let header = format!(
-            "# Written by proptrade mission ({}): the {} optimum of segment {name} at J = {:.4},\n# {} rpm; angles in degrees.\n",
-            study.name,
-            d.objective.mode(),
-            d.model.advance_ratio(),
-            d.segment.rpm
-        );
-        dir.write(
-            &format!("blades/{}.toml", file_stem(name)),
-            &(header + &blade.to_toml()),
+        write(
+            &file_stem(name),
+            &d.design.blade,
+            format!("{}, blade for segment {name}", p.name),
+            format!(
+                "the {} optimum of segment {name} at J = {:.4},\n# {} rpm; angles in degrees",
+                d.objective.mode(),
+                d.model.advance_ratio(),
+                d.segment.rpm
+            ),
         )?;
     }
     if let Ok(v) = &study.verdict {
-        let blade = v
-            .fixed
-            .blade
-            .as_propeller(p, format!("{}, best fixed blade", p.name));
-        let header = format!(
-            "# Written by proptrade mission ({}): the best single fixed-twist blade for the whole\n# mission (re-pitched in every segment); angles in degrees at its start pitch.\n",
-            study.name
-        );
-        dir.write("blades/best-fixed.toml", &(header + &blade.to_toml()))?;
+        write(
+            "best-fixed",
+            &v.fixed.blade,
+            format!("{}, best fixed blade", p.name),
+            "the best single fixed-twist blade for the whole\n# mission (re-pitched in every segment); angles in degrees at its start pitch".into(),
+        )?;
     }
     Ok(())
 }
