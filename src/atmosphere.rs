@@ -17,6 +17,8 @@ const TROPOPAUSE: f64 = 11_000.0;
 const STRATOSPHERE_TEMPERATURE: f64 = 216.65;
 /// Highest geometric altitude modelled [m].
 pub const MAX_ALTITUDE: f64 = 20_000.0;
+/// Sea-level density of the standard, `p0/(R T0)` [kg/m³].
+pub const SEA_LEVEL_DENSITY: f64 = SEA_LEVEL_PRESSURE / (GAS_CONSTANT * SEA_LEVEL_TEMPERATURE);
 /// Lowest geometric altitude accepted [m] (the 1976 tables start at -5 km).
 pub const MIN_ALTITUDE: f64 = -2_000.0;
 const EARTH_RADIUS: f64 = 6_356_766.0;

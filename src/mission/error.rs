@@ -44,6 +44,9 @@ pub enum CrossFailure {
     /// No collective pitch meets the segment's constraint.
     #[error(transparent)]
     NoPitch(#[from] StripError),
+    /// The blade needs more shaft power there than the engine gives.
+    #[error("needs {needed_hp:.1} hp, more than the {available_hp:.1} hp the engine gives there")]
+    EnginePower { needed_hp: f64, available_hp: f64 },
 }
 
 /// Why a study has no verdict (fixed against variable twist).

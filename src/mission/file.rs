@@ -26,7 +26,8 @@
 use super::fields::{aircraft_field, segment_field};
 use super::is_timed;
 use super::{
-    Aircraft, Airspeed, CrossConstraint, Mission, PowerSpec, Segment, SegmentKind, ThrustSpec,
+    Aircraft, Airspeed, CrossConstraint, Engine, Mission, PowerSpec, Segment, SegmentKind,
+    ThrustSpec,
 };
 use crate::aero::section::Compressibility;
 use crate::aero::strip::ModelOptions;
@@ -35,6 +36,7 @@ use crate::input::InputError;
 use crate::input::{TableReader, read_table};
 use crate::names::Named;
 use crate::propeller::Propeller;
+use crate::units::Kind;
 use std::path::Path;
 use toml::Value;
 
@@ -59,7 +61,15 @@ pub fn from_table(
     default_name: &str,
 ) -> Result<Mission, InputError> {
     let top = TableReader::new(table, "");
-    top.only(&["name", "propeller", "aircraft", "model", "segment", "notes"])?;
+    top.only(&[
+        "name",
+        "propeller",
+        "aircraft",
+        "engine",
+        "model",
+        "segment",
+        "notes",
+    ])?;
     let name = top
         .string("name")?
         .unwrap_or_else(|| default_name.to_string());
@@ -90,6 +100,11 @@ pub fn from_table(
         None => None,
         Some(Value::Table(t)) => Some(aircraft(t)?),
         Some(_) => return Err(top.invalid("aircraft", "must be a table".into())),
+    };
+    let engine = match table.get("engine") {
+        None => None,
+        Some(Value::Table(t)) => Some(engine(t)?),
+        Some(_) => return Err(top.invalid("engine", "must be a table".into())),
     };
     let options = match table.get("model") {
         None => ModelOptions::default(),
@@ -158,8 +173,37 @@ pub fn from_table(
         name,
         propeller,
         aircraft,
+        engine,
         segments,
         options,
+    })
+}
+
+fn engine(t: &toml::Table) -> Result<Engine, InputError> {
+    let r = TableReader::new(t, "engine");
+    r.only(&["max_power", "lapse_exponent", "sfc", "name"])?;
+    if r.value("sfc").is_some() {
+        return Err(r.invalid(
+            "sfc",
+            "fuel accounting is not supported by this version; remove sfc (max_power and lapse_exponent limit the power)".into(),
+        ));
+    }
+    let max_power = r
+        .quantity("max_power", Kind::Power)?
+        .ok_or_else(|| r.missing("max_power"))?;
+    if !(max_power > 0.0 && max_power.is_finite()) {
+        return Err(r.invalid("max_power", format!("{max_power} W must be positive")));
+    }
+    let lapse_exponent = r.number("lapse_exponent")?.unwrap_or(0.0);
+    if !(0.0..=3.0).contains(&lapse_exponent) {
+        return Err(r.invalid(
+            "lapse_exponent",
+            format!("{lapse_exponent} must be from 0 (flat rated) to 3"),
+        ));
+    }
+    Ok(Engine {
+        max_power,
+        lapse_exponent,
     })
 }
 

@@ -16,6 +16,8 @@ pub struct SegmentDesign {
     pub flight: Option<FlightState>,
     /// What other blades must meet here.
     pub target: PitchTarget,
+    /// The engine's power available at the segment [W], when the mission has an engine.
+    pub available_power: Option<f64>,
 }
 
 impl SegmentDesign {
@@ -51,6 +53,15 @@ pub fn fly(design: &SegmentDesign, blade: &Blade) -> Result<CrossValues, CrossFa
     let shift = m.collective_shift(blade, design.target)?;
     let c = m.coefficients(&blade.beta, shift);
     let (thrust, power) = design.dimensional(c);
+    if let Some(available) = design.available_power
+        && power > available
+    {
+        let hp = crate::units::HORSEPOWER;
+        return Err(CrossFailure::EnginePower {
+            needed_hp: power / hp,
+            available_hp: available / hp,
+        });
+    }
     Ok(CrossValues {
         shift,
         coefficients: c,

@@ -111,6 +111,22 @@ pub struct Segment {
     pub weighting: f64,
 }
 
+/// The engine: its rated shaft power at sea level and how it lapses with altitude.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Engine {
+    /// Rated power at sea level [W].
+    pub max_power: f64,
+    /// Available power `max_power (rho/rho0)^lapse_exponent` (0: flat rated).
+    pub lapse_exponent: f64,
+}
+
+impl Engine {
+    /// The power available [W] at density `density` (ISA sea level 1.225 kg/m3).
+    pub fn available_power(&self, density: f64) -> f64 {
+        self.max_power * (density / crate::atmosphere::SEA_LEVEL_DENSITY).powf(self.lapse_exponent)
+    }
+}
+
 /// Whether a mission's energy is counted in time: true when some segment has a
 /// duration (otherwise every segment counts one second).
 pub fn is_timed<'a>(segments: impl IntoIterator<Item = &'a Segment>) -> bool {
@@ -123,6 +139,8 @@ pub struct Mission {
     pub name: String,
     pub propeller: Propeller,
     pub aircraft: Option<Aircraft>,
+    /// The engine's power limit, when the file gives one.
+    pub engine: Option<Engine>,
     pub segments: Vec<Segment>,
     pub options: ModelOptions,
 }

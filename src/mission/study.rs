@@ -149,6 +149,7 @@ fn design_segment(
         design,
         flight,
         target,
+        available_power: mission.engine.map(|e| e.available_power(rho)),
     })
 }
 

@@ -543,3 +543,54 @@ fn weighted_losses_are_labelled_weighted() {
     assert!(out.contains("weighted kWh"), "{out}");
     assert!(out.contains("_loss_weighted_kwh"), "{out}");
 }
+
+/// `[engine]`: a blade that needs more shaft power than the engine gives at a segment is
+/// infeasible there, with the reason (exit 0, every output); available power lapses as
+/// `(rho/rho0)^k`.
+#[test]
+fn engine_limit_marks_pairs_infeasible() {
+    let text = std::fs::read_to_string(root().join("missions/tbm850-loiter-dash.toml")).unwrap();
+    let limited = text.replace(
+        "[aircraft]",
+        "[engine]\nmax_power = \"600 hp\"\nlapse_exponent = 1.0\n\n[aircraft]",
+    );
+    let (_d, path) = crate::common::mission_in_tempdir(&limited);
+    let v = run_json(&["mission", path.to_str().unwrap(), "--format", "json"]);
+    let cross = v["cross"].as_array().unwrap();
+    let dash = cross
+        .iter()
+        .find(|c| c["blade"] == "dash" && c["segment"] == "dash")
+        .unwrap();
+    assert_eq!(dash["feasible"], false);
+    let note = dash["note"].as_str().unwrap();
+    assert!(
+        note.contains("850.0 hp") && note.contains("600.0 hp"),
+        "{note}"
+    );
+    let loiter = cross
+        .iter()
+        .find(|c| c["blade"] == "loiter" && c["segment"] == "loiter")
+        .unwrap();
+    assert_eq!(loiter["feasible"], true);
+    assert!(v["verdict"].is_null() && v["no_verdict"].is_string());
+    let table = run(&["mission", path.to_str().unwrap()]);
+    assert!(table.status.success());
+    assert!(String::from_utf8_lossy(&table.stdout).contains("more than the 600.0 hp"));
+    // The lapse: at 5000 m (rho = 0.7364 kg/m3) a lapse exponent of 1 leaves 60.1% of 600 hp.
+    let engine = proptrade::mission::Engine {
+        max_power: 600.0 * 745.69987,
+        lapse_exponent: 1.0,
+    };
+    let rho = proptrade::atmosphere::Atmosphere::at(5000.0)
+        .unwrap()
+        .density;
+    assert!((engine.available_power(rho) / (600.0 * 745.69987) - rho / 1.225).abs() < 1e-4);
+    // Fuel accounting is refused rather than ignored.
+    let (_d2, path2) = crate::common::mission_in_tempdir(&limited.replace(
+        "lapse_exponent = 1.0",
+        "lapse_exponent = 1.0\nsfc = \"0.58 lb/hp/h\"",
+    ));
+    let o = run(&["mission", path2.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("engine.sfc"));
+}
