@@ -37,6 +37,13 @@ pub enum Warning {
     TipMach { mach: f64 },
     /// An aircraft lift coefficient beyond [`HIGH_AIRCRAFT_LIFT`] in a segment.
     AircraftLift { segment: String, cl: f64 },
+    /// A loiter flown at the least airspeed the aircraft's limits allow, faster than its
+    /// maximum-endurance speed.
+    LoiterSpeedLimited {
+        segment: String,
+        speed_kt: f64,
+        stall_kt: f64,
+    },
     /// A warning of one segment of a mission.
     InSegment {
         segment: String,
@@ -83,6 +90,14 @@ impl std::fmt::Display for Warning {
             Warning::AircraftLift { segment, cl } => write!(
                 f,
                 "segment {segment}: the aircraft flies at CL = {cl:.2}, above {HIGH_AIRCRAFT_LIFT}, near stall"
+            ),
+            Warning::LoiterSpeedLimited {
+                segment,
+                speed_kt,
+                stall_kt,
+            } => write!(
+                f,
+                "segment {segment}: the maximum-endurance speed is too close to the stall speed ({stall_kt:.1} kt); the loiter is flown at {speed_kt:.1} kt instead"
             ),
             Warning::InSegment { segment, warning } => write!(f, "segment {segment}: {warning}"),
         }

@@ -17,6 +17,11 @@ pub struct Aircraft {
     pub oswald_efficiency: f64,
     /// Zero-lift drag coefficient, when given rather than derived from a dash.
     pub cd0: Option<f64>,
+    /// Maximum lift coefficient, when given: segments above it are infeasible, and a
+    /// loiter is flown no slower than `min_speed_ratio` times the stall speed.
+    pub cl_max: Option<f64>,
+    /// The loiter's least airspeed over the stall speed (default 1.2).
+    pub min_speed_ratio: f64,
 }
 
 /// The aircraft's aerodynamic state in level flight at one airspeed.
@@ -30,6 +35,13 @@ pub struct FlightState {
     pub cd: f64,
     /// Drag = required thrust [N].
     pub drag: f64,
+    /// Stall speed `sqrt(2 W/(rho S CL_max))` [m/s], when the aircraft has a `cl_max`.
+    pub stall_speed: Option<f64>,
+    /// The aircraft's `cl_max`, when given.
+    pub cl_max: Option<f64>,
+    /// A loiter flown at `min_speed_ratio` times the stall speed, faster than its
+    /// maximum-endurance speed.
+    pub speed_limited: bool,
 }
 
 impl Aircraft {
@@ -65,7 +77,16 @@ impl Aircraft {
             cdi,
             cd,
             drag: cd * self.dynamic_force(density, airspeed),
+            stall_speed: self.stall_speed(density),
+            cl_max: self.cl_max,
+            speed_limited: false,
         }
+    }
+
+    /// Stall speed `sqrt(2 W/(rho S CL_max))` [m/s], when the aircraft has a `cl_max`.
+    pub fn stall_speed(&self, density: f64) -> Option<f64> {
+        self.cl_max
+            .map(|c| (2.0 * self.weight / (density * self.wing_area * c)).sqrt())
     }
 
     /// The zero-lift drag coefficient implied by a thrust `thrust` [N] in level flight at
@@ -81,6 +102,9 @@ impl Aircraft {
             cdi,
             cd,
             drag: thrust,
+            stall_speed: self.stall_speed(density),
+            cl_max: self.cl_max,
+            speed_limited: false,
         }
     }
 
@@ -90,11 +114,18 @@ impl Aircraft {
     }
 
     /// Level flight at the maximum-endurance condition: the airspeed follows from
-    /// `W = q S CL`, and the drag is `4 CD0 q S`.
+    /// `W = q S CL`, and the drag is `4 CD0 q S`; with a `cl_max`, no slower than
+    /// `min_speed_ratio` times the stall speed (then `speed_limited`).
     pub fn endurance(&self, density: f64, cd0: f64) -> FlightState {
         let cl = self.endurance_lift_coefficient(cd0);
         let airspeed = (2.0 * self.weight / (density * self.wing_area * cl)).sqrt();
-        self.level_flight(density, airspeed, cd0)
+        match self.stall_speed(density) {
+            Some(vs) if airspeed < self.min_speed_ratio * vs => FlightState {
+                speed_limited: true,
+                ..self.level_flight(density, self.min_speed_ratio * vs, cd0)
+            },
+            _ => self.level_flight(density, airspeed, cd0),
+        }
     }
 }
 
@@ -109,6 +140,8 @@ mod tests {
             aspect_ratio: 8.216,
             oswald_efficiency: 0.8,
             cd0: None,
+            cl_max: None,
+            min_speed_ratio: 1.2,
         }
     }
 

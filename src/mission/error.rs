@@ -44,6 +44,11 @@ pub enum CrossFailure {
     /// No collective pitch meets the segment's constraint.
     #[error(transparent)]
     NoPitch(#[from] StripError),
+    /// The aircraft would fly the segment above its maximum lift coefficient.
+    #[error(
+        "the aircraft flies at CL = {cl:.3} there, above its cl_max = {cl_max:.3} (below the stall speed)"
+    )]
+    AboveClMax { cl: f64, cl_max: f64 },
     /// The blade needs more shaft power there than the engine gives.
     #[error("needs {needed_hp:.1} hp, more than the {available_hp:.1} hp the engine gives there")]
     EnginePower { needed_hp: f64, available_hp: f64 },

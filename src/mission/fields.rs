@@ -116,12 +116,14 @@ pub const SEGMENT_FIELDS: [Field; 10] = [
 ];
 
 /// The numeric fields of `[aircraft]`.
-pub const AIRCRAFT_FIELDS: [Field; 5] = [
+pub const AIRCRAFT_FIELDS: [Field; 7] = [
     Field::quantity("weight", Kind::Weight, "N", Accepts::Positive),
     Field::quantity("wing_area", Kind::Area, "m2", Accepts::Positive),
     Field::number("aspect_ratio", Accepts::Positive),
     Field::number("oswald_efficiency", Accepts::UpToOne),
     Field::number("cd0", Accepts::BelowOne),
+    Field::number("cl_max", Accepts::Positive),
+    Field::number("min_speed_ratio", Accepts::Positive),
 ];
 
 /// The field `name` of `fields`.
@@ -179,6 +181,8 @@ pub fn set_aircraft(aircraft: &mut Aircraft, name: &str, v: f64) -> Result<(), S
         "aspect_ratio" => aircraft.aspect_ratio = v,
         "oswald_efficiency" => aircraft.oswald_efficiency = v,
         "cd0" => aircraft.cd0 = Some(v),
+        "cl_max" => aircraft.cl_max = Some(v),
+        "min_speed_ratio" => aircraft.min_speed_ratio = v,
         _ => return Err(format!("'{name}' is not an aircraft field")),
     }
     Ok(())

@@ -215,6 +215,8 @@ fn aircraft(t: &toml::Table) -> Result<Aircraft, InputError> {
         "aspect_ratio",
         "oswald_efficiency",
         "cd0",
+        "cl_max",
+        "min_speed_ratio",
         "name",
     ])?;
     let required = |name: &str| {
@@ -228,6 +230,14 @@ fn aircraft(t: &toml::Table) -> Result<Aircraft, InputError> {
         aspect_ratio: required("aspect_ratio")?,
         oswald_efficiency: aircraft_field("oswald_efficiency").read(&r)?.unwrap_or(0.8),
         cd0: aircraft_field("cd0").read(&r)?,
+        cl_max: aircraft_field("cl_max").read(&r)?,
+        min_speed_ratio: {
+            let v = aircraft_field("min_speed_ratio").read(&r)?.unwrap_or(1.2);
+            if v < 1.0 {
+                return Err(r.invalid("min_speed_ratio", format!("{v} must be at least 1")));
+            }
+            v
+        },
     })
 }
 

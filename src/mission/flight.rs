@@ -49,6 +49,12 @@ pub struct CrossValues {
 
 /// Flies `blade` at the segment of `design`, re-pitched to its target.
 pub fn fly(design: &SegmentDesign, blade: &Blade) -> Result<CrossValues, CrossFailure> {
+    if let Some(f) = design.flight
+        && let Some(cl_max) = f.cl_max
+        && f.cl > cl_max
+    {
+        return Err(CrossFailure::AboveClMax { cl: f.cl, cl_max });
+    }
     let m = &design.model;
     let shift = m.collective_shift(blade, design.target)?;
     let c = m.coefficients(&blade.beta, shift);

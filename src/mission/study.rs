@@ -167,6 +167,16 @@ fn segment_warnings(d: &SegmentDesign) -> Vec<Warning> {
         })
         .collect();
     if let Some(f) = d.flight
+        && f.speed_limited
+        && let Some(vs) = f.stall_speed
+    {
+        out.push(Warning::LoiterSpeedLimited {
+            segment: name.clone(),
+            speed_kt: f.airspeed / crate::units::KNOT,
+            stall_kt: vs / crate::units::KNOT,
+        });
+    }
+    if let Some(f) = d.flight
         && f.cl > HIGH_AIRCRAFT_LIFT
     {
         out.push(Warning::AircraftLift {

@@ -101,6 +101,8 @@ fn aircraft_arithmetic_by_hand() {
         aspect_ratio: 10.0,
         oswald_efficiency: 0.85,
         cd0: Some(0.025),
+        cl_max: None,
+        min_speed_ratio: 1.2,
     };
     // q = 1250 Pa, qS = 18 750 N: CL = 0.533 333; CDi = CL^2/(pi 0.85 10) = 0.010 651 9;
     // drag = (0.025 + 0.010 652) 18 750 = 668.474 N.
@@ -593,4 +595,36 @@ fn engine_limit_marks_pairs_infeasible() {
     let o = run(&["mission", path2.to_str().unwrap()]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("engine.sfc"));
+}
+
+/// `cl_max` in `[aircraft]`: the loiter is flown no slower than 1.2 times the stall speed
+/// (hand arithmetic: V_s = sqrt(2 W/(rho S CL_max)), so the loiter's CL is CL_max/1.44), the
+/// output says so, and a level-flight segment above CL_max is infeasible with the reason.
+#[test]
+fn aircraft_cl_max_limits_the_loiter_and_refuses_stalled_segments() {
+    let text = std::fs::read_to_string(root().join("missions/tbm850-loiter-dash.toml")).unwrap();
+    let slow = "\n[[segment]]\nname = \"slow\"\nkind = \"thrust\"\nlevel_flight = true\nspeed = \"60 kt\"\nrpm = 2000\naltitude = \"0 ft\"\n";
+    let limited = text.replace("aspect_ratio = 8.216", "aspect_ratio = 8.216\ncl_max = 1.0") + slow;
+    let (_d, path) = crate::common::mission_in_tempdir(&limited);
+    let v = run_json(&["mission", path.to_str().unwrap(), "--format", "json"]);
+    let segs = v["segments"].as_array().unwrap();
+    let loiter = segs.iter().find(|s| s["name"] == "loiter").unwrap();
+    assert_eq!(loiter["speed_limited"], true);
+    let (w, s, rho): (f64, f64, f64) = (7394.0 * 4.4482216152605, 193.75 * 0.09290304, 1.225);
+    let vs_kt = (2.0 * w / (rho * s * 1.0)).sqrt() / (1852.0 / 3600.0);
+    // 1e-5: the ISA sea-level density is 1.2250 to five digits (p0/(R T0) = 1.224999...).
+    assert!((num(loiter, "stall_speed_kt") / vs_kt - 1.0).abs() < 1e-5);
+    assert!((num(loiter, "speed_kt") / (1.2 * vs_kt) - 1.0).abs() < 1e-5);
+    assert!((num(loiter, "cl") - 1.0 / 1.44).abs() < 1e-9);
+    let warnings = v["warnings"].to_string();
+    assert!(
+        warnings.contains("too close to the stall speed"),
+        "{warnings}"
+    );
+    for c in v["cross"].as_array().unwrap() {
+        if c["segment"] == "slow" {
+            assert_eq!(c["feasible"], false);
+            assert!(c["note"].as_str().unwrap().contains("above its cl_max"));
+        }
+    }
 }

@@ -15,7 +15,7 @@ fn designs_frame(rows: &[DesignRow]) -> ReportResult<DataFrame> {
     let opt = |name: &str, g: &dyn Fn(&DesignRow) -> Option<f64>| {
         Column::new(name.into(), rows.iter().map(g).collect::<Vec<_>>())
     };
-    frame(vec![
+    let mut columns = vec![
         text_column("segment", rows.iter().map(|r| r.segment.as_str())),
         text_column("kind", rows.iter().map(|r| r.kind)),
         text_column("design", rows.iter().map(|r| r.design)),
@@ -39,7 +39,13 @@ fn designs_frame(rows: &[DesignRow]) -> ReportResult<DataFrame> {
         opt("cd0", &|r| r.cd0),
         opt("cdi", &|r| r.cdi),
         opt("cd", &|r| r.cd),
-    ])
+    ];
+    // The stall columns only where the aircraft has a cl_max (the paper's cases have none).
+    if rows.iter().any(|r| r.stall_speed_kt.is_some()) {
+        columns.push(opt("stall_speed_kt", &|r| r.stall_speed_kt));
+        columns.push(opt("stall_margin", &|r| r.stall_margin));
+    }
+    frame(columns)
 }
 
 /// The long cross-evaluation table: one row per (blade, segment).

@@ -41,6 +41,14 @@ pub struct DesignRow {
     pub cdi: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cd: Option<f64>,
+    /// Stall speed [kt] and airspeed over it, when the aircraft has a `cl_max`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stall_speed_kt: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub stall_margin: Option<f64>,
+    /// A loiter flown faster than its maximum-endurance speed, at the stall limit.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub speed_limited: bool,
     pub duration_s: Option<f64>,
     /// `(x, beta(x) - beta(1))` [deg] from the hub to the tip.
     pub twist_deg: Vec<(f64, f64)>,
@@ -75,6 +83,11 @@ impl DesignRow {
             cd0: d.flight.map(|f| f.cd0),
             cdi: d.flight.map(|f| f.cdi),
             cd: d.flight.map(|f| f.cd),
+            stall_speed_kt: d.flight.and_then(|f| f.stall_speed).map(|v| v / KNOT),
+            stall_margin: d
+                .flight
+                .and_then(|f| f.stall_speed.map(|vs| f.airspeed / vs)),
+            speed_limited: d.flight.is_some_and(|f| f.speed_limited),
             duration_s: d.segment.duration,
             twist_deg: twist_points(&d.design.blade, hub_ratio),
         }
