@@ -74,6 +74,8 @@ impl Kind {
                 ("knots", KNOT),
                 ("mph", 1609.344 / 3600.0),
                 ("ft/s", FOOT),
+                ("ft/min", FOOT / 60.0),
+                ("m/min", 1.0 / 60.0),
             ],
             Kind::Power => &[
                 ("W", 1.0),

@@ -102,7 +102,7 @@ impl Field {
 }
 
 /// The numeric fields of a `[[segment]]`.
-pub const SEGMENT_FIELDS: [Field; 10] = [
+pub const SEGMENT_FIELDS: [Field; 13] = [
     Field::quantity("speed", Kind::Speed, "m/s", Accepts::Positive),
     Field::quantity("altitude", Kind::Length, "m", Accepts::Finite),
     Field::quantity("power", Kind::Power, "W", Accepts::Positive),
@@ -113,6 +113,9 @@ pub const SEGMENT_FIELDS: [Field; 10] = [
     Field::number("power_coefficient", Accepts::Positive),
     Field::number("thrust_coefficient", Accepts::Positive),
     Field::number("weighting", Accepts::NonNegative),
+    Field::quantity("distance", Kind::Length, "m", Accepts::Positive),
+    Field::quantity("climb_rate", Kind::Speed, "m/s", Accepts::Positive),
+    Field::number("climb_gradient", Accepts::Positive),
 ];
 
 /// The numeric fields of `[aircraft]`.
@@ -168,7 +171,7 @@ pub fn set_segment(segment: &mut Segment, name: &str, v: f64) -> Result<(), Stri
             | (Some(ThrustSpec::Coefficient(t)), "thrust_coefficient") => *t = v,
             _ => return uses("is not given this thrust field"),
         },
-        _ => return Err(format!("'{name}' is not a segment field")),
+        _ => return Err(format!("'{name}' cannot be varied by a sweep")),
     }
     Ok(())
 }

@@ -138,7 +138,9 @@ pub fn from_table(
     let has_dash = segments.iter().any(|s| s.kind == SegmentKind::Dash);
     let has_cd0 = aircraft.as_ref().is_some_and(|a| a.cd0.is_some());
     for s in &segments {
-        let needs_cd0 = s.kind == SegmentKind::Loiter || s.thrust == Some(ThrustSpec::LevelFlight);
+        let needs_cd0 = s.kind == SegmentKind::Loiter
+            || s.kind == SegmentKind::Climb
+            || s.thrust == Some(ThrustSpec::LevelFlight);
         if needs_cd0 && !has_cd0 && !has_dash {
             return Err(InputError::field(
                 &format!("segment[{}]", s.name),
@@ -288,6 +290,9 @@ fn segment(
         "thrust_coefficient",
         "level_flight",
         "duration",
+        "distance",
+        "climb_rate",
+        "climb_gradient",
         "evaluate",
         "weighting",
         "weight",
@@ -314,9 +319,11 @@ fn segment(
     let evaluate = match r.string("evaluate")? {
         Some(text) => CrossConstraint::from_name(&text).map_err(|m| r.invalid("evaluate", m))?,
         None => match kind {
-            SegmentKind::Dash | SegmentKind::Loiter | SegmentKind::Thrust => {
-                CrossConstraint::Thrust
-            }
+            SegmentKind::Dash
+            | SegmentKind::Loiter
+            | SegmentKind::Thrust
+            | SegmentKind::Climb
+            | SegmentKind::Cruise => CrossConstraint::Thrust,
             SegmentKind::Power | SegmentKind::MaxEfficiency => CrossConstraint::Power,
         },
     };
@@ -328,7 +335,7 @@ fn segment(
         altitude,
         power,
         thrust,
-        duration: field("duration")?,
+        duration: duration(&r, kind, airspeed)?,
         evaluate,
         weighting: weighting(&r)?,
     })
@@ -443,7 +450,81 @@ fn constraint(
             }
             (None, None)
         }
+        SegmentKind::Climb | SegmentKind::Cruise => {
+            if aircraft.is_none() {
+                return Err(r.invalid(
+                    "kind",
+                    format!("a {kind_text} segment needs an [aircraft] table (its thrust follows from the drag)"),
+                ));
+            }
+            if power.is_some() || thrust.is_some() {
+                return Err(r.invalid(
+                    "power",
+                    format!("a {kind_text} segment's thrust follows from the aircraft; remove power/thrust"),
+                ));
+            }
+            if kind == SegmentKind::Cruise {
+                (None, Some(ThrustSpec::LevelFlight))
+            } else {
+                (
+                    None,
+                    Some(ThrustSpec::Climb {
+                        sin_gamma: climb_angle(r)?,
+                    }),
+                )
+            }
+        }
     })
+}
+
+/// A climb's `sin(gamma)`: from `climb_gradient` (`tan(gamma)`), or from `climb_rate`
+/// over the airspeed.
+fn climb_angle(r: &TableReader) -> Result<f64, InputError> {
+    let rate = segment_field("climb_rate").read(r)?;
+    let gradient = segment_field("climb_gradient").read(r)?;
+    match (rate, gradient) {
+        (Some(_), Some(_)) => Err(r.invalid(
+            "climb_rate",
+            "give climb_rate or climb_gradient, not both".into(),
+        )),
+        (None, Some(g)) => Ok(g / (1.0 + g * g).sqrt()),
+        (Some(rate), None) => {
+            let speed = segment_field("speed")
+                .read(r)?
+                .ok_or_else(|| r.missing("speed (a climb_rate needs the airspeed)"))?;
+            if rate >= speed {
+                return Err(r.invalid(
+                    "climb_rate",
+                    format!("{rate} m/s must be below the airspeed {speed} m/s"),
+                ));
+            }
+            Ok(rate / speed)
+        }
+        (None, None) => Err(r.missing("climb_rate (or climb_gradient)")),
+    }
+}
+
+/// The segment's duration: given, or (cruise) its `distance` over its airspeed.
+fn duration(
+    r: &TableReader,
+    kind: SegmentKind,
+    airspeed: Airspeed,
+) -> Result<Option<f64>, InputError> {
+    let duration = segment_field("duration").read(r)?;
+    let distance = segment_field("distance").read(r)?;
+    match (duration, distance) {
+        (Some(_), Some(_)) => {
+            Err(r.invalid("distance", "give duration or distance, not both".into()))
+        }
+        (_, None) => Ok(duration),
+        (None, Some(d)) => match (kind, airspeed) {
+            (SegmentKind::Cruise, Airspeed::Speed(v)) => Ok(Some(d / v)),
+            _ => Err(r.invalid(
+                "distance",
+                "a distance is for cruise segments given a speed; give a duration".into(),
+            )),
+        },
+    }
 }
 
 /// The segment's weighting (default 1); `weight` is its older spelling.

@@ -37,6 +37,11 @@ pub enum SegmentKind {
     Thrust,
     /// Unconstrained maximum efficiency.
     MaxEfficiency,
+    /// Climb at an airspeed: thrust = drag + W sin(gamma), minimum power.
+    Climb,
+    /// Level flight at an airspeed (thrust = drag), minimum power; a `distance` may give
+    /// the duration.
+    Cruise,
 }
 
 crate::named!(SegmentKind {
@@ -45,6 +50,8 @@ crate::named!(SegmentKind {
     Power => "power",
     Thrust => "thrust",
     MaxEfficiency => "max-efficiency",
+    Climb => "climb",
+    Cruise => "cruise",
 });
 
 /// The constraint under which other blades are flown at a segment.
@@ -89,6 +96,10 @@ pub enum ThrustSpec {
     LevelFlight,
     /// The aircraft's drag at maximum endurance (loiter).
     Endurance,
+    /// The drag in level flight plus `W sin(gamma)` (climb), `sin_gamma` given.
+    Climb {
+        sin_gamma: f64,
+    },
 }
 
 /// One flight segment, validated.

@@ -122,6 +122,9 @@ fn design_segment(
         (_, Some(ThrustSpec::Coefficient(c))) => Some(Requirement::ThrustCoefficient(c)),
         (_, Some(ThrustSpec::LevelFlight)) => level.map(|f| Requirement::Thrust(f.drag)),
         (_, Some(ThrustSpec::Endurance)) => endurance.map(|f| Requirement::Thrust(f.drag)),
+        (_, Some(ThrustSpec::Climb { sin_gamma })) => level
+            .zip(aircraft)
+            .map(|(f, a)| Requirement::Thrust(f.drag + a.weight * sin_gamma)),
         (None, None) => None,
     };
     let objective = match (segment.kind, requirement) {

@@ -628,3 +628,50 @@ fn aircraft_cl_max_limits_the_loiter_and_refuses_stalled_segments() {
         }
     }
 }
+
+/// Climb and cruise segments (hand arithmetic): a climb at rate `w` and airspeed `V` needs
+/// thrust = level-flight drag + W w/V (sin gamma = w/V); a cruise is level flight at its
+/// speed, and its `distance` gives its duration (distance/speed).
+#[test]
+fn climb_and_cruise_segments() {
+    let text = std::fs::read_to_string(root().join("missions/tbm850-loiter-dash.toml")).unwrap();
+    let extra = "\n[[segment]]\nname = \"climb\"\nkind = \"climb\"\nspeed = \"150 kt\"\nclimb_rate = \"1500 ft/min\"\nrpm = 2000\naltitude = \"0 ft\"\nduration = \"10 min\"\n\n[[segment]]\nname = \"cruise\"\nkind = \"cruise\"\nspeed = \"250 kt\"\ndistance = \"926 km\"\nrpm = 2000\naltitude = \"0 ft\"\n";
+    let (_d, path) = crate::common::mission_in_tempdir(&(text + extra));
+    let v = run_json(&["mission", path.to_str().unwrap(), "--format", "json"]);
+    check_climb_cruise(&v, 926_000.0);
+}
+
+fn check_climb_cruise(v: &serde_json::Value, distance_m: f64) {
+    let seg = |name: &str| {
+        v["segments"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|s| s["name"] == name)
+            .unwrap()
+            .clone()
+    };
+    let (climb, cruise) = (seg("climb"), seg("cruise"));
+    let (w, s) = (7394.0 * 4.4482216152605f64, 193.75 * 0.09290304f64);
+    let cd0 = v["cd0"].as_f64().unwrap();
+    let rho = 1.225f64;
+    let v_climb = 150.0 * 1852.0 / 3600.0;
+    let qs = 0.5 * rho * v_climb * v_climb * s;
+    let cl = w / qs;
+    let drag = (cd0 + cl * cl / (std::f64::consts::PI * 0.8 * 8.216)) * qs;
+    let sin_gamma = (1500.0 * 0.3048 / 60.0) / v_climb;
+    // 1e-5: the ISA sea-level density is 1.2250 to five digits.
+    let want = drag + w * sin_gamma;
+    assert!(
+        (num(&climb, "thrust_n") / want - 1.0).abs() < 1e-5,
+        "{} vs {want}",
+        num(&climb, "thrust_n")
+    );
+    let v_cruise = 250.0 * 1852.0 / 3600.0;
+    assert!((num(&cruise, "duration_s") - distance_m / v_cruise).abs() < 1e-6);
+    let qs = 0.5 * rho * v_cruise * v_cruise * s;
+    let cl = w / qs;
+    let drag = (cd0 + cl * cl / (std::f64::consts::PI * 0.8 * 8.216)) * qs;
+    assert!((num(&cruise, "thrust_n") / drag - 1.0).abs() < 1e-5);
+    assert_eq!(climb["kind"], "climb");
+}
