@@ -13,6 +13,7 @@ mod error;
 pub mod fields;
 pub mod file;
 pub mod flight;
+mod segment_file;
 pub mod study;
 pub mod verdict;
 

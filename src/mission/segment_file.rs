@@ -1,0 +1,282 @@
+//! Reading one `[[segment]]` of a mission file: its kind, airspeed, the power or thrust
+//! it is designed for, its duration and weighting, each field checked through
+//! `mission::fields`.
+
+use super::fields::segment_field;
+use super::{Aircraft, Airspeed, CrossConstraint, PowerSpec, Segment, SegmentKind, ThrustSpec};
+use crate::input::{InputError, TableReader};
+use crate::names::Named;
+use toml::Value;
+
+pub(super) fn segment(
+    t: &toml::Table,
+    index: usize,
+    aircraft: Option<&Aircraft>,
+) -> Result<Segment, InputError> {
+    let label = match t.get("name") {
+        Some(Value::String(s)) => s.clone(),
+        _ => index.to_string(),
+    };
+    let r = TableReader::new(t, &format!("segment[{label}]"));
+    r.only(&[
+        "name",
+        "kind",
+        "speed",
+        "advance_ratio",
+        "rpm",
+        "altitude",
+        "power",
+        "power_coefficient",
+        "thrust",
+        "thrust_coefficient",
+        "level_flight",
+        "duration",
+        "distance",
+        "climb_rate",
+        "climb_gradient",
+        "evaluate",
+        "weighting",
+        "weight",
+    ])?;
+    let name = r.string("name")?.ok_or_else(|| r.missing("name"))?;
+    // Names become table columns and sweep prefixes beside these words.
+    const RESERVED: [&str; 3] = ["segment", "aircraft", "mission"];
+    if name.trim().is_empty() || RESERVED.contains(&name.as_str()) {
+        return Err(r.invalid(
+            "name",
+            format!(
+                "'{name}' cannot name a segment: use a word other than {} (and not empty)",
+                RESERVED.join(", ")
+            ),
+        ));
+    }
+    let kind_text = r.string("kind")?.ok_or_else(|| r.missing("kind"))?;
+    let kind = SegmentKind::from_name(&kind_text).map_err(|m| r.invalid("kind", m))?;
+    let field = |name: &str| segment_field(name).read(&r);
+    let rpm = field("rpm")?.ok_or_else(|| r.missing("rpm"))?;
+    let altitude = field("altitude")?.ok_or_else(|| r.missing("altitude"))?;
+    let airspeed = airspeed(&r, kind)?;
+    let (power, thrust) = constraint(&r, kind, aircraft)?;
+    let evaluate = match r.string("evaluate")? {
+        Some(text) => CrossConstraint::from_name(&text).map_err(|m| r.invalid("evaluate", m))?,
+        None => match kind {
+            SegmentKind::Dash
+            | SegmentKind::Loiter
+            | SegmentKind::Thrust
+            | SegmentKind::Climb
+            | SegmentKind::Cruise => CrossConstraint::Thrust,
+            SegmentKind::Power | SegmentKind::MaxEfficiency => CrossConstraint::Power,
+        },
+    };
+    Ok(Segment {
+        name,
+        kind,
+        airspeed,
+        rpm,
+        altitude,
+        power,
+        thrust,
+        duration: duration(&r, kind, airspeed)?,
+        evaluate,
+        weighting: weighting(&r)?,
+    })
+}
+
+/// How the segment's airspeed is set: a speed, an advance ratio, or (loiter) the
+/// maximum-endurance speed.
+fn airspeed(r: &TableReader, kind: SegmentKind) -> Result<Airspeed, InputError> {
+    let speed = segment_field("speed").read(r)?;
+    let advance_ratio = segment_field("advance_ratio").read(r)?;
+    Ok(match (kind, speed, advance_ratio) {
+        (SegmentKind::Loiter, None, None) => Airspeed::Endurance,
+        (SegmentKind::Loiter, _, _) => {
+            return Err(r.invalid(
+                "speed",
+                "a loiter flies at its maximum-endurance airspeed, which proptrade computes; remove speed/advance_ratio".into(),
+            ));
+        }
+        (_, Some(_), Some(_)) => {
+            return Err(r.invalid("speed", "give speed or advance_ratio, not both".into()));
+        }
+        (_, Some(v), None) => Airspeed::Speed(v),
+        (_, None, Some(j)) => Airspeed::AdvanceRatio(j),
+        (_, None, None) => return Err(r.missing("speed (or advance_ratio)")),
+    })
+}
+
+/// The power or thrust the segment is designed for, as its kind requires.
+fn constraint(
+    r: &TableReader,
+    kind: SegmentKind,
+    aircraft: Option<&Aircraft>,
+) -> Result<(Option<PowerSpec>, Option<ThrustSpec>), InputError> {
+    let field = |name: &str| segment_field(name).read(r);
+    let power = match (field("power")?, field("power_coefficient")?) {
+        (Some(_), Some(_)) => {
+            return Err(r.invalid("power", "give power or power_coefficient, not both".into()));
+        }
+        (Some(p), None) => Some(PowerSpec::Power(p)),
+        (None, Some(c)) => Some(PowerSpec::Coefficient(c)),
+        (None, None) => None,
+    };
+    let level_flight = match r.value("level_flight") {
+        None => false,
+        Some(Value::Boolean(b)) => *b,
+        Some(_) => return Err(r.invalid("level_flight", "must be true or false".into())),
+    };
+    let thrust = match (field("thrust")?, field("thrust_coefficient")?, level_flight) {
+        (Some(t), None, false) => Some(ThrustSpec::Thrust(t)),
+        (None, Some(c), false) => Some(ThrustSpec::Coefficient(c)),
+        (None, None, true) => Some(ThrustSpec::LevelFlight),
+        (None, None, false) => None,
+        _ => {
+            return Err(r.invalid(
+                "thrust",
+                "give one of thrust, thrust_coefficient or level_flight = true".into(),
+            ));
+        }
+    };
+    let kind_text = kind.name();
+    Ok(match kind {
+        SegmentKind::Dash | SegmentKind::Power => {
+            let p = power.ok_or_else(|| r.missing("power (or power_coefficient)"))?;
+            if thrust.is_some() {
+                return Err(r.invalid(
+                    "thrust",
+                    format!("a {kind_text} segment is set by its power; remove the thrust"),
+                ));
+            }
+            if kind == SegmentKind::Dash && aircraft.is_none() {
+                return Err(r.invalid(
+                    "kind",
+                    "a dash segment needs an [aircraft] table (its thrust is the drag)".into(),
+                ));
+            }
+            (Some(p), None)
+        }
+        SegmentKind::Loiter => {
+            if aircraft.is_none() {
+                return Err(r.invalid("kind", "a loiter segment needs an [aircraft] table".into()));
+            }
+            if power.is_some() || thrust.is_some() {
+                return Err(r.invalid(
+                    "power",
+                    "a loiter's thrust is the drag at maximum endurance; remove power/thrust"
+                        .into(),
+                ));
+            }
+            (None, Some(ThrustSpec::Endurance))
+        }
+        SegmentKind::Thrust => {
+            let th = thrust.ok_or_else(|| {
+                r.missing("thrust (or thrust_coefficient, or level_flight = true)")
+            })?;
+            if power.is_some() {
+                return Err(r.invalid(
+                    "power",
+                    "a thrust segment is set by its thrust; remove the power".into(),
+                ));
+            }
+            if th == ThrustSpec::LevelFlight && aircraft.is_none() {
+                return Err(r.invalid("level_flight", "needs an [aircraft] table".into()));
+            }
+            (None, Some(th))
+        }
+        SegmentKind::MaxEfficiency => {
+            if power.is_some() || thrust.is_some() {
+                return Err(r.invalid(
+                    "power",
+                    "a max-efficiency segment is unconstrained; remove power/thrust".into(),
+                ));
+            }
+            (None, None)
+        }
+        SegmentKind::Climb | SegmentKind::Cruise => {
+            if aircraft.is_none() {
+                return Err(r.invalid(
+                    "kind",
+                    format!("a {kind_text} segment needs an [aircraft] table (its thrust follows from the drag)"),
+                ));
+            }
+            if power.is_some() || thrust.is_some() {
+                return Err(r.invalid(
+                    "power",
+                    format!("a {kind_text} segment's thrust follows from the aircraft; remove power/thrust"),
+                ));
+            }
+            if kind == SegmentKind::Cruise {
+                (None, Some(ThrustSpec::LevelFlight))
+            } else {
+                (
+                    None,
+                    Some(ThrustSpec::Climb {
+                        sin_gamma: climb_angle(r)?,
+                    }),
+                )
+            }
+        }
+    })
+}
+
+/// A climb's `sin(gamma)`: from `climb_gradient` (`tan(gamma)`), or from `climb_rate`
+/// over the airspeed.
+fn climb_angle(r: &TableReader) -> Result<f64, InputError> {
+    let rate = segment_field("climb_rate").read(r)?;
+    let gradient = segment_field("climb_gradient").read(r)?;
+    match (rate, gradient) {
+        (Some(_), Some(_)) => Err(r.invalid(
+            "climb_rate",
+            "give climb_rate or climb_gradient, not both".into(),
+        )),
+        (None, Some(g)) => Ok(g / (1.0 + g * g).sqrt()),
+        (Some(rate), None) => {
+            let speed = segment_field("speed")
+                .read(r)?
+                .ok_or_else(|| r.missing("speed (a climb_rate needs the airspeed)"))?;
+            if rate >= speed {
+                return Err(r.invalid(
+                    "climb_rate",
+                    format!("{rate} m/s must be below the airspeed {speed} m/s"),
+                ));
+            }
+            Ok(rate / speed)
+        }
+        (None, None) => Err(r.missing("climb_rate (or climb_gradient)")),
+    }
+}
+
+/// The segment's duration: given, or (cruise) its `distance` over its airspeed.
+fn duration(
+    r: &TableReader,
+    kind: SegmentKind,
+    airspeed: Airspeed,
+) -> Result<Option<f64>, InputError> {
+    let duration = segment_field("duration").read(r)?;
+    let distance = segment_field("distance").read(r)?;
+    match (duration, distance) {
+        (Some(_), Some(_)) => {
+            Err(r.invalid("distance", "give duration or distance, not both".into()))
+        }
+        (_, None) => Ok(duration),
+        (None, Some(d)) => match (kind, airspeed) {
+            (SegmentKind::Cruise, Airspeed::Speed(v)) => Ok(Some(d / v)),
+            _ => Err(r.invalid(
+                "distance",
+                "a distance is for cruise segments given a speed; give a duration".into(),
+            )),
+        },
+    }
+}
+
+/// The segment's weighting (default 1); `weight` is its older spelling.
+fn weighting(r: &TableReader) -> Result<f64, InputError> {
+    let field = segment_field("weighting");
+    match (field.read(r)?, field.read_as(r, "weight")?) {
+        (Some(_), Some(_)) => Err(r.invalid(
+            "weighting",
+            "give weighting or its older spelling weight, not both".into(),
+        )),
+        (Some(w), None) | (None, Some(w)) => Ok(w),
+        (None, None) => Ok(1.0),
+    }
+}
