@@ -389,8 +389,30 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
     bar.finish_and_clear();
     let df = report::sweep::frame_of(&points, &varies, &segments)?;
     let mut text = match args.format {
-        StudyFormat::Table => table::to_text(&df),
-        StudyFormat::Json => to_json(&table::to_json_records(&df))?,
+        StudyFormat::Table => {
+            // Each distinct warning once on stderr, as for the other commands.
+            let mut seen = std::collections::BTreeSet::new();
+            for p in points.iter().filter_map(|p| p.result.as_ref().ok()) {
+                seen.extend(p.warnings.iter().cloned());
+            }
+            warn(&seen.into_iter().collect::<Vec<_>>());
+            table::to_text(&df)
+        }
+        StudyFormat::Json => {
+            // Warnings as an array of strings per point, as in the other commands' JSON.
+            let mut records = table::to_json_records(&df);
+            if let Some(rows) = records.as_array_mut() {
+                for (row, p) in rows.iter_mut().zip(&points) {
+                    let list: Vec<String> = p
+                        .result
+                        .as_ref()
+                        .map(|r| r.warnings.clone())
+                        .unwrap_or_default();
+                    row["warnings"] = serde_json::json!(list);
+                }
+            }
+            to_json(&records)?
+        }
     };
     if let Some(out) = &args.out {
         let dir = report::sweep::write(&df, &points, &varies, out)?;
