@@ -128,7 +128,11 @@ fn json_has_one_object_per_point() {
         assert_eq!(r["point"], k as u64);
         assert!(r["saving_percent"].is_number() && r["loiter.duration_h"].is_number());
         assert_eq!(r["status"], "ok");
-        assert!(r["warnings"].is_array(), "warnings as a list: {}", r["warnings"]);
+        assert!(
+            r["warnings"].is_array(),
+            "warnings as a list: {}",
+            r["warnings"]
+        );
     }
     // Longer loiter, more loss for the variable-twist blade too.
     let loss = |r: &serde_json::Value| r["variable_twist_loss_kwh"].as_f64().unwrap();
