@@ -254,7 +254,7 @@ pub(crate) fn quantity_value(field: &str, v: &Value, kind: Kind) -> Result<f64, 
                 "the number {v} needs a unit: write it as a string with one, such as \"{v} {}\" ({} units: {})",
                 default_unit(kind),
                 kind,
-                kind.unit_list()
+                kind.accepted()
             ),
         )),
         other => Err(InputError::field(

@@ -51,11 +51,6 @@ impl Kind {
         format!("{article} {name}")
     }
 
-    /// The accepted unit symbols, comma-separated.
-    pub fn unit_list(self) -> String {
-        self.accepted()
-    }
-
     fn units(self) -> &'static [(&'static str, f64)] {
         match self {
             Kind::Length => &[
@@ -108,7 +103,8 @@ impl Kind {
         }
     }
 
-    fn accepted(self) -> String {
+    /// The accepted unit symbols, comma-separated.
+    pub fn accepted(self) -> String {
         let names: Vec<&str> = self.units().iter().map(|(u, _)| *u).collect();
         names.join(", ")
     }

@@ -12,12 +12,14 @@ use super::section::DragValue;
 use crate::numerics::{self, Bracket};
 pub use crate::propeller::ParametricSection;
 
-/// XROTOR's hard-wired constants (CDMFACTOR, CLMFACTOR, MEXP, CDMDD, CDMSTALL).
+/// XROTOR's hard-wired constants CDMFACTOR and CLMFACTOR (MEXP = 3, CDMDD = 0.002 and
+/// CDMSTALL = 0.1 enter through the cube and the two margins below).
 const CDM_FACTOR: f64 = 10.0;
 const CLM_FACTOR: f64 = 0.25;
-const M_EXP: f64 = 3.0;
-const CDM_DD: f64 = 0.002;
-const CDM_STALL: f64 = 0.1;
+/// `(CDMSTALL/CDMFACTOR)^(1/MEXP)` and `(CDMDD/CDMFACTOR)^(1/MEXP)`: the Mach margins of the
+/// stall bounds and of the compressibility drag (cube roots of 0.01 and 0.0002).
+const DM_STALL: f64 = 0.215_443_469_003_188_4;
+const DM_DD: f64 = 0.058_480_354_764_257_32;
 /// XROTOR limits `M^2` to 0.99 in the Prandtl-Glauert factor.
 const MACH2_LIMIT: f64 = 0.99;
 
@@ -60,8 +62,7 @@ impl ParametricSection {
     pub fn at(&self, mach: f64, reynolds: f64, compressible: bool) -> ParametricPolar {
         let m = if compressible { mach } else { 0.0 };
         let pg = 1.0 / (1.0 - (m * m).min(MACH2_LIMIT)).sqrt();
-        let dm_stall = (CDM_STALL / CDM_FACTOR).powf(1.0 / M_EXP);
-        let reach = (self.mach_crit + dm_stall - m) / CLM_FACTOR;
+        let reach = (self.mach_crit + DM_STALL - m) / CLM_FACTOR;
         let reynolds_factor = if reynolds > 0.0 {
             (reynolds / self.reynolds_ref).powf(self.reynolds_exponent)
         } else {
@@ -185,8 +186,7 @@ impl ParametricPolar {
         cd += 2.0 * k2 * l.lim * l.lim;
         cd_t += 4.0 * k2 * l.lim * l.lim_t;
         cd_tt += 4.0 * k2 * (l.lim_t * l.lim_t + l.lim * l.lim_tt);
-        let dm_dd = (CDM_DD / CDM_FACTOR).powf(1.0 / M_EXP);
-        let u = self.mach - (s.mach_crit - CLM_FACTOR * d.abs() - dm_dd);
+        let u = self.mach - (s.mach_crit - CLM_FACTOR * d.abs() - DM_DD);
         if self.mach > 0.0 && u > 0.0 {
             let sign = d.signum();
             let (u_t, u_tt) = (CLM_FACTOR * sign * l.d1, CLM_FACTOR * sign * l.d2);
@@ -210,6 +210,15 @@ mod tests {
     /// XROTOR's aero set 1 (the data of `data/xrotor/`).
     fn aero_set_1() -> ParametricSection {
         ParametricSection::default()
+    }
+
+    #[test]
+    fn mach_margins_are_the_cube_roots() {
+        const M_EXP: f64 = 3.0;
+        const CDM_DD: f64 = 0.002;
+        const CDM_STALL: f64 = 0.1;
+        assert!((DM_STALL - (CDM_STALL / CDM_FACTOR).powf(1.0 / M_EXP)).abs() < 1e-16);
+        assert!((DM_DD - (CDM_DD / CDM_FACTOR).powf(1.0 / M_EXP)).abs() < 1e-16);
     }
 
     #[test]

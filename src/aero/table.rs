@@ -200,11 +200,7 @@ impl TablePolar {
             return 0.0;
         }
         let p = self.point(alpha);
-        p.cd[0] + self.rise_at(self.lift_factor * p.cl[0]).cd
-    }
-
-    fn rise_at(&self, cl: f64) -> DragValue {
-        self.rise.drag_rise(cl)
+        p.cd[0] + self.rise.drag_rise(self.lift_factor * p.cl[0]).cd
     }
 
     /// The attached branch's lift coefficients, the optimiser's bounds.
@@ -249,7 +245,7 @@ impl TablePolar {
         let p = self.point(alpha);
         let k = self.lift_factor;
         let (l1, l2) = (k * p.cl[1], k * p.cl[2]);
-        let rise = self.rise_at(cl);
+        let rise = self.rise.drag_rise(cl);
         if l1 <= 0.0 {
             return DragValue {
                 cd: p.cd[0] + rise.cd,

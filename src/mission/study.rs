@@ -169,23 +169,22 @@ fn segment_warnings(d: &SegmentDesign) -> Vec<Warning> {
             warning: Box::new(w),
         })
         .collect();
-    if let Some(f) = d.flight
-        && f.speed_limited
-        && let Some(vs) = f.stall_speed
-    {
-        out.push(Warning::LoiterSpeedLimited {
-            segment: name.clone(),
-            speed_kt: f.airspeed / crate::units::KNOT,
-            stall_kt: vs / crate::units::KNOT,
-        });
-    }
-    if let Some(f) = d.flight
-        && f.cl > HIGH_AIRCRAFT_LIFT
-    {
-        out.push(Warning::AircraftLift {
-            segment: name.clone(),
-            cl: f.cl,
-        });
+    if let Some(f) = d.flight {
+        if f.speed_limited
+            && let Some(vs) = f.stall_speed
+        {
+            out.push(Warning::LoiterSpeedLimited {
+                segment: name.clone(),
+                speed_kt: f.airspeed / crate::units::KNOT,
+                stall_kt: vs / crate::units::KNOT,
+            });
+        }
+        if f.cl > HIGH_AIRCRAFT_LIFT {
+            out.push(Warning::AircraftLift {
+                segment: name.clone(),
+                cl: f.cl,
+            });
+        }
     }
     out
 }

@@ -39,7 +39,7 @@ impl Requirement {
             PitchTarget::ThrustCoefficient(thrust_coefficient) => {
                 Objective::MinPower { thrust_coefficient }
             }
-            PitchTarget::BladeAngle75(_) => unreachable!("a requirement is a power or a thrust"),
+            PitchTarget::BladeAngle75(_) => unreachable!("pitch_target gives CP or CT only"),
         }
     }
 }

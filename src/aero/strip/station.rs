@@ -310,9 +310,7 @@ impl Station {
             return self.state(self.lift_at_blade_angle(beta));
         }
         let (cl, cd, alpha) = self.lift_and_drag_at_blade_angle(beta);
-        let mut st = self.state_with(cl, cd, alpha);
-        st.stalled = self.table.as_ref().is_some_and(|t| t.is_stalled_at(alpha));
-        st
+        self.state_with(cl, cd, alpha)
     }
 
     /// Everything about the station at lift coefficient `cl`.
@@ -331,7 +329,8 @@ impl Station {
             helix_angle: self.advance_angle + induced,
             mach: self.polar.mach,
             reynolds: self.reynolds,
-            stalled: self.is_stalled(cl),
+            stalled: self.is_stalled(cl)
+                || self.table.as_ref().is_some_and(|t| t.is_stalled_at(alpha)),
             at_lift_bound: self.is_at_lift_bound(cl),
             tip_loss: self.tip_loss,
             cl,
