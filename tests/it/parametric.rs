@@ -141,11 +141,13 @@ reynolds_exponent = {:?}
 /// proptrade's analysis of XROTOR's blades with XROTOR's section model, against XROTOR's
 /// own OPER results, on the attached (no stalled station), propulsive runs. Measured: the
 /// loaded runs (XROTOR CT from 0.036 to 0.15) agree within 1.3% in CT and CP and 0.3 points
-/// of efficiency. The four nearly unloaded runs (J 1.6 at +4 deg, CT about 0.003, where CT
-/// is a small difference of lift and drag) differ by up to 6% in CT and 5% in CP: there
-/// XROTOR's Re and Mach from the total local speed (induced velocity included) move the
-/// profile and compressibility drag (Cd_comp reaches 0.13 at 2520 rpm), which proptrade
-/// takes from the helical speed as the paper does. They are printed, not asserted.
+/// of efficiency. The four nearly unloaded runs (J 1.6 at +4 deg, CT about 0.003) differ by
+/// up to 5.7% in CT, 4.6% in CP and 2.4 points: measured station by station against XROTOR's
+/// dump, Re and Mach agree to 0.2% (XROTOR's total speed is within 0.16% of the helical
+/// speed there), but the helix angle differs by 0.1-0.2 deg along the span (2 deg at the
+/// root), where Cl is 0.0-0.1 and changes sign: the local-Goldstein strip theory (Eq. 8) is
+/// exact only for the optimum loading, XROTOR sums the whole wake (`docs/model.md` §4b).
+/// They are printed, not asserted.
 #[test]
 fn analysis_matches_xrotor_oper() {
     use proptrade::aero::strip::{Condition, ModelOptions, StripModel};
