@@ -277,5 +277,6 @@ fn default_unit(kind: Kind) -> &'static str {
         Kind::Area => "m2",
         Kind::Angle => "deg",
         Kind::Duration => "h",
+        Kind::FuelConsumption => "lb/hp/h",
     }
 }

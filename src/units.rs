@@ -20,8 +20,10 @@ pub const FOOT: f64 = 0.3048;
 pub const INCH: f64 = 0.0254;
 /// One international knot [m/s].
 pub const KNOT: f64 = 1852.0 / 3600.0;
+/// One pound (mass) [kg].
+pub const POUND: f64 = 0.453_592_37;
 /// One pound-force [N].
-pub const POUND_FORCE: f64 = 0.453_592_37 * STANDARD_GRAVITY;
+pub const POUND_FORCE: f64 = POUND * STANDARD_GRAVITY;
 /// One mechanical horsepower, 550 ft·lbf/s [W].
 pub const HORSEPOWER: f64 = 550.0 * FOOT * POUND_FORCE;
 
@@ -37,6 +39,8 @@ pub enum Kind {
     Area,
     Angle,
     Duration,
+    /// Brake specific fuel consumption: fuel mass per shaft work [kg/J].
+    FuelConsumption,
 }
 
 impl Kind {
@@ -100,6 +104,17 @@ impl Kind {
                 ("°", std::f64::consts::PI / 180.0),
             ],
             Kind::Duration => &[("s", 1.0), ("min", 60.0), ("h", 3600.0), ("hr", 3600.0)],
+            Kind::FuelConsumption => &[
+                ("kg/J", 1.0),
+                ("lb/hp/h", POUND / (HORSEPOWER * 3600.0)),
+                ("lb/(hp h)", POUND / (HORSEPOWER * 3600.0)),
+                ("lb/hp/hr", POUND / (HORSEPOWER * 3600.0)),
+                ("g/kW/h", 1e-3 / (1e3 * 3600.0)),
+                ("g/kWh", 1e-3 / (1e3 * 3600.0)),
+                ("g/(kW h)", 1e-3 / (1e3 * 3600.0)),
+                ("kg/kW/h", 1.0 / (1e3 * 3600.0)),
+                ("kg/kWh", 1.0 / (1e3 * 3600.0)),
+            ],
         }
     }
 
@@ -109,7 +124,7 @@ impl Kind {
         names.join(", ")
     }
 
-    fn all() -> [Kind; 8] {
+    fn all() -> [Kind; 9] {
         [
             Kind::Length,
             Kind::Speed,
@@ -119,6 +134,7 @@ impl Kind {
             Kind::Area,
             Kind::Angle,
             Kind::Duration,
+            Kind::FuelConsumption,
         ]
     }
 }
@@ -134,6 +150,7 @@ impl fmt::Display for Kind {
             Kind::Area => "area",
             Kind::Angle => "angle",
             Kind::Duration => "duration",
+            Kind::FuelConsumption => "specific fuel consumption",
         };
         f.write_str(s)
     }
@@ -182,6 +199,7 @@ fn example(kind: Kind) -> &'static str {
         Kind::Area => "193.75 ft2",
         Kind::Angle => "26 deg",
         Kind::Duration => "3 h",
+        Kind::FuelConsumption => "0.58 lb/hp/h",
     }
 }
 
@@ -259,6 +277,24 @@ pub fn parse(field: &str, text: &str, kind: Kind) -> Result<f64, UnitError> {
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
+
+    #[test]
+    fn converts_specific_fuel_consumption() {
+        // Hand values: 0.58 lb/hp/h = 0.58 x 0.45359237 kg / (745.69987 W x 3600 s)
+        // = 9.8000e-8 kg/J = 352.80 g/kWh; 350 g/kW/h = 9.7222e-8 kg/J.
+        let us = parse("sfc", "0.58 lb/hp/h", Kind::FuelConsumption).unwrap();
+        assert_relative_eq!(us, 9.800_02e-8, max_relative = 1e-5);
+        assert_relative_eq!(us * 3.6e9, 352.801, max_relative = 1e-5);
+        assert_relative_eq!(
+            parse("sfc", "350 g/kW/h", Kind::FuelConsumption).unwrap(),
+            350.0 / 3.6e9,
+            max_relative = 1e-12
+        );
+        assert!(matches!(
+            parse("sfc", "0.58 lb", Kind::FuelConsumption),
+            Err(UnitError::WrongKind { .. })
+        ));
+    }
 
     #[test]
     fn converts_the_paper_units() {

@@ -45,6 +45,11 @@ pub struct FlightState {
 }
 
 impl Aircraft {
+    /// The same aircraft at weight `weight` [N] (fuel burned).
+    pub fn with_weight(&self, weight: f64) -> Self {
+        Self { weight, ..*self }
+    }
+
     /// `pi e AR`.
     fn span_factor(&self) -> f64 {
         PI * self.oswald_efficiency * self.aspect_ratio

@@ -52,6 +52,12 @@ pub enum CrossFailure {
     /// The blade needs more shaft power there than the engine gives.
     #[error("needs {needed_hp:.1} hp, more than the {available_hp:.1} hp the engine gives there")]
     EnginePower { needed_hp: f64, available_hp: f64 },
+    /// The segment cannot be flown at the weight the aircraft has there (fuel burned).
+    #[error("at the weight the aircraft has there: {message}")]
+    AtWeight { message: String },
+    /// The blade could not fly an earlier segment, so it never gets here.
+    #[error("not flown: the blade cannot fly the earlier segment {segment}")]
+    NotReached { segment: String },
 }
 
 /// Why a study has no verdict (fixed against variable twist).

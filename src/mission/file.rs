@@ -25,7 +25,7 @@
 
 use super::fields::aircraft_field;
 use super::is_timed;
-use super::{Aircraft, Engine, Mission, Segment, SegmentKind, ThrustSpec};
+use super::{Aircraft, Engine, Mission, MissionObjective, Segment, SegmentKind, ThrustSpec};
 use crate::aero::section::Compressibility;
 use crate::aero::strip::ModelOptions;
 use crate::aero::tiploss::TipLoss;
@@ -66,6 +66,7 @@ pub fn from_table(
         "model",
         "segment",
         "notes",
+        "objective",
     ])?;
     let name = top
         .string("name")?
@@ -168,6 +169,25 @@ pub fn from_table(
             "every duration is 0 s: give some segment a positive duration, or none at all (then every segment counts one second)".into(),
         ));
     }
+    let objective = match top.string("objective")? {
+        None => MissionObjective::default(),
+        Some(text) => {
+            MissionObjective::from_name(&text).map_err(|m| top.invalid("objective", m))?
+        }
+    };
+    if objective == MissionObjective::Fuel && engine.and_then(|e| e.sfc).is_none() {
+        return Err(top.invalid(
+            "objective",
+            "\"fuel\" needs the engine's fuel consumption: give engine.sfc (for example \"0.58 lb/hp/h\")".into(),
+        ));
+    }
+    if engine.and_then(|e| e.sfc).is_some() && !is_timed(&segments) {
+        return Err(InputError::field(
+            "engine.sfc",
+            "fuel is burned over time: give the segments durations (or distances), or remove sfc"
+                .into(),
+        ));
+    }
     Ok(Mission {
         name,
         propeller,
@@ -175,16 +195,23 @@ pub fn from_table(
         engine,
         segments,
         options,
+        objective,
     })
 }
 
 fn engine(t: &toml::Table) -> Result<Engine, InputError> {
     let r = TableReader::new(t, "engine");
     r.only(&["max_power", "lapse_exponent", "sfc", "name"])?;
-    if r.value("sfc").is_some() {
+    let sfc = r.quantity("sfc", Kind::FuelConsumption)?;
+    if let Some(c) = sfc
+        && !(c > 0.0 && c.is_finite() && c < 1e-6)
+    {
         return Err(r.invalid(
             "sfc",
-            "fuel accounting is not supported by this version; remove sfc (max_power and lapse_exponent limit the power)".into(),
+            format!(
+                "{:.4} g/kWh must be positive and below 3600 g/kWh",
+                c * 3.6e9
+            ),
         ));
     }
     let max_power = r
@@ -203,6 +230,7 @@ fn engine(t: &toml::Table) -> Result<Engine, InputError> {
     Ok(Engine {
         max_power,
         lapse_exponent,
+        sfc,
     })
 }
 

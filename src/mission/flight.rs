@@ -49,18 +49,37 @@ pub struct CrossValues {
 
 /// Flies `blade` at the segment of `design`, re-pitched to its target.
 pub fn fly(design: &SegmentDesign, blade: &Blade) -> Result<CrossValues, CrossFailure> {
-    if let Some(f) = design.flight
+    fly_at(
+        &design.model,
+        design.target,
+        design.flight,
+        design.available_power,
+        blade,
+    )
+}
+
+/// Flies `blade` at `model`'s condition, re-pitched to `target`: refused above the
+/// aircraft's `cl_max` (in `flight`) and beyond the engine's `available_power` [W].
+pub fn fly_at(
+    model: &StripModel,
+    target: PitchTarget,
+    flight: Option<FlightState>,
+    available_power: Option<f64>,
+    blade: &Blade,
+) -> Result<CrossValues, CrossFailure> {
+    if let Some(f) = flight
         && let Some(cl_max) = f.cl_max
         && f.cl > cl_max
     {
         return Err(CrossFailure::AboveClMax { cl: f.cl, cl_max });
     }
-    let m = &design.model;
-    let shift = m.collective_shift(blade, design.target)?;
-    let c = m.coefficients(&blade.beta, shift);
-    let (thrust, power) = design.dimensional(c);
-    if let Some(available) = design.available_power
-        && power > available
+    let shift = model.collective_shift(blade, target)?;
+    let c = model.coefficients(&blade.beta, shift);
+    let (cond, d) = (&model.condition, model.propeller.diameter);
+    let (thrust, power) = (c.ct * cond.thrust_scale(d), c.cp * cond.power_scale(d));
+    // A blade designed at the rated power meets it to the solver's tolerance (1e-9).
+    if let Some(available) = available_power
+        && power > available * (1.0 + 1e-9)
     {
         let hp = crate::units::HORSEPOWER;
         return Err(CrossFailure::EnginePower {
@@ -71,7 +90,7 @@ pub fn fly(design: &SegmentDesign, blade: &Blade) -> Result<CrossValues, CrossFa
     Ok(CrossValues {
         shift,
         coefficients: c,
-        efficiency: c.efficiency(m.advance_ratio()),
+        efficiency: c.efficiency(model.advance_ratio()),
         thrust,
         power,
         beta_75: blade.beta_75 + shift,
@@ -80,6 +99,10 @@ pub fn fly(design: &SegmentDesign, blade: &Blade) -> Result<CrossValues, CrossFa
 
 /// Lost power `P - T V` [W] of a flown blade at a segment (Lock's power loss, Eq. 33).
 pub fn lost_power(design: &SegmentDesign, v: &CrossValues) -> f64 {
-    let m = &design.model;
+    lost_power_at(&design.model, v)
+}
+
+/// Lost power `P - T V` [W] of a blade flown at `model`'s condition.
+pub fn lost_power_at(m: &StripModel, v: &CrossValues) -> f64 {
     v.coefficients.lost_power(m.advance_ratio()) * m.condition.power_scale(m.propeller.diameter)
 }

@@ -5,6 +5,7 @@
 //! - [`aircraft`]: the aircraft's drag polar and the maximum-endurance condition.
 //! - [`file`]: the mission file (TOML) and its validation.
 //! - [`flight`]: a segment with its optimum blade; any blade flown there.
+//! - [`fuel`]: every blade flown through the mission in steps, burning fuel.
 //! - [`study`]: designs, cross-evaluation and mission energy.
 //! - [`verdict`]: the best fixed blade against variable twist.
 
@@ -13,6 +14,7 @@ mod error;
 pub mod fields;
 pub mod file;
 pub mod flight;
+pub mod fuel;
 mod segment_file;
 pub mod study;
 pub mod verdict;
@@ -121,6 +123,34 @@ pub struct Segment {
     /// The segment's factor in the mission's lost energy (default 1; not the aircraft's
     /// weight).
     pub weighting: f64,
+    /// Integration steps when fuel is burned (`None`: steps of at most 10 minutes).
+    pub steps: Option<usize>,
+}
+
+/// The longest default integration step of a timed segment [s] when fuel is burned.
+pub const DEFAULT_STEP: f64 = 600.0;
+
+impl Segment {
+    /// The number of integration steps of this segment when fuel is burned: as given, or
+    /// steps of at most [`DEFAULT_STEP`]; 0 for an untimed segment.
+    pub fn step_count(&self) -> usize {
+        match self.duration {
+            None => 0,
+            Some(t) if t <= 0.0 => 0,
+            Some(t) => self
+                .steps
+                .unwrap_or_else(|| ((t / DEFAULT_STEP).ceil() as usize).max(1)),
+        }
+    }
+
+    /// Whether the segment's thrust or airspeed follows from the aircraft's weight
+    /// (level flight, maximum endurance, climb).
+    pub fn depends_on_weight(&self) -> bool {
+        matches!(
+            self.thrust,
+            Some(ThrustSpec::LevelFlight | ThrustSpec::Endurance | ThrustSpec::Climb { .. })
+        ) || self.airspeed == Airspeed::Endurance
+    }
 }
 
 /// The engine: its rated shaft power at sea level and how it lapses with altitude.
@@ -130,6 +160,8 @@ pub struct Engine {
     pub max_power: f64,
     /// Available power `max_power (rho/rho0)^lapse_exponent` (0: flat rated).
     pub lapse_exponent: f64,
+    /// Brake specific fuel consumption [kg/J], when fuel is counted.
+    pub sfc: Option<f64>,
 }
 
 impl Engine {
@@ -145,6 +177,21 @@ pub fn is_timed<'a>(segments: impl IntoIterator<Item = &'a Segment>) -> bool {
     segments.into_iter().any(|s| s.duration.is_some())
 }
 
+/// What the best fixed blade is designed for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum MissionObjective {
+    /// The least lost energy `sum w t (P - T V)` (the paper's).
+    #[default]
+    LostEnergy,
+    /// The least fuel (needs the engine's `sfc`).
+    Fuel,
+}
+
+crate::named!(MissionObjective {
+    LostEnergy => "lost-energy",
+    Fuel => "fuel",
+});
+
 /// A mission: the propeller, the aircraft (optional), the segments and the model options.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Mission {
@@ -155,4 +202,13 @@ pub struct Mission {
     pub engine: Option<Engine>,
     pub segments: Vec<Segment>,
     pub options: ModelOptions,
+    /// What the best fixed blade is designed for.
+    pub objective: MissionObjective,
+}
+
+impl Mission {
+    /// The engine's specific fuel consumption [kg/J], when the mission burns fuel.
+    pub fn sfc(&self) -> Option<f64> {
+        self.engine.and_then(|e| e.sfc)
+    }
 }

@@ -37,10 +37,17 @@ pub(super) fn segment(
         "evaluate",
         "weighting",
         "weight",
+        "steps",
     ])?;
     let name = r.string("name")?.ok_or_else(|| r.missing("name"))?;
     // Names become table columns and sweep prefixes beside these words.
-    const RESERVED: [&str; 3] = ["segment", "aircraft", "mission"];
+    const RESERVED: [&str; 5] = [
+        "segment",
+        "aircraft",
+        "mission",
+        "best fixed",
+        "variable twist",
+    ];
     if name.trim().is_empty() || RESERVED.contains(&name.as_str()) {
         return Err(r.invalid(
             "name",
@@ -79,7 +86,20 @@ pub(super) fn segment(
         duration: duration(&r, kind, airspeed)?,
         evaluate,
         weighting: weighting(&r)?,
+        steps: steps(&r)?,
     })
+}
+
+/// The number of fuel-integration steps, when given: a whole number from 1 to 10000.
+fn steps(r: &TableReader) -> Result<Option<usize>, InputError> {
+    match r.number("steps")? {
+        None => Ok(None),
+        Some(n) if n.fract() == 0.0 && (1.0..=10_000.0).contains(&n) => Ok(Some(n as usize)),
+        Some(n) => Err(r.invalid(
+            "steps",
+            format!("{n} must be a whole number from 1 to 10000"),
+        )),
+    }
 }
 
 /// How the segment's airspeed is set: a speed, an advance ratio, or (loiter) the

@@ -2,10 +2,11 @@
 //! segment, re-pitched to meet that segment's constraint (`docs/model.md` §§7-8).
 
 use super::flight::{CrossValues, SegmentDesign, fly, lost_power};
+use super::fuel::{Flights, FlownBlade, FuelFlight, FuelVerdict};
 use super::verdict::{self, Verdict};
 use super::{
-    Airspeed, CrossConstraint, CrossFailure, Mission, MissionError, NoVerdict, PowerSpec, Segment,
-    SegmentKind, ThrustSpec,
+    Aircraft, Airspeed, CrossConstraint, CrossFailure, FlightState, Mission, MissionError,
+    MissionObjective, NoVerdict, PowerSpec, Segment, SegmentKind, ThrustSpec,
 };
 use crate::aero::strip::{Condition, PitchTarget, StripModel};
 use crate::aero::warning::{HIGH_AIRCRAFT_LIFT, Warning};
@@ -33,15 +34,32 @@ pub struct CrossPoint {
 /// Mission energy of one blade (or of the variable-twist blade).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Energy {
-    /// The fixed blade's design segment, or `None` for the variable-twist blade that takes
-    /// each segment's own optimum.
-    pub blade: Option<usize>,
+    /// The blade: variable twist (each segment's own optimum), a segment's fixed blade, or
+    /// the best fixed blade.
+    pub blade: FlownBlade,
     /// `sum t_k P_k` [J].
     pub shaft_energy: f64,
     /// Lost energy `sum t_k (P_k - T_k V_k)` [J] (Lock's power loss, Eq. 33, times time).
     pub lost_energy: f64,
     /// False when the blade cannot fly some timed segment.
     pub feasible: bool,
+    /// Mission fuel [kg], when the engine has an `sfc`.
+    pub fuel: Option<f64>,
+}
+
+/// The mission flown in fuel: every blade's own flight (`mission::fuel`).
+#[derive(Debug, Clone)]
+pub struct FuelStudy {
+    /// Specific fuel consumption [kg/J].
+    pub sfc: f64,
+    /// The variable-twist blade, re-optimised at every step.
+    pub variable: FuelFlight,
+    /// Each segment's fixed blade, re-pitched at every step.
+    pub designed: Vec<FuelFlight>,
+    /// The best fixed blade, when there is a verdict.
+    pub best_fixed: Option<FuelFlight>,
+    /// Variable twist against the best fixed blade, in fuel.
+    pub verdict: Option<FuelVerdict>,
 }
 
 /// Everything a mission study computes.
@@ -59,6 +77,10 @@ pub struct Study {
     pub verdict: Result<Verdict, NoVerdict>,
     /// Where the designs lie outside the model's comfort (see `aero::warning`).
     pub warnings: Vec<Warning>,
+    /// The flights in fuel, when the engine has an `sfc`.
+    pub fuel: Option<FuelStudy>,
+    /// What the best fixed blade is designed for.
+    pub objective: MissionObjective,
 }
 
 impl Study {
@@ -86,17 +108,29 @@ fn condition(
     )?)
 }
 
-/// Designs one segment; `cd0` is known for every segment but dashes when the aircraft
+/// A segment's operating point at one aircraft weight, before any blade is chosen.
+pub(super) struct SegmentPoint {
+    pub model: StripModel,
+    /// The power or thrust the segment asks for (`None`: max-efficiency).
+    pub requirement: Option<Requirement>,
+    /// The aircraft in level flight (or at maximum endurance) there.
+    pub flight: Option<FlightState>,
+    /// The engine's power available there [W].
+    pub available_power: Option<f64>,
+}
+
+/// The operating point of `segment` with the aircraft `aircraft` (the mission's, at the
+/// weight it has there); `cd0` is known for every segment but dashes when the aircraft
 /// needs it.
-fn design_segment(
+pub(super) fn segment_point(
     mission: &Mission,
     segment: &Segment,
     cd0: Option<f64>,
-) -> Result<SegmentDesign, MissionError> {
+    aircraft: Option<&Aircraft>,
+) -> Result<SegmentPoint, MissionError> {
     let atmosphere = Atmosphere::at(segment.altitude)?;
     let rho = atmosphere.density;
     let d = mission.propeller.diameter;
-    let aircraft = mission.aircraft.as_ref();
     let endurance = match (segment.airspeed, aircraft, cd0) {
         (Airspeed::Endurance, Some(a), Some(c)) => Some(a.endurance(rho, c)),
         _ => None,
@@ -127,19 +161,49 @@ fn design_segment(
             .map(|(f, a)| Requirement::Thrust(f.drag + a.weight * sin_gamma)),
         (None, None) => None,
     };
-    let objective = match (segment.kind, requirement) {
+    Ok(SegmentPoint {
+        model,
+        requirement,
+        flight: if segment.kind == SegmentKind::Loiter {
+            endurance
+        } else {
+            level
+        },
+        available_power: mission.engine.map(|e| e.available_power(rho)),
+    })
+}
+
+/// The optimum at a segment's point: its objective and blade.
+pub(super) fn optimum(
+    segment: &Segment,
+    point: &SegmentPoint,
+) -> Result<(Objective, optimize::Design), MissionError> {
+    let objective = match (segment.kind, point.requirement) {
         (SegmentKind::MaxEfficiency, _) => Objective::MaxEfficiency,
-        (_, Some(r)) => r.objective(&model),
+        (_, Some(r)) => r.objective(&point.model),
         (_, None) => unreachable!("segments are validated when loading"),
     };
-    let design = optimize::optimize(&model, objective)?;
+    Ok((objective, optimize::optimize(&point.model, objective)?))
+}
+
+/// Designs one segment with the aircraft `aircraft` (at the weight it has there).
+fn design_segment(
+    mission: &Mission,
+    segment: &Segment,
+    cd0: Option<f64>,
+    aircraft: Option<&Aircraft>,
+) -> Result<SegmentDesign, MissionError> {
+    let point = segment_point(mission, segment, cd0, aircraft)?;
+    let (objective, design) = optimum(segment, &point)?;
     let flight = match (segment.kind, aircraft) {
         (SegmentKind::Dash, Some(a)) => {
+            let cond = &point.model.condition;
+            let d = mission.propeller.diameter;
             let thrust = design.coefficients.ct * cond.thrust_scale(d);
-            Some(a.cd0_from_thrust(rho, v, thrust))
+            let rho = Atmosphere::at(segment.altitude)?.density;
+            Some(a.cd0_from_thrust(rho, cond.airspeed(d), thrust))
         }
-        (SegmentKind::Loiter, _) => endurance,
-        _ => level,
+        _ => point.flight,
     };
     let target = match segment.evaluate {
         CrossConstraint::Thrust => PitchTarget::ThrustCoefficient(design.coefficients.ct),
@@ -147,12 +211,12 @@ fn design_segment(
     };
     Ok(SegmentDesign {
         segment: segment.clone(),
-        model,
+        model: point.model,
         objective,
         design,
         flight,
         target,
-        available_power: mission.engine.map(|e| e.available_power(rho)),
+        available_power: point.available_power,
     })
 }
 
@@ -193,13 +257,14 @@ fn segment_warnings(d: &SegmentDesign) -> Vec<Warning> {
 pub fn energy_of(
     designs: &[SegmentDesign],
     values: &[Option<&CrossValues>],
-    blade: Option<usize>,
+    blade: FlownBlade,
 ) -> Energy {
     let mut e = Energy {
         blade,
         shaft_energy: 0.0,
         lost_energy: 0.0,
         feasible: true,
+        fuel: None,
     };
     for (d, v) in designs.iter().zip(values) {
         let Some(t) = d.segment.duration else {
@@ -226,7 +291,10 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         .segments
         .par_iter()
         .filter(|s| is_dash(s))
-        .map(|s| design_segment(mission, s, given).map_err(|e| e.in_segment(&s.name)))
+        .map(|s| {
+            design_segment(mission, s, given, mission.aircraft.as_ref())
+                .map_err(|e| e.in_segment(&s.name))
+        })
         .collect::<Result<_, MissionError>>()?;
     let cd0 = match (given, dashes.first()) {
         (Some(c), _) => Some((c, Cd0Source::Given)),
@@ -251,7 +319,13 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         .par_iter()
         .filter(|s| !is_dash(s))
         .map(|s| {
-            design_segment(mission, s, cd0.as_ref().map(|c| c.0)).map_err(|e| e.in_segment(&s.name))
+            design_segment(
+                mission,
+                s,
+                cd0.as_ref().map(|c| c.0),
+                mission.aircraft.as_ref(),
+            )
+            .map_err(|e| e.in_segment(&s.name))
         })
         .collect::<Result<_, MissionError>>()?;
     // Back into file order.
@@ -269,6 +343,25 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         })
         .collect();
 
+    let sfc = mission.sfc();
+    let cd0_value = cd0.as_ref().map(|c| c.0);
+    // With fuel, the variable-twist blade flies first; the weight-dependent segments are
+    // then designed at the weight it has at their midpoint.
+    let (designs, variable) = match sfc {
+        None => (designs, None),
+        Some(sfc) => {
+            let variable = Flights {
+                mission,
+                cd0: cd0_value,
+                designs: &designs,
+                sfc,
+            }
+            .fly(FlownBlade::VariableTwist, None);
+            let designs = redesign_at_mid_weight(mission, cd0_value, designs, &variable)?;
+            (designs, Some(variable))
+        }
+    };
+
     let n = designs.len();
     let cross: Vec<CrossPoint> = (0..n * n)
         .into_par_iter()
@@ -282,25 +375,16 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         })
         .collect();
 
-    let timed = super::is_timed(designs.iter().map(|d| &d.segment));
-    let energy = if timed {
-        let of_blade = |b: usize| -> Vec<Option<&CrossValues>> {
-            (0..n)
-                .map(|s| cross[b * n + s].result.as_ref().ok())
-                .collect()
-        };
-        let own: Vec<Option<&CrossValues>> = (0..n)
-            .map(|s| cross[s * n + s].result.as_ref().ok())
-            .collect();
-        std::iter::once(energy_of(&designs, &own, None))
-            .chain((0..n).map(|b| energy_of(&designs, &of_blade(b), Some(b))))
-            .collect()
-    } else {
-        Vec::new()
-    };
     let results: Vec<Result<CrossValues, CrossFailure>> =
         cross.iter().map(|p| p.result.clone()).collect();
-    let verdict = verdict::verdict(&designs, &results);
+    let verdict = verdict::verdict(&designs, &results, mission.objective);
+    let fuel = match (sfc, variable) {
+        (Some(sfc), Some(variable)) => Some(fuel_study(
+            mission, cd0_value, &designs, sfc, variable, &verdict,
+        )),
+        _ => None,
+    };
+    let energy = energy_table(&designs, &cross, &verdict, fuel.as_ref());
     let warnings = designs.iter().flat_map(segment_warnings).collect();
     Ok(Study {
         warnings,
@@ -312,5 +396,112 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         cd0,
         energy,
         verdict,
+        fuel,
+        objective: mission.objective,
     })
+}
+
+/// The weight-dependent segments designed again at the weight the variable-twist blade
+/// has at their midpoint (the mean of its start and end weights there).
+fn redesign_at_mid_weight(
+    mission: &Mission,
+    cd0: Option<f64>,
+    designs: Vec<SegmentDesign>,
+    variable: &FuelFlight,
+) -> Result<Vec<SegmentDesign>, MissionError> {
+    let Some(aircraft) = mission.aircraft else {
+        return Ok(designs);
+    };
+    designs
+        .into_par_iter()
+        .zip(variable.segments.par_iter())
+        .map(|(d, flown)| match flown {
+            Ok(f) if d.segment.depends_on_weight() => {
+                let (start, end) = (f.start_mass.unwrap_or(0.0), f.end_mass.unwrap_or(0.0));
+                let mid = 0.5 * (start + end) * crate::units::STANDARD_GRAVITY;
+                design_segment(mission, &d.segment, cd0, Some(&aircraft.with_weight(mid)))
+                    .map_err(|e| e.in_segment(&d.segment.name))
+            }
+            _ => Ok(d),
+        })
+        .collect()
+}
+
+/// Every fixed blade flown through the mission in fuel, and the verdict in fuel.
+fn fuel_study(
+    mission: &Mission,
+    cd0: Option<f64>,
+    designs: &[SegmentDesign],
+    sfc: f64,
+    variable: FuelFlight,
+    verdict: &Result<Verdict, NoVerdict>,
+) -> FuelStudy {
+    let flights = Flights {
+        mission,
+        cd0,
+        designs,
+        sfc,
+    };
+    let fixed = verdict.as_ref().ok().map(|v| &v.fixed.blade);
+    let mut all: Vec<FuelFlight> = (0..designs.len() + 1)
+        .into_par_iter()
+        .filter_map(|b| match designs.get(b) {
+            Some(d) => Some(flights.fly(FlownBlade::Designed(b), Some(&d.design.blade))),
+            None => fixed.map(|blade| flights.fly(FlownBlade::BestFixed, Some(blade))),
+        })
+        .collect();
+    let best_fixed = (all.len() > designs.len()).then(|| all.pop()).flatten();
+    let verdict = best_fixed
+        .as_ref()
+        .and_then(|f| FuelVerdict::of(&variable, f));
+    FuelStudy {
+        sfc,
+        variable,
+        designed: all,
+        best_fixed,
+        verdict,
+    }
+}
+
+/// The energy table: variable twist, each segment's blade, the best fixed blade; from the
+/// fuel flights when there are any, else from the cross-evaluation (one point per
+/// segment). Empty when no segment is timed.
+fn energy_table(
+    designs: &[SegmentDesign],
+    cross: &[CrossPoint],
+    verdict: &Result<Verdict, NoVerdict>,
+    fuel: Option<&FuelStudy>,
+) -> Vec<Energy> {
+    if !super::is_timed(designs.iter().map(|d| &d.segment)) {
+        return Vec::new();
+    }
+    if let Some(f) = fuel {
+        let of = |flight: &FuelFlight| Energy {
+            blade: flight.blade,
+            shaft_energy: flight.total(|s| s.shaft_energy).unwrap_or(0.0),
+            lost_energy: flight.total(|s| s.lost_energy).unwrap_or(0.0),
+            feasible: flight.feasible(),
+            fuel: flight.fuel(),
+        };
+        return std::iter::once(&f.variable)
+            .chain(&f.designed)
+            .chain(&f.best_fixed)
+            .map(of)
+            .collect();
+    }
+    let n = designs.len();
+    let at = |b: usize, s: usize| cross[b * n + s].result.as_ref().ok();
+    let own: Vec<Option<&CrossValues>> = (0..n).map(|s| at(s, s)).collect();
+    let mut rows: Vec<Energy> =
+        std::iter::once(energy_of(designs, &own, FlownBlade::VariableTwist))
+            .chain((0..n).map(|b| {
+                let flown: Vec<Option<&CrossValues>> = (0..n).map(|s| at(b, s)).collect();
+                energy_of(designs, &flown, FlownBlade::Designed(b))
+            }))
+            .collect();
+    if let Ok(v) = verdict {
+        let flown: Vec<Option<&CrossValues>> = v.fixed_at.iter().map(|r| r.as_ref().ok()).collect();
+        rows.push(energy_of(designs, &flown, FlownBlade::BestFixed));
+    }
+    rows
 }

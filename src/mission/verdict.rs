@@ -9,7 +9,7 @@
 //! not obtained.
 
 use super::flight::{CrossValues, SegmentDesign, fly, lost_power};
-use super::{CrossFailure, NoVerdict};
+use super::{CrossConstraint, CrossFailure, MissionObjective, NoVerdict};
 use crate::optimize::multipoint::{self, ConstrainedPoint, FixedTwist};
 
 /// The verdict of a mission.
@@ -63,14 +63,41 @@ pub fn mission_loss(
         .sum()
 }
 
+/// The factors the best fixed blade is designed on. For the lost energy, [`factors`]. For
+/// fuel, each segment's duration where the blades meet its thrust (there the fuel is
+/// `sfc t P` and `P - T V` differs from `P` by the same `T V` for every blade) and 0 where
+/// they meet its power (every blade burns the same fuel there); when no segment is
+/// flown at a thrust, fuel cannot tell the blades apart and the lost energy decides.
+pub fn design_factors(designs: &[SegmentDesign], objective: MissionObjective) -> Vec<f64> {
+    let lost = factors(designs);
+    if objective == MissionObjective::LostEnergy {
+        return lost;
+    }
+    let fuel: Vec<f64> = designs
+        .iter()
+        .map(|d| match d.segment.evaluate {
+            CrossConstraint::Thrust => d.segment.duration.unwrap_or(0.0),
+            CrossConstraint::Power => 0.0,
+        })
+        .collect();
+    if fuel.iter().all(|&f| f == 0.0) {
+        lost
+    } else {
+        fuel
+    }
+}
+
 /// Computes the verdict from the designs and the cross-evaluation (`cross[b * n + k]` is
-/// blade `b` at segment `k`).
+/// blade `b` at segment `k`); the best fixed blade is designed on `objective`, the losses
+/// are the lost energy either way.
 pub fn verdict(
     designs: &[SegmentDesign],
     cross: &[Result<CrossValues, CrossFailure>],
+    objective: MissionObjective,
 ) -> Result<Verdict, NoVerdict> {
     let n = designs.len();
     let factors = factors(designs);
+    let design_factors = design_factors(designs, objective);
     let row = |b: usize| -> Vec<Result<&CrossValues, &CrossFailure>> {
         (0..n).map(|k| cross[b * n + k].as_ref()).collect()
     };
@@ -81,16 +108,14 @@ pub fn verdict(
     let blade_losses: Vec<Option<f64>> = (0..n)
         .map(|b| mission_loss(designs, &factors, &row(b)))
         .collect();
-    let start_blade = blade_losses
-        .iter()
-        .enumerate()
-        .filter_map(|(b, l)| l.map(|l| (b, l)))
+    let start_blade = (0..n)
+        .filter_map(|b| mission_loss(designs, &design_factors, &row(b)).map(|l| (b, l)))
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .map(|(b, _)| b)
         .ok_or(NoVerdict::NoFeasibleStart)?;
     let points: Vec<ConstrainedPoint<'_>> = designs
         .iter()
-        .zip(&factors)
+        .zip(&design_factors)
         .map(|(d, &f)| ConstrainedPoint {
             model: &d.model,
             target: d.target,

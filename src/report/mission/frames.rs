@@ -45,6 +45,19 @@ fn designs_frame(rows: &[DesignRow]) -> ReportResult<DataFrame> {
         columns.push(opt("stall_speed_kt", &|r| r.stall_speed_kt));
         columns.push(opt("stall_margin", &|r| r.stall_margin));
     }
+    // The variable-twist blade's fuel, only where fuel is burned.
+    if rows.iter().any(|r| r.fuel_kg.is_some()) {
+        columns.push(opt("duration_h", &|r| r.duration_s.map(|t| t / 3600.0)));
+        columns.push(Column::new(
+            "steps".into(),
+            rows.iter()
+                .map(|r| r.steps.map(|n| n as u32))
+                .collect::<Vec<_>>(),
+        ));
+        columns.push(opt("fuel_kg", &|r| r.fuel_kg));
+        columns.push(opt("start_mass_kg", &|r| r.start_mass_kg));
+        columns.push(opt("end_mass_kg", &|r| r.end_mass_kg));
+    }
     frame(columns)
 }
 
@@ -53,7 +66,19 @@ fn cross_frame(rows: &[CrossRow]) -> ReportResult<DataFrame> {
     let val = |name: &str, g: &dyn Fn(&CrossRow) -> Option<f64>| {
         Column::new(name.into(), rows.iter().map(g).collect::<Vec<_>>())
     };
-    frame(vec![
+    let mut table = cross_columns(rows, &val);
+    if rows.iter().any(|r| r.fuel_kg.is_some()) {
+        table.insert(table.len() - 1, val("fuel_kg", &|r| r.fuel_kg));
+    }
+    frame(table)
+}
+
+/// The columns of the cross-evaluation that every study has.
+fn cross_columns(
+    rows: &[CrossRow],
+    val: &dyn Fn(&str, &dyn Fn(&CrossRow) -> Option<f64>) -> Column,
+) -> Vec<Column> {
+    vec![
         text_column("blade", rows.iter().map(|r| r.blade.as_str())),
         text_column("segment", rows.iter().map(|r| r.segment.as_str())),
         text_column("constraint", rows.iter().map(|r| r.constraint)),
@@ -69,7 +94,7 @@ fn cross_frame(rows: &[CrossRow]) -> ReportResult<DataFrame> {
         val("d_power_hp", &|r| r.d_power_hp),
         val("d_thrust_n", &|r| r.d_thrust_n),
         text_column("note", rows.iter().map(|r| r.note.as_deref().unwrap_or(""))),
-    ])
+    ]
 }
 
 /// The Fig. 7/8 matrix of `value`: rows = operating segment, columns = design blade,
@@ -115,7 +140,7 @@ fn energy_frame(rows: &[EnergyRow]) -> ReportResult<Option<DataFrame>> {
             rows.iter().map(|e| opt(e, g(e))).collect::<Vec<_>>(),
         )
     };
-    Ok(Some(frame(vec![
+    let mut columns = vec![
         text_column("blade", rows.iter().map(|e| e.label.as_str())),
         column("shaft_energy_kwh", &|e| e.shaft_energy_j / kwh),
         column("lost_energy_kwh", &|e| e.lost_energy_j / kwh),
@@ -125,7 +150,14 @@ fn energy_frame(rows: &[EnergyRow]) -> ReportResult<Option<DataFrame>> {
         column("lost_energy_vs_variable_percent", &|e| {
             percent(e.lost_energy_j, variable.lost_energy_j)
         }),
-    ])?))
+    ];
+    if let Some(reference) = variable.fuel_kg {
+        columns.push(column("fuel_kg", &|e| e.fuel_kg.unwrap_or(f64::NAN)));
+        columns.push(column("fuel_vs_variable_percent", &|e| {
+            percent(e.fuel_kg.unwrap_or(f64::NAN), reference)
+        }));
+    }
+    Ok(Some(frame(columns)?))
 }
 
 /// The verdict table: per segment and for the mission, the loss and efficiency of the

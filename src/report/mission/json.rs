@@ -32,6 +32,15 @@ pub struct JsonVerdict {
     pub best_fixed_twist_deg: Vec<(f64, f64)>,
     pub blades: Vec<JsonBladeLoss>,
     pub segments: Vec<JsonVerdictSegment>,
+    /// Fuel of variable twist against the best fixed blade, when fuel is burned.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fuel_saving_kg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fuel_saving_percent: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shaft_energy_saving_percent: Option<f64>,
+    /// What the best fixed blade is designed for (`lost-energy` or `fuel`).
+    pub objective: &'static str,
 }
 
 #[derive(Serialize)]
@@ -56,6 +65,7 @@ pub fn json_summary(study: &Study, rows: &Rows) -> JsonSummary {
         .iter()
         .map(|d| d.segment.name.clone())
         .collect();
+    let fuel = study.fuel.as_ref().and_then(|f| f.verdict);
     JsonSummary {
         name: study.name.clone(),
         cd0: study.cd0.as_ref().map(|c| c.0),
@@ -98,6 +108,10 @@ pub fn json_summary(study: &Study, rows: &Rows) -> JsonSummary {
                     }
                 })
                 .collect(),
+            fuel_saving_kg: fuel.map(|f| f.fuel_saving),
+            fuel_saving_percent: fuel.map(|f| f.fuel_saving_percent),
+            shaft_energy_saving_percent: fuel.map(|f| f.shaft_energy_saving_percent),
+            objective: study.objective.name(),
         }),
     }
 }

@@ -3,6 +3,7 @@
 //! disagree about a number.
 
 use crate::mission::flight::{CrossValues, SegmentDesign};
+use crate::mission::fuel::{FlownBlade, SegmentFuel};
 use crate::mission::study::{CrossPoint, Study};
 use crate::report::twist_points;
 use crate::units::{HORSEPOWER, KNOT, POUND_FORCE};
@@ -50,12 +51,21 @@ pub struct DesignRow {
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub speed_limited: bool,
     pub duration_s: Option<f64>,
+    /// The variable-twist blade's flight through the segment, when fuel is burned.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fuel_kg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub start_mass_kg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub end_mass_kg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub steps: Option<usize>,
     /// `(x, beta(x) - beta(1))` [deg] from the hub to the tip.
     pub twist_deg: Vec<(f64, f64)>,
 }
 
 impl DesignRow {
-    fn of(d: &SegmentDesign, hub_ratio: f64) -> Self {
+    fn of(d: &SegmentDesign, hub_ratio: f64, flown: Option<&SegmentFuel>) -> Self {
         let j = d.model.advance_ratio();
         let c = d.design.coefficients;
         let (thrust, power) = d.dimensional(c);
@@ -89,6 +99,10 @@ impl DesignRow {
                 .and_then(|f| f.stall_speed.map(|vs| f.airspeed / vs)),
             speed_limited: d.flight.is_some_and(|f| f.speed_limited),
             duration_s: d.segment.duration,
+            fuel_kg: flown.map(|f| f.fuel),
+            start_mass_kg: flown.and_then(|f| f.start_mass),
+            end_mass_kg: flown.and_then(|f| f.end_mass),
+            steps: flown.map(|f| f.steps),
             twist_deg: twist_points(&d.design.blade, hub_ratio),
         }
     }
@@ -120,6 +134,10 @@ pub struct CrossRow {
     pub d_power_hp: Option<f64>,
     #[serde(skip)]
     pub d_thrust_n: Option<f64>,
+    /// Fuel the blade burns in the segment [kg], in its own flight through the mission
+    /// (when fuel is burned).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fuel_kg: Option<f64>,
     /// Why the blade cannot fly the segment.
     pub note: Option<String>,
 }
@@ -158,6 +176,12 @@ impl CrossRow {
             d_efficiency: diff(&|v| v.efficiency),
             d_power_hp: diff(&|v| v.power / HORSEPOWER),
             d_thrust_n: diff(&|v| v.thrust),
+            fuel_kg: study.fuel.as_ref().and_then(|f| {
+                f.designed[p.blade].segments[p.segment]
+                    .as_ref()
+                    .ok()
+                    .map(|s| s.fuel)
+            }),
             note: p.result.as_ref().err().map(ToString::to_string),
         }
     }
@@ -174,6 +198,9 @@ pub struct EnergyRow {
     pub feasible: bool,
     pub shaft_energy_j: f64,
     pub lost_energy_j: f64,
+    /// Mission fuel [kg], when fuel is burned.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fuel_kg: Option<f64>,
 }
 
 /// Every row of a study.
@@ -191,7 +218,14 @@ impl Rows {
             designs: study
                 .designs
                 .iter()
-                .map(|d| DesignRow::of(d, hub))
+                .enumerate()
+                .map(|(k, d)| {
+                    let flown = study
+                        .fuel
+                        .as_ref()
+                        .and_then(|f| f.variable.segments[k].as_ref().ok());
+                    DesignRow::of(d, hub, flown)
+                })
                 .collect(),
             cross: study.cross.iter().map(|p| CrossRow::of(study, p)).collect(),
             energy: study
@@ -199,8 +233,13 @@ impl Rows {
                 .iter()
                 .map(|e| {
                     let (blade, label) = match e.blade {
-                        None => ("variable twist".to_string(), "variable twist".to_string()),
-                        Some(b) => {
+                        FlownBlade::VariableTwist => {
+                            ("variable twist".to_string(), "variable twist".to_string())
+                        }
+                        FlownBlade::BestFixed => {
+                            ("best fixed".to_string(), "best fixed".to_string())
+                        }
+                        FlownBlade::Designed(b) => {
                             let name = &study.designs[b].segment.name;
                             (name.clone(), format!("fixed: {name}"))
                         }
@@ -211,6 +250,7 @@ impl Rows {
                         feasible: e.feasible,
                         shaft_energy_j: e.shaft_energy,
                         lost_energy_j: e.lost_energy,
+                        fuel_kg: e.fuel,
                     }
                 })
                 .collect(),

@@ -45,6 +45,17 @@ pub fn text_summary(study: &Study, tables: &Tables) -> ReportResult<String> {
         s.push_str("\nAircraft at each segment\n");
         s.push_str(&pick(&["segment", "speed_kt", "cl", "cd0", "cdi", "cd"])?);
     }
+    if study.fuel.is_some() {
+        s.push_str("\nFuel of the variable-twist blade (each step at its midpoint weight)\n");
+        s.push_str(&pick(&[
+            "segment",
+            "duration_h",
+            "steps",
+            "fuel_kg",
+            "start_mass_kg",
+            "end_mass_kg",
+        ])?);
+    }
     s.push_str("\nEfficiency: rows = operating segment, columns = blade designed for\n");
     s.push_str(&to_text(&tables.efficiency));
     s.push_str("\nShaft power [hp]\n");
@@ -87,6 +98,9 @@ pub fn verdict_text(study: &Study, table: Option<&DataFrame>) -> String {
                 format_number(v.best_fixed_loss / per),
                 v.saving_percent
             ));
+            if let Some(f) = study.fuel.as_ref().and_then(|f| f.verdict) {
+                s.push_str(&fuel_headline(&f));
+            }
             if let Some(df) = table {
                 s.push_str(&to_text(df));
             }
@@ -94,6 +108,16 @@ pub fn verdict_text(study: &Study, table: Option<&DataFrame>) -> String {
         Err(e) => s.push_str(&format!("\nVerdict: none ({e})\n")),
     }
     s
+}
+
+/// The verdict in fuel, one line.
+pub fn fuel_headline(f: &crate::mission::fuel::FuelVerdict) -> String {
+    format!(
+        "In fuel: variable twist saves {} kg ({:.3}% of the best fixed blade's mission fuel) and {:.3}% of its shaft energy\n",
+        format_number(f.fuel_saving),
+        f.fuel_saving_percent,
+        f.shaft_energy_saving_percent
+    )
 }
 
 pub(super) fn describe_cd0(source: &Cd0Source) -> String {

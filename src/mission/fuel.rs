@@ -1,0 +1,240 @@
+//! Every blade flown through the mission in file order, burning fuel (`docs/model.md` §8b).
+//!
+//! A timed segment of duration `t` is flown in `n` steps of `dt = t/n`. Each step is
+//! evaluated at the weight of its midpoint (the midpoint rule): the weight at the step's
+//! start less half the fuel the step burns at the previous evaluation's power, and burns
+//! `m_fuel = sfc P dt`. The aircraft's weight decreases by `g m_fuel`. A segment whose thrust
+//! or airspeed follows from the weight (level flight, maximum endurance, climb) is
+//! evaluated afresh at each step: the variable-twist blade re-optimises there, a fixed
+//! blade re-pitches to the thrust. Any other segment asks the same of every step, so it is
+//! evaluated once. A blade that cannot fly a step ends its flight there.
+
+use super::flight::{CrossValues, SegmentDesign, fly, fly_at, lost_power, lost_power_at};
+use super::study::{optimum, segment_point};
+use super::{CrossConstraint, CrossFailure, Mission, MissionError};
+use crate::aero::strip::{Blade, PitchTarget};
+use crate::units::STANDARD_GRAVITY;
+
+/// Which blade a flight flies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FlownBlade {
+    /// Each step's own optimum.
+    VariableTwist,
+    /// The fixed blade designed at this segment (index).
+    Designed(usize),
+    /// The best fixed blade of the verdict.
+    BestFixed,
+}
+
+/// One blade's flight through one segment.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SegmentFuel {
+    /// Integration steps (0: an untimed segment, which burns nothing).
+    pub steps: usize,
+    /// Fuel burned [kg].
+    pub fuel: f64,
+    /// Aircraft mass at the segment's start and end [kg] (`None` without an aircraft).
+    pub start_mass: Option<f64>,
+    pub end_mass: Option<f64>,
+    /// `sum P dt` [J].
+    pub shaft_energy: f64,
+    /// `sum (P - T V) dt` [J].
+    pub lost_energy: f64,
+}
+
+/// One blade's flight through the mission.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FuelFlight {
+    pub blade: FlownBlade,
+    /// Per segment, in file order; `Err` at the segment the blade could not fly, and
+    /// after it.
+    pub segments: Vec<Result<SegmentFuel, CrossFailure>>,
+}
+
+impl FuelFlight {
+    /// Whether the blade flies every segment.
+    pub fn feasible(&self) -> bool {
+        self.segments.iter().all(Result::is_ok)
+    }
+
+    /// The mission total of `f` over the segments, when the blade flies them all.
+    pub fn total(&self, f: impl Fn(&SegmentFuel) -> f64) -> Option<f64> {
+        self.segments.iter().map(|s| s.as_ref().ok().map(&f)).sum()
+    }
+
+    /// Mission fuel [kg].
+    pub fn fuel(&self) -> Option<f64> {
+        self.total(|s| s.fuel)
+    }
+}
+
+/// What the flights need: the mission, its CD0 and the segment designs (the blades and,
+/// for segments that do not depend on the weight, the whole operating point).
+pub struct Flights<'a> {
+    pub mission: &'a Mission,
+    pub cd0: Option<f64>,
+    pub designs: &'a [SegmentDesign],
+    /// Specific fuel consumption [kg/J].
+    pub sfc: f64,
+}
+
+/// Power [W] and lost power [W] of one evaluation.
+type Evaluation = Result<(f64, f64), CrossFailure>;
+
+fn at_weight(e: MissionError) -> CrossFailure {
+    CrossFailure::AtWeight {
+        message: e.to_string(),
+    }
+}
+
+impl Flights<'_> {
+    /// Flies `blade` (`None`: variable twist) through segment `k` at weight `weight` [N].
+    fn evaluate(&self, k: usize, blade: Option<&Blade>, weight: f64) -> Evaluation {
+        let d = &self.designs[k];
+        let segment = &d.segment;
+        let values = |v: CrossValues, lost: f64| (v.power, lost);
+        let aircraft = self.mission.aircraft.map(|a| a.with_weight(weight));
+        if !segment.depends_on_weight() || aircraft.is_none() {
+            let v = fly(d, blade.unwrap_or(&d.design.blade))?;
+            let lost = lost_power(d, &v);
+            return Ok(values(v, lost));
+        }
+        let point =
+            segment_point(self.mission, segment, self.cd0, aircraft.as_ref()).map_err(at_weight)?;
+        let requirement = point
+            .requirement
+            .expect("a weight-dependent segment has a thrust requirement");
+        let own = match (blade, segment.evaluate) {
+            (Some(_), CrossConstraint::Thrust) => None,
+            _ => Some(optimum(segment, &point).map_err(at_weight)?.1),
+        };
+        let target = match (&own, segment.evaluate) {
+            (Some(o), CrossConstraint::Power) => PitchTarget::PowerCoefficient(o.coefficients.cp),
+            _ => requirement.pitch_target(&point.model),
+        };
+        let flown = match (blade, &own) {
+            (Some(b), _) => b,
+            (None, Some(o)) => &o.blade,
+            (None, None) => unreachable!("the variable-twist blade has its optimum"),
+        };
+        let v = fly_at(
+            &point.model,
+            target,
+            point.flight,
+            point.available_power,
+            flown,
+        )?;
+        let lost = lost_power_at(&point.model, &v);
+        Ok(values(v, lost))
+    }
+
+    /// Flies segment `k` from weight `weight` [N]; returns the segment and the end weight.
+    fn segment(
+        &self,
+        k: usize,
+        blade: Option<&Blade>,
+        weight: f64,
+    ) -> Result<(SegmentFuel, f64), CrossFailure> {
+        let segment = &self.designs[k].segment;
+        let n = segment.step_count();
+        let mass = |w: f64| self.mission.aircraft.map(|_| w / STANDARD_GRAVITY);
+        let mut out = SegmentFuel {
+            steps: n,
+            fuel: 0.0,
+            start_mass: mass(weight),
+            end_mass: mass(weight),
+            shaft_energy: 0.0,
+            lost_energy: 0.0,
+        };
+        if n == 0 {
+            return Ok((out, weight));
+        }
+        let dt = segment.duration.unwrap_or(0.0) / n as f64;
+        let mut w = weight;
+        if !segment.depends_on_weight() || self.mission.aircraft.is_none() {
+            let (p, lost) = self.evaluate(k, blade, w)?;
+            let t = dt * n as f64;
+            out.fuel = self.sfc * p * t;
+            out.shaft_energy = p * t;
+            out.lost_energy = lost * t;
+            w -= STANDARD_GRAVITY * out.fuel;
+        } else {
+            let mut predictor = self.evaluate(k, blade, w)?.0;
+            for _ in 0..n {
+                let mid = w - 0.5 * STANDARD_GRAVITY * self.sfc * predictor * dt;
+                let (p, lost) = self.evaluate(k, blade, mid)?;
+                let burned = self.sfc * p * dt;
+                out.fuel += burned;
+                out.shaft_energy += p * dt;
+                out.lost_energy += lost * dt;
+                w -= STANDARD_GRAVITY * burned;
+                predictor = p;
+            }
+        }
+        if w <= 0.0 {
+            return Err(CrossFailure::AtWeight {
+                message: "the aircraft burns more fuel than it weighs".into(),
+            });
+        }
+        out.end_mass = mass(w);
+        Ok((out, w))
+    }
+
+    /// Flies `blade` (`None`: the variable-twist blade) through the whole mission from the
+    /// aircraft's take-off weight.
+    pub fn fly(&self, which: FlownBlade, blade: Option<&Blade>) -> FuelFlight {
+        let mut weight = self.mission.aircraft.map_or(0.0, |a| a.weight);
+        let mut segments = Vec::with_capacity(self.designs.len());
+        let mut failed: Option<String> = None;
+        for (k, d) in self.designs.iter().enumerate() {
+            if let Some(first) = &failed {
+                segments.push(Err(CrossFailure::NotReached {
+                    segment: first.clone(),
+                }));
+                continue;
+            }
+            match self.segment(k, blade, weight) {
+                Ok((s, w)) => {
+                    weight = w;
+                    segments.push(Ok(s));
+                }
+                Err(e) => {
+                    failed = Some(d.segment.name.clone());
+                    segments.push(Err(e));
+                }
+            }
+        }
+        FuelFlight {
+            blade: which,
+            segments,
+        }
+    }
+}
+
+/// Fuel of variable twist against the best fixed blade.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FuelVerdict {
+    /// Fuel saved by variable twist [kg] (negative: it burns more).
+    pub fuel_saving: f64,
+    /// The saving in percent of the best fixed blade's mission fuel.
+    pub fuel_saving_percent: f64,
+    /// Shaft energy saved, in percent of the best fixed blade's.
+    pub shaft_energy_saving_percent: f64,
+}
+
+impl FuelVerdict {
+    /// The verdict of two feasible flights; `None` if either cannot fly the mission.
+    pub fn of(variable: &FuelFlight, fixed: &FuelFlight) -> Option<Self> {
+        let (fv, ff) = (variable.fuel()?, fixed.fuel()?);
+        let (ev, ef) = (
+            variable.total(|s| s.shaft_energy)?,
+            fixed.total(|s| s.shaft_energy)?,
+        );
+        let percent = |saved: f64, of: f64| if of > 0.0 { 100.0 * saved / of } else { 0.0 };
+        Some(Self {
+            fuel_saving: ff - fv,
+            fuel_saving_percent: percent(ff - fv, ff),
+            shaft_energy_saving_percent: percent(ef - ev, ef),
+        })
+    }
+}
