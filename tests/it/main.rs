@@ -6,6 +6,7 @@ mod bad_input;
 mod common;
 mod convergence;
 mod fixed_twist;
+mod fuel;
 mod goldstein;
 mod mission;
 mod optimizer;

@@ -582,19 +582,20 @@ fn engine_limit_marks_pairs_infeasible() {
     let engine = proptrade::mission::Engine {
         max_power: 600.0 * 745.69987,
         lapse_exponent: 1.0,
+        sfc: None,
     };
     let rho = proptrade::atmosphere::Atmosphere::at(5000.0)
         .unwrap()
         .density;
     assert!((engine.available_power(rho) / (600.0 * 745.69987) - rho / 1.225).abs() < 1e-4);
-    // Fuel accounting is refused rather than ignored.
+    // With an sfc the same engine burns fuel, and says so.
     let (_d2, path2) = crate::common::mission_in_tempdir(&limited.replace(
         "lapse_exponent = 1.0",
         "lapse_exponent = 1.0\nsfc = \"0.58 lb/hp/h\"",
     ));
     let o = run(&["mission", path2.to_str().unwrap()]);
-    assert_eq!(o.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&o.stderr).contains("engine.sfc"));
+    assert!(o.status.success());
+    assert!(String::from_utf8_lossy(&o.stdout).contains("Fuel of the variable-twist blade"));
 }
 
 /// `cl_max` in `[aircraft]`: the loiter is flown no slower than 1.2 times the stall speed

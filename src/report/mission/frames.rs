@@ -46,7 +46,7 @@ fn designs_frame(rows: &[DesignRow]) -> ReportResult<DataFrame> {
         columns.push(opt("stall_margin", &|r| r.stall_margin));
     }
     // The variable-twist blade's fuel, only where fuel is burned.
-    if rows.iter().any(|r| r.fuel_kg.is_some()) {
+    if rows.iter().any(|r| r.burns_fuel) {
         columns.push(opt("duration_h", &|r| r.duration_s.map(|t| t / 3600.0)));
         columns.push(Column::new(
             "steps".into(),

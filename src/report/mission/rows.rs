@@ -2,6 +2,7 @@
 //! and Markdown tables, the JSON and the terminal text all read these, so that they cannot
 //! disagree about a number.
 
+use crate::mission::CrossFailure;
 use crate::mission::flight::{CrossValues, SegmentDesign};
 use crate::mission::fuel::{FlownBlade, SegmentFuel};
 use crate::mission::study::{CrossPoint, Study};
@@ -60,12 +61,21 @@ pub struct DesignRow {
     pub end_mass_kg: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub steps: Option<usize>,
+    /// Whether the study burns fuel (the fuel columns exist even where a flight failed).
+    #[serde(skip)]
+    pub burns_fuel: bool,
     /// `(x, beta(x) - beta(1))` [deg] from the hub to the tip.
     pub twist_deg: Vec<(f64, f64)>,
 }
 
 impl DesignRow {
-    fn of(d: &SegmentDesign, hub_ratio: f64, flown: Option<&SegmentFuel>) -> Self {
+    fn of(
+        d: &SegmentDesign,
+        hub_ratio: f64,
+        flown: Option<Result<&SegmentFuel, &CrossFailure>>,
+    ) -> Self {
+        let burns_fuel = flown.is_some();
+        let flown = flown.and_then(Result::ok);
         let j = d.model.advance_ratio();
         let c = d.design.coefficients;
         let (thrust, power) = d.dimensional(c);
@@ -103,6 +113,7 @@ impl DesignRow {
             start_mass_kg: flown.and_then(|f| f.start_mass),
             end_mass_kg: flown.and_then(|f| f.end_mass),
             steps: flown.map(|f| f.steps),
+            burns_fuel,
             twist_deg: twist_points(&d.design.blade, hub_ratio),
         }
     }
@@ -220,10 +231,7 @@ impl Rows {
                 .iter()
                 .enumerate()
                 .map(|(k, d)| {
-                    let flown = study
-                        .fuel
-                        .as_ref()
-                        .and_then(|f| f.variable.segments[k].as_ref().ok());
+                    let flown = study.fuel.as_ref().map(|f| f.variable.segments[k].as_ref());
                     DesignRow::of(d, hub, flown)
                 })
                 .collect(),

@@ -56,6 +56,16 @@ pub fn text_summary(study: &Study, tables: &Tables) -> ReportResult<String> {
             "end_mass_kg",
         ])?);
     }
+    if let Some(f) = &study.fuel {
+        for (d, flown) in study.designs.iter().zip(&f.variable.segments) {
+            if let Err(e) = flown {
+                s.push_str(&format!(
+                    "  variable twist cannot fly {}: {e}\n",
+                    d.segment.name
+                ));
+            }
+        }
+    }
     s.push_str("\nEfficiency: rows = operating segment, columns = blade designed for\n");
     s.push_str(&to_text(&tables.efficiency));
     s.push_str("\nShaft power [hp]\n");
