@@ -64,6 +64,7 @@ impl Kind {
                 ("km", 1000.0),
                 ("ft", FOOT),
                 ("in", INCH),
+                ("nmi", 1852.0),
             ],
             Kind::Speed => &[
                 ("m/s", 1.0),

@@ -1,5 +1,6 @@
 //! Benchmarks of the mission layer (criterion): one complete TBM 850 study (designs,
-//! cross-evaluation, best fixed blade) and sweep throughput with 1 and 2 threads.
+//! cross-evaluation, best fixed blade), the ISR patrol in fuel on one thread (every blade
+//! flown through 31 steps), and sweep throughput with 1 and 2 threads.
 //! Run: `cargo bench -p proptrade-bench --bench mission`.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
@@ -16,6 +17,18 @@ fn mission(c: &mut Criterion) {
     let m = file::load(&mission_path()).unwrap();
     c.bench_function("mission_study_tbm850", |b| {
         b.iter(|| study::run(black_box(&m)).unwrap())
+    });
+
+    let isr = file::load(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("../missions/tbm850-isr-patrol.toml"),
+    )
+    .unwrap();
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
+    c.bench_function("mission_study_isr_fuel_1_thread", |b| {
+        b.iter(|| one.install(|| study::run(black_box(&isr)).unwrap()))
     });
 
     let template = sweep::Template::load(&mission_path()).unwrap();

@@ -263,7 +263,9 @@ fn mission_command_writes_tables_plots_and_json() {
         }
     }
     let cross = v["cross"].as_array().unwrap();
-    assert_eq!(cross.len(), 4);
+    // Two blades at two segments, then the best fixed blade at both.
+    assert_eq!(cross.len(), 6);
+    assert_eq!(cross[4]["blade"], "best fixed");
     for c in cross {
         for key in [
             "blade",

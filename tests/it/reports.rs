@@ -96,6 +96,15 @@ fn beech_report_is_fresh() {
 }
 
 #[test]
+fn isr_patrol_report_is_fresh() {
+    let m = root().join("missions/tbm850-isr-patrol.toml");
+    assert_fresh(
+        &["mission", m.to_str().unwrap()],
+        "reports/tbm850-isr-patrol",
+    );
+}
+
+#[test]
 fn paper_report_is_fresh() {
     let p = root().join("missions/props/beech1900d.toml");
     assert_fresh(&["paper", p.to_str().unwrap()], "reports/paper");

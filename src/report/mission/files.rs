@@ -1,9 +1,10 @@
 //! The files of a mission study: tables (CSV, Parquet, Markdown), SVG plots and
 //! `report.md`, written atomically into one folder.
 
-use super::frames::{Tables, largest_twist_difference, values_grid};
+use super::frames::{Tables, blade_labels, largest_twist_difference, values_grid};
 use super::rows::LossUnit;
 use super::text::describe_cd0;
+use crate::mission::MissionObjective;
 use crate::mission::study::Study;
 use crate::report::output::OutputDir;
 use crate::report::plot::{self, Series};
@@ -79,6 +80,7 @@ pub fn write(study: &Study, tables: &Tables, out: &Path) -> ReportResult<PathBuf
             &series,
         )?,
     )?;
+    let blades = blade_labels(study);
     dir.write(
         "efficiency_matrix.svg",
         &plot::heat_map(
@@ -86,7 +88,7 @@ pub fn write(study: &Study, tables: &Tables, out: &Path) -> ReportResult<PathBuf
             "operating segment",
             "blade designed for",
             &names,
-            &names,
+            &blades,
             &values_grid(study, |v| v.efficiency),
             4,
         )?,
@@ -98,7 +100,7 @@ pub fn write(study: &Study, tables: &Tables, out: &Path) -> ReportResult<PathBuf
             "operating segment",
             "blade designed for",
             &names,
-            &names,
+            &blades,
             &values_grid(study, |v| v.beta_75.to_degrees()),
             2,
         )?,
@@ -224,9 +226,15 @@ fn markdown(study: &Study, t: &Tables) -> ReportResult<String> {
         (Ok(v), Some(table)) => {
             let loss = LossUnit::of(study);
             let (unit, per) = (loss.prose(), loss.scale());
+            let designed_on = match study.objective {
+                MissionObjective::LostEnergy => "the lost energy `sum w t (P - T V)`",
+                MissionObjective::Fuel => {
+                    "the fuel `sum sfc t P` of the segments flown at a thrust (where the blades meet a power they burn the same fuel)"
+                }
+            };
             s.push_str(&format!(
                 "The best single fixed-twist blade for the whole mission (one twist shape, re-pitched in every segment to meet \
-                 its constraint; L-BFGS on the lost energy `sum w t (P - T V)` with analytic gradients, started from the {} blade, \
+                 its constraint; L-BFGS on {designed_on} with analytic gradients, started from the {} blade, \
                  {} iterations) loses {} {unit}; the variable-twist blade that takes each segment's own optimum loses {} {unit}. \
                  **Variable twist saves {:.3}% of the lost energy** against the best fixed blade.\n\n",
                 study.designs[v.start_blade].segment.name,
@@ -235,6 +243,16 @@ fn markdown(study: &Study, t: &Tables) -> ReportResult<String> {
                 format_number(v.variable_twist_loss / per),
                 v.saving_percent
             ));
+            if let Some(f) = study.fuel.as_ref().and_then(|f| f.verdict) {
+                s.push_str(&format!(
+                    "**{}** Every blade flies the mission from the take-off weight with its own fuel burn (`sfc P dt`, each \
+                     step at its midpoint weight, steps of at most 10 minutes unless a segment gives `steps`): the \
+                     variable-twist blade re-optimised, the fixed blades re-pitched, at every step. The energy table \
+                     integrates those flights; the lost energy of the verdict scores each segment at the variable-twist \
+                     blade's mid-segment weight.\n\n",
+                    super::text::fuel_headline(&f).trim_end()
+                ));
+            }
             s.push_str(&to_markdown(table));
             s.push_str("\nThe twist plot above includes the best fixed blade.\n");
         }

@@ -100,9 +100,14 @@ fn cross_columns(
 /// The Fig. 7/8 matrix of `value`: rows = operating segment, columns = design blade,
 /// pivoted from the long table with polars.
 pub fn matrix(study: &Study, cross: &DataFrame, value: &str) -> ReportResult<DataFrame> {
+    let best_fixed = study.verdict.is_ok().then_some(super::rows::BEST_FIXED);
     let blades = frame(vec![text_column(
         "blade",
-        study.designs.iter().map(|d| d.segment.name.as_str()),
+        study
+            .designs
+            .iter()
+            .map(|d| d.segment.name.as_str())
+            .chain(best_fixed),
     )])?;
     cross
         .clone()
@@ -247,6 +252,12 @@ fn twist_frame(study: &Study) -> ReportResult<DataFrame> {
             twist_points(&d.design.blade, hub).into_iter().map(|p| p.1),
         ));
     }
+    if let Ok(v) = &study.verdict {
+        columns.push(float_column(
+            "twist_deg_best_fixed",
+            twist_points(&v.fixed.blade, hub).into_iter().map(|p| p.1),
+        ));
+    }
     frame(columns)
 }
 
@@ -273,14 +284,33 @@ pub fn largest_twist_difference(study: &Study) -> Option<(String, String, f64, f
 
 /// The values `g` of every (segment, blade) pair: rows = segment, columns = blade; NaN
 /// where the blade cannot fly the segment.
+/// Rows: operating segment; columns: each segment's blade, then the best fixed blade
+/// (when there is a verdict); NaN where the blade cannot fly.
 pub fn values_grid(study: &Study, g: impl Fn(&CrossValues) -> f64) -> Vec<Vec<f64>> {
     let n = study.designs.len();
+    let fixed = study.verdict.as_ref().ok().map(|v| &v.fixed_at);
     (0..n)
         .map(|s| {
             (0..n)
                 .map(|b| study.at(b, s).result.as_ref().map_or(f64::NAN, &g))
+                .chain(fixed.map(|f| f[s].as_ref().map_or(f64::NAN, &g)))
                 .collect()
         })
+        .collect()
+}
+
+/// The column labels of [`values_grid`].
+pub fn blade_labels(study: &Study) -> Vec<String> {
+    study
+        .designs
+        .iter()
+        .map(|d| d.segment.name.clone())
+        .chain(
+            study
+                .verdict
+                .is_ok()
+                .then(|| super::rows::BEST_FIXED.to_string()),
+        )
         .collect()
 }
 

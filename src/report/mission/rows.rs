@@ -4,8 +4,8 @@
 
 use crate::mission::CrossFailure;
 use crate::mission::flight::{CrossValues, SegmentDesign};
-use crate::mission::fuel::{FlownBlade, SegmentFuel};
-use crate::mission::study::{CrossPoint, Study};
+use crate::mission::fuel::{FlownBlade, FuelFlight, SegmentFuel};
+use crate::mission::study::Study;
 use crate::report::twist_points;
 use crate::units::{HORSEPOWER, KNOT, POUND_FORCE};
 use serde::Serialize;
@@ -153,11 +153,21 @@ pub struct CrossRow {
     pub note: Option<String>,
 }
 
+/// The name of the best fixed blade in the tables.
+pub const BEST_FIXED: &str = "best fixed";
+
 impl CrossRow {
-    fn of(study: &Study, p: &CrossPoint) -> Self {
-        let name = |k: usize| study.designs[k].segment.name.clone();
-        let v = p.result.as_ref().ok();
-        let own = study.at(p.segment, p.segment).result.as_ref().ok();
+    /// Blade `blade` (named so) flown at segment `segment` with `result`; `fuel` is its fuel
+    /// there in its own flight through the mission.
+    fn of(
+        study: &Study,
+        blade: String,
+        segment: usize,
+        result: Result<&CrossValues, &CrossFailure>,
+        fuel: Option<f64>,
+    ) -> Self {
+        let v = result.ok();
+        let own = study.at(segment, segment).result.as_ref().ok();
         // A difference within the pitch solver's tolerance (1e-10 of the value) is the
         // segment's constraint, met: it is reported as 0, not as noise.
         let diff = |g: &dyn Fn(&CrossValues) -> f64| match (v, own) {
@@ -171,10 +181,11 @@ impl CrossRow {
             }
             _ => None,
         };
+        let design = &study.designs[segment].segment;
         Self {
-            blade: name(p.blade),
-            segment: name(p.segment),
-            constraint: study.designs[p.segment].segment.evaluate.name(),
+            blade,
+            segment: design.name.clone(),
+            constraint: design.evaluate.name(),
             feasible: v.is_some(),
             ct: v.map(|v| v.coefficients.ct),
             cp: v.map(|v| v.coefficients.cp),
@@ -187,14 +198,37 @@ impl CrossRow {
             d_efficiency: diff(&|v| v.efficiency),
             d_power_hp: diff(&|v| v.power / HORSEPOWER),
             d_thrust_n: diff(&|v| v.thrust),
-            fuel_kg: study.fuel.as_ref().and_then(|f| {
-                f.designed[p.blade].segments[p.segment]
-                    .as_ref()
-                    .ok()
-                    .map(|s| s.fuel)
-            }),
-            note: p.result.as_ref().err().map(ToString::to_string),
+            fuel_kg: fuel,
+            note: result.err().map(ToString::to_string),
         }
+    }
+
+    /// Every cross-evaluation row: each segment's blade, then the best fixed blade.
+    fn all(study: &Study) -> Vec<Self> {
+        let fuel_of = |flight: Option<&FuelFlight>, k: usize| {
+            flight.and_then(|f| f.segments[k].as_ref().ok().map(|s| s.fuel))
+        };
+        let fuel = study.fuel.as_ref();
+        let mut rows: Vec<Self> = study
+            .cross
+            .iter()
+            .map(|p| {
+                Self::of(
+                    study,
+                    study.designs[p.blade].segment.name.clone(),
+                    p.segment,
+                    p.result.as_ref(),
+                    fuel_of(fuel.map(|f| &f.designed[p.blade]), p.segment),
+                )
+            })
+            .collect();
+        if let Ok(v) = &study.verdict {
+            let flight = fuel.and_then(|f| f.best_fixed.as_ref());
+            rows.extend(v.fixed_at.iter().enumerate().map(|(k, r)| {
+                Self::of(study, BEST_FIXED.into(), k, r.as_ref(), fuel_of(flight, k))
+            }));
+        }
+        rows
     }
 }
 
@@ -235,7 +269,7 @@ impl Rows {
                     DesignRow::of(d, hub, flown)
                 })
                 .collect(),
-            cross: study.cross.iter().map(|p| CrossRow::of(study, p)).collect(),
+            cross: CrossRow::all(study),
             energy: study
                 .energy
                 .iter()
@@ -244,9 +278,7 @@ impl Rows {
                         FlownBlade::VariableTwist => {
                             ("variable twist".to_string(), "variable twist".to_string())
                         }
-                        FlownBlade::BestFixed => {
-                            ("best fixed".to_string(), "best fixed".to_string())
-                        }
+                        FlownBlade::BestFixed => (BEST_FIXED.to_string(), BEST_FIXED.to_string()),
                         FlownBlade::Designed(b) => {
                             let name = &study.designs[b].segment.name;
                             (name.clone(), format!("fixed: {name}"))
