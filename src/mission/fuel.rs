@@ -10,7 +10,7 @@
 //! evaluated once. A blade that cannot fly a step ends its flight there.
 
 use super::flight::{CrossValues, SegmentDesign, fly, fly_at, lost_power, lost_power_at};
-use super::study::{optimum, segment_point};
+use super::point::{optimum, segment_point};
 use super::{CrossConstraint, CrossFailure, Mission, MissionError};
 use crate::aero::strip::{Blade, PitchTarget};
 use crate::units::STANDARD_GRAVITY;

@@ -6,6 +6,7 @@
 //! - [`file`]: the mission file (TOML) and its validation.
 //! - [`flight`]: a segment with its optimum blade; any blade flown there.
 //! - [`fuel`]: every blade flown through the mission in steps, burning fuel.
+//! - `point`: a segment's operating point at one weight, and its optimum there.
 //! - [`study`]: designs, cross-evaluation and mission energy.
 //! - [`verdict`]: the best fixed blade against variable twist.
 
@@ -15,6 +16,7 @@ pub mod fields;
 pub mod file;
 pub mod flight;
 pub mod fuel;
+mod point;
 mod segment_file;
 pub mod study;
 pub mod verdict;

@@ -5,7 +5,6 @@ use crate::common::*;
 use approx::assert_relative_eq;
 use proptrade::mission::fuel::FlownBlade;
 use proptrade::mission::{Mission, file, study};
-use proptrade::units::STANDARD_GRAVITY;
 
 const SFC: &str = "0.58 lb/hp/h";
 /// 0.58 lb/hp/h in kg/J: 0.58 x 0.45359237 kg / (745.69987 W x 3600 s).
@@ -119,7 +118,6 @@ fn fuel_is_sfc_times_power_times_time_and_the_weight_falls_by_it() {
         SFC_SI * energy.shaft_energy,
         max_relative = 1e-9
     );
-    let _ = STANDARD_GRAVITY;
 }
 
 #[test]
@@ -174,8 +172,7 @@ fn every_fixed_blade_burns_its_own_fuel_and_variable_twist_burns_least() {
 fn fuel_objective_designs_the_best_fixed_blade_for_fuel() {
     let engine = with_sfc();
     let fuel_of = |objective: &str| {
-        let text_engine = format!("{engine}");
-        let mut m = mission(None, &text_engine, 7000.0);
+        let mut m = mission(None, &engine, 7000.0);
         m.objective = objective.parse().unwrap();
         let s = study::run(&m).unwrap();
         s.fuel.unwrap().best_fixed.unwrap().fuel().unwrap()

@@ -66,19 +66,7 @@ fn cross_frame(rows: &[CrossRow]) -> ReportResult<DataFrame> {
     let val = |name: &str, g: &dyn Fn(&CrossRow) -> Option<f64>| {
         Column::new(name.into(), rows.iter().map(g).collect::<Vec<_>>())
     };
-    let mut table = cross_columns(rows, &val);
-    if rows.iter().any(|r| r.fuel_kg.is_some()) {
-        table.insert(table.len() - 1, val("fuel_kg", &|r| r.fuel_kg));
-    }
-    frame(table)
-}
-
-/// The columns of the cross-evaluation that every study has.
-fn cross_columns(
-    rows: &[CrossRow],
-    val: &dyn Fn(&str, &dyn Fn(&CrossRow) -> Option<f64>) -> Column,
-) -> Vec<Column> {
-    vec![
+    let mut table = vec![
         text_column("blade", rows.iter().map(|r| r.blade.as_str())),
         text_column("segment", rows.iter().map(|r| r.segment.as_str())),
         text_column("constraint", rows.iter().map(|r| r.constraint)),
@@ -94,7 +82,11 @@ fn cross_columns(
         val("d_power_hp", &|r| r.d_power_hp),
         val("d_thrust_n", &|r| r.d_thrust_n),
         text_column("note", rows.iter().map(|r| r.note.as_deref().unwrap_or(""))),
-    ]
+    ];
+    if rows.iter().any(|r| r.fuel_kg.is_some()) {
+        table.insert(table.len() - 1, val("fuel_kg", &|r| r.fuel_kg));
+    }
+    frame(table)
 }
 
 /// The Fig. 7/8 matrix of `value`: rows = operating segment, columns = design blade,

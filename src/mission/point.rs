@@ -1,0 +1,137 @@
+//! A segment's operating point at one aircraft weight (its condition, strip model, the
+//! power or thrust it asks for, the aircraft's flight state there), and the segment's
+//! optimum blade at that point (`docs/model.md` §§8, 8b).
+
+use super::flight::SegmentDesign;
+use super::{
+    Aircraft, Airspeed, CrossConstraint, FlightState, Mission, MissionError, PowerSpec, Segment,
+    SegmentKind, ThrustSpec,
+};
+use crate::aero::strip::{Condition, PitchTarget, StripModel};
+use crate::atmosphere::Atmosphere;
+use crate::optimize::{self, Objective, Requirement};
+
+fn condition(
+    mission: &Mission,
+    segment: &Segment,
+    airspeed: f64,
+) -> Result<Condition, MissionError> {
+    Ok(Condition::from_speed(
+        airspeed,
+        segment.rpm,
+        segment.altitude,
+        mission.propeller.diameter,
+    )?)
+}
+
+/// A segment's operating point at one aircraft weight, before any blade is chosen.
+pub(super) struct SegmentPoint {
+    pub model: StripModel,
+    /// The power or thrust the segment asks for (`None`: max-efficiency).
+    pub requirement: Option<Requirement>,
+    /// The aircraft in level flight (or at maximum endurance) there.
+    pub flight: Option<FlightState>,
+    /// The engine's power available there [W].
+    pub available_power: Option<f64>,
+}
+
+/// The operating point of `segment` with the aircraft `aircraft` (the mission's, at the
+/// weight it has there); `cd0` is known for every segment but dashes when the aircraft
+/// needs it.
+pub(super) fn segment_point(
+    mission: &Mission,
+    segment: &Segment,
+    cd0: Option<f64>,
+    aircraft: Option<&Aircraft>,
+) -> Result<SegmentPoint, MissionError> {
+    let atmosphere = Atmosphere::at(segment.altitude)?;
+    let rho = atmosphere.density;
+    let d = mission.propeller.diameter;
+    let endurance = match (segment.airspeed, aircraft, cd0) {
+        (Airspeed::Endurance, Some(a), Some(c)) => Some(a.endurance(rho, c)),
+        _ => None,
+    };
+    let cond = match segment.airspeed {
+        Airspeed::Speed(v) => condition(mission, segment, v)?,
+        Airspeed::AdvanceRatio(j) => Condition::new(j, segment.rpm, segment.altitude)?,
+        Airspeed::Endurance => {
+            let state = endurance.expect("loiter has an aircraft and a CD0 (checked when loading)");
+            condition(mission, segment, state.airspeed)?
+        }
+    };
+    let v = cond.airspeed(d);
+    let model = StripModel::new(&mission.propeller, &cond, &mission.options)?;
+    let level = match (aircraft, cd0) {
+        (Some(a), Some(c)) => Some(a.level_flight(rho, v, c)),
+        _ => None,
+    };
+    let requirement = match (segment.power, segment.thrust) {
+        (Some(PowerSpec::Power(p)), _) => Some(Requirement::Power(p)),
+        (Some(PowerSpec::Coefficient(c)), _) => Some(Requirement::PowerCoefficient(c)),
+        (_, Some(ThrustSpec::Thrust(t))) => Some(Requirement::Thrust(t)),
+        (_, Some(ThrustSpec::Coefficient(c))) => Some(Requirement::ThrustCoefficient(c)),
+        (_, Some(ThrustSpec::LevelFlight)) => level.map(|f| Requirement::Thrust(f.drag)),
+        (_, Some(ThrustSpec::Endurance)) => endurance.map(|f| Requirement::Thrust(f.drag)),
+        (_, Some(ThrustSpec::Climb { sin_gamma })) => level
+            .zip(aircraft)
+            .map(|(f, a)| Requirement::Thrust(f.drag + a.weight * sin_gamma)),
+        (None, None) => None,
+    };
+    Ok(SegmentPoint {
+        model,
+        requirement,
+        flight: if segment.kind == SegmentKind::Loiter {
+            endurance
+        } else {
+            level
+        },
+        available_power: mission.engine.map(|e| e.available_power(rho)),
+    })
+}
+
+/// The optimum at a segment's point: its objective and blade.
+pub(super) fn optimum(
+    segment: &Segment,
+    point: &SegmentPoint,
+) -> Result<(Objective, optimize::Design), MissionError> {
+    let objective = match (segment.kind, point.requirement) {
+        (SegmentKind::MaxEfficiency, _) => Objective::MaxEfficiency,
+        (_, Some(r)) => r.objective(&point.model),
+        (_, None) => unreachable!("segments are validated when loading"),
+    };
+    Ok((objective, optimize::optimize(&point.model, objective)?))
+}
+
+/// Designs one segment with the aircraft `aircraft` (at the weight it has there).
+pub(super) fn design_segment(
+    mission: &Mission,
+    segment: &Segment,
+    cd0: Option<f64>,
+    aircraft: Option<&Aircraft>,
+) -> Result<SegmentDesign, MissionError> {
+    let point = segment_point(mission, segment, cd0, aircraft)?;
+    let (objective, design) = optimum(segment, &point)?;
+    let flight = match (segment.kind, aircraft) {
+        (SegmentKind::Dash, Some(a)) => {
+            let cond = &point.model.condition;
+            let d = mission.propeller.diameter;
+            let thrust = design.coefficients.ct * cond.thrust_scale(d);
+            let rho = Atmosphere::at(segment.altitude)?.density;
+            Some(a.cd0_from_thrust(rho, cond.airspeed(d), thrust))
+        }
+        _ => point.flight,
+    };
+    let target = match segment.evaluate {
+        CrossConstraint::Thrust => PitchTarget::ThrustCoefficient(design.coefficients.ct),
+        CrossConstraint::Power => PitchTarget::PowerCoefficient(design.coefficients.cp),
+    };
+    Ok(SegmentDesign {
+        segment: segment.clone(),
+        model: point.model,
+        objective,
+        design,
+        flight,
+        target,
+        available_power: point.available_power,
+    })
+}
