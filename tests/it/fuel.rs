@@ -229,3 +229,46 @@ fn bad_fuel_input_names_the_field() {
     let e = file::load(&path).unwrap_err().to_string();
     assert!(e.contains("objective") && e.contains("sfc"), "{e}");
 }
+
+/// An engine too small for the dash, with fuel: exit 0, and every output says why the
+/// flights stop (terminal, JSON, the CSV tables of `--out`).
+#[test]
+fn a_flight_the_engine_cannot_fly_is_marked_with_the_reason_everywhere() {
+    let text = std::fs::read_to_string(root().join("missions/tbm850-loiter-dash.toml")).unwrap();
+    let limited = text.replace(
+        "[aircraft]",
+        "[engine]\nmax_power = \"600 hp\"\nsfc = \"0.58 lb/hp/h\"\n\n[aircraft]",
+    );
+    let (dir, path) = mission_in_tempdir(&limited);
+    let table = run(&["mission", path.to_str().unwrap()]);
+    assert!(table.status.success());
+    let out = String::from_utf8_lossy(&table.stdout);
+    assert!(
+        out.contains("variable twist cannot fly dash: needs 850.0 hp, more than the 600.0 hp"),
+        "{out}"
+    );
+    assert!(
+        out.contains("not flown: the blade cannot fly the earlier segment dash"),
+        "{out}"
+    );
+    let v = run_json(&["mission", path.to_str().unwrap(), "--format", "json"]);
+    let note = v["segments"][0]["fuel_note"].as_str().unwrap();
+    assert!(note.contains("600.0 hp"), "{note}");
+    assert!(v["verdict"].is_null() && v["no_verdict"].is_string());
+    let o = dir.path().join("out");
+    let r = run(&[
+        "mission",
+        path.to_str().unwrap(),
+        "--out",
+        o.to_str().unwrap(),
+    ]);
+    assert!(r.status.success());
+    let cross = std::fs::read_to_string(o.join("cross.csv")).unwrap();
+    assert!(cross.contains("600.0 hp"), "{cross}");
+    let designs = std::fs::read_to_string(o.join("designs.csv")).unwrap();
+    assert!(designs.lines().next().unwrap().contains("fuel_kg"));
+    for name in ["designs.csv", "cross.csv", "energy.csv"] {
+        let t = std::fs::read_to_string(o.join(name)).unwrap();
+        assert!(!t.to_lowercase().contains("nan"), "{name}: {t}");
+    }
+}

@@ -42,6 +42,11 @@ pub fn write(study: &Study, tables: &Tables, out: &Path) -> ReportResult<PathBuf
             "Thrust [N] (rows: operating segment, columns: blade)",
             &t.thrust_n,
         ),
+        (
+            "beta75_matrix",
+            "Blade angle at x = 0.75 [deg] after re-pitching (rows: operating segment, columns: blade)",
+            &t.beta75,
+        ),
         ("twist", "Twist distributions, tips at zero", &t.twist),
     ] {
         dir.write_table(stem, title, df)?;
@@ -265,7 +270,7 @@ fn markdown(study: &Study, t: &Tables) -> ReportResult<String> {
             s.push_str(&format!("- {w}\n"));
         }
     }
-    s.push_str("\n## Files\n\n`designs`, `cross` (long form), `efficiency_matrix`, `power_hp_matrix`, `thrust_n_matrix`, `twist`, `verdict`");
+    s.push_str("\n## Files\n\n`designs`, `cross` (long form), `efficiency_matrix`, `power_hp_matrix`, `thrust_n_matrix`, `beta75_matrix`, `twist`, `verdict`");
     if energy.is_some() {
         s.push_str(", `energy`");
     }

@@ -57,6 +57,10 @@ fn designs_frame(rows: &[DesignRow]) -> ReportResult<DataFrame> {
         columns.push(opt("fuel_kg", &|r| r.fuel_kg));
         columns.push(opt("start_mass_kg", &|r| r.start_mass_kg));
         columns.push(opt("end_mass_kg", &|r| r.end_mass_kg));
+        columns.push(text_column(
+            "fuel_note",
+            rows.iter().map(|r| r.fuel_note.as_deref().unwrap_or("")),
+        ));
     }
     frame(columns)
 }
@@ -84,7 +88,10 @@ fn cross_frame(rows: &[CrossRow]) -> ReportResult<DataFrame> {
         text_column("note", rows.iter().map(|r| r.note.as_deref().unwrap_or(""))),
     ];
     if rows.iter().any(|r| r.fuel_kg.is_some()) {
-        table.insert(table.len() - 1, val("fuel_kg", &|r| r.fuel_kg));
+        let at = table.len() - 1;
+        table.insert(at, val("end_mass_kg", &|r| r.end_mass_kg));
+        table.insert(at, val("start_mass_kg", &|r| r.start_mass_kg));
+        table.insert(at, val("fuel_kg", &|r| r.fuel_kg));
     }
     frame(table)
 }
@@ -315,6 +322,7 @@ pub struct Tables {
     pub efficiency: DataFrame,
     pub power_hp: DataFrame,
     pub thrust_n: DataFrame,
+    pub beta75: DataFrame,
     pub twist: DataFrame,
     pub energy: Option<DataFrame>,
     pub verdict: Option<DataFrame>,
@@ -329,6 +337,7 @@ impl Tables {
             efficiency: matrix(study, &cross, "efficiency")?,
             power_hp: matrix(study, &cross, "power_hp")?,
             thrust_n: matrix(study, &cross, "thrust_n")?,
+            beta75: matrix(study, &cross, "beta75_deg")?,
             twist: twist_frame(study)?,
             energy: energy_frame(&rows.energy)?,
             verdict: verdict_frame(study)?,

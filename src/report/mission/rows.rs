@@ -61,6 +61,9 @@ pub struct DesignRow {
     pub end_mass_kg: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub steps: Option<usize>,
+    /// Why the variable-twist blade's flight fails here, when it does.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fuel_note: Option<String>,
     /// Whether the study burns fuel (the fuel columns exist even where a flight failed).
     #[serde(skip)]
     pub burns_fuel: bool,
@@ -75,6 +78,7 @@ impl DesignRow {
         flown: Option<Result<&SegmentFuel, &CrossFailure>>,
     ) -> Self {
         let burns_fuel = flown.is_some();
+        let fuel_note = flown.and_then(|f| f.err()).map(ToString::to_string);
         let flown = flown.and_then(Result::ok);
         let j = d.model.advance_ratio();
         let c = d.design.coefficients;
@@ -114,6 +118,7 @@ impl DesignRow {
             end_mass_kg: flown.and_then(|f| f.end_mass),
             steps: flown.map(|f| f.steps),
             burns_fuel,
+            fuel_note,
             twist_deg: twist_points(&d.design.blade, hub_ratio),
         }
     }
@@ -149,6 +154,11 @@ pub struct CrossRow {
     /// (when fuel is burned).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fuel_kg: Option<f64>,
+    /// The aircraft's mass at the segment's start and end in that flight [kg].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub start_mass_kg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub end_mass_kg: Option<f64>,
     /// Why the blade cannot fly the segment.
     pub note: Option<String>,
 }
@@ -164,7 +174,7 @@ impl CrossRow {
         blade: String,
         segment: usize,
         result: Result<&CrossValues, &CrossFailure>,
-        fuel: Option<f64>,
+        fuel: Option<&SegmentFuel>,
     ) -> Self {
         let v = result.ok();
         let own = study.at(segment, segment).result.as_ref().ok();
@@ -198,15 +208,17 @@ impl CrossRow {
             d_efficiency: diff(&|v| v.efficiency),
             d_power_hp: diff(&|v| v.power / HORSEPOWER),
             d_thrust_n: diff(&|v| v.thrust),
-            fuel_kg: fuel,
+            fuel_kg: fuel.map(|f| f.fuel),
+            start_mass_kg: fuel.and_then(|f| f.start_mass),
+            end_mass_kg: fuel.and_then(|f| f.end_mass),
             note: result.err().map(ToString::to_string),
         }
     }
 
     /// Every cross-evaluation row: each segment's blade, then the best fixed blade.
     fn all(study: &Study) -> Vec<Self> {
-        let fuel_of = |flight: Option<&FuelFlight>, k: usize| {
-            flight.and_then(|f| f.segments[k].as_ref().ok().map(|s| s.fuel))
+        let fuel_of = |flight: Option<&'_ FuelFlight>, k: usize| -> Option<SegmentFuel> {
+            flight.and_then(|f| f.segments[k].as_ref().ok().copied())
         };
         let fuel = study.fuel.as_ref();
         let mut rows: Vec<Self> = study
@@ -218,14 +230,20 @@ impl CrossRow {
                     study.designs[p.blade].segment.name.clone(),
                     p.segment,
                     p.result.as_ref(),
-                    fuel_of(fuel.map(|f| &f.designed[p.blade]), p.segment),
+                    fuel_of(fuel.map(|f| &f.designed[p.blade]), p.segment).as_ref(),
                 )
             })
             .collect();
         if let Ok(v) = &study.verdict {
             let flight = fuel.and_then(|f| f.best_fixed.as_ref());
             rows.extend(v.fixed_at.iter().enumerate().map(|(k, r)| {
-                Self::of(study, BEST_FIXED.into(), k, r.as_ref(), fuel_of(flight, k))
+                Self::of(
+                    study,
+                    BEST_FIXED.into(),
+                    k,
+                    r.as_ref(),
+                    fuel_of(flight, k).as_ref(),
+                )
             }));
         }
         rows
