@@ -328,6 +328,9 @@ pub struct PointResult {
     pub timed: bool,
     /// The study's warnings.
     pub warnings: Vec<String>,
+    /// Fuel saved by variable twist [kg] and in percent, when the mission burns fuel.
+    pub fuel_saving_kg: Option<f64>,
+    pub fuel_saving_percent: Option<f64>,
 }
 
 /// One grid point.
@@ -352,6 +355,7 @@ pub fn run_point(template: &Template, varies: &[Vary], index: usize, at: &[usize
         .and_then(|s| {
             let timed = s.is_timed();
             let warnings = s.warnings.iter().map(ToString::to_string).collect();
+            let fuel = s.fuel.as_ref().and_then(|f| f.verdict);
             let v = s.verdict?;
             Ok(PointResult {
                 variable_twist_loss: v.variable_twist_loss,
@@ -361,6 +365,8 @@ pub fn run_point(template: &Template, varies: &[Vary], index: usize, at: &[usize
                 cd0: s.cd0.map(|c| c.0),
                 timed,
                 warnings,
+                fuel_saving_kg: fuel.map(|f| f.fuel_saving),
+                fuel_saving_percent: fuel.map(|f| f.fuel_saving_percent),
             })
         });
     SweepPoint {

@@ -53,6 +53,15 @@ pub fn frame_of(
         }));
     }
     columns.push(opt("cd0".into(), &|r| r.cd0));
+    let burns_fuel = points
+        .iter()
+        .any(|p| p.result.as_ref().is_ok_and(|r| r.fuel_saving_kg.is_some()));
+    if burns_fuel {
+        columns.push(opt("fuel_saving_kg".into(), &|r| r.fuel_saving_kg));
+        columns.push(opt("fuel_saving_percent".into(), &|r| {
+            r.fuel_saving_percent
+        }));
+    }
     columns.push(super::table::text_column(
         "warnings",
         points.iter().map(|p| {
