@@ -74,6 +74,31 @@ pub struct ConditionArgs {
     pub altitude: String,
 }
 
+/// Where `polar` takes the section: at an operating condition (its Re and Mach at the
+/// station), or at a Reynolds and Mach number given directly; with neither, at the
+/// section's own reference Reynolds number and Mach 0.
+#[derive(Debug, Args)]
+pub struct PolarFlowArgs {
+    /// Advance ratio J = V/(n D) of an operating condition (needs --rpm).
+    #[arg(long, short = 'J', conflicts_with = "speed", requires = "rpm")]
+    pub advance_ratio: Option<f64>,
+    /// Airspeed of an operating condition (e.g. "300 kt"; needs --rpm).
+    #[arg(long, requires = "rpm")]
+    pub speed: Option<String>,
+    /// Rotational speed [rev/min] of an operating condition.
+    #[arg(long)]
+    pub rpm: Option<f64>,
+    /// Geometric altitude of an operating condition (ISA 1976).
+    #[arg(long, default_value = "0 ft", allow_hyphen_values = true)]
+    pub altitude: String,
+    /// Reynolds number, instead of a condition (default: the section's reference).
+    #[arg(long, conflicts_with_all = ["rpm", "speed", "advance_ratio"])]
+    pub reynolds: Option<f64>,
+    /// Mach number, instead of a condition (default 0).
+    #[arg(long, conflicts_with_all = ["rpm", "speed", "advance_ratio"])]
+    pub mach: Option<f64>,
+}
+
 /// Model options (`docs/model.md`).
 #[derive(Debug, Args)]
 pub struct ModelArgs {
@@ -192,7 +217,7 @@ pub struct PolarArgs {
     #[arg(long, default_value_t = 0.75)]
     pub x: f64,
     #[command(flatten)]
-    pub condition: ConditionArgs,
+    pub flow: PolarFlowArgs,
     #[command(flatten)]
     pub model: ModelArgs,
     /// Angles of attack: from, to and step [deg].

@@ -1,10 +1,10 @@
 //! The section-level commands: `polar` (the section polar a station uses) and
 //! `goldstein` (the tip-loss factor).
 
-use super::args::{Format, GoldsteinArgs, PolarArgs};
+use super::args::{ConditionArgs, Format, GoldsteinArgs, PolarArgs};
 use super::commands::{condition, options, to_json};
 use proptrade::aero::goldstein;
-use proptrade::aero::strip::StripModel;
+use proptrade::aero::strip::{Condition, Station, StripModel};
 use proptrade::aero::tiploss;
 use proptrade::propeller::Propeller;
 use proptrade::report::{self, table};
@@ -35,9 +35,7 @@ pub fn polar(args: &PolarArgs) -> Result<String> {
         )
         .into());
     }
-    let cond = condition(&args.condition, &propeller)?;
-    let model = StripModel::new(&propeller, &cond, &options(&args.model))?;
-    let station = model.station_at(args.x)?;
+    let station = polar_station(args, &propeller)?;
     let points = report::polar::sample(&station, from, to, step);
     let where_ = report::polar::describe(&station);
     let title = format!("{}: section at {where_}", propeller.name);
@@ -86,6 +84,44 @@ pub fn polar(args: &PolarArgs) -> Result<String> {
         }
     }
     Ok(text)
+}
+
+/// The station whose section `polar` shows: at the operating condition, or at the given
+/// (or the section's reference) Reynolds and Mach numbers.
+fn polar_station(args: &PolarArgs, propeller: &Propeller) -> Result<Station> {
+    let f = &args.flow;
+    let options = options(&args.model);
+    if let Some(rpm) = f.rpm {
+        let condition_args = ConditionArgs {
+            advance_ratio: f.advance_ratio,
+            speed: f.speed.clone(),
+            rpm,
+            altitude: f.altitude.clone(),
+        };
+        let cond = condition(&condition_args, propeller)?;
+        return Ok(StripModel::new(propeller, &cond, &options)?.station_at(args.x)?);
+    }
+    let mach = f.mach.unwrap_or(0.0);
+    if !(0.0..1.0).contains(&mach) {
+        return Err(
+            InputError::field("--mach", format!("{mach} must be from 0 to below 1")).into(),
+        );
+    }
+    let reynolds = match (f.reynolds, propeller.reference_reynolds(args.x)) {
+        (Some(re), _) if re > 0.0 && re.is_finite() => re,
+        (Some(re), _) => {
+            return Err(InputError::field("--reynolds", format!("{re} must be positive")).into());
+        }
+        (None, Some(re)) => re,
+        // The quartic polar has no Reynolds number: any value shows the same polar.
+        (None, None) => 1e6,
+    };
+    // A slow placeholder condition (tip speed 50 m/s at J = 1), whose kinematics do not
+    // enter the section's polar.
+    let rpm = 60.0 * 50.0 / (std::f64::consts::PI * propeller.diameter);
+    let placeholder = Condition::new(1.0, rpm, 0.0)?;
+    let model = StripModel::new(propeller, &placeholder, &options)?;
+    Ok(model.station_with_flow(args.x, mach, reynolds)?)
 }
 
 /// `proptrade goldstein`.

@@ -389,3 +389,35 @@ fn check(r: &TableReader, p: &ParametricSection) -> Result<(), InputError> {
     }
     Ok(())
 }
+
+impl super::Propeller {
+    /// The Reynolds number at which the section at `x` is its own reference: a
+    /// parametric section's `reynolds_ref`, or the file of a tabulated polar nearest the
+    /// geometric middle of its range (with sections along the span, the nearest section's).
+    /// `None` for the paper's quartic polar, which has no Reynolds number.
+    pub fn reference_reynolds(&self, x: f64) -> Option<f64> {
+        let of_table = |t: &TableData| {
+            let (lo, hi) = (t.reynolds[0], t.reynolds[t.reynolds.len() - 1]);
+            let middle = (lo * hi).sqrt();
+            t.reynolds
+                .iter()
+                .copied()
+                .min_by(|a, b| (a / middle).ln().abs().total_cmp(&(b / middle).ln().abs()))
+        };
+        if let Some(nearest) = self
+            .sections
+            .iter()
+            .min_by(|a, b| (a.x - x).abs().total_cmp(&(b.x - x).abs()))
+        {
+            return match &nearest.polar {
+                SectionPolarData::Parametric(p) => Some(p.reynolds_ref),
+                SectionPolarData::Table(t) => of_table(t),
+            };
+        }
+        match (&self.parametric, &self.table) {
+            (Some(p), _) => Some(p.reynolds_ref),
+            (None, Some(t)) => of_table(t),
+            (None, None) => None,
+        }
+    }
+}

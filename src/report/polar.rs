@@ -41,6 +41,10 @@ pub fn frame_of(points: &[PolarPoint]) -> ReportResult<DataFrame> {
 
 /// Where the station is and its Mach and Reynolds numbers, short enough for a plot title.
 pub fn describe(station: &Station) -> String {
+    if station.parametric.is_none() && station.table.is_none() {
+        // The paper's quartic polar has no Reynolds number.
+        return format!("x = {:.3}, Mach {:.3}", station.x, station.polar.mach);
+    }
     format!(
         "x = {:.3}, Mach {:.3}, Re {:.3e}",
         station.x, station.polar.mach, station.reynolds

@@ -335,6 +335,54 @@ fn polar_command_shows_the_engines_section() {
     let bad = run(&["polar", p, "--x", "1.5", "-J", "0.7173", "--rpm", "1725"]);
     assert_eq!(bad.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&bad.stderr).contains("--x"));
+    // Without a condition: the section at its reference Reynolds number and Mach 0.
+    let v = run_json(&["polar", p, "--alpha", "-2", "6", "4", "--format", "json"]);
+    assert_eq!(
+        (v["mach"].as_f64(), v["reynolds"].as_f64()),
+        (Some(0.0), Some(1e6))
+    );
+    let polar = aero_set(1).at(0.0, 1e6, true);
+    for point in v["points"].as_array().unwrap() {
+        let (cl, _) = polar.lift(point["alpha_deg"].as_f64().unwrap().to_radians());
+        assert!((point["cl"].as_f64().unwrap() - cl).abs() < 1e-12);
+    }
+    // At a given Reynolds number, an XFOIL file's own points come back (NACA 4412 at
+    // Re 3e6, Mach 0: the file's rows at alpha 0 and 2 deg, read here from the file).
+    let xfoil = root().join("missions/props/beech1900d-naca4412.toml");
+    let v = run_json(&[
+        "polar",
+        xfoil.to_str().unwrap(),
+        "--reynolds",
+        "3e6",
+        "--alpha",
+        "0",
+        "2",
+        "2",
+        "--format",
+        "json",
+    ]);
+    let file =
+        std::fs::read_to_string(root().join("missions/props/polars/naca4412_re3e6.pol")).unwrap();
+    for (k, point) in v["points"].as_array().unwrap().iter().enumerate() {
+        let alpha = 2.0 * k as f64;
+        let row: Vec<f64> = file
+            .lines()
+            .map(|l| {
+                l.split_whitespace()
+                    .filter_map(|w| w.parse().ok())
+                    .collect::<Vec<f64>>()
+            })
+            .find(|r| r.len() >= 7 && r[0] == alpha)
+            .unwrap();
+        assert!(
+            (point["cl"].as_f64().unwrap() - row[1]).abs() < 1e-9,
+            "{point} {row:?}"
+        );
+        assert!(
+            (point["cd"].as_f64().unwrap() - row[2]).abs() < 1e-9,
+            "{point} {row:?}"
+        );
+    }
 }
 
 /// A table polar sampled from a parametric section (every 0.25 deg, no Re or Mach

@@ -172,6 +172,25 @@ impl StripModel {
         Ok(s)
     }
 
+    /// A station off the quadrature rule whose section is taken at Mach number `mach` and
+    /// Reynolds number `reynolds` (for showing a section's polar at a chosen flow).
+    pub fn station_with_flow(
+        &self,
+        x: f64,
+        mach: f64,
+        reynolds: f64,
+    ) -> Result<Station, StripError> {
+        Station::with_flow(
+            &self.propeller,
+            &self.condition,
+            &self.tip_loss,
+            self.options.compressibility,
+            (x, 0.0),
+            mach,
+            reynolds,
+        )
+    }
+
     /// Quadrature nodes `x_i`.
     pub fn nodes(&self) -> Vec<f64> {
         self.stations.iter().map(|s| s.x).collect()

@@ -91,12 +91,40 @@ impl Station {
         x: f64,
         quadrature_weight: f64,
     ) -> Result<Self, StripError> {
+        let helical = condition.advance_ratio.powi(2) + PI * PI * x * x;
+        let speed = condition.revs_per_second() * propeller.diameter * helical.sqrt();
+        let mach = speed / condition.atmosphere.speed_of_sound;
+        let chord = propeller.section(x).chord_over_radius * 0.5 * propeller.diameter;
+        let atmosphere = &condition.atmosphere;
+        let reynolds = atmosphere.density * speed * chord / atmosphere.viscosity();
+        Self::with_flow(
+            propeller,
+            condition,
+            tip_loss,
+            compressibility,
+            (x, quadrature_weight),
+            mach,
+            reynolds,
+        )
+    }
+
+    /// The station at `x` with quadrature weight `weight` (`at = (x, weight)`), its
+    /// section taken at Mach number `mach` and Reynolds number `reynolds` instead of the
+    /// condition's (the kinematics stay the condition's); `new` passes the condition's own.
+    pub fn with_flow(
+        propeller: &Propeller,
+        condition: &Condition,
+        tip_loss: &TipLossFactor,
+        compressibility: Compressibility,
+        at: (f64, f64),
+        mach: f64,
+        reynolds: f64,
+    ) -> Result<Self, StripError> {
+        let (x, quadrature_weight) = at;
         let j = condition.advance_ratio;
         let section = propeller.section(x);
         let sigma = propeller.solidity(x);
         let helical = j * j + PI * PI * x * x;
-        let mach = condition.revs_per_second() * propeller.diameter * helical.sqrt()
-            / condition.atmosphere.speed_of_sound;
         if mach >= 1.0 {
             return Err(StripError::Supersonic { x, mach });
         }
@@ -104,10 +132,6 @@ impl Station {
         let tau = sigma * PI / 8.0 * helical;
         let g0 = tip_loss.factor(x);
         let kc = compressibility.lift_factor(mach, section.thickness_ratio);
-        let atmosphere = &condition.atmosphere;
-        let speed = condition.revs_per_second() * propeller.diameter * helical.sqrt();
-        let chord = section.chord_over_radius * 0.5 * propeller.diameter;
-        let reynolds = atmosphere.density * speed * chord / atmosphere.viscosity();
         // Boxed: the paper's stations, the hot path, stay small.
         let parametric = propeller
             .parametric
