@@ -25,7 +25,7 @@ LAYERS = [
     ["propeller"],
     ["aero"],
     ["optimize"],
-    ["analysis", "paper", "mission"],
+    ["analysis", "paper", "mission", "map"],
     ["sweep"],
     ["report"],
     ["error"],

@@ -24,6 +24,8 @@ pub enum Error {
     #[error(transparent)]
     Paper(#[from] crate::paper::PaperError),
     #[error(transparent)]
+    Map(#[from] crate::map::MapError),
+    #[error(transparent)]
     Report(#[from] crate::report::ReportError),
 }
 

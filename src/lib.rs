@@ -28,6 +28,7 @@ pub mod analysis;
 pub mod atmosphere;
 pub mod error;
 pub mod input;
+pub mod map;
 pub mod mission;
 pub mod names;
 pub mod numerics;

@@ -110,66 +110,16 @@ fn grid_values(
     range: &str,
     field_spec: &Field,
 ) -> Result<(Vec<f64>, Vec<f64>, String), InputError> {
-    let (bounds, count) = range
-        .rsplit_once(':')
-        .ok_or_else(|| vary_error(spec, "missing ':COUNT' (the number of grid values)".into()))?;
-    let count: usize = count
-        .trim()
-        .parse()
-        .map_err(|_| vary_error(spec, format!("COUNT '{count}' is not a whole number")))?;
-    if !(1..=MAX_POINTS).contains(&count) {
-        return Err(vary_error(
-            spec,
-            format!("COUNT must be from 1 to {MAX_POINTS} (the most points a sweep may have)"),
-        ));
-    }
-    let (start, end) = bounds
-        .split_once("..")
-        .ok_or_else(|| vary_error(spec, "expected START..END".into()))?;
-    let name = format!("--vary {target}");
-    let (lo, hi, unit_factor, unit) = match field_spec.kind {
-        Some(kind) => {
-            let lo = units::parse(&name, start, kind)?;
-            let hi = units::parse(&name, end, kind)?;
-            let unit = start
-                .trim()
-                .trim_start_matches(|c: char| c.is_ascii_digit() || ".+-eE".contains(c))
-                .trim();
-            let factor = units::parse(&name, &format!("1 {unit}"), kind)?;
-            (lo, hi, factor, unit.replace('/', "_per_").replace('^', ""))
-        }
-        None => {
-            let parse = |t: &str| {
-                t.trim()
-                    .parse::<f64>()
-                    .map_err(|_| vary_error(spec, format!("'{t}' is not a number")))
-            };
-            (parse(start)?, parse(end)?, 1.0, String::new())
-        }
-    };
-    if hi < lo {
-        return Err(vary_error(
-            spec,
-            format!("END {end} is below START {start}"),
-        ));
-    }
-    if count > 1 && hi == lo {
-        return Err(vary_error(
-            spec,
-            "START and END are equal: use COUNT = 1".into(),
-        ));
-    }
-    let values: Vec<f64> = (0..count)
-        .map(|k| {
-            if count == 1 {
-                lo
-            } else {
-                lo + (hi - lo) * k as f64 / (count - 1) as f64
-            }
-        })
-        .collect();
-    let shown = values.iter().map(|v| v / unit_factor).collect();
-    Ok((values, shown, unit))
+    let r = units::parse_range(
+        &format!("--vary {target}"),
+        range,
+        field_spec.kind,
+        MAX_POINTS,
+    )
+    .map_err(|m| vary_error(spec, m))?;
+    let shown = r.values.iter().map(|v| v / r.unit_factor).collect();
+    let unit = r.unit.replace('/', "_per_").replace('^', "");
+    Ok((r.values, shown, unit))
 }
 
 /// A shard `I/N` (1-based `I`).

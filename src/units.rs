@@ -274,6 +274,81 @@ pub fn parse(field: &str, text: &str, kind: Kind) -> Result<f64, UnitError> {
     })
 }
 
+/// A range `START..END:COUNT` of evenly spaced values.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Range {
+    /// The values in SI units.
+    pub values: Vec<f64>,
+    /// SI units per unit of `START` (1 for plain numbers).
+    pub unit_factor: f64,
+    /// The unit of `START` as written (empty for plain numbers).
+    pub unit: String,
+}
+
+/// Parses `START..END:COUNT` (`kind` given: each bound with its unit, e.g. `220kt..320kt:11`;
+/// `None`: plain numbers), `COUNT` from 1 to `max_count`, `START <= END`. The error is the
+/// message to attach to the field.
+pub fn parse_range(
+    field: &str,
+    text: &str,
+    kind: Option<Kind>,
+    max_count: usize,
+) -> Result<Range, String> {
+    let (bounds, count) = text
+        .rsplit_once(':')
+        .ok_or("missing ':COUNT' (the number of values)")?;
+    let count: usize = count
+        .trim()
+        .parse()
+        .map_err(|_| format!("COUNT '{count}' is not a whole number"))?;
+    if !(1..=max_count).contains(&count) {
+        return Err(format!("COUNT must be from 1 to {max_count}"));
+    }
+    let (start, end) = bounds.split_once("..").ok_or("expected START..END:COUNT")?;
+    let (lo, hi, unit_factor, unit) = match kind {
+        Some(kind) => {
+            let lo = parse(field, start, kind).map_err(|e| e.to_string())?;
+            let hi = parse(field, end, kind).map_err(|e| e.to_string())?;
+            let unit = start
+                .trim()
+                .trim_start_matches(|c: char| c.is_ascii_digit() || ".+-eE".contains(c))
+                .trim();
+            let factor = parse(field, &format!("1 {unit}"), kind).map_err(|e| e.to_string())?;
+            (lo, hi, factor, unit.to_string())
+        }
+        None => {
+            let number = |t: &str| {
+                t.trim()
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|v| v.is_finite())
+                    .ok_or_else(|| format!("'{t}' is not a number"))
+            };
+            (number(start)?, number(end)?, 1.0, String::new())
+        }
+    };
+    if hi < lo {
+        return Err(format!("END {end} is below START {start}"));
+    }
+    if count > 1 && hi == lo {
+        return Err("START and END are equal: use COUNT = 1".into());
+    }
+    let values = (0..count)
+        .map(|k| {
+            if count == 1 {
+                lo
+            } else {
+                lo + (hi - lo) * k as f64 / (count - 1) as f64
+            }
+        })
+        .collect();
+    Ok(Range {
+        values,
+        unit_factor,
+        unit,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -37,6 +37,8 @@ pub enum Command {
     Goldstein(GoldsteinArgs),
     /// Print and plot the section polar the engine uses at one station and condition.
     Polar(PolarArgs),
+    /// Off-design map of a blade: efficiency, CT and CP against J at several pitches.
+    Map(MapArgs),
     /// Reproduce the paper's single-condition results (Tables 1, 3; Figs. 3-6) as a report.
     Paper(PaperArgs),
     /// Run a mission study: one optimum blade per segment, every blade at every segment.
@@ -227,6 +229,49 @@ pub struct PolarArgs {
     #[arg(long, value_enum, default_value_t = Format::Table)]
     pub format: Format,
     /// Also write the table and the SVG plots into this folder.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+#[derive(Debug, Args)]
+pub struct MapArgs {
+    /// Propeller file (TOML) with blade angles.
+    pub propeller: PathBuf,
+    /// Advance ratios START..END:COUNT (e.g. 0.2..2.4:23).
+    #[arg(
+        long,
+        short = 'J',
+        value_name = "START..END:COUNT",
+        conflicts_with = "speed"
+    )]
+    pub advance_ratio: Option<String>,
+    /// Airspeeds START..END:COUNT (e.g. "60kt..320kt:27"), instead of advance ratios.
+    #[arg(long, value_name = "START..END:COUNT")]
+    pub speed: Option<String>,
+    /// Rotational speed [rev/min] (constant-speed propeller).
+    #[arg(long)]
+    pub rpm: f64,
+    /// Geometric altitude, ISA 1976 (e.g. "15000 ft").
+    #[arg(long, default_value = "0 ft", allow_hyphen_values = true)]
+    pub altitude: String,
+    /// A collective setting: the blade angle at x = 0.75 (e.g. "25 deg"); repeat for
+    /// several. Default: the file's own pitch.
+    #[arg(long, allow_hyphen_values = true)]
+    pub pitch: Vec<String>,
+    /// Collective settings START..END:COUNT (e.g. "15deg..45deg:7"), instead of --pitch.
+    #[arg(
+        long,
+        value_name = "START..END:COUNT",
+        conflicts_with = "pitch",
+        allow_hyphen_values = true
+    )]
+    pub pitch_range: Option<String>,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// Output: a readable table, JSON for other tools, or CSV.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+    /// Also write the table (CSV, Parquet, Markdown) and the SVG plots into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
 }

@@ -2,6 +2,7 @@
 
 mod args;
 mod commands;
+mod map;
 mod sections;
 
 pub use args::Cli;
@@ -13,6 +14,7 @@ pub fn run(cli: Cli) -> proptrade::Result<()> {
         args::Command::Optimize(a) => commands::optimize(&a)?,
         args::Command::Goldstein(a) => sections::goldstein(&a)?,
         args::Command::Polar(a) => sections::polar(&a)?,
+        args::Command::Map(a) => map::map(&a)?,
         args::Command::Paper(a) => commands::paper(&a)?,
         args::Command::Mission(a) => commands::mission(&a)?,
         args::Command::Sweep(a) => commands::sweep(&a)?,

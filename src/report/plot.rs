@@ -41,6 +41,21 @@ fn plot_error(e: impl std::fmt::Display) -> crate::report::ReportError {
     crate::report::ReportError::output("drawing a plot", e)
 }
 
+/// A labelled point drawn over a chart (an operating point on a map).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mark {
+    pub label: String,
+    pub x: f64,
+    pub y: f64,
+}
+
+/// Where a chart's legend goes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Legend {
+    UpperRight,
+    LowerRight,
+}
+
 /// A line chart with a legend.
 pub fn line_chart(
     title: &str,
@@ -48,12 +63,26 @@ pub fn line_chart(
     y_label: &str,
     series: &[Series],
 ) -> crate::report::ReportResult<String> {
+    line_chart_marked(title, x_label, y_label, series, &[], Legend::UpperRight)
+}
+
+/// A line chart with a legend and labelled points `marks`.
+pub fn line_chart_marked(
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    series: &[Series],
+    marks: &[Mark],
+    legend: Legend,
+) -> crate::report::ReportResult<String> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
         root.fill(&WHITE).map_err(plot_error)?;
-        let (x0, x1) = range(series.iter().flat_map(|s| s.points.iter().map(|p| p.0)));
-        let (y0, y1) = range(series.iter().flat_map(|s| s.points.iter().map(|p| p.1)));
+        let xs = series.iter().flat_map(|s| s.points.iter().map(|p| p.0));
+        let ys = series.iter().flat_map(|s| s.points.iter().map(|p| p.1));
+        let (x0, x1) = range(xs.chain(marks.iter().map(|m| m.x)));
+        let (y0, y1) = range(ys.chain(marks.iter().map(|m| m.y)));
         let mut chart = ChartBuilder::on(&root)
             .caption(title, ("sans-serif", 22))
             .margin(16)
@@ -81,11 +110,32 @@ pub fn line_chart(
                     PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
                 });
         }
+        for (k, m) in marks.iter().enumerate() {
+            // A label stacks one line above each earlier mark close to it (within 6% of
+            // either axis), so that labels of coinciding points do not overprint.
+            let near = marks[..k]
+                .iter()
+                .filter(|o| {
+                    (o.x - m.x).abs() < 0.06 * (x1 - x0) && (o.y - m.y).abs() < 0.06 * (y1 - y0)
+                })
+                .count();
+            let dy = -14 - 13 * near as i32;
+            chart
+                .draw_series(std::iter::once(
+                    EmptyElement::at((m.x, m.y))
+                        + Circle::new((0, 0), 5, BLACK.filled())
+                        + Text::new(m.label.clone(), (7, dy), ("sans-serif", 13)),
+                ))
+                .map_err(plot_error)?;
+        }
         chart
             .configure_series_labels()
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
-            .position(SeriesLabelPosition::UpperRight)
+            .position(match legend {
+                Legend::UpperRight => SeriesLabelPosition::UpperRight,
+                Legend::LowerRight => SeriesLabelPosition::LowerRight,
+            })
             .draw()
             .map_err(plot_error)?;
         root.present().map_err(plot_error)?;

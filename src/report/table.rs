@@ -53,6 +53,32 @@ pub fn format_number(v: f64) -> String {
     format!("{v:.decimals$}")
 }
 
+/// A number for labels: at most `significant` significant digits, trailing zeros dropped
+/// (`25`, `0.25`, `1.5e-6`).
+pub fn short_number(v: f64, significant: usize) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return if v == 0.0 { "0".into() } else { v.to_string() };
+    }
+    let magnitude = v.abs().log10().floor() as i32;
+    if !(-4..=7).contains(&magnitude) {
+        let s = format!("{:.*e}", significant.saturating_sub(1), v);
+        let (mantissa, exponent) = s.split_once('e').unwrap_or((&s, "0"));
+        let mantissa = if mantissa.contains('.') {
+            mantissa.trim_end_matches('0').trim_end_matches('.')
+        } else {
+            mantissa
+        };
+        return format!("{mantissa}e{exponent}");
+    }
+    let decimals = (significant as i32 - 1 - magnitude).clamp(0, 12) as usize;
+    let s = format!("{v:.decimals$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
 fn cell(v: AnyValue<'_>) -> String {
     match v {
         AnyValue::Float64(x) => format_number(x),

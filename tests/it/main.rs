@@ -8,6 +8,7 @@ mod convergence;
 mod fixed_twist;
 mod fuel;
 mod goldstein;
+mod map;
 mod mission;
 mod optimizer;
 mod paper;

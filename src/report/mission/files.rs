@@ -111,6 +111,7 @@ pub fn write(study: &Study, tables: &Tables, out: &Path) -> ReportResult<PathBuf
         )?,
     )?;
     write_blades(&dir, study)?;
+    super::maps::write_maps(&dir, study, &file_stem)?;
     dir.write("report.md", &markdown(study, t)?)?;
     dir.commit()
 }
@@ -275,7 +276,7 @@ fn markdown(study: &Study, t: &Tables) -> ReportResult<String> {
         s.push_str(", `energy`");
     }
     s.push_str(
-        " as CSV, Parquet and Markdown; `twist.svg`, `efficiency_matrix.svg`, `beta75.svg`; `blades/`: every designed blade and the best fixed blade as propeller files that `analyze` reads.\n",
+        " as CSV, Parquet and Markdown; `twist.svg`, `efficiency_matrix.svg`, `beta75.svg`; `blades/`: every designed blade and the best fixed blade as propeller files that `analyze` reads; `maps/`: the off-design map of each of those blades (efficiency, CT and CP against J, a line per pitch it takes in the mission, propulsive points only, each segment's operating point marked) as tables and SVG.\n",
     );
     Ok(s)
 }

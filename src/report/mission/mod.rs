@@ -1,10 +1,11 @@
 //! A mission study's outputs, split by kind: [`rows`] (every number, computed once),
 //! [`frames`] (DataFrames), [`text`] (the terminal), [`json`] and [`files`] (tables, plots,
-//! `report.md`).
+//! `report.md`) and `maps` (each blade's off-design map).
 
 pub mod files;
 pub mod frames;
 pub mod json;
+mod maps;
 pub mod rows;
 pub mod text;
 

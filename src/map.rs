@@ -1,0 +1,100 @@
+//! The off-design performance map of a blade (`proptrade map`): CT, CP and efficiency
+//! against the advance ratio at several collective settings, as XROTOR's ASEQ and QPROP's
+//! sweeps give it. A constant-speed propeller flies at one rpm and altitude; each pitch
+//! setting turns the whole blade by `beta_0.75 - beta_0.75(blade)` (`docs/model.md` §7).
+
+use crate::aero::strip::{Blade, Condition, ModelOptions, Regime, StripError, StripModel};
+use crate::propeller::Propeller;
+use rayon::prelude::*;
+use serde::Serialize;
+
+/// One point of the map.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MapPoint {
+    pub advance_ratio: f64,
+    /// The collective setting: blade angle at x = 0.75 [deg].
+    pub beta75_deg: f64,
+    pub ct: f64,
+    pub cp: f64,
+    /// `J CT/CP`; `None` unless propulsive.
+    pub efficiency: Option<f64>,
+    /// `propulsive`, `braking` or `windmilling`.
+    pub regime: &'static str,
+    /// Helical tip Mach number.
+    pub tip_mach: f64,
+}
+
+/// Where the map is flown.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct MapCondition {
+    pub rpm: f64,
+    /// Geometric altitude [m].
+    pub altitude: f64,
+}
+
+/// Why a map cannot be computed: the condition at one advance ratio.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("at J = {advance_ratio:.4}: {source}")]
+pub struct MapError {
+    pub advance_ratio: f64,
+    pub source: StripError,
+}
+
+/// The map of `blade` (its angles at the stations of `options`; `None`: the propeller
+/// file's blade) over `advance_ratios` at each collective `pitches` [rad, beta_0.75], rows
+/// ordered by pitch, then advance ratio. Advance ratios are computed in parallel, each with
+/// its own strip model (the tip-loss factors depend on J).
+pub fn map(
+    propeller: &Propeller,
+    blade: Option<&Blade>,
+    advance_ratios: &[f64],
+    pitches: &[f64],
+    at: MapCondition,
+    options: &ModelOptions,
+) -> Result<Vec<MapPoint>, MapError> {
+    let columns: Vec<Vec<MapPoint>> = advance_ratios
+        .par_iter()
+        .map(|&j| {
+            let fail = |source: StripError| MapError {
+                advance_ratio: j,
+                source,
+            };
+            let cond = Condition::new(j, at.rpm, at.altitude).map_err(fail)?;
+            let model = StripModel::new(propeller, &cond, options).map_err(fail)?;
+            let own;
+            let blade = match blade {
+                Some(b) => b,
+                None => {
+                    own = model.table_blade().map_err(fail)?;
+                    &own
+                }
+            };
+            let tip_mach = cond.tip_mach(propeller.diameter);
+            Ok(pitches
+                .iter()
+                .map(|&pitch| {
+                    let c = model.coefficients(&blade.beta, pitch - blade.beta_75);
+                    MapPoint {
+                        advance_ratio: j,
+                        beta75_deg: pitch.to_degrees(),
+                        ct: c.ct,
+                        cp: c.cp,
+                        efficiency: c.propulsive_efficiency(j),
+                        regime: c.regime().name(),
+                        tip_mach,
+                    }
+                })
+                .collect())
+        })
+        .collect::<Result<_, MapError>>()?;
+    Ok((0..pitches.len())
+        .flat_map(|p| columns.iter().map(move |c| c[p]))
+        .collect())
+}
+
+/// Whether a point is drawn on the plots: only propulsive ones (braking points, with the
+/// quartic polar's drag at large negative incidence, would swamp the scale; windmilling
+/// ones have no efficiency). The table keeps every point.
+pub fn is_drawn(p: &MapPoint) -> bool {
+    p.regime == Regime::Propulsive.name()
+}

@@ -1,0 +1,170 @@
+//! `proptrade map` (issue 14): the off-design map of a blade, against the paper's numbers
+//! and physical limits, and its files.
+
+use crate::common::*;
+
+fn tbm() -> String {
+    root()
+        .join("missions/props/tbm850.toml")
+        .to_str()
+        .unwrap()
+        .to_string()
+}
+
+/// The bundled TBM blade is the paper's dash optimum (850 hp at 300 kt, sea level, 2000
+/// rpm): its map at the file's pitch passes through the paper's dash point, CP 0.2118 at
+/// J 2.00 (Table 5, read from data/paper), and CT there equals Table 5's within 1%.
+#[test]
+fn the_map_passes_through_the_papers_dash_point() {
+    let (header, rows) = read_csv(&reference_data("paper/table5_loiter_dash.csv"));
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let dash = rows.iter().find(|r| r[0] == "dash").unwrap();
+    let (j, cp, ct) = (
+        dash[col("J")].parse::<f64>().unwrap(),
+        dash[col("CP")].parse::<f64>().unwrap(),
+        dash[col("CT")].parse::<f64>().unwrap(),
+    );
+    let v = run_json(&[
+        "map",
+        &tbm(),
+        "-J",
+        &format!("{j}..{j}:1"),
+        "--rpm",
+        "2000",
+        "--format",
+        "json",
+    ]);
+    let p = &v["points"][0];
+    // The file's blade is read off the optimum at 10 stations: 1% on CP (the earlier
+    // test of the bundled blade finds 0.2%), 1% on CT (the paper rounds CT to 3 digits).
+    assert!((num(p, "cp") / cp - 1.0).abs() < 0.01, "{p}");
+    assert!((num(p, "ct") / ct - 1.0).abs() < 0.01, "{p}");
+    assert_eq!(p["regime"], "propulsive");
+}
+
+/// Physical shape of every line: efficiency in (0, 1) where propulsive and null elsewhere;
+/// CT falls with J beyond the efficiency peak (below it, the quartic polar without stall
+/// lets CT rise at a fine pitch); a coarser pitch windmills at a higher J.
+#[test]
+fn every_line_of_the_map_is_physical() {
+    let v = run_json(&[
+        "map",
+        &tbm(),
+        "-J",
+        "0.2..3.0:29",
+        "--pitch-range",
+        "20deg..50deg:4",
+        "--rpm",
+        "2000",
+        "--format",
+        "json",
+    ]);
+    let points = v["points"].as_array().unwrap();
+    assert_eq!(points.len(), 4 * 29);
+    let mut last_propulsive_j = Vec::new();
+    for line in points.chunks(29) {
+        let mut last = 0.0;
+        let peak = (0..line.len())
+            .max_by(|&a, &b| {
+                let eta = |k: usize| line[k]["efficiency"].as_f64().unwrap_or(-1.0);
+                eta(a).total_cmp(&eta(b))
+            })
+            .unwrap();
+        for pair in line[peak..].windows(2) {
+            assert!(num(&pair[1], "ct") < num(&pair[0], "ct"), "{pair:?}");
+        }
+        for p in line {
+            match p["efficiency"].as_f64() {
+                Some(eta) => {
+                    assert!(eta > 0.0 && eta < 1.0, "{p}");
+                    assert_eq!(p["regime"], "propulsive");
+                    last = num(p, "advance_ratio");
+                }
+                None => assert_ne!(p["regime"], "propulsive"),
+            }
+        }
+        last_propulsive_j.push(last);
+    }
+    for w in last_propulsive_j.windows(2) {
+        assert!(w[1] > w[0], "{last_propulsive_j:?}");
+    }
+}
+
+#[test]
+fn map_writes_tables_and_plots_and_refuses_bad_input() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("map");
+    let o = run(&[
+        "map",
+        &tbm(),
+        "--speed",
+        "100kt..300kt:5",
+        "--pitch",
+        "35 deg",
+        "--pitch",
+        "45 deg",
+        "--rpm",
+        "2000",
+        "--altitude",
+        "10000 ft",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in [
+        "map.csv",
+        "map.parquet",
+        "map.md",
+        "map_efficiency.svg",
+        "map_ct.svg",
+        "map_cp.svg",
+    ] {
+        assert!(out.join(f).is_file(), "{f}");
+    }
+    let csv = std::fs::read_to_string(out.join("map.csv")).unwrap();
+    assert!(csv.starts_with("advance_ratio,beta75_deg,ct,cp,efficiency,regime,tip_mach"));
+    assert_eq!(csv.lines().count(), 1 + 10);
+    let svg = std::fs::read_to_string(out.join("map_efficiency.svg")).unwrap();
+    assert!(svg.contains("beta_0.75 = 35 deg") && svg.contains("beta_0.75 = 45 deg"));
+    for (args, field) in [
+        (vec!["--rpm", "2000"], "--advance-ratio"),
+        (vec!["-J", "0.5..1:0", "--rpm", "2000"], "COUNT"),
+        (vec!["-J", "0..1:3", "--rpm", "2000"], "positive"),
+        (
+            vec!["-J", "0.5..1:3", "--rpm", "2000", "--pitch", "95 deg"],
+            "90 deg",
+        ),
+        (vec!["-J", "0.5..1:3", "--rpm", "-5"], "--rpm"),
+    ] {
+        let mut full = vec!["map".to_string(), tbm()];
+        full.extend(args.iter().map(|s| s.to_string()));
+        let o = run(&full);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert!(e.contains(field), "{args:?}: {e}");
+    }
+}
+
+/// `mission --out` maps every designed blade and the best fixed blade, each segment's
+/// operating point marked.
+#[test]
+fn mission_out_maps_every_blade() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("m");
+    let m = root().join("missions/tbm850-loiter-dash.toml");
+    let o = run(&[
+        "mission",
+        m.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    for blade in ["dash", "loiter", "best-fixed"] {
+        for q in ["efficiency", "ct", "cp"] {
+            let svg = std::fs::read_to_string(out.join(format!("maps/{blade}_{q}.svg"))).unwrap();
+            // Both segments are marked (their names as text) where the blade flies them.
+            assert!(svg.contains("\nloiter\n"), "{blade} {q}");
+        }
+        assert!(out.join(format!("maps/{blade}.csv")).is_file());
+    }
+}
