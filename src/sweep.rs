@@ -39,6 +39,8 @@ pub struct Vary {
     pub field: String,
     /// Column label, with the unit of `START` (e.g. `dash.speed_kt`).
     pub label: String,
+    /// The unit of `START` as written (`kt`; empty for plain numbers).
+    pub unit: String,
     /// Values in the file's SI units.
     pub values: Vec<f64>,
     /// The same values in the unit of `START`, for tables.
@@ -87,7 +89,8 @@ pub fn parse_vary(spec: &str, segments: &[String]) -> Result<Vary, InputError> {
             ),
         )
     })?;
-    let (values, shown, unit) = grid_values(spec, target, range, field_spec)?;
+    let (values, shown, written) = grid_values(spec, target, range, field_spec)?;
+    let unit = written.replace('/', "_per_").replace('^', "");
     let label = if unit.is_empty() {
         target.to_string()
     } else {
@@ -97,13 +100,14 @@ pub fn parse_vary(spec: &str, segments: &[String]) -> Result<Vary, InputError> {
         table: table.to_string(),
         field: field.to_string(),
         label,
+        unit: written,
         values,
         shown,
     })
 }
 
 /// The `START..END:COUNT` part of a vary: the values in SI, the same in the unit of
-/// `START`, and that unit as a column-name suffix.
+/// `START`, and that unit as written.
 fn grid_values(
     spec: &str,
     target: &str,
@@ -118,8 +122,7 @@ fn grid_values(
     )
     .map_err(|m| vary_error(spec, m))?;
     let shown = r.values.iter().map(|v| v / r.unit_factor).collect();
-    let unit = r.unit.replace('/', "_per_").replace('^', "");
-    Ok((r.values, shown, unit))
+    Ok((r.values, shown, r.unit))
 }
 
 /// A shard `I/N` (1-based `I`).

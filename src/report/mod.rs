@@ -2,6 +2,7 @@
 //! about DataFrames and the file system.
 
 mod error;
+pub mod heatmap;
 pub mod map;
 pub mod mission;
 pub mod output;

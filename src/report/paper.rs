@@ -256,7 +256,7 @@ fn write_plots(
             .family
             .iter()
             .map(|d| Series {
-                name: format!("lambda = {}", format_number(d.multiplier)),
+                name: format!("lambda = {}", super::table::short_number(d.multiplier, 4)),
                 points: twist_points(&d.blade, hub),
             })
             .collect();

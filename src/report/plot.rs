@@ -75,6 +75,7 @@ pub fn line_chart_marked(
     marks: &[Mark],
     legend: Legend,
 ) -> crate::report::ReportResult<String> {
+    let (fitted, size) = super::heatmap::fitted_title(title);
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
@@ -84,16 +85,20 @@ pub fn line_chart_marked(
         let (x0, x1) = range(xs.chain(marks.iter().map(|m| m.x)));
         let (y0, y1) = range(ys.chain(marks.iter().map(|m| m.y)));
         let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 22))
+            .caption(&fitted, ("sans-serif", size))
             .margin(16)
             .x_label_area_size(48)
             .y_label_area_size(64)
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(plot_error)?;
+        // Tick values without trailing zeros (`0.5`, `5000`, `10000`).
+        let tick = |v: &f64| super::table::short_number(*v, 6);
         chart
             .configure_mesh()
             .x_desc(x_label)
             .y_desc(y_label)
+            .x_label_formatter(&tick)
+            .y_label_formatter(&tick)
             .light_line_style(RGBColor(235, 235, 235))
             .draw()
             .map_err(plot_error)?;
@@ -143,96 +148,6 @@ pub fn line_chart_marked(
     Ok(svg)
 }
 
-/// A heat map of `values[row][column]` with the value printed in each cell.
-pub fn heat_map(
-    title: &str,
-    row_axis: &str,
-    column_axis: &str,
-    rows: &[String],
-    columns: &[String],
-    values: &[Vec<f64>],
-    decimals: usize,
-) -> crate::report::ReportResult<String> {
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
-        root.fill(&WHITE).map_err(plot_error)?;
-        let (lo, hi) = range(values.iter().flatten().copied().filter(|v| v.is_finite()));
-        let (nr, nc) = (rows.len(), columns.len());
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 22))
-            .margin(16)
-            .x_label_area_size(48)
-            .y_label_area_size(110)
-            .build_cartesian_2d(0f64..nc as f64, 0f64..nr as f64)
-            .map_err(plot_error)?;
-        let column_names = columns.to_vec();
-        // Row 0 is drawn at the top.
-        let row_names: Vec<String> = rows.iter().rev().cloned().collect();
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .x_desc(column_axis)
-            .y_desc(row_axis)
-            .x_labels(nc * 2 + 1)
-            .y_labels(nr * 2 + 1)
-            .x_label_formatter(&|v| label_at(&column_names, *v))
-            .y_label_formatter(&|v| label_at(&row_names, *v))
-            .draw()
-            .map_err(plot_error)?;
-        for (i, row) in values.iter().enumerate() {
-            for (j, &v) in row.iter().enumerate() {
-                let t = if hi > lo { (v - lo) / (hi - lo) } else { 0.5 };
-                let color = if v.is_finite() {
-                    shade(t)
-                } else {
-                    RGBColor(200, 200, 200)
-                };
-                let (x, y) = (j as f64, (nr - 1 - i) as f64);
-                chart
-                    .draw_series(std::iter::once(Rectangle::new(
-                        [(x, y), (x + 1.0, y + 1.0)],
-                        color.filled(),
-                    )))
-                    .map_err(plot_error)?;
-                let text = if v.is_finite() {
-                    format!("{v:.decimals$}")
-                } else {
-                    "n/a".to_string()
-                };
-                chart
-                    .draw_series(std::iter::once(Text::new(
-                        text,
-                        (x + 0.38, y + 0.55),
-                        ("sans-serif", 16)
-                            .into_font()
-                            .color(if t > 0.6 { &WHITE } else { &BLACK }),
-                    )))
-                    .map_err(plot_error)?;
-            }
-        }
-        root.present().map_err(plot_error)?;
-    }
-    Ok(svg)
-}
-
-/// Labels sit at cell centres (`k + 0.5`); other tick positions stay blank.
-fn label_at(names: &[String], v: f64) -> String {
-    let k = v - 0.5;
-    if (k - k.round()).abs() < 1e-6 && k >= 0.0 {
-        names.get(k.round() as usize).cloned().unwrap_or_default()
-    } else {
-        String::new()
-    }
-}
-
-/// From pale yellow (low) to deep blue (high).
-fn shade(t: f64) -> RGBColor {
-    let t = t.clamp(0.0, 1.0);
-    let lerp = |a: f64, b: f64| (a + (b - a) * t).round() as u8;
-    RGBColor(lerp(255.0, 33.0), lerp(247.0, 102.0), lerp(188.0, 172.0))
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -250,16 +165,5 @@ mod tests {
         )
         .unwrap();
         assert!(s.starts_with("<svg") && s.contains("polyline"));
-        let h = heat_map(
-            "h",
-            "r",
-            "c",
-            &["r1".into()],
-            &["c1".into(), "c2".into()],
-            &[vec![0.5, 0.7]],
-            3,
-        )
-        .unwrap();
-        assert!(h.contains("0.700"));
     }
 }

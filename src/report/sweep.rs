@@ -89,7 +89,7 @@ pub fn saving_plot(points: &[SweepPoint], varies: &[Vary]) -> crate::report::Rep
         [] => plot::line_chart("Variable-twist saving", "point", "saving [%]", &[]),
         [one] => plot::line_chart(
             "Variable-twist saving over the best fixed blade",
-            &one.label,
+            &axis_words(one),
             "saving of lost energy [%]",
             &[Series {
                 name: "saving".into(),
@@ -101,9 +101,8 @@ pub fn saving_plot(points: &[SweepPoint], varies: &[Vary]) -> crate::report::Rep
             }],
         ),
         [a, b, ..] => {
-            let fmt = |v: f64| super::table::format_number(v);
-            let rows: Vec<String> = a.shown.iter().map(|v| fmt(*v)).collect();
-            let cols: Vec<String> = b.shown.iter().map(|v| fmt(*v)).collect();
+            let rows = axis_labels(&a.shown);
+            let cols = axis_labels(&b.shown);
             let mut grid = vec![vec![f64::NAN; cols.len()]; rows.len()];
             for p in points {
                 let i = a.shown.iter().position(|v| *v == p.shown[0]);
@@ -112,16 +111,43 @@ pub fn saving_plot(points: &[SweepPoint], varies: &[Vary]) -> crate::report::Rep
                     grid[i][j] = saving(p);
                 }
             }
-            plot::heat_map(
-                "Variable-twist saving over the best fixed blade [%]",
-                &a.label,
-                &b.label,
-                &rows,
-                &cols,
-                &grid,
-                2,
-            )
+            let (row_axis, column_axis) = (axis_words(a), axis_words(b));
+            super::heatmap::draw(&super::heatmap::HeatMap {
+                title: "Variable-twist saving over the best fixed blade",
+                row_axis: &row_axis,
+                column_axis: &column_axis,
+                rows: &rows,
+                columns: &cols,
+                values: &grid,
+                digits: 3,
+                quantity: "saving of lost energy [%] (higher: variable twist pays more)",
+                per_row: false,
+            })
         }
+    }
+}
+
+/// Tick labels of one axis: a common number of decimals, the fewest (at most 6) that
+/// keep the labels distinct.
+pub fn axis_labels(values: &[f64]) -> Vec<String> {
+    let format = |d: usize| -> Vec<String> { values.iter().map(|v| format!("{v:.d$}")).collect() };
+    let distinct = |texts: &[String]| {
+        let mut sorted = texts.to_vec();
+        sorted.sort();
+        sorted.dedup();
+        sorted.len() == texts.len()
+    };
+    let decimals = (0..=6).find(|&d| distinct(&format(d))).unwrap_or(6);
+    format(decimals)
+}
+
+/// A varied field as words with its unit: `dash.speed` in kt becomes `dash speed [kt]`.
+pub fn axis_words(v: &Vary) -> String {
+    let words = format!("{} {}", v.table, v.field.replace('_', " "));
+    if v.unit.is_empty() {
+        words
+    } else {
+        format!("{words} [{}]", v.unit)
     }
 }
 

@@ -6,6 +6,7 @@ use super::rows::LossUnit;
 use super::text::describe_cd0;
 use crate::mission::MissionObjective;
 use crate::mission::study::Study;
+use crate::report::heatmap::{self, HeatMap};
 use crate::report::output::OutputDir;
 use crate::report::plot::{self, Series};
 use crate::report::table::{format_number, to_markdown};
@@ -86,29 +87,35 @@ pub fn write(study: &Study, tables: &Tables, out: &Path) -> ReportResult<PathBuf
         )?,
     )?;
     let blades = blade_labels(study);
+    let efficiency = values_grid(study, |v| v.efficiency);
     dir.write(
         "efficiency_matrix.svg",
-        &plot::heat_map(
-            "Efficiency of each blade at each segment",
-            "operating segment",
-            "blade designed for",
-            &names,
-            &blades,
-            &values_grid(study, |v| v.efficiency),
-            4,
-        )?,
+        &heatmap::draw(&HeatMap {
+            title: "Efficiency of each blade at each segment",
+            row_axis: "operating segment",
+            column_axis: "blade designed for",
+            rows: &names,
+            columns: &blades,
+            values: &efficiency,
+            digits: 4,
+            quantity: "efficiency J CT/CP (higher is better)",
+            per_row: true,
+        })?,
     )?;
+    let pitch = values_grid(study, |v| v.beta_75.to_degrees());
     dir.write(
         "beta75.svg",
-        &plot::heat_map(
-            "Blade pitch beta_0.75 [deg] of each blade at each segment",
-            "operating segment",
-            "blade designed for",
-            &names,
-            &blades,
-            &values_grid(study, |v| v.beta_75.to_degrees()),
-            2,
-        )?,
+        &heatmap::draw(&HeatMap {
+            title: "Blade pitch beta_0.75 of each blade at each segment",
+            row_axis: "operating segment",
+            column_axis: "blade designed for",
+            rows: &names,
+            columns: &blades,
+            values: &pitch,
+            digits: 4,
+            quantity: "blade angle at x = 0.75 [deg]",
+            per_row: true,
+        })?,
     )?;
     write_blades(&dir, study)?;
     super::maps::write_maps(&dir, study, &file_stem)?;
