@@ -144,6 +144,55 @@ pub fn parse_shard(text: &str) -> Result<(usize, usize), InputError> {
     Ok((i, n))
 }
 
+/// The shard of a Slurm job array: `I = SLURM_ARRAY_TASK_ID - MIN + 1` of
+/// `N = SLURM_ARRAY_TASK_COUNT` (or `MAX - MIN + 1`), from the variables `get` returns.
+/// Task ids must be consecutive (`--array=0-7`, not `--array=0-14:2`).
+pub fn shard_from_slurm(
+    get: &dyn Fn(&str) -> Option<String>,
+) -> Result<(usize, usize), InputError> {
+    let number = |name: &str| -> Result<Option<usize>, InputError> {
+        match get(name) {
+            None => Ok(None),
+            Some(v) => v.trim().parse().map(Some).map_err(|_| {
+                InputError::field(
+                    "--shard auto",
+                    format!("{name} = '{v}' is not a whole number"),
+                )
+            }),
+        }
+    };
+    let id = number("SLURM_ARRAY_TASK_ID")?.ok_or_else(|| {
+        InputError::field(
+            "--shard auto",
+            "is for a Slurm job array (sbatch --array=...), and SLURM_ARRAY_TASK_ID is not set; give --shard I/N instead".into(),
+        )
+    })?;
+    let min = number("SLURM_ARRAY_TASK_MIN")?.unwrap_or(0);
+    let count = match (
+        number("SLURM_ARRAY_TASK_COUNT")?,
+        number("SLURM_ARRAY_TASK_MAX")?,
+    ) {
+        (Some(c), _) => c,
+        (None, Some(max)) if max >= min => max - min + 1,
+        _ => {
+            return Err(InputError::field(
+                "--shard auto",
+                "needs SLURM_ARRAY_TASK_COUNT or SLURM_ARRAY_TASK_MAX besides SLURM_ARRAY_TASK_ID"
+                    .into(),
+            ));
+        }
+    };
+    if id < min || id - min >= count {
+        return Err(InputError::field(
+            "--shard auto",
+            format!(
+                "task {id} is outside the array ({count} tasks from {min}); use consecutive task ids"
+            ),
+        ));
+    }
+    Ok((id - min + 1, count))
+}
+
 /// A mission, read and validated once, ready to be varied.
 #[derive(Debug, Clone)]
 pub struct Template {
@@ -151,6 +200,14 @@ pub struct Template {
 }
 
 impl Template {
+    /// A checksum of the parsed mission (propeller, aircraft, segments, model options):
+    /// the parts of a sharded sweep merge only when it is the same.
+    pub fn checksum(&self) -> String {
+        use sha2::{Digest, Sha256};
+        let digest = Sha256::digest(format!("{:?}", self.mission).as_bytes());
+        digest.iter().map(|b| format!("{b:02x}")).collect()
+    }
+
     /// Reads and validates a mission file (and its propeller file).
     pub fn load(path: &Path) -> Result<Self, SweepError> {
         Ok(Self {
@@ -266,6 +323,74 @@ pub fn point_at(varies: &[Vary], mut index: usize) -> Vec<usize> {
 /// The number of grid points (checked by [`check_grid`]).
 pub fn grid_size(varies: &[Vary]) -> usize {
     varies.iter().map(|v| v.values.len()).product()
+}
+
+/// When the sweep varies a field of the dash segment that derives the aircraft's CD0 (its
+/// speed, power, rpm or altitude), every point has its own CD0, so each point is another
+/// airframe; this says so (`None` when the airframe stays one).
+pub fn cd0_note(template: &Template, varies: &[Vary]) -> Option<String> {
+    let m = template.base();
+    let given = m.aircraft.as_ref().is_some_and(|a| a.cd0.is_some());
+    let dash = m
+        .segments
+        .iter()
+        .find(|s| s.kind == crate::mission::SegmentKind::Dash)?;
+    let moved: Vec<&str> = varies
+        .iter()
+        .filter(|v| v.table == dash.name && v.field != "duration" && v.field != "weighting")
+        .map(|v| v.label.as_str())
+        .collect();
+    (!given && !moved.is_empty()).then(|| {
+        format!(
+            "note: {} changes the dash that derives CD0, so every point is a different airframe (its own CD0, in the cd0 column); to sweep one airframe, give aircraft.cd0 and fly the dash as a level-flight thrust segment (kind = \"thrust\", level_flight = true)",
+            moved.join(", ")
+        )
+    })
+}
+
+/// What a part of a sharded sweep records, so that `merge` can check that parts belong
+/// together and cover the grid once.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct PartManifest {
+    /// [`Template::checksum`] of the mission.
+    pub mission_checksum: String,
+    /// The `--vary` arguments, in order.
+    pub varies: Vec<String>,
+    /// Grid values of each varied field as shown (unit of `START`), and its axis words.
+    pub axes: Vec<Axis>,
+    /// Points in the full grid.
+    pub grid_size: usize,
+    /// This part: `I/N`.
+    pub shard: (usize, usize),
+    /// The grid points it holds.
+    pub points: Vec<usize>,
+}
+
+/// One axis of a sweep's grid, as a merged sweep needs it for its plot.
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Axis {
+    /// Column label (`dash.speed_kt`).
+    pub label: String,
+    /// Words with the unit (`dash speed [kt]`).
+    pub words: String,
+    /// Grid values in the unit of `START`.
+    pub shown: Vec<f64>,
+}
+
+impl Vary {
+    /// The axis of this varied field.
+    pub fn axis(&self) -> Axis {
+        let words = format!("{} {}", self.table, self.field.replace('_', " "));
+        Axis {
+            label: self.label.clone(),
+            words: if self.unit.is_empty() {
+                words
+            } else {
+                format!("{words} [{}]", self.unit)
+            },
+            shown: self.shown.clone(),
+        }
+    }
 }
 
 /// What a point of the sweep found.

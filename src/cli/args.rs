@@ -45,6 +45,8 @@ pub enum Command {
     Mission(MissionArgs),
     /// Sweep mission fields over a grid: each point a full study with its verdict.
     Sweep(SweepArgs),
+    /// Join the parts of a sharded sweep (`sweep --shard ... --out PART`) into the full sweep.
+    Merge(MergeArgs),
 }
 
 /// Output format.
@@ -356,17 +358,29 @@ pub struct SweepArgs {
     /// Worker threads (default: every core).
     #[arg(long)]
     pub threads: Option<usize>,
-    /// Run only every N-th point, starting at point I-1: I/N with 1 <= I <= N.
-    #[arg(long, value_name = "I/N")]
+    /// Run only every N-th point, starting at point I-1: I/N with 1 <= I <= N, or `auto`
+    /// for the part of a Slurm job array (SLURM_ARRAY_TASK_ID of its MIN..MAX or COUNT).
+    /// With --out, the part also writes part.json, which `proptrade merge` reads.
+    #[arg(long, value_name = "I/N|auto")]
     pub shard: Option<String>,
-    /// Write sweep.csv, sweep.parquet, sweep.md and saving.svg to this folder.
+    /// Write sweep.csv, sweep.parquet, sweep.md and saving.svg to this folder (the
+    /// terminal then shows a summary instead of every row).
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Output: readable tables, or JSON for other tools.
-    #[arg(long, value_enum, default_value_t = StudyFormat::Table)]
-    pub format: StudyFormat,
+    /// Output: a readable table, JSON for other tools, or CSV.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
     #[command(flatten)]
     pub model: ModelOverrides,
+}
+
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// Folder for the merged sweep.
+    pub out: PathBuf,
+    /// The parts' folders (each written by `sweep --shard I/N --out PART`).
+    #[arg(required = true)]
+    pub parts: Vec<PathBuf>,
 }
 
 #[cfg(test)]

@@ -356,11 +356,18 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
         .map(|v| sweep::parse_vary(v, &segments))
         .collect::<std::result::Result<Vec<_>, _>>()?;
     let size = sweep::check_grid(&varies)?;
-    let shard = args.shard.as_deref().map(sweep::parse_shard).transpose()?;
+    let shard = match args.shard.as_deref() {
+        Some("auto") => Some(sweep::shard_from_slurm(&|name| std::env::var(name).ok())?),
+        Some(text) => Some(sweep::parse_shard(text)?),
+        None => None,
+    };
     // The first point must make a valid mission: a vary of a field the segment cannot
     // take is an input error, not a failed point.
     let first: Vec<f64> = varies.iter().map(|v| v.values[0]).collect();
     template.mission(&varies, &first)?;
+    if let Some(note) = sweep::cd0_note(&template, &varies) {
+        eprintln!("{note}");
+    }
     let total = size.div_ceil(shard.map_or(1, |s| s.1));
     const MAX_THREADS: usize = 256;
     let threads = match args.threads {
@@ -389,16 +396,21 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
     bar.finish_and_clear();
     let df = report::sweep::frame_of(&points, &varies, &segments)?;
     let mut text = match args.format {
-        StudyFormat::Table => {
+        Format::Table => {
             // Each distinct warning once on stderr, as for the other commands.
             let mut seen = std::collections::BTreeSet::new();
             for p in points.iter().filter_map(|p| p.result.as_ref().ok()) {
                 seen.extend(p.warnings.iter().cloned());
             }
             warn(&seen.into_iter().collect::<Vec<_>>());
-            table::to_text(&df)
+            if args.out.is_some() {
+                report::sweep::summary(&points, &varies, size)
+            } else {
+                table::to_text(&df)
+            }
         }
-        StudyFormat::Json => {
+        Format::Csv => table::to_csv(&df)?,
+        Format::Json => {
             // Warnings as an array of strings per point, as in the other commands' JSON.
             let mut records = table::to_json_records(&df);
             if let Some(rows) = records.as_array_mut() {
@@ -415,9 +427,17 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
         }
     };
     if let Some(out) = &args.out {
-        let dir = report::sweep::write(&df, &points, &varies, out)?;
+        let part = shard.map(|s| sweep::PartManifest {
+            mission_checksum: template.checksum(),
+            varies: args.vary.clone(),
+            axes: varies.iter().map(sweep::Vary::axis).collect(),
+            grid_size: size,
+            shard: s,
+            points: points.iter().map(|p| p.index).collect(),
+        });
+        let dir = report::sweep::write(&df, &points, &varies, part.as_ref(), out)?;
         let note = format!("wrote {}", dir.join("sweep.csv").display());
-        if args.format == StudyFormat::Table {
+        if args.format == Format::Table {
             text.push_str(&format!("\n{note}\n"));
         } else {
             eprintln!("{note}");

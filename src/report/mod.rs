@@ -10,6 +10,7 @@ pub mod paper;
 pub mod plot;
 pub mod polar;
 pub mod sweep;
+pub mod sweep_merge;
 pub mod table;
 
 pub use error::{ReportError, ReportResult};

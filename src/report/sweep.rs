@@ -3,7 +3,7 @@
 use super::output::OutputDir;
 use super::plot::{self, Series};
 use super::table::{float_column, frame, write_parquet};
-use crate::sweep::{SweepPoint, Vary};
+use crate::sweep::{Axis, PartManifest, SweepPoint, Vary};
 use polars::prelude::*;
 use std::path::{Path, PathBuf};
 
@@ -82,20 +82,25 @@ pub fn frame_of(
 }
 
 /// The saving against the first varied field (one curve per value of a second), or a heat
-/// map over the first two varied fields.
-pub fn saving_plot(points: &[SweepPoint], varies: &[Vary]) -> crate::report::ReportResult<String> {
-    let saving = |p: &SweepPoint| p.result.as_ref().map_or(f64::NAN, |r| r.saving_percent);
-    match varies {
+/// map over the first two varied fields; `coords[k]` are point `k`'s grid values as shown,
+/// `saving[k]` its saving (NaN where it failed).
+pub fn saving_plot(
+    axes: &[Axis],
+    coords: &[Vec<f64>],
+    saving: &[f64],
+) -> crate::report::ReportResult<String> {
+    match axes {
         [] => plot::line_chart("Variable-twist saving", "point", "saving [%]", &[]),
         [one] => plot::line_chart(
             "Variable-twist saving over the best fixed blade",
-            &axis_words(one),
+            &one.words,
             "saving of lost energy [%]",
             &[Series {
                 name: "saving".into(),
-                points: points
+                points: coords
                     .iter()
-                    .map(|p| (p.shown[0], saving(p)))
+                    .zip(saving)
+                    .map(|(c, &s)| (c[0], s))
                     .filter(|q| q.1.is_finite())
                     .collect(),
             }],
@@ -104,18 +109,17 @@ pub fn saving_plot(points: &[SweepPoint], varies: &[Vary]) -> crate::report::Rep
             let rows = axis_labels(&a.shown);
             let cols = axis_labels(&b.shown);
             let mut grid = vec![vec![f64::NAN; cols.len()]; rows.len()];
-            for p in points {
-                let i = a.shown.iter().position(|v| *v == p.shown[0]);
-                let j = b.shown.iter().position(|v| *v == p.shown[1]);
+            for (c, &s) in coords.iter().zip(saving) {
+                let i = a.shown.iter().position(|v| *v == c[0]);
+                let j = b.shown.iter().position(|v| *v == c[1]);
                 if let (Some(i), Some(j)) = (i, j) {
-                    grid[i][j] = saving(p);
+                    grid[i][j] = s;
                 }
             }
-            let (row_axis, column_axis) = (axis_words(a), axis_words(b));
             super::heatmap::draw(&super::heatmap::HeatMap {
                 title: "Variable-twist saving over the best fixed blade",
-                row_axis: &row_axis,
-                column_axis: &column_axis,
+                row_axis: &a.words,
+                column_axis: &b.words,
                 rows: &rows,
                 columns: &cols,
                 values: &grid,
@@ -141,30 +145,95 @@ pub fn axis_labels(values: &[f64]) -> Vec<String> {
     format(decimals)
 }
 
-/// A varied field as words with its unit: `dash.speed` in kt becomes `dash speed [kt]`.
-pub fn axis_words(v: &Vary) -> String {
-    let words = format!("{} {}", v.table, v.field.replace('_', " "));
-    if v.unit.is_empty() {
-        words
-    } else {
-        format!("{words} [{}]", v.unit)
+/// The terminal's summary of a sweep written to files: the grid, how many points have a
+/// verdict, the range of the saving, and the best and worst points.
+pub fn summary(points: &[SweepPoint], varies: &[Vary], grid_size: usize) -> String {
+    let sizes: Vec<String> = varies
+        .iter()
+        .map(|v| format!("{} ({} values)", v.label, v.values.len()))
+        .collect();
+    let mut s = format!("Sweep of {grid_size} points: {}\n", sizes.join(" x "));
+    if points.len() != grid_size {
+        s.push_str(&format!("This part: {} of them\n", points.len()));
     }
+    let ok: Vec<(&SweepPoint, f64)> = points
+        .iter()
+        .filter_map(|p| p.result.as_ref().ok().map(|r| (p, r.saving_percent)))
+        .collect();
+    s.push_str(&format!(
+        "Points with a verdict: {}; without: {} (the reason is in the status column)\n",
+        ok.len(),
+        points.len() - ok.len()
+    ));
+    let at = |p: &SweepPoint| -> String {
+        varies
+            .iter()
+            .zip(&p.shown)
+            .map(|(v, x)| format!("{} = {}", v.label, super::table::short_number(*x, 6)))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let best = ok.iter().max_by(|a, b| a.1.total_cmp(&b.1));
+    let worst = ok.iter().min_by(|a, b| a.1.total_cmp(&b.1));
+    if let (Some(b), Some(w)) = (best, worst) {
+        s.push_str(&format!(
+            "Saving of lost energy by variable twist: {:.3}% to {:.3}%\n",
+            w.1, b.1
+        ));
+        s.push_str(&format!(
+            "Largest saving: point {} ({}): {:.3}%\n",
+            b.0.index,
+            at(b.0),
+            b.1
+        ));
+        s.push_str(&format!(
+            "Smallest saving: point {} ({}): {:.3}%\n",
+            w.0.index,
+            at(w.0),
+            w.1
+        ));
+    }
+    s
 }
 
-/// Writes `sweep.csv`, `sweep.parquet`, `sweep.md` and `saving.svg` into `out` (atomically).
+/// Writes `sweep.csv`, `sweep.parquet`, `sweep.md` and `saving.svg` into `out` (atomically);
+/// a part of a sharded sweep also writes its `part.json`.
 pub fn write(
     df: &DataFrame,
     points: &[SweepPoint],
     varies: &[Vary],
+    part: Option<&PartManifest>,
     out: &Path,
 ) -> crate::report::ReportResult<PathBuf> {
+    let axes: Vec<Axis> = varies.iter().map(Vary::axis).collect();
+    let coords: Vec<Vec<f64>> = points.iter().map(|p| p.shown.clone()).collect();
+    let saving: Vec<f64> = points
+        .iter()
+        .map(|p| p.result.as_ref().map_or(f64::NAN, |r| r.saving_percent))
+        .collect();
     let dir = OutputDir::create(out)?;
+    write_tables(&dir, df, &axes, &coords, &saving)?;
+    if let Some(m) = part {
+        let json = serde_json::to_string_pretty(m)
+            .map_err(|e| crate::report::ReportError::output("writing part.json", e))?;
+        dir.write("part.json", &(json + "\n"))?;
+    }
+    dir.commit()
+}
+
+/// The four files of a sweep.
+pub(super) fn write_tables(
+    dir: &OutputDir,
+    df: &DataFrame,
+    axes: &[Axis],
+    coords: &[Vec<f64>],
+    saving: &[f64],
+) -> crate::report::ReportResult<()> {
     dir.write("sweep.csv", &super::table::to_csv(df)?)?;
     write_parquet(df, &dir.staging().join("sweep.parquet"))?;
     dir.write(
         "sweep.md",
         &format!("# Sweep\n\n{}", super::table::to_markdown(df)),
     )?;
-    dir.write("saving.svg", &saving_plot(points, varies)?)?;
-    dir.commit()
+    dir.write("saving.svg", &saving_plot(axes, coords, saving)?)
 }

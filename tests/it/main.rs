@@ -17,4 +17,5 @@ mod physical;
 mod properties;
 mod readme;
 mod reports;
+mod shards;
 mod sweep;

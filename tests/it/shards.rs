@@ -1,0 +1,158 @@
+//! Sharded sweeps (issue 14): four parts merged give the unsharded sweep byte for byte;
+//! `merge` refuses missing, duplicate and foreign parts; `--shard auto` reads a Slurm job
+//! array; `--format csv` and the summary of a sweep written to files.
+
+use crate::common::*;
+use std::path::Path;
+use std::process::Command;
+
+const VARY: [&str; 4] = [
+    "--vary",
+    "dash.speed=250kt..310kt:4",
+    "--vary",
+    "loiter.duration=1h..4h:3",
+];
+
+fn mission() -> String {
+    root()
+        .join("missions/tbm850-loiter-dash.toml")
+        .to_str()
+        .unwrap()
+        .to_string()
+}
+
+fn sweep_into(out: &Path, extra: &[&str]) -> std::process::Output {
+    let mut args = vec!["sweep".to_string(), mission()];
+    args.extend(VARY.iter().map(|s| s.to_string()));
+    args.extend(extra.iter().map(|s| s.to_string()));
+    args.extend(["--out".to_string(), out.to_str().unwrap().to_string()]);
+    run(&args)
+}
+
+#[test]
+fn four_shards_merged_are_the_unsharded_sweep_byte_for_byte() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let o = sweep_into(&d.join("full"), &[]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // With --out the terminal gets a summary, not every row.
+    let summary = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        summary.contains("Sweep of 12 points") && summary.contains("Largest saving"),
+        "{summary}"
+    );
+    assert!(summary.lines().count() < 10, "{summary}");
+    let parts: Vec<String> = (1..=4)
+        .map(|i| {
+            let p = d.join(format!("part{i}"));
+            let o = sweep_into(&p, &["--shard", &format!("{i}/4")]);
+            assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+            assert!(p.join("part.json").is_file());
+            p.to_str().unwrap().to_string()
+        })
+        .collect();
+    // Given in another order: the merge sorts by point.
+    let merged = d.join("merged");
+    let mut args = vec!["merge".to_string(), merged.to_str().unwrap().to_string()];
+    args.extend(parts.iter().rev().cloned());
+    let o = run(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in ["sweep.csv", "sweep.md", "saving.svg", "sweep.parquet"] {
+        let a = std::fs::read(d.join("full").join(f)).unwrap();
+        let b = std::fs::read(merged.join(f)).unwrap();
+        assert!(a == b, "{f} differs");
+    }
+    // Refused: a missing part, a part given twice, a part of another sweep.
+    let refuse = |extra: Vec<String>, says: &str| {
+        let mut args = vec![
+            "merge".to_string(),
+            d.join("x").to_str().unwrap().to_string(),
+        ];
+        args.extend(extra);
+        let o = run(&args);
+        assert_eq!(o.status.code(), Some(2));
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert!(e.contains(says), "{e}");
+        assert!(!d.join("x").exists());
+    };
+    refuse(parts[..3].to_vec(), "shards 4/4");
+    refuse([parts.clone(), vec![parts[0].clone()]].concat(), "in both");
+    let other = d.join("other");
+    let mut args = vec!["sweep".to_string(), mission()];
+    args.extend(
+        [
+            "--vary",
+            "dash.speed=250kt..310kt:4",
+            "--vary",
+            "loiter.duration=1h..5h:3",
+        ]
+        .map(String::from),
+    );
+    args.extend(["--shard", "4/4", "--out", other.to_str().unwrap()].map(String::from));
+    assert!(run(&args).status.success());
+    refuse(
+        [
+            parts[..3].to_vec(),
+            vec![other.to_str().unwrap().to_string()],
+        ]
+        .concat(),
+        "different sweeps",
+    );
+    refuse(
+        vec![d.join("full").to_str().unwrap().to_string()],
+        "not a part",
+    );
+}
+
+#[test]
+fn shard_auto_reads_a_slurm_job_array() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    assert!(
+        sweep_into(&d.join("part3"), &["--shard", "3/4"])
+            .status
+            .success()
+    );
+    let mut args = vec!["sweep".to_string(), mission()];
+    args.extend(VARY.iter().map(|s| s.to_string()));
+    args.extend(["--shard", "auto", "--out"].map(String::from));
+    args.push(d.join("auto").to_str().unwrap().to_string());
+    // Task 12 of an array 10-13: shard 3/4.
+    let o = Command::new(env!("CARGO_BIN_EXE_proptrade"))
+        .args(&args)
+        .env("SLURM_ARRAY_TASK_ID", "12")
+        .env("SLURM_ARRAY_TASK_MIN", "10")
+        .env("SLURM_ARRAY_TASK_MAX", "13")
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let a = std::fs::read(d.join("part3/sweep.csv")).unwrap();
+    let b = std::fs::read(d.join("auto/sweep.csv")).unwrap();
+    assert!(a == b);
+    // Outside a job array: a clear error.
+    let o = Command::new(env!("CARGO_BIN_EXE_proptrade"))
+        .args(&args[..args.len() - 2])
+        .env_remove("SLURM_ARRAY_TASK_ID")
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("SLURM_ARRAY_TASK_ID"));
+}
+
+#[test]
+fn sweep_prints_csv_and_notes_a_rederived_cd0() {
+    let mut args = vec!["sweep".to_string(), mission()];
+    args.extend(VARY.iter().map(|s| s.to_string()));
+    args.extend(["--format".to_string(), "csv".to_string()]);
+    let o = run(&args);
+    assert!(o.status.success());
+    let csv = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        csv.starts_with("point,dash.speed_kt,loiter.duration_h,"),
+        "{csv}"
+    );
+    assert_eq!(csv.lines().count(), 13);
+    // Varying the dash that derives CD0 makes every point another airframe: said on stderr.
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains("different airframe"), "{e}");
+}
