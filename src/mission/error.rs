@@ -63,10 +63,14 @@ pub enum CrossFailure {
 /// Why a study has no verdict (fixed against variable twist).
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum NoVerdict {
-    #[error("a segment's own blade cannot fly its own segment")]
-    OwnBladeCannotFly,
+    #[error("the {segment} blade cannot fly its own segment: {reason}")]
+    OwnBladeCannotFly { segment: String, reason: String },
     #[error(
-        "no single-segment blade can fly every segment, so there is no feasible start for the best fixed blade"
+        "no single-segment blade can fly every segment, so there is no feasible start for the best fixed blade (for one: the {blade} blade at {segment}: {reason})"
     )]
-    NoFeasibleStart,
+    NoFeasibleStart {
+        blade: String,
+        segment: String,
+        reason: String,
+    },
 }

@@ -87,6 +87,16 @@ pub fn design_factors(designs: &[SegmentDesign], objective: MissionObjective) ->
     }
 }
 
+/// The first segment a flown blade fails at, and why.
+fn first_failure<'a>(
+    flown: &[Result<&CrossValues, &'a CrossFailure>],
+) -> Option<(usize, &'a CrossFailure)> {
+    flown
+        .iter()
+        .enumerate()
+        .find_map(|(k, r)| r.as_ref().err().map(|e| (k, *e)))
+}
+
 /// Computes the verdict from the designs and the cross-evaluation (`cross[b * n + k]` is
 /// blade `b` at segment `k`); the best fixed blade is designed on `objective`, the losses
 /// are the lost energy either way.
@@ -103,8 +113,13 @@ pub fn verdict(
     };
     let own: Vec<Result<&CrossValues, &CrossFailure>> =
         (0..n).map(|k| cross[k * n + k].as_ref()).collect();
-    let variable_twist_loss =
-        mission_loss(designs, &factors, &own).ok_or(NoVerdict::OwnBladeCannotFly)?;
+    let variable_twist_loss = mission_loss(designs, &factors, &own).ok_or_else(|| {
+        let (k, e) = first_failure(&own).expect("a loss is missing only where a pair failed");
+        NoVerdict::OwnBladeCannotFly {
+            segment: designs[k].segment.name.clone(),
+            reason: e.to_string(),
+        }
+    })?;
     let blade_losses: Vec<Option<f64>> = (0..n)
         .map(|b| mission_loss(designs, &factors, &row(b)))
         .collect();
@@ -112,7 +127,14 @@ pub fn verdict(
         .filter_map(|b| mission_loss(designs, &design_factors, &row(b)).map(|l| (b, l)))
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .map(|(b, _)| b)
-        .ok_or(NoVerdict::NoFeasibleStart)?;
+        .ok_or_else(|| {
+            let (k, e) = first_failure(&row(0)).expect("blade 0 fails somewhere");
+            NoVerdict::NoFeasibleStart {
+                blade: designs[0].segment.name.clone(),
+                segment: designs[k].segment.name.clone(),
+                reason: e.to_string(),
+            }
+        })?;
     let points: Vec<ConstrainedPoint<'_>> = designs
         .iter()
         .zip(&design_factors)
