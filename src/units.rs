@@ -27,6 +27,36 @@ pub const POUND_FORCE: f64 = POUND * STANDARD_GRAVITY;
 /// One mechanical horsepower, 550 ft·lbf/s [W].
 pub const HORSEPOWER: f64 = 550.0 * FOOT * POUND_FORCE;
 
+/// The units people read results in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum UnitSystem {
+    /// m, m/s, kW, N, kg.
+    Si,
+    /// ft, kt, hp, lbf, lb.
+    #[default]
+    Us,
+    /// Both, side by side.
+    Both,
+}
+
+crate::named!(UnitSystem {
+    Si => "si",
+    Us => "us",
+    Both => "both",
+});
+
+impl UnitSystem {
+    /// Whether SI columns are shown.
+    pub fn si(self) -> bool {
+        self != UnitSystem::Us
+    }
+
+    /// Whether US customary columns are shown.
+    pub fn us(self) -> bool {
+        self != UnitSystem::Si
+    }
+}
+
 /// The physical kind of a quantity; each kind has its own set of accepted units.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Kind {

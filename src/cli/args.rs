@@ -342,6 +342,10 @@ pub struct MissionArgs {
     /// Output: readable tables, or JSON for other tools.
     #[arg(long, value_enum, default_value_t = StudyFormat::Table)]
     pub format: StudyFormat,
+    /// Units of the printed tables: si (N, kW, m, kg), us (lbf, hp, ft, lb) or both
+    /// (default: those of the mission file, from its first segment's altitude).
+    #[arg(long, value_parser = named::<proptrade::units::UnitSystem>())]
+    pub units: Option<proptrade::units::UnitSystem>,
     #[command(flatten)]
     pub model: ModelOverrides,
 }

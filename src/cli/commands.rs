@@ -315,7 +315,7 @@ pub fn mission(args: &MissionArgs) -> Result<String> {
                     .map(ToString::to_string)
                     .collect::<Vec<_>>(),
             );
-            report::mission::text_summary(&study, &tables)?
+            report::mission::text_summary(&study, &tables, args.units.unwrap_or(mission.units))?
         }
         StudyFormat::Json => to_json(&report::mission::json_summary(&study, &tables.rows))?,
     };

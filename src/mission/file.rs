@@ -196,7 +196,26 @@ pub fn from_table(
         segments,
         options,
         objective,
+        units: file_units(raw_segments),
     })
+}
+
+/// The units the file is written in: SI when the first segment's altitude is in m or km,
+/// else US customary (the paper's).
+fn file_units(segments: &[Value]) -> crate::units::UnitSystem {
+    let altitude = segments
+        .first()
+        .and_then(|s| s.get("altitude"))
+        .and_then(Value::as_str)
+        .unwrap_or("");
+    let unit = altitude
+        .trim()
+        .trim_start_matches(|c: char| c.is_ascii_digit() || ".+-eE ".contains(c));
+    if unit == "m" || unit == "km" {
+        crate::units::UnitSystem::Si
+    } else {
+        crate::units::UnitSystem::Us
+    }
 }
 
 fn engine(t: &toml::Table) -> Result<Engine, InputError> {

@@ -206,6 +206,9 @@ pub struct Mission {
     pub options: ModelOptions,
     /// What the best fixed blade is designed for.
     pub objective: MissionObjective,
+    /// The units the file is written in (from the first segment's altitude: ft is US
+    /// customary, m or km SI), in which the terminal shows results by default.
+    pub units: crate::units::UnitSystem,
 }
 
 impl Mission {

@@ -158,6 +158,106 @@ pub fn to_text(df: &DataFrame) -> String {
     out
 }
 
+/// A number in a column: `digits` significant digits of `largest` (the column's largest
+/// magnitude) decide one number of decimals for the whole column.
+pub fn column_decimals(largest: f64, digits: usize) -> usize {
+    let magnitude = if largest > 0.0 && largest.is_finite() {
+        largest.log10().floor() as i32
+    } else {
+        0
+    };
+    (digits as i32 - 1 - magnitude).clamp(0, 8) as usize
+}
+
+/// A text table for the terminal: a line of short column names, a line of their units
+/// (left out when no column has one), then the rows; columns right-aligned.
+pub fn text_table(header: &[String], units: &[String], rows: &[Vec<String>]) -> String {
+    let widths: Vec<usize> = (0..header.len())
+        .map(|j| {
+            rows.iter()
+                .map(|r| r[j].chars().count())
+                .chain([header[j].chars().count(), units[j].chars().count()])
+                .max()
+                .unwrap_or(0)
+        })
+        .collect();
+    let line = |r: &[String]| {
+        r.iter()
+            .zip(&widths)
+            .map(|(c, w)| format!("{c:>w$}"))
+            .collect::<Vec<_>>()
+            .join("  ")
+            .trim_end()
+            .to_string()
+    };
+    let mut out = line(header) + "\n";
+    if units.iter().any(|u| !u.is_empty()) {
+        out.push_str(&(line(units) + "\n"));
+    }
+    for r in rows {
+        out.push_str(&(line(r) + "\n"));
+    }
+    out
+}
+
+/// A terminal table built column by column, numbers with one precision per column.
+#[derive(Debug, Clone, Default)]
+pub struct TextTable {
+    header: Vec<String>,
+    units: Vec<String>,
+    columns: Vec<Vec<String>>,
+}
+
+impl TextTable {
+    /// A column of words.
+    pub fn text<S: AsRef<str>>(mut self, name: &str, values: impl IntoIterator<Item = S>) -> Self {
+        self.header.push(name.into());
+        self.units.push(String::new());
+        self.columns
+            .push(values.into_iter().map(|v| v.as_ref().to_string()).collect());
+        self
+    }
+
+    /// A column of numbers in `unit`, `digits` significant digits of its largest value
+    /// (`None`: an empty cell).
+    pub fn number(
+        mut self,
+        name: &str,
+        unit: &str,
+        values: impl IntoIterator<Item = Option<f64>>,
+        digits: usize,
+    ) -> Self {
+        let values: Vec<Option<f64>> = values.into_iter().collect();
+        let largest = values
+            .iter()
+            .flatten()
+            .filter(|v| v.is_finite())
+            .fold(0.0f64, |m, v| m.max(v.abs()));
+        let d = column_decimals(largest, digits);
+        self.header.push(name.into());
+        self.units.push(unit.into());
+        self.columns.push(
+            values
+                .iter()
+                .map(|v| match v {
+                    Some(x) if x.is_finite() => format!("{x:.d$}"),
+                    _ => String::new(),
+                })
+                .collect(),
+        );
+        self
+    }
+
+    /// The table as text.
+    pub fn render(&self) -> String {
+        let n = self.columns.first().map_or(0, Vec::len);
+        let rows: Vec<Vec<String>> = (0..n)
+            .map(|i| self.columns.iter().map(|c| c[i].clone()).collect())
+            .collect();
+        text_table(&self.header, &self.units, &rows)
+    }
+}
+
 /// A GitHub-flavoured Markdown table.
 pub fn to_markdown(df: &DataFrame) -> String {
     let (header, rows) = cells(df);

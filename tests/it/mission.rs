@@ -545,7 +545,78 @@ fn weighted_losses_are_labelled_weighted() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let out = String::from_utf8_lossy(&o.stdout);
     assert!(out.contains("weighted kWh"), "{out}");
-    assert!(out.contains("_loss_weighted_kwh"), "{out}");
+    // The verdict table's units line says so too (and the files' column names).
+    assert!(
+        out.lines()
+            .any(|l| l.trim_start().starts_with("weighted kWh") || l.contains("  weighted kWh")),
+        "{out}"
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let o = run(&[
+        "mission",
+        path.to_str().unwrap(),
+        "--out",
+        dir.path().join("o").to_str().unwrap(),
+    ]);
+    assert!(o.status.success());
+    let verdict = std::fs::read_to_string(dir.path().join("o/verdict.csv")).unwrap();
+    assert!(verdict.contains("_loss_weighted_kwh"), "{verdict}");
+}
+
+/// The terminal tables stay within about 120 columns for the bundled missions, in every
+/// unit choice, and show the units asked for.
+#[test]
+fn terminal_tables_are_narrow_and_in_the_units_asked_for() {
+    for m in [
+        "missions/tbm850-loiter-dash.toml",
+        "missions/beech1900d-takeoff-climb-cruise.toml",
+        "missions/tbm850-isr-patrol.toml",
+    ] {
+        let path = root().join(m);
+        for (units, has, lacks) in [
+            ("si", "kW", Some("hp")),
+            ("us", "hp", Some("kW")),
+            ("both", "hp", None),
+        ] {
+            let o = run(&["mission", path.to_str().unwrap(), "--units", units]);
+            assert!(o.status.success());
+            let out = String::from_utf8_lossy(&o.stdout);
+            // The units lines of the tables (words only, no colon).
+            let unit_lines: Vec<&str> = out
+                .lines()
+                .filter(|l| {
+                    !l.contains(':')
+                        && l.split_whitespace()
+                            .all(|w| w.chars().all(|c| c.is_alphabetic() || c == '%'))
+                })
+                .collect();
+            assert!(
+                unit_lines
+                    .iter()
+                    .any(|l| l.split_whitespace().any(|w| w == has)),
+                "{m} {units}: no {has}"
+            );
+            if let Some(lacks) = lacks {
+                assert!(
+                    !unit_lines
+                        .iter()
+                        .any(|l| l.split_whitespace().any(|w| w == lacks)),
+                    "{m} {units}: {lacks} shown"
+                );
+            }
+            let limit = if units == "both" { 150 } else { 120 };
+            for l in out
+                .lines()
+                .filter(|l| !l.starts_with("  ") && !l.contains(": "))
+            {
+                assert!(
+                    l.chars().count() <= limit,
+                    "{m} {units}: {} columns: {l}",
+                    l.chars().count()
+                );
+            }
+        }
+    }
 }
 
 /// `[engine]`: a blade that needs more shaft power than the engine gives at a segment is

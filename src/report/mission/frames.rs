@@ -286,13 +286,19 @@ pub fn largest_twist_difference(study: &Study) -> Option<(String, String, f64, f
 /// Rows: operating segment; columns: each segment's blade, then the best fixed blade
 /// (when there is a verdict); NaN where the blade cannot fly.
 pub fn values_grid(study: &Study, g: impl Fn(&CrossValues) -> f64) -> Vec<Vec<f64>> {
+    values_grid_with(study, &|_, v| g(v))
+}
+
+/// As [`values_grid`], the value depending on the operating segment too (`g(segment, v)`).
+pub fn values_grid_with(study: &Study, g: &dyn Fn(usize, &CrossValues) -> f64) -> Vec<Vec<f64>> {
     let n = study.designs.len();
     let fixed = study.verdict.as_ref().ok().map(|v| &v.fixed_at);
     (0..n)
         .map(|s| {
+            let at = |r: &Result<CrossValues, _>| r.as_ref().map_or(f64::NAN, |v| g(s, v));
             (0..n)
-                .map(|b| study.at(b, s).result.as_ref().map_or(f64::NAN, &g))
-                .chain(fixed.map(|f| f[s].as_ref().map_or(f64::NAN, &g)))
+                .map(|b| at(&study.at(b, s).result))
+                .chain(fixed.map(|f| at(&f[s])))
                 .collect()
         })
         .collect()

@@ -1,15 +1,70 @@
 //! The terminal text of a mission study (`proptrade mission`, format table).
 
-use super::frames::Tables;
+use super::frames::{Tables, blade_labels, values_grid_with};
 use super::rows::LossUnit;
+use crate::mission::CrossConstraint;
+use crate::mission::flight::CrossValues;
 use crate::mission::study::{Cd0Source, Study};
-use crate::report::table::{format_number, to_text};
-use crate::report::{ReportError, ReportResult};
-use polars::prelude::DataFrame;
+use crate::report::ReportResult;
+use crate::report::table::{TextTable, format_number};
+use crate::units::{FOOT, HORSEPOWER, POUND, POUND_FORCE, UnitSystem};
 
-/// The text printed by `proptrade mission` (format table).
-pub fn text_summary(study: &Study, tables: &Tables) -> ReportResult<String> {
-    let designs = &tables.designs;
+/// Unit factors of the terminal: value in SI divided by `per` gives the shown unit.
+struct Shown {
+    name: &'static str,
+    per: f64,
+}
+
+const NEWTON: Shown = Shown {
+    name: "N",
+    per: 1.0,
+};
+const POUND_F: Shown = Shown {
+    name: "lbf",
+    per: POUND_FORCE,
+};
+const KILOWATT: Shown = Shown {
+    name: "kW",
+    per: 1000.0,
+};
+const HP: Shown = Shown {
+    name: "hp",
+    per: HORSEPOWER,
+};
+const METRE: Shown = Shown {
+    name: "m",
+    per: 1.0,
+};
+const FEET: Shown = Shown {
+    name: "ft",
+    per: FOOT,
+};
+const KILOGRAM: Shown = Shown {
+    name: "kg",
+    per: 1.0,
+};
+const POUND_M: Shown = Shown {
+    name: "lb",
+    per: POUND,
+};
+
+/// The thrust, power, length and mass units shown, one set or both.
+fn shown(units: UnitSystem) -> Vec<[Shown; 4]> {
+    let si = [NEWTON, KILOWATT, METRE, KILOGRAM];
+    let us = [POUND_F, HP, FEET, POUND_M];
+    match units {
+        UnitSystem::Si => vec![si],
+        UnitSystem::Us => vec![us],
+        UnitSystem::Both => vec![si, us],
+    }
+}
+
+/// The text printed by `proptrade mission` (format table), at most about 120 columns wide
+/// for a few segments: short column names with their units on a line below, one set of
+/// units (`units`), the complement of each segment's constraint first (as the paper's
+/// Figs. 7-8), and the verdict without the per-blade columns (those are in `verdict.csv`).
+pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> ReportResult<String> {
+    let rows = &tables.rows.designs;
     let mut s = format!("{}\n\n", study.name);
     if let Some((c, source)) = &study.cd0 {
         s.push_str(&format!(
@@ -19,62 +74,155 @@ pub fn text_summary(study: &Study, tables: &Tables) -> ReportResult<String> {
         ));
     }
     s.push_str("Designs (one optimum blade per segment)\n");
-    let pick = |names: &[&str]| -> ReportResult<String> {
-        let part = designs
-            .select(names.iter().copied())
-            .map_err(|e| ReportError::output("table", e))?;
-        Ok(to_text(&part))
-    };
-    s.push_str(&pick(&[
-        "segment",
-        "design",
-        "evaluate",
-        "advance_ratio",
-        "rpm",
-        "altitude_m",
-        "multiplier",
-        "ct",
-        "cp",
-        "efficiency",
-        "beta75_deg",
-        "thrust_n",
-        "power_hp",
-        "power_kw",
-    ])?);
+    let mut t = TextTable::default()
+        .text("segment", rows.iter().map(|r| r.segment.as_str()))
+        .text("design", rows.iter().map(|r| r.design))
+        .text("evaluate", rows.iter().map(|r| r.evaluate))
+        .number("J", "", rows.iter().map(|r| Some(r.advance_ratio)), 4)
+        .number("rpm", "", rows.iter().map(|r| Some(r.rpm)), 4);
+    for [_, _, length, _] in shown(units) {
+        t = t.number(
+            "altitude",
+            length.name,
+            rows.iter().map(|r| Some(r.altitude_m / length.per)),
+            5,
+        );
+    }
+    t = t
+        .number("CT", "", rows.iter().map(|r| Some(r.ct)), 4)
+        .number("CP", "", rows.iter().map(|r| Some(r.cp)), 4)
+        .number("eta", "", rows.iter().map(|r| Some(r.efficiency)), 4)
+        .number("beta75", "deg", rows.iter().map(|r| Some(r.beta75_deg)), 4);
+    for [thrust, power, _, _] in shown(units) {
+        t = t
+            .number(
+                "thrust",
+                thrust.name,
+                rows.iter().map(|r| Some(r.thrust_n / thrust.per)),
+                5,
+            )
+            .number(
+                "power",
+                power.name,
+                rows.iter().map(|r| Some(r.power_kw * 1000.0 / power.per)),
+                5,
+            );
+    }
+    s.push_str(&t.render());
     if study.designs.iter().any(|d| d.flight.is_some()) {
         s.push_str("\nAircraft at each segment\n");
-        s.push_str(&pick(&["segment", "speed_kt", "cl", "cd0", "cdi", "cd"])?);
+        let mut a = TextTable::default()
+            .text("segment", rows.iter().map(|r| r.segment.as_str()))
+            .number("speed", "kt", rows.iter().map(|r| Some(r.speed_kt)), 5)
+            .number("CL", "", rows.iter().map(|r| r.cl), 4)
+            .number("CD0", "", rows.iter().map(|r| r.cd0), 4)
+            .number("CDi", "", rows.iter().map(|r| r.cdi), 4)
+            .number("CD", "", rows.iter().map(|r| r.cd), 4);
+        if rows.iter().any(|r| r.stall_speed_kt.is_some()) {
+            a = a
+                .number("V_stall", "kt", rows.iter().map(|r| r.stall_speed_kt), 5)
+                .number("V/V_stall", "", rows.iter().map(|r| r.stall_margin), 4);
+        }
+        s.push_str(&a.render());
     }
     if study.fuel.is_some() {
         s.push_str("\nFuel of the variable-twist blade (each step at its midpoint weight)\n");
-        s.push_str(&pick(&[
-            "segment",
-            "duration_h",
-            "steps",
-            "fuel_kg",
-            "start_mass_kg",
-            "end_mass_kg",
-        ])?);
-    }
-    if let Some(f) = &study.fuel {
-        for (d, flown) in study.designs.iter().zip(&f.variable.segments) {
-            if let Err(e) = flown {
+        let mut f = TextTable::default()
+            .text("segment", rows.iter().map(|r| r.segment.as_str()))
+            .number(
+                "duration",
+                "h",
+                rows.iter().map(|r| r.duration_s.map(|t| t / 3600.0)),
+                4,
+            )
+            .text(
+                "steps",
+                rows.iter()
+                    .map(|r| r.steps.map_or(String::new(), |n| n.to_string())),
+            );
+        for [_, _, _, mass] in shown(units) {
+            f = f
+                .number(
+                    "fuel",
+                    mass.name,
+                    rows.iter().map(|r| r.fuel_kg.map(|m| m / mass.per)),
+                    5,
+                )
+                .number(
+                    "start",
+                    mass.name,
+                    rows.iter().map(|r| r.start_mass_kg.map(|m| m / mass.per)),
+                    5,
+                )
+                .number(
+                    "end",
+                    mass.name,
+                    rows.iter().map(|r| r.end_mass_kg.map(|m| m / mass.per)),
+                    5,
+                );
+        }
+        s.push_str(&f.render());
+        for r in rows {
+            if let Some(note) = &r.fuel_note {
                 s.push_str(&format!(
-                    "  variable twist cannot fly {}: {e}\n",
-                    d.segment.name
+                    "  variable twist cannot fly {}: {note}\n",
+                    r.segment
                 ));
             }
         }
     }
-    s.push_str("\nEfficiency: rows = operating segment, columns = blade designed for\n");
-    s.push_str(&to_text(&tables.efficiency));
-    s.push_str("\nShaft power [hp]\n");
-    s.push_str(&to_text(&tables.power_hp));
-    if let Some(e) = &tables.energy {
+    s.push_str(&matrices_text(study, units));
+    if let Some(e) = &tables.rows.energy.first().map(|_| &tables.rows.energy) {
         s.push_str("\nMission energy\n");
-        s.push_str(&to_text(e));
+        let kwh = 3.6e6;
+        let variable = &e[0];
+        let percent = |v: f64, of: f64| {
+            let p = 100.0 * (v / of - 1.0);
+            if p.abs() < 1e-9 { 0.0 } else { p }
+        };
+        let ok = |r: &super::rows::EnergyRow, v: f64| r.feasible.then_some(v);
+        let mut t = TextTable::default()
+            .text("blade", e.iter().map(|r| r.label.as_str()))
+            .number(
+                "shaft",
+                "kWh",
+                e.iter().map(|r| ok(r, r.shaft_energy_j / kwh)),
+                5,
+            )
+            .number(
+                "lost",
+                "kWh",
+                e.iter().map(|r| ok(r, r.lost_energy_j / kwh)),
+                5,
+            )
+            .number(
+                "shaft vs var.",
+                "%",
+                e.iter()
+                    .map(|r| ok(r, percent(r.shaft_energy_j, variable.shaft_energy_j))),
+                3,
+            )
+            .number(
+                "lost vs var.",
+                "%",
+                e.iter()
+                    .map(|r| ok(r, percent(r.lost_energy_j, variable.lost_energy_j))),
+                3,
+            );
+        if variable.fuel_kg.is_some() {
+            for [_, _, _, mass] in shown(units) {
+                t = t.number(
+                    "fuel",
+                    mass.name,
+                    e.iter()
+                        .map(|r| r.fuel_kg.filter(|_| r.feasible).map(|m| m / mass.per)),
+                    5,
+                );
+            }
+        }
+        s.push_str(&t.render());
     }
-    s.push_str(&verdict_text(study, tables.verdict.as_ref()));
+    s.push_str(&verdict_text(study));
     let infeasible: Vec<String> = study
         .cross
         .iter()
@@ -95,25 +243,153 @@ pub fn text_summary(study: &Study, tables: &Tables) -> ReportResult<String> {
     Ok(s)
 }
 
-/// The verdict in a few lines.
-pub fn verdict_text(study: &Study, table: Option<&DataFrame>) -> String {
+/// The cross-evaluation: first the quantity each segment does not fix (thrust where the
+/// blades meet its power, power where they meet its thrust: the paper's Figs. 7-8), then
+/// the efficiency. Columns: each segment's blade, then the best fixed blade.
+fn matrices_text(study: &Study, units: UnitSystem) -> String {
+    let names = blade_labels(study);
+    let segments: Vec<&str> = study
+        .designs
+        .iter()
+        .map(|d| d.segment.name.as_str())
+        .collect();
+    let matrix = |title: &str,
+                  unit_of: &dyn Fn(usize) -> String,
+                  g: &dyn Fn(usize, &CrossValues) -> f64,
+                  digits: usize| {
+        let grid = values_grid_with(study, g);
+        let mut t = TextTable::default().text("segment", segments.iter());
+        let per_row_unit = (0..segments.len()).map(unit_of).collect::<Vec<_>>();
+        if per_row_unit.iter().any(|u| u != &per_row_unit[0]) {
+            t = t.text("unit", per_row_unit.iter());
+        }
+        for (b, name) in names.iter().enumerate() {
+            let unit = if per_row_unit.iter().all(|u| u == &per_row_unit[0]) {
+                per_row_unit[0].clone()
+            } else {
+                String::new()
+            };
+            t = t.number(
+                name,
+                &unit,
+                grid.iter()
+                    .map(|row| Some(row[b]).filter(|v| v.is_finite())),
+                digits,
+            );
+        }
+        format!("\n{title}\n{}", t.render())
+    };
+    let mut s = String::new();
+    for [thrust, power, _, _] in shown(units) {
+        let unit_of = |k: usize| match study.designs[k].segment.evaluate {
+            CrossConstraint::Power => thrust.name.to_string(),
+            CrossConstraint::Thrust => power.name.to_string(),
+        };
+        let value = |k: usize, v: &CrossValues| match study.designs[k].segment.evaluate {
+            CrossConstraint::Power => v.thrust / thrust.per,
+            CrossConstraint::Thrust => v.power / power.per,
+        };
+        let title = match (
+            study
+                .designs
+                .iter()
+                .all(|d| d.segment.evaluate == CrossConstraint::Power),
+            study
+                .designs
+                .iter()
+                .all(|d| d.segment.evaluate == CrossConstraint::Thrust),
+        ) {
+            (true, _) => {
+                "Thrust at each segment's power: rows = operating segment, columns = blade designed for"
+            }
+            (_, true) => {
+                "Shaft power at each segment's thrust: rows = operating segment, columns = blade designed for"
+            }
+            _ => {
+                "Thrust where a segment sets the power, power where it sets the thrust: rows = operating segment, columns = blade designed for"
+            }
+        };
+        s.push_str(&matrix(title, &unit_of, &value, 5));
+    }
+    s.push_str(&matrix(
+        "Efficiency: rows = operating segment, columns = blade designed for",
+        &|_| String::new(),
+        &|_, v| v.efficiency,
+        4,
+    ));
+    s
+}
+
+/// The verdict in a few lines: the saving, both losses, and per segment the loss and
+/// efficiency of the variable-twist and the best fixed blade.
+pub fn verdict_text(study: &Study) -> String {
     let mut s = String::new();
     match &study.verdict {
         Ok(v) => {
             let loss = LossUnit::of(study);
             let (unit, per) = (loss.prose(), loss.scale());
             s.push_str(&format!(
-                "\nVerdict: variable twist loses {} {unit}, the best fixed blade {} {unit}: variable twist saves {:.3}% of the lost energy\n",
+                "\nVerdict: variable twist saves {:.3}% of the lost energy against the best fixed blade\n  (variable twist loses {} {unit}, the best fixed blade {} {unit})\n",
+                v.saving_percent,
                 format_number(v.variable_twist_loss / per),
                 format_number(v.best_fixed_loss / per),
-                v.saving_percent
             ));
             if let Some(f) = study.fuel.as_ref().and_then(|f| f.verdict) {
                 s.push_str(&fuel_headline(&f));
             }
-            if let Some(df) = table {
-                s.push_str(&to_text(df));
-            }
+            let short = match loss {
+                LossUnit::KilowattHour => "kWh",
+                LossUnit::Kilowatt => "kW",
+                LossUnit::WeightedKilowattHour => "weighted kWh",
+                LossUnit::WeightedKilowatt => "weighted kW",
+            };
+            let n = study.designs.len();
+            let own = |k: usize| study.at(k, k).result.as_ref().ok();
+            let fixed = |k: usize| v.fixed_at[k].as_ref().ok();
+            let lost = |k: usize, c: Option<&CrossValues>| {
+                c.map(|c| {
+                    v.factors[k] * crate::mission::flight::lost_power(&study.designs[k], c) / per
+                })
+            };
+            let labels: Vec<&str> = study
+                .designs
+                .iter()
+                .map(|d| d.segment.name.as_str())
+                .chain(["mission"])
+                .collect();
+            let with_total = |f: &dyn Fn(usize) -> Option<f64>, total: f64| -> Vec<Option<f64>> {
+                (0..n).map(f).chain([Some(total)]).collect()
+            };
+            let t = TextTable::default()
+                .text("scope", labels.iter())
+                .number(
+                    "variable twist loss",
+                    short,
+                    with_total(&|k| lost(k, own(k)), v.variable_twist_loss / per),
+                    5,
+                )
+                .number(
+                    "eta",
+                    "",
+                    (0..n).map(|k| own(k).map(|c| c.efficiency)).chain([None]),
+                    4,
+                )
+                .number(
+                    "best fixed loss",
+                    short,
+                    with_total(&|k| lost(k, fixed(k)), v.best_fixed_loss / per),
+                    5,
+                )
+                .number(
+                    "eta",
+                    "",
+                    (0..n).map(|k| fixed(k).map(|c| c.efficiency)).chain([None]),
+                    4,
+                );
+            s.push_str(&t.render());
+            s.push_str(
+                "  (every single-segment blade's loss: verdict.csv of --out, or --format json)\n",
+            );
         }
         Err(e) => s.push_str(&format!("\nVerdict: none ({e})\n")),
     }
