@@ -67,6 +67,7 @@ pub fn from_table(
         "segment",
         "notes",
         "objective",
+        "reference",
     ])?;
     let name = top
         .string("name")?
@@ -188,6 +189,10 @@ pub fn from_table(
                 .into(),
         ));
     }
+    let references = super::reference::read(
+        table.get("reference"),
+        &segments.iter().map(|s| s.name.clone()).collect::<Vec<_>>(),
+    )?;
     Ok(Mission {
         name,
         propeller,
@@ -197,6 +202,7 @@ pub fn from_table(
         options,
         objective,
         units: file_units(raw_segments),
+        references,
     })
 }
 

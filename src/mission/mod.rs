@@ -17,6 +17,7 @@ pub mod file;
 pub mod flight;
 pub mod fuel;
 mod point;
+pub mod reference;
 mod segment_file;
 pub mod study;
 pub mod verdict;
@@ -209,6 +210,8 @@ pub struct Mission {
     /// The units the file is written in (from the first segment's altitude: ft is US
     /// customary, m or km SI), in which the terminal shows results by default.
     pub units: crate::units::UnitSystem,
+    /// Published values to set beside the study's (`[[reference]]`).
+    pub references: Vec<reference::Reference>,
 }
 
 impl Mission {

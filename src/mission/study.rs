@@ -78,6 +78,8 @@ pub struct Study {
     pub fuel: Option<FuelStudy>,
     /// What the best fixed blade is designed for.
     pub objective: MissionObjective,
+    /// Published values to set beside the study's.
+    pub references: Vec<super::reference::Reference>,
 }
 
 impl Study {
@@ -270,6 +272,7 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         verdict,
         fuel,
         objective: mission.objective,
+        references: mission.references.clone(),
     })
 }
 

@@ -749,3 +749,54 @@ fn check_climb_cruise(v: &serde_json::Value, distance_m: f64) {
     assert!((num(&cruise, "thrust_n") / drag - 1.0).abs() < 1e-5);
     assert_eq!(climb["kind"], "climb");
 }
+
+/// `[[reference]]`: published values stand beside the study's in JSON, the terminal and
+/// report.md, and bad references name the field.
+#[test]
+fn references_stand_beside_the_studys_values() {
+    let m = root().join("missions/tbm850-loiter-dash.toml");
+    let v = run_json(&["mission", m.to_str().unwrap(), "--format", "json"]);
+    let refs = v["references"].as_array().unwrap();
+    let find = |seg: &str, blade: &str, q: &str| {
+        refs.iter()
+            .find(|r| r["segment"] == seg && r["blade"] == blade && r["quantity"] == q)
+            .unwrap_or_else(|| panic!("{seg} {blade} {q}"))
+    };
+    // The study's own numbers, from the same JSON's segments and cross objects.
+    let dash = &v["segments"][0];
+    let r = find("dash", "dash", "cp");
+    assert_eq!(r["published"].as_f64(), Some(0.2118));
+    // The own blade flown at its segment: its design's CP to the pitch solver's 1e-10.
+    assert!(
+        (num(r, "proptrade") / num(dash, "cp") - 1.0).abs() < 1e-10,
+        "{r}"
+    );
+    let cross = v["cross"].as_array().unwrap();
+    let at = |b: &str, s: &str| {
+        cross
+            .iter()
+            .find(|c| c["blade"] == b && c["segment"] == s)
+            .unwrap()
+    };
+    let extra = num(at("dash", "loiter"), "power_hp") - num(at("loiter", "loiter"), "power_hp");
+    let r = find("loiter", "dash", "power_vs_own_hp");
+    assert!((num(r, "proptrade") - extra).abs() < 1e-9, "{r}");
+    assert!((num(r, "difference") - (extra - 10.0)).abs() < 1e-9);
+    let text =
+        std::fs::read_to_string(root().join("reports/tbm850-loiter-dash/report.md")).unwrap();
+    assert!(text.contains("## Against the published values"));
+    for (bad, says) in [
+        ("segment = \"dash\"\nbogus = 1", "bogus"),
+        ("segment = \"nowhere\"\ncp = 1", "nowhere"),
+        ("segment = \"dash\"\npower_vs_own_hp = 1", "give the blade"),
+        ("segment = \"dash\"", "states no value"),
+    ] {
+        let text = std::fs::read_to_string(&m).unwrap()
+            + &format!("\n[[reference]]\nsource = \"x\"\n{bad}\n");
+        let (_d, path) = crate::common::mission_in_tempdir(&text);
+        let o = run(&["mission", path.to_str().unwrap()]);
+        assert_eq!(o.status.code(), Some(2), "{bad}");
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert!(e.contains("reference[4]") && e.contains(says), "{bad}: {e}");
+    }
+}

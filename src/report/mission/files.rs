@@ -4,8 +4,8 @@
 use super::frames::{Tables, blade_labels, largest_twist_difference, values_grid};
 use super::rows::LossUnit;
 use super::text::describe_cd0;
-use crate::mission::MissionObjective;
 use crate::mission::study::Study;
+use crate::mission::{CrossConstraint, MissionObjective};
 use crate::report::heatmap::{self, HeatMap};
 use crate::report::output::OutputDir;
 use crate::report::plot::{self, Series};
@@ -51,6 +51,9 @@ pub fn write(study: &Study, tables: &Tables, out: &Path) -> ReportResult<PathBuf
         ("twist", "Twist distributions, tips at zero", &t.twist),
     ] {
         dir.write_table(stem, title, df)?;
+    }
+    if let Some(r) = &t.references {
+        dir.write_table("references", "Published values beside proptrade's", r)?;
     }
     if let Some(e) = &t.energy {
         dir.write_table("energy", "Mission energy", e)?;
@@ -198,11 +201,26 @@ fn markdown(study: &Study, t: &Tables) -> ReportResult<String> {
             diff, x
         ));
     }
-    s.push_str("## Cross-evaluation\n\nEvery blade re-pitched (constant-speed propeller) to meet each segment's constraint. Rows: operating segment; columns: the segment the blade was designed for.\n\n### Efficiency\n\n");
+    s.push_str("## Cross-evaluation\n\nEvery blade re-pitched (constant-speed propeller) to meet each segment's constraint. Rows: operating segment; columns: the segment the blade was designed for, then the best fixed blade. First the quantity the segment does not fix (as the paper's Figs. 7-8): thrust where the blades meet the segment's power, shaft power where they meet its thrust.\n\n");
+    let evaluated = |c: CrossConstraint| study.designs.iter().any(|d| d.segment.evaluate == c);
+    if evaluated(CrossConstraint::Power) {
+        s.push_str("### Thrust [N] at the segment's power\n\n");
+        s.push_str(&to_markdown(&t.thrust_n));
+        s.push('\n');
+    }
+    if evaluated(CrossConstraint::Thrust) {
+        s.push_str("### Shaft power [hp] at the segment's thrust\n\n");
+        s.push_str(&to_markdown(power));
+        s.push('\n');
+    }
+    s.push_str("### Efficiency\n\n");
     s.push_str(&to_markdown(eff));
-    s.push_str("\n![efficiency](efficiency_matrix.svg)\n\n### Shaft power [hp]\n\n");
-    s.push_str(&to_markdown(power));
-    s.push_str("\n![pitch](beta75.svg)\n\n");
+    s.push_str("\n![efficiency](efficiency_matrix.svg)\n\n![pitch](beta75.svg)\n\n");
+    if let Some(r) = &t.references {
+        s.push_str("## Against the published values\n\nThe values the mission file quotes (`[[reference]]`, each with its source) beside proptrade's; `blade` is the blade flown at `segment` (its own when they are equal). Differences are proptrade minus published.\n\n");
+        s.push_str(&to_markdown(r));
+        s.push('\n');
+    }
     let n = study.designs.len();
     for k in 0..n {
         let row: Vec<(usize, f64)> = (0..n)
@@ -281,6 +299,9 @@ fn markdown(study: &Study, t: &Tables) -> ReportResult<String> {
     s.push_str("\n## Files\n\n`designs`, `cross` (long form), `efficiency_matrix`, `power_hp_matrix`, `thrust_n_matrix`, `beta75_matrix`, `twist`, `verdict`");
     if energy.is_some() {
         s.push_str(", `energy`");
+    }
+    if t.references.is_some() {
+        s.push_str(", `references`");
     }
     s.push_str(
         " as CSV, Parquet and Markdown; `twist.svg`, `efficiency_matrix.svg`, `beta75.svg`; `blades/`: every designed blade and the best fixed blade as propeller files that `analyze` reads; `maps/`: the off-design map of each of those blades (efficiency, CT and CP against J, a line per pitch it takes in the mission, propulsive points only, each segment's operating point marked) as tables and SVG.\n",

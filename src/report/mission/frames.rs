@@ -126,6 +126,26 @@ pub fn matrix(study: &Study, cross: &DataFrame, value: &str) -> ReportResult<Dat
         .map_err(|e| ReportError::output("pivoting the cross-evaluation", e))
 }
 
+/// Published values beside the study's: one row per value.
+fn references_frame(rows: &[super::references::ReferenceRow]) -> ReportResult<Option<DataFrame>> {
+    if rows.is_empty() {
+        return Ok(None);
+    }
+    let opt = |name: &str, g: &dyn Fn(&super::references::ReferenceRow) -> Option<f64>| {
+        Column::new(name.into(), rows.iter().map(g).collect::<Vec<_>>())
+    };
+    Ok(Some(frame(vec![
+        text_column("source", rows.iter().map(|r| r.source.as_str())),
+        text_column("segment", rows.iter().map(|r| r.segment.as_str())),
+        text_column("blade", rows.iter().map(|r| r.blade.as_str())),
+        text_column("quantity", rows.iter().map(|r| r.quantity)),
+        float_column("published", rows.iter().map(|r| r.published)),
+        opt("proptrade", &|r| r.proptrade),
+        opt("difference", &|r| r.difference),
+        opt("difference_percent", &|r| r.difference_percent),
+    ])?))
+}
+
 /// Mission energy per blade, with the variable-twist blade first.
 fn energy_frame(rows: &[EnergyRow]) -> ReportResult<Option<DataFrame>> {
     let Some(variable) = rows.first() else {
@@ -332,6 +352,8 @@ pub struct Tables {
     pub twist: DataFrame,
     pub energy: Option<DataFrame>,
     pub verdict: Option<DataFrame>,
+    /// Published values beside the study's, when the mission gives some.
+    pub references: Option<DataFrame>,
 }
 
 impl Tables {
@@ -346,6 +368,7 @@ impl Tables {
             beta75: matrix(study, &cross, "beta75_deg")?,
             twist: twist_frame(study)?,
             energy: energy_frame(&rows.energy)?,
+            references: references_frame(&rows.references)?,
             verdict: verdict_frame(study)?,
             cross,
             rows,

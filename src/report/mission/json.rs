@@ -15,6 +15,9 @@ pub struct JsonSummary {
     pub segments: Vec<DesignRow>,
     pub cross: Vec<CrossRow>,
     pub energy: Vec<EnergyRow>,
+    /// Published values beside proptrade's, when the mission file gives some.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub references: Vec<super::references::ReferenceRow>,
     pub verdict: Option<JsonVerdict>,
     /// Why there is no verdict, when there is none.
     pub no_verdict: Option<String>,
@@ -72,6 +75,7 @@ pub fn json_summary(study: &Study, rows: &Rows) -> JsonSummary {
         segments: rows.designs.clone(),
         cross: rows.cross.clone(),
         energy: rows.energy.clone(),
+        references: rows.references.clone(),
         no_verdict: study.verdict.as_ref().err().map(ToString::to_string),
         warnings: study.warnings.iter().map(ToString::to_string).collect(),
         verdict: study.verdict.as_ref().ok().map(|v| JsonVerdict {

@@ -6,6 +6,7 @@ pub mod files;
 pub mod frames;
 pub mod json;
 mod maps;
+pub mod references;
 pub mod rows;
 pub mod text;
 

@@ -272,6 +272,8 @@ pub struct Rows {
     pub designs: Vec<DesignRow>,
     pub cross: Vec<CrossRow>,
     pub energy: Vec<EnergyRow>,
+    /// Published values beside the study's (`[[reference]]`).
+    pub references: Vec<super::references::ReferenceRow>,
 }
 
 impl Rows {
@@ -288,6 +290,7 @@ impl Rows {
                 })
                 .collect(),
             cross: CrossRow::all(study),
+            references: super::references::rows(study),
             energy: study
                 .energy
                 .iter()

@@ -6,7 +6,7 @@ use crate::mission::CrossConstraint;
 use crate::mission::flight::CrossValues;
 use crate::mission::study::{Cd0Source, Study};
 use crate::report::ReportResult;
-use crate::report::table::{TextTable, format_number};
+use crate::report::table::{TextTable, format_number, short_number};
 use crate::units::{FOOT, HORSEPOWER, POUND, POUND_FORCE, UnitSystem};
 
 /// Unit factors of the terminal: value in SI divided by `per` gives the shown unit.
@@ -223,6 +223,26 @@ pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> Report
         s.push_str(&t.render());
     }
     s.push_str(&verdict_text(study));
+    let refs = &tables.rows.references;
+    if !refs.is_empty() {
+        s.push_str("\nAgainst the published values (proptrade minus published)\n");
+        let t = TextTable::default()
+            .text("segment", refs.iter().map(|r| r.segment.as_str()))
+            .text("blade", refs.iter().map(|r| r.blade.as_str()))
+            .text("quantity", refs.iter().map(|r| r.quantity))
+            .text(
+                "published",
+                refs.iter().map(|r| short_number(r.published, 5)),
+            )
+            .text(
+                "proptrade",
+                refs.iter()
+                    .map(|r| r.proptrade.map_or(String::new(), |v| short_number(v, 5))),
+            )
+            .number("diff", "%", refs.iter().map(|r| r.difference_percent), 3)
+            .text("source", refs.iter().map(|r| r.source.as_str()));
+        s.push_str(&t.render());
+    }
     let infeasible: Vec<String> = study
         .cross
         .iter()
