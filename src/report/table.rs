@@ -283,12 +283,22 @@ pub fn to_csv(df: &DataFrame) -> crate::report::ReportResult<String> {
 }
 
 /// Writes `df` as Parquet to `path`.
+///
+/// The file's Arrow schema (the `ARROW:schema` metadata readers use to restore types) is
+/// the oldest-compatible one: strings as plain UTF-8 (large_string), not polars' newer
+/// string views, which older readers (pyarrow before 16, Spark, DuckDB before 1.1) reject.
+/// The Parquet columns themselves are the same UTF-8 byte arrays either way.
 pub fn write_parquet(df: &DataFrame, path: &Path) -> crate::report::ReportResult<()> {
+    use polars::prelude::{CompatLevel, SchemaExt};
+    use polars_io::parquet::write::KeyValueMetadata;
     let context = || format!("writing {}", path.display());
     let file = std::fs::File::create(path)
         .map_err(|e| crate::report::ReportError::output(context(), e))?;
     let mut df = df.clone();
+    let schema = df.schema().to_arrow(CompatLevel::oldest());
+    let arrow_schema = polars_parquet::write::schema_to_metadata_key(&schema);
     ParquetWriter::new(file)
+        .with_key_value_metadata(Some(KeyValueMetadata::Static(vec![arrow_schema])))
         .finish(&mut df)
         .map_err(|e| crate::report::ReportError::output(context(), e))?;
     Ok(())
@@ -297,6 +307,49 @@ pub fn write_parquet(df: &DataFrame, path: &Path) -> crate::report::ReportResult
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The Parquet files older readers take: the Arrow schema in the file says large_string
+    /// (not string view) for text, integers stay integers, and the values read back.
+    #[test]
+    fn parquet_strings_are_plain_utf8() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("t.parquet");
+        let df = frame(vec![
+            text_column("name", ["a", "bb"]),
+            float_column("x", [1.5, 2.5]),
+            Column::new("n".into(), [1u64, 2]),
+        ])
+        .unwrap();
+        write_parquet(&df, &path).unwrap();
+        use polars::prelude::{CompatLevel, SchemaExt};
+        let mut file = std::fs::File::open(&path).unwrap();
+        let meta = polars_parquet::read::read_metadata(&mut file).unwrap();
+        let stored = meta
+            .key_value_metadata()
+            .as_ref()
+            .and_then(|kv| kv.iter().find(|k| k.key == "ARROW:schema"))
+            .and_then(|k| k.value.clone())
+            .unwrap();
+        // The schema stored is the oldest-compatible one, whose text column is large_string.
+        let oldest = df.schema().to_arrow(CompatLevel::oldest());
+        let key = |s| {
+            polars_parquet::write::schema_to_metadata_key(s)
+                .value
+                .unwrap()
+        };
+        assert_eq!(stored, key(&oldest));
+        assert_ne!(stored, key(&df.schema().to_arrow(CompatLevel::newest())));
+        let dtypes: Vec<String> = oldest
+            .iter_values()
+            .map(|f| format!("{:?}", f.dtype))
+            .collect();
+        assert_eq!(dtypes, ["LargeUtf8", "Float64", "UInt64"]);
+        use polars_io::SerReader;
+        let back = polars_io::prelude::ParquetReader::new(std::fs::File::open(&path).unwrap())
+            .finish()
+            .unwrap();
+        assert!(back.equals(&df));
+    }
 
     #[test]
     fn formats_tables() {

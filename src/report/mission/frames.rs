@@ -51,7 +51,7 @@ fn designs_frame(rows: &[DesignRow]) -> ReportResult<DataFrame> {
         columns.push(Column::new(
             "steps".into(),
             rows.iter()
-                .map(|r| r.steps.map(|n| n as u32))
+                .map(|r| r.steps.map(|n| n as u64))
                 .collect::<Vec<_>>(),
         ));
         columns.push(opt("fuel_kg", &|r| r.fuel_kg));
