@@ -168,3 +168,78 @@ fn mission_out_maps_every_blade() {
         assert!(out.join(format!("maps/{blade}.csv")).is_file());
     }
 }
+
+/// The map on the Beech blade agrees with `analyze` at each (J, pitch) to 1e-9, and no
+/// pitch line's peak efficiency beats `optimize --max-efficiency` at that J (the optimum
+/// twist for that condition is the best any blade can do there).
+#[test]
+fn the_map_is_analyze_at_each_point_and_below_the_optimum() {
+    let prop = beech_path();
+    let p = prop.to_str().unwrap();
+    let v = run_json(&[
+        "map",
+        p,
+        "-J",
+        "0.6..2.2:5",
+        "--pitch",
+        "30 deg",
+        "--pitch",
+        "45 deg",
+        "--rpm",
+        "1700",
+        "--format",
+        "json",
+    ]);
+    let points = v["points"].as_array().unwrap();
+    assert_eq!(points.len(), 10);
+    for q in points {
+        let (j, pitch) = (num(q, "advance_ratio"), num(q, "beta75_deg"));
+        let a = run_json(&[
+            "analyze",
+            p,
+            "-J",
+            &format!("{j:?}"),
+            "--rpm",
+            "1700",
+            "--pitch",
+            &format!("{pitch:?} deg"),
+            "--format",
+            "json",
+        ]);
+        for key in ["ct", "cp"] {
+            assert!(
+                (num(q, key) - num(&a, key)).abs() <= 1e-9 * num(&a, key).abs().max(1e-3),
+                "J {j} pitch {pitch} {key}: map {} analyze {}",
+                num(q, key),
+                num(&a, key)
+            );
+        }
+    }
+    for line in points.chunks(5) {
+        let Some(peak) = line
+            .iter()
+            .filter(|q| q["efficiency"].is_number())
+            .max_by(|a, b| num(a, "efficiency").total_cmp(&num(b, "efficiency")))
+        else {
+            continue;
+        };
+        let j = num(peak, "advance_ratio");
+        let o = run_json(&[
+            "optimize",
+            p,
+            "-J",
+            &format!("{j:?}"),
+            "--rpm",
+            "1700",
+            "--max-efficiency",
+            "--format",
+            "json",
+        ]);
+        assert!(
+            num(peak, "efficiency") <= num(&o, "efficiency") + 1e-9,
+            "J {j}: map {} above the optimum {}",
+            num(peak, "efficiency"),
+            num(&o, "efficiency")
+        );
+    }
+}
