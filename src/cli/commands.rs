@@ -302,8 +302,9 @@ pub fn mission(args: &MissionArgs) -> Result<String> {
     let mission = load_mission(&args.mission, &args.model)?;
     let study = proptrade::mission::study::run(&mission)?;
     let tables = report::mission::Tables::build(&study)?;
+    let units = args.units.unwrap_or(mission.units);
     let written = match &args.out {
-        Some(out) => Some(report::mission::write(&study, &tables, out)?),
+        Some(out) => Some(report::mission::write(&study, &tables, units, out)?),
         None => None,
     };
     let mut text = match args.format {
@@ -315,7 +316,7 @@ pub fn mission(args: &MissionArgs) -> Result<String> {
                     .map(ToString::to_string)
                     .collect::<Vec<_>>(),
             );
-            report::mission::text_summary(&study, &tables, args.units.unwrap_or(mission.units))?
+            report::mission::text_summary(&study, &tables, units)?
         }
         StudyFormat::Json => to_json(&report::mission::json_summary(&study, &tables.rows))?,
     };

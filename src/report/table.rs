@@ -248,6 +248,33 @@ impl TextTable {
         self
     }
 
+    /// The table as Markdown, each unit in brackets after its column's name.
+    pub fn markdown(&self) -> String {
+        let header: Vec<String> = self
+            .header
+            .iter()
+            .zip(&self.units)
+            .map(|(h, u)| {
+                if u.is_empty() {
+                    h.clone()
+                } else {
+                    format!("{h} [{u}]")
+                }
+            })
+            .collect();
+        let mut out = format!("| {} |\n", header.join(" | "));
+        out.push_str(&format!(
+            "|{}\n",
+            header.iter().map(|_| "---:|").collect::<String>()
+        ));
+        let n = self.columns.first().map_or(0, Vec::len);
+        for i in 0..n {
+            let row: Vec<&str> = self.columns.iter().map(|c| c[i].as_str()).collect();
+            out.push_str(&format!("| {} |\n", row.join(" | ")));
+        }
+        out
+    }
+
     /// The table as text.
     pub fn render(&self) -> String {
         let n = self.columns.first().map_or(0, Vec::len);

@@ -4,17 +4,23 @@
 use super::frames::{Tables, blade_labels, largest_twist_difference, values_grid};
 use super::rows::LossUnit;
 use super::text::describe_cd0;
+use crate::mission::MissionObjective;
 use crate::mission::study::Study;
-use crate::mission::{CrossConstraint, MissionObjective};
 use crate::report::heatmap::{self, HeatMap};
 use crate::report::output::OutputDir;
 use crate::report::plot::{self, Series};
 use crate::report::table::{format_number, to_markdown};
 use crate::report::{ReportResult, twist_points};
+use crate::units::UnitSystem;
 use std::path::{Path, PathBuf};
 
 /// Writes tables, plots and `report.md` for `study` into `out` (atomically).
-pub fn write(study: &Study, tables: &Tables, out: &Path) -> ReportResult<PathBuf> {
+pub fn write(
+    study: &Study,
+    tables: &Tables,
+    units: UnitSystem,
+    out: &Path,
+) -> ReportResult<PathBuf> {
     let dir = OutputDir::create(out)?;
     let t = tables;
     for (stem, title, df) in [
@@ -122,7 +128,7 @@ pub fn write(study: &Study, tables: &Tables, out: &Path) -> ReportResult<PathBuf
     )?;
     write_blades(&dir, study)?;
     super::maps::write_maps(&dir, study, &file_stem)?;
-    dir.write("report.md", &markdown(study, t)?)?;
+    dir.write("report.md", &markdown(study, t, units)?)?;
     dir.commit()
 }
 
@@ -176,8 +182,7 @@ fn write_blades(dir: &OutputDir, study: &Study) -> ReportResult<()> {
     Ok(())
 }
 
-fn markdown(study: &Study, t: &Tables) -> ReportResult<String> {
-    let (designs, eff, power) = (&t.designs, &t.efficiency, &t.power_hp);
+fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String> {
     let (energy, verdict) = (t.energy.as_ref(), t.verdict.as_ref());
     let (o, p) = (study.options, &study.propeller);
     let mut s = format!("# Mission study: {}\n\n", study.name);
@@ -193,7 +198,8 @@ fn markdown(study: &Study, t: &Tables) -> ReportResult<String> {
         ));
     }
     s.push_str("## Designs\n\nOne blade per segment, optimised for the segment's own constraint (`design`); other blades are flown there under `evaluate`.\n\n");
-    s.push_str(&to_markdown(designs));
+    s.push_str(&super::text::designs_table(&t.rows.designs, units).markdown());
+    s.push_str("\nEvery column, in both unit sets and with the aircraft's state: `designs.csv`.\n");
     s.push_str("\n![twist](twist.svg)\n\n");
     if let Some((a, b, diff, x)) = largest_twist_difference(study) {
         s.push_str(&format!(
@@ -202,25 +208,10 @@ fn markdown(study: &Study, t: &Tables) -> ReportResult<String> {
         ));
     }
     s.push_str("## Cross-evaluation\n\nEvery blade re-pitched (constant-speed propeller) to meet each segment's constraint. Rows: operating segment; columns: the segment the blade was designed for, then the best fixed blade. First the quantity the segment does not fix (as the paper's Figs. 7-8): thrust where the blades meet the segment's power, shaft power where they meet its thrust.\n\n");
-    let evaluated = |c: CrossConstraint| study.designs.iter().any(|d| d.segment.evaluate == c);
-    if evaluated(CrossConstraint::Power) {
-        s.push_str("### Thrust [N] at the segment's power\n\n");
-        s.push_str(&to_markdown(&t.thrust_n));
-        s.push('\n');
+    for (title, table) in super::text::matrices(study, units) {
+        s.push_str(&format!("### {title}\n\n{}\n", table.markdown()));
     }
-    if evaluated(CrossConstraint::Thrust) {
-        s.push_str("### Shaft power [hp] at the segment's thrust\n\n");
-        s.push_str(&to_markdown(power));
-        s.push('\n');
-    }
-    s.push_str("### Efficiency\n\n");
-    s.push_str(&to_markdown(eff));
     s.push_str("\n![efficiency](efficiency_matrix.svg)\n\n![pitch](beta75.svg)\n\n");
-    if let Some(r) = &t.references {
-        s.push_str("## Against the published values\n\nThe values the mission file quotes (`[[reference]]`, each with its source) beside proptrade's; `blade` is the blade flown at `segment` (its own when they are equal). Differences are proptrade minus published.\n\n");
-        s.push_str(&to_markdown(r));
-        s.push('\n');
-    }
     let n = study.designs.len();
     for k in 0..n {
         let row: Vec<(usize, f64)> = (0..n)
@@ -248,13 +239,18 @@ fn markdown(study: &Study, t: &Tables) -> ReportResult<String> {
             ));
         }
     }
+    if let Some(r) = &t.references {
+        s.push_str("\n## Against the published values\n\nThe values the mission file quotes (`[[reference]]`, each with its source) beside proptrade's; `blade` is the blade flown at `segment` (its own when they are equal). Differences are proptrade minus published.\n\n");
+        s.push_str(&to_markdown(r));
+        s.push('\n');
+    }
     if let Some(e) = energy {
         s.push_str("\n## Mission energy\n\nShaft energy `sum t P` and lost energy `sum t (P - T V)` over the timed segments, for each fixed blade (re-pitched in every segment) and for a variable-twist blade that takes each segment's own optimum.\n\n");
         s.push_str(&to_markdown(e));
     }
     s.push_str("\n## Fixed or variable twist?\n\n");
     match (&study.verdict, verdict) {
-        (Ok(v), Some(table)) => {
+        (Ok(v), Some(_)) => {
             let loss = LossUnit::of(study);
             let (unit, per) = (loss.prose(), loss.scale());
             let designed_on = match study.objective {
@@ -284,8 +280,8 @@ fn markdown(study: &Study, t: &Tables) -> ReportResult<String> {
                     super::text::fuel_headline(&f).trim_end()
                 ));
             }
-            s.push_str(&to_markdown(table));
-            s.push_str("\nThe twist plot above includes the best fixed blade.\n");
+            s.push_str(&super::text::verdict_table(study, v).markdown());
+            s.push_str("\nEvery single-segment blade's loss and efficiency: `verdict.csv`. The twist plot above includes the best fixed blade.\n");
         }
         (Err(e), _) => s.push_str(&format!("No verdict: {e}\n")),
         _ => {}

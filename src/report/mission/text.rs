@@ -1,7 +1,7 @@
 //! The terminal text of a mission study (`proptrade mission`, format table).
 
 use super::frames::{Tables, blade_labels, values_grid_with};
-use super::rows::LossUnit;
+use super::rows::{DesignRow, LossUnit};
 use crate::mission::CrossConstraint;
 use crate::mission::flight::CrossValues;
 use crate::mission::study::{Cd0Source, Study};
@@ -74,41 +74,7 @@ pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> Report
         ));
     }
     s.push_str("Designs (one optimum blade per segment)\n");
-    let mut t = TextTable::default()
-        .text("segment", rows.iter().map(|r| r.segment.as_str()))
-        .text("design", rows.iter().map(|r| r.design))
-        .text("evaluate", rows.iter().map(|r| r.evaluate))
-        .number("J", "", rows.iter().map(|r| Some(r.advance_ratio)), 4)
-        .number("rpm", "", rows.iter().map(|r| Some(r.rpm)), 4);
-    for [_, _, length, _] in shown(units) {
-        t = t.number(
-            "altitude",
-            length.name,
-            rows.iter().map(|r| Some(r.altitude_m / length.per)),
-            5,
-        );
-    }
-    t = t
-        .number("CT", "", rows.iter().map(|r| Some(r.ct)), 4)
-        .number("CP", "", rows.iter().map(|r| Some(r.cp)), 4)
-        .number("eta", "", rows.iter().map(|r| Some(r.efficiency)), 4)
-        .number("beta75", "deg", rows.iter().map(|r| Some(r.beta75_deg)), 4);
-    for [thrust, power, _, _] in shown(units) {
-        t = t
-            .number(
-                "thrust",
-                thrust.name,
-                rows.iter().map(|r| Some(r.thrust_n / thrust.per)),
-                5,
-            )
-            .number(
-                "power",
-                power.name,
-                rows.iter().map(|r| Some(r.power_kw * 1000.0 / power.per)),
-                5,
-            );
-    }
-    s.push_str(&t.render());
+    s.push_str(&designs_table(rows, units).render());
     if study.designs.iter().any(|d| d.flight.is_some()) {
         s.push_str("\nAircraft at each segment\n");
         let mut a = TextTable::default()
@@ -171,7 +137,9 @@ pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> Report
             }
         }
     }
-    s.push_str(&matrices_text(study, units));
+    for (title, t) in matrices(study, units) {
+        s.push_str(&format!("\n{title}\n{}", t.render()));
+    }
     if let Some(e) = &tables.rows.energy.first().map(|_| &tables.rows.energy) {
         s.push_str("\nMission energy\n");
         let kwh = 3.6e6;
@@ -263,10 +231,49 @@ pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> Report
     Ok(s)
 }
 
+/// The designs, one row per segment, in one set of units (both with `Both`).
+pub(super) fn designs_table(rows: &[DesignRow], units: UnitSystem) -> TextTable {
+    let mut t = TextTable::default()
+        .text("segment", rows.iter().map(|r| r.segment.as_str()))
+        .text("design", rows.iter().map(|r| r.design))
+        .text("evaluate", rows.iter().map(|r| r.evaluate))
+        .number("J", "", rows.iter().map(|r| Some(r.advance_ratio)), 4)
+        .number("rpm", "", rows.iter().map(|r| Some(r.rpm)), 4);
+    for [_, _, length, _] in shown(units) {
+        t = t.number(
+            "altitude",
+            length.name,
+            rows.iter().map(|r| Some(r.altitude_m / length.per)),
+            5,
+        );
+    }
+    t = t
+        .number("CT", "", rows.iter().map(|r| Some(r.ct)), 4)
+        .number("CP", "", rows.iter().map(|r| Some(r.cp)), 4)
+        .number("eta", "", rows.iter().map(|r| Some(r.efficiency)), 4)
+        .number("beta75", "deg", rows.iter().map(|r| Some(r.beta75_deg)), 4);
+    for [thrust, power, _, _] in shown(units) {
+        t = t
+            .number(
+                "thrust",
+                thrust.name,
+                rows.iter().map(|r| Some(r.thrust_n / thrust.per)),
+                5,
+            )
+            .number(
+                "power",
+                power.name,
+                rows.iter().map(|r| Some(r.power_kw * 1000.0 / power.per)),
+                5,
+            );
+    }
+    t
+}
+
 /// The cross-evaluation: first the quantity each segment does not fix (thrust where the
 /// blades meet its power, power where they meet its thrust: the paper's Figs. 7-8), then
 /// the efficiency. Columns: each segment's blade, then the best fixed blade.
-fn matrices_text(study: &Study, units: UnitSystem) -> String {
+pub(super) fn matrices(study: &Study, units: UnitSystem) -> Vec<(String, TextTable)> {
     let names = blade_labels(study);
     let segments: Vec<&str> = study
         .designs
@@ -297,9 +304,9 @@ fn matrices_text(study: &Study, units: UnitSystem) -> String {
                 digits,
             );
         }
-        format!("\n{title}\n{}", t.render())
+        (title.to_string(), t)
     };
-    let mut s = String::new();
+    let mut out = Vec::new();
     for [thrust, power, _, _] in shown(units) {
         let unit_of = |k: usize| match study.designs[k].segment.evaluate {
             CrossConstraint::Power => thrust.name.to_string(),
@@ -329,15 +336,15 @@ fn matrices_text(study: &Study, units: UnitSystem) -> String {
                 "Thrust where a segment sets the power, power where it sets the thrust: rows = operating segment, columns = blade designed for"
             }
         };
-        s.push_str(&matrix(title, &unit_of, &value, 5));
+        out.push(matrix(title, &unit_of, &value, 5));
     }
-    s.push_str(&matrix(
+    out.push(matrix(
         "Efficiency: rows = operating segment, columns = blade designed for",
         &|_| String::new(),
         &|_, v| v.efficiency,
         4,
     ));
-    s
+    out
 }
 
 /// The verdict in a few lines: the saving, both losses, and per segment the loss and
@@ -357,56 +364,7 @@ pub fn verdict_text(study: &Study) -> String {
             if let Some(f) = study.fuel.as_ref().and_then(|f| f.verdict) {
                 s.push_str(&fuel_headline(&f));
             }
-            let short = match loss {
-                LossUnit::KilowattHour => "kWh",
-                LossUnit::Kilowatt => "kW",
-                LossUnit::WeightedKilowattHour => "weighted kWh",
-                LossUnit::WeightedKilowatt => "weighted kW",
-            };
-            let n = study.designs.len();
-            let own = |k: usize| study.at(k, k).result.as_ref().ok();
-            let fixed = |k: usize| v.fixed_at[k].as_ref().ok();
-            let lost = |k: usize, c: Option<&CrossValues>| {
-                c.map(|c| {
-                    v.factors[k] * crate::mission::flight::lost_power(&study.designs[k], c) / per
-                })
-            };
-            let labels: Vec<&str> = study
-                .designs
-                .iter()
-                .map(|d| d.segment.name.as_str())
-                .chain(["mission"])
-                .collect();
-            let with_total = |f: &dyn Fn(usize) -> Option<f64>, total: f64| -> Vec<Option<f64>> {
-                (0..n).map(f).chain([Some(total)]).collect()
-            };
-            let t = TextTable::default()
-                .text("scope", labels.iter())
-                .number(
-                    "variable twist loss",
-                    short,
-                    with_total(&|k| lost(k, own(k)), v.variable_twist_loss / per),
-                    5,
-                )
-                .number(
-                    "eta",
-                    "",
-                    (0..n).map(|k| own(k).map(|c| c.efficiency)).chain([None]),
-                    4,
-                )
-                .number(
-                    "best fixed loss",
-                    short,
-                    with_total(&|k| lost(k, fixed(k)), v.best_fixed_loss / per),
-                    5,
-                )
-                .number(
-                    "eta",
-                    "",
-                    (0..n).map(|k| fixed(k).map(|c| c.efficiency)).chain([None]),
-                    4,
-                );
-            s.push_str(&t.render());
+            s.push_str(&verdict_table(study, v).render());
             s.push_str(
                 "  (every single-segment blade's loss: verdict.csv of --out, or --format json)\n",
             );
@@ -414,6 +372,60 @@ pub fn verdict_text(study: &Study) -> String {
         Err(e) => s.push_str(&format!("\nVerdict: none ({e})\n")),
     }
     s
+}
+
+/// The verdict per segment and for the mission: the loss and efficiency of the
+/// variable-twist and the best fixed blade.
+pub(super) fn verdict_table(study: &Study, v: &crate::mission::verdict::Verdict) -> TextTable {
+    let loss = LossUnit::of(study);
+    let per = loss.scale();
+    let short = match loss {
+        LossUnit::KilowattHour => "kWh",
+        LossUnit::Kilowatt => "kW",
+        LossUnit::WeightedKilowattHour => "weighted kWh",
+        LossUnit::WeightedKilowatt => "weighted kW",
+    };
+    let n = study.designs.len();
+    let own = |k: usize| study.at(k, k).result.as_ref().ok();
+    let fixed = |k: usize| v.fixed_at[k].as_ref().ok();
+    let lost = |k: usize, c: Option<&CrossValues>| {
+        c.map(|c| v.factors[k] * crate::mission::flight::lost_power(&study.designs[k], c) / per)
+    };
+    let labels: Vec<&str> = study
+        .designs
+        .iter()
+        .map(|d| d.segment.name.as_str())
+        .chain(["mission"])
+        .collect();
+    let with_total = |f: &dyn Fn(usize) -> Option<f64>, total: f64| -> Vec<Option<f64>> {
+        (0..n).map(f).chain([Some(total)]).collect()
+    };
+    TextTable::default()
+        .text("scope", labels.iter())
+        .number(
+            "variable twist loss",
+            short,
+            with_total(&|k| lost(k, own(k)), v.variable_twist_loss / per),
+            5,
+        )
+        .number(
+            "eta",
+            "",
+            (0..n).map(|k| own(k).map(|c| c.efficiency)).chain([None]),
+            4,
+        )
+        .number(
+            "best fixed loss",
+            short,
+            with_total(&|k| lost(k, fixed(k)), v.best_fixed_loss / per),
+            5,
+        )
+        .number(
+            "eta",
+            "",
+            (0..n).map(|k| fixed(k).map(|c| c.efficiency)).chain([None]),
+            4,
+        )
 }
 
 /// The verdict in fuel, one line.
