@@ -44,6 +44,32 @@ pub(super) fn condition(args: &ConditionArgs, propeller: &Propeller) -> Result<C
     }
 }
 
+/// The output of a command whose result is one table: the titled text table, the CSV
+/// (`table = (text, csv)`) or the JSON, and a note of the folder `written`, after the
+/// table or on stderr (so that CSV and JSON stay clean).
+pub(super) fn table_output(
+    format: Format,
+    title: &str,
+    table: (String, String),
+    json: impl FnOnce() -> Result<String>,
+    written: Option<std::path::PathBuf>,
+) -> Result<String> {
+    let mut text = match format {
+        Format::Table => format!("{title}\n{}", table.0),
+        Format::Csv => table.1,
+        Format::Json => json()?,
+    };
+    if let Some(dir) = written {
+        let note = format!("wrote {}", dir.display());
+        if format == Format::Table {
+            text.push_str(&format!("\n{note}\n"));
+        } else {
+            eprintln!("{note}");
+        }
+    }
+    Ok(text)
+}
+
 pub(super) fn options(args: &ModelArgs) -> ModelOptions {
     ModelOptions {
         tip_loss: args.tip_loss,

@@ -1,7 +1,7 @@
 //! `proptrade map`: the off-design performance map of a propeller file's blade.
 
-use super::args::{Format, MapArgs};
-use super::commands::{options, quantity, to_json};
+use super::args::MapArgs;
+use super::commands::{options, quantity, table_output, to_json};
 use proptrade::map::{MapCondition, MapPoint};
 use proptrade::propeller::Propeller;
 use proptrade::report::{self, table};
@@ -95,13 +95,12 @@ pub fn map(args: &MapArgs) -> Result<String> {
         Some(out) => Some(report::map::write(&points, &title, out)?),
         None => None,
     };
-    let mut text = match args.format {
-        Format::Table => format!(
-            "{title}\n{}",
-            table::to_text(&report::map::frame_of(&points)?)
-        ),
-        Format::Csv => table::to_csv(&report::map::frame_of(&points)?)?,
-        Format::Json => {
+    let df = report::map::frame_of(&points)?;
+    table_output(
+        args.format,
+        &title,
+        (table::to_text(&df), table::to_csv(&df)?),
+        || {
             #[derive(Serialize)]
             struct Out<'a> {
                 propeller: &'a str,
@@ -114,16 +113,8 @@ pub fn map(args: &MapArgs) -> Result<String> {
                 rpm: args.rpm,
                 altitude_m: altitude,
                 points: &points,
-            })?
-        }
-    };
-    if let Some(dir) = written {
-        let note = format!("wrote {}", dir.display());
-        if args.format == Format::Table {
-            text.push_str(&format!("\n{note}\n"));
-        } else {
-            eprintln!("{note}");
-        }
-    }
-    Ok(text)
+            })
+        },
+        written,
+    )
 }

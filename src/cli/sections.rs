@@ -2,7 +2,7 @@
 //! `goldstein` (the tip-loss factor).
 
 use super::args::{ConditionArgs, Format, GoldsteinArgs, PolarArgs};
-use super::commands::{condition, options, to_json};
+use super::commands::{condition, options, table_output, to_json};
 use proptrade::aero::goldstein;
 use proptrade::aero::strip::{Condition, Station, StripModel};
 use proptrade::aero::tiploss;
@@ -43,13 +43,12 @@ pub fn polar(args: &PolarArgs) -> Result<String> {
         Some(out) => Some(report::polar::write(&points, &where_, out)?),
         None => None,
     };
-    let mut text = match args.format {
-        Format::Table => format!(
-            "{title}\n{}",
-            table::to_text(&report::polar::frame_of(&points)?)
-        ),
-        Format::Csv => table::to_csv(&report::polar::frame_of(&points)?)?,
-        Format::Json => {
+    let df = report::polar::frame_of(&points)?;
+    table_output(
+        args.format,
+        &title,
+        (table::to_text(&df), table::to_csv(&df)?),
+        || {
             #[derive(Serialize)]
             struct Out<'a> {
                 propeller: &'a str,
@@ -72,18 +71,10 @@ pub fn polar(args: &PolarArgs) -> Result<String> {
                 },
                 warnings: Vec::new(),
                 points: &points,
-            })?
-        }
-    };
-    if let Some(dir) = written {
-        let note = format!("wrote {}", dir.display());
-        if args.format == Format::Table {
-            text.push_str(&format!("\n{note}\n"));
-        } else {
-            eprintln!("{note}");
-        }
-    }
-    Ok(text)
+            })
+        },
+        written,
+    )
 }
 
 /// The station whose section `polar` shows: at the operating condition, or at the given

@@ -133,29 +133,8 @@ pub fn to_json_records(df: &DataFrame) -> serde_json::Value {
 /// An aligned plain-text table (numbers right-aligned).
 pub fn to_text(df: &DataFrame) -> String {
     let (header, rows) = cells(df);
-    let widths: Vec<usize> = (0..header.len())
-        .map(|j| {
-            rows.iter()
-                .map(|r| r[j].chars().count())
-                .chain(std::iter::once(header[j].chars().count()))
-                .max()
-                .unwrap_or(0)
-        })
-        .collect();
-    let line = |r: &[String]| {
-        r.iter()
-            .zip(&widths)
-            .map(|(c, w)| format!("{c:>w$}"))
-            .collect::<Vec<_>>()
-            .join("  ")
-    };
-    let mut out = line(&header);
-    out.push('\n');
-    for r in &rows {
-        out.push_str(&line(r));
-        out.push('\n');
-    }
-    out
+    let units = vec![String::new(); header.len()];
+    text_table(&header, &units, &rows)
 }
 
 /// A number in a column: `digits` significant digits of `largest` (the column's largest

@@ -54,9 +54,11 @@ fn designs_frame(rows: &[DesignRow]) -> ReportResult<DataFrame> {
                 .map(|r| r.steps.map(|n| n as u64))
                 .collect::<Vec<_>>(),
         ));
-        columns.push(opt("fuel_kg", &|r| r.fuel_kg));
-        columns.push(opt("start_mass_kg", &|r| r.start_mass_kg));
-        columns.push(opt("end_mass_kg", &|r| r.end_mass_kg));
+        columns.push(opt("fuel_kg", &|r| r.fuel.map(|f| f.fuel_kg)));
+        columns.push(opt("start_mass_kg", &|r| {
+            r.fuel.and_then(|f| f.start_mass_kg)
+        }));
+        columns.push(opt("end_mass_kg", &|r| r.fuel.and_then(|f| f.end_mass_kg)));
         columns.push(text_column(
             "fuel_note",
             rows.iter().map(|r| r.fuel_note.as_deref().unwrap_or("")),
@@ -87,11 +89,17 @@ fn cross_frame(rows: &[CrossRow]) -> ReportResult<DataFrame> {
         val("d_thrust_n", &|r| r.d_thrust_n),
         text_column("note", rows.iter().map(|r| r.note.as_deref().unwrap_or(""))),
     ];
-    if rows.iter().any(|r| r.fuel_kg.is_some()) {
+    if rows.iter().any(|r| r.fuel.is_some()) {
         let at = table.len() - 1;
-        table.insert(at, val("end_mass_kg", &|r| r.end_mass_kg));
-        table.insert(at, val("start_mass_kg", &|r| r.start_mass_kg));
-        table.insert(at, val("fuel_kg", &|r| r.fuel_kg));
+        table.insert(
+            at,
+            val("end_mass_kg", &|r| r.fuel.and_then(|f| f.end_mass_kg)),
+        );
+        table.insert(
+            at,
+            val("start_mass_kg", &|r| r.fuel.and_then(|f| f.start_mass_kg)),
+        );
+        table.insert(at, val("fuel_kg", &|r| r.fuel.map(|f| f.fuel_kg)));
     }
     frame(table)
 }

@@ -10,6 +10,27 @@ use crate::report::twist_points;
 use crate::units::{HORSEPOWER, KNOT, POUND_FORCE};
 use serde::Serialize;
 
+/// A blade's flight through a segment in fuel: the fuel it burns and the aircraft's mass
+/// at the segment's start and end [kg] (the masses `None` without an aircraft).
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct FuelColumns {
+    pub fuel_kg: f64,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub start_mass_kg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub end_mass_kg: Option<f64>,
+}
+
+impl FuelColumns {
+    fn of(f: &SegmentFuel) -> Self {
+        Self {
+            fuel_kg: f.fuel,
+            start_mass_kg: f.start_mass,
+            end_mass_kg: f.end_mass,
+        }
+    }
+}
+
 /// One segment's optimum blade (the `designs` table, the JSON `segments`).
 #[derive(Debug, Clone, Serialize)]
 pub struct DesignRow {
@@ -53,12 +74,8 @@ pub struct DesignRow {
     pub speed_limited: bool,
     pub duration_s: Option<f64>,
     /// The variable-twist blade's flight through the segment, when fuel is burned.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub fuel_kg: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub start_mass_kg: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub end_mass_kg: Option<f64>,
+    #[serde(flatten)]
+    pub fuel: Option<FuelColumns>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub steps: Option<usize>,
     /// Why the variable-twist blade's flight fails here, when it does.
@@ -113,9 +130,7 @@ impl DesignRow {
                 .and_then(|f| f.stall_speed.map(|vs| f.airspeed / vs)),
             speed_limited: d.flight.is_some_and(|f| f.speed_limited),
             duration_s: d.segment.duration,
-            fuel_kg: flown.map(|f| f.fuel),
-            start_mass_kg: flown.and_then(|f| f.start_mass),
-            end_mass_kg: flown.and_then(|f| f.end_mass),
+            fuel: flown.map(FuelColumns::of),
             steps: flown.map(|f| f.steps),
             burns_fuel,
             fuel_note,
@@ -150,15 +165,9 @@ pub struct CrossRow {
     pub d_power_hp: Option<f64>,
     #[serde(skip)]
     pub d_thrust_n: Option<f64>,
-    /// Fuel the blade burns in the segment [kg], in its own flight through the mission
-    /// (when fuel is burned).
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub fuel_kg: Option<f64>,
-    /// The aircraft's mass at the segment's start and end in that flight [kg].
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub start_mass_kg: Option<f64>,
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub end_mass_kg: Option<f64>,
+    /// The blade's own flight through the segment, when fuel is burned.
+    #[serde(flatten)]
+    pub fuel: Option<FuelColumns>,
     /// Why the blade cannot fly the segment.
     pub note: Option<String>,
 }
@@ -208,9 +217,7 @@ impl CrossRow {
             d_efficiency: diff(&|v| v.efficiency),
             d_power_hp: diff(&|v| v.power / HORSEPOWER),
             d_thrust_n: diff(&|v| v.thrust),
-            fuel_kg: fuel.map(|f| f.fuel),
-            start_mass_kg: fuel.and_then(|f| f.start_mass),
-            end_mass_kg: fuel.and_then(|f| f.end_mass),
+            fuel: fuel.map(FuelColumns::of),
             note: result.err().map(ToString::to_string),
         }
     }

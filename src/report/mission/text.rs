@@ -111,19 +111,21 @@ pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> Report
                 .number(
                     "fuel",
                     mass.name,
-                    rows.iter().map(|r| r.fuel_kg.map(|m| m / mass.per)),
+                    rows.iter().map(|r| r.fuel.map(|f| f.fuel_kg / mass.per)),
                     5,
                 )
                 .number(
                     "start",
                     mass.name,
-                    rows.iter().map(|r| r.start_mass_kg.map(|m| m / mass.per)),
+                    rows.iter()
+                        .map(|r| r.fuel.and_then(|f| f.start_mass_kg).map(|m| m / mass.per)),
                     5,
                 )
                 .number(
                     "end",
                     mass.name,
-                    rows.iter().map(|r| r.end_mass_kg.map(|m| m / mass.per)),
+                    rows.iter()
+                        .map(|r| r.fuel.and_then(|f| f.end_mass_kg).map(|m| m / mass.per)),
                     5,
                 );
         }
