@@ -7,7 +7,7 @@ use crate::mission::flight::CrossValues;
 use crate::mission::study::{Cd0Source, Study};
 use crate::report::ReportResult;
 use crate::report::table::{TextTable, format_number, short_number};
-use crate::units::{FOOT, HORSEPOWER, POUND, POUND_FORCE, UnitSystem};
+use crate::units::{FOOT, HORSEPOWER, KNOT, POUND, POUND_FORCE, UnitSystem};
 
 /// Unit factors of the terminal: value in SI divided by `per` gives the shown unit.
 struct Shown {
@@ -77,17 +77,37 @@ pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> Report
     s.push_str(&designs_table(rows, units).render());
     if study.designs.iter().any(|d| d.flight.is_some()) {
         s.push_str("\nAircraft at each segment\n");
-        let mut a = TextTable::default()
-            .text("segment", rows.iter().map(|r| r.segment.as_str()))
-            .number("speed", "kt", rows.iter().map(|r| Some(r.speed_kt)), 5)
+        // Airspeeds in kt (US) or m/s (SI), or both.
+        let speeds: Vec<(&str, f64)> = match units {
+            UnitSystem::Si => vec![("m/s", 1.0)],
+            UnitSystem::Us => vec![("kt", 1.0 / KNOT)],
+            UnitSystem::Both => vec![("m/s", 1.0), ("kt", 1.0 / KNOT)],
+        };
+        let mut a = TextTable::default().text("segment", rows.iter().map(|r| r.segment.as_str()));
+        for &(unit, per) in &speeds {
+            a = a.number(
+                "speed",
+                unit,
+                rows.iter().map(|r| Some(r.speed_kt * KNOT * per)),
+                5,
+            );
+        }
+        a = a
             .number("CL", "", rows.iter().map(|r| r.cl), 4)
             .number("CD0", "", rows.iter().map(|r| r.cd0), 4)
             .number("CDi", "", rows.iter().map(|r| r.cdi), 4)
             .number("CD", "", rows.iter().map(|r| r.cd), 4);
         if rows.iter().any(|r| r.stall_speed_kt.is_some()) {
-            a = a
-                .number("V_stall", "kt", rows.iter().map(|r| r.stall_speed_kt), 5)
-                .number("V/V_stall", "", rows.iter().map(|r| r.stall_margin), 4);
+            for &(unit, per) in &speeds {
+                a = a.number(
+                    "V_stall",
+                    unit,
+                    rows.iter()
+                        .map(|r| r.stall_speed_kt.map(|v| v * KNOT * per)),
+                    5,
+                );
+            }
+            a = a.number("V/V_stall", "", rows.iter().map(|r| r.stall_margin), 4);
         }
         s.push_str(&a.render());
     }
