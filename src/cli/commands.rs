@@ -433,7 +433,7 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
             if args.out.is_some() {
                 report::sweep::summary(&points, &varies, size)
             } else {
-                table::to_text(&df)
+                report::sweep::terminal_table(&points, &varies)
             }
         }
         Format::Csv => table::to_csv(&df)?,

@@ -145,6 +145,58 @@ pub fn axis_labels(values: &[f64]) -> Vec<String> {
     format(decimals)
 }
 
+/// The sweep for the terminal: the point, the varied values, the saving (and the fuel
+/// saving) and the status; every other column is in `--format csv`, JSON and `--out`.
+pub fn terminal_table(points: &[SweepPoint], varies: &[Vary]) -> String {
+    let mut t = super::table::TextTable::default()
+        .text("point", points.iter().map(|p| p.index.to_string()));
+    for (k, v) in varies.iter().enumerate() {
+        // The fewest decimals that tell the grid's values apart, as on the plot's axes.
+        let labels = axis_labels(&v.shown);
+        let label = |x: f64| {
+            v.shown
+                .iter()
+                .position(|g| *g == x)
+                .map_or_else(|| super::table::short_number(x, 6), |i| labels[i].clone())
+        };
+        let name = format!("{} {}", v.table, v.field);
+        let header = if v.unit.is_empty() {
+            name
+        } else {
+            format!("{name} [{}]", v.unit)
+        };
+        t = t.text(&header, points.iter().map(|p| label(p.shown[k])));
+    }
+    fn ok(p: &SweepPoint) -> Option<&crate::sweep::PointResult> {
+        p.result.as_ref().ok()
+    }
+    t = t.number(
+        "saving",
+        "%",
+        points.iter().map(|p| ok(p).map(|r| r.saving_percent)),
+        4,
+    );
+    if points
+        .iter()
+        .any(|p| ok(p).is_some_and(|r| r.fuel_saving_kg.is_some()))
+    {
+        t = t.number(
+            "fuel saving",
+            "kg",
+            points.iter().map(|p| ok(p).and_then(|r| r.fuel_saving_kg)),
+            4,
+        );
+    }
+    t = t.text(
+        "status",
+        points.iter().map(|p| match &p.result {
+            Ok(_) => "ok".to_string(),
+            Err(e) => e.to_string(),
+        }),
+    );
+    t.render() + "(every column: --format csv, --format json or --out DIR)\n"
+}
+
 /// The terminal's summary of a sweep written to files: the grid, how many points have a
 /// verdict, the range of the saving, and the best and worst points.
 pub fn summary(points: &[SweepPoint], varies: &[Vary], grid_size: usize) -> String {

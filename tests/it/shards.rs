@@ -152,6 +152,20 @@ fn sweep_prints_csv_and_notes_a_rederived_cd0() {
         "{csv}"
     );
     assert_eq!(csv.lines().count(), 13);
+    // The terminal table: the varied values in words with units, the saving and the status,
+    // narrow; every column in the CSV.
+    let mut args = vec!["sweep".to_string(), mission()];
+    args.extend(VARY.iter().map(|s| s.to_string()));
+    let table = String::from_utf8_lossy(&run(&args).stdout).to_string();
+    assert!(
+        table.starts_with("point  dash speed [kt]  loiter duration [h]  saving"),
+        "{table}"
+    );
+    assert!(table.lines().all(|l| l.chars().count() <= 120), "{table}");
+    assert!(
+        table.contains("\n    0              250                    1"),
+        "{table}"
+    );
     // Varying the dash that derives CD0 makes every point another airframe: said on stderr.
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(e.contains("different airframe"), "{e}");
