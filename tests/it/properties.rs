@@ -250,6 +250,49 @@ fn check_mission(
     Ok(())
 }
 
+/// A mission in fuel either runs or is refused; when it runs, every flight burns a positive
+/// amount of fuel per timed segment, the mass falls by exactly that, and nothing is NaN.
+fn check_fuel_mission(
+    weight_lb: f64,
+    sfc: f64,
+    loiter_h: f64,
+    distance_nmi: f64,
+) -> Result<(), TestCaseError> {
+    let text = std::fs::read_to_string(root().join("missions/tbm850-isr-patrol.toml"))
+        .unwrap()
+        .replace("\"7394 lb\"", &format!("\"{weight_lb} lb\""))
+        .replace("\"0.62 lb/hp/h\"", &format!("\"{sfc} lb/hp/h\""))
+        .replace(
+            "duration = \"3 h\"",
+            &format!("duration = \"{loiter_h} h\""),
+        )
+        .replace("\"200 nmi\"", &format!("\"{distance_nmi} nmi\""));
+    let table: toml::Table = text.parse().unwrap();
+    let Ok(mission) = file::from_table(&table, &root().join("missions"), "m") else {
+        return Ok(());
+    };
+    let Ok(s) = study::run(&mission) else {
+        return Ok(());
+    };
+    let fuel = s.fuel.as_ref().expect("the ISR mission burns fuel");
+    for flight in std::iter::once(&fuel.variable)
+        .chain(&fuel.designed)
+        .chain(&fuel.best_fixed)
+    {
+        for seg in flight.segments.iter().flatten() {
+            prop_assert!(seg.fuel.is_finite() && seg.fuel >= 0.0, "{seg:?}");
+            prop_assert!(seg.fuel > 0.0 || seg.steps == 0);
+            let (a, b) = (seg.start_mass.unwrap(), seg.end_mass.unwrap());
+            prop_assert!((a - b - seg.fuel).abs() <= 1e-9 * a, "{seg:?}");
+            prop_assert!(seg.shaft_energy.is_finite() && seg.lost_energy.is_finite());
+        }
+    }
+    if let Some(v) = fuel.verdict {
+        prop_assert!(v.fuel_saving.is_finite() && v.fuel_saving_percent.is_finite());
+    }
+    Ok(())
+}
+
 /// The binary on drawn command lines exits 0 or 2, never panics, never prints NaN.
 fn check_command_line(j: f64, rpm: f64, pitch: f64, altitude: f64) -> Result<(), TestCaseError> {
     let prop = root().join("missions/props/beech1900d.toml");
@@ -351,6 +394,13 @@ proptest! {
         h in 0.0f64..8.0, alt in 0.0f64..25000.0
     ) {
         check_mission(w, v, hp, h, alt)?;
+    }
+
+    #[test]
+    fn fuel_missions_are_physical_or_refused(
+        w in 4000.0f64..9000.0, sfc in 0.3f64..1.2, h in 0.1f64..8.0, d in 20.0f64..900.0
+    ) {
+        check_fuel_mission(w, sfc, h, d)?;
     }
 
     #[test]
