@@ -92,7 +92,7 @@ fn print_point(
             format!(
                 "{}\n{}",
                 report::summary_text(title, op),
-                table::to_text(&report::station_frame(op)?)
+                report::station_text(op)
             )
         }
         Format::Json => {

@@ -19,6 +19,42 @@ use crate::analysis::BladePerformance;
 use polars::prelude::DataFrame;
 use table::{float_column, format_number, frame};
 
+/// The station table for the terminal: short names with a units line, four significant
+/// digits per column (every column at full precision: `--format csv` or JSON).
+pub fn station_text(op: &BladePerformance) -> String {
+    let s = &op.stations;
+    let col = |t: table::TextTable,
+               name: &str,
+               unit: &str,
+               f: fn(&crate::analysis::StationRow) -> f64| {
+        t.number(name, unit, s.iter().map(|r| Some(f(r))), 4)
+    };
+    let mut t = table::TextTable::default();
+    t = col(t, "x", "", |r| r.x);
+    t = col(t, "beta", "deg", |r| r.beta_deg);
+    t = col(t, "alpha", "deg", |r| r.alpha_deg);
+    t = col(t, "alpha_i", "deg", |r| r.alpha_i_deg);
+    t = col(t, "phi", "deg", |r| r.phi_deg);
+    t = col(t, "M", "", |r| r.mach);
+    t = t.text("Re", s.iter().map(|r| format!("{:.2e}", r.reynolds)));
+    t = col(t, "G0", "", |r| r.g0);
+    t = col(t, "Cl", "", |r| r.cl);
+    t = col(t, "Cd", "", |r| r.cd);
+    t = col(t, "dCT/dx", "", |r| r.dct_dx);
+    t = col(t, "dCP/dx", "", |r| r.dcp_dx);
+    if s.iter().any(|r| r.stalled || r.at_lift_bound) {
+        t = t.text(
+            "flag",
+            s.iter().map(|r| match (r.stalled, r.at_lift_bound) {
+                (true, _) => "stalled",
+                (false, true) => "at Cl bound",
+                _ => "",
+            }),
+        );
+    }
+    t.render()
+}
+
 /// The station table of an operating point, one row per quadrature station.
 pub fn station_frame(op: &BladePerformance) -> crate::report::ReportResult<DataFrame> {
     let s = &op.stations;

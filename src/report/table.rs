@@ -212,13 +212,17 @@ impl TextTable {
             .flatten()
             .filter(|v| v.is_finite())
             .fold(0.0f64, |m, v| m.max(v.abs()));
-        let d = column_decimals(largest, digits);
+        // A column of round-off only (below 1e-9) reads as zeros, not as 1e-15 in full.
+        let d = column_decimals(if largest < 1e-9 { 1.0 } else { largest }, digits);
+        let half_step = 0.5 * 10f64.powi(-(d as i32));
         self.header.push(name.into());
         self.units.push(unit.into());
         self.columns.push(
             values
                 .iter()
                 .map(|v| match v {
+                    // Values that print as zero print without a sign.
+                    Some(x) if x.is_finite() && x.abs() < half_step => format!("{:.d$}", 0.0),
                     Some(x) if x.is_finite() => format!("{x:.d$}"),
                     _ => String::new(),
                 })

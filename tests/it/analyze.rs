@@ -157,7 +157,8 @@ fn table_and_csv_formats() {
     ]);
     assert!(out.status.success());
     let text = String::from_utf8(out.stdout).unwrap();
-    assert!(text.contains("efficiency") && text.contains("beta_deg"));
+    // The station table: short names, their units on the line below.
+    assert!(text.contains("efficiency") && text.contains("alpha_i") && text.contains("deg"));
     let out = run(&[
         "analyze",
         path.to_str().unwrap(),

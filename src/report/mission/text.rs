@@ -190,14 +190,14 @@ pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> Report
                 "%",
                 e.iter()
                     .map(|r| ok(r, percent(r.shaft_energy_j, variable.shaft_energy_j))),
-                3,
+                4,
             )
             .number(
                 "lost vs var.",
                 "%",
                 e.iter()
                     .map(|r| ok(r, percent(r.lost_energy_j, variable.lost_energy_j))),
-                3,
+                4,
             );
         if variable.fuel_kg.is_some() {
             for [_, _, _, mass] in shown(units) {
@@ -216,6 +216,12 @@ pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> Report
     let refs = &tables.rows.references;
     if !refs.is_empty() {
         s.push_str("\nAgainst the published values (proptrade minus published)\n");
+        let mut sources: Vec<&str> = Vec::new();
+        for r in refs {
+            if !sources.contains(&r.source.as_str()) {
+                sources.push(&r.source);
+            }
+        }
         let t = TextTable::default()
             .text("segment", refs.iter().map(|r| r.segment.as_str()))
             .text("blade", refs.iter().map(|r| r.blade.as_str()))
@@ -230,8 +236,14 @@ pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> Report
                     .map(|r| r.proptrade.map_or(String::new(), |v| short_number(v, 5))),
             )
             .number("diff", "%", refs.iter().map(|r| r.difference_percent), 3)
-            .text("source", refs.iter().map(|r| r.source.as_str()));
+            .text(
+                "source",
+                refs.iter().map(|r| source_mark(&sources, &r.source)),
+            );
         s.push_str(&t.render());
+        for (k, source) in sources.iter().enumerate() {
+            s.push_str(&format!("  [{}] {source}\n", k + 1));
+        }
     }
     let infeasible: Vec<String> = study
         .cross
@@ -448,6 +460,12 @@ pub(super) fn verdict_table(study: &Study, v: &crate::mission::verdict::Verdict)
             (0..n).map(|k| fixed(k).map(|c| c.efficiency)).chain([None]),
             4,
         )
+}
+
+/// The footnote mark `[k]` of `source` in the list of sources.
+fn source_mark(sources: &[&str], source: &str) -> String {
+    let k = sources.iter().position(|s| *s == source).unwrap_or(0);
+    format!("[{}]", k + 1)
 }
 
 /// The verdict in fuel, one line.
