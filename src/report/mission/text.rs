@@ -15,43 +15,21 @@ struct Shown {
     per: f64,
 }
 
-const NEWTON: Shown = Shown {
-    name: "N",
-    per: 1.0,
-};
-const POUND_F: Shown = Shown {
-    name: "lbf",
-    per: POUND_FORCE,
-};
-const KILOWATT: Shown = Shown {
-    name: "kW",
-    per: 1000.0,
-};
-const HP: Shown = Shown {
-    name: "hp",
-    per: HORSEPOWER,
-};
-const METRE: Shown = Shown {
-    name: "m",
-    per: 1.0,
-};
-const FEET: Shown = Shown {
-    name: "ft",
-    per: FOOT,
-};
-const KILOGRAM: Shown = Shown {
-    name: "kg",
-    per: 1.0,
-};
-const POUND_M: Shown = Shown {
-    name: "lb",
-    per: POUND,
-};
-
 /// The thrust, power, length and mass units shown, one set or both.
 fn shown(units: UnitSystem) -> Vec<[Shown; 4]> {
-    let si = [NEWTON, KILOWATT, METRE, KILOGRAM];
-    let us = [POUND_F, HP, FEET, POUND_M];
+    let unit = |name, per| Shown { name, per };
+    let si = [
+        unit("N", 1.0),
+        unit("kW", 1000.0),
+        unit("m", 1.0),
+        unit("kg", 1.0),
+    ];
+    let us = [
+        unit("lbf", POUND_FORCE),
+        unit("hp", HORSEPOWER),
+        unit("ft", FOOT),
+        unit("lb", POUND),
+    ];
     match units {
         UnitSystem::Si => vec![si],
         UnitSystem::Us => vec![us],
