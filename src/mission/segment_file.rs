@@ -75,6 +75,14 @@ pub(super) fn segment(
             SegmentKind::Power | SegmentKind::MaxEfficiency => CrossConstraint::Power,
         },
     };
+    let duration = duration(&r, kind, airspeed)?;
+    let steps = steps(&r)?;
+    if steps.is_some() && duration.is_none() {
+        return Err(r.invalid(
+            "steps",
+            "integrates a timed segment: give the segment a duration (or a distance)".into(),
+        ));
+    }
     Ok(Segment {
         name,
         kind,
@@ -83,10 +91,10 @@ pub(super) fn segment(
         altitude,
         power,
         thrust,
-        duration: duration(&r, kind, airspeed)?,
+        duration,
         evaluate,
         weighting: weighting(&r)?,
-        steps: steps(&r)?,
+        steps,
     })
 }
 

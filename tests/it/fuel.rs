@@ -225,6 +225,10 @@ fn bad_fuel_input_names_the_field() {
     let (_dir, path) = mission_in_tempdir(text);
     let e = file::load(&path).unwrap_err().to_string();
     assert!(e.contains("steps"), "{e}");
+    let (_dir, path) =
+        mission_in_tempdir(&text.replace("duration = \"1 h\"\nsteps = 2.5", "steps = 4"));
+    let e = file::load(&path).unwrap_err().to_string();
+    assert!(e.contains("steps") && e.contains("duration"), "{e}");
     let (_dir, path) = mission_in_tempdir(&text.replace("steps = 2.5\n", ""));
     let e = file::load(&path).unwrap_err().to_string();
     assert!(e.contains("objective") && e.contains("sfc"), "{e}");
