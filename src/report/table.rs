@@ -212,8 +212,12 @@ impl TextTable {
             .flatten()
             .filter(|v| v.is_finite())
             .fold(0.0f64, |m, v| m.max(v.abs()));
-        // A column of round-off only (below 1e-9) reads as zeros, not as 1e-15 in full.
-        let d = column_decimals(if largest < 1e-9 { 1.0 } else { largest }, digits);
+        // A column of zeros or round-off only (below 1e-9) reads as plain zeros.
+        let d = if largest < 1e-9 {
+            0
+        } else {
+            column_decimals(largest, digits)
+        };
         let half_step = 0.5 * 10f64.powi(-(d as i32));
         self.header.push(name.into());
         self.units.push(unit.into());
