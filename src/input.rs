@@ -76,7 +76,19 @@ pub struct TableReader<'a> {
     prefix: String,
 }
 
+/// `value` as a TOML table, or an error naming `field`.
+pub fn as_table<'a>(value: &'a toml::Value, field: &str) -> Result<&'a toml::Table, InputError> {
+    value
+        .as_table()
+        .ok_or_else(|| InputError::field(field, "must be a table".into()))
+}
+
 impl<'a> TableReader<'a> {
+    /// A reader of `value`, which must be a table (else an error naming `prefix`).
+    pub fn of(value: &'a toml::Value, prefix: &str) -> Result<Self, InputError> {
+        Ok(Self::new(as_table(value, prefix)?, prefix))
+    }
+
     pub fn new(table: &'a toml::Table, prefix: &str) -> Self {
         Self {
             table,

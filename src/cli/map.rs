@@ -91,15 +91,13 @@ pub fn map(args: &MapArgs) -> Result<String> {
         table::short_number(args.rpm, 6),
         table::short_number(altitude, 6)
     );
-    let written = match &args.out {
-        Some(out) => Some(report::map::write(&points, &title, out)?),
-        None => None,
-    };
-    let df = report::map::frame_of(&points)?;
+    let written = (args.out.as_deref())
+        .map(|out| report::map::write(&points, &title, out))
+        .transpose()?;
     table_output(
         args.format,
         &title,
-        (table::to_text(&df), table::to_csv(&df)?),
+        table::text_and_csv(&report::map::frame_of(&points)?)?,
         || {
             #[derive(Serialize)]
             struct Out<'a> {

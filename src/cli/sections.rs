@@ -39,15 +39,13 @@ pub fn polar(args: &PolarArgs) -> Result<String> {
     let points = report::polar::sample(&station, from, to, step);
     let where_ = report::polar::describe(&station);
     let title = format!("{}: section at {where_}", propeller.name);
-    let written = match &args.out {
-        Some(out) => Some(report::polar::write(&points, &where_, out)?),
-        None => None,
-    };
-    let df = report::polar::frame_of(&points)?;
+    let written = (args.out.as_deref())
+        .map(|out| report::polar::write(&points, &where_, out))
+        .transpose()?;
     table_output(
         args.format,
         &title,
-        (table::to_text(&df), table::to_csv(&df)?),
+        table::text_and_csv(&report::polar::frame_of(&points)?)?,
         || {
             #[derive(Serialize)]
             struct Out<'a> {

@@ -119,12 +119,7 @@ pub fn from_table(
     };
     let mut segments = Vec::new();
     for (i, raw) in raw_segments.iter().enumerate() {
-        let Value::Table(t) = raw else {
-            return Err(InputError::field(
-                &format!("segment[{i}]"),
-                "must be a table".into(),
-            ));
-        };
+        let t = crate::input::as_table(raw, &format!("segment[{i}]"))?;
         let seg = super::segment_file::segment(t, i, aircraft.as_ref())?;
         if segments.iter().any(|s: &Segment| s.name == seg.name) {
             return Err(InputError::field(

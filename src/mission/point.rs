@@ -33,6 +33,8 @@ pub(super) struct SegmentPoint {
     pub flight: Option<FlightState>,
     /// The engine's power available there [W].
     pub available_power: Option<f64>,
+    /// Air density at the segment's altitude [kg/m3].
+    pub density: f64,
 }
 
 /// The operating point of `segment` with the aircraft `aircraft` (the mission's, at the
@@ -86,6 +88,7 @@ pub(super) fn segment_point(
             level
         },
         available_power: mission.engine.map(|e| e.available_power(rho)),
+        density: rho,
     })
 }
 
@@ -116,8 +119,7 @@ pub(super) fn design_segment(
             let cond = &point.model.condition;
             let d = mission.propeller.diameter;
             let thrust = design.coefficients.ct * cond.thrust_scale(d);
-            let rho = Atmosphere::at(segment.altitude)?.density;
-            Some(a.cd0_from_thrust(rho, cond.airspeed(d), thrust))
+            Some(a.cd0_from_thrust(point.density, cond.airspeed(d), thrust))
         }
         _ => point.flight,
     };

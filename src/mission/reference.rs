@@ -2,7 +2,7 @@
 //! paper's table, a test report, another tool's run. Each names its source, the segment
 //! and, for a value of one blade flown at another segment, the blade.
 
-use crate::input::{InputError, TableReader};
+use crate::input::{InputError, TableReader, as_table};
 use crate::names::Named;
 use toml::Value;
 
@@ -83,15 +83,7 @@ pub fn read(value: Option<&Value>, segments: &[String]) -> Result<Vec<Reference>
     items
         .iter()
         .enumerate()
-        .map(|(i, item)| {
-            let Value::Table(t) = item else {
-                return Err(InputError::field(
-                    &format!("reference[{i}]"),
-                    "must be a table".into(),
-                ));
-            };
-            one(t, i, segments)
-        })
+        .map(|(i, item)| one(as_table(item, &format!("reference[{i}]"))?, i, segments))
         .collect()
 }
 

@@ -318,21 +318,23 @@ fn fuel_study(
         sfc,
     };
     let fixed = verdict.as_ref().ok().map(|v| &v.fixed.blade);
-    let mut all: Vec<FuelFlight> = (0..designs.len() + 1)
-        .into_par_iter()
-        .filter_map(|b| match designs.get(b) {
-            Some(d) => Some(flights.fly(FlownBlade::Designed(b), Some(&d.design.blade))),
-            None => fixed.map(|blade| flights.fly(FlownBlade::BestFixed, Some(blade))),
-        })
-        .collect();
-    let best_fixed = (all.len() > designs.len()).then(|| all.pop()).flatten();
+    let (designed, best_fixed) = rayon::join(
+        || {
+            designs
+                .par_iter()
+                .enumerate()
+                .map(|(b, d)| flights.fly(FlownBlade::Designed(b), Some(&d.design.blade)))
+                .collect()
+        },
+        || fixed.map(|blade| flights.fly(FlownBlade::BestFixed, Some(blade))),
+    );
     let verdict = best_fixed
         .as_ref()
         .and_then(|f| FuelVerdict::of(&variable, f));
     FuelStudy {
         sfc,
         variable,
-        designed: all,
+        designed,
         best_fixed,
         verdict,
     }

@@ -68,10 +68,13 @@ pub fn mission_loss(
 /// `sfc t P` and `P - T V` differs from `P` by the same `T V` for every blade) and 0 where
 /// they meet its power (every blade burns the same fuel there); when no segment is
 /// flown at a thrust, fuel cannot tell the blades apart and the lost energy decides.
-pub fn design_factors(designs: &[SegmentDesign], objective: MissionObjective) -> Vec<f64> {
-    let lost = factors(designs);
+pub fn design_factors(
+    designs: &[SegmentDesign],
+    lost: &[f64],
+    objective: MissionObjective,
+) -> Vec<f64> {
     if objective == MissionObjective::LostEnergy {
-        return lost;
+        return lost.to_vec();
     }
     let fuel: Vec<f64> = designs
         .iter()
@@ -81,7 +84,7 @@ pub fn design_factors(designs: &[SegmentDesign], objective: MissionObjective) ->
         })
         .collect();
     if fuel.iter().all(|&f| f == 0.0) {
-        lost
+        lost.to_vec()
     } else {
         fuel
     }
@@ -107,7 +110,7 @@ pub fn verdict(
 ) -> Result<Verdict, NoVerdict> {
     let n = designs.len();
     let factors = factors(designs);
-    let design_factors = design_factors(designs, objective);
+    let design_factors = design_factors(designs, &factors, objective);
     let row = |b: usize| -> Vec<Result<&CrossValues, &CrossFailure>> {
         (0..n).map(|k| cross[b * n + k].as_ref()).collect()
     };

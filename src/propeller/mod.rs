@@ -162,9 +162,7 @@ impl Propeller {
         default_name: &str,
         base: &Path,
     ) -> Result<Self, InputError> {
-        let table = value
-            .as_table()
-            .ok_or_else(|| InputError::field(prefix, "must be a table".to_string()))?;
+        let table = crate::input::as_table(value, prefix)?;
         let reader = TableReader::new(table, prefix);
         reader.only(&[
             "name",

@@ -231,10 +231,7 @@ pub(super) fn read_sections(
     let mut out: Vec<SpanSection> = Vec::new();
     for (i, item) in items.iter().enumerate() {
         let name = format!("{prefix}[{i}]");
-        let mut t = item
-            .as_table()
-            .cloned()
-            .ok_or_else(|| InputError::field(&name, "must be a table".into()))?;
+        let mut t = crate::input::as_table(item, &name)?.clone();
         let x = match t.remove("x") {
             Some(Value::Float(v)) => v,
             Some(Value::Integer(v)) => v as f64,
@@ -282,10 +279,7 @@ pub(super) fn read_polar(
     prefix: &str,
     base: &std::path::Path,
 ) -> Result<PolarChoice, InputError> {
-    let table = value
-        .as_table()
-        .ok_or_else(|| InputError::field(prefix, "must be a table".into()))?;
-    let r = TableReader::new(table, prefix);
+    let r = TableReader::of(value, prefix)?;
     let kind = r.string("kind")?.unwrap_or_else(|| "quartic".into());
     match kind.as_str() {
         "quartic" => {

@@ -54,10 +54,7 @@ pub(super) fn span_tables(
     diameter: f64,
     cl_at_min_drag: f64,
 ) -> Result<SpanTables, InputError> {
-    let span_table = value
-        .as_table()
-        .ok_or_else(|| InputError::field(prefix, "must be a table".to_string()))?;
-    let span = TableReader::new(span_table, prefix);
+    let span = TableReader::of(value, prefix)?;
     span.only(&[
         "x",
         "chord_over_radius",

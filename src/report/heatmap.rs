@@ -98,12 +98,7 @@ pub fn draw(map: &HeatMap) -> crate::report::ReportResult<String> {
     };
     // One precision for every cell: `digits` significant digits of the largest value.
     let largest = global.map_or(1.0, |(lo, hi)| lo.abs().max(hi.abs()));
-    let magnitude = if largest > 0.0 {
-        largest.log10().floor() as i32
-    } else {
-        0
-    };
-    let decimals = (map.digits as i32 - 1 - magnitude).clamp(0, 8) as usize;
+    let decimals = super::table::column_decimals(largest, map.digits);
     let texts: Vec<Vec<String>> = map
         .values
         .iter()

@@ -159,13 +159,7 @@ pub fn terminal_table(points: &[SweepPoint], varies: &[Vary]) -> String {
                 .position(|g| *g == x)
                 .map_or_else(|| super::table::short_number(x, 6), |i| labels[i].clone())
         };
-        let name = format!("{} {}", v.table, v.field);
-        let header = if v.unit.is_empty() {
-            name
-        } else {
-            format!("{name} [{}]", v.unit)
-        };
-        t = t.text(&header, points.iter().map(|p| label(p.shown[k])));
+        t = t.text(&v.axis().words, points.iter().map(|p| label(p.shown[k])));
     }
     fn ok(p: &SweepPoint) -> Option<&crate::sweep::PointResult> {
         p.result.as_ref().ok()

@@ -137,6 +137,11 @@ pub fn to_text(df: &DataFrame) -> String {
     text_table(&header, &units, &rows)
 }
 
+/// A table as the terminal's text and as CSV (for a command's `--format`).
+pub fn text_and_csv(df: &DataFrame) -> crate::report::ReportResult<(String, String)> {
+    Ok((to_text(df), to_csv(df)?))
+}
+
 /// A number in a column: `digits` significant digits of `largest` (the column's largest
 /// magnitude) decide one number of decimals for the whole column.
 pub fn column_decimals(largest: f64, digits: usize) -> usize {

@@ -16,6 +16,15 @@ pub fn reference_data(name: &str) -> PathBuf {
 }
 
 /// The bundled Beech 1900D propeller file.
+/// The bundled TBM 850 loiter-dash mission, as a command-line argument.
+pub fn tbm_mission() -> String {
+    root()
+        .join("missions/tbm850-loiter-dash.toml")
+        .to_str()
+        .unwrap()
+        .to_string()
+}
+
 pub fn beech_path() -> PathBuf {
     root().join("missions/props/beech1900d.toml")
 }

@@ -13,16 +13,8 @@ const VARY: [&str; 4] = [
     "loiter.duration=1h..4h:3",
 ];
 
-fn mission() -> String {
-    root()
-        .join("missions/tbm850-loiter-dash.toml")
-        .to_str()
-        .unwrap()
-        .to_string()
-}
-
 fn sweep_into(out: &Path, extra: &[&str]) -> std::process::Output {
-    let mut args = vec!["sweep".to_string(), mission()];
+    let mut args = vec!["sweep".to_string(), tbm_mission()];
     args.extend(VARY.iter().map(|s| s.to_string()));
     args.extend(extra.iter().map(|s| s.to_string()));
     args.extend(["--out".to_string(), out.to_str().unwrap().to_string()]);
@@ -78,7 +70,7 @@ fn four_shards_merged_are_the_unsharded_sweep_byte_for_byte() {
     refuse(parts[..3].to_vec(), "shards 4/4");
     refuse([parts.clone(), vec![parts[0].clone()]].concat(), "in both");
     let other = d.join("other");
-    let mut args = vec!["sweep".to_string(), mission()];
+    let mut args = vec!["sweep".to_string(), tbm_mission()];
     args.extend(
         [
             "--vary",
@@ -113,7 +105,7 @@ fn shard_auto_reads_a_slurm_job_array() {
             .status
             .success()
     );
-    let mut args = vec!["sweep".to_string(), mission()];
+    let mut args = vec!["sweep".to_string(), tbm_mission()];
     args.extend(VARY.iter().map(|s| s.to_string()));
     args.extend(["--shard", "auto", "--out"].map(String::from));
     args.push(d.join("auto").to_str().unwrap().to_string());
@@ -141,7 +133,7 @@ fn shard_auto_reads_a_slurm_job_array() {
 
 #[test]
 fn sweep_prints_csv_and_notes_a_rederived_cd0() {
-    let mut args = vec!["sweep".to_string(), mission()];
+    let mut args = vec!["sweep".to_string(), tbm_mission()];
     args.extend(VARY.iter().map(|s| s.to_string()));
     args.extend(["--format".to_string(), "csv".to_string()]);
     let o = run(&args);
@@ -154,7 +146,7 @@ fn sweep_prints_csv_and_notes_a_rederived_cd0() {
     assert_eq!(csv.lines().count(), 13);
     // The terminal table: the varied values in words with units, the saving and the status,
     // narrow; every column in the CSV.
-    let mut args = vec!["sweep".to_string(), mission()];
+    let mut args = vec!["sweep".to_string(), tbm_mission()];
     args.extend(VARY.iter().map(|s| s.to_string()));
     let table = String::from_utf8_lossy(&run(&args).stdout).to_string();
     assert!(

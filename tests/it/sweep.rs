@@ -1,20 +1,12 @@
 //! Sweeps: grid, thread independence, shards, bad specs.
 
-use crate::common::{root, run};
+use crate::common::{run, tbm_mission};
 use proptrade::sweep;
-
-fn mission() -> String {
-    root()
-        .join("missions/tbm850-loiter-dash.toml")
-        .to_str()
-        .unwrap()
-        .to_string()
-}
 
 fn sweep_csv(extra: &[&str]) -> String {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("s");
-    let m = mission();
+    let m = tbm_mission();
     let mut args = vec![
         "sweep",
         m.as_str(),
@@ -80,7 +72,7 @@ fn grid_order_and_values() {
 
 #[test]
 fn bad_vary_specs_exit_2() {
-    let m = mission();
+    let m = tbm_mission();
     for (spec, expect) in [
         ("dsh.speed=220kt..320kt:3", "no segment 'dsh'"),
         ("dash.sped=220kt..320kt:3", "cannot be varied"),
@@ -113,7 +105,7 @@ fn bad_vary_specs_exit_2() {
 
 #[test]
 fn json_has_one_object_per_point() {
-    let m = mission();
+    let m = tbm_mission();
     let v = crate::common::run_json(&[
         "sweep",
         m.as_str(),

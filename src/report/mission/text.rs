@@ -15,25 +15,36 @@ struct Shown {
     per: f64,
 }
 
-/// The thrust, power, length and mass units shown, one set or both.
-fn shown(units: UnitSystem) -> Vec<[Shown; 4]> {
+/// One set of units for the terminal.
+struct UnitSet {
+    thrust: Shown,
+    power: Shown,
+    length: Shown,
+    mass: Shown,
+    speed: Shown,
+}
+
+/// The units shown: one set, or SI and US side by side.
+fn shown(units: UnitSystem) -> Vec<UnitSet> {
     let unit = |name, per| Shown { name, per };
-    let si = [
-        unit("N", 1.0),
-        unit("kW", 1000.0),
-        unit("m", 1.0),
-        unit("kg", 1.0),
-    ];
-    let us = [
-        unit("lbf", POUND_FORCE),
-        unit("hp", HORSEPOWER),
-        unit("ft", FOOT),
-        unit("lb", POUND),
-    ];
+    let si = || UnitSet {
+        thrust: unit("N", 1.0),
+        power: unit("kW", 1000.0),
+        length: unit("m", 1.0),
+        mass: unit("kg", 1.0),
+        speed: unit("m/s", 1.0),
+    };
+    let us = || UnitSet {
+        thrust: unit("lbf", POUND_FORCE),
+        power: unit("hp", HORSEPOWER),
+        length: unit("ft", FOOT),
+        mass: unit("lb", POUND),
+        speed: unit("kt", KNOT),
+    };
     match units {
-        UnitSystem::Si => vec![si],
-        UnitSystem::Us => vec![us],
-        UnitSystem::Both => vec![si, us],
+        UnitSystem::Si => vec![si()],
+        UnitSystem::Us => vec![us()],
+        UnitSystem::Both => vec![si(), us()],
     }
 }
 
@@ -55,18 +66,12 @@ pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> Report
     s.push_str(&designs_table(rows, units).render());
     if study.designs.iter().any(|d| d.flight.is_some()) {
         s.push_str("\nAircraft at each segment\n");
-        // Airspeeds in kt (US) or m/s (SI), or both.
-        let speeds: Vec<(&str, f64)> = match units {
-            UnitSystem::Si => vec![("m/s", 1.0)],
-            UnitSystem::Us => vec![("kt", 1.0 / KNOT)],
-            UnitSystem::Both => vec![("m/s", 1.0), ("kt", 1.0 / KNOT)],
-        };
         let mut a = TextTable::default().text("segment", rows.iter().map(|r| r.segment.as_str()));
-        for &(unit, per) in &speeds {
+        for UnitSet { speed, .. } in shown(units) {
             a = a.number(
                 "speed",
-                unit,
-                rows.iter().map(|r| Some(r.speed_kt * KNOT * per)),
+                speed.name,
+                rows.iter().map(|r| Some(r.speed_kt * KNOT / speed.per)),
                 5,
             );
         }
@@ -76,12 +81,12 @@ pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> Report
             .number("CDi", "", rows.iter().map(|r| r.cdi), 4)
             .number("CD", "", rows.iter().map(|r| r.cd), 4);
         if rows.iter().any(|r| r.stall_speed_kt.is_some()) {
-            for &(unit, per) in &speeds {
+            for UnitSet { speed, .. } in shown(units) {
                 a = a.number(
                     "V_stall",
-                    unit,
+                    speed.name,
                     rows.iter()
-                        .map(|r| r.stall_speed_kt.map(|v| v * KNOT * per)),
+                        .map(|r| r.stall_speed_kt.map(|v| v * KNOT / speed.per)),
                     5,
                 );
             }
@@ -104,7 +109,7 @@ pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> Report
                 rows.iter()
                     .map(|r| r.steps.map_or(String::new(), |n| n.to_string())),
             );
-        for [_, _, _, mass] in shown(units) {
+        for UnitSet { mass, .. } in shown(units) {
             f = f
                 .number(
                     "fuel",
@@ -178,7 +183,7 @@ pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> Report
                 4,
             );
         if variable.fuel_kg.is_some() {
-            for [_, _, _, mass] in shown(units) {
+            for UnitSet { mass, .. } in shown(units) {
                 t = t.number(
                     "fuel",
                     mass.name,
@@ -251,7 +256,7 @@ pub(super) fn designs_table(rows: &[DesignRow], units: UnitSystem) -> TextTable 
         .text("evaluate", rows.iter().map(|r| r.evaluate))
         .number("J", "", rows.iter().map(|r| Some(r.advance_ratio)), 4)
         .number("rpm", "", rows.iter().map(|r| Some(r.rpm)), 4);
-    for [_, _, length, _] in shown(units) {
+    for UnitSet { length, .. } in shown(units) {
         t = t.number(
             "altitude",
             length.name,
@@ -264,7 +269,7 @@ pub(super) fn designs_table(rows: &[DesignRow], units: UnitSystem) -> TextTable 
         .number("CP", "", rows.iter().map(|r| Some(r.cp)), 4)
         .number("eta", "", rows.iter().map(|r| Some(r.efficiency)), 4)
         .number("beta75", "deg", rows.iter().map(|r| Some(r.beta75_deg)), 4);
-    for [thrust, power, _, _] in shown(units) {
+    for UnitSet { thrust, power, .. } in shown(units) {
         t = t
             .number(
                 "thrust",
@@ -319,7 +324,7 @@ pub(super) fn matrices(study: &Study, units: UnitSystem) -> Vec<(String, TextTab
         (title.to_string(), t)
     };
     let mut out = Vec::new();
-    for [thrust, power, _, _] in shown(units) {
+    for UnitSet { thrust, power, .. } in shown(units) {
         let unit_of = |k: usize| match study.designs[k].segment.evaluate {
             CrossConstraint::Power => thrust.name.to_string(),
             CrossConstraint::Thrust => power.name.to_string(),
