@@ -398,7 +398,8 @@ impl Vary {
 pub struct PointResult {
     pub variable_twist_loss: f64,
     pub best_fixed_loss: f64,
-    pub saving_percent: f64,
+    /// Lost energy saved at the design points (the paper's measure) [%].
+    pub lost_energy_saving_percent: f64,
     /// Mission loss of each single-segment blade, in segment order.
     pub blade_losses: Vec<Option<f64>>,
     pub cd0: Option<f64>,
@@ -406,9 +407,14 @@ pub struct PointResult {
     pub timed: bool,
     /// The study's warnings.
     pub warnings: Vec<String>,
-    /// Fuel saved by variable twist [kg] and in percent, when the mission burns fuel.
+    /// Fuel saved by variable twist as flown [kg] and in percent, when the mission burns
+    /// fuel.
     pub fuel_saving_kg: Option<f64>,
     pub fuel_saving_percent: Option<f64>,
+    /// Shaft energy saved as flown [%], when the mission is timed.
+    pub shaft_energy_saving_percent: Option<f64>,
+    /// The break-even mechanism mass [kg], when there is one.
+    pub break_even_mass_kg: Option<f64>,
 }
 
 /// One grid point.
@@ -433,18 +439,27 @@ pub fn run_point(template: &Template, varies: &[Vary], index: usize, at: &[usize
         .and_then(|s| {
             let timed = s.is_timed();
             let warnings = s.warnings.iter().map(ToString::to_string).collect();
-            let fuel = s.fuel.as_ref().and_then(|f| f.verdict);
+            let payoff = s.payoff;
             let v = s.verdict?;
+            let fuel = payoff
+                .as_ref()
+                .filter(|p| p.measure == crate::mission::payoff::Measure::Fuel);
             Ok(PointResult {
                 variable_twist_loss: v.variable_twist_loss,
                 best_fixed_loss: v.best_fixed_loss,
-                saving_percent: v.saving_percent,
+                lost_energy_saving_percent: v.saving_percent,
                 blade_losses: v.blade_losses,
                 cd0: s.cd0.map(|c| c.0),
                 timed,
                 warnings,
-                fuel_saving_kg: fuel.map(|f| f.fuel_saving),
-                fuel_saving_percent: fuel.map(|f| f.fuel_saving_percent),
+                fuel_saving_kg: fuel.map(|f| f.saving),
+                fuel_saving_percent: fuel.map(|f| f.saving_percent),
+                shaft_energy_saving_percent: payoff
+                    .as_ref()
+                    .map(|p| p.shaft_energy_saving_percent),
+                break_even_mass_kg: payoff
+                    .as_ref()
+                    .and_then(|p| p.break_even.as_ref().ok().map(|b| b.mass)),
             })
         });
     SweepPoint {

@@ -334,16 +334,8 @@ pub fn mission(args: &MissionArgs) -> Result<String> {
         None => None,
     };
     let mut text = match args.format {
-        StudyFormat::Table => {
-            warn(
-                &study
-                    .warnings
-                    .iter()
-                    .map(ToString::to_string)
-                    .collect::<Vec<_>>(),
-            );
-            report::mission::text_summary(&study, &tables, units)?
-        }
+        // The warnings come after the answer, in the text.
+        StudyFormat::Table => report::mission::text_summary(&study, &tables, units)?,
         StudyFormat::Json => to_json(&report::mission::json_summary(&study, &tables.rows))?,
     };
     if let Some(dir) = written {

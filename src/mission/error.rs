@@ -50,8 +50,20 @@ pub enum CrossFailure {
     )]
     AboveClMax { cl: f64, cl_max: f64 },
     /// The blade needs more shaft power there than the engine gives.
-    #[error("needs {needed_hp:.1} hp, more than the {available_hp:.1} hp the engine gives there")]
+    #[error(
+        "needs {needed_hp:.1} hp ({:.1} kW), more than the {available_hp:.1} hp ({:.1} kW) the engine gives there",
+        needed_hp * crate::units::HORSEPOWER / 1000.0,
+        available_hp * crate::units::HORSEPOWER / 1000.0
+    )]
     EnginePower { needed_hp: f64, available_hp: f64 },
+    /// One step of a flight in fuel failed: which, at what mass, and why.
+    #[error("step {step} of {steps}{}: {source}", mass_kg.map_or(String::new(), |m| format!(" (mass {m:.1} kg, {:.1} lb)", m / crate::units::POUND)))]
+    AtStep {
+        step: usize,
+        steps: usize,
+        mass_kg: Option<f64>,
+        source: Box<CrossFailure>,
+    },
     /// The segment cannot be flown at the weight the aircraft has there (fuel burned).
     #[error("at the weight the aircraft has there: {message}")]
     AtWeight { message: String },
@@ -60,17 +72,34 @@ pub enum CrossFailure {
     NotReached { segment: String },
 }
 
+impl CrossFailure {
+    /// The aircraft's mass [kg] at the step of a flight that failed, when it is known.
+    pub fn failed_at_mass(&self) -> Option<f64> {
+        match self {
+            CrossFailure::AtStep { mass_kg, .. } => *mass_kg,
+            _ => None,
+        }
+    }
+
+    /// Whether the failure is at an earlier segment (this one is never reached).
+    pub fn is_not_reached(&self) -> bool {
+        matches!(self, CrossFailure::NotReached { .. })
+    }
+}
+
 /// Why a study has no verdict (fixed against variable twist).
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum NoVerdict {
-    #[error("the {segment} blade cannot fly its own segment: {reason}")]
-    OwnBladeCannotFly { segment: String, reason: String },
+    /// Variable twist flies every segment, and no fixed blade that proptrade finds does:
+    /// that is the answer.
     #[error(
-        "no single-segment blade can fly every segment, so there is no feasible start for the best fixed blade (for one: the {blade} blade at {segment}: {reason})"
+        "only variable twist flies this mission: no fixed blade that proptrade finds flies every segment (the nearest, the {blade} blade, fails at {segment}: {reason})"
     )]
-    NoFeasibleStart {
+    OnlyVariableTwistFlies {
         blade: String,
         segment: String,
         reason: String,
     },
+    #[error("the {segment} blade cannot fly its own segment: {reason}")]
+    OwnBladeCannotFly { segment: String, reason: String },
 }

@@ -68,6 +68,7 @@ pub fn from_table(
         "notes",
         "objective",
         "reference",
+        "variable_twist",
     ])?;
     let name = top
         .string("name")?
@@ -104,6 +105,10 @@ pub fn from_table(
         None => None,
         Some(Value::Table(t)) => Some(engine(t)?),
         Some(_) => return Err(top.invalid("engine", "must be a table".into())),
+    };
+    let variable_twist_mass = match table.get("variable_twist") {
+        None => None,
+        Some(v) => variable_twist_mass(v)?,
     };
     let options = match table.get("model") {
         None => ModelOptions::default(),
@@ -198,7 +203,26 @@ pub fn from_table(
         objective,
         units: file_units(raw_segments),
         references,
+        variable_twist_mass,
     })
+}
+
+/// `[variable_twist] mass`: the extra mass [kg] of a variable-twist mechanism over a fixed
+/// hub (a mass, "9 kg" or "20 lb", or its weight in N or lbf).
+fn variable_twist_mass(v: &Value) -> Result<Option<f64>, InputError> {
+    let r = TableReader::of(v, "variable_twist")?;
+    r.only(&["mass"])?;
+    let Some(weight) = r.quantity("mass", Kind::Weight)? else {
+        return Ok(None);
+    };
+    let mass = weight / crate::units::STANDARD_GRAVITY;
+    if !(mass >= 0.0 && mass.is_finite() && mass < 1e6) {
+        return Err(r.invalid(
+            "mass",
+            format!("{mass} kg must be zero or positive, and below 1e6 kg"),
+        ));
+    }
+    Ok(Some(mass))
 }
 
 /// The units the file is written in: SI when the first segment's altitude is in m or km,

@@ -26,11 +26,28 @@ pub enum FlownBlade {
     BestFixed,
 }
 
-/// One blade's flight through one segment.
+/// One integration step of a blade's flight: the point it is evaluated at (the step's
+/// midpoint) and what the blade does there.
 #[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Step {
+    /// Aircraft mass at the step's midpoint [kg] (`None` without an aircraft).
+    pub mass: Option<f64>,
+    /// Shaft power [W].
+    pub power: f64,
+    /// Thrust [N].
+    pub thrust: f64,
+    /// The engine's power available there [W], when the mission has an engine.
+    pub available_power: Option<f64>,
+}
+
+/// One blade's flight through one segment.
+#[derive(Debug, Clone, PartialEq)]
 pub struct SegmentFuel {
     /// Integration steps (0: an untimed segment, which burns nothing).
     pub steps: usize,
+    /// Every step as flown (one evaluation, no step, for an untimed segment: it is flown
+    /// to check that the blade can, and burns nothing).
+    pub step_table: Vec<Step>,
     /// Fuel burned [kg].
     pub fuel: f64,
     /// Aircraft mass at the segment's start and end [kg] (`None` without an aircraft).
@@ -66,6 +83,14 @@ impl FuelFlight {
     pub fn fuel(&self) -> Option<f64> {
         self.total(|s| s.fuel)
     }
+
+    /// The segment where the blade's flight fails, and why (`None`: it flies them all).
+    pub fn first_failure(&self) -> Option<(usize, CrossFailure)> {
+        self.segments
+            .iter()
+            .enumerate()
+            .find_map(|(k, s)| s.as_ref().err().map(|e| (k, e.clone())))
+    }
 }
 
 /// What the flights need: the mission, its CD0 and the segment designs (the blades and,
@@ -78,8 +103,17 @@ pub struct Flights<'a> {
     pub sfc: f64,
 }
 
-/// Power [W] and lost power [W] of one evaluation.
-type Evaluation = Result<(f64, f64), CrossFailure>;
+/// What one evaluation gives: shaft power [W], lost power `P - T V` [W], thrust [N] and
+/// the engine's available power [W].
+#[derive(Debug, Clone, Copy)]
+struct Evaluated {
+    power: f64,
+    lost: f64,
+    thrust: f64,
+    available: Option<f64>,
+}
+
+type Evaluation = Result<Evaluated, CrossFailure>;
 
 fn at_weight(e: MissionError) -> CrossFailure {
     CrossFailure::AtWeight {
@@ -92,12 +126,17 @@ impl Flights<'_> {
     fn evaluate(&self, k: usize, blade: Option<&Blade>, weight: f64) -> Evaluation {
         let d = &self.designs[k];
         let segment = &d.segment;
-        let values = |v: CrossValues, lost: f64| (v.power, lost);
+        let values = |v: CrossValues, lost: f64, available: Option<f64>| Evaluated {
+            power: v.power,
+            lost,
+            thrust: v.thrust,
+            available,
+        };
         let aircraft = self.mission.aircraft.map(|a| a.with_weight(weight));
         if !segment.depends_on_weight() || aircraft.is_none() {
             let v = fly(d, blade.unwrap_or(&d.design.blade))?;
             let lost = lost_power(d, &v);
-            return Ok(values(v, lost));
+            return Ok(values(v, lost, d.available_power));
         }
         let point =
             segment_point(self.mission, segment, self.cd0, aircraft.as_ref()).map_err(at_weight)?;
@@ -125,10 +164,11 @@ impl Flights<'_> {
             flown,
         )?;
         let lost = lost_power_at(&point.model, &v);
-        Ok(values(v, lost))
+        Ok(values(v, lost, point.available_power))
     }
 
     /// Flies segment `k` from weight `weight` [N]; returns the segment and the end weight.
+    /// A step the blade cannot fly fails the segment, naming the step and the mass.
     fn segment(
         &self,
         k: usize,
@@ -140,36 +180,61 @@ impl Flights<'_> {
         let mass = |w: f64| self.mission.aircraft.map(|_| w / STANDARD_GRAVITY);
         let mut out = SegmentFuel {
             steps: n,
+            step_table: Vec::with_capacity(n.max(1)),
             fuel: 0.0,
             start_mass: mass(weight),
             end_mass: mass(weight),
             shaft_energy: 0.0,
             lost_energy: 0.0,
         };
+        let at_step = |step: usize, w: f64, e: CrossFailure| CrossFailure::AtStep {
+            step: step + 1,
+            steps: n.max(1),
+            mass_kg: mass(w),
+            source: Box::new(e),
+        };
+        let record = |w: f64, e: &Evaluated| Step {
+            mass: mass(w),
+            power: e.power,
+            thrust: e.thrust,
+            available_power: e.available,
+        };
         if n == 0 {
+            // Untimed: flown once, to know whether the blade can; nothing is burned.
+            let e = self
+                .evaluate(k, blade, weight)
+                .map_err(|e| at_step(0, weight, e))?;
+            out.step_table.push(record(weight, &e));
             return Ok((out, weight));
         }
         let dt = segment.duration.unwrap_or(0.0) / n as f64;
         let mut w = weight;
-        if !segment.depends_on_weight() || self.mission.aircraft.is_none() {
-            let (p, lost) = self.evaluate(k, blade, w)?;
-            let t = dt * n as f64;
-            out.fuel = self.sfc * p * t;
-            out.shaft_energy = p * t;
-            out.lost_energy = lost * t;
-            w -= STANDARD_GRAVITY * out.fuel;
+        let by_weight = segment.depends_on_weight() && self.mission.aircraft.is_some();
+        // Any other segment asks the same of every step: one evaluation serves them all.
+        let fixed = if by_weight {
+            None
         } else {
-            let mut predictor = self.evaluate(k, blade, w)?.0;
-            for _ in 0..n {
-                let mid = w - 0.5 * STANDARD_GRAVITY * self.sfc * predictor * dt;
-                let (p, lost) = self.evaluate(k, blade, mid)?;
-                let burned = self.sfc * p * dt;
-                out.fuel += burned;
-                out.shaft_energy += p * dt;
-                out.lost_energy += lost * dt;
-                w -= STANDARD_GRAVITY * burned;
-                predictor = p;
-            }
+            Some(self.evaluate(k, blade, w).map_err(|e| at_step(0, w, e))?)
+        };
+        let mut predictor = match fixed {
+            Some(e) => e.power,
+            None => self.evaluate(k, blade, w).map_err(|e| at_step(0, w, e))?.power,
+        };
+        for step in 0..n {
+            let mid = w - 0.5 * STANDARD_GRAVITY * self.sfc * predictor * dt;
+            let e = match fixed {
+                Some(e) => e,
+                None => self
+                    .evaluate(k, blade, mid)
+                    .map_err(|e| at_step(step, mid, e))?,
+            };
+            out.step_table.push(record(mid, &e));
+            let burned = self.sfc * e.power * dt;
+            out.fuel += burned;
+            out.shaft_energy += e.power * dt;
+            out.lost_energy += e.lost * dt;
+            w -= STANDARD_GRAVITY * burned;
+            predictor = e.power;
         }
         if w <= 0.0 {
             return Err(CrossFailure::AtWeight {
@@ -183,7 +248,21 @@ impl Flights<'_> {
     /// Flies `blade` (`None`: the variable-twist blade) through the whole mission from the
     /// aircraft's take-off weight.
     pub fn fly(&self, which: FlownBlade, blade: Option<&Blade>) -> FuelFlight {
-        let mut weight = self.mission.aircraft.map_or(0.0, |a| a.weight);
+        self.fly_with_mass(which, blade, 0.0)
+    }
+
+    /// As [`Flights::fly`], the aircraft heavier by `extra_mass` [kg] from take-off (a
+    /// variable-twist mechanism's mass).
+    pub fn fly_with_mass(
+        &self,
+        which: FlownBlade,
+        blade: Option<&Blade>,
+        extra_mass: f64,
+    ) -> FuelFlight {
+        let mut weight = self
+            .mission
+            .aircraft
+            .map_or(0.0, |a| a.weight + STANDARD_GRAVITY * extra_mass);
         let mut segments = Vec::with_capacity(self.designs.len());
         let mut failed: Option<String> = None;
         for (k, d) in self.designs.iter().enumerate() {
@@ -208,33 +287,5 @@ impl Flights<'_> {
             blade: which,
             segments,
         }
-    }
-}
-
-/// Fuel of variable twist against the best fixed blade.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct FuelVerdict {
-    /// Fuel saved by variable twist [kg] (negative: it burns more).
-    pub fuel_saving: f64,
-    /// The saving in percent of the best fixed blade's mission fuel.
-    pub fuel_saving_percent: f64,
-    /// Shaft energy saved, in percent of the best fixed blade's.
-    pub shaft_energy_saving_percent: f64,
-}
-
-impl FuelVerdict {
-    /// The verdict of two feasible flights; `None` if either cannot fly the mission.
-    pub fn of(variable: &FuelFlight, fixed: &FuelFlight) -> Option<Self> {
-        let (fv, ff) = (variable.fuel()?, fixed.fuel()?);
-        let (ev, ef) = (
-            variable.total(|s| s.shaft_energy)?,
-            fixed.total(|s| s.shaft_energy)?,
-        );
-        let percent = |saved: f64, of: f64| if of > 0.0 { 100.0 * saved / of } else { 0.0 };
-        Some(Self {
-            fuel_saving: ff - fv,
-            fuel_saving_percent: percent(ff - fv, ff),
-            shaft_energy_saving_percent: percent(ef - ev, ef),
-        })
     }
 }

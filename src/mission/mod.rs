@@ -6,6 +6,8 @@
 //! - [`file`]: the mission file (TOML) and its validation.
 //! - [`flight`]: a segment with its optimum blade; any blade flown there.
 //! - [`fuel`]: every blade flown through the mission in steps, burning fuel.
+//! - [`payoff`]: the saving as flown, in fuel or shaft energy, and the break-even
+//!   mechanism mass.
 //! - `point`: a segment's operating point at one weight, and its optimum there.
 //! - [`study`]: designs, cross-evaluation and mission energy.
 //! - [`verdict`]: the best fixed blade against variable twist.
@@ -16,6 +18,7 @@ pub mod fields;
 pub mod file;
 pub mod flight;
 pub mod fuel;
+pub mod payoff;
 mod point;
 pub mod reference;
 mod segment_file;
@@ -212,6 +215,9 @@ pub struct Mission {
     pub units: crate::units::UnitSystem,
     /// Published values to set beside the study's (`[[reference]]`).
     pub references: Vec<reference::Reference>,
+    /// The extra mass [kg] of a variable-twist mechanism (`[variable_twist] mass`), flown
+    /// with the variable-twist blade for the net saving.
+    pub variable_twist_mass: Option<f64>,
 }
 
 impl Mission {

@@ -2,9 +2,10 @@
 //! segment, re-pitched to meet that segment's constraint (`docs/model.md` §§7-8).
 
 use super::flight::{CrossValues, SegmentDesign, fly, lost_power};
-use super::fuel::{Flights, FlownBlade, FuelFlight, FuelVerdict};
+use super::fuel::{Flights, FlownBlade, FuelFlight};
+use super::payoff::Payoff;
 use super::point::design_segment;
-use super::verdict::{self, Verdict};
+use super::verdict::{self, AsFlown, Failure, Verdict};
 use super::{
     CrossFailure, Mission, MissionError, MissionObjective, NoVerdict, Segment, SegmentKind,
 };
@@ -34,11 +35,11 @@ pub struct Energy {
     /// The blade: variable twist (each segment's own optimum), a segment's fixed blade, or
     /// the best fixed blade.
     pub blade: FlownBlade,
-    /// `sum t_k P_k` [J].
-    pub shaft_energy: f64,
+    /// `sum t_k P_k` [J] (`None` when the blade cannot fly the mission).
+    pub shaft_energy: Option<f64>,
     /// Lost energy `sum t_k (P_k - T_k V_k)` [J] (Lock's power loss, Eq. 33, times time).
-    pub lost_energy: f64,
-    /// False when the blade cannot fly some timed segment.
+    pub lost_energy: Option<f64>,
+    /// False when the blade cannot fly some segment (timed or not).
     pub feasible: bool,
     /// Mission fuel [kg], when the engine has an `sfc`.
     pub fuel: Option<f64>,
@@ -55,8 +56,6 @@ pub struct FuelStudy {
     pub designed: Vec<FuelFlight>,
     /// The best fixed blade, when there is a verdict.
     pub best_fixed: Option<FuelFlight>,
-    /// Variable twist against the best fixed blade, in fuel.
-    pub verdict: Option<FuelVerdict>,
 }
 
 /// Everything a mission study computes.
@@ -76,6 +75,9 @@ pub struct Study {
     pub warnings: Vec<Warning>,
     /// The flights in fuel, when the engine has an `sfc`.
     pub fuel: Option<FuelStudy>,
+    /// Variable twist against the best fixed blade as flown (fuel, or shaft energy without
+    /// an `sfc`) and the break-even mechanism mass; `None` without a verdict or durations.
+    pub payoff: Option<Payoff>,
     /// What the best fixed blade is designed for.
     pub objective: MissionObjective,
     /// Published values to set beside the study's.
@@ -127,32 +129,28 @@ fn segment_warnings(d: &SegmentDesign) -> Vec<Warning> {
     out
 }
 
-/// Mission energy of flying `values[k]` (one per segment) over the timed segments.
+/// Mission energy of flying `values[k]` (one per segment) over the timed segments; a
+/// blade that cannot fly some segment, timed or not, has none.
 pub fn energy_of(
     designs: &[SegmentDesign],
     values: &[Option<&CrossValues>],
     blade: FlownBlade,
 ) -> Energy {
-    let mut e = Energy {
-        blade,
-        shaft_energy: 0.0,
-        lost_energy: 0.0,
-        feasible: true,
-        fuel: None,
-    };
+    let (mut shaft, mut lost) = (0.0, 0.0);
+    let feasible = values.iter().all(Option::is_some);
     for (d, v) in designs.iter().zip(values) {
-        let Some(t) = d.segment.duration else {
-            continue;
-        };
-        match v {
-            Some(v) => {
-                e.shaft_energy += t * v.power;
-                e.lost_energy += t * lost_power(d, v);
-            }
-            None => e.feasible = false,
+        if let (Some(t), Some(v)) = (d.segment.duration, v) {
+            shaft += t * v.power;
+            lost += t * lost_power(d, v);
         }
     }
-    e
+    Energy {
+        blade,
+        shaft_energy: feasible.then_some(shaft),
+        lost_energy: feasible.then_some(lost),
+        feasible,
+        fuel: None,
+    }
 }
 
 /// Runs the study: designs (dash segments first, since they fix CD0), then the
@@ -220,7 +218,8 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
     let sfc = mission.sfc();
     let cd0_value = cd0.as_ref().map(|c| c.0);
     // With fuel, the variable-twist blade flies first; the weight-dependent segments are
-    // then designed at the weight it has at their midpoint.
+    // then designed at the weight it has at their midpoint (or, where it cannot fly, at
+    // the step where it fails).
     let (designs, variable) = match sfc {
         None => (designs, None),
         Some(sfc) => {
@@ -231,7 +230,7 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
                 sfc,
             }
             .fly(FlownBlade::VariableTwist, None);
-            let designs = redesign_at_mid_weight(mission, cd0_value, designs, &variable)?;
+            let designs = redesign_as_flown(mission, cd0_value, designs, &variable)?;
             (designs, Some(variable))
         }
     };
@@ -251,13 +250,58 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
 
     let results: Vec<Result<CrossValues, CrossFailure>> =
         cross.iter().map(|p| p.result.clone()).collect();
-    let verdict = verdict::verdict(&designs, &results, mission.objective);
-    let fuel = match (sfc, variable) {
-        (Some(sfc), Some(variable)) => Some(fuel_study(
-            mission, cd0_value, &designs, sfc, variable, &verdict,
-        )),
+    let flights = sfc.map(|sfc| Flights {
+        mission,
+        cd0: cd0_value,
+        designs: &designs,
+        sfc,
+    });
+    // Each segment's blade flown through the mission (fuel), before the verdict: only a
+    // blade that flies it as flown may be the best fixed blade's start.
+    let designed: Vec<FuelFlight> = flights.as_ref().map_or_else(Vec::new, |f| {
+        designs
+            .par_iter()
+            .enumerate()
+            .map(|(b, d)| f.fly(FlownBlade::Designed(b), Some(&d.design.blade)))
+            .collect()
+    });
+    let designed_failures: Vec<Option<Failure>> =
+        designed.iter().map(FuelFlight::first_failure).collect();
+    let fly_fixed = |blade: &crate::aero::strip::Blade| {
+        flights
+            .as_ref()
+            .and_then(|f| f.fly(FlownBlade::BestFixed, Some(blade)).first_failure())
+    };
+    let bounds = || {
+        variable
+            .as_ref()
+            .map_or_else(Vec::new, |v| {
+                verdict::power_bounds(mission, cd0_value, &designs, v)
+            })
+    };
+    let as_flown = AsFlown {
+        bounds: &bounds,
+        designed: &designed_failures,
+        fly: &fly_fixed,
+    };
+    let mut verdict = verdict::verdict(&designs, &results, mission.objective, &as_flown);
+    // The variable-twist blade must fly the mission as flown too.
+    if let Some((k, e)) = variable.as_ref().and_then(FuelFlight::first_failure) {
+        verdict = Err(NoVerdict::OwnBladeCannotFly {
+            segment: designs[k].segment.name.clone(),
+            reason: e.to_string(),
+        });
+    }
+    let fuel = match (&flights, variable) {
+        (Some(flights), Some(variable)) => Some(fuel_study(flights, variable, designed, &verdict)),
         _ => None,
     };
+    let payoff = verdict.as_ref().ok().and_then(|v| {
+        let flown = fuel
+            .as_ref()
+            .and_then(|f| Some((&f.variable, f.best_fixed.as_ref()?, f.sfc)));
+        super::payoff::of_mission(mission, cd0_value, &designs, &v.fixed.blade, flown)
+    });
     let energy = energy_table(&designs, &cross, &verdict, fuel.as_ref());
     let warnings = designs.iter().flat_map(segment_warnings).collect();
     Ok(Study {
@@ -271,14 +315,17 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         energy,
         verdict,
         fuel,
+        payoff,
         objective: mission.objective,
         references: mission.references.clone(),
     })
 }
 
 /// The weight-dependent segments designed again at the weight the variable-twist blade
-/// has at their midpoint (the mean of its start and end weights there).
-fn redesign_at_mid_weight(
+/// has at their midpoint (the mean of its start and end weights there); a segment it cannot
+/// fly, at the weight of the step where it fails (so that the design, the cross-evaluation
+/// and the flight give the same figure for it).
+fn redesign_as_flown(
     mission: &Mission,
     cd0: Option<f64>,
     designs: Vec<SegmentDesign>,
@@ -287,56 +334,51 @@ fn redesign_at_mid_weight(
     let Some(aircraft) = mission.aircraft else {
         return Ok(designs);
     };
+    let g = crate::units::STANDARD_GRAVITY;
     designs
         .into_par_iter()
         .zip(variable.segments.par_iter())
-        .map(|(d, flown)| match flown {
-            Ok(f) if d.segment.depends_on_weight() => {
-                let (start, end) = (f.start_mass.unwrap_or(0.0), f.end_mass.unwrap_or(0.0));
-                let mid = 0.5 * (start + end) * crate::units::STANDARD_GRAVITY;
-                design_segment(mission, &d.segment, cd0, Some(&aircraft.with_weight(mid)))
-                    .map_err(|e| e.in_segment(&d.segment.name))
+        .map(|(d, flown)| {
+            if !d.segment.depends_on_weight() {
+                return Ok(d);
             }
-            _ => Ok(d),
+            let mass = match flown {
+                Ok(f) => 0.5 * (f.start_mass.unwrap_or(0.0) + f.end_mass.unwrap_or(0.0)),
+                Err(e) => match e.failed_at_mass() {
+                    Some(m) => m,
+                    None => return Ok(d),
+                },
+            };
+            let redesigned =
+                design_segment(mission, &d.segment, cd0, Some(&aircraft.with_weight(mass * g)))
+                    .map_err(|e| e.in_segment(&d.segment.name));
+            match (redesigned, flown) {
+                (Ok(r), _) => Ok(r),
+                (Err(e), Ok(_)) => Err(e),
+                // Where even the failing weight has no design, the flight's reason stands.
+                (Err(_), Err(_)) => Ok(d),
+            }
         })
         .collect()
 }
 
-/// Every fixed blade flown through the mission in fuel, and the verdict in fuel.
+/// Every fixed blade's flight in fuel (flown before the verdict), the best fixed blade's,
+/// and the verdict in fuel.
 fn fuel_study(
-    mission: &Mission,
-    cd0: Option<f64>,
-    designs: &[SegmentDesign],
-    sfc: f64,
+    flights: &Flights<'_>,
     variable: FuelFlight,
+    designed: Vec<FuelFlight>,
     verdict: &Result<Verdict, NoVerdict>,
 ) -> FuelStudy {
-    let flights = Flights {
-        mission,
-        cd0,
-        designs,
-        sfc,
-    };
-    let fixed = verdict.as_ref().ok().map(|v| &v.fixed.blade);
-    let (designed, best_fixed) = rayon::join(
-        || {
-            designs
-                .par_iter()
-                .enumerate()
-                .map(|(b, d)| flights.fly(FlownBlade::Designed(b), Some(&d.design.blade)))
-                .collect()
-        },
-        || fixed.map(|blade| flights.fly(FlownBlade::BestFixed, Some(blade))),
-    );
-    let verdict = best_fixed
+    let best_fixed = verdict
         .as_ref()
-        .and_then(|f| FuelVerdict::of(&variable, f));
+        .ok()
+        .map(|v| flights.fly(FlownBlade::BestFixed, Some(&v.fixed.blade)));
     FuelStudy {
-        sfc,
+        sfc: flights.sfc,
         variable,
         designed,
         best_fixed,
-        verdict,
     }
 }
 
@@ -355,8 +397,8 @@ fn energy_table(
     if let Some(f) = fuel {
         let of = |flight: &FuelFlight| Energy {
             blade: flight.blade,
-            shaft_energy: flight.total(|s| s.shaft_energy).unwrap_or(0.0),
-            lost_energy: flight.total(|s| s.lost_energy).unwrap_or(0.0),
+            shaft_energy: flight.total(|s| s.shaft_energy),
+            lost_energy: flight.total(|s| s.lost_energy),
             feasible: flight.feasible(),
             fuel: flight.fuel(),
         };

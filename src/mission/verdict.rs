@@ -9,7 +9,10 @@
 //! not obtained.
 
 use super::flight::{CrossValues, SegmentDesign, fly, lost_power};
-use super::{CrossConstraint, CrossFailure, MissionObjective, NoVerdict};
+use super::fuel::FuelFlight;
+use super::point::segment_point;
+use super::{CrossConstraint, CrossFailure, Mission, MissionObjective, NoVerdict};
+use rayon::prelude::*;
 use crate::optimize::multipoint::{self, ConstrainedPoint, FixedTwist};
 
 /// The verdict of a mission.
@@ -90,6 +93,61 @@ pub fn design_factors(
     }
 }
 
+/// A point that only bounds the best fixed blade's power: a segment at another weight
+/// than its design point (the heaviest step of a flight in fuel), with its model, the
+/// thrust the blade meets there and the engine's power there [W].
+#[derive(Debug, Clone)]
+pub struct PowerBound {
+    pub model: crate::aero::strip::StripModel,
+    pub target: crate::aero::strip::PitchTarget,
+    pub max_power: f64,
+}
+
+/// The power bounds of the mission as flown: every weight-dependent segment flown at a
+/// thrust, at its heaviest step of the variable-twist blade's flight. No blade is heavier
+/// there (none burns less fuel before it), and a re-pitched fixed blade needs more power
+/// the heavier the aircraft (more drag at a level-flight, climb or loiter thrust), so a
+/// blade within these bounds flies every step within the engine's power.
+pub(super) fn power_bounds(
+    mission: &Mission,
+    cd0: Option<f64>,
+    designs: &[SegmentDesign],
+    variable: &FuelFlight,
+) -> Vec<PowerBound> {
+    let Some(aircraft) = mission.aircraft else {
+        return Vec::new();
+    };
+    designs
+        .par_iter()
+        .zip(variable.segments.par_iter())
+        .filter(|(d, _)| {
+            d.segment.depends_on_weight() && d.segment.evaluate == CrossConstraint::Thrust
+        })
+        .filter_map(|(d, flown)| {
+            let heaviest = flown
+                .as_ref()
+                .ok()?
+                .step_table
+                .iter()
+                .filter_map(|s| s.mass)
+                .max_by(f64::total_cmp)?;
+            let weight = heaviest * crate::units::STANDARD_GRAVITY;
+            let point =
+                segment_point(mission, &d.segment, cd0, Some(&aircraft.with_weight(weight)))
+                    .ok()?;
+            Some(PowerBound {
+                target: point.requirement?.pitch_target(&point.model),
+                max_power: point.available_power?,
+                model: point.model,
+            })
+        })
+        .collect()
+}
+
+/// Where a fixed blade fails in the mission as flown (its flight in fuel): the segment
+/// index and why.
+pub type Failure = (usize, CrossFailure);
+
 /// The first segment a flown blade fails at, and why.
 fn first_failure<'a>(
     flown: &[Result<&CrossValues, &'a CrossFailure>],
@@ -100,13 +158,25 @@ fn first_failure<'a>(
         .find_map(|(k, r)| r.as_ref().err().map(|e| (k, *e)))
 }
 
+/// What the verdict needs beyond the designs and the cross-evaluation: each designed
+/// blade's failure in the mission as flown (`None`: it flies), how to fly a candidate
+/// blade through the mission, and the power bounds of the mission as flown (asked for only
+/// when the best fixed blade optimised at the design points fails as flown).
+pub struct AsFlown<'a> {
+    pub bounds: &'a (dyn Fn() -> Vec<PowerBound> + Sync),
+    pub designed: &'a [Option<Failure>],
+    pub fly: &'a (dyn Fn(&crate::aero::strip::Blade) -> Option<Failure> + Sync),
+}
+
 /// Computes the verdict from the designs and the cross-evaluation (`cross[b * n + k]` is
-/// blade `b` at segment `k`); the best fixed blade is designed on `objective`, the losses
-/// are the lost energy either way.
+/// blade `b` at segment `k`); the best fixed blade is designed on `objective` within the
+/// engine's power everywhere it is flown (`flown`), the losses are the lost energy either
+/// way. Only a blade that flies every segment (as flown) is a candidate.
 pub fn verdict(
     designs: &[SegmentDesign],
     cross: &[Result<CrossValues, CrossFailure>],
     objective: MissionObjective,
+    flown: &AsFlown<'_>,
 ) -> Result<Verdict, NoVerdict> {
     let n = designs.len();
     let factors = factors(designs);
@@ -126,40 +196,67 @@ pub fn verdict(
     let blade_losses: Vec<Option<f64>> = (0..n)
         .map(|b| mission_loss(designs, &factors, &row(b)))
         .collect();
+    // A blade's failure: at fixed weight (the cross-evaluation) or as flown.
+    let failure = |b: usize| -> Option<Failure> {
+        first_failure(&row(b))
+            .map(|(k, e)| (k, e.clone()))
+            .or_else(|| flown.designed.get(b).cloned().flatten())
+    };
     let start_blade = (0..n)
+        .filter(|&b| failure(b).is_none())
         .filter_map(|b| mission_loss(designs, &design_factors, &row(b)).map(|l| (b, l)))
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .map(|(b, _)| b)
         .ok_or_else(|| {
-            let (k, e) = first_failure(&row(0)).expect("blade 0 fails somewhere");
-            NoVerdict::NoFeasibleStart {
-                blade: designs[0].segment.name.clone(),
+            let (b, (k, e)) = (0..n)
+                .find_map(|b| failure(b).map(|f| (b, f)))
+                .expect("every blade fails somewhere");
+            NoVerdict::OnlyVariableTwistFlies {
+                blade: designs[b].segment.name.clone(),
                 segment: designs[k].segment.name.clone(),
                 reason: e.to_string(),
             }
         })?;
-    let points: Vec<ConstrainedPoint<'_>> = designs
-        .iter()
-        .zip(&design_factors)
-        .map(|(d, &f)| ConstrainedPoint {
-            model: &d.model,
-            target: d.target,
-            factor: f,
-        })
-        .collect();
     let start = &designs[start_blade].design.blade;
     let fly_all = |blade: &crate::aero::strip::Blade| -> Vec<Result<CrossValues, CrossFailure>> {
         designs.iter().map(|d| fly(d, blade)).collect()
     };
-    // The optimised blade, if it flies every segment; else the start blade, which does
-    // (that is how it was chosen), so that a verdict is never lost to the optimiser.
-    let optimised = multipoint::best_fixed_twist(&points, start)
-        .ok()
-        .map(|f| {
-            let at = fly_all(&f.blade);
-            (f, at)
-        })
-        .filter(|(_, at)| at.iter().all(Result::is_ok));
+    // The optimised blade, if it flies every segment at fixed weight and as flown.
+    let optimise = |extra: &[PowerBound]| {
+        let points: Vec<ConstrainedPoint<'_>> = designs
+            .iter()
+            .zip(&design_factors)
+            .map(|(d, &f)| ConstrainedPoint {
+                model: &d.model,
+                target: d.target,
+                factor: f,
+                max_power: match d.segment.evaluate {
+                    CrossConstraint::Thrust => d.available_power,
+                    CrossConstraint::Power => None,
+                },
+            })
+            .chain(extra.iter().map(|b| ConstrainedPoint {
+                model: &b.model,
+                target: b.target,
+                factor: 0.0,
+                max_power: Some(b.max_power),
+            }))
+            .collect();
+        multipoint::best_fixed_twist(&points, start)
+            .ok()
+            .map(|f| {
+                let at = fly_all(&f.blade);
+                (f, at)
+            })
+            .filter(|(f, at)| at.iter().all(Result::is_ok) && (flown.fly)(&f.blade).is_none())
+    };
+    // Bounded at the design points; if that blade fails as flown, bounded where it is
+    // flown too; else the start blade, which flies (that is how it was chosen), so that a
+    // verdict is never lost to the optimiser.
+    let optimised = optimise(&[]).or_else(|| {
+        let bounds = (flown.bounds)();
+        (!bounds.is_empty()).then(|| optimise(&bounds)).flatten()
+    });
     let (fixed, fixed_at) = match optimised {
         Some(found) => found,
         None => {
@@ -174,9 +271,9 @@ pub fn verdict(
             (fixed, fly_all(start))
         }
     };
-    let flown: Vec<Result<&CrossValues, &CrossFailure>> =
+    let at_fixed: Vec<Result<&CrossValues, &CrossFailure>> =
         fixed_at.iter().map(|r| r.as_ref()).collect();
-    let best_fixed_loss = mission_loss(designs, &factors, &flown).unwrap_or(fixed.loss);
+    let best_fixed_loss = mission_loss(designs, &factors, &at_fixed).unwrap_or(fixed.loss);
     let saving_percent = if best_fixed_loss != 0.0 {
         100.0 * (best_fixed_loss - variable_twist_loss) / best_fixed_loss
     } else {

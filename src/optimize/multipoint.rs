@@ -18,6 +18,16 @@
 //! it), and the gradient is orthogonal to that direction. It is minimised by L-BFGS (the
 //! `argmin` crate) with a More-Thuente line search, started from a given blade; the line
 //! search only accepts decreases, so the result is never worse than the start.
+//!
+//! Engine limits (`docs/model.md` §8c): a point may bound the shaft power,
+//! `P_c(beta) <= P_max,c` (only points flown at a thrust can exceed it: at a power
+//! target every blade takes the same power). When the unconstrained optimum keeps every
+//! bound it is the answer (an inactive constraint changes nothing). Otherwise the bounds
+//! enter a logarithmic barrier, `L/L0 - mu sum_c ln(1 - P_c/P_max,c)`, minimised by the
+//! same L-BFGS for a falling sequence of `mu` from the (strictly feasible) start blade.
+//! At a thrust target `T V` is fixed, so `dP_c/dbeta = dL_c/dbeta` and the barrier's
+//! gradient costs nothing more. Every iterate is strictly feasible, so the result keeps
+//! every bound.
 
 use crate::aero::strip::{Blade, PitchTarget, StripModel};
 use argmin::core::{CostFunction, Executor, Gradient, State};
@@ -32,8 +42,22 @@ pub struct ConstrainedPoint<'a> {
     pub model: &'a StripModel,
     /// The constraint the re-pitched blade meets.
     pub target: PitchTarget,
-    /// Factor of the point's lost power [s]: segment time times its weighting.
+    /// Factor of the point's lost power [s]: segment time times its weighting (0: a point
+    /// that only bounds the power).
     pub factor: f64,
+    /// The most shaft power [W] the blade may take there (the engine's), if bounded.
+    pub max_power: Option<f64>,
+}
+
+impl ConstrainedPoint<'_> {
+    /// The power bound that a blade's shape can break: at a thrust target (at a power
+    /// target the power is the target, the same for every blade).
+    fn power_bound(&self) -> Option<f64> {
+        match self.target {
+            PitchTarget::PowerCoefficient(_) => None,
+            _ => self.max_power,
+        }
+    }
 }
 
 /// The best fixed twist found.
@@ -49,27 +73,29 @@ pub struct FixedTwist {
     pub iterations: u64,
 }
 
-/// Where a point's gradient goes: the running gradient and per-station scratch.
+/// Where a point's gradient goes: the point's own gradient (overwritten) and per-station
+/// scratch.
 type GradientOut<'s> = Option<(&'s mut [f64], &'s mut [(f64, f64)])>;
 
-/// Lost power `f (P - T V)` [W] of one point, and its gradient in the station angles
-/// added into `gradient` when given (`scratch` holds `w_i l_i` and `w_i c'_i`); `None`
-/// when no pitch meets the constraint. `shift` is the warm start and the result.
+/// Lost power `P - T V` [W] and shaft power `P` [W] of one point (without its factor);
+/// the gradient of the lost power in the station angles written into `gradient` when
+/// given (`scratch` holds `w_i l_i` and `w_i c'_i`); `None` when no pitch meets the
+/// constraint. `shift` is the warm start and the result.
 fn point_loss(
     p: &ConstrainedPoint<'_>,
     blade: &Blade,
     shift: &mut f64,
     gradient: GradientOut<'_>,
-) -> Option<f64> {
+) -> Option<(f64, f64)> {
     let m = p.model;
     *shift = m.collective_shift_near(blade, p.target, *shift).ok()?;
     let j = m.advance_ratio();
-    let scale = m.condition.power_scale(m.propeller.diameter) * p.factor;
+    let scale = m.condition.power_scale(m.propeller.diameter);
     let Some((gradient, scratch)) = gradient else {
         let c = m.coefficients(&blade.beta, *shift);
-        return Some(scale * c.lost_power(j));
+        return Some((scale * c.lost_power(j), scale * c.cp));
     };
-    let (mut cpl, mut sum_l, mut sum_c) = (0.0, 0.0, 0.0);
+    let (mut cpl, mut cp, mut sum_l, mut sum_c) = (0.0, 0.0, 0.0, 0.0);
     for ((s, b), slot) in m.stations.iter().zip(&blade.beta).zip(scratch.iter_mut()) {
         let cl = s.lift_at_blade_angle(b + *shift);
         let sens = s.lift_sensitivities(cl);
@@ -84,13 +110,14 @@ fn point_loss(
             s.quadrature_weight * constrained,
         );
         cpl += s.quadrature_weight * (sens.pc - j * sens.tc);
+        cp += s.quadrature_weight * sens.pc;
         sum_l += slot.0;
         sum_c += slot.1;
     }
     for (g, (l, c)) in gradient.iter_mut().zip(scratch.iter()) {
-        *g += scale * (l - sum_l * c / sum_c);
+        *g = scale * (l - sum_l * c / sum_c);
     }
-    Some(scale * cpl)
+    Some((scale * cpl, scale * cp))
 }
 
 /// The L-BFGS problem: cost and gradient of `L / L0`.
@@ -99,10 +126,13 @@ struct Problem<'a, 'b> {
     template: Blade,
     shifts: Mutex<Vec<f64>>,
     normaliser: f64,
+    /// The barrier's weight `mu` (0: the power bounds are not part of the cost).
+    barrier: f64,
 }
 
 impl Problem<'_, '_> {
-    /// Cost and (optionally) gradient; `None` when some point cannot be met.
+    /// Cost and (optionally) gradient; `None` when some point cannot be met, or, with a
+    /// barrier, breaks its power bound.
     fn evaluate(&self, beta: &[f64], want_gradient: bool) -> Option<(f64, Vec<f64>)> {
         let n = beta.len();
         let blade = Blade {
@@ -110,19 +140,37 @@ impl Problem<'_, '_> {
             ..self.template.clone()
         };
         let mut gradient = vec![0.0; n];
+        let mut own = vec![0.0; n];
         let mut scratch = vec![(0.0, 0.0); n];
         let mut shifts = self.shifts.lock().expect("shift lock");
         let mut trial = shifts.clone();
-        let mut total = 0.0;
+        let (mut total, mut barrier) = (0.0, 0.0);
         for (p, shift) in self.points.iter().zip(trial.iter_mut()) {
-            let g = want_gradient.then_some((&mut gradient[..], &mut scratch[..]));
-            total += point_loss(p, &blade, shift, g)?;
+            let g = want_gradient.then_some((&mut own[..], &mut scratch[..]));
+            let (lost, power) = point_loss(p, &blade, shift, g)?;
+            total += p.factor * lost;
+            // d(barrier)/d(beta) = mu dP/dbeta / (P_max s); dP/dbeta = dL/dbeta at a thrust.
+            let bound = p.power_bound().filter(|_| self.barrier > 0.0);
+            let weight = match bound {
+                Some(max) => {
+                    let slack = 1.0 - power / max;
+                    if slack <= 0.0 {
+                        return None;
+                    }
+                    barrier -= slack.ln();
+                    self.barrier / (max * slack)
+                }
+                None => 0.0,
+            };
+            if want_gradient {
+                let f = p.factor / self.normaliser + weight;
+                for (g, o) in gradient.iter_mut().zip(&own) {
+                    *g += f * o;
+                }
+            }
         }
         *shifts = trial;
-        Some((
-            total / self.normaliser,
-            gradient.into_iter().map(|g| g / self.normaliser).collect(),
-        ))
+        Some((total / self.normaliser + self.barrier * barrier, gradient))
     }
 }
 
@@ -160,13 +208,63 @@ fn loss_and_gradient(
         template: blade.clone(),
         shifts: Mutex::new(shifts.to_vec()),
         normaliser: 1.0,
+        barrier: 0.0,
     };
     let result = problem.evaluate(&blade.beta, true)?;
     shifts.copy_from_slice(&problem.shifts.lock().expect("shift lock"));
     Some(result)
 }
 
-/// Minimises the lost energy over one twist shape, starting from `start`.
+/// L-BFGS on `problem` from `start`; the best angles found and the iterations (the start
+/// and 0 when the line search fails at once).
+fn minimise(problem: Problem<'_, '_>, start: &[f64]) -> (Vec<f64>, u64) {
+    let solver = LBFGS::new(MoreThuenteLineSearch::new(), 10)
+        .with_tolerance_grad(1e-10)
+        .and_then(|s| s.with_tolerance_cost(1e-15))
+        .expect("valid L-BFGS tolerances");
+    match Executor::new(problem, solver)
+        .configure(|state| state.param(start.to_vec()).max_iters(300))
+        .run()
+    {
+        Ok(res) => {
+            let state = res.state();
+            let beta = state
+                .get_best_param()
+                .cloned()
+                .unwrap_or_else(|| start.to_vec());
+            (beta, state.get_iter())
+        }
+        // A failed line search leaves the start, which is feasible.
+        Err(_) => (start.to_vec(), 0),
+    }
+}
+
+/// The lost energy `L` [J] of `blade` and whether it keeps every power bound (`None`
+/// when some point cannot be met); `shifts` warm-start the pitch solves and are updated.
+fn loss_within_bounds(
+    points: &[ConstrainedPoint<'_>],
+    blade: &Blade,
+    shifts: &mut [f64],
+) -> Option<(f64, bool)> {
+    let mut loss = 0.0;
+    let mut within = true;
+    for (p, shift) in points.iter().zip(shifts.iter_mut()) {
+        let (lost, power) = point_loss(p, blade, shift, None)?;
+        loss += p.factor * lost;
+        if let Some(max) = p.power_bound() {
+            within &= power <= max;
+        }
+    }
+    Some((loss, within))
+}
+
+/// The falling barrier weights `mu` (the cost is `L/L0`, about 1): the last one perturbs
+/// the optimum by about `1e-7` of the start's loss per active bound.
+const BARRIER_WEIGHTS: [f64; 5] = [1e-3, 1e-4, 1e-5, 1e-6, 1e-7];
+
+/// Minimises the lost energy over one twist shape, starting from `start`, keeping every
+/// point's power bound when the start keeps them (see the module's text). The result is
+/// never worse than the start and keeps every bound the start keeps strictly.
 pub fn best_fixed_twist(
     points: &[ConstrainedPoint<'_>],
     start: &Blade,
@@ -177,37 +275,46 @@ pub fn best_fixed_twist(
     }
     let (start_loss, _) =
         loss_and_gradient(points, start, &mut shifts).ok_or(super::OptimizeError::NoCommonPitch)?;
-    let problem = Problem {
+    let normaliser = start_loss.abs().max(1e-12);
+    let problem = |barrier: f64, shifts: &[f64]| Problem {
         points,
         template: start.clone(),
-        shifts: Mutex::new(shifts.clone()),
-        normaliser: start_loss.abs().max(1e-12),
-    };
-    let solver = LBFGS::new(MoreThuenteLineSearch::new(), 10)
-        .with_tolerance_grad(1e-10)
-        .and_then(|s| s.with_tolerance_cost(1e-15))
-        .expect("valid L-BFGS tolerances");
-    let outcome = Executor::new(problem, solver)
-        .configure(|state| state.param(start.beta.clone()).max_iters(300))
-        .run();
-    let (beta, iterations) = match outcome {
-        Ok(res) => {
-            let state = res.state();
-            let beta = state
-                .get_best_param()
-                .cloned()
-                .unwrap_or_else(|| start.beta.clone());
-            (beta, state.get_iter())
-        }
-        // A failed line search leaves the start, which is feasible.
-        Err(_) => (start.beta.clone(), 0),
+        shifts: Mutex::new(shifts.to_vec()),
+        normaliser,
+        barrier,
     };
     let hub = points[0].model.propeller.hub_ratio;
-    let candidate = Blade::from_stations(start.x.clone(), beta, hub);
-    let blade = match loss_and_gradient(points, &candidate, &mut shifts) {
-        Some((loss, _)) if loss <= start_loss => candidate,
-        _ => start.clone(),
-    };
+    let blade_of = |beta: Vec<f64>| Blade::from_stations(start.x.clone(), beta, hub);
+    let (beta, mut iterations) = minimise(problem(0.0, &shifts), &start.beta);
+    let mut blade = start.clone();
+    let mut trial_shifts = shifts.clone();
+    let candidate = blade_of(beta);
+    match loss_within_bounds(points, &candidate, &mut trial_shifts) {
+        Some((loss, true)) if loss <= start_loss => blade = candidate,
+        // A bound is broken: the barrier, from the start, if the start keeps every bound
+        // (else the start is the answer).
+        Some((_, false)) => {
+            if let Some((_, true)) = loss_within_bounds(points, start, &mut shifts.clone()) {
+                let mut beta = start.beta.clone();
+                let mut warm = shifts.clone();
+                for mu in BARRIER_WEIGHTS {
+                    let (next, k) = minimise(problem(mu, &warm), &beta);
+                    iterations += k;
+                    beta = next;
+                    // The next weight's pitch solves start from this one's answer.
+                    let _ = loss_within_bounds(points, &blade_of(beta.clone()), &mut warm);
+                }
+                let candidate = blade_of(beta);
+                if let Some((loss, true)) =
+                    loss_within_bounds(points, &candidate, &mut shifts.clone())
+                    && loss <= start_loss
+                {
+                    blade = candidate;
+                }
+            }
+        }
+        _ => {}
+    }
     let mut final_shifts = vec![0.0; points.len()];
     for (p, s) in points.iter().zip(final_shifts.iter_mut()) {
         *s = p.model.collective_shift(&blade, p.target)?;
@@ -257,11 +364,13 @@ mod tests {
                 model: &takeoff,
                 target: PitchTarget::PowerCoefficient(a.coefficients.cp),
                 factor: 3600.0,
+                max_power: None,
             },
             ConstrainedPoint {
                 model: &cruise,
                 target: PitchTarget::ThrustCoefficient(b.coefficients.ct),
                 factor: 7200.0,
+                max_power: None,
             },
         ];
         let mut blade = a.blade.clone();

@@ -46,7 +46,9 @@ pub fn frame_of(
     columns.push(opt(format!("best_fixed_loss_{unit}"), &|r| {
         Some(r.best_fixed_loss / per)
     }));
-    columns.push(opt("saving_percent".into(), &|r| Some(r.saving_percent)));
+    columns.push(opt("lost_energy_saving_percent".into(), &|r| {
+        Some(r.lost_energy_saving_percent)
+    }));
     for (b, name) in segments.iter().enumerate() {
         columns.push(opt(format!("blade_{name}_loss_{unit}"), &|r| {
             r.blade_losses.get(b).copied().flatten().map(|l| l / per)
@@ -61,6 +63,12 @@ pub fn frame_of(
         columns.push(opt("fuel_saving_percent".into(), &|r| {
             r.fuel_saving_percent
         }));
+    }
+    if timed {
+        columns.push(opt("shaft_energy_saving_percent".into(), &|r| {
+            r.shaft_energy_saving_percent
+        }));
+        columns.push(opt("break_even_mass_kg".into(), &|r| r.break_even_mass_kg));
     }
     columns.push(super::table::text_column(
         "warnings",
@@ -81,20 +89,48 @@ pub fn frame_of(
     frame(columns)
 }
 
+/// What a sweep's plot shows: the fuel saved as flown, or the lost energy saved at the
+/// design points.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SavingPlot {
+    Fuel,
+    LostEnergy,
+}
+
+impl SavingPlot {
+    /// The axis or colour-bar text, and the decimals of a heat-map cell.
+    fn quantity(self) -> (&'static str, &'static str, usize) {
+        match self {
+            SavingPlot::Fuel => (
+                "fuel saved as flown [kg]",
+                "fuel saved as flown [kg] (higher: variable twist pays more)",
+                3,
+            ),
+            SavingPlot::LostEnergy => (
+                "saving of lost energy [%]",
+                "saving of lost energy [%] (higher: variable twist pays more)",
+                3,
+            ),
+        }
+    }
+}
+
 /// The saving against the first varied field (one curve per value of a second), or a heat
 /// map over the first two varied fields; `coords[k]` are point `k`'s grid values as shown,
-/// `saving[k]` its saving (NaN where it failed).
+/// `saving[k]` its saving (NaN where the point has none: an empty cell).
 pub fn saving_plot(
     axes: &[Axis],
     coords: &[Vec<f64>],
     saving: &[f64],
+    what: SavingPlot,
 ) -> crate::report::ReportResult<String> {
+    let (axis_text, bar_text, digits) = what.quantity();
     match axes {
-        [] => plot::line_chart("Variable-twist saving", "point", "saving [%]", &[]),
+        [] => plot::line_chart("Variable-twist saving", "point", axis_text, &[]),
         [one] => plot::line_chart(
             "Variable-twist saving over the best fixed blade",
             &one.words,
-            "saving of lost energy [%]",
+            axis_text,
             &[Series {
                 name: "saving".into(),
                 points: coords
@@ -123,8 +159,8 @@ pub fn saving_plot(
                 rows: &rows,
                 columns: &cols,
                 values: &grid,
-                digits: 3,
-                quantity: "saving of lost energy [%] (higher: variable twist pays more)",
+                digits,
+                quantity: bar_text,
                 per_row: false,
             })
         }
@@ -164,23 +200,38 @@ pub fn terminal_table(points: &[SweepPoint], varies: &[Vary]) -> String {
     fn ok(p: &SweepPoint) -> Option<&crate::sweep::PointResult> {
         p.result.as_ref().ok()
     }
-    t = t.number(
-        "saving",
-        "%",
-        points.iter().map(|p| ok(p).map(|r| r.saving_percent)),
-        4,
-    );
     if points
         .iter()
         .any(|p| ok(p).is_some_and(|r| r.fuel_saving_kg.is_some()))
     {
-        t = t.number(
-            "fuel saving",
-            "kg",
-            points.iter().map(|p| ok(p).and_then(|r| r.fuel_saving_kg)),
-            4,
-        );
+        t = t
+            .number(
+                "fuel saving",
+                "kg",
+                points.iter().map(|p| ok(p).and_then(|r| r.fuel_saving_kg)),
+                4,
+            )
+            .number(
+                "fuel saving",
+                "%",
+                points.iter().map(|p| ok(p).and_then(|r| r.fuel_saving_percent)),
+                4,
+            )
+            .number(
+                "break-even",
+                "kg",
+                points.iter().map(|p| ok(p).and_then(|r| r.break_even_mass_kg)),
+                4,
+            );
     }
+    t = t.number(
+        "lost energy saving",
+        "%",
+        points
+            .iter()
+            .map(|p| ok(p).map(|r| r.lost_energy_saving_percent)),
+        4,
+    );
     t = t.text(
         "status",
         points.iter().map(|p| match &p.result {
@@ -202,9 +253,25 @@ pub fn summary(points: &[SweepPoint], varies: &[Vary], grid_size: usize) -> Stri
     if points.len() != grid_size {
         s.push_str(&format!("This part: {} of them\n", points.len()));
     }
+    let in_fuel = points
+        .iter()
+        .any(|p| p.result.as_ref().is_ok_and(|r| r.fuel_saving_kg.is_some()));
+    let (measure, unit) = if in_fuel {
+        ("Fuel saved as flown by variable twist", " kg")
+    } else {
+        ("Saving of lost energy by variable twist", "%")
+    };
     let ok: Vec<(&SweepPoint, f64)> = points
         .iter()
-        .filter_map(|p| p.result.as_ref().ok().map(|r| (p, r.saving_percent)))
+        .filter_map(|p| {
+            let r = p.result.as_ref().ok()?;
+            let v = if in_fuel {
+                r.fuel_saving_kg?
+            } else {
+                r.lost_energy_saving_percent
+            };
+            Some((p, v))
+        })
         .collect();
     s.push_str(&format!(
         "Points with a verdict: {}; without: {} (the reason is in the status column)\n",
@@ -222,18 +289,15 @@ pub fn summary(points: &[SweepPoint], varies: &[Vary], grid_size: usize) -> Stri
     let best = ok.iter().max_by(|a, b| a.1.total_cmp(&b.1));
     let worst = ok.iter().min_by(|a, b| a.1.total_cmp(&b.1));
     if let (Some(b), Some(w)) = (best, worst) {
+        s.push_str(&format!("{measure}: {:.3}{unit} to {:.3}{unit}\n", w.1, b.1));
         s.push_str(&format!(
-            "Saving of lost energy by variable twist: {:.3}% to {:.3}%\n",
-            w.1, b.1
-        ));
-        s.push_str(&format!(
-            "Largest saving: point {} ({}): {:.3}%\n",
+            "Largest saving: point {} ({}): {:.3}{unit}\n",
             b.0.index,
             at(b.0),
             b.1
         ));
         s.push_str(&format!(
-            "Smallest saving: point {} ({}): {:.3}%\n",
+            "Smallest saving: point {} ({}): {:.3}{unit}\n",
             w.0.index,
             at(w.0),
             w.1
@@ -253,12 +317,19 @@ pub fn write(
 ) -> crate::report::ReportResult<PathBuf> {
     let axes: Vec<Axis> = varies.iter().map(Vary::axis).collect();
     let coords: Vec<Vec<f64>> = points.iter().map(|p| p.shown.clone()).collect();
-    let saving: Vec<f64> = points
+    let of = |g: &dyn Fn(&crate::sweep::PointResult) -> Option<f64>| -> Vec<f64> {
+        points
+            .iter()
+            .map(|p| p.result.as_ref().ok().and_then(g).unwrap_or(f64::NAN))
+            .collect()
+    };
+    let lost = of(&|r| Some(r.lost_energy_saving_percent));
+    let fuel = points
         .iter()
-        .map(|p| p.result.as_ref().map_or(f64::NAN, |r| r.saving_percent))
-        .collect();
+        .any(|p| p.result.as_ref().is_ok_and(|r| r.fuel_saving_kg.is_some()))
+        .then(|| of(&|r| r.fuel_saving_kg));
     let dir = OutputDir::create(out)?;
-    write_tables(&dir, df, &axes, &coords, &saving)?;
+    write_tables(&dir, df, &axes, &coords, &lost, fuel.as_deref())?;
     if let Some(m) = part {
         let json = serde_json::to_string_pretty(m)
             .map_err(|e| crate::report::ReportError::output("writing part.json", e))?;
@@ -267,13 +338,16 @@ pub fn write(
     dir.commit()
 }
 
-/// The four files of a sweep.
+/// The files of a sweep: the table (CSV, Parquet, Markdown) and `saving.svg`, the fuel
+/// saved as flown when the mission burns fuel (`fuel`), else the lost energy saved; with
+/// fuel, the lost energy saved also as `lost_energy_saving.svg`.
 pub(super) fn write_tables(
     dir: &OutputDir,
     df: &DataFrame,
     axes: &[Axis],
     coords: &[Vec<f64>],
-    saving: &[f64],
+    lost: &[f64],
+    fuel: Option<&[f64]>,
 ) -> crate::report::ReportResult<()> {
     dir.write("sweep.csv", &super::table::to_csv(df)?)?;
     write_parquet(df, &dir.staging().join("sweep.parquet"))?;
@@ -281,5 +355,15 @@ pub(super) fn write_tables(
         "sweep.md",
         &format!("# Sweep\n\n{}", super::table::to_markdown(df)),
     )?;
-    dir.write("saving.svg", &saving_plot(axes, coords, saving)?)
+    let lost_plot = saving_plot(axes, coords, lost, SavingPlot::LostEnergy)?;
+    match fuel {
+        Some(fuel) => {
+            dir.write(
+                "saving.svg",
+                &saving_plot(axes, coords, fuel, SavingPlot::Fuel)?,
+            )?;
+            dir.write("lost_energy_saving.svg", &lost_plot)
+        }
+        None => dir.write("saving.svg", &lost_plot),
+    }
 }

@@ -144,8 +144,13 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> ReportResult<PathBuf> {
     let coords: Vec<Vec<f64>> = (0..all.height())
         .map(|k| by_axis.iter().map(|c| c[k]).collect())
         .collect();
-    let saving = column("saving_percent")?;
+    let lost = column("lost_energy_saving_percent")?;
+    let fuel = all
+        .column("fuel_saving_kg")
+        .is_ok()
+        .then(|| column("fuel_saving_kg"))
+        .transpose()?;
     let dir = OutputDir::create(out)?;
-    write_tables(&dir, &all, axes, &coords, &saving)?;
+    write_tables(&dir, &all, axes, &coords, &lost, fuel.as_deref())?;
     dir.commit()
 }

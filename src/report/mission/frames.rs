@@ -154,28 +154,25 @@ fn references_frame(rows: &[super::references::ReferenceRow]) -> ReportResult<Op
     ])?))
 }
 
-/// Mission energy per blade, with the variable-twist blade first.
+/// Mission energy per blade, with the variable-twist blade first; empty cells where a
+/// blade cannot fly the mission.
 fn energy_frame(rows: &[EnergyRow]) -> ReportResult<Option<DataFrame>> {
     let Some(variable) = rows.first() else {
         return Ok(None);
     };
     let kwh = LossUnit::KilowattHour.scale();
-    let opt = |e: &EnergyRow, v: f64| e.feasible.then_some(v);
     // Percent against the variable-twist blade; round-off below 1e-9 % shows as 0.
-    let percent = |v: f64, reference: f64| {
-        let p = 100.0 * (v / reference - 1.0);
-        if p.abs() < 1e-9 { 0.0 } else { p }
+    let percent = |v: Option<f64>, reference: Option<f64>| {
+        let p = 100.0 * (v? / reference? - 1.0);
+        Some(if p.abs() < 1e-9 { 0.0 } else { p })
     };
-    let column = |name: &str, g: &dyn Fn(&EnergyRow) -> f64| {
-        Column::new(
-            name.into(),
-            rows.iter().map(|e| opt(e, g(e))).collect::<Vec<_>>(),
-        )
+    let column = |name: &str, g: &dyn Fn(&EnergyRow) -> Option<f64>| {
+        Column::new(name.into(), rows.iter().map(g).collect::<Vec<_>>())
     };
     let mut columns = vec![
         text_column("blade", rows.iter().map(|e| e.label.as_str())),
-        column("shaft_energy_kwh", &|e| e.shaft_energy_j / kwh),
-        column("lost_energy_kwh", &|e| e.lost_energy_j / kwh),
+        column("shaft_energy_kwh", &|e| e.shaft_energy_j.map(|j| j / kwh)),
+        column("lost_energy_kwh", &|e| e.lost_energy_j.map(|j| j / kwh)),
         column("shaft_energy_vs_variable_percent", &|e| {
             percent(e.shaft_energy_j, variable.shaft_energy_j)
         }),
@@ -184,9 +181,9 @@ fn energy_frame(rows: &[EnergyRow]) -> ReportResult<Option<DataFrame>> {
         }),
     ];
     if let Some(reference) = variable.fuel_kg {
-        columns.push(column("fuel_kg", &|e| e.fuel_kg.unwrap_or(f64::NAN)));
+        columns.push(column("fuel_kg", &|e| e.fuel_kg.flatten()));
         columns.push(column("fuel_vs_variable_percent", &|e| {
-            percent(e.fuel_kg.unwrap_or(f64::NAN), reference)
+            percent(e.fuel_kg.flatten(), reference)
         }));
     }
     Ok(Some(frame(columns)?))

@@ -2,6 +2,7 @@
 //! as the tables, plus the verdict.
 
 use super::rows::{CrossRow, DesignRow, EnergyRow, Rows};
+use crate::mission::payoff::Measure;
 use crate::mission::study::Study;
 use crate::report::twist_points;
 use crate::units::HORSEPOWER;
@@ -25,23 +26,52 @@ pub struct JsonSummary {
     pub warnings: Vec<String>,
 }
 
+/// The verdict. The saving as flown (fuel with an `sfc`, else shaft energy) and the
+/// break-even mechanism mass come first; the lost energy of the paper, at the design
+/// points' fixed weights, after.
 #[derive(Serialize)]
 pub struct JsonVerdict {
-    pub variable_twist_loss_j: f64,
-    pub best_fixed_loss_j: f64,
-    pub saving_percent: f64,
-    pub start_blade: String,
-    pub best_fixed_beta75_deg: f64,
-    pub best_fixed_twist_deg: Vec<(f64, f64)>,
-    pub blades: Vec<JsonBladeLoss>,
-    pub segments: Vec<JsonVerdictSegment>,
+    /// What the saving is counted in: `fuel` or `shaft-energy` (null: no durations).
+    pub measure: Option<&'static str>,
     /// Fuel of variable twist against the best fixed blade, when fuel is burned.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fuel_saving_kg: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fuel_saving_percent: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
+    pub best_fixed_fuel_kg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub variable_twist_fuel_kg: Option<f64>,
+    /// Shaft energy saved as flown [J] and in percent.
+    pub shaft_energy_saving_j: Option<f64>,
     pub shaft_energy_saving_percent: Option<f64>,
+    /// The extra take-off mass of the variable-twist blade that cancels the saving [kg].
+    pub break_even_mass_kg: Option<f64>,
+    /// What one kilogram of take-off mass costs the variable-twist blade over the
+    /// mission: fuel [kg/kg], or shaft energy [J/kg] without fuel.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fuel_per_kg_of_mass: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shaft_energy_per_kg_of_mass_j: Option<f64>,
+    /// Why there is no break-even mass, when there is none.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub break_even_note: Option<String>,
+    /// The mission file's mechanism mass and the net saving with it.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mechanism_mass_kg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub net_fuel_saving_kg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub net_shaft_energy_saving_j: Option<f64>,
+    /// Lost energy at the design points (the paper's measure, fixed weight).
+    pub variable_twist_loss_j: f64,
+    pub best_fixed_loss_j: f64,
+    pub lost_energy_saving_percent: f64,
+    pub start_blade: String,
+    pub best_fixed_beta75_deg: f64,
+    pub best_fixed_twist_deg: Vec<(f64, f64)>,
+    pub blades: Vec<JsonBladeLoss>,
+    pub segments: Vec<JsonVerdictSegment>,
     /// What the best fixed blade is designed for (`lost-energy` or `fuel`).
     pub objective: &'static str,
 }
@@ -68,7 +98,10 @@ pub fn json_summary(study: &Study, rows: &Rows) -> JsonSummary {
         .iter()
         .map(|d| d.segment.name.clone())
         .collect();
-    let fuel = study.fuel.as_ref().and_then(|f| f.verdict);
+    let payoff = study.payoff.as_ref();
+    let in_fuel = payoff.filter(|p| p.measure == Measure::Fuel);
+    let in_energy = payoff.filter(|p| p.measure == Measure::ShaftEnergy);
+    let break_even = payoff.and_then(|p| p.break_even.as_ref().ok());
     JsonSummary {
         name: study.name.clone(),
         cd0: study.cd0.as_ref().map(|c| c.0),
@@ -79,9 +112,30 @@ pub fn json_summary(study: &Study, rows: &Rows) -> JsonSummary {
         no_verdict: study.verdict.as_ref().err().map(ToString::to_string),
         warnings: study.warnings.iter().map(ToString::to_string).collect(),
         verdict: study.verdict.as_ref().ok().map(|v| JsonVerdict {
+            measure: payoff.map(|p| match p.measure {
+                Measure::Fuel => "fuel",
+                Measure::ShaftEnergy => "shaft-energy",
+            }),
+            fuel_saving_kg: in_fuel.map(|p| p.saving),
+            fuel_saving_percent: in_fuel.map(|p| p.saving_percent),
+            best_fixed_fuel_kg: in_fuel.map(|p| p.best_fixed),
+            variable_twist_fuel_kg: in_fuel.map(|p| p.variable_twist),
+            shaft_energy_saving_j: payoff.map(|p| p.shaft_energy_saving),
+            shaft_energy_saving_percent: payoff.map(|p| p.shaft_energy_saving_percent),
+            break_even_mass_kg: break_even.map(|b| b.mass),
+            fuel_per_kg_of_mass: in_fuel.and(break_even).map(|b| b.cost_per_kg),
+            shaft_energy_per_kg_of_mass_j: in_energy.and(break_even).map(|b| b.cost_per_kg),
+            break_even_note: payoff
+                .and_then(|p| p.break_even.as_ref().err())
+                .map(ToString::to_string),
+            mechanism_mass_kg: payoff.and_then(|p| p.mechanism).map(|m| m.mass),
+            net_fuel_saving_kg: in_fuel.and_then(|p| p.mechanism).map(|m| m.net_saving),
+            net_shaft_energy_saving_j: in_energy
+                .and_then(|p| p.mechanism)
+                .map(|m| m.net_saving),
             variable_twist_loss_j: v.variable_twist_loss,
             best_fixed_loss_j: v.best_fixed_loss,
-            saving_percent: v.saving_percent,
+            lost_energy_saving_percent: v.saving_percent,
             start_blade: names[v.start_blade].clone(),
             best_fixed_beta75_deg: v.fixed.blade.beta_75.to_degrees(),
             best_fixed_twist_deg: twist_points(&v.fixed.blade, study.propeller.hub_ratio),
@@ -112,9 +166,6 @@ pub fn json_summary(study: &Study, rows: &Rows) -> JsonSummary {
                     }
                 })
                 .collect(),
-            fuel_saving_kg: fuel.map(|f| f.fuel_saving),
-            fuel_saving_percent: fuel.map(|f| f.fuel_saving_percent),
-            shaft_energy_saving_percent: fuel.map(|f| f.shaft_energy_saving_percent),
             objective: study.objective.name(),
         }),
     }

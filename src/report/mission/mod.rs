@@ -1,7 +1,9 @@
-//! A mission study's outputs, split by kind: [`rows`] (every number, computed once),
+//! A mission study's outputs, split by kind: [`answer`] (the first lines: the saving as
+//! flown and the break-even mass), [`rows`] (every number, computed once),
 //! [`frames`] (DataFrames), [`text`] (the terminal), [`json`] and [`files`] (tables, plots,
 //! `report.md`) and `maps` (each blade's off-design map).
 
+pub mod answer;
 pub mod files;
 pub mod frames;
 pub mod json;

@@ -22,7 +22,7 @@ pub struct FuelColumns {
 }
 
 impl FuelColumns {
-    fn of(f: &SegmentFuel) -> Self {
+    pub fn of(f: &SegmentFuel) -> Self {
         Self {
             fuel_kg: f.fuel,
             start_mass_kg: f.start_mass,
@@ -224,34 +224,40 @@ impl CrossRow {
 
     /// Every cross-evaluation row: each segment's blade, then the best fixed blade.
     fn all(study: &Study) -> Vec<Self> {
-        let fuel_of = |flight: Option<&'_ FuelFlight>, k: usize| -> Option<SegmentFuel> {
-            flight.and_then(|f| f.segments[k].as_ref().ok().copied())
-        };
         let fuel = study.fuel.as_ref();
+        // With fuel, a blade flies a segment when it does at the design point and in its
+        // own flight through the mission (a segment never reached keeps the former).
+        let row = |blade: String,
+                   k: usize,
+                   result: Result<&CrossValues, &CrossFailure>,
+                   flight: Option<&FuelFlight>| {
+            let flown = flight.map(|f| f.segments[k].as_ref());
+            let result = match (result, flown) {
+                (Ok(_), Some(Err(e))) if !e.is_not_reached() => Err(e),
+                (r, _) => r,
+            };
+            Self::of(study, blade, k, result, flown.and_then(Result::ok))
+        };
         let mut rows: Vec<Self> = study
             .cross
             .iter()
             .map(|p| {
-                Self::of(
-                    study,
+                row(
                     study.designs[p.blade].segment.name.clone(),
                     p.segment,
                     p.result.as_ref(),
-                    fuel_of(fuel.map(|f| &f.designed[p.blade]), p.segment).as_ref(),
+                    fuel.map(|f| &f.designed[p.blade]),
                 )
             })
             .collect();
         if let Ok(v) = &study.verdict {
             let flight = fuel.and_then(|f| f.best_fixed.as_ref());
-            rows.extend(v.fixed_at.iter().enumerate().map(|(k, r)| {
-                Self::of(
-                    study,
-                    BEST_FIXED.into(),
-                    k,
-                    r.as_ref(),
-                    fuel_of(flight, k).as_ref(),
-                )
-            }));
+            rows.extend(
+                v.fixed_at
+                    .iter()
+                    .enumerate()
+                    .map(|(k, r)| row(BEST_FIXED.into(), k, r.as_ref(), flight)),
+            );
         }
         rows
     }
@@ -266,11 +272,12 @@ pub struct EnergyRow {
     #[serde(skip)]
     pub label: String,
     pub feasible: bool,
-    pub shaft_energy_j: f64,
-    pub lost_energy_j: f64,
-    /// Mission fuel [kg], when fuel is burned.
+    /// Mission shaft and lost energy [J]; null where the blade cannot fly the mission.
+    pub shaft_energy_j: Option<f64>,
+    pub lost_energy_j: Option<f64>,
+    /// Mission fuel [kg], when fuel is burned (null where the blade cannot fly it).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub fuel_kg: Option<f64>,
+    pub fuel_kg: Option<Option<f64>>,
 }
 
 /// Every row of a study.
@@ -318,7 +325,7 @@ impl Rows {
                         feasible: e.feasible,
                         shaft_energy_j: e.shaft_energy,
                         lost_energy_j: e.lost_energy,
-                        fuel_kg: e.fuel,
+                        fuel_kg: study.fuel.is_some().then_some(e.fuel),
                     }
                 })
                 .collect(),

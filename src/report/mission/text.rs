@@ -55,6 +55,17 @@ fn shown(units: UnitSystem) -> Vec<UnitSet> {
 pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> ReportResult<String> {
     let rows = &tables.rows.designs;
     let mut s = format!("{}\n\n", study.name);
+    for line in super::answer::answer_lines(study, units) {
+        s.push_str(&line);
+        s.push('\n');
+    }
+    if !study.warnings.is_empty() {
+        s.push('\n');
+        for w in &study.warnings {
+            s.push_str(&format!("warning: {w}\n"));
+        }
+    }
+    s.push('\n');
     if let Some((c, source)) = &study.cd0 {
         s.push_str(&format!(
             "CD0 = {} ({})\n\n",
@@ -64,122 +75,58 @@ pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> Report
     }
     s.push_str("Designs (one optimum blade per segment)\n");
     s.push_str(&designs_table(rows, units).render());
-    if study.designs.iter().any(|d| d.flight.is_some()) {
+    if let Some(a) = aircraft_table(study, rows, units) {
         s.push_str("\nAircraft at each segment\n");
-        let mut a = TextTable::default().text("segment", rows.iter().map(|r| r.segment.as_str()));
-        for UnitSet { speed, .. } in shown(units) {
-            a = a.number(
-                "speed",
-                speed.name,
-                rows.iter().map(|r| Some(r.speed_kt * KNOT / speed.per)),
-                5,
-            );
-        }
-        a = a
-            .number("CL", "", rows.iter().map(|r| r.cl), 4)
-            .number("CD0", "", rows.iter().map(|r| r.cd0), 4)
-            .number("CDi", "", rows.iter().map(|r| r.cdi), 4)
-            .number("CD", "", rows.iter().map(|r| r.cd), 4);
-        if rows.iter().any(|r| r.stall_speed_kt.is_some()) {
-            for UnitSet { speed, .. } in shown(units) {
-                a = a.number(
-                    "V_stall",
-                    speed.name,
-                    rows.iter()
-                        .map(|r| r.stall_speed_kt.map(|v| v * KNOT / speed.per)),
-                    5,
-                );
-            }
-            a = a.number("V/V_stall", "", rows.iter().map(|r| r.stall_margin), 4);
-        }
         s.push_str(&a.render());
     }
-    if study.fuel.is_some() {
+    if let Some((f, notes)) = fuel_table(study, rows, units) {
         s.push_str("\nFuel of the variable-twist blade (each step at its midpoint weight)\n");
-        let mut f = TextTable::default()
-            .text("segment", rows.iter().map(|r| r.segment.as_str()))
-            .number(
-                "duration",
-                "h",
-                rows.iter().map(|r| r.duration_s.map(|t| t / 3600.0)),
-                4,
-            )
-            .text(
-                "steps",
-                rows.iter()
-                    .map(|r| r.steps.map_or(String::new(), |n| n.to_string())),
-            );
-        for UnitSet { mass, .. } in shown(units) {
-            f = f
-                .number(
-                    "fuel",
-                    mass.name,
-                    rows.iter().map(|r| r.fuel.map(|f| f.fuel_kg / mass.per)),
-                    5,
-                )
-                .number(
-                    "start",
-                    mass.name,
-                    rows.iter()
-                        .map(|r| r.fuel.and_then(|f| f.start_mass_kg).map(|m| m / mass.per)),
-                    5,
-                )
-                .number(
-                    "end",
-                    mass.name,
-                    rows.iter()
-                        .map(|r| r.fuel.and_then(|f| f.end_mass_kg).map(|m| m / mass.per)),
-                    5,
-                );
-        }
         s.push_str(&f.render());
-        for r in rows {
-            if let Some(note) = &r.fuel_note {
-                s.push_str(&format!(
-                    "  variable twist cannot fly {}: {note}\n",
-                    r.segment
-                ));
-            }
+        for note in notes {
+            s.push_str(&format!("  {note}\n"));
         }
     }
     for (title, t) in matrices(study, units) {
         s.push_str(&format!("\n{title}\n{}", t.render()));
     }
     if let Some(e) = &tables.rows.energy.first().map(|_| &tables.rows.energy) {
-        s.push_str("\nMission energy\n");
+        s.push_str(if study.fuel.is_some() {
+            "\nMission energy as flown (each blade's own flight, burning fuel)\n"
+        } else {
+            "\nMission energy (each blade at every segment's design point)\n"
+        });
         let kwh = 3.6e6;
         let variable = &e[0];
-        let percent = |v: f64, of: f64| {
-            let p = 100.0 * (v / of - 1.0);
-            if p.abs() < 1e-9 { 0.0 } else { p }
+        let percent = |v: Option<f64>, of: Option<f64>| {
+            let p = 100.0 * (v? / of? - 1.0);
+            Some(if p.abs() < 1e-9 { 0.0 } else { p })
         };
-        let ok = |r: &super::rows::EnergyRow, v: f64| r.feasible.then_some(v);
         let mut t = TextTable::default()
             .text("blade", e.iter().map(|r| r.label.as_str()))
             .number(
                 "shaft",
                 "kWh",
-                e.iter().map(|r| ok(r, r.shaft_energy_j / kwh)),
+                e.iter().map(|r| r.shaft_energy_j.map(|j| j / kwh)),
                 5,
             )
             .number(
                 "lost",
                 "kWh",
-                e.iter().map(|r| ok(r, r.lost_energy_j / kwh)),
+                e.iter().map(|r| r.lost_energy_j.map(|j| j / kwh)),
                 5,
             )
             .number(
                 "shaft vs var.",
                 "%",
                 e.iter()
-                    .map(|r| ok(r, percent(r.shaft_energy_j, variable.shaft_energy_j))),
+                    .map(|r| percent(r.shaft_energy_j, variable.shaft_energy_j)),
                 4,
             )
             .number(
                 "lost vs var.",
                 "%",
                 e.iter()
-                    .map(|r| ok(r, percent(r.lost_energy_j, variable.lost_energy_j))),
+                    .map(|r| percent(r.lost_energy_j, variable.lost_energy_j)),
                 4,
             );
         if variable.fuel_kg.is_some() {
@@ -187,8 +134,7 @@ pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> Report
                 t = t.number(
                     "fuel",
                     mass.name,
-                    e.iter()
-                        .map(|r| r.fuel_kg.filter(|_| r.feasible).map(|m| m / mass.per)),
+                    e.iter().map(|r| r.fuel_kg.flatten().map(|m| m / mass.per)),
                     5,
                 );
             }
@@ -246,6 +192,100 @@ pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> Report
         s.push('\n');
     }
     Ok(s)
+}
+
+/// The aircraft at each segment (speed, lift and drag coefficients, stall speed and
+/// margin), when the mission has an aircraft.
+pub(super) fn aircraft_table(
+    study: &Study,
+    rows: &[DesignRow],
+    units: UnitSystem,
+) -> Option<TextTable> {
+    if !study.designs.iter().any(|d| d.flight.is_some()) {
+        return None;
+    }
+    let mut a = TextTable::default().text("segment", rows.iter().map(|r| r.segment.as_str()));
+    for UnitSet { speed, .. } in shown(units) {
+        a = a.number(
+            "speed",
+            speed.name,
+            rows.iter().map(|r| Some(r.speed_kt * KNOT / speed.per)),
+            5,
+        );
+    }
+    a = a
+        .number("CL", "", rows.iter().map(|r| r.cl), 4)
+        .number("CD0", "", rows.iter().map(|r| r.cd0), 4)
+        .number("CDi", "", rows.iter().map(|r| r.cdi), 4)
+        .number("CD", "", rows.iter().map(|r| r.cd), 4);
+    if rows.iter().any(|r| r.stall_speed_kt.is_some()) {
+        for UnitSet { speed, .. } in shown(units) {
+            a = a.number(
+                "V_stall",
+                speed.name,
+                rows.iter()
+                    .map(|r| r.stall_speed_kt.map(|v| v * KNOT / speed.per)),
+                5,
+            );
+        }
+        a = a.number("V/V_stall", "", rows.iter().map(|r| r.stall_margin), 4);
+    }
+    Some(a)
+}
+
+/// The variable-twist blade's fuel per segment (duration, steps, fuel, start and end
+/// mass) and a note for each segment it cannot fly, when the mission burns fuel.
+pub(super) fn fuel_table(
+    study: &Study,
+    rows: &[DesignRow],
+    units: UnitSystem,
+) -> Option<(TextTable, Vec<String>)> {
+    study.fuel.as_ref()?;
+    let mut f = TextTable::default()
+        .text("segment", rows.iter().map(|r| r.segment.as_str()))
+        .number(
+            "duration",
+            "h",
+            rows.iter().map(|r| r.duration_s.map(|t| t / 3600.0)),
+            4,
+        )
+        .text(
+            "steps",
+            rows.iter()
+                .map(|r| r.steps.map_or(String::new(), |n| n.to_string())),
+        );
+    for UnitSet { mass, .. } in shown(units) {
+        f = f
+            .number(
+                "fuel",
+                mass.name,
+                rows.iter().map(|r| r.fuel.map(|f| f.fuel_kg / mass.per)),
+                5,
+            )
+            .number(
+                "start",
+                mass.name,
+                rows.iter()
+                    .map(|r| r.fuel.and_then(|f| f.start_mass_kg).map(|m| m / mass.per)),
+                5,
+            )
+            .number(
+                "end",
+                mass.name,
+                rows.iter()
+                    .map(|r| r.fuel.and_then(|f| f.end_mass_kg).map(|m| m / mass.per)),
+                5,
+            );
+    }
+    let notes = rows
+        .iter()
+        .filter_map(|r| {
+            r.fuel_note
+                .as_ref()
+                .map(|note| format!("variable twist cannot fly {}: {note}", r.segment))
+        })
+        .collect();
+    Some((f, notes))
 }
 
 /// The designs, one row per segment, in one set of units (both with `Both`).
@@ -364,29 +404,20 @@ pub(super) fn matrices(study: &Study, units: UnitSystem) -> Vec<(String, TextTab
     out
 }
 
-/// The verdict in a few lines: the saving, both losses, and per segment the loss and
-/// efficiency of the variable-twist and the best fixed blade.
+/// The verdict's detail: the best fixed blade's origin, and per segment the lost energy
+/// and efficiency of the variable-twist and the best fixed blade at the design points
+/// (the answer itself comes first, from `answer`).
 pub fn verdict_text(study: &Study) -> String {
     let mut s = String::new();
-    match &study.verdict {
-        Ok(v) => {
-            let loss = LossUnit::of(study);
-            let (unit, per) = (loss.prose(), loss.scale());
-            s.push_str(&format!(
-                "\nVerdict: variable twist saves {:.3}% of the lost energy against the best fixed blade\n  (variable twist loses {} {unit}, the best fixed blade {} {unit})\n",
-                v.saving_percent,
-                format_number(v.variable_twist_loss / per),
-                format_number(v.best_fixed_loss / per),
-            ));
-            if let Some(f) = study.fuel.as_ref().and_then(|f| f.verdict) {
-                s.push_str(&fuel_headline(&f));
-            }
-            s.push_str(&verdict_table(study, v).render());
-            s.push_str(
-                "  (every single-segment blade's loss: verdict.csv of --out, or --format json)\n",
-            );
-        }
-        Err(e) => s.push_str(&format!("\nVerdict: none ({e})\n")),
+    if let Ok(v) = &study.verdict {
+        s.push_str(&format!(
+            "\nLost energy at the design points (fixed weight; the best fixed blade started from the {} blade, {} iterations)\n",
+            study.designs[v.start_blade].segment.name, v.fixed.iterations
+        ));
+        s.push_str(&verdict_table(study, v).render());
+        s.push_str(
+            "  (every single-segment blade's loss: verdict.csv of --out, or --format json)\n",
+        );
     }
     s
 }
@@ -449,16 +480,6 @@ pub(super) fn verdict_table(study: &Study, v: &crate::mission::verdict::Verdict)
 fn source_mark(sources: &[&str], source: &str) -> String {
     let k = sources.iter().position(|s| *s == source).unwrap_or(0);
     format!("[{}]", k + 1)
-}
-
-/// The verdict in fuel, one line.
-pub fn fuel_headline(f: &crate::mission::fuel::FuelVerdict) -> String {
-    format!(
-        "In fuel: variable twist saves {} kg ({:.3}% of the best fixed blade's mission fuel) and {:.3}% of its shaft energy\n",
-        format_number(f.fuel_saving),
-        f.fuel_saving_percent,
-        f.shaft_energy_saving_percent
-    )
 }
 
 pub(super) fn describe_cd0(source: &Cd0Source) -> String {

@@ -1,0 +1,266 @@
+//! Does variable twist pay off? The saving of the variable-twist blade against the best
+//! fixed blade as both fly the mission, and the mass of mechanism that would cancel it
+//! (`docs/model.md` §8d).
+//!
+//! With an `sfc` the saving is fuel; without, shaft energy. A variable-twist hub is
+//! heavier than a fixed one: flown with an extra take-off mass `M`, the variable-twist
+//! blade's mission total `F_var(M)` rises, and the net saving `F_fixed - F_var(M)` falls.
+//! The break-even mass is its root, found by Brent's method on flights of the whole
+//! mission (not a linear estimate); the cost of mass is the secant
+//! `(F_var(M_be) - F_var(0)) / M_be` over the same flights, so that
+//! `saving / cost = M_be` exactly.
+
+use super::Mission;
+use super::flight::SegmentDesign;
+use super::fuel::{Flights, FlownBlade, FuelFlight};
+use crate::aero::strip::Blade;
+use crate::numerics::{Bracket, brent};
+
+/// What a saving is counted in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Measure {
+    /// Mission fuel [kg].
+    Fuel,
+    /// Mission shaft energy [J].
+    ShaftEnergy,
+}
+
+/// Why there is no break-even mass.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum NoBreakEven {
+    #[error("variable twist saves nothing here, so any mechanism mass costs")]
+    NoSaving,
+    #[error("the aircraft's mass does not enter this mission (no aircraft, or no segment whose thrust follows from its weight)")]
+    MassDoesNotEnter,
+    #[error(
+        "variable twist cannot fly the mission {mass_kg:.1} kg heavier ({reason}), before its saving is gone"
+    )]
+    CannotFlyHeavier { mass_kg: f64, reason: String },
+}
+
+/// The break-even mechanism mass.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BreakEven {
+    /// The extra take-off mass of the variable-twist blade that cancels its saving [kg].
+    pub mass: f64,
+    /// What one more kilogram of take-off mass costs the variable-twist blade over the
+    /// mission [kg/kg or J/kg], as flown (the secant over `0..mass`).
+    pub cost_per_kg: f64,
+}
+
+/// The variable-twist blade flown with the mission file's mechanism mass.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WithMechanism {
+    /// The mechanism's mass [kg].
+    pub mass: f64,
+    /// The variable-twist blade's mission total with it [kg or J].
+    pub variable_twist: f64,
+    /// `best fixed - variable twist with the mechanism` [kg or J].
+    pub net_saving: f64,
+}
+
+/// Variable twist against the best fixed blade, as flown.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Payoff {
+    pub measure: Measure,
+    /// Mission totals [kg or J] of the best fixed and the variable-twist blade.
+    pub best_fixed: f64,
+    pub variable_twist: f64,
+    /// `best_fixed - variable_twist` [kg or J] (negative: variable twist costs).
+    pub saving: f64,
+    /// The saving in percent of the best fixed blade's total.
+    pub saving_percent: f64,
+    /// Shaft energy saved [J], and in percent of the best fixed blade's (the fuel's
+    /// driver).
+    pub shaft_energy_saving: f64,
+    pub shaft_energy_saving_percent: f64,
+    pub break_even: Result<BreakEven, NoBreakEven>,
+    /// With the mechanism mass the file gives (`[variable_twist] mass`).
+    pub mechanism: Option<WithMechanism>,
+}
+
+/// Percent of `of`; 0 when `of` is not positive.
+fn percent(part: f64, of: f64) -> f64 {
+    if of > 0.0 { 100.0 * part / of } else { 0.0 }
+}
+
+/// The mission total of a flight in `measure` (`None` if it cannot fly the mission).
+fn total(flight: &FuelFlight, measure: Measure) -> Option<f64> {
+    match measure {
+        Measure::Fuel => flight.fuel(),
+        Measure::ShaftEnergy => flight.total(|s| s.shaft_energy),
+    }
+}
+
+/// Relative tolerance of the break-even root in the net saving (the flights themselves
+/// are deterministic, so the root is limited by round-off in their sums only).
+const ROOT_TOLERANCE: f64 = 1e-12;
+
+impl Payoff {
+    /// The payoff of `variable` (flown by `flights`) against the best fixed blade's
+    /// mission totals (`fixed_total` in `measure`, `fixed_shaft` shaft energy [J]);
+    /// `None` when either blade cannot fly the mission. `mass_enters`: whether some
+    /// segment's thrust follows from the aircraft's weight.
+    pub fn of(
+        flights: &Flights<'_>,
+        measure: Measure,
+        variable: &FuelFlight,
+        fixed_total: f64,
+        fixed_shaft: f64,
+        mechanism_mass: Option<f64>,
+    ) -> Option<Self> {
+        let variable_total = total(variable, measure)?;
+        let variable_shaft = variable.total(|s| s.shaft_energy)?;
+        let saving = fixed_total - variable_total;
+        let mass_enters = flights.mission.aircraft.is_some()
+            && flights.designs.iter().any(|d| d.segment.depends_on_weight());
+        let heavier = |mass: f64| -> Result<f64, String> {
+            let flight = flights.fly_with_mass(FlownBlade::VariableTwist, None, mass);
+            match (total(&flight, measure), flight.first_failure()) {
+                (Some(t), _) => Ok(t),
+                (None, Some((k, e))) => Err(format!("{}: {e}", flights.designs[k].segment.name)),
+                (None, None) => Err("no total".into()),
+            }
+        };
+        let break_even = if !mass_enters {
+            Err(NoBreakEven::MassDoesNotEnter)
+        } else if saving <= 0.0 {
+            Err(NoBreakEven::NoSaving)
+        } else {
+            break_even(saving, fixed_total, variable_total, flights, &heavier)
+        };
+        let mechanism = mechanism_mass.and_then(|mass| {
+            let with = if mass == 0.0 {
+                Ok(variable_total)
+            } else {
+                heavier(mass)
+            };
+            with.ok().map(|t| WithMechanism {
+                mass,
+                variable_twist: t,
+                net_saving: fixed_total - t,
+            })
+        });
+        Some(Self {
+            measure,
+            best_fixed: fixed_total,
+            variable_twist: variable_total,
+            saving,
+            saving_percent: percent(saving, fixed_total),
+            shaft_energy_saving: fixed_shaft - variable_shaft,
+            shaft_energy_saving_percent: percent(fixed_shaft - variable_shaft, fixed_shaft),
+            break_even,
+            mechanism,
+        })
+    }
+}
+
+/// The root of `net(M) = fixed_total - heavier(M)`, bracketed from a first estimate (the
+/// total in proportion to the take-off mass) by doubling.
+fn break_even(
+    saving: f64,
+    fixed_total: f64,
+    variable_total: f64,
+    flights: &Flights<'_>,
+    heavier: &dyn Fn(f64) -> Result<f64, String>,
+) -> Result<BreakEven, NoBreakEven> {
+    let take_off = flights
+        .mission
+        .aircraft
+        .map_or(1.0, |a| a.weight / crate::units::STANDARD_GRAVITY);
+    let net = |m: f64| heavier(m).map(|t| fixed_total - t);
+    // A first bracket: the saving spent at the mission's average cost of mass.
+    let mut hi = (saving * take_off / variable_total.max(f64::MIN_POSITIVE)).max(1e-6);
+    let mut net_hi = net(hi);
+    let mut lo = 0.0;
+    let mut net_lo = saving;
+    for _ in 0..60 {
+        match net_hi {
+            Ok(v) if v <= 0.0 => break,
+            Ok(v) => {
+                (lo, net_lo) = (hi, v);
+                hi *= 2.0;
+                net_hi = net(hi);
+            }
+            Err(reason) => {
+                return Err(NoBreakEven::CannotFlyHeavier {
+                    mass_kg: hi,
+                    reason,
+                });
+            }
+        }
+    }
+    let net_hi = match net_hi {
+        Ok(v) if v <= 0.0 => v,
+        _ => {
+            return Err(NoBreakEven::CannotFlyHeavier {
+                mass_kg: hi,
+                reason: "the saving outlasts any mass tried".into(),
+            });
+        }
+    };
+    let bracket = Bracket {
+        a: lo,
+        b: hi,
+        fa: net_lo,
+        fb: net_hi,
+    };
+    let tol = ROOT_TOLERANCE * hi.max(1.0);
+    let mass = brent(|m| net(m).unwrap_or(f64::NAN), bracket, tol).ok_or(
+        NoBreakEven::CannotFlyHeavier {
+            mass_kg: hi,
+            reason: "no root of the net saving".into(),
+        },
+    )?;
+    let cost = heavier(mass).map_err(|reason| NoBreakEven::CannotFlyHeavier {
+        mass_kg: mass,
+        reason,
+    })?;
+    Ok(BreakEven {
+        mass,
+        cost_per_kg: (cost - variable_total) / mass,
+    })
+}
+
+/// The payoff of a study as flown against the best fixed blade `fixed`: in fuel from the
+/// fuel flights (`flown`: the variable-twist and best fixed flights, and the `sfc`);
+/// without them, in shaft energy from flights that burn nothing (the aircraft at its
+/// weight throughout). `None` when no segment is timed or a blade cannot fly.
+pub(super) fn of_mission(
+    mission: &Mission,
+    cd0: Option<f64>,
+    designs: &[SegmentDesign],
+    fixed: &Blade,
+    flown: Option<(&FuelFlight, &FuelFlight, f64)>,
+) -> Option<Payoff> {
+    if !super::is_timed(designs.iter().map(|d| &d.segment)) {
+        return None;
+    }
+    let flights = Flights {
+        mission,
+        cd0,
+        designs,
+        sfc: flown.map_or(0.0, |f| f.2),
+    };
+    let owned;
+    let (measure, variable, best_fixed) = match flown {
+        Some((variable, best_fixed, _)) => (Measure::Fuel, variable, best_fixed),
+        None => {
+            owned = (
+                flights.fly(FlownBlade::VariableTwist, None),
+                flights.fly(FlownBlade::BestFixed, Some(fixed)),
+            );
+            (Measure::ShaftEnergy, &owned.0, &owned.1)
+        }
+    };
+    let fixed_total = total(best_fixed, measure)?;
+    let fixed_shaft = best_fixed.total(|s| s.shaft_energy)?;
+    Payoff::of(
+        &flights,
+        measure,
+        variable,
+        fixed_total,
+        fixed_shaft,
+        mission.variable_twist_mass,
+    )
+}

@@ -1,0 +1,145 @@
+//! The answer of a mission study in a few lines, first on the terminal and in `report.md`:
+//! what variable twist saves as flown (fuel with an `sfc`, else shaft energy), the mass of
+//! mechanism that would cancel it, and the paper's lost-energy figure as a secondary line.
+
+use super::rows::LossUnit;
+use crate::mission::payoff::{Measure, Payoff};
+use crate::mission::study::Study;
+use crate::report::table::format_number;
+use crate::units::{POUND, UnitSystem};
+
+/// kWh in J.
+const KWH: f64 = 3.6e6;
+
+/// A mass [kg] in the chosen units: `1.89 kg`, `4.17 lb` or both.
+pub fn mass(kg: f64, units: UnitSystem) -> String {
+    let (k, l) = (format_number(kg), format_number(kg / POUND));
+    match units {
+        UnitSystem::Si => format!("{k} kg"),
+        UnitSystem::Us => format!("{l} lb"),
+        UnitSystem::Both => format!("{k} kg ({l} lb)"),
+    }
+}
+
+/// A mission total in its measure: fuel [kg] as a mass, shaft energy [J] in kWh.
+fn amount(value: f64, measure: Measure, units: UnitSystem) -> String {
+    match measure {
+        Measure::Fuel => mass(value, units),
+        Measure::ShaftEnergy => format!("{} kWh", format_number(value / KWH)),
+    }
+}
+
+/// The cost of one unit of take-off mass, in the chosen units.
+fn cost_of_mass(per_kg: f64, measure: Measure, units: UnitSystem) -> String {
+    match (measure, units) {
+        (Measure::Fuel, UnitSystem::Us) => {
+            format!(
+                "each lb of take-off mass costs {} lb of fuel",
+                format_number(per_kg)
+            )
+        }
+        (Measure::Fuel, _) => format!(
+            "each kg of take-off mass costs {} kg of fuel",
+            format_number(per_kg)
+        ),
+        (Measure::ShaftEnergy, UnitSystem::Us) => format!(
+            "each lb of take-off mass costs {} kWh of shaft energy",
+            format_number(per_kg * POUND / KWH)
+        ),
+        (Measure::ShaftEnergy, _) => format!(
+            "each kg of take-off mass costs {} kWh of shaft energy",
+            format_number(per_kg / KWH)
+        ),
+    }
+}
+
+/// The headline of a payoff: what variable twist saves (or costs) as flown.
+fn headline(p: &Payoff, units: UnitSystem) -> String {
+    let what = match p.measure {
+        Measure::Fuel => "of fuel",
+        Measure::ShaftEnergy => "of shaft energy",
+    };
+    let of = match p.measure {
+        Measure::Fuel => "mission fuel",
+        Measure::ShaftEnergy => "shaft energy",
+    };
+    let fixed = amount(p.best_fixed, p.measure, units);
+    if p.saving >= 0.0 {
+        format!(
+            "Variable twist saves {} {what} ({:.3}% of the best fixed blade's {fixed} of {of}).",
+            amount(p.saving, p.measure, units),
+            p.saving_percent
+        )
+    } else {
+        format!(
+            "Variable twist costs {} more {what} than the best fixed blade ({:.3}% of its {fixed} of {of}).",
+            amount(-p.saving, p.measure, units),
+            -p.saving_percent
+        )
+    }
+}
+
+/// The answer in lines: the saving as flown, the break-even mechanism mass, the net saving
+/// with the file's mechanism mass, then the lost energy of the paper. Without a verdict,
+/// why (which is the answer when only variable twist flies).
+pub fn answer_lines(study: &Study, units: UnitSystem) -> Vec<String> {
+    let v = match &study.verdict {
+        Ok(v) => v,
+        Err(e) => {
+            let text = e.to_string();
+            let mut first = text.chars();
+            let capital: String = first
+                .next()
+                .map(|c| c.to_uppercase().chain(first).collect())
+                .unwrap_or_default();
+            return vec![match e {
+                crate::mission::NoVerdict::OnlyVariableTwistFlies { .. } => format!("{capital}."),
+                _ => format!("No verdict: {text}."),
+            }];
+        }
+    };
+    let loss = LossUnit::of(study);
+    let mut lines = Vec::new();
+    match &study.payoff {
+        Some(p) => {
+            lines.push(headline(p, units));
+            lines.push(match &p.break_even {
+                Ok(b) => format!(
+                    "A variable-twist mechanism heavier than {} cancels the saving ({} over the mission, as flown).",
+                    mass(b.mass, units),
+                    cost_of_mass(b.cost_per_kg, p.measure, units)
+                ),
+                Err(e) => format!("No break-even mechanism mass: {e}."),
+            });
+            if let Some(m) = &p.mechanism {
+                let net = if m.net_saving >= 0.0 {
+                    format!("net saving {}", amount(m.net_saving, p.measure, units))
+                } else {
+                    format!(
+                        "net cost {}: the mechanism outweighs the saving",
+                        amount(-m.net_saving, p.measure, units)
+                    )
+                };
+                lines.push(format!(
+                    "With the mission's {} mechanism ([variable_twist] mass): {net}.",
+                    mass(m.mass, units)
+                ));
+            }
+            lines.push(format!(
+                "Lost energy, the paper's measure (each segment at its design point's fixed weight): variable twist saves {:.3}% ({} against {} {}).",
+                v.saving_percent,
+                format_number(v.variable_twist_loss / loss.scale()),
+                format_number(v.best_fixed_loss / loss.scale()),
+                loss.prose()
+            ));
+        }
+        None => lines.push(format!(
+            "Variable twist saves {:.3}% of the lost power, the paper's measure ({} against {} {}); no segment has a duration, so there is no energy or fuel to count.",
+            v.saving_percent,
+            format_number(v.variable_twist_loss / loss.scale()),
+            format_number(v.best_fixed_loss / loss.scale()),
+            loss.prose()
+        )),
+    }
+    lines
+}
