@@ -81,6 +81,15 @@ impl CrossFailure {
         }
     }
 
+    /// Whether the blade needs more power than the engine gives (at a step or not).
+    pub fn is_engine_limit(&self) -> bool {
+        match self {
+            CrossFailure::EnginePower { .. } => true,
+            CrossFailure::AtStep { source, .. } => source.is_engine_limit(),
+            _ => false,
+        }
+    }
+
     /// Whether the failure is at an earlier segment (this one is never reached).
     pub fn is_not_reached(&self) -> bool {
         matches!(self, CrossFailure::NotReached { .. })

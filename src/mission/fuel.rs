@@ -122,8 +122,10 @@ fn at_weight(e: MissionError) -> CrossFailure {
 }
 
 impl Flights<'_> {
-    /// Flies `blade` (`None`: variable twist) through segment `k` at weight `weight` [N].
-    fn evaluate(&self, k: usize, blade: Option<&Blade>, weight: f64) -> Evaluation {
+    /// Flies `blade` (`None`: variable twist) through segment `k` at weight `weight` [N];
+    /// within the engine's power when `limited` (a step), or not (the estimate of a
+    /// step's power that places its midpoint).
+    fn evaluate(&self, k: usize, blade: Option<&Blade>, weight: f64, limited: bool) -> Evaluation {
         let d = &self.designs[k];
         let segment = &d.segment;
         let values = |v: CrossValues, lost: f64, available: Option<f64>| Evaluated {
@@ -160,7 +162,7 @@ impl Flights<'_> {
             &point.model,
             target,
             point.flight,
-            point.available_power,
+            point.available_power.filter(|_| limited),
             flown,
         )?;
         let lost = lost_power_at(&point.model, &v);
@@ -202,7 +204,7 @@ impl Flights<'_> {
         if n == 0 {
             // Untimed: flown once, to know whether the blade can; nothing is burned.
             let e = self
-                .evaluate(k, blade, weight)
+                .evaluate(k, blade, weight, true)
                 .map_err(|e| at_step(0, weight, e))?;
             out.step_table.push(record(weight, &e));
             return Ok((out, weight));
@@ -214,18 +216,27 @@ impl Flights<'_> {
         let fixed = if by_weight {
             None
         } else {
-            Some(self.evaluate(k, blade, w).map_err(|e| at_step(0, w, e))?)
+            Some(
+                self.evaluate(k, blade, w, true)
+                    .map_err(|e| at_step(0, w, e))?,
+            )
         };
+        // The first step's midpoint from the power at the segment's start (an estimate:
+        // the engine's limit applies at the step itself).
         let mut predictor = match fixed {
             Some(e) => e.power,
-            None => self.evaluate(k, blade, w).map_err(|e| at_step(0, w, e))?.power,
+            None => {
+                self.evaluate(k, blade, w, false)
+                    .map_err(|e| at_step(0, w, e))?
+                    .power
+            }
         };
         for step in 0..n {
             let mid = w - 0.5 * STANDARD_GRAVITY * self.sfc * predictor * dt;
             let e = match fixed {
                 Some(e) => e,
                 None => self
-                    .evaluate(k, blade, mid)
+                    .evaluate(k, blade, mid, true)
                     .map_err(|e| at_step(step, mid, e))?,
             };
             out.step_table.push(record(mid, &e));

@@ -6,6 +6,7 @@
 //! - [`file`]: the mission file (TOML) and its validation.
 //! - [`flight`]: a segment with its optimum blade; any blade flown there.
 //! - [`fuel`]: every blade flown through the mission in steps, burning fuel.
+//! - [`limit`]: the highest speed or climb rate the engine's power allows.
 //! - [`payoff`]: the saving as flown, in fuel or shaft energy, and the break-even
 //!   mechanism mass.
 //! - `point`: a segment's operating point at one weight, and its optimum there.
@@ -18,6 +19,7 @@ pub mod fields;
 pub mod file;
 pub mod flight;
 pub mod fuel;
+pub mod limit;
 pub mod payoff;
 mod point;
 pub mod reference;

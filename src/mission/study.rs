@@ -285,11 +285,36 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         fly: &fly_fixed,
     };
     let mut verdict = verdict::verdict(&designs, &results, mission.objective, &as_flown);
-    // The variable-twist blade must fly the mission as flown too.
-    if let Some((k, e)) = variable.as_ref().and_then(FuelFlight::first_failure) {
+    // The variable-twist blade must fly the mission as flown too; where the engine stops
+    // it, the answer says how far the engine's power goes.
+    let own_failure = variable
+        .as_ref()
+        .and_then(FuelFlight::first_failure)
+        .or_else(|| {
+            (0..n).find_map(|k| {
+                cross[k * n + k]
+                    .result
+                    .as_ref()
+                    .err()
+                    .map(|e| (k, e.clone()))
+            })
+        });
+    if let Some((k, e)) = own_failure {
+        let allowance = mission
+            .aircraft
+            .filter(|_| e.is_engine_limit())
+            .and_then(|a| {
+                let weight = e
+                    .failed_at_mass()
+                    .map_or(a.weight, |m| m * crate::units::STANDARD_GRAVITY);
+                super::limit::allowance(mission, &designs[k].segment, cd0_value, &a.with_weight(weight))
+            });
         verdict = Err(NoVerdict::OwnBladeCannotFly {
             segment: designs[k].segment.name.clone(),
-            reason: e.to_string(),
+            reason: match allowance {
+                Some(a) => format!("{e}; {a} at that mass"),
+                None => e.to_string(),
+            },
         });
     }
     let fuel = match (&flights, variable) {

@@ -20,14 +20,18 @@
 //! search only accepts decreases, so the result is never worse than the start.
 //!
 //! Engine limits (`docs/model.md` §8c): a point may bound the shaft power,
-//! `P_c(beta) <= P_max,c` (only points flown at a thrust can exceed it: at a power
-//! target every blade takes the same power). When the unconstrained optimum keeps every
-//! bound it is the answer (an inactive constraint changes nothing). Otherwise the bounds
-//! enter a logarithmic barrier, `L/L0 - mu sum_c ln(1 - P_c/P_max,c)`, minimised by the
-//! same L-BFGS for a falling sequence of `mu` from the (strictly feasible) start blade.
-//! At a thrust target `T V` is fixed, so `dP_c/dbeta = dL_c/dbeta` and the barrier's
-//! gradient costs nothing more. Every iterate is strictly feasible, so the result keeps
-//! every bound.
+//! `g_c = P_c(beta)/P_max,c - 1 <= 0` (only points flown at a thrust can break it: at a
+//! power target every blade takes the same power). When the unconstrained optimum keeps
+//! every bound it is the answer (an inactive constraint changes nothing). Otherwise the
+//! bounds enter an augmented Lagrangian (Powell-Hestenes-Rockafellar),
+//! `L/L0 + sum_c (rho/2) [max(0, g_c + lambda_c/rho)^2 - (lambda_c/rho)^2]`, minimised by
+//! the same L-BFGS from the unconstrained optimum, with `lambda_c <- max(0, lambda_c +
+//! rho g_c)` after each minimisation and `rho` raised tenfold while the largest violation
+//! does not fall fourfold. At a thrust target `T V` is fixed, so `dP_c/dbeta =
+//! dL_c/dbeta` and the bounds' gradients cost nothing more. What violation is left at the
+//! end (round-off) is removed by moving back towards the start blade, which keeps every
+//! bound: the largest step `t` of `beta_start + t (beta - beta_start)` that keeps them,
+//! by bisection. The result keeps every bound.
 
 use crate::aero::strip::{Blade, PitchTarget, StripModel};
 use argmin::core::{CostFunction, Executor, Gradient, State};
@@ -126,13 +130,20 @@ struct Problem<'a, 'b> {
     template: Blade,
     shifts: Mutex<Vec<f64>>,
     normaliser: f64,
-    /// The barrier's weight `mu` (0: the power bounds are not part of the cost).
-    barrier: f64,
+    /// The power bounds' augmented Lagrangian, when they are part of the cost.
+    bounds: Option<Lagrangian>,
+}
+
+/// The augmented Lagrangian's state: the penalty `rho` and a multiplier per point (0 where
+/// a point has no bound).
+#[derive(Debug, Clone)]
+struct Lagrangian {
+    rho: f64,
+    lambda: Vec<f64>,
 }
 
 impl Problem<'_, '_> {
-    /// Cost and (optionally) gradient; `None` when some point cannot be met, or, with a
-    /// barrier, breaks its power bound.
+    /// Cost and (optionally) gradient; `None` when some point cannot be met.
     fn evaluate(&self, beta: &[f64], want_gradient: bool) -> Option<(f64, Vec<f64>)> {
         let n = beta.len();
         let blade = Blade {
@@ -144,23 +155,21 @@ impl Problem<'_, '_> {
         let mut scratch = vec![(0.0, 0.0); n];
         let mut shifts = self.shifts.lock().expect("shift lock");
         let mut trial = shifts.clone();
-        let (mut total, mut barrier) = (0.0, 0.0);
-        for (p, shift) in self.points.iter().zip(trial.iter_mut()) {
+        let (mut total, mut penalty) = (0.0, 0.0);
+        for (c, (p, shift)) in self.points.iter().zip(trial.iter_mut()).enumerate() {
             let g = want_gradient.then_some((&mut own[..], &mut scratch[..]));
             let (lost, power) = point_loss(p, &blade, shift, g)?;
             total += p.factor * lost;
-            // d(barrier)/d(beta) = mu dP/dbeta / (P_max s); dP/dbeta = dL/dbeta at a thrust.
-            let bound = p.power_bound().filter(|_| self.barrier > 0.0);
-            let weight = match bound {
-                Some(max) => {
-                    let slack = 1.0 - power / max;
-                    if slack <= 0.0 {
-                        return None;
-                    }
-                    barrier -= slack.ln();
-                    self.barrier / (max * slack)
+            // (rho/2) max(0, g + lambda/rho)^2 - lambda^2/(2 rho), g = P/P_max - 1; its
+            // gradient rho max(0, g + lambda/rho) dP/dbeta / P_max, dP/dbeta = dL/dbeta.
+            let weight = match (p.power_bound(), &self.bounds) {
+                (Some(max), Some(al)) => {
+                    let shifted = (power / max - 1.0 + al.lambda[c] / al.rho).max(0.0);
+                    penalty += 0.5 * al.rho * (shifted * shifted)
+                        - 0.5 * al.lambda[c] * al.lambda[c] / al.rho;
+                    al.rho * shifted / max
                 }
-                None => 0.0,
+                _ => 0.0,
             };
             if want_gradient {
                 let f = p.factor / self.normaliser + weight;
@@ -170,7 +179,7 @@ impl Problem<'_, '_> {
             }
         }
         *shifts = trial;
-        Some((total / self.normaliser + self.barrier * barrier, gradient))
+        Some((total / self.normaliser + penalty, gradient))
     }
 }
 
@@ -208,7 +217,7 @@ fn loss_and_gradient(
         template: blade.clone(),
         shifts: Mutex::new(shifts.to_vec()),
         normaliser: 1.0,
-        barrier: 0.0,
+        bounds: None,
     };
     let result = problem.evaluate(&blade.beta, true)?;
     shifts.copy_from_slice(&problem.shifts.lock().expect("shift lock"));
@@ -239,32 +248,76 @@ fn minimise(problem: Problem<'_, '_>, start: &[f64]) -> (Vec<f64>, u64) {
     }
 }
 
-/// The lost energy `L` [J] of `blade` and whether it keeps every power bound (`None`
-/// when some point cannot be met); `shifts` warm-start the pitch solves and are updated.
-fn loss_within_bounds(
+/// The lost energy `L` [J] of `blade` and its power bounds' violations `g_c = P_c/P_max,c
+/// - 1` (0 where a point has no bound); `None` when some point cannot be met. `shifts`
+/// warm-start the pitch solves and are updated.
+fn loss_and_violations(
     points: &[ConstrainedPoint<'_>],
     blade: &Blade,
     shifts: &mut [f64],
-) -> Option<(f64, bool)> {
+) -> Option<(f64, Vec<f64>)> {
     let mut loss = 0.0;
-    let mut within = true;
+    let mut violations = Vec::with_capacity(points.len());
     for (p, shift) in points.iter().zip(shifts.iter_mut()) {
         let (lost, power) = point_loss(p, blade, shift, None)?;
         loss += p.factor * lost;
-        if let Some(max) = p.power_bound() {
-            within &= power <= max;
-        }
+        violations.push(p.power_bound().map_or(0.0, |max| power / max - 1.0));
     }
-    Some((loss, within))
+    Some((loss, violations))
 }
 
-/// The falling barrier weights `mu` (the cost is `L/L0`, about 1): the last one perturbs
-/// the optimum by about `1e-7` of the start's loss per active bound.
-const BARRIER_WEIGHTS: [f64; 5] = [1e-3, 1e-4, 1e-5, 1e-6, 1e-7];
+/// The largest violation (0 when every bound is kept).
+fn worst(violations: &[f64]) -> f64 {
+    violations.iter().fold(0.0, |m, &g| m.max(g))
+}
+
+/// `blade` if it keeps every bound; else the blade `start + t (blade - start)` with the
+/// largest `t` in `[0, 1]` that keeps them (bisection, 50 halvings: `t` to 1e-15), given
+/// that `start` keeps them.
+fn restore(
+    points: &[ConstrainedPoint<'_>],
+    start: &Blade,
+    blade: &Blade,
+    shifts: &[f64],
+    blade_of: &dyn Fn(Vec<f64>) -> Blade,
+) -> Blade {
+    let at = |t: f64| {
+        blade_of(
+            start
+                .beta
+                .iter()
+                .zip(&blade.beta)
+                .map(|(a, b)| a + t * (b - a))
+                .collect(),
+        )
+    };
+    let keeps = |b: &Blade| {
+        loss_and_violations(points, b, &mut shifts.to_vec()).is_some_and(|(_, g)| worst(&g) <= 0.0)
+    };
+    if keeps(blade) {
+        return blade.clone();
+    }
+    let (mut lo, mut hi) = (0.0, 1.0);
+    for _ in 0..50 {
+        let mid = 0.5 * (lo + hi);
+        if keeps(&at(mid)) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    at(lo)
+}
+
+/// Outer iterations of the augmented Lagrangian, its first penalty and the violation
+/// (relative power) it aims at.
+const AUGMENTED_ITERATIONS: usize = 12;
+const FIRST_PENALTY: f64 = 1e3;
+const VIOLATION_TOLERANCE: f64 = 1e-10;
 
 /// Minimises the lost energy over one twist shape, starting from `start`, keeping every
 /// point's power bound when the start keeps them (see the module's text). The result is
-/// never worse than the start and keeps every bound the start keeps strictly.
+/// never worse than the start and keeps every bound the start keeps.
 pub fn best_fixed_twist(
     points: &[ConstrainedPoint<'_>],
     start: &Blade,
@@ -276,41 +329,61 @@ pub fn best_fixed_twist(
     let (start_loss, _) =
         loss_and_gradient(points, start, &mut shifts).ok_or(super::OptimizeError::NoCommonPitch)?;
     let normaliser = start_loss.abs().max(1e-12);
-    let problem = |barrier: f64, shifts: &[f64]| Problem {
+    let problem = |bounds: Option<Lagrangian>, shifts: &[f64]| Problem {
         points,
         template: start.clone(),
         shifts: Mutex::new(shifts.to_vec()),
         normaliser,
-        barrier,
+        bounds,
     };
     let hub = points[0].model.propeller.hub_ratio;
     let blade_of = |beta: Vec<f64>| Blade::from_stations(start.x.clone(), beta, hub);
-    let (beta, mut iterations) = minimise(problem(0.0, &shifts), &start.beta);
+    let (beta, mut iterations) = minimise(problem(None, &shifts), &start.beta);
     let mut blade = start.clone();
-    let mut trial_shifts = shifts.clone();
-    let candidate = blade_of(beta);
-    match loss_within_bounds(points, &candidate, &mut trial_shifts) {
-        Some((loss, true)) if loss <= start_loss => blade = candidate,
-        // A bound is broken: the barrier, from the start, if the start keeps every bound
-        // (else the start is the answer).
-        Some((_, false)) => {
-            if let Some((_, true)) = loss_within_bounds(points, start, &mut shifts.clone()) {
-                let mut beta = start.beta.clone();
-                let mut warm = shifts.clone();
-                for mu in BARRIER_WEIGHTS {
-                    let (next, k) = minimise(problem(mu, &warm), &beta);
-                    iterations += k;
-                    beta = next;
-                    // The next weight's pitch solves start from this one's answer.
-                    let _ = loss_within_bounds(points, &blade_of(beta.clone()), &mut warm);
+    let mut warm = shifts.clone();
+    let start_keeps = loss_and_violations(points, start, &mut shifts.clone())
+        .is_some_and(|(_, g)| worst(&g) <= 0.0);
+    match loss_and_violations(points, &blade_of(beta.clone()), &mut warm) {
+        Some((loss, g)) if worst(&g) <= 0.0 => {
+            if loss <= start_loss {
+                blade = blade_of(beta);
+            }
+        }
+        // A bound is broken (and the start keeps them all): the augmented Lagrangian.
+        Some((_, mut g)) if start_keeps => {
+            let mut al = Lagrangian {
+                rho: FIRST_PENALTY,
+                lambda: vec![0.0; points.len()],
+            };
+            let mut beta = beta;
+            let mut last = worst(&g);
+            for _ in 0..AUGMENTED_ITERATIONS {
+                let (next, k) = minimise(problem(Some(al.clone()), &warm), &beta);
+                iterations += k;
+                let Some((_, now)) = loss_and_violations(points, &blade_of(next.clone()), &mut warm)
+                else {
+                    break;
+                };
+                beta = next;
+                g = now;
+                for (l, gc) in al.lambda.iter_mut().zip(&g) {
+                    *l = (*l + al.rho * gc).max(0.0);
                 }
-                let candidate = blade_of(beta);
-                if let Some((loss, true)) =
-                    loss_within_bounds(points, &candidate, &mut shifts.clone())
-                    && loss <= start_loss
-                {
-                    blade = candidate;
+                let violation = worst(&g);
+                if violation <= VIOLATION_TOLERANCE {
+                    break;
                 }
+                if violation > 0.25 * last {
+                    al.rho *= 10.0;
+                }
+                last = violation;
+            }
+            let candidate = restore(points, start, &blade_of(beta), &shifts, &blade_of);
+            if let Some((loss, g)) = loss_and_violations(points, &candidate, &mut shifts.clone())
+                && worst(&g) <= 0.0
+                && loss <= start_loss
+            {
+                blade = candidate;
             }
         }
         _ => {}
