@@ -247,7 +247,7 @@ impl Flights<'_> {
             w -= STANDARD_GRAVITY * burned;
             predictor = e.power;
         }
-        if w <= 0.0 {
+        if self.mission.aircraft.is_some() && w <= 0.0 {
             return Err(CrossFailure::AtWeight {
                 message: "the aircraft burns more fuel than it weighs".into(),
             });

@@ -225,7 +225,9 @@ fn break_even(
 /// The payoff of a study as flown against the best fixed blade `fixed`: in fuel from the
 /// fuel flights (`flown`: the variable-twist and best fixed flights, and the `sfc`);
 /// without them, in shaft energy from flights that burn nothing (the aircraft at its
-/// weight throughout). `None` when no segment is timed or a blade cannot fly.
+/// weight throughout). `None` when no segment is timed, when every segment is flown at
+/// its power (every blade then takes the same power, and burns the same fuel: they differ
+/// in thrust only), or when a blade cannot fly.
 pub(super) fn of_mission(
     mission: &Mission,
     cd0: Option<f64>,
@@ -233,7 +235,11 @@ pub(super) fn of_mission(
     fixed: &Blade,
     flown: Option<(&FuelFlight, &FuelFlight, f64)>,
 ) -> Option<Payoff> {
-    if !super::is_timed(designs.iter().map(|d| &d.segment)) {
+    if !super::is_timed(designs.iter().map(|d| &d.segment))
+        || designs
+            .iter()
+            .all(|d| d.segment.evaluate == super::CrossConstraint::Power)
+    {
         return None;
     }
     let flights = Flights {

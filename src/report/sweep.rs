@@ -223,6 +223,25 @@ pub fn terminal_table(points: &[SweepPoint], varies: &[Vary]) -> String {
                 points.iter().map(|p| ok(p).and_then(|r| r.break_even_mass_kg)),
                 4,
             );
+    } else if points
+        .iter()
+        .any(|p| ok(p).is_some_and(|r| r.shaft_energy_saving_percent.is_some()))
+    {
+        t = t
+            .number(
+                "shaft energy saving",
+                "%",
+                points
+                    .iter()
+                    .map(|p| ok(p).and_then(|r| r.shaft_energy_saving_percent)),
+                4,
+            )
+            .number(
+                "break-even",
+                "kg",
+                points.iter().map(|p| ok(p).and_then(|r| r.break_even_mass_kg)),
+                4,
+            );
     }
     t = t.number(
         "lost energy saving",

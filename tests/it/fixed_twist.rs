@@ -19,6 +19,7 @@ fn points(s: &study::Study) -> Vec<ConstrainedPoint<'_>> {
             model: &d.model,
             target: d.target,
             factor,
+            max_power: None,
         })
         .collect()
 }
@@ -74,7 +75,11 @@ fn verdict_is_in_the_json() {
     for key in [
         "variable_twist_loss_j",
         "best_fixed_loss_j",
-        "saving_percent",
+        "lost_energy_saving_percent",
+        "shaft_energy_saving_j",
+        "shaft_energy_saving_percent",
+        "break_even_mass_kg",
+        "shaft_energy_per_kg_of_mass_j",
     ] {
         assert!(verdict[key].is_number(), "{key}");
     }

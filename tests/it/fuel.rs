@@ -115,7 +115,7 @@ fn fuel_is_sfc_times_power_times_time_and_the_weight_falls_by_it() {
     );
     assert_relative_eq!(
         energy.fuel.unwrap(),
-        SFC_SI * energy.shaft_energy,
+        SFC_SI * energy.shaft_energy.unwrap(),
         max_relative = 1e-9
     );
 }
@@ -150,11 +150,11 @@ fn every_fixed_blade_burns_its_own_fuel_and_variable_twist_burns_least() {
             flight.blade
         );
     }
-    let v = f.verdict.unwrap();
+    let v = s.payoff.as_ref().unwrap();
     let best = f.best_fixed.as_ref().unwrap().fuel().unwrap();
-    assert_relative_eq!(v.fuel_saving, best - variable, max_relative = 1e-12);
+    assert_relative_eq!(v.saving, best - variable, max_relative = 1e-12);
     assert_relative_eq!(
-        v.fuel_saving_percent,
+        v.saving_percent,
         100.0 * (best - variable) / best,
         max_relative = 1e-12
     );
@@ -248,7 +248,8 @@ fn a_flight_the_engine_cannot_fly_is_marked_with_the_reason_everywhere() {
     assert!(table.status.success());
     let out = String::from_utf8_lossy(&table.stdout);
     assert!(
-        out.contains("variable twist cannot fly dash: needs 850.0 hp, more than the 600.0 hp"),
+        out.contains("variable twist cannot fly dash: step 1 of 6")
+            && out.contains("needs 850.0 hp (633.8 kW), more than the 600.0 hp"),
         "{out}"
     );
     assert!(

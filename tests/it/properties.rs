@@ -242,6 +242,7 @@ fn check_mission(
     }
     if let Ok(v) = &s.verdict {
         prop_assert!(v.saving_percent.is_finite());
+        prop_assert!(s.payoff.as_ref().is_none_or(|p| p.saving.is_finite()));
         prop_assert!(v.best_fixed_loss.is_finite() && v.variable_twist_loss.is_finite());
     }
     if let Some((cd0, _)) = &s.cd0 {
@@ -287,8 +288,41 @@ fn check_fuel_mission(
             prop_assert!(seg.shaft_energy.is_finite() && seg.lost_energy.is_finite());
         }
     }
-    if let Some(v) = fuel.verdict {
-        prop_assert!(v.fuel_saving.is_finite() && v.fuel_saving_percent.is_finite());
+    // Issue 18: `feasible` agrees between the energy table and the cross-evaluation, an
+    // infeasible blade has no energy or fuel (never 0), and the verdict's best fixed blade
+    // flies every step within the engine's power and burns no less than variable twist.
+    let rows = proptrade::report::mission::rows::Rows::of(&s);
+    for e in &rows.energy {
+        let cross_ok = rows
+            .cross
+            .iter()
+            .filter(|c| c.blade == e.blade)
+            .all(|c| c.feasible);
+        if e.blade != "variable twist" {
+            prop_assert_eq!(e.feasible, cross_ok, "{}", e.blade);
+        }
+        if !e.feasible {
+            prop_assert!(e.shaft_energy_j.is_none() && e.lost_energy_j.is_none());
+            prop_assert!(e.fuel_kg.flatten().is_none());
+        }
+    }
+    if let Some(best) = &fuel.best_fixed {
+        prop_assert!(s.verdict.is_ok() && best.feasible(), "{:?}", best.first_failure());
+        for seg in best.segments.iter().flatten() {
+            for step in &seg.step_table {
+                if let Some(available) = step.available_power {
+                    prop_assert!(step.power <= available * (1.0 + 1e-9), "{step:?}");
+                }
+            }
+        }
+        let (fixed, variable) = (best.fuel().unwrap(), fuel.variable.fuel().unwrap());
+        prop_assert!(fixed >= variable * (1.0 - 1e-6), "{fixed} < {variable}");
+    }
+    if let Some(p) = &s.payoff {
+        prop_assert!(p.saving.is_finite() && p.saving_percent.is_finite());
+        if let Ok(b) = &p.break_even {
+            prop_assert!(b.mass > 0.0 && b.cost_per_kg > 0.0 && b.mass.is_finite());
+        }
     }
     Ok(())
 }

@@ -150,7 +150,7 @@ fn sweep_prints_csv_and_notes_a_rederived_cd0() {
     args.extend(VARY.iter().map(|s| s.to_string()));
     let table = String::from_utf8_lossy(&run(&args).stdout).to_string();
     assert!(
-        table.starts_with("point  dash speed [kt]  loiter duration [h]  saving"),
+        table.starts_with("point  dash speed [kt]  loiter duration [h]  shaft energy saving"),
         "{table}"
     );
     assert!(table.lines().all(|l| l.chars().count() <= 120), "{table}");

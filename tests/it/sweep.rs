@@ -118,7 +118,7 @@ fn json_has_one_object_per_point() {
     assert_eq!(rows.len(), 3);
     for (k, r) in rows.iter().enumerate() {
         assert_eq!(r["point"], k as u64);
-        assert!(r["saving_percent"].is_number() && r["loiter.duration_h"].is_number());
+        assert!(r["lost_energy_saving_percent"].is_number() && r["loiter.duration_h"].is_number());
         assert_eq!(r["status"], "ok");
         assert!(
             r["warnings"].is_array(),

@@ -5,7 +5,12 @@
 use super::rows::LossUnit;
 use crate::mission::payoff::{Measure, Payoff};
 use crate::mission::study::Study;
-use crate::report::table::format_number;
+use crate::report::table::short_number;
+
+/// Four significant digits: the answer is read, not parsed (the JSON and CSV carry every digit).
+fn format_number(v: f64) -> String {
+    short_number(v, 4)
+}
 use crate::units::{POUND, UnitSystem};
 
 /// kWh in J.
@@ -133,13 +138,21 @@ pub fn answer_lines(study: &Study, units: UnitSystem) -> Vec<String> {
                 loss.prose()
             ));
         }
-        None => lines.push(format!(
-            "Variable twist saves {:.3}% of the lost power, the paper's measure ({} against {} {}); no segment has a duration, so there is no energy or fuel to count.",
-            v.saving_percent,
-            format_number(v.variable_twist_loss / loss.scale()),
-            format_number(v.best_fixed_loss / loss.scale()),
-            loss.prose()
-        )),
+        None => {
+            let why = if study.is_timed() {
+                "every segment is flown at its power, so every blade takes the same shaft energy and fuel: they differ in the thrust they give for it"
+            } else {
+                "no segment has a duration, so there is no energy or fuel to count"
+            };
+            let what = if study.is_timed() { "energy" } else { "power" };
+            lines.push(format!(
+                "Variable twist saves {:.3}% of the lost {what}, the paper's measure ({} against {} {}); {why}.",
+                v.saving_percent,
+                format_number(v.variable_twist_loss / loss.scale()),
+                format_number(v.best_fixed_loss / loss.scale()),
+                loss.prose()
+            ));
+        }
     }
     lines
 }

@@ -55,9 +55,13 @@ fn shown(units: UnitSystem) -> Vec<UnitSet> {
 pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> ReportResult<String> {
     let rows = &tables.rows.designs;
     let mut s = format!("{}\n\n", study.name);
+    // The answer, wrapped at 100 columns, each sentence's continuation indented.
+    let wrap = textwrap::Options::new(100).subsequent_indent("  ");
     for line in super::answer::answer_lines(study, units) {
-        s.push_str(&line);
-        s.push('\n');
+        for part in textwrap::wrap(&line, &wrap) {
+            s.push_str(&part);
+            s.push('\n');
+        }
     }
     if !study.warnings.is_empty() {
         s.push('\n');
