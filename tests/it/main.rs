@@ -11,6 +11,7 @@ mod goldstein;
 mod map;
 mod mission;
 mod optimizer;
+mod payoff;
 mod paper;
 mod parametric;
 mod physical;

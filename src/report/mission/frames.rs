@@ -231,10 +231,27 @@ pub fn verdict_frame(study: &Study) -> ReportResult<Option<DataFrame>> {
         eff.push((ok && total_power != 0.0).then(|| 1.0 - total_loss / total_power));
         (loss, eff)
     };
+    // A blade's fuel per segment and for the mission, in its own flight (with fuel).
+    let fuel = study.fuel.as_ref();
+    let fuel_of = |flight: Option<&crate::mission::fuel::FuelFlight>| -> Option<Vec<Option<f64>>> {
+        let f = flight?;
+        Some(
+            f.segments
+                .iter()
+                .map(|s| s.as_ref().ok().map(|s| s.fuel))
+                .chain([f.fuel()])
+                .collect(),
+        )
+    };
     let mut columns = vec![text_column("scope", &labels)];
-    let mut add = |name: &str, (loss, eff): (Vec<Option<f64>>, Vec<Option<f64>>)| {
+    let mut add = |name: &str,
+                   (loss, eff): (Vec<Option<f64>>, Vec<Option<f64>>),
+                   fuel: Option<Vec<Option<f64>>>| {
         columns.push(Column::new(format!("{name}_loss_{suffix}").into(), loss));
         columns.push(Column::new(format!("{name}_efficiency").into(), eff));
+        if let Some(f) = fuel {
+            columns.push(Column::new(format!("{name}_fuel_kg").into(), f));
+        }
     };
     add(
         "variable_twist",
@@ -243,10 +260,12 @@ pub fn verdict_frame(study: &Study) -> ReportResult<Option<DataFrame>> {
                 .map(|k| study.at(k, k).result.as_ref().ok())
                 .collect(),
         ),
+        fuel_of(fuel.map(|f| &f.variable)),
     );
     add(
         "best_fixed",
         rows(v.fixed_at.iter().map(|r| r.as_ref().ok()).collect()),
+        fuel_of(fuel.and_then(|f| f.best_fixed.as_ref())),
     );
     for b in 0..n {
         let name = format!("blade_{}", study.designs[b].segment.name);
@@ -257,6 +276,7 @@ pub fn verdict_frame(study: &Study) -> ReportResult<Option<DataFrame>> {
                     .map(|k| study.at(b, k).result.as_ref().ok())
                     .collect(),
             ),
+            fuel_of(fuel.map(|f| &f.designed[b])),
         );
     }
     Ok(Some(frame(columns)?))
