@@ -419,13 +419,27 @@ fn energy_table(
     if !super::is_timed(designs.iter().map(|d| &d.segment)) {
         return Vec::new();
     }
+    let n = designs.len();
     if let Some(f) = fuel {
-        let of = |flight: &FuelFlight| Energy {
-            blade: flight.blade,
-            shaft_energy: flight.total(|s| s.shaft_energy),
-            lost_energy: flight.total(|s| s.lost_energy),
-            feasible: flight.feasible(),
-            fuel: flight.fuel(),
+        // A segment's blade flies the mission when it flies its own flight and every
+        // segment's design point (the cross-evaluation, at the variable-twist blade's
+        // weights); the best fixed blade does both by construction.
+        let at_design_points = |b: FlownBlade| match b {
+            FlownBlade::Designed(b) => (0..n).all(|k| cross[b * n + k].result.is_ok()),
+            _ => true,
+        };
+        let of = |flight: &FuelFlight| {
+            let feasible = flight.feasible() && at_design_points(flight.blade);
+            let total = |g: &dyn Fn(&super::fuel::SegmentFuel) -> f64| {
+                flight.total(g).filter(|_| feasible)
+            };
+            Energy {
+                blade: flight.blade,
+                shaft_energy: total(&|s| s.shaft_energy),
+                lost_energy: total(&|s| s.lost_energy),
+                feasible,
+                fuel: total(&|s| s.fuel),
+            }
         };
         return std::iter::once(&f.variable)
             .chain(&f.designed)
@@ -433,7 +447,6 @@ fn energy_table(
             .map(of)
             .collect();
     }
-    let n = designs.len();
     let at = |b: usize, s: usize| cross[b * n + s].result.as_ref().ok();
     let own: Vec<Option<&CrossValues>> = (0..n).map(|s| at(s, s)).collect();
     let mut rows: Vec<Energy> =

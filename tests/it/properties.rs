@@ -252,15 +252,18 @@ fn check_mission(
 }
 
 /// A mission in fuel either runs or is refused; when it runs, every flight burns a positive
-/// amount of fuel per timed segment, the mass falls by exactly that, and nothing is NaN.
+/// amount of fuel per timed segment, the mass falls by exactly that, and nothing is NaN;
+/// the dash speed drawn crosses the engine's limit (near 320 kt at the file's weight).
 fn check_fuel_mission(
     weight_lb: f64,
     sfc: f64,
     loiter_h: f64,
     distance_nmi: f64,
+    dash_kt: f64,
 ) -> Result<(), TestCaseError> {
     let text = std::fs::read_to_string(root().join("missions/tbm850-isr-patrol.toml"))
         .unwrap()
+        .replace("\"290 kt\"", &format!("\"{dash_kt} kt\""))
         .replace("\"7394 lb\"", &format!("\"{weight_lb} lb\""))
         .replace("\"0.62 lb/hp/h\"", &format!("\"{sfc} lb/hp/h\""))
         .replace(
@@ -432,9 +435,10 @@ proptest! {
 
     #[test]
     fn fuel_missions_are_physical_or_refused(
-        w in 4000.0f64..9000.0, sfc in 0.3f64..1.2, h in 0.1f64..8.0, d in 20.0f64..900.0
+        w in 4000.0f64..9000.0, sfc in 0.3f64..1.2, h in 0.1f64..8.0, d in 20.0f64..900.0,
+        dash in 250.0f64..330.0
     ) {
-        check_fuel_mission(w, sfc, h, d)?;
+        check_fuel_mission(w, sfc, h, d, dash)?;
     }
 
     #[test]
@@ -478,6 +482,19 @@ fn soak() {
                 0.0f64..25000.0,
             ),
             |(w, v, hp, h, alt)| check_mission(w, v, hp, h, alt),
+        )
+        .unwrap();
+    let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig::with_cases(300));
+    runner
+        .run(
+            &(
+                4000.0f64..9000.0,
+                0.3f64..1.2,
+                0.1f64..8.0,
+                20.0f64..900.0,
+                250.0f64..330.0,
+            ),
+            |(w, sfc, h, d, dash)| check_fuel_mission(w, sfc, h, d, dash),
         )
         .unwrap();
 }
