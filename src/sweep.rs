@@ -454,9 +454,7 @@ pub fn run_point(template: &Template, varies: &[Vary], index: usize, at: &[usize
                 warnings,
                 fuel_saving_kg: fuel.map(|f| f.saving),
                 fuel_saving_percent: fuel.map(|f| f.saving_percent),
-                shaft_energy_saving_percent: payoff
-                    .as_ref()
-                    .map(|p| p.shaft_energy_saving_percent),
+                shaft_energy_saving_percent: payoff.as_ref().map(|p| p.shaft_energy_saving_percent),
                 break_even_mass_kg: payoff
                     .as_ref()
                     .and_then(|p| p.break_even.as_ref().ok().map(|b| b.mass)),

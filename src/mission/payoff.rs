@@ -30,7 +30,9 @@ pub enum Measure {
 pub enum NoBreakEven {
     #[error("variable twist saves nothing here, so any mechanism mass costs")]
     NoSaving,
-    #[error("the aircraft's mass does not enter this mission (no aircraft, or no segment whose thrust follows from its weight)")]
+    #[error(
+        "the aircraft's mass does not enter this mission (no aircraft, or no segment whose thrust follows from its weight)"
+    )]
     MassDoesNotEnter,
     #[error(
         "variable twist cannot fly the mission {mass_kg:.1} kg heavier ({reason}), before its saving is gone"
@@ -113,7 +115,10 @@ impl Payoff {
         let variable_shaft = variable.total(|s| s.shaft_energy)?;
         let saving = fixed_total - variable_total;
         let mass_enters = flights.mission.aircraft.is_some()
-            && flights.designs.iter().any(|d| d.segment.depends_on_weight());
+            && flights
+                .designs
+                .iter()
+                .any(|d| d.segment.depends_on_weight());
         let heavier = |mass: f64| -> Result<f64, String> {
             let flight = flights.fly_with_mass(FlownBlade::VariableTwist, None, mass);
             match (total(&flight, measure), flight.first_failure()) {

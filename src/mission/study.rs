@@ -273,11 +273,9 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
             .and_then(|f| f.fly(FlownBlade::BestFixed, Some(blade)).first_failure())
     };
     let bounds = || {
-        variable
-            .as_ref()
-            .map_or_else(Vec::new, |v| {
-                verdict::power_bounds(mission, cd0_value, &designs, v)
-            })
+        variable.as_ref().map_or_else(Vec::new, |v| {
+            verdict::power_bounds(mission, cd0_value, &designs, v)
+        })
     };
     let as_flown = AsFlown {
         bounds: &bounds,
@@ -307,7 +305,12 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
                 let weight = e
                     .failed_at_mass()
                     .map_or(a.weight, |m| m * crate::units::STANDARD_GRAVITY);
-                super::limit::allowance(mission, &designs[k].segment, cd0_value, &a.with_weight(weight))
+                super::limit::allowance(
+                    mission,
+                    &designs[k].segment,
+                    cd0_value,
+                    &a.with_weight(weight),
+                )
             });
         verdict = Err(NoVerdict::OwnBladeCannotFly {
             segment: designs[k].segment.name.clone(),
@@ -374,9 +377,13 @@ fn redesign_as_flown(
                     None => return Ok(d),
                 },
             };
-            let redesigned =
-                design_segment(mission, &d.segment, cd0, Some(&aircraft.with_weight(mass * g)))
-                    .map_err(|e| e.in_segment(&d.segment.name));
+            let redesigned = design_segment(
+                mission,
+                &d.segment,
+                cd0,
+                Some(&aircraft.with_weight(mass * g)),
+            )
+            .map_err(|e| e.in_segment(&d.segment.name));
             match (redesigned, flown) {
                 (Ok(r), _) => Ok(r),
                 (Err(e), Ok(_)) => Err(e),
@@ -430,9 +437,8 @@ fn energy_table(
         };
         let of = |flight: &FuelFlight| {
             let feasible = flight.feasible() && at_design_points(flight.blade);
-            let total = |g: &dyn Fn(&super::fuel::SegmentFuel) -> f64| {
-                flight.total(g).filter(|_| feasible)
-            };
+            let total =
+                |g: &dyn Fn(&super::fuel::SegmentFuel) -> f64| flight.total(g).filter(|_| feasible);
             Energy {
                 blade: flight.blade,
                 shaft_energy: total(&|s| s.shaft_energy),

@@ -12,8 +12,8 @@ use super::flight::{CrossValues, SegmentDesign, fly, lost_power};
 use super::fuel::FuelFlight;
 use super::point::segment_point;
 use super::{CrossConstraint, CrossFailure, Mission, MissionObjective, NoVerdict};
-use rayon::prelude::*;
 use crate::optimize::multipoint::{self, ConstrainedPoint, FixedTwist};
+use rayon::prelude::*;
 
 /// The verdict of a mission.
 #[derive(Debug, Clone, PartialEq)]
@@ -132,9 +132,13 @@ pub(super) fn power_bounds(
                 .filter_map(|s| s.mass)
                 .max_by(f64::total_cmp)?;
             let weight = heaviest * crate::units::STANDARD_GRAVITY;
-            let point =
-                segment_point(mission, &d.segment, cd0, Some(&aircraft.with_weight(weight)))
-                    .ok()?;
+            let point = segment_point(
+                mission,
+                &d.segment,
+                cd0,
+                Some(&aircraft.with_weight(weight)),
+            )
+            .ok()?;
             Some(PowerBound {
                 target: point.requirement?.pitch_target(&point.model),
                 max_power: point.available_power?,

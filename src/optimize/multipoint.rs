@@ -248,8 +248,8 @@ fn minimise(problem: Problem<'_, '_>, start: &[f64]) -> (Vec<f64>, u64) {
     }
 }
 
-/// The lost energy `L` [J] of `blade` and its power bounds' violations `g_c = P_c/P_max,c
-/// - 1` (0 where a point has no bound); `None` when some point cannot be met. `shifts`
+/// The lost energy `L` [J] of `blade` and its power bounds' violations
+/// `g_c = P_c/P_max,c - 1` (0 where a point has no bound); `None` when some point cannot be met. `shifts`
 /// warm-start the pitch solves and are updated.
 fn loss_and_violations(
     points: &[ConstrainedPoint<'_>],
@@ -344,11 +344,9 @@ pub fn best_fixed_twist(
     let start_keeps = loss_and_violations(points, start, &mut shifts.clone())
         .is_some_and(|(_, g)| worst(&g) <= 0.0);
     match loss_and_violations(points, &blade_of(beta.clone()), &mut warm) {
-        Some((loss, g)) if worst(&g) <= 0.0 => {
-            if loss <= start_loss {
-                blade = blade_of(beta);
-            }
-        }
+        Some((loss, g)) if worst(&g) <= 0.0 && loss <= start_loss => blade = blade_of(beta),
+        // Every bound kept, but worse than the start: the start.
+        Some((_, g)) if worst(&g) <= 0.0 => {}
         // A bound is broken (and the start keeps them all): the augmented Lagrangian.
         Some((_, mut g)) if start_keeps => {
             let mut al = Lagrangian {
@@ -360,7 +358,8 @@ pub fn best_fixed_twist(
             for _ in 0..AUGMENTED_ITERATIONS {
                 let (next, k) = minimise(problem(Some(al.clone()), &warm), &beta);
                 iterations += k;
-                let Some((_, now)) = loss_and_violations(points, &blade_of(next.clone()), &mut warm)
+                let Some((_, now)) =
+                    loss_and_violations(points, &blade_of(next.clone()), &mut warm)
                 else {
                     break;
                 };

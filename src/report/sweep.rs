@@ -214,13 +214,17 @@ pub fn terminal_table(points: &[SweepPoint], varies: &[Vary]) -> String {
             .number(
                 "fuel saving",
                 "%",
-                points.iter().map(|p| ok(p).and_then(|r| r.fuel_saving_percent)),
+                points
+                    .iter()
+                    .map(|p| ok(p).and_then(|r| r.fuel_saving_percent)),
                 4,
             )
             .number(
                 "break-even",
                 "kg",
-                points.iter().map(|p| ok(p).and_then(|r| r.break_even_mass_kg)),
+                points
+                    .iter()
+                    .map(|p| ok(p).and_then(|r| r.break_even_mass_kg)),
                 4,
             );
     } else if points
@@ -239,7 +243,9 @@ pub fn terminal_table(points: &[SweepPoint], varies: &[Vary]) -> String {
             .number(
                 "break-even",
                 "kg",
-                points.iter().map(|p| ok(p).and_then(|r| r.break_even_mass_kg)),
+                points
+                    .iter()
+                    .map(|p| ok(p).and_then(|r| r.break_even_mass_kg)),
                 4,
             );
     }
@@ -308,7 +314,10 @@ pub fn summary(points: &[SweepPoint], varies: &[Vary], grid_size: usize) -> Stri
     let best = ok.iter().max_by(|a, b| a.1.total_cmp(&b.1));
     let worst = ok.iter().min_by(|a, b| a.1.total_cmp(&b.1));
     if let (Some(b), Some(w)) = (best, worst) {
-        s.push_str(&format!("{measure}: {:.3}{unit} to {:.3}{unit}\n", w.1, b.1));
+        s.push_str(&format!(
+            "{measure}: {:.3}{unit} to {:.3}{unit}\n",
+            w.1, b.1
+        ));
         s.push_str(&format!(
             "Largest saving: point {} ({}): {:.3}{unit}\n",
             b.0.index,

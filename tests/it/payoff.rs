@@ -118,22 +118,29 @@ fn the_break_even_mass_is_the_root_of_the_flown_net_saving() {
     // The variable-twist blade's fuel with the aircraft heavier by the break-even mass:
     // the mission file's take-off weight raised by it.
     let weight_lb = 7394.0 + b.mass / 0.453_592_37;
-    let heavier_text =
-        isr_text(290.0, "").replace("\"7394 lb\"", &format!("\"{weight_lb} lb\""));
+    let heavier_text = isr_text(290.0, "").replace("\"7394 lb\"", &format!("\"{weight_lb} lb\""));
     let heavier = study::run(&load(&heavier_text)).unwrap();
     let f0 = base.fuel.as_ref().unwrap().variable.fuel().unwrap();
     let f1 = heavier.fuel.as_ref().unwrap().variable.fuel().unwrap();
     let rate = (f1 - f0) / b.mass;
     // The two flights by the public API give the same cost of mass and break-even mass
     // (the study's own flights are the same flights: to round-off in the sums, 1e-9).
-    assert!((rate / b.cost_per_kg - 1.0).abs() < 1e-9, "{rate} vs {}", b.cost_per_kg);
+    assert!(
+        (rate / b.cost_per_kg - 1.0).abs() < 1e-9,
+        "{rate} vs {}",
+        b.cost_per_kg
+    );
     assert!((p.saving / rate / b.mass - 1.0).abs() < 1e-9);
     // The net saving at the break-even mass: zero to round-off of a 430 kg sum (1e-9 kg).
     assert!((fixed - f1).abs() < 1e-9, "net {} kg", fixed - f1);
     // The cost of mass is physical: a fraction of a kg of fuel per kg, and about the
     // mission's fuel fraction (fuel / take-off mass, 0.13 here) or less, since parasite
     // drag does not grow with weight.
-    assert!(b.cost_per_kg > 0.02 && b.cost_per_kg < 0.2, "{}", b.cost_per_kg);
+    assert!(
+        b.cost_per_kg > 0.02 && b.cost_per_kg < 0.2,
+        "{}",
+        b.cost_per_kg
+    );
     // And a mechanism of exactly that mass in the file nets zero.
     let with_mass = study::run(&load(&isr_text(
         290.0,
@@ -214,20 +221,31 @@ fn the_first_screen_is_the_answer() {
         let dir = tempfile::tempdir().unwrap();
         let o = dir.path().join("out");
         assert!(
-            run(&["mission", path.to_str().unwrap(), "--out", o.to_str().unwrap()])
-                .status
-                .success()
+            run(&[
+                "mission",
+                path.to_str().unwrap(),
+                "--out",
+                o.to_str().unwrap()
+            ])
+            .status
+            .success()
         );
         let report = std::fs::read_to_string(o.join("report.md")).unwrap();
         let lines: Vec<&str> = report.lines().collect();
         assert_eq!(lines[2], "## The answer");
-        assert!(lines[4].starts_with("- Variable twist saves"), "{}", lines[4]);
+        assert!(
+            lines[4].starts_with("- Variable twist saves"),
+            "{}",
+            lines[4]
+        );
         assert!(report.contains("### Aircraft at each segment"));
         if m.contains("isr") {
             assert!(report.contains("### Fuel of the variable-twist blade"));
             let verdict = std::fs::read_to_string(o.join("verdict.csv")).unwrap();
             let header = verdict.lines().next().unwrap();
-            assert!(header.contains("variable_twist_fuel_kg") && header.contains("best_fixed_fuel_kg"));
+            assert!(
+                header.contains("variable_twist_fuel_kg") && header.contains("best_fixed_fuel_kg")
+            );
         }
     }
 }
@@ -236,8 +254,7 @@ fn the_first_screen_is_the_answer() {
 /// no energy, never 0), and never the verdict's: the two-dash mission of the issue.
 #[test]
 fn a_blade_that_cannot_fly_an_untimed_segment_is_infeasible_everywhere() {
-    let text = std::fs::read_to_string(root().join("missions/tbm850-loiter-dash.toml"))
-        .unwrap()
+    let text = std::fs::read_to_string(root().join("missions/tbm850-loiter-dash.toml")).unwrap()
         + "\n[engine]\nmax_power = \"860 hp\"\n\n[[segment]]\nname = \"dash2\"\nkind = \"cruise\"\nspeed = \"301 kt\"\nrpm = 2000\naltitude = \"0 ft\"\n";
     let (_dir, path) = mission_in_tempdir(&text);
     let v = run_json(&["mission", path.to_str().unwrap(), "--format", "json"]);
@@ -253,7 +270,10 @@ fn a_blade_that_cannot_fly_an_untimed_segment_is_infeasible_everywhere() {
             .all(|c| c["feasible"] == true);
         assert_eq!(e["feasible"], flies, "{blade}");
         if !flies {
-            assert!(e["shaft_energy_j"].is_null() && e["lost_energy_j"].is_null(), "{e}");
+            assert!(
+                e["shaft_energy_j"].is_null() && e["lost_energy_j"].is_null(),
+                "{e}"
+            );
         }
     }
     // Some blade cannot fly the second dash (at 302 kt it needs more than 860 hp but its

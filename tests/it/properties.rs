@@ -310,7 +310,11 @@ fn check_fuel_mission(
         }
     }
     if let Some(best) = &fuel.best_fixed {
-        prop_assert!(s.verdict.is_ok() && best.feasible(), "{:?}", best.first_failure());
+        prop_assert!(
+            s.verdict.is_ok() && best.feasible(),
+            "{:?}",
+            best.first_failure()
+        );
         for seg in best.segments.iter().flatten() {
             for step in &seg.step_table {
                 if let Some(available) = step.available_power {

@@ -130,9 +130,7 @@ pub fn json_summary(study: &Study, rows: &Rows) -> JsonSummary {
                 .map(ToString::to_string),
             mechanism_mass_kg: payoff.and_then(|p| p.mechanism).map(|m| m.mass),
             net_fuel_saving_kg: in_fuel.and_then(|p| p.mechanism).map(|m| m.net_saving),
-            net_shaft_energy_saving_j: in_energy
-                .and_then(|p| p.mechanism)
-                .map(|m| m.net_saving),
+            net_shaft_energy_saving_j: in_energy.and_then(|p| p.mechanism).map(|m| m.net_saving),
             variable_twist_loss_j: v.variable_twist_loss,
             best_fixed_loss_j: v.best_fixed_loss,
             lost_energy_saving_percent: v.saving_percent,
