@@ -50,11 +50,7 @@ pub enum CrossFailure {
     )]
     AboveClMax { cl: f64, cl_max: f64 },
     /// The blade needs more shaft power there than the engine gives.
-    #[error(
-        "needs {needed_hp:.1} hp ({:.1} kW), more than the {available_hp:.1} hp ({:.1} kW) the engine gives there",
-        needed_hp * crate::units::HORSEPOWER / 1000.0,
-        available_hp * crate::units::HORSEPOWER / 1000.0
-    )]
+    #[error("{}", engine_power_message(*needed_hp, *available_hp))]
     EnginePower { needed_hp: f64, available_hp: f64 },
     /// One step of a flight in fuel failed: which, at what mass, and why.
     #[error("step {step} of {steps}{}: {source}", mass_kg.map_or(String::new(), |m| format!(" (mass {m:.1} kg, {:.1} lb)", m / crate::units::POUND)))]
@@ -72,7 +68,37 @@ pub enum CrossFailure {
     NotReached { segment: String },
 }
 
+/// "needs X hp (Y kW), more than the Z hp (W kW) the engine gives there", with as many
+/// decimals as it takes for the two powers to read differently (1 to 4).
+fn engine_power_message(needed_hp: f64, available_hp: f64) -> String {
+    let kw = |hp: f64| hp * crate::units::HORSEPOWER / 1000.0;
+    let d = (1..=4)
+        .find(|&d| {
+            format!("{needed_hp:.d$}") != format!("{available_hp:.d$}")
+                && format!("{:.d$}", kw(needed_hp)) != format!("{:.d$}", kw(available_hp))
+        })
+        .unwrap_or(4);
+    format!(
+        "needs {needed_hp:.d$} hp ({:.d$} kW), more than the {available_hp:.d$} hp ({:.d$} kW) the engine gives there",
+        kw(needed_hp),
+        kw(available_hp)
+    )
+}
+
 impl CrossFailure {
+    /// How far past the engine's power a blade is (`needed / available - 1`), when that is
+    /// why it fails.
+    pub fn engine_excess(&self) -> Option<f64> {
+        match self {
+            CrossFailure::EnginePower {
+                needed_hp,
+                available_hp,
+            } => Some(needed_hp / available_hp - 1.0),
+            CrossFailure::AtStep { source, .. } => source.engine_excess(),
+            _ => None,
+        }
+    }
+
     /// The aircraft's mass [kg] at the step of a flight that failed, when it is known.
     pub fn failed_at_mass(&self) -> Option<f64> {
         match self {

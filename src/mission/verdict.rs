@@ -212,8 +212,13 @@ pub fn verdict(
         .min_by(|a, b| a.1.total_cmp(&b.1))
         .map(|(b, _)| b)
         .ok_or_else(|| {
+            // The nearest: the blade least past the engine's power, else the first.
             let (b, (k, e)) = (0..n)
-                .find_map(|b| failure(b).map(|f| (b, f)))
+                .filter_map(|b| failure(b).map(|f| (b, f)))
+                .min_by(|x, y| {
+                    let miss = |f: &Failure| f.1.engine_excess().unwrap_or(f64::INFINITY);
+                    miss(&x.1).total_cmp(&miss(&y.1))
+                })
                 .expect("every blade fails somewhere");
             NoVerdict::OnlyVariableTwistFlies {
                 blade: designs[b].segment.name.clone(),

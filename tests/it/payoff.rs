@@ -289,3 +289,72 @@ fn a_blade_that_cannot_fly_an_untimed_segment_is_infeasible_everywhere() {
         assert!(best.clone().count() == 3 && best.into_iter().all(|c| c["feasible"] == true));
     }
 }
+
+/// Two cruises, each at the engine's limit for its own blade and beyond it for the other's:
+/// no fixed blade flies both, variable twist does, and that is the answer (not an empty
+/// verdict), naming the blade nearest to flying and why it does not.
+#[test]
+fn only_variable_twist_flies_is_the_answer() {
+    let mut text = String::from(
+        "name = \"two cruises at the limit\"\npropeller = \"props/tbm850.toml\"\n[aircraft]\nweight = \"7394 lb\"\nwing_area = \"193.75 ft2\"\naspect_ratio = 8.216\noswald_efficiency = 0.8\ncd0 = 0.0129\n[engine]\nmax_power = \"862.9 hp\"\n",
+    );
+    // Measured without the limit: the fast blade needs 850.1 hp at fast and 879.3 at
+    // slow-rpm; the slow-rpm blade 862.84 at its own segment and 862.95 at fast.
+    for (name, rpm) in [("fast", 2000), ("slow-rpm", 1500)] {
+        text.push_str(&format!(
+            "[[segment]]\nname = \"{name}\"\nkind = \"cruise\"\nspeed = \"300 kt\"\nrpm = {rpm}\naltitude = \"0 ft\"\nduration = \"1 h\"\n"
+        ));
+    }
+    let (_dir, path) = mission_in_tempdir(&text);
+    let o = run(&["mission", path.to_str().unwrap()]);
+    assert!(o.status.success());
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        out.lines()
+            .nth(2)
+            .unwrap()
+            .starts_with("Only variable twist flies this mission"),
+        "{out}"
+    );
+    assert!(out.contains("the slow-rpm blade, fails at fast"), "{out}");
+    let v = run_json(&["mission", path.to_str().unwrap(), "--format", "json"]);
+    assert!(v["verdict"].is_null());
+    assert!(
+        v["no_verdict"]
+            .as_str()
+            .unwrap()
+            .starts_with("only variable twist")
+    );
+    for e in v["energy"].as_array().unwrap() {
+        let fixed = e["blade"] != "variable twist";
+        assert_eq!(e["feasible"], !fixed, "{e}");
+        assert_eq!(e["shaft_energy_j"].is_null(), fixed, "{e}");
+    }
+}
+
+/// On every bundled mission a verdict is only against a best fixed blade that flies every
+/// segment, and (with fuel) every step of its own flight.
+#[test]
+fn bundled_verdicts_are_against_blades_that_fly() {
+    for m in [
+        "tbm850-loiter-dash",
+        "tbm850-isr-patrol",
+        "beech1900d-takeoff-climb-cruise",
+    ] {
+        let s =
+            study::run(&file::load(&root().join(format!("missions/{m}.toml"))).unwrap()).unwrap();
+        let v = s.verdict.as_ref().unwrap_or_else(|e| panic!("{m}: {e}"));
+        assert!(v.fixed_at.iter().all(Result::is_ok), "{m}");
+        if let Some(f) = &s.fuel {
+            assert!(f.best_fixed.as_ref().unwrap().feasible(), "{m}");
+        }
+        let best = s
+            .energy
+            .iter()
+            .find(|e| e.blade == proptrade::mission::fuel::FlownBlade::BestFixed);
+        assert!(
+            best.is_none_or(|e| e.feasible && e.shaft_energy.is_some()),
+            "{m}"
+        );
+    }
+}

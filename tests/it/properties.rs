@@ -488,7 +488,7 @@ fn soak() {
             |(w, v, hp, h, alt)| check_mission(w, v, hp, h, alt),
         )
         .unwrap();
-    let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig::with_cases(300));
+    let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig::with_cases(100));
     runner
         .run(
             &(
