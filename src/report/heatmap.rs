@@ -237,8 +237,19 @@ fn colour_bar<DB: DrawingBackend>(
     let small = ("sans-serif", 13).into_font().color(&BLACK);
     area.draw(&Text::new(high, (left + width + 4, top - 6), small.clone()))
         .map_err(plot_error)?;
-    area.draw(&Text::new(low, (left + width + 4, bottom - 6), small))
+    area.draw(&Text::new(low, (left + width + 4, bottom - 6), small.clone()))
         .map_err(plot_error)?;
+    // Grey cells: no value there (a pair that cannot fly, a sweep point without a verdict).
+    if map.values.iter().flatten().any(|v| !v.is_finite()) {
+        let y = bottom + 14;
+        area.draw(&Rectangle::new(
+            [(left, y), (left + width, y + 14)],
+            RGBColor(200, 200, 200).filled(),
+        ))
+        .map_err(plot_error)?;
+        area.draw(&Text::new("none", (left + width + 4, y), small))
+            .map_err(plot_error)?;
+    }
     let quantity = if map.per_row {
         format!("{} (each row on its own scale)", map.quantity)
     } else {
