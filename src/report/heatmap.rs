@@ -237,8 +237,12 @@ fn colour_bar<DB: DrawingBackend>(
     let small = ("sans-serif", 13).into_font().color(&BLACK);
     area.draw(&Text::new(high, (left + width + 4, top - 6), small.clone()))
         .map_err(plot_error)?;
-    area.draw(&Text::new(low, (left + width + 4, bottom - 6), small.clone()))
-        .map_err(plot_error)?;
+    area.draw(&Text::new(
+        low,
+        (left + width + 4, bottom - 6),
+        small.clone(),
+    ))
+    .map_err(plot_error)?;
     // Grey cells: no value there (a pair that cannot fly, a sweep point without a verdict).
     if map.values.iter().flatten().any(|v| !v.is_finite()) {
         let y = bottom + 14;

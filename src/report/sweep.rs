@@ -200,54 +200,35 @@ pub fn terminal_table(points: &[SweepPoint], varies: &[Vary]) -> String {
     fn ok(p: &SweepPoint) -> Option<&crate::sweep::PointResult> {
         p.result.as_ref().ok()
     }
-    if points
-        .iter()
-        .any(|p| ok(p).is_some_and(|r| r.fuel_saving_kg.is_some()))
-    {
-        t = t
-            .number(
-                "fuel saving",
-                "kg",
-                points.iter().map(|p| ok(p).and_then(|r| r.fuel_saving_kg)),
-                4,
-            )
-            .number(
-                "fuel saving",
-                "%",
-                points
-                    .iter()
-                    .map(|p| ok(p).and_then(|r| r.fuel_saving_percent)),
-                4,
-            )
-            .number(
-                "break-even",
-                "kg",
-                points
-                    .iter()
-                    .map(|p| ok(p).and_then(|r| r.break_even_mass_kg)),
-                4,
-            );
-    } else if points
-        .iter()
-        .any(|p| ok(p).is_some_and(|r| r.shaft_energy_saving_percent.is_some()))
-    {
-        t = t
-            .number(
-                "shaft energy saving",
-                "%",
-                points
-                    .iter()
-                    .map(|p| ok(p).and_then(|r| r.shaft_energy_saving_percent)),
-                4,
-            )
-            .number(
-                "break-even",
-                "kg",
-                points
-                    .iter()
-                    .map(|p| ok(p).and_then(|r| r.break_even_mass_kg)),
-                4,
-            );
+    // The answer's columns: the fuel saving (fuel missions) or the shaft energy saving
+    // (timed missions), then the break-even mass.
+    type Column = (
+        &'static str,
+        &'static str,
+        fn(&crate::sweep::PointResult) -> Option<f64>,
+    );
+    let fuel: [Column; 2] = [
+        ("fuel saving", "kg", |r| r.fuel_saving_kg),
+        ("fuel saving", "%", |r| r.fuel_saving_percent),
+    ];
+    let energy: [Column; 1] = [("shaft energy saving", "%", |r| {
+        r.shaft_energy_saving_percent
+    })];
+    let has = |g: fn(&crate::sweep::PointResult) -> Option<f64>| {
+        points.iter().any(|p| ok(p).and_then(g).is_some())
+    };
+    let answer: &[Column] = if has(fuel[0].2) {
+        &fuel
+    } else if has(energy[0].2) {
+        &energy
+    } else {
+        &[]
+    };
+    let break_even: Column = ("break-even", "kg", |r| r.break_even_mass_kg);
+    for &(name, unit, g) in answer.iter().chain(std::iter::once(&break_even)) {
+        if has(g) || !answer.is_empty() {
+            t = t.number(name, unit, points.iter().map(|p| ok(p).and_then(g)), 4);
+        }
     }
     t = t.number(
         "lost energy saving",

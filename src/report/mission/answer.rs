@@ -104,6 +104,14 @@ pub fn answer_lines(study: &Study, units: UnitSystem) -> Vec<String> {
         }
     };
     let loss = LossUnit::of(study);
+    // "2.806% (181.6 against 186.9 kWh)"
+    let lost = format!(
+        "{:.3}% ({} against {} {})",
+        v.saving_percent,
+        format_number(v.variable_twist_loss / loss.scale()),
+        format_number(v.best_fixed_loss / loss.scale()),
+        loss.prose()
+    );
     let mut lines = Vec::new();
     match &study.payoff {
         Some(p) => {
@@ -131,11 +139,8 @@ pub fn answer_lines(study: &Study, units: UnitSystem) -> Vec<String> {
                 ));
             }
             lines.push(format!(
-                "Lost energy, the paper's measure (each segment at its design point's fixed weight): variable twist saves {:.3}% ({} against {} {}).",
-                v.saving_percent,
-                format_number(v.variable_twist_loss / loss.scale()),
-                format_number(v.best_fixed_loss / loss.scale()),
-                loss.prose()
+                "Lost energy, the paper's measure (each segment at its design point's fixed weight): variable twist saves {}.",
+                lost
             ));
         }
         None => {
@@ -146,11 +151,7 @@ pub fn answer_lines(study: &Study, units: UnitSystem) -> Vec<String> {
             };
             let what = if study.is_timed() { "energy" } else { "power" };
             lines.push(format!(
-                "Variable twist saves {:.3}% of the lost {what}, the paper's measure ({} against {} {}); {why}.",
-                v.saving_percent,
-                format_number(v.variable_twist_loss / loss.scale()),
-                format_number(v.best_fixed_loss / loss.scale()),
-                loss.prose()
+                "Lost {what}, the paper's measure: variable twist saves {lost}; {why}."
             ));
         }
     }
