@@ -5,7 +5,8 @@
 //! With an `sfc` the saving is fuel; without, shaft energy. A variable-twist hub is
 //! heavier than a fixed one: flown with an extra take-off mass `M`, the variable-twist
 //! blade's mission total `F_var(M)` rises, and the net saving `F_fixed - F_var(M)` falls.
-//! The break-even mass is its root, found by Brent's method on flights of the whole
+//! The break-even mass is its root, found by the secant method (Brent's on a bracket should
+//! it fail) on flights of the whole
 //! mission (not a linear estimate); the cost of mass is the secant
 //! `(F_var(M_be) - F_var(0)) / M_be` over the same flights, so that
 //! `saving / cost = M_be` exactly.
@@ -94,8 +95,9 @@ fn total(flight: &FuelFlight, measure: Measure) -> Option<f64> {
     }
 }
 
-/// Relative tolerance of the break-even root in the net saving (the flights themselves
-/// are deterministic, so the root is limited by round-off in their sums only).
+/// Relative tolerance of the break-even root, in its mass and in the net saving (of the
+/// best fixed blade's total): the flights are deterministic, so the root is limited by
+/// round-off in their sums only.
 const ROOT_TOLERANCE: f64 = 1e-12;
 
 impl Payoff {
@@ -160,8 +162,11 @@ impl Payoff {
     }
 }
 
-/// The root of `net(M) = fixed_total - heavier(M)`, bracketed from a first estimate (the
-/// total in proportion to the take-off mass) by doubling.
+/// The root of `net(M) = fixed_total - heavier(M)`: by the secant method (the `roots`
+/// crate) from `0` and a first estimate (the saving spent at the mission's mean cost of
+/// mass), which the near-linear net saving takes to round-off in three or four flights;
+/// should it fail, by Brent's method on a bracket found by doubling the estimate. Every
+/// flight is kept, so the cost of mass at the root costs no further flight.
 fn break_even(
     saving: f64,
     fixed_total: f64,
@@ -173,54 +178,70 @@ fn break_even(
         .mission
         .aircraft
         .map_or(1.0, |a| a.weight / crate::units::STANDARD_GRAVITY);
-    let net = |m: f64| heavier(m).map(|t| fixed_total - t);
-    // A first bracket: the saving spent at the mission's average cost of mass.
-    let mut hi = (saving * take_off / variable_total.max(f64::MIN_POSITIVE)).max(1e-6);
-    let mut net_hi = net(hi);
-    let mut lo = 0.0;
-    let mut net_lo = saving;
-    for _ in 0..60 {
-        match net_hi {
-            Ok(v) if v <= 0.0 => break,
-            Ok(v) => {
-                (lo, net_lo) = (hi, v);
-                hi *= 2.0;
-                net_hi = net(hi);
-            }
-            Err(reason) => {
-                return Err(NoBreakEven::CannotFlyHeavier {
-                    mass_kg: hi,
-                    reason,
-                });
-            }
+    // Every flight flown, starting with the one at the take-off mass.
+    let flown: std::cell::RefCell<Vec<(f64, Result<f64, String>)>> =
+        std::cell::RefCell::new(vec![(0.0, Ok(variable_total))]);
+    let total = |m: f64| -> Result<f64, String> {
+        if let Some((_, t)) = flown.borrow().iter().find(|(x, _)| *x == m) {
+            return t.clone();
         }
-    }
-    let net_hi = match net_hi {
-        Ok(v) if v <= 0.0 => v,
-        _ => {
-            return Err(NoBreakEven::CannotFlyHeavier {
-                mass_kg: hi,
-                reason: "the saving outlasts any mass tried".into(),
-            });
+        let t = heavier(m);
+        flown.borrow_mut().push((m, t.clone()));
+        t
+    };
+    let net = |m: f64| total(m).map(|t| fixed_total - t);
+    let cannot = |mass_kg: f64, reason: String| NoBreakEven::CannotFlyHeavier { mass_kg, reason };
+    let estimate = (saving * take_off / variable_total.max(f64::MIN_POSITIVE)).max(1e-6);
+    let tol = ROOT_TOLERANCE * estimate.max(1.0);
+    let mut convergency = roots::SimpleConvergency {
+        eps: tol,
+        max_iter: 12,
+    };
+    let close_enough = ROOT_TOLERANCE * fixed_total;
+    // The secant's answer is the flown mass nearest the root (the last step it takes below
+    // the tolerance is not flown again).
+    let secant = roots::find_root_secant(
+        0.0,
+        estimate,
+        &|m: f64| net(m).unwrap_or(f64::NAN),
+        &mut convergency,
+    )
+    .ok()
+    .and_then(|_| {
+        flown
+            .borrow()
+            .iter()
+            .filter_map(|(m, t)| t.as_ref().ok().map(|t| (*m, (fixed_total - t).abs())))
+            .filter(|&(m, n)| m > 0.0 && n <= close_enough)
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(m, _)| m)
+    });
+    let mass = match secant {
+        Some(m) => m,
+        None => {
+            let (mut lo, mut net_lo, mut hi) = (0.0, saving, estimate);
+            let net_hi = loop {
+                match net(hi) {
+                    Ok(v) if v <= 0.0 => break v,
+                    Ok(v) if hi < 1e3 * take_off => {
+                        (lo, net_lo) = (hi, v);
+                        hi *= 2.0;
+                    }
+                    Ok(_) => return Err(cannot(hi, "the saving outlasts any mass tried".into())),
+                    Err(reason) => return Err(cannot(hi, reason)),
+                }
+            };
+            let bracket = Bracket {
+                a: lo,
+                b: hi,
+                fa: net_lo,
+                fb: net_hi,
+            };
+            brent(|m| net(m).unwrap_or(f64::NAN), bracket, tol)
+                .ok_or_else(|| cannot(hi, "no root of the net saving".into()))?
         }
     };
-    let bracket = Bracket {
-        a: lo,
-        b: hi,
-        fa: net_lo,
-        fb: net_hi,
-    };
-    let tol = ROOT_TOLERANCE * hi.max(1.0);
-    let mass = brent(|m| net(m).unwrap_or(f64::NAN), bracket, tol).ok_or(
-        NoBreakEven::CannotFlyHeavier {
-            mass_kg: hi,
-            reason: "no root of the net saving".into(),
-        },
-    )?;
-    let cost = heavier(mass).map_err(|reason| NoBreakEven::CannotFlyHeavier {
-        mass_kg: mass,
-        reason,
-    })?;
+    let cost = total(mass).map_err(|reason| cannot(mass, reason))?;
     Ok(BreakEven {
         mass,
         cost_per_kg: (cost - variable_total) / mass,
