@@ -186,6 +186,28 @@ impl GoldsteinSolution {
         })
     }
 
+    /// The solution at `pitch` whose control-point factors are `sum_k weights[k]
+    /// nodes[k].factor` (an interpolant between solutions of the same blade count and
+    /// panels, `super::goldstein_table`).
+    pub(super) fn blend(pitch: f64, nodes: &[Arc<GoldsteinSolution>], weights: &[f64]) -> Self {
+        let first = &nodes[0];
+        let factor = (0..first.factor.len())
+            .map(|i| {
+                nodes
+                    .iter()
+                    .zip(weights)
+                    .map(|(s, w)| w * s.factor[i])
+                    .sum()
+            })
+            .collect();
+        Self {
+            blades: first.blades,
+            pitch,
+            theta: first.theta.clone(),
+            factor,
+        }
+    }
+
     /// Number of blades `B`.
     pub fn blades(&self) -> u32 {
         self.blades
@@ -234,14 +256,19 @@ fn cache() -> &'static RwLock<CacheMap> {
 /// Entries kept before the cache is cleared (a sweep over many advance ratios).
 const CACHE_LIMIT: usize = 4096;
 
-/// The solution for `(blades, pitch)` at [`DEFAULT_PANELS`], solved once per process and
-/// shared across threads.
+/// The solution for `(blades, pitch)` at [`DEFAULT_PANELS`]: interpolated in the pitch
+/// from a table of solutions (`super::goldstein_table`, within 1e-7 of a solve at that
+/// pitch), once per process and shared across threads.
 pub fn cached(blades: u32, pitch: f64) -> Result<Arc<GoldsteinSolution>, GoldsteinError> {
     let key = (blades, pitch.to_bits());
     if let Some(hit) = cache().read().ok().and_then(|m| m.get(&key).cloned()) {
         return Ok(hit);
     }
-    let solution = Arc::new(GoldsteinSolution::solve(blades, pitch, DEFAULT_PANELS)?);
+    let solution = Arc::new(super::goldstein_table::interpolated(
+        blades,
+        pitch,
+        DEFAULT_PANELS,
+    )?);
     if let Ok(mut map) = cache().write() {
         if map.len() >= CACHE_LIMIT {
             map.clear();
@@ -292,6 +319,37 @@ mod tests {
                 assert_eq!(s.factor(1.0), 0.0);
             }
         }
+    }
+
+    /// The interpolated factor against a solve at the same pitch: random pitches over the
+    /// whole range and blade counts 2 to 20, every control point (printed: the largest
+    /// error found).
+    #[test]
+    fn the_table_is_within_its_bound_of_the_solver() {
+        let mut worst: f64 = 0.0;
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for b in [2, 3, 4, 5, 6, 8, 12, 20] {
+            for _ in 0..12 {
+                let l = (PITCH_RANGE.0.ln() + next() * (PITCH_RANGE.1 / PITCH_RANGE.0).ln()).exp();
+                let exact = GoldsteinSolution::solve(b, l, DEFAULT_PANELS).unwrap();
+                let table =
+                    super::super::goldstein_table::interpolated(b, l, DEFAULT_PANELS).unwrap();
+                for (e, t) in exact.factor.iter().zip(&table.factor) {
+                    worst = worst.max((e - t).abs());
+                }
+                for x in [0.2, 0.5, 0.9, 0.99] {
+                    worst = worst.max((exact.factor(x) - table.factor(x)).abs());
+                }
+            }
+        }
+        eprintln!("largest |G_table - G_solve|: {worst:.3e}");
+        assert!(worst < 5e-7, "{worst}");
     }
 
     #[test]

@@ -2,6 +2,7 @@
 //! them into thrust and power (`docs/model.md` §§2-5, 7).
 
 pub mod goldstein;
+pub mod goldstein_table;
 pub mod parametric;
 pub mod section;
 pub mod strip;

@@ -211,8 +211,11 @@ impl Flights<'_> {
         }
         let dt = segment.duration.unwrap_or(0.0) / n as f64;
         let mut w = weight;
-        let by_weight = segment.depends_on_weight() && self.mission.aircraft.is_some();
-        // Any other segment asks the same of every step: one evaluation serves them all.
+        // A segment whose thrust follows from a weight that changes (fuel is burned) asks
+        // something new at every step; any other asks the same of every step, and one
+        // evaluation at the segment's weight serves them all.
+        let by_weight =
+            segment.depends_on_weight() && self.mission.aircraft.is_some() && self.sfc > 0.0;
         let fixed = if by_weight {
             None
         } else {
