@@ -4,6 +4,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use proptrade::aero::goldstein::{DEFAULT_PANELS, GoldsteinSolution};
+use proptrade::aero::goldstein_table;
 use proptrade::aero::strip::{Condition, ModelOptions, StripModel};
 use proptrade::optimize::{self, Objective};
 use proptrade::propeller::Propeller;
@@ -26,6 +27,16 @@ fn engine(c: &mut Criterion) {
     c.bench_function("goldstein_solve_b4_l0.23", |b| {
         b.iter(|| {
             GoldsteinSolution::solve(black_box(4), black_box(0.2283), DEFAULT_PANELS).unwrap()
+        })
+    });
+    // A new wake pitch near l = 0.23 (the table's nodes there solved once, as in a loiter
+    // or a map): the interpolated factor, not the cached one.
+    let mut k = 0u64;
+    c.bench_function("goldstein_new_pitch_b4_l0.23_interpolated", |b| {
+        b.iter(|| {
+            k += 1;
+            let l = 0.2283 * (1.0 + 1e-3 * (k % 97) as f64);
+            goldstein_table::interpolated(black_box(4), black_box(l), DEFAULT_PANELS).unwrap()
         })
     });
     c.bench_function("optimize_max_thrust_40_stations", |b| {

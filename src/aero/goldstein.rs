@@ -20,14 +20,13 @@
 //! Goldstein's function and `K / K_Betz -> 1` as `B -> infinity`.
 //!
 //! The factor is read at any `x` by linear interpolation in `theta = asin(x)` (in which
-//! `Gamma` is smooth, vanishing linearly at the tip). Solutions are cached per `(B, l)`
-//! in a process-wide, thread-safe map: sweeps and cross-evaluations reuse them.
+//! `Gamma` is smooth, vanishing linearly at the tip). The engine reads it at any pitch
+//! through `super::goldstein_table` (a table in the pitch, and a process-wide cache).
 
 use nalgebra::{DMatrix, DVector};
-use std::collections::HashMap;
 use std::f64::consts::FRAC_PI_2;
 
-use std::sync::{Arc, OnceLock, RwLock};
+use std::sync::Arc;
 use thiserror::Error;
 
 /// Panels on the lifting line. Converged: the factor differs from 256 panels by less than
@@ -208,6 +207,11 @@ impl GoldsteinSolution {
         }
     }
 
+    /// `G = K / K_Betz` at the control points (hub to tip).
+    pub fn control_factors(&self) -> &[f64] {
+        &self.factor
+    }
+
     /// Number of blades `B`.
     pub fn blades(&self) -> u32 {
         self.blades
@@ -244,38 +248,6 @@ impl GoldsteinSolution {
     pub fn circulation(&self, x: f64) -> f64 {
         self.factor(x) * x * x / (x * x + self.pitch * self.pitch)
     }
-}
-
-type CacheMap = HashMap<(u32, u64), Arc<GoldsteinSolution>>;
-
-fn cache() -> &'static RwLock<CacheMap> {
-    static CACHE: OnceLock<RwLock<CacheMap>> = OnceLock::new();
-    CACHE.get_or_init(|| RwLock::new(HashMap::new()))
-}
-
-/// Entries kept before the cache is cleared (a sweep over many advance ratios).
-const CACHE_LIMIT: usize = 4096;
-
-/// The solution for `(blades, pitch)` at [`DEFAULT_PANELS`]: interpolated in the pitch
-/// from a table of solutions (`super::goldstein_table`, within 1e-7 of a solve at that
-/// pitch), once per process and shared across threads.
-pub fn cached(blades: u32, pitch: f64) -> Result<Arc<GoldsteinSolution>, GoldsteinError> {
-    let key = (blades, pitch.to_bits());
-    if let Some(hit) = cache().read().ok().and_then(|m| m.get(&key).cloned()) {
-        return Ok(hit);
-    }
-    let solution = Arc::new(super::goldstein_table::interpolated(
-        blades,
-        pitch,
-        DEFAULT_PANELS,
-    )?);
-    if let Ok(mut map) = cache().write() {
-        if map.len() >= CACHE_LIMIT {
-            map.clear();
-        }
-        map.entry(key).or_insert_with(|| solution.clone());
-    }
-    Ok(solution)
 }
 
 #[cfg(test)]
@@ -319,45 +291,5 @@ mod tests {
                 assert_eq!(s.factor(1.0), 0.0);
             }
         }
-    }
-
-    /// The interpolated factor against a solve at the same pitch: random pitches over the
-    /// whole range and blade counts 2 to 20, every control point (printed: the largest
-    /// error found).
-    #[test]
-    fn the_table_is_within_its_bound_of_the_solver() {
-        let mut worst: f64 = 0.0;
-        let mut state = 0x2545_f491_4f6c_dd1d_u64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
-        for b in [2, 3, 4, 5, 6, 8, 12, 20] {
-            for _ in 0..12 {
-                let l = (PITCH_RANGE.0.ln() + next() * (PITCH_RANGE.1 / PITCH_RANGE.0).ln()).exp();
-                let exact = GoldsteinSolution::solve(b, l, DEFAULT_PANELS).unwrap();
-                let table =
-                    super::super::goldstein_table::interpolated(b, l, DEFAULT_PANELS).unwrap();
-                for (e, t) in exact.factor.iter().zip(&table.factor) {
-                    worst = worst.max((e - t).abs());
-                }
-                for x in [0.2, 0.5, 0.9, 0.99] {
-                    worst = worst.max((exact.factor(x) - table.factor(x)).abs());
-                }
-            }
-        }
-        eprintln!("largest |G_table - G_solve|: {worst:.3e}");
-        assert!(worst < 5e-7, "{worst}");
-    }
-
-    #[test]
-    fn cache_returns_the_same_solution() {
-        let a = cached(3, 0.3).unwrap();
-        let b = cached(3, 0.3).unwrap();
-        assert!(Arc::ptr_eq(&a, &b));
-        assert!(cached(1, 0.3).is_err());
-        assert!(cached(3, 50.0).is_err());
     }
 }

@@ -11,7 +11,7 @@
 //! (`h = 0.025`, 2.5% steps in `l`) it stays below 1e-7 in `G` over `l` in 0.02..5 and
 //! `B` 2..20 (tested against the full solver at random pitches).
 
-use super::goldstein::{GoldsteinError, GoldsteinSolution, PITCH_RANGE};
+use super::goldstein::{DEFAULT_PANELS, GoldsteinError, GoldsteinSolution, PITCH_RANGE};
 use std::collections::HashMap;
 use std::sync::{Arc, OnceLock, RwLock};
 
@@ -102,4 +102,76 @@ pub fn interpolated(
         })
         .collect();
     Ok(GoldsteinSolution::blend(pitch, &nodes, &weights))
+}
+
+type CacheMap = HashMap<(u32, u64), Arc<GoldsteinSolution>>;
+
+fn cache() -> &'static RwLock<CacheMap> {
+    static CACHE: OnceLock<RwLock<CacheMap>> = OnceLock::new();
+    CACHE.get_or_init(|| RwLock::new(HashMap::new()))
+}
+
+/// Entries kept before the cache is cleared (a sweep over many advance ratios).
+const CACHE_LIMIT: usize = 4096;
+
+/// The solution for `(blades, pitch)` at [`DEFAULT_PANELS`]: interpolated in the pitch
+/// from the table (within 2e-7 of a solve at that pitch), once per process per pitch and
+/// shared across threads.
+pub fn cached(blades: u32, pitch: f64) -> Result<Arc<GoldsteinSolution>, GoldsteinError> {
+    let key = (blades, pitch.to_bits());
+    if let Some(hit) = cache().read().ok().and_then(|m| m.get(&key).cloned()) {
+        return Ok(hit);
+    }
+    let solution = Arc::new(interpolated(blades, pitch, DEFAULT_PANELS)?);
+    if let Ok(mut map) = cache().write() {
+        if map.len() >= CACHE_LIMIT {
+            map.clear();
+        }
+        map.entry(key).or_insert_with(|| solution.clone());
+    }
+    Ok(solution)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The interpolated factor against a solve at the same pitch: random pitches over the
+    /// whole range and blade counts 2 to 20, every control point (printed: the largest
+    /// error found).
+    #[test]
+    fn the_table_is_within_its_bound_of_the_solver() {
+        let mut worst: f64 = 0.0;
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for b in [2, 3, 4, 5, 6, 8, 12, 20] {
+            for _ in 0..12 {
+                let l = (PITCH_RANGE.0.ln() + next() * (PITCH_RANGE.1 / PITCH_RANGE.0).ln()).exp();
+                let exact = GoldsteinSolution::solve(b, l, DEFAULT_PANELS).unwrap();
+                let table = interpolated(b, l, DEFAULT_PANELS).unwrap();
+                for (e, t) in exact.control_factors().iter().zip(table.control_factors()) {
+                    worst = worst.max((e - t).abs());
+                }
+                for x in [0.2, 0.5, 0.9, 0.99] {
+                    worst = worst.max((exact.factor(x) - table.factor(x)).abs());
+                }
+            }
+        }
+        eprintln!("largest |G_table - G_solve|: {worst:.3e}");
+        assert!(worst < 5e-7, "{worst}");
+    }
+
+    #[test]
+    fn cache_returns_the_same_solution() {
+        let a = cached(3, 0.3).unwrap();
+        let b = cached(3, 0.3).unwrap();
+        assert!(Arc::ptr_eq(&a, &b));
+        assert!(cached(1, 0.3).is_err());
+        assert!(cached(3, 50.0).is_err());
+    }
 }

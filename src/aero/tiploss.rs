@@ -1,7 +1,8 @@
 //! The tip-loss factor `G0(x)` of the vortex theory (`docs/model.md` §3), normalised so that
 //! it tends to 1 for many blades: `Cl = 8 x G0 sin(phi0) alpha_i / sigma` (Eq. 8).
 
-use super::goldstein::{self, GoldsteinError, GoldsteinSolution};
+use super::goldstein::{GoldsteinError, GoldsteinSolution};
+use super::goldstein_table;
 
 use std::f64::consts::{FRAC_2_PI, PI};
 use std::sync::Arc;
@@ -35,7 +36,7 @@ impl TipLoss {
     ) -> Result<TipLossFactor, GoldsteinError> {
         Ok(match self {
             TipLoss::Goldstein => {
-                TipLossFactor::Goldstein(goldstein::cached(blades, advance_ratio / PI)?)
+                TipLossFactor::Goldstein(goldstein_table::cached(blades, advance_ratio / PI)?)
             }
             TipLoss::Prandtl => TipLossFactor::Prandtl {
                 blades: f64::from(blades),

@@ -3,7 +3,7 @@
 
 use super::args::{ConditionArgs, Format, GoldsteinArgs, PolarArgs};
 use super::commands::{condition, options, table_output, to_json};
-use proptrade::aero::goldstein;
+use proptrade::aero::goldstein_table;
 use proptrade::aero::strip::{Condition, Station, StripModel};
 use proptrade::aero::tiploss;
 use proptrade::propeller::Propeller;
@@ -125,7 +125,7 @@ pub fn goldstein(args: &GoldsteinArgs) -> Result<String> {
         (_, _, Some(j)) => j / std::f64::consts::PI,
         _ => unreachable!("clap requires one of the wake arguments"),
     };
-    let solution = goldstein::cached(args.blades, pitch)?;
+    let solution = goldstein_table::cached(args.blades, pitch)?;
     let xs = args.x.clone().unwrap_or_else(|| {
         vec![
             0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95, 0.975, 1.0,

@@ -2,6 +2,7 @@
 
 use crate::common::{num, read_csv, reference_data, run_json};
 use proptrade::aero::goldstein::{self, GoldsteinSolution};
+use proptrade::aero::goldstein_table;
 use proptrade::aero::tiploss::prandtl;
 use rayon::prelude::*;
 
@@ -16,7 +17,7 @@ fn matches_tibery_and_wrench() {
         let inv_l: f64 = r[1].parse().unwrap();
         let x: f64 = r[2].parse().unwrap();
         let g: f64 = r[3].parse().unwrap();
-        let ours = goldstein::cached(b, 1.0 / inv_l).unwrap().factor(x);
+        let ours = goldstein_table::cached(b, 1.0 / inv_l).unwrap().factor(x);
         let err = (ours / g - 1.0).abs();
         // The bar: 1% for x <= 0.95, 3% at x = 0.975 (the steepest part of sqrt(1-x)).
         let tol = if x <= 0.95 { 0.01 } else { 0.03 };
@@ -53,7 +54,7 @@ fn tends_to_one_for_many_blades_and_to_zero_at_the_tip() {
         }
     }
     for (b, l) in [(2, 0.5), (4, 0.25), (6, 1.0)] {
-        let s = goldstein::cached(b, l).unwrap();
+        let s = goldstein_table::cached(b, l).unwrap();
         assert_eq!(s.factor(1.0), 0.0);
         // G0 ~ sqrt(1 - x): it falls fast in the last percent of the span.
         assert!(s.factor(0.9999) < 0.05 * s.factor(0.9));
@@ -66,7 +67,7 @@ fn prandtl_is_close_to_goldstein_at_light_loading() {
     // B = 4, l = 0.125 (1/l = 8): Prandtl's approximation, exact in the limit of small
     // pitch, is known to be within a few percent of Goldstein there. Bar: 2.5% for
     // 0.2 <= x <= 0.975.
-    let s = goldstein::cached(4, 0.125).unwrap();
+    let s = goldstein_table::cached(4, 0.125).unwrap();
     let j = 0.125 * std::f64::consts::PI;
     for k in 0..=31 {
         let x = 0.2 + 0.775 * f64::from(k) / 31.0;
@@ -82,7 +83,11 @@ fn prandtl_is_close_to_goldstein_at_light_loading() {
 fn cache_is_safe_across_threads() {
     let values: Vec<f64> = (0..64)
         .into_par_iter()
-        .map(|k| goldstein::cached(3 + (k % 2), 0.37).unwrap().factor(0.8))
+        .map(|k| {
+            goldstein_table::cached(3 + (k % 2), 0.37)
+                .unwrap()
+                .factor(0.8)
+        })
         .collect();
     for (k, v) in values.iter().enumerate() {
         assert_eq!(*v, values[k % 2]);
