@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Instruction counts of fixed commands (valgrind's callgrind, Debian's `valgrind`): unlike
+# times, they do not depend on the machine's load, so anyone can reproduce them.
+# Whole process, one thread (RAYON_NUM_THREADS=1), release build.
+#
+#   scripts/instructions.sh            # every command
+#   scripts/instructions.sh tbm isr    # some of them (tbm, isr, sweep, map)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+command -v valgrind >/dev/null || {
+    echo "valgrind is missing (Debian: apt-get install valgrind)" >&2
+    exit 2
+}
+target="${CARGO_TARGET_DIR:-target}"
+cargo build --release --quiet
+bin="$target/release/proptrade"
+out="$(mktemp -d)"
+trap 'rm -rf "$out"' EXIT
+
+declare -A commands=(
+    [tbm]="mission missions/tbm850-loiter-dash.toml --format json"
+    [isr]="mission missions/tbm850-isr-patrol.toml --format json"
+    [sweep]="sweep missions/tbm850-loiter-dash.toml --vary dash.speed=220kt..320kt:8 --vary loiter.duration=1h..6h:5 --threads 1 --format csv"
+    [map]="map missions/props/beech1900d.toml -J 0.2..2.2:401 --pitch 26deg --rpm 1725 --format csv"
+)
+order=(tbm isr sweep map)
+[ "$#" -gt 0 ] && order=("$@")
+
+printf '%-6s %15s  %s\n' name instructions command
+for name in "${order[@]}"; do
+    args="${commands[$name]:?unknown command $name (tbm, isr, sweep, map)}"
+    # shellcheck disable=SC2086
+    RAYON_NUM_THREADS=1 valgrind --tool=callgrind --callgrind-out-file="$out/$name.out" \
+        "$bin" $args >/dev/null 2>"$out/$name.log"
+    total="$(sed -nE 's/.*Collected : ([0-9]+).*/\1/p' "$out/$name.log")"
+    printf '%-6s %15s  proptrade %s\n' "$name" "$(printf "%'d" "$total")" "$args"
+done
