@@ -171,18 +171,25 @@ impl<'a> Optimizer<'a> {
 
     /// The multiplier of the most efficient propulsive member (Eq. 27). Along the family
     /// `d eta/d lambda = J CP' (lambda CP - CT)/CP^2` with `CP' < 0`, so every maximum of
-    /// the efficiency is a rising root of `g = lambda CP - CT`. With strong drag rise (tip
-    /// Mach above about 0.9) or at very low J the family has several; the scan over
-    /// `[0, hi]` in 32 steps brackets each, each is solved by safeguarded Newton
-    /// (`g' = CP`), and the most efficient one with `CT > 0` and `CP > 0` is taken (the
-    /// family's first member counts too when the efficiency falls from it).
+    /// the efficiency is a rising root of `g = lambda CP - CT`; and `g' = CP` (since
+    /// `CT' = lambda CP'`), so where the family is continuous and `CP > 0`, `g` rises and
+    /// has at most one root. Several maxima (strong drag rise near the tip, very low J)
+    /// come only from jumps of the family, where a station's optimum changes branch. The
+    /// scan therefore starts coarse (8 intervals over `[0, hi]`) and halves an interval
+    /// (down to 1/256 of the range) wherever its members disagree with the family's own
+    /// derivative (the trapezoid rule on `CP'` and `CT' = lambda CP'` off by more than 5% of
+    /// the change): a jump, or a curve the coarse step does not resolve. Each smooth
+    /// interval with a rising sign change of `g` is solved by safeguarded Newton (`g' =
+    /// CP`), and the most efficient root with `CT > 0` and `CP > 0` is taken (the family's
+    /// first member counts too when the efficiency falls from it).
     fn max_efficiency_multiplier(
         &mut self,
         zero: &Member,
         m_hi: &Member,
     ) -> Result<f64, OptimizeError> {
         let hi = m_hi.lambda;
-        const SCAN: usize = 32;
+        const COARSE: usize = 8;
+        let finest = (hi - zero.lambda) / 256.0;
         let j = self.model.advance_ratio();
         let g = |m: &Member, lambda: f64| (lambda * m.cp - m.ct, m.cp);
         let mut last = (zero.ct, zero.cp);
@@ -192,22 +199,40 @@ impl<'a> Optimizer<'a> {
         let boundary = (g(zero, zero.lambda).0 >= 0.0 && zero.ct > 0.0 && zero.cp > 0.0)
             .then(|| (j * zero.ct / zero.cp, zero.lambda));
         let mut best: Option<(f64, f64)> = boundary;
-        let mut prev = (zero.lambda, *zero);
-        for k in 1..=SCAN {
-            let lambda = zero.lambda + (hi - zero.lambda) * k as f64 / SCAN as f64;
-            let m = if k == SCAN {
-                *m_hi
-            } else {
-                match self.member(lambda) {
-                    Ok(m) => m,
-                    // Members without an optimum at every station are not part of the
-                    // family the scan compares.
-                    Err(_) => continue,
+        // Whether the members at both ends of an interval agree with the derivative.
+        let smooth = |a: &Member, b: &Member| {
+            let dl = b.lambda - a.lambda;
+            let dcp = b.cp - a.cp;
+            let dct = b.ct - a.ct;
+            let cp_rule = 0.5 * (a.dcp + b.dcp) * dl;
+            let ct_rule = 0.5 * (a.lambda * a.dcp + b.lambda * b.dcp) * dl;
+            (dcp - cp_rule).abs() <= 0.05 * dcp.abs() + 1e-12
+                && (dct - ct_rule).abs() <= 0.05 * dct.abs() + 1e-12
+        };
+        // The coarse members (those without an optimum at every station are not part of
+        // the family the scan compares).
+        let mut members: Vec<Member> = vec![*zero];
+        for k in 1..COARSE {
+            let lambda = zero.lambda + (hi - zero.lambda) * k as f64 / COARSE as f64;
+            if let Ok(m) = self.member(lambda) {
+                members.push(m);
+            }
+        }
+        members.push(*m_hi);
+        // Intervals in rising lambda, each halved until smooth or the finest.
+        let mut pending: Vec<(Member, Member)> =
+            members.windows(2).rev().map(|w| (w[0], w[1])).collect();
+        while let Some((a, b)) = pending.pop() {
+            if !smooth(&a, &b) && b.lambda - a.lambda > finest {
+                if let Ok(mid) = self.member(0.5 * (a.lambda + b.lambda)) {
+                    pending.push((mid, b));
+                    pending.push((a, mid));
+                    continue;
                 }
-            };
-            if g(&prev.1, prev.0).0 < 0.0
-                && g(&m, lambda).0 >= 0.0
-                && let Ok(root) = self.solve_lambda((prev.0, &prev.1), (lambda, &m), None, g)
+            }
+            if g(&a, a.lambda).0 < 0.0
+                && g(&b, b.lambda).0 >= 0.0
+                && let Ok(root) = self.solve_lambda((a.lambda, &a), (b.lambda, &b), None, g)
                 && let Ok(r) = self.member(root)
             {
                 last = (r.ct, r.cp);
@@ -218,7 +243,6 @@ impl<'a> Optimizer<'a> {
                     }
                 }
             }
-            prev = (lambda, m);
         }
         match best {
             Some(b) if Some(b) == boundary => Err(OptimizeError::EfficiencyBeyondFamily {
