@@ -223,12 +223,13 @@ impl<'a> Optimizer<'a> {
         let mut pending: Vec<(Member, Member)> =
             members.windows(2).rev().map(|w| (w[0], w[1])).collect();
         while let Some((a, b)) = pending.pop() {
-            if !smooth(&a, &b) && b.lambda - a.lambda > finest {
-                if let Ok(mid) = self.member(0.5 * (a.lambda + b.lambda)) {
-                    pending.push((mid, b));
-                    pending.push((a, mid));
-                    continue;
-                }
+            if !smooth(&a, &b)
+                && b.lambda - a.lambda > finest
+                && let Ok(mid) = self.member(0.5 * (a.lambda + b.lambda))
+            {
+                pending.push((mid, b));
+                pending.push((a, mid));
+                continue;
             }
             if g(&a, a.lambda).0 < 0.0
                 && g(&b, b.lambda).0 >= 0.0
