@@ -67,13 +67,29 @@ pub fn fly_at(
     available_power: Option<f64>,
     blade: &Blade,
 ) -> Result<CrossValues, CrossFailure> {
+    fly_at_near(model, target, flight, available_power, blade, None)
+}
+
+/// As [`fly_at`], the pitch found by Newton's method from the shift `guess` where one is
+/// given (a blade designed at the point itself: 0), falling back to the bracketed search.
+pub fn fly_at_near(
+    model: &StripModel,
+    target: PitchTarget,
+    flight: Option<FlightState>,
+    available_power: Option<f64>,
+    blade: &Blade,
+    guess: Option<f64>,
+) -> Result<CrossValues, CrossFailure> {
     if let Some(f) = flight
         && let Some(cl_max) = f.cl_max
         && f.cl > cl_max
     {
         return Err(CrossFailure::AboveClMax { cl: f.cl, cl_max });
     }
-    let shift = model.collective_shift(blade, target)?;
+    let shift = match guess {
+        Some(g) => model.collective_shift_near(blade, target, g)?,
+        None => model.collective_shift(blade, target)?,
+    };
     let c = model.coefficients(&blade.beta, shift);
     let (cond, d) = (&model.condition, model.propeller.diameter);
     let (thrust, power) = (c.ct * cond.thrust_scale(d), c.cp * cond.power_scale(d));

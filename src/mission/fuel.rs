@@ -9,8 +9,8 @@
 //! blade re-pitches to the thrust. Any other segment asks the same of every step, so it is
 //! evaluated once. A blade that cannot fly a step ends its flight there.
 
-use super::flight::{CrossValues, SegmentDesign, fly, fly_at, lost_power, lost_power_at};
-use super::point::{optimum, segment_point};
+use super::flight::{CrossValues, SegmentDesign, fly, fly_at_near, lost_power, lost_power_at};
+use super::point::{optimum_near, segment_point};
 use super::{CrossConstraint, CrossFailure, Mission, MissionError};
 use crate::aero::strip::{Blade, PitchTarget};
 use crate::units::STANDARD_GRAVITY;
@@ -111,6 +111,8 @@ struct Evaluated {
     lost: f64,
     thrust: f64,
     available: Option<f64>,
+    /// The collective shift the blade took [rad].
+    shift: f64,
 }
 
 type Evaluation = Result<Evaluated, CrossFailure>;
@@ -125,7 +127,15 @@ impl Flights<'_> {
     /// Flies `blade` (`None`: variable twist) through segment `k` at weight `weight` [N];
     /// within the engine's power when `limited` (a step), or not (the estimate of a
     /// step's power that places its midpoint).
-    fn evaluate(&self, k: usize, blade: Option<&Blade>, weight: f64, limited: bool) -> Evaluation {
+    /// `shift` is the blade's shift at a nearby weight (the previous step), a warm start.
+    fn evaluate(
+        &self,
+        k: usize,
+        blade: Option<&Blade>,
+        weight: f64,
+        limited: bool,
+        shift: Option<f64>,
+    ) -> Evaluation {
         let d = &self.designs[k];
         let segment = &d.segment;
         let values = |v: CrossValues, lost: f64, available: Option<f64>| Evaluated {
@@ -133,6 +143,7 @@ impl Flights<'_> {
             lost,
             thrust: v.thrust,
             available,
+            shift: v.shift,
         };
         let aircraft = self.mission.aircraft.map(|a| a.with_weight(weight));
         if !segment.depends_on_weight() || aircraft.is_none() {
@@ -147,7 +158,12 @@ impl Flights<'_> {
             .expect("a weight-dependent segment has a thrust requirement");
         let own = match (blade, segment.evaluate) {
             (Some(_), CrossConstraint::Thrust) => None,
-            _ => Some(optimum(segment, &point).map_err(at_weight)?.1),
+            // From the segment's design (at its mean weight), which is near every step's.
+            _ => Some(
+                optimum_near(segment, &point, Some(d.design.multiplier))
+                    .map_err(at_weight)?
+                    .1,
+            ),
         };
         let target = match (&own, segment.evaluate) {
             (Some(o), CrossConstraint::Power) => PitchTarget::PowerCoefficient(o.coefficients.cp),
@@ -158,12 +174,19 @@ impl Flights<'_> {
             (None, Some(o)) => &o.blade,
             (None, None) => unreachable!("the variable-twist blade has its optimum"),
         };
-        let v = fly_at(
+        // The step's own optimum meets its constraint at its design pitch (shift 0); a
+        // fixed blade is re-pitched from its shift at the previous step.
+        let guess = match blade {
+            None => Some(0.0),
+            Some(_) => shift,
+        };
+        let v = fly_at_near(
             &point.model,
             target,
             point.flight,
             point.available_power.filter(|_| limited),
             flown,
+            guess,
         )?;
         let lost = lost_power_at(&point.model, &v);
         Ok(values(v, lost, point.available_power))
@@ -204,7 +227,7 @@ impl Flights<'_> {
         if n == 0 {
             // Untimed: flown once, to know whether the blade can; nothing is burned.
             let e = self
-                .evaluate(k, blade, weight, true)
+                .evaluate(k, blade, weight, true, None)
                 .map_err(|e| at_step(0, weight, e))?;
             out.step_table.push(record(weight, &e));
             return Ok((out, weight));
@@ -220,26 +243,24 @@ impl Flights<'_> {
             None
         } else {
             Some(
-                self.evaluate(k, blade, w, true)
+                self.evaluate(k, blade, w, true, None)
                     .map_err(|e| at_step(0, w, e))?,
             )
         };
         // The first step's midpoint from the power at the segment's start (an estimate:
         // the engine's limit applies at the step itself).
         let mut predictor = match fixed {
-            Some(e) => e.power,
-            None => {
-                self.evaluate(k, blade, w, false)
-                    .map_err(|e| at_step(0, w, e))?
-                    .power
-            }
+            Some(e) => e,
+            None => self
+                .evaluate(k, blade, w, false, None)
+                .map_err(|e| at_step(0, w, e))?,
         };
         for step in 0..n {
-            let mid = w - 0.5 * STANDARD_GRAVITY * self.sfc * predictor * dt;
+            let mid = w - 0.5 * STANDARD_GRAVITY * self.sfc * predictor.power * dt;
             let e = match fixed {
                 Some(e) => e,
                 None => self
-                    .evaluate(k, blade, mid, true)
+                    .evaluate(k, blade, mid, true, Some(predictor.shift))
                     .map_err(|e| at_step(step, mid, e))?,
             };
             out.step_table.push(record(mid, &e));
@@ -248,7 +269,7 @@ impl Flights<'_> {
             out.shaft_energy += e.power * dt;
             out.lost_energy += e.lost * dt;
             w -= STANDARD_GRAVITY * burned;
-            predictor = e.power;
+            predictor = e;
         }
         if self.mission.aircraft.is_some() && w <= 0.0 {
             return Err(CrossFailure::AtWeight {

@@ -97,12 +97,25 @@ pub(super) fn optimum(
     segment: &Segment,
     point: &SegmentPoint,
 ) -> Result<(Objective, optimize::Design), MissionError> {
+    optimum_near(segment, point, None)
+}
+
+/// The optimum at a segment's point, from the multiplier `guess` of a nearby point's
+/// optimum (the previous step of a flight), see [`optimize::optimize_near`].
+pub(super) fn optimum_near(
+    segment: &Segment,
+    point: &SegmentPoint,
+    guess: Option<f64>,
+) -> Result<(Objective, optimize::Design), MissionError> {
     let objective = match (segment.kind, point.requirement) {
         (SegmentKind::MaxEfficiency, _) => Objective::MaxEfficiency,
         (_, Some(r)) => r.objective(&point.model),
         (_, None) => unreachable!("segments are validated when loading"),
     };
-    Ok((objective, optimize::optimize(&point.model, objective)?))
+    Ok((
+        objective,
+        optimize::optimize_near(&point.model, objective, guess)?,
+    ))
 }
 
 /// Designs one segment with the aircraft `aircraft` (at the weight it has there).

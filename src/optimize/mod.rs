@@ -123,6 +123,16 @@ pub fn optimize(model: &StripModel, objective: Objective) -> Result<Design, Opti
     Optimizer::new(model).optimize(objective)
 }
 
+/// Optimises the blade of `model` for `objective` from the multiplier `guess` of a nearby
+/// condition's optimum (see [`Optimizer::optimize_near`]).
+pub fn optimize_near(
+    model: &StripModel,
+    objective: Objective,
+    guess: Option<f64>,
+) -> Result<Design, OptimizeError> {
+    Optimizer::new(model).optimize_near(objective, guess)
+}
+
 /// The family's member at `lambda`, propulsive or not (see [`Optimizer::member_design`]).
 pub fn family_member(model: &StripModel, lambda: f64) -> Result<Design, OptimizeError> {
     Optimizer::new(model).member_design(lambda)
