@@ -10,6 +10,7 @@
 //! safeguarded Newton with these exact derivatives inside a bracket in `lambda`.
 
 pub mod euler_lagrange;
+mod lbfgs;
 pub mod multipoint;
 mod optimizer;
 mod requirement;

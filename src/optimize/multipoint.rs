@@ -33,10 +33,9 @@
 //! bound: the largest step `t` of `beta_start + t (beta - beta_start)` that keeps them,
 //! by bisection. The result keeps every bound.
 
+use super::lbfgs;
 use crate::aero::strip::{Blade, PitchTarget, StripModel};
-use argmin::core::{CostFunction, Executor, Gradient, State};
-use argmin::solver::linesearch::MoreThuenteLineSearch;
-use argmin::solver::quasinewton::LBFGS;
+use argmin::core::{CostFunction, Gradient};
 use std::sync::Mutex;
 
 /// One term of a multi-point objective: a condition (the model), the constraint the blade
@@ -224,66 +223,7 @@ fn loss_and_gradient(
     Some(result)
 }
 
-/// L-BFGS on `problem` from `start`; the best angles found and the iterations (the start
-/// and 0 when the line search fails at once).
-fn minimise(problem: Problem<'_, '_>, start: &[f64], scale: &[f64]) -> (Vec<f64>, u64) {
-    let solver = LBFGS::new(MoreThuenteLineSearch::new(), 10)
-        .with_tolerance_grad(1e-10)
-        .and_then(|s| s.with_tolerance_cost(1e-15))
-        .expect("valid L-BFGS tolerances");
-    let scaled = Scaled {
-        problem,
-        scale: scale.to_vec(),
-    };
-    let y0: Vec<f64> = start.iter().zip(scale).map(|(b, d)| b * d).collect();
-    match Executor::new(scaled, solver)
-        .configure(|state| state.param(y0).max_iters(300))
-        .run()
-    {
-        Ok(res) => {
-            let state = res.state();
-            let beta = state.get_best_param().map_or_else(
-                || start.to_vec(),
-                |y| y.iter().zip(scale).map(|(y, d)| y / d).collect(),
-            );
-            (beta, state.get_iter())
-        }
-        // A failed line search leaves the start, which is feasible.
-        Err(_) => (start.to_vec(), 0),
-    }
-}
-
-/// The problem in the scaled angles `y_i = d_i beta_i` (a diagonal preconditioner:
-/// `d_i^2` estimates `d^2 L/d beta_i^2`, so that L-BFGS sees a Hessian near the identity).
-struct Scaled<'a, 'b> {
-    problem: Problem<'a, 'b>,
-    scale: Vec<f64>,
-}
-
-impl Scaled<'_, '_> {
-    fn angles(&self, y: &[f64]) -> Vec<f64> {
-        y.iter().zip(&self.scale).map(|(y, d)| y / d).collect()
-    }
-}
-
-impl CostFunction for Scaled<'_, '_> {
-    type Param = Vec<f64>;
-    type Output = f64;
-    fn cost(&self, y: &Vec<f64>) -> Result<f64, argmin::core::Error> {
-        self.problem.cost(&self.angles(y))
-    }
-}
-
-impl Gradient for Scaled<'_, '_> {
-    type Param = Vec<f64>;
-    type Gradient = Vec<f64>;
-    fn gradient(&self, y: &Vec<f64>) -> Result<Vec<f64>, argmin::core::Error> {
-        let g = self.problem.gradient(&self.angles(y))?;
-        Ok(g.iter().zip(&self.scale).map(|(g, d)| g / d).collect())
-    }
-}
-
-/// The diagonal preconditioner of [`Scaled`] at `blade` (collective shifts `shifts`):
+/// The diagonal preconditioner of [`lbfgs::minimise`] at `blade` (collective shifts `shifts`):
 /// `d_i = sqrt(|sum_k f_k s_k w_i dl_ik/dbeta|)` from the station's own curvature (central
 /// differences of `l_ik = dPc/dbeta - J dTc/dbeta`, step 1e-5 rad; the coupling through the
 /// collectives is of rank one per point and left to L-BFGS), floored at 1e-6 of the largest
@@ -413,7 +353,7 @@ pub fn best_fixed_twist(
     let hub = points[0].model.propeller.hub_ratio;
     let blade_of = |beta: Vec<f64>| Blade::from_stations(start.x.clone(), beta, hub);
     let scale = preconditioner(points, start, &shifts, normaliser);
-    let (beta, mut iterations) = minimise(problem(None, &shifts), &start.beta, &scale);
+    let (beta, mut iterations) = lbfgs::minimise(problem(None, &shifts), &start.beta, &scale);
     let mut blade = start.clone();
     let mut warm = shifts.clone();
     let start_keeps = loss_and_violations(points, start, &mut shifts.clone())
@@ -431,7 +371,7 @@ pub fn best_fixed_twist(
             let mut beta = beta;
             let mut last = worst(&g);
             for _ in 0..AUGMENTED_ITERATIONS {
-                let (next, k) = minimise(problem(Some(al.clone()), &warm), &beta, &scale);
+                let (next, k) = lbfgs::minimise(problem(Some(al.clone()), &warm), &beta, &scale);
                 iterations += k;
                 let Some((_, now)) =
                     loss_and_violations(points, &blade_of(next.clone()), &mut warm)
