@@ -63,14 +63,17 @@ pub fn allowance(
         s(&mut trial);
         excess(mission, &trial, cd0, aircraft).unwrap_or(f64::NAN)
     };
-    // The root of `excess` between the segment's value (too much) and the highest lower
-    // value tried that fits (in steps of 5% of it).
+    // The root of `excess` between the segment's value (too much: more power than the
+    // engine gives, or more thrust than any blade can give, NaN) and the highest lower
+    // value tried that fits (in steps of 5% of it); an unreachable upper end is narrowed by
+    // bisection to a reachable one first.
     let root = |f: &dyn Fn(f64) -> f64, high: f64, floor: f64| -> Option<f64> {
         let f_high = f(high);
-        if f_high.is_nan() || f_high <= 0.0 {
+        if f_high <= 0.0 {
             return None;
         }
         let mut x = high;
+        let mut fx_upper = f_high;
         for _ in 0..19 {
             let lower = x - 0.05 * high;
             if lower < floor {
@@ -78,15 +81,32 @@ pub fn allowance(
             }
             let fx = f(lower);
             if fx <= 0.0 {
+                let (mut lo, mut hi, mut f_hi) = (lower, x, fx_upper);
+                for _ in 0..40 {
+                    if f_hi.is_finite() {
+                        break;
+                    }
+                    let mid = 0.5 * (lo + hi);
+                    let fm = f(mid);
+                    if fm <= 0.0 {
+                        lo = mid;
+                    } else {
+                        (hi, f_hi) = (mid, fm);
+                    }
+                }
                 let bracket = Bracket {
-                    a: lower,
-                    fa: fx,
-                    b: x,
-                    fb: f(x),
+                    a: lo,
+                    fa: f(lo),
+                    b: hi,
+                    fb: f_hi,
                 };
-                return brent(f, bracket, 1e-6 * high);
+                return f_hi
+                    .is_finite()
+                    .then(|| brent(f, bracket, 1e-6 * high))
+                    .flatten();
             }
             x = lower;
+            fx_upper = fx;
         }
         None
     };

@@ -358,3 +358,70 @@ fn bundled_verdicts_are_against_blades_that_fly() {
         );
     }
 }
+
+/// What the engine allows (mission::limit) against a direct check by the public API: at
+/// the highest cruise speed it reports, the segment's own minimum-power blade at the
+/// level-flight thrust needs the available power (to the Brent tolerance, 1e-6 of the
+/// speed, so about 3e-6 of the power since P ~ V^3 near there); 1 kt faster it needs more.
+/// And the same for the climb rate of a climb.
+#[test]
+fn the_allowed_speed_and_climb_rate_use_exactly_the_engine_power() {
+    use proptrade::aero::strip::{Condition, StripModel};
+    use proptrade::atmosphere::Atmosphere;
+    use proptrade::mission::limit::{Allowance, allowance};
+    use proptrade::mission::{Airspeed, ThrustSpec};
+    use proptrade::optimize::{self, Objective};
+    let m = load(&isr_text(330.0, ""));
+    let a = m.aircraft.unwrap();
+    let engine = m.engine.unwrap();
+    let cd0 = a.cd0.unwrap();
+    // Power of the own optimum for `thrust(v, weight)` at speed `v` of segment `k`.
+    let own_power = |k: usize, v: f64, thrust: f64| {
+        let s = &m.segments[k];
+        let c = Condition::from_speed(v, s.rpm, s.altitude, m.propeller.diameter).unwrap();
+        let model = StripModel::new(&m.propeller, &c, &m.options).unwrap();
+        let ct = thrust / c.thrust_scale(m.propeller.diameter);
+        let d = optimize::optimize(
+            &model,
+            Objective::MinPower {
+                thrust_coefficient: ct,
+            },
+        )
+        .unwrap();
+        d.coefficients.cp * c.power_scale(m.propeller.diameter)
+    };
+    let available = engine.available_power(Atmosphere::at(m.segments[3].altitude).unwrap().density);
+    // The dash (cruise at 330 kt: beyond the engine) at the take-off weight.
+    let dash = &m.segments[3];
+    let Some(Allowance::Speed(v)) = allowance(&m, dash, Some(cd0), &a) else {
+        panic!("no speed allowance")
+    };
+    let rho = Atmosphere::at(dash.altitude).unwrap().density;
+    let drag = |v: f64| a.level_flight(rho, v, cd0).drag;
+    let p = own_power(3, v, drag(v));
+    assert!(
+        (p / available - 1.0).abs() < 1e-5,
+        "{p} vs {available} at {v} m/s"
+    );
+    let faster = v + proptrade::units::KNOT;
+    assert!(own_power(3, faster, drag(faster)) > available);
+    assert!(matches!(dash.airspeed, Airspeed::Speed(s) if s > v));
+    // The climb at 1500 ft/min and a heavy aircraft: the highest climb rate allowed.
+    let mut climb = m.segments[0].clone();
+    let Airspeed::Speed(speed) = climb.airspeed else {
+        panic!()
+    };
+    climb.thrust = Some(ThrustSpec::Climb { sin_gamma: 0.5 });
+    let heavy = a.with_weight(1.2 * a.weight);
+    let Some(Allowance::ClimbRate(rate)) = allowance(&m, &climb, Some(cd0), &heavy) else {
+        panic!("no climb allowance")
+    };
+    let rho = Atmosphere::at(climb.altitude).unwrap().density;
+    let thrust = heavy.level_flight(rho, speed, cd0).drag + heavy.weight * rate / speed;
+    let available = engine.available_power(rho);
+    let p = own_power(0, speed, thrust);
+    assert!(
+        (p / available - 1.0).abs() < 1e-5,
+        "{p} vs {available} at {rate} m/s"
+    );
+}
