@@ -6,9 +6,8 @@
 //! heavier than a fixed one: flown with an extra take-off mass `M`, the variable-twist
 //! blade's mission total `F_var(M)` rises, and the net saving `F_fixed - F_var(M)` falls.
 //! The break-even mass is its root, found by the secant method (Brent's on a bracket should
-//! it fail) on flights of the whole
-//! mission (not a linear estimate); the cost of mass is the secant
-//! `(F_var(M_be) - F_var(0)) / M_be` over the same flights, so that
+//! it fail) on flights of the whole mission (not a linear estimate); the cost of mass is
+//! the secant `(F_var(M_be) - F_var(0)) / M_be` over the same flights, so that
 //! `saving / cost = M_be` exactly.
 
 use super::Mission;

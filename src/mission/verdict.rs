@@ -6,7 +6,9 @@
 //! power loss, Eq. 33, times the segment's duration `t_k` and weighting `w_k`); with no
 //! durations in the file every segment counts one second. Under a thrust constraint this
 //! is the power spent above the useful `T V`; under a power constraint, the thrust power
-//! not obtained.
+//! not obtained. The best fixed blade is designed within the engine's power wherever it is
+//! flown (`docs/model.md` §8c), and only among blades that fly the whole mission; the
+//! saving as flown, in fuel or shaft energy, is `super::payoff`'s.
 
 use super::flight::{CrossValues, SegmentDesign, fly, lost_power};
 use super::fuel::FuelFlight;
