@@ -75,12 +75,25 @@ impl<'a> Optimizer<'a> {
         guess: Option<f64>,
         g: impl Fn(&Member, f64) -> (f64, f64),
     ) -> Result<f64, OptimizeError> {
+        let ((fa, da), (fb, db)) = (g(m_lo, lo), g(m_hi, hi));
         let bracket = Bracket {
             a: lo,
-            fa: g(m_lo, lo).0,
+            fa,
             b: hi,
-            fb: g(m_hi, hi).0,
+            fb,
         };
+        // Without a guess, the first iterate is the Newton step from the end nearer the
+        // root (both ends' slopes are known), or the secant point if that leaves the bracket.
+        let inside = |x: f64| x.is_finite() && (x - lo) * (x - hi) < 0.0;
+        let guess = guess.or_else(|| {
+            let newton = if fa.abs() < fb.abs() {
+                lo - fa / da
+            } else {
+                hi - fb / db
+            };
+            let secant = lo - fa * (hi - lo) / (fb - fa);
+            [newton, secant].into_iter().find(|&x| inside(x))
+        });
         let mut failure = None;
         let root = numerics::safeguarded_newton(
             |lambda| match self.member(lambda) {
