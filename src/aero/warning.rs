@@ -54,10 +54,16 @@ pub enum Warning {
 impl std::fmt::Display for Warning {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Warning::DragDivergence { x, mach, mdd } => write!(
-                f,
-                "section at x = {x:.3} is at Mach {mach:.3}, above its drag-divergence Mach {mdd:.3}: Korn's drag rise applies there"
-            ),
+            Warning::DragDivergence { x, mach, mdd } => {
+                // As many decimals (3 to 6) as it takes for the two Mach numbers to differ.
+                let d = (3..=6)
+                    .find(|&d| format!("{mach:.d$}") != format!("{mdd:.d$}"))
+                    .unwrap_or(6);
+                write!(
+                    f,
+                    "section at x = {x:.3} is at Mach {mach:.d$}, above its drag-divergence Mach {mdd:.d$}: Korn's drag rise applies there"
+                )
+            }
             Warning::HighLift { x, cl } => write!(
                 f,
                 "section at x = {x:.3} works at Cl = {cl:.2}, beyond {HIGH_LIFT}: real sections stall there, the quartic polar does not"
@@ -173,6 +179,32 @@ impl StripModel {
 mod tests {
     use super::*;
     use crate::aero::strip::beech_takeoff_model;
+
+    /// "Mach 0.604, above its drag-divergence Mach 0.604" read as a contradiction: the
+    /// figures get the decimals that tell them apart.
+    #[test]
+    fn the_compared_mach_numbers_read_differently() {
+        let w = Warning::DragDivergence {
+            x: 0.584,
+            mach: 0.60405,
+            mdd: 0.60364,
+        }
+        .to_string();
+        assert!(
+            w.contains("Mach 0.6041, above its drag-divergence Mach 0.6036"),
+            "{w}"
+        );
+        let w = Warning::DragDivergence {
+            x: 0.2,
+            mach: 0.487,
+            mdd: 0.446,
+        }
+        .to_string();
+        assert!(
+            w.contains("Mach 0.487, above its drag-divergence Mach 0.446"),
+            "{w}"
+        );
+    }
 
     #[test]
     fn a_blade_pitched_far_up_warns_of_high_lift() {
