@@ -186,7 +186,7 @@ mod tests {
     fn the_compared_mach_numbers_read_differently() {
         let w = Warning::DragDivergence {
             x: 0.584,
-            mach: 0.60405,
+            mach: 0.60412,
             mdd: 0.60364,
         }
         .to_string();
