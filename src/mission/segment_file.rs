@@ -40,6 +40,7 @@ pub(super) fn segment(
         "steps",
     ])?;
     let name = r.string("name")?.ok_or_else(|| r.missing("name"))?;
+    const MAX_NAME_BYTES: usize = 64;
     // Names become table columns and sweep prefixes beside these words.
     const RESERVED: [&str; 5] = [
         "segment",
@@ -54,6 +55,17 @@ pub(super) fn segment(
             format!(
                 "'{name}' cannot name a segment: use a word other than {} (and not empty)",
                 RESERVED.join(", ")
+            ),
+        ));
+    }
+    // Names become file names (`blades/NAME.toml`, `maps/NAME_*.svg`) and column names:
+    // file systems allow 255 bytes in a name, and the longest suffix added is well under 64.
+    if name.len() > MAX_NAME_BYTES {
+        return Err(r.invalid(
+            "name",
+            format!(
+                "is {} bytes long; a segment name becomes file and column names, so at most {MAX_NAME_BYTES} bytes",
+                name.len()
             ),
         ));
     }

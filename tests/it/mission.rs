@@ -338,6 +338,15 @@ fn bad_mission_files_name_the_segment_and_field() {
         &base.replace("kind = \"loiter\"", "kind = \"orbit\""),
         &["segment[loiter].kind", "orbit"],
     );
+    // A name that would become a file name longer than file systems allow (issue 22, case
+    // 10): refused before any work, the limit named.
+    mission_fails(
+        &base.replace(
+            "name = \"loiter\"",
+            &format!("name = \"{}\"", "l".repeat(300)),
+        ),
+        &["name", "300 bytes long", "at most 64 bytes"],
+    );
     mission_fails(
         &base.replace("kind = \"dash\"", "kind = \"power\""),
         &["segment[loiter]", "CD0"],
