@@ -182,6 +182,14 @@ pub fn from_table(
             "\"fuel\" needs the engine's fuel consumption: give engine.sfc (for example \"0.58 lb/hp/h\")".into(),
         ));
     }
+    if engine.and_then(|e| e.sfc).is_none()
+        && let Some(s) = segments.iter().find(|s| s.steps.is_some())
+    {
+        return Err(InputError::field(
+            &format!("segment[{}].steps", s.name),
+            "integrates the fuel burned: it applies only with engine.sfc; remove it or give the engine an sfc".into(),
+        ));
+    }
     if engine.and_then(|e| e.sfc).is_some() && !is_timed(&segments) {
         return Err(InputError::field(
             "engine.sfc",
@@ -303,7 +311,14 @@ fn aircraft(t: &toml::Table) -> Result<Aircraft, InputError> {
         cd0: aircraft_field("cd0").read(&r)?,
         cl_max: aircraft_field("cl_max").read(&r)?,
         min_speed_ratio: {
-            let v = aircraft_field("min_speed_ratio").read(&r)?.unwrap_or(1.2);
+            let given = aircraft_field("min_speed_ratio").read(&r)?;
+            if given.is_some() && r.value("cl_max").is_none() {
+                return Err(r.invalid(
+                    "min_speed_ratio",
+                    "is a multiple of the stall speed, which needs cl_max: give aircraft.cl_max or remove it".into(),
+                ));
+            }
+            let v = given.unwrap_or(1.2);
             if v < 1.0 {
                 return Err(r.invalid("min_speed_ratio", format!("{v} must be at least 1")));
             }

@@ -71,6 +71,18 @@ pub(super) fn segment(
     }
     let kind_text = r.string("kind")?.ok_or_else(|| r.missing("kind"))?;
     let kind = SegmentKind::from_name(&kind_text).map_err(|m| r.invalid("kind", m))?;
+    // A climb's fields on another kind would be ignored: refused instead.
+    for key in ["climb_rate", "climb_gradient"] {
+        if kind != SegmentKind::Climb && r.value(key).is_some() {
+            return Err(r.invalid(
+                key,
+                format!(
+                    "applies to climb segments only; this is a {} segment",
+                    kind.name()
+                ),
+            ));
+        }
+    }
     let field = |name: &str| segment_field(name).read(&r);
     let rpm = field("rpm")?.ok_or_else(|| r.missing("rpm"))?;
     let altitude = field("altitude")?.ok_or_else(|| r.missing("altitude"))?;

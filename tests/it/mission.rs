@@ -338,6 +338,22 @@ fn bad_mission_files_name_the_segment_and_field() {
         &base.replace("kind = \"loiter\"", "kind = \"orbit\""),
         &["segment[loiter].kind", "orbit"],
     );
+    // Fields that do not apply are refused, not ignored (issue 22, case 9).
+    mission_fails(
+        &base.replace(
+            "kind = \"loiter\"",
+            "kind = \"loiter\"\nclimb_rate = \"500 ft/min\"",
+        ),
+        &["segment[loiter].climb_rate", "climb segments only"],
+    );
+    mission_fails(
+        &base.replace("kind = \"loiter\"", "kind = \"loiter\"\nsteps = 4"),
+        &["segment[loiter].steps", "engine.sfc"],
+    );
+    mission_fails(
+        &base.replace("[aircraft]", "[aircraft]\nmin_speed_ratio = 1.3"),
+        &["aircraft.min_speed_ratio", "cl_max"],
+    );
     // A name that would become a file name longer than file systems allow (issue 22, case
     // 10): refused before any work, the limit named.
     mission_fails(
