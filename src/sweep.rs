@@ -9,7 +9,7 @@
 //! independent and results are collected in point order.
 
 use crate::input::InputError;
-use crate::mission::fields::{self, AIRCRAFT_FIELDS, Field, SEGMENT_FIELDS};
+use crate::mission::fields::{self, Field, SEGMENT_FIELDS};
 use crate::mission::{Mission, MissionError, NoVerdict, file, study};
 use crate::units;
 use rayon::prelude::*;
@@ -62,11 +62,13 @@ pub fn parse_vary(spec: &str, segments: &[String]) -> Result<Vary, InputError> {
     let (table, field) = target.rsplit_once('.').ok_or_else(|| {
         vary_error(
             spec,
-            format!("'{target}' is not SEGMENT.FIELD (or aircraft.FIELD)"),
+            format!(
+                "'{target}' is not SEGMENT.FIELD (or aircraft.FIELD, engine.FIELD, propeller.diameter)"
+            ),
         )
     })?;
-    let fields: &'static [Field] = if table == "aircraft" {
-        &AIRCRAFT_FIELDS
+    let fields: &'static [Field] = if let Some(f) = fields::of_place(table) {
+        f
     } else {
         if !segments.iter().any(|s| s == table) {
             return Err(vary_error(
@@ -249,25 +251,7 @@ impl Template {
         for (v, &x) in varies.iter().zip(values) {
             let error =
                 |message: String| InputError::field(&format!("--vary {}", v.label), message);
-            let set = if v.table == "aircraft" {
-                fields::find(&AIRCRAFT_FIELDS, &v.field)
-                    .ok_or_else(|| format!("'{}' is not an aircraft field", v.field))
-                    .and_then(|f| f.check(x))
-                    .and_then(|()| match m.aircraft.as_mut() {
-                        Some(a) => fields::set_aircraft(a, &v.field, x),
-                        None => Err("the mission has no [aircraft] table".into()),
-                    })
-            } else {
-                fields::find(&SEGMENT_FIELDS, &v.field)
-                    .ok_or_else(|| format!("'{}' is not a segment field", v.field))
-                    .and_then(|f| f.check(x))
-                    .and_then(
-                        |()| match m.segments.iter_mut().find(|s| s.name == v.table) {
-                            Some(s) => fields::set_segment(s, &v.field, x),
-                            None => Err(format!("the mission has no segment '{}'", v.table)),
-                        },
-                    )
-            };
+            let set = fields::set(&mut m, &v.table, &v.field, x);
             set.map_err(error)?;
         }
         Ok(m)

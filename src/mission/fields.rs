@@ -129,6 +129,21 @@ pub const AIRCRAFT_FIELDS: [Field; 7] = [
     Field::number("min_speed_ratio", Accepts::Positive),
 ];
 
+/// The numeric fields of `[engine]` that a sweep may vary.
+pub const ENGINE_FIELDS: [Field; 3] = [
+    Field::quantity("max_power", Kind::Power, "W", Accepts::Positive),
+    Field::quantity("sfc", Kind::FuelConsumption, "kg/J", Accepts::Positive),
+    Field::number("lapse_exponent", Accepts::NonNegative),
+];
+
+/// The numeric fields of the propeller that a sweep may vary.
+pub const PROPELLER_FIELDS: [Field; 1] = [Field::quantity(
+    "diameter",
+    Kind::Length,
+    "m",
+    Accepts::Positive,
+)];
+
 /// The field `name` of `fields`.
 pub fn find(fields: &'static [Field], name: &str) -> Option<&'static Field> {
     fields.iter().find(|f| f.name == name)
@@ -171,6 +186,30 @@ pub fn set_segment(segment: &mut Segment, name: &str, v: f64) -> Result<(), Stri
             | (Some(ThrustSpec::Coefficient(t)), "thrust_coefficient") => *t = v,
             _ => return uses("is not given this thrust field"),
         },
+        // A cruise's distance is its duration at its speed.
+        "distance" => match (segment.kind, segment.airspeed) {
+            (super::SegmentKind::Cruise, Airspeed::Speed(speed)) => {
+                segment.duration = Some(v / speed)
+            }
+            _ => return uses("is not a cruise given a speed"),
+        },
+        // A climb's rate or gradient sets sin(gamma) (as the reader does).
+        "climb_rate" | "climb_gradient" => match (&mut segment.thrust, segment.airspeed) {
+            (Some(ThrustSpec::Climb { sin_gamma }), Airspeed::Speed(speed)) => {
+                let sine = if name == "climb_rate" {
+                    v / speed
+                } else {
+                    v / (1.0 + v * v).sqrt()
+                };
+                if sine >= 1.0 {
+                    return Err(format!(
+                        "a climb rate of {v} m/s is not below the airspeed {speed} m/s"
+                    ));
+                }
+                *sin_gamma = sine;
+            }
+            _ => return uses("is not a climb given a speed"),
+        },
         _ => return Err(format!("'{name}' cannot be varied by a sweep")),
     }
     Ok(())
@@ -187,6 +226,61 @@ pub fn set_aircraft(aircraft: &mut Aircraft, name: &str, v: f64) -> Result<(), S
         "cl_max" => aircraft.cl_max = Some(v),
         "min_speed_ratio" => aircraft.min_speed_ratio = v,
         _ => return Err(format!("'{name}' is not an aircraft field")),
+    }
+    Ok(())
+}
+
+/// The fields a sweep may vary in `place`: `aircraft`, `engine`, `propeller`, or `None`
+/// for a segment's.
+pub fn of_place(place: &str) -> Option<&'static [Field]> {
+    match place {
+        "aircraft" => Some(&AIRCRAFT_FIELDS),
+        "engine" => Some(&ENGINE_FIELDS),
+        "propeller" => Some(&PROPELLER_FIELDS),
+        _ => None,
+    }
+}
+
+/// Sets field `name` of `place` (`aircraft`, `engine`, `propeller` or a segment's name)
+/// of `mission` to `v` (SI), checked as the mission reader checks it.
+pub fn set(mission: &mut super::Mission, place: &str, name: &str, v: f64) -> Result<(), String> {
+    let fields = of_place(place).unwrap_or(&SEGMENT_FIELDS);
+    let what = of_place(place).map_or("a segment", |_| place);
+    find(fields, name)
+        .ok_or_else(|| format!("'{name}' is not {what} field"))?
+        .check(v)?;
+    match place {
+        "aircraft" => match mission.aircraft.as_mut() {
+            Some(a) => set_aircraft(a, name, v),
+            None => Err("the mission has no [aircraft] table".into()),
+        },
+        "engine" => match mission.engine.as_mut() {
+            Some(e) => set_engine(e, name, v),
+            None => Err("the mission has no [engine] table".into()),
+        },
+        "propeller" => {
+            mission.propeller.diameter = v;
+            // Written blades then give the diameter in m.
+            mission.propeller.diameter_text = None;
+            Ok(())
+        }
+        segment => match mission.segments.iter_mut().find(|s| s.name == segment) {
+            Some(s) => set_segment(s, name, v),
+            None => Err(format!("the mission has no segment '{segment}'")),
+        },
+    }
+}
+
+/// Sets field `name` of `engine` to `v` (SI, already checked for sign); the reader's
+/// ranges hold too.
+pub fn set_engine(engine: &mut super::Engine, name: &str, v: f64) -> Result<(), String> {
+    match name {
+        "max_power" => engine.max_power = v,
+        "sfc" if v < 1e-6 => engine.sfc = Some(v),
+        "sfc" => return Err(format!("{} g/kWh must be below 3600 g/kWh", v * 3.6e9)),
+        "lapse_exponent" if v <= 3.0 => engine.lapse_exponent = v,
+        "lapse_exponent" => return Err(format!("{v} must be from 0 (flat rated) to 3")),
+        _ => return Err(format!("'{name}' is not an engine field")),
     }
     Ok(())
 }

@@ -1,6 +1,6 @@
 //! Sweeps: grid, thread independence, shards, bad specs.
 
-use crate::common::{run, tbm_mission};
+use crate::common::{root, run, tbm_mission};
 use proptrade::sweep;
 
 fn sweep_csv(extra: &[&str]) -> String {
@@ -129,4 +129,49 @@ fn json_has_one_object_per_point() {
     // Longer loiter, more loss for the variable-twist blade too.
     let loss = |r: &serde_json::Value| r["variable_twist_loss_kwh"].as_f64().unwrap();
     assert!(loss(&rows[0]) < loss(&rows[1]) && loss(&rows[1]) < loss(&rows[2]));
+}
+
+/// Sweeps vary what a designer trades (issue 22, case 15): the engine's rating, sfc and
+/// lapse, the propeller's diameter, a cruise's distance and a climb's rate; each moves the
+/// answer, a point the engine cannot fly says why, and a field that does not apply is
+/// refused.
+#[test]
+fn sweeps_vary_the_engine_the_diameter_the_distance_and_the_climb() {
+    let m = root().join("missions/tbm850-isr-patrol.toml");
+    let m = m.to_str().unwrap();
+    let sweep = |vary: &str| -> Vec<serde_json::Value> {
+        let v = crate::common::run_json(&["sweep", m, "--vary", vary, "--format", "json"]);
+        v.as_array().unwrap().clone()
+    };
+    let fuel = |r: &serde_json::Value| r["fuel_saving_kg"].as_f64();
+    for vary in [
+        "propeller.diameter=88in..94in:2",
+        "outbound.distance=100nmi..300nmi:2",
+        "climb.climb_rate=1000ft/min..1400ft/min:2",
+        "engine.sfc=0.5lb/hp/h..0.7lb/hp/h:2",
+    ] {
+        let rows = sweep(vary);
+        assert_eq!(rows.len(), 2, "{vary}");
+        assert!(rows.iter().all(|r| r["status"] == "ok"), "{vary}: {rows:?}");
+        let (a, b) = (fuel(&rows[0]).unwrap(), fuel(&rows[1]).unwrap());
+        assert!((a - b).abs() > 1e-6 * a.abs(), "{vary}: {a} and {b}");
+    }
+    // 600 hp cannot lift the climb's 656 hp: that point has no verdict and says why.
+    let rows = sweep("engine.max_power=600hp..900hp:2");
+    let status = rows[0]["status"].as_str().unwrap();
+    assert!(
+        status.contains("600.0 hp") && status.contains("climb"),
+        "{status}"
+    );
+    assert!(fuel(&rows[0]).is_none());
+    assert_eq!(rows[1]["status"], "ok");
+    // The dash is a cruise: it has no climb rate.
+    let o = run(&[
+        "sweep",
+        m,
+        "--vary",
+        "dash.climb_rate=1000ft/min..2000ft/min:2",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("not a climb"));
 }
