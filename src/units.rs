@@ -112,6 +112,8 @@ impl Kind {
                 ("kW", 1000.0),
                 ("MW", 1.0e6),
                 ("hp", HORSEPOWER),
+                // Shaft horsepower (turboprops): the same mechanical horsepower.
+                ("shp", HORSEPOWER),
             ],
             Kind::Force => &[("N", 1.0), ("kN", 1000.0), ("lbf", POUND_FORCE)],
             Kind::Weight => &[
@@ -140,6 +142,8 @@ impl Kind {
                 ("lb/hp/h", POUND / (HORSEPOWER * 3600.0)),
                 ("lb/(hp h)", POUND / (HORSEPOWER * 3600.0)),
                 ("lb/hp/hr", POUND / (HORSEPOWER * 3600.0)),
+                ("lb/shp/h", POUND / (HORSEPOWER * 3600.0)),
+                ("lb/shp/hr", POUND / (HORSEPOWER * 3600.0)),
                 ("g/kW/h", 1e-3 / (1e3 * 3600.0)),
                 ("g/kWh", 1e-3 / (1e3 * 3600.0)),
                 ("g/(kW h)", 1e-3 / (1e3 * 3600.0)),
@@ -400,6 +404,16 @@ mod tests {
             parse("sfc", "0.58 lb", Kind::FuelConsumption),
             Err(UnitError::WrongKind { .. })
         ));
+        // Turboprop units: shaft horsepower is the mechanical horsepower, 745.69987 W.
+        assert_eq!(
+            parse("sfc", "0.58 lb/shp/h", Kind::FuelConsumption).unwrap(),
+            us
+        );
+        assert_relative_eq!(
+            parse("max_power", "850 shp", Kind::Power).unwrap(),
+            850.0 * 745.699_871_582_270_2,
+            max_relative = 1e-15
+        );
     }
 
     #[test]
