@@ -413,7 +413,8 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
     );
     let points = pool.install(|| sweep::run(&template, &varies, shard, &|| bar.inc(1)));
     bar.finish_and_clear();
-    let df = report::sweep::frame_of(&points, &varies, &segments)?;
+    let counts = report::sweep::Counts::of(template.base());
+    let df = report::sweep::frame_of(&points, &varies, &segments, counts)?;
     let mut text = match args.format {
         Format::Table => {
             // Each distinct warning once on stderr, as for the other commands.

@@ -7,17 +7,36 @@ use crate::sweep::{Axis, PartManifest, SweepPoint, Vary};
 use polars::prelude::*;
 use std::path::{Path, PathBuf};
 
+/// What the swept mission counts, which sets the sweep table's columns whatever its
+/// points found (so that every part of a sharded sweep, an empty one too, has the same).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Counts {
+    /// Some segment has a duration: losses are energies, and the shaft-energy saving and
+    /// break-even mass exist.
+    pub timed: bool,
+    /// The engine has an sfc: the fuel saving exists.
+    pub fuel: bool,
+}
+
+impl Counts {
+    /// What `mission` counts.
+    pub fn of(mission: &crate::mission::Mission) -> Self {
+        Self {
+            timed: crate::mission::is_timed(&mission.segments),
+            fuel: mission.sfc().is_some(),
+        }
+    }
+}
+
 /// One row per point: the point number, the varied values, then the verdict columns
 /// (empty where the point failed, with the reason in `status`).
 pub fn frame_of(
     points: &[SweepPoint],
     varies: &[Vary],
     segments: &[String],
+    counts: Counts,
 ) -> crate::report::ReportResult<DataFrame> {
-    let timed = points
-        .iter()
-        .find_map(|p| p.result.as_ref().ok().map(|r| r.timed))
-        .unwrap_or(true);
+    let timed = counts.timed;
     let loss = if timed {
         super::mission::rows::LossUnit::KilowattHour
     } else {
@@ -55,10 +74,7 @@ pub fn frame_of(
         }));
     }
     columns.push(opt("cd0".into(), &|r| r.cd0));
-    let burns_fuel = points
-        .iter()
-        .any(|p| p.result.as_ref().is_ok_and(|r| r.fuel_saving_kg.is_some()));
-    if burns_fuel {
+    if counts.fuel {
         columns.push(opt("fuel_saving_kg".into(), &|r| r.fuel_saving_kg));
         columns.push(opt("fuel_saving_percent".into(), &|r| {
             r.fuel_saving_percent
@@ -333,9 +349,10 @@ pub fn write(
             .collect()
     };
     let lost = of(&|r| Some(r.lost_energy_saving_percent));
-    let fuel = points
-        .iter()
-        .any(|p| p.result.as_ref().is_ok_and(|r| r.fuel_saving_kg.is_some()))
+    // The fuel map where the table has the fuel column (as the merge decides it).
+    let fuel = df
+        .column("fuel_saving_kg")
+        .is_ok()
         .then(|| of(&|r| r.fuel_saving_kg));
     let dir = OutputDir::create(out)?;
     write_tables(&dir, df, &axes, &coords, &lost, fuel.as_deref())?;

@@ -112,6 +112,20 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> ReportResult<PathBuf> {
     if dirs.is_empty() {
         return Err(refused("merge", "give the part folders to join".into()));
     }
+    // The output must not be one of the parts: writing it would replace a part being read.
+    let same = |a: &Path, b: &Path| match (a.canonicalize(), b.canonicalize()) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => a == b,
+    };
+    if let Some(d) = dirs.iter().find(|d| same(d, out)) {
+        return Err(refused(
+            "merge",
+            format!(
+                "the output {} is also one of the parts; give the merged sweep a folder of its own",
+                d.display()
+            ),
+        ));
+    }
     super::output::check(out)?;
     let mut manifests = Vec::new();
     let mut frames = Vec::new();

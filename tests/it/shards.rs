@@ -94,6 +94,18 @@ fn four_shards_merged_are_the_unsharded_sweep_byte_for_byte() {
         vec![d.join("full").to_str().unwrap().to_string()],
         "not a part",
     );
+    // The output one of the parts (issue 22, case 6): refused before anything is written,
+    // the part left as it was.
+    let before = std::fs::read(Path::new(&parts[0]).join("part.json")).unwrap();
+    let mut args = vec!["merge".to_string(), parts[0].clone()];
+    args.extend(parts.iter().cloned());
+    let o = run(&args);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("also one of the parts"));
+    assert_eq!(
+        std::fs::read(Path::new(&parts[0]).join("part.json")).unwrap(),
+        before
+    );
 }
 
 #[test]
@@ -161,4 +173,59 @@ fn sweep_prints_csv_and_notes_a_rederived_cd0() {
     // Varying the dash that derives CD0 makes every point another airframe: said on stderr.
     let e = String::from_utf8_lossy(&o.stderr);
     assert!(e.contains("different airframe"), "{e}");
+}
+
+/// More shards than points (issue 22, case 6): the empty part of a fuel sweep has the same
+/// columns as the others, and the parts merge into the unsharded sweep.
+#[test]
+fn an_empty_part_of_a_fuel_sweep_merges() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let isr = root().join("missions/tbm850-isr-patrol.toml");
+    let sweep = |out: &Path, shard: Option<&str>| {
+        let mut args = vec![
+            "sweep".to_string(),
+            isr.to_str().unwrap().to_string(),
+            "--vary".into(),
+            "loiter.duration=2h..3h:2".into(),
+            "--out".into(),
+            out.to_str().unwrap().to_string(),
+        ];
+        if let Some(s) = shard {
+            args.extend(["--shard".to_string(), s.to_string()]);
+        }
+        let o = run(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    };
+    sweep(&d.join("full"), None);
+    let parts: Vec<String> = (1..=3)
+        .map(|i| {
+            let p = d.join(format!("p{i}"));
+            sweep(&p, Some(&format!("{i}/3")));
+            p.to_str().unwrap().to_string()
+        })
+        .collect();
+    let empty = std::fs::read_to_string(Path::new(&parts[2]).join("sweep.csv")).unwrap();
+    let full = std::fs::read_to_string(d.join("full").join("sweep.csv")).unwrap();
+    assert_eq!(
+        empty.lines().next(),
+        full.lines().next(),
+        "the empty part's header"
+    );
+    assert!(empty.lines().next().unwrap().contains("fuel_saving_kg"));
+    let merged = d.join("merged");
+    let mut args = vec!["merge".to_string(), merged.to_str().unwrap().to_string()];
+    args.extend(parts.iter().cloned());
+    let o = run(&args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for f in [
+        "sweep.csv",
+        "sweep.md",
+        "saving.svg",
+        "lost_energy_saving.svg",
+    ] {
+        let a = std::fs::read(d.join("full").join(f)).unwrap();
+        let b = std::fs::read(merged.join(f)).unwrap();
+        assert!(a == b, "{f} differs");
+    }
 }
