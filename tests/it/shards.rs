@@ -141,6 +141,48 @@ fn shard_auto_reads_a_slurm_job_array() {
         .unwrap();
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("SLURM_ARRAY_TASK_ID"));
+    // A stepped array (--array=1-7:2) and a COUNT that disagrees with MIN..MAX (issue 22,
+    // case 7): refused by every task alike, before any work.
+    for (id, vars, says) in [
+        (
+            "1",
+            [
+                ("SLURM_ARRAY_TASK_STEP", "2"),
+                ("SLURM_ARRAY_TASK_COUNT", "4"),
+            ],
+            "steps by 2",
+        ),
+        (
+            "3",
+            [
+                ("SLURM_ARRAY_TASK_STEP", "2"),
+                ("SLURM_ARRAY_TASK_COUNT", "4"),
+            ],
+            "steps by 2",
+        ),
+        (
+            "1",
+            [
+                ("SLURM_ARRAY_TASK_COUNT", "3"),
+                ("SLURM_ARRAY_TASK_STEP", "1"),
+            ],
+            "disagrees",
+        ),
+    ] {
+        let o = Command::new(env!("CARGO_BIN_EXE_proptrade"))
+            .args(&args)
+            .env("SLURM_ARRAY_TASK_ID", id)
+            .env("SLURM_ARRAY_TASK_MIN", "1")
+            .env("SLURM_ARRAY_TASK_MAX", "7")
+            .envs(vars)
+            .output()
+            .unwrap();
+        assert_eq!(o.status.code(), Some(2), "task {id}");
+        assert!(
+            String::from_utf8_lossy(&o.stderr).contains(says),
+            "task {id}"
+        );
+    }
 }
 
 #[test]
