@@ -97,7 +97,7 @@ def edges_of(path: Path, modules: set) -> set:
     in_cli = me[:1] == ("cli",)
     root = "proptrade" if in_cli else "crate"
     found = []
-    for m in re.finditer(r"(pub(?:\([a-z]+\))?\s+)?use\s+([^;]+);", text):
+    for m in re.finditer(r"(pub(?:\([a-z]+\))?\s+)?\buse\s+([^;]+);", text):
         if m.group(1):  # a re-export is a facade, not a dependency
             continue
         found += expand_use(re.sub(r"\s+", "", m.group(2)))

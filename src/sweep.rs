@@ -172,7 +172,7 @@ pub fn shard_from_slurm(
     let min = number("SLURM_ARRAY_TASK_MIN")?.unwrap_or(0);
     // Checked from what every task of the array sees alike (not from its own id), so that
     // an array the shards cannot map onto is refused by all of its tasks, before any work.
-    let refuse = |why: String| {
+    let unmappable = |why: String| {
         Err(InputError::field(
             "--shard auto",
             format!("{why}; give a consecutive array (sbatch --array=MIN-MAX), or --shard I/N"),
@@ -181,7 +181,7 @@ pub fn shard_from_slurm(
     if let Some(step) = number("SLURM_ARRAY_TASK_STEP")?
         && step != 1
     {
-        return refuse(format!(
+        return unmappable(format!(
             "the job array steps by {step} (SLURM_ARRAY_TASK_STEP), so its tasks are not the shards 1..N"
         ));
     }
@@ -190,7 +190,7 @@ pub fn shard_from_slurm(
         number("SLURM_ARRAY_TASK_MAX")?,
     ) {
         (Some(c), Some(max)) if max < min || c != max - min + 1 => {
-            return refuse(format!(
+            return unmappable(format!(
                 "SLURM_ARRAY_TASK_COUNT = {c} disagrees with SLURM_ARRAY_TASK_MIN..MAX = {min}..{max} (the array is not consecutive)"
             ));
         }
