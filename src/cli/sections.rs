@@ -7,6 +7,7 @@ use proptrade::aero::goldstein_table;
 use proptrade::aero::strip::{Condition, Station, StripModel};
 use proptrade::aero::tiploss;
 use proptrade::propeller::Propeller;
+use proptrade::propeller::REYNOLDS_RANGE;
 use proptrade::report::{self, table};
 use proptrade::{InputError, Result};
 use serde::Serialize;
@@ -97,9 +98,16 @@ fn polar_station(args: &PolarArgs, propeller: &Propeller) -> Result<Station> {
         );
     }
     let reynolds = match (f.reynolds, propeller.reference_reynolds(args.x)) {
-        (Some(re), _) if re > 0.0 && re.is_finite() => re,
+        (Some(re), _) if (REYNOLDS_RANGE.0..=REYNOLDS_RANGE.1).contains(&re) => re,
         (Some(re), _) => {
-            return Err(InputError::field("--reynolds", format!("{re} must be positive")).into());
+            return Err(InputError::field(
+                "--reynolds",
+                format!(
+                    "{re:e} must be from {:e} to {:e}",
+                    REYNOLDS_RANGE.0, REYNOLDS_RANGE.1
+                ),
+            )
+            .into());
         }
         (None, Some(re)) => re,
         // The quartic polar has no Reynolds number: any value shows the same polar.

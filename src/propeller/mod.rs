@@ -21,6 +21,10 @@
 
 mod polar;
 mod span;
+/// The Reynolds numbers a section's polar may be given at or asked for: from 1e3 (far below
+/// any propeller's) to 1e9 (far above).
+pub const REYNOLDS_RANGE: (f64, f64) = (1e3, 1e9);
+
 pub mod xfoil;
 
 pub use polar::{ParametricSection, SectionPolarData, SpanSection, TableCurve, TableData};

@@ -168,8 +168,9 @@ fn read_table(r: &TableReader, base: &std::path::Path) -> Result<TableData, Inpu
                     format!("{f} does not state its Reynolds number; give reynolds = [...]"),
                 )
             })?;
-        if !(re > 0.0 && re.is_finite()) {
-            return Err(r.invalid("reynolds", format!("{re} must be positive")));
+        let (lo, hi) = super::REYNOLDS_RANGE;
+        if !(lo..=hi).contains(&re) {
+            return Err(r.invalid("reynolds", format!("{re} must be from {lo:e} to {hi:e}")));
         }
         let resolved = std::fs::canonicalize(&path).unwrap_or(path);
         polars.push((re, resolved.display().to_string(), table.rows));
@@ -368,8 +369,11 @@ fn check(r: &TableReader, p: &ParametricSection) -> Result<(), InputError> {
     if !(p.mach_crit > 0.0 && p.mach_crit < 1.0) {
         return bad("mach_crit", p.mach_crit, "in (0, 1)");
     }
-    if !(p.reynolds_ref > 0.0 && p.reynolds_ref.is_finite()) {
-        return bad("reynolds_ref", p.reynolds_ref, "positive");
+    if !(super::REYNOLDS_RANGE.0..=super::REYNOLDS_RANGE.1).contains(&p.reynolds_ref) {
+        return Err(r.invalid(
+            "reynolds_ref",
+            format!("{:e} must be from 1e3 to 1e9", p.reynolds_ref),
+        ));
     }
     if !(p.reynolds_exponent > -2.0 && p.reynolds_exponent <= 0.0) {
         return bad("reynolds_exponent", p.reynolds_exponent, "in (-2, 0]");

@@ -495,3 +495,63 @@ fn case_2_3_global_optimum_and_camber() {
     let v = run_json(&["mission", m.to_str().unwrap(), "--format", "json"]);
     assert!(v["segments"][0]["tip_mach"].as_f64().unwrap() > 0.5);
 }
+
+/// Issue 22, case 4: section data out of physics is refused, naming the field or row and
+/// the valid range: an infinite Cd, a lift that falls with the angle, a reference Reynolds
+/// number of 1e300, and `polar --reynolds 1e-300`.
+#[test]
+fn section_data_out_of_physics_is_refused() {
+    let param = root().join("missions/props/beech1900d-parametric.toml");
+    let text = std::fs::read_to_string(&param).unwrap();
+    let huge = text.replacen("reynolds_ref = 1e6", "reynolds_ref = 1e300", 1);
+    assert_ne!(huge, text);
+    let (_d, p) = file_with("p.toml", &huge);
+    refused(
+        &["analyze", &p, "-J", "0.7", "--rpm", "1700"],
+        &["reynolds_ref", "1e300", "from 1e3 to 1e9"],
+    );
+    refused(
+        &[
+            "polar",
+            param.to_str().unwrap(),
+            "--x",
+            "0.75",
+            "--reynolds",
+            "1e-300",
+            "--mach",
+            "0.3",
+        ],
+        &["--reynolds", "1e-300", "from 1e3 to 1e9"],
+    );
+    // Table sections: a CSV beside a propeller file that uses it.
+    let dir = tempfile::tempdir().unwrap();
+    let beech = std::fs::read_to_string(beech_path()).unwrap();
+    for (csv, says) in [
+        (
+            "alpha_deg,cl,cd\n-2,-0.2,0.01\n0,0.0,0.01\n2,0.2,inf\n4,0.4,0.012\n",
+            "finite Cd",
+        ),
+        (
+            "alpha_deg,cl,cd\n-2,0.4,0.01\n0,0.3,0.01\n2,0.2,0.01\n4,0.1,0.012\n",
+            "does not rise",
+        ),
+    ] {
+        std::fs::write(dir.path().join("s.csv"), csv).unwrap();
+        let prop = format!(
+            "{beech}\n[propeller.polar]\nkind = \"table\"\nfiles = [\"s.csv\"]\nreynolds = [1e6]\n"
+        );
+        let path = dir.path().join("p.toml");
+        std::fs::write(&path, prop).unwrap();
+        refused(
+            &[
+                "analyze",
+                path.to_str().unwrap(),
+                "-J",
+                "0.7",
+                "--rpm",
+                "1700",
+            ],
+            &["s.csv", says],
+        );
+    }
+}
