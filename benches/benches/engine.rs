@@ -36,7 +36,7 @@ fn engine(c: &mut Criterion) {
         b.iter(|| {
             k += 1;
             let l = 0.2283 * (1.0 + 1e-3 * (k % 97) as f64);
-            goldstein_table::interpolated(black_box(4), black_box(l), DEFAULT_PANELS).unwrap()
+            goldstein_table::interpolated(black_box(4), black_box(l)).unwrap()
         })
     });
     c.bench_function("optimize_max_thrust_40_stations", |b| {

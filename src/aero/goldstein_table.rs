@@ -55,26 +55,18 @@ fn table(blades: u32) -> Arc<Table> {
 }
 
 impl Table {
-    fn node(
-        &self,
-        blades: u32,
-        j: usize,
-        panels: usize,
-    ) -> Result<Arc<GoldsteinSolution>, GoldsteinError> {
+    fn node(&self, blades: u32, j: usize) -> Result<Arc<GoldsteinSolution>, GoldsteinError> {
         self.nodes[j]
-            .get_or_init(|| GoldsteinSolution::solve(blades, node_pitch(j), panels).map(Arc::new))
+            .get_or_init(|| {
+                GoldsteinSolution::solve(blades, node_pitch(j), DEFAULT_PANELS).map(Arc::new)
+            })
             .clone()
     }
 }
 
 /// Goldstein's factor for `blades` blades at wake pitch `pitch`, interpolated in `ln l`
-/// between the table's four nearest nodes (with `panels` panels on each node's lifting
-/// line: the table is for [`super::goldstein::DEFAULT_PANELS`]).
-pub fn interpolated(
-    blades: u32,
-    pitch: f64,
-    panels: usize,
-) -> Result<GoldsteinSolution, GoldsteinError> {
+/// between the table's four nearest nodes (each solved with [`DEFAULT_PANELS`] panels).
+pub fn interpolated(blades: u32, pitch: f64) -> Result<GoldsteinSolution, GoldsteinError> {
     if blades < 2 {
         return Err(GoldsteinError::TooFewBlades(blades));
     }
@@ -89,18 +81,16 @@ pub fn interpolated(
     let j = (s.floor() as usize).min(n - 2);
     let first = j.saturating_sub(1).min(n - 4);
     let nodes: Vec<Arc<GoldsteinSolution>> = (first..first + 4)
-        .map(|k| t.node(blades, k, panels))
+        .map(|k| t.node(blades, k))
         .collect::<Result<_, _>>()?;
     // Lagrange weights in the node index (uniform in ln l).
-    let u: Vec<f64> = (first..first + 4).map(|k| k as f64).collect();
-    let weights: Vec<f64> = (0..4)
-        .map(|a| {
-            (0..4)
-                .filter(|&b| b != a)
-                .map(|b| (s - u[b]) / (u[a] - u[b]))
-                .product()
-        })
-        .collect();
+    let u = std::array::from_fn::<f64, 4, _>(|a| (first + a) as f64);
+    let weights = std::array::from_fn::<f64, 4, _>(|a| {
+        (0..4)
+            .filter(|&b| b != a)
+            .map(|b| (s - u[b]) / (u[a] - u[b]))
+            .product()
+    });
     Ok(GoldsteinSolution::blend(pitch, &nodes, &weights))
 }
 
@@ -122,7 +112,7 @@ pub fn cached(blades: u32, pitch: f64) -> Result<Arc<GoldsteinSolution>, Goldste
     if let Some(hit) = cache().read().ok().and_then(|m| m.get(&key).cloned()) {
         return Ok(hit);
     }
-    let solution = Arc::new(interpolated(blades, pitch, DEFAULT_PANELS)?);
+    let solution = Arc::new(interpolated(blades, pitch)?);
     if let Ok(mut map) = cache().write() {
         if map.len() >= CACHE_LIMIT {
             map.clear();
@@ -153,7 +143,7 @@ mod tests {
             for _ in 0..12 {
                 let l = (PITCH_RANGE.0.ln() + next() * (PITCH_RANGE.1 / PITCH_RANGE.0).ln()).exp();
                 let exact = GoldsteinSolution::solve(b, l, DEFAULT_PANELS).unwrap();
-                let table = interpolated(b, l, DEFAULT_PANELS).unwrap();
+                let table = interpolated(b, l).unwrap();
                 for (e, t) in exact.control_factors().iter().zip(table.control_factors()) {
                     worst = worst.max((e - t).abs());
                 }

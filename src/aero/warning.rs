@@ -184,26 +184,21 @@ mod tests {
     /// figures get the decimals that tell them apart.
     #[test]
     fn the_compared_mach_numbers_read_differently() {
-        let w = Warning::DragDivergence {
-            x: 0.584,
-            mach: 0.60412,
-            mdd: 0.60364,
+        for (mach, mdd, reads) in [
+            (
+                0.60412,
+                0.60364,
+                "Mach 0.6041, above its drag-divergence Mach 0.6036",
+            ),
+            (
+                0.487,
+                0.446,
+                "Mach 0.487, above its drag-divergence Mach 0.446",
+            ),
+        ] {
+            let w = Warning::DragDivergence { x: 0.5, mach, mdd }.to_string();
+            assert!(w.contains(reads), "{w}");
         }
-        .to_string();
-        assert!(
-            w.contains("Mach 0.6041, above its drag-divergence Mach 0.6036"),
-            "{w}"
-        );
-        let w = Warning::DragDivergence {
-            x: 0.2,
-            mach: 0.487,
-            mdd: 0.446,
-        }
-        .to_string();
-        assert!(
-            w.contains("Mach 0.487, above its drag-divergence Mach 0.446"),
-            "{w}"
-        );
     }
 
     #[test]

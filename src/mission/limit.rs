@@ -3,7 +3,7 @@
 //! optimum blade needs no more than the available power (`docs/model.md` §8c).
 
 use super::point::{optimum, segment_point};
-use super::{Aircraft, Airspeed, Mission, Segment, SegmentKind, ThrustSpec};
+use super::{Aircraft, Airspeed, CrossFailure, Mission, Segment, SegmentKind, ThrustSpec};
 use crate::numerics::{Bracket, brent};
 use crate::units::{FOOT, KNOT};
 
@@ -81,7 +81,7 @@ pub fn allowance(
             }
             let fx = f(lower);
             if fx <= 0.0 {
-                let (mut lo, mut hi, mut f_hi) = (lower, x, fx_upper);
+                let (mut lo, mut f_lo, mut hi, mut f_hi) = (lower, fx, x, fx_upper);
                 for _ in 0..40 {
                     if f_hi.is_finite() {
                         break;
@@ -89,14 +89,14 @@ pub fn allowance(
                     let mid = 0.5 * (lo + hi);
                     let fm = f(mid);
                     if fm <= 0.0 {
-                        lo = mid;
+                        (lo, f_lo) = (mid, fm);
                     } else {
                         (hi, f_hi) = (mid, fm);
                     }
                 }
                 let bracket = Bracket {
                     a: lo,
-                    fa: f(lo),
+                    fa: f_lo,
                     b: hi,
                     fb: f_hi,
                 };
@@ -120,5 +120,28 @@ pub fn allowance(
             root(&f, sin_gamma, 0.0).map(|sg| Allowance::ClimbRate(sg * speed))
         }
         _ => None,
+    }
+}
+
+/// Why a segment's own blade cannot fly it, and, where the engine is what stops it, what the
+/// engine allows there at the mass it fails at (the aircraft's weight when no mass is known).
+pub fn explain(
+    mission: &Mission,
+    segment: &Segment,
+    cd0: Option<f64>,
+    failure: &CrossFailure,
+) -> String {
+    let allowed = mission
+        .aircraft
+        .filter(|_| failure.is_engine_limit())
+        .and_then(|a| {
+            let weight = failure
+                .failed_at_mass()
+                .map_or(a.weight, |m| m * crate::units::STANDARD_GRAVITY);
+            allowance(mission, segment, cd0, &a.with_weight(weight))
+        });
+    match allowed {
+        Some(a) => format!("{failure}; {a} at that mass"),
+        None => failure.to_string(),
     }
 }

@@ -13,7 +13,6 @@
 use super::Mission;
 use super::flight::SegmentDesign;
 use super::fuel::{Flights, FlownBlade, FuelFlight};
-use crate::aero::strip::Blade;
 use crate::numerics::{Bracket, brent};
 
 /// What a saving is counted in.
@@ -99,22 +98,25 @@ fn total(flight: &FuelFlight, measure: Measure) -> Option<f64> {
 /// round-off in their sums only.
 const ROOT_TOLERANCE: f64 = 1e-12;
 
+/// A blade's mission totals: in the payoff's measure (fuel [kg] or shaft energy [J]), and
+/// its shaft energy [J].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Totals {
+    pub total: f64,
+    pub shaft: f64,
+}
+
 impl Payoff {
-    /// The payoff of `variable` (flown by `flights`) against the best fixed blade's
-    /// mission totals (`fixed_total` in `measure`, `fixed_shaft` shaft energy [J]);
-    /// `None` when either blade cannot fly the mission. `mass_enters`: whether some
-    /// segment's thrust follows from the aircraft's weight.
+    /// The payoff of the variable-twist blade (`variable`, flown again heavier by
+    /// `flights` for the break-even mass) against the best fixed blade (`fixed`).
     pub fn of(
         flights: &Flights<'_>,
         measure: Measure,
-        variable: &FuelFlight,
-        fixed_total: f64,
-        fixed_shaft: f64,
+        variable: Totals,
+        fixed: Totals,
         mechanism_mass: Option<f64>,
-    ) -> Option<Self> {
-        let variable_total = total(variable, measure)?;
-        let variable_shaft = variable.total(|s| s.shaft_energy)?;
-        let saving = fixed_total - variable_total;
+    ) -> Self {
+        let saving = fixed.total - variable.total;
         let mass_enters = flights.mission.aircraft.is_some()
             && flights
                 .designs
@@ -133,31 +135,31 @@ impl Payoff {
         } else if saving <= 0.0 {
             Err(NoBreakEven::NoSaving)
         } else {
-            break_even(saving, fixed_total, variable_total, flights, &heavier)
+            break_even(fixed.total, variable.total, flights, &heavier)
         };
         let mechanism = mechanism_mass.and_then(|mass| {
             let with = if mass == 0.0 {
-                Ok(variable_total)
+                Ok(variable.total)
             } else {
                 heavier(mass)
             };
             with.ok().map(|t| WithMechanism {
                 mass,
                 variable_twist: t,
-                net_saving: fixed_total - t,
+                net_saving: fixed.total - t,
             })
         });
-        Some(Self {
+        Self {
             measure,
-            best_fixed: fixed_total,
-            variable_twist: variable_total,
+            best_fixed: fixed.total,
+            variable_twist: variable.total,
             saving,
-            saving_percent: percent(saving, fixed_total),
-            shaft_energy_saving: fixed_shaft - variable_shaft,
-            shaft_energy_saving_percent: percent(fixed_shaft - variable_shaft, fixed_shaft),
+            saving_percent: percent(saving, fixed.total),
+            shaft_energy_saving: fixed.shaft - variable.shaft,
+            shaft_energy_saving_percent: percent(fixed.shaft - variable.shaft, fixed.shaft),
             break_even,
             mechanism,
-        })
+        }
     }
 }
 
@@ -167,12 +169,12 @@ impl Payoff {
 /// should it fail, by Brent's method on a bracket found by doubling the estimate. Every
 /// flight is kept, so the cost of mass at the root costs no further flight.
 fn break_even(
-    saving: f64,
     fixed_total: f64,
     variable_total: f64,
     flights: &Flights<'_>,
     heavier: &dyn Fn(f64) -> Result<f64, String>,
 ) -> Result<BreakEven, NoBreakEven> {
+    let saving = fixed_total - variable_total;
     let take_off = flights
         .mission
         .aircraft
@@ -247,18 +249,17 @@ fn break_even(
     })
 }
 
-/// The payoff of a study as flown against the best fixed blade `fixed`: in fuel from the
-/// fuel flights (`flown`: the variable-twist and best fixed flights, and the `sfc`);
-/// without them, in shaft energy from flights that burn nothing (the aircraft at its
-/// weight throughout). `None` when no segment is timed, when every segment is flown at
-/// its power (every blade then takes the same power, and burns the same fuel: they differ
-/// in thrust only), or when a blade cannot fly.
+/// The payoff of a study against the best fixed blade, from the mission totals of the
+/// energy table (`variable`, `fixed`: its variable-twist and best fixed rows, in fuel with
+/// an `sfc`, else in shaft energy of the blades at the aircraft's weight throughout).
+/// `None` when no segment is timed, or when every segment is flown at its power (every
+/// blade then takes the same power and burns the same fuel: they differ in thrust only).
 pub(super) fn of_mission(
     mission: &Mission,
     cd0: Option<f64>,
     designs: &[SegmentDesign],
-    fixed: &Blade,
-    flown: Option<(&FuelFlight, &FuelFlight, f64)>,
+    variable: Totals,
+    fixed: Totals,
 ) -> Option<Payoff> {
     if !super::is_timed(designs.iter().map(|d| &d.segment))
         || designs
@@ -267,31 +268,23 @@ pub(super) fn of_mission(
     {
         return None;
     }
+    let sfc = mission.sfc();
     let flights = Flights {
         mission,
         cd0,
         designs,
-        sfc: flown.map_or(0.0, |f| f.2),
+        sfc: sfc.unwrap_or(0.0),
     };
-    let owned;
-    let (measure, variable, best_fixed) = match flown {
-        Some((variable, best_fixed, _)) => (Measure::Fuel, variable, best_fixed),
-        None => {
-            owned = (
-                flights.fly(FlownBlade::VariableTwist, None),
-                flights.fly(FlownBlade::BestFixed, Some(fixed)),
-            );
-            (Measure::ShaftEnergy, &owned.0, &owned.1)
-        }
+    let measure = if sfc.is_some() {
+        Measure::Fuel
+    } else {
+        Measure::ShaftEnergy
     };
-    let fixed_total = total(best_fixed, measure)?;
-    let fixed_shaft = best_fixed.total(|s| s.shaft_energy)?;
-    Payoff::of(
+    Some(Payoff::of(
         &flights,
         measure,
         variable,
-        fixed_total,
-        fixed_shaft,
+        fixed,
         mission.variable_twist_mass,
-    )
+    ))
 }

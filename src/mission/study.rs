@@ -3,7 +3,7 @@
 
 use super::flight::{CrossValues, SegmentDesign, fly, lost_power};
 use super::fuel::{Flights, FlownBlade, FuelFlight};
-use super::payoff::Payoff;
+use super::payoff::{Payoff, Totals};
 use super::point::design_segment;
 use super::verdict::{self, AsFlown, Failure, Verdict};
 use super::{
@@ -267,10 +267,16 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
     });
     let designed_failures: Vec<Option<Failure>> =
         designed.iter().map(FuelFlight::first_failure).collect();
+    // The candidates' flights, kept: the chosen one is the best fixed blade's flight.
+    let candidates: std::sync::Mutex<Vec<(Vec<f64>, FuelFlight)>> = Default::default();
     let fly_fixed = |blade: &crate::aero::strip::Blade| {
-        flights
-            .as_ref()
-            .and_then(|f| f.fly(FlownBlade::BestFixed, Some(blade)).first_failure())
+        let f = flights.as_ref()?;
+        let flight = f.fly(FlownBlade::BestFixed, Some(blade));
+        let failure = flight.first_failure();
+        if let Ok(mut kept) = candidates.lock() {
+            kept.push((blade.beta.clone(), flight));
+        }
+        failure
     };
     let bounds = || {
         variable.as_ref().map_or_else(Vec::new, |v| {
@@ -298,39 +304,35 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
             })
         });
     if let Some((k, e)) = own_failure {
-        let allowance = mission
-            .aircraft
-            .filter(|_| e.is_engine_limit())
-            .and_then(|a| {
-                let weight = e
-                    .failed_at_mass()
-                    .map_or(a.weight, |m| m * crate::units::STANDARD_GRAVITY);
-                super::limit::allowance(
-                    mission,
-                    &designs[k].segment,
-                    cd0_value,
-                    &a.with_weight(weight),
-                )
-            });
         verdict = Err(NoVerdict::OwnBladeCannotFly {
             segment: designs[k].segment.name.clone(),
-            reason: match allowance {
-                Some(a) => format!("{e}; {a} at that mass"),
-                None => e.to_string(),
-            },
+            reason: super::limit::explain(mission, &designs[k].segment, cd0_value, &e),
         });
     }
+    let flown = candidates.into_inner().unwrap_or_default();
     let fuel = match (&flights, variable) {
-        (Some(flights), Some(variable)) => Some(fuel_study(flights, variable, designed, &verdict)),
+        (Some(flights), Some(variable)) => {
+            Some(fuel_study(flights, variable, designed, flown, &verdict))
+        }
         _ => None,
     };
-    let payoff = verdict.as_ref().ok().and_then(|v| {
-        let flown = fuel
-            .as_ref()
-            .and_then(|f| Some((&f.variable, f.best_fixed.as_ref()?, f.sfc)));
-        super::payoff::of_mission(mission, cd0_value, &designs, &v.fixed.blade, flown)
-    });
     let energy = energy_table(&designs, &cross, &verdict, fuel.as_ref());
+    // The payoff from the energy table's totals: one definition of each figure.
+    let totals = |blade: FlownBlade| {
+        let e = energy.iter().find(|e| e.blade == blade)?;
+        let total = if sfc.is_some() {
+            e.fuel?
+        } else {
+            e.shaft_energy?
+        };
+        Some(Totals {
+            total,
+            shaft: e.shaft_energy?,
+        })
+    };
+    let payoff = totals(FlownBlade::VariableTwist)
+        .zip(totals(FlownBlade::BestFixed))
+        .and_then(|(v, f)| super::payoff::of_mission(mission, cd0_value, &designs, v, f));
     let warnings = designs.iter().flat_map(segment_warnings).collect();
     Ok(Study {
         warnings,
@@ -394,18 +396,31 @@ fn redesign_as_flown(
         .collect()
 }
 
-/// Every fixed blade's flight in fuel (flown before the verdict), the best fixed blade's,
-/// and the verdict in fuel.
+/// The flights in fuel: the variable-twist blade's, each segment's blade's and the best
+/// fixed blade's, which the verdict flew already as a candidate (`candidates`, by blade
+/// angles) or, when it fell back to its start blade, is that segment's blade's flight.
 fn fuel_study(
     flights: &Flights<'_>,
     variable: FuelFlight,
     designed: Vec<FuelFlight>,
+    candidates: Vec<(Vec<f64>, FuelFlight)>,
     verdict: &Result<Verdict, NoVerdict>,
 ) -> FuelStudy {
-    let best_fixed = verdict
-        .as_ref()
-        .ok()
-        .map(|v| flights.fly(FlownBlade::BestFixed, Some(&v.fixed.blade)));
+    let best_fixed = verdict.as_ref().ok().map(|v| {
+        let beta = &v.fixed.blade.beta;
+        candidates
+            .into_iter()
+            .find(|(b, _)| b == beta)
+            .map(|(_, f)| f)
+            .or_else(|| {
+                let start = &designed[v.start_blade];
+                (flights.designs[v.start_blade].design.blade.beta == *beta).then(|| FuelFlight {
+                    blade: FlownBlade::BestFixed,
+                    segments: start.segments.clone(),
+                })
+            })
+            .unwrap_or_else(|| flights.fly(FlownBlade::BestFixed, Some(&v.fixed.blade)))
+    });
     FuelStudy {
         sfc: flights.sfc,
         variable,

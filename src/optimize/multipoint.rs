@@ -34,7 +34,7 @@
 //! by bisection. The result keeps every bound.
 
 use super::lbfgs;
-use crate::aero::strip::{Blade, PitchTarget, StripModel};
+use crate::aero::strip::{Blade, LiftSensitivities, PitchTarget, Station, StripModel};
 use argmin::core::{CostFunction, Gradient};
 use std::sync::Mutex;
 
@@ -80,6 +80,13 @@ pub struct FixedTwist {
 /// scratch.
 type GradientOut<'s> = Option<(&'s mut [f64], &'s mut [(f64, f64)])>;
 
+/// A station's integrands and their slopes in the lift (Eqs. 25-26) at blade angle
+/// `angle`, and `dCl/dbeta` there: the slopes in the blade angle are their products.
+fn blade_angle_slopes(s: &Station, angle: f64) -> (LiftSensitivities, f64) {
+    let cl = s.lift_at_blade_angle(angle);
+    (s.lift_sensitivities(cl), s.lift_per_blade_angle(cl))
+}
+
 /// Lost power `P - T V` [W] and shaft power `P` [W] of one point (without its factor);
 /// the gradient of the lost power in the station angles written into `gradient` when
 /// given (`scratch` holds `w_i l_i` and `w_i c'_i`); `None` when no pitch meets the
@@ -100,9 +107,7 @@ fn point_loss(
     };
     let (mut cpl, mut cp, mut sum_l, mut sum_c) = (0.0, 0.0, 0.0, 0.0);
     for ((s, b), slot) in m.stations.iter().zip(&blade.beta).zip(scratch.iter_mut()) {
-        let cl = s.lift_at_blade_angle(b + *shift);
-        let sens = s.lift_sensitivities(cl);
-        let dcl = s.lift_per_blade_angle(cl);
+        let (sens, dcl) = blade_angle_slopes(s, b + *shift);
         let (dtc, dpc) = (sens.dtc * dcl, sens.dpc * dcl);
         let constrained = match p.target {
             PitchTarget::PowerCoefficient(_) => dpc,
@@ -245,9 +250,8 @@ fn preconditioner(
         }
         for ((s, b), c) in m.stations.iter().zip(&blade.beta).zip(curvature.iter_mut()) {
             let l = |beta: f64| {
-                let cl = s.lift_at_blade_angle(beta + shift);
-                let sens = s.lift_sensitivities(cl);
-                (sens.dpc - j * sens.dtc) * s.lift_per_blade_angle(cl)
+                let (sens, dcl) = blade_angle_slopes(s, beta + shift);
+                (sens.dpc - j * sens.dtc) * dcl
             };
             *c += f * s.quadrature_weight * (l(b + h) - l(b - h)) / (2.0 * h);
         }

@@ -3,26 +3,29 @@
 //! mechanism that would cancel it, and the paper's lost-energy figure as a secondary line.
 
 use super::rows::LossUnit;
+use super::units::shown;
 use crate::mission::payoff::{Measure, Payoff};
 use crate::mission::study::Study;
 use crate::report::table::short_number;
+use crate::units::UnitSystem;
 
 /// Four significant digits: the answer is read, not parsed (the JSON and CSV carry every digit).
 fn format_number(v: f64) -> String {
     short_number(v, 4)
 }
-use crate::units::{POUND, UnitSystem};
 
 /// kWh in J.
-const KWH: f64 = 3.6e6;
+const KWH: f64 = LossUnit::KilowattHour.scale();
 
-/// A mass [kg] in the chosen units: `1.89 kg`, `4.17 lb` or both.
+/// A mass [kg] in the chosen units: `1.89 kg`, `4.17 lb` or both (`1.89 kg (4.17 lb)`).
 pub fn mass(kg: f64, units: UnitSystem) -> String {
-    let (k, l) = (format_number(kg), format_number(kg / POUND));
-    match units {
-        UnitSystem::Si => format!("{k} kg"),
-        UnitSystem::Us => format!("{l} lb"),
-        UnitSystem::Both => format!("{k} kg ({l} lb)"),
+    let parts: Vec<String> = shown(units)
+        .iter()
+        .map(|u| format!("{} {}", format_number(kg / u.mass.per), u.mass.name))
+        .collect();
+    match parts.as_slice() {
+        [a, b] => format!("{a} ({b})"),
+        _ => parts.concat(),
     }
 }
 
@@ -34,26 +37,20 @@ fn amount(value: f64, measure: Measure, units: UnitSystem) -> String {
     }
 }
 
-/// The cost of one unit of take-off mass, in the chosen units.
+/// The cost of one unit of take-off mass, in the chosen units (the first set of both).
 fn cost_of_mass(per_kg: f64, measure: Measure, units: UnitSystem) -> String {
-    match (measure, units) {
-        (Measure::Fuel, UnitSystem::Us) => {
-            format!(
-                "each lb of take-off mass costs {} lb of fuel",
-                format_number(per_kg)
-            )
-        }
-        (Measure::Fuel, _) => format!(
-            "each kg of take-off mass costs {} kg of fuel",
+    let m = &shown(units)[0].mass;
+    match measure {
+        // kg per kg or lb per lb: the same number.
+        Measure::Fuel => format!(
+            "each {0} of take-off mass costs {1} {0} of fuel",
+            m.name,
             format_number(per_kg)
         ),
-        (Measure::ShaftEnergy, UnitSystem::Us) => format!(
-            "each lb of take-off mass costs {} kWh of shaft energy",
-            format_number(per_kg * POUND / KWH)
-        ),
-        (Measure::ShaftEnergy, _) => format!(
-            "each kg of take-off mass costs {} kWh of shaft energy",
-            format_number(per_kg / KWH)
+        Measure::ShaftEnergy => format!(
+            "each {} of take-off mass costs {} kWh of shaft energy",
+            m.name,
+            format_number(per_kg * m.per / KWH)
         ),
     }
 }

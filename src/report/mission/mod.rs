@@ -11,6 +11,7 @@ mod maps;
 pub mod references;
 pub mod rows;
 pub mod text;
+mod units;
 
 pub use files::write;
 pub use frames::{Tables, largest_twist_difference};

@@ -356,7 +356,7 @@ impl LossUnit {
     }
 
     /// SI units (J or W) per unit.
-    pub fn scale(self) -> f64 {
+    pub const fn scale(self) -> f64 {
         match self {
             LossUnit::KilowattHour | LossUnit::WeightedKilowattHour => 3.6e6,
             LossUnit::Kilowatt | LossUnit::WeightedKilowatt => 1000.0,

@@ -2,51 +2,13 @@
 
 use super::frames::{Tables, blade_labels, values_grid_with};
 use super::rows::{DesignRow, LossUnit};
+use super::units::{UnitSet, shown};
 use crate::mission::CrossConstraint;
 use crate::mission::flight::CrossValues;
 use crate::mission::study::{Cd0Source, Study};
 use crate::report::ReportResult;
 use crate::report::table::{TextTable, format_number, short_number};
-use crate::units::{FOOT, HORSEPOWER, KNOT, POUND, POUND_FORCE, UnitSystem};
-
-/// Unit factors of the terminal: value in SI divided by `per` gives the shown unit.
-struct Shown {
-    name: &'static str,
-    per: f64,
-}
-
-/// One set of units for the terminal.
-struct UnitSet {
-    thrust: Shown,
-    power: Shown,
-    length: Shown,
-    mass: Shown,
-    speed: Shown,
-}
-
-/// The units shown: one set, or SI and US side by side.
-fn shown(units: UnitSystem) -> Vec<UnitSet> {
-    let unit = |name, per| Shown { name, per };
-    let si = || UnitSet {
-        thrust: unit("N", 1.0),
-        power: unit("kW", 1000.0),
-        length: unit("m", 1.0),
-        mass: unit("kg", 1.0),
-        speed: unit("m/s", 1.0),
-    };
-    let us = || UnitSet {
-        thrust: unit("lbf", POUND_FORCE),
-        power: unit("hp", HORSEPOWER),
-        length: unit("ft", FOOT),
-        mass: unit("lb", POUND),
-        speed: unit("kt", KNOT),
-    };
-    match units {
-        UnitSystem::Si => vec![si()],
-        UnitSystem::Us => vec![us()],
-        UnitSystem::Both => vec![si(), us()],
-    }
-}
+use crate::units::{KNOT, UnitSystem};
 
 /// The text printed by `proptrade mission` (format table), at most about 120 columns wide
 /// for a few segments: short column names with their units on a line below, one set of
@@ -99,7 +61,7 @@ pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> Report
         } else {
             "\nMission energy (each blade at every segment's design point)\n"
         });
-        let kwh = 3.6e6;
+        let kwh = LossUnit::KilowattHour.scale();
         let variable = &e[0];
         let percent = |v: Option<f64>, of: Option<f64>| {
             let p = 100.0 * (v? / of? - 1.0);
