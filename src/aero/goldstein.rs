@@ -121,6 +121,13 @@ fn induction(blades: f64, pitch: f64, c: &HelixPoint, v: &HelixPoint) -> (f64, f
     }
 }
 
+/// `theta = asin(x)` of the `n` control points: the panels' mid-angles.
+fn control_angles(n: usize) -> Vec<f64> {
+    (0..n)
+        .map(|k| FRAC_PI_2 * (k as f64 + 0.5) / n as f64)
+        .collect()
+}
+
 impl GoldsteinSolution {
     /// Solves Goldstein's problem for `blades` blades and wake pitch `pitch = l` with
     /// `panels` panels on the lifting line.
@@ -139,9 +146,7 @@ impl GoldsteinSolution {
                 HelixPoint::new(if k == 0 { 0.0 } else { theta.sin() }, pitch)
             })
             .collect();
-        let theta: Vec<f64> = (0..n)
-            .map(|k| FRAC_PI_2 * (k as f64 + 0.5) / n as f64)
-            .collect();
+        let theta = control_angles(n);
         let controls: Vec<HelixPoint> = theta
             .iter()
             .map(|t| HelixPoint::new(t.sin(), pitch))
@@ -183,6 +188,18 @@ impl GoldsteinSolution {
             theta,
             factor,
         })
+    }
+
+    /// The solution for `blades` blades at `pitch` with the control-point factors
+    /// `factor` (one per panel, as [`Self::solve`] gives them with that many panels): a
+    /// solution read back from the table of `super::goldstein_table`.
+    pub(super) fn from_control_factors(blades: u32, pitch: f64, factor: Vec<f64>) -> Self {
+        Self {
+            blades,
+            pitch,
+            theta: control_angles(factor.len()),
+            factor,
+        }
     }
 
     /// The solution at `pitch` whose control-point factors are `sum_k weights[k]
