@@ -30,7 +30,8 @@ pub struct Bracket {
 
 /// Steps from `start` by `step` (either sign) until `f` changes sign, at most until
 /// `|x - start| = reach` (the last step is shortened to end there). Returns the first bracket found: the root nearest `start` in the
-/// direction of `step`, up to the step's resolution.
+/// direction of `step`, up to the step's resolution. `f` is called at the grid points
+/// `start + k step`, `k = 1, 2, ...`, in that order (callers may cache by `k`).
 pub fn first_sign_change(
     mut f: impl FnMut(f64) -> f64,
     start: f64,

@@ -70,16 +70,94 @@ pub fn residual(station: &Station, cl: f64, lambda: f64) -> Residual {
     }
 }
 
+/// Grid points of the bracketing search kept per direction: at most
+/// `(pi/2) / INDUCED_STEP` (32) steps where `b` is large, `LIFT_REACH / LIFT_STEP` (15)
+/// where it is not, and one shortened last step.
+const SCAN_POINTS: usize = 34;
+
+/// `dTc/dCl` and `dPc/dCl` at the grid points of one direction of a station's bracketing
+/// search, as far as they have been computed.
+#[derive(Debug, Clone, Copy)]
+struct ScanSlopes {
+    len: usize,
+    at: [(f64, f64); SCAN_POINTS],
+}
+
+/// What a station's bracketing search keeps from one multiplier to the next. The search
+/// visits the same grid of lift coefficients at every multiplier (its start, step and
+/// reach depend on the station only, its direction on the sign of `R` at the start), and
+/// `R = dTc/dCl - lambda dPc/dCl` is linear in `lambda`: with the two slopes kept per grid
+/// point, the search at another multiplier costs two multiplications per point, and finds
+/// the same bracket (the same arithmetic) as without them. One per station, reused across
+/// the members of the optimum family.
+#[derive(Debug, Clone, Copy)]
+pub struct LiftScan {
+    start: Option<(f64, f64)>,
+    rising: ScanSlopes,
+    falling: ScanSlopes,
+}
+
+impl Default for LiftScan {
+    fn default() -> Self {
+        let empty = ScanSlopes {
+            len: 0,
+            at: [(0.0, 0.0); SCAN_POINTS],
+        };
+        Self {
+            start: None,
+            rising: empty,
+            falling: empty,
+        }
+    }
+}
+
+/// `R` at grid point `k` (from 1) of `slopes`, computing and keeping the slopes there when
+/// they are not yet known (in order: the search visits `k = 1, 2, ...`).
+fn scan_residual(
+    slopes: &mut ScanSlopes,
+    station: &Station,
+    k: usize,
+    cl: f64,
+    lambda: f64,
+) -> f64 {
+    let (dtc, dpc) = if k <= slopes.len {
+        slopes.at[k - 1]
+    } else {
+        let r = residual(station, cl, lambda);
+        if k == slopes.len + 1 && k <= SCAN_POINTS {
+            slopes.at[k - 1] = (r.dtc, r.dpc);
+            slopes.len = k;
+        }
+        (r.dtc, r.dpc)
+    };
+    dtc - lambda * dpc
+}
+
 /// The optimal lift coefficient of `station` at multiplier `lambda`, or `None` when `R`
 /// does not change sign for `|Cl| < 3` with the helix angle inside +-89 deg. A section with
 /// stall bounds (parametric) is searched only between them; where `h` still rises at a
 /// bound, the bound is the optimum. `guess` (for example the solution at a nearby
 /// multiplier) only seeds the Newton iteration inside the bracket.
 pub fn optimal_lift(station: &Station, lambda: f64, guess: Option<f64>) -> Option<f64> {
+    optimal_lift_scanned(station, lambda, guess, &mut LiftScan::default())
+}
+
+/// [`optimal_lift`] with the bracketing search's slopes kept in `scan` (the same station's
+/// at earlier multipliers): the same root.
+pub fn optimal_lift_scanned(
+    station: &Station,
+    lambda: f64,
+    guess: Option<f64>,
+    scan: &mut LiftScan,
+) -> Option<f64> {
     // A section with stall bounds (parametric) starts inside them and stops at them.
     let bounds = station.lift_bounds();
     let start = bounds.map_or(0.0, |(lo, hi)| 0.0f64.clamp(lo, hi));
-    let r0 = residual(station, start, lambda).value;
+    let (dtc0, dpc0) = *scan.start.get_or_insert_with(|| {
+        let r = residual(station, start, lambda);
+        (r.dtc, r.dpc)
+    });
+    let r0 = dtc0 - lambda * dpc0;
     if r0 == 0.0 {
         return Some(start);
     }
@@ -108,8 +186,17 @@ pub fn optimal_lift(station: &Station, lambda: f64, guess: Option<f64>) -> Optio
     if !(reach > 0.0 && step.is_finite() && step != 0.0) {
         return bound.filter(|_| reach == 0.0);
     }
+    let slopes = if r0 > 0.0 {
+        &mut scan.rising
+    } else {
+        &mut scan.falling
+    };
+    let mut k = 0;
     let Some(bracket) = numerics::first_sign_change(
-        |cl| residual(station, cl, lambda).value,
+        |cl| {
+            k += 1;
+            scan_residual(slopes, station, k, cl, lambda)
+        },
         start,
         r0,
         step,

@@ -23,6 +23,8 @@ pub struct Optimizer<'a> {
     model: &'a StripModel,
     /// Scratch: lift coefficients of the last member evaluated (warm starts).
     lift: Vec<f64>,
+    /// Each station's bracketing search, kept across members.
+    scans: Vec<euler_lagrange::LiftScan>,
     /// The last member evaluated and its multiplier (`lift` holds its lifts).
     last: Option<(f64, Member)>,
 }
@@ -32,6 +34,7 @@ impl<'a> Optimizer<'a> {
         Self {
             model,
             lift: vec![0.0; model.stations.len()],
+            scans: vec![euler_lagrange::LiftScan::default(); model.stations.len()],
             last: None,
         }
     }
@@ -45,8 +48,9 @@ impl<'a> Optimizer<'a> {
         }
         self.last = None;
         let (mut ct, mut cp, mut dcp) = (0.0, 0.0, 0.0);
-        for (s, cl) in self.model.stations.iter().zip(self.lift.iter_mut()) {
-            let root = euler_lagrange::optimal_lift(s, lambda, Some(*cl))
+        let stations = self.model.stations.iter().zip(self.scans.iter_mut());
+        for ((s, scan), cl) in stations.zip(self.lift.iter_mut()) {
+            let root = euler_lagrange::optimal_lift_scanned(s, lambda, Some(*cl), scan)
                 .ok_or(OptimizeError::NoStationOptimum { x: s.x, lambda })?;
             *cl = root;
             let r = euler_lagrange::residual(s, root, lambda);

@@ -5,14 +5,19 @@ use crate::optimize::{Design, Objective, OptimizeError};
 
 impl Optimizer<'_> {
     /// A bracket of `g(lambda) = 0` near `guess` (a nearby condition's multiplier) for a
-    /// constraint that falls with `lambda` (`CT` or `CP` along the family): the member at
-    /// the guess, then steps of 1%, 3%, 7%, ... of it towards the root, at most 8; `None`
-    /// when a member on the way cannot be optimised or no sign change is found (the caller
-    /// then searches the whole family).
+    /// constraint that falls with `lambda` (`CT` or `CP` along the family), `slope` its
+    /// derivative along the family: from the member at the guess, Newton steps lengthened
+    /// by 2% (so that the step past a root nearer than 2% of it is taken: Newton's error
+    /// after a step is of the order of the step squared), at most 8, each from the last
+    /// member on the guess's side; a step that would not move the multiplier towards the
+    /// root, or out of `(0, inf)`, is replaced by one of 1%, 3%, 7%, ... of the guess.
+    /// `None` when a member on the way cannot be optimised or no sign change is found (the
+    /// caller then searches the whole family).
     fn bracket_near(
         &mut self,
         guess: f64,
         g: impl Fn(&Member) -> f64,
+        slope: impl Fn(&Member, f64) -> f64,
     ) -> Option<((f64, Member), (f64, Member))> {
         if !(guess > 0.0 && guess.is_finite()) {
             return None;
@@ -24,10 +29,18 @@ impl Optimizer<'_> {
         let mut near = (guess, first);
         let mut step = 0.01;
         for _ in 0..8 {
-            let lambda = if up {
-                guess * (1.0 + step)
+            let fallback = if up {
+                near.0 * (1.0 + step)
             } else {
-                guess / (1.0 + step)
+                near.0 / (1.0 + step)
+            };
+            step = 2.0 * step + 0.01;
+            let newton = near.0 - 1.02 * g(&near.1) / slope(&near.1, near.0);
+            let towards = if up { newton > near.0 } else { newton < near.0 };
+            let lambda = if towards && newton > 0.0 && newton.is_finite() {
+                newton
+            } else {
+                fallback
             };
             let m = self.member(lambda).ok()?;
             if (g(&m) > 0.0) != up || g(&m) == 0.0 {
@@ -38,7 +51,6 @@ impl Optimizer<'_> {
                 });
             }
             near = (lambda, m);
-            step = 2.0 * step + 0.01;
         }
         None
     }
@@ -63,10 +75,11 @@ impl Optimizer<'_> {
         if let (Some((target, thrust)), Some(guess)) = (target, guess) {
             let value = move |m: &Member| if thrust { m.ct } else { m.cp };
             let g = move |m: &Member| value(m) - target;
-            if let Some(((a, ma), (b, mb))) = self.bracket_near(guess, g) {
-                let root = self.solve_lambda((a, &ma), (b, &mb), Some(guess), |m, lambda| {
-                    let slope = if thrust { lambda * m.dcp } else { m.dcp };
-                    (g(m), slope)
+            let slope = move |m: &Member, lambda: f64| if thrust { lambda * m.dcp } else { m.dcp };
+            if let Some(((a, ma), (b, mb))) = self.bracket_near(guess, g, slope) {
+                // The first iterate: Newton's step from the end nearer the root.
+                let root = self.solve_lambda((a, &ma), (b, &mb), None, |m, lambda| {
+                    (g(m), slope(m, lambda))
                 });
                 if let Ok(lambda) = root
                     && let Ok(design) = self.design_at(objective, lambda)
