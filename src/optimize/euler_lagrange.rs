@@ -30,8 +30,11 @@ const INDUCED_STEP: f64 = 0.05;
 /// How close to 90 deg the helix angle `phi = phi0 + b Cl` may come [rad] (1 deg): past
 /// 90 deg the small-angle model has only spurious, wrapped roots.
 const HELIX_MARGIN: f64 = 0.017_453_292_519_943_295;
-/// Absolute tolerance on `Cl`.
-const LIFT_TOL: f64 = 1e-14;
+/// Absolute tolerance on the last step in `Cl`. Newton's iteration stops after a step
+/// below it, and the error of the point it returns is of the order of that step squared
+/// times `|R''/(2 R')|` (of order 1): below 1e-17 in `Cl`, round-off. (A bisection step
+/// leaves an error below the step itself; near the root the iteration takes Newton's.)
+const LIFT_TOL: f64 = 1e-9;
 
 /// The Euler-Lagrange residual of a station at one lift coefficient, with what the outer
 /// solves need.

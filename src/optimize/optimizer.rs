@@ -8,6 +8,11 @@ use super::{Design, Objective, OptimizeError, euler_lagrange, lock_to_multiplier
 use crate::aero::strip::{Blade, Coefficients, StripModel};
 use crate::numerics::{self, Bracket};
 
+/// Absolute tolerance on the last step in the multiplier (of order `1/J`): as for the
+/// stations' lift (`euler_lagrange`), the point returned after a Newton step below it is
+/// off by about the step squared, below 1e-15.
+const MULTIPLIER_TOL: f64 = 1e-8;
+
 /// One member of the optimum family: `CT`, `CP` and `dCP/dlambda`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Member {
@@ -25,6 +30,10 @@ pub struct Optimizer<'a> {
     lift: Vec<f64>,
     /// Each station's bracketing search, kept across members.
     scans: Vec<euler_lagrange::LiftScan>,
+    /// `dCl/dlambda` of each station at the multiplier `lift` belongs to, and that
+    /// multiplier: the next member's first guess is `Cl + (lambda - lambda_0) dCl/dlambda`.
+    lift_rate: Vec<f64>,
+    lift_lambda: Option<f64>,
     /// The last member evaluated and its multiplier (`lift` holds its lifts).
     last: Option<(f64, Member)>,
 }
@@ -35,11 +44,16 @@ impl<'a> Optimizer<'a> {
             model,
             lift: vec![0.0; model.stations.len()],
             scans: vec![euler_lagrange::LiftScan::default(); model.stations.len()],
+            lift_rate: vec![0.0; model.stations.len()],
+            lift_lambda: None,
             last: None,
         }
     }
 
-    /// Solves every station at `lambda`; allocation-free.
+    /// Solves every station at `lambda`; allocation-free. Each station's Newton iteration
+    /// starts from the last member's lift moved along its tangent: `R(Cl, lambda) = dTc/dCl
+    /// - lambda dPc/dCl = 0` gives `dCl/dlambda = (dPc/dCl) / (dR/dCl)` (implicit
+    /// function theorem), so the guess is off by `O(dlambda^2)`.
     fn member(&mut self, lambda: f64) -> Result<Member, OptimizeError> {
         if let Some((l, m)) = self.last
             && l == lambda
@@ -47,19 +61,26 @@ impl<'a> Optimizer<'a> {
             return Ok(m);
         }
         self.last = None;
+        let moved = self.lift_lambda.map_or(0.0, |l| lambda - l);
+        self.lift_lambda = None;
         let (mut ct, mut cp, mut dcp) = (0.0, 0.0, 0.0);
         let stations = self.model.stations.iter().zip(self.scans.iter_mut());
-        for ((s, scan), cl) in stations.zip(self.lift.iter_mut()) {
-            let root = euler_lagrange::optimal_lift_scanned(s, lambda, Some(*cl), scan)
+        let lifts = self.lift.iter_mut().zip(self.lift_rate.iter_mut());
+        for ((s, scan), (cl, rate)) in stations.zip(lifts) {
+            let guess = *cl + moved * *rate;
+            let root = euler_lagrange::optimal_lift_scanned(s, lambda, Some(guess), scan)
                 .ok_or(OptimizeError::NoStationOptimum { x: s.x, lambda })?;
             *cl = root;
             let r = euler_lagrange::residual(s, root, lambda);
             ct += s.quadrature_weight * r.tc;
             cp += s.quadrature_weight * r.pc;
+            *rate = 0.0;
             if r.slope != 0.0 {
+                *rate = r.dpc / r.slope;
                 dcp += s.quadrature_weight * r.dpc * r.dpc / r.slope;
             }
         }
+        self.lift_lambda = Some(lambda);
         let m = Member {
             lambda,
             ct,
@@ -109,7 +130,7 @@ impl<'a> Optimizer<'a> {
             },
             bracket,
             guess,
-            1e-14,
+            MULTIPLIER_TOL,
         );
         match failure {
             Some(e) => Err(e),

@@ -44,7 +44,9 @@ impl StripModel {
             }
             let step = (f / df).clamp(-0.05, 0.05);
             shift -= step;
-            if step.abs() < 1e-14 {
+            // After a Newton step below 1e-9 rad the shift is off by about its square
+            // (round-off); the constraint is checked there.
+            if step.abs() < 1e-9 {
                 let c = self.coefficients(&blade.beta, shift);
                 if c.ct > 0.0 && (pick(&c) - goal).abs() <= 1e-12 * goal.abs().max(1e-3) {
                     return Ok(shift);

@@ -33,6 +33,8 @@
 //! bound: the largest step `t` of `beta_start + t (beta - beta_start)` that keeps them,
 //! by bisection. The result keeps every bound.
 
+mod newton;
+
 use super::lbfgs;
 use crate::aero::strip::{Blade, LiftSensitivities, PitchTarget, Station, StripModel};
 use argmin::core::{CostFunction, Gradient};
@@ -357,7 +359,8 @@ pub fn best_fixed_twist(
     let hub = points[0].model.propeller.hub_ratio;
     let blade_of = |beta: Vec<f64>| Blade::from_stations(start.x.clone(), beta, hub);
     let scale = preconditioner(points, start, &shifts, normaliser);
-    let (beta, mut iterations) = lbfgs::minimise(problem(None, &shifts), &start.beta, &scale);
+    let (beta, mut iterations) = newton::minimise(points, start, &mut shifts.clone(), normaliser)
+        .unwrap_or_else(|| lbfgs::minimise(problem(None, &shifts), &start.beta, &scale));
     let mut blade = start.clone();
     let mut warm = shifts.clone();
     let start_keeps = loss_and_violations(points, start, &mut shifts.clone())
@@ -406,9 +409,15 @@ pub fn best_fixed_twist(
         }
         _ => {}
     }
-    let mut final_shifts = vec![0.0; points.len()];
+    // The optimised blade's collectives continue the start's (the iterations tracked them
+    // from there): Newton's method from the last ones found.
+    let mut final_shifts = if blade.beta == start.beta {
+        shifts
+    } else {
+        warm
+    };
     for (p, s) in points.iter().zip(final_shifts.iter_mut()) {
-        *s = p.model.collective_shift(&blade, p.target)?;
+        *s = p.model.collective_shift_near(&blade, p.target, *s)?;
     }
     let loss = points
         .iter()
