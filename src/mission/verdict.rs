@@ -278,6 +278,7 @@ pub fn verdict(
                 loss,
                 start_loss: loss,
                 iterations: 0,
+                method: multipoint::Method::Start,
             };
             (fixed, fly_all(start))
         }

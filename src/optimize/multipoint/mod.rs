@@ -76,6 +76,43 @@ pub struct FixedTwist {
     /// `L` of the starting blade [J].
     pub start_loss: f64,
     pub iterations: u64,
+    /// How it was found.
+    pub method: Method,
+}
+
+/// How the best fixed twist was found.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Method {
+    /// Newton's method on the stationarity condition (`newton`).
+    Newton,
+    /// L-BFGS, where the problem is not locally convex at the start.
+    Lbfgs,
+    /// The augmented Lagrangian of the engine's power bounds (on L-BFGS).
+    PowerBounds,
+    /// Not optimised: the start blade itself.
+    Start,
+}
+
+impl Method {
+    /// A word for the terminal: "Newton", "L-BFGS".
+    pub fn short(&self) -> &'static str {
+        match self {
+            Self::Newton => "Newton",
+            Self::Lbfgs | Self::PowerBounds => "L-BFGS",
+            Self::Start => "no",
+        }
+    }
+}
+
+impl std::fmt::Display for Method {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Self::Newton => "Newton's method on its stationarity condition",
+            Self::Lbfgs => "L-BFGS",
+            Self::PowerBounds => "L-BFGS on an augmented Lagrangian of the engine's power",
+            Self::Start => "nothing (no blade found beats the start)",
+        })
+    }
 }
 
 /// Where a point's gradient goes: the point's own gradient (overwritten) and per-station
@@ -358,9 +395,15 @@ pub fn best_fixed_twist(
     };
     let hub = points[0].model.propeller.hub_ratio;
     let blade_of = |beta: Vec<f64>| Blade::from_stations(start.x.clone(), beta, hub);
-    let scale = preconditioner(points, start, &shifts, normaliser);
-    let (beta, mut iterations) = newton::minimise(points, start, &mut shifts.clone(), normaliser)
-        .unwrap_or_else(|| lbfgs::minimise(problem(None, &shifts), &start.beta, &scale));
+    let scale = || preconditioner(points, start, &shifts, normaliser);
+    let (beta, mut iterations, mut method) =
+        match newton::minimise(points, start, &mut shifts.clone(), normaliser) {
+            Some((beta, k)) => (beta, k, Method::Newton),
+            None => {
+                let (beta, k) = lbfgs::minimise(problem(None, &shifts), &start.beta, &scale());
+                (beta, k, Method::Lbfgs)
+            }
+        };
     let mut blade = start.clone();
     let mut warm = shifts.clone();
     let start_keeps = loss_and_violations(points, start, &mut shifts.clone())
@@ -377,6 +420,7 @@ pub fn best_fixed_twist(
             };
             let mut beta = beta;
             let mut last = worst(&g);
+            let scale = scale();
             for _ in 0..AUGMENTED_ITERATIONS {
                 let (next, k) = lbfgs::minimise(problem(Some(al.clone()), &warm), &beta, &scale);
                 iterations += k;
@@ -405,9 +449,13 @@ pub fn best_fixed_twist(
                 && loss <= start_loss
             {
                 blade = candidate;
+                method = Method::PowerBounds;
             }
         }
         _ => {}
+    }
+    if blade.beta == start.beta {
+        method = Method::Start;
     }
     // The optimised blade's collectives continue the start's (the iterations tracked them
     // from there): Newton's method from the last ones found.
@@ -436,72 +484,9 @@ pub fn best_fixed_twist(
         loss,
         start_loss,
         iterations,
+        method,
     })
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::aero::strip::{Condition, ModelOptions, beech_takeoff_model};
-    use crate::optimize::{self, Objective};
-
-    /// The analytic gradient of the lost energy against central differences, at a blade
-    /// between two designs (so that neither point is at its optimum).
-    #[test]
-    fn gradient_matches_finite_differences() {
-        let takeoff = beech_takeoff_model();
-        let cruise_condition = Condition::new(2.0, 1600.0, 3000.0).unwrap();
-        let cruise = StripModel::new(
-            &takeoff.propeller,
-            &cruise_condition,
-            &ModelOptions::default(),
-        )
-        .unwrap();
-        let a = optimize::optimize(&takeoff, Objective::MaxEfficiency).unwrap();
-        let b = optimize::optimize(&cruise, Objective::MaxEfficiency).unwrap();
-        let points = [
-            ConstrainedPoint {
-                model: &takeoff,
-                target: PitchTarget::PowerCoefficient(a.coefficients.cp),
-                factor: 3600.0,
-                max_power: None,
-            },
-            ConstrainedPoint {
-                model: &cruise,
-                target: PitchTarget::ThrustCoefficient(b.coefficients.ct),
-                factor: 7200.0,
-                max_power: None,
-            },
-        ];
-        let mut blade = a.blade.clone();
-        for (i, beta) in blade.beta.iter_mut().enumerate() {
-            *beta = 0.5 * (a.blade.beta[i] + b.blade.beta[i]) + 0.01 * (i as f64 * 0.7).sin();
-        }
-        let mut shifts: Vec<f64> = points
-            .iter()
-            .map(|p| p.model.collective_shift(&blade, p.target).unwrap())
-            .collect();
-        let (_, gradient) = loss_and_gradient(&points, &blade, &mut shifts).unwrap();
-        let h = 1e-6;
-        let scale = gradient.iter().fold(0.0f64, |m, g| m.max(g.abs()));
-        for i in (0..blade.beta.len()).step_by(3) {
-            let (mut up, mut down) = (blade.clone(), blade.clone());
-            up.beta[i] += h;
-            down.beta[i] -= h;
-            let (mut s1, mut s2) = (shifts.clone(), shifts.clone());
-            let (lu, _) = loss_and_gradient(&points, &up, &mut s1).unwrap();
-            let (ld, _) = loss_and_gradient(&points, &down, &mut s2).unwrap();
-            let fd = (lu - ld) / (2.0 * h);
-            // Central differences: error ~h^2 times the third derivative plus round-off
-            // ~1e-16 L/h; 1e-5 of the largest gradient component covers both.
-            assert!(
-                (fd - gradient[i]).abs() <= 1e-5 * scale,
-                "station {i}: FD {fd} vs analytic {}",
-                gradient[i]
-            );
-        }
-        // A common shift of every angle changes nothing (the collectives absorb it).
-        let sum: f64 = gradient.iter().sum();
-        assert!(sum.abs() <= 1e-8 * scale * gradient.len() as f64);
-    }
-}
+mod tests;

@@ -25,7 +25,7 @@
 //! stops falling. `None` when `H` is not positive definite at the start (the problem is not
 //! locally convex there: L-BFGS takes over) or a point cannot be met.
 
-use super::{ConstrainedPoint, GradientOut, blade_angle_slopes, point_loss};
+use super::{ConstrainedPoint, blade_angle_slopes};
 use crate::aero::strip::{Blade, PitchTarget};
 use nalgebra::{DMatrix, DVector};
 
@@ -72,7 +72,7 @@ pub(super) fn station_curvatures(
 
 /// The Hessian `H` of the module's text at `blade` (collectives `shifts`), normalised by
 /// `normaliser`.
-fn hessian(
+pub(super) fn hessian(
     points: &[ConstrainedPoint<'_>],
     blade: &Blade,
     shifts: &[f64],
@@ -113,18 +113,9 @@ fn loss_and_gradient(
     shifts: &mut [f64],
     normaliser: f64,
 ) -> Option<(f64, Vec<f64>)> {
-    let n = blade.beta.len();
-    let (mut total, mut gradient) = (0.0, vec![0.0; n]);
-    let (mut own, mut scratch) = (vec![0.0; n], vec![(0.0, 0.0); n]);
-    for (p, shift) in points.iter().zip(shifts.iter_mut()) {
-        let out: GradientOut<'_> = Some((&mut own[..], &mut scratch[..]));
-        let (lost, _) = point_loss(p, blade, shift, out)?;
-        total += p.factor * lost / normaliser;
-        for (g, o) in gradient.iter_mut().zip(&own) {
-            *g += p.factor * o / normaliser;
-        }
-    }
-    Some((total, gradient))
+    let (loss, mut gradient) = super::loss_and_gradient(points, blade, shifts)?;
+    gradient.iter_mut().for_each(|g| *g /= normaliser);
+    Some((loss / normaliser, gradient))
 }
 
 /// Newton's method from `start` (collectives `shifts`, updated): the angles found and the

@@ -288,9 +288,10 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
             };
             s.push_str(&format!(
                 "The best single fixed-twist blade for the whole mission (one twist shape, re-pitched in every segment to meet \
-                 its constraint, within the engine's power wherever it is flown; L-BFGS on {designed_on} with analytic gradients, started from the {} blade, \
+                 its constraint, within the engine's power wherever it is flown; {designed_on} minimised by {}, started from the {} blade, \
                  {} iterations) loses {} {unit} at the segments' design points (each at one weight); the variable-twist blade that takes each segment's own optimum loses {} {unit}: \
                  variable twist saves {:.3}% of the lost energy, the paper's measure. The answer above is the saving as flown.\n\n",
+                v.fixed.method,
                 study.designs[v.start_blade].segment.name,
                 v.fixed.iterations,
                 format_number(v.best_fixed_loss / per),

@@ -377,8 +377,8 @@ pub fn verdict_text(study: &Study) -> String {
     let mut s = String::new();
     if let Ok(v) = &study.verdict {
         s.push_str(&format!(
-            "\nLost energy at the design points (fixed weight; the best fixed blade started from the {} blade, {} iterations)\n",
-            study.designs[v.start_blade].segment.name, v.fixed.iterations
+            "\nLost energy at the design points (fixed weight; best fixed blade from the {} blade, {} {} iterations)\n",
+            study.designs[v.start_blade].segment.name, v.fixed.iterations, v.fixed.method.short()
         ));
         s.push_str(&verdict_table(study, v).render());
         s.push_str(

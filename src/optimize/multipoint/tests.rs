@@ -1,0 +1,217 @@
+//! Tests of the multi-point design: gradients, Newton's Hessian, Newton against L-BFGS.
+
+use super::*;
+use crate::aero::strip::{Condition, ModelOptions, beech_takeoff_model};
+use crate::optimize::{self, Objective};
+
+/// The analytic gradient of the lost energy against central differences, at a blade
+/// between two designs (so that neither point is at its optimum).
+#[test]
+fn gradient_matches_finite_differences() {
+    let takeoff = beech_takeoff_model();
+    let cruise_condition = Condition::new(2.0, 1600.0, 3000.0).unwrap();
+    let cruise = StripModel::new(
+        &takeoff.propeller,
+        &cruise_condition,
+        &ModelOptions::default(),
+    )
+    .unwrap();
+    let a = optimize::optimize(&takeoff, Objective::MaxEfficiency).unwrap();
+    let b = optimize::optimize(&cruise, Objective::MaxEfficiency).unwrap();
+    let points = [
+        ConstrainedPoint {
+            model: &takeoff,
+            target: PitchTarget::PowerCoefficient(a.coefficients.cp),
+            factor: 3600.0,
+            max_power: None,
+        },
+        ConstrainedPoint {
+            model: &cruise,
+            target: PitchTarget::ThrustCoefficient(b.coefficients.ct),
+            factor: 7200.0,
+            max_power: None,
+        },
+    ];
+    let mut blade = a.blade.clone();
+    for (i, beta) in blade.beta.iter_mut().enumerate() {
+        *beta = 0.5 * (a.blade.beta[i] + b.blade.beta[i]) + 0.01 * (i as f64 * 0.7).sin();
+    }
+    let mut shifts: Vec<f64> = points
+        .iter()
+        .map(|p| p.model.collective_shift(&blade, p.target).unwrap())
+        .collect();
+    let (_, gradient) = loss_and_gradient(&points, &blade, &mut shifts).unwrap();
+    let h = 1e-6;
+    let scale = gradient.iter().fold(0.0f64, |m, g| m.max(g.abs()));
+    for i in (0..blade.beta.len()).step_by(3) {
+        let (mut up, mut down) = (blade.clone(), blade.clone());
+        up.beta[i] += h;
+        down.beta[i] -= h;
+        let (mut s1, mut s2) = (shifts.clone(), shifts.clone());
+        let (lu, _) = loss_and_gradient(&points, &up, &mut s1).unwrap();
+        let (ld, _) = loss_and_gradient(&points, &down, &mut s2).unwrap();
+        let fd = (lu - ld) / (2.0 * h);
+        // Central differences: error ~h^2 times the third derivative plus round-off
+        // ~1e-16 L/h; 1e-5 of the largest gradient component covers both.
+        assert!(
+            (fd - gradient[i]).abs() <= 1e-5 * scale,
+            "station {i}: FD {fd} vs analytic {}",
+            gradient[i]
+        );
+    }
+    // A common shift of every angle changes nothing (the collectives absorb it).
+    let sum: f64 = gradient.iter().sum();
+    assert!(sum.abs() <= 1e-8 * scale * gradient.len() as f64);
+}
+
+/// The Beech blade's models at `(J, rpm, altitude [m])` conditions (`None` where a tip
+/// would be supersonic).
+fn models(conditions: &[(f64, f64, f64)]) -> Option<Vec<StripModel>> {
+    let propeller = beech_takeoff_model().propeller;
+    conditions
+        .iter()
+        .map(|&(j, rpm, altitude)| {
+            let c = Condition::new(j, rpm, altitude).ok()?;
+            StripModel::new(&propeller, &c, &ModelOptions::default()).ok()
+        })
+        .collect()
+}
+
+/// Points at `models`: the first held to its most efficient design's power, the others to
+/// their designs' thrust scaled by `loads`, with factors `factors`; and those designs.
+fn points<'a>(
+    models: &'a [StripModel],
+    loads: &[f64],
+    factors: &[f64],
+) -> Option<(Vec<ConstrainedPoint<'a>>, Vec<optimize::Design>)> {
+    let designs: Vec<_> = models
+        .iter()
+        .map(|m| optimize::optimize(m, Objective::MaxEfficiency).ok())
+        .collect::<Option<_>>()?;
+    let points = models
+        .iter()
+        .zip(&designs)
+        .enumerate()
+        .map(|(k, (model, d))| ConstrainedPoint {
+            model,
+            target: if k == 0 {
+                PitchTarget::PowerCoefficient(d.coefficients.cp)
+            } else {
+                PitchTarget::ThrustCoefficient(d.coefficients.ct * loads[k])
+            },
+            factor: factors[k],
+            max_power: None,
+        })
+        .collect();
+    Some((points, designs))
+}
+
+/// The L-BFGS blade's lost energy [J] from `start` (what the best fixed blade was before
+/// Newton's method), no worse than the start.
+fn lbfgs_loss(points: &[ConstrainedPoint<'_>], start: &Blade) -> Option<f64> {
+    let mut shifts: Vec<f64> = points
+        .iter()
+        .map(|p| p.model.collective_shift(start, p.target).ok())
+        .collect::<Option<_>>()?;
+    let (start_loss, _) = loss_and_gradient(points, start, &mut shifts)?;
+    let normaliser = start_loss.abs();
+    let scale = preconditioner(points, start, &shifts, normaliser);
+    let problem = Problem {
+        points,
+        template: start.clone(),
+        shifts: Mutex::new(shifts.clone()),
+        normaliser,
+        bounds: None,
+    };
+    let (beta, _) = lbfgs::minimise(problem, &start.beta, &scale);
+    let hub = points[0].model.propeller.hub_ratio;
+    let blade = Blade::from_stations(start.x.clone(), beta, hub);
+    let (loss, _) = loss_and_violations(points, &blade, &mut shifts)?;
+    Some(loss.min(start_loss))
+}
+
+/// Newton's Hessian against central differences of the analytic gradient (the collectives
+/// re-solved at every blade), column by column, at a blade between two designs.
+#[test]
+fn newton_hessian_matches_finite_differences_of_the_gradient() {
+    let models = models(&[(1.0, 1700.0, 0.0), (2.0, 1600.0, 3000.0)]).unwrap();
+    let (points, designs) = points(&models, &[1.0, 1.0], &[3600.0, 7200.0]).unwrap();
+    let mut blade = designs[0].blade.clone();
+    for (i, beta) in blade.beta.iter_mut().enumerate() {
+        *beta = 0.5 * (designs[0].blade.beta[i] + designs[1].blade.beta[i]);
+    }
+    let mut shifts: Vec<f64> = points
+        .iter()
+        .map(|p| p.model.collective_shift(&blade, p.target).unwrap())
+        .collect();
+    let (loss, _) = loss_and_gradient(&points, &blade, &mut shifts).unwrap();
+    let hessian = newton::hessian(&points, &blade, &shifts, loss);
+    let largest = hessian.iter().fold(0.0f64, |m, h| m.max(h.abs()));
+    let h = 1e-6;
+    for i in (0..blade.beta.len()).step_by(4) {
+        let (mut up, mut down) = (blade.clone(), blade.clone());
+        up.beta[i] += h;
+        down.beta[i] -= h;
+        let (_, gu) = loss_and_gradient(&points, &up, &mut shifts.clone()).unwrap();
+        let (_, gd) = loss_and_gradient(&points, &down, &mut shifts.clone()).unwrap();
+        for r in 0..blade.beta.len() {
+            let fd = (gu[r] - gd[r]) / (2.0 * h) / loss;
+            // Central differences of the gradient: error ~h^2 times the fourth derivative
+            // plus round-off of the pitch solves (1e-13 of L over h); the Hessian's own
+            // curvatures are differences with error ~1e-10. 1e-5 of the largest entry
+            // covers all of them and is far below a wrong term (a missing rank-two part
+            // is of the order of the diagonal).
+            assert!(
+                (fd - hessian[(r, i)]).abs() <= 1e-5 * largest,
+                "H[{r}, {i}]: FD {fd} vs {}",
+                hessian[(r, i)]
+            );
+        }
+    }
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(24))]
+
+    /// On random two- and three-point problems of the Beech blade (advance ratios, speeds,
+    /// altitudes, thrust loads and segment times), the best fixed blade found by Newton's
+    /// method is never worse than the L-BFGS blade that it replaced (beyond 1e-12 of the
+    /// loss: the pitch solves' round-off; found 4e-15 at most), and the gradient there has
+    /// vanished.
+    #[test]
+    fn newton_is_never_worse_than_lbfgs(
+        j in proptest::collection::vec(0.8f64..2.6, 3),
+        rpm in 1400.0f64..1700.0,
+        altitude in proptest::collection::vec(0.0f64..6000.0, 3),
+        loads in proptest::collection::vec(0.7f64..1.3, 3),
+        factors in proptest::collection::vec(600.0f64..20000.0, 3),
+        three in proptest::bool::ANY,
+    ) {
+        let k = if three { 3 } else { 2 };
+        let conditions: Vec<_> = (0..k).map(|i| (j[i], rpm, altitude[i])).collect();
+        // Problems that cannot be posed (a supersonic tip, a load no blade meets) are
+        // replaced by others (proptest fails when too many are).
+        let models = models(&conditions);
+        proptest::prop_assume!(models.is_some());
+        let models = models.unwrap();
+        let posed = points(&models, &loads, &factors);
+        proptest::prop_assume!(posed.is_some());
+        let (points, designs) = posed.unwrap();
+        let newton = best_fixed_twist(&points, &designs[0].blade);
+        let lbfgs = lbfgs_loss(&points, &designs[0].blade);
+        proptest::prop_assume!(newton.is_ok() && lbfgs.is_some());
+        let (newton, lbfgs) = (newton.unwrap(), lbfgs.unwrap());
+        proptest::prop_assert!(
+            newton.loss <= lbfgs + 1e-12 * lbfgs.abs(),
+            "Newton {} J against L-BFGS {} J", newton.loss, lbfgs
+        );
+        // Stationary: with a Hessian of the order of L (the normalised curvature is of
+        // order 1), a gradient g leaves a decrease of about g^2 / (2 L) to be had; g <=
+        // 1e-7 L makes that 5e-15 of L, round-off.
+        let mut shifts = newton.shifts.clone();
+        let (_, gradient) = loss_and_gradient(&points, &newton.blade, &mut shifts).unwrap();
+        let size = gradient.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        proptest::prop_assert!(size <= 1e-7 * newton.loss.abs(),
+            "gradient {size} at the end, loss {}", newton.loss);
+    }
+}
