@@ -50,13 +50,14 @@ pub(super) fn condition(args: &ConditionArgs, propeller: &Propeller) -> Result<C
 pub(super) fn table_output(
     format: Format,
     title: &str,
-    table: (String, String),
+    frame: &table::Frame,
     json: impl FnOnce() -> Result<String>,
     written: Option<std::path::PathBuf>,
 ) -> Result<String> {
+    // Only the format asked for is rendered.
     let mut text = match format {
-        Format::Table => format!("{title}\n{}", table.0),
-        Format::Csv => table.1,
+        Format::Table => format!("{title}\n{}", table::to_text(frame)),
+        Format::Csv => table::to_csv(frame)?,
         Format::Json => json()?,
     };
     if let Some(dir) = written {

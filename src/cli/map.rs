@@ -97,7 +97,7 @@ pub fn map(args: &MapArgs) -> Result<String> {
     table_output(
         args.format,
         &title,
-        table::text_and_csv(&report::map::frame_of(&points)?)?,
+        &report::map::frame_of(&points)?,
         || {
             #[derive(Serialize)]
             struct Out<'a> {

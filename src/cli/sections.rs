@@ -46,7 +46,7 @@ pub fn polar(args: &PolarArgs) -> Result<String> {
     table_output(
         args.format,
         &title,
-        table::text_and_csv(&report::polar::frame_of(&points)?)?,
+        &report::polar::frame_of(&points)?,
         || {
             #[derive(Serialize)]
             struct Out<'a> {

@@ -137,10 +137,9 @@ pub fn to_text(df: &DataFrame) -> String {
     text_table(&header, &units, &rows)
 }
 
-/// A table as the terminal's text and as CSV (for a command's `--format`).
-pub fn text_and_csv(df: &DataFrame) -> crate::report::ReportResult<(String, String)> {
-    Ok((to_text(df), to_csv(df)?))
-}
+/// A table as the report layer holds it (what `to_text` and `to_csv` render), for the
+/// command line to pass on without depending on polars.
+pub type Frame = DataFrame;
 
 /// A number in a column: `digits` significant digits of `largest` (the column's largest
 /// magnitude) decide one number of decimals for the whole column.
