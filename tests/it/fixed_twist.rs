@@ -26,7 +26,7 @@ fn points(s: &study::Study) -> Vec<ConstrainedPoint<'_>> {
 
 #[test]
 fn one_segment_gives_back_its_euler_lagrange_blade() {
-    // The loiter alone, started from the dash blade: L-BFGS over the twist shape must land
+    // The loiter alone, started from the dash blade: the multi-point optimiser must land
     // on the loiter's E-L blade (same CT, CP to 1e-5), and likewise for the dash.
     let s = study_of("tbm850-loiter-dash.toml");
     let all = points(&s);
@@ -90,4 +90,28 @@ fn verdict_is_in_the_json() {
             .iter()
             .all(|b| b["blade"].is_string() && b["loss_j"].is_number())
     );
+}
+
+/// The best fixed blade by Newton's method is no worse than the L-BFGS blade it replaced on
+/// the bundled missions whose objective is the lost energy: the L-BFGS losses [kWh] are
+/// the committed reports' of commit 7b6ca70 (verdict.csv, mission row), an independent
+/// method's result; 1e-12 is the pitch solves' round-off (the two agree to 2e-15 here).
+#[test]
+fn newton_is_no_worse_than_the_lbfgs_blade_on_the_bundled_missions() {
+    for (name, lbfgs_kwh) in [
+        ("tbm850-loiter-dash.toml", 177.449_981_003_387_1),
+        (
+            "beech1900d-takeoff-climb-cruise.toml",
+            251.599_780_185_832_34,
+        ),
+    ] {
+        let s = study_of(name);
+        let v = s.verdict.as_ref().unwrap();
+        let kwh = v.best_fixed_loss / 3.6e6;
+        assert!(
+            kwh <= lbfgs_kwh * (1.0 + 1e-12),
+            "{name}: {kwh} kWh against L-BFGS's {lbfgs_kwh}"
+        );
+        assert_eq!(v.fixed.method, multipoint::Method::Newton, "{name}");
+    }
 }
