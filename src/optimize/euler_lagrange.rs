@@ -58,7 +58,7 @@ pub struct Residual {
 pub fn residual(station: &Station, cl: f64, lambda: f64) -> Residual {
     let b = station.induced_angle_per_lift;
     let l = station.lift_sensitivities(cl);
-    let (s, c) = l.phi.sin_cos();
+    let (s, c) = (l.sin_phi, l.cos_phi);
     let a = 1.0 - b * l.drag.cd;
     let q = b * cl + l.drag.slope;
     let d = station.tau * c - lambda * station.xi * s;

@@ -55,6 +55,9 @@ pub struct LiftSensitivities {
     pub dpc: f64,
     /// Helix angle `phi = phi0 + b Cl`.
     pub phi: f64,
+    /// `sin phi`, `cos phi`.
+    pub sin_phi: f64,
+    pub cos_phi: f64,
     pub drag: DragValue,
 }
 
@@ -312,6 +315,8 @@ impl Station {
             dtc: self.tau * (a * c - q * s),
             dpc: self.xi * (a * s + q * c),
             phi,
+            sin_phi: s,
+            cos_phi: c,
             drag,
         }
     }
