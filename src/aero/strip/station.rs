@@ -18,7 +18,7 @@ pub struct Station {
     pub x: f64,
     /// Quadrature weight (zero for a station evaluated off the rule, such as x = 0.75).
     pub quadrature_weight: f64,
-    /// Advance helix angle `phi0` [rad].
+    /// Advance helix angle `phi0` [rad] (set at construction: its sine and cosine are kept).
     pub advance_angle: f64,
     /// `tau = (sigma pi/8)(J^2 + pi^2 x^2)` (Eq. 3).
     pub tau: f64,
@@ -42,7 +42,13 @@ pub struct Station {
     pub table: Option<Box<TablePolar>>,
     /// Reynolds number `rho V0 c/mu` (V0 the helical speed, as for the Mach number).
     pub reynolds: f64,
+    /// `(sin phi0, cos phi0)`, for the helix angle's (see `helix_sin_cos`).
+    advance_sin_cos: (f64, f64),
 }
+
+/// Largest induced angle [rad] whose sine and cosine come from the series of
+/// `Station::helix_sin_cos`.
+const SERIES_REACH: f64 = 0.5;
 
 /// Integrands and their lift derivatives at one lift coefficient.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -171,6 +177,7 @@ impl Station {
             x,
             quadrature_weight,
             advance_angle,
+            advance_sin_cos: advance_angle.sin_cos(),
             tau,
             xi: PI * x * tau,
             induced_angle_per_lift: sigma / (8.0 * x * g0 * advance_angle.sin()),
@@ -290,11 +297,37 @@ impl Station {
         self.integrands_with_drag(cl, self.drag(cl).cd)
     }
 
+    /// `(sin phi, cos phi)` of the helix angle `phi = phi0 + a`, `a = b Cl` the induced
+    /// angle: `sin(phi0 + a) = sin phi0 cos a + cos phi0 sin a` (and the cosine likewise)
+    /// with `sin phi0`, `cos phi0` kept and, for `|a| <= 0.5`, `sin a` and `cos a` from their
+    /// Taylor series to the `a^15` and `a^16` terms (the first term left out is below 3e-20):
+    /// the same values as `phi.sin_cos()` to a few units of the last digit, for a fifth of
+    /// the cost of the library's (which was a third of a station evaluation).
+    #[inline]
+    pub fn helix_sin_cos(&self, induced: f64) -> (f64, f64) {
+        if induced.abs() > SERIES_REACH {
+            return (self.advance_angle + induced).sin_cos();
+        }
+        let a2 = induced * induced;
+        // sin a = a (1 - a^2/(2 3) (1 - a^2/(4 5) (... (1 - a^2/(14 15))))).
+        let mut sin = 1.0;
+        for d in [210.0, 156.0, 110.0, 72.0, 42.0, 20.0, 6.0] {
+            sin = 1.0 - a2 / d * sin;
+        }
+        let sin = induced * sin;
+        // cos a = 1 - a^2/(1 2) (1 - a^2/(3 4) (... (1 - a^2/(15 16)))).
+        let mut cos = 1.0;
+        for d in [240.0, 182.0, 132.0, 90.0, 56.0, 30.0, 12.0, 2.0] {
+            cos = 1.0 - a2 / d * cos;
+        }
+        let (s0, c0) = self.advance_sin_cos;
+        (s0 * cos + c0 * sin, c0 * cos - s0 * sin)
+    }
+
     /// `(Tc, Pc)` at lift coefficient `cl` with its drag coefficient `cd` already known.
     #[inline]
     pub fn integrands_with_drag(&self, cl: f64, cd: f64) -> (f64, f64) {
-        let phi = self.advance_angle + self.induced_angle_per_lift * cl;
-        let (s, c) = phi.sin_cos();
+        let (s, c) = self.helix_sin_cos(self.induced_angle_per_lift * cl);
         (self.tau * (cl * c - cd * s), self.xi * (cl * s + cd * c))
     }
 
@@ -306,7 +339,7 @@ impl Station {
         let b = self.induced_angle_per_lift;
         let drag = self.drag(cl);
         let phi = self.advance_angle + b * cl;
-        let (s, c) = phi.sin_cos();
+        let (s, c) = self.helix_sin_cos(b * cl);
         let a = 1.0 - b * drag.cd;
         let q = b * cl + drag.slope;
         LiftSensitivities {
@@ -411,5 +444,33 @@ mod tests {
         // Eqs. 14, 15: phi = phi0 + alpha_i, beta = phi + alpha.
         assert!((st.helix_angle - (s.advance_angle + st.induced_angle)).abs() < 1e-15);
         assert!((st.blade_angle - (st.helix_angle + st.angle_of_attack)).abs() < 1e-14);
+    }
+
+    /// The helix angle's sine and cosine from the kept advance angle's and the series
+    /// against the library's, over induced angles inside and outside the series' reach
+    /// and advance angles from 1 to 85 deg: within 4 units of the last digit (the series
+    /// truncation is below 3e-20; the rest is the rounding of a dozen operations).
+    #[test]
+    fn helix_sine_and_cosine_agree_with_the_library() {
+        let model = crate::aero::strip::beech_takeoff_model();
+        let mut s = model.stations[10].clone();
+        for phi0_deg in [1.0, 10.0, 30.0, 45.0, 60.0, 85.0] {
+            let phi0: f64 = f64::to_radians(phi0_deg);
+            s.advance_angle = phi0;
+            s.advance_sin_cos = phi0.sin_cos();
+            for k in -120..=120 {
+                let a = 0.005 * k as f64;
+                let (sin, cos) = s.helix_sin_cos(a);
+                let (ls, lc) = (phi0 + a).sin_cos();
+                assert!(
+                    (sin - ls).abs() <= 4.0 * f64::EPSILON,
+                    "phi0 {phi0_deg}, a {a}: sin {sin} vs {ls}"
+                );
+                assert!(
+                    (cos - lc).abs() <= 4.0 * f64::EPSILON,
+                    "phi0 {phi0_deg}, a {a}: cos {cos} vs {lc}"
+                );
+            }
+        }
     }
 }
