@@ -95,16 +95,41 @@ pub struct Propeller {
 
 /// Linear interpolation in a table `(xs, ys)` with increasing `xs`; clamps outside.
 pub fn interpolate(xs: &[f64], ys: &[f64], x: f64) -> f64 {
-    let n = xs.len();
-    if n == 1 || x <= xs[0] {
-        return ys[0];
+    Interval::of(xs, x).apply(ys)
+}
+
+/// Where `x` falls among the nodes `xs`: the node `k` before it and the weight `w` of the
+/// next (0 at and beyond the ends), so that several tables on the same nodes are
+/// interpolated with one search.
+#[derive(Debug, Clone, Copy)]
+struct Interval {
+    k: usize,
+    w: f64,
+}
+
+impl Interval {
+    fn of(xs: &[f64], x: f64) -> Self {
+        let n = xs.len();
+        if n == 1 || x <= xs[0] {
+            return Self { k: 0, w: 0.0 };
+        }
+        if x >= xs[n - 1] {
+            return Self { k: n - 1, w: 0.0 };
+        }
+        let k = xs.partition_point(|&v| v <= x) - 1;
+        Self {
+            k,
+            w: (x - xs[k]) / (xs[k + 1] - xs[k]),
+        }
     }
-    if x >= xs[n - 1] {
-        return ys[n - 1];
+
+    fn apply(self, ys: &[f64]) -> f64 {
+        let Self { k, w } = self;
+        if w == 0.0 {
+            return ys[k];
+        }
+        ys[k] + w * (ys[k + 1] - ys[k])
     }
-    let k = xs.partition_point(|&v| v <= x) - 1;
-    let w = (x - xs[k]) / (xs[k + 1] - xs[k]);
-    ys[k] + w * (ys[k + 1] - ys[k])
 }
 
 impl Propeller {
@@ -115,18 +140,23 @@ impl Propeller {
 
     /// Section properties at `x`.
     pub fn section(&self, x: f64) -> Section {
+        let at = Interval::of(&self.x, x);
         Section {
-            chord_over_radius: interpolate(&self.x, &self.chord_over_radius, x),
-            thickness_ratio: interpolate(&self.x, &self.thickness_ratio, x),
-            cd_min: interpolate(&self.x, &self.cd_min, x),
-            cl_min_drag: interpolate(&self.x, &self.cl_min_drag, x),
+            chord_over_radius: at.apply(&self.chord_over_radius),
+            thickness_ratio: at.apply(&self.thickness_ratio),
+            cd_min: at.apply(&self.cd_min),
+            cl_min_drag: at.apply(&self.cl_min_drag),
         }
     }
 
     /// Local solidity `sigma = B c / (pi R)` (relative to the tip radius, `docs/model.md` §1).
     pub fn solidity(&self, x: f64) -> f64 {
-        f64::from(self.blades) * interpolate(&self.x, &self.chord_over_radius, x)
-            / std::f64::consts::PI
+        self.solidity_of(&self.section(x))
+    }
+
+    /// The local solidity of a section of this propeller (`section(x)`): `B (c/R) / pi`.
+    pub fn solidity_of(&self, section: &Section) -> f64 {
+        f64::from(self.blades) * section.chord_over_radius / std::f64::consts::PI
     }
 
     /// Blade angle at `x` from the file's table, if any.

@@ -132,7 +132,7 @@ impl Station {
         let (x, quadrature_weight) = at;
         let j = condition.advance_ratio;
         let section = propeller.section(x);
-        let sigma = propeller.solidity(x);
+        let sigma = propeller.solidity_of(&section);
         let helical = j * j + PI * PI * x * x;
         if mach >= 1.0 {
             return Err(StripError::Supersonic { x, mach });
