@@ -5,8 +5,9 @@
 //! With an `sfc` the saving is fuel; without, shaft energy. A variable-twist hub is
 //! heavier than a fixed one: flown with an extra take-off mass `M`, the variable-twist
 //! blade's mission total `F_var(M)` rises, and the net saving `F_fixed - F_var(M)` falls.
-//! The break-even mass is its root, found by the secant method (Brent's on a bracket should
-//! it fail) on flights of the whole mission (not a linear estimate); the cost of mass is
+//! The break-even mass is its root, found by the secant step and inverse quadratic
+//! interpolation (Brent's method on a bracket should they fail) on flights of the whole
+//! mission (not a linear estimate); the cost of mass is
 //! the secant `(F_var(M_be) - F_var(0)) / M_be` over the same flights, so that
 //! `saving / cost = M_be` exactly.
 
@@ -163,11 +164,53 @@ impl Payoff {
     }
 }
 
-/// The root of `net(M) = fixed_total - heavier(M)`: by the secant method (the `roots`
-/// crate) from `0` and a first estimate (the saving spent at the mission's mean cost of
-/// mass), which the near-linear net saving takes to round-off in three or four flights;
-/// should it fail, by Brent's method on a bracket found by doubling the estimate. Every
-/// flight is kept, so the cost of mass at the root costs no further flight.
+/// The root of `f` from `(x0, f(x0))` and a second point `x1`: the secant step from the
+/// first two points, then inverse quadratic interpolation through the last three (the
+/// secant step where that is not finite); done when `|f| <= close_enough` at a point or a
+/// step is below `tol`, at most 12 evaluations. `None` when `f` fails or does not settle.
+fn interpolated_root(
+    f: &dyn Fn(f64) -> Result<f64, String>,
+    first: (f64, f64),
+    x1: f64,
+    tol: f64,
+    close_enough: f64,
+) -> Option<f64> {
+    let mut points = vec![first, (x1, f(x1).ok()?)];
+    for _ in 0..12 {
+        let &[.., (xa, fa), (xb, fb)] = points.as_slice() else {
+            return None;
+        };
+        if fb.abs() <= close_enough {
+            return Some(xb);
+        }
+        let secant = xb - fb * (xb - xa) / (fb - fa);
+        let next = match points.as_slice() {
+            [.., (x0, f0), _, _] => {
+                let (x0, f0) = (*x0, *f0);
+                // x(f) through the last three points, at f = 0 (Lagrange).
+                let q = x0 * fa * fb / ((f0 - fa) * (f0 - fb))
+                    + xa * f0 * fb / ((fa - f0) * (fa - fb))
+                    + xb * f0 * fa / ((fb - f0) * (fb - fa));
+                if q.is_finite() { q } else { secant }
+            }
+            _ => secant,
+        };
+        if !next.is_finite() {
+            return None;
+        }
+        if (next - xb).abs() <= tol {
+            return Some(next);
+        }
+        points.push((next, f(next).ok()?));
+    }
+    None
+}
+
+/// The root of `net(M) = fixed_total - heavier(M)`: from `0` and a first estimate (the
+/// saving spent at the mission's mean cost of mass), by the secant step and then inverse
+/// quadratic interpolation, which the near-linear net saving takes to round-off in three or
+/// four flights; should it fail, by Brent's method on a bracket found by doubling the
+/// estimate. Every flight is kept, so the cost of mass at the root costs no further flight.
 fn break_even(
     fixed_total: f64,
     variable_total: f64,
@@ -194,29 +237,19 @@ fn break_even(
     let cannot = |mass_kg: f64, reason: String| NoBreakEven::CannotFlyHeavier { mass_kg, reason };
     let estimate = (saving * take_off / variable_total.max(f64::MIN_POSITIVE)).max(1e-6);
     let tol = ROOT_TOLERANCE * estimate.max(1.0);
-    let mut convergency = roots::SimpleConvergency {
-        eps: tol,
-        max_iter: 12,
-    };
     let close_enough = ROOT_TOLERANCE * fixed_total;
-    // The secant's answer is the flown mass nearest the root (the last step it takes below
-    // the tolerance is not flown again).
-    let secant = roots::find_root_secant(
-        0.0,
-        estimate,
-        &|m: f64| net(m).unwrap_or(f64::NAN),
-        &mut convergency,
-    )
-    .ok()
-    .and_then(|_| {
-        flown
-            .borrow()
-            .iter()
-            .filter_map(|(m, t)| t.as_ref().ok().map(|t| (*m, (fixed_total - t).abs())))
-            .filter(|&(m, n)| m > 0.0 && n <= close_enough)
-            .min_by(|a, b| a.1.total_cmp(&b.1))
-            .map(|(m, _)| m)
-    });
+    // The answer is the flown mass nearest the root (a last step below the tolerance is not
+    // flown again).
+    let secant =
+        interpolated_root(&net, (0.0, saving), estimate, tol, close_enough).and_then(|_| {
+            flown
+                .borrow()
+                .iter()
+                .filter_map(|(m, t)| t.as_ref().ok().map(|t| (*m, (fixed_total - t).abs())))
+                .filter(|&(m, n)| m > 0.0 && n <= close_enough)
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .map(|(m, _)| m)
+        });
     let mass = match secant {
         Some(m) => m,
         None => {
@@ -287,4 +320,38 @@ pub(super) fn of_mission(
         fixed,
         mission.variable_twist_mass,
     ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The root finder of the break-even mass on closed forms: a straight line in one
+    /// step after its two points; a curved net saving (its curvature a tenth of its slope
+    /// at the root, far more than a mission's) to 1e-11 in at most four steps.
+    #[test]
+    fn interpolated_root_finds_closed_form_roots() {
+        let count = std::cell::Cell::new(0);
+        let line = |x: f64| -> Result<f64, String> {
+            count.set(count.get() + 1);
+            Ok(3.0 - 0.25 * x)
+        };
+        let root = interpolated_root(&line, (0.0, 3.0), 5.0, 1e-12, 1e-14).unwrap();
+        assert!((root - 12.0).abs() <= 1e-12, "{root}");
+        assert_eq!(count.get(), 2, "the line's root is the first secant point");
+
+        count.set(0);
+        let curved = |x: f64| -> Result<f64, String> {
+            count.set(count.get() + 1);
+            Ok(3.0 - 0.25 * x - 0.002 * x * x)
+        };
+        // 3 - 0.25 x - 0.002 x^2 = 0: x = (-0.25 + sqrt(0.0625 + 0.024)) / 0.004.
+        let exact = (-0.25 + (0.0625f64 + 0.024).sqrt()) / 0.004;
+        let root = interpolated_root(&curved, (0.0, 3.0), 10.0, 1e-13, 1e-13).unwrap();
+        assert!((root - exact).abs() <= 1e-11, "{root} vs {exact}");
+        assert!(count.get() <= 5, "{} evaluations", count.get());
+        // A failing evaluation is no root.
+        let fails = |_: f64| -> Result<f64, String> { Err("no".into()) };
+        assert!(interpolated_root(&fails, (0.0, 1.0), 1.0, 1e-12, 1e-12).is_none());
+    }
 }
