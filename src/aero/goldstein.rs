@@ -54,8 +54,8 @@ pub enum GoldsteinError {
 pub struct GoldsteinSolution {
     blades: u32,
     pitch: f64,
-    /// `theta = asin(x)` of the control points, increasing.
-    theta: Vec<f64>,
+    /// The control points' angles (shared by every solution with as many panels).
+    grid: Arc<ControlGrid>,
     /// `G = K / K_Betz` at the control points.
     factor: Vec<f64>,
 }
@@ -121,11 +121,33 @@ fn induction(blades: f64, pitch: f64, c: &HelixPoint, v: &HelixPoint) -> (f64, f
     }
 }
 
-/// `theta = asin(x)` of the `n` control points: the panels' mid-angles.
-fn control_angles(n: usize) -> Vec<f64> {
-    (0..n)
+/// The `n` control points' `theta = asin(x)` (the panels' mid-angles, increasing) and
+/// `cos(theta)`, computed once per panel count and shared.
+#[derive(Debug)]
+struct ControlGrid {
+    theta: Vec<f64>,
+    cos_theta: Vec<f64>,
+}
+
+fn control_grid(n: usize) -> Arc<ControlGrid> {
+    use std::collections::HashMap;
+    use std::sync::{OnceLock, RwLock};
+    static GRIDS: OnceLock<RwLock<HashMap<usize, Arc<ControlGrid>>>> = OnceLock::new();
+    let grids = GRIDS.get_or_init(|| RwLock::new(HashMap::new()));
+    if let Some(g) = grids.read().ok().and_then(|m| m.get(&n).cloned()) {
+        return g;
+    }
+    let theta: Vec<f64> = (0..n)
         .map(|k| FRAC_PI_2 * (k as f64 + 0.5) / n as f64)
-        .collect()
+        .collect();
+    let grid = Arc::new(ControlGrid {
+        cos_theta: theta.iter().map(|t| t.cos()).collect(),
+        theta,
+    });
+    match grids.write() {
+        Ok(mut m) => m.entry(n).or_insert(grid).clone(),
+        Err(_) => grid,
+    }
 }
 
 impl GoldsteinSolution {
@@ -146,8 +168,9 @@ impl GoldsteinSolution {
                 HelixPoint::new(if k == 0 { 0.0 } else { theta.sin() }, pitch)
             })
             .collect();
-        let theta = control_angles(n);
-        let controls: Vec<HelixPoint> = theta
+        let grid = control_grid(n);
+        let controls: Vec<HelixPoint> = grid
+            .theta
             .iter()
             .map(|t| HelixPoint::new(t.sin(), pitch))
             .collect();
@@ -185,7 +208,7 @@ impl GoldsteinSolution {
         Ok(Self {
             blades,
             pitch,
-            theta,
+            grid,
             factor,
         })
     }
@@ -197,7 +220,7 @@ impl GoldsteinSolution {
         Self {
             blades,
             pitch,
-            theta: control_angles(factor.len()),
+            grid: control_grid(factor.len()),
             factor,
         }
     }
@@ -219,7 +242,7 @@ impl GoldsteinSolution {
         Self {
             blades: first.blades,
             pitch,
-            theta: first.theta.clone(),
+            grid: first.grid.clone(),
             factor,
         }
     }
@@ -247,16 +270,17 @@ impl GoldsteinSolution {
     pub fn factor(&self, x: f64) -> f64 {
         let x = x.clamp(0.0, 1.0);
         let t = x.asin();
-        let n = self.theta.len();
-        let shape = |k: usize| self.factor[k] / self.theta[k].cos();
-        let k = if t <= self.theta[0] {
+        let theta = &self.grid.theta;
+        let n = theta.len();
+        let shape = |k: usize| self.factor[k] / self.grid.cos_theta[k];
+        let k = if t <= theta[0] {
             return self.factor[0];
-        } else if t >= self.theta[n - 1] {
+        } else if t >= theta[n - 1] {
             n - 2
         } else {
-            self.theta.partition_point(|&v| v <= t) - 1
+            theta.partition_point(|&v| v <= t) - 1
         };
-        let w = (t - self.theta[k]) / (self.theta[k + 1] - self.theta[k]);
+        let w = (t - theta[k]) / (theta[k + 1] - theta[k]);
         let h = shape(k) * (1.0 - w) + shape(k + 1) * w;
         (h * (1.0 - x * x).sqrt()).max(0.0)
     }
