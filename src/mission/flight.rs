@@ -49,12 +49,23 @@ pub struct CrossValues {
 
 /// Flies `blade` at the segment of `design`, re-pitched to its target.
 pub fn fly(design: &SegmentDesign, blade: &Blade) -> Result<CrossValues, CrossFailure> {
-    fly_at(
+    fly_near(design, blade, None)
+}
+
+/// As [`fly`], the pitch found by Newton's method from the shift `guess` where one is
+/// given (see [`fly_at_near`]).
+pub fn fly_near(
+    design: &SegmentDesign,
+    blade: &Blade,
+    guess: Option<f64>,
+) -> Result<CrossValues, CrossFailure> {
+    fly_at_near(
         &design.model,
         design.target,
         design.flight,
         design.available_power,
         blade,
+        guess,
     )
 }
 

@@ -10,7 +10,7 @@
 //! flown (`docs/model.md` §8c), and only among blades that fly the whole mission; the
 //! saving as flown, in fuel or shaft energy, is `super::payoff`'s.
 
-use super::flight::{CrossValues, SegmentDesign, fly, lost_power};
+use super::flight::{CrossValues, SegmentDesign, fly, fly_near, lost_power};
 use super::fuel::FuelFlight;
 use super::point::segment_point;
 use super::{CrossConstraint, CrossFailure, Mission, MissionObjective, NoVerdict};
@@ -253,10 +253,19 @@ pub fn verdict(
                 max_power: Some(b.max_power),
             }))
             .collect();
-        multipoint::best_fixed_twist(&points, start)
+        // The start blade's shifts at the design points are its cross-evaluation's; the
+        // optimised blade is flown there from the shifts its optimisation tracked.
+        let known: Vec<Option<f64>> = (0..n)
+            .map(|k| cross[start_blade * n + k].as_ref().ok().map(|v| v.shift))
+            .collect();
+        multipoint::best_fixed_twist_from(&points, start, &known)
             .ok()
             .map(|f| {
-                let at = fly_all(&f.blade);
+                let at = designs
+                    .iter()
+                    .enumerate()
+                    .map(|(k, d)| fly_near(d, &f.blade, f.shifts.get(k).copied()))
+                    .collect::<Vec<_>>();
                 (f, at)
             })
             .filter(|(f, at)| at.iter().all(Result::is_ok) && (flown.fly)(&f.blade).is_none())

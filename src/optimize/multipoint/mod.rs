@@ -379,9 +379,23 @@ pub fn best_fixed_twist(
     points: &[ConstrainedPoint<'_>],
     start: &Blade,
 ) -> Result<FixedTwist, super::OptimizeError> {
+    best_fixed_twist_from(points, start, &[])
+}
+
+/// [`best_fixed_twist`] with the start blade's collective shifts at the first points
+/// already known (`known[k]`, as `StripModel::collective_shift` gives them: a
+/// cross-evaluation of the start blade), so that they are not solved again.
+pub fn best_fixed_twist_from(
+    points: &[ConstrainedPoint<'_>],
+    start: &Blade,
+    known: &[Option<f64>],
+) -> Result<FixedTwist, super::OptimizeError> {
     let mut shifts = vec![0.0; points.len()];
-    for (p, s) in points.iter().zip(shifts.iter_mut()) {
-        *s = p.model.collective_shift(start, p.target)?;
+    for (k, (p, s)) in points.iter().zip(shifts.iter_mut()).enumerate() {
+        *s = match known.get(k).copied().flatten() {
+            Some(shift) => shift,
+            None => p.model.collective_shift(start, p.target)?,
+        };
     }
     let (start_loss, _) =
         loss_and_gradient(points, start, &mut shifts).ok_or(super::OptimizeError::NoCommonPitch)?;
