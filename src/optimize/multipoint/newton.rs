@@ -21,7 +21,7 @@
 //! zero). The stations' curvatures are central differences of the analytic slopes (step
 //! 1e-5 rad: relative error about 1e-10, so the iteration converges as fast as Newton's
 //! does until round-off). A step is taken whole when it lowers `L`, else halved (at most
-//! [`HALVINGS`] times); the iteration stops when the step is below [`STEP_TOL`] or `L`
+//! [`HALVINGS`] times); the iteration stops after a step below [`STEP_TOL`] or when `L`
 //! stops falling. `None` when `H` is not positive definite at the start (the problem is not
 //! locally convex there: L-BFGS takes over) or a point cannot be met.
 
@@ -34,8 +34,14 @@ const ITERATIONS: u64 = 30;
 /// Most halvings of a step that does not lower `L`.
 const HALVINGS: usize = 12;
 /// The largest angle change [rad] below which the iteration has converged: the next step
-/// would be of the order of its square.
-const STEP_TOL: f64 = 1e-9;
+/// would be of the order of its square (times the Hessian's relative curvature, of order
+/// one) plus 1e-10 of it (the differenced curvatures), so the angles returned are within
+/// about 1e-12 rad of the stationary point and the loss within round-off of its value
+/// there (its error is quadratic in the angles'). Stopping here saves the iteration that
+/// would only confirm it.
+const STEP_TOL: f64 = 1e-6;
+/// The loss's relative round-off (of its pitch solves' sums).
+const ROUND_OFF: f64 = 1e-14;
 /// Central-difference step of the stations' curvatures [rad].
 const CURVATURE_STEP: f64 = 1e-5;
 
@@ -101,7 +107,14 @@ pub(super) fn hessian(
             g += e[i];
             hessian[(i, i)] += e[i];
         }
-        hessian += &e * a.transpose() + &a * e.transpose() + g * &a * a.transpose();
+        // H += e a^T + a e^T + g a a^T, in place (column-major: j outer).
+        for j in 0..n {
+            let (aj, ej) = (a[j], e[j]);
+            let column = hessian.column_mut(j);
+            for (i, h) in column.into_iter().enumerate() {
+                *h += e[i] * aj + a[i] * (ej + g * aj);
+            }
+        }
     }
     hessian
 }
@@ -139,6 +152,13 @@ pub(super) fn minimise(
             return (iteration > 1).then(|| (blade.beta.clone(), iteration - 1));
         };
         let step = cholesky.solve(&-DVector::from_column_slice(&gradient));
+        // The decrease the step promises, `-g.d/2` of the normalised loss (about 1): below
+        // round-off of the loss, there is nothing left to take (halving would only meet
+        // the noise of the pitch solves).
+        let promised = -0.5 * step.iter().zip(&gradient).map(|(d, g)| d * g).sum::<f64>();
+        if promised <= ROUND_OFF * loss.abs() {
+            return Some((blade.beta, iteration - 1));
+        }
         let mut t = 1.0;
         let mut accepted = None;
         for _ in 0..=HALVINGS {
