@@ -277,3 +277,39 @@ fn a_flight_the_engine_cannot_fly_is_marked_with_the_reason_everywhere() {
         assert!(!t.to_lowercase().contains("nan"), "{name}: {t}");
     }
 }
+
+/// `steps` is bounded where more stop mattering (issue 22, item 8): through the binary,
+/// 1001 steps (in the first timed segment) exit 2 naming the field and the limit; at the
+/// limit the mission runs, and its fuel is within 1e-7 of the value 1000 steps approach (the midpoint rule's error
+/// falls as 1/n^2: from 250 to 1000 steps it changes by 15/16 of its remaining error, so
+/// 1000's error is a fifteenth of that change, here far below 1e-7 of the fuel).
+#[test]
+fn steps_beyond_where_they_matter_are_refused() {
+    let bundled = std::fs::read_to_string(root().join("missions/tbm850-loiter-dash.toml"));
+    let text = bundled.unwrap().replace(
+        "[aircraft]",
+        "[engine]\nmax_power = \"850 hp\"\nsfc = \"0.58 lb/hp/h\"\n\n[aircraft]",
+    );
+    let (_dir, path) = mission_in_tempdir(&text);
+    let with_steps = |n: u32| {
+        let t = text.replacen("duration = ", &format!("steps = {n}\nduration = "), 1);
+        std::fs::write(&path, t).unwrap();
+        run(&[std::ffi::OsStr::new("mission"), path.as_os_str()])
+    };
+    let refused = with_steps(1001);
+    let err = String::from_utf8_lossy(&refused.stderr);
+    assert_eq!(refused.status.code(), Some(2), "{err}");
+    assert!(err.contains("steps") && err.contains("1000"), "{err}");
+    assert!(with_steps(1000).status.success());
+    let fuel = |n: u32| {
+        let t = text.replacen("duration = ", &format!("steps = {n}\nduration = "), 1);
+        std::fs::write(&path, t).unwrap();
+        let s = study::run(&file::load(&path).unwrap()).unwrap();
+        s.fuel.unwrap().variable.fuel().unwrap()
+    };
+    let (f250, f1000) = (fuel(250), fuel(1000));
+    assert!(
+        ((f250 - f1000) / 15.0 / f1000).abs() < 1e-7,
+        "{f250} {f1000}"
+    );
+}
