@@ -33,7 +33,10 @@
 //! bound: the largest step `t` of `beta_start + t (beta - beta_start)` that keeps them,
 //! by bisection. The result keeps every bound.
 
+mod method;
 mod newton;
+
+pub use method::Method;
 
 use super::lbfgs;
 use crate::aero::strip::{Blade, LiftSensitivities, PitchTarget, Station, StripModel};
@@ -78,41 +81,6 @@ pub struct FixedTwist {
     pub iterations: u64,
     /// How it was found.
     pub method: Method,
-}
-
-/// How the best fixed twist was found.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Method {
-    /// Newton's method on the stationarity condition (`newton`).
-    Newton,
-    /// L-BFGS, where the problem is not locally convex at the start.
-    Lbfgs,
-    /// The augmented Lagrangian of the engine's power bounds (on L-BFGS).
-    PowerBounds,
-    /// Not optimised: the start blade itself.
-    Start,
-}
-
-impl Method {
-    /// A word for the terminal: "Newton", "L-BFGS".
-    pub fn short(&self) -> &'static str {
-        match self {
-            Self::Newton => "Newton",
-            Self::Lbfgs | Self::PowerBounds => "L-BFGS",
-            Self::Start => "no",
-        }
-    }
-}
-
-impl std::fmt::Display for Method {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(match self {
-            Self::Newton => "Newton's method on its stationarity condition",
-            Self::Lbfgs => "L-BFGS",
-            Self::PowerBounds => "L-BFGS on an augmented Lagrangian of the engine's power",
-            Self::Start => "nothing (no blade found beats the start)",
-        })
-    }
 }
 
 /// Where a point's gradient goes: the point's own gradient (overwritten) and per-station
