@@ -200,3 +200,42 @@ fn missing_file_and_unknown_flag() {
     assert_eq!(out.status.code(), Some(2));
     assert!(out.stdout.is_empty());
 }
+
+/// One lower bound of the advance ratio for every tip-loss model (issue 22, item 5): a
+/// near-static J is refused by `analyze` and `optimize` with Goldstein's, Prandtl's or no
+/// tip loss alike, naming the bound; just above it every model flies, with thrust.
+#[test]
+fn a_near_static_advance_ratio_is_refused_by_every_model() {
+    let bound = proptrade::aero::strip::condition::MIN_ADVANCE_RATIO;
+    assert!((bound - 0.02 * std::f64::consts::PI).abs() < 1e-15);
+    for tip_loss in ["goldstein", "prandtl", "none"] {
+        for command in ["analyze", "optimize"] {
+            let extra = ["-J", "1e-6", "--rpm", "1700", "--tip-loss", tip_loss];
+            fails(&prop(), command, &extra, &["advance ratio", "0.0628"]);
+        }
+        let beech = beech_path();
+        let above = format!("{}", bound * 1.001);
+        let out = run(&[
+            "analyze",
+            beech.to_str().unwrap(),
+            "-J",
+            &above,
+            "--rpm",
+            "1700",
+            "--tip-loss",
+            tip_loss,
+            "--format",
+            "json",
+        ]);
+        assert!(
+            out.status.success(),
+            "{tip_loss}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let ct = v["coefficients"]["ct"]
+            .as_f64()
+            .or_else(|| v["ct"].as_f64());
+        assert!(ct.is_some_and(|ct| ct > 0.0), "{tip_loss}: {v}");
+    }
+}

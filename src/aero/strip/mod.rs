@@ -40,6 +40,10 @@ pub const STATION_RANGE: std::ops::RangeInclusive<usize> = 4..=2000;
 pub enum StripError {
     #[error("advance ratio J = {0} must be positive (J = V/(n D))")]
     AdvanceRatio(f64),
+    #[error(
+        "advance ratio J = {advance_ratio:.4e} is below {min:.4}, the lowest this light-loading model flies (a near-static propeller: its wake is no longer a helix of pitch J/pi); give a higher airspeed or a lower rpm"
+    )]
+    NearStatic { advance_ratio: f64, min: f64 },
     #[error("rpm = {0} must be positive")]
     Rpm(f64),
     #[error("stations = {0} must be from 4 to 2000")]
