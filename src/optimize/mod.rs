@@ -32,6 +32,14 @@ pub enum OptimizeError {
     NoStationOptimum { x: f64, lambda: f64 },
     #[error("the Lagrange multiplier must be positive, got {0}")]
     Multiplier(f64),
+    #[error(
+        "the optimum's blade angle at x = {x:.4} is {angle_deg:.2} deg, beyond the +-{limit_deg} deg a blade can hold (its helix angle nears 90 deg: the loading is too high for this condition; lower the thrust or power, or raise the rpm)"
+    )]
+    BladeAngleBeyond {
+        x: f64,
+        angle_deg: f64,
+        limit_deg: f64,
+    },
     #[error("Lock's multiplier must be positive, got {0}")]
     LockMultiplier(f64),
     #[error(

@@ -429,6 +429,23 @@ impl<'a> Optimizer<'a> {
             beta_75: blade_angle_at(0.75)?,
             beta_tip: blade_angle_at(1.0)?,
         };
+        // A blade angle no propeller file may hold (the reader's limit) is no design.
+        let limit = crate::propeller::MAX_BLADE_ANGLE_DEG.to_radians();
+        let angles = blade.x.iter().zip(&blade.beta).map(|(&x, &b)| (x, b));
+        let ends = [
+            (model.propeller.hub_ratio, blade.beta_hub),
+            (1.0, blade.beta_tip),
+        ];
+        if let Some((x, beta)) = angles
+            .chain(ends)
+            .find(|(_, b)| b.is_nan() || b.abs() >= limit)
+        {
+            return Err(OptimizeError::BladeAngleBeyond {
+                x,
+                angle_deg: beta.to_degrees(),
+                limit_deg: crate::propeller::MAX_BLADE_ANGLE_DEG,
+            });
+        }
         Ok(Design {
             objective,
             multiplier: lambda,

@@ -239,3 +239,32 @@ fn a_near_static_advance_ratio_is_refused_by_every_model() {
         assert!(ct.is_some_and(|ct| ct > 0.0), "{tip_loss}: {v}");
     }
 }
+
+/// A design no propeller file may hold is refused (issue 22, item 3): at a high advance
+/// ratio and the most thrust the family gives, the optimum's inboard blade angle passes
+/// 90 deg (the helix angle at 89 deg plus the section's angle of attack); the optimiser
+/// says so with the station and the limit, as the reader would refuse the written blade.
+#[test]
+fn an_optimum_beyond_ninety_degrees_is_refused() {
+    for prop in ["beech1900d-parametric.toml", "beech1900d-naca4412.toml"] {
+        let path = crate::common::root().join("missions/props").join(prop);
+        let args = [
+            "optimize",
+            path.to_str().unwrap(),
+            "-J",
+            "3",
+            "--rpm",
+            "600",
+            "--multiplier",
+            "0.0001",
+        ];
+        let out = run(&args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{prop}: {stderr}");
+        assert!(out.stdout.is_empty(), "{prop}");
+        assert!(
+            stderr.contains("blade angle") && stderr.contains("90 deg"),
+            "{prop}: {stderr}"
+        );
+    }
+}
