@@ -44,6 +44,15 @@ pub enum Warning {
         speed_kt: f64,
         stall_kt: f64,
     },
+    /// A station warning that holds at `count` of the blade's `stations` stations, from the
+    /// first one's `x` (whose figures `first` gives) out to `last_x`.
+    Stations {
+        first: Box<Warning>,
+        count: usize,
+        stations: usize,
+        first_x: f64,
+        last_x: f64,
+    },
     /// A warning of one segment of a mission.
     InSegment {
         segment: String,
@@ -105,72 +114,120 @@ impl std::fmt::Display for Warning {
                 f,
                 "segment {segment}: the maximum-endurance speed is too close to the stall speed ({stall_kt:.1} kt); the loiter is flown at {speed_kt:.1} kt instead"
             ),
+            Warning::Stations {
+                first,
+                count,
+                stations,
+                first_x,
+                last_x,
+            } => write!(
+                f,
+                "{first} ({count} of {stations} stations, x = {first_x:.3} to {last_x:.3})"
+            ),
             Warning::InSegment { segment, warning } => write!(f, "segment {segment}: {warning}"),
         }
     }
 }
 
+/// The stations that show one kind of warning: the first one's warning, how many, and the
+/// outermost one's `x`.
+#[derive(Default)]
+struct Tally {
+    first: Option<(Warning, f64)>,
+    count: usize,
+    last_x: f64,
+}
+
+impl Tally {
+    /// Counts station `x`; `warning` (built only for the first) gives its figures.
+    fn add(&mut self, x: f64, warning: impl FnOnce() -> Warning) {
+        if self.first.is_none() {
+            self.first = Some((warning(), x));
+        }
+        self.count += 1;
+        self.last_x = x;
+    }
+
+    /// One line for the kind: the first station's warning, with the count and span when
+    /// more than one station shows it.
+    fn warning(self, stations: usize) -> Option<Warning> {
+        let (first, first_x) = self.first?;
+        Some(if self.count > 1 {
+            Warning::Stations {
+                first: Box::new(first),
+                count: self.count,
+                stations,
+                first_x,
+                last_x: self.last_x,
+            }
+        } else {
+            first
+        })
+    }
+}
+
 impl StripModel {
     /// The warnings of blade angles `beta` (at the stations) turned by `shift`: the tip
-    /// Mach number, and, for the first station that shows each, drag divergence and high
-    /// lift.
+    /// Mach number, and one line per kind of station warning (Reynolds number outside the
+    /// polar files, beyond the table, stalled or at a stall bound, drag divergence, high
+    /// lift) with the first station's figures, the number of stations and their span.
     pub fn warnings(&self, beta: &[f64], shift: f64) -> Vec<Warning> {
         let mut out = Vec::new();
         let tip = self.condition.tip_mach(self.propeller.diameter);
         if tip > HIGH_TIP_MACH {
             out.push(Warning::TipMach { mach: tip });
         }
-        let (mut divergence, mut lift, mut stalled) = (None, None, None);
-        let (mut clamped, mut beyond) = (None, None);
+        let (mut divergence, mut lift, mut stalled) =
+            (Tally::default(), Tally::default(), Tally::default());
+        let (mut clamped, mut beyond) = (Tally::default(), Tally::default());
         for (s, b) in self.stations.iter().zip(beta) {
             let (cl, _, alpha) = s.lift_and_drag_at_blade_angle(b + shift);
+            let mut station_stalled = false;
             if let Some(t) = &s.table {
-                if t.reynolds_clamped && clamped.is_none() {
+                if t.reynolds_clamped {
                     let (lo, hi) = t.reynolds_range();
-                    clamped = Some(Warning::ReynoldsOutsideTable {
+                    clamped.add(s.x, || Warning::ReynoldsOutsideTable {
                         x: s.x,
                         reynolds: s.reynolds,
                         lo,
                         hi,
                     });
                 }
-                if t.is_extrapolated(alpha) && beyond.is_none() {
-                    beyond = Some(Warning::BeyondTable {
+                if t.is_extrapolated(alpha) {
+                    beyond.add(s.x, || Warning::BeyondTable {
                         x: s.x,
                         alpha_deg: alpha.to_degrees(),
                     });
                 }
-                if t.is_stalled_at(alpha) && stalled.is_none() {
-                    stalled = Some(Warning::Stalled { x: s.x, cl });
+                if t.is_stalled_at(alpha) {
+                    stalled.add(s.x, || Warning::Stalled { x: s.x, cl });
+                    station_stalled = true;
                 }
             }
             let mdd = s.polar.drag_divergence_mach(cl);
-            if s.parametric.is_none()
-                && s.polar.drag_rise
-                && s.polar.mach > mdd
-                && divergence.is_none()
-            {
-                divergence = Some(Warning::DragDivergence {
+            if s.parametric.is_none() && s.polar.drag_rise && s.polar.mach > mdd {
+                divergence.add(s.x, || Warning::DragDivergence {
                     x: s.x,
                     mach: s.polar.mach,
                     mdd,
                 });
             }
-            if s.is_stalled(cl) && stalled.is_none() {
-                stalled = Some(Warning::Stalled { x: s.x, cl });
-            } else if s.is_at_lift_bound(cl) && stalled.is_none() {
-                stalled = Some(Warning::AtLiftBound { x: s.x, cl });
+            if !station_stalled {
+                if s.is_stalled(cl) {
+                    stalled.add(s.x, || Warning::Stalled { x: s.x, cl });
+                } else if s.is_at_lift_bound(cl) {
+                    stalled.add(s.x, || Warning::AtLiftBound { x: s.x, cl });
+                }
             }
             let quartic = s.parametric.is_none() && s.table.is_none();
-            if quartic && cl.abs() > HIGH_LIFT && lift.is_none() {
-                lift = Some(Warning::HighLift { x: s.x, cl });
+            if quartic && cl.abs() > HIGH_LIFT {
+                lift.add(s.x, || Warning::HighLift { x: s.x, cl });
             }
         }
-        out.extend(clamped);
-        out.extend(beyond);
-        out.extend(stalled);
-        out.extend(divergence);
-        out.extend(lift);
+        let n = self.stations.len();
+        for tally in [clamped, beyond, stalled, divergence, lift] {
+            out.extend(tally.warning(n));
+        }
         out
     }
 }
@@ -207,10 +264,19 @@ mod tests {
         let blade = model.table_blade().unwrap();
         assert!(model.warnings(&blade.beta, 0.0).is_empty());
         let w = model.warnings(&blade.beta, 0.4);
-        let high = w.iter().find(|w| matches!(w, Warning::HighLift { .. }));
+        let high = w.iter().find(|w| match w {
+            Warning::Stations { first, .. } => matches!(**first, Warning::HighLift { .. }),
+            w => matches!(w, Warning::HighLift { .. }),
+        });
         assert!(
             high.is_some_and(|h| h.to_string().contains("Cl =")),
             "{w:?}"
         );
+        // One line per kind: the stations beyond the lift limit are counted, not repeated.
+        let lines = w
+            .iter()
+            .filter(|w| w.to_string().contains("works at Cl"))
+            .count();
+        assert_eq!(lines, 1, "{w:?}");
     }
 }

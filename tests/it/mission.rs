@@ -825,3 +825,55 @@ fn references_stand_beside_the_studys_values() {
         assert!(e.contains("reference[4]") && e.contains(says), "{bad}: {e}");
     }
 }
+
+/// Warnings people read (issue 22, item 14): on every bundled mission, at most one line per
+/// kind of warning and segment, and a station warning that holds at several stations says
+/// how many and their span.
+#[test]
+fn bundled_missions_warn_once_per_kind_and_segment() {
+    let kinds = [
+        "drag-divergence",
+        "stalled",
+        "stall bound",
+        "works at Cl",
+        "outside its polar files",
+        "beyond its polar table",
+        "tip Mach",
+    ];
+    for name in [
+        "tbm850-loiter-dash.toml",
+        "tbm850-isr-patrol.toml",
+        "beech1900d-takeoff-climb-cruise.toml",
+    ] {
+        let path = root().join("missions").join(name);
+        let v = crate::common::run_json(&["mission", path.to_str().unwrap(), "--format", "json"]);
+        let warnings: Vec<String> = v["warnings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|w| w.as_str().unwrap().to_string())
+            .collect();
+        let segments: Vec<String> = v["segments"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|d| d["name"].as_str().unwrap().to_string())
+            .collect();
+        for segment in &segments {
+            for kind in kinds {
+                let prefix = format!("segment {segment}: ");
+                let n = warnings
+                    .iter()
+                    .filter(|w| w.starts_with(&prefix) && w.contains(kind))
+                    .count();
+                assert!(
+                    n <= 1,
+                    "{name}, {segment}, {kind}: {n} lines in {warnings:#?}"
+                );
+            }
+        }
+        for w in warnings.iter().filter(|w| w.contains("drag-divergence")) {
+            assert!(w.contains(" of 40 stations, x = "), "{name}: {w}");
+        }
+    }
+}
