@@ -409,8 +409,9 @@ pub struct PointResult {
     pub cd0: Option<f64>,
     /// Whether losses are energies (timed mission) or powers (one second per segment).
     pub timed: bool,
-    /// The study's warnings.
+    /// The study's warnings, and their codes (`Warning::code`).
     pub warnings: Vec<String>,
+    pub warning_codes: Vec<String>,
     /// Fuel saved by variable twist as flown [kg] and in percent, when the mission burns
     /// fuel.
     pub fuel_saving_kg: Option<f64>,
@@ -443,6 +444,7 @@ pub fn run_point(template: &Template, varies: &[Vary], index: usize, at: &[usize
         .and_then(|s| {
             let timed = s.is_timed();
             let warnings = s.warnings.iter().map(ToString::to_string).collect();
+            let warning_codes = s.warnings.iter().map(|w| w.code()).collect();
             let payoff = s.payoff;
             let v = s.verdict?;
             let fuel = payoff
@@ -456,6 +458,7 @@ pub fn run_point(template: &Template, varies: &[Vary], index: usize, at: &[usize
                 cd0: s.cd0.map(|c| c.0),
                 timed,
                 warnings,
+                warning_codes,
                 fuel_saving_kg: fuel.map(|f| f.saving),
                 fuel_saving_percent: fuel.map(|f| f.saving_percent),
                 shaft_energy_saving_percent: payoff.as_ref().map(|p| p.shaft_energy_saving_percent),

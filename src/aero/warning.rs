@@ -60,6 +60,30 @@ pub enum Warning {
     },
 }
 
+impl Warning {
+    /// A short code of the warning's kind, `SEGMENT:` before it for a segment's, for the
+    /// columns of a sweep (whose summary gives each code's text once): `drag-divergence`,
+    /// `high-lift`, `stalled`, `at-lift-bound`, `reynolds-outside-polars`,
+    /// `beyond-polar-table`, `tip-mach`, `aircraft-cl`, `loiter-speed-limited`.
+    pub fn code(&self) -> String {
+        match self {
+            Warning::DragDivergence { .. } => "drag-divergence".into(),
+            Warning::HighLift { .. } => "high-lift".into(),
+            Warning::Stalled { .. } => "stalled".into(),
+            Warning::AtLiftBound { .. } => "at-lift-bound".into(),
+            Warning::ReynoldsOutsideTable { .. } => "reynolds-outside-polars".into(),
+            Warning::BeyondTable { .. } => "beyond-polar-table".into(),
+            Warning::TipMach { .. } => "tip-mach".into(),
+            Warning::AircraftLift { segment, .. } => format!("{segment}:aircraft-cl"),
+            Warning::LoiterSpeedLimited { segment, .. } => {
+                format!("{segment}:loiter-speed-limited")
+            }
+            Warning::Stations { first, .. } => first.code(),
+            Warning::InSegment { segment, warning } => format!("{segment}:{}", warning.code()),
+        }
+    }
+}
+
 impl std::fmt::Display for Warning {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {

@@ -86,12 +86,13 @@ pub fn frame_of(
         }));
         columns.push(opt("break_even_mass_kg".into(), &|r| r.break_even_mass_kg));
     }
+    // Codes, not texts: the summary gives each code's text once.
     columns.push(super::table::text_column(
         "warnings",
         points.iter().map(|p| {
             p.result
                 .as_ref()
-                .map(|r| r.warnings.join("; "))
+                .map(|r| r.warning_codes.join("; "))
                 .unwrap_or_default()
         }),
     ));
@@ -327,6 +328,29 @@ pub fn summary(points: &[SweepPoint], varies: &[Vary], grid_size: usize) -> Stri
             at(w.0),
             w.1
         ));
+    }
+    s.push_str(&warning_legend(points));
+    s
+}
+
+/// Each warning code of the sweep's `warnings` column once: at how many points, and its
+/// text at the first of them.
+fn warning_legend(points: &[SweepPoint]) -> String {
+    let mut seen: Vec<(&str, &str, usize)> = Vec::new();
+    for r in points.iter().filter_map(|p| p.result.as_ref().ok()) {
+        for (code, text) in r.warning_codes.iter().zip(&r.warnings) {
+            match seen.iter_mut().find(|(c, _, _)| c == code) {
+                Some(entry) => entry.2 += 1,
+                None => seen.push((code, text, 1)),
+            }
+        }
+    }
+    if seen.is_empty() {
+        return String::new();
+    }
+    let mut s = String::from("Warnings (the codes of the warnings column):\n");
+    for (code, text, n) in seen {
+        s.push_str(&format!("  {code} at {n} points, e.g. {text}\n"));
     }
     s
 }

@@ -1,6 +1,6 @@
 //! Sweeps: grid, thread independence, shards, bad specs.
 
-use crate::common::{root, run, tbm_mission};
+use crate::common::{read_csv, root, run, tbm_mission};
 use proptrade::sweep;
 
 fn sweep_csv(extra: &[&str]) -> String {
@@ -174,4 +174,43 @@ fn sweeps_vary_the_engine_the_diameter_the_distance_and_the_climb() {
     ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("not a climb"));
+}
+
+/// A sweep's warnings column holds compact codes (issue 22, item 14), not ~500 characters
+/// of text a row: `SEGMENT:kind` entries; the terminal summary of a sweep written to files
+/// gives each code once, with how many points show it and its text.
+#[test]
+fn sweep_warnings_are_codes_with_their_text_once_in_the_summary() {
+    let mission = root().join("missions/tbm850-isr-patrol.toml");
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("sweep");
+    let args = [
+        "sweep",
+        mission.to_str().unwrap(),
+        "--vary",
+        "dash.speed=250kt..300kt:2",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    let run_out = run(&args);
+    assert!(run_out.status.success());
+    let summary = String::from_utf8_lossy(&run_out.stdout);
+    let (header, rows) = read_csv(&out.join("sweep.csv"));
+    let col = header.iter().position(|h| h == "warnings").unwrap();
+    let mut codes = Vec::new();
+    for row in &rows {
+        for code in row[col].split("; ").filter(|c| !c.is_empty()) {
+            let (segment, kind) = code.split_once(':').expect("SEGMENT:kind");
+            assert!(!segment.is_empty() && !kind.contains(' '), "{code}");
+            codes.push(code.to_string());
+        }
+    }
+    assert!(!codes.is_empty(), "the ISR dash warns of drag divergence");
+    for code in &codes {
+        let lines = summary
+            .lines()
+            .filter(|l| l.trim_start().starts_with(code.as_str()));
+        assert_eq!(lines.count(), 1, "{code} in\n{summary}");
+    }
+    assert!(summary.contains("Korn's drag rise"), "{summary}");
 }
