@@ -130,24 +130,16 @@ struct ControlGrid {
 }
 
 fn control_grid(n: usize) -> Arc<ControlGrid> {
-    use std::collections::HashMap;
-    use std::sync::{OnceLock, RwLock};
-    static GRIDS: OnceLock<RwLock<HashMap<usize, Arc<ControlGrid>>>> = OnceLock::new();
-    let grids = GRIDS.get_or_init(|| RwLock::new(HashMap::new()));
-    if let Some(g) = grids.read().ok().and_then(|m| m.get(&n).cloned()) {
-        return g;
-    }
-    let theta: Vec<f64> = (0..n)
-        .map(|k| FRAC_PI_2 * (k as f64 + 0.5) / n as f64)
-        .collect();
-    let grid = Arc::new(ControlGrid {
-        cos_theta: theta.iter().map(|t| t.cos()).collect(),
-        theta,
-    });
-    match grids.write() {
-        Ok(mut m) => m.entry(n).or_insert(grid).clone(),
-        Err(_) => grid,
-    }
+    static GRIDS: super::memo::Memo<usize, ControlGrid> = super::memo::Memo::new(None);
+    GRIDS.get_or_make(n, || {
+        let theta: Vec<f64> = (0..n)
+            .map(|k| FRAC_PI_2 * (k as f64 + 0.5) / n as f64)
+            .collect();
+        ControlGrid {
+            cos_theta: theta.iter().map(|t| t.cos()).collect(),
+            theta,
+        }
+    })
 }
 
 impl GoldsteinSolution {

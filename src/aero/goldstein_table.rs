@@ -16,9 +16,9 @@
 //! per process and node, thread-safe.
 
 use super::goldstein::{DEFAULT_PANELS, GoldsteinError, GoldsteinSolution, PITCH_RANGE};
-use std::collections::HashMap;
+use super::memo::Memo;
 use std::ops::RangeInclusive;
-use std::sync::{Arc, OnceLock, RwLock};
+use std::sync::{Arc, OnceLock};
 
 /// Nodes per unit of `ln l`.
 pub const NODES_PER_UNIT: f64 = 40.0;
@@ -111,23 +111,13 @@ pub fn built_in_nodes() -> Result<Vec<u8>, GoldsteinError> {
     Ok(bytes)
 }
 
-fn tables() -> &'static RwLock<HashMap<u32, Arc<Table>>> {
-    static TABLES: OnceLock<RwLock<HashMap<u32, Arc<Table>>>> = OnceLock::new();
-    TABLES.get_or_init(|| RwLock::new(HashMap::new()))
-}
-
 fn table(blades: u32) -> Arc<Table> {
-    if let Some(t) = tables().read().ok().and_then(|m| m.get(&blades).cloned()) {
-        return t;
-    }
-    let mut map = tables().write().expect("Goldstein table lock");
-    map.entry(blades)
-        .or_insert_with(|| {
-            let nodes = built_in(blades)
-                .unwrap_or_else(|| (0..node_count()).map(|_| OnceLock::new()).collect());
-            Arc::new(Table { nodes })
-        })
-        .clone()
+    static TABLES: Memo<u32, Table> = Memo::new(None);
+    TABLES.get_or_make(blades, || {
+        let nodes = built_in(blades)
+            .unwrap_or_else(|| (0..node_count()).map(|_| OnceLock::new()).collect());
+        Table { nodes }
+    })
 }
 
 impl Table {
@@ -170,13 +160,6 @@ pub fn interpolated(blades: u32, pitch: f64) -> Result<GoldsteinSolution, Goldst
     Ok(GoldsteinSolution::blend(pitch, &nodes, &weights))
 }
 
-type CacheMap = HashMap<(u32, u64), Arc<GoldsteinSolution>>;
-
-fn cache() -> &'static RwLock<CacheMap> {
-    static CACHE: OnceLock<RwLock<CacheMap>> = OnceLock::new();
-    CACHE.get_or_init(|| RwLock::new(HashMap::new()))
-}
-
 /// Entries kept before the cache is cleared (a sweep over many advance ratios).
 const CACHE_LIMIT: usize = 4096;
 
@@ -184,18 +167,8 @@ const CACHE_LIMIT: usize = 4096;
 /// from the table (within 2e-7 of a solve at that pitch), once per process per pitch and
 /// shared across threads.
 pub fn cached(blades: u32, pitch: f64) -> Result<Arc<GoldsteinSolution>, GoldsteinError> {
-    let key = (blades, pitch.to_bits());
-    if let Some(hit) = cache().read().ok().and_then(|m| m.get(&key).cloned()) {
-        return Ok(hit);
-    }
-    let solution = Arc::new(interpolated(blades, pitch)?);
-    if let Ok(mut map) = cache().write() {
-        if map.len() >= CACHE_LIMIT {
-            map.clear();
-        }
-        map.entry(key).or_insert_with(|| solution.clone());
-    }
-    Ok(solution)
+    static CACHE: Memo<(u32, u64), GoldsteinSolution> = Memo::new(Some(CACHE_LIMIT));
+    CACHE.get_or_try((blades, pitch.to_bits()), || interpolated(blades, pitch))
 }
 
 #[cfg(test)]

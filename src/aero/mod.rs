@@ -3,6 +3,7 @@
 
 pub mod goldstein;
 pub mod goldstein_table;
+mod memo;
 pub mod parametric;
 pub mod section;
 pub mod strip;

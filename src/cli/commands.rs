@@ -154,7 +154,7 @@ pub fn analyze(args: &AnalyzeArgs) -> Result<String> {
         Some(pitch) => {
             let beta = quantity("--pitch", pitch, Kind::Angle)?;
             let limit = proptrade::propeller::MAX_BLADE_ANGLE_DEG;
-            if beta.is_nan() || beta.abs() >= limit.to_radians() {
+            if !proptrade::propeller::holds_blade_angle(beta) {
                 return Err(InputError::field(
                     "--pitch",
                     format!("{pitch} must be within +-{limit} deg (the blade angle at x = 0.75)"),

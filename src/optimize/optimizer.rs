@@ -430,7 +430,6 @@ impl<'a> Optimizer<'a> {
             beta_tip: blade_angle_at(1.0)?,
         };
         // A blade angle no propeller file may hold (the reader's limit) is no design.
-        let limit = crate::propeller::MAX_BLADE_ANGLE_DEG.to_radians();
         let angles = blade.x.iter().zip(&blade.beta).map(|(&x, &b)| (x, b));
         let ends = [
             (model.propeller.hub_ratio, blade.beta_hub),
@@ -438,7 +437,7 @@ impl<'a> Optimizer<'a> {
         ];
         if let Some((x, beta)) = angles
             .chain(ends)
-            .find(|(_, b)| b.is_nan() || b.abs() >= limit)
+            .find(|&(_, b)| !crate::propeller::holds_blade_angle(b))
         {
             return Err(OptimizeError::BladeAngleBeyond {
                 x,

@@ -34,7 +34,7 @@ pub use polar::{ParametricSection, SectionPolarData, SpanSection, TableCurve, Ta
 
 pub use span::{
     CL_MIN_DRAG_RANGE, MAX_BLADE_ANGLE_DEG, MAX_CHORD_OVER_RADIUS, MAX_LIFT_SLOPE,
-    MAX_ZERO_LIFT_ANGLE_DEG,
+    MAX_ZERO_LIFT_ANGLE_DEG, holds_blade_angle,
 };
 use span::{SpanTables, check_cl_at_min_drag, span_tables};
 

@@ -12,6 +12,12 @@ pub const MAX_ZERO_LIFT_ANGLE_DEG: f64 = 15.0;
 pub const CL_MIN_DRAG_RANGE: (f64, f64) = (-0.5, 1.5);
 /// Largest blade angle accepted [deg].
 pub const MAX_BLADE_ANGLE_DEG: f64 = 90.0;
+/// Whether a blade can hold the angle `beta` [rad]: within +-[`MAX_BLADE_ANGLE_DEG`], the
+/// one rule for a file's angles, a requested pitch and an optimum's angles.
+pub fn holds_blade_angle(beta: f64) -> bool {
+    beta.abs() < MAX_BLADE_ANGLE_DEG.to_radians()
+}
+
 /// Largest chord accepted, as `c/R`.
 pub const MAX_CHORD_OVER_RADIUS: f64 = 1.0;
 
@@ -143,9 +149,7 @@ pub(super) fn span_tables(
     check_cl_at_min_drag(&span, "cl_at_min_drag", &cl_min_drag, &x)?;
     let beta = span.spread_quantity("beta", Kind::Angle, n)?;
     if let Some(b) = &beta
-        && let Some(i) = b
-            .iter()
-            .position(|v| v.is_nan() || v.abs() >= MAX_BLADE_ANGLE_DEG.to_radians())
+        && let Some(i) = b.iter().position(|&v| !holds_blade_angle(v))
     {
         return Err(span.invalid(
             "beta",

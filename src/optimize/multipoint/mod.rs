@@ -15,9 +15,11 @@
 //! `dL/dbeta_i = sum_k f_k rho n^3 D^5 [w_i l_i + (sum_j w_j l_j) d delta_k/d beta_i]`.
 //!
 //! The objective is invariant under a common shift of all `beta_i` (the collectives absorb
-//! it), and the gradient is orthogonal to that direction. It is minimised by L-BFGS (the
-//! `argmin` crate) with a More-Thuente line search, started from a given blade; the line
-//! search only accepts decreases, so the result is never worse than the start.
+//! it), and the gradient is orthogonal to that direction. It is minimised by Newton's
+//! method on its stationarity condition (`newton`), started from a given blade; where that
+//! is not locally convex at the start, by L-BFGS (the `argmin` crate, More-Thuente line
+//! search) on preconditioned angles. Both only accept decreases, so the result is never
+//! worse than the start.
 //!
 //! Engine limits (`docs/model.md` §8c): a point may bound the shaft power,
 //! `g_c = P_c(beta)/P_max,c - 1 <= 0` (only points flown at a thrust can break it: at a
@@ -94,6 +96,23 @@ fn blade_angle_slopes(s: &Station, angle: f64) -> (LiftSensitivities, f64) {
     (s.lift_sensitivities(cl), s.lift_per_blade_angle(cl))
 }
 
+/// A station's integrands at blade angle `angle` in point `p`, with its loss slope
+/// `l = dPc/dbeta - J dTc/dbeta` and its constrained slope `c'` (the power's or the
+/// thrust's, as `p` is held).
+fn point_slopes(
+    p: &ConstrainedPoint<'_>,
+    s: &Station,
+    angle: f64,
+) -> (LiftSensitivities, f64, f64) {
+    let (sens, dcl) = blade_angle_slopes(s, angle);
+    let (dtc, dpc) = (sens.dtc * dcl, sens.dpc * dcl);
+    let constrained = match p.target {
+        PitchTarget::PowerCoefficient(_) => dpc,
+        _ => dtc,
+    };
+    (sens, dpc - p.model.advance_ratio() * dtc, constrained)
+}
+
 /// Lost power `P - T V` [W] and shaft power `P` [W] of one point (without its factor);
 /// the gradient of the lost power in the station angles written into `gradient` when
 /// given (`scratch` holds `w_i l_i` and `w_i c'_i`); `None` when no pitch meets the
@@ -114,16 +133,8 @@ fn point_loss(
     };
     let (mut cpl, mut cp, mut sum_l, mut sum_c) = (0.0, 0.0, 0.0, 0.0);
     for ((s, b), slot) in m.stations.iter().zip(&blade.beta).zip(scratch.iter_mut()) {
-        let (sens, dcl) = blade_angle_slopes(s, b + *shift);
-        let (dtc, dpc) = (sens.dtc * dcl, sens.dpc * dcl);
-        let constrained = match p.target {
-            PitchTarget::PowerCoefficient(_) => dpc,
-            _ => dtc,
-        };
-        *slot = (
-            s.quadrature_weight * (dpc - j * dtc),
-            s.quadrature_weight * constrained,
-        );
+        let (sens, l, constrained) = point_slopes(p, s, b + *shift);
+        *slot = (s.quadrature_weight * l, s.quadrature_weight * constrained);
         cpl += s.quadrature_weight * (sens.pc - j * sens.tc);
         cp += s.quadrature_weight * sens.pc;
         sum_l += slot.0;
@@ -246,21 +257,18 @@ fn preconditioner(
     shifts: &[f64],
     normaliser: f64,
 ) -> Vec<f64> {
-    let h = 1e-5;
-    let mut curvature = vec![0.0; blade.beta.len()];
-    for (p, shift) in points.iter().zip(shifts) {
+    let n = blade.beta.len();
+    let mut curvature = vec![0.0; n];
+    let mut terms = vec![(0.0, 0.0, 0.0, 0.0); n];
+    for (p, &shift) in points.iter().zip(shifts) {
         let m = p.model;
-        let j = m.advance_ratio();
         let f = p.factor * m.condition.power_scale(m.propeller.diameter) / normaliser;
         if f == 0.0 {
             continue;
         }
-        for ((s, b), c) in m.stations.iter().zip(&blade.beta).zip(curvature.iter_mut()) {
-            let l = |beta: f64| {
-                let (sens, dcl) = blade_angle_slopes(s, beta + shift);
-                (sens.dpc - j * sens.dtc) * dcl
-            };
-            *c += f * s.quadrature_weight * (l(b + h) - l(b - h)) / (2.0 * h);
+        newton::station_curvatures(p, blade, shift, &mut terms);
+        for ((s, c), &(_, _, dl, _)) in m.stations.iter().zip(curvature.iter_mut()).zip(&terms) {
+            *c += f * s.quadrature_weight * dl;
         }
     }
     let largest = curvature.iter().fold(0.0f64, |m, c| m.max(c.abs()));
@@ -436,12 +444,10 @@ pub fn best_fixed_twist_from(
         }
         _ => {}
     }
-    if blade.beta == start.beta {
-        method = Method::Start;
-    }
     // The optimised blade's collectives continue the start's (the iterations tracked them
     // from there): Newton's method from the last ones found.
     let mut final_shifts = if blade.beta == start.beta {
+        method = Method::Start;
         shifts
     } else {
         warm

@@ -25,8 +25,8 @@
 //! stops falling. `None` when `H` is not positive definite at the start (the problem is not
 //! locally convex there: L-BFGS takes over) or a point cannot be met.
 
-use super::{ConstrainedPoint, blade_angle_slopes};
-use crate::aero::strip::{Blade, PitchTarget};
+use super::{ConstrainedPoint, point_slopes};
+use crate::aero::strip::Blade;
 use nalgebra::{DMatrix, DVector};
 
 /// Most Newton iterations.
@@ -45,19 +45,6 @@ const ROUND_OFF: f64 = 1e-14;
 /// Central-difference step of the stations' curvatures [rad].
 const CURVATURE_STEP: f64 = 1e-5;
 
-/// A station's loss slope `l = dPc/dbeta - J dTc/dbeta` and constrained slope `c'` (the
-/// power's or the thrust's) in point `p` at blade angle `angle`.
-fn slopes(p: &ConstrainedPoint<'_>, s: &crate::aero::strip::Station, angle: f64) -> (f64, f64) {
-    let j = p.model.advance_ratio();
-    let (sens, dcl) = blade_angle_slopes(s, angle);
-    let (dtc, dpc) = (sens.dtc * dcl, sens.dpc * dcl);
-    let constrained = match p.target {
-        PitchTarget::PowerCoefficient(_) => dpc,
-        _ => dtc,
-    };
-    (dpc - j * dtc, constrained)
-}
-
 /// Each station's `(l, c', dl/dbeta, dc'/dbeta)` in point `p` at `blade` shifted by
 /// `shift`, written into `out`.
 pub(super) fn station_curvatures(
@@ -69,9 +56,9 @@ pub(super) fn station_curvatures(
     let h = CURVATURE_STEP;
     for ((s, b), o) in p.model.stations.iter().zip(&blade.beta).zip(out.iter_mut()) {
         let angle = b + shift;
-        let (l, c) = slopes(p, s, angle);
-        let (lu, cu) = slopes(p, s, angle + h);
-        let (ld, cd) = slopes(p, s, angle - h);
+        let (_, l, c) = point_slopes(p, s, angle);
+        let (_, lu, cu) = point_slopes(p, s, angle + h);
+        let (_, ld, cd) = point_slopes(p, s, angle - h);
         *o = (l, c, (lu - ld) / (2.0 * h), (cu - cd) / (2.0 * h));
     }
 }
@@ -119,6 +106,14 @@ pub(super) fn hessian(
     hessian
 }
 
+/// `H + gamma 1 1^T` with `gamma` the mean of `|diag H|`: the common shift's null direction
+/// of `H` fixed at a step of zero (see the module's text).
+pub(super) fn gauged(mut h: DMatrix<f64>) -> DMatrix<f64> {
+    let gamma = h.diagonal().iter().map(|d| d.abs()).sum::<f64>() / h.nrows() as f64;
+    h.add_scalar_mut(gamma);
+    h
+}
+
 /// `L / normaliser` and its gradient at `beta`, the shifts warm-started and updated.
 fn loss_and_gradient(
     points: &[ConstrainedPoint<'_>],
@@ -139,15 +134,11 @@ pub(super) fn minimise(
     shifts: &mut [f64],
     normaliser: f64,
 ) -> Option<(Vec<f64>, u64)> {
-    let n = start.beta.len();
     let mut blade = start.clone();
     let (mut loss, mut gradient) = loss_and_gradient(points, &blade, shifts, normaliser)?;
     let mut trial = blade.clone();
     for iteration in 1..=ITERATIONS {
-        let mut h = hessian(points, &blade, shifts, normaliser);
-        let gamma = h.diagonal().iter().map(|d| d.abs()).sum::<f64>() / n as f64;
-        h.add_scalar_mut(gamma);
-        let Some(cholesky) = h.cholesky() else {
+        let Some(cholesky) = gauged(hessian(points, &blade, shifts, normaliser)).cholesky() else {
             // Not locally convex: at the start, L-BFGS takes over; later, what was found.
             return (iteration > 1).then(|| (blade.beta.clone(), iteration - 1));
         };

@@ -209,9 +209,7 @@ proptest::proptest! {
         // `g H^-1 g / 2` (normalised by the loss), is below 1e-13: round-off of the loss.
         let mut shifts = newton.shifts.clone();
         let (loss, gradient) = loss_and_gradient(&points, &newton.blade, &mut shifts).unwrap();
-        let mut h = newton::hessian(&points, &newton.blade, &shifts, loss);
-        let gamma = h.diagonal().iter().map(|d| d.abs()).sum::<f64>() / h.nrows() as f64;
-        h.add_scalar_mut(gamma);
+        let h = newton::gauged(newton::hessian(&points, &newton.blade, &shifts, loss));
         let g = nalgebra::DVector::from_iterator(gradient.len(), gradient.iter().map(|g| g / loss));
         let promised = h.cholesky().map_or(0.0, |c| 0.5 * g.dot(&c.solve(&g)));
         proptest::prop_assert!(promised <= 1e-13, "a further step promises {promised:.3e} of the loss");
