@@ -35,9 +35,11 @@
 //! bound: the largest step `t` of `beta_start + t (beta - beta_start)` that keeps them,
 //! by bisection. The result keeps every bound.
 
+mod mechanism;
 mod method;
 mod newton;
 
+pub use mechanism::{AT_LIMIT, Actuation, Mechanism, MechanismDesign, best_mechanism};
 pub use method::Method;
 
 use super::lbfgs;
@@ -261,13 +263,18 @@ fn preconditioner(
     let mut curvature = vec![0.0; n];
     let mut terms = vec![(0.0, 0.0, 0.0, 0.0); n];
     for (p, &shift) in points.iter().zip(shifts) {
-        let m = p.model;
-        let f = p.factor * m.condition.power_scale(m.propeller.diameter) / normaliser;
+        let f = newton::point_scale(p, normaliser);
         if f == 0.0 {
             continue;
         }
         newton::station_curvatures(p, blade, shift, &mut terms);
-        for ((s, c), &(_, _, dl, _)) in m.stations.iter().zip(curvature.iter_mut()).zip(&terms) {
+        for ((s, c), &(_, _, dl, _)) in p
+            .model
+            .stations
+            .iter()
+            .zip(curvature.iter_mut())
+            .zip(&terms)
+        {
             *c += f * s.quadrature_weight * dl;
         }
     }
@@ -455,17 +462,7 @@ pub fn best_fixed_twist_from(
     for (p, s) in points.iter().zip(final_shifts.iter_mut()) {
         *s = p.model.collective_shift_near(&blade, p.target, *s)?;
     }
-    let loss = points
-        .iter()
-        .zip(&final_shifts)
-        .map(|(p, &shift)| {
-            let m = p.model;
-            let c = m.coefficients(&blade.beta, shift);
-            p.factor
-                * m.condition.power_scale(m.propeller.diameter)
-                * (c.cp - m.advance_ratio() * c.ct)
-        })
-        .sum();
+    let loss = flown_loss(points, &vec![blade.clone(); points.len()], &final_shifts);
     Ok(FixedTwist {
         blade,
         shifts: final_shifts,
@@ -476,5 +473,23 @@ pub fn best_fixed_twist_from(
     })
 }
 
+/// `L` [J] of `blades[k]` flown at point `k` with collective `shifts[k]`.
+fn flown_loss(points: &[ConstrainedPoint<'_>], blades: &[Blade], shifts: &[f64]) -> f64 {
+    points
+        .iter()
+        .zip(blades)
+        .zip(shifts)
+        .map(|((p, blade), &shift)| {
+            let m = p.model;
+            let c = m.coefficients(&blade.beta, shift);
+            p.factor
+                * m.condition.power_scale(m.propeller.diameter)
+                * (c.cp - m.advance_ratio() * c.ct)
+        })
+        .sum()
+}
+
+#[cfg(test)]
+mod mechanism_tests;
 #[cfg(test)]
 mod tests;

@@ -63,6 +63,50 @@ pub(super) fn station_curvatures(
     }
 }
 
+/// Adds point `p`'s term of the Hessian `H` of the module's text, scaled by `f` (its
+/// factor over the normaliser), at `blade` shifted by `shift`, to `hessian` (n x n);
+/// `terms` is per-station scratch.
+pub(super) fn add_point_hessian(
+    p: &ConstrainedPoint<'_>,
+    blade: &Blade,
+    shift: f64,
+    f: f64,
+    terms: &mut [(f64, f64, f64, f64)],
+    hessian: &mut DMatrix<f64>,
+) {
+    let n = blade.beta.len();
+    let m = p.model;
+    let (mut a, mut e) = (DVector::<f64>::zeros(n), DVector::<f64>::zeros(n));
+    station_curvatures(p, blade, shift, terms);
+    let w = |i: usize| m.stations[i].quadrature_weight;
+    let sum_c: f64 = (0..n).map(|i| w(i) * terms[i].1).sum();
+    let sum_l: f64 = (0..n).map(|i| w(i) * terms[i].0).sum();
+    let mu = -f * sum_l / sum_c;
+    let mut g = 0.0;
+    for (i, &(_, c, dl, dc)) in terms.iter().enumerate() {
+        let h = f * dl + mu * dc;
+        e[i] = w(i) * h;
+        a[i] = -w(i) * c / sum_c;
+        g += e[i];
+        hessian[(i, i)] += e[i];
+    }
+    // H += e a^T + a e^T + g a a^T, in place (column-major: j outer).
+    for j in 0..n {
+        let (aj, ej) = (a[j], e[j]);
+        let column = hessian.column_mut(j);
+        for (i, h) in column.into_iter().enumerate() {
+            *h += e[i] * aj + a[i] * (ej + g * aj);
+        }
+    }
+}
+
+/// A point's factor in the normalised loss: `f_k s_k / normaliser` (`s_k` the power
+/// scale `rho n^3 D^5`).
+pub(super) fn point_scale(p: &ConstrainedPoint<'_>, normaliser: f64) -> f64 {
+    let m = p.model;
+    p.factor * m.condition.power_scale(m.propeller.diameter) / normaliser
+}
+
 /// The Hessian `H` of the module's text at `blade` (collectives `shifts`), normalised by
 /// `normaliser`.
 pub(super) fn hessian(
@@ -74,33 +118,10 @@ pub(super) fn hessian(
     let n = blade.beta.len();
     let mut hessian = DMatrix::<f64>::zeros(n, n);
     let mut terms = vec![(0.0, 0.0, 0.0, 0.0); n];
-    let (mut a, mut e) = (DVector::<f64>::zeros(n), DVector::<f64>::zeros(n));
     for (p, &shift) in points.iter().zip(shifts) {
-        let m = p.model;
-        let f = p.factor * m.condition.power_scale(m.propeller.diameter) / normaliser;
-        if f == 0.0 {
-            continue;
-        }
-        station_curvatures(p, blade, shift, &mut terms);
-        let w = |i: usize| m.stations[i].quadrature_weight;
-        let sum_c: f64 = (0..n).map(|i| w(i) * terms[i].1).sum();
-        let sum_l: f64 = (0..n).map(|i| w(i) * terms[i].0).sum();
-        let mu = -f * sum_l / sum_c;
-        let mut g = 0.0;
-        for (i, &(_, c, dl, dc)) in terms.iter().enumerate() {
-            let h = f * dl + mu * dc;
-            e[i] = w(i) * h;
-            a[i] = -w(i) * c / sum_c;
-            g += e[i];
-            hessian[(i, i)] += e[i];
-        }
-        // H += e a^T + a e^T + g a a^T, in place (column-major: j outer).
-        for j in 0..n {
-            let (aj, ej) = (a[j], e[j]);
-            let column = hessian.column_mut(j);
-            for (i, h) in column.into_iter().enumerate() {
-                *h += e[i] * aj + a[i] * (ej + g * aj);
-            }
+        let f = point_scale(p, normaliser);
+        if f != 0.0 {
+            add_point_hessian(p, blade, shift, f, &mut terms, &mut hessian);
         }
     }
     hessian
@@ -109,9 +130,13 @@ pub(super) fn hessian(
 /// `H + gamma 1 1^T` with `gamma` the mean of `|diag H|`: the common shift's null direction
 /// of `H` fixed at a step of zero (see the module's text).
 pub(super) fn gauged(mut h: DMatrix<f64>) -> DMatrix<f64> {
-    let gamma = h.diagonal().iter().map(|d| d.abs()).sum::<f64>() / h.nrows() as f64;
-    h.add_scalar_mut(gamma);
+    h.add_scalar_mut(gauge(&h));
     h
+}
+
+/// The `gamma` of [`gauged`]: the mean of `|diag H|`.
+pub(super) fn gauge(h: &DMatrix<f64>) -> f64 {
+    h.diagonal().iter().map(|d| d.abs()).sum::<f64>() / h.nrows() as f64
 }
 
 /// `L / normaliser` and its gradient at `beta`, the shifts warm-started and updated.

@@ -66,7 +66,7 @@ fn gradient_matches_finite_differences() {
 
 /// The Beech blade's models at `(J, rpm, altitude [m])` conditions (`None` where a tip
 /// would be supersonic).
-fn models(conditions: &[(f64, f64, f64)]) -> Option<Vec<StripModel>> {
+pub(super) fn models(conditions: &[(f64, f64, f64)]) -> Option<Vec<StripModel>> {
     let propeller = beech_takeoff_model().propeller;
     conditions
         .iter()
@@ -79,7 +79,7 @@ fn models(conditions: &[(f64, f64, f64)]) -> Option<Vec<StripModel>> {
 
 /// Points at `models`: the first held to its most efficient design's power, the others to
 /// their designs' thrust scaled by `loads`, with factors `factors`; and those designs.
-fn points<'a>(
+pub(super) fn points<'a>(
     models: &'a [StripModel],
     loads: &[f64],
     factors: &[f64],

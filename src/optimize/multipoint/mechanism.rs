@@ -1,0 +1,389 @@
+//! Variable-geometry mechanisms (`docs/model.md` §8d): one base twist shared by every
+//! point, and at each point `k` a change within the mechanism's authority,
+//!
+//! `beta_k(x_i) = beta_base(x_i) + sum_j Phi_ij u_jk + delta_k`,
+//!
+//! with the settings `u_k` (modal amplitudes, or one angle per station for a limited twist:
+//! `Phi = I`) bounded by `|u_jk| <= limit` and the collective `delta_k` meeting the point's
+//! constraint, as for the best fixed twist. The lost energy `L(beta_base, u)` has the
+//! gradient `dL/dbeta_base = sum_k g_k` and `dL/du_k = Phi^T g_k`, with `g_k` point `k`'s
+//! gradient in its station angles (`super::point_loss`), and the Hessian blocks `sum_k H_k`,
+//! `H_k Phi` and `Phi^T H_k Phi` from each point's Hessian `H_k` (`newton`). It is minimised
+//! by a projected Newton method (Bertsekas 1982): settings at a bound whose gradient points
+//! out of the box stay there, Newton's step is taken in the others and projected on the box,
+//! and halved until the loss falls.
+//!
+//! `L` is unchanged by a common shift of the base (the collectives absorb it) and by moving
+//! the base by `Phi v` and every point's settings by `-v`, so the Newton matrix is singular;
+//! the common shift is fixed as for the fixed twist (`newton::gauged`) and the rest by a
+//! damping of 1e-10 of the mean curvature (the gradient has no component along those
+//! directions, so the step has none either, to round-off). A matrix that is not positive
+//! definite is damped a hundredfold more until it is (Levenberg-Marquardt). The start is the
+//! best fixed twist (every setting zero), and only decreases are accepted, so a mechanism is
+//! never worse than the best fixed twist and, started from a smaller authority's design
+//! (which lies inside the larger box), never worse than that either.
+
+use super::newton::{self, add_point_hessian, point_scale};
+use super::{ConstrainedPoint, FixedTwist, point_loss};
+use crate::aero::strip::Blade;
+use nalgebra::{DMatrix, DVector};
+
+/// How a mechanism changes the blade angles from one point to another.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Actuation {
+    /// Twist modes: the change at station `i` is `sum_j shapes[j][i] u_j`.
+    Modes(Vec<Vec<f64>>),
+    /// Any change at every station (a limited twist).
+    Stations,
+}
+
+/// A mechanism: how it moves the blade and its authority.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mechanism {
+    pub actuation: Actuation,
+    /// The largest setting [rad] (a modal amplitude, or a station's change); may be
+    /// infinite.
+    pub limit: f64,
+}
+
+/// The best design of a mechanism for a set of points.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MechanismDesign {
+    /// The shared base twist.
+    pub base: Blade,
+    /// Settings per point [rad]: the modal amplitudes, or the change at each station.
+    pub settings: Vec<Vec<f64>>,
+    /// The blade flown at each point (base and settings; before its collective).
+    pub blades: Vec<Blade>,
+    /// The collective shift per point [rad].
+    pub shifts: Vec<f64>,
+    /// `L` [J].
+    pub loss: f64,
+    /// `L` of the start (the best fixed twist, or the design it was started from) [J].
+    pub start_loss: f64,
+    pub iterations: u64,
+}
+
+/// Most projected Newton iterations.
+const ITERATIONS: u64 = 60;
+/// Most halvings of a step that does not lower `L`.
+const HALVINGS: usize = 30;
+/// The largest change of a variable [rad] below which the iteration has converged.
+const STEP_TOL: f64 = 1e-9;
+/// The loss's relative round-off (as `newton`'s).
+const ROUND_OFF: f64 = 1e-14;
+/// The damping of the singular directions, relative to the mean curvature.
+const DAMPING: f64 = 1e-10;
+/// A setting within this of its bound [rad] counts as at the bound.
+pub const AT_LIMIT: f64 = 1e-9;
+
+/// The variables `(beta_base, u_1, .., u_K)` and their mode shapes.
+struct Layout {
+    /// Stations.
+    n: usize,
+    /// Settings per point.
+    m: usize,
+    /// `Phi` (n x m).
+    basis: DMatrix<f64>,
+    limit: f64,
+    template: Blade,
+    hub: f64,
+}
+
+impl Layout {
+    fn new(mechanism: &Mechanism, template: &Blade, hub: f64) -> Self {
+        let n = template.beta.len();
+        let basis = match &mechanism.actuation {
+            Actuation::Modes(shapes) => DMatrix::from_fn(n, shapes.len(), |i, j| shapes[j][i]),
+            Actuation::Stations => DMatrix::identity(n, n),
+        };
+        Self {
+            n,
+            m: basis.ncols(),
+            basis,
+            limit: mechanism.limit,
+            template: template.clone(),
+            hub,
+        }
+    }
+
+    /// Point `k`'s settings in `x`.
+    fn settings<'x>(&self, x: &'x [f64], k: usize) -> &'x [f64] {
+        &x[self.n + k * self.m..self.n + (k + 1) * self.m]
+    }
+
+    /// The blade flown at point `k`: `beta_base + Phi u_k`.
+    fn blade(&self, x: &[f64], k: usize) -> Blade {
+        let u = DVector::from_column_slice(self.settings(x, k));
+        let change = &self.basis * u;
+        let beta = x[..self.n]
+            .iter()
+            .zip(change.iter())
+            .map(|(b, c)| b + c)
+            .collect();
+        Blade::from_stations(self.template.x.clone(), beta, self.hub)
+    }
+
+    /// Whether variable `i` is a setting at a bound that `gradient` pushes out of the box.
+    fn held(&self, x: &[f64], gradient: &[f64], i: usize) -> bool {
+        i >= self.n
+            && ((x[i] <= -self.limit + AT_LIMIT && gradient[i] > 0.0)
+                || (x[i] >= self.limit - AT_LIMIT && gradient[i] < 0.0))
+    }
+
+    /// `x` with every setting clamped into the box.
+    fn project(&self, x: &mut [f64]) {
+        for u in &mut x[self.n..] {
+            *u = u.clamp(-self.limit, self.limit);
+        }
+    }
+}
+
+/// `L / normaliser`, its gradient (if asked for) and the points' shaft powers [W]; the
+/// collectives warm-started from `shifts` and updated. `None` when some point cannot be met.
+fn evaluate(
+    points: &[ConstrainedPoint<'_>],
+    layout: &Layout,
+    x: &[f64],
+    shifts: &mut [f64],
+    normaliser: f64,
+    want_gradient: bool,
+) -> Option<(f64, Vec<f64>, Vec<f64>)> {
+    let n = layout.n;
+    let mut gradient = vec![0.0; x.len()];
+    let mut own = vec![0.0; n];
+    let mut scratch = vec![(0.0, 0.0); n];
+    let mut powers = Vec::with_capacity(points.len());
+    let mut total = 0.0;
+    for (k, (p, shift)) in points.iter().zip(shifts.iter_mut()).enumerate() {
+        let blade = layout.blade(x, k);
+        let g = want_gradient.then_some((&mut own[..], &mut scratch[..]));
+        let (lost, power) = point_loss(p, &blade, shift, g)?;
+        total += p.factor * lost;
+        powers.push(power);
+        if want_gradient {
+            let f = p.factor / normaliser;
+            for (g, o) in gradient[..n].iter_mut().zip(&own) {
+                *g += f * o;
+            }
+            let own = DVector::from_column_slice(&own);
+            let settings = layout.basis.tr_mul(&own);
+            let offset = n + k * layout.m;
+            for (g, s) in gradient[offset..offset + layout.m]
+                .iter_mut()
+                .zip(settings.iter())
+            {
+                *g += f * s;
+            }
+        }
+    }
+    Some((total / normaliser, gradient, powers))
+}
+
+/// The Newton matrix of `L / normaliser` in `(beta_base, u)` (the module's text).
+fn hessian(
+    points: &[ConstrainedPoint<'_>],
+    layout: &Layout,
+    x: &[f64],
+    shifts: &[f64],
+    normaliser: f64,
+) -> DMatrix<f64> {
+    let (n, m) = (layout.n, layout.m);
+    let size = n + points.len() * m;
+    let mut h = DMatrix::<f64>::zeros(size, size);
+    let mut terms = vec![(0.0, 0.0, 0.0, 0.0); n];
+    let mut own = DMatrix::<f64>::zeros(n, n);
+    for (k, (p, &shift)) in points.iter().zip(shifts).enumerate() {
+        let f = point_scale(p, normaliser);
+        if f == 0.0 {
+            continue;
+        }
+        own.fill(0.0);
+        add_point_hessian(p, &layout.blade(x, k), shift, f, &mut terms, &mut own);
+        let coupling = &own * &layout.basis;
+        let offset = n + k * m;
+        let mut base = h.view_mut((0, 0), (n, n));
+        base += &own;
+        h.view_mut((0, offset), (n, m)).copy_from(&coupling);
+        h.view_mut((offset, 0), (m, n))
+            .copy_from(&coupling.transpose());
+        h.view_mut((offset, offset), (m, m))
+            .copy_from(&(layout.basis.tr_mul(&coupling)));
+    }
+    h
+}
+
+/// Newton's step on the free variables (zero on the held ones), or `None` when no damping
+/// makes the matrix positive definite.
+fn step(layout: &Layout, h: &DMatrix<f64>, x: &[f64], gradient: &[f64]) -> Option<Vec<f64>> {
+    let free: Vec<usize> = (0..x.len())
+        .filter(|&i| !layout.held(x, gradient, i))
+        .collect();
+    let size = free.len();
+    let reduced = DMatrix::from_fn(size, size, |a, b| h[(free[a], free[b])]);
+    // The base's common shift fixed as for the fixed twist (the base is always free and
+    // comes first).
+    let mut gauge = DMatrix::<f64>::zeros(size, size);
+    let gamma = newton::gauge(&reduced.view((0, 0), (layout.n, layout.n)).into_owned());
+    gauge.view_mut((0, 0), (layout.n, layout.n)).fill(gamma);
+    let mean = reduced.diagonal().iter().map(|d| d.abs()).sum::<f64>() / size as f64;
+    let rhs = -DVector::from_iterator(size, free.iter().map(|&i| gradient[i]));
+    let mut damping = DAMPING * mean;
+    while damping <= 1e2 * mean {
+        let mut a = &reduced + &gauge;
+        for d in 0..size {
+            a[(d, d)] += damping;
+        }
+        if let Some(cholesky) = a.cholesky() {
+            let d = cholesky.solve(&rhs);
+            let mut full = vec![0.0; x.len()];
+            for (&i, v) in free.iter().zip(d.iter()) {
+                full[i] = *v;
+            }
+            return Some(full);
+        }
+        damping *= 100.0;
+    }
+    None
+}
+
+/// The best design of `mechanism` for `points`, started from `start` (the best fixed
+/// twist, every setting zero) or from `warm` (a design of the same mechanism at a smaller
+/// authority) when given and inside the box. A zero authority gives the start itself.
+pub fn best_mechanism(
+    points: &[ConstrainedPoint<'_>],
+    start: &FixedTwist,
+    mechanism: &Mechanism,
+    warm: Option<&MechanismDesign>,
+) -> Result<MechanismDesign, crate::optimize::OptimizeError> {
+    let hub = points[0].model.propeller.hub_ratio;
+    let layout = Layout::new(mechanism, &start.blade, hub);
+    let (n, count) = (layout.n, points.len());
+    let mut x0 = vec![0.0; n + count * layout.m];
+    x0[..n].copy_from_slice(&start.blade.beta);
+    let mut shifts: Vec<f64> = start.shifts.iter().copied().take(count).collect();
+    shifts.resize(count, 0.0);
+    if let Some(w) = warm.filter(|w| {
+        w.settings.len() == count
+            && w.settings.iter().all(|u| u.len() == layout.m)
+            && w.settings
+                .iter()
+                .flatten()
+                .all(|u| u.abs() <= mechanism.limit)
+    }) {
+        x0[..n].copy_from_slice(&w.base.beta);
+        for (k, u) in w.settings.iter().enumerate() {
+            x0[n + k * layout.m..n + (k + 1) * layout.m].copy_from_slice(u);
+        }
+        shifts.copy_from_slice(&w.shifts);
+    }
+    let (start_loss, _, start_powers) = evaluate(points, &layout, &x0, &mut shifts, 1.0, false)
+        .ok_or(crate::optimize::OptimizeError::NoCommonPitch)?;
+    let normaliser = start_loss.abs().max(1e-12);
+    let (mut x, mut iterations) = (x0.clone(), 0);
+    if mechanism.limit > 0.0 {
+        (x, iterations) = minimise(points, &layout, x0.clone(), &mut shifts.clone(), normaliser);
+    }
+    // Engine limits: a mechanism that breaks a bound the start keeps is moved back towards
+    // the start (as the fixed twist is, `super::restore`).
+    let violations = |powers: &[f64]| -> f64 {
+        points
+            .iter()
+            .zip(powers)
+            .map(|(p, &power)| p.power_bound().map_or(0.0, |max| power / max - 1.0))
+            .fold(0.0, f64::max)
+    };
+    let start_keeps = violations(&start_powers) <= 0.0;
+    let keeps = |x: &[f64]| {
+        evaluate(points, &layout, x, &mut shifts.clone(), normaliser, false)
+            .is_some_and(|(_, _, powers)| violations(&powers) <= 0.0)
+    };
+    if start_keeps && !keeps(&x) {
+        let at = |t: f64| -> Vec<f64> { x0.iter().zip(&x).map(|(a, b)| a + t * (b - a)).collect() };
+        let (mut lo, mut hi) = (0.0, 1.0);
+        for _ in 0..50 {
+            let mid = 0.5 * (lo + hi);
+            if keeps(&at(mid)) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        x = at(lo);
+    }
+    let blades: Vec<Blade> = (0..count).map(|k| layout.blade(&x, k)).collect();
+    let mut final_shifts = shifts;
+    for ((p, s), blade) in points.iter().zip(final_shifts.iter_mut()).zip(&blades) {
+        *s = p.model.collective_shift_near(blade, p.target, *s)?;
+    }
+    let loss = super::flown_loss(points, &blades, &final_shifts);
+    let base = Blade::from_stations(start.blade.x.clone(), x[..n].to_vec(), hub);
+    let settings = (0..count)
+        .map(|k| layout.settings(&x, k).to_vec())
+        .collect();
+    Ok(MechanismDesign {
+        base,
+        settings,
+        blades,
+        shifts: final_shifts,
+        loss,
+        start_loss,
+        iterations,
+    })
+}
+
+/// The projected Newton iteration from `x` (collectives `shifts`, updated): the variables
+/// found and the iterations.
+fn minimise(
+    points: &[ConstrainedPoint<'_>],
+    layout: &Layout,
+    mut x: Vec<f64>,
+    shifts: &mut [f64],
+    normaliser: f64,
+) -> (Vec<f64>, u64) {
+    let Some((mut loss, mut gradient, _)) = evaluate(points, layout, &x, shifts, normaliser, true)
+    else {
+        return (x, 0);
+    };
+    let mut trial = x.clone();
+    for iteration in 1..=ITERATIONS {
+        let h = hessian(points, layout, &x, shifts, normaliser);
+        let Some(d) = step(layout, &h, &x, &gradient) else {
+            return (x, iteration - 1);
+        };
+        let promised = -0.5 * d.iter().zip(&gradient).map(|(d, g)| d * g).sum::<f64>();
+        if promised <= ROUND_OFF * loss.abs() {
+            return (x, iteration - 1);
+        }
+        let mut t = 1.0;
+        let mut accepted = None;
+        for _ in 0..=HALVINGS {
+            for ((v, s), d) in trial.iter_mut().zip(&x).zip(&d) {
+                *v = s + t * d;
+            }
+            layout.project(&mut trial);
+            let mut tried = shifts.to_vec();
+            if let Some((l, g, _)) = evaluate(points, layout, &trial, &mut tried, normaliser, true)
+                && l <= loss
+            {
+                accepted = Some((l, g, tried));
+                break;
+            }
+            t *= 0.5;
+        }
+        let Some((l, g, tried)) = accepted else {
+            return (x, iteration);
+        };
+        let largest = trial
+            .iter()
+            .zip(&x)
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+        std::mem::swap(&mut x, &mut trial);
+        (loss, gradient) = (l, g);
+        shifts.copy_from_slice(&tried);
+        if largest < STEP_TOL {
+            return (x, iteration);
+        }
+    }
+    (x, ITERATIONS)
+}

@@ -1,0 +1,216 @@
+//! Tests of the mechanisms: their limits (no authority, unlimited twist), monotony in the
+//! authority, a brute-force grid, and every setting inside its box.
+
+use super::tests::{models, points};
+use super::*;
+use crate::optimize::{self, Objective};
+
+/// The two-point Beech problem of the Newton tests: a take-off held to its power, a cruise
+/// to its thrust, an hour and two hours.
+fn two_points(models: &[StripModel]) -> (Vec<ConstrainedPoint<'_>>, FixedTwist) {
+    let (points, designs) = points(models, &[1.0, 1.0], &[3600.0, 7200.0]).unwrap();
+    let fixed = best_fixed_twist(&points, &designs[0].blade).unwrap();
+    (points, fixed)
+}
+
+fn beech_models() -> Vec<StripModel> {
+    models(&[(1.0, 1700.0, 0.0), (2.0, 1600.0, 3000.0)]).unwrap()
+}
+
+/// `(1 - x)/(1 - x_hub)` at the stations: the linear mode (1 at the hub, 0 at the tip).
+fn linear_mode(model: &StripModel) -> Vec<f64> {
+    let hub = model.propeller.hub_ratio;
+    model
+        .stations
+        .iter()
+        .map(|s| (1.0 - s.x) / (1.0 - hub))
+        .collect()
+}
+
+/// Each point's own optimum (the ideal variable twist): its lost energy [J].
+fn ideal_loss(points: &[ConstrainedPoint<'_>]) -> f64 {
+    points
+        .iter()
+        .map(|p| {
+            let objective = match p.target {
+                PitchTarget::PowerCoefficient(cp) => Objective::MaxThrust {
+                    power_coefficient: cp,
+                },
+                PitchTarget::ThrustCoefficient(ct) => Objective::MinPower {
+                    thrust_coefficient: ct,
+                },
+                PitchTarget::BladeAngle75(_) => unreachable!("the tests hold CT or CP"),
+            };
+            let d = optimize::optimize(p.model, objective).unwrap();
+            let m = p.model;
+            p.factor
+                * m.condition.power_scale(m.propeller.diameter)
+                * d.coefficients.lost_power(m.advance_ratio())
+        })
+        .sum()
+}
+
+const DEG: f64 = std::f64::consts::PI / 180.0;
+
+/// No authority is the best fixed twist itself, to the last digit.
+#[test]
+fn no_authority_is_the_best_fixed_twist() {
+    let models = beech_models();
+    let (points, fixed) = two_points(&models);
+    for actuation in [
+        Actuation::Modes(vec![linear_mode(&models[0])]),
+        Actuation::Stations,
+    ] {
+        let m = Mechanism {
+            actuation,
+            limit: 0.0,
+        };
+        let d = best_mechanism(&points, &fixed, &m, None).unwrap();
+        assert_eq!(d.loss, fixed.loss);
+        assert!(d.blades.iter().all(|b| b.beta == fixed.blade.beta));
+    }
+}
+
+/// An unlimited twist is the ideal variable twist: each point's own optimum (the
+/// single-condition optimiser, an independent route). Its saving over the best fixed twist
+/// is reproduced to 0.1% of it (the bound; seen: within 1e-6 of it).
+#[test]
+fn unlimited_twist_is_the_ideal_variable_twist() {
+    let models = beech_models();
+    let (points, fixed) = two_points(&models);
+    let ideal = ideal_loss(&points);
+    let m = Mechanism {
+        actuation: Actuation::Stations,
+        limit: f64::INFINITY,
+    };
+    let d = best_mechanism(&points, &fixed, &m, None).unwrap();
+    let (ideal_saving, saving) = (fixed.loss - ideal, fixed.loss - d.loss);
+    assert!(ideal_saving > 0.0);
+    assert!(
+        (saving - ideal_saving).abs() <= 1e-3 * ideal_saving,
+        "saving {saving} J against the ideal's {ideal_saving} J"
+    );
+}
+
+/// The saving rises with the authority (each design started from the smaller one's), and
+/// every setting stays inside its box.
+#[test]
+fn saving_rises_with_authority() {
+    let models = beech_models();
+    let (points, fixed) = two_points(&models);
+    for actuation in [
+        Actuation::Modes(vec![linear_mode(&models[0])]),
+        Actuation::Stations,
+    ] {
+        let mut last: Option<MechanismDesign> = None;
+        for limit in [0.5, 1.0, 2.0, 4.0, 8.0] {
+            let m = Mechanism {
+                actuation: actuation.clone(),
+                limit: limit * DEG,
+            };
+            let d = best_mechanism(&points, &fixed, &m, last.as_ref()).unwrap();
+            assert!(d.settings.iter().flatten().all(|u| u.abs() <= limit * DEG));
+            let previous = last.as_ref().map_or(fixed.loss, |l| l.loss);
+            assert!(
+                d.loss <= previous,
+                "{limit} deg: {} J after {previous} J",
+                d.loss
+            );
+            last = Some(d);
+        }
+    }
+}
+
+/// A brute-force check through the public analysis: with the mechanism's base twist, a
+/// grid over the two points' linear-mode amplitudes (each blade re-pitched to its point's
+/// constraint by `collective_shift`) never beats the optimiser's amplitudes. With the base
+/// held the loss is a sum of one function of each amplitude, so the grid is a scan per
+/// point; 161 amplitudes in +-2 deg (0.025 deg apart): the grid's best is above the true
+/// optimum, so the optimiser's loss must be below it to round-off (1e-12 of the loss).
+#[test]
+fn brute_force_grid_does_not_beat_a_linear_mode() {
+    let models = beech_models();
+    let (points, fixed) = two_points(&models);
+    let mode = linear_mode(&models[0]);
+    let limit = 2.0 * DEG;
+    let m = Mechanism {
+        actuation: Actuation::Modes(vec![mode.clone()]),
+        limit,
+    };
+    let d = best_mechanism(&points, &fixed, &m, None).unwrap();
+    assert!(d.loss < fixed.loss);
+    let hub = models[0].propeller.hub_ratio;
+    let mut grid = 0.0;
+    for p in &points {
+        let model = p.model;
+        let best = (0..=160)
+            .filter_map(|i| {
+                let a = -limit + i as f64 * (2.0 * limit / 160.0);
+                let beta = d
+                    .base
+                    .beta
+                    .iter()
+                    .zip(&mode)
+                    .map(|(b, phi)| b + a * phi)
+                    .collect();
+                let blade = Blade::from_stations(d.base.x.clone(), beta, hub);
+                let shift = model.collective_shift(&blade, p.target).ok()?;
+                let c = model.coefficients(&blade.beta, shift);
+                Some(
+                    p.factor
+                        * model.condition.power_scale(model.propeller.diameter)
+                        * c.lost_power(model.advance_ratio()),
+                )
+            })
+            .fold(f64::INFINITY, f64::min);
+        grid += best;
+    }
+    assert!(
+        d.loss <= grid * (1.0 + 1e-12),
+        "optimiser {} J, grid {grid} J",
+        d.loss
+    );
+}
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(16))]
+
+    /// On random two- and three-point Beech problems and authorities, every setting of a
+    /// linear mode, two modes and a limited twist is inside its box, and no mechanism is
+    /// worse than the best fixed twist.
+    #[test]
+    fn settings_stay_inside_their_authority(
+        j in proptest::collection::vec(0.8f64..2.6, 3),
+        rpm in 1400.0f64..1700.0,
+        altitude in proptest::collection::vec(0.0f64..6000.0, 3),
+        loads in proptest::collection::vec(0.7f64..1.3, 3),
+        factors in proptest::collection::vec(600.0f64..20000.0, 3),
+        limit_deg in 0.0f64..10.0,
+        three in proptest::bool::ANY,
+    ) {
+        let k = if three { 3 } else { 2 };
+        let conditions: Vec<_> = (0..k).map(|i| (j[i], rpm, altitude[i])).collect();
+        let models = models(&conditions);
+        proptest::prop_assume!(models.is_some());
+        let models = models.unwrap();
+        let posed = points(&models, &loads, &factors);
+        proptest::prop_assume!(posed.is_some());
+        let (points, designs) = posed.unwrap();
+        let fixed = best_fixed_twist(&points, &designs[0].blade);
+        proptest::prop_assume!(fixed.is_ok());
+        let fixed = fixed.unwrap();
+        let hub = models[0].propeller.hub_ratio;
+        let quadratic: Vec<f64> = linear_mode(&models[0]).iter().map(|l| l * l).collect();
+        let _ = hub;
+        for actuation in [
+            Actuation::Modes(vec![linear_mode(&models[0])]),
+            Actuation::Modes(vec![linear_mode(&models[0]), quadratic]),
+            Actuation::Stations,
+        ] {
+            let m = Mechanism { actuation, limit: limit_deg * DEG };
+            let d = best_mechanism(&points, &fixed, &m, None).unwrap();
+            proptest::prop_assert!(d.settings.iter().flatten().all(|u| u.abs() <= m.limit));
+            proptest::prop_assert!(d.loss <= fixed.loss * (1.0 + 1e-12), "{} J against {} J", d.loss, fixed.loss);
+        }
+    }
+}
