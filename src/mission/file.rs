@@ -69,6 +69,7 @@ pub fn from_table(
         "objective",
         "reference",
         "variable_twist",
+        "mechanism",
     ])?;
     let name = top
         .string("name")?
@@ -201,8 +202,10 @@ pub fn from_table(
         table.get("reference"),
         &segments.iter().map(|s| s.name.clone()).collect::<Vec<_>>(),
     )?;
+    let mechanisms = super::mechanism_file::read(table.get("mechanism"), propeller.hub_ratio)?;
     Ok(Mission {
         name,
+        mechanisms,
         propeller,
         aircraft,
         engine,

@@ -20,6 +20,8 @@ pub mod file;
 pub mod flight;
 pub mod fuel;
 pub mod limit;
+pub mod mechanism_file;
+pub mod mechanisms;
 pub mod payoff;
 mod point;
 pub mod reference;
@@ -220,6 +222,8 @@ pub struct Mission {
     /// The extra mass [kg] of a variable-twist mechanism (`[variable_twist] mass`), flown
     /// with the variable-twist blade for the net saving.
     pub variable_twist_mass: Option<f64>,
+    /// Variable-geometry mechanisms to set against the bounds (`[[mechanism]]`).
+    pub mechanisms: Vec<mechanism_file::MechanismSpec>,
 }
 
 impl Mission {

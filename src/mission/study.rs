@@ -82,6 +82,10 @@ pub struct Study {
     pub objective: MissionObjective,
     /// Published values to set beside the study's.
     pub references: Vec<super::reference::Reference>,
+    /// The mechanism table (`[[mechanism]]`): the best fixed blade, each mechanism and the
+    /// ideal; `None` without mechanisms or without a verdict, an error where a mechanism
+    /// cannot be designed.
+    pub mechanisms: Option<Result<Vec<super::mechanisms::MechanismRow>, String>>,
 }
 
 impl Study {
@@ -334,7 +338,12 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         .zip(totals(FlownBlade::BestFixed))
         .and_then(|(v, f)| super::payoff::of_mission(mission, cd0_value, &designs, v, f));
     let warnings = designs.iter().flat_map(segment_warnings).collect();
+    let mechanisms = match &verdict {
+        Ok(v) if !mission.mechanisms.is_empty() => Some(super::mechanisms::table(mission, &designs, v)),
+        _ => None,
+    };
     Ok(Study {
+        mechanisms,
         warnings,
         name: mission.name.clone(),
         propeller: mission.propeller.clone(),

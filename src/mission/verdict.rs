@@ -95,6 +95,28 @@ pub fn design_factors(
     }
 }
 
+/// The segments as the multi-point machinery takes them: each segment's model, the
+/// constraint other blades meet there, its factor `factors[k]` and, where blades are
+/// compared at a thrust, the engine's power as a bound.
+pub fn design_points<'a>(
+    designs: &'a [SegmentDesign],
+    factors: &[f64],
+) -> Vec<ConstrainedPoint<'a>> {
+    designs
+        .iter()
+        .zip(factors)
+        .map(|(d, &f)| ConstrainedPoint {
+            model: &d.model,
+            target: d.target,
+            factor: f,
+            max_power: match d.segment.evaluate {
+                CrossConstraint::Thrust => d.available_power,
+                CrossConstraint::Power => None,
+            },
+        })
+        .collect()
+}
+
 /// A point that only bounds the best fixed blade's power: a segment at another weight
 /// than its design point (the heaviest step of a flight in fuel), with its model, the
 /// thrust the blade meets there and the engine's power there [W].
@@ -234,18 +256,8 @@ pub fn verdict(
     };
     // The optimised blade, if it flies every segment at fixed weight and as flown.
     let optimise = |extra: &[PowerBound]| {
-        let points: Vec<ConstrainedPoint<'_>> = designs
-            .iter()
-            .zip(&design_factors)
-            .map(|(d, &f)| ConstrainedPoint {
-                model: &d.model,
-                target: d.target,
-                factor: f,
-                max_power: match d.segment.evaluate {
-                    CrossConstraint::Thrust => d.available_power,
-                    CrossConstraint::Power => None,
-                },
-            })
+        let points: Vec<ConstrainedPoint<'_>> = design_points(designs, &design_factors)
+            .into_iter()
             .chain(extra.iter().map(|b| ConstrainedPoint {
                 model: &b.model,
                 target: b.target,

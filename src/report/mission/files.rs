@@ -64,6 +64,10 @@ pub fn write(
     if let Some(e) = &t.energy {
         dir.write_table("energy", "Mission energy", e)?;
     }
+    if let Some((m, per_segment)) = &t.mechanisms {
+        dir.write_table("mechanisms", "Mechanisms against the best fixed blade and the ideal variable twist", m)?;
+        dir.write_table("mechanism_segments", "Each mechanism's settings per segment", per_segment)?;
+    }
 
     let hub = study.propeller.hub_ratio;
     let names: Vec<String> = study
@@ -304,12 +308,23 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
         (Err(e), _) => s.push_str(&format!("No verdict: {e}\n")),
         _ => {}
     }
+    if let Some(e) = super::mechanisms::failure(study) {
+        s.push_str(&format!("\n## Mechanisms\n\nNot designed: {e}\n"));
+    }
+    if let Some(m) = super::mechanisms::table(study) {
+        s.push_str("\n## Mechanisms a designer could build\n\nEach mechanism of the mission file (`[[mechanism]]`) designed as the best fixed blade is: one base twist shared by every segment, and in each segment its own settings within the mechanism's authority (modal amplitudes, or a limited change at every station) and its own collective, which meets the segment's constraint; the mission's objective minimised at the design points, within the engine's power. Beside them the two bounds: the best fixed blade (no authority) and the ideal variable twist (any twist in every segment). `of ideal` is the fraction of the ideal's saving a mechanism keeps.\n\n");
+        s.push_str(&m.markdown());
+        s.push_str("\nEvery setting per segment, with its pitch, thrust and power there: `mechanism_segments.csv`.\n");
+    }
     s.push_str("\n## Files\n\n`designs`, `cross` (long form), `efficiency_matrix`, `power_hp_matrix`, `thrust_n_matrix`, `beta75_matrix`, `twist`, `verdict`");
     if energy.is_some() {
         s.push_str(", `energy`");
     }
     if t.references.is_some() {
         s.push_str(", `references`");
+    }
+    if t.mechanisms.is_some() {
+        s.push_str(", `mechanisms`, `mechanism_segments`");
     }
     s.push_str(
         " as CSV, Parquet and Markdown; `twist.svg`, `efficiency_matrix.svg`, `beta75.svg`; `blades/`: every designed blade and the best fixed blade as propeller files that `analyze` reads; `maps/`: the off-design map of each of those blades (efficiency, CT and CP against J, a line per pitch it takes in the mission, propulsive points only, each segment's operating point marked) as tables and SVG.\n",

@@ -379,6 +379,8 @@ pub struct Tables {
     pub verdict: Option<DataFrame>,
     /// Published values beside the study's, when the mission gives some.
     pub references: Option<DataFrame>,
+    /// The mechanism table and its settings per segment, when the mission has mechanisms.
+    pub mechanisms: Option<(DataFrame, DataFrame)>,
 }
 
 impl Tables {
@@ -395,6 +397,7 @@ impl Tables {
             energy: energy_frame(&rows.energy)?,
             references: references_frame(&rows.references)?,
             verdict: verdict_frame(study)?,
+            mechanisms: super::mechanisms::frames(study)?,
             cross,
             rows,
         })

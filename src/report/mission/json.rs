@@ -24,6 +24,12 @@ pub struct JsonSummary {
     pub no_verdict: Option<String>,
     /// Where the designs lie outside the model's comfort.
     pub warnings: Vec<String>,
+    /// The mechanisms (`[[mechanism]]`) against the best fixed blade and the ideal.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub mechanisms: Vec<super::mechanisms::JsonMechanism>,
+    /// Why the mechanisms could not be designed, if so.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub no_mechanisms: Option<String>,
 }
 
 /// The verdict. The saving as flown (fuel with an `sfc`, else shaft energy) and the
@@ -111,6 +117,8 @@ pub fn json_summary(study: &Study, rows: &Rows) -> JsonSummary {
         references: rows.references.clone(),
         no_verdict: study.verdict.as_ref().err().map(ToString::to_string),
         warnings: study.warnings.iter().map(ToString::to_string).collect(),
+        mechanisms: super::mechanisms::json(study),
+        no_mechanisms: super::mechanisms::failure(study),
         verdict: study.verdict.as_ref().ok().map(|v| JsonVerdict {
             measure: payoff.map(|p| match p.measure {
                 Measure::Fuel => "fuel",

@@ -8,6 +8,7 @@ pub mod files;
 pub mod frames;
 pub mod json;
 mod maps;
+pub mod mechanisms;
 pub mod references;
 pub mod rows;
 pub mod text;

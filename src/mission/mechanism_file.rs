@@ -1,0 +1,256 @@
+//! `[[mechanism]]` tables of the mission file: variable-geometry mechanisms a designer
+//! could build (`docs/model.md` §8d).
+//!
+//! ```toml
+//! [[mechanism]]
+//! name = "root torsion"
+//! kind = "twist-modes"       # twist-modes | twist-limited | camber-flap
+//! modes = ["linear"]         # "linear", "quadratic"; or [[mechanism.mode]] tables
+//! limit = "2 deg"            # the largest modal amplitude (or station change)
+//! mass = "6 kg"              # optional: the mechanism's extra mass
+//! ```
+
+use crate::input::{InputError, TableReader};
+use crate::units::Kind;
+use toml::Value;
+
+/// A twist mode's shape along the blade, scaled so that its largest value on the blade
+/// (`x_hub <= x <= 1`) is 1 in magnitude.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ModeShape {
+    /// `(1 - x)/(1 - x_hub)`: 1 at the hub, 0 at the tip (a root actuator's torsion).
+    Linear,
+    /// `((1 - x)/(1 - x_hub))^2`.
+    Quadratic,
+    /// A table of `shape` at `x`, interpolated linearly (held at its ends) and divided by
+    /// its largest magnitude on the blade.
+    Table { x: Vec<f64>, shape: Vec<f64> },
+}
+
+impl ModeShape {
+    /// The shape at `x` on a blade of hub ratio `hub`.
+    pub fn at(&self, x: f64, hub: f64) -> f64 {
+        let root = (1.0 - x) / (1.0 - hub);
+        match self {
+            Self::Linear => root,
+            Self::Quadratic => root * root,
+            Self::Table { x: xs, shape } => {
+                let raw = |at: f64| crate::propeller::interpolate(xs, shape, at);
+                // Linear pieces: the largest magnitude on the blade is at a node or an end.
+                let largest = xs
+                    .iter()
+                    .copied()
+                    .filter(|&t| (hub..=1.0).contains(&t))
+                    .chain([hub, 1.0])
+                    .map(|t| raw(t).abs())
+                    .fold(0.0, f64::max);
+                raw(x) / largest
+            }
+        }
+    }
+
+    /// Its name in the outputs.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Linear => "linear",
+            Self::Quadratic => "quadratic",
+            Self::Table { .. } => "table",
+        }
+    }
+}
+
+/// What a mechanism moves.
+#[derive(Debug, Clone, PartialEq)]
+pub enum MechanismKind {
+    /// Twist modes with bounded amplitudes.
+    TwistModes(Vec<ModeShape>),
+    /// Any twist change within the limit at every station.
+    TwistLimited,
+}
+
+impl MechanismKind {
+    /// Its name in the file and the outputs.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::TwistModes(_) => "twist-modes",
+            Self::TwistLimited => "twist-limited",
+        }
+    }
+}
+
+/// A mechanism as the file gives it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MechanismSpec {
+    pub name: String,
+    pub kind: MechanismKind,
+    /// Authority [rad]: the largest setting (modal amplitude, station change).
+    pub limit: f64,
+    /// Its extra mass [kg] over a fixed hub, if given.
+    pub mass: Option<f64>,
+}
+
+/// The largest authority accepted [rad]: 30 deg, beyond any twist change a blade could
+/// take in flight (the ideal variable twist is the unlimited bound).
+pub const MAX_LIMIT_DEG: f64 = 30.0;
+
+/// Reads the `[[mechanism]]` tables (none: an empty list) for a blade of hub ratio `hub`.
+pub fn read(value: Option<&Value>, hub: f64) -> Result<Vec<MechanismSpec>, InputError> {
+    let items = match value {
+        None => return Ok(Vec::new()),
+        Some(Value::Array(items)) => items,
+        Some(_) => {
+            return Err(InputError::field(
+                "mechanism",
+                "must be one or more [[mechanism]] tables".into(),
+            ));
+        }
+    };
+    let mut specs: Vec<MechanismSpec> = Vec::new();
+    for (i, item) in items.iter().enumerate() {
+        let spec = one(item, &format!("mechanism[{i}]"))?;
+        if let MechanismKind::TwistModes(shapes) = &spec.kind
+            && let Some(k) = shapes.iter().position(|m| !m.at(hub, hub).is_finite()
+                || (0..=20).all(|j| m.at(hub + (1.0 - hub) * j as f64 / 20.0, hub).abs() == 0.0))
+        {
+            return Err(InputError::field(
+                &format!("mechanism[{i}].mode"),
+                format!("mode {k} is zero on the blade (x from the hub ratio {hub} to 1): a mode must move the blade"),
+            ));
+        }
+        if specs.iter().any(|s| s.name == spec.name) {
+            return Err(InputError::field(
+                &format!("mechanism[{i}].name"),
+                format!("'{}' is used by two mechanisms; names must be unique", spec.name),
+            ));
+        }
+        specs.push(spec);
+    }
+    Ok(specs)
+}
+
+fn one(item: &Value, prefix: &str) -> Result<MechanismSpec, InputError> {
+    let r = TableReader::of(item, prefix)?;
+    let kind_name = r.string("kind")?.ok_or_else(|| r.missing("kind"))?;
+    let allowed: &[&str] = match kind_name.as_str() {
+        "twist-modes" => &["name", "kind", "limit", "mass", "modes", "mode"],
+        "twist-limited" => &["name", "kind", "limit", "mass"],
+        "camber-flap" => {
+            return Err(r.invalid(
+                "kind",
+                "\"camber-flap\" is not available yet in this version; use \"twist-modes\" or \"twist-limited\"".into(),
+            ));
+        }
+        other => {
+            return Err(r.invalid(
+                "kind",
+                format!("\"{other}\" is not a mechanism: use \"twist-modes\" or \"twist-limited\""),
+            ));
+        }
+    };
+    r.only(allowed)?;
+    let name = r.string("name")?.ok_or_else(|| r.missing("name"))?;
+    if name.trim().is_empty() || name.contains(['/', '\\']) {
+        return Err(r.invalid(
+            "name",
+            format!("'{name}' must be a non-empty name without '/' or '\\' (it names files)"),
+        ));
+    }
+    let limit = r.quantity("limit", Kind::Angle)?.ok_or_else(|| r.missing("limit"))?;
+    let max = MAX_LIMIT_DEG.to_radians();
+    if !(0.0..=max).contains(&limit) {
+        return Err(r.invalid(
+            "limit",
+            format!(
+                "{:.3} deg must be from 0 to {MAX_LIMIT_DEG} deg (the largest setting either way)",
+                limit.to_degrees()
+            ),
+        ));
+    }
+    let mass = match r.quantity("mass", Kind::Weight)? {
+        None => None,
+        Some(w) => {
+            let m = w / crate::units::STANDARD_GRAVITY;
+            if !(m >= 0.0 && m < 1e6) {
+                return Err(r.invalid("mass", format!("{m} kg must be from 0 to 1e6 kg")));
+            }
+            Some(m)
+        }
+    };
+    let kind = if kind_name == "twist-modes" {
+        MechanismKind::TwistModes(modes(&r)?)
+    } else {
+        MechanismKind::TwistLimited
+    };
+    Ok(MechanismSpec {
+        name,
+        kind,
+        limit,
+        mass,
+    })
+}
+
+/// A twist-modes mechanism's shapes: `modes = [...]` names and `[[mechanism.mode]]` tables.
+fn modes(r: &TableReader<'_>) -> Result<Vec<ModeShape>, InputError> {
+    let mut shapes = Vec::new();
+    match r.value("modes") {
+        None => {}
+        Some(Value::Array(names)) => {
+            for (k, v) in names.iter().enumerate() {
+                shapes.push(match v.as_str() {
+                    Some("linear") => ModeShape::Linear,
+                    Some("quadratic") => ModeShape::Quadratic,
+                    _ => {
+                        return Err(r.invalid(
+                            &format!("modes[{k}]"),
+                            format!("{v} is not a mode: use \"linear\" or \"quadratic\", or give [[mechanism.mode]] tables with x and shape"),
+                        ));
+                    }
+                });
+            }
+        }
+        Some(_) => return Err(r.invalid("modes", "must be a list of mode names".into())),
+    }
+    match r.value("mode") {
+        None => {}
+        Some(Value::Array(tables)) => {
+            for (k, t) in tables.iter().enumerate() {
+                shapes.push(mode_table(t, &r.name(&format!("mode[{k}]")))?);
+            }
+        }
+        Some(_) => return Err(r.invalid("mode", "must be [[mechanism.mode]] tables".into())),
+    }
+    if shapes.is_empty() {
+        return Err(r.missing("modes (or [[mechanism.mode]] tables)"));
+    }
+    Ok(shapes)
+}
+
+fn mode_table(t: &Value, prefix: &str) -> Result<ModeShape, InputError> {
+    let r = TableReader::of(t, prefix)?;
+    r.only(&["x", "shape"])?;
+    let x = r.number_array("x")?.ok_or_else(|| r.missing("x"))?;
+    let shape = r.number_array("shape")?.ok_or_else(|| r.missing("shape"))?;
+    if x.len() < 2 || x.len() != shape.len() {
+        return Err(r.invalid(
+            "shape",
+            format!(
+                "needs one value per x and at least two points (x has {}, shape {})",
+                x.len(),
+                shape.len()
+            ),
+        ));
+    }
+    if let Some(k) = (1..x.len()).find(|&k| x[k] <= x[k - 1]) {
+        return Err(r.invalid(&format!("x[{k}]"), "x must rise strictly".into()));
+    }
+    if let Some(k) = x.iter().position(|v| !(0.0..=1.0).contains(v)) {
+        return Err(r.invalid(&format!("x[{k}]"), format!("{} must be from 0 to 1", x[k])));
+    }
+    if let Some(k) = shape.iter().position(|v| !v.is_finite()) {
+        return Err(r.invalid(&format!("shape[{k}]"), "must be a finite number".into()));
+    }
+    if shape.iter().all(|v| *v == 0.0) {
+        return Err(r.invalid("shape", "is zero everywhere: a mode must move the blade".into()));
+    }
+    Ok(ModeShape::Table { x, shape })
+}

@@ -1,0 +1,257 @@
+//! Mechanisms against the two bounds (`docs/model.md` §8d): each `[[mechanism]]` of the
+//! mission designed on the verdict's points and objective (one shared base twist,
+//! per-segment settings within its authority, every segment's constraint met), scored
+//! beside the best fixed blade (no authority) and the ideal variable twist (any twist in
+//! every segment), with the fraction of the ideal saving it keeps.
+//!
+//! The figures are the verdict's, at the design points: lost energy `sum_k w_k t_k (P_k -
+//! T_k V_k)`, shaft energy `sum_k t_k P_k` (one second per segment when none is timed) and,
+//! with an sfc, the fuel `sfc sum_k t_k P_k`. The saving is the mission objective's: lost
+//! energy, or (objective "fuel") shaft energy, which the fuel follows at a fixed sfc.
+
+use super::flight::{CrossValues, SegmentDesign, fly_near, lost_power};
+use super::mechanism_file::{MechanismKind, MechanismSpec};
+use super::verdict::{Verdict, design_points};
+use super::{Mission, MissionObjective};
+use crate::aero::strip::Blade;
+use crate::optimize::multipoint::{
+    AT_LIMIT, Actuation, Mechanism, MechanismDesign, best_mechanism,
+};
+use rayon::prelude::*;
+
+/// What a row of the mechanism table is.
+#[derive(Debug, Clone, PartialEq)]
+pub enum RowKind {
+    /// The best fixed blade: no authority.
+    BestFixed,
+    /// A mechanism of the file.
+    Mechanism(MechanismKind),
+    /// Any twist in every segment: each segment's own optimum.
+    Ideal,
+}
+
+impl RowKind {
+    /// Its name in the outputs.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::BestFixed => "best-fixed",
+            Self::Mechanism(k) => k.name(),
+            Self::Ideal => "ideal",
+        }
+    }
+}
+
+/// One segment of a row: how the blade is set there and what it gives.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RowSegment {
+    pub segment: String,
+    /// Blade angle at 0.75 R after re-pitching [rad] (the collective setting).
+    pub beta_75: f64,
+    /// The mechanism's settings there [rad]: modal amplitudes, or a limited twist's change
+    /// at each station (empty for the bounds).
+    pub settings: Vec<f64>,
+    /// Whether some setting is at its limit.
+    pub at_limit: bool,
+    pub thrust: f64,
+    /// Shaft power [W].
+    pub power: f64,
+    /// The blade flown there, re-pitched.
+    pub blade: Blade,
+}
+
+/// A row of the mechanism table.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MechanismRow {
+    pub name: String,
+    pub kind: RowKind,
+    /// Authority [rad]: 0 for the best fixed blade, none (unlimited) for the ideal.
+    pub limit: Option<f64>,
+    /// The mechanism's extra mass [kg], if the file gives it.
+    pub mass: Option<f64>,
+    pub lost_energy: f64,
+    pub shaft_energy: f64,
+    /// Fuel [kg], with an sfc.
+    pub fuel: Option<f64>,
+    /// `100 (best fixed - row) / best fixed` of the objective's figure.
+    pub saving_percent: f64,
+    /// `(best fixed - row) / (best fixed - ideal)`; `None` when the ideal saves nothing.
+    pub fraction_of_ideal: Option<f64>,
+    pub segments: Vec<RowSegment>,
+    /// Projected Newton iterations (mechanisms).
+    pub iterations: u64,
+}
+
+/// The mechanism as the optimiser takes it, on `designs`' stations.
+pub fn actuation(spec: &MechanismSpec, designs: &[SegmentDesign]) -> Actuation {
+    match &spec.kind {
+        MechanismKind::TwistLimited => Actuation::Stations,
+        MechanismKind::TwistModes(shapes) => {
+            let model = &designs[0].model;
+            let hub = model.propeller.hub_ratio;
+            Actuation::Modes(
+                shapes
+                    .iter()
+                    .map(|m| model.stations.iter().map(|s| m.at(s.x, hub)).collect())
+                    .collect(),
+            )
+        }
+    }
+}
+
+/// The table: the best fixed blade, each mechanism of `mission` at its own limit (or at
+/// `limit` when given, for an authority curve), and the ideal. `None` without mechanisms.
+pub fn table(
+    mission: &Mission,
+    designs: &[SegmentDesign],
+    verdict: &Verdict,
+) -> Result<Vec<MechanismRow>, String> {
+    let specs: Vec<(MechanismSpec, f64)> =
+        mission.mechanisms.iter().map(|s| (s.clone(), s.limit)).collect();
+    rows(mission, designs, verdict, &specs, &mut vec![None; specs.len()])
+}
+
+/// The rows for `specs` (each at the limit beside it), started from `warm[i]` where given
+/// (a design at a smaller limit) and updated with the designs found.
+pub fn rows(
+    mission: &Mission,
+    designs: &[SegmentDesign],
+    verdict: &Verdict,
+    specs: &[(MechanismSpec, f64)],
+    warm: &mut [Option<MechanismDesign>],
+) -> Result<Vec<MechanismRow>, String> {
+    let factors = &verdict.factors;
+    let design_factors = super::verdict::design_factors(designs, factors, mission.objective);
+    let points = design_points(designs, &design_factors);
+    let n = designs.len();
+    let fixed = &verdict.fixed;
+    let fixed_flown: Vec<Option<CrossValues>> =
+        verdict.fixed_at.iter().map(|r| r.as_ref().ok().cloned()).collect();
+    let ideal_flown: Vec<Option<CrossValues>> = designs
+        .iter()
+        .map(|d| fly_near(d, &d.design.blade, Some(0.0)).ok())
+        .collect();
+    let sfc = mission.sfc();
+    let score = |flown: &[Option<CrossValues>]| -> Option<(f64, f64)> {
+        let time = |d: &SegmentDesign| {
+            if super::is_timed(designs.iter().map(|d| &d.segment)) {
+                d.segment.duration.unwrap_or(0.0)
+            } else {
+                1.0
+            }
+        };
+        let mut lost = 0.0;
+        let mut shaft = 0.0;
+        for ((d, f), v) in designs.iter().zip(factors).zip(flown) {
+            let v = v.as_ref()?;
+            lost += f * lost_power(d, v);
+            shaft += time(d) * v.power;
+        }
+        Some((lost, shaft))
+    };
+    let (fixed_lost, fixed_shaft) = score(&fixed_flown).ok_or("the best fixed blade does not fly every segment")?;
+    let (ideal_lost, ideal_shaft) = score(&ideal_flown).ok_or("a segment's own blade does not fly it")?;
+    let figure = |lost: f64, shaft: f64| match mission.objective {
+        MissionObjective::LostEnergy => lost,
+        MissionObjective::Fuel => shaft,
+    };
+    let (fixed_figure, ideal_figure) = (figure(fixed_lost, fixed_shaft), figure(ideal_lost, ideal_shaft));
+    let row = |name: String,
+               kind: RowKind,
+               limit: Option<f64>,
+               mass: Option<f64>,
+               flown: &[Option<CrossValues>],
+               blades: &[Blade],
+               settings: &[Vec<f64>],
+               iterations: u64|
+     -> Result<MechanismRow, String> {
+        let (lost, shaft) = score(flown).ok_or_else(|| format!("mechanism '{name}' does not fly every segment"))?;
+        let saved = fixed_figure - figure(lost, shaft);
+        let segments = designs
+            .iter()
+            .zip(flown)
+            .enumerate()
+            .map(|(k, (d, v))| {
+                let v = v.as_ref().expect("scored above");
+                let u = settings.get(k).cloned().unwrap_or_default();
+                RowSegment {
+                    segment: d.segment.name.clone(),
+                    beta_75: v.beta_75,
+                    at_limit: limit.is_some_and(|l| l > 0.0 && u.iter().any(|s| s.abs() >= l - AT_LIMIT)),
+                    settings: u,
+                    thrust: v.thrust,
+                    power: v.power,
+                    blade: blades[k].shifted(v.shift),
+                }
+            })
+            .collect();
+        Ok(MechanismRow {
+            name,
+            kind,
+            limit,
+            mass,
+            lost_energy: lost,
+            shaft_energy: shaft,
+            fuel: sfc.map(|s| s * shaft),
+            saving_percent: if fixed_figure != 0.0 { 100.0 * saved / fixed_figure } else { 0.0 },
+            fraction_of_ideal: (fixed_figure - ideal_figure > 0.0)
+                .then(|| saved / (fixed_figure - ideal_figure)),
+            segments,
+            iterations,
+        })
+    };
+    let fixed_blades = vec![fixed.blade.clone(); n];
+    let mut out = vec![row(
+        "best fixed blade".into(),
+        RowKind::BestFixed,
+        Some(0.0),
+        None,
+        &fixed_flown,
+        &fixed_blades,
+        &[],
+        fixed.iterations,
+    )?];
+    let found: Vec<Result<MechanismDesign, String>> = specs
+        .par_iter()
+        .zip(warm.par_iter())
+        .map(|((spec, limit), warm)| {
+            let mechanism = Mechanism {
+                actuation: actuation(spec, designs),
+                limit: *limit,
+            };
+            best_mechanism(&points, fixed, &mechanism, warm.as_ref())
+                .map_err(|e| format!("mechanism '{}': {e}", spec.name))
+        })
+        .collect();
+    for (((spec, limit), design), slot) in specs.iter().zip(found).zip(warm.iter_mut()) {
+        let design = design?;
+        let flown: Vec<Option<CrossValues>> = designs
+            .iter()
+            .zip(&design.blades)
+            .zip(&design.shifts)
+            .map(|((d, b), &s)| fly_near(d, b, Some(s)).ok())
+            .collect();
+        out.push(row(
+            spec.name.clone(),
+            RowKind::Mechanism(spec.kind.clone()),
+            Some(*limit),
+            spec.mass,
+            &flown,
+            &design.blades,
+            &design.settings,
+            design.iterations,
+        )?);
+        *slot = Some(design);
+    }
+    let own: Vec<Blade> = designs.iter().map(|d| d.design.blade.clone()).collect();
+    out.push(row(
+        "ideal variable twist".into(),
+        RowKind::Ideal,
+        None,
+        mission.variable_twist_mass,
+        &ideal_flown,
+        &own,
+        &[],
+        0,
+    )?);
+    Ok(out)
+}

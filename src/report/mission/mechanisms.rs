@@ -1,0 +1,203 @@
+//! The mechanism table of a study (`[[mechanism]]`): its rows for JSON, its DataFrames
+//! (`mechanisms`, one row per mechanism and bound; `mechanism_segments`, one row per
+//! mechanism and segment) and its text for the terminal and `report.md`.
+
+use crate::mission::mechanisms::{MechanismRow, RowKind};
+use crate::mission::study::Study;
+use crate::report::ReportResult;
+use crate::report::table::{TextTable, float_column, frame, text_column};
+use crate::units::HORSEPOWER;
+use polars::prelude::*;
+use serde::Serialize;
+
+/// One mechanism (or bound) as JSON `mechanisms` gives it.
+#[derive(Debug, Clone, Serialize)]
+pub struct JsonMechanism {
+    pub name: String,
+    pub kind: &'static str,
+    /// Authority [deg]: 0 for the best fixed blade, null (unlimited) for the ideal.
+    pub limit_deg: Option<f64>,
+    pub mass_kg: Option<f64>,
+    pub lost_energy_j: f64,
+    pub shaft_energy_j: f64,
+    pub fuel_kg: Option<f64>,
+    pub saving_percent: f64,
+    /// The fraction of the ideal variable twist's saving kept (null: the ideal saves
+    /// nothing).
+    pub fraction_of_ideal: Option<f64>,
+    pub segments: Vec<JsonMechanismSegment>,
+}
+
+/// One segment of a mechanism.
+#[derive(Debug, Clone, Serialize)]
+pub struct JsonMechanismSegment {
+    pub segment: String,
+    /// Blade angle at 0.75 R after re-pitching [deg].
+    pub collective_deg: f64,
+    /// Modal amplitudes, or a limited twist's change at each station [deg].
+    pub settings_deg: Vec<f64>,
+    pub at_limit: bool,
+    pub thrust_n: f64,
+    pub power_hp: f64,
+}
+
+/// The study's mechanism rows, when it has mechanisms that could be designed.
+fn rows(study: &Study) -> Option<&[MechanismRow]> {
+    study.mechanisms.as_ref()?.as_ref().ok().map(Vec::as_slice)
+}
+
+/// JSON `mechanisms` (empty without mechanisms).
+pub fn json(study: &Study) -> Vec<JsonMechanism> {
+    rows(study).map_or_else(Vec::new, |rows| {
+        rows.iter()
+            .map(|r| JsonMechanism {
+                name: r.name.clone(),
+                kind: r.kind.name(),
+                limit_deg: r.limit.map(f64::to_degrees),
+                mass_kg: r.mass,
+                lost_energy_j: r.lost_energy,
+                shaft_energy_j: r.shaft_energy,
+                fuel_kg: r.fuel,
+                saving_percent: r.saving_percent,
+                fraction_of_ideal: r.fraction_of_ideal,
+                segments: r
+                    .segments
+                    .iter()
+                    .map(|s| JsonMechanismSegment {
+                        segment: s.segment.clone(),
+                        collective_deg: s.beta_75.to_degrees(),
+                        settings_deg: s.settings.iter().map(|u| u.to_degrees()).collect(),
+                        at_limit: s.at_limit,
+                        thrust_n: s.thrust,
+                        power_hp: s.power / HORSEPOWER,
+                    })
+                    .collect(),
+            })
+            .collect()
+    })
+}
+
+/// Why the mechanisms could not be designed, if so.
+pub fn failure(study: &Study) -> Option<String> {
+    study.mechanisms.as_ref()?.as_ref().err().cloned()
+}
+
+/// The largest setting [deg] of a segment (0 without settings).
+fn largest(settings: &[f64]) -> f64 {
+    settings.iter().fold(0.0f64, |m, u| m.max(u.abs())).to_degrees()
+}
+
+/// `mechanisms` (one row per mechanism and bound) and `mechanism_segments` (one row per
+/// mechanism and segment: its pitch, settings, thrust and power there).
+pub fn frames(study: &Study) -> ReportResult<Option<(DataFrame, DataFrame)>> {
+    let Some(rows) = rows(study) else {
+        return Ok(None);
+    };
+    let summary = frame(vec![
+        text_column("mechanism", rows.iter().map(|r| r.name.as_str())),
+        text_column("kind", rows.iter().map(|r| r.kind.name())),
+        Column::new(
+            "limit_deg".into(),
+            rows.iter().map(|r| r.limit.map(f64::to_degrees)).collect::<Vec<_>>(),
+        ),
+        Column::new("mass_kg".into(), rows.iter().map(|r| r.mass).collect::<Vec<_>>()),
+        float_column("lost_energy_j", rows.iter().map(|r| r.lost_energy)),
+        float_column("shaft_energy_j", rows.iter().map(|r| r.shaft_energy)),
+        Column::new("fuel_kg".into(), rows.iter().map(|r| r.fuel).collect::<Vec<_>>()),
+        float_column("saving_percent", rows.iter().map(|r| r.saving_percent)),
+        Column::new(
+            "fraction_of_ideal".into(),
+            rows.iter().map(|r| r.fraction_of_ideal).collect::<Vec<_>>(),
+        ),
+    ])?;
+    let each = || rows.iter().flat_map(|r| r.segments.iter().map(move |s| (r, s)));
+    let segments = frame(vec![
+        text_column("mechanism", each().map(|(r, _)| r.name.as_str())),
+        text_column("segment", each().map(|(_, s)| s.segment.as_str())),
+        float_column("collective_deg", each().map(|(_, s)| s.beta_75.to_degrees())),
+        text_column(
+            "settings_deg",
+            each().map(|(_, s)| {
+                s.settings
+                    .iter()
+                    .map(|u| format!("{:.4}", u.to_degrees()))
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            }),
+        ),
+        float_column("largest_setting_deg", each().map(|(_, s)| largest(&s.settings))),
+        Column::new("at_limit".into(), each().map(|(_, s)| s.at_limit).collect::<Vec<_>>()),
+        float_column("thrust_n", each().map(|(_, s)| s.thrust)),
+        float_column("power_hp", each().map(|(_, s)| s.power / HORSEPOWER)),
+    ])?;
+    Ok(Some((summary, segments)))
+}
+
+/// The table of the terminal and `report.md`: per mechanism and bound, its authority, the
+/// saving and the fraction of the ideal kept; then per segment its largest setting.
+pub fn table(study: &Study) -> Option<TextTable> {
+    let rows = rows(study)?;
+    let saving_name = match study.objective {
+        crate::mission::MissionObjective::LostEnergy => "lost-energy saving",
+        crate::mission::MissionObjective::Fuel => "fuel saving",
+    };
+    let mut t = TextTable::default()
+        .text("mechanism", rows.iter().map(|r| r.name.as_str()))
+        .text("kind", rows.iter().map(|r| r.kind.name()))
+        .text(
+            "limit",
+            rows.iter().map(|r| match r.limit {
+                Some(l) => format!("{:.2} deg", l.to_degrees()),
+                None => "none".into(),
+            }),
+        )
+        .number(
+            "lost energy",
+            "kWh",
+            rows.iter().map(|r| Some(r.lost_energy / 3.6e6)),
+            5,
+        );
+    if rows.iter().any(|r| r.fuel.is_some()) {
+        t = t.number("fuel", "kg", rows.iter().map(|r| r.fuel), 5);
+    }
+    t = t
+        .number(saving_name, "%", rows.iter().map(|r| Some(r.saving_percent)), 4)
+        .number(
+            "of ideal",
+            "%",
+            rows.iter().map(|r| r.fraction_of_ideal.map(|f| 100.0 * f)),
+            4,
+        );
+    let names: Vec<&str> = rows[0].segments.iter().map(|s| s.segment.as_str()).collect();
+    for (k, name) in names.iter().enumerate() {
+        t = t.text(
+            &format!("{name}: largest setting"),
+            rows.iter().map(|r| match r.kind {
+                RowKind::Mechanism(_) => {
+                    let s = &r.segments[k];
+                    format!(
+                        "{:.2} deg{}",
+                        largest(&s.settings),
+                        if s.at_limit { " (at limit)" } else { "" }
+                    )
+                }
+                _ => "-".into(),
+            }),
+        );
+    }
+    Some(t)
+}
+
+/// The section of the terminal (after the verdict).
+pub fn text(study: &Study) -> String {
+    if let Some(e) = failure(study) {
+        return format!("\nMechanisms: not designed: {e}\n");
+    }
+    let Some(t) = table(study) else {
+        return String::new();
+    };
+    format!(
+        "\nMechanisms at the design points (the saving against the best fixed blade, and the fraction of the ideal variable twist's saving each keeps)\n{}  (settings per segment: mechanism_segments.csv of --out, or --format json)\n",
+        t.render()
+    )
+}
