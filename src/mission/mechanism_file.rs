@@ -109,18 +109,25 @@ pub fn read(value: Option<&Value>, hub: f64) -> Result<Vec<MechanismSpec>, Input
     for (i, item) in items.iter().enumerate() {
         let spec = one(item, &format!("mechanism[{i}]"))?;
         if let MechanismKind::TwistModes(shapes) = &spec.kind
-            && let Some(k) = shapes.iter().position(|m| !m.at(hub, hub).is_finite()
-                || (0..=20).all(|j| m.at(hub + (1.0 - hub) * j as f64 / 20.0, hub).abs() == 0.0))
+            && let Some(k) = shapes.iter().position(|m| {
+                !m.at(hub, hub).is_finite()
+                    || (0..=20).all(|j| m.at(hub + (1.0 - hub) * j as f64 / 20.0, hub).abs() == 0.0)
+            })
         {
             return Err(InputError::field(
                 &format!("mechanism[{i}].mode"),
-                format!("mode {k} is zero on the blade (x from the hub ratio {hub} to 1): a mode must move the blade"),
+                format!(
+                    "mode {k} is zero on the blade (x from the hub ratio {hub} to 1): a mode must move the blade"
+                ),
             ));
         }
         if specs.iter().any(|s| s.name == spec.name) {
             return Err(InputError::field(
                 &format!("mechanism[{i}].name"),
-                format!("'{}' is used by two mechanisms; names must be unique", spec.name),
+                format!(
+                    "'{}' is used by two mechanisms; names must be unique",
+                    spec.name
+                ),
             ));
         }
         specs.push(spec);
@@ -155,7 +162,9 @@ fn one(item: &Value, prefix: &str) -> Result<MechanismSpec, InputError> {
             format!("'{name}' must be a non-empty name without '/' or '\\' (it names files)"),
         ));
     }
-    let limit = r.quantity("limit", Kind::Angle)?.ok_or_else(|| r.missing("limit"))?;
+    let limit = r
+        .quantity("limit", Kind::Angle)?
+        .ok_or_else(|| r.missing("limit"))?;
     let max = MAX_LIMIT_DEG.to_radians();
     if !(0.0..=max).contains(&limit) {
         return Err(r.invalid(
@@ -250,7 +259,10 @@ fn mode_table(t: &Value, prefix: &str) -> Result<ModeShape, InputError> {
         return Err(r.invalid(&format!("shape[{k}]"), "must be a finite number".into()));
     }
     if shape.iter().all(|v| *v == 0.0) {
-        return Err(r.invalid("shape", "is zero everywhere: a mode must move the blade".into()));
+        return Err(r.invalid(
+            "shape",
+            "is zero everywhere: a mode must move the blade".into(),
+        ));
     }
     Ok(ModeShape::Table { x, shape })
 }

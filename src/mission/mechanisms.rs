@@ -105,9 +105,18 @@ pub fn table(
     designs: &[SegmentDesign],
     verdict: &Verdict,
 ) -> Result<Vec<MechanismRow>, String> {
-    let specs: Vec<(MechanismSpec, f64)> =
-        mission.mechanisms.iter().map(|s| (s.clone(), s.limit)).collect();
-    rows(mission, designs, verdict, &specs, &mut vec![None; specs.len()])
+    let specs: Vec<(MechanismSpec, f64)> = mission
+        .mechanisms
+        .iter()
+        .map(|s| (s.clone(), s.limit))
+        .collect();
+    rows(
+        mission,
+        designs,
+        verdict,
+        &specs,
+        &mut vec![None; specs.len()],
+    )
 }
 
 /// The rows for `specs` (each at the limit beside it), started from `warm[i]` where given
@@ -124,8 +133,11 @@ pub fn rows(
     let points = design_points(designs, &design_factors);
     let n = designs.len();
     let fixed = &verdict.fixed;
-    let fixed_flown: Vec<Option<CrossValues>> =
-        verdict.fixed_at.iter().map(|r| r.as_ref().ok().cloned()).collect();
+    let fixed_flown: Vec<Option<CrossValues>> = verdict
+        .fixed_at
+        .iter()
+        .map(|r| r.as_ref().ok().cloned())
+        .collect();
     let ideal_flown: Vec<Option<CrossValues>> = designs
         .iter()
         .map(|d| fly_near(d, &d.design.blade, Some(0.0)).ok())
@@ -148,13 +160,18 @@ pub fn rows(
         }
         Some((lost, shaft))
     };
-    let (fixed_lost, fixed_shaft) = score(&fixed_flown).ok_or("the best fixed blade does not fly every segment")?;
-    let (ideal_lost, ideal_shaft) = score(&ideal_flown).ok_or("a segment's own blade does not fly it")?;
+    let (fixed_lost, fixed_shaft) =
+        score(&fixed_flown).ok_or("the best fixed blade does not fly every segment")?;
+    let (ideal_lost, ideal_shaft) =
+        score(&ideal_flown).ok_or("a segment's own blade does not fly it")?;
     let figure = |lost: f64, shaft: f64| match mission.objective {
         MissionObjective::LostEnergy => lost,
         MissionObjective::Fuel => shaft,
     };
-    let (fixed_figure, ideal_figure) = (figure(fixed_lost, fixed_shaft), figure(ideal_lost, ideal_shaft));
+    let (fixed_figure, ideal_figure) = (
+        figure(fixed_lost, fixed_shaft),
+        figure(ideal_lost, ideal_shaft),
+    );
     let row = |name: String,
                kind: RowKind,
                limit: Option<f64>,
@@ -164,7 +181,8 @@ pub fn rows(
                settings: &[Vec<f64>],
                iterations: u64|
      -> Result<MechanismRow, String> {
-        let (lost, shaft) = score(flown).ok_or_else(|| format!("mechanism '{name}' does not fly every segment"))?;
+        let (lost, shaft) =
+            score(flown).ok_or_else(|| format!("mechanism '{name}' does not fly every segment"))?;
         let saved = fixed_figure - figure(lost, shaft);
         let segments = designs
             .iter()
@@ -176,7 +194,8 @@ pub fn rows(
                 RowSegment {
                     segment: d.segment.name.clone(),
                     beta_75: v.beta_75,
-                    at_limit: limit.is_some_and(|l| l > 0.0 && u.iter().any(|s| s.abs() >= l - AT_LIMIT)),
+                    at_limit: limit
+                        .is_some_and(|l| l > 0.0 && u.iter().any(|s| s.abs() >= l - AT_LIMIT)),
                     settings: u,
                     thrust: v.thrust,
                     power: v.power,
@@ -192,7 +211,11 @@ pub fn rows(
             lost_energy: lost,
             shaft_energy: shaft,
             fuel: sfc.map(|s| s * shaft),
-            saving_percent: if fixed_figure != 0.0 { 100.0 * saved / fixed_figure } else { 0.0 },
+            saving_percent: if fixed_figure != 0.0 {
+                100.0 * saved / fixed_figure
+            } else {
+                0.0
+            },
             fraction_of_ideal: (fixed_figure - ideal_figure > 0.0)
                 .then(|| saved / (fixed_figure - ideal_figure)),
             segments,

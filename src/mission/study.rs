@@ -339,7 +339,9 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         .and_then(|(v, f)| super::payoff::of_mission(mission, cd0_value, &designs, v, f));
     let warnings = designs.iter().flat_map(segment_warnings).collect();
     let mechanisms = match &verdict {
-        Ok(v) if !mission.mechanisms.is_empty() => Some(super::mechanisms::table(mission, &designs, v)),
+        Ok(v) if !mission.mechanisms.is_empty() => {
+            Some(super::mechanisms::table(mission, &designs, v))
+        }
         _ => None,
     };
     Ok(Study {

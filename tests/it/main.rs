@@ -9,6 +9,7 @@ mod fixed_twist;
 mod fuel;
 mod goldstein;
 mod map;
+mod mechanisms;
 mod mission;
 mod optimizer;
 mod paper;

@@ -277,13 +277,23 @@ pub fn best_mechanism(
         }
         shifts.copy_from_slice(&w.shifts);
     }
+    if mechanism.limit == 0.0 {
+        // No authority: the best fixed twist itself, with its own collectives.
+        return Ok(MechanismDesign {
+            base: start.blade.clone(),
+            settings: vec![vec![0.0; layout.m]; count],
+            blades: vec![start.blade.clone(); count],
+            shifts,
+            loss: start.loss,
+            start_loss: start.loss,
+            iterations: 0,
+        });
+    }
     let (start_loss, _, start_powers) = evaluate(points, &layout, &x0, &mut shifts, 1.0, false)
         .ok_or(crate::optimize::OptimizeError::NoCommonPitch)?;
     let normaliser = start_loss.abs().max(1e-12);
-    let (mut x, mut iterations) = (x0.clone(), 0);
-    if mechanism.limit > 0.0 {
-        (x, iterations) = minimise(points, &layout, x0.clone(), &mut shifts.clone(), normaliser);
-    }
+    let (mut x, iterations) =
+        minimise(points, &layout, x0.clone(), &mut shifts.clone(), normaliser);
     // Engine limits: a mechanism that breaks a bound the start keeps is moved back towards
     // the start (as the fixed twist is, `super::restore`).
     let violations = |powers: &[f64]| -> f64 {

@@ -65,8 +65,16 @@ pub fn write(
         dir.write_table("energy", "Mission energy", e)?;
     }
     if let Some((m, per_segment)) = &t.mechanisms {
-        dir.write_table("mechanisms", "Mechanisms against the best fixed blade and the ideal variable twist", m)?;
-        dir.write_table("mechanism_segments", "Each mechanism's settings per segment", per_segment)?;
+        dir.write_table(
+            "mechanisms",
+            "Mechanisms against the best fixed blade and the ideal variable twist",
+            m,
+        )?;
+        dir.write_table(
+            "mechanism_segments",
+            "Each mechanism's settings per segment",
+            per_segment,
+        )?;
     }
 
     let hub = study.propeller.hub_ratio;

@@ -84,7 +84,10 @@ pub fn failure(study: &Study) -> Option<String> {
 
 /// The largest setting [deg] of a segment (0 without settings).
 fn largest(settings: &[f64]) -> f64 {
-    settings.iter().fold(0.0f64, |m, u| m.max(u.abs())).to_degrees()
+    settings
+        .iter()
+        .fold(0.0f64, |m, u| m.max(u.abs()))
+        .to_degrees()
 }
 
 /// `mechanisms` (one row per mechanism and bound) and `mechanism_segments` (one row per
@@ -98,23 +101,37 @@ pub fn frames(study: &Study) -> ReportResult<Option<(DataFrame, DataFrame)>> {
         text_column("kind", rows.iter().map(|r| r.kind.name())),
         Column::new(
             "limit_deg".into(),
-            rows.iter().map(|r| r.limit.map(f64::to_degrees)).collect::<Vec<_>>(),
+            rows.iter()
+                .map(|r| r.limit.map(f64::to_degrees))
+                .collect::<Vec<_>>(),
         ),
-        Column::new("mass_kg".into(), rows.iter().map(|r| r.mass).collect::<Vec<_>>()),
+        Column::new(
+            "mass_kg".into(),
+            rows.iter().map(|r| r.mass).collect::<Vec<_>>(),
+        ),
         float_column("lost_energy_j", rows.iter().map(|r| r.lost_energy)),
         float_column("shaft_energy_j", rows.iter().map(|r| r.shaft_energy)),
-        Column::new("fuel_kg".into(), rows.iter().map(|r| r.fuel).collect::<Vec<_>>()),
+        Column::new(
+            "fuel_kg".into(),
+            rows.iter().map(|r| r.fuel).collect::<Vec<_>>(),
+        ),
         float_column("saving_percent", rows.iter().map(|r| r.saving_percent)),
         Column::new(
             "fraction_of_ideal".into(),
             rows.iter().map(|r| r.fraction_of_ideal).collect::<Vec<_>>(),
         ),
     ])?;
-    let each = || rows.iter().flat_map(|r| r.segments.iter().map(move |s| (r, s)));
+    let each = || {
+        rows.iter()
+            .flat_map(|r| r.segments.iter().map(move |s| (r, s)))
+    };
     let segments = frame(vec![
         text_column("mechanism", each().map(|(r, _)| r.name.as_str())),
         text_column("segment", each().map(|(_, s)| s.segment.as_str())),
-        float_column("collective_deg", each().map(|(_, s)| s.beta_75.to_degrees())),
+        float_column(
+            "collective_deg",
+            each().map(|(_, s)| s.beta_75.to_degrees()),
+        ),
         text_column(
             "settings_deg",
             each().map(|(_, s)| {
@@ -125,8 +142,14 @@ pub fn frames(study: &Study) -> ReportResult<Option<(DataFrame, DataFrame)>> {
                     .join(" ")
             }),
         ),
-        float_column("largest_setting_deg", each().map(|(_, s)| largest(&s.settings))),
-        Column::new("at_limit".into(), each().map(|(_, s)| s.at_limit).collect::<Vec<_>>()),
+        float_column(
+            "largest_setting_deg",
+            each().map(|(_, s)| largest(&s.settings)),
+        ),
+        Column::new(
+            "at_limit".into(),
+            each().map(|(_, s)| s.at_limit).collect::<Vec<_>>(),
+        ),
         float_column("thrust_n", each().map(|(_, s)| s.thrust)),
         float_column("power_hp", each().map(|(_, s)| s.power / HORSEPOWER)),
     ])?;
@@ -161,14 +184,23 @@ pub fn table(study: &Study) -> Option<TextTable> {
         t = t.number("fuel", "kg", rows.iter().map(|r| r.fuel), 5);
     }
     t = t
-        .number(saving_name, "%", rows.iter().map(|r| Some(r.saving_percent)), 4)
+        .number(
+            saving_name,
+            "%",
+            rows.iter().map(|r| Some(r.saving_percent)),
+            4,
+        )
         .number(
             "of ideal",
             "%",
             rows.iter().map(|r| r.fraction_of_ideal.map(|f| 100.0 * f)),
             4,
         );
-    let names: Vec<&str> = rows[0].segments.iter().map(|s| s.segment.as_str()).collect();
+    let names: Vec<&str> = rows[0]
+        .segments
+        .iter()
+        .map(|s| s.segment.as_str())
+        .collect();
     for (k, name) in names.iter().enumerate() {
         t = t.text(
             &format!("{name}: largest setting"),

@@ -1,0 +1,197 @@
+//! Issue 20: mechanisms a designer could build, through the binary on the bundled TBM
+//! loiter-dash mission and variants of it: the bounds, the limits of no and unlimited
+//! authority, every setting inside its limit, and the file's errors.
+
+use crate::common::*;
+use serde_json::Value;
+
+/// The bundled TBM loiter-dash mission without its mechanisms, with `mechanisms` (TOML)
+/// appended instead.
+fn tbm_with(mechanisms: &str) -> String {
+    let text = std::fs::read_to_string(tbm_mission()).unwrap();
+    let base = &text[..text
+        .find("[[mechanism]]")
+        .expect("the bundled mission has mechanisms")];
+    format!("{base}\n{mechanisms}")
+}
+
+fn mechanisms_of(text: &str) -> Vec<Value> {
+    let (_dir, path) = mission_in_tempdir(text);
+    let json = run_json(&["mission", path.to_str().unwrap(), "--format", "json"]);
+    json["mechanisms"]
+        .as_array()
+        .expect("JSON mechanisms")
+        .clone()
+}
+
+fn row<'a>(rows: &'a [Value], name: &str) -> &'a Value {
+    rows.iter()
+        .find(|r| r["name"] == name)
+        .unwrap_or_else(|| panic!("no row {name}"))
+}
+
+/// The bundled mission: the best fixed row is the verdict's best fixed blade and the ideal
+/// row its variable-twist blade (the same lost energy, to the last digits: the same
+/// blades flown at the same points), the mechanisms lie between them, and every setting
+/// is inside its limit.
+#[test]
+fn the_bundled_mission_sets_its_mechanisms_between_the_bounds() {
+    let json = run_json(&["mission", &tbm_mission(), "--format", "json"]);
+    let v = &json["verdict"];
+    let rows = json["mechanisms"].as_array().unwrap();
+    let (fixed, ideal) = (
+        row(rows, "best fixed blade"),
+        row(rows, "ideal variable twist"),
+    );
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs();
+    assert!(close(
+        num(fixed, "lost_energy_j"),
+        num(v, "best_fixed_loss_j")
+    ));
+    assert!(close(
+        num(ideal, "lost_energy_j"),
+        num(v, "variable_twist_loss_j")
+    ));
+    assert!(close(
+        num(ideal, "saving_percent"),
+        num(v, "lost_energy_saving_percent")
+    ));
+    assert_eq!(num(fixed, "fraction_of_ideal"), 0.0);
+    for name in ["root torsion", "limited twist"] {
+        let m = row(rows, name);
+        let f = num(m, "fraction_of_ideal");
+        // A mechanism is a subset of the ideal and contains the best fixed blade.
+        assert!((0.0..=1.0 + 1e-9).contains(&f), "{name}: {f}");
+        assert!(f > 0.1, "{name} keeps {f} of the ideal");
+        let limit = num(m, "limit_deg");
+        for s in m["segments"].as_array().unwrap() {
+            for u in s["settings_deg"].as_array().unwrap() {
+                assert!(u.as_f64().unwrap().abs() <= limit + 1e-12, "{name}: {s}");
+            }
+        }
+    }
+}
+
+/// No authority is the best fixed blade; an unlimited twist (30 deg, the file's largest,
+/// far beyond what the ideal asks) keeps the ideal's saving to 0.1% of it (the issue's
+/// bound); a larger authority never keeps less.
+#[test]
+fn authority_limits_bound_the_saving() {
+    let rows = mechanisms_of(&tbm_with(
+        r#"
+[[mechanism]]
+name = "none"
+kind = "twist-modes"
+modes = ["linear", "quadratic"]
+limit = "0 deg"
+
+[[mechanism]]
+name = "unlimited"
+kind = "twist-limited"
+limit = "30 deg"
+
+[[mechanism]]
+name = "half"
+kind = "twist-limited"
+limit = "0.5 deg"
+
+[[mechanism]]
+name = "one"
+kind = "twist-limited"
+limit = "1 deg"
+"#,
+    ));
+    let fixed = num(row(&rows, "best fixed blade"), "lost_energy_j");
+    assert_eq!(num(row(&rows, "none"), "lost_energy_j"), fixed);
+    let unlimited = num(row(&rows, "unlimited"), "fraction_of_ideal");
+    assert!(
+        (unlimited - 1.0).abs() <= 1e-3,
+        "unlimited keeps {unlimited}"
+    );
+    let (half, one) = (
+        num(row(&rows, "half"), "fraction_of_ideal"),
+        num(row(&rows, "one"), "fraction_of_ideal"),
+    );
+    assert!(
+        0.0 < half && half <= one && one <= unlimited + 1e-12,
+        "{half} {one} {unlimited}"
+    );
+}
+
+/// The files: the mechanism tables in CSV, Parquet and Markdown, and report.md's section.
+#[test]
+fn the_mechanism_tables_are_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    let o = run(&["mission", &tbm_mission(), "--out", out.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    for stem in ["mechanisms", "mechanism_segments"] {
+        for ext in ["csv", "parquet", "md"] {
+            assert!(out.join(format!("{stem}.{ext}")).exists(), "{stem}.{ext}");
+        }
+    }
+    let (header, rows) = read_csv(&out.join("mechanisms.csv"));
+    assert!(header.contains(&"fraction_of_ideal".to_string()));
+    assert_eq!(rows.len(), 4, "best fixed, two mechanisms, ideal");
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("## Mechanisms a designer could build"));
+    let terminal = String::from_utf8_lossy(&o.stdout).to_string();
+    assert!(terminal.contains("root torsion") && terminal.contains("of ideal"));
+}
+
+/// Errors name the field and what would be valid.
+#[test]
+fn mechanism_errors_name_the_field() {
+    for (text, expect) in [
+        (
+            "name = \"m\"\nkind = \"twist\"\nlimit = \"1 deg\"",
+            "mechanism[0].kind",
+        ),
+        (
+            "name = \"m\"\nkind = \"camber-flap\"\nlimit = \"1 deg\"",
+            "camber-flap",
+        ),
+        (
+            "name = \"m\"\nkind = \"twist-limited\"",
+            "mechanism[0].limit",
+        ),
+        (
+            "name = \"m\"\nkind = \"twist-limited\"\nlimit = \"40 deg\"",
+            "from 0 to 30 deg",
+        ),
+        (
+            "name = \"m\"\nkind = \"twist-limited\"\nlimit = \"-1 deg\"",
+            "from 0 to 30 deg",
+        ),
+        (
+            "name = \"m\"\nkind = \"twist-limited\"\nlimit = \"1 m\"",
+            "mechanism[0].limit",
+        ),
+        (
+            "name = \"m\"\nkind = \"twist-modes\"\nlimit = \"1 deg\"",
+            "modes",
+        ),
+        (
+            "name = \"m\"\nkind = \"twist-modes\"\nmodes = [\"cubic\"]\nlimit = \"1 deg\"",
+            "mechanism[0].modes[0]",
+        ),
+        (
+            "name = \"m\"\nkind = \"twist-limited\"\nlimit = \"1 deg\"\nmodes = [\"linear\"]",
+            "modes",
+        ),
+        (
+            "name = \"m\"\nkind = \"twist-modes\"\nlimit = \"1 deg\"\n[[mechanism.mode]]\nx = [0.0, 0.1]\nshape = [1.0, 0.0]",
+            "zero on the blade",
+        ),
+        (
+            "name = \"m\"\nkind = \"twist-modes\"\nlimit = \"1 deg\"\n[[mechanism.mode]]\nx = [0.5, 0.4]\nshape = [1.0, 0.0]",
+            "rise strictly",
+        ),
+    ] {
+        let (_dir, path) = mission_in_tempdir(&tbm_with(&format!("[[mechanism]]\n{text}\n")));
+        let o = run(&["mission", path.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success(), "accepted: {text}");
+        assert!(err.contains(expect), "{text}: {err}");
+    }
+}
