@@ -322,6 +322,10 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
     if let Some(m) = super::mechanisms::table(study) {
         s.push_str("\n## Mechanisms a designer could build\n\nEach mechanism of the mission file (`[[mechanism]]`) designed as the best fixed blade is: one base twist shared by every segment, and in each segment its own settings within the mechanism's authority (modal amplitudes, or a limited change at every station) and its own collective, which meets the segment's constraint; the mission's objective minimised at the design points, within the engine's power. Beside them the two bounds: the best fixed blade (no authority) and the ideal variable twist (any twist in every segment). `of ideal` is the fraction of the ideal's saving a mechanism keeps.\n\n");
         s.push_str(&m.markdown());
+        s.push_str(&format!(
+            "\n{}.\n",
+            super::mechanisms::settings_note(study).trim()
+        ));
         s.push_str("\nEvery setting per segment, with its pitch, thrust and power there: `mechanism_segments.csv`.\n");
     }
     s.push_str("\n## Files\n\n`designs`, `cross` (long form), `efficiency_matrix`, `power_hp_matrix`, `thrust_n_matrix`, `beta75_matrix`, `twist`, `verdict`");

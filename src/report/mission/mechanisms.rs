@@ -196,28 +196,39 @@ pub fn table(study: &Study) -> Option<TextTable> {
             rows.iter().map(|r| r.fraction_of_ideal.map(|f| 100.0 * f)),
             4,
         );
-    let names: Vec<&str> = rows[0]
-        .segments
-        .iter()
-        .map(|s| s.segment.as_str())
-        .collect();
-    for (k, name) in names.iter().enumerate() {
-        t = t.text(
-            &format!("{name}: largest setting"),
-            rows.iter().map(|r| match r.kind {
-                RowKind::Mechanism(_) => {
-                    let s = &r.segments[k];
-                    format!(
-                        "{:.2} deg{}",
-                        largest(&s.settings),
-                        if s.at_limit { " (at limit)" } else { "" }
-                    )
-                }
+    Some(t.text(
+        "largest setting per segment",
+        rows.iter().map(|r| {
+            match r.kind {
+                RowKind::Mechanism(_) => r
+                    .segments
+                    .iter()
+                    .map(|s| {
+                        format!(
+                            "{:.2}{}",
+                            largest(&s.settings),
+                            if s.at_limit { "*" } else { "" }
+                        )
+                    })
+                    .collect::<Vec<_>>()
+                    .join(" "),
                 _ => "-".into(),
-            }),
-        );
-    }
-    Some(t)
+            }
+        }),
+    ))
+}
+
+/// What the table's last column lists: the segments in order, in degrees.
+pub fn settings_note(study: &Study) -> String {
+    let names: Vec<&str> = study
+        .designs
+        .iter()
+        .map(|d| d.segment.name.as_str())
+        .collect();
+    format!(
+        "  largest setting per segment, deg ({}); * at its limit",
+        names.join(", ")
+    )
 }
 
 /// The section of the terminal (after the verdict).
@@ -229,7 +240,8 @@ pub fn text(study: &Study) -> String {
         return String::new();
     };
     format!(
-        "\nMechanisms at the design points (the saving against the best fixed blade, and the fraction of the ideal variable twist's saving each keeps)\n{}  (settings per segment: mechanism_segments.csv of --out, or --format json)\n",
-        t.render()
+        "\nMechanisms at the design points (the saving against the best fixed blade, and the fraction of the ideal variable twist's saving each keeps)\n{}{}\n  (every setting per segment: mechanism_segments.csv of --out, or --format json)\n",
+        t.render(),
+        settings_note(study)
     )
 }
