@@ -346,6 +346,11 @@ pub struct MissionArgs {
     /// (default: those of the mission file, from its first segment's altitude).
     #[arg(long, value_parser = named::<proptrade::units::UnitSystem>())]
     pub units: Option<proptrade::units::UnitSystem>,
+    /// Authorities [deg] at which to evaluate every mechanism of the file besides its own
+    /// limit, e.g. 0.5,1,2,4,8: the saving each keeps against its authority
+    /// (authority.svg and the authority table with --out).
+    #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+    pub authority: Vec<f64>,
     #[command(flatten)]
     pub model: ModelOverrides,
 }

@@ -326,7 +326,15 @@ pub fn mission(args: &MissionArgs) -> Result<String> {
     if let Some(out) = &args.out {
         report::output::check(out)?;
     }
-    let mission = load_mission(&args.mission, &args.model)?;
+    let mut mission = load_mission(&args.mission, &args.model)?;
+    mission.authority = proptrade::mission::mechanisms::authority_limits(&args.authority)?;
+    if !mission.authority.is_empty() && mission.mechanisms.is_empty() {
+        return Err(InputError::field(
+            "--authority",
+            "the mission has no [[mechanism]] to evaluate: add one (see the README's mechanisms section)".into(),
+        )
+        .into());
+    }
     let study = proptrade::mission::study::run(&mission)?;
     let tables = report::mission::Tables::build(&study)?;
     let units = args.units.unwrap_or(mission.units);

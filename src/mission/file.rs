@@ -206,6 +206,7 @@ pub fn from_table(
     Ok(Mission {
         name,
         mechanisms,
+        authority: Vec::new(),
         propeller,
         aircraft,
         engine,

@@ -179,7 +179,7 @@ fn one(item: &Value, prefix: &str) -> Result<MechanismSpec, InputError> {
         None => None,
         Some(w) => {
             let m = w / crate::units::STANDARD_GRAVITY;
-            if !(m >= 0.0 && m < 1e6) {
+            if !(0.0..1e6).contains(&m) {
                 return Err(r.invalid("mass", format!("{m} kg must be from 0 to 1e6 kg")));
             }
             Some(m)

@@ -99,7 +99,7 @@ pub fn actuation(spec: &MechanismSpec, designs: &[SegmentDesign]) -> Actuation {
 }
 
 /// The table: the best fixed blade, each mechanism of `mission` at its own limit (or at
-/// `limit` when given, for an authority curve), and the ideal. `None` without mechanisms.
+/// and the ideal.
 pub fn table(
     mission: &Mission,
     designs: &[SegmentDesign],
@@ -277,4 +277,76 @@ pub fn rows(
         0,
     )?);
     Ok(out)
+}
+
+/// A study's mechanism table and authority curve, each when the mission asks for it.
+pub type OfStudy = (
+    Option<Result<Vec<MechanismRow>, String>>,
+    Option<Result<Vec<AuthorityPoint>, String>>,
+);
+
+/// The mechanism table (with `[[mechanism]]`) and the authority curve (with
+/// `--authority` too) of a study with a verdict.
+pub fn of_study(mission: &Mission, designs: &[SegmentDesign], verdict: &Verdict) -> OfStudy {
+    if mission.mechanisms.is_empty() {
+        return (None, None);
+    }
+    let curve = (!mission.authority.is_empty()).then(|| authority_curve(mission, designs, verdict));
+    (Some(table(mission, designs, verdict)), curve)
+}
+
+/// One point of an authority curve: a mechanism at one limit.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AuthorityPoint {
+    pub mechanism: String,
+    /// [rad]
+    pub limit: f64,
+    pub saving_percent: f64,
+    pub fraction_of_ideal: Option<f64>,
+}
+
+/// Each mechanism of `mission` at each of `mission.authority`'s limits (rising), each
+/// design started from the one at the limit before (which lies inside the larger box), so
+/// that the saving kept never falls as the authority grows.
+pub fn authority_curve(
+    mission: &Mission,
+    designs: &[SegmentDesign],
+    verdict: &Verdict,
+) -> Result<Vec<AuthorityPoint>, String> {
+    let mut warm = vec![None; mission.mechanisms.len()];
+    let mut out = Vec::new();
+    for &limit in &mission.authority {
+        let specs: Vec<(MechanismSpec, f64)> = mission
+            .mechanisms
+            .iter()
+            .map(|s| (s.clone(), limit))
+            .collect();
+        for r in rows(mission, designs, verdict, &specs, &mut warm)? {
+            if let RowKind::Mechanism(_) = r.kind {
+                out.push(AuthorityPoint {
+                    mechanism: r.name,
+                    limit,
+                    saving_percent: r.saving_percent,
+                    fraction_of_ideal: r.fraction_of_ideal,
+                });
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// Checks `--authority`'s limits [deg]: each from 0 to the file's largest; returned in
+/// radians, rising, without repeats.
+pub fn authority_limits(degrees: &[f64]) -> Result<Vec<f64>, crate::input::InputError> {
+    use super::mechanism_file::MAX_LIMIT_DEG;
+    if let Some(d) = degrees.iter().find(|d| !(0.0..=MAX_LIMIT_DEG).contains(*d)) {
+        return Err(crate::input::InputError::field(
+            "--authority",
+            format!("{d} deg must be from 0 to {MAX_LIMIT_DEG} deg"),
+        ));
+    }
+    let mut limits: Vec<f64> = degrees.iter().map(|d| d.to_radians()).collect();
+    limits.sort_by(f64::total_cmp);
+    limits.dedup();
+    Ok(limits)
 }

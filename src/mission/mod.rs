@@ -224,6 +224,9 @@ pub struct Mission {
     pub variable_twist_mass: Option<f64>,
     /// Variable-geometry mechanisms to set against the bounds (`[[mechanism]]`).
     pub mechanisms: Vec<mechanism_file::MechanismSpec>,
+    /// The limits [rad] at which every mechanism is evaluated besides its own (an
+    /// authority curve, `mission --authority`); rising, empty by default.
+    pub authority: Vec<f64>,
 }
 
 impl Mission {

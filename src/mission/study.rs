@@ -86,6 +86,8 @@ pub struct Study {
     /// ideal; `None` without mechanisms or without a verdict, an error where a mechanism
     /// cannot be designed.
     pub mechanisms: Option<Result<Vec<super::mechanisms::MechanismRow>, String>>,
+    /// Every mechanism at each `--authority` limit, when asked for.
+    pub authority: Option<Result<Vec<super::mechanisms::AuthorityPoint>, String>>,
 }
 
 impl Study {
@@ -338,14 +340,13 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         .zip(totals(FlownBlade::BestFixed))
         .and_then(|(v, f)| super::payoff::of_mission(mission, cd0_value, &designs, v, f));
     let warnings = designs.iter().flat_map(segment_warnings).collect();
-    let mechanisms = match &verdict {
-        Ok(v) if !mission.mechanisms.is_empty() => {
-            Some(super::mechanisms::table(mission, &designs, v))
-        }
-        _ => None,
+    let (mechanisms, authority) = match &verdict {
+        Ok(v) => super::mechanisms::of_study(mission, &designs, v),
+        Err(_) => (None, None),
     };
     Ok(Study {
         mechanisms,
+        authority,
         warnings,
         name: mission.name.clone(),
         propeller: mission.propeller.clone(),

@@ -195,3 +195,79 @@ fn mechanism_errors_name_the_field() {
         assert!(err.contains(expect), "{text}: {err}");
     }
 }
+
+/// `--authority`: every mechanism at every limit, the saving kept never falling as the
+/// authority grows (each limit started from the one before; to round-off, 1e-9), no
+/// authority keeping nothing, and the curve written as a table and a plot.
+#[test]
+fn authority_curves_rise_with_the_authority() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    let json = run_json(&[
+        "mission",
+        &tbm_mission(),
+        "--authority",
+        "0,0.25,1,3",
+        "--format",
+        "json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let points = json["authority"].as_array().unwrap();
+    assert_eq!(points.len(), 2 * 4, "two mechanisms at four limits");
+    for name in ["root torsion", "limited twist"] {
+        let curve: Vec<(f64, f64)> = points
+            .iter()
+            .filter(|p| p["mechanism"] == name)
+            .map(|p| (num(p, "limit_deg"), num(p, "fraction_of_ideal")))
+            .collect();
+        assert_eq!(curve.len(), 4);
+        assert_eq!(curve[0], (0.0, 0.0), "{name}: no authority keeps nothing");
+        for w in curve.windows(2) {
+            assert!(
+                w[0].0 < w[1].0 && w[1].1 >= w[0].1 - 1e-9,
+                "{name}: {curve:?}"
+            );
+        }
+    }
+    for file in [
+        "authority.csv",
+        "authority.parquet",
+        "authority.md",
+        "authority.svg",
+    ] {
+        assert!(out.join(file).exists(), "{file}");
+    }
+}
+
+#[test]
+fn authority_errors_name_the_flag() {
+    let beech = root().join("missions/beech1900d-takeoff-climb-cruise.toml");
+    for (args, expect) in [
+        (
+            vec![tbm_mission(), "--authority".into(), "40".into()],
+            "from 0 to 30 deg",
+        ),
+        (
+            vec![tbm_mission(), "--authority".into(), "-1".into()],
+            "from 0 to 30 deg",
+        ),
+        (
+            vec![
+                beech.to_str().unwrap().into(),
+                "--authority".into(),
+                "1".into(),
+            ],
+            "no [[mechanism]]",
+        ),
+    ] {
+        let mut full = vec!["mission".to_string()];
+        full.extend(args);
+        let o = run(&full);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(
+            !o.status.success() && err.contains("--authority") && err.contains(expect),
+            "{full:?}: {err}"
+        );
+    }
+}

@@ -77,11 +77,14 @@ fn assert_fresh(args: &[&str], committed: &str) {
     );
 }
 
+/// The authorities of the TBM missions' committed authority curves (scripts/reproduce.sh).
+const AUTHORITY: &str = "0.5,1,2,4,8";
+
 #[test]
 fn tbm850_report_is_fresh() {
     let m = root().join("missions/tbm850-loiter-dash.toml");
     assert_fresh(
-        &["mission", m.to_str().unwrap()],
+        &["mission", m.to_str().unwrap(), "--authority", AUTHORITY],
         "reports/tbm850-loiter-dash",
     );
 }
@@ -99,7 +102,7 @@ fn beech_report_is_fresh() {
 fn isr_patrol_report_is_fresh() {
     let m = root().join("missions/tbm850-isr-patrol.toml");
     assert_fresh(
-        &["mission", m.to_str().unwrap()],
+        &["mission", m.to_str().unwrap(), "--authority", AUTHORITY],
         "reports/tbm850-isr-patrol",
     );
 }

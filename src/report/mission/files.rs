@@ -76,6 +76,16 @@ pub fn write(
             per_segment,
         )?;
     }
+    if let Some(a) = &t.authority {
+        dir.write_table(
+            "authority",
+            "The saving each mechanism keeps against its authority",
+            a,
+        )?;
+    }
+    if let Some(svg) = super::mechanisms::authority_plot(study)? {
+        dir.write("authority.svg", &svg)?;
+    }
 
     let hub = study.propeller.hub_ratio;
     let names: Vec<String> = study
@@ -328,6 +338,11 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
         ));
         s.push_str("\nEvery setting per segment, with its pitch, thrust and power there: `mechanism_segments.csv`.\n");
     }
+    if let Some(a) = super::mechanisms::authority_table(study) {
+        s.push_str("\n### The saving kept against the authority\n\nEvery mechanism at each limit of `--authority`, each design started from the one at the limit before (inside the larger box), so that the saving kept never falls as the authority grows.\n\n");
+        s.push_str(&a.markdown());
+        s.push_str("\n![authority](authority.svg)\n");
+    }
     s.push_str("\n## Files\n\n`designs`, `cross` (long form), `efficiency_matrix`, `power_hp_matrix`, `thrust_n_matrix`, `beta75_matrix`, `twist`, `verdict`");
     if energy.is_some() {
         s.push_str(", `energy`");
@@ -337,6 +352,9 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
     }
     if t.mechanisms.is_some() {
         s.push_str(", `mechanisms`, `mechanism_segments`");
+    }
+    if t.authority.is_some() {
+        s.push_str(", `authority` (and `authority.svg`)");
     }
     s.push_str(
         " as CSV, Parquet and Markdown; `twist.svg`, `efficiency_matrix.svg`, `beta75.svg`; `blades/`: every designed blade and the best fixed blade as propeller files that `analyze` reads; `maps/`: the off-design map of each of those blades (efficiency, CT and CP against J, a line per pitch it takes in the mission, propulsive points only, each segment's operating point marked) as tables and SVG.\n",

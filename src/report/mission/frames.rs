@@ -381,6 +381,8 @@ pub struct Tables {
     pub references: Option<DataFrame>,
     /// The mechanism table and its settings per segment, when the mission has mechanisms.
     pub mechanisms: Option<(DataFrame, DataFrame)>,
+    /// Every mechanism at each `--authority` limit.
+    pub authority: Option<DataFrame>,
 }
 
 impl Tables {
@@ -398,6 +400,7 @@ impl Tables {
             references: references_frame(&rows.references)?,
             verdict: verdict_frame(study)?,
             mechanisms: super::mechanisms::frames(study)?,
+            authority: super::mechanisms::authority_frame(study)?,
             cross,
             rows,
         })

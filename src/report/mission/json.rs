@@ -30,6 +30,11 @@ pub struct JsonSummary {
     /// Why the mechanisms could not be designed, if so.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub no_mechanisms: Option<String>,
+    /// Every mechanism at each `--authority` limit.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub authority: Vec<super::mechanisms::JsonAuthority>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub no_authority: Option<String>,
 }
 
 /// The verdict. The saving as flown (fuel with an `sfc`, else shaft energy) and the
@@ -119,6 +124,8 @@ pub fn json_summary(study: &Study, rows: &Rows) -> JsonSummary {
         warnings: study.warnings.iter().map(ToString::to_string).collect(),
         mechanisms: super::mechanisms::json(study),
         no_mechanisms: super::mechanisms::failure(study),
+        authority: super::mechanisms::authority_json(study),
+        no_authority: super::mechanisms::authority_failure(study),
         verdict: study.verdict.as_ref().ok().map(|v| JsonVerdict {
             measure: payoff.map(|p| match p.measure {
                 Measure::Fuel => "fuel",

@@ -2,7 +2,7 @@
 //! (`mechanisms`, one row per mechanism and bound; `mechanism_segments`, one row per
 //! mechanism and segment) and its text for the terminal and `report.md`.
 
-use crate::mission::mechanisms::{MechanismRow, RowKind};
+use crate::mission::mechanisms::{AuthorityPoint, MechanismRow, RowKind};
 use crate::mission::study::Study;
 use crate::report::ReportResult;
 use crate::report::table::{TextTable, float_column, frame, text_column};
@@ -243,5 +243,146 @@ pub fn text(study: &Study) -> String {
         "\nMechanisms at the design points (the saving against the best fixed blade, and the fraction of the ideal variable twist's saving each keeps)\n{}{}\n  (every setting per segment: mechanism_segments.csv of --out, or --format json)\n",
         t.render(),
         settings_note(study)
+    ) + &authority_text(study)
+}
+
+/// One point of JSON `authority`.
+#[derive(Debug, Clone, Serialize)]
+pub struct JsonAuthority {
+    pub mechanism: String,
+    pub limit_deg: f64,
+    pub saving_percent: f64,
+    pub fraction_of_ideal: Option<f64>,
+}
+
+fn authority(study: &Study) -> Option<&[AuthorityPoint]> {
+    study.authority.as_ref()?.as_ref().ok().map(Vec::as_slice)
+}
+
+/// JSON `authority` (empty unless `--authority`).
+pub fn authority_json(study: &Study) -> Vec<JsonAuthority> {
+    authority(study).map_or_else(Vec::new, |points| {
+        points
+            .iter()
+            .map(|p| JsonAuthority {
+                mechanism: p.mechanism.clone(),
+                limit_deg: p.limit.to_degrees(),
+                saving_percent: p.saving_percent,
+                fraction_of_ideal: p.fraction_of_ideal,
+            })
+            .collect()
+    })
+}
+
+/// Why the authority curve could not be computed, if so.
+pub fn authority_failure(study: &Study) -> Option<String> {
+    study.authority.as_ref()?.as_ref().err().cloned()
+}
+
+/// The authority table: one row per mechanism and limit.
+pub fn authority_frame(study: &Study) -> ReportResult<Option<DataFrame>> {
+    let Some(points) = authority(study) else {
+        return Ok(None);
+    };
+    Ok(Some(frame(vec![
+        text_column("mechanism", points.iter().map(|p| p.mechanism.as_str())),
+        float_column("limit_deg", points.iter().map(|p| p.limit.to_degrees())),
+        float_column("saving_percent", points.iter().map(|p| p.saving_percent)),
+        Column::new(
+            "fraction_of_ideal".into(),
+            points
+                .iter()
+                .map(|p| p.fraction_of_ideal)
+                .collect::<Vec<_>>(),
+        ),
+    ])?))
+}
+
+/// The authority table for the terminal and `report.md`.
+pub fn authority_table(study: &Study) -> Option<TextTable> {
+    let points = authority(study)?;
+    Some(
+        TextTable::default()
+            .text("mechanism", points.iter().map(|p| p.mechanism.as_str()))
+            .number(
+                "limit",
+                "deg",
+                points.iter().map(|p| Some(p.limit.to_degrees())),
+                4,
+            )
+            .number(
+                "saving",
+                "%",
+                points.iter().map(|p| Some(p.saving_percent)),
+                4,
+            )
+            .number(
+                "of ideal",
+                "%",
+                points
+                    .iter()
+                    .map(|p| p.fraction_of_ideal.map(|f| 100.0 * f)),
+                4,
+            ),
     )
+}
+
+/// `authority.svg`: the fraction of the ideal saving each mechanism keeps against its
+/// authority, the ideal a horizontal line at 100%.
+pub fn authority_plot(study: &Study) -> ReportResult<Option<String>> {
+    let Some(points) = authority(study) else {
+        return Ok(None);
+    };
+    let mut series: Vec<crate::report::plot::Series> = Vec::new();
+    for p in points {
+        let Some(f) = p.fraction_of_ideal else {
+            continue;
+        };
+        let point = (p.limit.to_degrees(), 100.0 * f);
+        match series.iter_mut().find(|s| s.name == p.mechanism) {
+            Some(s) => s.points.push(point),
+            None => series.push(crate::report::plot::Series {
+                name: p.mechanism.clone(),
+                points: vec![point],
+            }),
+        }
+    }
+    if series.is_empty() {
+        return Ok(None);
+    }
+    let (lo, hi) = points
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.limit.to_degrees()), b.max(p.limit.to_degrees()))
+        });
+    // The ideal first, so that a mechanism that reaches it is drawn over it.
+    series.insert(
+        0,
+        crate::report::plot::Series {
+            name: "ideal variable twist".into(),
+            points: vec![(lo, 100.0), (hi, 100.0)],
+        },
+    );
+    crate::report::plot::line_chart_marked(
+        &format!("{}: the ideal saving each mechanism keeps", study.name),
+        "authority (largest setting) [deg]",
+        "saving kept [% of the ideal variable twist's]",
+        &series,
+        &[],
+        crate::report::plot::Legend::LowerRight,
+    )
+    .map(Some)
+}
+
+/// The authority section of the terminal.
+pub fn authority_text(study: &Study) -> String {
+    if let Some(e) = authority_failure(study) {
+        return format!("\nAuthority curve: not computed: {e}\n");
+    }
+    authority_table(study).map_or_else(String::new, |t| {
+        format!(
+            "\nThe saving each mechanism keeps against its authority (--authority; each limit started from the one before)\n{}",
+            t.render()
+        )
+    })
 }
