@@ -68,3 +68,23 @@ fn readme_commands_run() {
         );
     }
 }
+
+/// The README's mechanism table is what the bundled TBM mission prints now.
+#[test]
+fn readme_mechanism_table_is_current() {
+    let text = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let m = root().join("missions/tbm850-loiter-dash.toml");
+    let o = run(&["mission", m.to_str().unwrap()]);
+    assert!(o.status.success());
+    let out = String::from_utf8_lossy(&o.stdout).to_string();
+    let lines: Vec<&str> = out.lines().collect();
+    let start = lines
+        .iter()
+        .position(|l| l.starts_with("Mechanisms at"))
+        .expect("the mission prints its mechanisms");
+    let block = lines[start..start + 8].join("\n");
+    assert!(
+        text.contains(&block),
+        "README's mechanism table is stale; the mission prints:\n{block}"
+    );
+}

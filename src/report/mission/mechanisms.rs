@@ -160,13 +160,8 @@ pub fn frames(study: &Study) -> ReportResult<Option<(DataFrame, DataFrame)>> {
 /// saving and the fraction of the ideal kept; then per segment its largest setting.
 pub fn table(study: &Study) -> Option<TextTable> {
     let rows = rows(study)?;
-    let saving_name = match study.objective {
-        crate::mission::MissionObjective::LostEnergy => "lost-energy saving",
-        crate::mission::MissionObjective::Fuel => "fuel saving",
-    };
     let mut t = TextTable::default()
         .text("mechanism", rows.iter().map(|r| r.name.as_str()))
-        .text("kind", rows.iter().map(|r| r.kind.name()))
         .text(
             "limit",
             rows.iter().map(|r| match r.limit {
@@ -185,7 +180,7 @@ pub fn table(study: &Study) -> Option<TextTable> {
     }
     t = t
         .number(
-            saving_name,
+            "saving",
             "%",
             rows.iter().map(|r| Some(r.saving_percent)),
             4,
@@ -197,7 +192,7 @@ pub fn table(study: &Study) -> Option<TextTable> {
             4,
         );
     Some(t.text(
-        "largest setting per segment",
+        "largest settings",
         rows.iter().map(|r| {
             match r.kind {
                 RowKind::Mechanism(_) => r
@@ -216,6 +211,18 @@ pub fn table(study: &Study) -> Option<TextTable> {
             }
         }),
     ))
+}
+
+/// What the table's saving is counted in.
+pub fn saving_of(study: &Study) -> &'static str {
+    match study.objective {
+        crate::mission::MissionObjective::LostEnergy => {
+            "the saving of lost energy against the best fixed blade, and the fraction of the ideal's kept"
+        }
+        crate::mission::MissionObjective::Fuel => {
+            "the saving of fuel against the best fixed blade, and the fraction of the ideal's kept"
+        }
+    }
 }
 
 /// What the table's last column lists: the segments in order, in degrees.
@@ -240,7 +247,8 @@ pub fn text(study: &Study) -> String {
         return String::new();
     };
     format!(
-        "\nMechanisms at the design points (the saving against the best fixed blade, and the fraction of the ideal variable twist's saving each keeps)\n{}{}\n  (every setting per segment: mechanism_segments.csv of --out, or --format json)\n",
+        "\nMechanisms at the design points: {}\n{}{}\n  (every setting per segment: mechanism_segments.csv of --out, or --format json)\n",
+        saving_of(study),
         t.render(),
         settings_note(study)
     ) + &authority_text(study)
