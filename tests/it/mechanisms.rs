@@ -271,3 +271,87 @@ fn authority_errors_name_the_flag() {
         );
     }
 }
+
+/// With `--out`, every mechanism's blade in every segment is a propeller file that
+/// `analyze`, re-pitched there to the segment's constraint, flies at the mechanism's own
+/// power and thrust (to 1e-8: angles pass through decimal degrees and the blade is
+/// re-sampled at the stations); the root-torsion blades of two segments differ by a
+/// multiple of the linear mode (and their collectives), at most twice its limit.
+#[test]
+fn mechanism_blades_are_written_and_fly_back() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("r");
+    let json = run_json(&[
+        "mission",
+        &tbm_mission(),
+        "--format",
+        "json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let segments = json["segments"].as_array().unwrap();
+    let rows = json["mechanisms"].as_array().unwrap();
+    for name in ["root torsion", "limited twist"] {
+        let m = row(rows, name);
+        for s in m["segments"].as_array().unwrap() {
+            let seg = segments.iter().find(|g| g["name"] == s["segment"]).unwrap();
+            let file = out.join(format!(
+                "blades/{}-{}.toml",
+                name.replace(' ', "-"),
+                s["segment"].as_str().unwrap()
+            ));
+            let constraint = if seg["evaluate"] == "thrust" {
+                ["--thrust".to_string(), format!("{} N", num(s, "thrust_n"))]
+            } else {
+                ["--power".to_string(), format!("{} hp", num(s, "power_hp"))]
+            };
+            let a = run_json(&[
+                "analyze",
+                file.to_str().unwrap(),
+                "-J",
+                &format!("{}", num(seg, "advance_ratio")),
+                "--rpm",
+                &format!("{}", num(seg, "rpm")),
+                "--altitude",
+                &format!("{} m", num(seg, "altitude_m")),
+                &constraint[0],
+                &constraint[1],
+                "--format",
+                "json",
+            ]);
+            for (key, want) in [
+                ("power_hp", num(s, "power_hp")),
+                ("thrust_n", num(s, "thrust_n")),
+            ] {
+                let got = num(&a, key);
+                assert!(
+                    (got / want - 1.0).abs() < 1e-8,
+                    "{name} {}: {key} {got} vs {want}",
+                    s["segment"]
+                );
+            }
+        }
+    }
+    // Root torsion: beta_dash(x) - beta_loiter(x) = (a_dash - a_loiter) (1 - x)/(1 - x_hub)
+    // plus the collectives' difference (the value at the tip, where the mode is zero).
+    let load = |seg: &str| {
+        proptrade::propeller::Propeller::load(&out.join(format!("blades/root-torsion-{seg}.toml")))
+            .unwrap()
+    };
+    let (dash, loiter) = (load("dash"), load("loiter"));
+    let diff = |x: f64| dash.blade_angle(x).unwrap() - loiter.blade_angle(x).unwrap();
+    let hub = dash.hub_ratio;
+    let amplitude = |x: f64| (diff(x) - diff(1.0)) / ((1.0 - x) / (1.0 - hub));
+    let a = amplitude(hub);
+    let limit = num(row(rows, "root torsion"), "limit_deg").to_radians();
+    assert!(a.abs() <= 2.0 * limit * (1.0 + 1e-9), "{a}");
+    for x in [0.3, 0.5, 0.7, 0.9] {
+        // Linear interpolation between the written stations of a linear change: exact to
+        // the written digits.
+        assert!(
+            (amplitude(x) - a).abs() < 1e-9,
+            "x = {x}: {} against {a}",
+            amplitude(x)
+        );
+    }
+}

@@ -193,6 +193,30 @@ fn write_blades(dir: &OutputDir, study: &Study) -> ReportResult<()> {
             ),
         )?;
     }
+    for r in study.mechanisms.iter().flatten().flatten() {
+        if !matches!(r.kind, crate::mission::mechanisms::RowKind::Mechanism(_)) {
+            continue;
+        }
+        for s in &r.segments {
+            write(
+                &format!("{}-{}", file_stem(&r.name), file_stem(&s.segment)),
+                &s.blade,
+                format!("{}, mechanism {} at segment {}", p.name, r.name, s.segment),
+                format!(
+                    "mechanism {} ({}, limit {:.3} deg) as set and pitched\n# for segment {} (settings {}); angles in degrees",
+                    r.name,
+                    r.kind.name(),
+                    r.limit.unwrap_or(0.0).to_degrees(),
+                    s.segment,
+                    s.settings
+                        .iter()
+                        .map(|u| format!("{:.4}", u.to_degrees()))
+                        .collect::<Vec<_>>()
+                        .join(" ")
+                ),
+            )?;
+        }
+    }
     if let Ok(v) = &study.verdict {
         write(
             "best-fixed",
@@ -357,7 +381,7 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
         s.push_str(", `authority` (and `authority.svg`)");
     }
     s.push_str(
-        " as CSV, Parquet and Markdown; `twist.svg`, `efficiency_matrix.svg`, `beta75.svg`; `blades/`: every designed blade and the best fixed blade as propeller files that `analyze` reads; `maps/`: the off-design map of each of those blades (efficiency, CT and CP against J, a line per pitch it takes in the mission, propulsive points only, each segment's operating point marked) as tables and SVG.\n",
+        " as CSV, Parquet and Markdown; `twist.svg`, `efficiency_matrix.svg`, `beta75.svg`; `blades/`: every designed blade and the best fixed blade as propeller files that `analyze` reads, and each mechanism's blade as set and pitched for each segment (`MECHANISM-SEGMENT.toml`); `maps/`: the off-design map of each of those blades (efficiency, CT and CP against J, a line per pitch it takes in the mission, propulsive points only, each segment's operating point marked) as tables and SVG.\n",
     );
     Ok(s)
 }
