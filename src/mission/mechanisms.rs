@@ -350,3 +350,48 @@ pub fn authority_limits(degrees: &[f64]) -> Result<Vec<f64>, crate::input::Input
     limits.dedup();
     Ok(limits)
 }
+
+/// What the ideal variable twist asks a mechanism for at one segment: its optimum's twist
+/// minus the best fixed blade's at the stations, less the collective that centres the
+/// difference (`(max + min)/2`), so that `largest` is the authority a limited twist about
+/// the best fixed blade would need there.
+#[derive(Debug, Clone, PartialEq)]
+pub struct IdealActuation {
+    pub segment: String,
+    /// Stations `x`.
+    pub x: Vec<f64>,
+    /// The change at each station [rad].
+    pub change: Vec<f64>,
+    /// `max |change|` [rad].
+    pub largest: f64,
+}
+
+/// The actuation of every segment (see [`IdealActuation`]).
+pub fn ideal_actuation(designs: &[SegmentDesign], verdict: &Verdict) -> Vec<IdealActuation> {
+    let fixed = &verdict.fixed.blade;
+    designs
+        .iter()
+        .map(|d| {
+            let own = &d.design.blade;
+            let raw: Vec<f64> = own
+                .beta
+                .iter()
+                .zip(&fixed.beta)
+                .map(|(a, b)| a - b)
+                .collect();
+            let (lo, hi) = raw
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+                    (l.min(*v), h.max(*v))
+                });
+            let centre = 0.5 * (lo + hi);
+            let change: Vec<f64> = raw.iter().map(|v| v - centre).collect();
+            IdealActuation {
+                segment: d.segment.name.clone(),
+                x: own.x.clone(),
+                largest: 0.5 * (hi - lo),
+                change,
+            }
+        })
+        .collect()
+}

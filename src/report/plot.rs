@@ -54,6 +54,8 @@ pub struct Mark {
 pub enum Legend {
     UpperRight,
     LowerRight,
+    /// Upper right, in a band added above the data, so that it covers no line.
+    Above,
 }
 
 /// A line chart with a legend.
@@ -83,7 +85,11 @@ pub fn line_chart_marked(
         let xs = series.iter().flat_map(|s| s.points.iter().map(|p| p.0));
         let ys = series.iter().flat_map(|s| s.points.iter().map(|p| p.1));
         let (x0, x1) = range(xs.chain(marks.iter().map(|m| m.x)));
-        let (y0, y1) = range(ys.chain(marks.iter().map(|m| m.y)));
+        let (y0, mut y1) = range(ys.chain(marks.iter().map(|m| m.y)));
+        if legend == Legend::Above {
+            // A line of the legend is about 6% of the plot's height, plus its margins.
+            y1 += (y1 - y0) * 0.065 * (series.len() as f64 + 1.0);
+        }
         let mut chart = ChartBuilder::on(&root)
             .caption(&fitted, ("sans-serif", size))
             .margin(16)
@@ -138,7 +144,7 @@ pub fn line_chart_marked(
             .background_style(WHITE.mix(0.85))
             .border_style(BLACK)
             .position(match legend {
-                Legend::UpperRight => SeriesLabelPosition::UpperRight,
+                Legend::UpperRight | Legend::Above => SeriesLabelPosition::UpperRight,
                 Legend::LowerRight => SeriesLabelPosition::LowerRight,
             })
             .draw()

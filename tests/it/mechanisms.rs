@@ -355,3 +355,37 @@ fn mechanism_blades_are_written_and_fly_back() {
         );
     }
 }
+
+/// What the ideal asks for: a limited twist with the largest actuation of any segment as
+/// its limit can fly every segment's own optimum about the best fixed blade (that is a
+/// point of its box), so it keeps the whole ideal saving (to 1e-6 of it: the optimiser's
+/// stopping rule); the actuation is centred (its extremes are +-largest).
+#[test]
+fn a_limited_twist_with_the_ideal_actuation_keeps_the_ideal_saving() {
+    let json = run_json(&["mission", &tbm_mission(), "--format", "json"]);
+    let actuation = json["actuation"].as_array().unwrap();
+    assert_eq!(actuation.len(), 2);
+    let mut needed: f64 = 0.0;
+    for a in actuation {
+        let largest = num(a, "largest_deg");
+        let changes: Vec<f64> = a["change_deg"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| p[1].as_f64().unwrap())
+            .collect();
+        let hi = changes.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+        let lo = changes.iter().cloned().fold(f64::INFINITY, f64::min);
+        assert!(
+            (hi - largest).abs() < 1e-9 && (lo + largest).abs() < 1e-9,
+            "{a}"
+        );
+        needed = needed.max(largest);
+    }
+    let rows = mechanisms_of(&tbm_with(&format!(
+        "[[mechanism]]\nname = \"enough\"\nkind = \"twist-limited\"\nlimit = \"{} deg\"\n",
+        needed * (1.0 + 1e-6)
+    )));
+    let f = num(row(&rows, "enough"), "fraction_of_ideal");
+    assert!(f >= 1.0 - 1e-6, "keeps {f}");
+}

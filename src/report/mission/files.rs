@@ -86,6 +86,16 @@ pub fn write(
     if let Some(svg) = super::mechanisms::authority_plot(study)? {
         dir.write("authority.svg", &svg)?;
     }
+    if let Some(a) = &t.actuation {
+        dir.write_table(
+            "actuation",
+            "What the ideal variable twist asks for: each segment's optimum twist minus the best fixed blade's, collective removed",
+            a,
+        )?;
+    }
+    if let Some(svg) = super::actuation::plot(study)? {
+        dir.write("actuation.svg", &svg)?;
+    }
 
     let hub = study.propeller.hub_ratio;
     let names: Vec<String> = study
@@ -346,6 +356,9 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
             ));
             s.push_str(&super::text::verdict_table(study, v).markdown());
             s.push_str("\nEvery single-segment blade's loss and efficiency, and with fuel each blade's fuel per segment: `verdict.csv`. The twist plot above includes the best fixed blade.\n");
+            if let Some(line) = super::actuation::summary(study) {
+                s.push_str(&format!("\n### What the ideal asks for\n\n{line} That is the authority a twist that may change by a limited amount at every station, about the best fixed blade, would need to reach the ideal (the collective centres each change between its extremes; the constant-speed hub gives the collective anyway). Per station: `actuation.csv`.\n\n![actuation](actuation.svg)\n"));
+            }
         }
         (Err(e), _) => s.push_str(&format!("No verdict: {e}\n")),
         _ => {}
@@ -379,6 +392,9 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
     }
     if t.authority.is_some() {
         s.push_str(", `authority` (and `authority.svg`)");
+    }
+    if t.actuation.is_some() {
+        s.push_str(", `actuation` (and `actuation.svg`)");
     }
     s.push_str(
         " as CSV, Parquet and Markdown; `twist.svg`, `efficiency_matrix.svg`, `beta75.svg`; `blades/`: every designed blade and the best fixed blade as propeller files that `analyze` reads, and each mechanism's blade as set and pitched for each segment (`MECHANISM-SEGMENT.toml`); `maps/`: the off-design map of each of those blades (efficiency, CT and CP against J, a line per pitch it takes in the mission, propulsive points only, each segment's operating point marked) as tables and SVG.\n",

@@ -383,6 +383,8 @@ pub struct Tables {
     pub mechanisms: Option<(DataFrame, DataFrame)>,
     /// Every mechanism at each `--authority` limit.
     pub authority: Option<DataFrame>,
+    /// What the ideal variable twist asks for, per segment.
+    pub actuation: Option<DataFrame>,
 }
 
 impl Tables {
@@ -401,6 +403,7 @@ impl Tables {
             verdict: verdict_frame(study)?,
             mechanisms: super::mechanisms::frames(study)?,
             authority: super::mechanisms::authority_frame(study)?,
+            actuation: super::actuation::frame_of(study)?,
             cross,
             rows,
         })

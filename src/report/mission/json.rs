@@ -30,6 +30,9 @@ pub struct JsonSummary {
     /// Why the mechanisms could not be designed, if so.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub no_mechanisms: Option<String>,
+    /// What the ideal variable twist asks of a mechanism, per segment.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub actuation: Vec<super::actuation::JsonActuation>,
     /// Every mechanism at each `--authority` limit.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub authority: Vec<super::mechanisms::JsonAuthority>,
@@ -125,6 +128,7 @@ pub fn json_summary(study: &Study, rows: &Rows) -> JsonSummary {
         mechanisms: super::mechanisms::json(study),
         no_mechanisms: super::mechanisms::failure(study),
         authority: super::mechanisms::authority_json(study),
+        actuation: super::actuation::json(study),
         no_authority: super::mechanisms::authority_failure(study),
         verdict: study.verdict.as_ref().ok().map(|v| JsonVerdict {
             measure: payoff.map(|p| match p.measure {

@@ -3,6 +3,7 @@
 //! [`frames`] (DataFrames), [`text`] (the terminal), [`json`] and [`files`] (tables, plots,
 //! `report.md`) and `maps` (each blade's off-design map).
 
+pub mod actuation;
 pub mod answer;
 pub mod files;
 pub mod frames;

@@ -385,6 +385,9 @@ pub fn verdict_text(study: &Study) -> String {
         s.push_str(
             "  (every single-segment blade's loss: verdict.csv of --out, or --format json)\n",
         );
+        if let Some(line) = super::actuation::summary(study) {
+            s.push_str(&format!("{}\n", textwrap::fill(&line, 100)));
+        }
     }
     s
 }
