@@ -79,6 +79,12 @@ pub struct MechanismRow {
     pub segments: Vec<RowSegment>,
     /// Projected Newton iterations (mechanisms).
     pub iterations: u64,
+    /// The mechanism mass [kg] that cancels its saving at the design points (fuel with an
+    /// sfc, else shaft energy), at the cost of mass of the variable-twist blade's flights
+    /// (`super::payoff`); `None` without that cost or without a saving.
+    pub break_even_mass: Option<f64>,
+    /// The saving [kg of fuel, or J] less what the file's `mass` costs, when given.
+    pub net_saving: Option<f64>,
 }
 
 /// The mechanism as the optimiser takes it, on `designs`' stations.
@@ -98,25 +104,37 @@ pub fn actuation(spec: &MechanismSpec, designs: &[SegmentDesign]) -> Actuation {
     }
 }
 
-/// The table: the best fixed blade, each mechanism of `mission` at its own limit (or at
-/// and the ideal.
+/// The table: the best fixed blade, each mechanism of `mission` at its own limit and the
+/// ideal, each with its break-even mass at `cost_per_kg` (the cost of take-off mass as
+/// flown, [kg/kg] with an sfc or [J/kg]) and its net saving with its own mass.
 pub fn table(
     mission: &Mission,
     designs: &[SegmentDesign],
     verdict: &Verdict,
+    cost_per_kg: Option<f64>,
 ) -> Result<Vec<MechanismRow>, String> {
     let specs: Vec<(MechanismSpec, f64)> = mission
         .mechanisms
         .iter()
         .map(|s| (s.clone(), s.limit))
         .collect();
-    rows(
+    let mut out = rows(
         mission,
         designs,
         verdict,
         &specs,
         &mut vec![None; specs.len()],
-    )
+    )?;
+    let total = |r: &MechanismRow| r.fuel.unwrap_or(r.shaft_energy);
+    let fixed = total(&out[0]);
+    for r in &mut out {
+        let saving = fixed - total(r);
+        if let Some(cost) = cost_per_kg.filter(|c| *c > 0.0) {
+            r.break_even_mass = (saving > 0.0).then(|| saving / cost);
+            r.net_saving = r.mass.map(|m| saving - m * cost);
+        }
+    }
+    Ok(out)
 }
 
 /// The rows for `specs` (each at the limit beside it), started from `warm[i]` where given
@@ -220,6 +238,8 @@ pub fn rows(
                 .then(|| saved / (fixed_figure - ideal_figure)),
             segments,
             iterations,
+            break_even_mass: None,
+            net_saving: None,
         })
     };
     let fixed_blades = vec![fixed.blade.clone(); n];
@@ -287,12 +307,20 @@ pub type OfStudy = (
 
 /// The mechanism table (with `[[mechanism]]`) and the authority curve (with
 /// `--authority` too) of a study with a verdict.
-pub fn of_study(mission: &Mission, designs: &[SegmentDesign], verdict: &Verdict) -> OfStudy {
+pub fn of_study(
+    mission: &Mission,
+    designs: &[SegmentDesign],
+    verdict: &Verdict,
+    payoff: Option<&super::payoff::Payoff>,
+) -> OfStudy {
     if mission.mechanisms.is_empty() {
         return (None, None);
     }
     let curve = (!mission.authority.is_empty()).then(|| authority_curve(mission, designs, verdict));
-    (Some(table(mission, designs, verdict)), curve)
+    let cost = payoff
+        .and_then(|p| p.break_even.as_ref().ok())
+        .map(|b| b.cost_per_kg);
+    (Some(table(mission, designs, verdict, cost)), curve)
 }
 
 /// One point of an authority curve: a mechanism at one limit.

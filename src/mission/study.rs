@@ -341,7 +341,7 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         .and_then(|(v, f)| super::payoff::of_mission(mission, cd0_value, &designs, v, f));
     let warnings = designs.iter().flat_map(segment_warnings).collect();
     let (mechanisms, authority) = match &verdict {
-        Ok(v) => super::mechanisms::of_study(mission, &designs, v),
+        Ok(v) => super::mechanisms::of_study(mission, &designs, v, payoff.as_ref()),
         Err(_) => (None, None),
     };
     Ok(Study {

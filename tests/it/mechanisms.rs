@@ -389,3 +389,37 @@ fn a_limited_twist_with_the_ideal_actuation_keeps_the_ideal_saving() {
     let f = num(row(&rows, "enough"), "fraction_of_ideal");
     assert!(f >= 1.0 - 1e-6, "keeps {f}");
 }
+
+/// The break-even mass of a mechanism: its fuel saving at the design points over the cost
+/// of take-off mass of the variable-twist blade's flights (the verdict's); with a `mass`,
+/// the net saving is the saving less that mass at that cost (the ISR patrol, in fuel).
+#[test]
+fn a_mechanism_mass_enters_its_net_saving_and_break_even() {
+    let text = std::fs::read_to_string(root().join("missions/tbm850-isr-patrol.toml")).unwrap();
+    let text = text.replace(
+        "name = \"root torsion\"\nkind = \"twist-modes\"",
+        "name = \"root torsion\"\nmass = \"4 kg\"\nkind = \"twist-modes\"",
+    );
+    assert!(text.contains("mass = \"4 kg\""));
+    let (_dir, path) = mission_in_tempdir(&text);
+    let json = run_json(&["mission", path.to_str().unwrap(), "--format", "json"]);
+    let cost = num(&json["verdict"], "fuel_per_kg_of_mass");
+    let rows = json["mechanisms"].as_array().unwrap();
+    let fixed = num(row(rows, "best fixed blade"), "fuel_kg");
+    for name in ["root torsion", "limited twist", "ideal variable twist"] {
+        let r = row(rows, name);
+        let saving = fixed - num(r, "fuel_kg");
+        let be = num(r, "break_even_mass_kg");
+        assert!(
+            (be * cost - saving).abs() <= 1e-9 * saving,
+            "{name}: {be} kg"
+        );
+    }
+    let r = row(rows, "root torsion");
+    let net = num(r, "net_fuel_saving_kg");
+    let saving = fixed - num(r, "fuel_kg");
+    assert!(
+        (net - (saving - 4.0 * cost)).abs() <= 1e-9 * saving,
+        "{net}"
+    );
+}

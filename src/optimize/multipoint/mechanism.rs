@@ -85,6 +85,8 @@ struct Layout {
     m: usize,
     /// `Phi` (n x m).
     basis: DMatrix<f64>,
+    /// Whether `Phi = I` (a limited twist).
+    stations: bool,
     limit: f64,
     template: Blade,
     hub: f64,
@@ -100,6 +102,7 @@ impl Layout {
         Self {
             n,
             m: basis.ncols(),
+            stations: mechanism.actuation == Actuation::Stations,
             basis,
             limit: mechanism.limit,
             template: template.clone(),
@@ -114,13 +117,17 @@ impl Layout {
 
     /// The blade flown at point `k`: `beta_base + Phi u_k`.
     fn blade(&self, x: &[f64], k: usize) -> Blade {
-        let u = DVector::from_column_slice(self.settings(x, k));
-        let change = &self.basis * u;
-        let beta = x[..self.n]
-            .iter()
-            .zip(change.iter())
-            .map(|(b, c)| b + c)
-            .collect();
+        let u = self.settings(x, k);
+        let beta = if self.stations {
+            x[..self.n].iter().zip(u).map(|(b, c)| b + c).collect()
+        } else {
+            let change = &self.basis * DVector::from_column_slice(u);
+            x[..self.n]
+                .iter()
+                .zip(change.iter())
+                .map(|(b, c)| b + c)
+                .collect()
+        };
         Blade::from_stations(self.template.x.clone(), beta, self.hub)
     }
 
@@ -166,8 +173,11 @@ fn evaluate(
             for (g, o) in gradient[..n].iter_mut().zip(&own) {
                 *g += f * o;
             }
-            let own = DVector::from_column_slice(&own);
-            let settings = layout.basis.tr_mul(&own);
+            let settings = if layout.stations {
+                DVector::from_column_slice(&own)
+            } else {
+                layout.basis.tr_mul(&DVector::from_column_slice(&own))
+            };
             let offset = n + k * layout.m;
             for (g, s) in gradient[offset..offset + layout.m]
                 .iter_mut()
@@ -200,15 +210,22 @@ fn hessian(
         }
         own.fill(0.0);
         add_point_hessian(p, &layout.blade(x, k), shift, f, &mut terms, &mut own);
-        let coupling = &own * &layout.basis;
         let offset = n + k * m;
         let mut base = h.view_mut((0, 0), (n, n));
         base += &own;
-        h.view_mut((0, offset), (n, m)).copy_from(&coupling);
-        h.view_mut((offset, 0), (m, n))
-            .copy_from(&coupling.transpose());
-        h.view_mut((offset, offset), (m, m))
-            .copy_from(&(layout.basis.tr_mul(&coupling)));
+        if layout.stations {
+            // Phi = I: every block is H_k itself.
+            h.view_mut((0, offset), (n, n)).copy_from(&own);
+            h.view_mut((offset, 0), (n, n)).copy_from(&own);
+            h.view_mut((offset, offset), (n, n)).copy_from(&own);
+        } else {
+            let coupling = &own * &layout.basis;
+            h.view_mut((0, offset), (n, m)).copy_from(&coupling);
+            h.view_mut((offset, 0), (m, n))
+                .copy_from(&coupling.transpose());
+            h.view_mut((offset, offset), (m, m))
+                .copy_from(&(layout.basis.tr_mul(&coupling)));
+        }
     }
     h
 }

@@ -25,6 +25,14 @@ pub struct JsonMechanism {
     /// The fraction of the ideal variable twist's saving kept (null: the ideal saves
     /// nothing).
     pub fraction_of_ideal: Option<f64>,
+    /// The mechanism mass that cancels its saving at the design points, at the cost of
+    /// take-off mass of the variable-twist blade's flights [kg].
+    pub break_even_mass_kg: Option<f64>,
+    /// The saving less what its `mass` costs: fuel [kg] with an sfc, else shaft energy [J].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub net_fuel_saving_kg: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub net_shaft_energy_saving_j: Option<f64>,
     pub segments: Vec<JsonMechanismSegment>,
 }
 
@@ -60,6 +68,9 @@ pub fn json(study: &Study) -> Vec<JsonMechanism> {
                 fuel_kg: r.fuel,
                 saving_percent: r.saving_percent,
                 fraction_of_ideal: r.fraction_of_ideal,
+                break_even_mass_kg: r.break_even_mass,
+                net_fuel_saving_kg: r.fuel.and(r.net_saving),
+                net_shaft_energy_saving_j: if r.fuel.is_none() { r.net_saving } else { None },
                 segments: r
                     .segments
                     .iter()
@@ -119,6 +130,18 @@ pub fn frames(study: &Study) -> ReportResult<Option<(DataFrame, DataFrame)>> {
         Column::new(
             "fraction_of_ideal".into(),
             rows.iter().map(|r| r.fraction_of_ideal).collect::<Vec<_>>(),
+        ),
+        Column::new(
+            "break_even_mass_kg".into(),
+            rows.iter().map(|r| r.break_even_mass).collect::<Vec<_>>(),
+        ),
+        Column::new(
+            if rows.iter().any(|r| r.fuel.is_some()) {
+                "net_fuel_saving_kg".into()
+            } else {
+                "net_shaft_energy_saving_j".into()
+            },
+            rows.iter().map(|r| r.net_saving).collect::<Vec<_>>(),
         ),
     ])?;
     let each = || {
@@ -191,6 +214,14 @@ pub fn table(study: &Study) -> Option<TextTable> {
             rows.iter().map(|r| r.fraction_of_ideal.map(|f| 100.0 * f)),
             4,
         );
+    if rows.iter().any(|r| r.break_even_mass.is_some()) {
+        t = t.number(
+            "break-even",
+            "kg",
+            rows.iter().map(|r| r.break_even_mass),
+            4,
+        );
+    }
     Some(t.text(
         "largest settings",
         rows.iter().map(|r| {
