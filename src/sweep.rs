@@ -439,7 +439,13 @@ pub fn run_point(template: &Template, varies: &[Vary], index: usize, at: &[usize
     let result = template
         .mission(varies, &values)
         .map_err(MissionError::from)
-        .and_then(|m| study::run(&m))
+        // The sweep's table has no mechanism columns: a point's mechanisms are not designed.
+        .and_then(|m| {
+            study::run(&Mission {
+                mechanisms: Vec::new(),
+                ..m
+            })
+        })
         .map_err(PointFailure::from)
         .and_then(|s| {
             let timed = s.is_timed();

@@ -190,76 +190,124 @@ fn evaluate(
     Some((total / normaliser, gradient, powers))
 }
 
-/// The Newton matrix of `L / normaliser` in `(beta_base, u)` (the module's text).
+/// The Newton matrix of `L / normaliser` in `(beta_base, u)` (the module's text), by
+/// blocks: `base = sum_k H_k` and, per point, the coupling `H_k Phi` and the settings'
+/// block `Phi^T H_k Phi` (the settings of two points do not couple).
+struct Blocks {
+    base: DMatrix<f64>,
+    coupling: Vec<DMatrix<f64>>,
+    settings: Vec<DMatrix<f64>>,
+}
+
 fn hessian(
     points: &[ConstrainedPoint<'_>],
     layout: &Layout,
     x: &[f64],
     shifts: &[f64],
     normaliser: f64,
-) -> DMatrix<f64> {
+) -> Blocks {
     let (n, m) = (layout.n, layout.m);
-    let size = n + points.len() * m;
-    let mut h = DMatrix::<f64>::zeros(size, size);
+    let mut blocks = Blocks {
+        base: DMatrix::zeros(n, n),
+        coupling: Vec::with_capacity(points.len()),
+        settings: Vec::with_capacity(points.len()),
+    };
     let mut terms = vec![(0.0, 0.0, 0.0, 0.0); n];
-    let mut own = DMatrix::<f64>::zeros(n, n);
     for (k, (p, &shift)) in points.iter().zip(shifts).enumerate() {
         let f = point_scale(p, normaliser);
-        if f == 0.0 {
-            continue;
+        let mut own = DMatrix::<f64>::zeros(n, n);
+        if f != 0.0 {
+            add_point_hessian(p, &layout.blade(x, k), shift, f, &mut terms, &mut own);
         }
-        own.fill(0.0);
-        add_point_hessian(p, &layout.blade(x, k), shift, f, &mut terms, &mut own);
-        let offset = n + k * m;
-        let mut base = h.view_mut((0, 0), (n, n));
-        base += &own;
+        blocks.base += &own;
         if layout.stations {
             // Phi = I: every block is H_k itself.
-            h.view_mut((0, offset), (n, n)).copy_from(&own);
-            h.view_mut((offset, 0), (n, n)).copy_from(&own);
-            h.view_mut((offset, offset), (n, n)).copy_from(&own);
+            blocks.coupling.push(own.clone());
+            blocks.settings.push(own);
         } else {
             let coupling = &own * &layout.basis;
-            h.view_mut((0, offset), (n, m)).copy_from(&coupling);
-            h.view_mut((offset, 0), (m, n))
-                .copy_from(&coupling.transpose());
-            h.view_mut((offset, offset), (m, m))
-                .copy_from(&(layout.basis.tr_mul(&coupling)));
+            blocks.settings.push(layout.basis.tr_mul(&coupling));
+            blocks.coupling.push(coupling);
         }
+        debug_assert_eq!(blocks.settings[k].ncols(), m);
     }
-    h
+    blocks
 }
 
 /// Newton's step on the free variables (zero on the held ones), or `None` when no damping
-/// makes the matrix positive definite.
-fn step(layout: &Layout, h: &DMatrix<f64>, x: &[f64], gradient: &[f64]) -> Option<Vec<f64>> {
-    let free: Vec<usize> = (0..x.len())
-        .filter(|&i| !layout.held(x, gradient, i))
+/// makes the matrix positive definite. The settings are eliminated point by point (the
+/// Schur complement of the block-arrow matrix: `S = A - sum_k B_k D_k^-1 B_k^T` in the base
+/// angles, then `du_k = D_k^-1 (-g_k - B_k^T dbeta)`), so that the work grows with the
+/// number of points instead of its cube; the matrix is positive definite exactly when every
+/// `D_k` and `S` are.
+fn step(layout: &Layout, h: &Blocks, x: &[f64], gradient: &[f64]) -> Option<Vec<f64>> {
+    let (n, m) = (layout.n, layout.m);
+    let free: Vec<Vec<usize>> = (0..h.settings.len())
+        .map(|k| {
+            (0..m)
+                .filter(|&j| !layout.held(x, gradient, n + k * m + j))
+                .collect()
+        })
         .collect();
-    let size = free.len();
-    let reduced = DMatrix::from_fn(size, size, |a, b| h[(free[a], free[b])]);
-    // The base's common shift fixed as for the fixed twist (the base is always free and
-    // comes first).
-    let mut gauge = DMatrix::<f64>::zeros(size, size);
-    let gamma = newton::gauge(&reduced.view((0, 0), (layout.n, layout.n)).into_owned());
-    gauge.view_mut((0, 0), (layout.n, layout.n)).fill(gamma);
-    let mean = reduced.diagonal().iter().map(|d| d.abs()).sum::<f64>() / size as f64;
-    let rhs = -DVector::from_iterator(size, free.iter().map(|&i| gradient[i]));
+    let size = n + free.iter().map(Vec::len).sum::<usize>();
+    let diagonal = h.base.diagonal().iter().map(|d| d.abs()).sum::<f64>()
+        + h.settings
+            .iter()
+            .zip(&free)
+            .map(|(d, f)| f.iter().map(|&j| d[(j, j)].abs()).sum::<f64>())
+            .sum::<f64>();
+    let mean = diagonal / size as f64;
+    let gamma = newton::gauge(&h.base);
+    let reduced: Vec<(DMatrix<f64>, DMatrix<f64>)> = h
+        .coupling
+        .iter()
+        .zip(&h.settings)
+        .zip(&free)
+        .map(|((b, d), f)| (b.select_columns(f), d.select_rows(f).select_columns(f)))
+        .collect();
+    let g_base = DVector::from_column_slice(&gradient[..n]);
+    let g_settings: Vec<DVector<f64>> = free
+        .iter()
+        .enumerate()
+        .map(|(k, f)| DVector::from_iterator(f.len(), f.iter().map(|&j| gradient[n + k * m + j])))
+        .collect();
     let mut damping = DAMPING * mean;
-    while damping <= 1e2 * mean {
-        let mut a = &reduced + &gauge;
-        for d in 0..size {
-            a[(d, d)] += damping;
+    'damping: while damping <= 1e2 * mean {
+        let mut schur = h.base.add_scalar(gamma);
+        for i in 0..n {
+            schur[(i, i)] += damping;
         }
-        if let Some(cholesky) = a.cholesky() {
-            let d = cholesky.solve(&rhs);
-            let mut full = vec![0.0; x.len()];
-            for (&i, v) in free.iter().zip(d.iter()) {
-                full[i] = *v;
+        let mut rhs = -&g_base;
+        let mut factors = Vec::with_capacity(reduced.len());
+        for ((b, d), g) in reduced.iter().zip(&g_settings) {
+            let mut d = d.clone();
+            for j in 0..d.nrows() {
+                d[(j, j)] += damping;
             }
-            return Some(full);
+            let Some(c) = d.cholesky() else {
+                damping *= 100.0;
+                continue 'damping;
+            };
+            // S -= B D^-1 B^T; rhs += B D^-1 g.
+            let solved = c.solve(&b.transpose());
+            schur -= b * &solved;
+            rhs += b * c.solve(g);
+            factors.push(c);
         }
-        damping *= 100.0;
+        let Some(s) = schur.cholesky() else {
+            damping *= 100.0;
+            continue;
+        };
+        let d_base = s.solve(&rhs);
+        let mut full = vec![0.0; x.len()];
+        full[..n].copy_from_slice(d_base.as_slice());
+        for (k, (((b, _), g), c)) in reduced.iter().zip(&g_settings).zip(&factors).enumerate() {
+            let du = c.solve(&(-g - b.tr_mul(&d_base)));
+            for (&j, v) in free[k].iter().zip(du.iter()) {
+                full[n + k * m + j] = *v;
+            }
+        }
+        return Some(full);
     }
     None
 }
