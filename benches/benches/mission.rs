@@ -1,5 +1,5 @@
 //! Benchmarks of the mission layer (criterion): one complete TBM 850 study (designs,
-//! cross-evaluation, best fixed blade), the ISR patrol in fuel on one thread (every blade
+//! cross-evaluation, best fixed blade, with and without its two mechanisms), the ISR patrol in fuel on one thread (every blade
 //! flown through 31 steps), and sweep throughput with 1 and 2 threads.
 //! Run: `cargo bench -p proptrade-bench --bench mission`.
 
@@ -15,8 +15,16 @@ fn mission_path() -> std::path::PathBuf {
 
 fn mission(c: &mut Criterion) {
     let m = file::load(&mission_path()).unwrap();
+    // With its two mechanisms (issue 20), and without them (as issue 19 measured it).
     c.bench_function("mission_study_tbm850", |b| {
         b.iter(|| study::run(black_box(&m)).unwrap())
+    });
+    let fixed_only = proptrade::mission::Mission {
+        mechanisms: Vec::new(),
+        ..m.clone()
+    };
+    c.bench_function("mission_study_tbm850_without_mechanisms", |b| {
+        b.iter(|| study::run(black_box(&fixed_only)).unwrap())
     });
 
     let isr = file::load(
@@ -29,6 +37,13 @@ fn mission(c: &mut Criterion) {
         .unwrap();
     c.bench_function("mission_study_isr_fuel_1_thread", |b| {
         b.iter(|| one.install(|| study::run(black_box(&isr)).unwrap()))
+    });
+    let isr_fixed = proptrade::mission::Mission {
+        mechanisms: Vec::new(),
+        ..isr.clone()
+    };
+    c.bench_function("mission_study_isr_fuel_1_thread_without_mechanisms", |b| {
+        b.iter(|| one.install(|| study::run(black_box(&isr_fixed)).unwrap()))
     });
 
     let template = sweep::Template::load(&mission_path()).unwrap();
