@@ -66,6 +66,16 @@ pub enum MechanismKind {
     TwistModes(Vec<ModeShape>),
     /// Any twist change within the limit at every station.
     TwistLimited,
+    /// A trailing-edge camber flap over `x_start..x_end` of chord fraction
+    /// `chord_fraction`, its effectiveness factor `effectiveness` and drag factor
+    /// `drag_factor` (`crate::aero::flap`).
+    CamberFlap {
+        chord_fraction: f64,
+        x_start: f64,
+        x_end: f64,
+        effectiveness: f64,
+        drag_factor: f64,
+    },
 }
 
 impl MechanismKind {
@@ -74,6 +84,7 @@ impl MechanismKind {
         match self {
             Self::TwistModes(_) => "twist-modes",
             Self::TwistLimited => "twist-limited",
+            Self::CamberFlap { .. } => "camber-flap",
         }
     }
 }
@@ -121,6 +132,16 @@ pub fn read(value: Option<&Value>, hub: f64) -> Result<Vec<MechanismSpec>, Input
                 ),
             ));
         }
+        if let MechanismKind::CamberFlap { x_start, .. } = spec.kind
+            && x_start < hub
+        {
+            return Err(InputError::field(
+                &format!("mechanism[{i}].x_start"),
+                format!(
+                    "{x_start} is inside the hub (hub ratio {hub}): give x_start from {hub} to 1"
+                ),
+            ));
+        }
         if specs.iter().any(|s| s.name == spec.name) {
             return Err(InputError::field(
                 &format!("mechanism[{i}].name"),
@@ -141,16 +162,21 @@ fn one(item: &Value, prefix: &str) -> Result<MechanismSpec, InputError> {
     let allowed: &[&str] = match kind_name.as_str() {
         "twist-modes" => &["name", "kind", "limit", "mass", "modes", "mode"],
         "twist-limited" => &["name", "kind", "limit", "mass"],
-        "camber-flap" => {
-            return Err(r.invalid(
-                "kind",
-                "\"camber-flap\" is not available yet in this version; use \"twist-modes\" or \"twist-limited\"".into(),
-            ));
-        }
+        "camber-flap" => &[
+            "name",
+            "kind",
+            "limit",
+            "mass",
+            "chord_fraction",
+            "x_start",
+            "x_end",
+            "effectiveness",
+            "drag_factor",
+        ],
         other => {
             return Err(r.invalid(
                 "kind",
-                format!("\"{other}\" is not a mechanism: use \"twist-modes\" or \"twist-limited\""),
+                format!("\"{other}\" is not a mechanism: use \"twist-modes\", \"twist-limited\" or \"camber-flap\""),
             ));
         }
     };
@@ -185,16 +211,63 @@ fn one(item: &Value, prefix: &str) -> Result<MechanismSpec, InputError> {
             Some(m)
         }
     };
-    let kind = if kind_name == "twist-modes" {
-        MechanismKind::TwistModes(modes(&r)?)
-    } else {
-        MechanismKind::TwistLimited
+    let kind = match kind_name.as_str() {
+        "twist-modes" => MechanismKind::TwistModes(modes(&r)?),
+        "camber-flap" => flap(&r)?,
+        _ => MechanismKind::TwistLimited,
     };
     Ok(MechanismSpec {
         name,
         kind,
         limit,
         mass,
+    })
+}
+
+/// A camber flap's geometry and factors.
+fn flap(r: &TableReader<'_>) -> Result<MechanismKind, InputError> {
+    let number = |key: &str, default: Option<f64>, range: (f64, f64), what: &str| {
+        let v = match r.number(key)? {
+            Some(v) => v,
+            None => default.ok_or_else(|| r.missing(key))?,
+        };
+        if !(range.0..=range.1).contains(&v) {
+            return Err(r.invalid(key, format!("{v} must be {what}")));
+        }
+        Ok(v)
+    };
+    let chord_fraction = number(
+        "chord_fraction",
+        None,
+        (0.05, 0.5),
+        "from 0.05 to 0.5 (the flap's share of the chord)",
+    )?;
+    let x_start = number("x_start", None, (0.0, 1.0), "from the hub ratio to 1")?;
+    let x_end = number("x_end", Some(1.0), (0.0, 1.0), "from the hub ratio to 1")?;
+    if x_end <= x_start {
+        return Err(r.invalid(
+            "x_end",
+            format!("{x_end} must be above x_start = {x_start}"),
+        ));
+    }
+    let effectiveness = number(
+        "effectiveness",
+        Some(crate::aero::flap::DEFAULT_EFFECTIVENESS),
+        (0.01, 1.0),
+        "from 0.01 to 1 (the share of thin-airfoil theory's flap effectiveness)",
+    )?;
+    let drag_factor = number(
+        "drag_factor",
+        Some(crate::aero::flap::DEFAULT_DRAG_FACTOR),
+        (0.0, 10.0),
+        "from 0 to 10 (Delta Cd = drag_factor chord_fraction delta^2, delta in rad)",
+    )?;
+    Ok(MechanismKind::CamberFlap {
+        chord_fraction,
+        x_start,
+        x_end,
+        effectiveness,
+        drag_factor,
     })
 }
 

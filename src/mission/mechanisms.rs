@@ -91,6 +91,33 @@ pub struct MechanismRow {
 pub fn actuation(spec: &MechanismSpec, designs: &[SegmentDesign]) -> Actuation {
     match &spec.kind {
         MechanismKind::TwistLimited => Actuation::Stations,
+        MechanismKind::CamberFlap {
+            chord_fraction,
+            x_start,
+            x_end,
+            effectiveness,
+            drag_factor,
+        } => {
+            let on = |x: f64| (*x_start..=*x_end).contains(&x);
+            let tau = crate::aero::flap::effectiveness(*chord_fraction) * effectiveness;
+            let stations = &designs[0].model.stations;
+            Actuation::Flap {
+                shape: stations
+                    .iter()
+                    .map(|s| if on(s.x) { tau } else { 0.0 })
+                    .collect(),
+                drag: stations
+                    .iter()
+                    .map(|s| {
+                        if on(s.x) {
+                            drag_factor * chord_fraction
+                        } else {
+                            0.0
+                        }
+                    })
+                    .collect(),
+            }
+        }
         MechanismKind::TwistModes(shapes) => {
             let model = &designs[0].model;
             let hub = model.propeller.hub_ratio;
@@ -269,9 +296,28 @@ pub fn rows(
         let design = design?;
         let flown: Vec<Option<CrossValues>> = designs
             .iter()
+            .enumerate()
             .zip(&design.blades)
             .zip(&design.shifts)
-            .map(|((d, b), &s)| fly_near(d, b, Some(s)).ok())
+            .map(|(((k, d), b), &s)| match design.extra_drag.get(k) {
+                // A flap: flown with its drag at that segment.
+                Some(extra) => {
+                    let mut model = d.model.clone();
+                    for (st, e) in model.stations.iter_mut().zip(extra) {
+                        st.extra_drag = *e;
+                    }
+                    super::flight::fly_at_near(
+                        &model,
+                        d.target,
+                        d.flight,
+                        d.available_power,
+                        b,
+                        Some(s),
+                    )
+                    .ok()
+                }
+                None => fly_near(d, b, Some(s)).ok(),
+            })
             .collect();
         out.push(row(
             spec.name.clone(),

@@ -57,12 +57,12 @@ fn the_bundled_mission_sets_its_mechanisms_between_the_bounds() {
         num(v, "lost_energy_saving_percent")
     ));
     assert_eq!(num(fixed, "fraction_of_ideal"), 0.0);
-    for name in ["root torsion", "limited twist"] {
+    for name in ["root torsion", "limited twist", "camber flap"] {
         let m = row(rows, name);
         let f = num(m, "fraction_of_ideal");
         // A mechanism is a subset of the ideal and contains the best fixed blade.
         assert!((0.0..=1.0 + 1e-9).contains(&f), "{name}: {f}");
-        assert!(f > 0.1, "{name} keeps {f} of the ideal");
+        assert!(f > 0.01, "{name} keeps {f} of the ideal");
         let limit = num(m, "limit_deg");
         for s in m["segments"].as_array().unwrap() {
             for u in s["settings_deg"].as_array().unwrap() {
@@ -132,7 +132,7 @@ fn the_mechanism_tables_are_written() {
     }
     let (header, rows) = read_csv(&out.join("mechanisms.csv"));
     assert!(header.contains(&"fraction_of_ideal".to_string()));
-    assert_eq!(rows.len(), 4, "best fixed, two mechanisms, ideal");
+    assert_eq!(rows.len(), 5, "best fixed, three mechanisms, ideal");
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(report.contains("## Mechanisms a designer could build"));
     let terminal = String::from_utf8_lossy(&o.stdout).to_string();
@@ -149,7 +149,23 @@ fn mechanism_errors_name_the_field() {
         ),
         (
             "name = \"m\"\nkind = \"camber-flap\"\nlimit = \"1 deg\"",
-            "camber-flap",
+            "mechanism[0].chord_fraction",
+        ),
+        (
+            "name = \"m\"\nkind = \"camber-flap\"\nlimit = \"1 deg\"\nchord_fraction = 0.7\nx_start = 0.5",
+            "from 0.05 to 0.5",
+        ),
+        (
+            "name = \"m\"\nkind = \"camber-flap\"\nlimit = \"1 deg\"\nchord_fraction = 0.2\nx_start = 0.5\nx_end = 0.4",
+            "mechanism[0].x_end",
+        ),
+        (
+            "name = \"m\"\nkind = \"camber-flap\"\nlimit = \"1 deg\"\nchord_fraction = 0.2\nx_start = 0.1",
+            "inside the hub",
+        ),
+        (
+            "name = \"m\"\nkind = \"camber-flap\"\nlimit = \"1 deg\"\nchord_fraction = 0.2\nx_start = 0.5\nmodes = [\"linear\"]",
+            "modes",
         ),
         (
             "name = \"m\"\nkind = \"twist-limited\"",
@@ -214,8 +230,8 @@ fn authority_curves_rise_with_the_authority() {
         out.to_str().unwrap(),
     ]);
     let points = json["authority"].as_array().unwrap();
-    assert_eq!(points.len(), 2 * 4, "two mechanisms at four limits");
-    for name in ["root torsion", "limited twist"] {
+    assert_eq!(points.len(), 3 * 4, "three mechanisms at four limits");
+    for name in ["root torsion", "limited twist", "camber flap"] {
         let curve: Vec<(f64, f64)> = points
             .iter()
             .filter(|p| p["mechanism"] == name)

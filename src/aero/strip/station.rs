@@ -44,6 +44,9 @@ pub struct Station {
     pub reynolds: f64,
     /// `(sin phi0, cos phi0)`, for the helix angle's (see `helix_sin_cos`).
     advance_sin_cos: (f64, f64),
+    /// A drag coefficient added to the section's (a deflected camber flap's increment;
+    /// 0 otherwise).
+    pub extra_drag: f64,
 }
 
 /// Largest induced angle [rad] whose sine and cosine come from the series of
@@ -178,6 +181,7 @@ impl Station {
             quadrature_weight,
             advance_angle,
             advance_sin_cos: advance_angle.sin_cos(),
+            extra_drag: 0.0,
             tau,
             xi: PI * x * tau,
             induced_angle_per_lift: sigma / (8.0 * x * g0 * advance_angle.sin()),
@@ -216,7 +220,7 @@ impl Station {
     pub fn lift_and_drag_at_blade_angle(&self, beta: f64) -> (f64, f64, f64) {
         if let Some(t) = &self.table {
             let (cl, alpha) = self.table_lift(t, beta);
-            return (cl, t.drag_at_alpha(alpha), alpha);
+            return (cl, t.drag_at_alpha(alpha) + self.extra_drag, alpha);
         }
         let cl = self.lift_at_blade_angle(beta);
         (cl, self.drag(cl).cd, self.alpha_at_lift(cl))
@@ -242,10 +246,13 @@ impl Station {
     /// The section's drag and its derivatives in `Cl`.
     #[inline]
     pub fn drag(&self, cl: f64) -> DragValue {
-        if self.parametric.is_none() && self.table.is_none() {
-            return self.polar.eval(cl);
-        }
-        self.section_drag(cl)
+        let mut d = if self.parametric.is_none() && self.table.is_none() {
+            self.polar.eval(cl)
+        } else {
+            self.section_drag(cl)
+        };
+        d.cd += self.extra_drag;
+        d
     }
 
     #[cold]
@@ -282,6 +289,9 @@ impl Station {
 
     /// Drops the section's drag (the inviscid reference).
     pub fn make_inviscid(&mut self, inviscid: bool) {
+        if inviscid {
+            self.extra_drag = 0.0;
+        }
         self.polar.viscous = !inviscid;
         if let Some(p) = &mut self.parametric {
             p.viscous = !inviscid;

@@ -25,7 +25,7 @@
 
 use super::newton::{self, add_point_hessian, point_scale};
 use super::{ConstrainedPoint, FixedTwist, point_loss};
-use crate::aero::strip::Blade;
+use crate::aero::strip::{Blade, PitchTarget, StripModel};
 use nalgebra::{DMatrix, DVector};
 
 /// How a mechanism changes the blade angles from one point to another.
@@ -35,6 +35,11 @@ pub enum Actuation {
     Modes(Vec<Vec<f64>>),
     /// Any change at every station (a limited twist).
     Stations,
+    /// A trailing-edge camber flap of deflection `delta` (one setting per point): the
+    /// zero-lift angle at station `i` moves by `-shape[i] delta` (so the section sees the
+    /// angle of attack of a blade turned by `shape[i] delta`) and its drag coefficient
+    /// rises by `drag[i] delta^2` (`docs/model.md` §8e).
+    Flap { shape: Vec<f64>, drag: Vec<f64> },
 }
 
 /// A mechanism: how it moves the blade and its authority.
@@ -62,6 +67,9 @@ pub struct MechanismDesign {
     /// `L` of the start (the best fixed twist, or the design it was started from) [J].
     pub start_loss: f64,
     pub iterations: u64,
+    /// The drag coefficient added at each station of each point (a flap's; empty
+    /// otherwise).
+    pub extra_drag: Vec<Vec<f64>>,
 }
 
 /// Most projected Newton iterations.
@@ -87,6 +95,8 @@ struct Layout {
     basis: DMatrix<f64>,
     /// Whether `Phi = I` (a limited twist).
     stations: bool,
+    /// A flap's drag coefficients per station (`Delta Cd = drag[i] delta^2`).
+    drag: Option<Vec<f64>>,
     limit: f64,
     template: Blade,
     hub: f64,
@@ -98,11 +108,16 @@ impl Layout {
         let basis = match &mechanism.actuation {
             Actuation::Modes(shapes) => DMatrix::from_fn(n, shapes.len(), |i, j| shapes[j][i]),
             Actuation::Stations => DMatrix::identity(n, n),
+            Actuation::Flap { shape, .. } => DMatrix::from_column_slice(n, 1, shape),
         };
         Self {
             n,
             m: basis.ncols(),
             stations: mechanism.actuation == Actuation::Stations,
+            drag: match &mechanism.actuation {
+                Actuation::Flap { drag, .. } => Some(drag.clone()),
+                _ => None,
+            },
             basis,
             limit: mechanism.limit,
             template: template.clone(),
@@ -138,6 +153,24 @@ impl Layout {
                 || (x[i] >= self.limit - AT_LIMIT && gradient[i] < 0.0))
     }
 
+    /// Point `k`'s added drag at each station (a flap's), if any.
+    fn extra_drag(&self, x: &[f64], k: usize) -> Option<Vec<f64>> {
+        let delta = self.settings(x, k)[0];
+        self.drag
+            .as_ref()
+            .map(|d| d.iter().map(|c| c * delta * delta).collect())
+    }
+
+    /// Point `k`'s model with its flap's drag, if the mechanism is a flap.
+    fn model(&self, p: &ConstrainedPoint<'_>, x: &[f64], k: usize) -> Option<StripModel> {
+        let extra = self.extra_drag(x, k)?;
+        let mut model = p.model.clone();
+        for (s, e) in model.stations.iter_mut().zip(extra) {
+            s.extra_drag = e;
+        }
+        Some(model)
+    }
+
     /// `x` with every setting clamped into the box.
     fn project(&self, x: &mut [f64]) {
         for u in &mut x[self.n..] {
@@ -164,6 +197,10 @@ fn evaluate(
     let mut total = 0.0;
     for (k, (p, shift)) in points.iter().zip(shifts.iter_mut()).enumerate() {
         let blade = layout.blade(x, k);
+        let flapped = layout.model(p, x, k);
+        let p = &flapped
+            .as_ref()
+            .map_or(*p, |model| ConstrainedPoint { model, ..*p });
         let g = want_gradient.then_some((&mut own[..], &mut scratch[..]));
         let (lost, power) = point_loss(p, &blade, shift, g)?;
         total += p.factor * lost;
@@ -185,9 +222,39 @@ fn evaluate(
             {
                 *g += f * s;
             }
+            if let Some(drag) = &layout.drag {
+                // The flap's drag: dL/d delta += 2 delta sum_i (dL/dCd_i) drag_i.
+                let delta = layout.settings(x, k)[0];
+                gradient[offset] += f * 2.0 * delta * drag_slope(p, &blade, *shift, drag);
+            }
         }
     }
     Some((total / normaliser, gradient, powers))
+}
+
+/// `sum_i (d lost/d Cd_i) drag_i` [W] of point `p` at `blade` shifted by `shift`: the
+/// lost power's slope in the drag coefficients weighted by `drag`, the collective
+/// re-pitched to the constraint. At a fixed blade angle the lift does not depend on the
+/// drag, so `dTc/dCd = -tau sin(phi)` and `dPc/dCd = xi cos(phi)` (Eqs. 2, 5), and the
+/// collective's response is that of the blade-angle gradient (`super::point_loss`):
+/// `w_i (dl_i - (sum_j w_j l_j / sum_j w_j c'_j) dc_i)`.
+fn drag_slope(p: &ConstrainedPoint<'_>, blade: &Blade, shift: f64, drag: &[f64]) -> f64 {
+    let m = p.model;
+    let j = m.advance_ratio();
+    let (mut sum_l, mut sum_c, mut dl, mut dc) = (0.0, 0.0, 0.0, 0.0);
+    for ((s, b), d) in m.stations.iter().zip(&blade.beta).zip(drag) {
+        let (sens, l, c) = super::point_slopes(p, s, b + shift);
+        let (dtc, dpc) = (-s.tau * sens.sin_phi, s.xi * sens.cos_phi);
+        let constrained = match p.target {
+            PitchTarget::PowerCoefficient(_) => dpc,
+            _ => dtc,
+        };
+        sum_l += s.quadrature_weight * l;
+        sum_c += s.quadrature_weight * c;
+        dl += s.quadrature_weight * d * (dpc - j * dtc);
+        dc += s.quadrature_weight * d * constrained;
+    }
+    m.condition.power_scale(m.propeller.diameter) * (dl - sum_l / sum_c * dc)
 }
 
 /// The Newton matrix of `L / normaliser` in `(beta_base, u)` (the module's text), by
@@ -216,8 +283,13 @@ fn hessian(
     for (k, (p, &shift)) in points.iter().zip(shifts).enumerate() {
         let f = point_scale(p, normaliser);
         let mut own = DMatrix::<f64>::zeros(n, n);
+        let flapped = layout.model(p, x, k);
+        let p = &flapped
+            .as_ref()
+            .map_or(*p, |model| ConstrainedPoint { model, ..*p });
+        let blade = layout.blade(x, k);
         if f != 0.0 {
-            add_point_hessian(p, &layout.blade(x, k), shift, f, &mut terms, &mut own);
+            add_point_hessian(p, &blade, shift, f, &mut terms, &mut own);
         }
         blocks.base += &own;
         if layout.stations {
@@ -229,9 +301,21 @@ fn hessian(
             blocks.settings.push(layout.basis.tr_mul(&coupling));
             blocks.coupling.push(coupling);
         }
+        if let Some(drag) = layout.drag.as_ref().filter(|_| f != 0.0) {
+            // The drag's curvature in the deflection, to first order: 2 sum_i (dL/dCd_i)
+            // drag_i (its second-order part and its coupling with the angles are left to
+            // the line search).
+            let curvature = 2.0 * f / point_scale_power(p) * drag_slope(p, &blade, shift, drag);
+            blocks.settings[k][(0, 0)] += curvature.max(0.0);
+        }
         debug_assert_eq!(blocks.settings[k].ncols(), m);
     }
     blocks
+}
+
+/// The power scale `rho n^3 D^5` of point `p`'s condition.
+fn point_scale_power(p: &ConstrainedPoint<'_>) -> f64 {
+    p.model.condition.power_scale(p.model.propeller.diameter)
 }
 
 /// Newton's step on the free variables (zero on the held ones), or `None` when no damping
@@ -352,6 +436,7 @@ pub fn best_mechanism(
             loss: start.loss,
             start_loss: start.loss,
             iterations: 0,
+            extra_drag: Vec::new(),
         });
     }
     let (start_loss, _, start_powers) = evaluate(points, &layout, &x0, &mut shifts, 1.0, false)
@@ -387,11 +472,27 @@ pub fn best_mechanism(
         x = at(lo);
     }
     let blades: Vec<Blade> = (0..count).map(|k| layout.blade(&x, k)).collect();
+    let models: Vec<Option<StripModel>> = points
+        .iter()
+        .enumerate()
+        .map(|(k, p)| layout.model(p, &x, k))
+        .collect();
+    let flown: Vec<ConstrainedPoint<'_>> = points
+        .iter()
+        .zip(&models)
+        .map(|(p, m)| {
+            m.as_ref()
+                .map_or(*p, |model| ConstrainedPoint { model, ..*p })
+        })
+        .collect();
     let mut final_shifts = shifts;
-    for ((p, s), blade) in points.iter().zip(final_shifts.iter_mut()).zip(&blades) {
+    for ((p, s), blade) in flown.iter().zip(final_shifts.iter_mut()).zip(&blades) {
         *s = p.model.collective_shift_near(blade, p.target, *s)?;
     }
-    let loss = super::flown_loss(points, &blades, &final_shifts);
+    let loss = super::flown_loss(&flown, &blades, &final_shifts);
+    let extra_drag = (0..count)
+        .filter_map(|k| layout.extra_drag(&x, k))
+        .collect();
     let base = Blade::from_stations(start.blade.x.clone(), x[..n].to_vec(), hub);
     let settings = (0..count)
         .map(|k| layout.settings(&x, k).to_vec())
@@ -404,6 +505,7 @@ pub fn best_mechanism(
         loss,
         start_loss,
         iterations,
+        extra_drag,
     })
 }
 

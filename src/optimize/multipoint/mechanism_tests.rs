@@ -176,7 +176,7 @@ proptest::proptest! {
     #![proptest_config(proptest::prelude::ProptestConfig::with_cases(16))]
 
     /// On random two- and three-point Beech problems and authorities, every setting of a
-    /// linear mode, two modes and a limited twist is inside its box, and no mechanism is
+    /// linear mode, two modes, a limited twist and a flap is inside its box, and no mechanism is
     /// worse than the best fixed twist.
     #[test]
     fn settings_stay_inside_their_authority(
@@ -206,6 +206,10 @@ proptest::proptest! {
             Actuation::Modes(vec![linear_mode(&models[0])]),
             Actuation::Modes(vec![linear_mode(&models[0]), quadratic]),
             Actuation::Stations,
+            {
+                let (shape, drag) = flap(&models, 0.5, 1.0);
+                Actuation::Flap { shape, drag }
+            },
         ] {
             let m = Mechanism { actuation, limit: limit_deg * DEG };
             let d = best_mechanism(&points, &fixed, &m, None).unwrap();
@@ -213,4 +217,124 @@ proptest::proptest! {
             proptest::prop_assert!(d.loss <= fixed.loss * (1.0 + 1e-12), "{} J against {} J", d.loss, fixed.loss);
         }
     }
+}
+
+/// A flap on the outer blade: `(shape, drag)` at the stations for a flap of effectiveness
+/// `tau` over `x >= 0.5`, drag coefficient `k`.
+fn flap(models: &[StripModel], tau: f64, k: f64) -> (Vec<f64>, Vec<f64>) {
+    let on = |x: f64| if x >= 0.5 { 1.0 } else { 0.0 };
+    let stations = &models[0].stations;
+    (
+        stations.iter().map(|s| tau * on(s.x)).collect(),
+        stations.iter().map(|s| k * on(s.x)).collect(),
+    )
+}
+
+/// A flap without drag is a twist mode of its shape: the same loss, and the difference of
+/// the two points' deflections the modes' amplitudes' over the effectiveness (only the
+/// difference is fixed: the base absorbs a common part), to the optimisers' round-off.
+#[test]
+fn a_flap_without_drag_is_a_twist_mode() {
+    let models = beech_models();
+    let (points, fixed) = two_points(&models);
+    let tau = 0.5;
+    let (shape, drag) = flap(&models, tau, 0.0);
+    let limit = 4.0 * DEG;
+    let f = best_mechanism(
+        &points,
+        &fixed,
+        &Mechanism {
+            actuation: Actuation::Flap {
+                shape: shape.clone(),
+                drag,
+            },
+            limit,
+        },
+        None,
+    )
+    .unwrap();
+    let unit: Vec<f64> = shape.iter().map(|s| s / tau).collect();
+    let m = best_mechanism(
+        &points,
+        &fixed,
+        &Mechanism {
+            actuation: Actuation::Modes(vec![unit]),
+            limit: tau * limit,
+        },
+        None,
+    )
+    .unwrap();
+    assert!(f.loss < fixed.loss);
+    assert!(
+        (f.loss - m.loss).abs() <= 1e-10 * m.loss,
+        "{} against {}",
+        f.loss,
+        m.loss
+    );
+    let (df, dm) = (
+        f.settings[0][0] - f.settings[1][0],
+        m.settings[0][0] - m.settings[1][0],
+    );
+    assert!((df * tau - dm).abs() < 1e-7, "{df} against {dm}");
+}
+
+/// A brute-force check of a flap with drag through the public analysis: with the
+/// optimiser's base, a scan of each point's deflection (the flap's drag set on the
+/// model's stations, the blade re-pitched by `collective_shift`) never beats it (the
+/// scan's best is above the true optimum; 1e-12 of the loss for round-off).
+#[test]
+fn brute_force_scan_does_not_beat_a_flap() {
+    let models = beech_models();
+    let (points, fixed) = two_points(&models);
+    let (tau, k) = (0.5, 2.0);
+    let (shape, drag) = flap(&models, tau, k);
+    let limit = 6.0 * DEG;
+    let d = best_mechanism(
+        &points,
+        &fixed,
+        &Mechanism {
+            actuation: Actuation::Flap {
+                shape: shape.clone(),
+                drag: drag.clone(),
+            },
+            limit,
+        },
+        None,
+    )
+    .unwrap();
+    assert!(d.loss < fixed.loss);
+    let hub = models[0].propeller.hub_ratio;
+    let mut grid = 0.0;
+    for p in &points {
+        let best = (0..=240)
+            .filter_map(|i| {
+                let delta = -limit + i as f64 * (2.0 * limit / 240.0);
+                let mut model = p.model.clone();
+                for (s, c) in model.stations.iter_mut().zip(&drag) {
+                    s.extra_drag = c * delta * delta;
+                }
+                let beta = d
+                    .base
+                    .beta
+                    .iter()
+                    .zip(&shape)
+                    .map(|(b, s)| b + s * delta)
+                    .collect();
+                let blade = Blade::from_stations(d.base.x.clone(), beta, hub);
+                let shift = model.collective_shift(&blade, p.target).ok()?;
+                let c = model.coefficients(&blade.beta, shift);
+                Some(
+                    p.factor
+                        * model.condition.power_scale(model.propeller.diameter)
+                        * c.lost_power(model.advance_ratio()),
+                )
+            })
+            .fold(f64::INFINITY, f64::min);
+        grid += best;
+    }
+    assert!(
+        d.loss <= grid * (1.0 + 1e-12),
+        "optimiser {} J, scan {grid} J",
+        d.loss
+    );
 }

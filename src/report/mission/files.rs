@@ -204,7 +204,14 @@ fn write_blades(dir: &OutputDir, study: &Study) -> ReportResult<()> {
         )?;
     }
     for r in study.mechanisms.iter().flatten().flatten() {
-        if !matches!(r.kind, crate::mission::mechanisms::RowKind::Mechanism(_)) {
+        // A flap's drag has no place in a propeller file: only twist mechanisms are written.
+        if !matches!(
+            r.kind,
+            crate::mission::mechanisms::RowKind::Mechanism(
+                crate::mission::mechanism_file::MechanismKind::TwistModes(_)
+                    | crate::mission::mechanism_file::MechanismKind::TwistLimited
+            )
+        ) {
             continue;
         }
         for s in &r.segments {
