@@ -232,9 +232,10 @@ impl Template {
 
     /// Reads and validates a mission file (and its propeller file).
     pub fn load(path: &Path) -> Result<Self, SweepError> {
-        Ok(Self {
-            mission: file::load(path)?,
-        })
+        // A sweep's table has no mechanism columns: its points do not design them.
+        let mut mission = file::load(path)?;
+        mission.mechanisms.clear();
+        Ok(Self { mission })
     }
 
     /// The mission as read.
@@ -439,13 +440,7 @@ pub fn run_point(template: &Template, varies: &[Vary], index: usize, at: &[usize
     let result = template
         .mission(varies, &values)
         .map_err(MissionError::from)
-        // The sweep's table has no mechanism columns: a point's mechanisms are not designed.
-        .and_then(|m| {
-            study::run(&Mission {
-                mechanisms: Vec::new(),
-                ..m
-            })
-        })
+        .and_then(|m| study::run(&m))
         .map_err(PointFailure::from)
         .and_then(|s| {
             let timed = s.is_timed();

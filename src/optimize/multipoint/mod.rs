@@ -36,6 +36,7 @@
 //! by bisection. The result keeps every bound.
 
 mod mechanism;
+
 mod method;
 mod newton;
 

@@ -23,10 +23,12 @@
 //! never worse than the best fixed twist and, started from a smaller authority's design
 //! (which lies inside the larger box), never worse than that either.
 
-use super::newton::{self, add_point_hessian, point_scale};
+mod step;
+
 use super::{ConstrainedPoint, FixedTwist, point_loss};
-use crate::aero::strip::{Blade, PitchTarget, StripModel};
+use crate::aero::strip::{Blade, StripModel};
 use nalgebra::{DMatrix, DVector};
+use step::{drag_slope, hessian, step};
 
 /// How a mechanism changes the blade angles from one point to another.
 #[derive(Debug, Clone, PartialEq)]
@@ -81,29 +83,29 @@ const STEP_TOL: f64 = 1e-9;
 /// The loss's relative round-off (as `newton`'s).
 const ROUND_OFF: f64 = 1e-14;
 /// The damping of the singular directions, relative to the mean curvature.
-const DAMPING: f64 = 1e-10;
+pub(super) const DAMPING: f64 = 1e-10;
 /// A setting within this of its bound [rad] counts as at the bound.
 pub const AT_LIMIT: f64 = 1e-9;
 
 /// The variables `(beta_base, u_1, .., u_K)` and their mode shapes.
-struct Layout {
+pub(super) struct Layout {
     /// Stations.
-    n: usize,
+    pub(super) n: usize,
     /// Settings per point.
-    m: usize,
+    pub(super) m: usize,
     /// `Phi` (n x m).
-    basis: DMatrix<f64>,
+    pub(super) basis: DMatrix<f64>,
     /// Whether `Phi = I` (a limited twist).
-    stations: bool,
+    pub(super) stations: bool,
     /// A flap's drag coefficients per station (`Delta Cd = drag[i] delta^2`).
-    drag: Option<Vec<f64>>,
-    limit: f64,
-    template: Blade,
-    hub: f64,
+    pub(super) drag: Option<Vec<f64>>,
+    pub(super) limit: f64,
+    pub(super) template: Blade,
+    pub(super) hub: f64,
 }
 
 impl Layout {
-    fn new(mechanism: &Mechanism, template: &Blade, hub: f64) -> Self {
+    pub(super) fn new(mechanism: &Mechanism, template: &Blade, hub: f64) -> Self {
         let n = template.beta.len();
         let basis = match &mechanism.actuation {
             Actuation::Modes(shapes) => DMatrix::from_fn(n, shapes.len(), |i, j| shapes[j][i]),
@@ -126,12 +128,12 @@ impl Layout {
     }
 
     /// Point `k`'s settings in `x`.
-    fn settings<'x>(&self, x: &'x [f64], k: usize) -> &'x [f64] {
+    pub(super) fn settings<'x>(&self, x: &'x [f64], k: usize) -> &'x [f64] {
         &x[self.n + k * self.m..self.n + (k + 1) * self.m]
     }
 
     /// The blade flown at point `k`: `beta_base + Phi u_k`.
-    fn blade(&self, x: &[f64], k: usize) -> Blade {
+    pub(super) fn blade(&self, x: &[f64], k: usize) -> Blade {
         let u = self.settings(x, k);
         let beta = if self.stations {
             x[..self.n].iter().zip(u).map(|(b, c)| b + c).collect()
@@ -147,14 +149,14 @@ impl Layout {
     }
 
     /// Whether variable `i` is a setting at a bound that `gradient` pushes out of the box.
-    fn held(&self, x: &[f64], gradient: &[f64], i: usize) -> bool {
+    pub(super) fn held(&self, x: &[f64], gradient: &[f64], i: usize) -> bool {
         i >= self.n
             && ((x[i] <= -self.limit + AT_LIMIT && gradient[i] > 0.0)
                 || (x[i] >= self.limit - AT_LIMIT && gradient[i] < 0.0))
     }
 
     /// Point `k`'s added drag at each station (a flap's), if any.
-    fn extra_drag(&self, x: &[f64], k: usize) -> Option<Vec<f64>> {
+    pub(super) fn extra_drag(&self, x: &[f64], k: usize) -> Option<Vec<f64>> {
         let delta = self.settings(x, k)[0];
         self.drag
             .as_ref()
@@ -162,7 +164,12 @@ impl Layout {
     }
 
     /// Point `k`'s model with its flap's drag, if the mechanism is a flap.
-    fn model(&self, p: &ConstrainedPoint<'_>, x: &[f64], k: usize) -> Option<StripModel> {
+    pub(super) fn model(
+        &self,
+        p: &ConstrainedPoint<'_>,
+        x: &[f64],
+        k: usize,
+    ) -> Option<StripModel> {
         let extra = self.extra_drag(x, k)?;
         let mut model = p.model.clone();
         for (s, e) in model.stations.iter_mut().zip(extra) {
@@ -172,7 +179,7 @@ impl Layout {
     }
 
     /// `x` with every setting clamped into the box.
-    fn project(&self, x: &mut [f64]) {
+    pub(super) fn project(&self, x: &mut [f64]) {
         for u in &mut x[self.n..] {
             *u = u.clamp(-self.limit, self.limit);
         }
@@ -230,170 +237,6 @@ fn evaluate(
         }
     }
     Some((total / normaliser, gradient, powers))
-}
-
-/// `sum_i (d lost/d Cd_i) drag_i` [W] of point `p` at `blade` shifted by `shift`: the
-/// lost power's slope in the drag coefficients weighted by `drag`, the collective
-/// re-pitched to the constraint. At a fixed blade angle the lift does not depend on the
-/// drag, so `dTc/dCd = -tau sin(phi)` and `dPc/dCd = xi cos(phi)` (Eqs. 2, 5), and the
-/// collective's response is that of the blade-angle gradient (`super::point_loss`):
-/// `w_i (dl_i - (sum_j w_j l_j / sum_j w_j c'_j) dc_i)`.
-fn drag_slope(p: &ConstrainedPoint<'_>, blade: &Blade, shift: f64, drag: &[f64]) -> f64 {
-    let m = p.model;
-    let j = m.advance_ratio();
-    let (mut sum_l, mut sum_c, mut dl, mut dc) = (0.0, 0.0, 0.0, 0.0);
-    for ((s, b), d) in m.stations.iter().zip(&blade.beta).zip(drag) {
-        let (sens, l, c) = super::point_slopes(p, s, b + shift);
-        let (dtc, dpc) = (-s.tau * sens.sin_phi, s.xi * sens.cos_phi);
-        let constrained = match p.target {
-            PitchTarget::PowerCoefficient(_) => dpc,
-            _ => dtc,
-        };
-        sum_l += s.quadrature_weight * l;
-        sum_c += s.quadrature_weight * c;
-        dl += s.quadrature_weight * d * (dpc - j * dtc);
-        dc += s.quadrature_weight * d * constrained;
-    }
-    m.condition.power_scale(m.propeller.diameter) * (dl - sum_l / sum_c * dc)
-}
-
-/// The Newton matrix of `L / normaliser` in `(beta_base, u)` (the module's text), by
-/// blocks: `base = sum_k H_k` and, per point, the coupling `H_k Phi` and the settings'
-/// block `Phi^T H_k Phi` (the settings of two points do not couple).
-struct Blocks {
-    base: DMatrix<f64>,
-    coupling: Vec<DMatrix<f64>>,
-    settings: Vec<DMatrix<f64>>,
-}
-
-fn hessian(
-    points: &[ConstrainedPoint<'_>],
-    layout: &Layout,
-    x: &[f64],
-    shifts: &[f64],
-    normaliser: f64,
-) -> Blocks {
-    let (n, m) = (layout.n, layout.m);
-    let mut blocks = Blocks {
-        base: DMatrix::zeros(n, n),
-        coupling: Vec::with_capacity(points.len()),
-        settings: Vec::with_capacity(points.len()),
-    };
-    let mut terms = vec![(0.0, 0.0, 0.0, 0.0); n];
-    for (k, (p, &shift)) in points.iter().zip(shifts).enumerate() {
-        let f = point_scale(p, normaliser);
-        let mut own = DMatrix::<f64>::zeros(n, n);
-        let flapped = layout.model(p, x, k);
-        let p = &flapped
-            .as_ref()
-            .map_or(*p, |model| ConstrainedPoint { model, ..*p });
-        let blade = layout.blade(x, k);
-        if f != 0.0 {
-            add_point_hessian(p, &blade, shift, f, &mut terms, &mut own);
-        }
-        blocks.base += &own;
-        if layout.stations {
-            // Phi = I: every block is H_k itself.
-            blocks.coupling.push(own.clone());
-            blocks.settings.push(own);
-        } else {
-            let coupling = &own * &layout.basis;
-            blocks.settings.push(layout.basis.tr_mul(&coupling));
-            blocks.coupling.push(coupling);
-        }
-        if let Some(drag) = layout.drag.as_ref().filter(|_| f != 0.0) {
-            // The drag's curvature in the deflection, to first order: 2 sum_i (dL/dCd_i)
-            // drag_i (its second-order part and its coupling with the angles are left to
-            // the line search).
-            let curvature = 2.0 * f / point_scale_power(p) * drag_slope(p, &blade, shift, drag);
-            blocks.settings[k][(0, 0)] += curvature.max(0.0);
-        }
-        debug_assert_eq!(blocks.settings[k].ncols(), m);
-    }
-    blocks
-}
-
-/// The power scale `rho n^3 D^5` of point `p`'s condition.
-fn point_scale_power(p: &ConstrainedPoint<'_>) -> f64 {
-    p.model.condition.power_scale(p.model.propeller.diameter)
-}
-
-/// Newton's step on the free variables (zero on the held ones), or `None` when no damping
-/// makes the matrix positive definite. The settings are eliminated point by point (the
-/// Schur complement of the block-arrow matrix: `S = A - sum_k B_k D_k^-1 B_k^T` in the base
-/// angles, then `du_k = D_k^-1 (-g_k - B_k^T dbeta)`), so that the work grows with the
-/// number of points instead of its cube; the matrix is positive definite exactly when every
-/// `D_k` and `S` are.
-fn step(layout: &Layout, h: &Blocks, x: &[f64], gradient: &[f64]) -> Option<Vec<f64>> {
-    let (n, m) = (layout.n, layout.m);
-    let free: Vec<Vec<usize>> = (0..h.settings.len())
-        .map(|k| {
-            (0..m)
-                .filter(|&j| !layout.held(x, gradient, n + k * m + j))
-                .collect()
-        })
-        .collect();
-    let size = n + free.iter().map(Vec::len).sum::<usize>();
-    let diagonal = h.base.diagonal().iter().map(|d| d.abs()).sum::<f64>()
-        + h.settings
-            .iter()
-            .zip(&free)
-            .map(|(d, f)| f.iter().map(|&j| d[(j, j)].abs()).sum::<f64>())
-            .sum::<f64>();
-    let mean = diagonal / size as f64;
-    let gamma = newton::gauge(&h.base);
-    let reduced: Vec<(DMatrix<f64>, DMatrix<f64>)> = h
-        .coupling
-        .iter()
-        .zip(&h.settings)
-        .zip(&free)
-        .map(|((b, d), f)| (b.select_columns(f), d.select_rows(f).select_columns(f)))
-        .collect();
-    let g_base = DVector::from_column_slice(&gradient[..n]);
-    let g_settings: Vec<DVector<f64>> = free
-        .iter()
-        .enumerate()
-        .map(|(k, f)| DVector::from_iterator(f.len(), f.iter().map(|&j| gradient[n + k * m + j])))
-        .collect();
-    let mut damping = DAMPING * mean;
-    'damping: while damping <= 1e2 * mean {
-        let mut schur = h.base.add_scalar(gamma);
-        for i in 0..n {
-            schur[(i, i)] += damping;
-        }
-        let mut rhs = -&g_base;
-        let mut factors = Vec::with_capacity(reduced.len());
-        for ((b, d), g) in reduced.iter().zip(&g_settings) {
-            let mut d = d.clone();
-            for j in 0..d.nrows() {
-                d[(j, j)] += damping;
-            }
-            let Some(c) = d.cholesky() else {
-                damping *= 100.0;
-                continue 'damping;
-            };
-            // S -= B D^-1 B^T; rhs += B D^-1 g.
-            let solved = c.solve(&b.transpose());
-            schur -= b * &solved;
-            rhs += b * c.solve(g);
-            factors.push(c);
-        }
-        let Some(s) = schur.cholesky() else {
-            damping *= 100.0;
-            continue;
-        };
-        let d_base = s.solve(&rhs);
-        let mut full = vec![0.0; x.len()];
-        full[..n].copy_from_slice(d_base.as_slice());
-        for (k, (((b, _), g), c)) in reduced.iter().zip(&g_settings).zip(&factors).enumerate() {
-            let du = c.solve(&(-g - b.tr_mul(&d_base)));
-            for (&j, v) in free[k].iter().zip(du.iter()) {
-                full[n + k * m + j] = *v;
-            }
-        }
-        return Some(full);
-    }
-    None
 }
 
 /// The best design of `mechanism` for `points`, started from `start` (the best fixed
