@@ -50,6 +50,46 @@ fn ideal_loss(points: &[ConstrainedPoint<'_>]) -> f64 {
         .sum()
 }
 
+/// A brute-force scan of one point: the least lost energy [J] over `count + 1` settings
+/// evenly spread in `+-limit`, each flown through the public analysis (the model with the
+/// drag `drag(u)` at its stations, the blade `blade(u)` re-pitched by `collective_shift`).
+fn scan(
+    p: &ConstrainedPoint<'_>,
+    limit: f64,
+    count: usize,
+    blade: &dyn Fn(f64) -> Blade,
+    drag: &dyn Fn(f64) -> Vec<f64>,
+) -> f64 {
+    (0..=count)
+        .filter_map(|i| {
+            let u = -limit + i as f64 * (2.0 * limit / count as f64);
+            let mut model = p.model.clone();
+            for (s, c) in model.stations.iter_mut().zip(drag(u)) {
+                s.extra_drag = c;
+            }
+            let blade = blade(u);
+            let shift = model.collective_shift(&blade, p.target).ok()?;
+            let c = model.coefficients(&blade.beta, shift);
+            Some(
+                p.factor
+                    * model.condition.power_scale(model.propeller.diameter)
+                    * c.lost_power(model.advance_ratio()),
+            )
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The blade `base + u shape`.
+fn moved(base: &Blade, shape: &[f64], u: f64, hub: f64) -> Blade {
+    let beta = base
+        .beta
+        .iter()
+        .zip(shape)
+        .map(|(b, s)| b + u * s)
+        .collect();
+    Blade::from_stations(base.x.clone(), beta, hub)
+}
+
 const DEG: f64 = std::f64::consts::PI / 180.0;
 
 /// No authority is the best fixed twist itself, to the last digit.
@@ -140,31 +180,15 @@ fn brute_force_grid_does_not_beat_a_linear_mode() {
     let d = best_mechanism(&points, &fixed, &m, None).unwrap();
     assert!(d.loss < fixed.loss);
     let hub = models[0].propeller.hub_ratio;
-    let mut grid = 0.0;
-    for p in &points {
-        let model = p.model;
-        let best = (0..=160)
-            .filter_map(|i| {
-                let a = -limit + i as f64 * (2.0 * limit / 160.0);
-                let beta = d
-                    .base
-                    .beta
-                    .iter()
-                    .zip(&mode)
-                    .map(|(b, phi)| b + a * phi)
-                    .collect();
-                let blade = Blade::from_stations(d.base.x.clone(), beta, hub);
-                let shift = model.collective_shift(&blade, p.target).ok()?;
-                let c = model.coefficients(&blade.beta, shift);
-                Some(
-                    p.factor
-                        * model.condition.power_scale(model.propeller.diameter)
-                        * c.lost_power(model.advance_ratio()),
-                )
+    let n = mode.len();
+    let grid: f64 = points
+        .iter()
+        .map(|p| {
+            scan(p, limit, 160, &|a| moved(&d.base, &mode, a, hub), &|_| {
+                vec![0.0; n]
             })
-            .fold(f64::INFINITY, f64::min);
-        grid += best;
-    }
+        })
+        .sum();
     assert!(
         d.loss <= grid * (1.0 + 1e-12),
         "optimiser {} J, grid {grid} J",
@@ -304,34 +328,14 @@ fn brute_force_scan_does_not_beat_a_flap() {
     .unwrap();
     assert!(d.loss < fixed.loss);
     let hub = models[0].propeller.hub_ratio;
-    let mut grid = 0.0;
-    for p in &points {
-        let best = (0..=240)
-            .filter_map(|i| {
-                let delta = -limit + i as f64 * (2.0 * limit / 240.0);
-                let mut model = p.model.clone();
-                for (s, c) in model.stations.iter_mut().zip(&drag) {
-                    s.extra_drag = c * delta * delta;
-                }
-                let beta = d
-                    .base
-                    .beta
-                    .iter()
-                    .zip(&shape)
-                    .map(|(b, s)| b + s * delta)
-                    .collect();
-                let blade = Blade::from_stations(d.base.x.clone(), beta, hub);
-                let shift = model.collective_shift(&blade, p.target).ok()?;
-                let c = model.coefficients(&blade.beta, shift);
-                Some(
-                    p.factor
-                        * model.condition.power_scale(model.propeller.diameter)
-                        * c.lost_power(model.advance_ratio()),
-                )
+    let grid: f64 = points
+        .iter()
+        .map(|p| {
+            scan(p, limit, 240, &|u| moved(&d.base, &shape, u, hub), &|u| {
+                drag.iter().map(|c| c * u * u).collect()
             })
-            .fold(f64::INFINITY, f64::min);
-        grid += best;
-    }
+        })
+        .sum();
     assert!(
         d.loss <= grid * (1.0 + 1e-12),
         "optimiser {} J, scan {grid} J",

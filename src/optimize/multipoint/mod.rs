@@ -338,16 +338,22 @@ fn restore(
     if keeps(blade) {
         return blade.clone();
     }
+    at(largest_keeping(|t| keeps(&at(t))))
+}
+
+/// The largest `t` in `[0, 1]` for which `keeps(t)` holds, given that `keeps(0)` does:
+/// bisection, 50 halvings (`t` to 1e-15).
+fn largest_keeping(keeps: impl Fn(f64) -> bool) -> f64 {
     let (mut lo, mut hi) = (0.0, 1.0);
     for _ in 0..50 {
         let mid = 0.5 * (lo + hi);
-        if keeps(&at(mid)) {
+        if keeps(mid) {
             lo = mid;
         } else {
             hi = mid;
         }
     }
-    at(lo)
+    lo
 }
 
 /// Outer iterations of the augmented Lagrangian, its first penalty and the violation

@@ -303,16 +303,7 @@ pub fn best_mechanism(
     };
     if start_keeps && !keeps(&x) {
         let at = |t: f64| -> Vec<f64> { x0.iter().zip(&x).map(|(a, b)| a + t * (b - a)).collect() };
-        let (mut lo, mut hi) = (0.0, 1.0);
-        for _ in 0..50 {
-            let mid = 0.5 * (lo + hi);
-            if keeps(&at(mid)) {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        x = at(lo);
+        x = at(super::largest_keeping(|t| keeps(&at(t))));
     }
     let blades: Vec<Blade> = (0..count).map(|k| layout.blade(&x, k)).collect();
     let models: Vec<Option<StripModel>> = points
