@@ -39,6 +39,9 @@ mod mechanism;
 
 mod method;
 mod newton;
+mod restore;
+
+use restore::restore;
 
 pub use mechanism::{AT_LIMIT, Actuation, Mechanism, MechanismDesign, best_mechanism};
 pub use method::Method;
@@ -310,50 +313,6 @@ fn loss_and_violations(
 /// The largest violation (0 when every bound is kept).
 fn worst(violations: &[f64]) -> f64 {
     violations.iter().fold(0.0, |m, &g| m.max(g))
-}
-
-/// `blade` if it keeps every bound; else the blade `start + t (blade - start)` with the
-/// largest `t` in `[0, 1]` that keeps them (bisection, 50 halvings: `t` to 1e-15), given
-/// that `start` keeps them.
-fn restore(
-    points: &[ConstrainedPoint<'_>],
-    start: &Blade,
-    blade: &Blade,
-    shifts: &[f64],
-    blade_of: &dyn Fn(Vec<f64>) -> Blade,
-) -> Blade {
-    let at = |t: f64| {
-        blade_of(
-            start
-                .beta
-                .iter()
-                .zip(&blade.beta)
-                .map(|(a, b)| a + t * (b - a))
-                .collect(),
-        )
-    };
-    let keeps = |b: &Blade| {
-        loss_and_violations(points, b, &mut shifts.to_vec()).is_some_and(|(_, g)| worst(&g) <= 0.0)
-    };
-    if keeps(blade) {
-        return blade.clone();
-    }
-    at(largest_keeping(|t| keeps(&at(t))))
-}
-
-/// The largest `t` in `[0, 1]` for which `keeps(t)` holds, given that `keeps(0)` does:
-/// bisection, 50 halvings (`t` to 1e-15).
-fn largest_keeping(keeps: impl Fn(f64) -> bool) -> f64 {
-    let (mut lo, mut hi) = (0.0, 1.0);
-    for _ in 0..50 {
-        let mid = 0.5 * (lo + hi);
-        if keeps(mid) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    lo
 }
 
 /// Outer iterations of the augmented Lagrangian, its first penalty and the violation

@@ -303,7 +303,7 @@ pub fn best_mechanism(
     };
     if start_keeps && !keeps(&x) {
         let at = |t: f64| -> Vec<f64> { x0.iter().zip(&x).map(|(a, b)| a + t * (b - a)).collect() };
-        x = at(super::largest_keeping(|t| keeps(&at(t))));
+        x = at(super::restore::largest_keeping(|t| keeps(&at(t))));
     }
     let blades: Vec<Blade> = (0..count).map(|k| layout.blade(&x, k)).collect();
     let models: Vec<Option<StripModel>> = points
