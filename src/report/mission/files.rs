@@ -373,7 +373,7 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
     if let Some(e) = super::mechanisms::failure(study) {
         s.push_str(&format!("\n## Mechanisms\n\nNot designed: {e}\n"));
     }
-    if let Some(m) = super::mechanisms::table(study) {
+    if let Some(m) = super::mechanisms::table(study, units) {
         s.push_str("\n## Mechanisms a designer could build\n\nEach mechanism of the mission file (`[[mechanism]]`) designed as the best fixed blade is: one base twist shared by every segment, and in each segment its own settings within the mechanism's authority (modal amplitudes, or a limited change at every station) and its own collective, which meets the segment's constraint; the mission's objective minimised at the design points, within the engine's power. Beside them the two bounds: the best fixed blade (no authority) and the ideal variable twist (any twist in every segment). `saving` is against the best fixed blade, in the mission's objective (lost energy, or fuel); `of ideal` is the fraction of the ideal's saving a mechanism keeps.\n\n");
         s.push_str(&m.markdown());
         s.push_str(&format!(

@@ -181,7 +181,7 @@ pub fn frames(study: &Study) -> ReportResult<Option<(DataFrame, DataFrame)>> {
 
 /// The table of the terminal and `report.md`: per mechanism and bound, its authority, the
 /// saving and the fraction of the ideal kept; then per segment its largest setting.
-pub fn table(study: &Study) -> Option<TextTable> {
+pub fn table(study: &Study, units: crate::units::UnitSystem) -> Option<TextTable> {
     let rows = rows(study)?;
     let mut t = TextTable::default()
         .text("mechanism", rows.iter().map(|r| r.name.as_str()))
@@ -198,8 +198,17 @@ pub fn table(study: &Study) -> Option<TextTable> {
             rows.iter().map(|r| Some(r.lost_energy / 3.6e6)),
             5,
         );
+    let sets = super::units::shown(units);
     if rows.iter().any(|r| r.fuel.is_some()) {
-        t = t.number("fuel", "kg", rows.iter().map(|r| r.fuel), 5);
+        for set in &sets {
+            let m = &set.mass;
+            t = t.number(
+                "fuel",
+                m.name,
+                rows.iter().map(|r| r.fuel.map(|f| f / m.per)),
+                5,
+            );
+        }
     }
     t = t
         .number(
@@ -215,12 +224,11 @@ pub fn table(study: &Study) -> Option<TextTable> {
             4,
         );
     if rows.iter().any(|r| r.break_even_mass.is_some()) {
-        t = t.number(
-            "break-even",
-            "kg",
-            rows.iter().map(|r| r.break_even_mass),
-            4,
-        );
+        for set in &sets {
+            let m = &set.mass;
+            let values = rows.iter().map(|r| r.break_even_mass.map(|b| b / m.per));
+            t = t.number("break-even", m.name, values, 4);
+        }
     }
     Some(t.text(
         "largest settings",
@@ -270,11 +278,11 @@ pub fn settings_note(study: &Study) -> String {
 }
 
 /// The section of the terminal (after the verdict).
-pub fn text(study: &Study) -> String {
+pub fn text(study: &Study, units: crate::units::UnitSystem) -> String {
     if let Some(e) = failure(study) {
         return format!("\nMechanisms: not designed: {e}\n");
     }
-    let Some(t) = table(study) else {
+    let Some(t) = table(study, units) else {
         return String::new();
     };
     format!(

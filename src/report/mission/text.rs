@@ -108,7 +108,7 @@ pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> Report
         s.push_str(&t.render());
     }
     s.push_str(&verdict_text(study));
-    s.push_str(&super::mechanisms::text(study));
+    s.push_str(&super::mechanisms::text(study, units));
     let refs = &tables.rows.references;
     if !refs.is_empty() {
         s.push_str("\nAgainst the published values (proptrade minus published)\n");
