@@ -10,6 +10,28 @@ pub fn effectiveness(e: f64) -> f64 {
     1.0 - (theta - theta.sin()) / std::f64::consts::PI
 }
 
+/// A plain trailing-edge flap on a section: its chord fraction `E`, the share `eta` of
+/// thin-airfoil theory's effectiveness it has and its drag factor `k`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Flap {
+    pub chord_fraction: f64,
+    pub effectiveness: f64,
+    pub drag_factor: f64,
+}
+
+impl Flap {
+    /// `tau(E) eta`: the angle of attack [rad] a deflection of 1 rad adds (the zero-lift
+    /// angle moves by minus that).
+    pub fn angle_per_deflection(&self) -> f64 {
+        effectiveness(self.chord_fraction) * self.effectiveness
+    }
+
+    /// `k E`: the drag coefficient a deflection adds per rad squared.
+    pub fn drag_per_deflection_squared(&self) -> f64 {
+        self.drag_factor * self.chord_fraction
+    }
+}
+
 /// The empirical factor `eta` of a plain flap's effectiveness by default (thin-airfoil
 /// theory overpredicts it: viscous corrections lie below 1 and fall with the deflection).
 /// Assumed, not calibrated against measured flap data in this version.

@@ -233,6 +233,19 @@ pub struct PolarArgs {
     /// Also write the table and the SVG plots into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// A trailing-edge camber flap of this chord fraction (0.05 to 0.5) on the section,
+    /// deflected by --flap-deflection (docs/model.md §8e).
+    #[arg(long, requires = "flap_deflection")]
+    pub flap_chord: Option<f64>,
+    /// The flap's deflection, trailing edge down positive (e.g. "5 deg").
+    #[arg(long, requires = "flap_chord", allow_hyphen_values = true)]
+    pub flap_deflection: Option<String>,
+    /// The share of thin-airfoil theory's flap effectiveness (default 0.8, assumed).
+    #[arg(long, default_value_t = proptrade::aero::flap::DEFAULT_EFFECTIVENESS)]
+    pub flap_effectiveness: f64,
+    /// The flap's drag factor k of Delta Cd = k c_f/c delta^2 (default 0.5, assumed).
+    #[arg(long, default_value_t = proptrade::aero::flap::DEFAULT_DRAG_FACTOR)]
+    pub flap_drag_factor: f64,
 }
 
 #[derive(Debug, Args)]

@@ -36,8 +36,18 @@ pub fn polar(args: &PolarArgs) -> Result<String> {
         )
         .into());
     }
-    let station = polar_station(args, &propeller)?;
-    let points = report::polar::sample(&station, from, to, step);
+    let mut station = polar_station(args, &propeller)?;
+    let shift = match (args.flap_chord, &args.flap_deflection) {
+        (Some(e), Some(d)) => {
+            let delta =
+                super::commands::quantity("--flap-deflection", d, proptrade::units::Kind::Angle)?;
+            let flap = flap(e, delta, args.flap_effectiveness, args.flap_drag_factor)?;
+            station.extra_drag = flap.drag_per_deflection_squared() * delta * delta;
+            flap.angle_per_deflection() * delta
+        }
+        _ => 0.0,
+    };
+    let points = report::polar::sample(&station, from, to, step, shift);
     let where_ = report::polar::describe(&station);
     let title = format!("{}: section at {where_}", propeller.name);
     let written = (args.out.as_deref())
@@ -78,6 +88,37 @@ pub fn polar(args: &PolarArgs) -> Result<String> {
 
 /// The station whose section `polar` shows: at the operating condition, or at the given
 /// (or the section's reference) Reynolds and Mach numbers.
+/// The flap of `polar`'s flags, checked as the mission file's is.
+fn flap(e: f64, delta: f64, eta: f64, k: f64) -> Result<proptrade::aero::flap::Flap> {
+    let bad = |flag: &str, message: String| Err(InputError::field(flag, message).into());
+    if !(0.05..=0.5).contains(&e) {
+        return bad(
+            "--flap-chord",
+            format!("{e} must be from 0.05 to 0.5 (the flap's share of the chord)"),
+        );
+    }
+    if delta.is_nan() || delta.abs() > 30f64.to_radians() {
+        return bad(
+            "--flap-deflection",
+            format!("{:.3} deg must be within +-30 deg", delta.to_degrees()),
+        );
+    }
+    if !(0.01..=1.0).contains(&eta) {
+        return bad(
+            "--flap-effectiveness",
+            format!("{eta} must be from 0.01 to 1"),
+        );
+    }
+    if !(0.0..=10.0).contains(&k) {
+        return bad("--flap-drag-factor", format!("{k} must be from 0 to 10"));
+    }
+    Ok(proptrade::aero::flap::Flap {
+        chord_fraction: e,
+        effectiveness: eta,
+        drag_factor: k,
+    })
+}
+
 fn polar_station(args: &PolarArgs, propeller: &Propeller) -> Result<Station> {
     let f = &args.flow;
     let options = options(&args.model);

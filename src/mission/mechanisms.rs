@@ -98,23 +98,27 @@ pub fn actuation(spec: &MechanismSpec, designs: &[SegmentDesign]) -> Actuation {
             effectiveness,
             drag_factor,
         } => {
-            let on = |x: f64| (*x_start..=*x_end).contains(&x);
-            let tau = crate::aero::flap::effectiveness(*chord_fraction) * effectiveness;
+            let flap = crate::aero::flap::Flap {
+                chord_fraction: *chord_fraction,
+                effectiveness: *effectiveness,
+                drag_factor: *drag_factor,
+            };
+            let on = |x: f64, v: f64| {
+                if (*x_start..=*x_end).contains(&x) {
+                    v
+                } else {
+                    0.0
+                }
+            };
             let stations = &designs[0].model.stations;
             Actuation::Flap {
                 shape: stations
                     .iter()
-                    .map(|s| if on(s.x) { tau } else { 0.0 })
+                    .map(|s| on(s.x, flap.angle_per_deflection()))
                     .collect(),
                 drag: stations
                     .iter()
-                    .map(|s| {
-                        if on(s.x) {
-                            drag_factor * chord_fraction
-                        } else {
-                            0.0
-                        }
-                    })
+                    .map(|s| on(s.x, flap.drag_per_deflection_squared()))
                     .collect(),
             }
         }

@@ -17,13 +17,15 @@ pub struct PolarPoint {
     pub cd: f64,
 }
 
-/// The polar of `station` at angles of attack from `from` to `to` [deg] in `step`.
-pub fn sample(station: &Station, from: f64, to: f64, step: f64) -> Vec<PolarPoint> {
+/// The polar of `station` at angles of attack from `from` to `to` [deg] in `step`; with a
+/// deflected flap, `shift` [rad] is the angle of attack it adds (the station's
+/// `extra_drag` holds its drag).
+pub fn sample(station: &Station, from: f64, to: f64, step: f64, shift: f64) -> Vec<PolarPoint> {
     let n = ((to - from) / step).round() as usize;
     (0..=n)
         .map(|k| {
             let alpha_deg = from + step * k as f64;
-            let (cl, cd) = station.section_at_alpha(alpha_deg.to_radians());
+            let (cl, cd) = station.section_at_alpha(alpha_deg.to_radians() + shift);
             PolarPoint { alpha_deg, cl, cd }
         })
         .collect()

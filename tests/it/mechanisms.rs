@@ -439,3 +439,67 @@ fn a_mechanism_mass_enters_its_net_saving_and_break_even() {
         "{net}"
     );
 }
+
+/// A section at a flap deflection through `polar`: its zero-lift angle moves by
+/// `-tau eta delta` with Glauert's `tau = 1 - (theta_f - sin theta_f)/pi`, `theta_f =
+/// acos(2E - 1)` (closed form here) at chord fractions 0.1 to 0.4, and at the same lift
+/// its drag is the unflapped section's plus `k E delta^2`.
+#[test]
+fn polar_shows_a_deflected_flap() {
+    let prop = root().join("missions/props/tbm850.toml");
+    let prop = prop.to_str().unwrap();
+    let rows = |extra: &[&str], from: f64| -> Vec<(f64, f64, f64)> {
+        let (a, b) = (format!("{from}"), format!("{}", from + 1.0));
+        let mut args = vec![
+            "polar", prop, "--x", "0.75", "--alpha", &a, &b, "0.25", "--format", "csv",
+        ];
+        args.extend_from_slice(extra);
+        let o = run(&args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8_lossy(&o.stdout)
+            .lines()
+            .skip(1)
+            .map(|l| {
+                let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
+                (v[0], v[1], v[2])
+            })
+            .collect()
+    };
+    let (delta, eta, k) = (4.0f64, 0.8, 0.5);
+    for e in [0.1, 0.2, 0.3, 0.4] {
+        let theta = (2.0 * e - 1.0f64).acos();
+        let tau = 1.0 - (theta - theta.sin()) / std::f64::consts::PI;
+        let shift = tau * eta * delta; // deg
+        let flap = format!("{e}");
+        let flapped = rows(
+            &["--flap-chord", &flap, "--flap-deflection", "4 deg"],
+            -shift,
+        );
+        // At alpha = -shift the flapped section has no lift (the paper's linear lift).
+        assert!(
+            flapped[0].1.abs() < 1e-12,
+            "E = {e}: Cl {} at alpha {}",
+            flapped[0].1,
+            flapped[0].0
+        );
+        // The unflapped section at alpha + shift: the same lift, less drag by k E delta^2.
+        let plain = rows(&[], 0.0);
+        let extra = k * e * delta.to_radians().powi(2);
+        for (f, p) in flapped.iter().zip(&plain) {
+            assert!((f.1 - p.1).abs() < 1e-12, "E = {e}: {f:?} against {p:?}");
+            assert!(
+                (f.2 - p.2 - extra).abs() < 1e-12,
+                "E = {e}: {f:?} against {p:?}"
+            );
+        }
+    }
+    let o = run(&[
+        "polar",
+        prop,
+        "--flap-chord",
+        "0.7",
+        "--flap-deflection",
+        "4 deg",
+    ]);
+    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("--flap-chord"));
+}

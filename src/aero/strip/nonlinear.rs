@@ -116,7 +116,7 @@ impl Station {
     /// engine uses them at this station (its Mach and Reynolds numbers).
     pub fn section_at_alpha(&self, alpha: f64) -> (f64, f64) {
         if let Some(t) = &self.table {
-            return (t.lift(alpha).0, t.drag_at_alpha(alpha));
+            return (t.lift(alpha).0, t.drag_at_alpha(alpha) + self.extra_drag);
         }
         let cl = match &self.parametric {
             None => self.lift_slope * (alpha - self.zero_lift_angle),
