@@ -205,13 +205,17 @@ fn check_convergence(p: &Propeller, j: f64, rpm: f64, altitude: f64) -> Result<(
     Ok(())
 }
 
-/// A mission study either runs with finite numbers or is refused; it never panics.
+/// A mission study either runs with finite numbers or is refused; it never panics. Its
+/// mechanisms (the bundled file's three, every one at the authority `limit_deg`) keep
+/// every setting inside that limit in every output, are never worse than the best fixed
+/// blade and keep a fraction of the ideal saving between 0 and 1 (to round-off, 1e-9).
 fn check_mission(
     weight_lb: f64,
     dash_kt: f64,
     dash_hp: f64,
     loiter_h: f64,
     altitude_ft: f64,
+    limit_deg: f64,
 ) -> Result<(), TestCaseError> {
     let text = std::fs::read_to_string(root().join("missions/tbm850-loiter-dash.toml"))
         .unwrap()
@@ -222,14 +226,42 @@ fn check_mission(
         .replace(
             "altitude = \"0 ft\"",
             &format!("altitude = \"{altitude_ft} ft\""),
+        )
+        .replace("limit = \"2 deg\"", &format!("limit = \"{limit_deg} deg\""))
+        .replace("limit = \"1 deg\"", &format!("limit = \"{limit_deg} deg\""))
+        .replace(
+            "limit = \"10 deg\"",
+            &format!("limit = \"{limit_deg} deg\""),
         );
     let table: toml::Table = text.parse().unwrap();
     let Ok(mission) = file::from_table(&table, &root().join("missions"), "m") else {
         return Ok(());
     };
+    prop_assert_eq!(mission.mechanisms.len(), 3);
     let Ok(s) = study::run(&mission) else {
         return Ok(());
     };
+    for r in s.mechanisms.iter().flatten().flatten() {
+        let limit = r.limit.unwrap_or(f64::INFINITY);
+        for seg in &r.segments {
+            prop_assert!(
+                seg.settings.iter().all(|u| u.abs() <= limit),
+                "{}: {:?}",
+                r.name,
+                seg.settings
+            );
+            prop_assert!(seg.power.is_finite() && seg.thrust.is_finite());
+        }
+        prop_assert!(
+            r.lost_energy.is_finite() && r.saving_percent >= -1e-9,
+            "{}: {}",
+            r.name,
+            r.saving_percent
+        );
+        if let Some(f) = r.fraction_of_ideal {
+            prop_assert!((-1e-9..=1.0 + 1e-9).contains(&f), "{}: {f}", r.name);
+        }
+    }
     for d in &s.designs {
         let eta = d.design.coefficients.efficiency(d.model.advance_ratio());
         prop_assert!(eta > 0.0 && eta < 1.0, "{}: {}", d.segment.name, eta);
@@ -432,9 +464,9 @@ proptest! {
     #[test]
     fn missions_are_physical_or_refused(
         w in 3000.0f64..12000.0, v in 100.0f64..400.0, hp in 100.0f64..1500.0,
-        h in 0.0f64..8.0, alt in 0.0f64..25000.0
+        h in 0.0f64..8.0, alt in 0.0f64..25000.0, limit in 0.0f64..12.0
     ) {
-        check_mission(w, v, hp, h, alt)?;
+        check_mission(w, v, hp, h, alt, limit)?;
     }
 
     #[test]
@@ -484,8 +516,9 @@ fn soak() {
                 100.0f64..1500.0,
                 0.0f64..8.0,
                 0.0f64..25000.0,
+                0.0f64..12.0,
             ),
-            |(w, v, hp, h, alt)| check_mission(w, v, hp, h, alt),
+            |(w, v, hp, h, alt, limit)| check_mission(w, v, hp, h, alt, limit),
         )
         .unwrap();
     let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig::with_cases(100));
