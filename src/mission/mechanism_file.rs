@@ -22,8 +22,8 @@ pub enum ModeShape {
     Linear,
     /// `((1 - x)/(1 - x_hub))^2`.
     Quadratic,
-    /// A table of `shape` at `x`, interpolated linearly (held at its ends) and divided by
-    /// its largest magnitude on the blade.
+    /// A table of `shape` at `x`, interpolated linearly (held at its ends); the file's
+    /// values divided by their largest magnitude on the blade when read.
     Table { x: Vec<f64>, shape: Vec<f64> },
 }
 
@@ -34,18 +34,7 @@ impl ModeShape {
         match self {
             Self::Linear => root,
             Self::Quadratic => root * root,
-            Self::Table { x: xs, shape } => {
-                let raw = |at: f64| crate::propeller::interpolate(xs, shape, at);
-                // Linear pieces: the largest magnitude on the blade is at a node or an end.
-                let largest = xs
-                    .iter()
-                    .copied()
-                    .filter(|&t| (hub..=1.0).contains(&t))
-                    .chain([hub, 1.0])
-                    .map(|t| raw(t).abs())
-                    .fold(0.0, f64::max);
-                raw(x) / largest
-            }
+            Self::Table { x: xs, shape } => crate::propeller::interpolate(xs, shape, x),
         }
     }
 
@@ -118,30 +107,7 @@ pub fn read(value: Option<&Value>, hub: f64) -> Result<Vec<MechanismSpec>, Input
     };
     let mut specs: Vec<MechanismSpec> = Vec::new();
     for (i, item) in items.iter().enumerate() {
-        let spec = one(item, &format!("mechanism[{i}]"))?;
-        if let MechanismKind::TwistModes(shapes) = &spec.kind
-            && let Some(k) = shapes.iter().position(|m| {
-                !m.at(hub, hub).is_finite()
-                    || (0..=20).all(|j| m.at(hub + (1.0 - hub) * j as f64 / 20.0, hub).abs() == 0.0)
-            })
-        {
-            return Err(InputError::field(
-                &format!("mechanism[{i}].mode"),
-                format!(
-                    "mode {k} is zero on the blade (x from the hub ratio {hub} to 1): a mode must move the blade"
-                ),
-            ));
-        }
-        if let MechanismKind::CamberFlap { x_start, .. } = spec.kind
-            && x_start < hub
-        {
-            return Err(InputError::field(
-                &format!("mechanism[{i}].x_start"),
-                format!(
-                    "{x_start} is inside the hub (hub ratio {hub}): give x_start from {hub} to 1"
-                ),
-            ));
-        }
+        let spec = one(item, &format!("mechanism[{i}]"), hub)?;
         if specs.iter().any(|s| s.name == spec.name) {
             return Err(InputError::field(
                 &format!("mechanism[{i}].name"),
@@ -156,7 +122,7 @@ pub fn read(value: Option<&Value>, hub: f64) -> Result<Vec<MechanismSpec>, Input
     Ok(specs)
 }
 
-fn one(item: &Value, prefix: &str) -> Result<MechanismSpec, InputError> {
+fn one(item: &Value, prefix: &str, hub: f64) -> Result<MechanismSpec, InputError> {
     let r = TableReader::of(item, prefix)?;
     let kind_name = r.string("kind")?.ok_or_else(|| r.missing("kind"))?;
     let allowed: &[&str] = match kind_name.as_str() {
@@ -212,8 +178,8 @@ fn one(item: &Value, prefix: &str) -> Result<MechanismSpec, InputError> {
         }
     };
     let kind = match kind_name.as_str() {
-        "twist-modes" => MechanismKind::TwistModes(modes(&r)?),
-        "camber-flap" => flap(&r)?,
+        "twist-modes" => MechanismKind::TwistModes(modes(&r, hub)?),
+        "camber-flap" => flap(&r, hub)?,
         _ => MechanismKind::TwistLimited,
     };
     Ok(MechanismSpec {
@@ -225,7 +191,7 @@ fn one(item: &Value, prefix: &str) -> Result<MechanismSpec, InputError> {
 }
 
 /// A camber flap's geometry and factors.
-fn flap(r: &TableReader<'_>) -> Result<MechanismKind, InputError> {
+fn flap(r: &TableReader<'_>, hub: f64) -> Result<MechanismKind, InputError> {
     let number = |key: &str, default: Option<f64>, range: (f64, f64), what: &str| {
         let v = match r.number(key)? {
             Some(v) => v,
@@ -243,6 +209,12 @@ fn flap(r: &TableReader<'_>) -> Result<MechanismKind, InputError> {
         "from 0.05 to 0.5 (the flap's share of the chord)",
     )?;
     let x_start = number("x_start", None, (0.0, 1.0), "from the hub ratio to 1")?;
+    if x_start < hub {
+        return Err(r.invalid(
+            "x_start",
+            format!("{x_start} is inside the hub (hub ratio {hub}): give x_start from {hub} to 1"),
+        ));
+    }
     let x_end = number("x_end", Some(1.0), (0.0, 1.0), "from the hub ratio to 1")?;
     if x_end <= x_start {
         return Err(r.invalid(
@@ -272,7 +244,7 @@ fn flap(r: &TableReader<'_>) -> Result<MechanismKind, InputError> {
 }
 
 /// A twist-modes mechanism's shapes: `modes = [...]` names and `[[mechanism.mode]]` tables.
-fn modes(r: &TableReader<'_>) -> Result<Vec<ModeShape>, InputError> {
+fn modes(r: &TableReader<'_>, hub: f64) -> Result<Vec<ModeShape>, InputError> {
     let mut shapes = Vec::new();
     match r.value("modes") {
         None => {}
@@ -296,7 +268,7 @@ fn modes(r: &TableReader<'_>) -> Result<Vec<ModeShape>, InputError> {
         None => {}
         Some(Value::Array(tables)) => {
             for (k, t) in tables.iter().enumerate() {
-                shapes.push(mode_table(t, &r.name(&format!("mode[{k}]")))?);
+                shapes.push(mode_table(t, &r.name(&format!("mode[{k}]")), hub)?);
             }
         }
         Some(_) => return Err(r.invalid("mode", "must be [[mechanism.mode]] tables".into())),
@@ -307,7 +279,9 @@ fn modes(r: &TableReader<'_>) -> Result<Vec<ModeShape>, InputError> {
     Ok(shapes)
 }
 
-fn mode_table(t: &Value, prefix: &str) -> Result<ModeShape, InputError> {
+/// A tabulated mode, scaled so that its largest magnitude on the blade (`hub <= x <= 1`)
+/// is 1: the table is linear between its nodes, so that is at a node or an end.
+fn mode_table(t: &Value, prefix: &str, hub: f64) -> Result<ModeShape, InputError> {
     let r = TableReader::of(t, prefix)?;
     r.only(&["x", "shape"])?;
     let x = r.number_array("x")?.ok_or_else(|| r.missing("x"))?;
@@ -331,11 +305,21 @@ fn mode_table(t: &Value, prefix: &str) -> Result<ModeShape, InputError> {
     if let Some(k) = shape.iter().position(|v| !v.is_finite()) {
         return Err(r.invalid(&format!("shape[{k}]"), "must be a finite number".into()));
     }
-    if shape.iter().all(|v| *v == 0.0) {
+    let largest = x
+        .iter()
+        .copied()
+        .filter(|t| (hub..=1.0).contains(t))
+        .chain([hub, 1.0])
+        .map(|t| crate::propeller::interpolate(&x, &shape, t).abs())
+        .fold(0.0, f64::max);
+    if largest == 0.0 {
         return Err(r.invalid(
             "shape",
-            "is zero everywhere: a mode must move the blade".into(),
+            format!(
+                "is zero on the blade (x from the hub ratio {hub} to 1): a mode must move the blade"
+            ),
         ));
     }
+    let shape = shape.iter().map(|v| v / largest).collect();
     Ok(ModeShape::Table { x, shape })
 }

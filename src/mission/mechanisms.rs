@@ -192,14 +192,15 @@ pub fn rows(
         .map(|d| fly_near(d, &d.design.blade, Some(0.0)).ok())
         .collect();
     let sfc = mission.sfc();
+    let timed = super::is_timed(designs.iter().map(|d| &d.segment));
+    let time = |d: &SegmentDesign| {
+        if timed {
+            d.segment.duration.unwrap_or(0.0)
+        } else {
+            1.0
+        }
+    };
     let score = |flown: &[Option<CrossValues>]| -> Option<(f64, f64)> {
-        let time = |d: &SegmentDesign| {
-            if super::is_timed(designs.iter().map(|d| &d.segment)) {
-                d.segment.duration.unwrap_or(0.0)
-            } else {
-                1.0
-            }
-        };
         let mut lost = 0.0;
         let mut shaft = 0.0;
         for ((d, f), v) in designs.iter().zip(factors).zip(flown) {
@@ -305,21 +306,15 @@ pub fn rows(
             .zip(&design.shifts)
             .map(|(((k, d), b), &s)| match design.extra_drag.get(k) {
                 // A flap: flown with its drag at that segment.
-                Some(extra) => {
-                    let mut model = d.model.clone();
-                    for (st, e) in model.stations.iter_mut().zip(extra) {
-                        st.extra_drag = *e;
-                    }
-                    super::flight::fly_at_near(
-                        &model,
-                        d.target,
-                        d.flight,
-                        d.available_power,
-                        b,
-                        Some(s),
-                    )
-                    .ok()
-                }
+                Some(extra) => super::flight::fly_at_near(
+                    &d.model.with_extra_drag(extra),
+                    d.target,
+                    d.flight,
+                    d.available_power,
+                    b,
+                    Some(s),
+                )
+                .ok(),
                 None => fly_near(d, b, Some(s)).ok(),
             })
             .collect();

@@ -124,3 +124,31 @@ pub fn mission_in_tempdir(text: &str) -> (tempfile::TempDir, PathBuf) {
     std::fs::write(&path, text).unwrap();
     (dir, path)
 }
+
+/// `analyze FILE` at the condition of a mission's segment (`seg`: a JSON `segments` row),
+/// with `extra` arguments (a re-pitch), parsed from its JSON.
+pub fn analyze_at_segment(
+    file: &Path,
+    seg: &serde_json::Value,
+    extra: &[&str],
+) -> serde_json::Value {
+    let (j, rpm, altitude) = (
+        format!("{}", num(seg, "advance_ratio")),
+        format!("{}", num(seg, "rpm")),
+        format!("{} m", num(seg, "altitude_m")),
+    );
+    let mut args = vec![
+        "analyze",
+        file.to_str().unwrap(),
+        "-J",
+        &j,
+        "--rpm",
+        &rpm,
+        "--altitude",
+        &altitude,
+        "--format",
+        "json",
+    ];
+    args.extend_from_slice(extra);
+    run_json(&args)
+}

@@ -321,20 +321,7 @@ fn mechanism_blades_are_written_and_fly_back() {
             } else {
                 ["--power".to_string(), format!("{} hp", num(s, "power_hp"))]
             };
-            let a = run_json(&[
-                "analyze",
-                file.to_str().unwrap(),
-                "-J",
-                &format!("{}", num(seg, "advance_ratio")),
-                "--rpm",
-                &format!("{}", num(seg, "rpm")),
-                "--altitude",
-                &format!("{} m", num(seg, "altitude_m")),
-                &constraint[0],
-                &constraint[1],
-                "--format",
-                "json",
-            ]);
+            let a = analyze_at_segment(&file, seg, &[&constraint[0], &constraint[1]]);
             for (key, want) in [
                 ("power_hp", num(s, "power_hp")),
                 ("thrust_n", num(s, "thrust_n")),

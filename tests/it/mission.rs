@@ -537,18 +537,7 @@ fn mission_writes_its_blades_and_they_read_back() {
             text.contains("diameter = \"91 in\"") && text.contains(" deg\""),
             "{text}"
         );
-        let a = run_json(&[
-            "analyze",
-            file.to_str().unwrap(),
-            "-J",
-            &format!("{}", num(seg, "advance_ratio")),
-            "--rpm",
-            &format!("{}", num(seg, "rpm")),
-            "--altitude",
-            &format!("{} m", num(seg, "altitude_m")),
-            "--format",
-            "json",
-        ]);
+        let a = crate::common::analyze_at_segment(&file, seg, &[]);
         for key in ["ct", "cp"] {
             let (got, want) = (num(&a, key), num(seg, key));
             assert!(

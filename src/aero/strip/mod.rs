@@ -147,6 +147,16 @@ impl StripModel {
         })
     }
 
+    /// The same model with the drag coefficient `extra[i]` added at station `i` (a deflected
+    /// camber flap's increment; `Station::extra_drag`).
+    pub fn with_extra_drag(&self, extra: &[f64]) -> Self {
+        let mut model = self.clone();
+        for (s, e) in model.stations.iter_mut().zip(extra) {
+            s.extra_drag = *e;
+        }
+        model
+    }
+
     /// The same model without section drag (`Cd = 0`): the inviscid reference in which the
     /// optimum satisfies Betz's condition.
     pub fn inviscid(mut self) -> Self {

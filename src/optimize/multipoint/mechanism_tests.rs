@@ -1,7 +1,7 @@
 //! Tests of the mechanisms: their limits (no authority, unlimited twist), monotony in the
 //! authority, a brute-force grid, and every setting inside its box.
 
-use super::tests::{models, points};
+use super::tests::{models, points, problems};
 use super::*;
 use crate::optimize::{self, Objective};
 
@@ -63,10 +63,7 @@ fn scan(
     (0..=count)
         .filter_map(|i| {
             let u = -limit + i as f64 * (2.0 * limit / count as f64);
-            let mut model = p.model.clone();
-            for (s, c) in model.stations.iter_mut().zip(drag(u)) {
-                s.extra_drag = c;
-            }
+            let model = p.model.with_extra_drag(&drag(u));
             let blade = blade(u);
             let shift = model.collective_shift(&blade, p.target).ok()?;
             let c = model.coefficients(&blade.beta, shift);
@@ -204,16 +201,9 @@ proptest::proptest! {
     /// worse than the best fixed twist.
     #[test]
     fn settings_stay_inside_their_authority(
-        j in proptest::collection::vec(0.8f64..2.6, 3),
-        rpm in 1400.0f64..1700.0,
-        altitude in proptest::collection::vec(0.0f64..6000.0, 3),
-        loads in proptest::collection::vec(0.7f64..1.3, 3),
-        factors in proptest::collection::vec(600.0f64..20000.0, 3),
+        (conditions, loads, factors) in problems(),
         limit_deg in 0.0f64..10.0,
-        three in proptest::bool::ANY,
     ) {
-        let k = if three { 3 } else { 2 };
-        let conditions: Vec<_> = (0..k).map(|i| (j[i], rpm, altitude[i])).collect();
         let models = models(&conditions);
         proptest::prop_assume!(models.is_some());
         let models = models.unwrap();
@@ -223,9 +213,7 @@ proptest::proptest! {
         let fixed = best_fixed_twist(&points, &designs[0].blade);
         proptest::prop_assume!(fixed.is_ok());
         let fixed = fixed.unwrap();
-        let hub = models[0].propeller.hub_ratio;
         let quadratic: Vec<f64> = linear_mode(&models[0]).iter().map(|l| l * l).collect();
-        let _ = hub;
         for actuation in [
             Actuation::Modes(vec![linear_mode(&models[0])]),
             Actuation::Modes(vec![linear_mode(&models[0]), quadratic]),

@@ -106,6 +106,25 @@ pub(super) fn points<'a>(
     Some((points, designs))
 }
 
+/// A random problem: conditions, loads and factors (see [`problems`]).
+pub(super) type RandomProblem = (Vec<(f64, f64, f64)>, Vec<f64>, Vec<f64>);
+
+/// Random two- and three-point problems of the Beech blade: `(J, rpm, altitude [m])` per
+/// point (one rpm), and the points' thrust loads and factors (segment times [s]).
+pub(super) fn problems() -> impl proptest::strategy::Strategy<Value = RandomProblem> {
+    use proptest::prelude::*;
+    (
+        prop::collection::vec((0.8f64..2.6, 0.0f64..6000.0), 2..=3),
+        1400.0f64..1700.0,
+        prop::collection::vec(0.7f64..1.3, 3),
+        prop::collection::vec(600.0f64..20000.0, 3),
+    )
+        .prop_map(|(points, rpm, loads, factors)| {
+            let conditions = points.iter().map(|&(j, h)| (j, rpm, h)).collect();
+            (conditions, loads, factors)
+        })
+}
+
 /// The L-BFGS blade's lost energy [J] from `start` (what the best fixed blade was before
 /// Newton's method), no worse than the start.
 fn lbfgs_loss(points: &[ConstrainedPoint<'_>], start: &Blade) -> Option<f64> {
@@ -180,15 +199,8 @@ proptest::proptest! {
     /// from it would gain nothing beyond round-off.
     #[test]
     fn newton_is_never_worse_than_lbfgs(
-        j in proptest::collection::vec(0.8f64..2.6, 3),
-        rpm in 1400.0f64..1700.0,
-        altitude in proptest::collection::vec(0.0f64..6000.0, 3),
-        loads in proptest::collection::vec(0.7f64..1.3, 3),
-        factors in proptest::collection::vec(600.0f64..20000.0, 3),
-        three in proptest::bool::ANY,
+        (conditions, loads, factors) in problems(),
     ) {
-        let k = if three { 3 } else { 2 };
-        let conditions: Vec<_> = (0..k).map(|i| (j[i], rpm, altitude[i])).collect();
         // Problems that cannot be posed (a supersonic tip, a load no blade meets) are
         // replaced by others (proptest fails when too many are).
         let models = models(&conditions);

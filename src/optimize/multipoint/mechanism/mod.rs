@@ -100,7 +100,8 @@ pub(super) struct Layout {
     /// A flap's drag coefficients per station (`Delta Cd = drag[i] delta^2`).
     pub(super) drag: Option<Vec<f64>>,
     pub(super) limit: f64,
-    pub(super) template: Blade,
+    /// The stations' `x`.
+    pub(super) x: Vec<f64>,
     pub(super) hub: f64,
 }
 
@@ -122,7 +123,7 @@ impl Layout {
             },
             basis,
             limit: mechanism.limit,
-            template: template.clone(),
+            x: template.x.clone(),
             hub,
         }
     }
@@ -145,7 +146,7 @@ impl Layout {
                 .map(|(b, c)| b + c)
                 .collect()
         };
-        Blade::from_stations(self.template.x.clone(), beta, self.hub)
+        Blade::from_stations(self.x.clone(), beta, self.hub)
     }
 
     /// Whether variable `i` is a setting at a bound that `gradient` pushes out of the box.
@@ -170,12 +171,7 @@ impl Layout {
         x: &[f64],
         k: usize,
     ) -> Option<StripModel> {
-        let extra = self.extra_drag(x, k)?;
-        let mut model = p.model.clone();
-        for (s, e) in model.stations.iter_mut().zip(extra) {
-            s.extra_drag = e;
-        }
-        Some(model)
+        Some(p.model.with_extra_drag(&self.extra_drag(x, k)?))
     }
 
     /// `x` with every setting clamped into the box.

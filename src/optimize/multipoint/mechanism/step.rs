@@ -80,17 +80,12 @@ pub(super) fn hessian(
             // The drag's curvature in the deflection, to first order: 2 sum_i (dL/dCd_i)
             // drag_i (its second-order part and its coupling with the angles are left to
             // the line search).
-            let curvature = 2.0 * f / point_scale_power(p) * drag_slope(p, &blade, shift, drag);
+            let curvature = 2.0 * p.factor / normaliser * drag_slope(p, &blade, shift, drag);
             blocks.settings[k][(0, 0)] += curvature.max(0.0);
         }
         debug_assert_eq!(blocks.settings[k].ncols(), m);
     }
     blocks
-}
-
-/// The power scale `rho n^3 D^5` of point `p`'s condition.
-fn point_scale_power(p: &ConstrainedPoint<'_>) -> f64 {
-    p.model.condition.power_scale(p.model.propeller.diameter)
 }
 
 /// Newton's step on the free variables (zero on the held ones), or `None` when no damping
