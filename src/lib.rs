@@ -29,6 +29,7 @@ pub mod atmosphere;
 pub mod error;
 pub mod input;
 pub mod map;
+mod memo;
 pub mod mission;
 pub mod names;
 pub mod numerics;

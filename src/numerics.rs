@@ -6,11 +6,17 @@ use std::num::NonZeroUsize;
 /// Gauss-Legendre nodes and weights on `[a, b]`, increasing nodes (Bogaert's method via
 /// the `gauss-quad` crate). The rule has no node at either end, which suits the
 /// `sqrt(1 - x)` behaviour of the circulation at the tip (`docs/model.md` §5).
+/// The rule on `[-1, 1]` is computed once per `n` (every strip model of a flight uses the
+/// same one).
 pub fn gauss_legendre(n: usize, a: f64, b: f64) -> (Vec<f64>, Vec<f64>) {
-    let n = NonZeroUsize::new(n.max(1)).expect("n >= 1");
-    let rule = gauss_quad::legendre::GaussLegendre::new(n);
-    let mut pairs: Vec<(f64, f64)> = rule.as_node_weight_pairs().to_vec();
-    pairs.sort_by(|p, q| p.0.total_cmp(&q.0));
+    static RULES: crate::memo::Memo<usize, Vec<(f64, f64)>> = crate::memo::Memo::new(None);
+    let pairs = RULES.get_or_make(n.max(1), || {
+        let n = NonZeroUsize::new(n.max(1)).expect("n >= 1");
+        let rule = gauss_quad::legendre::GaussLegendre::new(n);
+        let mut pairs: Vec<(f64, f64)> = rule.as_node_weight_pairs().to_vec();
+        pairs.sort_by(|p, q| p.0.total_cmp(&q.0));
+        pairs
+    });
     let half = 0.5 * (b - a);
     let mid = 0.5 * (b + a);
     pairs
@@ -61,10 +67,25 @@ pub fn first_sign_change(
 /// near the root. `f` returns the function and its derivative. Converges when the step
 /// falls below `tol` (absolute).
 pub fn safeguarded_newton(
+    f: impl FnMut(f64) -> (f64, f64),
+    bracket: Bracket,
+    guess: Option<f64>,
+    tol: f64,
+) -> f64 {
+    safeguarded_newton_until(f, bracket, guess, tol, tol)
+}
+
+/// [`safeguarded_newton`] that also stops after a Newton step below `newton_tol` without
+/// evaluating `f` at its end: near a simple root Newton's error after a step `dx` is
+/// `|f''/(2 f')| dx^2` (Press et al. §9.4), so a Newton step of `1e-6` leaves an error of
+/// order `1e-12` where `f''/f'` is of order 1, and the evaluation that would confirm it is
+/// saved. A bisection step still has to fall below `tol`.
+pub fn safeguarded_newton_until(
     mut f: impl FnMut(f64) -> (f64, f64),
     bracket: Bracket,
     guess: Option<f64>,
     tol: f64,
+    newton_tol: f64,
 ) -> f64 {
     let Bracket { a, fa, b, fb } = bracket;
     if fa == 0.0 {
@@ -85,14 +106,15 @@ pub fn safeguarded_newton(
         let newton_leaves = ((x - hi) * dfx - fx) * ((x - lo) * dfx - fx) > 0.0;
         let too_slow = (2.0 * fx).abs() > (dx_old * dfx).abs();
         dx_old = dx;
-        if newton_leaves || too_slow || dfx == 0.0 {
-            dx = 0.5 * (hi - lo);
-            x = lo + dx;
-        } else {
+        let newton = !(newton_leaves || too_slow || dfx == 0.0);
+        if newton {
             dx = fx / dfx;
             x -= dx;
+        } else {
+            dx = 0.5 * (hi - lo);
+            x = lo + dx;
         }
-        if dx.abs() < tol {
+        if dx.abs() < tol || (newton && dx.abs() < newton_tol) {
             return x;
         }
         (fx, dfx) = f(x);
@@ -152,6 +174,34 @@ mod tests {
         assert_relative_eq!(r1, 0.739_085_133_215_160_6, max_relative = 1e-13);
         assert_relative_eq!(r2, 0.739_085_133_215_160_6, max_relative = 1e-12);
         assert!(first_sign_change(|x| x * x + 1.0, 0.0, 1.0, 0.1, 3.0).is_none());
+    }
+
+    /// Stopping after a Newton step below 1e-6 leaves an error of order that step squared
+    /// (here `|f''/(2 f')|` is below 0.5), and saves the evaluations that would confirm it.
+    #[test]
+    fn newton_stops_after_a_small_newton_step() {
+        let f = |x: f64| (x.cos() - x, -x.sin() - 1.0);
+        let br = first_sign_change(|x| f(x).0, 0.0, 1.0, 0.1, 3.0).unwrap();
+        let count = |newton_tol: f64| {
+            let mut n = 0;
+            let root = safeguarded_newton_until(
+                |x| {
+                    n += 1;
+                    f(x)
+                },
+                br,
+                Some(0.7),
+                1e-14,
+                newton_tol,
+            );
+            (root, n)
+        };
+        let ((strict, n_strict), (loose, n_loose)) = (count(1e-14), count(1e-6));
+        assert!((loose - strict).abs() < 1e-12, "{loose} against {strict}");
+        assert!(
+            n_loose < n_strict,
+            "{n_loose} evaluations against {n_strict}"
+        );
     }
 }
 

@@ -130,7 +130,7 @@ struct ControlGrid {
 }
 
 fn control_grid(n: usize) -> Arc<ControlGrid> {
-    static GRIDS: super::memo::Memo<usize, ControlGrid> = super::memo::Memo::new(None);
+    static GRIDS: crate::memo::Memo<usize, ControlGrid> = crate::memo::Memo::new(None);
     GRIDS.get_or_make(n, || {
         let theta: Vec<f64> = (0..n)
             .map(|k| FRAC_PI_2 * (k as f64 + 0.5) / n as f64)

@@ -16,7 +16,7 @@
 //! per process and node, thread-safe.
 
 use super::goldstein::{DEFAULT_PANELS, GoldsteinError, GoldsteinSolution, PITCH_RANGE};
-use super::memo::Memo;
+use crate::memo::Memo;
 use std::ops::RangeInclusive;
 use std::sync::{Arc, OnceLock};
 

@@ -4,7 +4,6 @@
 pub mod flap;
 pub mod goldstein;
 pub mod goldstein_table;
-mod memo;
 pub mod parametric;
 pub mod section;
 pub mod strip;

@@ -267,7 +267,7 @@ pub fn rows(
                 0.0
             },
             fraction_of_ideal: (fixed_figure - ideal_figure > 0.0)
-                .then(|| saved / (fixed_figure - ideal_figure)),
+                .then(|| kept_of_ideal(saved, fixed_figure, ideal_figure)),
             segments,
             iterations,
             break_even_mass: None,
@@ -468,3 +468,24 @@ pub fn ideal_actuation(designs: &[SegmentDesign], verdict: &Verdict) -> Vec<Idea
         })
         .collect()
 }
+
+/// The share of the ideal saving `fixed - ideal` that a saving `saved` keeps. The ideal is
+/// the unlimited optimum and the best fixed blade a mechanism without authority, so the
+/// share lies in `[0, 1]`; a mechanism that reaches either bound does so to the flights'
+/// round-off (a few ulp of the figure: their pitch is solved again), which is not a share
+/// above 1 or below 0 and is shown as the bound. A larger excess is kept as it is, for the
+/// tests to catch.
+fn kept_of_ideal(saved: f64, fixed: f64, ideal: f64) -> f64 {
+    let round_off = ROUND_OFF * fixed.abs();
+    let ideal_saving = fixed - ideal;
+    if saved > ideal_saving && saved - ideal_saving <= round_off {
+        1.0
+    } else if saved < 0.0 && -saved <= round_off {
+        0.0
+    } else {
+        saved / ideal_saving
+    }
+}
+
+/// Relative round-off of a mission figure flown again (see [`kept_of_ideal`]).
+const ROUND_OFF: f64 = 1e-12;

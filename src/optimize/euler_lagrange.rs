@@ -35,6 +35,11 @@ const HELIX_MARGIN: f64 = 0.017_453_292_519_943_295;
 /// times `|R''/(2 R')|` (of order 1): below 1e-17 in `Cl`, round-off. (A bisection step
 /// leaves an error below the step itself; near the root the iteration takes Newton's.)
 const LIFT_TOL: f64 = 1e-9;
+/// A Newton step below this ends the iteration without another residual: the point it
+/// reaches is off by about `|R''/(2 R')| 1e-12` in `Cl` (`numerics::safeguarded_newton_until`),
+/// below the optimiser's other tolerances, and a station whose guess is already that close
+/// (a later member of the family, moved along `dCl/dlambda`) costs one residual.
+const LIFT_NEWTON_TOL: f64 = 1e-6;
 
 /// The Euler-Lagrange residual of a station at one lift coefficient, with what the outer
 /// solves need.
@@ -142,16 +147,44 @@ fn scan_residual(
 /// bound, the bound is the optimum. `guess` (for example the solution at a nearby
 /// multiplier) only seeds the Newton iteration inside the bracket.
 pub fn optimal_lift(station: &Station, lambda: f64, guess: Option<f64>) -> Option<f64> {
-    optimal_lift_scanned(station, lambda, guess, &mut LiftScan::default())
+    optimal_lift_scanned(station, lambda, guess, &mut LiftScan::default()).map(|(cl, _)| cl)
 }
 
 /// [`optimal_lift`] with the bracketing search's slopes kept in `scan` (the same station's
-/// at earlier multipliers): the same root.
+/// at earlier multipliers): the same root, with the residual there. Newton's iteration
+/// ends with a step `dx` from its last residual, which is not evaluated again: the
+/// integrands are carried to the root along their slopes (`Tc + dTc/dCl dx`, off by
+/// `Tc'' dx^2 / 2`, below `1e-12` for `|dx| < 1e-6`), the slopes are the last point's
+/// (off by `dx`; they only seed the next member's guess and the multiplier's Newton step).
 pub fn optimal_lift_scanned(
     station: &Station,
     lambda: f64,
     guess: Option<f64>,
     scan: &mut LiftScan,
+) -> Option<(f64, Residual)> {
+    let mut last = None;
+    let root = optimal_lift_in(station, lambda, guess, scan, &mut last)?;
+    Some(match last {
+        Some((cl, r)) if (root - cl).abs() < LIFT_NEWTON_TOL => {
+            let dx = root - cl;
+            let carried = Residual {
+                tc: r.tc + r.dtc * dx,
+                pc: r.pc + r.dpc * dx,
+                ..r
+            };
+            (root, carried)
+        }
+        _ => (root, residual(station, root, lambda)),
+    })
+}
+
+/// The root of [`optimal_lift_scanned`]; `last` receives Newton's last evaluated point.
+fn optimal_lift_in(
+    station: &Station,
+    lambda: f64,
+    guess: Option<f64>,
+    scan: &mut LiftScan,
+    last: &mut Option<(f64, Residual)>,
 ) -> Option<f64> {
     // A section with stall bounds (parametric) starts inside them and stops at them.
     let bounds = station.lift_bounds();
@@ -207,14 +240,16 @@ pub fn optimal_lift_scanned(
     ) else {
         return bound.filter(|edge| (edge - start).abs() <= reach + 1e-15);
     };
-    let root = numerics::safeguarded_newton(
+    let root = numerics::safeguarded_newton_until(
         |cl| {
             let r = residual(station, cl, lambda);
+            *last = Some((cl, r));
             (r.value, r.slope)
         },
         bracket,
         guess,
         LIFT_TOL,
+        LIFT_NEWTON_TOL,
     );
     root.is_finite().then_some(root)
 }

@@ -68,10 +68,9 @@ impl<'a> Optimizer<'a> {
         let lifts = self.lift.iter_mut().zip(self.lift_rate.iter_mut());
         for ((s, scan), (cl, rate)) in stations.zip(lifts) {
             let guess = *cl + moved * *rate;
-            let root = euler_lagrange::optimal_lift_scanned(s, lambda, Some(guess), scan)
+            let (root, r) = euler_lagrange::optimal_lift_scanned(s, lambda, Some(guess), scan)
                 .ok_or(OptimizeError::NoStationOptimum { x: s.x, lambda })?;
             *cl = root;
-            let r = euler_lagrange::residual(s, root, lambda);
             ct += s.quadrature_weight * r.tc;
             cp += s.quadrature_weight * r.pc;
             *rate = 0.0;

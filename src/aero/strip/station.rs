@@ -2,14 +2,12 @@
 //! linear lift coupling (§5) and the integrands with their lift derivatives (Eqs. 2, 5,
 //! 25, 26).
 
-use super::{Condition, StripError};
 use crate::aero::parametric::ParametricPolar;
-use crate::aero::section::{Compressibility, DragPolar, DragValue};
+use crate::aero::section::{DragPolar, DragValue};
 use crate::aero::table::TablePolar;
-use crate::aero::tiploss::TipLossFactor;
-use crate::propeller::Propeller;
 use serde::Serialize;
-use std::f64::consts::PI;
+
+mod build;
 
 /// Per-station constants of the strip model at one condition.
 #[derive(Debug, Clone, PartialEq)]
@@ -94,112 +92,6 @@ pub struct StationState {
 }
 
 impl Station {
-    /// The station at `x` (`x < 1`) for `propeller` at `condition`.
-    pub fn new(
-        propeller: &Propeller,
-        condition: &Condition,
-        tip_loss: &TipLossFactor,
-        compressibility: Compressibility,
-        x: f64,
-        quadrature_weight: f64,
-    ) -> Result<Self, StripError> {
-        let helical = condition.advance_ratio.powi(2) + PI * PI * x * x;
-        let speed = condition.revs_per_second() * propeller.diameter * helical.sqrt();
-        let mach = speed / condition.atmosphere.speed_of_sound;
-        let chord = propeller.section(x).chord_over_radius * 0.5 * propeller.diameter;
-        let atmosphere = &condition.atmosphere;
-        let reynolds = atmosphere.density * speed * chord / atmosphere.viscosity();
-        Self::with_flow(
-            propeller,
-            condition,
-            tip_loss,
-            compressibility,
-            (x, quadrature_weight),
-            mach,
-            reynolds,
-        )
-    }
-
-    /// The station at `x` with quadrature weight `weight` (`at = (x, weight)`), its
-    /// section taken at Mach number `mach` and Reynolds number `reynolds` instead of the
-    /// condition's (the kinematics stay the condition's); `new` passes the condition's own.
-    pub fn with_flow(
-        propeller: &Propeller,
-        condition: &Condition,
-        tip_loss: &TipLossFactor,
-        compressibility: Compressibility,
-        at: (f64, f64),
-        mach: f64,
-        reynolds: f64,
-    ) -> Result<Self, StripError> {
-        let (x, quadrature_weight) = at;
-        let j = condition.advance_ratio;
-        let section = propeller.section(x);
-        let sigma = propeller.solidity_of(&section);
-        let helical = j * j + PI * PI * x * x;
-        if mach >= 1.0 {
-            return Err(StripError::Supersonic { x, mach });
-        }
-        let advance_angle = (j / (PI * x)).atan();
-        let tau = sigma * PI / 8.0 * helical;
-        let g0 = tip_loss.factor(x);
-        let kc = compressibility.lift_factor(mach, section.thickness_ratio);
-        // Boxed: the paper's stations, the hot path, stay small.
-        let parametric = propeller
-            .parametric
-            .map(|p| Box::new(p.at(mach, reynolds, compressibility != Compressibility::None)));
-        let rise = DragPolar {
-            cd_min: 0.0,
-            cl_min_drag: 0.0,
-            thickness: section.thickness_ratio,
-            korn_factor: propeller.korn_factor,
-            mach,
-            drag_rise: compressibility.has_drag_rise(),
-            viscous: true,
-        };
-        let table = if propeller.sections.is_empty() {
-            propeller
-                .table
-                .as_ref()
-                .map(|t| Box::new(TablePolar::new(t.clone(), reynolds, kc, rise)))
-        } else {
-            Some(Box::new(crate::aero::table::blended_sections(
-                &propeller.sections,
-                x,
-                mach,
-                reynolds,
-                compressibility != Compressibility::None,
-                kc,
-                rise,
-            )))
-        };
-        Ok(Self {
-            parametric,
-            table,
-            reynolds,
-            x,
-            quadrature_weight,
-            advance_angle,
-            advance_sin_cos: advance_angle.sin_cos(),
-            extra_drag: 0.0,
-            tau,
-            xi: PI * x * tau,
-            induced_angle_per_lift: sigma / (8.0 * x * g0 * advance_angle.sin()),
-            lift_slope: propeller.lift_slope * kc,
-            zero_lift_angle: propeller.zero_lift_angle,
-            tip_loss: g0,
-            polar: DragPolar {
-                cd_min: section.cd_min,
-                cl_min_drag: section.cl_min_drag,
-                thickness: section.thickness_ratio,
-                korn_factor: propeller.korn_factor,
-                mach,
-                drag_rise: compressibility.has_drag_rise(),
-                viscous: true,
-            },
-        })
-    }
-
     /// Lift coefficient of the section set at blade angle `beta`: the linear coupling (§5)
     /// for the paper's section; for a parametric section the root of
     /// `F(alpha) = b Cl(alpha) + alpha - (beta - phi0)`, which is strictly increasing

@@ -251,14 +251,15 @@ pub fn best_mechanism(
     x0[..n].copy_from_slice(&start.blade.beta);
     let mut shifts: Vec<f64> = start.shifts.iter().copied().take(count).collect();
     shifts.resize(count, 0.0);
-    if let Some(w) = warm.filter(|w| {
+    let warm = warm.filter(|w| {
         w.settings.len() == count
             && w.settings.iter().all(|u| u.len() == layout.m)
             && w.settings
                 .iter()
                 .flatten()
                 .all(|u| u.abs() <= mechanism.limit)
-    }) {
+    });
+    if let Some(w) = warm {
         x0[..n].copy_from_slice(&w.base.beta);
         for (k, u) in w.settings.iter().enumerate() {
             x0[n + k * layout.m..n + (k + 1) * layout.m].copy_from_slice(u);
@@ -320,6 +321,16 @@ pub fn best_mechanism(
         *s = p.model.collective_shift_near(blade, p.target, *s)?;
     }
     let loss = super::flown_loss(&flown, &blades, &final_shifts);
+    if let Some(w) = warm.filter(|w| w.loss < loss) {
+        // Round-off of the flights (their pitch solved again) may leave a design that the
+        // iteration could not improve a few ulp above the warm start it began from: the
+        // warm start is then the answer (an authority curve never falls).
+        return Ok(MechanismDesign {
+            start_loss,
+            iterations,
+            ..w.clone()
+        });
+    }
     let extra_drag = (0..count)
         .filter_map(|k| layout.extra_drag(&x, k))
         .collect();

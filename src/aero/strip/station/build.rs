@@ -1,0 +1,147 @@
+//! Building a station: its place, kinematics and section at a condition.
+
+use super::Station;
+use crate::aero::section::{Compressibility, DragPolar};
+use crate::aero::strip::{Condition, StripError};
+use crate::aero::table::TablePolar;
+use crate::aero::tiploss::TipLossFactor;
+use crate::propeller::{Propeller, Section};
+use std::f64::consts::PI;
+
+/// What a station's section is evaluated at besides its place.
+#[derive(Clone, Copy)]
+struct Flow<'a> {
+    tip_loss: &'a TipLossFactor,
+    compressibility: Compressibility,
+    mach: f64,
+    reynolds: f64,
+}
+
+impl Station {
+    /// The station at `x` (`x < 1`) for `propeller` at `condition`.
+    pub fn new(
+        propeller: &Propeller,
+        condition: &Condition,
+        tip_loss: &TipLossFactor,
+        compressibility: Compressibility,
+        x: f64,
+        quadrature_weight: f64,
+    ) -> Result<Self, StripError> {
+        let helical = condition.advance_ratio.powi(2) + PI * PI * x * x;
+        let speed = condition.revs_per_second() * propeller.diameter * helical.sqrt();
+        let mach = speed / condition.atmosphere.speed_of_sound;
+        let section = propeller.section(x);
+        let chord = section.chord_over_radius * 0.5 * propeller.diameter;
+        let atmosphere = &condition.atmosphere;
+        let reynolds = atmosphere.density * speed * chord / atmosphere.viscosity();
+        let flow = Flow {
+            tip_loss,
+            compressibility,
+            mach,
+            reynolds,
+        };
+        Self::of_section(propeller, condition, &section, flow, (x, quadrature_weight))
+    }
+
+    /// The station at `x` with quadrature weight `weight` (`at = (x, weight)`), its
+    /// section taken at Mach number `mach` and Reynolds number `reynolds` instead of the
+    /// condition's (the kinematics stay the condition's); `new` passes the condition's own.
+    pub fn with_flow(
+        propeller: &Propeller,
+        condition: &Condition,
+        tip_loss: &TipLossFactor,
+        compressibility: Compressibility,
+        at: (f64, f64),
+        mach: f64,
+        reynolds: f64,
+    ) -> Result<Self, StripError> {
+        let flow = Flow {
+            tip_loss,
+            compressibility,
+            mach,
+            reynolds,
+        };
+        Self::of_section(propeller, condition, &propeller.section(at.0), flow, at)
+    }
+
+    /// The station at `at = (x, weight)` whose section `propeller.section(x)` is known.
+    fn of_section(
+        propeller: &Propeller,
+        condition: &Condition,
+        section: &Section,
+        flow: Flow,
+        at: (f64, f64),
+    ) -> Result<Self, StripError> {
+        let Flow {
+            tip_loss,
+            compressibility,
+            mach,
+            reynolds,
+        } = flow;
+        let (x, quadrature_weight) = at;
+        let j = condition.advance_ratio;
+        let sigma = propeller.solidity_of(section);
+        let helical = j * j + PI * PI * x * x;
+        if mach >= 1.0 {
+            return Err(StripError::Supersonic { x, mach });
+        }
+        let advance_angle = (j / (PI * x)).atan();
+        let tau = sigma * PI / 8.0 * helical;
+        let g0 = tip_loss.factor(x);
+        let kc = compressibility.lift_factor(mach, section.thickness_ratio);
+        // Boxed: the paper's stations, the hot path, stay small.
+        let parametric = propeller
+            .parametric
+            .map(|p| Box::new(p.at(mach, reynolds, compressibility != Compressibility::None)));
+        let rise = DragPolar {
+            cd_min: 0.0,
+            cl_min_drag: 0.0,
+            thickness: section.thickness_ratio,
+            korn_factor: propeller.korn_factor,
+            mach,
+            drag_rise: compressibility.has_drag_rise(),
+            viscous: true,
+        };
+        let table = if propeller.sections.is_empty() {
+            propeller
+                .table
+                .as_ref()
+                .map(|t| Box::new(TablePolar::new(t.clone(), reynolds, kc, rise)))
+        } else {
+            Some(Box::new(crate::aero::table::blended_sections(
+                &propeller.sections,
+                x,
+                mach,
+                reynolds,
+                compressibility != Compressibility::None,
+                kc,
+                rise,
+            )))
+        };
+        Ok(Self {
+            parametric,
+            table,
+            reynolds,
+            x,
+            quadrature_weight,
+            advance_angle,
+            advance_sin_cos: advance_angle.sin_cos(),
+            extra_drag: 0.0,
+            tau,
+            xi: PI * x * tau,
+            induced_angle_per_lift: sigma / (8.0 * x * g0 * advance_angle.sin()),
+            lift_slope: propeller.lift_slope * kc,
+            zero_lift_angle: propeller.zero_lift_angle,
+            tip_loss: g0,
+            polar: DragPolar {
+                cd_min: section.cd_min,
+                cl_min_drag: section.cl_min_drag,
+                thickness: section.thickness_ratio,
+                korn_factor: propeller.korn_factor,
+                mach,
+                drag_rise: compressibility.has_drag_rise(),
+                viscous: true,
+            },
+        })
+    }
+}
