@@ -81,7 +81,7 @@ pub fn residual(station: &Station, cl: f64, lambda: f64) -> Residual {
 /// Grid points of the bracketing search kept per direction: at most
 /// `(pi/2) / INDUCED_STEP` (32) steps where `b` is large, `LIFT_REACH / LIFT_STEP` (15)
 /// where it is not, and one shortened last step.
-const SCAN_POINTS: usize = 34;
+const SCAN_POINTS: usize = 12;
 
 /// `dTc/dCl` and `dPc/dCl` at the grid points of one direction of a station's bracketing
 /// search, as far as they have been computed.

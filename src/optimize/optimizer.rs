@@ -463,7 +463,8 @@ mod tests {
     /// The family's exact derivative `dCP/dlambda` (implicit differentiation of every
     /// station's equation) and `dCT/dlambda = lambda dCP/dlambda` against central
     /// differences of re-solved members. h = 1e-5 gives truncation ~1e-10 and the station
-    /// roots converge to ~1e-14, so 1e-6 of the derivative's size is a safe tolerance.
+    /// roots converge to ~1e-12 (a last Newton step below 1e-6), an error of 1e-7 in the
+    /// differences, so 1e-6 of the derivative's size is a safe tolerance.
     #[test]
     fn family_derivatives_match_finite_differences() {
         let model = beech_takeoff_model();

@@ -55,6 +55,44 @@ impl Optimizer<'_> {
         None
     }
 
+    /// The root of `g(lambda) = 0` by plain Newton steps on the family's analytic slope
+    /// from `guess`, without a bracket: `g` falls monotonically along a continuous family
+    /// (`dCT/dlambda = lambda dCP/dlambda < 0`), so its root is the one a bracket would
+    /// hold. Returns the end of the first step below `NEWTON_STEP` of the multiplier, not
+    /// evaluated (off by about that step squared: `1e-10` relative, where `g''/g'` is of
+    /// the order of `1/lambda`); `None` (the caller brackets) when a step leaves
+    /// `(0, inf)`, fails to halve the previous one, a member cannot be optimised, or six
+    /// steps do not converge.
+    fn newton_near(
+        &mut self,
+        guess: f64,
+        g: impl Fn(&Member) -> f64,
+        slope: impl Fn(&Member, f64) -> f64,
+    ) -> Option<f64> {
+        const NEWTON_STEP: f64 = 1e-5;
+        if !(guess > 0.0 && guess.is_finite()) {
+            return None;
+        }
+        let mut lambda = guess;
+        let mut previous = f64::INFINITY;
+        for _ in 0..6 {
+            let m = self.member(lambda).ok()?;
+            if g(&m) == 0.0 {
+                return Some(lambda);
+            }
+            let step = g(&m) / slope(&m, lambda);
+            let next = lambda - step;
+            if !(next > 0.0 && next.is_finite()) || step.abs() > 0.5 * previous {
+                return None;
+            }
+            if step.abs() < NEWTON_STEP * lambda {
+                return Some(next);
+            }
+            (lambda, previous) = (next, step.abs());
+        }
+        None
+    }
+
     /// Optimises for `objective` as [`Optimizer::optimize`] does, starting from `guess`, the
     /// multiplier of a nearby condition's optimum (the previous step of a flight): for a
     /// power or thrust constraint the root is bracketed near the guess and found by
@@ -76,6 +114,13 @@ impl Optimizer<'_> {
             let value = move |m: &Member| if thrust { m.ct } else { m.cp };
             let g = move |m: &Member| value(m) - target;
             let slope = move |m: &Member, lambda: f64| if thrust { lambda * m.dcp } else { m.dcp };
+            if let Some(lambda) = self.newton_near(guess, g, slope)
+                && let Ok(design) = self.design_at(objective, lambda)
+                && design.coefficients.ct > 0.0
+                && design.coefficients.cp > 0.0
+            {
+                return Ok(design);
+            }
             if let Some(((a, ma), (b, mb))) = self.bracket_near(guess, g, slope) {
                 // The first iterate: Newton's step from the end nearer the root.
                 let root = self.solve_lambda((a, &ma), (b, &mb), None, |m, lambda| {
@@ -91,5 +136,54 @@ impl Optimizer<'_> {
             }
         }
         self.optimize(objective)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::aero::strip::beech_takeoff_model;
+    use crate::optimize::{Objective, Optimizer};
+
+    /// Started from a multiplier off by -50% to +100% (Newton without a bracket where it
+    /// converges, else the bracket near the guess, else the whole family), the optimum
+    /// near a guess is the one the family search finds: the same multiplier to 1e-9 (the
+    /// last Newton step below 1e-5 of it leaves about its square) and the target met to
+    /// 1e-9 of it.
+    #[test]
+    fn the_optimum_near_a_guess_is_the_family_optimum() {
+        let model = beech_takeoff_model();
+        let blade = model.table_blade().unwrap();
+        let own = model.coefficients(&blade.beta, 0.0);
+        for objective in [
+            Objective::MinPower {
+                thrust_coefficient: own.ct,
+            },
+            Objective::MaxThrust {
+                power_coefficient: own.cp,
+            },
+        ] {
+            let full = Optimizer::new(&model).optimize(objective).unwrap();
+            for factor in [0.5, 0.9, 0.999, 1.0, 1.001, 1.1, 2.0] {
+                let guess = factor * full.multiplier;
+                let near = Optimizer::new(&model)
+                    .optimize_near(objective, Some(guess))
+                    .unwrap();
+                let (a, b) = (near.multiplier, full.multiplier);
+                assert!((a - b).abs() <= 1e-9 * b, "{factor}: {a} against {b}");
+                let (got, want) = match objective {
+                    Objective::MinPower { thrust_coefficient } => {
+                        (near.coefficients.ct, thrust_coefficient)
+                    }
+                    Objective::MaxThrust { power_coefficient } => {
+                        (near.coefficients.cp, power_coefficient)
+                    }
+                    _ => unreachable!(),
+                };
+                assert!(
+                    (got - want).abs() <= 1e-9 * want,
+                    "{factor}: {got} against {want}"
+                );
+            }
+        }
     }
 }
