@@ -113,6 +113,8 @@ struct Evaluated {
     available: Option<f64>,
     /// The collective shift the blade took [rad].
     shift: f64,
+    /// The multiplier of the step's own optimum (the variable-twist blade's).
+    multiplier: Option<f64>,
 }
 
 type Evaluation = Result<Evaluated, CrossFailure>;
@@ -127,29 +129,31 @@ impl Flights<'_> {
     /// Flies `blade` (`None`: variable twist) through segment `k` at weight `weight` [N];
     /// within the engine's power when `limited` (a step), or not (the estimate of a
     /// step's power that places its midpoint).
-    /// `shift` is the blade's shift at a nearby weight (the previous step), a warm start.
+    /// `previous` is the blade's evaluation at a nearby weight (the previous step), a warm
+    /// start for its shift and its optimum's multiplier.
     fn evaluate(
         &self,
         k: usize,
         blade: Option<&Blade>,
         weight: f64,
         limited: bool,
-        shift: Option<f64>,
+        previous: Option<&Evaluated>,
     ) -> Evaluation {
         let d = &self.designs[k];
         let segment = &d.segment;
-        let values = |v: CrossValues, lost: f64, available: Option<f64>| Evaluated {
+        let values = |v: CrossValues, lost: f64, available: Option<f64>, multiplier| Evaluated {
             power: v.power,
             lost,
             thrust: v.thrust,
             available,
             shift: v.shift,
+            multiplier,
         };
         let aircraft = self.mission.aircraft.map(|a| a.with_weight(weight));
         if !segment.depends_on_weight() || aircraft.is_none() {
             let v = fly(d, blade.unwrap_or(&d.design.blade))?;
             let lost = lost_power(d, &v);
-            return Ok(values(v, lost, d.available_power));
+            return Ok(values(v, lost, d.available_power, None));
         }
         let point =
             segment_point(self.mission, segment, self.cd0, aircraft.as_ref()).map_err(at_weight)?;
@@ -158,12 +162,16 @@ impl Flights<'_> {
             .expect("a weight-dependent segment has a thrust requirement");
         let own = match (blade, segment.evaluate) {
             (Some(_), CrossConstraint::Thrust) => None,
-            // From the segment's design (at its mean weight), which is near every step's.
-            _ => Some(
-                optimum_near(segment, &point, Some(d.design.multiplier))
-                    .map_err(at_weight)?
-                    .1,
-            ),
+            // From the previous step's optimum, else the segment's design (at its mean
+            // weight), which is near every step's.
+            _ => {
+                let guess = previous.and_then(|p| p.multiplier);
+                Some(
+                    optimum_near(segment, &point, guess.or(Some(d.design.multiplier)))
+                        .map_err(at_weight)?
+                        .1,
+                )
+            }
         };
         let target = match (&own, segment.evaluate) {
             (Some(o), CrossConstraint::Power) => PitchTarget::PowerCoefficient(o.coefficients.cp),
@@ -178,7 +186,7 @@ impl Flights<'_> {
         // fixed blade is re-pitched from its shift at the previous step.
         let guess = match blade {
             None => Some(0.0),
-            Some(_) => shift,
+            Some(_) => previous.map(|p| p.shift),
         };
         let v = fly_at_near(
             &point.model,
@@ -189,7 +197,8 @@ impl Flights<'_> {
             guess,
         )?;
         let lost = lost_power_at(&point.model, &v);
-        Ok(values(v, lost, point.available_power))
+        let multiplier = own.as_ref().map(|o| o.multiplier);
+        Ok(values(v, lost, point.available_power, multiplier))
     }
 
     /// Flies segment `k` from weight `weight` [N]; returns the segment and the end weight.
@@ -260,7 +269,7 @@ impl Flights<'_> {
             let e = match fixed {
                 Some(e) => e,
                 None => self
-                    .evaluate(k, blade, mid, true, Some(predictor.shift))
+                    .evaluate(k, blade, mid, true, Some(&predictor))
                     .map_err(|e| at_step(step, mid, e))?,
             };
             out.step_table.push(record(mid, &e));
