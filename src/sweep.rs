@@ -9,11 +9,15 @@
 //! independent and results are collected in point order.
 
 use crate::input::InputError;
-use crate::mission::fields::{self, Field, SEGMENT_FIELDS};
-use crate::mission::{Mission, MissionError, NoVerdict, file, study};
-use crate::units;
+use crate::mission::mechanisms::RowKind;
+use crate::mission::{MissionError, NoVerdict, study};
 use rayon::prelude::*;
-use std::path::Path;
+
+mod template;
+mod vary;
+
+pub use template::Template;
+pub use vary::{Vary, parse_vary};
 
 /// Why a sweep cannot start.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -29,102 +33,9 @@ pub enum PointFailure {
     Mission(#[from] MissionError),
     #[error(transparent)]
     NoVerdict(#[from] NoVerdict),
-}
-
-/// One varied field.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Vary {
-    /// The segment's name, or `aircraft`.
-    pub table: String,
-    pub field: String,
-    /// Column label, with the unit of `START` (e.g. `dash.speed_kt`).
-    pub label: String,
-    /// The unit of `START` as written (`kt`; empty for plain numbers).
-    pub unit: String,
-    /// Values in the file's SI units.
-    pub values: Vec<f64>,
-    /// The same values in the unit of `START`, for tables.
-    pub shown: Vec<f64>,
-}
-
-fn vary_error(spec: &str, message: String) -> InputError {
-    InputError::field(&format!("--vary {spec}"), message)
-}
-
-/// Parses `SEGMENT.FIELD=START..END:COUNT` against the mission's segment names.
-pub fn parse_vary(spec: &str, segments: &[String]) -> Result<Vary, InputError> {
-    let (target, range) = spec.split_once('=').ok_or_else(|| {
-        vary_error(
-            spec,
-            "expected SEGMENT.FIELD=START..END:COUNT, e.g. dash.speed=220kt..320kt:11".into(),
-        )
-    })?;
-    let (table, field) = target.rsplit_once('.').ok_or_else(|| {
-        vary_error(
-            spec,
-            format!(
-                "'{target}' is not SEGMENT.FIELD (or aircraft.FIELD, engine.FIELD, propeller.diameter)"
-            ),
-        )
-    })?;
-    let fields: &'static [Field] = if let Some(f) = fields::of_place(table) {
-        f
-    } else {
-        if !segments.iter().any(|s| s == table) {
-            return Err(vary_error(
-                spec,
-                format!(
-                    "no segment '{table}'; the mission has: {}",
-                    segments.join(", ")
-                ),
-            ));
-        }
-        &SEGMENT_FIELDS
-    };
-    let field_spec = fields::find(fields, field).ok_or_else(|| {
-        let names: Vec<&str> = fields.iter().map(|f| f.name).collect();
-        vary_error(
-            spec,
-            format!(
-                "'{field}' cannot be varied; use one of: {}",
-                names.join(", ")
-            ),
-        )
-    })?;
-    let (values, shown, written) = grid_values(spec, target, range, field_spec)?;
-    let unit = written.replace('/', "_per_").replace('^', "");
-    let label = if unit.is_empty() {
-        target.to_string()
-    } else {
-        format!("{target}_{unit}")
-    };
-    Ok(Vary {
-        table: table.to_string(),
-        field: field.to_string(),
-        label,
-        unit: written,
-        values,
-        shown,
-    })
-}
-
-/// The `START..END:COUNT` part of a vary: the values in SI, the same in the unit of
-/// `START`, and that unit as written.
-fn grid_values(
-    spec: &str,
-    target: &str,
-    range: &str,
-    field_spec: &Field,
-) -> Result<(Vec<f64>, Vec<f64>, String), InputError> {
-    let r = units::parse_range(
-        &format!("--vary {target}"),
-        range,
-        field_spec.kind,
-        MAX_POINTS,
-    )
-    .map_err(|m| vary_error(spec, m))?;
-    let shown = r.values.iter().map(|v| v / r.unit_factor).collect();
-    Ok((r.values, shown, r.unit))
+    /// The mechanisms that the sweep varies could not be designed at the point.
+    #[error("the mechanisms: {0}")]
+    Mechanisms(String),
 }
 
 /// A shard `I/N` (1-based `I`).
@@ -213,70 +124,6 @@ pub fn shard_from_slurm(
         ));
     }
     Ok((id - min + 1, count))
-}
-
-/// A mission, read and validated once, ready to be varied.
-#[derive(Debug, Clone)]
-pub struct Template {
-    mission: Mission,
-}
-
-impl Template {
-    /// A checksum of the parsed mission (propeller, aircraft, segments, model options):
-    /// the parts of a sharded sweep merge only when it is the same.
-    pub fn checksum(&self) -> String {
-        use sha2::{Digest, Sha256};
-        let digest = Sha256::digest(format!("{:?}", self.mission).as_bytes());
-        digest.iter().map(|b| format!("{b:02x}")).collect()
-    }
-
-    /// Reads and validates a mission file (and its propeller file).
-    pub fn load(path: &Path) -> Result<Self, SweepError> {
-        // A sweep's table has no mechanism columns: its points do not design them.
-        let mut mission = file::load(path)?;
-        mission.mechanisms.clear();
-        Ok(Self { mission })
-    }
-
-    /// The mission as read.
-    pub fn base(&self) -> &Mission {
-        &self.mission
-    }
-
-    /// Overrides the mission's [model] options (command-line flags).
-    pub fn override_model(
-        &mut self,
-        tip_loss: Option<crate::aero::tiploss::TipLoss>,
-        compressibility: Option<crate::aero::section::Compressibility>,
-        stations: Option<usize>,
-    ) {
-        let o = &mut self.mission.options;
-        o.tip_loss = tip_loss.unwrap_or(o.tip_loss);
-        o.compressibility = compressibility.unwrap_or(o.compressibility);
-        o.stations = stations.unwrap_or(o.stations);
-    }
-
-    /// Names of the mission's segments.
-    pub fn segment_names(&self) -> Vec<String> {
-        self.mission
-            .segments
-            .iter()
-            .map(|s| s.name.clone())
-            .collect()
-    }
-
-    /// The mission with the varied fields set to grid values `values` (one per vary, in
-    /// SI), each checked as the mission reader checks it.
-    pub fn mission(&self, varies: &[Vary], values: &[f64]) -> Result<Mission, InputError> {
-        let mut m = self.mission.clone();
-        for (v, &x) in varies.iter().zip(values) {
-            let error =
-                |message: String| InputError::field(&format!("--vary {}", v.label), message);
-            let set = fields::set(&mut m, &v.table, &v.field, x);
-            set.map_err(error)?;
-        }
-        Ok(m)
-    }
 }
 
 /// Most points a sweep may have: at the TBM study's 1.3 ms per point on two cores this
@@ -421,6 +268,22 @@ pub struct PointResult {
     pub shaft_energy_saving_percent: Option<f64>,
     /// The break-even mechanism mass [kg], when there is one.
     pub break_even_mass_kg: Option<f64>,
+    /// Each mechanism that a vary names, as designed at the point (in the file's order).
+    pub mechanisms: Vec<MechanismPoint>,
+}
+
+/// A mechanism at one point of a sweep (a row of the study's mechanism table).
+#[derive(Debug, Clone, PartialEq)]
+pub struct MechanismPoint {
+    pub name: String,
+    /// The saving of the mission's objective against the best fixed blade [%].
+    pub saving_percent: f64,
+    /// The share of the ideal variable twist's saving it keeps.
+    pub fraction_of_ideal: Option<f64>,
+    /// The mass that cancels its saving [kg].
+    pub break_even_mass_kg: Option<f64>,
+    /// Its saving less what its `mass` costs [kg of fuel, or J], when it has a mass.
+    pub net_saving: Option<f64>,
 }
 
 /// One grid point.
@@ -447,6 +310,21 @@ pub fn run_point(template: &Template, varies: &[Vary], index: usize, at: &[usize
             let warnings = s.warnings.iter().map(ToString::to_string).collect();
             let warning_codes = s.warnings.iter().map(|w| w.code()).collect();
             let payoff = s.payoff;
+            let mechanisms = match s.mechanisms {
+                None => Vec::new(),
+                Some(Ok(rows)) => rows
+                    .into_iter()
+                    .filter(|r| matches!(r.kind, RowKind::Mechanism(_)))
+                    .map(|r| MechanismPoint {
+                        name: r.name,
+                        saving_percent: r.saving_percent,
+                        fraction_of_ideal: r.fraction_of_ideal,
+                        break_even_mass_kg: r.break_even_mass,
+                        net_saving: r.net_saving,
+                    })
+                    .collect(),
+                Some(Err(reason)) => return Err(PointFailure::Mechanisms(reason)),
+            };
             let v = s.verdict?;
             let fuel = payoff
                 .as_ref()
@@ -466,6 +344,7 @@ pub fn run_point(template: &Template, varies: &[Vary], index: usize, at: &[usize
                 break_even_mass_kg: payoff
                     .as_ref()
                     .and_then(|p| p.break_even.as_ref().ok().map(|b| b.mass)),
+                mechanisms,
             })
         });
     SweepPoint {

@@ -49,8 +49,8 @@ fn mission(c: &mut Criterion) {
     let template = sweep::Template::load(&mission_path()).unwrap();
     let names = template.segment_names();
     let varies = vec![
-        sweep::parse_vary("dash.speed=220kt..320kt:10", &names).unwrap(),
-        sweep::parse_vary("loiter.duration=1h..6h:4", &names).unwrap(),
+        sweep::parse_vary("dash.speed=220kt..320kt:10", &names, &[]).unwrap(),
+        sweep::parse_vary("loiter.duration=1h..6h:4", &names, &[]).unwrap(),
     ];
     let points = sweep::grid_size(&varies) as u64;
     let mut group = c.benchmark_group("sweep_40_points");

@@ -378,10 +378,11 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
         );
     }
     let segments = template.segment_names();
+    let mechanisms = template.mechanism_names();
     let varies = args
         .vary
         .iter()
-        .map(|v| sweep::parse_vary(v, &segments))
+        .map(|v| sweep::parse_vary(v, &segments, &mechanisms))
         .collect::<std::result::Result<Vec<_>, _>>()?;
     let size = sweep::check_grid(&varies)?;
     let shard = match args.shard.as_deref() {

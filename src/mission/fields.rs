@@ -144,6 +144,12 @@ pub const PROPELLER_FIELDS: [Field; 1] = [Field::quantity(
     Accepts::Positive,
 )];
 
+/// The numeric fields of a `[[mechanism]]` that a sweep may vary.
+pub const MECHANISM_FIELDS: [Field; 2] = [
+    Field::quantity("limit", Kind::Angle, "rad", Accepts::NonNegative),
+    Field::quantity("mass", Kind::Weight, "N", Accepts::NonNegative),
+];
+
 /// The field `name` of `fields`.
 pub fn find(fields: &'static [Field], name: &str) -> Option<&'static Field> {
     fields.iter().find(|f| f.name == name)
@@ -244,6 +250,13 @@ pub fn of_place(place: &str) -> Option<&'static [Field]> {
 /// Sets field `name` of `place` (`aircraft`, `engine`, `propeller` or a segment's name)
 /// of `mission` to `v` (SI), checked as the mission reader checks it.
 pub fn set(mission: &mut super::Mission, place: &str, name: &str, v: f64) -> Result<(), String> {
+    let is_segment = mission.segments.iter().any(|s| s.name == place);
+    if of_place(place).is_none()
+        && !is_segment
+        && let Some(m) = mission.mechanisms.iter_mut().find(|m| m.name == place)
+    {
+        return set_mechanism(m, name, v);
+    }
     let fields = of_place(place).unwrap_or(&SEGMENT_FIELDS);
     let what = of_place(place).map_or("a segment", |_| place);
     find(fields, name)
@@ -269,6 +282,22 @@ pub fn set(mission: &mut super::Mission, place: &str, name: &str, v: f64) -> Res
             None => Err(format!("the mission has no segment '{segment}'")),
         },
     }
+}
+
+/// Sets field `name` of a mechanism to `v` (SI), with the reader's ranges.
+fn set_mechanism(
+    m: &mut super::mechanism_file::MechanismSpec,
+    name: &str,
+    v: f64,
+) -> Result<(), String> {
+    find(&MECHANISM_FIELDS, name)
+        .ok_or_else(|| format!("'{name}' is not a mechanism field (limit, mass)"))?
+        .check(v)?;
+    match name {
+        "limit" => m.limit = super::mechanism_file::checked_limit(v)?,
+        _ => m.mass = Some(super::mechanism_file::checked_mass(v)?),
+    }
+    Ok(())
 }
 
 /// Sets field `name` of `engine` to `v` (SI, already checked for sign); the reader's

@@ -157,25 +157,10 @@ fn one(item: &Value, prefix: &str, hub: f64) -> Result<MechanismSpec, InputError
     let limit = r
         .quantity("limit", Kind::Angle)?
         .ok_or_else(|| r.missing("limit"))?;
-    let max = MAX_LIMIT_DEG.to_radians();
-    if !(0.0..=max).contains(&limit) {
-        return Err(r.invalid(
-            "limit",
-            format!(
-                "{:.3} deg must be from 0 to {MAX_LIMIT_DEG} deg (the largest setting either way)",
-                limit.to_degrees()
-            ),
-        ));
-    }
+    let limit = checked_limit(limit).map_err(|m| r.invalid("limit", m))?;
     let mass = match r.quantity("mass", Kind::Weight)? {
         None => None,
-        Some(w) => {
-            let m = w / crate::units::STANDARD_GRAVITY;
-            if !(0.0..1e6).contains(&m) {
-                return Err(r.invalid("mass", format!("{m} kg must be from 0 to 1e6 kg")));
-            }
-            Some(m)
-        }
+        Some(w) => Some(checked_mass(w).map_err(|m| r.invalid("mass", m))?),
     };
     let kind = match kind_name.as_str() {
         "twist-modes" => MechanismKind::TwistModes(modes(&r, hub)?),
@@ -188,6 +173,31 @@ fn one(item: &Value, prefix: &str, hub: f64) -> Result<MechanismSpec, InputError
         limit,
         mass,
     })
+}
+
+/// An authority [rad] as the reader takes it: from 0 to [`MAX_LIMIT_DEG`], else what
+/// would be valid.
+pub fn checked_limit(limit: f64) -> Result<f64, String> {
+    let max = MAX_LIMIT_DEG.to_radians();
+    if (0.0..=max).contains(&limit) {
+        Ok(limit)
+    } else {
+        Err(format!(
+            "{:.3} deg must be from 0 to {MAX_LIMIT_DEG} deg (the largest setting either way)",
+            limit.to_degrees()
+        ))
+    }
+}
+
+/// A mechanism's mass [kg] from its weight `w` [N] (`mass = "12 kg"` is read as a
+/// weight): from 0 to 1e6 kg, else what would be valid.
+pub fn checked_mass(w: f64) -> Result<f64, String> {
+    let m = w / crate::units::STANDARD_GRAVITY;
+    if (0.0..1e6).contains(&m) {
+        Ok(m)
+    } else {
+        Err(format!("{m} kg must be from 0 to 1e6 kg"))
+    }
 }
 
 /// A camber flap's geometry and factors.

@@ -28,6 +28,17 @@ impl Counts {
     }
 }
 
+/// Each mechanism that a vary names (the points design those alone), in vary order.
+fn varied_mechanisms(varies: &[Vary]) -> Vec<&str> {
+    let mut names: Vec<&str> = Vec::new();
+    for v in varies.iter().filter(|v| v.mechanism) {
+        if !names.contains(&v.table.as_str()) {
+            names.push(&v.table);
+        }
+    }
+    names
+}
+
 /// One row per point: the point number, the varied values, then the verdict columns
 /// (empty where the point failed, with the reason in `status`).
 pub fn frame_of(
@@ -85,6 +96,21 @@ pub fn frame_of(
             r.shaft_energy_saving_percent
         }));
         columns.push(opt("break_even_mass_kg".into(), &|r| r.break_even_mass_kg));
+    }
+    for name in varied_mechanisms(varies) {
+        let of =
+            |r: &crate::sweep::PointResult| r.mechanisms.iter().find(|m| m.name == name).cloned();
+        columns.push(opt(format!("mechanism_{name}_saving_percent"), &|r| {
+            of(r).map(|m| m.saving_percent)
+        }));
+        columns.push(opt(format!("mechanism_{name}_fraction_of_ideal"), &|r| {
+            of(r).and_then(|m| m.fraction_of_ideal)
+        }));
+        if timed {
+            columns.push(opt(format!("mechanism_{name}_break_even_mass_kg"), &|r| {
+                of(r).and_then(|m| m.break_even_mass_kg)
+            }));
+        }
     }
     // Codes, not texts: the summary gives each code's text once.
     columns.push(super::table::text_column(
@@ -255,6 +281,16 @@ pub fn terminal_table(points: &[SweepPoint], varies: &[Vary]) -> String {
             .map(|p| ok(p).map(|r| r.lost_energy_saving_percent)),
         4,
     );
+    // Each varied mechanism: the share of the ideal saving it keeps.
+    for name in varied_mechanisms(varies) {
+        let kept = points.iter().map(|p| {
+            ok(p)
+                .and_then(|r| r.mechanisms.iter().find(|m| m.name == name))
+                .and_then(|m| m.fraction_of_ideal)
+                .map(|f| 100.0 * f)
+        });
+        t = t.number(&format!("{name} keeps"), "% of ideal", kept, 4);
+    }
     t = t.text(
         "status",
         points.iter().map(|p| match &p.result {

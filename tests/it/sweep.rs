@@ -54,12 +54,12 @@ fn shards_recombine_to_the_full_sweep() {
 #[test]
 fn grid_order_and_values() {
     let segments = vec!["dash".to_string(), "loiter".to_string()];
-    let a = sweep::parse_vary("dash.speed=220kt..320kt:11", &segments).unwrap();
+    let a = sweep::parse_vary("dash.speed=220kt..320kt:11", &segments, &[]).unwrap();
     assert_eq!(a.label, "dash.speed_kt");
     assert_eq!(a.values.len(), 11);
     assert!((a.shown[1] - 230.0).abs() < 1e-9);
     assert!((a.values[0] - 220.0 * 1852.0 / 3600.0).abs() < 1e-9);
-    let b = sweep::parse_vary("loiter.duration=1h..6h:6", &segments).unwrap();
+    let b = sweep::parse_vary("loiter.duration=1h..6h:6", &segments, &[]).unwrap();
     let varies = [a, b];
     assert_eq!(sweep::check_grid(&varies).unwrap(), 66);
     assert_eq!(sweep::grid_size(&varies), 66);
@@ -74,7 +74,7 @@ fn grid_order_and_values() {
 fn bad_vary_specs_exit_2() {
     let m = tbm_mission();
     for (spec, expect) in [
-        ("dsh.speed=220kt..320kt:3", "no segment 'dsh'"),
+        ("dsh.speed=220kt..320kt:3", "no segment or mechanism 'dsh'"),
         ("dash.sped=220kt..320kt:3", "cannot be varied"),
         ("dash.speed=220hp..320hp:3", "power"),
         ("dash.speed=220kt..320kt:0", "COUNT"),
@@ -213,4 +213,84 @@ fn sweep_warnings_are_codes_with_their_text_once_in_the_summary() {
         assert_eq!(lines.count(), 1, "{code} in\n{summary}");
     }
     assert!(summary.contains("Korn's drag rise"), "{summary}");
+}
+
+/// A sweep varies a mechanism's authority (`MECHANISM.limit`): each point designs that
+/// mechanism alone, so its saving at each limit is what `mission --authority` reports at
+/// that limit. There each limit starts from the smaller one's design, here from the best
+/// fixed blade: the same optimum to the optimiser's tolerance (1e-6 of the saving, far
+/// below the 10% that separates neighbouring limits). No authority saves nothing, and the
+/// saving never falls as the authority grows.
+#[test]
+fn a_sweep_varies_a_mechanism_authority() {
+    let m = tbm_mission();
+    let swept = crate::common::run_json(&[
+        "sweep",
+        m.as_str(),
+        "--vary",
+        "root torsion.limit=0deg..3deg:4",
+        "--format",
+        "json",
+    ]);
+    let rows = swept.as_array().unwrap();
+    assert_eq!(rows.len(), 4);
+    let column = "mechanism_root torsion_saving_percent";
+    let saving: Vec<f64> = rows.iter().map(|r| crate::common::num(r, column)).collect();
+    assert_eq!(saving[0], 0.0, "no authority saves nothing");
+    assert!(saving.windows(2).all(|w| w[1] > w[0]), "{saving:?}");
+    // Only the varied mechanism is designed: the others have no columns.
+    assert!(
+        rows[0]
+            .get("mechanism_camber flap_saving_percent")
+            .is_none()
+    );
+    let study = crate::common::run_json(&[
+        "mission",
+        m.as_str(),
+        "--authority",
+        "1,2,3",
+        "--format",
+        "json",
+    ]);
+    for (k, limit) in [1.0, 2.0, 3.0].into_iter().enumerate() {
+        let p = study["authority"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|p| {
+                p["mechanism"] == "root torsion"
+                    && (crate::common::num(p, "limit_deg") - limit).abs() < 1e-9
+            })
+            .unwrap();
+        let want = crate::common::num(p, "saving_percent");
+        let got = saving[k + 1];
+        assert!(
+            (got - want).abs() <= 1e-6 * want,
+            "{limit} deg: sweep {got}% against --authority {want}%"
+        );
+    }
+}
+
+/// A mechanism's vary names the mechanism and field it cannot take, and a limit beyond the
+/// reader's range is refused before any point runs.
+#[test]
+fn mechanism_varies_are_checked() {
+    let m = tbm_mission();
+    for (spec, says) in [
+        (
+            "flap.limit=0deg..4deg:3",
+            "mechanisms: root torsion, limited twist, camber flap",
+        ),
+        ("root torsion.chord=0.1..0.2:2", "use one of: limit, mass"),
+        (
+            "root torsion.limit=40deg..45deg:2",
+            "must be from 0 to 30 deg",
+        ),
+        ("root torsion.limit=-1deg..1deg:2", "must not be negative"),
+    ] {
+        let o = run(&["sweep", m.as_str(), "--vary", spec]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{spec}: {err}");
+        assert!(err.contains(says), "{spec}: {err}");
+    }
 }
