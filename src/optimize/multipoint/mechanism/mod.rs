@@ -78,8 +78,11 @@ pub struct MechanismDesign {
 const ITERATIONS: u64 = 60;
 /// Most halvings of a step that does not lower `L`.
 const HALVINGS: usize = 30;
-/// The largest change of a variable [rad] below which the iteration has converged.
-const STEP_TOL: f64 = 1e-9;
+/// The largest change of a variable [rad] below which the iteration has converged: as
+/// for the best fixed twist (`newton::STEP_TOL`), once the active bounds have settled the
+/// next step would be of the order of this one's square, so the variables are within
+/// about 1e-12 rad of the stationary point and the loss within round-off of its value.
+const STEP_TOL: f64 = 1e-6;
 /// The loss's relative round-off (as `newton`'s).
 const ROUND_OFF: f64 = 1e-14;
 /// The damping of the singular directions, relative to the mean curvature.
