@@ -54,6 +54,17 @@ pub enum OptimizeError {
         lambda_min: f64,
     },
     #[error(
+        "{quantity} = {target:.6} is not met by any optimum blade at this condition: the optimum family jumps over it at lambda = {lambda:.6} (a station's optimum changes branch, as a table polar's stall or a second lift maximum makes it), from {before:.6} to {after:.6}; targets up to {before:.6} or from {after:.6} are reachable on either side"
+    )]
+    FamilyJumps {
+        quantity: &'static str,
+        target: f64,
+        lambda: f64,
+        /// The constraint's value just below and just above the jump.
+        before: f64,
+        after: f64,
+    },
+    #[error(
         "the optimum family produces no thrust at this condition (CT = {ct:.6} already at its first member, lambda = {lambda:.4})"
     )]
     NoThrust { ct: f64, lambda: f64 },

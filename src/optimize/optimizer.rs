@@ -2,6 +2,7 @@
 //! the scalar searches in `lambda` that pick the member each objective asks for
 //! (`docs/model.md` §6).
 
+mod constraint;
 mod near;
 
 use super::{Design, Objective, OptimizeError, euler_lagrange, lock_to_multiplier};
@@ -12,7 +13,6 @@ use crate::numerics::{self, Bracket};
 /// stations' lift (`euler_lagrange`), the point returned after a Newton step below it is
 /// off by about the step squared, below 1e-15.
 const MULTIPLIER_TOL: f64 = 1e-8;
-
 /// One member of the optimum family: `CT`, `CP` and `dCP/dlambda`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Member {
@@ -340,6 +340,7 @@ impl<'a> Optimizer<'a> {
                     self.solve_lambda((zero.lambda, &zero), (m_hi.lambda, &m_hi), None, |m, _| {
                         (m.cp - power_coefficient, m.dcp)
                     })?;
+                let lambda = self.settled(objective, lambda, zero.lambda, m_hi.lambda)?;
                 if self.member(lambda)?.ct <= 0.0 {
                     return Err(unreachable(self));
                 }
@@ -362,15 +363,17 @@ impl<'a> Optimizer<'a> {
                         lambda_min: zero.lambda,
                     });
                 }
-                self.solve_lambda(
+                let lambda = self.solve_lambda(
                     (zero.lambda, &zero),
                     (m_hi.lambda, &m_hi),
                     None,
                     |m, lambda| (m.ct - thrust_coefficient, lambda * m.dcp),
-                )?
+                )?;
+                self.settled(objective, lambda, zero.lambda, m_hi.lambda)?
             }
         };
         let design = self.design_at(objective, lambda)?;
+        self.check_met(objective, &design)?;
         let c = design.coefficients;
         if matches!(
             objective,

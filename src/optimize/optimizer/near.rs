@@ -116,6 +116,7 @@ impl Optimizer<'_> {
             let slope = move |m: &Member, lambda: f64| if thrust { lambda * m.dcp } else { m.dcp };
             if let Some(lambda) = self.newton_near(guess, g, slope)
                 && let Ok(design) = self.design_at(objective, lambda)
+                && Self::meets(objective, &design)
                 && design.coefficients.ct > 0.0
                 && design.coefficients.cp > 0.0
             {
@@ -128,6 +129,7 @@ impl Optimizer<'_> {
                 });
                 if let Ok(lambda) = root
                     && let Ok(design) = self.design_at(objective, lambda)
+                    && Self::meets(objective, &design)
                     && design.coefficients.ct > 0.0
                     && design.coefficients.cp > 0.0
                 {

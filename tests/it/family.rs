@@ -1,0 +1,103 @@
+//! Issue 22, items 1 and 2: a constrained optimum meets its target or says that the family
+//! jumps over it; the maximum-efficiency optimum is beaten by nothing the engine can make.
+
+use crate::common::{root, run};
+
+/// The Beech blade with one XFOIL table (NACA 4412 at Re 2e5): its stations' optima jump
+/// between branches of the table's lift curve as the multiplier moves.
+fn one_table_blade(dir: &std::path::Path) -> String {
+    let text = std::fs::read_to_string(root().join("missions/props/beech1900d-naca4412.toml"))
+        .unwrap()
+        .replace("\"polars/naca4412_re5e5.pol\",", "")
+        .replace("\"polars/naca4412_re1e6.pol\",", "")
+        .replace("\"polars/naca4412_re3e6.pol\",", "")
+        .replace(
+            "polars/",
+            &format!("{}/", root().join("missions/props/polars").display()),
+        );
+    let path = dir.join("one-table.toml");
+    std::fs::write(&path, text).unwrap();
+    path.to_str().unwrap().to_string()
+}
+
+fn optimize_ct(blade: &str, j: &str, rpm: &str, ct: &str) -> std::process::Output {
+    run(&[
+        "optimize",
+        blade,
+        "-J",
+        j,
+        "--rpm",
+        rpm,
+        "--thrust-coefficient",
+        ct,
+        "--format",
+        "json",
+    ])
+}
+
+/// Where the family jumps over the target (J 0.3, 1200 rpm: CT falls from 0.10007 to
+/// 0.09985 within 1e-6 of the multiplier), the target is refused with the values on either
+/// side; each of those, and a target inside the family's smooth part, is then met to 1e-7
+/// of it (the optimiser's check; before, the bracket's end was returned with exit 0).
+#[test]
+fn a_target_the_family_jumps_over_is_refused_with_the_values_either_side() {
+    let dir = tempfile::tempdir().unwrap();
+    let blade = one_table_blade(dir.path());
+    let out = optimize_ct(&blade, "0.3", "1200", "0.1");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("jumps over it"), "{err}");
+    // "from BEFORE to AFTER": the target lies between them.
+    let values: Vec<f64> = err
+        .split("from ")
+        .nth(1)
+        .unwrap()
+        .split(';')
+        .next()
+        .unwrap()
+        .split(" to ")
+        .map(|v| v.trim().parse().unwrap())
+        .collect();
+    let (before, after) = (values[0], values[1]);
+    assert!(before > 0.1 && after < 0.1, "{before} {after}");
+    // Targets on either side of the jump (1e-4 inside each) are met.
+    for ct in [before * (1.0 + 1e-4), after * (1.0 - 1e-4)] {
+        let o = optimize_ct(&blade, "0.3", "1200", &ct.to_string());
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let d: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let got = d["ct"].as_f64().unwrap();
+        assert!((got - ct).abs() <= 1e-7 * ct, "{got} against {ct}");
+    }
+}
+
+/// Every constrained optimum on this blade over a grid of conditions and targets meets its
+/// target to 1e-7 of it, or exits 2 naming a jump or the reachable range: never exit 0
+/// with the wrong thrust (J 0.8, 1200 rpm, CT 0.1 came back 1.5e-4 low: Newton's steps in
+/// the multiplier shrank on a kink of the table before the constraint was met).
+#[test]
+fn constrained_optima_meet_their_target_or_say_why_not() {
+    let dir = tempfile::tempdir().unwrap();
+    let blade = one_table_blade(dir.path());
+    for (j, rpm) in [
+        ("0.3", "1200"),
+        ("0.8", "1200"),
+        ("0.6", "1700"),
+        ("1.2", "1700"),
+    ] {
+        for ct in ["0.019", "0.04", "0.08", "0.1", "0.12"] {
+            let o = optimize_ct(&blade, j, rpm, ct);
+            let err = String::from_utf8_lossy(&o.stderr);
+            if o.status.success() {
+                let d: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+                let (got, want) = (d["ct"].as_f64().unwrap(), ct.parse::<f64>().unwrap());
+                assert!((got - want).abs() <= 1e-7 * want, "J {j} CT {ct}: {got}");
+            } else {
+                assert_eq!(o.status.code(), Some(2), "J {j} CT {ct}: {err}");
+                assert!(
+                    err.contains("jumps over it") || err.contains("not reachable"),
+                    "J {j} CT {ct}: {err}"
+                );
+            }
+        }
+    }
+}
