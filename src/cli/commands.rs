@@ -231,7 +231,9 @@ pub fn optimize(args: &OptimizeArgs) -> Result<String> {
         Objective::MaxEfficiency
     };
     let design = optimize::optimize(&model, objective)?;
-    let op = BladePerformance::evaluate(&model, &design.blade);
+    let mut op = BladePerformance::evaluate(&model, &design.blade);
+    op.warnings
+        .extend(optimize::own_blade_note(&model, &design));
     if let Some(path) = &args.write_blade {
         let written = design.blade.as_propeller(
             &propeller,

@@ -153,6 +153,27 @@ pub fn optimize_near(
     Optimizer::new(model).optimize_near(objective, guess)
 }
 
+/// Why a maximum-efficiency `design` is not the most efficient blade of `model`'s own
+/// file, when the file's blade (at its own pitch) is more efficient: the family holds each
+/// station at the local maximum of `Tc - lambda Pc` nearest `Cl = 0` (§6), and a section
+/// whose lift rises again past stall (a large `lift_slope_stall`, or a table's second
+/// lift maximum) has another, higher one there. `None` for other objectives, a file
+/// without blade angles, or a file blade that is not more efficient.
+pub fn own_blade_note(model: &StripModel, design: &Design) -> Option<String> {
+    if design.objective != Objective::MaxEfficiency {
+        return None;
+    }
+    let j = model.advance_ratio();
+    let own = model.table_blade().ok()?;
+    let c = model.coefficients(&own.beta, 0.0);
+    let (mine, optimum) = (c.efficiency(j), design.coefficients.efficiency(j));
+    (c.ct > 0.0 && c.cp > 0.0 && mine > optimum + 1e-9).then(|| {
+        format!(
+            "the file's own blade is more efficient at this condition (efficiency {mine:.4} against this optimum's {optimum:.4}): the optimum holds each station at the maximum of T - lambda P nearest Cl = 0, and a section whose lift rises again past stall (a large lift_slope_stall, or a second lift maximum in a table) has a higher one beyond it; this optimum is a local one"
+        )
+    })
+}
+
 /// The family's member at `lambda`, propulsive or not (see [`Optimizer::member_design`]).
 pub fn family_member(model: &StripModel, lambda: f64) -> Result<Design, OptimizeError> {
     Optimizer::new(model).member_design(lambda)

@@ -3,6 +3,7 @@
 //! (`docs/model.md` §6).
 
 mod constraint;
+mod efficiency;
 mod near;
 
 use super::{Design, Objective, OptimizeError, euler_lagrange, lock_to_multiplier};
@@ -206,94 +207,6 @@ impl<'a> Optimizer<'a> {
                 (m.ct, lambda * m.dcp)
             })?;
         self.member(lambda)
-    }
-
-    /// The multiplier of the most efficient propulsive member (Eq. 27). Along the family
-    /// `d eta/d lambda = J CP' (lambda CP - CT)/CP^2` with `CP' < 0`, so every maximum of
-    /// the efficiency is a rising root of `g = lambda CP - CT`; and `g' = CP` (since
-    /// `CT' = lambda CP'`), so where the family is continuous and `CP > 0`, `g` rises and
-    /// has at most one root. Several maxima (strong drag rise near the tip, very low J)
-    /// come only from jumps of the family, where a station's optimum changes branch. The
-    /// scan therefore starts coarse (8 intervals over `[0, hi]`) and halves an interval
-    /// (down to 1/256 of the range) wherever its members disagree with the family's own
-    /// derivative (the trapezoid rule on `CP'` and `CT' = lambda CP'` off by more than 5% of
-    /// the change): a jump, or a curve the coarse step does not resolve. Each smooth
-    /// interval with a rising sign change of `g` is solved by safeguarded Newton (`g' =
-    /// CP`), and the most efficient root with `CT > 0` and `CP > 0` is taken (the family's
-    /// first member counts too when the efficiency falls from it).
-    fn max_efficiency_multiplier(
-        &mut self,
-        zero: &Member,
-        m_hi: &Member,
-    ) -> Result<f64, OptimizeError> {
-        let hi = m_hi.lambda;
-        const COARSE: usize = 8;
-        let finest = (hi - zero.lambda) / 256.0;
-        let j = self.model.advance_ratio();
-        let g = |m: &Member, lambda: f64| (lambda * m.cp - m.ct, m.cp);
-        let mut last = (zero.ct, zero.cp);
-        // Where the family starts above lambda = 0 and its efficiency already falls there,
-        // the maximum lies among members the model cannot optimise: the first member is a
-        // candidate only to be refused if nothing inside the family beats it.
-        let boundary = (g(zero, zero.lambda).0 >= 0.0 && zero.ct > 0.0 && zero.cp > 0.0)
-            .then(|| (j * zero.ct / zero.cp, zero.lambda));
-        let mut best: Option<(f64, f64)> = boundary;
-        // Whether the members at both ends of an interval agree with the derivative.
-        let smooth = |a: &Member, b: &Member| {
-            let dl = b.lambda - a.lambda;
-            let dcp = b.cp - a.cp;
-            let dct = b.ct - a.ct;
-            let cp_rule = 0.5 * (a.dcp + b.dcp) * dl;
-            let ct_rule = 0.5 * (a.lambda * a.dcp + b.lambda * b.dcp) * dl;
-            (dcp - cp_rule).abs() <= 0.05 * dcp.abs() + 1e-12
-                && (dct - ct_rule).abs() <= 0.05 * dct.abs() + 1e-12
-        };
-        // The coarse members (those without an optimum at every station are not part of
-        // the family the scan compares).
-        let mut members: Vec<Member> = vec![*zero];
-        for k in 1..COARSE {
-            let lambda = zero.lambda + (hi - zero.lambda) * k as f64 / COARSE as f64;
-            if let Ok(m) = self.member(lambda) {
-                members.push(m);
-            }
-        }
-        members.push(*m_hi);
-        // Intervals in rising lambda, each halved until smooth or the finest.
-        let mut pending: Vec<(Member, Member)> =
-            members.windows(2).rev().map(|w| (w[0], w[1])).collect();
-        while let Some((a, b)) = pending.pop() {
-            if !smooth(&a, &b)
-                && b.lambda - a.lambda > finest
-                && let Ok(mid) = self.member(0.5 * (a.lambda + b.lambda))
-            {
-                pending.push((mid, b));
-                pending.push((a, mid));
-                continue;
-            }
-            if g(&a, a.lambda).0 < 0.0
-                && g(&b, b.lambda).0 >= 0.0
-                && let Ok(root) = self.solve_lambda((a.lambda, &a), (b.lambda, &b), None, g)
-                && let Ok(r) = self.member(root)
-            {
-                last = (r.ct, r.cp);
-                if r.ct > 0.0 && r.cp > 0.0 {
-                    let eta = j * r.ct / r.cp;
-                    if best.is_none_or(|(e, _)| eta > e) {
-                        best = Some((eta, root));
-                    }
-                }
-            }
-        }
-        match best {
-            Some(b) if Some(b) == boundary => Err(OptimizeError::EfficiencyBeyondFamily {
-                lambda_min: zero.lambda,
-            }),
-            Some((_, lambda)) => Ok(lambda),
-            None => Err(OptimizeError::NoEfficiencyOptimum {
-                ct: last.0,
-                cp: last.1,
-            }),
-        }
     }
 
     /// Optimises for `objective`.

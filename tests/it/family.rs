@@ -101,3 +101,135 @@ fn constrained_optima_meet_their_target_or_say_why_not() {
         }
     }
 }
+
+/// A blade of three sections (the 4412 tables at Re 2e5 and 1e6, and XROTOR's
+/// parametric section outboard) as the issue's case has: blended tables whose optima
+/// change branch.
+fn three_section_blade(dir: &std::path::Path) -> proptrade::propeller::Propeller {
+    let polars = root().join("missions/props/polars");
+    let text = format!(
+        r#"[propeller]
+name = "three sections"
+blades = 4
+diameter = "110 in"
+hub_ratio = 0.2
+
+[propeller.span]
+x = [0.2, 1.0]
+chord = "9 in"
+thickness_ratio = [0.40, 0.05]
+cd_min = [0.012, 0.0065]
+beta = ["60 deg", "20 deg"]
+
+[[propeller.section]]
+x = 0.3
+kind = "table"
+files = ["{0}/naca4412_re2e5.pol"]
+
+[[propeller.section]]
+x = 0.6
+kind = "table"
+files = ["{0}/naca4412_re1e6.pol"]
+
+[[propeller.section]]
+x = 0.9
+kind = "parametric"
+zero_lift_angle = "-2 deg"
+lift_slope = 6.0
+lift_slope_stall = 0.1
+stall_width = 0.1
+cl_max = 1.3
+cl_min = -0.5
+cd_min = 0.008
+cl_at_min_drag = 0.4
+drag_curvature = 0.02
+mach_crit = 0.75
+reynolds_ref = 1e6
+reynolds_exponent = -0.4
+"#,
+        polars.display()
+    );
+    let path = dir.join("three.toml");
+    std::fs::write(&path, text).unwrap();
+    proptrade::propeller::Propeller::load(&path).unwrap()
+}
+
+/// Issue 22, item 2: the maximum-efficiency optimum is beaten by no member of its family
+/// (200 multipliers, each an independent solve), by no constrained optimum (minimum power
+/// at eight thrusts across the family) and by the file's own blade, on the one-table and
+/// the three-section blades at five conditions; or, for the file's blade, the output says
+/// so (`own_blade_note`). 1e-9: the multiplier's solve converges far below it.
+#[test]
+fn nothing_the_engine_makes_beats_the_maximum_efficiency() {
+    use crate::common::model;
+    use proptrade::aero::strip::ModelOptions;
+    use proptrade::optimize::{self, Objective};
+    let dir = tempfile::tempdir().unwrap();
+    let one =
+        proptrade::propeller::Propeller::load(std::path::Path::new(&one_table_blade(dir.path())))
+            .unwrap();
+    let three = three_section_blade(dir.path());
+    for blade in [&one, &three] {
+        for (j, rpm) in [
+            (0.3, 1725.0),
+            (0.5, 1725.0),
+            (0.7, 1200.0),
+            (1.2, 1000.0),
+            (2.0, 1500.0),
+        ] {
+            let m = model(blade, j, rpm, 0.0, ModelOptions::default());
+            let Ok(best) = optimize::optimize(&m, Objective::MaxEfficiency) else {
+                continue;
+            };
+            let eta = best.coefficients.efficiency(j);
+            let beaten = |e: f64, what: &str| {
+                assert!(
+                    e <= eta + 1e-9,
+                    "{}, J {j}: {what} gives {e} above the optimum's {eta}",
+                    blade.name
+                )
+            };
+            let mut cts = Vec::new();
+            for k in 1..=200 {
+                let lambda = 1.5 / j * f64::from(k) / 200.0;
+                if let Ok(d) = optimize::optimize(&m, Objective::Multiplier { lambda })
+                    && d.coefficients.ct > 0.0
+                    && d.coefficients.cp > 0.0
+                {
+                    beaten(d.coefficients.efficiency(j), &format!("lambda {lambda}"));
+                    cts.push(d.coefficients.ct);
+                }
+            }
+            assert!(
+                cts.len() > 30,
+                "{}, J {j}: {} members",
+                blade.name,
+                cts.len()
+            );
+            let (lo, hi) = cts
+                .iter()
+                .fold((f64::INFINITY, 0.0f64), |(a, b), &c| (a.min(c), b.max(c)));
+            for k in 1..=8 {
+                let ct = lo + (hi - lo) * f64::from(k) / 9.0;
+                if let Ok(d) = optimize::optimize(
+                    &m,
+                    Objective::MinPower {
+                        thrust_coefficient: ct,
+                    },
+                ) {
+                    beaten(
+                        d.coefficients.efficiency(j),
+                        &format!("minimum power at CT {ct}"),
+                    );
+                }
+            }
+            let own = m.table_blade().unwrap();
+            let c = m.coefficients(&own.beta, 0.0);
+            if c.ct > 0.0 && c.cp > 0.0 && c.efficiency(j) > eta + 1e-9 {
+                assert!(optimize::own_blade_note(&m, &best).is_some());
+            } else {
+                assert!(optimize::own_blade_note(&m, &best).is_none());
+            }
+        }
+    }
+}
