@@ -323,6 +323,7 @@ pub fn blended_sections(
         reynolds: vec![reynolds.max(1.0)],
         curves: vec![curve],
         files: Vec::new(),
+        averaged: Vec::new(),
     };
     let no_rise = DragPolar {
         drag_rise: false,

@@ -35,6 +35,9 @@ pub enum Warning {
     BeyondTable { x: f64, alpha_deg: f64 },
     /// A helical tip Mach number beyond [`HIGH_TIP_MACH`].
     TipMach { mach: f64 },
+    /// A polar file that held some angles twice or more (two sweeps of one XFOIL run
+    /// meeting at their start): their rows were averaged.
+    AveragedAngles { file: String, angles: Vec<f64> },
     /// An aircraft lift coefficient beyond [`HIGH_AIRCRAFT_LIFT`] in a segment.
     AircraftLift { segment: String, cl: f64 },
     /// A loiter flown at the least airspeed the aircraft's limits allow, faster than its
@@ -74,6 +77,7 @@ impl Warning {
             Warning::ReynoldsOutsideTable { .. } => "reynolds-outside-polars".into(),
             Warning::BeyondTable { .. } => "beyond-polar-table".into(),
             Warning::TipMach { .. } => "tip-mach".into(),
+            Warning::AveragedAngles { .. } => "polar-angles-averaged".into(),
             Warning::AircraftLift { segment, .. } => format!("{segment}:aircraft-cl"),
             Warning::LoiterSpeedLimited { segment, .. } => {
                 format!("{segment}:loiter-speed-limited")
@@ -122,6 +126,15 @@ impl std::fmt::Display for Warning {
                 f,
                 "section at x = {x:.3} works at {alpha_deg:.2} deg, beyond its polar table: Viterna-Corrigan extrapolation"
             ),
+            Warning::AveragedAngles { file, angles } => {
+                let list: Vec<String> = angles.iter().map(|a| format!("{a}")).collect();
+                write!(
+                    f,
+                    "{file}: {} angle(s) appear more than once ({} deg: sweeps of one XFOIL run that meet); their rows are averaged",
+                    angles.len(),
+                    list.join(", ")
+                )
+            }
             Warning::TipMach { mach } => write!(
                 f,
                 "helical tip Mach {mach:.3} is above {HIGH_TIP_MACH}: expect shocks and noise the model does not capture"
@@ -252,6 +265,12 @@ impl StripModel {
         for tally in [clamped, beyond, stalled, divergence, lift] {
             out.extend(tally.warning(n));
         }
+        out.extend(
+            self.propeller
+                .averaged_angles()
+                .into_iter()
+                .map(|(file, angles)| Warning::AveragedAngles { file, angles }),
+        );
         out
     }
 }

@@ -126,6 +126,9 @@ pub struct TableData {
     pub curves: Vec<TableCurve>,
     /// The files, resolved (absolute where possible), for messages and round trips.
     pub files: Vec<String>,
+    /// Per file (in `files`' order), the angles [deg] it held twice or more (two sweeps of
+    /// one XFOIL run), averaged; a warning says so.
+    pub averaged: Vec<Vec<f64>>,
 }
 
 /// Reads `kind = "table"`: `files` (relative to `base`) and, where the files do not state
@@ -173,7 +176,12 @@ fn read_table(r: &TableReader, base: &std::path::Path) -> Result<TableData, Inpu
             return Err(r.invalid("reynolds", format!("{re} must be from {lo:e} to {hi:e}")));
         }
         let resolved = std::fs::canonicalize(&path).unwrap_or(path);
-        polars.push((re, resolved.display().to_string(), table.rows));
+        polars.push((
+            re,
+            resolved.display().to_string(),
+            table.rows,
+            table.averaged,
+        ));
     }
     polars.sort_by(|a, b| a.0.total_cmp(&b.0));
     if polars.windows(2).any(|w| w[0].0 == w[1].0) {
@@ -181,7 +189,7 @@ fn read_table(r: &TableReader, base: &std::path::Path) -> Result<TableData, Inpu
     }
     let curves = polars
         .iter()
-        .map(|(_, _, rows)| {
+        .map(|(_, _, rows, _)| {
             let alpha: Vec<f64> = rows.iter().map(|r| r.0.to_radians()).collect();
             let cl: Vec<f64> = rows.iter().map(|r| r.1).collect();
             let cd: Vec<f64> = rows.iter().map(|r| r.2).collect();
@@ -197,6 +205,7 @@ fn read_table(r: &TableReader, base: &std::path::Path) -> Result<TableData, Inpu
     Ok(TableData {
         reynolds: polars.iter().map(|p| p.0).collect(),
         files: polars.iter().map(|p| p.1.clone()).collect(),
+        averaged: polars.iter().map(|p| p.3.clone()).collect(),
         curves,
     })
 }
@@ -417,5 +426,28 @@ impl super::Propeller {
             (None, Some(t)) => of_table(t),
             (None, None) => None,
         }
+    }
+}
+
+impl super::Propeller {
+    /// Each polar file of the blade (its table and its sections' tables) that held an
+    /// angle more than once, with those angles [deg] (their rows averaged when read).
+    pub fn averaged_angles(&self) -> Vec<(String, Vec<f64>)> {
+        let tables = self
+            .table
+            .iter()
+            .chain(self.sections.iter().filter_map(|s| match &s.polar {
+                SectionPolarData::Table(t) => Some(t),
+                SectionPolarData::Parametric(_) => None,
+            }));
+        let mut out: Vec<(String, Vec<f64>)> = Vec::new();
+        for t in tables {
+            for (file, angles) in t.files.iter().zip(&t.averaged) {
+                if !angles.is_empty() && !out.iter().any(|(f, _)| f == file) {
+                    out.push((file.clone(), angles.clone()));
+                }
+            }
+        }
+        out
     }
 }

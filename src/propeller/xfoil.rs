@@ -11,6 +11,8 @@
 pub struct PolarTable {
     pub reynolds: Option<f64>,
     pub rows: Vec<(f64, f64, f64)>,
+    /// The angles [deg] that appeared more than once and were averaged.
+    pub averaged: Vec<f64>,
 }
 
 /// Parses XFOIL's `Re = 1.000 e 6` (mantissa, `e`, exponent, possibly spaced apart).
@@ -100,6 +102,7 @@ pub fn parse(text: &str) -> Result<PolarTable, String> {
             _ => merged.push((a, c, d, 1)),
         }
     }
+    let averaged = merged.iter().filter(|m| m.3 > 1).map(|m| m.0).collect();
     let rows: Vec<(f64, f64, f64)> = merged
         .into_iter()
         .map(|(a, c, d, k)| (a, c / k as f64, d / k as f64))
@@ -141,7 +144,11 @@ pub fn parse(text: &str) -> Result<PolarTable, String> {
             fit[fit.len() - 1].0
         ));
     }
-    Ok(PolarTable { reynolds, rows })
+    Ok(PolarTable {
+        reynolds,
+        rows,
+        averaged,
+    })
 }
 
 /// The columns of alpha, Cl and Cd in a CSV header (`alpha_deg,cl,cd,...`, any order, any
@@ -211,8 +218,9 @@ mod tests {
         .unwrap();
         let alphas: Vec<f64> = p.rows.iter().map(|r| r.0).collect();
         assert_eq!(alphas, [-2.0, 0.0, 2.0, 4.0]);
-        // The repeated angle is the mean of its two rows.
+        // The repeated angle is the mean of its two rows, and it is named.
         assert!((p.rows[1].1 - 0.01).abs() < 1e-15);
+        assert_eq!(p.averaged, [0.0]);
         let p = parse("\u{feff}cd,alpha,cm,cl\n0.01,-2,0.0,-0.2\n0.01,0,0.0,0.0\n0.011,2,0.0,0.2\n0.012,4,0.0,0.4\n").unwrap();
         assert_eq!(p.rows[0], (-2.0, -0.2, 0.01));
         assert_eq!(p.rows.len(), 4);

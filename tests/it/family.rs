@@ -233,3 +233,59 @@ fn nothing_the_engine_makes_beats_the_maximum_efficiency() {
         }
     }
 }
+
+/// Issue 22, item 11: an XFOIL file of two sweeps that meet at 0 deg is read (sorted, the
+/// repeated angle averaged) and every output says so, naming the file and the angle: the
+/// terminal's warnings and JSON `warnings`.
+#[test]
+fn averaged_polar_angles_are_named() {
+    let dir = tempfile::tempdir().unwrap();
+    let pol =
+        std::fs::read_to_string(root().join("missions/props/polars/naca4412_re2e5.pol")).unwrap();
+    // The file's data rows, then the sweep from 0 deg down again (XFOIL appends it), with
+    // the 0 deg row once more.
+    let (head, data) = pol.split_at(pol.find("------").unwrap());
+    let mut lines: Vec<&str> = data.lines().collect();
+    let zero = lines
+        .iter()
+        .find(|l| {
+            l.split_whitespace()
+                .next()
+                .and_then(|a| a.parse::<f64>().ok())
+                == Some(0.0)
+        })
+        .copied()
+        .unwrap();
+    lines.push(zero);
+    std::fs::write(
+        dir.path().join("two-sweeps.pol"),
+        format!("{head}{}\n", lines.join("\n")),
+    )
+    .unwrap();
+    let blade = std::fs::read_to_string(root().join("missions/props/beech1900d-naca4412.toml"))
+        .unwrap()
+        .replace("\"polars/naca4412_re2e5.pol\",", "\"two-sweeps.pol\",")
+        .replace(
+            "polars/",
+            &format!("{}/", root().join("missions/props/polars").display()),
+        );
+    let path = dir.path().join("p.toml");
+    std::fs::write(&path, blade).unwrap();
+    let p = path.to_str().unwrap();
+    let out = run(&["analyze", p, "-J", "0.7", "--rpm", "1725"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(
+        err.contains("two-sweeps.pol: 1 angle(s) appear more than once (0 deg"),
+        "{err}"
+    );
+    let json = crate::common::run_json(&[
+        "analyze", p, "-J", "0.7", "--rpm", "1725", "--format", "json",
+    ]);
+    let warnings = json["warnings"].as_array().unwrap();
+    assert!(
+        warnings
+            .iter()
+            .any(|w| w.as_str().unwrap().contains("their rows are averaged"))
+    );
+}
