@@ -230,7 +230,10 @@ pub fn optimize(args: &OptimizeArgs) -> Result<String> {
     } else {
         Objective::MaxEfficiency
     };
-    let design = optimize::optimize(&model, objective)?;
+    let design = optimize::optimize(&model, objective).map_err(|e| match required {
+        Some(r) => r.explain(&model, e),
+        None => e,
+    })?;
     let mut op = BladePerformance::evaluate(&model, &design.blade);
     op.warnings
         .extend(optimize::own_blade_note(&model, &design));

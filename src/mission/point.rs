@@ -112,10 +112,14 @@ pub(super) fn optimum_near(
         (_, Some(r)) => r.objective(&point.model),
         (_, None) => unreachable!("segments are validated when loading"),
     };
-    Ok((
-        objective,
-        optimize::optimize_near(&point.model, objective, guess)?,
-    ))
+    let design =
+        optimize::optimize_near(&point.model, objective, guess).map_err(|e| {
+            match point.requirement {
+                Some(r) => r.explain(&point.model, e),
+                None => e,
+            }
+        })?;
+    Ok((objective, design))
 }
 
 /// Designs one segment with the aircraft `aircraft` (at the weight it has there).

@@ -65,6 +65,19 @@ pub enum OptimizeError {
         after: f64,
     },
     #[error(
+        "a {quantity} of {target} is not reachable by an optimum blade at this condition: the optimum family spans {min} to {max}; {hint}"
+    )]
+    UnreachableRequirement {
+        /// `power` or `thrust`.
+        quantity: &'static str,
+        /// The figures in the units of the field (with SI beside them).
+        target: String,
+        min: String,
+        max: String,
+        /// What would bring the target in reach.
+        hint: &'static str,
+    },
+    #[error(
         "the optimum family produces no thrust at this condition (CT = {ct:.6} already at its first member, lambda = {lambda:.4})"
     )]
     NoThrust { ct: f64, lambda: f64 },

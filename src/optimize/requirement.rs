@@ -44,6 +44,49 @@ impl Requirement {
     }
 }
 
+impl Requirement {
+    /// An optimiser error for this requirement, in its own terms: where a shaft power or
+    /// a thrust (not a coefficient) is out of the optimum family's reach, the target and
+    /// the family's range in kW and hp, or N and lbf, with what would bring it in reach
+    /// (`CP = P/(rho n^3 D^5)`, `CT = T/(rho n^2 D^4)`: more rpm or diameter lowers both
+    /// coefficients). Other errors pass unchanged.
+    pub fn explain(self, model: &StripModel, e: super::OptimizeError) -> super::OptimizeError {
+        let super::OptimizeError::Unreachable {
+            target, min, max, ..
+        } = e
+        else {
+            return e;
+        };
+        let (c, d) = (&model.condition, model.propeller.diameter);
+        let (quantity, scale, show): (_, _, fn(f64) -> String) = match self {
+            Requirement::Power(_) => ("power", c.power_scale(d), |w| {
+                format!("{:.1} kW ({:.1} hp)", w / 1e3, w / crate::units::HORSEPOWER)
+            }),
+            Requirement::Thrust(_) => ("thrust", c.thrust_scale(d), |n| {
+                format!("{n:.1} N ({:.1} lbf)", n / crate::units::POUND_FORCE)
+            }),
+            _ => return e,
+        };
+        let hint = match (quantity, target > max) {
+            ("power", true) => {
+                "raise the rpm or the diameter (CP = P/(rho n^3 D^5) falls), or ask less power"
+            }
+            ("power", false) => "lower the rpm or the diameter, or ask more power",
+            (_, true) => {
+                "raise the rpm or the diameter (CT = T/(rho n^2 D^4) falls), fly slower, or ask less thrust"
+            }
+            _ => "lower the rpm or the diameter, or ask more thrust",
+        };
+        super::OptimizeError::UnreachableRequirement {
+            quantity,
+            target: show(target * scale),
+            min: show(min * scale),
+            max: show(max * scale),
+            hint,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -177,7 +177,22 @@ fn optimizer_errors() {
         &prop(),
         "optimize",
         &["-J", "0.7173", "--rpm", "1725", "--power", "9000 hp"],
-        &["power coefficient"],
+        // In the units given, the family's range too, and what would bring it in reach.
+        &[
+            "a power of 6711.3 kW (9000.0 hp)",
+            "hp) to ",
+            "raise the rpm or the diameter",
+        ],
+    );
+    fails(
+        &prop(),
+        "optimize",
+        &["-J", "0.7173", "--rpm", "1725", "--thrust", "20000 lbf"],
+        &[
+            "a thrust of 88964.4 N (20000.0 lbf)",
+            "lbf) to ",
+            "fly slower",
+        ],
     );
 }
 

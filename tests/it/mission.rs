@@ -377,7 +377,11 @@ fn bad_mission_files_name_the_segment_and_field() {
     );
     mission_fails(
         &base.replace("power = \"850 hp\"", "power = \"85000 hp\""),
-        &["segment[dash]", "power coefficient"],
+        &[
+            "segment[dash]",
+            "85000.0 hp",
+            "raise the rpm or the diameter",
+        ],
     );
     mission_fails(
         &base.replace("power = \"850 hp\"", "power = \"850 kt\""),
