@@ -65,15 +65,17 @@ pub enum OptimizeError {
         after: f64,
     },
     #[error(
-        "a {quantity} of {target} is not reachable by an optimum blade at this condition: the optimum family spans {min} to {max}; {hint}"
+        "a {quantity} of {} is not reachable by an optimum blade at this condition: the optimum family spans {} to {}; {hint}",
+        requirement::shown(quantity, *target),
+        requirement::shown(quantity, *min),
+        requirement::shown(quantity, *max)
     )]
     UnreachableRequirement {
-        /// `power` or `thrust`.
+        /// `power` [W] or `thrust` [N].
         quantity: &'static str,
-        /// The figures in the units of the field (with SI beside them).
-        target: String,
-        min: String,
-        max: String,
+        target: f64,
+        min: f64,
+        max: f64,
         /// What would bring the target in reach.
         hint: &'static str,
     },

@@ -58,13 +58,9 @@ impl Requirement {
             return e;
         };
         let (c, d) = (&model.condition, model.propeller.diameter);
-        let (quantity, scale, show): (_, _, fn(f64) -> String) = match self {
-            Requirement::Power(_) => ("power", c.power_scale(d), |w| {
-                format!("{:.1} kW ({:.1} hp)", w / 1e3, w / crate::units::HORSEPOWER)
-            }),
-            Requirement::Thrust(_) => ("thrust", c.thrust_scale(d), |n| {
-                format!("{n:.1} N ({:.1} lbf)", n / crate::units::POUND_FORCE)
-            }),
+        let (quantity, scale) = match self {
+            Requirement::Power(_) => ("power", c.power_scale(d)),
+            Requirement::Thrust(_) => ("thrust", c.thrust_scale(d)),
             _ => return e,
         };
         let hint = match (quantity, target > max) {
@@ -79,11 +75,20 @@ impl Requirement {
         };
         super::OptimizeError::UnreachableRequirement {
             quantity,
-            target: show(target * scale),
-            min: show(min * scale),
-            max: show(max * scale),
+            target: target * scale,
+            min: min * scale,
+            max: max * scale,
             hint,
         }
+    }
+}
+
+/// A power [W] in kW and hp, or a thrust [N] in N and lbf (`quantity` `power` or `thrust`).
+pub(super) fn shown(quantity: &str, v: f64) -> String {
+    if quantity == "power" {
+        format!("{:.1} kW ({:.1} hp)", v / 1e3, v / crate::units::HORSEPOWER)
+    } else {
+        format!("{v:.1} N ({:.1} lbf)", v / crate::units::POUND_FORCE)
     }
 }
 
