@@ -37,6 +37,11 @@ fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     (lo - pad, hi + pad)
 }
 
+/// `v`, or 0 where it is round-off of zero on an axis spanning `span` (below 1e-9 of it).
+fn snap(v: f64, span: f64) -> f64 {
+    if v.abs() < 1e-9 * span.abs() { 0.0 } else { v }
+}
+
 fn plot_error(e: impl std::fmt::Display) -> crate::report::ReportError {
     crate::report::ReportError::output("drawing a plot", e)
 }
@@ -97,14 +102,16 @@ pub fn line_chart_marked(
             .y_label_area_size(64)
             .build_cartesian_2d(x0..x1, y0..y1)
             .map_err(plot_error)?;
-        // Tick values without trailing zeros (`0.5`, `5000`, `10000`).
-        let tick = |v: &f64| super::table::short_number(*v, 6);
+        // Tick values without trailing zeros (`0.5`, `5000`, `10000`), and 0 where a
+        // tick's value is round-off of zero (`-5.55e-17`).
+        let tick = |span: f64| move |v: &f64| super::table::short_number(snap(*v, span), 6);
+        let (x_tick, y_tick) = (tick(x1 - x0), tick(y1 - y0));
         chart
             .configure_mesh()
             .x_desc(x_label)
             .y_desc(y_label)
-            .x_label_formatter(&tick)
-            .y_label_formatter(&tick)
+            .x_label_formatter(&x_tick)
+            .y_label_formatter(&y_tick)
             .light_line_style(RGBColor(235, 235, 235))
             .draw()
             .map_err(plot_error)?;

@@ -74,23 +74,59 @@ pub fn write(points: &[PolarPoint], title: &str, out: &Path) -> ReportResult<Pat
             &series("Cl", &|p| (p.alpha_deg, p.cl)),
         )?,
     )?;
+    // The drag plots show the drag bucket and its rise, not the post-stall drag that the
+    // quartic polar runs up to (Cd of 5 and more at 25 deg), which would flatten the rest.
+    let cap = drag_view(points);
+    let shown: Vec<PolarPoint> = points
+        .iter()
+        .filter(|p| cap.is_none_or(|c| p.cd <= c))
+        .cloned()
+        .collect();
+    let note = cap.map_or(String::new(), |c| {
+        let top = points.iter().map(|p| p.cd).fold(0.0, f64::max);
+        format!(
+            " (Cd to {}; up to {} in polar.csv)",
+            super::table::short_number(c, 3),
+            super::table::short_number(top, 3)
+        )
+    });
+    let drag_series = |name: &str, f: &dyn Fn(&PolarPoint) -> (f64, f64)| {
+        vec![Series {
+            name: name.into(),
+            points: shown.iter().map(f).collect(),
+        }]
+    };
     dir.write(
         "cd_alpha.svg",
-        &plot::line_chart(
-            &format!("Drag: {title}"),
+        &plot::line_chart_marked(
+            &format!("Drag: {title}{note}"),
             "angle of attack [deg]",
             "Cd",
-            &series("Cd", &|p| (p.alpha_deg, p.cd)),
+            &drag_series("Cd", &|p| (p.alpha_deg, p.cd)),
+            &[],
+            plot::Legend::Above,
         )?,
     )?;
     dir.write(
         "drag_polar.svg",
-        &plot::line_chart(
-            &format!("Drag polar: {title}"),
+        &plot::line_chart_marked(
+            &format!("Drag polar: {title}{note}"),
             "Cd",
             "Cl",
-            &series("Cl against Cd", &|p| (p.cd, p.cl)),
+            &drag_series("Cl against Cd", &|p| (p.cd, p.cl)),
+            &[],
+            plot::Legend::Above,
         )?,
     )?;
     dir.commit()
+}
+
+/// The largest drag coefficient the drag plots show: 20 times the least (the bucket and
+/// the rise towards stall, where a propeller works), at least 0.05; `None` when every
+/// point is below it.
+fn drag_view(points: &[PolarPoint]) -> Option<f64> {
+    let least = points.iter().map(|p| p.cd).fold(f64::INFINITY, f64::min);
+    let most = points.iter().map(|p| p.cd).fold(0.0, f64::max);
+    let cap = (20.0 * least).max(0.05);
+    (least.is_finite() && most > cap).then_some(cap)
 }

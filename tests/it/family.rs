@@ -289,3 +289,56 @@ fn averaged_polar_angles_are_named() {
             .any(|w| w.as_str().unwrap().contains("their rows are averaged"))
     );
 }
+
+/// Issue 22, item 16: the drag plots of the quartic polar keep their Cd axis to the region
+/// that matters (it runs to Cd 5.7 at 25 deg): no tick label above 20 times the least Cd
+/// (0.05 at least), the cut stated in the title; and no tick reads as round-off of zero.
+#[test]
+fn polar_plots_keep_the_drag_axis_to_the_bucket() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("polar");
+    let o = run(&[
+        "polar",
+        crate::common::beech_path().to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("polar.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let k = header.iter().position(|h| *h == "cd").unwrap();
+    let cds: Vec<f64> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(k).unwrap().parse().unwrap())
+        .collect();
+    let least = cds.iter().copied().fold(f64::INFINITY, f64::min);
+    assert!(
+        cds.iter().copied().fold(0.0, f64::max) > 1.0,
+        "the quartic runs far up"
+    );
+    let cap = (20.0 * least).max(0.05);
+    for file in ["cd_alpha.svg", "drag_polar.svg"] {
+        let svg = std::fs::read_to_string(out.join(file)).unwrap();
+        assert!(svg.contains("in polar.csv)"), "{file}: the cut is stated");
+        assert!(!svg.contains("e-1"), "{file}: a round-off tick");
+        // Tick labels: <text ...>NUMBER</text>.
+        let numbers: Vec<f64> = svg
+            .split("</text>")
+            .filter_map(|t| t.rsplit('>').next())
+            .filter_map(|t| t.trim().parse::<f64>().ok())
+            .collect();
+        assert!(numbers.len() > 5, "{file}: {numbers:?}");
+        let drag_ticks: Vec<f64> = if file == "cd_alpha.svg" {
+            // The angle's ticks are whole degrees; the others are Cd.
+            numbers.into_iter().filter(|v| v.fract() != 0.0).collect()
+        } else {
+            // Cd along x, Cl (below 1.5 in the bucket's range) along y.
+            numbers.into_iter().filter(|v| *v > 1.5).collect()
+        };
+        assert!(
+            drag_ticks.iter().all(|&v| v <= cap * 1.1),
+            "{file}: {drag_ticks:?} against {cap}"
+        );
+    }
+}
