@@ -291,7 +291,11 @@ pub fn paper(args: &PaperArgs) -> Result<String> {
     let reference = proptrade::paper::read_reference(source)?;
     let results = proptrade::paper::reproduce(&propeller, &conditions, &options(&args.model))?;
     let dir = report::paper::write(&propeller, &results, &reference, &args.out)?;
-    Ok(format!("wrote {}\n", dir.join("paper.md").display()))
+    Ok(format!(
+        "{}wrote {}\n",
+        report::paper::summary(&results, &reference)?,
+        dir.join("paper.md").display()
+    ))
 }
 
 /// `--stations` within the accepted range (checked here, so that no segment is blamed).

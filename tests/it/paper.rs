@@ -93,6 +93,22 @@ fn paper_command_writes_the_report() {
     }
     let md = std::fs::read_to_string(bundled.join("paper.md")).unwrap();
     assert!(md.contains("hub_ratio = 0.2") && md.contains("Table 3"));
+    // The terminal says what was compared (issue 22, item 16): each condition's Table 3
+    // deviations, as the report gives them, and the worst one against its aim.
+    let said = String::from_utf8_lossy(&o.stdout);
+    for line in md
+        .lines()
+        .filter(|l| l.starts_with("- ") && l.contains(": CT "))
+    {
+        // "- takeoff: CT -0.86%, CP -0.99%, efficiency +0.11%; lambda = ..."
+        let (name, rest) = line[2..].split_once(": ").unwrap();
+        let figures = rest.split(';').next().unwrap();
+        assert!(
+            said.contains(&format!("{name}: Table 3 {figures}")),
+            "{name}: '{figures}' not in\n{said}"
+        );
+    }
+    assert!(said.contains("largest Table 3 deviation"), "{said}");
 
     // --data reads the same tables from a folder: the same report.
     let data = root().join("data/paper");
