@@ -1,6 +1,11 @@
-//! A heat map of a matrix that stays readable at any size: a colour bar with its quantity
-//! and unit, cell values only while they fit, thinned tick labels, a title that fits, and
-//! optionally one colour scale per row (for rows that differ in magnitude).
+//! A heat map of a matrix that stays readable at any size: one colour scale with labelled
+//! ticks, robust to outliers (marked in their cells), a colour bar with its quantity and
+//! unit, cell values only while they fit, thinned tick labels, a title that fits, a
+//! numeric row axis rising upwards, and what an empty cell means.
+
+mod scale;
+
+use scale::Scale;
 
 use super::table::short_number;
 use plotters::prelude::*;
@@ -30,8 +35,11 @@ pub struct HeatMap<'a> {
     pub digits: usize,
     /// The colour bar's label: the quantity and its unit.
     pub quantity: &'a str,
-    /// One colour scale per row (each row from its own lowest to highest value).
-    pub per_row: bool,
+    /// The rows are values of a numeric axis: row 0 at the bottom, rising upwards (else
+    /// row 0 at the top, as a table reads).
+    pub rows_rise: bool,
+    /// What a cell without a value means (`cannot fly`, `no verdict`).
+    pub empty: &'a str,
 }
 
 fn plot_error(e: impl std::fmt::Display) -> crate::report::ReportError {
@@ -89,13 +97,7 @@ pub fn fitted_title(title: &str) -> (String, f64) {
 pub fn draw(map: &HeatMap) -> crate::report::ReportResult<String> {
     let (nr, nc) = (map.rows.len(), map.columns.len());
     let global = finite_range(map.values.iter().flatten().copied());
-    let scale = |i: usize| -> Option<(f64, f64)> {
-        if map.per_row {
-            finite_range(map.values[i].iter().copied())
-        } else {
-            global
-        }
-    };
+    let scale = Scale::robust(map.values.iter().flatten().copied());
     // One precision for every cell: `digits` significant digits of the largest value.
     let largest = global.map_or(1.0, |(lo, hi)| lo.abs().max(hi.abs()));
     let decimals = super::table::column_decimals(largest, map.digits);
@@ -106,7 +108,14 @@ pub fn draw(map: &HeatMap) -> crate::report::ReportResult<String> {
             row.iter()
                 .map(|&v| {
                     if v.is_finite() {
-                        format!("{v:.decimals$}")
+                        // No "-0.00": a value that rounds to zero reads 0.
+                        let text = format!("{v:.decimals$}");
+                        match text.strip_prefix('-') {
+                            Some(rest) if rest.chars().all(|c| c == '0' || c == '.') => {
+                                rest.to_string()
+                            }
+                            _ => text,
+                        }
                     } else {
                         "n/a".into()
                     }
@@ -131,8 +140,14 @@ pub fn draw(map: &HeatMap) -> crate::report::ReportResult<String> {
             .map_err(plot_error)?;
         let (sr, sc) = (tick_stride(nr), tick_stride(nc));
         let column_names = map.columns.to_vec();
-        // Row 0 is drawn at the top.
-        let row_names: Vec<String> = map.rows.iter().rev().cloned().collect();
+        // Row 0 at the top (a table), or at the bottom (a rising numeric axis); the
+        // names in drawing order from the bottom.
+        let row_names: Vec<String> = if map.rows_rise {
+            map.rows.to_vec()
+        } else {
+            map.rows.iter().rev().cloned().collect()
+        };
+        let from_top = !map.rows_rise;
         let label = move |names: &[String], stride: usize, v: f64, from_top: bool| {
             let k = v - 0.5;
             if (k - k.round()).abs() > 1e-6 || k < 0.0 {
@@ -150,36 +165,37 @@ pub fn draw(map: &HeatMap) -> crate::report::ReportResult<String> {
         chart
             .configure_mesh()
             .disable_mesh()
-            .set_all_tick_mark_size(0)
+            .set_all_tick_mark_size(5)
             .x_desc(map.column_axis)
             .y_desc(map.row_axis)
             .x_labels(nc * 2 + 1)
             .y_labels(nr * 2 + 1)
             .x_label_formatter(&|v| label(&column_names, sc, *v, false))
-            .y_label_formatter(&|v| label(&row_names, sr, *v, true))
+            .y_label_formatter(&|v| label(&row_names, sr, *v, from_top))
             .draw()
             .map_err(plot_error)?;
         let plot_width = chart.plotting_area().dim_in_pixel().0 as f64;
         let show_values = values_fit(map, &texts, plot_width);
         for (i, row) in map.values.iter().enumerate() {
-            let range = scale(i);
             for (j, &v) in row.iter().enumerate() {
-                let t = match range {
-                    Some((lo, hi)) if hi > lo => (v - lo) / (hi - lo),
-                    _ => 0.5,
-                };
-                let color = if v.is_finite() {
-                    shade(t)
-                } else {
-                    RGBColor(200, 200, 200)
-                };
-                let (x, y) = (j as f64, (nr - 1 - i) as f64);
+                let t = scale.map_or(0.5, |s| s.position(v));
+                let color = if v.is_finite() { shade(t) } else { EMPTY };
+                let y = if map.rows_rise { i } else { nr - 1 - i } as f64;
+                let x = j as f64;
                 chart
                     .draw_series(std::iter::once(Rectangle::new(
                         [(x, y), (x + 1.0, y + 1.0)],
                         color.filled(),
                     )))
                     .map_err(plot_error)?;
+                // An outlier: its colour is the scale's end; a triangle in the corner
+                // (up above the scale, down below it) says that it lies beyond.
+                let beyond = scale.map_or(0, |s| if v.is_finite() { s.beyond(v) } else { 0 });
+                if beyond != 0 {
+                    chart
+                        .draw_series(std::iter::once(outlier_mark(x + 1.0, y + 1.0, beyond)))
+                        .map_err(plot_error)?;
+                }
                 if show_values {
                     let style = ("sans-serif", 15)
                         .into_font()
@@ -199,20 +215,39 @@ pub fn draw(map: &HeatMap) -> crate::report::ReportResult<String> {
                 }
             }
         }
-        colour_bar(&bar, map, global)?;
+        colour_bar(&bar, map, scale)?;
         root.present().map_err(plot_error)?;
     }
     Ok(svg)
 }
 
-/// The colour bar at the right: the gradient, its end values (global scale) or "row
-/// lowest/highest" (per-row scale), and the quantity along it.
+/// The colour of a cell without a value.
+const EMPTY: RGBColor = RGBColor(200, 200, 200);
+
+/// A small triangle at the top-right corner `(x, y)` of a cell (in cell units), pointing
+/// up for a value above the scale and down for one below it.
+fn outlier_mark(x: f64, y: f64, beyond: i8) -> Polygon<(f64, f64)> {
+    let (w, h) = (0.16, 0.2);
+    let points = if beyond > 0 {
+        vec![(x - w, y - h), (x - 0.5 * w, y - 0.05), (x - 0.02, y - h)]
+    } else {
+        vec![
+            (x - w, y - 0.05),
+            (x - 0.5 * w, y - h),
+            (x - 0.02, y - 0.05),
+        ]
+    };
+    Polygon::new(points, BLACK.filled())
+}
+
+/// The colour bar at the right: the gradient with labelled ticks, the quantity along it,
+/// the outlier marks' meaning where there are outliers, and the empty cells' meaning.
 fn colour_bar<DB: DrawingBackend>(
     area: &DrawingArea<DB, plotters::coord::Shift>,
     map: &HeatMap,
-    global: Option<(f64, f64)>,
+    scale: Option<Scale>,
 ) -> crate::report::ReportResult<()> {
-    let (top, bottom, left, width) = (70i32, SIZE.1 as i32 - 90, 14i32, 22i32);
+    let (top, bottom, left, width) = (70i32, SIZE.1 as i32 - 120, 14i32, 22i32);
     let steps = 60;
     for k in 0..steps {
         let t = 1.0 - k as f64 / (steps - 1) as f64;
@@ -229,44 +264,71 @@ fn colour_bar<DB: DrawingBackend>(
         BLACK.stroke_width(1),
     ))
     .map_err(plot_error)?;
-    let (high, low) = match (map.per_row, global) {
-        (true, _) => ("row max".to_string(), "row min".to_string()),
-        (false, Some((lo, hi))) => (short_number(hi, 4), short_number(lo, 4)),
-        (false, None) => (String::new(), String::new()),
-    };
     let small = ("sans-serif", 13).into_font().color(&BLACK);
-    area.draw(&Text::new(high, (left + width + 4, top - 6), small.clone()))
-        .map_err(plot_error)?;
-    area.draw(&Text::new(
-        low,
-        (left + width + 4, bottom - 6),
-        small.clone(),
-    ))
-    .map_err(plot_error)?;
-    // Grey cells: no value there (a pair that cannot fly, a sweep point without a verdict).
-    if map.values.iter().flatten().any(|v| !v.is_finite()) {
-        let y = bottom + 14;
-        area.draw(&Rectangle::new(
-            [(left, y), (left + width, y + 14)],
-            RGBColor(200, 200, 200).filled(),
+    let at = ("sans-serif", 13)
+        .into_font()
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Left, VPos::Center));
+    if let Some(s) = scale {
+        for v in s.ticks() {
+            let y = bottom - ((bottom - top) as f64 * s.position(v)).round() as i32;
+            area.draw(&PathElement::new(
+                vec![(left + width, y), (left + width + 4, y)],
+                BLACK.stroke_width(1),
+            ))
+            .map_err(plot_error)?;
+            area.draw(&Text::new(
+                short_number(v, 4),
+                (left + width + 6, y),
+                at.clone(),
+            ))
+            .map_err(plot_error)?;
+        }
+    }
+    let mut y = bottom + 12;
+    let outliers = scale.is_some_and(|s| {
+        map.values
+            .iter()
+            .flatten()
+            .any(|&v| v.is_finite() && s.beyond(v) != 0)
+    });
+    if outliers {
+        area.draw(&Polygon::new(
+            vec![(left + 4, y + 12), (left + 11, y), (left + 18, y + 12)],
+            BLACK.filled(),
         ))
         .map_err(plot_error)?;
-        area.draw(&Text::new("none", (left + width + 4, y), small))
+        area.draw(&Text::new("beyond", (left + width + 4, y), small.clone()))
             .map_err(plot_error)?;
+        area.draw(&Text::new(
+            "the scale",
+            (left + width + 4, y + 13),
+            small.clone(),
+        ))
+        .map_err(plot_error)?;
+        y += 32;
     }
-    let quantity = if map.per_row {
-        format!("{} (each row on its own scale)", map.quantity)
-    } else {
-        map.quantity.to_string()
-    };
+    if map.values.iter().flatten().any(|v| !v.is_finite()) {
+        area.draw(&Rectangle::new(
+            [(left, y), (left + width, y + 14)],
+            EMPTY.filled(),
+        ))
+        .map_err(plot_error)?;
+        area.draw(&Text::new(
+            map.empty.to_string(),
+            (left + width + 4, y),
+            small,
+        ))
+        .map_err(plot_error)?;
+    }
     let rotated = ("sans-serif", 14)
         .into_font()
         .transform(FontTransform::Rotate270)
         .color(&BLACK)
         .pos(Pos::new(HPos::Center, VPos::Center));
     area.draw(&Text::new(
-        quantity,
-        (left + width + 62, (top + bottom) / 2),
+        map.quantity.to_string(),
+        (left + width + 72, (top + bottom) / 2),
         rotated,
     ))
     .map_err(plot_error)?;
@@ -274,140 +336,4 @@ fn colour_bar<DB: DrawingBackend>(
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The text elements of an SVG: (x, y, font size, text).
-    fn texts(svg: &str) -> Vec<(f64, f64, f64, String)> {
-        let attr = |tag: &str, name: &str| -> f64 {
-            let key = format!(" {name}=\"");
-            tag.find(&key)
-                .and_then(|i| {
-                    let rest = &tag[i + key.len()..];
-                    rest[..rest.find('"')?].parse().ok()
-                })
-                .unwrap_or(f64::NAN)
-        };
-        svg.split("<text")
-            .skip(1)
-            .map(|part| {
-                let (tag, rest) = part.split_once('>').unwrap();
-                let body = rest.split("</text>").next().unwrap().trim().to_string();
-                (attr(tag, "x"), attr(tag, "y"), attr(tag, "font-size"), body)
-            })
-            .collect()
-    }
-
-    fn grid(nr: usize, nc: usize) -> (Vec<String>, Vec<String>, Vec<Vec<f64>>) {
-        let rows = (0..nr).map(|i| format!("{}", 220 + 2 * i)).collect();
-        let cols = (0..nc)
-            .map(|j| format!("{:.1}", 1.0 + 0.2 * j as f64))
-            .collect();
-        let values = (0..nr)
-            .map(|i| {
-                (0..nc)
-                    .map(|j| 0.3 + 0.01 * i as f64 + 0.001 * j as f64)
-                    .collect()
-            })
-            .collect();
-        (rows, cols, values)
-    }
-
-    fn draw_grid(nr: usize, nc: usize) -> String {
-        let (rows, cols, values) = grid(nr, nc);
-        draw(&HeatMap {
-            title: "A saving",
-            row_axis: "dash speed [kt]",
-            column_axis: "loiter duration [h]",
-            rows: &rows,
-            columns: &cols,
-            values: &values,
-            digits: 3,
-            quantity: "saving [%]",
-            per_row: false,
-        })
-        .unwrap()
-    }
-
-    #[test]
-    fn a_large_map_thins_its_ticks_and_prints_no_cells() {
-        let svg = draw_grid(40, 25);
-        let t = texts(&svg);
-        assert!(t.iter().any(|x| x.3 == "saving [%]"), "colour-bar label");
-        assert!(t.iter().any(|x| x.3 == "dash speed [kt]"));
-        // No cell value (they read 0.xxx) among the texts, but the bar's two ends.
-        let cells: Vec<_> = t.iter().filter(|x| x.3.starts_with("0.")).collect();
-        assert!(cells.len() <= 2, "cell text drawn: {cells:?}");
-        // Tick labels along x (the column names) sit on one line and do not overlap:
-        // each is at most 0.6 em per character wide.
-        let (_, cols, _) = grid(40, 25);
-        let mut xs: Vec<&(f64, f64, f64, String)> =
-            t.iter().filter(|x| cols.contains(&x.3)).collect();
-        xs.sort_by(|a, b| a.0.total_cmp(&b.0));
-        assert!(
-            xs.len() >= 5 && xs.len() <= MAX_TICKS + 1,
-            "{} x ticks",
-            xs.len()
-        );
-        for w in xs.windows(2) {
-            let width = 0.6 * w[0].2 * w[0].3.len() as f64;
-            assert!(w[1].0 - w[0].0 > width, "{:?} overlaps {:?}", w[0], w[1]);
-        }
-        // And along y, no two row labels closer than a line.
-        let (rows, _, _) = grid(40, 25);
-        let mut ys: Vec<f64> = t
-            .iter()
-            .filter(|x| rows.contains(&x.3))
-            .map(|x| x.1)
-            .collect();
-        ys.sort_by(f64::total_cmp);
-        assert!(ys.len() <= MAX_TICKS + 1);
-        for w in ys.windows(2) {
-            assert!(w[1] - w[0] > 12.0, "{ys:?}");
-        }
-    }
-
-    #[test]
-    fn a_small_map_prints_its_values_and_its_scale() {
-        let svg = draw_grid(4, 4);
-        let t = texts(&svg);
-        for i in 0..4 {
-            for j in 0..4 {
-                let v = format!("{:.3}", 0.3 + 0.01 * i as f64 + 0.001 * j as f64);
-                assert!(t.iter().any(|x| x.3 == v), "{v} missing");
-            }
-        }
-        // The bar's ends are the extreme values.
-        assert!(t.iter().any(|x| x.3 == "0.333") && t.iter().any(|x| x.3 == "0.3"));
-    }
-
-    #[test]
-    fn a_per_row_scale_says_so_and_long_titles_shrink() {
-        let (rows, cols, values) = grid(3, 3);
-        let title = "A".repeat(150);
-        let svg = draw(&HeatMap {
-            title: &title,
-            row_axis: "r",
-            column_axis: "c",
-            rows: &rows,
-            columns: &cols,
-            values: &values,
-            digits: 4,
-            quantity: "efficiency",
-            per_row: true,
-        })
-        .unwrap();
-        let t = texts(&svg);
-        assert!(
-            t.iter()
-                .any(|x| x.3 == "efficiency (each row on its own scale)")
-        );
-        assert!(t.iter().any(|x| x.3 == "row max"));
-        // Cut to fit at the smallest size: about 141 characters at 11 px in 860 px.
-        let caption = t.iter().find(|x| x.3.starts_with("AAAA")).unwrap();
-        assert!(
-            caption.3.ends_with('…') && caption.3.chars().count() < 150,
-            "{caption:?}"
-        );
-    }
-}
+mod tests;

@@ -204,23 +204,37 @@ pub fn saving_plot(
                 values: &grid,
                 digits,
                 quantity: bar_text,
-                per_row: false,
+                rows_rise: true,
+                empty: "no verdict at the point",
             })
         }
     }
 }
 
 /// Tick labels of one axis: a common number of decimals, the fewest (at most 6) that
-/// keep the labels distinct.
+/// keep the labels distinct and each within 0.5% of the grid's spacing of its value (a
+/// grid 1, 2.25, 3.5 h reads so, not 1, 2, 4).
 pub fn axis_labels(values: &[f64]) -> Vec<String> {
     let format = |d: usize| -> Vec<String> { values.iter().map(|v| format!("{v:.d$}")).collect() };
-    let distinct = |texts: &[String]| {
-        let mut sorted = texts.to_vec();
-        sorted.sort();
-        sorted.dedup();
-        sorted.len() == texts.len()
+    let mut sorted: Vec<f64> = values.to_vec();
+    sorted.sort_by(f64::total_cmp);
+    let spacing = sorted
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .filter(|d| *d > 0.0)
+        .fold(f64::INFINITY, f64::min);
+    let faithful = |texts: &[String]| {
+        let mut unique = texts.to_vec();
+        unique.sort();
+        unique.dedup();
+        unique.len() == texts.len()
+            && (!spacing.is_finite()
+                || texts.iter().zip(values).all(|(t, v)| {
+                    t.parse::<f64>()
+                        .is_ok_and(|shown| (shown - v).abs() <= 0.005 * spacing)
+                }))
     };
-    let decimals = (0..=6).find(|&d| distinct(&format(d))).unwrap_or(6);
+    let decimals = (0..=6).find(|&d| faithful(&format(d))).unwrap_or(6);
     format(decimals)
 }
 

@@ -209,7 +209,8 @@ fn sweep_prints_csv_and_notes_a_rederived_cd0() {
     );
     assert!(table.lines().all(|l| l.chars().count() <= 120), "{table}");
     assert!(
-        table.contains("\n    0              250                    1"),
+        // The durations 1, 2.5, 4 h read so (not 1, 2, 4: rounded to the fewest digits).
+        table.contains("\n    0              250                  1.0"),
         "{table}"
     );
     // Varying the dash that derives CD0 makes every point another airframe: said on stderr.

@@ -128,34 +128,55 @@ pub fn write(
         )?,
     )?;
     let blades = blade_labels(study);
+    // Each row against its own reference, on one scale for the whole map: the efficiency
+    // against the row's most efficient blade, the pitch against the segment's own blade
+    // (the rows' own levels differ far more than the blades within a row).
     let efficiency = values_grid(study, |v| v.efficiency);
+    let efficiency_drop: Vec<Vec<f64>> = efficiency
+        .iter()
+        .map(|row| {
+            let best = row
+                .iter()
+                .copied()
+                .filter(|v| v.is_finite())
+                .fold(f64::NAN, f64::max);
+            row.iter().map(|v| 100.0 * (v - best)).collect()
+        })
+        .collect();
     dir.write(
         "efficiency_matrix.svg",
         &heatmap::draw(&HeatMap {
-            title: "Efficiency of each blade at each segment",
+            title: "Efficiency of each blade at each segment, against the row's best",
             row_axis: "operating segment",
             column_axis: "blade designed for",
             rows: &names,
             columns: &blades,
-            values: &efficiency,
-            digits: 4,
-            quantity: "efficiency J CT/CP (higher is better)",
-            per_row: true,
+            values: &efficiency_drop,
+            digits: 3,
+            quantity: "efficiency minus the row's best [percentage points]",
+            rows_rise: false,
+            empty: "cannot fly",
         })?,
     )?;
     let pitch = values_grid(study, |v| v.beta_75.to_degrees());
+    let pitch_change: Vec<Vec<f64>> = pitch
+        .iter()
+        .enumerate()
+        .map(|(i, row)| row.iter().map(|v| v - row[i]).collect())
+        .collect();
     dir.write(
         "beta75.svg",
         &heatmap::draw(&HeatMap {
-            title: "Blade pitch beta_0.75 of each blade at each segment",
+            title: "Blade pitch beta_0.75 of each blade at each segment, against the segment's own blade",
             row_axis: "operating segment",
             column_axis: "blade designed for",
             rows: &names,
             columns: &blades,
-            values: &pitch,
-            digits: 4,
-            quantity: "blade angle at x = 0.75 [deg]",
-            per_row: true,
+            values: &pitch_change,
+            digits: 3,
+            quantity: "beta_0.75 minus the segment's own blade's [deg]",
+            rows_rise: false,
+            empty: "cannot fly",
         })?,
     )?;
     write_blades(&dir, study)?;
