@@ -106,47 +106,15 @@ fn constrained_optima_meet_their_target_or_say_why_not() {
 /// parametric section outboard) as the issue's case has: blended tables whose optima
 /// change branch.
 fn three_section_blade(dir: &std::path::Path) -> proptrade::propeller::Propeller {
+    // The bundled parametric blade, its one polar made the outboard section of three.
+    let parametric =
+        std::fs::read_to_string(root().join("missions/props/beech1900d-parametric.toml")).unwrap();
+    let (blade, polar) = parametric.split_once("[propeller.polar]").unwrap();
     let polars = root().join("missions/props/polars");
     let text = format!(
-        r#"[propeller]
-name = "three sections"
-blades = 4
-diameter = "110 in"
-hub_ratio = 0.2
-
-[propeller.span]
-x = [0.2, 1.0]
-chord = "9 in"
-thickness_ratio = [0.40, 0.05]
-cd_min = [0.012, 0.0065]
-beta = ["60 deg", "20 deg"]
-
-[[propeller.section]]
-x = 0.3
-kind = "table"
-files = ["{0}/naca4412_re2e5.pol"]
-
-[[propeller.section]]
-x = 0.6
-kind = "table"
-files = ["{0}/naca4412_re1e6.pol"]
-
-[[propeller.section]]
-x = 0.9
-kind = "parametric"
-zero_lift_angle = "-2 deg"
-lift_slope = 6.0
-lift_slope_stall = 0.1
-stall_width = 0.1
-cl_max = 1.3
-cl_min = -0.5
-cd_min = 0.008
-cl_at_min_drag = 0.4
-drag_curvature = 0.02
-mach_crit = 0.75
-reynolds_ref = 1e6
-reynolds_exponent = -0.4
-"#,
+        "{blade}[[propeller.section]]\nx = 0.3\nkind = \"table\"\nfiles = [\"{0}/naca4412_re2e5.pol\"]\n\n\
+         [[propeller.section]]\nx = 0.6\nkind = \"table\"\nfiles = [\"{0}/naca4412_re1e6.pol\"]\n\n\
+         [[propeller.section]]\nx = 0.9{polar}",
         polars.display()
     );
     let path = dir.join("three.toml");
