@@ -22,6 +22,13 @@ pub struct MapPoint {
     pub regime: &'static str,
     /// Helical tip Mach number.
     pub tip_mach: f64,
+    /// The condition: rotational speed [rev/min], geometric altitude [m], airspeed [m/s].
+    pub rpm: f64,
+    pub altitude: f64,
+    pub speed: f64,
+    /// Thrust [N] and shaft power [W] at the condition.
+    pub thrust: f64,
+    pub power: f64,
 }
 
 /// Where the map is flown.
@@ -69,7 +76,8 @@ pub fn map(
                     &own
                 }
             };
-            let tip_mach = cond.tip_mach(propeller.diameter);
+            let d = propeller.diameter;
+            let tip_mach = cond.tip_mach(d);
             Ok(pitches
                 .iter()
                 .map(|&pitch| {
@@ -82,6 +90,11 @@ pub fn map(
                         efficiency: c.propulsive_efficiency(j),
                         regime: c.regime().name(),
                         tip_mach,
+                        rpm: at.rpm,
+                        altitude: at.altitude,
+                        speed: cond.airspeed(d),
+                        thrust: c.ct * cond.thrust_scale(d),
+                        power: c.cp * cond.power_scale(d),
                     }
                 })
                 .collect())

@@ -9,10 +9,17 @@ use crate::map::{MapPoint, is_drawn};
 use polars::prelude::{Column, DataFrame};
 use std::path::{Path, PathBuf};
 
-/// The map as a table: `advance_ratio, beta75_deg, ct, cp, efficiency, regime, tip_mach`.
+/// The map as a table: `rpm, altitude_m, advance_ratio, speed_kt, beta75_deg, ct, cp,
+/// efficiency, thrust_n, power_kw, regime, tip_mach`.
 pub fn frame_of(points: &[MapPoint]) -> ReportResult<DataFrame> {
     frame(vec![
+        float_column("rpm", points.iter().map(|p| p.rpm)),
+        float_column("altitude_m", points.iter().map(|p| p.altitude)),
         float_column("advance_ratio", points.iter().map(|p| p.advance_ratio)),
+        float_column(
+            "speed_kt",
+            points.iter().map(|p| p.speed / crate::units::KNOT),
+        ),
         float_column("beta75_deg", points.iter().map(|p| p.beta75_deg)),
         float_column("ct", points.iter().map(|p| p.ct)),
         float_column("cp", points.iter().map(|p| p.cp)),
@@ -20,6 +27,8 @@ pub fn frame_of(points: &[MapPoint]) -> ReportResult<DataFrame> {
             "efficiency".into(),
             points.iter().map(|p| p.efficiency).collect::<Vec<_>>(),
         ),
+        float_column("thrust_n", points.iter().map(|p| p.thrust)),
+        float_column("power_kw", points.iter().map(|p| p.power / 1e3)),
         text_column("regime", points.iter().map(|p| p.regime)),
         float_column("tip_mach", points.iter().map(|p| p.tip_mach)),
     ])
@@ -74,19 +83,36 @@ pub fn plot(
     title: &str,
     marks: &[Mark],
 ) -> ReportResult<String> {
-    let mut pitches: Vec<f64> = Vec::new();
+    // One line per pitch and condition (rpm, altitude), in the order they come.
+    let mut lines: Vec<(f64, f64, f64)> = Vec::new();
     for p in points {
-        if !pitches.contains(&p.beta75_deg) {
-            pitches.push(p.beta75_deg);
+        let key = (p.beta75_deg, p.rpm, p.altitude);
+        if !lines.contains(&key) {
+            lines.push(key);
         }
     }
-    let series: Vec<Series> = pitches
+    let conditions = {
+        let mut c: Vec<(f64, f64)> = lines.iter().map(|l| (l.1, l.2)).collect();
+        c.dedup();
+        c.len()
+    };
+    let short = super::table::short_number;
+    let series: Vec<Series> = lines
         .iter()
-        .map(|&b| Series {
-            name: format!("beta_0.75 = {} deg", super::table::short_number(b, 4)),
+        .map(|&(b, rpm, altitude)| Series {
+            name: if conditions > 1 {
+                format!(
+                    "beta_0.75 = {} deg, {} rpm, {} m",
+                    short(b, 4),
+                    short(rpm, 5),
+                    short(altitude, 5)
+                )
+            } else {
+                format!("beta_0.75 = {} deg", short(b, 4))
+            },
             points: points
                 .iter()
-                .filter(|p| p.beta75_deg == b && is_drawn(p))
+                .filter(|p| (p.beta75_deg, p.rpm, p.altitude) == (b, rpm, altitude) && is_drawn(p))
                 .filter_map(|p| quantity.of(p).map(|v| (p.advance_ratio, v)))
                 .collect(),
         })

@@ -122,7 +122,9 @@ fn map_writes_tables_and_plots_and_refuses_bad_input() {
         assert!(out.join(f).is_file(), "{f}");
     }
     let csv = std::fs::read_to_string(out.join("map.csv")).unwrap();
-    assert!(csv.starts_with("advance_ratio,beta75_deg,ct,cp,efficiency,regime,tip_mach"));
+    assert!(csv.starts_with(
+        "rpm,altitude_m,advance_ratio,speed_kt,beta75_deg,ct,cp,efficiency,thrust_n,power_kw,regime,tip_mach"
+    ));
     assert_eq!(csv.lines().count(), 1 + 10);
     let svg = std::fs::read_to_string(out.join("map_efficiency.svg")).unwrap();
     assert!(svg.contains("beta_0.75 = 35 deg") && svg.contains("beta_0.75 = 45 deg"));
@@ -242,4 +244,72 @@ fn the_map_is_analyze_at_each_point_and_below_the_optimum() {
             num(&o, "efficiency")
         );
     }
+}
+
+/// Issue 22, item 12: on every committed mission report's maps, every blade flown at every
+/// segment lies on a line of its map: some row of `maps/BLADE.csv` at the blade's pitch
+/// there (1e-9 deg) has the segment's CT and efficiency (1e-9 relative: the same analysis at
+/// the same condition), because each line is drawn at its segments' own rpm and altitude
+/// and their advance ratios are on the grid. (The reports are checked to be fresh by
+/// `reports::*_report_is_fresh`.)
+#[test]
+fn every_marked_point_lies_on_its_curve() {
+    use crate::common::{read_csv, root};
+    let mut checked = 0;
+    for report in [
+        "beech1900d-takeoff-climb-cruise",
+        "tbm850-loiter-dash",
+        "tbm850-isr-patrol",
+    ] {
+        let dir = root().join("reports").join(report);
+        let (head, rows) = read_csv(&dir.join("cross.csv"));
+        let col = |h: &[String], name: &str| h.iter().position(|c| c == name).unwrap();
+        let (b, s, ct, eff, beta) = (
+            col(&head, "blade"),
+            col(&head, "segment"),
+            col(&head, "ct"),
+            col(&head, "efficiency"),
+            col(&head, "beta75_deg"),
+        );
+        for r in rows.iter().filter(|r| !r[ct].is_empty()) {
+            let stem: String = r[b]
+                .chars()
+                .map(|c| {
+                    if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                        c
+                    } else {
+                        '-'
+                    }
+                })
+                .collect();
+            let (mh, map) = read_csv(&dir.join("maps").join(format!("{stem}.csv")));
+            let (mct, meff, mbeta) = (
+                col(&mh, "ct"),
+                col(&mh, "efficiency"),
+                col(&mh, "beta75_deg"),
+            );
+            let want: (f64, f64, f64) = (
+                r[ct].parse().unwrap(),
+                r[eff].parse().unwrap(),
+                r[beta].parse().unwrap(),
+            );
+            let on_curve = map.iter().any(|m| {
+                let (c, e, p): (f64, f64, f64) = (
+                    m[mct].parse().unwrap(),
+                    m[meff].parse().unwrap_or(f64::NAN),
+                    m[mbeta].parse().unwrap(),
+                );
+                (p - want.2).abs() < 1e-9
+                    && (c - want.0).abs() <= 1e-9 * want.0.abs()
+                    && (e - want.1).abs() <= 1e-9 * want.1.abs()
+            });
+            assert!(
+                on_curve,
+                "{report}: blade {} at {} is off its map",
+                r[b], r[s]
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 20, "{checked} points");
 }
