@@ -14,8 +14,10 @@ pub struct MapPoint {
     pub advance_ratio: f64,
     /// The collective setting: blade angle at x = 0.75 [deg].
     pub beta75_deg: f64,
-    pub ct: f64,
-    pub cp: f64,
+    /// `None` where the condition cannot be analysed (a supersonic tip: regime
+    /// `supersonic-tip`).
+    pub ct: Option<f64>,
+    pub cp: Option<f64>,
     /// `J CT/CP`; `None` unless propulsive.
     pub efficiency: Option<f64>,
     /// `propulsive`, `braking` or `windmilling`.
@@ -27,8 +29,8 @@ pub struct MapPoint {
     pub altitude: f64,
     pub speed: f64,
     /// Thrust [N] and shaft power [W] at the condition.
-    pub thrust: f64,
-    pub power: f64,
+    pub thrust: Option<f64>,
+    pub power: Option<f64>,
 }
 
 /// Where the map is flown.
@@ -38,6 +40,9 @@ pub struct MapCondition {
     /// Geometric altitude [m].
     pub altitude: f64,
 }
+
+/// The regime of a map point whose helical tip is supersonic: not analysed.
+pub const SUPERSONIC_TIP: &str = "supersonic-tip";
 
 /// Why a map cannot be computed: the condition at one advance ratio.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -59,6 +64,8 @@ pub fn map(
     at: MapCondition,
     options: &ModelOptions,
 ) -> Result<Vec<MapPoint>, MapError> {
+    // The lowest supersonic advance ratio, refused when no advance ratio can be analysed.
+    let supersonic: std::sync::Mutex<Option<MapError>> = std::sync::Mutex::new(None);
     let columns: Vec<Vec<MapPoint>> = advance_ratios
         .par_iter()
         .map(|&j| {
@@ -67,7 +74,41 @@ pub fn map(
                 source,
             };
             let cond = Condition::new(j, at.rpm, at.altitude).map_err(fail)?;
-            let model = StripModel::new(propeller, &cond, options).map_err(fail)?;
+            let d = propeller.diameter;
+            let tip_mach = cond.tip_mach(d);
+            let model = match StripModel::new(propeller, &cond, options) {
+                Ok(m) => m,
+                // A supersonic tip at this J only: rows that say so, not the end of the map.
+                Err(e @ StripError::Supersonic { .. }) => {
+                    // The lowest such J, whatever order the threads take.
+                    if let Ok(mut first) = supersonic.lock()
+                        && first.as_ref().is_none_or(|f| j < f.advance_ratio)
+                    {
+                        *first = Some(MapError {
+                            advance_ratio: j,
+                            source: e,
+                        });
+                    }
+                    return Ok(pitches
+                        .iter()
+                        .map(|&pitch| MapPoint {
+                            advance_ratio: j,
+                            beta75_deg: pitch.to_degrees(),
+                            ct: None,
+                            cp: None,
+                            efficiency: None,
+                            regime: SUPERSONIC_TIP,
+                            tip_mach,
+                            rpm: at.rpm,
+                            altitude: at.altitude,
+                            speed: cond.airspeed(d),
+                            thrust: None,
+                            power: None,
+                        })
+                        .collect());
+                }
+                Err(e) => return Err(fail(e)),
+            };
             let own;
             let blade = match blade {
                 Some(b) => b,
@@ -76,8 +117,6 @@ pub fn map(
                     &own
                 }
             };
-            let d = propeller.diameter;
-            let tip_mach = cond.tip_mach(d);
             Ok(pitches
                 .iter()
                 .map(|&pitch| {
@@ -85,21 +124,26 @@ pub fn map(
                     MapPoint {
                         advance_ratio: j,
                         beta75_deg: pitch.to_degrees(),
-                        ct: c.ct,
-                        cp: c.cp,
+                        ct: Some(c.ct),
+                        cp: Some(c.cp),
                         efficiency: c.propulsive_efficiency(j),
                         regime: c.regime().name(),
                         tip_mach,
                         rpm: at.rpm,
                         altitude: at.altitude,
                         speed: cond.airspeed(d),
-                        thrust: c.ct * cond.thrust_scale(d),
-                        power: c.cp * cond.power_scale(d),
+                        thrust: Some(c.ct * cond.thrust_scale(d)),
+                        power: Some(c.cp * cond.power_scale(d)),
                     }
                 })
                 .collect())
         })
         .collect::<Result<_, MapError>>()?;
+    if columns.iter().flatten().all(|p| p.regime == SUPERSONIC_TIP)
+        && let Ok(Some(e)) = supersonic.into_inner()
+    {
+        return Err(e);
+    }
     Ok((0..pitches.len())
         .flat_map(|p| columns.iter().map(move |c| c[p]))
         .collect())

@@ -4,7 +4,7 @@
 use super::ReportResult;
 use super::output::OutputDir;
 use super::plot::{self, Mark, Series};
-use super::table::{float_column, frame, text_column};
+use super::table::{float_column, frame, opt_column, text_column};
 use crate::map::{MapPoint, is_drawn};
 use polars::prelude::{Column, DataFrame};
 use std::path::{Path, PathBuf};
@@ -21,14 +21,14 @@ pub fn frame_of(points: &[MapPoint]) -> ReportResult<DataFrame> {
             points.iter().map(|p| p.speed / crate::units::KNOT),
         ),
         float_column("beta75_deg", points.iter().map(|p| p.beta75_deg)),
-        float_column("ct", points.iter().map(|p| p.ct)),
-        float_column("cp", points.iter().map(|p| p.cp)),
+        opt_column("ct", points.iter().map(|p| p.ct)),
+        opt_column("cp", points.iter().map(|p| p.cp)),
         Column::new(
             "efficiency".into(),
             points.iter().map(|p| p.efficiency).collect::<Vec<_>>(),
         ),
-        float_column("thrust_n", points.iter().map(|p| p.thrust)),
-        float_column("power_kw", points.iter().map(|p| p.power / 1e3)),
+        opt_column("thrust_n", points.iter().map(|p| p.thrust)),
+        opt_column("power_kw", points.iter().map(|p| p.power.map(|w| w / 1e3))),
         text_column("regime", points.iter().map(|p| p.regime)),
         float_column("tip_mach", points.iter().map(|p| p.tip_mach)),
     ])
@@ -53,8 +53,8 @@ impl Quantity {
     pub fn of(self, p: &MapPoint) -> Option<f64> {
         match self {
             Quantity::Efficiency => p.efficiency,
-            Quantity::ThrustCoefficient => Some(p.ct),
-            Quantity::PowerCoefficient => Some(p.cp),
+            Quantity::ThrustCoefficient => p.ct,
+            Quantity::PowerCoefficient => p.cp,
         }
     }
 

@@ -313,3 +313,55 @@ fn every_marked_point_lies_on_its_curve() {
     }
     assert!(checked > 20, "{checked} points");
 }
+
+/// Issue 22, item 12: a supersonic tip at the map's largest advance ratio is a row with its
+/// regime (`supersonic-tip`, the coefficients empty, no NaN), not the end of the whole
+/// map; a map of which no point can be analysed is refused, naming the lowest such J.
+#[test]
+fn a_supersonic_point_is_a_row_of_the_map() {
+    let beech = crate::common::beech_path();
+    let p = beech.to_str().unwrap();
+    let o = run(&[
+        "map",
+        p,
+        "-J",
+        "1.0..2.5:4",
+        "--pitch",
+        "40deg",
+        "--rpm",
+        "1900",
+        "--format",
+        "csv",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        !csv.contains("NaN") && !csv.to_lowercase().contains("nan,"),
+        "{csv}"
+    );
+    let last = csv.lines().last().unwrap();
+    assert!(
+        last.contains(",2.5,") && last.contains("supersonic-tip"),
+        "{last}"
+    );
+    assert!(
+        csv.lines().filter(|l| l.contains(",propulsive,")).count() >= 2,
+        "{csv}"
+    );
+    let o = run(&[
+        "map",
+        p,
+        "-J",
+        "2.0..6.0:5",
+        "--pitch",
+        "40deg",
+        "--rpm",
+        "2000",
+    ]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("at J = 2.0000") && err.contains("subsonic"),
+        "{err}"
+    );
+}
