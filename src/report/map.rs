@@ -1,6 +1,8 @@
 //! The performance map of a blade (`proptrade map`, and `mission --out` for every designed
 //! blade): the table and the plots of efficiency, CT and CP against J, one line per pitch.
 
+mod carpet;
+
 use super::ReportResult;
 use super::output::OutputDir;
 use super::plot::{self, Mark, Series};
@@ -148,9 +150,13 @@ pub fn write_into(
     Ok(())
 }
 
-/// Writes the map of `proptrade map --out DIR`.
+/// Writes the map of `proptrade map --out DIR`, with the carpet chart (CP against J, a
+/// line per blade angle, contours of efficiency) where there are two blade angles or more.
 pub fn write(points: &[MapPoint], title: &str, out: &Path) -> ReportResult<PathBuf> {
     let dir = OutputDir::create(out)?;
     write_into(&dir, "map", points, title, &|_| Vec::new())?;
+    if let Some(svg) = carpet::draw(points, &format!("{title}: CP, contours of efficiency"))? {
+        dir.write("map_carpet.svg", &svg)?;
+    }
     dir.commit()
 }

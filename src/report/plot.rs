@@ -12,7 +12,7 @@ pub struct Series {
 
 const SIZE: (u32, u32) = (900, 560);
 
-fn palette(k: usize) -> RGBColor {
+pub(crate) fn palette(k: usize) -> RGBColor {
     const COLORS: [RGBColor; 8] = [
         RGBColor(31, 119, 180),
         RGBColor(214, 39, 40),

@@ -365,3 +365,33 @@ fn a_supersonic_point_is_a_row_of_the_map() {
         "{err}"
     );
 }
+
+/// Issue 22, item 12: `map --out` with several blade angles draws the engineer's carpet
+/// chart, CP against J with a line per blade angle and labelled contours of efficiency.
+#[test]
+fn map_draws_the_carpet_chart() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("m");
+    let o = run(&[
+        "map",
+        crate::common::beech_path().to_str().unwrap(),
+        "-J",
+        "0.2..2.4:23",
+        "--pitch-range",
+        "20deg..50deg:4",
+        "--rpm",
+        "1500",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let svg = std::fs::read_to_string(out.join("map_carpet.svg")).unwrap();
+    for b in ["20", "30", "40", "50"] {
+        assert!(svg.contains(&format!("beta_0.75 = {b} deg")), "line {b}");
+    }
+    assert!(
+        svg.contains("η 0.8") && svg.contains("η 0.5"),
+        "contour labels"
+    );
+    assert!(svg.contains("power coefficient CP"));
+}
