@@ -106,13 +106,16 @@ pub struct PolarFlowArgs {
 /// Model options (`docs/model.md`).
 #[derive(Debug, Args)]
 pub struct ModelArgs {
-    /// Tip-loss model.
+    /// Tip-loss model of the induced angle: goldstein (the paper's: Goldstein's factor for
+    /// a rigid helical wake), prandtl (Prandtl's approximation), none.
     #[arg(long, value_parser = named::<TipLoss>(), default_value_t = TipLoss::Goldstein)]
     pub tip_loss: TipLoss,
-    /// Compressibility correction of the lift slope (none also drops the drag rise).
+    /// Compressibility correction of the lift slope: kaplan (the paper's), prandtl-glauert,
+    /// none (which also drops Korn's drag rise).
     #[arg(long, value_parser = named::<Compressibility>(), default_value_t = Compressibility::Kaplan)]
     pub compressibility: Compressibility,
-    /// Number of Gauss-Legendre stations on [x_hub, 1].
+    /// Number of Gauss-Legendre stations on [x_hub, 1] over which the thrust and power
+    /// integrals are taken (4 to 2000).
     #[arg(long, default_value_t = proptrade::aero::strip::DEFAULT_STATIONS)]
     pub stations: usize,
 }
@@ -222,8 +225,11 @@ pub struct PolarArgs {
     pub x: f64,
     #[command(flatten)]
     pub flow: PolarFlowArgs,
-    #[command(flatten)]
-    pub model: ModelArgs,
+    /// Compressibility correction of the section's lift slope at the condition's Mach
+    /// number (none also drops the drag rise). A section's polar depends on no other model
+    /// option (tip loss and stations shape a blade's integrals, not a section).
+    #[arg(long, value_parser = named::<Compressibility>(), default_value_t = Compressibility::Kaplan)]
+    pub compressibility: Compressibility,
     /// Angles of attack: from, to and step [deg].
     #[arg(long, num_args = 3, value_names = ["FROM", "TO", "STEP"], default_values_t = [-10.0, 25.0, 0.5], allow_hyphen_values = true)]
     pub alpha: Vec<f64>,

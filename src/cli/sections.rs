@@ -2,7 +2,7 @@
 //! `goldstein` (the tip-loss factor).
 
 use super::args::{ConditionArgs, Format, GoldsteinArgs, PolarArgs};
-use super::commands::{condition, options, table_output, to_json};
+use super::commands::{condition, table_output, to_json};
 use proptrade::aero::goldstein_table;
 use proptrade::aero::strip::{Condition, Station, StripModel};
 use proptrade::aero::tiploss;
@@ -121,7 +121,10 @@ fn flap(e: f64, delta: f64, eta: f64, k: f64) -> Result<proptrade::aero::flap::F
 
 fn polar_station(args: &PolarArgs, propeller: &Propeller) -> Result<Station> {
     let f = &args.flow;
-    let options = options(&args.model);
+    let options = proptrade::aero::strip::ModelOptions {
+        compressibility: args.compressibility,
+        ..Default::default()
+    };
     if let Some(rpm) = f.rpm {
         let condition_args = ConditionArgs {
             advance_ratio: f.advance_ratio,

@@ -310,3 +310,31 @@ fn polar_plots_keep_the_drag_axis_to_the_bucket() {
         );
     }
 }
+
+/// Issue 22, item 16: help texts say what an option does for that command: `polar` offers
+/// only the model option that shapes a section (compressibility), and the blade commands
+/// name the tip-loss models and what the stations are for.
+#[test]
+fn help_texts_fit_their_command() {
+    let polar = String::from_utf8_lossy(&run(&["polar", "--help"]).stdout).to_string();
+    assert!(
+        polar.contains("--compressibility") && !polar.contains("--tip-loss"),
+        "{polar}"
+    );
+    assert!(!polar.contains("--stations"), "{polar}");
+    let o = run(&[
+        "polar",
+        crate::common::beech_path().to_str().unwrap(),
+        "--tip-loss",
+        "none",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    for command in ["analyze", "optimize", "map"] {
+        let help = String::from_utf8_lossy(&run(&[command, "--help"]).stdout).to_string();
+        assert!(
+            help.contains("Goldstein's factor") && help.contains("Prandtl's approximation"),
+            "{command}"
+        );
+        assert!(help.contains("thrust and power integrals"), "{command}");
+    }
+}
