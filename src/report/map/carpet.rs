@@ -124,14 +124,23 @@ pub fn draw(points: &[MapPoint], title: &str) -> ReportResult<Option<String>> {
                     )))
                     .map_err(|e| error(&e))?;
             }
-            // The level's label at its segment of largest J (the right end of the contour).
-            if let Some(&(a, _)) = segments.iter().max_by(|p, q| p.0.0.total_cmp(&q.0.0)) {
+            // The level's label at its highest point (the contour's upper end, away from
+            // the lines' ends at the right and bottom, where their own labels are).
+            let top = segments
+                .iter()
+                .flat_map(|&(a, b)| [a, b])
+                .max_by(|p, q| p.1.total_cmp(&q.1));
+            if let Some(a) = top {
+                // Just above and left of that end (a line's label sits right of its end).
                 chart
-                    .draw_series(std::iter::once(Text::new(
-                        format!("η {level}"),
-                        a,
-                        ("sans-serif", 12).into_font().color(&grey),
-                    )))
+                    .draw_series(std::iter::once(
+                        EmptyElement::at(a)
+                            + Text::new(
+                                format!("η {level}"),
+                                (-40, -14),
+                                ("sans-serif", 12).into_font().color(&grey),
+                            ),
+                    ))
                     .map_err(|e| error(&e))?;
             }
         }
