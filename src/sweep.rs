@@ -272,6 +272,13 @@ pub struct PointResult {
     pub mechanisms: Vec<MechanismPoint>,
 }
 
+impl PointResult {
+    /// The mechanism `name` as designed at the point, when a vary names it.
+    pub fn mechanism(&self, name: &str) -> Option<&MechanismPoint> {
+        self.mechanisms.iter().find(|m| m.name == name)
+    }
+}
+
 /// A mechanism at one point of a sweep (a row of the study's mechanism table).
 #[derive(Debug, Clone, PartialEq)]
 pub struct MechanismPoint {
@@ -282,8 +289,6 @@ pub struct MechanismPoint {
     pub fraction_of_ideal: Option<f64>,
     /// The mass that cancels its saving [kg].
     pub break_even_mass_kg: Option<f64>,
-    /// Its saving less what its `mass` costs [kg of fuel, or J], when it has a mass.
-    pub net_saving: Option<f64>,
 }
 
 /// One grid point.
@@ -320,7 +325,6 @@ pub fn run_point(template: &Template, varies: &[Vary], index: usize, at: &[usize
                         saving_percent: r.saving_percent,
                         fraction_of_ideal: r.fraction_of_ideal,
                         break_even_mass_kg: r.break_even_mass,
-                        net_saving: r.net_saving,
                     })
                     .collect(),
                 Some(Err(reason)) => return Err(PointFailure::Mechanisms(reason)),

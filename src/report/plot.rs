@@ -10,7 +10,8 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
 }
 
-const SIZE: (u32, u32) = (900, 560);
+/// The size of every line chart [px].
+pub(crate) const SIZE: (u32, u32) = (900, 560);
 
 pub(crate) fn palette(k: usize) -> RGBColor {
     const COLORS: [RGBColor; 8] = [
@@ -26,7 +27,8 @@ pub(crate) fn palette(k: usize) -> RGBColor {
     COLORS[k % COLORS.len()]
 }
 
-fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
+/// The range of `values` padded by 5% either side (`0..1` without finite values).
+pub(crate) fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
         (lo.min(v), hi.max(v))
     });
@@ -42,8 +44,47 @@ fn snap(v: f64, span: f64) -> f64 {
     if v.abs() < 1e-9 * span.abs() { 0.0 } else { v }
 }
 
-fn plot_error(e: impl std::fmt::Display) -> crate::report::ReportError {
+pub(crate) fn plot_error(e: impl std::fmt::Display) -> crate::report::ReportError {
     crate::report::ReportError::output("drawing a plot", e)
+}
+
+/// The chart area of a line chart on `root`: its title fitted to the width, the axes
+/// `x` and `y` described by `labels` (x, then y), and the mesh drawn, its tick values
+/// without trailing zeros (`0.5`, `5000`) and 0 where a tick's value is round-off of zero
+/// (`-5.55e-17`).
+pub(crate) fn axes<'a, DB: DrawingBackend + 'a>(
+    root: &'a DrawingArea<DB, plotters::coord::Shift>,
+    title: &str,
+    labels: (&str, &str),
+    x: (f64, f64),
+    y: (f64, f64),
+) -> crate::report::ReportResult<
+    ChartContext<
+        'a,
+        DB,
+        Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+    >,
+> {
+    let (fitted, size) = super::heatmap::fitted_title(title);
+    let mut chart = ChartBuilder::on(root)
+        .caption(&fitted, ("sans-serif", size))
+        .margin(16)
+        .x_label_area_size(48)
+        .y_label_area_size(64)
+        .build_cartesian_2d(x.0..x.1, y.0..y.1)
+        .map_err(plot_error)?;
+    let tick = |span: f64| move |v: &f64| super::table::short_number(snap(*v, span), 6);
+    let (x_tick, y_tick) = (tick(x.1 - x.0), tick(y.1 - y.0));
+    chart
+        .configure_mesh()
+        .x_desc(labels.0)
+        .y_desc(labels.1)
+        .x_label_formatter(&x_tick)
+        .y_label_formatter(&y_tick)
+        .light_line_style(RGBColor(235, 235, 235))
+        .draw()
+        .map_err(plot_error)?;
+    Ok(chart)
 }
 
 /// A labelled point drawn over a chart (an operating point on a map).
@@ -82,7 +123,6 @@ pub fn line_chart_marked(
     marks: &[Mark],
     legend: Legend,
 ) -> crate::report::ReportResult<String> {
-    let (fitted, size) = super::heatmap::fitted_title(title);
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, SIZE).into_drawing_area();
@@ -95,26 +135,7 @@ pub fn line_chart_marked(
             // A line of the legend is about 6% of the plot's height, plus its margins.
             y1 += (y1 - y0) * 0.065 * (series.len() as f64 + 1.0);
         }
-        let mut chart = ChartBuilder::on(&root)
-            .caption(&fitted, ("sans-serif", size))
-            .margin(16)
-            .x_label_area_size(48)
-            .y_label_area_size(64)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(plot_error)?;
-        // Tick values without trailing zeros (`0.5`, `5000`, `10000`), and 0 where a
-        // tick's value is round-off of zero (`-5.55e-17`).
-        let tick = |span: f64| move |v: &f64| super::table::short_number(snap(*v, span), 6);
-        let (x_tick, y_tick) = (tick(x1 - x0), tick(y1 - y0));
-        chart
-            .configure_mesh()
-            .x_desc(x_label)
-            .y_desc(y_label)
-            .x_label_formatter(&x_tick)
-            .y_label_formatter(&y_tick)
-            .light_line_style(RGBColor(235, 235, 235))
-            .draw()
-            .map_err(plot_error)?;
+        let mut chart = axes(&root, title, (x_label, y_label), (x0, x1), (y0, y1))?;
         for (k, s) in series.iter().enumerate() {
             let color = palette(k);
             chart

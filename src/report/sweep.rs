@@ -98,17 +98,15 @@ pub fn frame_of(
         columns.push(opt("break_even_mass_kg".into(), &|r| r.break_even_mass_kg));
     }
     for name in varied_mechanisms(varies) {
-        let of =
-            |r: &crate::sweep::PointResult| r.mechanisms.iter().find(|m| m.name == name).cloned();
         columns.push(opt(format!("mechanism_{name}_saving_percent"), &|r| {
-            of(r).map(|m| m.saving_percent)
+            r.mechanism(name).map(|m| m.saving_percent)
         }));
         columns.push(opt(format!("mechanism_{name}_fraction_of_ideal"), &|r| {
-            of(r).and_then(|m| m.fraction_of_ideal)
+            r.mechanism(name).and_then(|m| m.fraction_of_ideal)
         }));
         if timed {
             columns.push(opt(format!("mechanism_{name}_break_even_mass_kg"), &|r| {
-                of(r).and_then(|m| m.break_even_mass_kg)
+                r.mechanism(name).and_then(|m| m.break_even_mass_kg)
             }));
         }
     }
@@ -299,7 +297,7 @@ pub fn terminal_table(points: &[SweepPoint], varies: &[Vary]) -> String {
     for name in varied_mechanisms(varies) {
         let kept = points.iter().map(|p| {
             ok(p)
-                .and_then(|r| r.mechanisms.iter().find(|m| m.name == name))
+                .and_then(|r| r.mechanism(name))
                 .and_then(|m| m.fraction_of_ideal)
                 .map(|f| 100.0 * f)
         });

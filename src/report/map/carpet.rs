@@ -3,7 +3,7 @@
 //! `map_carpet.svg`).
 
 use crate::map::{MapPoint, is_drawn};
-use crate::report::ReportResult;
+use crate::report::{ReportResult, plot};
 use plotters::prelude::*;
 
 /// Efficiency levels drawn as contours (those the map reaches).
@@ -78,41 +78,14 @@ pub fn draw(points: &[MapPoint], title: &str) -> ReportResult<Option<String>> {
     if drawn.is_empty() {
         return Ok(None);
     }
-    let span = |f: fn(&Corner) -> f64| {
-        let (lo, hi) = drawn
-            .iter()
-            .map(|c| f(c))
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-                (a.min(v), b.max(v))
-            });
-        let pad = ((hi - lo) * 0.05).max(1e-9);
-        (lo - pad, hi + pad)
-    };
-    let (x0, x1) = span(|c| c.0);
-    let (y0, y1) = span(|c| c.1);
-    let error = |e: &dyn std::fmt::Display| crate::report::ReportError::output("drawing a plot", e);
-    let (fitted, size) = crate::report::heatmap::fitted_title(title);
+    let (x0, x1) = plot::range(drawn.iter().map(|c| c.0));
+    let (y0, y1) = plot::range(drawn.iter().map(|c| c.1));
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
-        root.fill(&WHITE).map_err(|e| error(&e))?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(&fitted, ("sans-serif", size))
-            .margin(16)
-            .x_label_area_size(48)
-            .y_label_area_size(64)
-            .build_cartesian_2d(x0..x1, y0..y1)
-            .map_err(|e| error(&e))?;
-        let tick = |v: &f64| crate::report::table::short_number(*v, 6);
-        chart
-            .configure_mesh()
-            .x_desc("advance ratio J = V/(n D)")
-            .y_desc("power coefficient CP")
-            .x_label_formatter(&tick)
-            .y_label_formatter(&tick)
-            .light_line_style(RGBColor(240, 240, 240))
-            .draw()
-            .map_err(|e| error(&e))?;
+        let root = SVGBackend::with_string(&mut svg, plot::SIZE).into_drawing_area();
+        root.fill(&WHITE).map_err(plot::plot_error)?;
+        let labels = ("advance ratio J = V/(n D)", "power coefficient CP");
+        let mut chart = plot::axes(&root, title, labels, (x0, x1), (y0, y1))?;
         let grey = RGBColor(130, 130, 130);
         for level in LEVELS {
             let segments = contour(&lines, level);
@@ -122,7 +95,7 @@ pub fn draw(points: &[MapPoint], title: &str) -> ReportResult<Option<String>> {
                         vec![a, b],
                         grey.stroke_width(1),
                     )))
-                    .map_err(|e| error(&e))?;
+                    .map_err(plot::plot_error)?;
             }
             // The level's label at its highest point (the contour's upper end, away from
             // the lines' ends at the right and bottom, where their own labels are).
@@ -141,11 +114,11 @@ pub fn draw(points: &[MapPoint], title: &str) -> ReportResult<Option<String>> {
                                 ("sans-serif", 12).into_font().color(&grey),
                             ),
                     ))
-                    .map_err(|e| error(&e))?;
+                    .map_err(plot::plot_error)?;
             }
         }
         for (k, (line, &b)) in lines.iter().zip(&pitches).enumerate() {
-            let color = crate::report::plot::palette(k);
+            let color = plot::palette(k);
             let shown: Vec<(f64, f64)> = line
                 .iter()
                 .filter(|c| c.1.is_finite())
@@ -159,11 +132,11 @@ pub fn draw(points: &[MapPoint], title: &str) -> ReportResult<Option<String>> {
                         end,
                         ("sans-serif", 12).into_font().color(&color),
                     )))
-                    .map_err(|e| error(&e))?;
+                    .map_err(plot::plot_error)?;
             }
             chart
                 .draw_series(LineSeries::new(shown, color.stroke_width(2)))
-                .map_err(|e| error(&e))?
+                .map_err(plot::plot_error)?
                 .label(format!(
                     "beta_0.75 = {} deg",
                     crate::report::table::short_number(b, 4)
@@ -178,8 +151,8 @@ pub fn draw(points: &[MapPoint], title: &str) -> ReportResult<Option<String>> {
             .border_style(BLACK)
             .position(SeriesLabelPosition::UpperLeft)
             .draw()
-            .map_err(|e| error(&e))?;
-        root.present().map_err(|e| error(&e))?;
+            .map_err(plot::plot_error)?;
+        root.present().map_err(plot::plot_error)?;
     }
     Ok(Some(svg))
 }
