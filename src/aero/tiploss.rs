@@ -47,6 +47,21 @@ impl TipLoss {
     }
 }
 
+impl TipLoss {
+    /// The factor for `blades` blades whose wake is a helix of advance ratio `pitch`
+    /// (`l_w`, the displaced wake's): Goldstein's at that pitch, interpolated from the
+    /// table and not cached (a settling wake visits many pitches once each); Prandtl's
+    /// with `sin(phi)` of the wake helix.
+    pub fn at_wake_pitch(self, blades: u32, pitch: f64) -> Result<TipLossFactor, GoldsteinError> {
+        Ok(match self {
+            TipLoss::Goldstein => {
+                TipLossFactor::Goldstein(Arc::new(goldstein_table::interpolated(blades, pitch)?))
+            }
+            TipLoss::Prandtl | TipLoss::None => self.at_condition(blades, pitch * PI)?,
+        })
+    }
+}
+
 /// A tip-loss model bound to one `(B, J)`.
 #[derive(Debug, Clone)]
 pub enum TipLossFactor {

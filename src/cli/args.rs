@@ -2,6 +2,7 @@
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use proptrade::aero::section::Compressibility;
+use proptrade::aero::strip::Wake;
 use proptrade::aero::tiploss::TipLoss;
 use proptrade::names::Named;
 use std::path::PathBuf;
@@ -118,6 +119,11 @@ pub struct ModelArgs {
     /// integrals are taken (4 to 2000).
     #[arg(long, default_value_t = proptrade::aero::strip::DEFAULT_STATIONS)]
     pub stations: usize,
+    /// Wake model: light (the paper's: a rigid helix of pitch J/pi, small induced angles)
+    /// or displaced (the helix displaced by the induced velocity, l_w eta_i = J/pi, and the
+    /// full velocity triangle; XROTOR's and QPROP's physics).
+    #[arg(long, value_parser = named::<Wake>(), default_value_t = Wake::Light)]
+    pub wake: Wake,
 }
 
 #[derive(Debug, Args)]

@@ -76,6 +76,7 @@ pub(super) fn options(args: &ModelArgs) -> ModelOptions {
         tip_loss: args.tip_loss,
         compressibility: args.compressibility,
         stations: args.stations,
+        wake: args.wake,
     }
 }
 
@@ -171,9 +172,15 @@ pub fn analyze(args: &AnalyzeArgs) -> Result<String> {
         )?
         .map(|r| r.pitch_target(&model)),
     };
-    let blade = match target {
-        Some(t) => blade.shifted(model.collective_shift(&blade, t)?),
-        None => blade,
+    let (model, blade) = match target {
+        Some(t) => {
+            let (model, shift) = model.settle_wake(|m| {
+                let shift = m.collective_shift(&blade, t)?;
+                Ok::<_, proptrade::aero::strip::StripError>((shift, m.lifts(&blade.beta, shift)))
+            })?;
+            (model, blade.shifted(shift))
+        }
+        None => (model.settled_for(&blade.beta, 0.0)?, blade),
     };
     let op = BladePerformance::evaluate(&model, &blade);
     #[derive(Serialize)]
@@ -230,10 +237,16 @@ pub fn optimize(args: &OptimizeArgs) -> Result<String> {
     } else {
         Objective::MaxEfficiency
     };
-    let design = optimize::optimize(&model, objective).map_err(|e| match required {
-        Some(r) => r.explain(&model, e),
-        None => e,
-    })?;
+    let (model, design) = model
+        .settle_wake(|m| {
+            let d = optimize::optimize(m, objective)?;
+            let lifts = d.lift.clone();
+            Ok((d, lifts))
+        })
+        .map_err(|e| match required {
+            Some(r) => r.explain(&model, e),
+            None => e,
+        })?;
     let mut op = BladePerformance::evaluate(&model, &design.blade);
     op.warnings
         .extend(optimize::own_blade_note(&model, &design));

@@ -61,6 +61,9 @@ pub struct Residual {
 /// `R(Cl)` and its derivatives at multiplier `lambda`.
 #[inline]
 pub fn residual(station: &Station, cl: f64, lambda: f64) -> Residual {
+    if station.displaced.is_some() {
+        return displaced_residual(station, cl, lambda);
+    }
     let b = station.induced_angle_per_lift;
     let l = station.lift_sensitivities(cl);
     let (s, c) = (l.sin_phi, l.cos_phi);
@@ -75,6 +78,44 @@ pub fn residual(station: &Station, cl: f64, lambda: f64) -> Residual {
         dpc: l.dpc,
         tc: l.tc,
         pc: l.pc,
+    }
+}
+
+/// [`residual`] in the displaced wake (`docs/model.md` §4d): with `g = (W/V0)^2` and
+/// `alpha_i(Cl)` from the station's triangle, `u = Cl cos phi - Cd sin phi`,
+/// `v = Cl sin phi + Cd cos phi`, `Tc = tau g u`, `Pc = xi g v`,
+/// `R = tau (g u' + g' u) - lambda xi (g v' + g' v)` and
+/// `dR/dCl = tau (g'' u + 2 g' u' + g u'') - lambda xi (g'' v + 2 g' v' + g v'')`, where
+/// `u' = A cos phi - Q sin phi`, `v' = A sin phi + Q cos phi`, `A = 1 - alpha_i' Cd`,
+/// `Q = alpha_i' Cl + Cd'`, `u'' = A' cos phi - Q' sin phi - alpha_i' v'`... written out:
+/// `u'' = A' c - A s alpha_i' - Q' s - Q c alpha_i'`, `v'' = A' s + A c alpha_i' + Q' c -
+/// Q s alpha_i'`, `A' = -Cd' alpha_i' - Cd alpha_i''`, `Q' = alpha_i' + Cl alpha_i'' + Cd''`.
+#[cold]
+fn displaced_residual(station: &Station, cl: f64, lambda: f64) -> Residual {
+    let i = station.induced(cl);
+    let d = station.drag(cl);
+    let (s, c) = station.helix_sin_cos(i.angle);
+    let (k, kk) = (i.slope, i.curvature);
+    let a = 1.0 - k * d.cd;
+    let q = k * cl + d.slope;
+    let da = -d.slope * k - d.cd * kk;
+    let dq = k + cl * kk + d.curvature;
+    let (u, v) = (cl * c - d.cd * s, cl * s + d.cd * c);
+    let (du, dv) = (a * c - q * s, a * s + q * c);
+    let ddu = da * c - a * s * k - dq * s - q * c * k;
+    let ddv = da * s + a * c * k + dq * c - q * s * k;
+    let (tau, xi) = (station.tau, station.xi);
+    let dtc = tau * (i.g * du + i.dg * u);
+    let dpc = xi * (i.g * dv + i.dg * v);
+    let ddtc = tau * (i.ddg * u + 2.0 * i.dg * du + i.g * ddu);
+    let ddpc = xi * (i.ddg * v + 2.0 * i.dg * dv + i.g * ddv);
+    Residual {
+        value: dtc - lambda * dpc,
+        slope: ddtc - lambda * ddpc,
+        dtc,
+        dpc,
+        tc: tau * i.g * u,
+        pc: xi * i.g * v,
     }
 }
 
@@ -200,17 +241,28 @@ fn optimal_lift_in(
     // Search in steps of at most 0.2 in Cl and 3 deg in the induced angle, out to |Cl| = 3
     // or to where the helix angle would reach +-89 deg, whichever comes first.
     let b = station.induced_angle_per_lift;
-    let phi0 = station.advance_angle + b * start;
     let half_pi = std::f64::consts::FRAC_PI_2 - HELIX_MARGIN;
+    // How far Cl may move from the start up and down before the helix angle reaches
+    // +-89 deg.
+    let (room_up, room_down) = if station.displaced.is_some() {
+        let phi0 = station.advance_angle;
+        (
+            station.lift_at_induced_angle(half_pi - phi0) - start,
+            start - station.lift_at_induced_angle(-(half_pi + phi0)),
+        )
+    } else {
+        let phi0 = station.advance_angle + b * start;
+        ((half_pi - phi0) / b, (half_pi + phi0) / b)
+    };
     let (step, mut reach) = if r0 > 0.0 {
         (
             LIFT_STEP.min(INDUCED_STEP / b),
-            (LIFT_REACH - start).min((half_pi - phi0) / b),
+            (LIFT_REACH - start).min(room_up),
         )
     } else {
         (
             -LIFT_STEP.min(INDUCED_STEP / b),
-            (LIFT_REACH + start).min((half_pi + phi0) / b),
+            (LIFT_REACH + start).min(room_down),
         )
     };
     // The stall bound, when it comes first, ends the search: if h still rises there, the
@@ -267,9 +319,21 @@ pub fn tip_blade_angle(tip: &Station, lambda: f64) -> Option<f64> {
     let phi0 = tip.advance_angle;
     let lp = lambda * std::f64::consts::PI * tip.x;
     let slope0 = tip.drag(0.0).slope;
+    // Displaced (§4d): `alpha_i' Cl -> tan(alpha_i)` and the speed ratio's slope adds
+    // `2 tan(alpha_i - eps) tan(alpha_i)` times the inviscid integrands; the factor `g`
+    // itself divides out.
+    let eps = tip.displaced.map(|t| t.eps);
     let g = |alpha_i: f64| {
         let (s, c) = (phi0 + alpha_i).sin_cos();
-        (c - lp * s) - (alpha_i + slope0) * (s + lp * c)
+        match eps {
+            None => (c - lp * s) - (alpha_i + slope0) * (s + lp * c),
+            Some(eps) => {
+                let t = alpha_i.tan();
+                let q = t + slope0;
+                let w = 2.0 * (alpha_i - eps).tan() * t;
+                (c - q * s + w * c) - lp * (s + q * c + w * s)
+            }
+        }
     };
     let g0 = g(0.0);
     let step = if g0 > 0.0 { 0.01 } else { -0.01 };

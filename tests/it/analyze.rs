@@ -184,6 +184,7 @@ fn one_station_against_hand_values() {
         tip_loss: TipLoss::None,
         compressibility: proptrade::aero::section::Compressibility::None,
         stations: 40,
+        wake: proptrade::aero::strip::Wake::Light,
     };
     let m = model(&p, 1.0, 1500.0, 0.0, options);
     let s = m.station_at(0.6).unwrap();

@@ -5,6 +5,7 @@ mod analyze;
 mod bad_input;
 mod common;
 mod convergence;
+mod displaced;
 mod family;
 mod fixed_twist;
 mod fuel;

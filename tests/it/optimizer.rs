@@ -68,6 +68,7 @@ fn cases(stations: usize) -> Vec<(&'static str, StripModel)> {
         tip_loss,
         compressibility: Compressibility::Kaplan,
         stations,
+        wake: proptrade::aero::strip::Wake::Light,
     };
     vec![
         (
@@ -405,6 +406,7 @@ fn inviscid_optimum_satisfies_betz() {
             tip_loss,
             compressibility: Compressibility::None,
             stations: 40,
+            wake: proptrade::aero::strip::Wake::Light,
         };
         let m = model(&beech(), 1.2603, 1580.0, 2286.0, options).inviscid();
         let d = optimize::optimize(&m, Objective::Multiplier { lambda: 0.6 }).unwrap();
@@ -576,6 +578,7 @@ fn inviscid_optimum_has_betz_light_loading_efficiency() {
                 tip_loss,
                 compressibility: Compressibility::None,
                 stations: 80,
+                wake: proptrade::aero::strip::Wake::Light,
             };
             let m = model(&beech(), j, 1200.0, 0.0, options).inviscid();
             for lj in [0.95, 0.98, 0.99] {

@@ -55,7 +55,21 @@ fn section_matches_xrotor_at_its_own_points() {
 
 /// XROTOR's blade (`data/xrotor/oper_blades.csv`) with aero set `aero`, pitched by
 /// `offset_deg`, as a propeller file.
-fn xrotor_propeller(blades: u32, aero: u32, offset_deg: f64) -> proptrade::propeller::Propeller {
+pub(crate) fn xrotor_propeller(
+    blades: u32,
+    aero: u32,
+    offset_deg: f64,
+) -> proptrade::propeller::Propeller {
+    xrotor_blade(blades, aero, offset_deg).unwrap()
+}
+
+/// [`xrotor_propeller`], or the reader's refusal (a pitch offset that takes the root's
+/// blade angle past 90 deg).
+pub(crate) fn xrotor_blade(
+    blades: u32,
+    aero: u32,
+    offset_deg: f64,
+) -> Result<proptrade::propeller::Propeller, proptrade::input::InputError> {
     let (_, rows) = read_csv(&reference_data("xrotor/oper_blades.csv"));
     let mine: Vec<(f64, f64, f64)> = rows
         .iter()
@@ -135,7 +149,7 @@ reynolds_exponent = {:?}
         s.reynolds_exponent
     );
     let table: toml::Table = text.parse().unwrap();
-    proptrade::propeller::Propeller::from_toml(&table["propeller"], "propeller", "xrotor").unwrap()
+    proptrade::propeller::Propeller::from_toml(&table["propeller"], "propeller", "xrotor")
 }
 
 /// proptrade's analysis of XROTOR's blades with XROTOR's section model, against XROTOR's
@@ -207,6 +221,38 @@ fn analysis_matches_xrotor_oper() {
     );
 }
 
+/// A blade of XROTOR's minimum-induced-loss designs: its chord at stations `x` (extended to
+/// the hub at 0.05 and to the tip with the nearest station's), a parametric section without
+/// stall in the range used, R = 1 m.
+pub(crate) fn mil_blade(
+    blades: u32,
+    stations: &[f64],
+    chord: &[f64],
+) -> proptrade::propeller::Propeller {
+    let mut x = vec![0.05];
+    let mut c = vec![chord[0]];
+    x.extend(stations);
+    c.extend(chord);
+    if *x.last().unwrap() < 1.0 {
+        x.push(1.0);
+        c.push(*c.last().unwrap());
+    }
+    let list = |v: &[f64]| {
+        v.iter()
+            .map(|a| format!("{a:?}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let text = format!(
+        "[propeller]\nblades = {blades}\ndiameter = \"2 m\"\nhub_ratio = 0.05\n[propeller.span]\nx = [{}]\nchord_over_radius = [{}]\nthickness_ratio = 0.1\ncd_min = 0.01\n{}",
+        list(&x),
+        list(&c),
+        "[propeller.polar]\nkind = \"parametric\"\nzero_lift_angle = \"0 deg\"\nlift_slope = 6.28\nlift_slope_stall = 0.1\nstall_width = 0.1\ncl_max = 1.5\ncl_min = -1.0\ncd_min = 0.008\ncl_at_min_drag = 0.0\ndrag_curvature = 0.0\nmach_crit = 0.9\nreynolds_ref = 1e6\nreynolds_exponent = 0.0\n"
+    );
+    let table: toml::Table = text.parse().unwrap();
+    proptrade::propeller::Propeller::from_toml(&table["propeller"], "propeller", "mil").unwrap()
+}
+
 /// XROTOR's minimum-induced-loss designs (data/xrotor/design_mil.csv): with XROTOR's chord,
 /// a parametric section and no drag, proptrade's minimum-power optimum at XROTOR's thrust
 /// coefficient absorbs XROTOR's power coefficient.
@@ -229,31 +275,9 @@ fn min_power_optimum_matches_xrotor_mil_designs() {
             num(first, "ct"),
             num(first, "cp"),
         );
-        let mut x = vec![0.05];
-        let mut c = vec![num(mine[0], "chord_over_radius")];
-        for r in &mine {
-            x.push(num(r, "x"));
-            c.push(num(r, "chord_over_radius"));
-        }
-        if *x.last().unwrap() < 1.0 {
-            x.push(1.0);
-            c.push(*c.last().unwrap());
-        }
-        let list = |v: &[f64]| {
-            v.iter()
-                .map(|a| format!("{a:?}"))
-                .collect::<Vec<_>>()
-                .join(", ")
-        };
-        let text = format!(
-            "[propeller]\nblades = {blades}\ndiameter = \"2 m\"\nhub_ratio = 0.05\n[propeller.span]\nx = [{}]\nchord_over_radius = [{}]\nthickness_ratio = 0.1\ncd_min = 0.01\n{}",
-            list(&x),
-            list(&c),
-            "[propeller.polar]\nkind = \"parametric\"\nzero_lift_angle = \"0 deg\"\nlift_slope = 6.28\nlift_slope_stall = 0.1\nstall_width = 0.1\ncl_max = 1.5\ncl_min = -1.0\ncd_min = 0.008\ncl_at_min_drag = 0.0\ndrag_curvature = 0.0\nmach_crit = 0.9\nreynolds_ref = 1e6\nreynolds_exponent = 0.0\n"
-        );
-        let table: toml::Table = text.parse().unwrap();
-        let p = proptrade::propeller::Propeller::from_toml(&table["propeller"], "propeller", case)
-            .unwrap();
+        let x: Vec<f64> = mine.iter().map(|r| num(r, "x")).collect();
+        let c: Vec<f64> = mine.iter().map(|r| num(r, "chord_over_radius")).collect();
+        let p = mil_blade(blades as u32, &x, &c);
         let options = ModelOptions {
             stations: 80,
             ..ModelOptions::default()

@@ -23,12 +23,15 @@ pub mod blade;
 pub mod condition;
 mod nonlinear;
 pub mod pitch;
+mod settle;
 pub mod station;
+pub mod wake;
 
 pub use blade::{Blade, Coefficients, Regime};
 pub use condition::Condition;
 pub use pitch::PitchTarget;
 pub use station::{LiftSensitivities, Station, StationState};
+pub use wake::Wake;
 
 /// Default number of quadrature stations.
 pub const DEFAULT_STATIONS: usize = 40;
@@ -64,6 +67,15 @@ pub enum StripError {
         max: f64,
         reach: f64,
     },
+    #[error(
+        "the displaced wake did not settle at J = {advance_ratio:.4}: its advance ratio went from {first:.6} to {last:.6} in {iterations} iterations; try wake = \"light\" (--wake light)"
+    )]
+    WakeNotSettled {
+        advance_ratio: f64,
+        first: f64,
+        last: f64,
+        iterations: usize,
+    },
     #[error(transparent)]
     Goldstein(#[from] super::goldstein::GoldsteinError),
     #[error(transparent)]
@@ -76,6 +88,7 @@ pub struct ModelOptions {
     pub tip_loss: TipLoss,
     pub compressibility: Compressibility,
     pub stations: usize,
+    pub wake: Wake,
 }
 
 impl Default for ModelOptions {
@@ -84,6 +97,7 @@ impl Default for ModelOptions {
             tip_loss: TipLoss::Goldstein,
             compressibility: Compressibility::Kaplan,
             stations: DEFAULT_STATIONS,
+            wake: Wake::Light,
         }
     }
 }
@@ -98,6 +112,9 @@ pub struct StripModel {
     pub stations: Vec<Station>,
     tip_loss: TipLossFactor,
     inviscid: bool,
+    /// The wake's advance ratio `l_w`: `J/pi` for the light model and before the displaced
+    /// wake is settled (`settle_wake`).
+    pub wake_advance: f64,
 }
 
 impl StripModel {
@@ -144,6 +161,7 @@ impl StripModel {
             stations,
             tip_loss,
             inviscid: false,
+            wake_advance: condition.advance_ratio / std::f64::consts::PI,
         })
     }
 
@@ -183,6 +201,9 @@ impl StripModel {
             0.0,
         )?;
         s.make_inviscid(self.inviscid);
+        if self.options.wake == Wake::Displaced {
+            s.displace(self.wake_advance);
+        }
         Ok(s)
     }
 

@@ -1,5 +1,7 @@
-//! The lift of a nonlinear section (parametric or tabulated) set at a blade angle: the
-//! root of `F(alpha) = b Cl(alpha) + alpha - (beta - phi0)` (`docs/model.md` §4b, §4c).
+//! The lift of a nonlinear section (parametric or tabulated), or of any section in the
+//! displaced wake, set at a blade angle: the root of
+//! `F(alpha) = alpha_i(Cl(alpha)) + alpha - (beta - phi0)` (`docs/model.md` §4b, §4c, §4d;
+//! `alpha_i = b Cl` for the light model).
 
 use super::Station;
 use crate::aero::table::TablePolar;
@@ -16,7 +18,11 @@ impl Station {
         }
         match &self.table {
             Some(t) => self.table_lift(t, beta).0,
-            None => f64::NAN,
+            None => {
+                let (a, zero) = (self.lift_slope, self.zero_lift_angle);
+                self.nonlinear_lift(&|alpha| (a * (alpha - zero), a), beta)
+                    .0
+            }
         }
     }
 
@@ -25,11 +31,11 @@ impl Station {
     /// `F` have several roots) the root reached by stepping out from the attached branch,
     /// the one continuous with it.
     pub(super) fn table_lift(&self, t: &TablePolar, beta: f64) -> (f64, f64) {
-        let b = self.induced_angle_per_lift;
         let target = beta - self.advance_angle;
         let f = |alpha: f64| {
             let (cl, slope) = t.lift(alpha);
-            (b * cl + alpha - target, b * slope + 1.0)
+            let (angle, per_lift) = self.induced_angle_and_slope(cl);
+            (angle + alpha - target, per_lift * slope + 1.0)
         };
         let (flo, fhi) = (f(t.alpha_lo).0, f(t.alpha_hi).0);
         let bracket = if flo <= 0.0 && fhi >= 0.0 {
@@ -69,11 +75,11 @@ impl Station {
     }
 
     fn nonlinear_lift(&self, lift: &dyn Fn(f64) -> (f64, f64), beta: f64) -> (f64, f64) {
-        let b = self.induced_angle_per_lift;
         let target = beta - self.advance_angle;
         let f = |alpha: f64| {
             let (cl, slope) = lift(alpha);
-            (b * cl + alpha - target, b * slope + 1.0)
+            let (angle, per_lift) = self.induced_angle_and_slope(cl);
+            (angle + alpha - target, per_lift * slope + 1.0)
         };
         // At alpha = target the induced angle is zero; F rises with alpha, so step away
         // from there (0.1 rad, widening) until F changes sign.
@@ -110,6 +116,21 @@ impl Station {
         };
         let alpha = numerics::safeguarded_newton(f, bracket, None, 1e-14);
         (lift(alpha).0, alpha)
+    }
+
+    /// `alpha_i` and `d alpha_i/dCl` at `cl` (`b Cl` and `b` for the light model).
+    #[inline]
+    fn induced_angle_and_slope(&self, cl: f64) -> (f64, f64) {
+        match &self.displaced {
+            None => (
+                self.induced_angle_per_lift * cl,
+                self.induced_angle_per_lift,
+            ),
+            Some(t) => {
+                let i = t.at(cl);
+                (i.angle, i.slope)
+            }
+        }
     }
 
     /// The section's lift and drag coefficients at angle of attack `alpha` [rad], as the

@@ -4,6 +4,7 @@
 
 use crate::aero::parametric::ParametricPolar;
 use crate::aero::section::{DragPolar, DragValue};
+use crate::aero::strip::wake::{Induced, Triangle};
 use crate::aero::table::TablePolar;
 use serde::Serialize;
 
@@ -45,6 +46,10 @@ pub struct Station {
     /// A drag coefficient added to the section's (a deflected camber flap's increment;
     /// 0 otherwise).
     pub extra_drag: f64,
+    /// The displaced wake's velocity triangle (`aero::strip::wake`); `None` for the light
+    /// model, whose induced angle is `b Cl` at the speed `V0`. With it,
+    /// `induced_angle_per_lift` is its `b_w`.
+    pub displaced: Option<Triangle>,
 }
 
 /// Largest induced angle [rad] whose sine and cosine come from the series of
@@ -98,7 +103,7 @@ impl Station {
     /// (`F' = b Cl' + 1 > 0`), so the root is unique and a bracketed Newton solve finds it.
     #[inline]
     pub fn lift_at_blade_angle(&self, beta: f64) -> f64 {
-        if self.parametric.is_some() || self.table.is_some() {
+        if self.parametric.is_some() || self.table.is_some() || self.displaced.is_some() {
             return self.section_lift_at_blade_angle(beta);
         }
         let a = self.lift_slope;
@@ -128,11 +133,50 @@ impl Station {
         }
     }
 
-    /// Blade angle that gives lift coefficient `cl`: `beta = phi0 + b Cl + alpha(Cl)`
-    /// (`alpha = alpha_ZL + Cl/a` for the paper's section).
+    /// Blade angle that gives lift coefficient `cl`: `beta = phi0 + alpha_i(Cl) + alpha(Cl)`
+    /// (`alpha_i = b Cl` and `alpha = alpha_ZL + Cl/a` for the paper's section).
     #[inline]
     pub fn blade_angle_at_lift(&self, cl: f64) -> f64 {
-        self.advance_angle + self.induced_angle_per_lift * cl + self.alpha_at_lift(cl)
+        self.advance_angle + self.induced_angle(cl) + self.alpha_at_lift(cl)
+    }
+
+    /// The induced angle `alpha_i` [rad] at lift coefficient `cl`: `b Cl` (light), or
+    /// `asin(b_w Cl)` (displaced).
+    #[inline]
+    pub fn induced_angle(&self, cl: f64) -> f64 {
+        match &self.displaced {
+            None => self.induced_angle_per_lift * cl,
+            Some(t) => t.at(cl).angle,
+        }
+    }
+
+    /// The induced angle, the speed ratio `(W/V0)^2` and their derivatives in `Cl`.
+    #[inline]
+    pub fn induced(&self, cl: f64) -> Induced {
+        match &self.displaced {
+            None => {
+                let b = self.induced_angle_per_lift;
+                Induced {
+                    angle: b * cl,
+                    slope: b,
+                    curvature: 0.0,
+                    g: 1.0,
+                    dg: 0.0,
+                    ddg: 0.0,
+                }
+            }
+            Some(t) => t.at(cl),
+        }
+    }
+
+    /// The lift coefficient at which the induced angle is `angle` (the inverse of
+    /// [`induced_angle`](Self::induced_angle), clamped to the triangle's reach).
+    #[inline]
+    pub fn lift_at_induced_angle(&self, angle: f64) -> f64 {
+        match &self.displaced {
+            None => angle / self.induced_angle_per_lift,
+            Some(t) => t.lift_at_induced_angle(angle),
+        }
     }
 
     /// The section's drag and its derivatives in `Cl`.
@@ -229,8 +273,29 @@ impl Station {
     /// `(Tc, Pc)` at lift coefficient `cl` with its drag coefficient `cd` already known.
     #[inline]
     pub fn integrands_with_drag(&self, cl: f64, cd: f64) -> (f64, f64) {
+        if let Some(t) = &self.displaced {
+            let i = t.at(cl);
+            let (s, c) = self.helix_sin_cos(i.angle);
+            return (
+                self.tau * i.g * (cl * c - cd * s),
+                self.xi * i.g * (cl * s + cd * c),
+            );
+        }
         let (s, c) = self.helix_sin_cos(self.induced_angle_per_lift * cl);
         (self.tau * (cl * c - cd * s), self.xi * (cl * s + cd * c))
+    }
+
+    /// The inviscid integrands `(Tc_i, Pc_i)` at `cl` (the section's drag left out): the
+    /// loading whose efficiency sets the displaced wake's pitch.
+    pub fn inviscid_integrands(&self, cl: f64) -> (f64, f64) {
+        let i = self.induced(cl);
+        let (s, c) = self.helix_sin_cos(i.angle);
+        (self.tau * i.g * cl * c, self.xi * i.g * cl * s)
+    }
+
+    /// `W/V0` at `cl`: `cos(eps)/cos(alpha_i - eps)` (displaced), 1 (light).
+    pub fn speed_ratio(&self, cl: f64) -> f64 {
+        self.induced(cl).g.sqrt()
     }
 
     /// `dTc/dCl = tau [A cos phi - Q sin phi]` and `dPc/dCl = xi [A sin phi + Q cos phi]`
@@ -238,6 +303,9 @@ impl Station {
     /// `dCl/dbeta`), and the drag's slope and curvature.
     #[inline]
     pub fn lift_sensitivities(&self, cl: f64) -> LiftSensitivities {
+        if self.displaced.is_some() {
+            return self.displaced_sensitivities(cl);
+        }
         let b = self.induced_angle_per_lift;
         let drag = self.drag(cl);
         let phi = self.advance_angle + b * cl;
@@ -256,8 +324,34 @@ impl Station {
         }
     }
 
-    /// `dCl/dbeta = a/(1 + b a)` at lift coefficient `cl`, `a = dCl/dalpha` there (a
-    /// constant for the paper's linear lift).
+    /// The displaced model's [`lift_sensitivities`](Self::lift_sensitivities): with
+    /// `g = (W/V0)^2`, `u = Cl cos phi - Cd sin phi`, `v = Cl sin phi + Cd cos phi`,
+    /// `Tc = tau g u`, `Pc = xi g v`, `dTc/dCl = tau (g u' + g' u)`, `dPc/dCl = xi (g v' + g' v)`,
+    /// `u' = A cos phi - Q sin phi`, `v' = A sin phi + Q cos phi`, `A = 1 - alpha_i' Cd`,
+    /// `Q = alpha_i' Cl + dCd/dCl` (`docs/model.md` §4d).
+    #[cold]
+    fn displaced_sensitivities(&self, cl: f64) -> LiftSensitivities {
+        let i = self.induced(cl);
+        let drag = self.drag(cl);
+        let (s, c) = self.helix_sin_cos(i.angle);
+        let a = 1.0 - i.slope * drag.cd;
+        let q = i.slope * cl + drag.slope;
+        let (u, v) = (cl * c - drag.cd * s, cl * s + drag.cd * c);
+        let (du, dv) = (a * c - q * s, a * s + q * c);
+        LiftSensitivities {
+            tc: self.tau * i.g * u,
+            pc: self.xi * i.g * v,
+            dtc: self.tau * (i.g * du + i.dg * u),
+            dpc: self.xi * (i.g * dv + i.dg * v),
+            phi: self.advance_angle + i.angle,
+            sin_phi: s,
+            cos_phi: c,
+            drag,
+        }
+    }
+
+    /// `dCl/dbeta = a/(1 + alpha_i' a)` at lift coefficient `cl`, `a = dCl/dalpha` there (a
+    /// constant for the paper's linear lift; `alpha_i' = b` for the light model).
     #[inline]
     pub fn lift_per_blade_angle(&self, cl: f64) -> f64 {
         let a = match (&self.parametric, &self.table) {
@@ -265,7 +359,10 @@ impl Station {
             (None, Some(t)) => t.slope_at_lift(cl),
             (None, None) => self.lift_slope,
         };
-        a / (1.0 + self.induced_angle_per_lift * a)
+        match &self.displaced {
+            None => a / (1.0 + self.induced_angle_per_lift * a),
+            Some(t) => a / (1.0 + t.at(cl).slope * a),
+        }
     }
 
     /// Everything about the station set at blade angle `beta` (also a table in stall).
@@ -283,7 +380,7 @@ impl Station {
     }
 
     fn state_with(&self, cl: f64, cd: f64, alpha: f64) -> StationState {
-        let induced = self.induced_angle_per_lift * cl;
+        let induced = self.induced_angle(cl);
         let (dct_dx, dcp_dx) = self.integrands_with_drag(cl, cd);
         StationState {
             x: self.x,

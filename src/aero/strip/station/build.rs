@@ -18,6 +18,19 @@ struct Flow<'a> {
 }
 
 impl Station {
+    /// Puts a station built with the tip loss at wake pitch `wake_advance` (`l_w`) into the
+    /// displaced wake (`aero::strip::wake`): `phi_w = atan(l_w/x)`, `eps = phi_w - phi0`,
+    /// `b_w = sigma cos(eps)/(8 x G_w sin(phi_w)) = b cos(eps) sin(phi0)/sin(phi_w)`, with
+    /// `b = sigma/(8 x G_w sin(phi0))` the station's own. Once per station.
+    pub fn displace(&mut self, wake_advance: f64) {
+        debug_assert!(self.displaced.is_none(), "a station is displaced once");
+        let phi_w = (wake_advance / self.x).atan();
+        let eps = phi_w - self.advance_angle;
+        let b = self.induced_angle_per_lift * eps.cos() * self.advance_sin_cos.0 / phi_w.sin();
+        self.induced_angle_per_lift = b;
+        self.displaced = Some(crate::aero::strip::wake::Triangle { eps, b });
+    }
+
     /// The station at `x` (`x < 1`) for `propeller` at `condition`.
     pub fn new(
         propeller: &Propeller,
@@ -127,6 +140,7 @@ impl Station {
             advance_angle,
             advance_sin_cos: advance_angle.sin_cos(),
             extra_drag: 0.0,
+            displaced: None,
             tau,
             xi: PI * x * tau,
             induced_angle_per_lift: sigma / (8.0 * x * g0 * advance_angle.sin()),
