@@ -341,3 +341,106 @@ pub fn tip_blade_angle(tip: &Station, lambda: f64) -> Option<f64> {
     let alpha_i = numerics::brent(g, bracket, 1e-14)?;
     Some(phi0 + alpha_i + tip.alpha_at_lift(0.0))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::aero::strip::beech_takeoff_model;
+
+    /// The displaced model's station condition against finite differences of its own
+    /// integrands: `R = d(Tc - lambda Pc)/dCl` and `dR/dCl` by central differences
+    /// (h = 1e-5: truncation ~h^2 R''' ~ 1e-10 of the scale, round-off ~1e-16/h), on the
+    /// Beech blade with its wake displaced by 15% and the sections at 3% above `V0`.
+    #[test]
+    fn displaced_residual_agrees_with_finite_differences() {
+        let light = beech_takeoff_model();
+        let n = light.stations.len();
+        let m = light
+            .displaced_at(1.15 * light.wake_advance, &vec![1.03; n])
+            .unwrap();
+        let h = 1e-5;
+        for s in m.stations.iter().step_by(3) {
+            let b = s.displaced.unwrap().b;
+            for (cl, lambda) in [(0.1, 0.5), (0.6, 0.7), (1.1, 0.9), (-0.3, 0.6)] {
+                if (b * cl).abs() > 0.9 {
+                    continue; // beyond the triangle's reach (near the tip, b_w is large)
+                }
+                let r = residual(s, cl, lambda);
+                let h_at = |c: f64| {
+                    let (t, p) = s.integrands(c);
+                    t - lambda * p
+                };
+                let scale = s.tau.max(s.xi);
+                let fd = (h_at(cl + h) - h_at(cl - h)) / (2.0 * h);
+                assert!(
+                    (r.value - fd).abs() < 1e-7 * scale,
+                    "x {}: {} {fd}",
+                    s.x,
+                    r.value
+                );
+                let fd2 = (residual(s, cl + h, lambda).value - residual(s, cl - h, lambda).value)
+                    / (2.0 * h);
+                // Near the tip b_w, and with it R', grows large: relative to R' itself.
+                let scale2 = scale.max(fd2.abs());
+                assert!(
+                    (r.slope - fd2).abs() < 1e-6 * scale2,
+                    "x {}: {} {fd2}",
+                    s.x,
+                    r.slope
+                );
+                assert_eq!((r.tc, r.pc), s.integrands(cl));
+            }
+        }
+    }
+
+    /// In the displaced wake the lift at a blade angle and the blade angle at a lift are
+    /// inverse, and the blade angle is `phi0 + asin(b_w Cl) + alpha`.
+    #[test]
+    fn displaced_lift_and_blade_angle_are_inverse() {
+        let light = beech_takeoff_model();
+        let n = light.stations.len();
+        let m = light
+            .displaced_at(1.2 * light.wake_advance, &vec![1.0; n])
+            .unwrap();
+        for s in &m.stations {
+            let b = s.displaced.unwrap().b;
+            // Inside the triangle's reach, |b_w Cl| < 1 (near the tip b_w is large).
+            for cl in [-0.5, 0.0, 0.3, 1.2]
+                .into_iter()
+                .filter(|c| (b * c).abs() < 0.9)
+            {
+                let beta = s.blade_angle_at_lift(cl);
+                assert!(
+                    (s.lift_at_blade_angle(beta) - cl).abs() < 1e-10,
+                    "x {}",
+                    s.x
+                );
+                let alpha = s.alpha_at_lift(cl);
+                assert!((beta - (s.advance_angle + (b * cl).asin() + alpha)).abs() < 1e-14);
+            }
+        }
+    }
+
+    /// The tip's blade angle in the displaced wake is the limit of the stations' optimum
+    /// blade angles as x -> 1, as for the light model (§6: the limit leaves out `b Cd`,
+    /// which reaches 1 only within about 1e-6 R of the tip): the last quadrature station
+    /// (x = 0.9993) within 0.5 deg of it, x = 0.9999 closer.
+    #[test]
+    fn displaced_tip_angle_is_the_limit_of_the_stations() {
+        let light = beech_takeoff_model();
+        let n = light.stations.len();
+        let m = light
+            .displaced_at(1.1 * light.wake_advance, &vec![1.0; n])
+            .unwrap();
+        let lambda = 0.6;
+        let tip = tip_blade_angle(&m.station_at(1.0).unwrap(), lambda).unwrap();
+        let near = |x: f64| {
+            let s = m.station_at(x).unwrap();
+            s.blade_angle_at_lift(optimal_lift(&s, lambda, None).unwrap())
+        };
+        let last = m.stations.last().unwrap().x;
+        let (a, b) = (near(last), near(0.9999));
+        assert!((b - tip).abs() < (a - tip).abs(), "{a} {b} -> {tip}");
+        assert!((a - tip).abs() < 0.5f64.to_radians(), "{a} against {tip}");
+    }
+}

@@ -141,3 +141,100 @@ fn min_power_optimum_matches_xrotor_free_wake_designs() {
     assert!(worst_cp < 3e-3, "worst CP {:.3}%", 100.0 * worst_cp);
     assert!(worst_l < 5e-3, "worst l_w {:.3}%", 100.0 * worst_l);
 }
+
+/// The displaced model's optimum at a frozen wake against a brute-force optimiser over the
+/// same analysis (Newton on the KKT equations with finite-difference derivatives, no
+/// Euler-Lagrange structure), on the optimiser tests' blades (paper section, parametric,
+/// table): the same power to 1e-6 and never beaten (1e-10). The wake is the one the
+/// optimum settles, and held there for both.
+#[test]
+fn displaced_optimum_matches_brute_force_min_power() {
+    use crate::optimizer::{brute_force, cases, start};
+    use proptrade::optimize::{self, Objective, OptimizeError};
+    for (label, light) in cases(16) {
+        let free = optimize::optimize(&light, Objective::MaxEfficiency).unwrap();
+        let target = 0.9 * free.coefficients.ct;
+        let objective = Objective::MinPower {
+            thrust_coefficient: target,
+        };
+        let mut base = light.clone();
+        base.options.wake = Wake::Displaced;
+        let (m, _) = base
+            .settle_wake(|m| {
+                let d = optimize::optimize(m, objective)?;
+                let lifts = d.lift.clone();
+                Ok::<_, OptimizeError>((d, lifts))
+            })
+            .unwrap();
+        assert!(
+            m.wake_advance > light.wake_advance,
+            "{label}: the wake moves back"
+        );
+        let el = optimize::optimize(&m, objective).unwrap();
+        let ct = |b: &[f64]| m.coefficients(b, 0.0).ct;
+        let neg_cp = |b: &[f64]| -m.coefficients(b, 0.0).cp;
+        let brute = brute_force(
+            &neg_cp,
+            Some((&ct, target)),
+            &start(&m, Some((&ct, target))),
+        );
+        assert!(
+            (ct(&brute) / target - 1.0).abs() < 1e-9,
+            "{label}: off its constraint"
+        );
+        let bp = -neg_cp(&brute);
+        eprintln!("{label}: E-L {:.9} brute {bp:.9}", el.coefficients.cp);
+        assert!((bp / el.coefficients.cp - 1.0).abs() < 1e-6, "{label}");
+        assert!(
+            bp >= el.coefficients.cp * (1.0 - 1e-10),
+            "{label}: brute force beat E-L"
+        );
+    }
+}
+
+/// As the loading goes to zero the displaced model tends to the light one: the wake's
+/// advance ratio to `J/pi` and CT, CP to the light model's, the differences falling with
+/// the loading (second order in the induced angle: `asin(s) - s ~ s^3/6`,
+/// `(W/V0)^2 - 1 ~ alpha_i^2`, `l_w - J/pi ~ alpha_i`, whose effect on the integrands is
+/// again of the order of `alpha_i` relative to the loading itself).
+#[test]
+fn displaced_tends_to_light_as_the_loading_vanishes() {
+    use proptrade::optimize::{self, Objective, OptimizeError};
+    let p = crate::parametric::xrotor_propeller(2, 1, 0.0);
+    let cond = Condition::new(1.0, 1730.0, 0.0).unwrap();
+    let light = StripModel::new(
+        &p,
+        &cond,
+        &ModelOptions {
+            stations: 40,
+            ..ModelOptions::default()
+        },
+    )
+    .unwrap()
+    .inviscid();
+    let base = StripModel::new(&p, &cond, &displaced(40))
+        .unwrap()
+        .inviscid();
+    let mut last = f64::INFINITY;
+    for ct in [4e-2, 4e-3, 4e-4, 4e-5] {
+        let objective = Objective::MinPower {
+            thrust_coefficient: ct,
+        };
+        let l = optimize::optimize(&light, objective).unwrap();
+        let (m, d) = base
+            .settle_wake(|m| {
+                let d = optimize::optimize(m, objective)?;
+                let lifts = d.lift.clone();
+                Ok::<_, OptimizeError>((d, lifts))
+            })
+            .unwrap();
+        let dcp = (d.coefficients.cp / l.coefficients.cp - 1.0).abs();
+        let dl = m.wake_advance / light.wake_advance - 1.0;
+        eprintln!("CT {ct:e}: CP {dcp:.3e} apart, l_w/(J/pi) - 1 = {dl:.3e}");
+        assert!(dl > 0.0 && dl < 30.0 * ct, "CT {ct}: l_w {dl}");
+        // Relative CP difference about proportional to CT: each step down by 10 at least 5.
+        assert!(dcp < last / 5.0, "CT {ct}: {dcp} after {last}");
+        last = dcp;
+    }
+    assert!(last < 1e-4, "{last}");
+}

@@ -63,7 +63,7 @@ fn table_blade() -> Propeller {
     Propeller::load(&crate::common::root().join("missions/props/beech1900d-naca4412.toml")).unwrap()
 }
 
-fn cases(stations: usize) -> Vec<(&'static str, StripModel)> {
+pub(crate) fn cases(stations: usize) -> Vec<(&'static str, StripModel)> {
     let o = |tip_loss| ModelOptions {
         tip_loss,
         compressibility: Compressibility::Kaplan,
@@ -118,9 +118,9 @@ fn cases(stations: usize) -> Vec<(&'static str, StripModel)> {
 }
 
 /// A scalar function of the station angles.
-type Scalar<'a> = &'a dyn Fn(&[f64]) -> f64;
+pub(crate) type Scalar<'a> = &'a dyn Fn(&[f64]) -> f64;
 /// An equality constraint: the function and its target value.
-type Constraint<'a> = Option<(Scalar<'a>, f64)>;
+pub(crate) type Constraint<'a> = Option<(Scalar<'a>, f64)>;
 
 /// Central-difference gradient.
 fn gradient(f: &dyn Fn(&[f64]) -> f64, x: &[f64], h: f64) -> DVector<f64> {
@@ -175,7 +175,7 @@ fn hessian(f: &dyn Fn(&[f64]) -> f64, x: &[f64], h: f64) -> DMatrix<f64> {
 /// subject to `constraint(beta) = target`" (or unconstrained), with finite-difference
 /// gradients and Hessians of the analysis alone (no Euler-Lagrange structure), and a
 /// backtracking line search on the KKT residual. Returns the station angles.
-fn brute_force(
+pub(crate) fn brute_force(
     objective: &dyn Fn(&[f64]) -> f64,
     constraint: Constraint<'_>,
     start: &[f64],
@@ -246,7 +246,7 @@ fn brute_force(
 /// A start independent of the optimiser: the blade with the same lift coefficient `c0`
 /// at every station (from the analysis's own lift-angle relation), `c0` chosen by a
 /// one-dimensional solve to meet the constraint, or by a scan for the best efficiency.
-fn start(m: &StripModel, fix: Constraint<'_>) -> Vec<f64> {
+pub(crate) fn start(m: &StripModel, fix: Constraint<'_>) -> Vec<f64> {
     let uniform = |c0: f64| -> Vec<f64> {
         m.stations
             .iter()

@@ -47,7 +47,10 @@ impl StripModel {
         Ok(Self {
             propeller: self.propeller.clone(),
             condition: self.condition,
-            options: self.options,
+            options: super::ModelOptions {
+                wake: Wake::Displaced,
+                ..self.options
+            },
             stations,
             tip_loss,
             inviscid: self.inviscid,
