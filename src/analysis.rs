@@ -55,6 +55,10 @@ pub struct BladePerformance {
     pub beta75_deg: f64,
     pub tip_loss: &'static str,
     pub compressibility: &'static str,
+    /// `light` or `displaced` (`docs/model.md` §4d).
+    pub wake: &'static str,
+    /// The wake's advance ratio `l_w` (`J/pi` for the light wake).
+    pub wake_advance_ratio: f64,
     /// Where the result lies outside the model's comfort (see `aero::warning`).
     pub warnings: Vec<String>,
     pub stations: Vec<StationRow>,
@@ -109,6 +113,8 @@ impl BladePerformance {
             beta75_deg: blade.beta_75.to_degrees(),
             tip_loss: model.options.tip_loss.name(),
             compressibility: model.options.compressibility.name(),
+            wake: model.options.wake.name(),
+            wake_advance_ratio: model.wake_advance,
             warnings: model
                 .warnings(&blade.beta, 0.0)
                 .iter()

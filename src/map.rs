@@ -117,11 +117,13 @@ pub fn map(
                     &own
                 }
             };
-            Ok(pitches
+            pitches
                 .iter()
                 .map(|&pitch| {
-                    let c = model.coefficients(&blade.beta, pitch - blade.beta_75);
-                    MapPoint {
+                    let shift = pitch - blade.beta_75;
+                    let settled = model.settled_for(&blade.beta, shift).map_err(fail)?;
+                    let c = settled.coefficients(&blade.beta, shift);
+                    Ok(MapPoint {
                         advance_ratio: j,
                         beta75_deg: pitch.to_degrees(),
                         ct: Some(c.ct),
@@ -134,9 +136,9 @@ pub fn map(
                         speed: cond.airspeed(d),
                         thrust: Some(c.ct * cond.thrust_scale(d)),
                         power: Some(c.cp * cond.power_scale(d)),
-                    }
+                    })
                 })
-                .collect())
+                .collect()
         })
         .collect::<Result<_, MapError>>()?;
     if columns.iter().flatten().all(|p| p.regime == SUPERSONIC_TIP)

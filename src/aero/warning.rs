@@ -9,6 +9,9 @@ use super::strip::StripModel;
 pub const HIGH_LIFT: f64 = 1.5;
 /// Helical tip Mach number above which the tip is flagged (strong drag rise, shocks).
 pub const HIGH_TIP_MACH: f64 = 0.9;
+/// Loading `CT/J^2 = T/(rho V^2 D^2)` above which a result of the light-loading wake is
+/// flagged: there its CT is low by up to 3% and more against a free wake (`docs/model.md` §4d).
+pub const HEAVY_LOADING: f64 = 0.1;
 /// Aircraft lift coefficient above which a loiter or level-flight segment is flagged
 /// (near stall for an unflapped wing).
 pub const HIGH_AIRCRAFT_LIFT: f64 = 1.5;
@@ -33,6 +36,8 @@ pub enum Warning {
     },
     /// A station beyond its table's angles (Viterna-Corrigan extrapolation).
     BeyondTable { x: f64, alpha_deg: f64 },
+    /// The light-loading wake at a loading `CT/J^2` above [`HEAVY_LOADING`].
+    LightWakeLoaded { loading: f64 },
     /// A helical tip Mach number beyond [`HIGH_TIP_MACH`].
     TipMach { mach: f64 },
     /// A polar file that held some angles twice or more (two sweeps of one XFOIL run
@@ -67,7 +72,7 @@ impl Warning {
     /// A short code of the warning's kind, `SEGMENT:` before it for a segment's, for the
     /// columns of a sweep (whose summary gives each code's text once): `drag-divergence`,
     /// `high-lift`, `stalled`, `at-lift-bound`, `reynolds-outside-polars`,
-    /// `beyond-polar-table`, `tip-mach`, `aircraft-cl`, `loiter-speed-limited`.
+    /// `beyond-polar-table`, `tip-mach`, `light-wake-loaded`, `aircraft-cl`, `loiter-speed-limited`.
     pub fn code(&self) -> String {
         match self {
             Warning::DragDivergence { .. } => "drag-divergence".into(),
@@ -77,6 +82,7 @@ impl Warning {
             Warning::ReynoldsOutsideTable { .. } => "reynolds-outside-polars".into(),
             Warning::BeyondTable { .. } => "beyond-polar-table".into(),
             Warning::TipMach { .. } => "tip-mach".into(),
+            Warning::LightWakeLoaded { .. } => "light-wake-loaded".into(),
             Warning::AveragedAngles { .. } => "polar-angles-averaged".into(),
             Warning::AircraftLift { segment, .. } => format!("{segment}:aircraft-cl"),
             Warning::LoiterSpeedLimited { segment, .. } => {
@@ -133,6 +139,20 @@ impl std::fmt::Display for Warning {
                     "{file}: {} angle(s) appear more than once ({} deg: sweeps of one XFOIL run that meet); their rows are averaged",
                     angles.len(),
                     list.join(", ")
+                )
+            }
+            Warning::LightWakeLoaded { loading } => {
+                // Measured against XROTOR's free wake (docs/model.md §4d): the worst CT
+                // error of the light wake per band of CT/J^2.
+                let (band, worst) = match loading {
+                    l if *l < 0.2 => ("0.1-0.2", 3),
+                    l if *l < 0.5 => ("0.2-0.5", 5),
+                    l if *l < 1.0 => ("0.5-1", 8),
+                    _ => ("above 1", 17),
+                };
+                write!(
+                    f,
+                    "the light-loading wake at CT/J^2 = {loading:.3} (above {HEAVY_LOADING}): at CT/J^2 {band} its CT is low by up to {worst}% against XROTOR's free wake; the displaced wake (wake = \"displaced\", --wake displaced) holds within 0.5%"
                 )
             }
             Warning::TipMach { mach } => write!(
@@ -213,6 +233,13 @@ impl StripModel {
         let tip = self.condition.tip_mach(self.propeller.diameter);
         if tip > HIGH_TIP_MACH {
             out.push(Warning::TipMach { mach: tip });
+        }
+        if self.options.wake == super::strip::Wake::Light {
+            let j = self.condition.advance_ratio;
+            let loading = self.coefficients(beta, shift).ct / (j * j);
+            if loading > HEAVY_LOADING {
+                out.push(Warning::LightWakeLoaded { loading });
+            }
         }
         let (mut divergence, mut lift, mut stalled) =
             (Tally::default(), Tally::default(), Tally::default());
@@ -305,7 +332,12 @@ mod tests {
     fn a_blade_pitched_far_up_warns_of_high_lift() {
         let model = beech_takeoff_model();
         let blade = model.table_blade().unwrap();
-        assert!(model.warnings(&blade.beta, 0.0).is_empty());
+        // At take-off the loading is high: the light wake says so, and nothing else.
+        let own = model.warnings(&blade.beta, 0.0);
+        assert!(
+            matches!(own[..], [Warning::LightWakeLoaded { .. }]),
+            "{own:?}"
+        );
         let w = model.warnings(&blade.beta, 0.4);
         let high = w.iter().find(|w| match w {
             Warning::Stations { first, .. } => matches!(**first, Warning::HighLift { .. }),
@@ -321,5 +353,32 @@ mod tests {
             .filter(|w| w.to_string().contains("works at Cl"))
             .count();
         assert_eq!(lines, 1, "{w:?}");
+    }
+
+    /// The light wake's results above CT/J^2 = 0.1 carry the warning; the displaced wake's
+    /// do not, and a lightly loaded blade's do not.
+    #[test]
+    fn the_light_wake_warns_at_high_loading_only() {
+        let model = beech_takeoff_model();
+        let blade = model.table_blade().unwrap();
+        let j = model.advance_ratio();
+        let loading = |shift: f64| model.coefficients(&blade.beta, shift).ct / (j * j);
+        assert!(loading(0.0) > HEAVY_LOADING);
+        let has = |w: &[Warning]| {
+            w.iter()
+                .any(|w| matches!(w, Warning::LightWakeLoaded { .. }))
+        };
+        assert!(has(&model.warnings(&blade.beta, 0.0)));
+        let light_shift = -0.3;
+        assert!(
+            loading(light_shift) < HEAVY_LOADING,
+            "{}",
+            loading(light_shift)
+        );
+        assert!(!has(&model.warnings(&blade.beta, light_shift)));
+        let mut displaced = model.clone();
+        displaced.options.wake = crate::aero::strip::Wake::Displaced;
+        let settled = displaced.settled_for(&blade.beta, 0.0).unwrap();
+        assert!(!has(&settled.warnings(&blade.beta, 0.0)));
     }
 }

@@ -2,12 +2,11 @@
 
 use super::args::{
     AnalyzeArgs, ConditionArgs, Format, MissionArgs, ModelArgs, ModelOverrides, OptimizeArgs,
-    PaperArgs, StudyFormat, SweepArgs,
+    StudyFormat, SweepArgs,
 };
 use proptrade::aero::strip::{Condition, ModelOptions, PitchTarget, StripModel};
 use proptrade::analysis::BladePerformance;
 use proptrade::optimize::{self, Objective, Requirement};
-use proptrade::paper::DataSource;
 use proptrade::propeller::Propeller;
 use proptrade::report::{self, table};
 use proptrade::units::{self, Kind};
@@ -290,25 +289,6 @@ pub fn optimize(args: &OptimizeArgs) -> Result<String> {
             total_twist_deg: blade.total_twist().to_degrees(),
         },
     )
-}
-
-/// `proptrade paper`.
-pub fn paper(args: &PaperArgs) -> Result<String> {
-    report::output::check(&args.out)?;
-    let propeller = Propeller::load(&args.propeller)?;
-    let source = match &args.data {
-        Some(dir) => DataSource::Folder(dir),
-        None => DataSource::Bundled,
-    };
-    let conditions = proptrade::paper::read_conditions(source)?;
-    let reference = proptrade::paper::read_reference(source)?;
-    let results = proptrade::paper::reproduce(&propeller, &conditions, &options(&args.model))?;
-    let dir = report::paper::write(&propeller, &results, &reference, &args.out)?;
-    Ok(format!(
-        "{}wrote {}\n",
-        report::paper::summary(&results, &reference)?,
-        dir.join("paper.md").display()
-    ))
 }
 
 /// `--stations` within the accepted range (checked here, so that no segment is blamed).

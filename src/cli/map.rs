@@ -77,19 +77,14 @@ pub fn map(args: &MapArgs) -> Result<String> {
         rpm: args.rpm,
         altitude,
     };
-    let points = proptrade::map::map(
-        &propeller,
-        None,
-        &advance_ratios,
-        &pitches,
-        at,
-        &options(&args.model),
-    )?;
+    let options = options(&args.model);
+    let points = proptrade::map::map(&propeller, None, &advance_ratios, &pitches, at, &options)?;
     let title = format!(
-        "{}: off-design map at {} rpm, {} m",
+        "{}: off-design map at {} rpm, {} m ({} wake)",
         propeller.name,
         table::short_number(args.rpm, 6),
-        table::short_number(altitude, 6)
+        table::short_number(altitude, 6),
+        options.wake
     );
     let written = (args.out.as_deref())
         .map(|out| report::map::write(&points, &title, out))
@@ -104,12 +99,14 @@ pub fn map(args: &MapArgs) -> Result<String> {
                 propeller: &'a str,
                 rpm: f64,
                 altitude_m: f64,
+                wake: &'static str,
                 points: &'a [MapPoint],
             }
             to_json(&Out {
                 propeller: &propeller.name,
                 rpm: args.rpm,
                 altitude_m: altitude,
+                wake: options.wake.name(),
                 points: &points,
             })
         },

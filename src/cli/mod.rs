@@ -3,6 +3,7 @@
 mod args;
 mod commands;
 mod map;
+mod paper;
 mod sections;
 
 pub use args::Cli;
@@ -15,7 +16,7 @@ pub fn run(cli: Cli) -> proptrade::Result<()> {
         args::Command::Goldstein(a) => sections::goldstein(&a)?,
         args::Command::Polar(a) => sections::polar(&a)?,
         args::Command::Map(a) => map::map(&a)?,
-        args::Command::Paper(a) => commands::paper(&a)?,
+        args::Command::Paper(a) => paper::paper(&a)?,
         args::Command::Mission(a) => commands::mission(&a)?,
         args::Command::Sweep(a) => commands::sweep(&a)?,
         args::Command::Merge(a) => {

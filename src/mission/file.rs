@@ -27,7 +27,7 @@ use super::fields::aircraft_field;
 use super::is_timed;
 use super::{Aircraft, Engine, Mission, MissionObjective, Segment, SegmentKind, ThrustSpec};
 use crate::aero::section::Compressibility;
-use crate::aero::strip::ModelOptions;
+use crate::aero::strip::{ModelOptions, Wake};
 use crate::aero::tiploss::TipLoss;
 use crate::input::InputError;
 use crate::input::{TableReader, read_table};
@@ -333,7 +333,7 @@ fn aircraft(t: &toml::Table) -> Result<Aircraft, InputError> {
 
 fn model_options(t: &toml::Table) -> Result<ModelOptions, InputError> {
     let r = TableReader::new(t, "model");
-    r.only(&["tip_loss", "compressibility", "stations"])?;
+    r.only(&["tip_loss", "compressibility", "stations", "wake"])?;
     let mut o = ModelOptions::default();
     if let Some(s) = r.string("tip_loss")? {
         o.tip_loss = TipLoss::from_name(&s).map_err(|m| r.invalid("tip_loss", m))?;
@@ -341,6 +341,15 @@ fn model_options(t: &toml::Table) -> Result<ModelOptions, InputError> {
     if let Some(s) = r.string("compressibility")? {
         o.compressibility =
             Compressibility::from_name(&s).map_err(|m| r.invalid("compressibility", m))?;
+    }
+    if let Some(s) = r.string("wake")? {
+        o.wake = Wake::from_name(&s).map_err(|m| r.invalid("wake", m))?;
+        if o.wake == Wake::Displaced {
+            return Err(r.invalid(
+                "wake",
+                "\"displaced\" is not flown by missions, sweeps and fuel studies yet (analyze, optimize and map take --wake displaced); use \"light\", the paper's".to_string(),
+            ));
+        }
     }
     if let Some(n) = r.integer("stations")? {
         let range = crate::aero::strip::STATION_RANGE;

@@ -93,10 +93,12 @@ pub fn summary_text(title: &str, op: &BladePerformance) -> String {
             n(op.speed_of_sound)
         ),
         format!(
-            "  model       tip loss {}, compressibility {}, {} stations",
+            "  model       tip loss {}, compressibility {}, {} stations, {} wake (l_w = {})",
             op.tip_loss,
             op.compressibility,
-            op.stations.len()
+            op.stations.len(),
+            op.wake,
+            n(op.wake_advance_ratio)
         ),
         format!(
             "  CT = {}  CP = {}  CQ = {}  efficiency = {}  tip Mach {}",
@@ -160,13 +162,14 @@ pub fn describe_setup(
     options: &crate::aero::strip::ModelOptions,
 ) -> String {
     format!(
-        "**{}** ({} blades, D = {} m, hub ratio {}); model: tip loss {}, compressibility {}, {} Gauss-Legendre stations",
+        "**{}** ({} blades, D = {} m, hub ratio {}); model: tip loss {}, compressibility {}, {} Gauss-Legendre stations, {} wake",
         propeller.name,
         propeller.blades,
         table::format_number(propeller.diameter),
         propeller.hub_ratio,
         options.tip_loss.name(),
         options.compressibility.name(),
-        options.stations
+        options.stations,
+        options.wake.name()
     )
 }

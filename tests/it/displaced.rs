@@ -6,6 +6,17 @@ use crate::common::{read_csv, reference_data};
 use crate::parametric::xrotor_blade;
 use proptrade::aero::strip::{Condition, ModelOptions, StripModel, Wake};
 
+/// Lower ends of the loading bands `CT/J^2` the errors are summarised in.
+const BANDS: [f64; 6] = [0.0, 0.05, 0.1, 0.2, 0.5, 1.0];
+
+fn light_options(stations: usize) -> ModelOptions {
+    ModelOptions {
+        stations,
+        wake: Wake::Light,
+        ..ModelOptions::default()
+    }
+}
+
 fn displaced(stations: usize) -> ModelOptions {
     ModelOptions {
         stations,
@@ -21,6 +32,7 @@ fn analysis_matches_xrotor_free_wake() {
     let mut worst = [0.0f64; 4];
     let mut compared = 0;
     let mut beyond = 0;
+    let mut bands: Vec<Vec<(f64, f64)>> = vec![Vec::new(); BANDS.len()];
     for r in &rows {
         let num = |name: &str| r[col(name)].parse::<f64>().unwrap_or(f64::NAN);
         let (ct_x, cp_x) = (num("CT"), num("CP"));
@@ -42,6 +54,10 @@ fn analysis_matches_xrotor_free_wake() {
         let blade = base.table_blade().unwrap();
         let m = base.settled_for(&blade.beta, 0.0).unwrap();
         let c = m.coefficients(&blade.beta, 0.0);
+        let light = StripModel::new(&p, &cond, &light_options(80)).unwrap();
+        let cl = light.coefficients(&blade.beta, 0.0);
+        let band = BANDS.iter().rposition(|&lo| ct_x / (j * j) >= lo).unwrap();
+        bands[band].push((c.ct / ct_x - 1.0, cl.ct / ct_x - 1.0));
         let dct = c.ct / ct_x - 1.0;
         let dcp = c.cp / cp_x - 1.0;
         let deta = c.efficiency(j) - j * ct_x / cp_x;
@@ -76,6 +92,29 @@ fn analysis_matches_xrotor_free_wake() {
         100.0 * worst[3]
     );
     assert!(compared >= 180, "{compared} points compared");
+    // By loading band CT/J^2: the mean CT error of both wakes (printed for docs/model.md
+    // §4d); above 0.1 the light wake's mean error is several times the displaced one's.
+    for (k, b) in bands.iter().enumerate().filter(|(_, b)| !b.is_empty()) {
+        let n = b.len() as f64;
+        let mean = |f: &dyn Fn(&(f64, f64)) -> f64| b.iter().map(f).sum::<f64>() / n;
+        let (d, l) = (mean(&|p| p.0), mean(&|p| p.1));
+        let worst_l = b.iter().map(|p| p.1.abs()).fold(0.0, f64::max);
+        eprintln!(
+            "CT/J^2 from {}: {} points, CT mean displaced {:+.2}%, light {:+.2}% (worst {:.2}%)",
+            BANDS[k],
+            b.len(),
+            100.0 * d,
+            100.0 * l,
+            100.0 * worst_l
+        );
+        if BANDS[k] >= 0.1 {
+            assert!(
+                l.abs() > 3.0 * d.abs(),
+                "band {}: light {l} displaced {d}",
+                BANDS[k]
+            );
+        }
+    }
     // The bars (measured: CT 0.41%, CP 0.78%, 0.0029 in efficiency, l_w 0.37%).
     assert!(worst[0] < 0.006, "CT {worst:?}");
     assert!(worst[1] < 0.011, "CP {worst:?}");
@@ -237,4 +276,79 @@ fn displaced_tends_to_light_as_the_loading_vanishes() {
         last = dcp;
     }
     assert!(last < 1e-4, "{last}");
+}
+
+/// Through the binary: `analyze --wake displaced` and `optimize --wake displaced` state
+/// their wake and its advance ratio, and agree with the library's settled analysis; the
+/// light wake's output states `light` with `l_w = J/pi`; a mission file asking for the
+/// displaced wake and `paper --wake displaced` are refused naming the field.
+#[test]
+fn the_binary_flies_and_states_its_wake() {
+    use crate::common::{beech_path, root, run, run_json};
+    let beech = beech_path();
+    let args = |wake: &str| {
+        vec![
+            "analyze".to_string(),
+            beech.to_str().unwrap().to_string(),
+            "--advance-ratio".into(),
+            "0.5".into(),
+            "--rpm".into(),
+            "1700".into(),
+            "--wake".into(),
+            wake.into(),
+            "--format".into(),
+            "json".into(),
+        ]
+    };
+    let d = run_json(&args("displaced"));
+    let l = run_json(&args("light"));
+    assert_eq!(d["wake"], "displaced");
+    assert_eq!(l["wake"], "light");
+    let lw = |v: &serde_json::Value| v["wake_advance_ratio"].as_f64().unwrap();
+    assert!((lw(&l) - 0.5 / std::f64::consts::PI).abs() < 1e-15);
+    assert!(lw(&d) > 1.05 * lw(&l), "{} {}", lw(&d), lw(&l));
+    // The library's settled analysis of the same blade.
+    let p = crate::common::beech();
+    let base = StripModel::new(
+        &p,
+        &Condition::new(0.5, 1700.0, 0.0).unwrap(),
+        &displaced(40),
+    )
+    .unwrap();
+    let blade = base.table_blade().unwrap();
+    let m = base.settled_for(&blade.beta, 0.0).unwrap();
+    let c = m.coefficients(&blade.beta, 0.0);
+    assert_eq!(d["ct"].as_f64().unwrap(), c.ct);
+    assert_eq!(lw(&d), m.wake_advance);
+    // A thrust target in the displaced wake is met at its settled wake.
+    let mut opt = args("displaced");
+    opt[0] = "optimize".into();
+    opt.extend(["--thrust-coefficient".to_string(), "0.12".to_string()]);
+    let o = run_json(&opt);
+    assert!((o["ct"].as_f64().unwrap() / 0.12 - 1.0).abs() < 1e-7, "{o}");
+    assert_eq!(o["wake"], "displaced");
+    // Refused, naming the field.
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(root().join("missions/tbm850-loiter-dash.toml")).unwrap();
+    let props = root().join("missions/props/tbm850.toml");
+    let text = text
+        .replace("wake = \"light\"", "wake = \"displaced\"")
+        .replace(
+            "\"props/tbm850.toml\"",
+            &format!("{:?}", props.to_str().unwrap()),
+        );
+    assert!(
+        text.contains("wake = \"displaced\""),
+        "the mission chooses its wake"
+    );
+    let file = dir.path().join("m.toml");
+    std::fs::write(&file, text).unwrap();
+    let out = run(&["mission", file.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("model.wake") && err.contains("light"), "{err}");
+    let out = run(&["paper", beech.to_str().unwrap(), "--wake", "displaced"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("--wake"), "{err}");
 }

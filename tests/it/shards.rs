@@ -33,7 +33,8 @@ fn four_shards_merged_are_the_unsharded_sweep_byte_for_byte() {
         summary.contains("Sweep of 12 points") && summary.contains("Largest saving"),
         "{summary}"
     );
-    assert!(summary.lines().count() < 10, "{summary}");
+    // Six lines of figures and one per kind of warning (two here).
+    assert!(summary.lines().count() <= 10, "{summary}");
     let parts: Vec<String> = (1..=4)
         .map(|i| {
             let p = d.join(format!("part{i}"));

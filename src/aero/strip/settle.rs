@@ -129,6 +129,9 @@ impl StripModel {
     /// The model at the wake that blade angles `beta` turned by `shift` settle (the
     /// analysis of a given blade).
     pub fn settled_for(&self, beta: &[f64], shift: f64) -> Result<Cow<'_, StripModel>, StripError> {
+        if self.options.wake == Wake::Light {
+            return Ok(Cow::Borrowed(self));
+        }
         self.settle_wake(|m| Ok::<_, StripError>(((), m.lifts(beta, shift))))
             .map(|(m, ())| m)
     }
