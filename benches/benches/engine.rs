@@ -1,6 +1,7 @@
 //! Benchmarks of the engine's hot paths (criterion): one analysis at 40 stations, one
 //! Goldstein solve for a new (B, l), one constrained optimisation at 40 stations with the
-//! tip-loss factor cached. Run: `cargo bench -p proptrade-bench --bench engine`.
+//! tip-loss factor cached; the same analysis and optimisation in the displaced wake (the
+//! wake settled per solve, `docs/model.md` §4d). Run: `cargo bench -p proptrade-bench --bench engine`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use proptrade::aero::goldstein::{DEFAULT_PANELS, GoldsteinSolution};
@@ -55,5 +56,35 @@ fn engine(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, engine);
+/// The analysis and the constrained optimisation in the displaced wake: every solve settles
+/// the wake's advance ratio (4-8 solves, each with its stations rebuilt at the new pitch).
+fn displaced(c: &mut Criterion) {
+    let mut model = beech_takeoff();
+    model.options.wake = proptrade::aero::strip::Wake::Displaced;
+    let blade = model.table_blade().unwrap();
+    c.bench_function("analysis_40_stations_displaced_wake", |b| {
+        b.iter(|| {
+            let m = model.settled_for(black_box(&blade.beta), 0.01).unwrap();
+            m.coefficients(&blade.beta, 0.01)
+        })
+    });
+    c.bench_function("optimize_max_thrust_40_stations_displaced_wake", |b| {
+        b.iter(|| {
+            model
+                .settle_wake(|m| {
+                    let d = optimize::optimize(
+                        m,
+                        Objective::MaxThrust {
+                            power_coefficient: black_box(0.1729),
+                        },
+                    )?;
+                    let lifts = d.lift.clone();
+                    Ok::<_, optimize::OptimizeError>((d, lifts))
+                })
+                .unwrap()
+        })
+    });
+}
+
+criterion_group!(benches, engine, displaced);
 criterion_main!(benches);

@@ -38,6 +38,8 @@ pub struct Triangle {
     pub eps: f64,
     /// `b_w = sigma cos(eps)/(8 x G_w sin(phi_w))`: `sin(alpha_i)` per unit `Cl`.
     pub b: f64,
+    /// `cos(eps)`, kept.
+    cos_eps: f64,
 }
 
 /// The induced angle and the speed ratio at one lift coefficient, with their derivatives in
@@ -60,6 +62,15 @@ pub struct Induced {
 const SIN_REACH: f64 = 0.999;
 
 impl Triangle {
+    /// The triangle of displacement `eps` [rad] and `b_w = b`.
+    pub fn new(eps: f64, b: f64) -> Self {
+        Self {
+            eps,
+            b,
+            cos_eps: eps.cos(),
+        }
+    }
+
     /// `alpha_i(Cl)` with `sin(alpha_i) = b Cl`, and `g = (W/V0)^2`, with their first two
     /// derivatives: `alpha_i' = b/cos(alpha_i)`, `alpha_i'' = tan(alpha_i) alpha_i'^2`;
     /// with `t = tan(alpha_i - eps)`, `g' = 2 g t alpha_i'` and
@@ -79,7 +90,7 @@ impl Triangle {
             (edge.asin() + (cl - edge / self.b) * slope, slope, 0.0)
         };
         let (sd, cd) = (angle - self.eps).sin_cos();
-        let ratio = self.eps.cos() / cd;
+        let ratio = self.cos_eps / cd;
         let g = ratio * ratio;
         let t = sd / cd;
         let dg = 2.0 * g * t * slope;
@@ -110,7 +121,7 @@ mod tests {
     /// inside the asin's reach and on its tangent extension.
     #[test]
     fn derivatives_agree_with_finite_differences() {
-        let tri = Triangle { eps: 0.08, b: 0.7 };
+        let tri = Triangle::new(0.08, 0.7);
         let h = 1e-6;
         for cl in [-1.3, -0.4, 0.0, 0.3, 0.9, 1.3, 1.6] {
             let (m, z, p) = (tri.at(cl - h), tri.at(cl), tri.at(cl + h));
@@ -128,7 +139,7 @@ mod tests {
     /// model's `alpha_i = b Cl` to first order (`asin(s) = s + s^3/6`).
     #[test]
     fn small_lift_is_the_light_model() {
-        let tri = Triangle { eps: 0.0, b: 0.5 };
+        let tri = Triangle::new(0.0, 0.5);
         let z = tri.at(0.0);
         assert_eq!((z.angle, z.g), (0.0, 1.0));
         let cl = 1e-3;
