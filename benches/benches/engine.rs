@@ -70,18 +70,13 @@ fn displaced(c: &mut Criterion) {
     });
     c.bench_function("optimize_max_thrust_40_stations_displaced_wake", |b| {
         b.iter(|| {
-            model
-                .settle_wake(|m| {
-                    let d = optimize::optimize(
-                        m,
-                        Objective::MaxThrust {
-                            power_coefficient: black_box(0.1729),
-                        },
-                    )?;
-                    let lifts = d.lift.clone();
-                    Ok::<_, optimize::OptimizeError>((d, lifts))
-                })
-                .unwrap()
+            optimize::optimize_settled(
+                &model,
+                Objective::MaxThrust {
+                    power_coefficient: black_box(0.1729),
+                },
+            )
+            .unwrap()
         })
     });
 }

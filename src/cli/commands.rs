@@ -236,13 +236,8 @@ pub fn optimize(args: &OptimizeArgs) -> Result<String> {
     } else {
         Objective::MaxEfficiency
     };
-    let (model, design) = model
-        .settle_wake(|m| {
-            let d = optimize::optimize(m, objective)?;
-            let lifts = d.lift.clone();
-            Ok((d, lifts))
-        })
-        .map_err(|e| match required {
+    let (model, design) =
+        optimize::optimize_settled(&model, objective).map_err(|e| match required {
             Some(r) => r.explain(&model, e),
             None => e,
         })?;

@@ -158,6 +158,21 @@ pub fn optimize(model: &StripModel, objective: Objective) -> Result<Design, Opti
     Optimizer::new(model).optimize(objective)
 }
 
+/// Optimises the blade of `model` for `objective` at the wake the optimum sheds: for the
+/// displaced wake, the optimum at a frozen wake advance ratio, then the wake updated from
+/// the design's own inviscid efficiency until it settles (`docs/model.md` §4d); for the
+/// light wake, [`optimize`]. Returns the model at the settled wake with the design.
+pub fn optimize_settled(
+    model: &StripModel,
+    objective: Objective,
+) -> Result<(std::borrow::Cow<'_, StripModel>, Design), OptimizeError> {
+    model.settle_wake(|m| {
+        let d = optimize(m, objective)?;
+        let lifts = d.lift.clone();
+        Ok((d, lifts))
+    })
+}
+
 /// Optimises the blade of `model` for `objective` from the multiplier `guess` of a nearby
 /// condition's optimum (see [`Optimizer::optimize_near`]).
 pub fn optimize_near(

@@ -152,18 +152,13 @@ fn min_power_optimum_matches_xrotor_free_wake_designs() {
         let m = StripModel::new(&p, &cond, &displaced(80))
             .unwrap()
             .inviscid();
-        let (settled, d) = m
-            .settle_wake(|m| {
-                let d = optimize::optimize(
-                    m,
-                    Objective::MinPower {
-                        thrust_coefficient: ct,
-                    },
-                )?;
-                let lifts = d.lift.clone();
-                Ok::<_, optimize::OptimizeError>((d, lifts))
-            })
-            .unwrap();
+        let (settled, d) = optimize::optimize_settled(
+            &m,
+            Objective::MinPower {
+                thrust_coefficient: ct,
+            },
+        )
+        .unwrap();
         let dcp = d.coefficients.cp / cp - 1.0;
         let dl = settled.wake_advance / lw - 1.0;
         eprintln!(
@@ -198,13 +193,7 @@ fn displaced_optimum_matches_brute_force_min_power() {
         };
         let mut base = light.clone();
         base.options.wake = Wake::Displaced;
-        let (m, _) = base
-            .settle_wake(|m| {
-                let d = optimize::optimize(m, objective)?;
-                let lifts = d.lift.clone();
-                Ok::<_, OptimizeError>((d, lifts))
-            })
-            .unwrap();
+        let (m, _) = optimize::optimize_settled(&base, objective).unwrap();
         assert!(
             m.wake_advance > light.wake_advance,
             "{label}: the wake moves back"
@@ -260,13 +249,7 @@ fn displaced_tends_to_light_as_the_loading_vanishes() {
             thrust_coefficient: ct,
         };
         let l = optimize::optimize(&light, objective).unwrap();
-        let (m, d) = base
-            .settle_wake(|m| {
-                let d = optimize::optimize(m, objective)?;
-                let lifts = d.lift.clone();
-                Ok::<_, OptimizeError>((d, lifts))
-            })
-            .unwrap();
+        let (m, d) = optimize::optimize_settled(&base, objective).unwrap();
         let dcp = (d.coefficients.cp / l.coefficients.cp - 1.0).abs();
         let dl = m.wake_advance / light.wake_advance - 1.0;
         eprintln!("CT {ct:e}: CP {dcp:.3e} apart, l_w/(J/pi) - 1 = {dl:.3e}");
