@@ -184,7 +184,7 @@ fn min_power_optimum_matches_xrotor_free_wake_designs() {
 #[test]
 fn displaced_optimum_matches_brute_force_min_power() {
     use crate::optimizer::{brute_force, cases, start};
-    use proptrade::optimize::{self, Objective, OptimizeError};
+    use proptrade::optimize::{self, Objective};
     for (label, light) in cases(16) {
         let free = optimize::optimize(&light, Objective::MaxEfficiency).unwrap();
         let target = 0.9 * free.coefficients.ct;
@@ -227,7 +227,7 @@ fn displaced_optimum_matches_brute_force_min_power() {
 /// again of the order of `alpha_i` relative to the loading itself).
 #[test]
 fn displaced_tends_to_light_as_the_loading_vanishes() {
-    use proptrade::optimize::{self, Objective, OptimizeError};
+    use proptrade::optimize::{self, Objective};
     let p = crate::parametric::xrotor_propeller(2, 1, 0.0);
     let cond = Condition::new(1.0, 1730.0, 0.0).unwrap();
     let light = StripModel::new(
