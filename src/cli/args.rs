@@ -345,6 +345,9 @@ pub struct ModelOverrides {
     /// Gauss-Legendre stations (default: the mission's [model], else 40).
     #[arg(long)]
     pub stations: Option<usize>,
+    /// Wake model: light or displaced (default: the mission's [model], else light).
+    #[arg(long, value_parser = named::<Wake>())]
+    pub wake: Option<Wake>,
 }
 
 /// Output format of a study.

@@ -173,10 +173,7 @@ pub fn analyze(args: &AnalyzeArgs) -> Result<String> {
     };
     let (model, blade) = match target {
         Some(t) => {
-            let (model, shift) = model.settle_wake(|m| {
-                let shift = m.collective_shift(&blade, t)?;
-                Ok::<_, proptrade::aero::strip::StripError>((shift, m.lifts(&blade.beta, shift)))
-            })?;
+            let (model, shift) = model.settled_shift(&blade, t, None)?;
             (model, blade.shifted(shift))
         }
         None => (model.settled_for(&blade.beta, 0.0)?, blade),
@@ -315,6 +312,11 @@ fn load_mission(
         check_stations(n)?;
         mission.options.stations = n;
     }
+    if let Some(w) = overrides.wake {
+        proptrade::mission::file::check_wake(w, &mission.mechanisms)
+            .map_err(|e| InputError::field("--wake", e.to_string()))?;
+        mission.options.wake = w;
+    }
     Ok(mission)
 }
 
@@ -367,11 +369,13 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
     if args.model.tip_loss.is_some()
         || args.model.compressibility.is_some()
         || args.model.stations.is_some()
+        || args.model.wake.is_some()
     {
         template.override_model(
             args.model.tip_loss,
             args.model.compressibility,
             args.model.stations,
+            args.model.wake,
         );
     }
     let segments = template.segment_names();

@@ -203,6 +203,7 @@ pub fn from_table(
         &segments.iter().map(|s| s.name.clone()).collect::<Vec<_>>(),
     )?;
     let mechanisms = super::mechanism_file::read(table.get("mechanism"), propeller.hub_ratio)?;
+    check_wake(options.wake, &mechanisms)?;
     Ok(Mission {
         name,
         mechanisms,
@@ -331,6 +332,24 @@ fn aircraft(t: &toml::Table) -> Result<Aircraft, InputError> {
     })
 }
 
+/// Mechanisms are designed in the light wake only: their multi-point solves do not settle
+/// the displaced wake yet (`docs/model.md` §4d).
+pub fn check_wake(
+    wake: Wake,
+    mechanisms: &[super::mechanism_file::MechanismSpec],
+) -> Result<(), InputError> {
+    if wake == Wake::Displaced && !mechanisms.is_empty() {
+        return Err(InputError::field(
+            "mechanism",
+            format!(
+                "the mission's {} [[mechanism]] table(s) are designed in the light wake only; with wake = \"displaced\" leave them out, or choose wake = \"light\"",
+                mechanisms.len()
+            ),
+        ));
+    }
+    Ok(())
+}
+
 fn model_options(t: &toml::Table) -> Result<ModelOptions, InputError> {
     let r = TableReader::new(t, "model");
     r.only(&["tip_loss", "compressibility", "stations", "wake"])?;
@@ -344,12 +363,6 @@ fn model_options(t: &toml::Table) -> Result<ModelOptions, InputError> {
     }
     if let Some(s) = r.string("wake")? {
         o.wake = Wake::from_name(&s).map_err(|m| r.invalid("wake", m))?;
-        if o.wake == Wake::Displaced {
-            return Err(r.invalid(
-                "wake",
-                "\"displaced\" is not flown by missions, sweeps and fuel studies yet (analyze, optimize and map take --wake displaced); use \"light\", the paper's".to_string(),
-            ));
-        }
     }
     if let Some(n) = r.integer("stations")? {
         let range = crate::aero::strip::STATION_RANGE;

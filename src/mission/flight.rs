@@ -97,10 +97,8 @@ pub fn fly_at_near(
     {
         return Err(CrossFailure::AboveClMax { cl: f.cl, cl_max });
     }
-    let shift = match guess {
-        Some(g) => model.collective_shift_near(blade, target, g)?,
-        None => model.collective_shift(blade, target)?,
-    };
+    // At the wake this blade sheds here (the displaced wake; the light one is the model's).
+    let (model, shift) = model.settled_shift(blade, target, guess)?;
     let c = model.coefficients(&blade.beta, shift);
     let (cond, d) = (&model.condition, model.propeller.diameter);
     let (thrust, power) = (c.ct * cond.thrust_scale(d), c.cp * cond.power_scale(d));

@@ -112,12 +112,12 @@ pub(super) fn optimum_near(
         (_, Some(r)) => r.objective(&point.model),
         (_, None) => unreachable!("segments are validated when loading"),
     };
-    let design =
-        optimize::optimize_near(&point.model, objective, guess).map_err(|e| {
-            match point.requirement {
-                Some(r) => r.explain(&point.model, e),
-                None => e,
-            }
+    let (_, design) =
+        optimize::optimize_settled_near(&point.model, objective, guess).map_err(|e| match point
+            .requirement
+        {
+            Some(r) => r.explain(&point.model, e),
+            None => e,
         })?;
     Ok((objective, design))
 }

@@ -106,15 +106,18 @@ impl Study {
 /// aircraft's lift coefficient.
 fn segment_warnings(d: &SegmentDesign) -> Vec<Warning> {
     let name = &d.segment.name;
-    let mut out: Vec<Warning> = d
-        .model
-        .warnings(&d.design.blade.beta, 0.0)
-        .into_iter()
-        .map(|w| Warning::InSegment {
-            segment: name.clone(),
-            warning: Box::new(w),
-        })
-        .collect();
+    let beta = &d.design.blade.beta;
+    // At the wake the design sheds (the displaced wake; the model itself for the light).
+    let mut out: Vec<Warning> = match d.model.settled_for(beta, 0.0) {
+        Ok(m) => m.warnings(beta, 0.0),
+        Err(_) => d.model.warnings(beta, 0.0),
+    }
+    .into_iter()
+    .map(|w| Warning::InSegment {
+        segment: name.clone(),
+        warning: Box::new(w),
+    })
+    .collect();
     if let Some(f) = d.flight {
         if f.speed_limited
             && let Some(vs) = f.stall_speed

@@ -270,7 +270,7 @@ pub fn verdict(
         let known: Vec<Option<f64>> = (0..n)
             .map(|k| cross[start_blade * n + k].as_ref().ok().map(|v| v.shift))
             .collect();
-        multipoint::best_fixed_twist_from(&points, start, &known)
+        multipoint::best_fixed_twist_settled(&points, start, &known)
             .ok()
             .map(|f| {
                 let at = designs

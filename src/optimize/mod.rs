@@ -173,6 +173,26 @@ pub fn optimize_settled(
     })
 }
 
+/// [`optimize_settled`] from the multiplier `guess` of a nearby optimum (see
+/// [`optimize_near`]); each solve of the settling wake starts from the last one's.
+pub fn optimize_settled_near(
+    model: &StripModel,
+    objective: Objective,
+    guess: Option<f64>,
+) -> Result<(std::borrow::Cow<'_, StripModel>, Design), OptimizeError> {
+    if model.options.wake == crate::aero::strip::Wake::Light {
+        let d = optimize_near(model, objective, guess)?;
+        return Ok((std::borrow::Cow::Borrowed(model), d));
+    }
+    let mut guess = guess;
+    model.settle_wake(|m| {
+        let d = optimize_near(m, objective, guess)?;
+        guess = Some(d.multiplier);
+        let lifts = d.lift.clone();
+        Ok((d, lifts))
+    })
+}
+
 /// Optimises the blade of `model` for `objective` from the multiplier `guess` of a nearby
 /// condition's optimum (see [`Optimizer::optimize_near`]).
 pub fn optimize_near(

@@ -38,11 +38,13 @@ impl Template {
         tip_loss: Option<crate::aero::tiploss::TipLoss>,
         compressibility: Option<crate::aero::section::Compressibility>,
         stations: Option<usize>,
+        wake: Option<crate::aero::strip::Wake>,
     ) {
         let o = &mut self.mission.options;
         o.tip_loss = tip_loss.unwrap_or(o.tip_loss);
         o.compressibility = compressibility.unwrap_or(o.compressibility);
         o.stations = stations.unwrap_or(o.stations);
+        o.wake = wake.unwrap_or(o.wake);
     }
 
     /// Names of the mission's mechanisms.
@@ -71,6 +73,7 @@ impl Template {
         let mut m = self.mission.clone();
         m.mechanisms
             .retain(|spec| varies.iter().any(|v| v.mechanism && v.table == spec.name));
+        file::check_wake(m.options.wake, &m.mechanisms)?;
         for (v, &x) in varies.iter().zip(values) {
             let error =
                 |message: String| InputError::field(&format!("--vary {}", v.label), message);

@@ -264,7 +264,8 @@ fn displaced_tends_to_light_as_the_loading_vanishes() {
 /// Through the binary: `analyze --wake displaced` and `optimize --wake displaced` state
 /// their wake and its advance ratio, and agree with the library's settled analysis; the
 /// light wake's output states `light` with `l_w = J/pi`; a mission file asking for the
-/// displaced wake and `paper --wake displaced` are refused naming the field.
+/// displaced wake with mechanisms, and `paper --wake displaced`, are refused naming the
+/// field.
 #[test]
 fn the_binary_flies_and_states_its_wake() {
     use crate::common::{beech_path, root, run, run_json};
@@ -329,9 +330,96 @@ fn the_binary_flies_and_states_its_wake() {
     let out = run(&["mission", file.to_str().unwrap()]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(err.contains("model.wake") && err.contains("light"), "{err}");
+    assert!(err.contains("mechanism") && err.contains("light"), "{err}");
     let out = run(&["paper", beech.to_str().unwrap(), "--wake", "displaced"]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(err.contains("--wake"), "{err}");
+}
+
+/// The Beech mission in the displaced wake: each segment's optimum meets its power at its
+/// own settled wake; each blade flown at its own segment (re-pitched and settled on its own)
+/// gives its design's thrust back; every blade flown elsewhere meets that segment's power;
+/// the best fixed blade loses no less than the variable twist and no more than the best
+/// single-segment blade; and the results differ from the light wake's (the take-off's
+/// CT/J^2 is 0.32).
+#[test]
+fn a_mission_flies_in_the_displaced_wake() {
+    use crate::common::root;
+    use proptrade::mission::{file, study};
+    let mut m = file::load(&root().join("missions/beech1900d-takeoff-climb-cruise.toml")).unwrap();
+    let light = study::run(&m).unwrap();
+    m.options.wake = Wake::Displaced;
+    let s = study::run(&m).unwrap();
+    let n = s.designs.len();
+    for (k, d) in s.designs.iter().enumerate() {
+        let c = d.design.coefficients;
+        let proptrade::aero::strip::PitchTarget::PowerCoefficient(cp) = d.target else {
+            panic!("the Beech segments are flown at their power");
+        };
+        assert!((c.cp / cp - 1.0).abs() < 1e-9, "{}", d.segment.name);
+        let own = s.at(k, k).result.as_ref().unwrap();
+        assert!(
+            (own.coefficients.ct / c.ct - 1.0).abs() < 1e-7,
+            "{}: {} against {}",
+            d.segment.name,
+            own.coefficients.ct,
+            c.ct
+        );
+        for b in 0..n {
+            let v = s.at(b, k).result.as_ref().unwrap();
+            assert!((v.coefficients.cp / cp - 1.0).abs() < 1e-9);
+        }
+        let l = light.designs[k].design.coefficients;
+        assert!(
+            (c.ct / l.ct - 1.0).abs() > 1e-4,
+            "{}: the wake changes nothing",
+            d.segment.name
+        );
+    }
+    let v = s.verdict.as_ref().unwrap();
+    assert!(v.best_fixed_loss >= v.variable_twist_loss * (1.0 - 1e-9));
+    let best_single = v
+        .blade_losses
+        .iter()
+        .flatten()
+        .copied()
+        .fold(f64::INFINITY, f64::min);
+    assert!(v.best_fixed_loss <= best_single * (1.0 + 1e-9));
+}
+
+/// A fuel study (the ISR patrol without its mechanisms) flies in the displaced wake, and a
+/// mission with mechanisms is refused there, naming the field.
+#[test]
+fn a_fuel_study_flies_in_the_displaced_wake() {
+    use crate::common::{root, run};
+    let text = std::fs::read_to_string(root().join("missions/tbm850-isr-patrol.toml")).unwrap();
+    let cut = text
+        .find("[[mechanism]]")
+        .expect("the ISR patrol has mechanisms");
+    let props = root().join("missions/props");
+    let text = text[..cut].replace("\"props/", &format!("\"{}/", props.to_str().unwrap()));
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("isr.toml");
+    std::fs::write(&file, text).unwrap();
+    let mut m = proptrade::mission::file::load(&file).unwrap();
+    m.options.wake = Wake::Displaced;
+    let s = proptrade::mission::study::run(&m).unwrap();
+    let fuel = s.fuel.as_ref().expect("an sfc: a fuel study");
+    let p = s.payoff.as_ref().expect("a payoff");
+    assert!(p.best_fixed > 0.0 && p.best_fixed.is_finite());
+    assert!(p.variable_twist <= p.best_fixed, "{p:?}");
+    assert!(fuel.best_fixed.is_some());
+    let out = run(&[
+        "mission",
+        root()
+            .join("missions/tbm850-isr-patrol.toml")
+            .to_str()
+            .unwrap(),
+        "--wake",
+        "displaced",
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("mechanism"), "{err}");
 }

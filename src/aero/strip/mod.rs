@@ -23,7 +23,7 @@ pub mod blade;
 pub mod condition;
 mod nonlinear;
 pub mod pitch;
-mod settle;
+pub mod settle;
 pub mod station;
 pub mod wake;
 

@@ -70,51 +70,11 @@ impl StripModel {
             let (t, _) = solve(self)?;
             return Ok((Cow::Borrowed(self), t));
         }
-        let j = self.condition.advance_ratio;
-        let l0 = j / PI;
-        let mut speeds = vec![1.0; self.stations.len()];
-        let mut l = l0;
-        let mut last: Option<(f64, f64)> = None;
-        let mut undisplaced = false;
-        for _ in 0..MAX_ITERATIONS {
-            let model = self.displaced_at(l, &speeds)?;
-            let (t, lifts) = solve(&model)?;
-            let (mut cti, mut cpi) = (0.0, 0.0);
-            let mut moved: f64 = 0.0;
-            for ((s, &cl), r) in model.stations.iter().zip(&lifts).zip(&mut speeds) {
-                let (tc, pc) = s.inviscid_integrands(cl);
-                cti += s.quadrature_weight * tc;
-                cpi += s.quadrature_weight * pc;
-                let w = s.speed_ratio(cl);
-                moved = moved.max((w / *r - 1.0).abs());
-                *r = w;
-            }
-            let next = if cti > 0.0 && cpi > 0.0 && !undisplaced {
-                let eta = j * cti / cpi;
-                let f = l * eta - l0;
-                let step = match last {
-                    Some((lp, fp)) if f != fp => -f * (l - lp) / (f - fp),
-                    _ => l0 / eta - l,
-                };
-                last = Some((l, f));
-                // The inviscid efficiency is at most 1, so l_w >= J/pi.
-                (l + step).clamp(l0, 20.0 * l0)
-            } else {
-                undisplaced = true;
-                l0
-            };
-            if (next / l - 1.0).abs() <= SETTLED && moved <= SETTLED {
-                return Ok((Cow::Owned(model), t));
-            }
-            l = next;
-        }
-        Err(StripError::WakeNotSettled {
-            advance_ratio: j,
-            first: l0,
-            last: l,
-            iterations: MAX_ITERATIONS,
-        }
-        .into())
+        let (mut models, t) = settle_wakes::<T, E>(&[self], |m| {
+            let (t, lifts) = solve(m[0])?;
+            Ok((t, vec![lifts]))
+        })?;
+        Ok((models.swap_remove(0), t))
     }
 
     /// The lift coefficient at every station of blade angles `beta` turned by `shift`.
@@ -126,6 +86,29 @@ impl StripModel {
             .collect()
     }
 
+    /// The collective shift that makes `blade` meet `target` at the wake it sheds there,
+    /// with the model at that wake: [`collective_shift`](Self::collective_shift) (or, from
+    /// `guess`, [`collective_shift_near`](Self::collective_shift_near)) at a frozen wake,
+    /// settled (`docs/model.md` §4d). For the light wake, the shift alone.
+    pub fn settled_shift(
+        &self,
+        blade: &super::Blade,
+        target: super::PitchTarget,
+        guess: Option<f64>,
+    ) -> Result<(Cow<'_, StripModel>, f64), StripError> {
+        let shift_at = |m: &StripModel| match guess {
+            Some(g) => m.collective_shift_near(blade, target, g),
+            None => m.collective_shift(blade, target),
+        };
+        if self.options.wake == Wake::Light {
+            return Ok((Cow::Borrowed(self), shift_at(self)?));
+        }
+        self.settle_wake(|m| {
+            let shift = shift_at(m)?;
+            Ok::<_, StripError>((shift, m.lifts(&blade.beta, shift)))
+        })
+    }
+
     /// The model at the wake that blade angles `beta` turned by `shift` settle (the
     /// analysis of a given blade).
     pub fn settled_for(&self, beta: &[f64], shift: f64) -> Result<Cow<'_, StripModel>, StripError> {
@@ -135,4 +118,115 @@ impl StripModel {
         self.settle_wake(|m| Ok::<_, StripError>(((), m.lifts(beta, shift))))
             .map(|(m, ())| m)
     }
+}
+
+/// One model's settling wake: its advance ratio, the secant's last point, the section
+/// speeds, and whether it fell back to `J/pi`.
+struct Settling {
+    l0: f64,
+    l: f64,
+    last: Option<(f64, f64)>,
+    speeds: Vec<f64>,
+    undisplaced: bool,
+}
+
+impl Settling {
+    /// The next advance ratio and how far the section speeds moved, from the solve's lifts
+    /// at `model` (this wake's frozen model).
+    fn step(&mut self, model: &StripModel, lifts: &[f64]) -> (f64, f64) {
+        let j = model.condition.advance_ratio;
+        let (mut cti, mut cpi) = (0.0, 0.0);
+        let mut moved: f64 = 0.0;
+        for ((s, &cl), r) in model.stations.iter().zip(lifts).zip(&mut self.speeds) {
+            let (tc, pc) = s.inviscid_integrands(cl);
+            cti += s.quadrature_weight * tc;
+            cpi += s.quadrature_weight * pc;
+            let w = s.speed_ratio(cl);
+            moved = moved.max((w / *r - 1.0).abs());
+            *r = w;
+        }
+        let (l, l0) = (self.l, self.l0);
+        let next = if cti > 0.0 && cpi > 0.0 && !self.undisplaced {
+            let eta = j * cti / cpi;
+            let f = l * eta - l0;
+            let step = match self.last {
+                Some((lp, fp)) if f != fp => -f * (l - lp) / (f - fp),
+                _ => l0 / eta - l,
+            };
+            self.last = Some((l, f));
+            // The inviscid efficiency is at most 1, so l_w >= J/pi.
+            (l + step).clamp(l0, 20.0 * l0)
+        } else {
+            self.undisplaced = true;
+            l0
+        };
+        (next, moved)
+    }
+}
+
+/// `solve` over several models at once (the segments of a multi-point design), each
+/// model's wake settled by its own loading: `solve` returns its result and, per model, the
+/// lift coefficient at every station. For light models, `solve` once on them as they are;
+/// displaced ones are iterated together until every wake has settled
+/// ([`StripModel::settle_wake`] for one).
+pub fn settle_wakes<'a, T, E: From<StripError>>(
+    models: &[&'a StripModel],
+    mut solve: impl FnMut(&[&StripModel]) -> Result<(T, Vec<Vec<f64>>), E>,
+) -> Result<(Vec<Cow<'a, StripModel>>, T), E> {
+    if models.iter().all(|m| m.options.wake == Wake::Light) {
+        let (t, _) = solve(models)?;
+        return Ok((models.iter().map(|&m| Cow::Borrowed(m)).collect(), t));
+    }
+    let mut states: Vec<Settling> = models
+        .iter()
+        .map(|m| {
+            let l0 = m.condition.advance_ratio / PI;
+            Settling {
+                l0,
+                l: l0,
+                last: None,
+                speeds: vec![1.0; m.stations.len()],
+                undisplaced: false,
+            }
+        })
+        .collect();
+    for _ in 0..MAX_ITERATIONS {
+        let frozen = models
+            .iter()
+            .zip(&states)
+            .map(|(m, st)| {
+                if m.options.wake == Wake::Light {
+                    Ok((*m).clone())
+                } else {
+                    m.displaced_at(st.l, &st.speeds)
+                }
+            })
+            .collect::<Result<Vec<_>, StripError>>()?;
+        let refs: Vec<&StripModel> = frozen.iter().collect();
+        let (t, lifts) = solve(&refs)?;
+        let mut settled = true;
+        for ((m, st), cl) in frozen.iter().zip(&mut states).zip(&lifts) {
+            if m.options.wake == Wake::Light {
+                continue;
+            }
+            let (next, moved) = st.step(m, cl);
+            settled &= (next / st.l - 1.0).abs() <= SETTLED && moved <= SETTLED;
+            st.l = next;
+        }
+        if settled {
+            return Ok((frozen.into_iter().map(Cow::Owned).collect(), t));
+        }
+    }
+    let (m, st) = models
+        .iter()
+        .zip(&states)
+        .find(|(m, _)| m.options.wake == Wake::Displaced)
+        .expect("a displaced model");
+    Err(StripError::WakeNotSettled {
+        advance_ratio: m.condition.advance_ratio,
+        first: st.l0,
+        last: st.l,
+        iterations: MAX_ITERATIONS,
+    }
+    .into())
 }

@@ -40,11 +40,13 @@ mod mechanism;
 mod method;
 mod newton;
 mod restore;
+mod settled;
 
 use restore::restore;
 
 pub use mechanism::{AT_LIMIT, Actuation, Mechanism, MechanismDesign, best_mechanism};
 pub use method::Method;
+pub use settled::best_fixed_twist_settled;
 
 use super::lbfgs;
 use crate::aero::strip::{Blade, LiftSensitivities, PitchTarget, Station, StripModel};

@@ -1,0 +1,36 @@
+//! The best fixed blade at the wakes it sheds (`docs/model.md` §4d): for the displaced
+//! wake, the multi-point optimum at every point's frozen wake, then each point's wake
+//! updated from the blade's own loading there, until every wake settles.
+
+use super::{ConstrainedPoint, FixedTwist, best_fixed_twist_from};
+use crate::aero::strip::settle::settle_wakes;
+use crate::aero::strip::{Blade, StripModel, Wake};
+use crate::optimize::OptimizeError;
+
+/// [`best_fixed_twist_from`] at the settled wakes of its own blade (the points' models
+/// themselves for the light wake). Every iteration starts from `start` and `known`.
+pub fn best_fixed_twist_settled(
+    points: &[ConstrainedPoint<'_>],
+    start: &Blade,
+    known: &[Option<f64>],
+) -> Result<FixedTwist, OptimizeError> {
+    if points.iter().all(|p| p.model.options.wake == Wake::Light) {
+        return best_fixed_twist_from(points, start, known);
+    }
+    let models: Vec<&StripModel> = points.iter().map(|p| p.model).collect();
+    let (_, fixed) = settle_wakes(&models, |frozen| {
+        let at: Vec<ConstrainedPoint<'_>> = points
+            .iter()
+            .zip(frozen)
+            .map(|(p, &model)| ConstrainedPoint { model, ..*p })
+            .collect();
+        let f = best_fixed_twist_from(&at, start, known)?;
+        let lifts = at
+            .iter()
+            .zip(&f.shifts)
+            .map(|(p, &s)| p.model.lifts(&f.blade.beta, s))
+            .collect();
+        Ok::<_, OptimizeError>((f, lifts))
+    })?;
+    Ok(fixed)
+}
