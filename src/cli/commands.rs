@@ -313,8 +313,6 @@ fn load_mission(
         mission.options.stations = n;
     }
     if let Some(w) = overrides.wake {
-        proptrade::mission::file::check_wake(w, &mission.mechanisms)
-            .map_err(|e| InputError::field("--wake", e.to_string()))?;
         mission.options.wake = w;
     }
     Ok(mission)

@@ -203,7 +203,6 @@ pub fn from_table(
         &segments.iter().map(|s| s.name.clone()).collect::<Vec<_>>(),
     )?;
     let mechanisms = super::mechanism_file::read(table.get("mechanism"), propeller.hub_ratio)?;
-    check_wake(options.wake, &mechanisms)?;
     Ok(Mission {
         name,
         mechanisms,
@@ -330,24 +329,6 @@ fn aircraft(t: &toml::Table) -> Result<Aircraft, InputError> {
             v
         },
     })
-}
-
-/// Mechanisms are designed in the light wake only: their multi-point solves do not settle
-/// the displaced wake yet (`docs/model.md` §4d).
-pub fn check_wake(
-    wake: Wake,
-    mechanisms: &[super::mechanism_file::MechanismSpec],
-) -> Result<(), InputError> {
-    if wake == Wake::Displaced && !mechanisms.is_empty() {
-        return Err(InputError::field(
-            "mechanism",
-            format!(
-                "the mission's {} [[mechanism]] table(s) are designed in the light wake only; with wake = \"displaced\" leave them out, or choose wake = \"light\"",
-                mechanisms.len()
-            ),
-        ));
-    }
-    Ok(())
 }
 
 fn model_options(t: &toml::Table) -> Result<ModelOptions, InputError> {

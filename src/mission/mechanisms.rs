@@ -15,7 +15,7 @@ use super::verdict::{Verdict, design_points};
 use super::{Mission, MissionObjective};
 use crate::aero::strip::Blade;
 use crate::optimize::multipoint::{
-    AT_LIMIT, Actuation, Mechanism, MechanismDesign, best_mechanism,
+    AT_LIMIT, Actuation, Mechanism, MechanismDesign, best_mechanism_settled,
 };
 use rayon::prelude::*;
 
@@ -293,7 +293,7 @@ pub fn rows(
                 actuation: actuation(spec, designs),
                 limit: *limit,
             };
-            best_mechanism(&points, fixed, &mechanism, warm.as_ref())
+            best_mechanism_settled(&points, fixed, &mechanism, warm.as_ref())
                 .map_err(|e| format!("mechanism '{}': {e}", spec.name))
         })
         .collect();

@@ -73,7 +73,6 @@ impl Template {
         let mut m = self.mission.clone();
         m.mechanisms
             .retain(|spec| varies.iter().any(|v| v.mechanism && v.table == spec.name));
-        file::check_wake(m.options.wake, &m.mechanisms)?;
         for (v, &x) in varies.iter().zip(values) {
             let error =
                 |message: String| InputError::field(&format!("--vary {}", v.label), message);

@@ -264,8 +264,8 @@ fn displaced_tends_to_light_as_the_loading_vanishes() {
 /// Through the binary: `analyze --wake displaced` and `optimize --wake displaced` state
 /// their wake and its advance ratio, and agree with the library's settled analysis; the
 /// light wake's output states `light` with `l_w = J/pi`; a mission file asking for the
-/// displaced wake with mechanisms, and `paper --wake displaced`, are refused naming the
-/// field.
+/// displaced wake flies it and its report names it; `paper --wake displaced` is refused
+/// naming the flag.
 #[test]
 fn the_binary_flies_and_states_its_wake() {
     use crate::common::{beech_path, root, run, run_json};
@@ -311,26 +311,22 @@ fn the_binary_flies_and_states_its_wake() {
     let o = run_json(&opt);
     assert!((o["ct"].as_f64().unwrap() / 0.12 - 1.0).abs() < 1e-7, "{o}");
     assert_eq!(o["wake"], "displaced");
-    // Refused, naming the field.
+    // A mission file choosing the displaced wake flies it, and its report says so.
     let dir = tempfile::tempdir().unwrap();
     let text = std::fs::read_to_string(root().join("missions/tbm850-loiter-dash.toml")).unwrap();
     let props = root().join("missions/props/tbm850.toml");
     let text = text
         .replace("wake = \"light\"", "wake = \"displaced\"")
-        .replace(
-            "\"props/tbm850.toml\"",
-            &format!("{:?}", props.to_str().unwrap()),
-        );
-    assert!(
-        text.contains("wake = \"displaced\""),
-        "the mission chooses its wake"
-    );
+        .replace("\"props/tbm850.toml\"", &format!("{:?}", props.to_str().unwrap()));
+    assert!(text.contains("wake = \"displaced\""), "the mission chooses its wake");
     let file = dir.path().join("m.toml");
     std::fs::write(&file, text).unwrap();
-    let out = run(&["mission", file.to_str().unwrap()]);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(err.contains("mechanism") && err.contains("light"), "{err}");
+    let out_dir = dir.path().join("out");
+    let out = run(&["mission", file.to_str().unwrap(), "--out", out_dir.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let report = std::fs::read_to_string(out_dir.join("report.md")).unwrap();
+    assert!(report.contains("displaced wake"), "the report names its wake");
+    // `paper` is the light model's.
     let out = run(&["paper", beech.to_str().unwrap(), "--wake", "displaced"]);
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(2), "{err}");
@@ -388,38 +384,34 @@ fn a_mission_flies_in_the_displaced_wake() {
     assert!(v.best_fixed_loss <= best_single * (1.0 + 1e-9));
 }
 
-/// A fuel study (the ISR patrol without its mechanisms) flies in the displaced wake, and a
-/// mission with mechanisms is refused there, naming the field.
+/// The ISR patrol, a fuel study with mechanisms, in the displaced wake: the variable twist
+/// burns no more fuel than the best fixed blade, and every mechanism (designed at the wakes
+/// its own blades shed) loses no more than the best fixed blade and no less than the ideal.
 #[test]
-fn a_fuel_study_flies_in_the_displaced_wake() {
-    use crate::common::{root, run};
-    let text = std::fs::read_to_string(root().join("missions/tbm850-isr-patrol.toml")).unwrap();
-    let cut = text
-        .find("[[mechanism]]")
-        .expect("the ISR patrol has mechanisms");
-    let props = root().join("missions/props");
-    let text = text[..cut].replace("\"props/", &format!("\"{}/", props.to_str().unwrap()));
-    let dir = tempfile::tempdir().unwrap();
-    let file = dir.path().join("isr.toml");
-    std::fs::write(&file, text).unwrap();
-    let mut m = proptrade::mission::file::load(&file).unwrap();
+fn a_fuel_study_with_mechanisms_flies_in_the_displaced_wake() {
+    use crate::common::root;
+    let mut m = proptrade::mission::file::load(&root().join("missions/tbm850-isr-patrol.toml"))
+        .unwrap();
     m.options.wake = Wake::Displaced;
     let s = proptrade::mission::study::run(&m).unwrap();
-    let fuel = s.fuel.as_ref().expect("an sfc: a fuel study");
+    assert!(s.fuel.as_ref().is_some_and(|f| f.best_fixed.is_some()));
     let p = s.payoff.as_ref().expect("a payoff");
     assert!(p.best_fixed > 0.0 && p.best_fixed.is_finite());
     assert!(p.variable_twist <= p.best_fixed, "{p:?}");
-    assert!(fuel.best_fixed.is_some());
-    let out = run(&[
-        "mission",
-        root()
-            .join("missions/tbm850-isr-patrol.toml")
-            .to_str()
-            .unwrap(),
-        "--wake",
-        "displaced",
-    ]);
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{err}");
-    assert!(err.contains("mechanism"), "{err}");
+    let rows = s.mechanisms.as_ref().unwrap().as_ref().unwrap();
+    let figure = |name: &str| {
+        rows.iter()
+            .find(|r| r.kind.name() == name)
+            .map(|r| r.shaft_energy)
+            .unwrap()
+    };
+    let (fixed, ideal) = (figure("best-fixed"), figure("ideal"));
+    assert!(rows.len() >= 5, "the bounds and three mechanisms");
+    for r in rows {
+        // The mission's objective is fuel: the shaft energy. A mechanism starts from the
+        // best fixed blade (never worse, to its tolerance 1e-9) and has less freedom than
+        // the ideal.
+        assert!(r.shaft_energy <= fixed * (1.0 + 1e-9), "{}", r.name);
+        assert!(r.shaft_energy >= ideal * (1.0 - 1e-9), "{}", r.name);
+    }
 }

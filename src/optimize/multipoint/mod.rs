@@ -46,7 +46,7 @@ use restore::restore;
 
 pub use mechanism::{AT_LIMIT, Actuation, Mechanism, MechanismDesign, best_mechanism};
 pub use method::Method;
-pub use settled::best_fixed_twist_settled;
+pub use settled::{best_fixed_twist_settled, best_mechanism_settled};
 
 use super::lbfgs;
 use crate::aero::strip::{Blade, LiftSensitivities, PitchTarget, Station, StripModel};

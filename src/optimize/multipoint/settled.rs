@@ -34,3 +34,34 @@ pub fn best_fixed_twist_settled(
     })?;
     Ok(fixed)
 }
+
+/// [`best_mechanism`](super::best_mechanism) at the settled wakes of its own blades: for
+/// the displaced wake the mechanism is designed at every point's frozen wake, and each
+/// wake updated from the blade that point flies (its base, settings and collective) until
+/// every wake settles. The light wake's models are used as they are.
+pub fn best_mechanism_settled(
+    points: &[ConstrainedPoint<'_>],
+    start: &FixedTwist,
+    mechanism: &super::Mechanism,
+    warm: Option<&super::MechanismDesign>,
+) -> Result<super::MechanismDesign, OptimizeError> {
+    if points.iter().all(|p| p.model.options.wake == Wake::Light) {
+        return super::best_mechanism(points, start, mechanism, warm);
+    }
+    let models: Vec<&StripModel> = points.iter().map(|p| p.model).collect();
+    let (_, design) = settle_wakes(&models, |frozen| {
+        let at: Vec<ConstrainedPoint<'_>> = points
+            .iter()
+            .zip(frozen)
+            .map(|(p, &model)| ConstrainedPoint { model, ..*p })
+            .collect();
+        let d = super::best_mechanism(&at, start, mechanism, warm)?;
+        let lifts = at
+            .iter()
+            .zip(d.blades.iter().zip(&d.shifts))
+            .map(|(p, (b, &s))| p.model.lifts(&b.beta, s))
+            .collect();
+        Ok::<_, OptimizeError>((d, lifts))
+    })?;
+    Ok(design)
+}
