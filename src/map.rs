@@ -76,6 +76,21 @@ pub fn map(
             let cond = Condition::new(j, at.rpm, at.altitude).map_err(fail)?;
             let d = propeller.diameter;
             let tip_mach = cond.tip_mach(d);
+            // A row that cannot be flown: a section past Mach 1.
+            let unflown = |pitch: f64| MapPoint {
+                advance_ratio: j,
+                beta75_deg: pitch.to_degrees(),
+                ct: None,
+                cp: None,
+                efficiency: None,
+                regime: SUPERSONIC_TIP,
+                tip_mach,
+                rpm: at.rpm,
+                altitude: at.altitude,
+                speed: cond.airspeed(d),
+                thrust: None,
+                power: None,
+            };
             let model = match StripModel::new(propeller, &cond, options) {
                 Ok(m) => m,
                 // A supersonic tip at this J only: rows that say so, not the end of the map.
@@ -89,23 +104,7 @@ pub fn map(
                             source: e,
                         });
                     }
-                    return Ok(pitches
-                        .iter()
-                        .map(|&pitch| MapPoint {
-                            advance_ratio: j,
-                            beta75_deg: pitch.to_degrees(),
-                            ct: None,
-                            cp: None,
-                            efficiency: None,
-                            regime: SUPERSONIC_TIP,
-                            tip_mach,
-                            rpm: at.rpm,
-                            altitude: at.altitude,
-                            speed: cond.airspeed(d),
-                            thrust: None,
-                            power: None,
-                        })
-                        .collect());
+                    return Ok(pitches.iter().map(|&p| unflown(p)).collect());
                 }
                 Err(e) => return Err(fail(e)),
             };
@@ -121,7 +120,15 @@ pub fn map(
                 .iter()
                 .map(|&pitch| {
                     let shift = pitch - blade.beta_75;
-                    let settled = model.settled_for(&blade.beta, shift).map_err(fail)?;
+                    let settled = match model.settled_for(&blade.beta, shift) {
+                        Ok(m) => m,
+                        // The displaced wake's local speed takes a section past Mach 1 at
+                        // this setting only: a supersonic row, as for a supersonic tip.
+                        Err(StripError::Supersonic { .. }) => {
+                            return Ok(unflown(pitch));
+                        }
+                        Err(e) => return Err(fail(e)),
+                    };
                     let c = settled.coefficients(&blade.beta, shift);
                     Ok(MapPoint {
                         advance_ratio: j,

@@ -130,6 +130,41 @@ pub fn safeguarded_newton_until(
     x
 }
 
+/// The maximum of `f` on `[a, b]` by golden-section search, `iterations` steps (the
+/// interval shrinks by 0.618 per step): `(x, f(x))` of the best point evaluated. For a
+/// function unimodal on the interval this is its maximum to the final interval's width.
+pub fn golden_maximum(
+    mut f: impl FnMut(f64) -> f64,
+    a: f64,
+    b: f64,
+    iterations: usize,
+) -> (f64, f64) {
+    let ratio = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut a, mut b) = (a, b);
+    let mut best = (f64::NAN, f64::NEG_INFINITY);
+    let mut at = |x: f64| {
+        let v = f(x);
+        if v > best.1 {
+            best = (x, v);
+        }
+        v
+    };
+    let (mut c, mut d) = (b - ratio * (b - a), a + ratio * (b - a));
+    let (mut fc, mut fd) = (at(c), at(d));
+    for _ in 0..iterations {
+        if fc >= fd {
+            (b, d, fd) = (d, c, fc);
+            c = b - ratio * (b - a);
+            fc = at(c);
+        } else {
+            (a, c, fc) = (c, d, fd);
+            d = a + ratio * (b - a);
+            fd = at(d);
+        }
+    }
+    best
+}
+
 /// Brent's method (the `roots` crate) on a bracket, to absolute tolerance `tol`.
 pub fn brent(f: impl Fn(f64) -> f64, bracket: Bracket, tol: f64) -> Option<f64> {
     if bracket.fa == 0.0 {

@@ -119,11 +119,12 @@ pub struct ModelArgs {
     /// integrals are taken (4 to 2000).
     #[arg(long, default_value_t = proptrade::aero::strip::DEFAULT_STATIONS)]
     pub stations: usize,
-    /// Wake model: light (the paper's: a rigid helix of pitch J/pi, small induced angles)
-    /// or displaced (the helix displaced by the induced velocity, l_w eta_i = J/pi, and the
-    /// full velocity triangle; XROTOR's and QPROP's physics).
-    #[arg(long, value_parser = named::<Wake>(), default_value_t = Wake::Light)]
-    pub wake: Wake,
+    /// Wake model: displaced (the default: the helix displaced by the induced velocity,
+    /// l_w eta_i = J/pi, and the full velocity triangle; XROTOR's and QPROP's physics) or
+    /// light (the paper's: a rigid helix of pitch J/pi, small induced angles; the default
+    /// of `paper`).
+    #[arg(long, value_parser = named::<Wake>())]
+    pub wake: Option<Wake>,
 }
 
 #[derive(Debug, Args)]
@@ -345,7 +346,7 @@ pub struct ModelOverrides {
     /// Gauss-Legendre stations (default: the mission's [model], else 40).
     #[arg(long)]
     pub stations: Option<usize>,
-    /// Wake model: light or displaced (default: the mission's [model], else light).
+    /// Wake model: displaced or light (default: the mission's [model], else displaced).
     #[arg(long, value_parser = named::<Wake>())]
     pub wake: Option<Wake>,
 }

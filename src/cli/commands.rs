@@ -4,7 +4,7 @@ use super::args::{
     AnalyzeArgs, ConditionArgs, Format, MissionArgs, ModelArgs, ModelOverrides, OptimizeArgs,
     StudyFormat, SweepArgs,
 };
-use proptrade::aero::strip::{Condition, ModelOptions, PitchTarget, StripModel};
+use proptrade::aero::strip::{Condition, ModelOptions, PitchTarget, StripModel, Wake};
 use proptrade::analysis::BladePerformance;
 use proptrade::optimize::{self, Objective, Requirement};
 use proptrade::propeller::Propeller;
@@ -75,7 +75,7 @@ pub(super) fn options(args: &ModelArgs) -> ModelOptions {
         tip_loss: args.tip_loss,
         compressibility: args.compressibility,
         stations: args.stations,
-        wake: args.wake,
+        wake: args.wake.unwrap_or(Wake::Displaced),
     }
 }
 

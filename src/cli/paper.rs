@@ -2,7 +2,7 @@
 
 use super::args::PaperArgs;
 use super::commands::options;
-use proptrade::aero::strip::Wake;
+use proptrade::aero::strip::{ModelOptions, Wake};
 use proptrade::paper::DataSource;
 use proptrade::propeller::Propeller;
 use proptrade::report;
@@ -18,14 +18,18 @@ pub fn paper(args: &PaperArgs) -> Result<String> {
     };
     let conditions = proptrade::paper::read_conditions(source)?;
     let reference = proptrade::paper::read_reference(source)?;
-    if args.model.wake != Wake::Light {
+    if args.model.wake.is_some_and(|w| w != Wake::Light) {
         return Err(InputError::field(
             "--wake",
             "the paper's cases are light-loading ones (its Eqs. 3-8): paper takes --wake light only".to_string(),
         )
         .into());
     }
-    let results = proptrade::paper::reproduce(&propeller, &conditions, &options(&args.model))?;
+    let options = ModelOptions {
+        wake: Wake::Light,
+        ..options(&args.model)
+    };
+    let results = proptrade::paper::reproduce(&propeller, &conditions, &options)?;
     let dir = report::paper::write(&propeller, &results, &reference, &args.out)?;
     Ok(format!(
         "{}wrote {}\n",

@@ -112,7 +112,7 @@ pub fn from_table(
         Some(v) => variable_twist_mass(v)?,
     };
     let options = match table.get("model") {
-        None => ModelOptions::default(),
+        None => ModelOptions::for_inputs(),
         Some(Value::Table(t)) => model_options(t)?,
         Some(_) => return Err(top.invalid("model", "must be a table".into())),
     };
@@ -334,7 +334,7 @@ fn aircraft(t: &toml::Table) -> Result<Aircraft, InputError> {
 fn model_options(t: &toml::Table) -> Result<ModelOptions, InputError> {
     let r = TableReader::new(t, "model");
     r.only(&["tip_loss", "compressibility", "stations", "wake"])?;
-    let mut o = ModelOptions::default();
+    let mut o = ModelOptions::for_inputs();
     if let Some(s) = r.string("tip_loss")? {
         o.tip_loss = TipLoss::from_name(&s).map_err(|m| r.invalid("tip_loss", m))?;
     }

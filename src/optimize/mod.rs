@@ -166,6 +166,9 @@ pub fn optimize_settled(
     model: &StripModel,
     objective: Objective,
 ) -> Result<(std::borrow::Cow<'_, StripModel>, Design), OptimizeError> {
+    if objective == Objective::MaxEfficiency {
+        return optimize_settled_near(model, objective, None);
+    }
     model.settle_wake(|m| {
         let d = optimize(m, objective)?;
         let lifts = d.lift.clone();
@@ -185,12 +188,64 @@ pub fn optimize_settled_near(
         return Ok((std::borrow::Cow::Borrowed(model), d));
     }
     let mut guess = guess;
-    model.settle_wake(|m| {
+    let first = model.settle_wake(|m| {
         let d = optimize_near(m, objective, guess)?;
         guess = Some(d.multiplier);
         let lifts = d.lift.clone();
-        Ok((d, lifts))
-    })
+        Ok::<_, OptimizeError>((d, lifts))
+    })?;
+    if objective == Objective::MaxEfficiency {
+        return Ok(most_efficient_settled(model, first));
+    }
+    Ok(first)
+}
+
+/// The displaced wake's maximum-efficiency blade: the most efficient of the family's
+/// members each at the wake it sheds. The optimum at a frozen wake, settled (`first`), is
+/// not it: the wake moves with the member, which the frozen-wake condition leaves out
+/// (`docs/model.md` §4d). Members at `lambda` from 0.6 to 1.6 times `first`'s (11, evenly
+/// in `ln lambda`), then golden-section search between the best one's neighbours (30
+/// steps: the interval shrinks to 1e-6 of itself). `first` where no member beats it.
+fn most_efficient_settled<'m>(
+    model: &'m StripModel,
+    first: (std::borrow::Cow<'m, StripModel>, Design),
+) -> (std::borrow::Cow<'m, StripModel>, Design) {
+    let j = model.advance_ratio();
+    let eta = |d: &Design| {
+        d.coefficients
+            .propulsive_efficiency(j)
+            .unwrap_or(f64::NEG_INFINITY)
+    };
+    let member = |lambda: f64| optimize_settled(model, Objective::Multiplier { lambda }).ok();
+    let at = |lambda: f64| member(lambda).map_or(f64::NEG_INFINITY, |(_, d)| eta(&d));
+    let l0 = first.1.multiplier;
+    let grid: Vec<f64> = (0..=10)
+        .map(|k| l0 * (0.6f64.ln() + (1.6f64 / 0.6).ln() * k as f64 / 10.0).exp())
+        .collect();
+    let values: Vec<f64> = grid.iter().map(|&l| at(l)).collect();
+    let k = (0..grid.len())
+        .max_by(|&a, &b| values[a].total_cmp(&values[b]))
+        .expect("a grid");
+    let (a, b) = (grid[k.saturating_sub(1)], grid[(k + 1).min(grid.len() - 1)]);
+    let (lambda, best) = crate::numerics::golden_maximum(at, a, b, 30);
+    let (lambda, best) = if values[k] > best {
+        (grid[k], values[k])
+    } else {
+        (lambda, best)
+    };
+    if best <= eta(&first.1) {
+        return first;
+    }
+    match member(lambda) {
+        Some((m, d)) => (
+            m,
+            Design {
+                objective: Objective::MaxEfficiency,
+                ..d
+            },
+        ),
+        None => first,
+    }
 }
 
 /// Optimises the blade of `model` for `objective` from the multiplier `guess` of a nearby

@@ -137,6 +137,8 @@ pub fn analyze_at_segment(
         format!("{}", num(seg, "rpm")),
         format!("{} m", num(seg, "altitude_m")),
     );
+    // The segment's own wake model (the mission's).
+    let wake = seg["wake"].as_str().expect("a segment states its wake");
     let mut args = vec![
         "analyze",
         file.to_str().unwrap(),
@@ -146,6 +148,8 @@ pub fn analyze_at_segment(
         &rpm,
         "--altitude",
         &altitude,
+        "--wake",
+        wake,
         "--format",
         "json",
     ];

@@ -317,15 +317,33 @@ fn the_binary_flies_and_states_its_wake() {
     let props = root().join("missions/props/tbm850.toml");
     let text = text
         .replace("wake = \"light\"", "wake = \"displaced\"")
-        .replace("\"props/tbm850.toml\"", &format!("{:?}", props.to_str().unwrap()));
-    assert!(text.contains("wake = \"displaced\""), "the mission chooses its wake");
+        .replace(
+            "\"props/tbm850.toml\"",
+            &format!("{:?}", props.to_str().unwrap()),
+        );
+    assert!(
+        text.contains("wake = \"displaced\""),
+        "the mission chooses its wake"
+    );
     let file = dir.path().join("m.toml");
     std::fs::write(&file, text).unwrap();
     let out_dir = dir.path().join("out");
-    let out = run(&["mission", file.to_str().unwrap(), "--out", out_dir.to_str().unwrap()]);
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let out = run(&[
+        "mission",
+        file.to_str().unwrap(),
+        "--out",
+        out_dir.to_str().unwrap(),
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let report = std::fs::read_to_string(out_dir.join("report.md")).unwrap();
-    assert!(report.contains("displaced wake"), "the report names its wake");
+    assert!(
+        report.contains("displaced wake"),
+        "the report names its wake"
+    );
     // `paper` is the light model's.
     let out = run(&["paper", beech.to_str().unwrap(), "--wake", "displaced"]);
     let err = String::from_utf8_lossy(&out.stderr);
@@ -390,8 +408,8 @@ fn a_mission_flies_in_the_displaced_wake() {
 #[test]
 fn a_fuel_study_with_mechanisms_flies_in_the_displaced_wake() {
     use crate::common::root;
-    let mut m = proptrade::mission::file::load(&root().join("missions/tbm850-isr-patrol.toml"))
-        .unwrap();
+    let mut m =
+        proptrade::mission::file::load(&root().join("missions/tbm850-isr-patrol.toml")).unwrap();
     m.options.wake = Wake::Displaced;
     let s = proptrade::mission::study::run(&m).unwrap();
     assert!(s.fuel.as_ref().is_some_and(|f| f.best_fixed.is_some()));
@@ -413,5 +431,33 @@ fn a_fuel_study_with_mechanisms_flies_in_the_displaced_wake() {
         // the ideal.
         assert!(r.shaft_energy <= fixed * (1.0 + 1e-9), "{}", r.name);
         assert!(r.shaft_energy >= ideal * (1.0 - 1e-9), "{}", r.name);
+    }
+}
+
+/// The displaced wake's maximum-efficiency blade is the most efficient member of the
+/// family at the wake each member sheds: a scan of 40 settled members (lambda 0.3 to 3
+/// times the optimum's, evenly in ln lambda) finds none more efficient (1e-9), on the
+/// optimiser tests' blades.
+#[test]
+fn displaced_max_efficiency_is_never_beaten_by_a_settled_member() {
+    use crate::optimizer::cases;
+    use proptrade::optimize::{self, Objective};
+    for (label, light) in cases(16) {
+        let mut base = light.clone();
+        base.options.wake = Wake::Displaced;
+        let j = base.advance_ratio();
+        let (_, best) = optimize::optimize_settled(&base, Objective::MaxEfficiency).unwrap();
+        let top = best.coefficients.efficiency(j);
+        assert!(top > 0.0 && top < 1.0, "{label}: {top}");
+        for k in 0..40 {
+            let lambda = best.multiplier * (0.3f64.ln() + (10.0f64).ln() * k as f64 / 39.0).exp();
+            let Ok((_, d)) = optimize::optimize_settled(&base, Objective::Multiplier { lambda })
+            else {
+                continue;
+            };
+            if let Some(e) = d.coefficients.propulsive_efficiency(j) {
+                assert!(e <= top + 1e-9, "{label}: lambda {lambda}: {e} above {top}");
+            }
+        }
     }
 }

@@ -30,6 +30,10 @@ fn optimize_ct(blade: &str, j: &str, rpm: &str, ct: &str) -> std::process::Outpu
         rpm,
         "--thrust-coefficient",
         ct,
+        // The jump was found in the light wake (issue 22's case); the displaced wake's
+        // family at this condition does not jump there.
+        "--wake",
+        "light",
         "--format",
         "json",
     ])

@@ -13,7 +13,8 @@ fn tbm() -> String {
 
 /// The bundled TBM blade is the paper's dash optimum (850 hp at 300 kt, sea level, 2000
 /// rpm): its map at the file's pitch passes through the paper's dash point, CP 0.2118 at
-/// J 2.00 (Table 5, read from data/paper), and CT there equals Table 5's within 1%.
+/// J 2.00 (Table 5, read from data/paper), and CT there equals Table 5's within 1%, in the
+/// paper's light-loading wake.
 #[test]
 fn the_map_passes_through_the_papers_dash_point() {
     let (header, rows) = read_csv(&reference_data("paper/table5_loiter_dash.csv"));
@@ -31,6 +32,8 @@ fn the_map_passes_through_the_papers_dash_point() {
         &format!("{j}..{j}:1"),
         "--rpm",
         "2000",
+        "--wake",
+        "light",
         "--format",
         "json",
     ]);

@@ -296,10 +296,11 @@ fn a_blade_that_cannot_fly_an_untimed_segment_is_infeasible_everywhere() {
 #[test]
 fn only_variable_twist_flies_is_the_answer() {
     let mut text = String::from(
-        "name = \"two cruises at the limit\"\npropeller = \"props/tbm850.toml\"\n[aircraft]\nweight = \"7394 lb\"\nwing_area = \"193.75 ft2\"\naspect_ratio = 8.216\noswald_efficiency = 0.8\ncd0 = 0.0129\n[engine]\nmax_power = \"862.9 hp\"\n",
+        "name = \"two cruises at the limit\"\npropeller = \"props/tbm850.toml\"\n[aircraft]\nweight = \"7394 lb\"\nwing_area = \"193.75 ft2\"\naspect_ratio = 8.216\noswald_efficiency = 0.8\ncd0 = 0.0129\n[engine]\nmax_power = \"862.9 hp\"\n[model]\nwake = \"light\"\n",
     );
-    // Measured without the limit: the fast blade needs 850.1 hp at fast and 879.3 at
-    // slow-rpm; the slow-rpm blade 862.84 at its own segment and 862.95 at fast.
+    // Measured without the limit, in the light wake: the fast blade needs 850.1 hp at fast
+    // and 879.3 at slow-rpm; the slow-rpm blade 862.84 at its own segment and 862.95 at
+    // fast.
     for (name, rpm) in [("fast", 2000), ("slow-rpm", 1500)] {
         text.push_str(&format!(
             "[[segment]]\nname = \"{name}\"\nkind = \"cruise\"\nspeed = \"300 kt\"\nrpm = {rpm}\naltitude = \"0 ft\"\nduration = \"1 h\"\n"
@@ -381,7 +382,8 @@ fn the_allowed_speed_and_climb_rate_use_exactly_the_engine_power() {
         let c = Condition::from_speed(v, s.rpm, s.altitude, m.propeller.diameter).unwrap();
         let model = StripModel::new(&m.propeller, &c, &m.options).unwrap();
         let ct = thrust / c.thrust_scale(m.propeller.diameter);
-        let d = optimize::optimize(
+        // At the wake the optimum sheds (the mission's wake model).
+        let (_, d) = optimize::optimize_settled(
             &model,
             Objective::MinPower {
                 thrust_coefficient: ct,

@@ -91,6 +91,20 @@ pub struct ModelOptions {
     pub wake: Wake,
 }
 
+impl ModelOptions {
+    /// What an input that does not choose gets (a mission file without `[model]`, the
+    /// command line without flags): the library's defaults with the displaced wake, the
+    /// physics a design tool is expected to have (`docs/model.md` §4d).
+    pub fn for_inputs() -> Self {
+        Self {
+            wake: Wake::Displaced,
+            ..Self::default()
+        }
+    }
+}
+
+/// The paper's model: Goldstein's tip loss, Kaplan's compressibility, 40 stations, the
+/// light-loading wake. Inputs that do not choose get [`ModelOptions::for_inputs`] instead.
 impl Default for ModelOptions {
     fn default() -> Self {
         Self {

@@ -2,7 +2,8 @@
 //! `l_w` with `l_w eta_i = J/pi`, `eta_i = J CT_i/CP_i` the inviscid efficiency of the
 //! loading that the solve finds at that `l_w`, by a secant iteration started at `J/pi`
 //! (the plain fixed point `l_w = (J/pi)/eta_i` oscillates at high loading); the sections'
-//! Mach and Reynolds numbers follow the local speed `W` of the last solve.
+//! Mach and Reynolds numbers follow the local speed `W` of the last solve. A loading with
+//! no positive inviscid thrust or power keeps the undisplaced wake and the speed `V0`.
 
 use super::{Station, StripError, StripModel, Wake};
 use std::borrow::Cow;
@@ -124,6 +125,8 @@ impl StripModel {
 /// speeds, and whether it fell back to `J/pi`.
 struct Settling {
     l0: f64,
+    /// The largest wake advance ratio the tip-loss model takes.
+    reach: f64,
     l: f64,
     last: Option<(f64, f64)>,
     speeds: Vec<f64>,
@@ -136,17 +139,22 @@ impl Settling {
     fn step(&mut self, model: &StripModel, lifts: &[f64]) -> (f64, f64) {
         let j = model.condition.advance_ratio;
         let (mut cti, mut cpi) = (0.0, 0.0);
-        let mut moved: f64 = 0.0;
-        for ((s, &cl), r) in model.stations.iter().zip(lifts).zip(&mut self.speeds) {
+        for (s, &cl) in model.stations.iter().zip(lifts) {
             let (tc, pc) = s.inviscid_integrands(cl);
             cti += s.quadrature_weight * tc;
             cpi += s.quadrature_weight * pc;
-            let w = s.speed_ratio(cl);
+        }
+        let propulsive = cti > 0.0 && cpi > 0.0 && !self.undisplaced;
+        let mut moved: f64 = 0.0;
+        for ((s, &cl), r) in model.stations.iter().zip(lifts).zip(&mut self.speeds) {
+            // A loading that gives no inviscid thrust or takes no inviscid power (a braking
+            // or windmilling blade): the wake undisplaced and the sections at V0.
+            let w = if propulsive { s.speed_ratio(cl) } else { 1.0 };
             moved = moved.max((w / *r - 1.0).abs());
             *r = w;
         }
         let (l, l0) = (self.l, self.l0);
-        let next = if cti > 0.0 && cpi > 0.0 && !self.undisplaced {
+        let next = if propulsive {
             let eta = j * cti / cpi;
             let f = l * eta - l0;
             let step = match self.last {
@@ -154,8 +162,9 @@ impl Settling {
                 _ => l0 / eta - l,
             };
             self.last = Some((l, f));
-            // The inviscid efficiency is at most 1, so l_w >= J/pi.
-            (l + step).clamp(l0, 20.0 * l0)
+            // The inviscid efficiency is at most 1, so l_w >= J/pi; at most 20 J/pi (an
+            // inviscid efficiency of 5%) and within Goldstein's pitches.
+            (l + step).clamp(l0, (20.0 * l0).min(self.reach).max(l0))
         } else {
             self.undisplaced = true;
             l0
@@ -183,6 +192,12 @@ pub fn settle_wakes<'a, T, E: From<StripError>>(
             let l0 = m.condition.advance_ratio / PI;
             Settling {
                 l0,
+                reach: match m.options.tip_loss {
+                    crate::aero::tiploss::TipLoss::Goldstein => {
+                        crate::aero::goldstein::PITCH_RANGE.1
+                    }
+                    _ => f64::INFINITY,
+                },
                 l: l0,
                 last: None,
                 speeds: vec![1.0; m.stations.len()],

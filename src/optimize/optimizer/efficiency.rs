@@ -1,6 +1,7 @@
 //! The maximum-efficiency member of the optimum family (Eq. 27).
 
 use super::{Member, Optimizer};
+use crate::numerics;
 use crate::optimize::OptimizeError;
 
 impl Optimizer<'_> {
@@ -123,36 +124,26 @@ impl Optimizer<'_> {
         if best.is_some_and(|b| top <= b) || seen[k].lambda == lowest {
             return None;
         }
-        let (mut a, mut b) = (
+        let (a, b) = (
             seen[k.saturating_sub(1)].lambda,
             seen[(k + 1).min(seen.len() - 1)].lambda,
         );
-        let mut found = (top, seen[k].lambda);
-        let ratio = 0.5 * (5f64.sqrt() - 1.0);
-        let mut at = |s: &mut Self, lambda: f64| -> f64 {
-            let e = s
-                .member(lambda)
-                .ok()
-                .and_then(|m| eta(&m))
-                .unwrap_or(f64::NEG_INFINITY);
-            if e > found.0 {
-                found = (e, lambda);
-            }
-            e
+        let (lambda, e) = numerics::golden_maximum(
+            |lambda| {
+                self.member(lambda)
+                    .ok()
+                    .and_then(|m| eta(&m))
+                    .unwrap_or(f64::NEG_INFINITY)
+            },
+            a,
+            b,
+            40,
+        );
+        let found = if e > top {
+            (e, lambda)
+        } else {
+            (top, seen[k].lambda)
         };
-        let (mut c, mut d) = (b - ratio * (b - a), a + ratio * (b - a));
-        let (mut fc, mut fd) = (at(self, c), at(self, d));
-        for _ in 0..40 {
-            if fc >= fd {
-                (b, d, fd) = (d, c, fc);
-                c = b - ratio * (b - a);
-                fc = at(self, c);
-            } else {
-                (a, c, fc) = (c, d, fd);
-                d = a + ratio * (b - a);
-                fd = at(self, d);
-            }
-        }
         Some(found)
     }
 }

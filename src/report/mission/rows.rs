@@ -45,6 +45,8 @@ pub struct DesignRow {
     pub speed_kt: f64,
     /// Helical tip Mach number.
     pub tip_mach: f64,
+    /// The wake model the segment is computed in (`light` or `displaced`).
+    pub wake: &'static str,
     pub ct: f64,
     pub cp: f64,
     pub efficiency: f64,
@@ -110,6 +112,7 @@ impl DesignRow {
             altitude_m: d.segment.altitude,
             speed_kt: d.airspeed() / KNOT,
             tip_mach: d.model.condition.tip_mach(d.model.propeller.diameter),
+            wake: d.model.options.wake.name(),
             ct: c.ct,
             cp: c.cp,
             efficiency: c.efficiency(j),
