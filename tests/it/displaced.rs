@@ -7,7 +7,7 @@ use crate::parametric::xrotor_blade;
 use proptrade::aero::strip::{Condition, ModelOptions, StripModel, Wake};
 
 /// Lower ends of the loading bands `CT/J^2` the errors are summarised in.
-const BANDS: [f64; 6] = [0.0, 0.05, 0.1, 0.2, 0.5, 1.0];
+pub(crate) const BANDS: [f64; 6] = [0.0, 0.05, 0.1, 0.2, 0.5, 1.0];
 
 fn light_options(stations: usize) -> ModelOptions {
     ModelOptions {
@@ -25,14 +25,27 @@ fn displaced(stations: usize) -> ModelOptions {
     }
 }
 
-#[test]
-fn analysis_matches_xrotor_free_wake() {
+/// One propulsive XROTOR free-wake OPER point (CT > 0.01) as proptrade computes it in both
+/// wakes: relative CT and CP errors, efficiency errors, the wake advance ratio's relative
+/// error (displaced), the loading `CT/J^2` and whether XROTOR has it attached.
+#[derive(Debug, Clone)]
+pub(crate) struct FreeWakePoint {
+    pub label: String,
+    pub loading: f64,
+    pub attached: bool,
+    /// `(CT, CP, efficiency)` errors, displaced and light.
+    pub displaced: (f64, f64, f64),
+    pub light: (f64, f64, f64),
+    pub wake_advance: f64,
+}
+
+/// Every propulsive point of `data/xrotor/freewake_runs.csv` with CT > 0.01 whose blade a
+/// propeller file can hold, and the number left out (the root's blade angle past 90 deg).
+pub(crate) fn free_wake_points() -> (Vec<FreeWakePoint>, usize) {
     let (header, rows) = read_csv(&reference_data("xrotor/freewake_runs.csv"));
     let col = |name: &str| header.iter().position(|h| h == name).unwrap();
-    let mut worst = [0.0f64; 4];
-    let mut compared = 0;
+    let mut points = Vec::new();
     let mut beyond = 0;
-    let mut bands: Vec<Vec<(f64, f64)>> = vec![Vec::new(); BANDS.len()];
     for r in &rows {
         let num = |name: &str| r[col(name)].parse::<f64>().unwrap_or(f64::NAN);
         let (ct_x, cp_x) = (num("CT"), num("CP"));
@@ -44,11 +57,11 @@ fn analysis_matches_xrotor_free_wake() {
             num("aero_set") as u32,
             num("pitch_offset_deg"),
         ) else {
-            // The root's blade angle past 90 deg: no propeller file holds it.
             beyond += 1;
             continue;
         };
         let j = num("J");
+        let eta_x = j * ct_x / cp_x;
         let cond = Condition::new(j, num("rpm"), 0.0).unwrap();
         let base = StripModel::new(&p, &cond, &displaced(80)).unwrap();
         let blade = base.table_blade().unwrap();
@@ -56,34 +69,65 @@ fn analysis_matches_xrotor_free_wake() {
         let c = m.coefficients(&blade.beta, 0.0);
         let light = StripModel::new(&p, &cond, &light_options(80)).unwrap();
         let cl = light.coefficients(&blade.beta, 0.0);
-        let band = BANDS.iter().rposition(|&lo| ct_x / (j * j) >= lo).unwrap();
-        bands[band].push((c.ct / ct_x - 1.0, cl.ct / ct_x - 1.0));
-        let dct = c.ct / ct_x - 1.0;
-        let dcp = c.cp / cp_x - 1.0;
-        let deta = c.efficiency(j) - j * ct_x / cp_x;
-        let dl = m.wake_advance / (j / std::f64::consts::PI) / num("wake_advance_over_j_pi") - 1.0;
+        let errors = |c: proptrade::aero::strip::Coefficients| {
+            (
+                c.ct / ct_x - 1.0,
+                c.cp / cp_x - 1.0,
+                c.efficiency(j) - eta_x,
+            )
+        };
+        points.push(FreeWakePoint {
+            label: format!(
+                "B {} aero {} {} rpm J {} {:+} deg stalled {}",
+                r[0],
+                r[1],
+                r[2],
+                r[4],
+                r[3],
+                r[col("n_stalled")]
+            ),
+            loading: ct_x / (j * j),
+            attached: num("n_stalled") == 0.0,
+            displaced: errors(c),
+            light: errors(cl),
+            wake_advance: m.wake_advance
+                / (j / std::f64::consts::PI)
+                / num("wake_advance_over_j_pi")
+                - 1.0,
+        });
+    }
+    (points, beyond)
+}
+
+/// The band of loading `CT/J^2` that `loading` lies in (an index of [`BANDS`]).
+pub(crate) fn band_of(loading: f64) -> usize {
+    BANDS.iter().rposition(|&lo| loading >= lo).unwrap()
+}
+
+#[test]
+fn analysis_matches_xrotor_free_wake() {
+    let (points, beyond) = free_wake_points();
+    let mut worst = [0.0f64; 4];
+    let mut bands: Vec<Vec<(f64, f64)>> = vec![Vec::new(); BANDS.len()];
+    for p in &points {
+        let (dct, dcp, deta) = p.displaced;
         eprintln!(
-            "B {} aero {} {} rpm J {} {:+} deg stalled {}: CT {:+.2}% CP {:+.2}% eta {:+.4} l_w {:+.2}%",
-            r[0],
-            r[1],
-            r[2],
-            r[4],
-            r[3],
-            r[col("n_stalled")],
+            "{}: CT {:+.2}% CP {:+.2}% eta {:+.4} l_w {:+.2}%",
+            p.label,
             100.0 * dct,
             100.0 * dcp,
             deta,
-            100.0 * dl
+            100.0 * p.wake_advance
         );
-        let attached = num("n_stalled") == 0.0;
+        bands[band_of(p.loading)].push((dct, p.light.0));
         worst[0] = worst[0].max(dct.abs());
         worst[1] = worst[1].max(dcp.abs());
-        if attached {
+        if p.attached {
             worst[2] = worst[2].max(deta.abs());
         }
-        worst[3] = worst[3].max(dl.abs());
-        compared += 1;
+        worst[3] = worst[3].max(p.wake_advance.abs());
     }
+    let compared = points.len();
     eprintln!(
         "compared {compared} ({beyond} blades past 90 deg): worst CT {:.2}%, CP {:.2}%, eta (attached) {:.4}, l_w {:.2}%",
         100.0 * worst[0],
@@ -460,4 +504,35 @@ fn displaced_max_efficiency_is_never_beaten_by_a_settled_member() {
             }
         }
     }
+}
+
+/// An APC thin-electric propeller of `data/experiments` (its geometry CSV) with NACA 4412
+/// sections from the XFOIL polars there (Ncrit 5, Re 3e4 to 2e5).
+pub(crate) fn apc_propeller(name: &str, diameter_in: f64) -> proptrade::propeller::Propeller {
+    let dir = crate::common::root().join("data/experiments");
+    let (_, rows) = read_csv(&dir.join(format!("{name}_geometry.csv")));
+    let col = |k: usize| -> Vec<String> { rows.iter().map(|r| r[k].clone()).collect() };
+    let list = |v: Vec<String>| v.join(", ");
+    let beta: Vec<String> = col(2).iter().map(|b| format!("\"{b} deg\"")).collect();
+    let files: Vec<String> = ["3e4", "5e4", "1e5", "2e5"]
+        .iter()
+        .map(|re| {
+            format!(
+                "{:?}",
+                dir.join(format!("xfoil699_naca4412_re{re}_n5.pol"))
+                    .to_str()
+                    .unwrap()
+            )
+        })
+        .collect();
+    let text = format!(
+        "[propeller]\nname = \"{name}\"\nblades = 2\ndiameter = \"{diameter_in} in\"\nhub_ratio = {}\n[propeller.span]\nx = [{}]\nchord_over_radius = [{}]\nbeta = [{}]\nthickness_ratio = 0.12\ncd_min = 0.01\n[propeller.polar]\nkind = \"table\"\nfiles = [{}]\n",
+        rows[0][0],
+        list(col(0)),
+        list(col(1)),
+        beta.join(", "),
+        files.join(", ")
+    );
+    let table: toml::Table = text.parse().unwrap();
+    proptrade::propeller::Propeller::from_toml(&table["propeller"], "propeller", name).unwrap()
 }

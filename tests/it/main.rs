@@ -23,3 +23,4 @@ mod readme;
 mod reports;
 mod shards;
 mod sweep;
+mod validation;
