@@ -322,7 +322,7 @@ pub fn tip_blade_angle(tip: &Station, lambda: f64) -> Option<f64> {
     // Displaced (§4d): `alpha_i' Cl -> tan(alpha_i)` and the speed ratio's slope adds
     // `2 tan(alpha_i - eps) tan(alpha_i)` times the inviscid integrands; the factor `g`
     // itself divides out.
-    let eps = tip.displaced.map(|t| t.eps);
+    let eps = tip.displaced.as_ref().map(|t| t.eps);
     let g = |alpha_i: f64| {
         let (s, c) = (phi0 + alpha_i).sin_cos();
         match eps {
@@ -360,7 +360,7 @@ mod tests {
             .unwrap();
         let h = 1e-5;
         for s in m.stations.iter().step_by(3) {
-            let b = s.displaced.unwrap().b;
+            let b = s.displaced.as_ref().unwrap().b;
             for (cl, lambda) in [(0.1, 0.5), (0.6, 0.7), (1.1, 0.9), (-0.3, 0.6)] {
                 if (b * cl).abs() > 0.9 {
                     continue; // beyond the triangle's reach (near the tip, b_w is large)
@@ -403,7 +403,7 @@ mod tests {
             .displaced_at(1.2 * light.wake_advance, &vec![1.0; n])
             .unwrap();
         for s in &m.stations {
-            let b = s.displaced.unwrap().b;
+            let b = s.displaced.as_ref().unwrap().b;
             // Inside the triangle's reach, |b_w Cl| < 1 (near the tip b_w is large).
             for cl in [-0.5, 0.0, 0.3, 1.2]
                 .into_iter()

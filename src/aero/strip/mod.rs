@@ -154,20 +154,19 @@ impl StripModel {
             .at_condition(propeller.blades, condition.advance_ratio)
             .map_err(StripError::from)?;
         let (xs, ws) = numerics::gauss_legendre(options.stations, propeller.hub_ratio, 1.0);
-        let stations = xs
-            .iter()
-            .zip(&ws)
-            .map(|(&x, &w)| {
-                Station::new(
-                    propeller,
-                    condition,
-                    &tip_loss,
-                    options.compressibility,
-                    x,
-                    w,
-                )
-            })
-            .collect::<Result<Vec<_>, _>>()?;
+        // Filled in place: a `Result` collect does not know its length and would move
+        // the stations as it grows.
+        let mut stations = Vec::with_capacity(xs.len());
+        for (&x, &w) in xs.iter().zip(ws.iter()) {
+            stations.push(Station::new(
+                propeller,
+                condition,
+                &tip_loss,
+                options.compressibility,
+                x,
+                w,
+            )?);
+        }
         Ok(Self {
             propeller: propeller.clone(),
             condition: *condition,

@@ -49,7 +49,7 @@ pub struct Station {
     /// The displaced wake's velocity triangle (`aero::strip::wake`); `None` for the light
     /// model, whose induced angle is `b Cl` at the speed `V0`. With it,
     /// `induced_angle_per_lift` is its `b_w`.
-    pub displaced: Option<Triangle>,
+    pub displaced: Option<Box<Triangle>>,
 }
 
 /// Largest induced angle [rad] whose sine and cosine come from the series of
@@ -271,18 +271,26 @@ impl Station {
     }
 
     /// `(Tc, Pc)` at lift coefficient `cl` with its drag coefficient `cd` already known.
-    #[inline]
+    #[inline(always)]
     pub fn integrands_with_drag(&self, cl: f64, cd: f64) -> (f64, f64) {
         if let Some(t) = &self.displaced {
-            let i = t.at(cl);
-            let (s, c) = self.helix_sin_cos(i.angle);
-            return (
-                self.tau * i.g * (cl * c - cd * s),
-                self.xi * i.g * (cl * s + cd * c),
-            );
+            return self.displaced_integrands(t, cl, cd);
         }
         let (s, c) = self.helix_sin_cos(self.induced_angle_per_lift * cl);
         (self.tau * (cl * c - cd * s), self.xi * (cl * s + cd * c))
+    }
+
+    /// [`integrands_with_drag`](Self::integrands_with_drag) in the displaced wake: scaled by
+    /// `(W/V0)^2` at the helix angle `phi0 + alpha_i(Cl)` (kept out of the light path).
+    #[cold]
+    #[inline(never)]
+    fn displaced_integrands(&self, t: &Triangle, cl: f64, cd: f64) -> (f64, f64) {
+        let i = t.at(cl);
+        let (s, c) = self.helix_sin_cos(i.angle);
+        (
+            self.tau * i.g * (cl * c - cd * s),
+            self.xi * i.g * (cl * s + cd * c),
+        )
     }
 
     /// The inviscid integrands `(Tc_i, Pc_i)` at `cl` (the section's drag left out): the

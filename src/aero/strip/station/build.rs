@@ -28,7 +28,7 @@ impl Station {
         let eps = phi_w - self.advance_angle;
         let b = self.induced_angle_per_lift * eps.cos() * self.advance_sin_cos.0 / phi_w.sin();
         self.induced_angle_per_lift = b;
-        self.displaced = Some(crate::aero::strip::wake::Triangle::new(eps, b));
+        self.displaced = Some(Box::new(crate::aero::strip::wake::Triangle::new(eps, b)));
     }
 
     /// The station at `x` (`x < 1`) for `propeller` at `condition`.
