@@ -227,7 +227,7 @@ fn min_power_optimum_matches_xrotor_free_wake_designs() {
 /// optimum settles, and held there for both.
 #[test]
 fn displaced_optimum_matches_brute_force_min_power() {
-    use crate::optimizer::{brute_force, cases, start};
+    use crate::optimizer::cases;
     use proptrade::optimize::{self, Objective};
     for (label, light) in cases(16) {
         let free = optimize::optimize(&light, Objective::MaxEfficiency).unwrap();
@@ -243,24 +243,7 @@ fn displaced_optimum_matches_brute_force_min_power() {
             "{label}: the wake moves back"
         );
         let el = optimize::optimize(&m, objective).unwrap();
-        let ct = |b: &[f64]| m.coefficients(b, 0.0).ct;
-        let neg_cp = |b: &[f64]| -m.coefficients(b, 0.0).cp;
-        let brute = brute_force(
-            &neg_cp,
-            Some((&ct, target)),
-            &start(&m, Some((&ct, target))),
-        );
-        assert!(
-            (ct(&brute) / target - 1.0).abs() < 1e-9,
-            "{label}: off its constraint"
-        );
-        let bp = -neg_cp(&brute);
-        eprintln!("{label}: E-L {:.9} brute {bp:.9}", el.coefficients.cp);
-        assert!((bp / el.coefficients.cp - 1.0).abs() < 1e-6, "{label}");
-        assert!(
-            bp >= el.coefficients.cp * (1.0 - 1e-10),
-            "{label}: brute force beat E-L"
-        );
+        crate::optimizer::min_power_matches_brute_force(label, &m, target, el.coefficients.cp);
     }
 }
 

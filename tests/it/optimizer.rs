@@ -301,11 +301,33 @@ fn euler_lagrange_matches_brute_force_max_thrust() {
     }
 }
 
+/// The brute-force optimiser's minimum power at `target` thrust on `m` against the
+/// optimiser's `optimum_cp`: the same to 1e-6 (relative; the brute force's finite-difference
+/// KKT solve stops at a residual of 1e-11), and never below it by more than 1e-10.
+pub(crate) fn min_power_matches_brute_force(
+    label: &str,
+    m: &StripModel,
+    target: f64,
+    optimum_cp: f64,
+) {
+    let ct = |b: &[f64]| m.coefficients(b, 0.0).ct;
+    let neg_cp = |b: &[f64]| -m.coefficients(b, 0.0).cp;
+    let brute = brute_force(&neg_cp, Some((&ct, target)), &start(m, Some((&ct, target))));
+    assert!(
+        (ct(&brute) / target - 1.0).abs() < 1e-9,
+        "{label}: off its constraint"
+    );
+    let bp = -neg_cp(&brute);
+    assert_relative_eq!(bp, optimum_cp, max_relative = 1e-6);
+    assert!(
+        bp >= optimum_cp * (1.0 - 1e-10),
+        "{label}: brute force beat E-L"
+    );
+}
+
 #[test]
 fn euler_lagrange_matches_brute_force_min_power() {
     for (label, m) in cases(16) {
-        let ct = |b: &[f64]| m.coefficients(b, 0.0).ct;
-        let neg_cp = |b: &[f64]| -m.coefficients(b, 0.0).cp;
         let free = optimize::optimize(&m, Objective::MaxEfficiency).unwrap();
         let target = 0.7 * free.coefficients.ct;
         let el = optimize::optimize(
@@ -315,21 +337,7 @@ fn euler_lagrange_matches_brute_force_min_power() {
             },
         )
         .unwrap();
-        let brute = brute_force(
-            &neg_cp,
-            Some((&ct, target)),
-            &start(&m, Some((&ct, target))),
-        );
-        assert!(
-            (ct(&brute) / target - 1.0).abs() < 1e-9,
-            "{label}: off its constraint"
-        );
-        let bp = -neg_cp(&brute);
-        assert_relative_eq!(bp, el.coefficients.cp, max_relative = 1e-6);
-        assert!(
-            bp >= el.coefficients.cp * (1.0 - 1e-10),
-            "{label}: brute force beat E-L"
-        );
+        min_power_matches_brute_force(label, &m, target, el.coefficients.cp);
     }
 }
 
