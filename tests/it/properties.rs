@@ -535,3 +535,67 @@ fn soak() {
         )
         .unwrap();
 }
+
+/// The displaced wake on a drawn blade and condition: the analysis at its settled wake is
+/// finite, physical (efficiency in (0, 1) where propulsive) and its wake no closer than
+/// `J/pi`; the maximum-efficiency optimum, where there is one, is physical and at least as
+/// efficient as its own re-pitches (each at its own settled wake). Or a typed error.
+fn check_displaced(p: &Propeller, j: f64, rpm: f64, altitude: f64) -> Result<(), TestCaseError> {
+    use proptrade::aero::strip::Wake;
+    let Some(mut m) = model_at(p, j, rpm, altitude) else {
+        return Ok(());
+    };
+    m.options.wake = Wake::Displaced;
+    let blade = m.table_blade().unwrap();
+    if let Ok(s) = m.settled_for(&blade.beta, 0.0) {
+        let c = s.coefficients(&blade.beta, 0.0);
+        prop_assert!(c.ct.is_finite() && c.cp.is_finite());
+        prop_assert!(s.wake_advance >= j / std::f64::consts::PI * (1.0 - 1e-12));
+        if let Some(eta) = c.propulsive_efficiency(j) {
+            prop_assert!(eta > 0.0 && eta < 1.0, "propulsive efficiency {}", eta);
+        }
+    }
+    let Ok((_, d)) = optimize::optimize_settled(&m, Objective::MaxEfficiency) else {
+        return Ok(());
+    };
+    let eta = d.coefficients.efficiency(j);
+    prop_assert!(eta > 0.0 && eta < 1.0, "optimum efficiency {}", eta);
+    for shift_deg in [-2.0f64, 2.0] {
+        let shift = shift_deg.to_radians();
+        let Ok(s) = m.settled_for(&d.blade.beta, shift) else {
+            continue;
+        };
+        if let Some(e) = s
+            .coefficients(&d.blade.beta, shift)
+            .propulsive_efficiency(j)
+        {
+            prop_assert!(
+                e <= eta + 1e-6,
+                "re-pitch {} deg: {} > {}",
+                shift_deg,
+                e,
+                eta
+            );
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(60))]
+
+    #[test]
+    fn displaced_wake_is_physical_or_refused(
+        p in propeller(), j in 0.1f64..3.5, rpm in 800.0f64..2600.0, alt in 0.0f64..9000.0
+    ) {
+        check_displaced(&p, j, rpm, alt)?;
+    }
+
+    #[test]
+    fn displaced_wake_with_parametric_sections_is_physical_or_refused(
+        p in parametric_propeller(), j in 0.2f64..3.0, rpm in 800.0f64..2400.0,
+        alt in 0.0f64..9000.0
+    ) {
+        check_displaced(&p, j, rpm, alt)?;
+    }
+}
