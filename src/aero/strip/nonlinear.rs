@@ -18,11 +18,7 @@ impl Station {
         }
         match &self.table {
             Some(t) => self.table_lift(t, beta).0,
-            None => {
-                let (a, zero) = (self.lift_slope, self.zero_lift_angle);
-                self.nonlinear_lift(&|alpha| (a * (alpha - zero), a), beta)
-                    .0
-            }
+            None => self.linear_lift_displaced(beta),
         }
     }
 
@@ -116,6 +112,48 @@ impl Station {
         };
         let alpha = numerics::safeguarded_newton(f, bracket, None, 1e-14);
         (lift(alpha).0, alpha)
+    }
+
+    /// The paper's linear lift in the displaced wake at `beta`: the root of
+    /// `F(Cl) = alpha_i(Cl) + Cl/a - (beta - phi0 - alpha_ZL)`, which rises with `Cl`. The
+    /// light model's lift `Cl_l = a t/(1 + b a)` (`t` the right-hand side) bounds it: since
+    /// `|asin(s)| >= |s|`, `F(Cl_l)` has the sign of `t` and `F(0) = -t`, so the root lies
+    /// between 0 and `Cl_l`, where safeguarded Newton starts from `Cl_l`.
+    fn linear_lift_displaced(&self, beta: f64) -> f64 {
+        let a = self.lift_slope;
+        let target = beta - self.advance_angle - self.zero_lift_angle;
+        let light = a * target / (1.0 + self.induced_angle_per_lift * a);
+        let f = |cl: f64| {
+            let (angle, per_lift) = self.induced_angle_and_slope(cl);
+            (angle + cl / a - target, per_lift + 1.0 / a)
+        };
+        if target == 0.0 {
+            return 0.0;
+        }
+        let (f0, fl) = (f(0.0).0, f(light).0);
+        let bracket = if light > 0.0 {
+            Bracket {
+                a: 0.0,
+                fa: f0,
+                b: light,
+                fb: fl,
+            }
+        } else {
+            Bracket {
+                a: light,
+                fa: fl,
+                b: 0.0,
+                fb: f0,
+            }
+        };
+        if !(bracket.fa <= 0.0 && bracket.fb >= 0.0) {
+            // Not bracketed (beyond the triangle's reach): the general search.
+            let zero = self.zero_lift_angle;
+            return self
+                .nonlinear_lift(&|alpha| (a * (alpha - zero), a), beta)
+                .0;
+        }
+        numerics::safeguarded_newton(f, bracket, Some(light), 1e-15)
     }
 
     /// `alpha_i` and `d alpha_i/dCl` at `cl` (`b Cl` and `b` for the light model).
