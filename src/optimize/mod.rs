@@ -166,14 +166,7 @@ pub fn optimize_settled(
     model: &StripModel,
     objective: Objective,
 ) -> Result<(std::borrow::Cow<'_, StripModel>, Design), OptimizeError> {
-    if objective == Objective::MaxEfficiency {
-        return optimize_settled_near(model, objective, None);
-    }
-    model.settle_wake(|m| {
-        let d = optimize(m, objective)?;
-        let lifts = d.lift.clone();
-        Ok((d, lifts))
-    })
+    optimize_settled_near(model, objective, None)
 }
 
 /// [`optimize_settled`] from the multiplier `guess` of a nearby optimum (see
@@ -183,18 +176,18 @@ pub fn optimize_settled_near(
     objective: Objective,
     guess: Option<f64>,
 ) -> Result<(std::borrow::Cow<'_, StripModel>, Design), OptimizeError> {
-    if model.options.wake == crate::aero::strip::Wake::Light {
-        let d = optimize_near(model, objective, guess)?;
-        return Ok((std::borrow::Cow::Borrowed(model), d));
-    }
     let mut guess = guess;
-    let first = model.settle_wake(|m| {
-        let d = optimize_near(m, objective, guess)?;
-        guess = Some(d.multiplier);
-        let lifts = d.lift.clone();
-        Ok::<_, OptimizeError>((d, lifts))
-    })?;
-    if objective == Objective::MaxEfficiency {
+    let first = model.settle_wake(
+        |m| {
+            let d = optimize_near(m, objective, guess)?;
+            guess = Some(d.multiplier);
+            Ok::<_, OptimizeError>(d)
+        },
+        |d, _| d.lift.clone(),
+    )?;
+    if objective == Objective::MaxEfficiency
+        && model.options.wake == crate::aero::strip::Wake::Displaced
+    {
         return Ok(most_efficient_settled(model, first));
     }
     Ok(first)

@@ -25,26 +25,22 @@ impl StripModel {
             .options
             .tip_loss
             .at_wake_pitch(p.blades, wake_advance)?;
-        let stations = self
-            .stations
-            .iter()
-            .zip(speeds)
-            .map(|(s, &r)| {
-                let mut d = Station::with_flow(
-                    p,
-                    &self.condition,
-                    &tip_loss,
-                    self.options.compressibility,
-                    (s.x, s.quadrature_weight),
-                    s.polar.mach * r,
-                    s.reynolds * r,
-                )?;
-                d.extra_drag = s.extra_drag;
-                d.make_inviscid(self.inviscid);
-                d.displace(wake_advance);
-                Ok(d)
-            })
-            .collect::<Result<Vec<_>, StripError>>()?;
+        let mut stations = Vec::with_capacity(self.stations.len());
+        for (s, &r) in self.stations.iter().zip(speeds) {
+            let mut d = Station::with_flow(
+                p,
+                &self.condition,
+                &tip_loss,
+                self.options.compressibility,
+                (s.x, s.quadrature_weight),
+                s.polar.mach * r,
+                s.reynolds * r,
+            )?;
+            d.extra_drag = s.extra_drag;
+            d.make_inviscid(self.inviscid);
+            d.displace(wake_advance);
+            stations.push(d);
+        }
         Ok(Self {
             propeller: self.propeller.clone(),
             condition: self.condition,
@@ -60,21 +56,16 @@ impl StripModel {
     }
 
     /// `solve` at the settled wake: for the light model `solve(self)` once; for the
-    /// displaced one, `solve` at `l_w` from `J/pi` until `l_w` and the local speeds settle.
-    /// `solve` returns its result and the lift coefficient at every station. Where the
-    /// loading's inviscid thrust or power is not positive, `l_w = J/pi`.
+    /// displaced one, `solve` at `l_w` from `J/pi` until `l_w` and the local speeds settle,
+    /// the loading taken from `lifts` (the lift coefficient at every station of `solve`'s
+    /// result at the frozen model; not asked for the light model). Where the loading's
+    /// inviscid thrust or power is not positive, `l_w = J/pi`.
     pub fn settle_wake<T, E: From<StripError>>(
         &self,
-        mut solve: impl FnMut(&StripModel) -> Result<(T, Vec<f64>), E>,
+        mut solve: impl FnMut(&StripModel) -> Result<T, E>,
+        lifts: impl Fn(&T, &StripModel) -> Vec<f64>,
     ) -> Result<(Cow<'_, StripModel>, T), E> {
-        if self.options.wake == Wake::Light {
-            let (t, _) = solve(self)?;
-            return Ok((Cow::Borrowed(self), t));
-        }
-        let (mut models, t) = settle_wakes::<T, E>(&[self], |m| {
-            let (t, lifts) = solve(m[0])?;
-            Ok((t, vec![lifts]))
-        })?;
+        let (mut models, t) = settle_wakes(&[self], |m| solve(m[0]), |t, _, m| lifts(t, m))?;
         Ok((models.swap_remove(0), t))
     }
 
@@ -90,7 +81,7 @@ impl StripModel {
     /// The collective shift that makes `blade` meet `target` at the wake it sheds there,
     /// with the model at that wake: [`collective_shift`](Self::collective_shift) (or, from
     /// `guess`, [`collective_shift_near`](Self::collective_shift_near)) at a frozen wake,
-    /// settled (`docs/model.md` §4d). For the light wake, the shift alone.
+    /// settled (`docs/model.md` §4d).
     pub fn settled_shift(
         &self,
         blade: &super::Blade,
@@ -101,22 +92,13 @@ impl StripModel {
             Some(g) => m.collective_shift_near(blade, target, g),
             None => m.collective_shift(blade, target),
         };
-        if self.options.wake == Wake::Light {
-            return Ok((Cow::Borrowed(self), shift_at(self)?));
-        }
-        self.settle_wake(|m| {
-            let shift = shift_at(m)?;
-            Ok::<_, StripError>((shift, m.lifts(&blade.beta, shift)))
-        })
+        self.settle_wake(shift_at, |&shift, m| m.lifts(&blade.beta, shift))
     }
 
     /// The model at the wake that blade angles `beta` turned by `shift` settle (the
     /// analysis of a given blade).
     pub fn settled_for(&self, beta: &[f64], shift: f64) -> Result<Cow<'_, StripModel>, StripError> {
-        if self.options.wake == Wake::Light {
-            return Ok(Cow::Borrowed(self));
-        }
-        self.settle_wake(|m| Ok::<_, StripError>(((), m.lifts(beta, shift))))
+        self.settle_wake(|_| Ok::<_, StripError>(()), |(), m| m.lifts(beta, shift))
             .map(|(m, ())| m)
     }
 }
@@ -139,17 +121,19 @@ impl Settling {
     fn step(&mut self, model: &StripModel, lifts: &[f64]) -> (f64, f64) {
         let j = model.condition.advance_ratio;
         let (mut cti, mut cpi) = (0.0, 0.0);
+        let mut ratios = Vec::with_capacity(lifts.len());
         for (s, &cl) in model.stations.iter().zip(lifts) {
-            let (tc, pc) = s.inviscid_integrands(cl);
+            let (tc, pc, w) = s.inviscid_loading(cl);
             cti += s.quadrature_weight * tc;
             cpi += s.quadrature_weight * pc;
+            ratios.push(w);
         }
         let propulsive = cti > 0.0 && cpi > 0.0 && !self.undisplaced;
         let mut moved: f64 = 0.0;
-        for ((s, &cl), r) in model.stations.iter().zip(lifts).zip(&mut self.speeds) {
+        for (&w, r) in ratios.iter().zip(&mut self.speeds) {
             // A loading that gives no inviscid thrust or takes no inviscid power (a braking
             // or windmilling blade): the wake undisplaced and the sections at V0.
-            let w = if propulsive { s.speed_ratio(cl) } else { 1.0 };
+            let w = if propulsive { w } else { 1.0 };
             moved = moved.max((w / *r - 1.0).abs());
             *r = w;
         }
@@ -174,16 +158,17 @@ impl Settling {
 }
 
 /// `solve` over several models at once (the segments of a multi-point design), each
-/// model's wake settled by its own loading: `solve` returns its result and, per model, the
-/// lift coefficient at every station. For light models, `solve` once on them as they are;
-/// displaced ones are iterated together until every wake has settled
-/// ([`StripModel::settle_wake`] for one).
+/// model's wake settled by its own loading: `lifts(t, k, model)` gives the lift
+/// coefficient at every station of model `k` in `solve`'s result `t`. For light models,
+/// `solve` once on them as they are (`lifts` is not called); displaced ones are iterated
+/// together until every wake has settled ([`StripModel::settle_wake`] for one).
 pub fn settle_wakes<'a, T, E: From<StripError>>(
     models: &[&'a StripModel],
-    mut solve: impl FnMut(&[&StripModel]) -> Result<(T, Vec<Vec<f64>>), E>,
+    mut solve: impl FnMut(&[&StripModel]) -> Result<T, E>,
+    lifts: impl Fn(&T, usize, &StripModel) -> Vec<f64>,
 ) -> Result<(Vec<Cow<'a, StripModel>>, T), E> {
     if models.iter().all(|m| m.options.wake == Wake::Light) {
-        let (t, _) = solve(models)?;
+        let t = solve(models)?;
         return Ok((models.iter().map(|&m| Cow::Borrowed(m)).collect(), t));
     }
     let mut states: Vec<Settling> = models
@@ -218,13 +203,13 @@ pub fn settle_wakes<'a, T, E: From<StripError>>(
             })
             .collect::<Result<Vec<_>, StripError>>()?;
         let refs: Vec<&StripModel> = frozen.iter().collect();
-        let (t, lifts) = solve(&refs)?;
+        let t = solve(&refs)?;
         let mut settled = true;
-        for ((m, st), cl) in frozen.iter().zip(&mut states).zip(&lifts) {
+        for (k, (m, st)) in frozen.iter().zip(&mut states).enumerate() {
             if m.options.wake == Wake::Light {
                 continue;
             }
-            let (next, moved) = st.step(m, cl);
+            let (next, moved) = st.step(m, &lifts(&t, k, m));
             settled &= (next / st.l - 1.0).abs() <= SETTLED && moved <= SETTLED;
             st.l = next;
         }

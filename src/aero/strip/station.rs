@@ -293,17 +293,13 @@ impl Station {
         )
     }
 
-    /// The inviscid integrands `(Tc_i, Pc_i)` at `cl` (the section's drag left out): the
-    /// loading whose efficiency sets the displaced wake's pitch.
-    pub fn inviscid_integrands(&self, cl: f64) -> (f64, f64) {
+    /// The inviscid integrands `(Tc_i, Pc_i)` at `cl` (the section's drag left out), the
+    /// loading whose efficiency sets the displaced wake's pitch, and `W/V0` there
+    /// (`cos(eps)/cos(alpha_i - eps)` displaced, 1 light).
+    pub fn inviscid_loading(&self, cl: f64) -> (f64, f64, f64) {
         let i = self.induced(cl);
         let (s, c) = self.helix_sin_cos(i.angle);
-        (self.tau * i.g * cl * c, self.xi * i.g * cl * s)
-    }
-
-    /// `W/V0` at `cl`: `cos(eps)/cos(alpha_i - eps)` (displaced), 1 (light).
-    pub fn speed_ratio(&self, cl: f64) -> f64 {
-        self.induced(cl).g.sqrt()
+        (self.tau * i.g * cl * c, self.xi * i.g * cl * s, i.g.sqrt())
     }
 
     /// `dTc/dCl = tau [A cos phi - Q sin phi]` and `dPc/dCl = xi [A sin phi + Q cos phi]`

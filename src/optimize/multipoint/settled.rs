@@ -4,34 +4,29 @@
 
 use super::{ConstrainedPoint, FixedTwist, best_fixed_twist_from};
 use crate::aero::strip::settle::settle_wakes;
-use crate::aero::strip::{Blade, StripModel, Wake};
+use crate::aero::strip::{Blade, StripModel};
 use crate::optimize::OptimizeError;
 
-/// [`best_fixed_twist_from`] at the settled wakes of its own blade (the points' models
-/// themselves for the light wake). Every iteration starts from `start` and `known`.
+/// [`best_fixed_twist_from`] at the settled wakes of its own blade (once, on the points'
+/// own models, for the light wake). Every iteration starts from `start` and `known`.
 pub fn best_fixed_twist_settled(
     points: &[ConstrainedPoint<'_>],
     start: &Blade,
     known: &[Option<f64>],
 ) -> Result<FixedTwist, OptimizeError> {
-    if points.iter().all(|p| p.model.options.wake == Wake::Light) {
-        return best_fixed_twist_from(points, start, known);
-    }
     let models: Vec<&StripModel> = points.iter().map(|p| p.model).collect();
-    let (_, fixed) = settle_wakes(&models, |frozen| {
-        let at: Vec<ConstrainedPoint<'_>> = points
-            .iter()
-            .zip(frozen)
-            .map(|(p, &model)| ConstrainedPoint { model, ..*p })
-            .collect();
-        let f = best_fixed_twist_from(&at, start, known)?;
-        let lifts = at
-            .iter()
-            .zip(&f.shifts)
-            .map(|(p, &s)| p.model.lifts(&f.blade.beta, s))
-            .collect();
-        Ok::<_, OptimizeError>((f, lifts))
-    })?;
+    let (_, fixed) = settle_wakes(
+        &models,
+        |frozen| {
+            let at: Vec<ConstrainedPoint<'_>> = points
+                .iter()
+                .zip(frozen)
+                .map(|(p, &model)| ConstrainedPoint { model, ..*p })
+                .collect();
+            best_fixed_twist_from(&at, start, known)
+        },
+        |f: &FixedTwist, k, m| m.lifts(&f.blade.beta, f.shifts[k]),
+    )?;
     Ok(fixed)
 }
 
@@ -45,23 +40,18 @@ pub fn best_mechanism_settled(
     mechanism: &super::Mechanism,
     warm: Option<&super::MechanismDesign>,
 ) -> Result<super::MechanismDesign, OptimizeError> {
-    if points.iter().all(|p| p.model.options.wake == Wake::Light) {
-        return super::best_mechanism(points, start, mechanism, warm);
-    }
     let models: Vec<&StripModel> = points.iter().map(|p| p.model).collect();
-    let (_, design) = settle_wakes(&models, |frozen| {
-        let at: Vec<ConstrainedPoint<'_>> = points
-            .iter()
-            .zip(frozen)
-            .map(|(p, &model)| ConstrainedPoint { model, ..*p })
-            .collect();
-        let d = super::best_mechanism(&at, start, mechanism, warm)?;
-        let lifts = at
-            .iter()
-            .zip(d.blades.iter().zip(&d.shifts))
-            .map(|(p, (b, &s))| p.model.lifts(&b.beta, s))
-            .collect();
-        Ok::<_, OptimizeError>((d, lifts))
-    })?;
+    let (_, design) = settle_wakes(
+        &models,
+        |frozen| {
+            let at: Vec<ConstrainedPoint<'_>> = points
+                .iter()
+                .zip(frozen)
+                .map(|(p, &model)| ConstrainedPoint { model, ..*p })
+                .collect();
+            super::best_mechanism(&at, start, mechanism, warm)
+        },
+        |d: &super::MechanismDesign, k, m| m.lifts(&d.blades[k].beta, d.shifts[k]),
+    )?;
     Ok(design)
 }
