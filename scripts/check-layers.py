@@ -29,6 +29,7 @@ LAYERS = [
     ["sweep"],
     ["report"],
     ["error"],
+    ["api"],
     ["cli"],
 ]
 RANK = {m: i for i, layer in enumerate(LAYERS) for m in layer}

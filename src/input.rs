@@ -62,9 +62,13 @@ pub fn read_text(path: &Path) -> Result<String, InputError> {
 
 /// Reads and parses a TOML file; errors name the file (and the line of a syntax error).
 pub fn read_table(path: &Path) -> Result<toml::Table, InputError> {
-    let text = read_text(path)?;
+    parse_table(&read_text(path)?, &path.display().to_string())
+}
+
+/// Parses a TOML file's text; errors name `source` (the file) and the line.
+pub fn parse_table(text: &str, source: &str) -> Result<toml::Table, InputError> {
     text.parse().map_err(|e: toml::de::Error| InputError::Toml {
-        path: path.display().to_string(),
+        path: source.to_string(),
         message: e.message().to_string(),
         line: e.span().map(|s| text[..s.start].lines().count().max(1)),
     })

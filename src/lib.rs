@@ -25,6 +25,7 @@
 
 pub mod aero;
 pub mod analysis;
+pub mod api;
 pub mod atmosphere;
 pub mod error;
 pub mod input;

@@ -1,6 +1,7 @@
 //! Options written as words (`goldstein`, `prandtl-glauert`, `max-efficiency`): one table
-//! of names per enum, from which its `name()`, `Display`, `FromStr` and `Serialize` all
-//! come, so that input files, the command line and every output spell an option the same.
+//! of names per enum, from which its `name()`, `Display`, `FromStr`, `Serialize` and
+//! `Deserialize` all come, so that input files, the command line, the Python package and
+//! every output spell an option the same.
 
 /// An enum whose values are written as words.
 pub trait Named: Sized + Copy + 'static {
@@ -25,8 +26,8 @@ pub trait Named: Sized + Copy + 'static {
     }
 }
 
-/// Implements [`Named`], `Display`, `FromStr` and `Serialize` for an enum from its table of
-/// names.
+/// Implements [`Named`], `Display`, `FromStr`, `Serialize` and `Deserialize` for an enum
+/// from its table of names.
 #[macro_export]
 macro_rules! named {
     ($ty:ty { $($variant:ident => $name:literal),+ $(,)? }) => {
@@ -61,6 +62,12 @@ macro_rules! named {
                 s.serialize_str($crate::names::Named::name(*self))
             }
         }
+        impl<'de> serde::Deserialize<'de> for $ty {
+            fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+                let text = <std::borrow::Cow<'de, str> as serde::Deserialize>::deserialize(d)?;
+                <$ty as $crate::names::Named>::from_name(&text).map_err(serde::de::Error::custom)
+            }
+        }
     };
 }
 
@@ -89,6 +96,15 @@ mod tests {
         assert_eq!(
             serde_json::to_string(&Colour::DarkBlue).unwrap(),
             "\"dark-blue\""
+        );
+        assert_eq!(
+            serde_json::from_str::<Colour>("\"dark-blue\"").unwrap(),
+            Colour::DarkBlue
+        );
+        let bad = serde_json::from_str::<Colour>("\"blue\"").unwrap_err();
+        assert!(
+            bad.to_string()
+                .contains("'blue' is not one of red, dark-blue")
         );
     }
 }

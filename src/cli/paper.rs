@@ -1,7 +1,7 @@
 //! `proptrade paper`: the paper's Table 2 conditions and Table 3 optima reproduced.
 
 use super::args::PaperArgs;
-use super::commands::options;
+use super::commands::model;
 use proptrade::aero::strip::{ModelOptions, Wake};
 use proptrade::paper::DataSource;
 use proptrade::propeller::Propeller;
@@ -27,7 +27,7 @@ pub fn paper(args: &PaperArgs) -> Result<String> {
     }
     let options = ModelOptions {
         wake: Wake::Light,
-        ..options(&args.model)
+        ..model(&args.model).options()?
     };
     let results = proptrade::paper::reproduce(&propeller, &conditions, &options)?;
     let dir = report::paper::write(&propeller, &results, &reference, &args.out)?;

@@ -1,7 +1,7 @@
 //! Tables as polars DataFrames, and their text forms: an aligned console table,
 //! Markdown, CSV and Parquet. The only module that formats cells.
 
-use polars::prelude::{AnyValue, Column, DataFrame};
+use polars::prelude::{AnyValue, Column, DataFrame, PolarsResult};
 use polars_io::SerWriter;
 use polars_io::csv::write::CsvWriter;
 use polars_io::parquet::write::ParquetWriter;
@@ -307,18 +307,30 @@ pub fn to_csv(df: &DataFrame) -> crate::report::ReportResult<String> {
 /// string views, which older readers (pyarrow before 16, Spark, DuckDB before 1.1) reject.
 /// The Parquet columns themselves are the same UTF-8 byte arrays either way.
 pub fn write_parquet(df: &DataFrame, path: &Path) -> crate::report::ReportResult<()> {
-    use polars::prelude::{CompatLevel, SchemaExt};
-    use polars_io::parquet::write::KeyValueMetadata;
     let context = || format!("writing {}", path.display());
     let file = std::fs::File::create(path)
         .map_err(|e| crate::report::ReportError::output(context(), e))?;
+    parquet_to(df, file).map_err(|e| crate::report::ReportError::output(context(), e))
+}
+
+/// `df` as the bytes of a Parquet file, written as [`write_parquet`] writes it (for the
+/// Python package, whose DataFrames are read from them).
+pub fn parquet_bytes(df: &DataFrame) -> crate::report::ReportResult<Vec<u8>> {
+    let mut buf = Vec::new();
+    parquet_to(df, &mut buf)
+        .map_err(|e| crate::report::ReportError::output("writing Parquet", e))?;
+    Ok(buf)
+}
+
+fn parquet_to(df: &DataFrame, sink: impl std::io::Write) -> PolarsResult<()> {
+    use polars::prelude::{CompatLevel, SchemaExt};
+    use polars_io::parquet::write::KeyValueMetadata;
     let mut df = df.clone();
     let schema = df.schema().to_arrow(CompatLevel::oldest());
     let arrow_schema = polars_parquet::write::schema_to_metadata_key(&schema);
-    ParquetWriter::new(file)
+    ParquetWriter::new(sink)
         .with_key_value_metadata(Some(KeyValueMetadata::Static(vec![arrow_schema])))
-        .finish(&mut df)
-        .map_err(|e| crate::report::ReportError::output(context(), e))?;
+        .finish(&mut df)?;
     Ok(())
 }
 

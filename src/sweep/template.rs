@@ -22,9 +22,12 @@ impl Template {
 
     /// Reads and validates a mission file (and its propeller file).
     pub fn load(path: &Path) -> Result<Self, SweepError> {
-        Ok(Self {
-            mission: file::load(path)?,
-        })
+        Ok(Self::new(file::load(path)?))
+    }
+
+    /// A mission already read.
+    pub fn new(mission: Mission) -> Self {
+        Self { mission }
     }
 
     /// The mission as read.

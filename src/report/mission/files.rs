@@ -22,76 +22,11 @@ pub fn write(
     out: &Path,
 ) -> ReportResult<PathBuf> {
     let dir = OutputDir::create(out)?;
-    let t = tables;
-    for (stem, title, df) in [
-        (
-            "designs",
-            "Designs: one optimum blade per segment",
-            &t.designs,
-        ),
-        (
-            "cross",
-            "Cross-evaluation: every blade at every segment",
-            &t.cross,
-        ),
-        (
-            "efficiency_matrix",
-            "Efficiency (rows: operating segment, columns: blade)",
-            &t.efficiency,
-        ),
-        (
-            "power_hp_matrix",
-            "Shaft power [hp] (rows: operating segment, columns: blade)",
-            &t.power_hp,
-        ),
-        (
-            "thrust_n_matrix",
-            "Thrust [N] (rows: operating segment, columns: blade)",
-            &t.thrust_n,
-        ),
-        (
-            "beta75_matrix",
-            "Blade angle at x = 0.75 [deg] after re-pitching (rows: operating segment, columns: blade)",
-            &t.beta75,
-        ),
-        ("twist", "Twist distributions, tips at zero", &t.twist),
-    ] {
+    for (stem, title, df) in tables.named() {
         dir.write_table(stem, title, df)?;
-    }
-    if let Some(r) = &t.references {
-        dir.write_table("references", "Published values beside proptrade's", r)?;
-    }
-    if let Some(e) = &t.energy {
-        dir.write_table("energy", "Mission energy", e)?;
-    }
-    if let Some((m, per_segment)) = &t.mechanisms {
-        dir.write_table(
-            "mechanisms",
-            "Mechanisms against the best fixed blade and the ideal variable twist",
-            m,
-        )?;
-        dir.write_table(
-            "mechanism_segments",
-            "Each mechanism's settings per segment",
-            per_segment,
-        )?;
-    }
-    if let Some(a) = &t.authority {
-        dir.write_table(
-            "authority",
-            "The saving each mechanism keeps against its authority",
-            a,
-        )?;
     }
     if let Some(svg) = super::mechanisms::authority_plot(study)? {
         dir.write("authority.svg", &svg)?;
-    }
-    if let Some(a) = &t.actuation {
-        dir.write_table(
-            "actuation",
-            "What the ideal variable twist asks for: each segment's optimum twist minus the best fixed blade's, collective removed",
-            a,
-        )?;
     }
     if let Some(svg) = super::actuation::plot(study)? {
         dir.write("actuation.svg", &svg)?;
@@ -111,8 +46,7 @@ pub fn write(
             points: twist_points(&d.design.blade, hub),
         })
         .collect();
-    if let (Some(v), Ok(fixed)) = (&t.verdict, &study.verdict) {
-        dir.write_table("verdict", "Fixed against variable twist", v)?;
+    if let Ok(fixed) = &study.verdict {
         series.push(Series {
             name: "best fixed blade".into(),
             points: twist_points(&fixed.fixed.blade, hub),
@@ -181,7 +115,7 @@ pub fn write(
     )?;
     write_blades(&dir, study)?;
     super::maps::write_maps(&dir, study, &file_stem)?;
-    dir.write("report.md", &markdown(study, t, units)?)?;
+    dir.write("report.md", &markdown(study, tables, units)?)?;
     dir.commit()
 }
 

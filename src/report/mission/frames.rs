@@ -388,6 +388,84 @@ pub struct Tables {
 }
 
 impl Tables {
+    /// Every table that the study has, as `(file stem, title, table)`: the files that
+    /// `mission --out` writes (`stem.csv`, `.parquet`, `.md`) and the Python package's
+    /// `Study` tables.
+    pub fn named(&self) -> Vec<(&'static str, &'static str, &DataFrame)> {
+        let mut list = vec![
+            (
+                "designs",
+                "Designs: one optimum blade per segment",
+                &self.designs,
+            ),
+            (
+                "cross",
+                "Cross-evaluation: every blade at every segment",
+                &self.cross,
+            ),
+            (
+                "efficiency_matrix",
+                "Efficiency (rows: operating segment, columns: blade)",
+                &self.efficiency,
+            ),
+            (
+                "power_hp_matrix",
+                "Shaft power [hp] (rows: operating segment, columns: blade)",
+                &self.power_hp,
+            ),
+            (
+                "thrust_n_matrix",
+                "Thrust [N] (rows: operating segment, columns: blade)",
+                &self.thrust_n,
+            ),
+            (
+                "beta75_matrix",
+                "Blade angle at x = 0.75 [deg] after re-pitching (rows: operating segment, columns: blade)",
+                &self.beta75,
+            ),
+            ("twist", "Twist distributions, tips at zero", &self.twist),
+        ];
+        let optional = [
+            (
+                "references",
+                "Published values beside proptrade's",
+                self.references.as_ref(),
+            ),
+            ("energy", "Mission energy", self.energy.as_ref()),
+            (
+                "mechanisms",
+                "Mechanisms against the best fixed blade and the ideal variable twist",
+                self.mechanisms.as_ref().map(|m| &m.0),
+            ),
+            (
+                "mechanism_segments",
+                "Each mechanism's settings per segment",
+                self.mechanisms.as_ref().map(|m| &m.1),
+            ),
+            (
+                "authority",
+                "The saving each mechanism keeps against its authority",
+                self.authority.as_ref(),
+            ),
+            (
+                "actuation",
+                "What the ideal variable twist asks for: each segment's optimum twist minus the best fixed blade's, collective removed",
+                self.actuation.as_ref(),
+            ),
+            (
+                "verdict",
+                "Fixed against variable twist",
+                self.verdict.as_ref(),
+            ),
+        ];
+        list.extend(
+            optional
+                .into_iter()
+                .filter_map(|(stem, title, df)| df.map(|df| (stem, title, df))),
+        );
+        list
+    }
+
     pub fn build(study: &Study) -> ReportResult<Self> {
         let rows = Rows::of(study);
         let cross = cross_frame(&rows.cross)?;

@@ -17,5 +17,5 @@ mod units;
 
 pub use files::write;
 pub use frames::{Tables, largest_twist_difference};
-pub use json::json_summary;
+pub use json::{JsonSummary, json_summary};
 pub use text::text_summary;

@@ -1,0 +1,527 @@
+"""proptrade from Python: propeller blade-twist optimisation and mission trade studies.
+
+The engine is proptrade's Rust library (Dorfling & Rokhsaz, J. Aircraft 52(4), 2015, with
+the displaced wake of docs/model.md); this package is a thin layer over it: every number
+comes from the same code as the ``proptrade`` command, and every result holds the JSON
+that ``--format json`` prints (``result.data``) beside its tables as polars DataFrames.
+
+Quantities are unit strings as in the input files (``"300 kt"``, ``"850 hp"``,
+``"15000 ft"``, ``"26 deg"``) or plain numbers in SI units (m, m/s, W, N, rad). Options are
+their words (``tip_loss="prandtl"``, ``wake="light"``). A keyword left out takes the
+command line's default. Errors raise :class:`InputError` (bad input; the message names
+the field) or :class:`Error` (anything else the engine refuses).
+
+>>> import proptrade
+>>> study = proptrade.Mission.from_toml("missions/tbm850-loiter-dash.toml").run()
+>>> study.verdict["lost_energy_saving_percent"]  # doctest: +SKIP
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+from pathlib import Path
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
+
+import polars as pl
+
+from . import _native
+from ._native import Error, InputError
+
+__all__ = [
+    "Error",
+    "InputError",
+    "Propeller",
+    "Mission",
+    "Study",
+    "Result",
+    "Analysis",
+    "Optimum",
+    "analyze",
+    "optimize",
+    "map",
+    "polar",
+    "goldstein",
+    "sweep",
+    "merge",
+]
+
+Quantity = Union[str, float, int]
+PathLike = Union[str, "os.PathLike[str]"]
+
+
+def _frame(data: bytes) -> pl.DataFrame:
+    return pl.read_parquet(io.BytesIO(data))
+
+
+def _kwargs(**given: Any) -> str:
+    """The keyword arguments given (``None`` meaning "not given") as a request's JSON."""
+    return json.dumps({k: v for k, v in given.items() if v is not None})
+
+
+def _model(tip_loss, compressibility, stations, wake) -> Dict[str, Any]:
+    return dict(
+        tip_loss=tip_loss, compressibility=compressibility, stations=stations, wake=wake
+    )
+
+
+def _source_of_file(path: PathLike) -> tuple:
+    return ("file", os.fspath(path), "", "")
+
+
+def _source_of_table(table: Mapping[str, Any], base: PathLike, name: str) -> tuple:
+    return ("table", json.dumps(table), os.fspath(base), name)
+
+
+class Result:
+    """A command's result: ``data`` is the JSON that ``--format json`` prints, as a dict;
+    its fields are also attributes (``result.ct``); ``table`` is its table."""
+
+    def __init__(self, data: Dict[str, Any], table: pl.DataFrame):
+        self.data = data
+        self.table = table
+
+    def __getattr__(self, name: str) -> Any:
+        try:
+            return self.__dict__["data"][name]
+        except KeyError:
+            raise AttributeError(name) from None
+
+    @property
+    def warnings(self) -> List[str]:
+        """Where the result lies outside the model's comfort (empty when it does not)."""
+        return list(self.data.get("warnings", []))
+
+    def __repr__(self) -> str:
+        keys = ", ".join(
+            f"{k}={self.data[k]!r}"
+            for k in ("ct", "cp", "efficiency", "blades", "pitch")
+            if k in self.data
+        )
+        return f"<{type(self).__name__} {keys}>"
+
+
+class Analysis(Result):
+    """A blade at one condition: CT, CP, efficiency, thrust [N], power [W] (``data``) and the
+    station table (``stations``: x, blade angle, angles of attack and induced, Mach,
+    Reynolds, Cl, Cd, dCT/dx, dCP/dx)."""
+
+    @property
+    def stations(self) -> pl.DataFrame:
+        return self.table
+
+
+class Optimum(Analysis):
+    """The optimum twist at one condition; ``propeller`` is the optimum blade (write it with
+    ``optimum.write(path)``, and ``analyze`` reads it back to the same CT and CP)."""
+
+    def __init__(self, data: Dict[str, Any], table: pl.DataFrame, blade_toml: str):
+        super().__init__(data, table)
+        self.propeller = Propeller.from_toml_text(blade_toml)
+
+    def write(self, path: PathLike, force: bool = False) -> Path:
+        """Writes the optimum blade as a propeller file."""
+        return self.propeller.write(path, force=force)
+
+
+class Propeller:
+    """A propeller: its blade count, diameter, hub ratio, sections and (optionally) blade
+    angles, from a propeller file or from a dict with the file's fields."""
+
+    def __init__(self, source: tuple):
+        self._source = source
+        self._info = json.loads(_native.propeller_info(source))
+
+    @classmethod
+    def from_toml(cls, path: PathLike) -> "Propeller":
+        """Reads a propeller file (its polar files are taken relative to it)."""
+        return cls(_source_of_file(path))
+
+    @classmethod
+    def from_dict(
+        cls, table: Mapping[str, Any], base: PathLike = ".", name: str = "propeller"
+    ) -> "Propeller":
+        """A propeller from the ``[propeller]`` table's fields (or ``{"propeller": {...}}``);
+        polar files are taken relative to ``base``; ``name`` is used when it has none."""
+        return cls(_source_of_table(table, base, name))
+
+    @classmethod
+    def from_toml_text(
+        cls, text: str, base: PathLike = ".", name: str = "propeller"
+    ) -> "Propeller":
+        """A propeller from a propeller file's text."""
+        return cls(("toml", text, os.fspath(base), name))
+
+    @property
+    def name(self) -> str:
+        return self._info["name"]
+
+    @property
+    def blades(self) -> int:
+        return self._info["blades"]
+
+    @property
+    def diameter(self) -> float:
+        """Diameter [m]."""
+        return self._info["diameter_m"]
+
+    @property
+    def hub_ratio(self) -> float:
+        return self._info["hub_ratio"]
+
+    def to_toml(self) -> str:
+        """The propeller file's text."""
+        return _native.propeller_toml(self._source)
+
+    def write(self, path: PathLike, force: bool = False) -> Path:
+        """Writes the propeller file (refuses to replace a file unless ``force``)."""
+        path = Path(path)
+        if path.is_dir():
+            raise InputError(f"{path} is a folder; give a file name such as blade.toml")
+        if path.exists() and not force:
+            raise InputError(f"{path} exists; pass force=True to replace it")
+        text = self.to_toml()
+        partial = path.with_name(f".{path.name}.partial")
+        partial.write_text(text)
+        os.replace(partial, path)
+        return path
+
+    def analyze(self, **kwargs: Any) -> Analysis:
+        """See :func:`analyze`."""
+        return analyze(self, **kwargs)
+
+    def optimize(self, **kwargs: Any) -> Optimum:
+        """See :func:`optimize`."""
+        return optimize(self, **kwargs)
+
+    def map(self, **kwargs: Any) -> Result:
+        """See :func:`map`."""
+        return map(self, **kwargs)
+
+    def polar(self, **kwargs: Any) -> Result:
+        """See :func:`polar`."""
+        return polar(self, **kwargs)
+
+    def __repr__(self) -> str:
+        return (
+            f"<Propeller {self.name!r}: {self.blades} blades, "
+            f"D = {self.diameter:.4g} m, hub ratio {self.hub_ratio:g}>"
+        )
+
+
+def analyze(
+    propeller: Propeller,
+    *,
+    rpm: float,
+    advance_ratio: Optional[float] = None,
+    speed: Optional[Quantity] = None,
+    altitude: Optional[Quantity] = None,
+    pitch: Optional[Quantity] = None,
+    power: Optional[Quantity] = None,
+    power_coefficient: Optional[float] = None,
+    thrust: Optional[Quantity] = None,
+    thrust_coefficient: Optional[float] = None,
+    tip_loss: Optional[str] = None,
+    compressibility: Optional[str] = None,
+    stations: Optional[int] = None,
+    wake: Optional[str] = None,
+) -> Analysis:
+    """The blade of a propeller file at one condition, as ``proptrade analyze``.
+
+    The condition: ``rpm`` [rev/min] and ``advance_ratio`` (J = V/(n D)) or ``speed``,
+    at ``altitude`` (ISA 1976, default sea level). Optionally re-pitched: ``pitch`` (the
+    blade angle at x = 0.75), or to a ``power``/``power_coefficient``/``thrust``/
+    ``thrust_coefficient`` (at most one). Model: ``tip_loss`` (goldstein, prandtl, none),
+    ``compressibility`` (kaplan, prandtl-glauert, none), ``stations`` (4 to 2000, default
+    40), ``wake`` (displaced, the default, or light: the paper's).
+    """
+    request = _kwargs(
+        rpm=rpm,
+        advance_ratio=advance_ratio,
+        speed=speed,
+        altitude=altitude,
+        pitch=pitch,
+        power=power,
+        power_coefficient=power_coefficient,
+        thrust=thrust,
+        thrust_coefficient=thrust_coefficient,
+        **_model(tip_loss, compressibility, stations, wake),
+    )
+    data, table = _native.analyze(propeller._source, request)
+    return Analysis(json.loads(data), _frame(table))
+
+
+def optimize(
+    propeller: Propeller,
+    *,
+    rpm: float,
+    advance_ratio: Optional[float] = None,
+    speed: Optional[Quantity] = None,
+    altitude: Optional[Quantity] = None,
+    max_efficiency: bool = False,
+    power: Optional[Quantity] = None,
+    power_coefficient: Optional[float] = None,
+    thrust: Optional[Quantity] = None,
+    thrust_coefficient: Optional[float] = None,
+    multiplier: Optional[float] = None,
+    lock_multiplier: Optional[float] = None,
+    tip_loss: Optional[str] = None,
+    compressibility: Optional[str] = None,
+    stations: Optional[int] = None,
+    wake: Optional[str] = None,
+) -> Optimum:
+    """The optimum twist at one condition by the Euler-Lagrange equation, as
+    ``proptrade optimize``: maximum efficiency (the default), maximum thrust at a
+    ``power``/``power_coefficient``, minimum power at a ``thrust``/``thrust_coefficient``,
+    or the family member at a Lagrange ``multiplier`` or Lock's ``lock_multiplier`` (at
+    most one). The condition and the model as for :func:`analyze`.
+    """
+    request = _kwargs(
+        rpm=rpm,
+        advance_ratio=advance_ratio,
+        speed=speed,
+        altitude=altitude,
+        max_efficiency=max_efficiency or None,
+        power=power,
+        power_coefficient=power_coefficient,
+        thrust=thrust,
+        thrust_coefficient=thrust_coefficient,
+        multiplier=multiplier,
+        lock_multiplier=lock_multiplier,
+        **_model(tip_loss, compressibility, stations, wake),
+    )
+    data, table, blade = _native.optimize(propeller._source, request)
+    return Optimum(json.loads(data), _frame(table), blade)
+
+
+def map(
+    propeller: Propeller,
+    *,
+    rpm: float,
+    advance_ratio: Optional[str] = None,
+    speed: Optional[str] = None,
+    altitude: Optional[Quantity] = None,
+    pitch: Union[Quantity, Sequence[Quantity], None] = None,
+    pitch_range: Optional[str] = None,
+    tip_loss: Optional[str] = None,
+    compressibility: Optional[str] = None,
+    stations: Optional[int] = None,
+    wake: Optional[str] = None,
+    out: Optional[PathLike] = None,
+) -> Result:
+    """The off-design map of the file's blade, as ``proptrade map``: ``advance_ratio``
+    (``"0.2..2.4:23"``) or ``speed`` (``"60kt..320kt:27"``) at ``rpm`` and ``altitude``, at
+    each collective setting ``pitch`` (a blade angle at x = 0.75, or a list of them; default
+    the file's) or ``pitch_range`` (``"15deg..45deg:7"``). ``table``: one row per point
+    (rpm, altitude_m, advance_ratio, speed_kt, beta75_deg, ct, cp, efficiency, thrust_n,
+    power_kw, regime, tip_mach). ``out``: also write the table and the SVG plots there.
+    """
+    if isinstance(pitch, (str, float, int)):
+        pitch = [pitch]
+    request = _kwargs(
+        rpm=rpm,
+        advance_ratio=advance_ratio,
+        speed=speed,
+        altitude=altitude,
+        pitch=list(pitch) if pitch is not None else None,
+        pitch_range=pitch_range,
+        **_model(tip_loss, compressibility, stations, wake),
+    )
+    data, table, _ = _native.map(
+        propeller._source, request, os.fspath(out) if out is not None else None
+    )
+    return Result(json.loads(data), _frame(table))
+
+
+def polar(
+    propeller: Propeller,
+    *,
+    x: float = 0.75,
+    rpm: Optional[float] = None,
+    advance_ratio: Optional[float] = None,
+    speed: Optional[Quantity] = None,
+    altitude: Optional[Quantity] = None,
+    reynolds: Optional[float] = None,
+    mach: Optional[float] = None,
+    compressibility: Optional[str] = None,
+    alpha: Optional[Sequence[float]] = None,
+    flap_chord: Optional[float] = None,
+    flap_deflection: Optional[Quantity] = None,
+    flap_effectiveness: Optional[float] = None,
+    flap_drag_factor: Optional[float] = None,
+    out: Optional[PathLike] = None,
+) -> Result:
+    """The section polar the engine uses at station ``x``, as ``proptrade polar``: at an
+    operating condition (``rpm`` with ``advance_ratio`` or ``speed``, ``altitude``), at a
+    ``reynolds`` and ``mach`` number, or with neither at the section's reference Reynolds
+    number and Mach 0; ``alpha`` = (from, to, step) [deg], default (-10, 25, 0.5); with a
+    trailing-edge flap of ``flap_chord`` deflected by ``flap_deflection``.
+    """
+    request = _kwargs(
+        x=x,
+        rpm=rpm,
+        advance_ratio=advance_ratio,
+        speed=speed,
+        altitude=altitude,
+        reynolds=reynolds,
+        mach=mach,
+        compressibility=compressibility,
+        alpha=list(alpha) if alpha is not None else None,
+        flap_chord=flap_chord,
+        flap_deflection=flap_deflection,
+        flap_effectiveness=flap_effectiveness,
+        flap_drag_factor=flap_drag_factor,
+    )
+    data, table, _ = _native.polar(
+        propeller._source, request, os.fspath(out) if out is not None else None
+    )
+    return Result(json.loads(data), _frame(table))
+
+
+def goldstein(
+    blades: int,
+    *,
+    inv_pitch: Optional[float] = None,
+    wake_pitch: Optional[float] = None,
+    advance_ratio: Optional[float] = None,
+    x: Optional[Sequence[float]] = None,
+) -> Result:
+    """Goldstein's tip-loss factor G0 = K/K_Betz over the span beside Prandtl's, as
+    ``proptrade goldstein``: ``blades`` and the wake pitch as ``inv_pitch`` (1/l, as in
+    Tibery & Wrench), ``wake_pitch`` (l) or ``advance_ratio`` (J = pi l), one of them;
+    ``x``: the stations (default 0.1 ... 1)."""
+    request = _kwargs(
+        blades=blades,
+        inv_pitch=inv_pitch,
+        pitch=wake_pitch,
+        advance_ratio=advance_ratio,
+        x=list(x) if x is not None else None,
+    )
+    data, table = _native.goldstein(request)
+    return Result(json.loads(data), _frame(table))
+
+
+class Study:
+    """A mission study: the optimum blade per segment, every blade at every segment, the
+    mission energy and the verdict.
+
+    ``summary`` is the JSON of ``proptrade mission --format json`` as a dict and
+    ``verdict`` its verdict; ``tables`` holds every table that ``mission --out`` writes
+    (``designs``, ``cross``, ``energy``, ``verdict``, the matrices, ``twist``, and
+    ``mechanisms``, ``mechanism_segments``, ``authority``, ``actuation``, ``references``
+    where the study has them), each also an attribute (``study.designs``).
+    """
+
+    def __init__(self, native: Any):
+        self._native = native
+        self.summary: Dict[str, Any] = json.loads(native.json())
+        self.tables: Dict[str, pl.DataFrame] = {
+            name: _frame(data) for name, data in native.tables()
+        }
+
+    def __getattr__(self, name: str) -> pl.DataFrame:
+        tables = self.__dict__.get("tables", {})
+        if name in tables:
+            return tables[name]
+        raise AttributeError(name)
+
+    @property
+    def verdict(self) -> Optional[Dict[str, Any]]:
+        """Fixed against variable twist (None when the study has no verdict)."""
+        return self.summary.get("verdict")
+
+    @property
+    def warnings(self) -> List[str]:
+        return list(self.summary.get("warnings", []))
+
+    def text(self, units: Optional[str] = None) -> str:
+        """The readable summary the command prints: the answer first (units: si, us, both;
+        default the mission file's)."""
+        return self._native.text(units)
+
+    def write(self, out: PathLike, units: Optional[str] = None) -> Path:
+        """Writes the tables (CSV, Parquet, Markdown), SVG plots and report.md into ``out``
+        (replaced atomically), as ``mission --out``."""
+        return Path(self._native.write(os.fspath(out), units))
+
+    def __repr__(self) -> str:
+        return f"<Study {self.summary.get('mission', '')!r}: tables {sorted(self.tables)}>"
+
+
+class Mission:
+    """A mission: the aircraft, its engine, its flight segments and the propeller, from a
+    mission file or from a dict with the file's fields."""
+
+    def __init__(self, source: tuple):
+        self._source = source
+
+    @classmethod
+    def from_toml(cls, path: PathLike) -> "Mission":
+        """Reads a mission file (its propeller file is taken relative to it)."""
+        return cls(_source_of_file(path))
+
+    @classmethod
+    def from_dict(
+        cls, table: Mapping[str, Any], base: PathLike = ".", name: str = "mission"
+    ) -> "Mission":
+        """A mission from the file's fields; ``propeller`` (a path) is taken relative to
+        ``base``; ``name`` is used when the table has none."""
+        return cls(_source_of_table(table, base, name))
+
+    def run(
+        self,
+        *,
+        authority: Optional[Sequence[float]] = None,
+        tip_loss: Optional[str] = None,
+        compressibility: Optional[str] = None,
+        stations: Optional[int] = None,
+        wake: Optional[str] = None,
+    ) -> Study:
+        """Runs the study, as ``proptrade mission``: model options over the file's
+        ``[model]``; ``authority``: limits [deg] at which every mechanism is also flown."""
+        request = _kwargs(
+            authority=list(authority) if authority is not None else None,
+            **_model(tip_loss, compressibility, stations, wake),
+        )
+        return Study(_native.mission(self._source, request))
+
+    def sweep(self, vary: Mapping[str, str], **kwargs: Any) -> pl.DataFrame:
+        """See :func:`sweep`."""
+        return sweep(self, vary, **kwargs)
+
+
+def sweep(
+    mission: Mission,
+    vary: Mapping[str, str],
+    *,
+    threads: Optional[int] = None,
+    shard: Optional[str] = None,
+    out: Optional[PathLike] = None,
+    tip_loss: Optional[str] = None,
+    compressibility: Optional[str] = None,
+    stations: Optional[int] = None,
+    wake: Optional[str] = None,
+) -> pl.DataFrame:
+    """A grid of complete studies, as ``proptrade sweep``: ``vary`` maps each field
+    (``"dash.speed"``, ``"aircraft.weight"``) to its values ``"START..END:COUNT"``
+    (``"220kt..320kt:11"``); one row per point with its verdict. ``threads``: worker
+    threads (default every core); ``shard``: ``"I/N"`` for one part of the grid (merge the
+    parts with :func:`merge`); ``out``: also write sweep.csv/.parquet/.md and saving.svg
+    (and a part's part.json) there."""
+    request = _kwargs(
+        vary=[f"{k}={v}" for k, v in vary.items()],
+        threads=threads,
+        shard=shard,
+        **_model(tip_loss, compressibility, stations, wake),
+    )
+    _, table, _ = _native.sweep(
+        mission._source, request, os.fspath(out) if out is not None else None
+    )
+    return _frame(table)
+
+
+def merge(out: PathLike, parts: Sequence[PathLike]) -> Path:
+    """Joins the parts of a sharded sweep (each written by ``sweep(..., shard=..., out=...)``)
+    into ``out``, as ``proptrade merge``; returns the path of the merged sweep.csv."""
+    return Path(_native.merge(os.fspath(out), [os.fspath(p) for p in parts]))

@@ -1,0 +1,298 @@
+//! `proptrade._native`: the engine's commands (`proptrade::api`) for the Python package.
+//!
+//! Thin by design: each function takes a request as the JSON text of the Python call's
+//! keyword arguments, runs the library with the GIL released, and hands back the JSON
+//! that the command line prints (`--format json`) and the tables as Parquet bytes, which
+//! the package reads into polars DataFrames. Errors become `proptrade.InputError` (bad
+//! input) or `proptrade.Error` (anything else), with the library's messages.
+
+use proptrade::api::{self, HasUnknown, Source};
+use proptrade::report::table::{Frame, parquet_bytes};
+use pyo3::create_exception;
+use pyo3::exceptions::PyException;
+use pyo3::prelude::*;
+use pyo3::types::PyBytes;
+use serde::de::DeserializeOwned;
+use std::path::{Path, PathBuf};
+
+create_exception!(
+    _native,
+    Error,
+    PyException,
+    "An error of proptrade: an infeasible target, a case the model cannot fly, a file that cannot be written."
+);
+create_exception!(
+    _native,
+    InputError,
+    Error,
+    "Bad input: a missing or malformed field, a value out of range; the message names the field."
+);
+
+/// A library error as a Python exception.
+fn raise(e: proptrade::Error) -> PyErr {
+    let message = e.to_string();
+    match e {
+        proptrade::Error::Input(_) | proptrade::Error::Altitude(_) => InputError::new_err(message),
+        _ => Error::new_err(message),
+    }
+}
+
+fn input(e: proptrade::InputError) -> PyErr {
+    raise(e.into())
+}
+
+/// Where an input comes from: `("file", path, "", "")`, `("table", json, base, name)` or
+/// `("toml", text, base, name)`.
+type SourceArg = (String, String, String, String);
+
+fn source(arg: &SourceArg) -> PyResult<Source> {
+    let (kind, text, base, name) = arg;
+    match kind.as_str() {
+        "file" => Ok(Source::File(PathBuf::from(text))),
+        "table" => Source::from_json(text, Path::new(base), name).map_err(input),
+        "toml" => Source::from_toml_text(text, Path::new(base), name).map_err(input),
+        other => Err(Error::new_err(format!("unknown source kind '{other}'"))),
+    }
+}
+
+fn request<T: DeserializeOwned + HasUnknown>(command: &str, json: &str) -> PyResult<T> {
+    api::from_json(command, json).map_err(input)
+}
+
+fn json(value: &impl serde::Serialize) -> PyResult<String> {
+    serde_json::to_string(value).map_err(|e| Error::new_err(format!("JSON: {e}")))
+}
+
+fn bytes<'py>(py: Python<'py>, frame: &Frame) -> PyResult<Bound<'py, PyBytes>> {
+    let data = parquet_bytes(frame).map_err(|e| raise(e.into()))?;
+    Ok(PyBytes::new(py, &data))
+}
+
+/// Runs `work` with the GIL released, so that Python threads run meanwhile (and the
+/// engine's own threads need no lock).
+fn detached<T: Send>(
+    py: Python<'_>,
+    work: impl FnOnce() -> proptrade::Result<T> + Send,
+) -> PyResult<T> {
+    py.detach(work).map_err(raise)
+}
+
+/// The propeller's name, blade count, diameter [m] and hub ratio, as JSON.
+#[pyfunction]
+fn propeller_info(py: Python<'_>, src: SourceArg) -> PyResult<String> {
+    let src = source(&src)?;
+    let p = detached(py, || Ok(src.propeller()?))?;
+    json(&serde_json::json!({
+        "name": p.name,
+        "blades": p.blades,
+        "diameter_m": p.diameter,
+        "hub_ratio": p.hub_ratio,
+    }))
+}
+
+/// The propeller file's text (TOML), as `proptrade` writes blades.
+#[pyfunction]
+fn propeller_toml(py: Python<'_>, src: SourceArg) -> PyResult<String> {
+    let src = source(&src)?;
+    detached(py, || Ok(src.propeller()?.to_toml()))
+}
+
+/// `analyze`: (JSON, station table).
+#[pyfunction]
+fn analyze<'py>(
+    py: Python<'py>,
+    src: SourceArg,
+    kwargs: &str,
+) -> PyResult<(String, Bound<'py, PyBytes>)> {
+    let src = source(&src)?;
+    let req: api::AnalyzeRequest = request("analyze", kwargs)?;
+    let out = detached(py, || api::analyze(&src.propeller()?, &req))?;
+    let frame = proptrade::report::station_frame(&out.performance).map_err(|e| raise(e.into()))?;
+    Ok((json(&out)?, bytes(py, &frame)?))
+}
+
+/// `optimize`: (JSON, station table, the optimum blade's propeller file).
+#[pyfunction]
+fn optimize<'py>(
+    py: Python<'py>,
+    src: SourceArg,
+    kwargs: &str,
+) -> PyResult<(String, Bound<'py, PyBytes>, String)> {
+    let src = source(&src)?;
+    let req: api::OptimizeRequest = request("optimize", kwargs)?;
+    let out = detached(py, || api::optimize(&src.propeller()?, &req))?;
+    let frame = proptrade::report::station_frame(&out.performance).map_err(|e| raise(e.into()))?;
+    Ok((json(&out)?, bytes(py, &frame)?, out.blade.to_toml()))
+}
+
+/// `map`: (JSON, table, the folder written when `out` is given).
+#[pyfunction]
+#[pyo3(signature = (src, kwargs, out=None))]
+fn map<'py>(
+    py: Python<'py>,
+    src: SourceArg,
+    kwargs: &str,
+    out: Option<PathBuf>,
+) -> PyResult<(String, Bound<'py, PyBytes>, Option<PathBuf>)> {
+    let src = source(&src)?;
+    let req: api::MapRequest = request("map", kwargs)?;
+    let (run, frame, written) = detached(py, || {
+        if let Some(dir) = &out {
+            proptrade::report::output::check(dir)?;
+        }
+        let run = api::map(&src.propeller()?, &req)?;
+        let written = out.as_deref().map(|dir| run.write(dir)).transpose()?;
+        let frame = run.frame()?;
+        Ok((run, frame, written))
+    })?;
+    Ok((json(&run)?, bytes(py, &frame)?, written))
+}
+
+/// `polar`: (JSON, table, the folder written when `out` is given).
+#[pyfunction]
+#[pyo3(signature = (src, kwargs, out=None))]
+fn polar<'py>(
+    py: Python<'py>,
+    src: SourceArg,
+    kwargs: &str,
+    out: Option<PathBuf>,
+) -> PyResult<(String, Bound<'py, PyBytes>, Option<PathBuf>)> {
+    let src = source(&src)?;
+    let req: api::PolarRequest = request("polar", kwargs)?;
+    let (run, frame, written) = detached(py, || {
+        if let Some(dir) = &out {
+            proptrade::report::output::check(dir)?;
+        }
+        let run = api::polar(&src.propeller()?, &req)?;
+        let written = out.as_deref().map(|dir| run.write(dir)).transpose()?;
+        let frame = run.frame()?;
+        Ok((run, frame, written))
+    })?;
+    Ok((json(&run)?, bytes(py, &frame)?, written))
+}
+
+/// `goldstein`: (JSON, table).
+#[pyfunction]
+fn goldstein<'py>(py: Python<'py>, kwargs: &str) -> PyResult<(String, Bound<'py, PyBytes>)> {
+    let req: api::GoldsteinRequest = request("goldstein", kwargs)?;
+    let (run, frame) = detached(py, || {
+        let run = api::goldstein(&req)?;
+        let frame = run.frame()?;
+        Ok((run, frame))
+    })?;
+    Ok((json(&run)?, bytes(py, &frame)?))
+}
+
+/// A mission study, kept so that its tables and files come from the one run.
+#[pyclass(frozen, module = "proptrade._native")]
+struct Study {
+    run: api::MissionRun,
+}
+
+#[pymethods]
+impl Study {
+    /// The study as `mission --format json` prints it.
+    fn json(&self) -> PyResult<String> {
+        json(&self.run.json())
+    }
+
+    /// Every table: `[(name, parquet bytes)]`, as `mission --out` writes `name.csv`.
+    fn tables<'py>(&self, py: Python<'py>) -> PyResult<Vec<(String, Bound<'py, PyBytes>)>> {
+        self.run
+            .tables
+            .named()
+            .into_iter()
+            .map(|(stem, _, df)| Ok((stem.to_string(), bytes(py, df)?)))
+            .collect()
+    }
+
+    /// The readable summary, in `units` (si, us or both; default: the mission file's).
+    #[pyo3(signature = (units=None))]
+    fn text(&self, py: Python<'_>, units: Option<&str>) -> PyResult<String> {
+        let units = self.units(units)?;
+        detached(py, || self.run.text(units))
+    }
+
+    /// Writes the tables, plots and report.md into `out`, as `mission --out` does.
+    #[pyo3(signature = (out, units=None))]
+    fn write(&self, py: Python<'_>, out: PathBuf, units: Option<&str>) -> PyResult<PathBuf> {
+        let units = self.units(units)?;
+        detached(py, || {
+            proptrade::report::output::check(&out)?;
+            self.run.write(&out, units)
+        })
+    }
+}
+
+impl Study {
+    fn units(&self, name: Option<&str>) -> PyResult<proptrade::units::UnitSystem> {
+        match name {
+            None => Ok(self.run.units),
+            Some(text) => text
+                .parse()
+                .map_err(|m: String| input(proptrade::InputError::field("units", m))),
+        }
+    }
+}
+
+/// `mission`: the study.
+#[pyfunction]
+fn mission(py: Python<'_>, src: SourceArg, kwargs: &str) -> PyResult<Study> {
+    let src = source(&src)?;
+    let req: api::MissionRequest = request("mission", kwargs)?;
+    let run = detached(py, || api::mission(&src, &req))?;
+    Ok(Study { run })
+}
+
+/// `sweep`: (JSON records, table, the folder written when `out` is given).
+#[pyfunction]
+#[pyo3(signature = (src, kwargs, out=None))]
+fn sweep<'py>(
+    py: Python<'py>,
+    src: SourceArg,
+    kwargs: &str,
+    out: Option<PathBuf>,
+) -> PyResult<(String, Bound<'py, PyBytes>, Option<PathBuf>)> {
+    let src = source(&src)?;
+    let req: api::SweepRequest = request("sweep", kwargs)?;
+    let (records, frame, written) = detached(py, || {
+        if let Some(dir) = &out {
+            proptrade::report::output::check(dir)?;
+        }
+        let run = api::sweep(&src, &req)?;
+        let written = out.as_deref().map(|dir| run.write(dir)).transpose()?;
+        Ok((run.json()?, run.frame()?, written))
+    })?;
+    Ok((json(&records)?, bytes(py, &frame)?, written))
+}
+
+/// `merge`: the parts of a sharded sweep joined into `out`; the path of its sweep.csv.
+#[pyfunction]
+fn merge(py: Python<'_>, out: PathBuf, parts: Vec<PathBuf>) -> PyResult<PathBuf> {
+    detached(py, || {
+        let dir = proptrade::report::sweep_merge::merge(&parts, &out)?;
+        Ok(dir.join("sweep.csv"))
+    })
+}
+
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("Error", m.py().get_type::<Error>())?;
+    m.add("InputError", m.py().get_type::<InputError>())?;
+    m.add_class::<Study>()?;
+    for f in [
+        wrap_pyfunction!(propeller_info, m)?,
+        wrap_pyfunction!(propeller_toml, m)?,
+        wrap_pyfunction!(analyze, m)?,
+        wrap_pyfunction!(optimize, m)?,
+        wrap_pyfunction!(map, m)?,
+        wrap_pyfunction!(polar, m)?,
+        wrap_pyfunction!(goldstein, m)?,
+        wrap_pyfunction!(mission, m)?,
+        wrap_pyfunction!(sweep, m)?,
+        wrap_pyfunction!(merge, m)?,
+    ] {
+        m.add_function(f)?;
+    }
+    Ok(())
+}

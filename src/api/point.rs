@@ -1,0 +1,333 @@
+//! `analyze` and `optimize`: one blade at one operating condition.
+
+use super::request::{HasUnknown, Quantity, Unknown, at_most_one};
+use crate::Result;
+use crate::aero::section::Compressibility;
+use crate::aero::strip::{Condition, ModelOptions, PitchTarget, STATION_RANGE, StripModel, Wake};
+use crate::aero::tiploss::TipLoss;
+use crate::analysis::BladePerformance;
+use crate::input::InputError;
+use crate::optimize::{self, Objective, Requirement};
+use crate::propeller::{self, Propeller};
+use crate::units::Kind;
+use serde::{Deserialize, Serialize};
+
+/// The operating condition: the advance ratio or the airspeed, the rotational speed and
+/// the altitude (ISA 1976; default sea level).
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(default)]
+pub struct ConditionRequest {
+    pub advance_ratio: Option<f64>,
+    pub speed: Option<Quantity>,
+    /// [rev/min]
+    pub rpm: Option<f64>,
+    pub altitude: Option<Quantity>,
+}
+
+impl ConditionRequest {
+    /// The condition, for `propeller` (whose diameter turns a speed into J).
+    pub fn condition(&self, propeller: &Propeller) -> Result<Condition> {
+        let altitude = self.altitude()?;
+        let rpm = self.rpm.ok_or_else(|| {
+            InputError::field("--rpm", "give the rotational speed [rev/min]".into())
+        })?;
+        at_most_one(&[
+            ("--advance-ratio", self.advance_ratio.is_some()),
+            ("--speed", self.speed.is_some()),
+        ])?;
+        match (&self.speed, self.advance_ratio) {
+            (Some(speed), _) => {
+                let v = speed.value("--speed", Kind::Speed)?;
+                if v <= 0.0 {
+                    return Err(InputError::field(
+                        "--speed",
+                        format!("{} must be positive", speed.text()),
+                    )
+                    .into());
+                }
+                Ok(Condition::from_speed(v, rpm, altitude, propeller.diameter)?)
+            }
+            (None, Some(j)) => Ok(Condition::new(j, rpm, altitude)?),
+            (None, None) => Err(InputError::field(
+                "--advance-ratio",
+                "give --advance-ratio or --speed".into(),
+            )
+            .into()),
+        }
+    }
+
+    /// The altitude [m] (0 when not given).
+    pub fn altitude(&self) -> Result<f64> {
+        Ok(match &self.altitude {
+            Some(a) => a.value("--altitude", Kind::Length)?,
+            None => 0.0,
+        })
+    }
+}
+
+/// Model options; a field left out takes the default of an input that does not choose
+/// (Goldstein, Kaplan, 40 stations, the displaced wake), or the mission file's own.
+#[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[serde(default)]
+pub struct ModelRequest {
+    pub tip_loss: Option<TipLoss>,
+    pub compressibility: Option<Compressibility>,
+    pub stations: Option<usize>,
+    pub wake: Option<Wake>,
+}
+
+impl ModelRequest {
+    /// The options over the defaults of an input that does not choose.
+    pub fn options(&self) -> Result<ModelOptions> {
+        let mut options = ModelOptions::for_inputs();
+        self.apply(&mut options)?;
+        Ok(options)
+    }
+
+    /// Sets the options given over `options` (a mission file's `[model]`).
+    pub fn apply(&self, options: &mut ModelOptions) -> Result<()> {
+        if let Some(n) = self.stations {
+            if !STATION_RANGE.contains(&n) {
+                return Err(InputError::field(
+                    "--stations",
+                    format!(
+                        "{n} must be from {} to {}",
+                        STATION_RANGE.start(),
+                        STATION_RANGE.end()
+                    ),
+                )
+                .into());
+            }
+            options.stations = n;
+        }
+        options.tip_loss = self.tip_loss.unwrap_or(options.tip_loss);
+        options.compressibility = self.compressibility.unwrap_or(options.compressibility);
+        options.wake = self.wake.unwrap_or(options.wake);
+        Ok(())
+    }
+
+    /// Whether any option is given.
+    pub fn is_empty(&self) -> bool {
+        self.tip_loss.is_none()
+            && self.compressibility.is_none()
+            && self.stations.is_none()
+            && self.wake.is_none()
+    }
+}
+
+/// A power or thrust, as a coefficient or a quantity: at most one of the four.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(default)]
+pub struct PitchRequest {
+    /// The blade angle at x = 0.75.
+    pub pitch: Option<Quantity>,
+    pub power_coefficient: Option<f64>,
+    pub thrust_coefficient: Option<f64>,
+    pub power: Option<Quantity>,
+    pub thrust: Option<Quantity>,
+}
+
+impl PitchRequest {
+    /// The power or thrust asked for, if any (`pitch` aside).
+    fn requirement(&self) -> Result<Option<Requirement>> {
+        at_most_one(&[
+            ("--pitch", self.pitch.is_some()),
+            ("--power", self.power.is_some()),
+            ("--power-coefficient", self.power_coefficient.is_some()),
+            ("--thrust", self.thrust.is_some()),
+            ("--thrust-coefficient", self.thrust_coefficient.is_some()),
+        ])?;
+        Ok(
+            match (
+                &self.power,
+                self.power_coefficient,
+                &self.thrust,
+                self.thrust_coefficient,
+            ) {
+                (Some(p), ..) => Some(Requirement::Power(p.value("--power", Kind::Power)?)),
+                (_, Some(cp), ..) => Some(Requirement::PowerCoefficient(cp)),
+                (_, _, Some(t), _) => Some(Requirement::Thrust(t.value("--thrust", Kind::Force)?)),
+                (.., Some(ct)) => Some(Requirement::ThrustCoefficient(ct)),
+                _ => None,
+            },
+        )
+    }
+}
+
+/// `analyze`: the file's blade at a condition, optionally re-pitched.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(default)]
+pub struct AnalyzeRequest {
+    #[serde(flatten)]
+    pub condition: ConditionRequest,
+    #[serde(flatten)]
+    pub pitch: PitchRequest,
+    #[serde(flatten)]
+    pub model: ModelRequest,
+    #[serde(flatten)]
+    pub unknown: Unknown,
+}
+
+impl HasUnknown for AnalyzeRequest {
+    fn unknown(&self) -> &Unknown {
+        &self.unknown
+    }
+}
+
+/// The result of `analyze`, as `--format json` prints it.
+#[derive(Debug, Serialize)]
+pub struct Analysis {
+    pub propeller: String,
+    #[serde(flatten)]
+    pub performance: BladePerformance,
+}
+
+/// `analyze`.
+pub fn analyze(propeller: &Propeller, request: &AnalyzeRequest) -> Result<Analysis> {
+    let cond = request.condition.condition(propeller)?;
+    let model = StripModel::new(propeller, &cond, &request.model.options()?)?;
+    let blade = model.table_blade()?;
+    let target = match &request.pitch.pitch {
+        Some(pitch) => {
+            request.pitch.requirement()?;
+            let beta = pitch.value("--pitch", Kind::Angle)?;
+            if !propeller::holds_blade_angle(beta) {
+                return Err(InputError::field(
+                    "--pitch",
+                    format!(
+                        "{} must be within +-{} deg (the blade angle at x = 0.75)",
+                        pitch.text(),
+                        propeller::MAX_BLADE_ANGLE_DEG
+                    ),
+                )
+                .into());
+            }
+            Some(PitchTarget::BladeAngle75(beta))
+        }
+        None => request.pitch.requirement()?.map(|r| r.pitch_target(&model)),
+    };
+    let (model, blade) = match target {
+        Some(t) => {
+            let (model, shift) = model.settled_shift(&blade, t, None)?;
+            (model, blade.shifted(shift))
+        }
+        None => (model.settled_for(&blade.beta, 0.0)?, blade),
+    };
+    Ok(Analysis {
+        propeller: propeller.name.clone(),
+        performance: BladePerformance::evaluate(&model, &blade),
+    })
+}
+
+/// The objective of `optimize`: at most one; maximum efficiency when none is given.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(default)]
+pub struct ObjectiveRequest {
+    pub max_efficiency: bool,
+    pub power_coefficient: Option<f64>,
+    pub power: Option<Quantity>,
+    pub thrust_coefficient: Option<f64>,
+    pub thrust: Option<Quantity>,
+    /// The family member at this Lagrange multiplier lambda (> 0).
+    pub multiplier: Option<f64>,
+    /// The family member at Lock's multiplier: lambda = 1/(J + 2 pi lambda_L).
+    pub lock_multiplier: Option<f64>,
+}
+
+/// `optimize`: the optimum twist at a condition.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(default)]
+pub struct OptimizeRequest {
+    #[serde(flatten)]
+    pub condition: ConditionRequest,
+    #[serde(flatten)]
+    pub objective: ObjectiveRequest,
+    #[serde(flatten)]
+    pub model: ModelRequest,
+    #[serde(flatten)]
+    pub unknown: Unknown,
+}
+
+impl HasUnknown for OptimizeRequest {
+    fn unknown(&self) -> &Unknown {
+        &self.unknown
+    }
+}
+
+/// The result of `optimize`, as `--format json` prints it, with the optimum blade as a
+/// propeller file's contents.
+#[derive(Debug, Serialize)]
+pub struct Optimum {
+    pub propeller: String,
+    pub mode: &'static str,
+    pub multiplier: f64,
+    pub beta_hub_deg: f64,
+    pub beta_tip_deg: f64,
+    pub total_twist_deg: f64,
+    #[serde(flatten)]
+    pub performance: BladePerformance,
+    /// The optimum blade as a propeller (`to_toml()` is the file `analyze` reads back).
+    #[serde(skip)]
+    pub blade: Propeller,
+}
+
+/// `optimize`.
+pub fn optimize(propeller: &Propeller, request: &OptimizeRequest) -> Result<Optimum> {
+    let cond = request.condition.condition(propeller)?;
+    let model = StripModel::new(propeller, &cond, &request.model.options()?)?;
+    let o = &request.objective;
+    at_most_one(&[
+        ("--max-efficiency", o.max_efficiency),
+        ("--power", o.power.is_some()),
+        ("--power-coefficient", o.power_coefficient.is_some()),
+        ("--thrust", o.thrust.is_some()),
+        ("--thrust-coefficient", o.thrust_coefficient.is_some()),
+        ("--multiplier", o.multiplier.is_some()),
+        ("--lock-multiplier", o.lock_multiplier.is_some()),
+    ])?;
+    let required = PitchRequest {
+        pitch: None,
+        power_coefficient: o.power_coefficient,
+        thrust_coefficient: o.thrust_coefficient,
+        power: o.power.clone(),
+        thrust: o.thrust.clone(),
+    }
+    .requirement()?;
+    let objective = if let Some(r) = required {
+        r.objective(&model)
+    } else if let Some(lambda) = o.multiplier {
+        Objective::Multiplier { lambda }
+    } else if let Some(lambda_lock) = o.lock_multiplier {
+        Objective::LockMultiplier { lambda_lock }
+    } else {
+        Objective::MaxEfficiency
+    };
+    let (model, design) =
+        optimize::optimize_settled(&model, objective).map_err(|e| match required {
+            Some(r) => r.explain(&model, e),
+            None => e,
+        })?;
+    let mut performance = BladePerformance::evaluate(&model, &design.blade);
+    performance
+        .warnings
+        .extend(optimize::own_blade_note(&model, &design));
+    let blade = &design.blade;
+    Ok(Optimum {
+        propeller: propeller.name.clone(),
+        mode: objective.mode(),
+        multiplier: design.multiplier,
+        beta_hub_deg: blade.beta_hub.to_degrees(),
+        beta_tip_deg: blade.beta_tip.to_degrees(),
+        total_twist_deg: blade.total_twist().to_degrees(),
+        blade: blade.as_propeller(
+            propeller,
+            format!(
+                "{} (optimised: {}, J = {:.4})",
+                propeller.name,
+                objective.mode(),
+                cond.advance_ratio
+            ),
+        ),
+        performance,
+    })
+}

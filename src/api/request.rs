@@ -1,0 +1,88 @@
+//! What every request shares: quantities given as unit strings or SI numbers, and the
+//! refusal of fields that a command does not take.
+
+use crate::input::InputError;
+use crate::units::{self, Kind};
+use serde::Deserialize;
+use serde::de::DeserializeOwned;
+use std::collections::BTreeMap;
+
+/// A quantity as the user wrote it: a number with its unit (`"300 kt"`, as in the input
+/// files and on the command line) or a plain number in SI units (m, m/s, W, N, rad).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(untagged)]
+pub enum Quantity {
+    Si(f64),
+    Text(String),
+}
+
+impl From<&str> for Quantity {
+    fn from(text: &str) -> Self {
+        Quantity::Text(text.to_string())
+    }
+}
+
+impl From<String> for Quantity {
+    fn from(text: String) -> Self {
+        Quantity::Text(text)
+    }
+}
+
+impl Quantity {
+    /// The value in SI units; `field` names the flag in an error.
+    pub fn value(&self, field: &str, kind: Kind) -> Result<f64, InputError> {
+        match self {
+            Quantity::Text(text) => Ok(units::parse(field, text, kind)?),
+            Quantity::Si(v) if v.is_finite() => Ok(*v),
+            Quantity::Si(v) => Err(InputError::field(
+                field,
+                format!("{v} is not a finite number"),
+            )),
+        }
+    }
+
+    /// As written, for messages.
+    pub fn text(&self) -> String {
+        match self {
+            Quantity::Text(text) => text.clone(),
+            Quantity::Si(v) => v.to_string(),
+        }
+    }
+}
+
+/// The fields of a request that no part of it took (collected by `#[serde(flatten)]`).
+pub(super) type Unknown = BTreeMap<String, serde_json::Value>;
+
+/// A request of `command` from its JSON object (the Python package's keyword arguments):
+/// a malformed field names itself, and a field that `command` does not take is refused.
+pub fn from_json<T: DeserializeOwned + HasUnknown>(
+    command: &str,
+    json: &str,
+) -> Result<T, InputError> {
+    let request: T =
+        serde_json::from_str(json).map_err(|e| InputError::field(command, format!("{e}")))?;
+    if let Some(name) = request.unknown().keys().next() {
+        return Err(InputError::field(
+            name,
+            format!("is not an option of {command}"),
+        ));
+    }
+    Ok(request)
+}
+
+/// A request with a catch-all for the fields it does not take.
+pub trait HasUnknown {
+    fn unknown(&self) -> &BTreeMap<String, serde_json::Value>;
+}
+
+/// At most one of a group of fields that exclude each other (the command line's groups).
+pub(super) fn at_most_one(given: &[(&str, bool)]) -> Result<(), InputError> {
+    let set: Vec<&str> = given.iter().filter(|(_, g)| *g).map(|(n, _)| *n).collect();
+    if set.len() > 1 {
+        return Err(InputError::field(
+            set[1],
+            format!("cannot be given with {}: choose one", set[0]),
+        ));
+    }
+    Ok(())
+}

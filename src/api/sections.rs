@@ -1,0 +1,500 @@
+//! `map` (a blade's off-design map), `polar` (the section a station uses) and `goldstein`
+//! (the tip-loss factor).
+
+use super::request::{HasUnknown, Quantity, Unknown, at_most_one};
+use super::{ConditionRequest, ModelRequest};
+use crate::Result;
+use crate::aero::flap::{self, Flap};
+use crate::aero::goldstein_table;
+use crate::aero::section::Compressibility;
+use crate::aero::strip::{Condition, ModelOptions, Station, StripModel};
+use crate::aero::tiploss;
+use crate::input::InputError;
+use crate::map::{MapCondition, MapPoint};
+use crate::propeller::{Propeller, REYNOLDS_RANGE};
+use crate::report::{self, table};
+use crate::units::{self, Kind};
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// The most points along one axis of a map.
+const MAX_COUNT: usize = 10_000;
+
+/// `map`: the advance ratios or airspeeds (`START..END:COUNT`), the rpm, the altitude and
+/// the collective settings (blade angles at x = 0.75; default: the file's own).
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(default)]
+pub struct MapRequest {
+    pub advance_ratio: Option<String>,
+    pub speed: Option<String>,
+    pub rpm: Option<f64>,
+    pub altitude: Option<Quantity>,
+    pub pitch: Vec<Quantity>,
+    pub pitch_range: Option<String>,
+    #[serde(flatten)]
+    pub model: ModelRequest,
+    #[serde(flatten)]
+    pub unknown: Unknown,
+}
+
+impl HasUnknown for MapRequest {
+    fn unknown(&self) -> &Unknown {
+        &self.unknown
+    }
+}
+
+/// A map, as `map --format json` prints it.
+#[derive(Debug, Serialize)]
+pub struct MapRun {
+    pub propeller: String,
+    pub rpm: f64,
+    pub altitude_m: f64,
+    pub wake: &'static str,
+    pub points: Vec<MapPoint>,
+    /// The title of its table and plots.
+    #[serde(skip)]
+    pub title: String,
+}
+
+impl MapRun {
+    /// The map's table.
+    pub fn frame(&self) -> Result<table::Frame> {
+        Ok(report::map::frame_of(&self.points)?)
+    }
+
+    /// Writes the table and the plots into `out` (atomically).
+    pub fn write(&self, out: &Path) -> Result<PathBuf> {
+        Ok(report::map::write(&self.points, &self.title, out)?)
+    }
+}
+
+fn range(flag: &str, text: &str, kind: Option<Kind>) -> Result<Vec<f64>> {
+    Ok(units::parse_range(flag, text, kind, MAX_COUNT)
+        .map_err(|m| InputError::field(flag, format!("'{text}': {m}")))?
+        .values)
+}
+
+/// `map`.
+pub fn map(propeller: &Propeller, request: &MapRequest) -> Result<MapRun> {
+    let r = request;
+    let altitude = ConditionRequest {
+        altitude: r.altitude.clone(),
+        ..Default::default()
+    }
+    .altitude()?;
+    let rpm = r
+        .rpm
+        .ok_or_else(|| InputError::field("--rpm", "give the rotational speed [rev/min]".into()))?;
+    if !(rpm > 0.0 && rpm.is_finite()) {
+        return Err(InputError::field("--rpm", format!("{rpm} must be positive")).into());
+    }
+    at_most_one(&[
+        ("--advance-ratio", r.advance_ratio.is_some()),
+        ("--speed", r.speed.is_some()),
+    ])?;
+    at_most_one(&[
+        ("--pitch", !r.pitch.is_empty()),
+        ("--pitch-range", r.pitch_range.is_some()),
+    ])?;
+    let n_d = rpm / 60.0 * propeller.diameter;
+    let advance_ratios = match (&r.advance_ratio, &r.speed) {
+        (Some(j), _) => range("--advance-ratio", j, None)?,
+        (None, Some(v)) => range("--speed", v, Some(Kind::Speed))?
+            .into_iter()
+            .map(|v| v / n_d)
+            .collect(),
+        (None, None) => {
+            return Err(InputError::field(
+                "--advance-ratio",
+                "give the advance ratios (e.g. --advance-ratio 0.2..2.4:23) or the airspeeds (--speed 60kt..320kt:27)".into(),
+            )
+            .into());
+        }
+    };
+    if let Some(bad) = advance_ratios.iter().find(|&&j| j <= 0.0) {
+        return Err(InputError::field(
+            "--advance-ratio",
+            format!("{bad} must be positive (a static propeller has no advance ratio to map)"),
+        )
+        .into());
+    }
+    let pitches = match (&r.pitch_range, r.pitch.as_slice()) {
+        (Some(range_text), _) => range("--pitch-range", range_text, Some(Kind::Angle))?,
+        (None, []) => vec![propeller.blade_angle(0.75).ok_or_else(|| {
+            InputError::field(
+                "propeller.span.beta",
+                "the map flies the file's blade: give its blade angles".into(),
+            )
+        })?],
+        (None, given) => given
+            .iter()
+            .map(|p| Ok(p.value("--pitch", Kind::Angle)?))
+            .collect::<Result<_>>()?,
+    };
+    if let Some(bad) = pitches
+        .iter()
+        .find(|p| p.abs() >= std::f64::consts::FRAC_PI_2)
+    {
+        return Err(InputError::field(
+            "--pitch",
+            format!("{} deg must be within +-90 deg", bad.to_degrees()),
+        )
+        .into());
+    }
+    let options = r.model.options()?;
+    let at = MapCondition { rpm, altitude };
+    let points = crate::map::map(propeller, None, &advance_ratios, &pitches, at, &options)?;
+    Ok(MapRun {
+        title: format!(
+            "{}: off-design map at {} rpm, {} m ({} wake)",
+            propeller.name,
+            table::short_number(rpm, 6),
+            table::short_number(altitude, 6),
+            options.wake
+        ),
+        propeller: propeller.name.clone(),
+        rpm,
+        altitude_m: altitude,
+        wake: options.wake.name(),
+        points,
+    })
+}
+
+/// `polar`: the station, where the section is taken (a condition, or a Reynolds and Mach
+/// number; with neither, the section's reference Reynolds number at Mach 0), the angles of
+/// attack, and optionally a trailing-edge flap.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(default)]
+pub struct PolarRequest {
+    pub x: f64,
+    pub advance_ratio: Option<f64>,
+    pub speed: Option<Quantity>,
+    pub rpm: Option<f64>,
+    pub altitude: Option<Quantity>,
+    pub reynolds: Option<f64>,
+    pub mach: Option<f64>,
+    pub compressibility: Compressibility,
+    /// From, to and step [deg].
+    pub alpha: [f64; 3],
+    pub flap_chord: Option<f64>,
+    pub flap_deflection: Option<Quantity>,
+    pub flap_effectiveness: f64,
+    pub flap_drag_factor: f64,
+    #[serde(flatten)]
+    pub unknown: Unknown,
+}
+
+impl Default for PolarRequest {
+    fn default() -> Self {
+        Self {
+            x: 0.75,
+            advance_ratio: None,
+            speed: None,
+            rpm: None,
+            altitude: None,
+            reynolds: None,
+            mach: None,
+            compressibility: Compressibility::Kaplan,
+            alpha: [-10.0, 25.0, 0.5],
+            flap_chord: None,
+            flap_deflection: None,
+            flap_effectiveness: flap::DEFAULT_EFFECTIVENESS,
+            flap_drag_factor: flap::DEFAULT_DRAG_FACTOR,
+            unknown: Unknown::new(),
+        }
+    }
+}
+
+impl HasUnknown for PolarRequest {
+    fn unknown(&self) -> &Unknown {
+        &self.unknown
+    }
+}
+
+/// A section polar, as `polar --format json` prints it.
+#[derive(Debug, Serialize)]
+pub struct PolarRun {
+    pub propeller: String,
+    pub x: f64,
+    pub mach: f64,
+    pub reynolds: f64,
+    pub kind: &'static str,
+    pub warnings: Vec<String>,
+    pub points: Vec<report::polar::PolarPoint>,
+    /// Where the section is taken (station, Reynolds and Mach numbers), for titles.
+    #[serde(skip)]
+    pub place: String,
+}
+
+impl PolarRun {
+    /// The polar's table.
+    pub fn frame(&self) -> Result<table::Frame> {
+        Ok(report::polar::frame_of(&self.points)?)
+    }
+
+    /// Writes the table and the plots into `out` (atomically).
+    pub fn write(&self, out: &Path) -> Result<PathBuf> {
+        Ok(report::polar::write(&self.points, &self.place, out)?)
+    }
+}
+
+/// `polar`.
+pub fn polar(propeller: &Propeller, request: &PolarRequest) -> Result<PolarRun> {
+    let r = request;
+    if !(r.x >= propeller.hub_ratio && r.x < 1.0) {
+        return Err(InputError::field(
+            "--x",
+            format!(
+                "{} must be from the hub ratio {} to below 1",
+                r.x, propeller.hub_ratio
+            ),
+        )
+        .into());
+    }
+    let [from, to, step] = r.alpha;
+    if !(from < to && step > 0.0 && (to - from) / step <= 10_000.0 && from >= -90.0 && to <= 90.0) {
+        return Err(InputError::field(
+            "--alpha",
+            "give FROM TO STEP in deg with -90 <= FROM < TO <= 90 and at most 10000 steps".into(),
+        )
+        .into());
+    }
+    let mut station = polar_station(r, propeller)?;
+    let shift = match (r.flap_chord, &r.flap_deflection) {
+        (Some(e), Some(d)) => {
+            let delta = d.value("--flap-deflection", Kind::Angle)?;
+            let flap = polar_flap(e, delta, r.flap_effectiveness, r.flap_drag_factor)?;
+            station.extra_drag = flap.drag_per_deflection_squared() * delta * delta;
+            flap.angle_per_deflection() * delta
+        }
+        (None, None) => 0.0,
+        (Some(_), None) => {
+            return Err(InputError::field(
+                "--flap-deflection",
+                "give the flap's deflection with its chord (--flap-chord)".into(),
+            )
+            .into());
+        }
+        (None, Some(_)) => {
+            return Err(InputError::field(
+                "--flap-chord",
+                "give the flap's chord fraction with its deflection (--flap-deflection)".into(),
+            )
+            .into());
+        }
+    };
+    let points = report::polar::sample(&station, from, to, step, shift);
+    Ok(PolarRun {
+        propeller: propeller.name.clone(),
+        x: station.x,
+        mach: station.polar.mach,
+        reynolds: station.reynolds,
+        kind: match (&station.parametric, &station.table) {
+            (Some(_), _) => "parametric",
+            (None, Some(_)) => "table",
+            (None, None) => "quartic",
+        },
+        warnings: Vec::new(),
+        place: report::polar::describe(&station),
+        points,
+    })
+}
+
+/// The flap of `polar`'s fields, checked as the mission file's is.
+fn polar_flap(e: f64, delta: f64, eta: f64, k: f64) -> Result<Flap> {
+    let bad = |flag: &str, message: String| Err(InputError::field(flag, message).into());
+    if !(0.05..=0.5).contains(&e) {
+        return bad(
+            "--flap-chord",
+            format!("{e} must be from 0.05 to 0.5 (the flap's share of the chord)"),
+        );
+    }
+    if delta.is_nan() || delta.abs() > 30f64.to_radians() {
+        return bad(
+            "--flap-deflection",
+            format!("{:.3} deg must be within +-30 deg", delta.to_degrees()),
+        );
+    }
+    if !(0.01..=1.0).contains(&eta) {
+        return bad(
+            "--flap-effectiveness",
+            format!("{eta} must be from 0.01 to 1"),
+        );
+    }
+    if !(0.0..=10.0).contains(&k) {
+        return bad("--flap-drag-factor", format!("{k} must be from 0 to 10"));
+    }
+    Ok(Flap {
+        chord_fraction: e,
+        effectiveness: eta,
+        drag_factor: k,
+    })
+}
+
+/// The station whose section `polar` shows: at the operating condition, or at the given
+/// (or the section's reference) Reynolds and Mach numbers.
+fn polar_station(r: &PolarRequest, propeller: &Propeller) -> Result<Station> {
+    let options = ModelOptions {
+        compressibility: r.compressibility,
+        ..Default::default()
+    };
+    let at_condition = r.rpm.is_some() || r.advance_ratio.is_some() || r.speed.is_some();
+    if at_condition {
+        if let Some(flag) = [("--reynolds", r.reynolds), ("--mach", r.mach)]
+            .iter()
+            .find_map(|(f, v)| v.map(|_| *f))
+        {
+            return Err(InputError::field(
+                flag,
+                "cannot be given with an operating condition (--rpm, --advance-ratio, --speed), which sets it".into(),
+            )
+            .into());
+        }
+        let condition = ConditionRequest {
+            advance_ratio: r.advance_ratio,
+            speed: r.speed.clone(),
+            rpm: r.rpm,
+            altitude: r.altitude.clone(),
+        };
+        let cond = condition.condition(propeller)?;
+        return Ok(StripModel::new(propeller, &cond, &options)?.station_at(r.x)?);
+    }
+    let mach = r.mach.unwrap_or(0.0);
+    if !(0.0..1.0).contains(&mach) {
+        return Err(
+            InputError::field("--mach", format!("{mach} must be from 0 to below 1")).into(),
+        );
+    }
+    let reynolds = match (r.reynolds, propeller.reference_reynolds(r.x)) {
+        (Some(re), _) if (REYNOLDS_RANGE.0..=REYNOLDS_RANGE.1).contains(&re) => re,
+        (Some(re), _) => {
+            return Err(InputError::field(
+                "--reynolds",
+                format!(
+                    "{re:e} must be from {:e} to {:e}",
+                    REYNOLDS_RANGE.0, REYNOLDS_RANGE.1
+                ),
+            )
+            .into());
+        }
+        (None, Some(re)) => re,
+        // The quartic polar has no Reynolds number: any value shows the same polar.
+        (None, None) => 1e6,
+    };
+    // A slow placeholder condition (tip speed 50 m/s at J = 1), whose kinematics do not
+    // enter the section's polar.
+    let rpm = 60.0 * 50.0 / (std::f64::consts::PI * propeller.diameter);
+    let placeholder = Condition::new(1.0, rpm, 0.0)?;
+    let model = StripModel::new(propeller, &placeholder, &options)?;
+    Ok(model.station_with_flow(r.x, mach, reynolds)?)
+}
+
+/// `goldstein`: the blade count, the wake pitch (as 1/l, l or J = pi l; one of them) and
+/// the stations (default 0.1, 0.2, ..., 0.9, 0.95, 0.975, 1).
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(default)]
+pub struct GoldsteinRequest {
+    pub blades: Option<u32>,
+    pub inv_pitch: Option<f64>,
+    pub pitch: Option<f64>,
+    pub advance_ratio: Option<f64>,
+    pub x: Option<Vec<f64>>,
+    #[serde(flatten)]
+    pub unknown: Unknown,
+}
+
+impl HasUnknown for GoldsteinRequest {
+    fn unknown(&self) -> &Unknown {
+        &self.unknown
+    }
+}
+
+/// One station of [`GoldsteinTable`].
+#[derive(Debug, Serialize)]
+pub struct GoldsteinRow {
+    pub x: f64,
+    pub goldstein_g0: f64,
+    pub goldstein_k: f64,
+    pub prandtl_g0: f64,
+}
+
+/// Goldstein's factor over the span, beside Prandtl's, as `goldstein --format json`
+/// prints it.
+#[derive(Debug, Serialize)]
+pub struct GoldsteinTable {
+    pub blades: u32,
+    pub pitch: f64,
+    pub inv_pitch: f64,
+    pub advance_ratio: f64,
+    /// Empty: the lifting line has no regime to warn of; kept so that every command's
+    /// JSON has `warnings`.
+    pub warnings: Vec<String>,
+    pub points: Vec<GoldsteinRow>,
+}
+
+impl GoldsteinTable {
+    /// The table.
+    pub fn frame(&self) -> Result<table::Frame> {
+        let p = &self.points;
+        Ok(table::frame(vec![
+            table::float_column("x", p.iter().map(|r| r.x)),
+            table::float_column("goldstein_g0", p.iter().map(|r| r.goldstein_g0)),
+            table::float_column("goldstein_k", p.iter().map(|r| r.goldstein_k)),
+            table::float_column("prandtl_g0", p.iter().map(|r| r.prandtl_g0)),
+        ])?)
+    }
+}
+
+/// `goldstein`.
+pub fn goldstein(request: &GoldsteinRequest) -> Result<GoldsteinTable> {
+    let r = request;
+    let blades = r.blades.ok_or_else(|| {
+        InputError::field("--blades", "give the number of blades B (>= 2)".into())
+    })?;
+    at_most_one(&[
+        ("--inv-pitch", r.inv_pitch.is_some()),
+        ("--wake-pitch", r.pitch.is_some()),
+        ("--advance-ratio", r.advance_ratio.is_some()),
+    ])?;
+    let pitch = match (r.inv_pitch, r.pitch, r.advance_ratio) {
+        (Some(inv), _, _) if inv > 0.0 => 1.0 / inv,
+        (Some(inv), _, _) => {
+            return Err(InputError::field("--inv-pitch", format!("{inv} must be positive")).into());
+        }
+        (_, Some(l), _) => l,
+        (_, _, Some(j)) => j / std::f64::consts::PI,
+        _ => {
+            return Err(InputError::field(
+                "--inv-pitch",
+                "give the wake pitch: --inv-pitch, --wake-pitch or --advance-ratio".into(),
+            )
+            .into());
+        }
+    };
+    let solution = goldstein_table::cached(blades, pitch)?;
+    let xs = r.x.clone().unwrap_or_else(|| {
+        vec![
+            0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.85, 0.9, 0.95, 0.975, 1.0,
+        ]
+    });
+    if let Some(bad) = xs.iter().find(|x| !(**x > 0.0 && **x <= 1.0)) {
+        return Err(InputError::field("--x", format!("{bad} must be in (0, 1]")).into());
+    }
+    let j = pitch * std::f64::consts::PI;
+    Ok(GoldsteinTable {
+        warnings: Vec::new(),
+        blades,
+        pitch,
+        inv_pitch: 1.0 / pitch,
+        advance_ratio: j,
+        points: xs
+            .iter()
+            .map(|&x| GoldsteinRow {
+                x,
+                goldstein_g0: solution.factor(x),
+                goldstein_k: solution.circulation(x),
+                prandtl_g0: tiploss::prandtl(f64::from(blades), j, x),
+            })
+            .collect(),
+    })
+}

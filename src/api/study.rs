@@ -1,0 +1,275 @@
+//! `mission` (one study) and `sweep` (a grid of studies).
+
+use super::ModelRequest;
+use super::request::{HasUnknown, Unknown};
+use super::source::Source;
+use crate::Result;
+use crate::input::InputError;
+use crate::mission::study::{self, Study};
+use crate::report::{self, mission::Tables, table};
+use crate::sweep::{self, PartManifest, SweepPoint, Template, Vary};
+use crate::units::UnitSystem;
+use serde::Deserialize;
+use std::path::{Path, PathBuf};
+
+/// `mission`: model options over the file's `[model]`, and the authorities [deg] at which
+/// every mechanism of the file is also evaluated.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(default)]
+pub struct MissionRequest {
+    #[serde(flatten)]
+    pub model: ModelRequest,
+    pub authority: Vec<f64>,
+    #[serde(flatten)]
+    pub unknown: Unknown,
+}
+
+impl HasUnknown for MissionRequest {
+    fn unknown(&self) -> &Unknown {
+        &self.unknown
+    }
+}
+
+/// A mission study with every table of it, and the units its file prints in.
+pub struct MissionRun {
+    pub study: Study,
+    pub tables: Tables,
+    /// The mission file's units (from its first segment's altitude).
+    pub units: UnitSystem,
+}
+
+impl MissionRun {
+    /// The study as `mission --format json` prints it.
+    pub fn json(&self) -> report::mission::JsonSummary {
+        report::mission::json_summary(&self.study, &self.tables.rows)
+    }
+
+    /// The readable summary: the answer first, then the tables, in `units`.
+    pub fn text(&self, units: UnitSystem) -> Result<String> {
+        Ok(report::mission::text_summary(
+            &self.study,
+            &self.tables,
+            units,
+        )?)
+    }
+
+    /// Writes the tables, plots and `report.md` into `out` (atomically), in `units`.
+    pub fn write(&self, out: &Path, units: UnitSystem) -> Result<PathBuf> {
+        Ok(report::mission::write(
+            &self.study,
+            &self.tables,
+            units,
+            out,
+        )?)
+    }
+}
+
+/// `mission`: the study and every table of it.
+pub fn mission(source: &Source, request: &MissionRequest) -> Result<MissionRun> {
+    let mut mission = source.mission()?;
+    request.model.apply(&mut mission.options)?;
+    mission.authority = crate::mission::mechanisms::authority_limits(&request.authority)?;
+    if !mission.authority.is_empty() && mission.mechanisms.is_empty() {
+        return Err(InputError::field(
+            "--authority",
+            "the mission has no [[mechanism]] to evaluate: add one (see the README's mechanisms section)".into(),
+        )
+        .into());
+    }
+    let study = study::run(&mission)?;
+    let tables = Tables::build(&study)?;
+    Ok(MissionRun {
+        study,
+        tables,
+        units: mission.units,
+    })
+}
+
+/// `sweep`: the fields to vary (`SEGMENT.FIELD=START..END:COUNT`), the worker threads
+/// (default: every core), the part of a sharded sweep (`I/N`, or `auto` in a Slurm job
+/// array) and model options over the file's.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(default)]
+pub struct SweepRequest {
+    pub vary: Vec<String>,
+    pub threads: Option<usize>,
+    pub shard: Option<String>,
+    #[serde(flatten)]
+    pub model: ModelRequest,
+    #[serde(flatten)]
+    pub unknown: Unknown,
+}
+
+impl HasUnknown for SweepRequest {
+    fn unknown(&self) -> &Unknown {
+        &self.unknown
+    }
+}
+
+/// The most worker threads a sweep takes.
+const MAX_THREADS: usize = 256;
+
+/// The worker threads of `--threads` (default: every core).
+pub fn threads(asked: Option<usize>) -> Result<usize> {
+    match asked {
+        Some(n) if (1..=MAX_THREADS).contains(&n) => Ok(n),
+        Some(n) => Err(InputError::field(
+            "--threads",
+            format!("{n} must be from 1 to {MAX_THREADS}"),
+        )
+        .into()),
+        None => Ok(std::thread::available_parallelism().map_or(1, |n| n.get())),
+    }
+}
+
+/// A sweep checked and ready to run.
+pub struct SweepRun {
+    template: Template,
+    vary_text: Vec<String>,
+    pub varies: Vec<Vary>,
+    /// Points in the full grid.
+    pub grid_size: usize,
+    /// This part, `(I, N)`, of a sharded sweep.
+    pub shard: Option<(usize, usize)>,
+    /// Points this run computes.
+    pub total: usize,
+    threads: usize,
+    /// A note on how the varied fields move the aircraft's drag, if any.
+    pub note: Option<String>,
+    /// The points, once run.
+    pub points: Vec<SweepPoint>,
+}
+
+impl SweepRun {
+    /// Reads and checks the sweep: the mission, the fields varied, the shard, the threads.
+    pub fn new(source: &Source, request: &SweepRequest) -> Result<Self> {
+        let mut template = Template::new(source.mission()?);
+        if !request.model.is_empty() {
+            // Checked as a mission's options are; then set over the template's.
+            request.model.apply(&mut template.base().options.clone())?;
+            let m = &request.model;
+            template.override_model(m.tip_loss, m.compressibility, m.stations, m.wake);
+        }
+        if request.vary.is_empty() {
+            return Err(InputError::field(
+                "--vary",
+                "give at least one field to vary, e.g. dash.speed=220kt..320kt:11".into(),
+            )
+            .into());
+        }
+        let segments = template.segment_names();
+        let mechanisms = template.mechanism_names();
+        let varies = request
+            .vary
+            .iter()
+            .map(|v| sweep::parse_vary(v, &segments, &mechanisms))
+            .collect::<std::result::Result<Vec<_>, _>>()?;
+        let grid_size = sweep::check_grid(&varies)?;
+        let shard = match request.shard.as_deref() {
+            Some("auto") => Some(sweep::shard_from_slurm(&|name| std::env::var(name).ok())?),
+            Some(text) => Some(sweep::parse_shard(text)?),
+            None => None,
+        };
+        // The first point must make a valid mission: a vary of a field the segment cannot
+        // take is an input error, not a failed point.
+        let first: Vec<f64> = varies.iter().map(|v| v.values[0]).collect();
+        template.mission(&varies, &first)?;
+        Ok(Self {
+            note: sweep::cd0_note(&template, &varies),
+            total: grid_size.div_ceil(shard.map_or(1, |s| s.1)),
+            threads: threads(request.threads)?,
+            template,
+            vary_text: request.vary.clone(),
+            varies,
+            grid_size,
+            shard,
+            points: Vec::new(),
+        })
+    }
+
+    /// Runs every point of the sweep (or of its part) on the threads asked for, calling
+    /// `tick` after each.
+    pub fn run(&mut self, tick: &(dyn Fn() + Sync)) -> Result<()> {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(self.threads)
+            .build()
+            .map_err(|e| report::ReportError::output("starting worker threads", e))?;
+        self.points = pool.install(|| sweep::run(&self.template, &self.varies, self.shard, tick));
+        Ok(())
+    }
+
+    /// The sweep's table: one row per point.
+    pub fn frame(&self) -> Result<table::Frame> {
+        let counts = report::sweep::Counts::of(self.template.base());
+        Ok(report::sweep::frame_of(
+            &self.points,
+            &self.varies,
+            &self.template.segment_names(),
+            counts,
+        )?)
+    }
+
+    /// Each distinct warning of the points, once.
+    pub fn warnings(&self) -> Vec<String> {
+        let mut seen = std::collections::BTreeSet::new();
+        for p in self.points.iter().filter_map(|p| p.result.as_ref().ok()) {
+            seen.extend(p.warnings.iter().cloned());
+        }
+        seen.into_iter().collect()
+    }
+
+    /// The table as JSON records, with each point's warnings as an array of strings (as in
+    /// the other commands' JSON).
+    pub fn json(&self) -> Result<serde_json::Value> {
+        let mut records = table::to_json_records(&self.frame()?);
+        if let Some(rows) = records.as_array_mut() {
+            for (row, p) in rows.iter_mut().zip(&self.points) {
+                let list: Vec<String> = p
+                    .result
+                    .as_ref()
+                    .map(|r| r.warnings.clone())
+                    .unwrap_or_default();
+                row["warnings"] = serde_json::json!(list);
+            }
+        }
+        Ok(records)
+    }
+
+    /// Writes `sweep.csv`, `.parquet`, `.md` and `saving.svg` into `out` (atomically), and
+    /// a part's `part.json`, which `merge` reads.
+    pub fn write(&self, out: &Path) -> Result<PathBuf> {
+        let part = self.shard.map(|s| PartManifest {
+            mission_checksum: self.template.checksum(),
+            varies: self.vary_text.clone(),
+            axes: self.varies.iter().map(Vary::axis).collect(),
+            grid_size: self.grid_size,
+            shard: s,
+            points: self.points.iter().map(|p| p.index).collect(),
+        });
+        let df = self.frame()?;
+        Ok(report::sweep::write(
+            &df,
+            &self.points,
+            &self.varies,
+            part.as_ref(),
+            out,
+        )?)
+    }
+
+    /// The one-screen summary of a sweep written to a folder.
+    pub fn summary(&self) -> String {
+        report::sweep::summary(&self.points, &self.varies, self.grid_size)
+    }
+
+    /// Every point as a readable table.
+    pub fn terminal_table(&self) -> String {
+        report::sweep::terminal_table(&self.points, &self.varies)
+    }
+}
+
+/// `sweep`: the sweep, run.
+pub fn sweep(source: &Source, request: &SweepRequest) -> Result<SweepRun> {
+    let mut run = SweepRun::new(source, request)?;
+    run.run(&|| {})?;
+    Ok(run)
+}
