@@ -118,11 +118,27 @@ class Optimum(Analysis):
 
     def __init__(self, data: Dict[str, Any], table: pl.DataFrame, blade_toml: str):
         super().__init__(data, table)
+        self.blade_toml = blade_toml
         self.propeller = Propeller.from_toml_text(blade_toml)
 
     def write(self, path: PathLike, force: bool = False) -> Path:
-        """Writes the optimum blade as a propeller file."""
-        return self.propeller.write(path, force=force)
+        """Writes the optimum blade as a propeller file, the one that
+        ``optimize --write-blade`` writes."""
+        return _write_new(path, self.blade_toml, force)
+
+
+def _write_new(path: PathLike, text: str, force: bool) -> Path:
+    """Writes ``text`` to ``path`` whole or not at all; refuses to replace a file unless
+    ``force``."""
+    path = Path(path)
+    if path.is_dir():
+        raise InputError(f"{path} is a folder; give a file name such as blade.toml")
+    if path.exists() and not force:
+        raise InputError(f"{path} exists; pass force=True to replace it")
+    partial = path.with_name(f".{path.name}.partial")
+    partial.write_text(text)
+    os.replace(partial, path)
+    return path
 
 
 class Propeller:
@@ -176,16 +192,7 @@ class Propeller:
 
     def write(self, path: PathLike, force: bool = False) -> Path:
         """Writes the propeller file (refuses to replace a file unless ``force``)."""
-        path = Path(path)
-        if path.is_dir():
-            raise InputError(f"{path} is a folder; give a file name such as blade.toml")
-        if path.exists() and not force:
-            raise InputError(f"{path} exists; pass force=True to replace it")
-        text = self.to_toml()
-        partial = path.with_name(f".{path.name}.partial")
-        partial.write_text(text)
-        os.replace(partial, path)
-        return path
+        return _write_new(path, self.to_toml(), force)
 
     def analyze(self, **kwargs: Any) -> Analysis:
         """See :func:`analyze`."""
@@ -446,7 +453,7 @@ class Study:
         return Path(self._native.write(os.fspath(out), units))
 
     def __repr__(self) -> str:
-        return f"<Study {self.summary.get('mission', '')!r}: tables {sorted(self.tables)}>"
+        return f"<Study {self.summary.get('name', '')!r}: tables {sorted(self.tables)}>"
 
 
 class Mission:

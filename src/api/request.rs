@@ -86,3 +86,56 @@ pub(super) fn at_most_one(given: &[(&str, bool)]) -> Result<(), InputError> {
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::api::{AnalyzeRequest, OptimizeRequest};
+
+    #[test]
+    fn requests_read_their_fields_and_refuse_others_by_name() {
+        let r: AnalyzeRequest = from_json(
+            "analyze",
+            r#"{"advance_ratio": 1.2, "rpm": 2000, "speed": null, "altitude": "5000 ft",
+                "thrust": 3000, "wake": "light", "stations": 24}"#,
+        )
+        .unwrap();
+        assert_eq!(r.condition.advance_ratio, Some(1.2));
+        assert_eq!(r.condition.rpm, Some(2000.0));
+        assert_eq!(r.condition.speed, None);
+        assert_eq!(r.pitch.thrust, Some(Quantity::Si(3000.0)));
+        assert_eq!(r.model.wake, Some(crate::aero::strip::Wake::Light));
+        assert_eq!(r.model.stations, Some(24));
+        let unknown = from_json::<AnalyzeRequest>("analyze", r#"{"rpm": 2000, "thrust_n": 3}"#)
+            .unwrap_err()
+            .to_string();
+        assert_eq!(unknown, "thrust_n: is not an option of analyze");
+        // A field of another command is unknown here too.
+        let other = from_json::<AnalyzeRequest>("analyze", r#"{"multiplier": 0.9}"#).unwrap_err();
+        assert!(other.to_string().starts_with("multiplier:"), "{other}");
+        assert!(from_json::<OptimizeRequest>("optimize", r#"{"multiplier": 0.9}"#).is_ok());
+        let bad_word =
+            from_json::<AnalyzeRequest>("analyze", r#"{"tip_loss": "betz"}"#).unwrap_err();
+        assert!(
+            bad_word.to_string().contains("'betz' is not one of goldstein"),
+            "{bad_word}"
+        );
+    }
+
+    #[test]
+    fn quantities_are_unit_strings_or_si_numbers() {
+        let text = Quantity::from("300 kt").value("--speed", Kind::Speed).unwrap();
+        assert!((text - 300.0 * 1852.0 / 3600.0).abs() < 1e-12);
+        assert_eq!(Quantity::Si(154.3).value("--speed", Kind::Speed), Ok(154.3));
+        assert!(Quantity::Si(f64::INFINITY).value("--speed", Kind::Speed).is_err());
+        let wrong = Quantity::from("300 km").value("--speed", Kind::Speed).unwrap_err();
+        assert!(wrong.to_string().starts_with("--speed:"), "{wrong}");
+    }
+
+    #[test]
+    fn groups_take_one_member() {
+        assert!(at_most_one(&[("--a", true), ("--b", false)]).is_ok());
+        let e = at_most_one(&[("--a", true), ("--b", true)]).unwrap_err();
+        assert_eq!(e.to_string(), "--b: cannot be given with --a: choose one");
+    }
+}

@@ -73,3 +73,49 @@ impl Source {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const PROPELLER: &str = r#"{"propeller": {"name": "P", "blades": 3, "diameter": "2 m",
+        "hub_ratio": 0.2, "lift_slope": 6.3, "zero_lift_angle": "0 deg", "cl_at_min_drag": 0.0,
+        "korn_factor": 0.87, "span": {"x": [0.2, 1.0], "chord_over_radius": 0.1,
+        "thickness_ratio": [0.12, 0.06], "cd_min": [0.01, 0.007],
+        "beta": ["40 deg", "15 deg"]}}}"#;
+
+    #[test]
+    fn a_table_is_the_file() {
+        let from_json = Source::from_json(PROPELLER, Path::new("."), "given")
+            .unwrap()
+            .propeller()
+            .unwrap();
+        let value: serde_json::Value = serde_json::from_str(PROPELLER).unwrap();
+        let text = toml::to_string(&value).unwrap();
+        let from_text = Source::from_toml_text(&text, Path::new("."), "given")
+            .unwrap()
+            .propeller()
+            .unwrap();
+        assert_eq!(from_json.to_toml(), from_text.to_toml());
+        assert_eq!(from_json.diameter, 2.0);
+        // The [propeller] table alone is the same propeller.
+        let inner = serde_json::to_string(&value["propeller"]).unwrap();
+        let alone = Source::from_json(&inner, Path::new("."), "given")
+            .unwrap()
+            .propeller()
+            .unwrap();
+        assert_eq!(alone.to_toml(), from_json.to_toml());
+    }
+
+    #[test]
+    fn nulls_and_bad_fields_are_refused_by_name() {
+        let null = Source::from_json(r#"{"blades": null}"#, Path::new("."), "p").unwrap_err();
+        assert!(null.to_string().contains("no null"), "{null}");
+        let bad = PROPELLER.replace("0.2,", "1.2,");
+        let e = Source::from_json(&bad, Path::new("."), "p")
+            .unwrap()
+            .propeller()
+            .unwrap_err();
+        assert!(e.to_string().starts_with("propeller.hub_ratio"), "{e}");
+    }
+}

@@ -1,0 +1,50 @@
+"""Errors as Python exceptions with the library's messages: InputError (bad input, naming
+the field) is a proptrade.Error; the engine's refusals are proptrade.Error."""
+
+import pytest
+
+import proptrade
+from conftest import TBM_PROP
+
+
+def test_bad_input_names_the_field(tbm):
+    assert issubclass(proptrade.InputError, proptrade.Error)
+    with pytest.raises(proptrade.InputError, match=r"--pitch: 'km' is a unit of length"):
+        tbm.analyze(advance_ratio=1.0, rpm=2000, pitch="30 km")
+    with pytest.raises(proptrade.InputError, match="--advance-ratio"):
+        tbm.analyze(advance_ratio=1.0, speed="100 kt", rpm=2000)
+    with pytest.raises(proptrade.InputError, match="--stations: 2 must be from 4 to 2000"):
+        tbm.analyze(advance_ratio=1.0, rpm=2000, stations=2)
+    with pytest.raises(proptrade.InputError, match="not one of goldstein"):
+        tbm.analyze(advance_ratio=1.0, rpm=2000, tip_loss="betz")
+    with pytest.raises(proptrade.InputError, match="cannot be given with"):
+        tbm.optimize(advance_ratio=1.0, rpm=2000, thrust="3000 N", power="500 hp")
+
+
+def test_unknown_keywords_are_refused():
+    # The package's functions have explicit keywords (a TypeError in Python); the native
+    # layer under them refuses a field it does not know by name too.
+    from proptrade import _native
+
+    source = ("file", str(TBM_PROP), "", "")
+    with pytest.raises(proptrade.InputError, match="bogus: is not an option of analyze"):
+        _native.analyze(source, '{"rpm": 2000, "advance_ratio": 1.0, "bogus": 1}')
+    with pytest.raises(TypeError):
+        proptrade.analyze(proptrade.Propeller.from_toml(TBM_PROP), rpm=2000, bogus=1)
+
+
+def test_bad_tables_and_files():
+    with pytest.raises(proptrade.InputError, match="hub_ratio"):
+        proptrade.Propeller.from_dict(
+            {"blades": 3, "diameter": "2 m", "hub_ratio": 1.2, "span": {"x": [0.2, 1.0], "chord": [0.1, 0.1]}}
+        )
+    with pytest.raises(proptrade.InputError, match="cannot read the file"):
+        proptrade.Propeller.from_toml("no/such/file.toml")
+    with pytest.raises(proptrade.InputError, match="no null"):
+        proptrade.Propeller.from_dict({"blades": None})
+
+
+def test_infeasible_target_is_an_engine_error(tbm):
+    with pytest.raises(proptrade.Error) as caught:
+        tbm.optimize(advance_ratio=1.0, rpm=2000, thrust="200 kN")
+    assert "thrust" in str(caught.value).lower()
