@@ -117,18 +117,28 @@ mod tests {
         let bad_word =
             from_json::<AnalyzeRequest>("analyze", r#"{"tip_loss": "betz"}"#).unwrap_err();
         assert!(
-            bad_word.to_string().contains("'betz' is not one of goldstein"),
+            bad_word
+                .to_string()
+                .contains("'betz' is not one of goldstein"),
             "{bad_word}"
         );
     }
 
     #[test]
     fn quantities_are_unit_strings_or_si_numbers() {
-        let text = Quantity::from("300 kt").value("--speed", Kind::Speed).unwrap();
+        let text = Quantity::from("300 kt")
+            .value("--speed", Kind::Speed)
+            .unwrap();
         assert!((text - 300.0 * 1852.0 / 3600.0).abs() < 1e-12);
         assert_eq!(Quantity::Si(154.3).value("--speed", Kind::Speed), Ok(154.3));
-        assert!(Quantity::Si(f64::INFINITY).value("--speed", Kind::Speed).is_err());
-        let wrong = Quantity::from("300 km").value("--speed", Kind::Speed).unwrap_err();
+        assert!(
+            Quantity::Si(f64::INFINITY)
+                .value("--speed", Kind::Speed)
+                .is_err()
+        );
+        let wrong = Quantity::from("300 km")
+            .value("--speed", Kind::Speed)
+            .unwrap_err();
         assert!(wrong.to_string().starts_with("--speed:"), "{wrong}");
     }
 
