@@ -77,3 +77,17 @@ def test_newton_drives_the_blade_angle_to_a_thrust(tbm):
     # agrees to about 1e-12 deg; 1e-9 deg leaves room for the re-pitch's own tolerance.
     assert prob.get_val("blade_angle")[0] == pytest.approx(reference["beta75_deg"], abs=1e-9)
     assert prob.get_val("thrust")[0] == pytest.approx(3000.0, abs=1e-8)
+
+
+def test_the_example_converges_to_the_command_lines_pitch():
+    import subprocess
+    import sys
+
+    from conftest import REPO
+
+    done = subprocess.run([sys.executable, "python/examples/openmdao_thrust.py"], cwd=REPO,
+                          capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    lines = [l for l in done.stdout.splitlines() if "deg" in l]
+    ours, reference = (l.split("deg")[0].split()[-1] for l in lines[-2:])
+    assert ours == reference, done.stdout
