@@ -125,6 +125,27 @@ fn optimize<'py>(
     Ok((json(&out)?, bytes(py, &frame)?, out.blade.to_toml()))
 }
 
+/// A command with a table that may also write its files: (JSON, table, the folder written
+/// when `out` is given; checked before the work starts).
+fn with_files<'py, R: serde::Serialize + Send>(
+    py: Python<'py>,
+    out: Option<PathBuf>,
+    run: impl FnOnce() -> proptrade::Result<R> + Send,
+    frame: fn(&R) -> proptrade::Result<Frame>,
+    write: fn(&R, &Path) -> proptrade::Result<PathBuf>,
+) -> PyResult<(String, Bound<'py, PyBytes>, Option<PathBuf>)> {
+    let (result, table, written) = detached(py, || {
+        if let Some(dir) = &out {
+            proptrade::report::output::check(dir)?;
+        }
+        let result = run()?;
+        let written = out.as_deref().map(|dir| write(&result, dir)).transpose()?;
+        let table = frame(&result)?;
+        Ok((result, table, written))
+    })?;
+    Ok((json(&result)?, bytes(py, &table)?, written))
+}
+
 /// `map`: (JSON, table, the folder written when `out` is given).
 #[pyfunction]
 #[pyo3(signature = (src, kwargs, out=None))]
@@ -136,16 +157,13 @@ fn map<'py>(
 ) -> PyResult<(String, Bound<'py, PyBytes>, Option<PathBuf>)> {
     let src = source(&src)?;
     let req: api::MapRequest = request("map", kwargs)?;
-    let (run, frame, written) = detached(py, || {
-        if let Some(dir) = &out {
-            proptrade::report::output::check(dir)?;
-        }
-        let run = api::map(&src.propeller()?, &req)?;
-        let written = out.as_deref().map(|dir| run.write(dir)).transpose()?;
-        let frame = run.frame()?;
-        Ok((run, frame, written))
-    })?;
-    Ok((json(&run)?, bytes(py, &frame)?, written))
+    with_files(
+        py,
+        out,
+        || api::map(&src.propeller()?, &req),
+        api::MapRun::frame,
+        api::MapRun::write,
+    )
 }
 
 /// `polar`: (JSON, table, the folder written when `out` is given).
@@ -159,16 +177,13 @@ fn polar<'py>(
 ) -> PyResult<(String, Bound<'py, PyBytes>, Option<PathBuf>)> {
     let src = source(&src)?;
     let req: api::PolarRequest = request("polar", kwargs)?;
-    let (run, frame, written) = detached(py, || {
-        if let Some(dir) = &out {
-            proptrade::report::output::check(dir)?;
-        }
-        let run = api::polar(&src.propeller()?, &req)?;
-        let written = out.as_deref().map(|dir| run.write(dir)).transpose()?;
-        let frame = run.frame()?;
-        Ok((run, frame, written))
-    })?;
-    Ok((json(&run)?, bytes(py, &frame)?, written))
+    with_files(
+        py,
+        out,
+        || api::polar(&src.propeller()?, &req),
+        api::PolarRun::frame,
+        api::PolarRun::write,
+    )
 }
 
 /// `goldstein`: (JSON, table).
@@ -255,15 +270,13 @@ fn sweep<'py>(
 ) -> PyResult<(String, Bound<'py, PyBytes>, Option<PathBuf>)> {
     let src = source(&src)?;
     let req: api::SweepRequest = request("sweep", kwargs)?;
-    let (records, frame, written) = detached(py, || {
-        if let Some(dir) = &out {
-            proptrade::report::output::check(dir)?;
-        }
-        let run = api::sweep(&src, &req)?;
-        let written = out.as_deref().map(|dir| run.write(dir)).transpose()?;
-        Ok((run.json()?, run.frame()?, written))
-    })?;
-    Ok((json(&records)?, bytes(py, &frame)?, written))
+    with_files(
+        py,
+        out,
+        || api::sweep(&src, &req),
+        api::SweepRun::frame,
+        api::SweepRun::write,
+    )
 }
 
 /// `merge`: the parts of a sharded sweep joined into `out`; the path of its sweep.csv.

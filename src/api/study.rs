@@ -273,3 +273,11 @@ pub fn sweep(source: &Source, request: &SweepRequest) -> Result<SweepRun> {
     run.run(&|| {})?;
     Ok(run)
 }
+
+/// A sweep serializes as `sweep --format json` prints it: [`SweepRun::json`].
+impl serde::Serialize for SweepRun {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        use serde::ser::Error;
+        self.json().map_err(S::Error::custom)?.serialize(s)
+    }
+}

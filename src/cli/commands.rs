@@ -249,7 +249,7 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
             }
         }
         Format::Csv => table::to_csv(&run.frame()?)?,
-        Format::Json => to_json(&run.json()?)?,
+        Format::Json => to_json(&run)?,
     };
     if let Some(out) = &args.out {
         let dir = run.write(out)?;
