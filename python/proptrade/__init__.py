@@ -505,6 +505,7 @@ def sweep(
     threads: Optional[int] = None,
     shard: Optional[str] = None,
     out: Optional[PathLike] = None,
+    progress: bool = False,
     tip_loss: Optional[str] = None,
     compressibility: Optional[str] = None,
     stations: Optional[int] = None,
@@ -515,7 +516,8 @@ def sweep(
     (``"220kt..320kt:11"``); one row per point with its verdict. ``threads``: worker
     threads (default every core); ``shard``: ``"I/N"`` for one part of the grid (merge the
     parts with :func:`merge`); ``out``: also write sweep.csv/.parquet/.md and saving.svg
-    (and a part's part.json) there."""
+    (and a part's part.json) there; ``progress``: a progress bar on stderr (in a
+    terminal)."""
     request = _kwargs(
         vary=[f"{k}={v}" for k, v in vary.items()],
         threads=threads,
@@ -523,7 +525,7 @@ def sweep(
         **_model(tip_loss, compressibility, stations, wake),
     )
     _, table, _ = _native.sweep(
-        mission._source, request, os.fspath(out) if out is not None else None
+        mission._source, request, os.fspath(out) if out is not None else None, progress
     )
     return _frame(table)
 

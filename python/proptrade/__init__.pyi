@@ -185,6 +185,7 @@ def sweep(
     threads: Optional[int] = ...,
     shard: Optional[str] = ...,
     out: Optional[PathLike] = ...,
+    progress: bool = ...,
     tip_loss: Optional[str] = ...,
     compressibility: Optional[str] = ...,
     stations: Optional[int] = ...,

@@ -259,21 +259,23 @@ fn mission(py: Python<'_>, src: SourceArg, kwargs: &str) -> PyResult<Study> {
     Ok(Study { run })
 }
 
-/// `sweep`: (JSON records, table, the folder written when `out` is given).
+/// `sweep`: (JSON records, table, the folder written when `out` is given); with
+/// `progress`, a progress bar on stderr.
 #[pyfunction]
-#[pyo3(signature = (src, kwargs, out=None))]
+#[pyo3(signature = (src, kwargs, out=None, progress=false))]
 fn sweep<'py>(
     py: Python<'py>,
     src: SourceArg,
     kwargs: &str,
     out: Option<PathBuf>,
+    progress: bool,
 ) -> PyResult<(String, Bound<'py, PyBytes>, Option<PathBuf>)> {
     let src = source(&src)?;
     let req: api::SweepRequest = request("sweep", kwargs)?;
     with_files(
         py,
         out,
-        || api::sweep(&src, &req),
+        || api::sweep(&src, &req, progress),
         api::SweepRun::frame,
         api::SweepRun::write,
     )

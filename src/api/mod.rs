@@ -24,4 +24,6 @@ pub use sections::{
     polar,
 };
 pub use source::Source;
-pub use study::{MissionRequest, MissionRun, SweepRequest, SweepRun, mission, sweep, threads};
+pub use study::{
+    MissionRequest, MissionRun, SweepRequest, SweepRun, mission, progress_bar, sweep, threads,
+};

@@ -267,11 +267,29 @@ impl SweepRun {
     }
 }
 
-/// `sweep`: the sweep, run.
-pub fn sweep(source: &Source, request: &SweepRequest) -> Result<SweepRun> {
+/// `sweep`: the sweep, run; with `progress`, a progress bar on stderr while it runs.
+pub fn sweep(source: &Source, request: &SweepRequest, progress: bool) -> Result<SweepRun> {
     let mut run = SweepRun::new(source, request)?;
-    run.run(&|| {})?;
+    let bar = progress_bar(if progress { run.total } else { 0 });
+    run.run(&|| bar.inc(1))?;
+    bar.finish_and_clear();
     Ok(run)
+}
+
+/// A progress bar of `total` points on stderr (hidden when `total` is 0, and when stderr is
+/// not a terminal).
+pub fn progress_bar(total: usize) -> indicatif::ProgressBar {
+    if total == 0 {
+        return indicatif::ProgressBar::hidden();
+    }
+    let bar = indicatif::ProgressBar::new(total as u64);
+    bar.set_style(
+        indicatif::ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} points  {elapsed} elapsed, {eta} left",
+        )
+        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
+    );
+    bar
 }
 
 /// A sweep serializes as `sweep --format json` prints it: [`SweepRun::json`].

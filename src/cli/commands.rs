@@ -229,13 +229,7 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
     if let Some(note) = &run.note {
         eprintln!("{note}");
     }
-    let bar = indicatif::ProgressBar::new(run.total as u64);
-    bar.set_style(
-        indicatif::ProgressStyle::with_template(
-            "{bar:40} {pos}/{len} points  {elapsed} elapsed, {eta} left",
-        )
-        .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
-    );
+    let bar = api::progress_bar(run.total);
     run.run(&|| bar.inc(1))?;
     bar.finish_and_clear();
     let mut text = match args.format {
