@@ -47,9 +47,18 @@ pub struct CrossValues {
     pub beta_75: f64,
 }
 
-/// Flies `blade` at the segment of `design`, re-pitched to its target.
+/// Flies `blade` at the segment of `design`, re-pitched to its target: by Newton's method
+/// from the shift that gives it the segment's own optimum's blade angle at x = 0.75
+/// ([`pitch_guess`]), falling back to the bracketed search.
 pub fn fly(design: &SegmentDesign, blade: &Blade) -> Result<CrossValues, CrossFailure> {
-    fly_near(design, blade, None)
+    fly_near(design, blade, Some(pitch_guess(design, blade)))
+}
+
+/// The shift [rad] that turns `blade` to the blade angle at x = 0.75 of the segment's own
+/// optimum, which meets the segment's target at its design pitch: where a blade must be
+/// re-pitched to meet the same target, to first order (exactly 0 for the optimum itself).
+pub fn pitch_guess(design: &SegmentDesign, blade: &Blade) -> f64 {
+    design.design.blade.beta_75 - blade.beta_75
 }
 
 /// As [`fly`], the pitch found by Newton's method from the shift `guess` where one is

@@ -9,7 +9,9 @@
 //! blade re-pitches to the thrust. Any other segment asks the same of every step, so it is
 //! evaluated once. A blade that cannot fly a step ends its flight there.
 
-use super::flight::{CrossValues, SegmentDesign, fly, fly_at_near, lost_power, lost_power_at};
+use super::flight::{
+    CrossValues, SegmentDesign, fly, fly_at_near, lost_power, lost_power_at, pitch_guess,
+};
 use super::point::{optimum_near, segment_point};
 use super::{CrossConstraint, CrossFailure, Mission, MissionError};
 use crate::aero::strip::{Blade, PitchTarget};
@@ -186,7 +188,7 @@ impl Flights<'_> {
         // fixed blade is re-pitched from its shift at the previous step.
         let guess = match blade {
             None => Some(0.0),
-            Some(_) => previous.map(|p| p.shift),
+            Some(b) => Some(previous.map_or_else(|| pitch_guess(d, b), |p| p.shift)),
         };
         let v = fly_at_near(
             &point.model,

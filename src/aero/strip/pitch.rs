@@ -35,10 +35,17 @@ impl StripModel {
             PitchTarget::BladeAngle75(b) => return Ok(b - blade.beta_75),
             PitchTarget::PowerCoefficient(v) | PitchTarget::ThrustCoefficient(v) => v,
         };
+        let met =
+            |c: &Coefficients| c.ct > 0.0 && (pick(c) - goal).abs() <= 1e-12 * goal.abs().max(1e-3);
         let mut shift = guess;
-        for _ in 0..20 {
+        for k in 0..20 {
             let (c, d) = self.coefficients_and_slopes(&blade.beta, shift);
             let (f, df) = (pick(&c) - goal, pick(&d));
+            // A guess that meets the target already (a blade at its own design point) is
+            // the answer as it stands, not moved by round-off.
+            if k == 0 && met(&c) {
+                return Ok(shift);
+            }
             if df.is_nan() || df <= 0.0 {
                 break;
             }
@@ -47,8 +54,7 @@ impl StripModel {
             // After a Newton step below 1e-9 rad the shift is off by about its square
             // (round-off); the constraint is checked there.
             if step.abs() < 1e-9 {
-                let c = self.coefficients(&blade.beta, shift);
-                if c.ct > 0.0 && (pick(&c) - goal).abs() <= 1e-12 * goal.abs().max(1e-3) {
+                if met(&self.coefficients(&blade.beta, shift)) {
                     return Ok(shift);
                 }
                 break;
