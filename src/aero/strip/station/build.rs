@@ -99,6 +99,7 @@ impl Station {
             return Err(StripError::Supersonic { x, mach });
         }
         let advance_angle = (j / (PI * x)).atan();
+        let advance_sin_cos = advance_angle.sin_cos();
         let tau = sigma * PI / 8.0 * helical;
         let g0 = tip_loss.factor(x);
         let kc = compressibility.lift_factor(mach, section.thickness_ratio);
@@ -138,12 +139,12 @@ impl Station {
             x,
             quadrature_weight,
             advance_angle,
-            advance_sin_cos: advance_angle.sin_cos(),
+            advance_sin_cos,
             extra_drag: 0.0,
             displaced: None,
             tau,
             xi: PI * x * tau,
-            induced_angle_per_lift: sigma / (8.0 * x * g0 * advance_angle.sin()),
+            induced_angle_per_lift: sigma / (8.0 * x * g0 * advance_sin_cos.0),
             lift_slope: propeller.lift_slope * kc,
             zero_lift_angle: propeller.zero_lift_angle,
             tip_loss: g0,
