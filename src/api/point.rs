@@ -105,14 +105,6 @@ impl ModelRequest {
         options.wake = self.wake.unwrap_or(options.wake);
         Ok(())
     }
-
-    /// Whether any option is given.
-    pub fn is_empty(&self) -> bool {
-        self.tip_loss.is_none()
-            && self.compressibility.is_none()
-            && self.stations.is_none()
-            && self.wake.is_none()
-    }
 }
 
 /// A power or thrust, as a coefficient or a quantity: at most one of the four.

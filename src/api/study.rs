@@ -144,12 +144,7 @@ impl SweepRun {
     /// Reads and checks the sweep: the mission, the fields varied, the shard, the threads.
     pub fn new(source: &Source, request: &SweepRequest) -> Result<Self> {
         let mut template = Template::new(source.mission()?);
-        if !request.model.is_empty() {
-            // Checked as a mission's options are; then set over the template's.
-            request.model.apply(&mut template.base().options.clone())?;
-            let m = &request.model;
-            template.override_model(m.tip_loss, m.compressibility, m.stations, m.wake);
-        }
+        request.model.apply(template.options_mut())?;
         if request.vary.is_empty() {
             return Err(InputError::field(
                 "--vary",

@@ -35,19 +35,9 @@ impl Template {
         &self.mission
     }
 
-    /// Overrides the mission's [model] options (command-line flags).
-    pub fn override_model(
-        &mut self,
-        tip_loss: Option<crate::aero::tiploss::TipLoss>,
-        compressibility: Option<crate::aero::section::Compressibility>,
-        stations: Option<usize>,
-        wake: Option<crate::aero::strip::Wake>,
-    ) {
-        let o = &mut self.mission.options;
-        o.tip_loss = tip_loss.unwrap_or(o.tip_loss);
-        o.compressibility = compressibility.unwrap_or(o.compressibility);
-        o.stations = stations.unwrap_or(o.stations);
-        o.wake = wake.unwrap_or(o.wake);
+    /// The mission's [model] options, to override (command-line flags).
+    pub fn options_mut(&mut self) -> &mut crate::aero::strip::ModelOptions {
+        &mut self.mission.options
     }
 
     /// Names of the mission's mechanisms.
