@@ -58,11 +58,16 @@ impl ConditionRequest {
 
     /// The altitude [m] (0 when not given).
     pub fn altitude(&self) -> Result<f64> {
-        Ok(match &self.altitude {
-            Some(a) => a.value("--altitude", Kind::Length)?,
-            None => 0.0,
-        })
+        altitude(self.altitude.as_ref())
     }
+}
+
+/// An altitude [m] as given (0, sea level, when not given).
+pub(super) fn altitude(given: Option<&Quantity>) -> Result<f64> {
+    Ok(match given {
+        Some(a) => a.value("--altitude", Kind::Length)?,
+        None => 0.0,
+    })
 }
 
 /// Model options; a field left out takes the default of an input that does not choose

@@ -77,11 +77,7 @@ fn range(flag: &str, text: &str, kind: Option<Kind>) -> Result<Vec<f64>> {
 /// `map`.
 pub fn map(propeller: &Propeller, request: &MapRequest) -> Result<MapRun> {
     let r = request;
-    let altitude = ConditionRequest {
-        altitude: r.altitude.clone(),
-        ..Default::default()
-    }
-    .altitude()?;
+    let altitude = super::point::altitude(r.altitude.as_ref())?;
     let rpm = r
         .rpm
         .ok_or_else(|| InputError::field("--rpm", "give the rotational speed [rev/min]".into()))?;

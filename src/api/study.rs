@@ -138,6 +138,8 @@ pub struct SweepRun {
     pub note: Option<String>,
     /// The points, once run.
     pub points: Vec<SweepPoint>,
+    /// Their table, built once when they are run.
+    table: Option<table::Frame>,
 }
 
 impl SweepRun {
@@ -179,6 +181,7 @@ impl SweepRun {
             grid_size,
             shard,
             points: Vec::new(),
+            table: None,
         })
     }
 
@@ -190,18 +193,22 @@ impl SweepRun {
             .build()
             .map_err(|e| report::ReportError::output("starting worker threads", e))?;
         self.points = pool.install(|| sweep::run(&self.template, &self.varies, self.shard, tick));
-        Ok(())
-    }
-
-    /// The sweep's table: one row per point.
-    pub fn frame(&self) -> Result<table::Frame> {
         let counts = report::sweep::Counts::of(self.template.base());
-        Ok(report::sweep::frame_of(
+        self.table = Some(report::sweep::frame_of(
             &self.points,
             &self.varies,
             &self.template.segment_names(),
             counts,
-        )?)
+        )?);
+        Ok(())
+    }
+
+    /// The sweep's table, one row per point, as [`run`](Self::run) built it.
+    pub fn frame(&self) -> Result<table::Frame> {
+        match &self.table {
+            Some(t) => Ok(t.clone()),
+            None => Err(InputError::field("sweep", "the sweep has not been run".into()).into()),
+        }
     }
 
     /// Each distinct warning of the points, once.

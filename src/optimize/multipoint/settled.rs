@@ -7,6 +7,30 @@ use crate::aero::strip::settle::settle_wakes;
 use crate::aero::strip::{Blade, StripModel};
 use crate::optimize::OptimizeError;
 
+/// `design` solved at every point's frozen wake, each wake then updated from the blade
+/// that its point flies (`lifts(result, point, model)`) until every wake settles; the light
+/// wake's models are used as they are.
+fn settled<T>(
+    points: &[ConstrainedPoint<'_>],
+    design: impl Fn(&[ConstrainedPoint<'_>]) -> Result<T, OptimizeError>,
+    lifts: impl Fn(&T, usize, &StripModel) -> Vec<f64>,
+) -> Result<T, OptimizeError> {
+    let models: Vec<&StripModel> = points.iter().map(|p| p.model).collect();
+    let (_, result) = settle_wakes(
+        &models,
+        |frozen| {
+            let at: Vec<ConstrainedPoint<'_>> = points
+                .iter()
+                .zip(frozen)
+                .map(|(p, &model)| ConstrainedPoint { model, ..*p })
+                .collect();
+            design(&at)
+        },
+        lifts,
+    )?;
+    Ok(result)
+}
+
 /// [`best_fixed_twist_from`] at the settled wakes of its own blade (once, on the points'
 /// own models, for the light wake). Every iteration starts from `start` and `known`.
 pub fn best_fixed_twist_settled(
@@ -14,44 +38,24 @@ pub fn best_fixed_twist_settled(
     start: &Blade,
     known: &[Option<f64>],
 ) -> Result<FixedTwist, OptimizeError> {
-    let models: Vec<&StripModel> = points.iter().map(|p| p.model).collect();
-    let (_, fixed) = settle_wakes(
-        &models,
-        |frozen| {
-            let at: Vec<ConstrainedPoint<'_>> = points
-                .iter()
-                .zip(frozen)
-                .map(|(p, &model)| ConstrainedPoint { model, ..*p })
-                .collect();
-            best_fixed_twist_from(&at, start, known)
-        },
+    settled(
+        points,
+        |at| best_fixed_twist_from(at, start, known),
         |f: &FixedTwist, k, m| m.lifts(&f.blade.beta, f.shifts[k]),
-    )?;
-    Ok(fixed)
+    )
 }
 
-/// [`best_mechanism`](super::best_mechanism) at the settled wakes of its own blades: for
-/// the displaced wake the mechanism is designed at every point's frozen wake, and each
-/// wake updated from the blade that point flies (its base, settings and collective) until
-/// every wake settles. The light wake's models are used as they are.
+/// [`best_mechanism`](super::best_mechanism) at the settled wakes of its own blades: each
+/// point's wake follows the blade it flies (its base, settings and collective).
 pub fn best_mechanism_settled(
     points: &[ConstrainedPoint<'_>],
     start: &FixedTwist,
     mechanism: &super::Mechanism,
     warm: Option<&super::MechanismDesign>,
 ) -> Result<super::MechanismDesign, OptimizeError> {
-    let models: Vec<&StripModel> = points.iter().map(|p| p.model).collect();
-    let (_, design) = settle_wakes(
-        &models,
-        |frozen| {
-            let at: Vec<ConstrainedPoint<'_>> = points
-                .iter()
-                .zip(frozen)
-                .map(|(p, &model)| ConstrainedPoint { model, ..*p })
-                .collect();
-            super::best_mechanism(&at, start, mechanism, warm)
-        },
+    settled(
+        points,
+        |at| super::best_mechanism(at, start, mechanism, warm),
         |d: &super::MechanismDesign, k, m| m.lifts(&d.blades[k].beta, d.shifts[k]),
-    )?;
-    Ok(design)
+    )
 }
