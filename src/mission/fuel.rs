@@ -158,7 +158,13 @@ impl Flights<'_> {
             return Ok(values(v, lost, d.available_power, None));
         }
         let point =
-            segment_point(self.mission, segment, self.cd0, aircraft.as_ref()).map_err(at_weight)?;
+            segment_point(
+            self.mission,
+            segment,
+            self.cd0,
+            aircraft.as_ref(),
+            Some(&d.model),
+        ).map_err(at_weight)?;
         let requirement = point
             .requirement
             .expect("a weight-dependent segment has a thrust requirement");

@@ -38,7 +38,7 @@ impl std::fmt::Display for Allowance {
 /// Power [W] that the segment's own optimum needs minus the power available; `None` where
 /// the segment cannot be designed.
 fn excess(mission: &Mission, segment: &Segment, cd0: Option<f64>, a: &Aircraft) -> Option<f64> {
-    let point = segment_point(mission, segment, cd0, Some(a)).ok()?;
+    let point = segment_point(mission, segment, cd0, Some(a), None).ok()?;
     let available = point.available_power?;
     let (_, design) = optimum(segment, &point).ok()?;
     let m = &point.model;

@@ -10,6 +10,7 @@ use super::{
 use crate::aero::strip::{Condition, PitchTarget, StripModel};
 use crate::atmosphere::Atmosphere;
 use crate::optimize::{self, Objective, Requirement};
+use std::borrow::Cow;
 
 fn condition(
     mission: &Mission,
@@ -25,8 +26,9 @@ fn condition(
 }
 
 /// A segment's operating point at one aircraft weight, before any blade is chosen.
-pub(super) struct SegmentPoint {
-    pub model: StripModel,
+pub(super) struct SegmentPoint<'a> {
+    /// Built for the point, or the segment's design model where the condition is its own.
+    pub model: Cow<'a, StripModel>,
     /// The power or thrust the segment asks for (`None`: max-efficiency).
     pub requirement: Option<Requirement>,
     /// The aircraft in level flight (or at maximum endurance) there.
@@ -39,13 +41,16 @@ pub(super) struct SegmentPoint {
 
 /// The operating point of `segment` with the aircraft `aircraft` (the mission's, at the
 /// weight it has there); `cd0` is known for every segment but dashes when the aircraft
-/// needs it.
-pub(super) fn segment_point(
+/// needs it. `built` is a model of the mission's propeller and options built before for
+/// this segment (its design's): where its condition is the point's (a segment flown at a
+/// set airspeed, whose weight changes only what it asks), it serves as it is.
+pub(super) fn segment_point<'a>(
     mission: &Mission,
     segment: &Segment,
     cd0: Option<f64>,
     aircraft: Option<&Aircraft>,
-) -> Result<SegmentPoint, MissionError> {
+    built: Option<&'a StripModel>,
+) -> Result<SegmentPoint<'a>, MissionError> {
     let atmosphere = Atmosphere::at(segment.altitude)?;
     let rho = atmosphere.density;
     let d = mission.propeller.diameter;
@@ -62,7 +67,10 @@ pub(super) fn segment_point(
         }
     };
     let v = cond.airspeed(d);
-    let model = StripModel::new(&mission.propeller, &cond, &mission.options)?;
+    let model = match built {
+        Some(m) if m.condition == cond => Cow::Borrowed(m),
+        _ => Cow::Owned(StripModel::new(&mission.propeller, &cond, &mission.options)?),
+    };
     let level = match (aircraft, cd0) {
         (Some(a), Some(c)) => Some(a.level_flight(rho, v, c)),
         _ => None,
@@ -129,7 +137,7 @@ pub(super) fn design_segment(
     cd0: Option<f64>,
     aircraft: Option<&Aircraft>,
 ) -> Result<SegmentDesign, MissionError> {
-    let point = segment_point(mission, segment, cd0, aircraft)?;
+    let point = segment_point(mission, segment, cd0, aircraft, None)?;
     let (objective, design) = optimum(segment, &point)?;
     let flight = match (segment.kind, aircraft) {
         (SegmentKind::Dash, Some(a)) => {
@@ -146,7 +154,7 @@ pub(super) fn design_segment(
     };
     Ok(SegmentDesign {
         segment: segment.clone(),
-        model: point.model,
+        model: point.model.into_owned(),
         objective,
         design,
         flight,

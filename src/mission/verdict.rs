@@ -161,12 +161,13 @@ pub(super) fn power_bounds(
                 &d.segment,
                 cd0,
                 Some(&aircraft.with_weight(weight)),
+                Some(&d.model),
             )
             .ok()?;
             Some(PowerBound {
                 target: point.requirement?.pitch_target(&point.model),
                 max_power: point.available_power?,
-                model: point.model,
+                model: point.model.into_owned(),
             })
         })
         .collect()
