@@ -157,14 +157,14 @@ impl Flights<'_> {
             let lost = lost_power(d, &v);
             return Ok(values(v, lost, d.available_power, None));
         }
-        let point =
-            segment_point(
+        let point = segment_point(
             self.mission,
             segment,
             self.cd0,
             aircraft.as_ref(),
             Some(&d.model),
-        ).map_err(at_weight)?;
+        )
+        .map_err(at_weight)?;
         let requirement = point
             .requirement
             .expect("a weight-dependent segment has a thrust requirement");

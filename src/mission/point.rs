@@ -69,7 +69,11 @@ pub(super) fn segment_point<'a>(
     let v = cond.airspeed(d);
     let model = match built {
         Some(m) if m.condition == cond => Cow::Borrowed(m),
-        _ => Cow::Owned(StripModel::new(&mission.propeller, &cond, &mission.options)?),
+        _ => Cow::Owned(StripModel::new(
+            &mission.propeller,
+            &cond,
+            &mission.options,
+        )?),
     };
     let level = match (aircraft, cd0) {
         (Some(a), Some(c)) => Some(a.level_flight(rho, v, c)),

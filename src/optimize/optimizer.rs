@@ -209,8 +209,19 @@ impl<'a> Optimizer<'a> {
         self.member(lambda)
     }
 
-    /// Optimises for `objective`.
+    /// Optimises for `objective`: a constrained objective by Newton's iteration on the
+    /// multiplier from a typical one ([`Optimizer::optimize_near`] without a nearby
+    /// optimum), the rest, and a constrained one where that fails, by
+    /// [`Optimizer::optimize_by_family`].
     pub fn optimize(&mut self, objective: Objective) -> Result<Design, OptimizeError> {
+        self.optimize_near(objective, None)
+    }
+
+    /// Optimises for `objective` by searching the family from its first member: the
+    /// member at `lambda = 0` (or where the stations' optima begin) and one past the
+    /// target bound the search, so that a target out of reach is refused with the
+    /// family's range.
+    pub fn optimize_by_family(&mut self, objective: Objective) -> Result<Design, OptimizeError> {
         let j = self.model.advance_ratio();
         let lambda = match objective {
             Objective::Multiplier { lambda } => {

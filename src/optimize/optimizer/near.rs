@@ -3,6 +3,13 @@
 use super::{Member, Optimizer};
 use crate::optimize::{Design, Objective, OptimizeError};
 
+/// The multiplier times the advance ratio, `lambda J`, that a constrained optimisation
+/// without a nearby optimum starts Newton's iteration from: the middle of the range that
+/// propulsive optima take (`lambda J = 1` puts a symmetric section at zero lift; the
+/// bundled designs lie between about 0.4 and 0.9). A poor start costs a few members, and
+/// where Newton's iteration does not settle, the family search takes over.
+const COLD_START: f64 = 0.6;
+
 impl Optimizer<'_> {
     /// A bracket of `g(lambda) = 0` near `guess` (a nearby condition's multiplier) for a
     /// constraint that falls with `lambda` (`CT` or `CP` along the family), `slope` its
@@ -59,8 +66,9 @@ impl Optimizer<'_> {
     /// from `guess`, without a bracket: `g` falls monotonically along a continuous family
     /// (`dCT/dlambda = lambda dCP/dlambda < 0`), so its root is the one a bracket would
     /// hold. Returns the end of the first step below `NEWTON_STEP` of the multiplier, not
-    /// evaluated (off by about that step squared: `1e-10` relative, where `g''/g'` is of
-    /// the order of `1/lambda`); `None` (the caller brackets) when a step leaves
+    /// evaluated (off by about that step squared: `1e-12` relative, where `g''/g'` is of
+    /// the order of `1/lambda`, so that the constraint is met as closely as the family
+    /// search meets it: the brute-force tests compare optima to 1e-10); `None` (the caller brackets) when a step leaves
     /// `(0, inf)`, fails to halve the previous one, a member cannot be optimised, or six
     /// steps do not converge.
     fn newton_near(
@@ -69,7 +77,7 @@ impl Optimizer<'_> {
         g: impl Fn(&Member) -> f64,
         slope: impl Fn(&Member, f64) -> f64,
     ) -> Option<f64> {
-        const NEWTON_STEP: f64 = 1e-5;
+        const NEWTON_STEP: f64 = 1e-6;
         if !(guess > 0.0 && guess.is_finite()) {
             return None;
         }
@@ -93,13 +101,15 @@ impl Optimizer<'_> {
         None
     }
 
-    /// Optimises for `objective` as [`Optimizer::optimize`] does, starting from `guess`, the
-    /// multiplier of a nearby condition's optimum (the previous step of a flight): for a
-    /// power or thrust constraint the root is bracketed near the guess and found by
-    /// safeguarded Newton in a few members, instead of searching the family from its start.
-    /// Where the constraint falls monotonically along the family (every continuous family:
-    /// `dCT/dlambda = lambda dCP/dlambda < 0`) the root is the same one; where no bracket is
-    /// found near the guess, the whole family is searched.
+    /// Optimises for `objective` as [`Optimizer::optimize_by_family`] does, starting from
+    /// `guess`, the multiplier of a nearby condition's optimum (the previous step of a
+    /// flight), or without one from `lambda J =` [`COLD_START`]: for a power or thrust
+    /// constraint, Newton's iteration on the family's analytic slope from there; failing
+    /// that (and only with a guess), the root bracketed near the guess and found by
+    /// safeguarded Newton in a few members. Where the constraint falls monotonically along
+    /// the family (every continuous family: `dCT/dlambda = lambda dCP/dlambda < 0`) a root
+    /// that meets the target is the family search's; where neither finds one, the whole
+    /// family is searched (which also refuses a target out of reach with its range).
     pub fn optimize_near(
         &mut self,
         objective: Objective,
@@ -110,11 +120,12 @@ impl Optimizer<'_> {
             Objective::MaxThrust { power_coefficient } => Some((power_coefficient, false)),
             _ => None,
         };
-        if let (Some((target, thrust)), Some(guess)) = (target, guess) {
+        if let Some((target, thrust)) = target {
             let value = move |m: &Member| if thrust { m.ct } else { m.cp };
             let g = move |m: &Member| value(m) - target;
             let slope = move |m: &Member, lambda: f64| if thrust { lambda * m.dcp } else { m.dcp };
-            if let Some(lambda) = self.newton_near(guess, g, slope)
+            let start = guess.unwrap_or(COLD_START / self.model.advance_ratio());
+            if let Some(lambda) = self.newton_near(start, g, slope)
                 && let Ok(design) = self.design_at(objective, lambda)
                 && Self::meets(objective, &design)
                 && design.coefficients.ct > 0.0
@@ -122,7 +133,9 @@ impl Optimizer<'_> {
             {
                 return Ok(design);
             }
-            if let Some(((a, ma), (b, mb))) = self.bracket_near(guess, g, slope) {
+            if let Some(guess) = guess
+                && let Some(((a, ma), (b, mb))) = self.bracket_near(guess, g, slope)
+            {
                 // The first iterate: Newton's step from the end nearer the root.
                 let root = self.solve_lambda((a, &ma), (b, &mb), None, |m, lambda| {
                     (g(m), slope(m, lambda))
@@ -137,19 +150,19 @@ impl Optimizer<'_> {
                 }
             }
         }
-        self.optimize(objective)
+        self.optimize_by_family(objective)
     }
 }
 
 #[cfg(test)]
 mod tests {
-    use crate::aero::strip::beech_takeoff_model;
+    use crate::aero::strip::{Condition, StripModel, beech_takeoff_model};
     use crate::optimize::{Objective, Optimizer};
 
     /// Started from a multiplier off by -50% to +100% (Newton without a bracket where it
     /// converges, else the bracket near the guess, else the whole family), the optimum
     /// near a guess is the one the family search finds: the same multiplier to 1e-9 (the
-    /// last Newton step below 1e-5 of it leaves about its square) and the target met to
+    /// last Newton step below 1e-6 of it leaves about its square) and the target met to
     /// 1e-9 of it.
     #[test]
     fn the_optimum_near_a_guess_is_the_family_optimum() {
@@ -164,7 +177,9 @@ mod tests {
                 power_coefficient: own.cp,
             },
         ] {
-            let full = Optimizer::new(&model).optimize(objective).unwrap();
+            let full = Optimizer::new(&model)
+                .optimize_by_family(objective)
+                .unwrap();
             for factor in [0.5, 0.9, 0.999, 1.0, 1.001, 1.1, 2.0] {
                 let guess = factor * full.multiplier;
                 let near = Optimizer::new(&model)
@@ -185,6 +200,42 @@ mod tests {
                     (got - want).abs() <= 1e-9 * want,
                     "{factor}: {got} against {want}"
                 );
+            }
+        }
+    }
+
+    /// Without a nearby optimum, Newton's iteration from `lambda J = 0.6` gives the family
+    /// search's optimum, and where it cannot (heavy loading, `lambda J` near 0.13 at J 0.3;
+    /// a target out of reach) the family search's answer or its refusal: over J 0.3 to 2.4
+    /// and power and thrust targets from light to heavy loading, the same multiplier to
+    /// 1e-9 (as above) or the same error.
+    #[test]
+    fn the_cold_start_gives_the_family_search_optimum() {
+        let base = beech_takeoff_model();
+        for j in [0.3, 0.6, 1.0, 1.6, 2.4] {
+            let condition = Condition::new(j, 1725.0, 0.0).unwrap();
+            let model = StripModel::new(&base.propeller, &condition, &base.options).unwrap();
+            for c in [0.02, 0.05, 0.1, 0.2, 0.4] {
+                for objective in [
+                    Objective::MaxThrust {
+                        power_coefficient: c,
+                    },
+                    Objective::MinPower {
+                        thrust_coefficient: 0.5 * c,
+                    },
+                ] {
+                    let cold = Optimizer::new(&model).optimize(objective);
+                    let full = Optimizer::new(&model).optimize_by_family(objective);
+                    match (&cold, &full) {
+                        (Ok(a), Ok(b)) => assert!(
+                            (a.multiplier - b.multiplier).abs() <= 1e-9 * b.multiplier,
+                            "J {j} {objective:?}: {} against {}",
+                            a.multiplier,
+                            b.multiplier
+                        ),
+                        _ => assert_eq!(cold, full, "J {j} {objective:?}"),
+                    }
+                }
             }
         }
     }
