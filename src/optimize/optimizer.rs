@@ -91,6 +91,34 @@ impl<'a> Optimizer<'a> {
         Ok(m)
     }
 
+    /// Moves the last member to the nearby multiplier `lambda` along the family's tangent
+    /// instead of solving its stations again: each lift by `(lambda - lambda_0) dCl/dlambda`,
+    /// `CP` by `(lambda - lambda_0) dCP/dlambda` and `CT` by `lambda_m (lambda - lambda_0)
+    /// dCP/dlambda` (`dCT/dlambda = lambda dCP/dlambda`, taken at the midpoint `lambda_m`),
+    /// each off by the step squared times the family's curvature: below `1e-12` relative
+    /// for the steps below `1e-6` of the multiplier that Newton's iteration ends with
+    /// (`near::newton_near`), within the stations' own tolerance (`euler_lagrange`).
+    fn carry(&mut self, lambda: f64) {
+        let (Some((l0, m)), Some(lifted)) = (self.last, self.lift_lambda) else {
+            return;
+        };
+        if l0 != lifted || !lambda.is_finite() {
+            return;
+        }
+        let step = lambda - l0;
+        for (cl, rate) in self.lift.iter_mut().zip(&self.lift_rate) {
+            *cl += step * rate;
+        }
+        let carried = Member {
+            lambda,
+            ct: m.ct + (l0 + 0.5 * step) * m.dcp * step,
+            cp: m.cp + m.dcp * step,
+            dcp: m.dcp,
+        };
+        self.lift_lambda = Some(lambda);
+        self.last = Some((lambda, carried));
+    }
+
     /// Solves `g(lambda) = 0` in `[lo, hi]` by safeguarded Newton, `g` given with its
     /// derivative from a family member; the members at both ends are already known.
     fn solve_lambda(
@@ -411,6 +439,39 @@ mod tests {
             assert!((lambda * m.dcp - fd_ct).abs() < 1e-6 * fd_ct.abs());
             // CT and CP fall as lambda rises (Fig. 5).
             assert!(m.dcp < 0.0);
+        }
+    }
+
+    /// A member carried along the family's tangent over a step of 1e-6 of the multiplier
+    /// (the largest that Newton's iteration ends with) is the member solved there: every
+    /// lift within 1e-10 and CT, CP within 1e-10 relative (the step squared, 1e-12 of the
+    /// multiplier squared, times the family's curvature, and the stations' own tolerance).
+    #[test]
+    fn a_carried_member_is_the_solved_one() {
+        let model = beech_takeoff_model();
+        for lambda in [0.3, 0.6, 1.0] {
+            let next = lambda * (1.0 + 1e-6);
+            let mut carried = Optimizer::new(&model);
+            carried.member(lambda).unwrap();
+            carried.carry(next);
+            let c = carried.member(next).unwrap();
+            let mut solved = Optimizer::new(&model);
+            let s = solved.member(next).unwrap();
+            assert!(
+                (c.ct - s.ct).abs() <= 1e-10 * s.ct.abs(),
+                "{} {}",
+                c.ct,
+                s.ct
+            );
+            assert!(
+                (c.cp - s.cp).abs() <= 1e-10 * s.cp.abs(),
+                "{} {}",
+                c.cp,
+                s.cp
+            );
+            for (a, b) in carried.lift.iter().zip(&solved.lift) {
+                assert!((a - b).abs() <= 1e-10, "{a} {b}");
+            }
         }
     }
 

@@ -65,8 +65,9 @@ impl Optimizer<'_> {
     /// The root of `g(lambda) = 0` by plain Newton steps on the family's analytic slope
     /// from `guess`, without a bracket: `g` falls monotonically along a continuous family
     /// (`dCT/dlambda = lambda dCP/dlambda < 0`), so its root is the one a bracket would
-    /// hold. Returns the end of the first step below `NEWTON_STEP` of the multiplier, not
-    /// evaluated (off by about that step squared: `1e-12` relative, where `g''/g'` is of
+    /// hold. Returns the end of the first step below `NEWTON_STEP` of the multiplier, its
+    /// member carried there along the family's tangent rather than solved again
+    /// ([`Optimizer::carry`]; off by about that step squared: `1e-12` relative, where `g''/g'` is of
     /// the order of `1/lambda`, so that the constraint is met as closely as the family
     /// search meets it: the brute-force tests compare optima to 1e-10); `None` (the caller brackets) when a step leaves
     /// `(0, inf)`, fails to halve the previous one, a member cannot be optimised, or six
@@ -94,6 +95,7 @@ impl Optimizer<'_> {
                 return None;
             }
             if step.abs() < NEWTON_STEP * lambda {
+                self.carry(next);
                 return Some(next);
             }
             (lambda, previous) = (next, step.abs());
