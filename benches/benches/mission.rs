@@ -1,9 +1,11 @@
 //! Benchmarks of the mission layer (criterion): one complete TBM 850 study (designs,
-//! cross-evaluation, best fixed blade, with and without its two mechanisms), the ISR patrol in fuel on one thread (every blade
-//! flown through 31 steps), and sweep throughput with 1 and 2 threads.
+//! cross-evaluation, best fixed blade, with and without its three mechanisms), the ISR
+//! patrol in fuel on one thread (every blade flown through its steps; light-loading wake,
+//! and without mechanisms also displaced), and sweep throughput with 1 and 2 threads.
 //! Run: `cargo bench -p proptrade-bench --bench mission`.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use proptrade::aero::strip::Wake;
 use proptrade::mission::{file, study};
 use proptrade::sweep;
 use std::hint::black_box;
@@ -27,10 +29,15 @@ fn mission(c: &mut Criterion) {
         b.iter(|| study::run(black_box(&fixed_only)).unwrap())
     });
 
-    let isr = file::load(
+    // The ISR patrol chooses no wake, so it flies the default (displaced) one; issue 19's
+    // targets were set on the paper's light-loading wake, measured here, with the
+    // displaced wake's cost beside it.
+    let isr_displaced = file::load(
         &Path::new(env!("CARGO_MANIFEST_DIR")).join("../missions/tbm850-isr-patrol.toml"),
     )
     .unwrap();
+    let mut isr = isr_displaced.clone();
+    isr.options.wake = Wake::Light;
     let one = rayon::ThreadPoolBuilder::new()
         .num_threads(1)
         .build()
@@ -45,6 +52,14 @@ fn mission(c: &mut Criterion) {
     c.bench_function("mission_study_isr_fuel_1_thread_without_mechanisms", |b| {
         b.iter(|| one.install(|| study::run(black_box(&isr_fixed)).unwrap()))
     });
+    let isr_displaced_fixed = proptrade::mission::Mission {
+        mechanisms: Vec::new(),
+        ..isr_displaced
+    };
+    c.bench_function(
+        "mission_study_isr_fuel_1_thread_without_mechanisms_displaced_wake",
+        |b| b.iter(|| one.install(|| study::run(black_box(&isr_displaced_fixed)).unwrap())),
+    );
 
     let template = sweep::Template::load(&mission_path()).unwrap();
     let names = template.segment_names();
