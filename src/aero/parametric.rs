@@ -23,6 +23,14 @@ const DM_DD: f64 = 0.058_480_354_764_257_32;
 /// XROTOR limits `M^2` to 0.99 in the Prandtl-Glauert factor.
 const MACH2_LIMIT: f64 = 0.99;
 
+/// XROTOR's Mach reach of the stall bounds about the lift of minimum drag,
+/// `(MCRIT + DMSTALL - M)/CLMFACTOR`: `CLMAX' = min(CLMAX, max(0, reach) + CLDMIN)` and
+/// `CLMIN' = max(CLMIN, min(0, -reach) + CLDMIN)` (`docs/model.md` §4b), for the parametric
+/// sections and the tabulated ones alike (§4c).
+pub fn stall_reach(mach_crit: f64, mach: f64) -> f64 {
+    (mach_crit + DM_STALL - mach) / CLM_FACTOR
+}
+
 /// A parametric section at one Mach and Reynolds number, ready to evaluate.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ParametricPolar {
@@ -62,7 +70,7 @@ impl ParametricSection {
     pub fn at(&self, mach: f64, reynolds: f64, compressible: bool) -> ParametricPolar {
         let m = if compressible { mach } else { 0.0 };
         let pg = 1.0 / (1.0 - (m * m).min(MACH2_LIMIT)).sqrt();
-        let reach = (self.mach_crit + DM_STALL - m) / CLM_FACTOR;
+        let reach = stall_reach(self.mach_crit, m);
         let reynolds_factor = if reynolds > 0.0 {
             (reynolds / self.reynolds_ref).powf(self.reynolds_exponent)
         } else {

@@ -34,9 +34,21 @@ pub struct TablePolar {
     lift_factor: f64,
     /// Korn's drag rise at the station (its quartic part unused).
     rise: DragPolar,
-    /// The attached branch: the angles of the blended table's minimum and maximum lift.
+    /// The attached branch at the station's Mach number: from the angle of the blended
+    /// table's minimum lift to that of its maximum, each moved in where the Mach-reduced
+    /// stall bound comes first (see [`TablePolar::new`]).
     pub alpha_lo: f64,
     pub alpha_hi: f64,
+    /// The table's own ends of the attached branch (its minimum and maximum lift) and its
+    /// (incompressible) lift there: the stall beyond `alpha_hi` follows the table from
+    /// `table_hi` on.
+    table_lo: f64,
+    table_hi: f64,
+    table_cl_lo: f64,
+    table_cl_hi: f64,
+    /// The lift at the ends of the attached branch (the stall bounds).
+    cl_lo: f64,
+    cl_hi: f64,
     /// The table's common angle range (beyond it: Viterna-Corrigan).
     pub alpha_min: f64,
     pub alpha_max: f64,
@@ -45,8 +57,23 @@ pub struct TablePolar {
 
 impl TablePolar {
     /// The table at Reynolds number `reynolds`, with lift factor `lift_factor` and the
-    /// drag rise of `rise` (whose `mach`, `thickness`, `korn_factor` and `drag_rise` are used).
-    pub fn new(data: Arc<TableData>, reynolds: f64, lift_factor: f64, rise: DragPolar) -> Self {
+    /// drag rise of `rise` (whose `mach`, `thickness`, `korn_factor` and `drag_rise` are
+    /// used). As in XROTOR's section model, the attached branch's lift is scaled by
+    /// `lift_factor` (it steepens the lift slope) but its stall bounds are the table's own
+    /// extremes of lift `CLMAX`, `CLMIN`, and with `mach_stall` the upper one falls with
+    /// the Mach number: `CLMAX' = min(CLMAX, max(0, reach) + CLDMIN)`,
+    /// `reach = (MCRIT + DMSTALL - M)/CLMFACTOR`
+    /// ([`super::parametric::stall_reach`]; `MCRIT` the table's `mach_crit`, `CLDMIN` the
+    /// table's lift at the attached branch's least drag). The branch ends where the scaled
+    /// lift reaches a bound; beyond it the lift follows the table's own stall from its
+    /// extreme, unscaled and offset to meet the bound (`docs/model.md` §4c).
+    pub fn new(
+        data: Arc<TableData>,
+        reynolds: f64,
+        lift_factor: f64,
+        rise: DragPolar,
+        mach_stall: bool,
+    ) -> Self {
         let re = &data.reynolds;
         let n = re.len();
         let (lo, hi, weight, clamped) = if n == 1 {
@@ -73,6 +100,12 @@ impl TablePolar {
             rise,
             alpha_lo: alpha_min,
             alpha_hi: alpha_max,
+            table_lo: alpha_min,
+            table_hi: alpha_max,
+            table_cl_lo: 0.0,
+            table_cl_hi: 0.0,
+            cl_lo: 0.0,
+            cl_hi: 0.0,
             alpha_min,
             alpha_max,
             viscous: true,
@@ -99,9 +132,75 @@ impl TablePolar {
             .filter(|&x| x > lowest)
             .max_by(|x, y| lift(*x).total_cmp(&lift(*y)))
             .unwrap_or(alpha_max);
-        polar.alpha_lo = lowest;
-        polar.alpha_hi = highest;
+        let k = lift_factor;
+        let (cl_lowest, cl_highest) = (lift(lowest), lift(highest));
+        // The stall bounds: the table's own extremes of lift (a Mach factor steepens the
+        // attached lift, it does not raise the maximum), the upper one lowered by the Mach
+        // reach (XROTOR's CLMAX'; its CLMIN' is left out, see docs/model.md §4c).
+        let (mut top, bottom) = (cl_highest, cl_lowest);
+        if mach_stall {
+            // CLDMIN: the table's lift at the attached branch's least drag.
+            let drag = |x: f64| polar.point(x).cd[0];
+            let least = angles
+                .iter()
+                .copied()
+                .filter(|&x| x >= lowest && x <= highest)
+                .min_by(|x, y| drag(*x).total_cmp(&drag(*y)))
+                .unwrap_or(lowest);
+            let cl_min_drag = lift(least);
+            let reach = super::parametric::stall_reach(data.mach_crit, rise.mach);
+            top = top.min(reach.max(0.0) + cl_min_drag);
+        }
+        // The angle on the attached branch at which the scaled lift is `cl`.
+        let angle = |cl: f64| {
+            let f = |a: f64| {
+                let p = polar.point(a);
+                (k * p.cl[0] - cl, k * p.cl[1])
+            };
+            let bracket = Bracket {
+                a: lowest,
+                fa: k * cl_lowest - cl,
+                b: highest,
+                fb: k * cl_highest - cl,
+            };
+            numerics::safeguarded_newton(f, bracket, None, 1e-14)
+        };
+        let (mut alpha_lo, mut alpha_hi) = (lowest, highest);
+        let (mut cl_lo, mut cl_hi) = (k * cl_lowest, k * cl_highest);
+        if top < cl_hi && top > cl_lo {
+            (alpha_hi, cl_hi) = (angle(top), top);
+        }
+        if bottom > cl_lo && bottom < cl_hi {
+            (alpha_lo, cl_lo) = (angle(bottom), bottom);
+        }
+        polar.table_lo = lowest;
+        polar.table_hi = highest;
+        polar.table_cl_lo = cl_lowest;
+        polar.table_cl_hi = cl_highest;
+        polar.alpha_lo = alpha_lo;
+        polar.alpha_hi = alpha_hi;
+        polar.cl_lo = cl_lo;
+        polar.cl_hi = cl_hi;
         polar
+    }
+
+    /// The table's angle whose stall a point at `alpha` beyond the attached branch
+    /// follows (`alpha` itself on the branch), and the lift offset there: the stall
+    /// continues from the branch's end at the table's own extreme, unscaled.
+    fn stall_angle(&self, alpha: f64) -> (f64, Option<f64>) {
+        if alpha > self.alpha_hi {
+            (
+                self.table_hi + (alpha - self.alpha_hi),
+                Some(self.cl_hi - self.table_cl_hi),
+            )
+        } else if alpha < self.alpha_lo {
+            (
+                self.table_lo + (alpha - self.alpha_lo),
+                Some(self.cl_lo - self.table_cl_lo),
+            )
+        } else {
+            (alpha, None)
+        }
     }
 
     fn curve_point(c: &TableCurve, alpha: f64) -> Point {
@@ -188,24 +287,31 @@ impl TablePolar {
         alpha < self.alpha_lo || alpha > self.alpha_hi
     }
 
-    /// Lift coefficient and `dCl/dalpha` at `alpha` (Mach-scaled).
+    /// Lift coefficient and `dCl/dalpha` at `alpha`: on the attached branch the table's,
+    /// Mach-scaled; beyond it the table's stall from its extreme, offset to meet the
+    /// branch's end (continuous in `alpha`).
     pub fn lift(&self, alpha: f64) -> (f64, f64) {
-        let p = self.point(alpha);
-        (self.lift_factor * p.cl[0], self.lift_factor * p.cl[1])
+        let (at, offset) = self.stall_angle(alpha);
+        let p = self.point(at);
+        match offset {
+            None => (self.lift_factor * p.cl[0], self.lift_factor * p.cl[1]),
+            Some(o) => (p.cl[0] + o, p.cl[1]),
+        }
     }
 
-    /// Drag coefficient at `alpha` (with the drag rise at its lift).
+    /// Drag coefficient at `alpha` (the table's at the angle whose stall it follows, with
+    /// the drag rise at its lift).
     pub fn drag_at_alpha(&self, alpha: f64) -> f64 {
         if !self.viscous {
             return 0.0;
         }
-        let p = self.point(alpha);
-        p.cd[0] + self.rise.drag_rise(self.lift_factor * p.cl[0]).cd
+        let p = self.point(self.stall_angle(alpha).0);
+        p.cd[0] + self.rise.drag_rise(self.lift(alpha).0).cd
     }
 
     /// The attached branch's lift coefficients, the optimiser's bounds.
     pub fn bounds(&self) -> (f64, f64) {
-        (self.lift(self.alpha_lo).0, self.lift(self.alpha_hi).0)
+        (self.cl_lo, self.cl_hi)
     }
 
     /// The angle on the attached branch at which the lift coefficient is `cl` (clamped
@@ -297,7 +403,7 @@ pub fn blended_sections(
                 })
             }
             SectionPolarData::Table(d) => {
-                let t = TablePolar::new(d.clone(), reynolds, lift_factor, rise);
+                let t = TablePolar::new(d.clone(), reynolds, lift_factor, rise, compressible);
                 Box::new(move |alpha| (t.lift(alpha).0, t.drag_at_alpha(alpha)))
             }
         }
@@ -321,6 +427,7 @@ pub fn blended_sections(
     };
     let data = TableData {
         reynolds: vec![reynolds.max(1.0)],
+        mach_crit: crate::propeller::DEFAULT_MACH_CRIT,
         curves: vec![curve],
         files: Vec::new(),
         averaged: Vec::new(),
@@ -329,5 +436,6 @@ pub fn blended_sections(
         drag_rise: false,
         ..rise
     };
-    TablePolar::new(Arc::new(data), reynolds.max(1.0), 1.0, no_rise)
+    // The samples are the sections at the station's Mach number already.
+    TablePolar::new(Arc::new(data), reynolds.max(1.0), 1.0, no_rise, false)
 }

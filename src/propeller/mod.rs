@@ -30,7 +30,9 @@ pub mod xfoil;
 
 use interpolate::Interval;
 pub use interpolate::interpolate;
-pub use polar::{ParametricSection, SectionPolarData, SpanSection, TableCurve, TableData};
+pub use polar::{
+    DEFAULT_MACH_CRIT, ParametricSection, SectionPolarData, SpanSection, TableCurve, TableData,
+};
 
 pub use span::{
     CL_MIN_DRAG_RANGE, MAX_BLADE_ANGLE_DEG, MAX_CHORD_OVER_RADIUS, MAX_LIFT_SLOPE,

@@ -48,7 +48,7 @@ impl Default for ParametricSection {
             cd_min: 0.008,
             cl_at_min_drag: 0.4,
             drag_curvature: 0.02,
-            mach_crit: 0.75,
+            mach_crit: DEFAULT_MACH_CRIT,
             reynolds_ref: 1e6,
             reynolds_exponent: -0.4,
         }
@@ -65,9 +65,10 @@ impl TableData {
             .collect();
         let re: Vec<String> = self.reynolds.iter().map(|r| format!("{r:?}")).collect();
         format!(
-            "kind = \"table\"\nfiles = [{}]\nreynolds = [{}]\n",
+            "kind = \"table\"\nfiles = [{}]\nreynolds = [{}]\nmach_crit = {:?}\n",
             files.join(", "),
-            re.join(", ")
+            re.join(", "),
+            self.mach_crit
         )
     }
 }
@@ -123,6 +124,10 @@ pub struct TableCurve {
 #[derive(Debug, Clone, PartialEq)]
 pub struct TableData {
     pub reynolds: Vec<f64>,
+    /// The critical Mach number `MCRIT` of the Mach-reduced stall bounds (XROTOR's
+    /// section model, `docs/model.md` §4c): `mach_crit` in the file, default 0.75 as
+    /// XROTOR's.
+    pub mach_crit: f64,
     pub curves: Vec<TableCurve>,
     /// The files, resolved (absolute where possible), for messages and round trips.
     pub files: Vec<String>,
@@ -131,10 +136,18 @@ pub struct TableData {
     pub averaged: Vec<Vec<f64>>,
 }
 
-/// Reads `kind = "table"`: `files` (relative to `base`) and, where the files do not state
-/// it, `reynolds`.
+/// XROTOR's default critical Mach number of a section (its AERO defaults), for tables
+/// that do not give `mach_crit`.
+pub const DEFAULT_MACH_CRIT: f64 = 0.75;
+
+/// Reads `kind = "table"`: `files` (relative to `base`), where the files do not state
+/// it `reynolds`, and optionally `mach_crit`.
 fn read_table(r: &TableReader, base: &std::path::Path) -> Result<TableData, InputError> {
-    r.only(&["kind", "files", "reynolds"])?;
+    r.only(&["kind", "files", "reynolds", "mach_crit"])?;
+    let mach_crit = r.number("mach_crit")?.unwrap_or(DEFAULT_MACH_CRIT);
+    if !(mach_crit > 0.0 && mach_crit < 1.0) {
+        return Err(r.invalid("mach_crit", format!("{mach_crit} must be in (0, 1)")));
+    }
     let files: Vec<String> = match r.value("files") {
         Some(Value::Array(items)) if !items.is_empty() => items
             .iter()
@@ -204,6 +217,7 @@ fn read_table(r: &TableReader, base: &std::path::Path) -> Result<TableData, Inpu
         .collect();
     Ok(TableData {
         reynolds: polars.iter().map(|p| p.0).collect(),
+        mach_crit,
         files: polars.iter().map(|p| p.1.clone()).collect(),
         averaged: polars.iter().map(|p| p.3.clone()).collect(),
         curves,

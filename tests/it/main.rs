@@ -23,4 +23,5 @@ mod readme;
 mod reports;
 mod shards;
 mod sweep;
+mod table_mach;
 mod validation;

@@ -554,4 +554,28 @@ fn section_data_out_of_physics_is_refused() {
             &["s.csv", says],
         );
     }
+    // A table's critical Mach number (its Mach-reduced stall bound, docs/model.md §4c).
+    std::fs::write(
+        dir.path().join("s.csv"),
+        "alpha_deg,cl,cd\n-2,-0.2,0.01\n0,0.0,0.01\n2,0.2,0.01\n4,0.4,0.012\n",
+    )
+    .unwrap();
+    for bad in ["1.5", "0", "-0.2"] {
+        let prop = format!(
+            "{beech}\n[propeller.polar]\nkind = \"table\"\nfiles = [\"s.csv\"]\nreynolds = [1e6]\nmach_crit = {bad}\n"
+        );
+        let path = dir.path().join("p.toml");
+        std::fs::write(&path, prop).unwrap();
+        refused(
+            &[
+                "analyze",
+                path.to_str().unwrap(),
+                "-J",
+                "0.7",
+                "--rpm",
+                "1700",
+            ],
+            &["mach_crit", "(0, 1)"],
+        );
+    }
 }

@@ -6,6 +6,7 @@
 use crate::common::{read_csv, root};
 use crate::displaced::{BANDS, apc_propeller, band_of, free_wake_points};
 use proptrade::aero::strip::{Condition, ModelOptions, StripModel, Wake};
+use proptrade::propeller::{ParametricSection, Propeller, TableData};
 use proptrade::report::plot::{Legend, Mark, Series, line_chart_marked};
 
 /// The measured sets: propeller, diameter [in], rpm, performance file.
@@ -22,13 +23,80 @@ const SETS: [(&str, f64, f64, &str); 3] = [
 /// Lower ends of the advance-ratio bands of the measured comparison.
 const J_BANDS: [f64; 3] = [0.0, 0.3, 0.5];
 
-/// One measured point and the predictions `(CT, CP, efficiency)` of both wakes.
+/// One measured point and the predictions `(CT, CP, efficiency)` of both wakes, with the
+/// NACA 4412 tables and with the parametric section fitted to them (`fitted_*`).
 struct Measured {
     set: usize,
     j: f64,
     measured: (f64, f64, f64),
     light: (f64, f64, f64),
     displaced: (f64, f64, f64),
+    fitted_light: (f64, f64, f64),
+    fitted_displaced: (f64, f64, f64),
+}
+
+/// XROTOR's parametric section (`docs/model.md` §4b) fitted to the NACA 4412 polars, as
+/// the data's XROTOR comparison used one fitted at Re 5e4: from the Re 5e4 file, the lift
+/// slope and zero-lift angle by least squares over -2 to 6 deg, `CLMAX` and `CLMIN` its
+/// extremes, `CDMIN` and `CLDMIN` its least-drag row, `DCDCL2` by least squares of
+/// `Cd - CDMIN = DCDCL2 (Cl - CLDMIN)^2` over its rows; the Reynolds exponent of the drag
+/// by least squares of `ln CDMIN` against `ln Re` over the four files; the stall slope and
+/// width and `MCRIT` XROTOR's defaults (those of `ParametricSection::default`).
+fn naca4412_fit(table: &TableData) -> ParametricSection {
+    let least = |k: usize| {
+        let c = &table.curves[k];
+        let i = (0..c.cd.len())
+            .min_by(|&a, &b| c.cd[a].total_cmp(&c.cd[b]))
+            .unwrap();
+        (c.cd[i], c.cl[i])
+    };
+    let k = table
+        .reynolds
+        .iter()
+        .position(|&r| (r - 5e4).abs() < 1.0)
+        .expect("a polar at Re 5e4");
+    let c = &table.curves[k];
+    let linear: Vec<(f64, f64)> = c
+        .alpha
+        .iter()
+        .zip(&c.cl)
+        .filter(|(a, _)| (-2f64.to_radians()..=6f64.to_radians()).contains(*a))
+        .map(|(&a, &l)| (a, l))
+        .collect();
+    let n = linear.len() as f64;
+    let (sa, sl) = linear
+        .iter()
+        .fold((0.0, 0.0), |(x, y), (a, l)| (x + a, y + l));
+    let (ma, ml) = (sa / n, sl / n);
+    let slope = linear.iter().map(|(a, l)| (a - ma) * (l - ml)).sum::<f64>()
+        / linear.iter().map(|(a, _)| (a - ma) * (a - ma)).sum::<f64>();
+    let (cd_min, cl_at_min_drag) = least(k);
+    let (num, den) = c.cl.iter().zip(&c.cd).fold((0.0, 0.0), |(p, q), (l, d)| {
+        let x = (l - cl_at_min_drag) * (l - cl_at_min_drag);
+        (p + (d - cd_min) * x, q + x * x)
+    });
+    let logs: Vec<(f64, f64)> = (0..table.reynolds.len())
+        .map(|i| (table.reynolds[i].ln(), least(i).0.ln()))
+        .collect();
+    let m = logs.len() as f64;
+    let (mx, my) = (
+        logs.iter().map(|p| p.0).sum::<f64>() / m,
+        logs.iter().map(|p| p.1).sum::<f64>() / m,
+    );
+    let exponent = logs.iter().map(|p| (p.0 - mx) * (p.1 - my)).sum::<f64>()
+        / logs.iter().map(|p| (p.0 - mx) * (p.0 - mx)).sum::<f64>();
+    ParametricSection {
+        zero_lift_angle: ma - ml / slope,
+        lift_slope: slope,
+        cl_max: c.cl.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        cl_min: c.cl.iter().copied().fold(f64::INFINITY, f64::min),
+        cd_min,
+        cl_at_min_drag,
+        drag_curvature: num / den,
+        reynolds_ref: 5e4,
+        reynolds_exponent: exponent,
+        ..ParametricSection::default()
+    }
 }
 
 fn measured_points() -> Vec<Measured> {
@@ -36,17 +104,22 @@ fn measured_points() -> Vec<Measured> {
     let mut out = Vec::new();
     for (k, (name, d, rpm, file)) in SETS.iter().enumerate() {
         let p = apc_propeller(name, *d);
+        let fitted = Propeller {
+            table: None,
+            parametric: Some(naca4412_fit(p.table.as_ref().unwrap())),
+            ..p.clone()
+        };
         let (_, rows) = read_csv(&dir.join(file));
         for r in &rows {
             let v: Vec<f64> = r.iter().map(|x| x.parse().unwrap()).collect();
             let (j, ct, cp) = (v[0], v[1], v[2]);
             let cond = Condition::new(j, *rpm, 0.0).unwrap();
-            let predict = |wake: Wake| {
+            let predict = |p: &Propeller, wake: Wake| {
                 let o = ModelOptions {
                     wake,
                     ..ModelOptions::default()
                 };
-                let m = StripModel::new(&p, &cond, &o).unwrap();
+                let m = StripModel::new(p, &cond, &o).unwrap();
                 let b = m.table_blade().unwrap();
                 let s = m.settled_for(&b.beta, 0.0).unwrap();
                 let c = s.coefficients(&b.beta, 0.0);
@@ -56,8 +129,10 @@ fn measured_points() -> Vec<Measured> {
                 set: k,
                 j,
                 measured: (ct, cp, j * ct / cp),
-                light: predict(Wake::Light),
-                displaced: predict(Wake::Displaced),
+                light: predict(&p, Wake::Light),
+                displaced: predict(&p, Wake::Displaced),
+                fitted_light: predict(&fitted, Wake::Light),
+                fitted_displaced: predict(&fitted, Wake::Displaced),
             });
         }
     }
@@ -115,38 +190,67 @@ fn generate() -> (String, Vec<(String, String)>, Vec<Measured>) {
     // Measured propellers.
     let measured = measured_points();
     md.push_str("## Against wind-tunnel measurements\n\nTwo-bladed APC thin-electric propellers measured by Brandt and Selig (UIUC Propeller Data Site; `data/experiments/`), each analysed at its own pitch with NACA 4412 sections from XFOIL polars (Ncrit 5, Re 3e4 to 2e5, the files in `data/experiments/`; Kaplan's compressibility, Goldstein's tip loss, 40 stations). Absolute errors, mean / worst, by advance-ratio band:\n\n| J | points | CT, light | CT, displaced | CP, light | CP, displaced | efficiency, light | efficiency, displaced |\n|---|---|---|---|---|---|---|---|\n");
-    for (k, lo) in J_BANDS.iter().enumerate() {
-        let hi = J_BANDS.get(k + 1).copied().unwrap_or(f64::INFINITY);
-        let here: Vec<&Measured> = measured.iter().filter(|m| m.j >= *lo && m.j < hi).collect();
-        let band = if hi.is_finite() {
-            format!("{lo}-{hi}")
-        } else {
-            format!(">= {lo}")
-        };
-        let col = |f: &dyn Fn(&Measured) -> f64| {
-            mean_worst(&here.iter().map(|m| f(m)).collect::<Vec<_>>(), 4)
-        };
-        // Efficiency only where the propeller is measured propulsive.
-        let eta = |f: &dyn Fn(&Measured) -> f64| {
-            let v: Vec<f64> = here
-                .iter()
-                .filter(|m| m.measured.0 > 0.0)
-                .map(|m| f(m))
-                .collect();
-            mean_worst(&v, 3)
-        };
-        md.push_str(&format!(
-            "| {band} | {} | {} | {} | {} | {} | {} | {} |\n",
-            here.len(),
-            col(&|m| m.light.0 - m.measured.0),
-            col(&|m| m.displaced.0 - m.measured.0),
-            col(&|m| m.light.1 - m.measured.1),
-            col(&|m| m.displaced.1 - m.measured.1),
-            eta(&|m| m.light.2 - m.measured.2),
-            eta(&|m| m.displaced.2 - m.measured.2),
-        ));
-    }
-    md.push_str("\nFor scale (from the data's README): XROTOR 7.55 in its free wake, with a parametric section fitted to the NACA 4412 polar at Re 5e4, predicts these and three more such propellers with a mean absolute CT error of about 0.0065 at J < 0.3, 0.0071 overall.\n\n");
+    type Pick = fn(&Measured) -> ((f64, f64, f64), (f64, f64, f64));
+    let rows = |md: &mut String, pick: Pick| {
+        for (k, lo) in J_BANDS.iter().enumerate() {
+            let hi = J_BANDS.get(k + 1).copied().unwrap_or(f64::INFINITY);
+            let here: Vec<&Measured> = measured.iter().filter(|m| m.j >= *lo && m.j < hi).collect();
+            let band = if hi.is_finite() {
+                format!("{lo}-{hi}")
+            } else {
+                format!(">= {lo}")
+            };
+            let col = |f: &dyn Fn(&Measured) -> f64| {
+                mean_worst(&here.iter().map(|m| f(m)).collect::<Vec<_>>(), 4)
+            };
+            // Efficiency only where the propeller is measured propulsive.
+            let eta = |f: &dyn Fn(&Measured) -> f64| {
+                let v: Vec<f64> = here
+                    .iter()
+                    .filter(|m| m.measured.0 > 0.0)
+                    .map(|m| f(m))
+                    .collect();
+                mean_worst(&v, 3)
+            };
+            md.push_str(&format!(
+                "| {band} | {} | {} | {} | {} | {} | {} | {} |\n",
+                here.len(),
+                col(&|m| pick(m).0.0 - m.measured.0),
+                col(&|m| pick(m).1.0 - m.measured.0),
+                col(&|m| pick(m).0.1 - m.measured.1),
+                col(&|m| pick(m).1.1 - m.measured.1),
+                eta(&|m| pick(m).0.2 - m.measured.2),
+                eta(&|m| pick(m).1.2 - m.measured.2),
+            ));
+        }
+    };
+    rows(&mut md, |m| (m.light, m.displaced));
+    let fit = naca4412_fit(apc_propeller("apce_9x6", 9.0).table.as_ref().unwrap());
+    md.push_str(&format!(
+        "\nWith XROTOR's parametric section (`docs/model.md` §4b) fitted to the Re 5e4 polar instead of the tables (least squares; `tests/it/validation.rs`): lift slope {:.3} per rad, zero-lift angle {:.2} deg, CLMAX {:.3}, CLMIN {:.3}, CDMIN {:.4} at CL {:.3}, DCDCL2 {:.4}, drag Reynolds exponent {:.3} about Re 5e4 (from the four files' least drag), stall slope, width and MCRIT XROTOR's defaults:\n\n| J | points | CT, light | CT, displaced | CP, light | CP, displaced | efficiency, light | efficiency, displaced |\n|---|---|---|---|---|---|---|---|\n",
+        fit.lift_slope,
+        fit.zero_lift_angle.to_degrees(),
+        fit.cl_max,
+        fit.cl_min,
+        fit.cd_min,
+        fit.cl_at_min_drag,
+        fit.drag_curvature,
+        fit.reynolds_exponent,
+    ));
+    rows(&mut md, |m| (m.fitted_light, m.fitted_displaced));
+    let fitted_ct = |low: bool| {
+        let v: Vec<f64> = measured
+            .iter()
+            .filter(|m| !low || m.j < 0.3)
+            .map(|m| (m.fitted_displaced.0 - m.measured.0).abs())
+            .collect();
+        v.iter().sum::<f64>() / v.len() as f64
+    };
+    md.push_str(&format!(
+        "\nFor scale (from the data's README): XROTOR 7.55 in its free wake, with a parametric section fitted to the NACA 4412 polar at Re 5e4, predicts these and three more such propellers with a mean absolute CT error of about 0.0065 at J < 0.3, 0.0071 overall; proptrade's displaced wake with the fit above: {:.4} at J < 0.3, {:.4} overall (on these three sets only).\n\n",
+        fitted_ct(true),
+        fitted_ct(false)
+    ));
     md.push_str("Where they depart: below J = 0.3 (`CT/J^2` above 1) the light wake's undisplaced helix under-predicts thrust several times more than the displaced wake does; from J = 0.3 up both over-predict CT, the displaced wake a little more. That part is not explained here: the sections work at Re 3e4 to 6e4, below most of the polar files' range near the hub, where laminar separation makes a polar uncertain, and the blade angles are the site's nominal ones.\n\n");
     // Plots.
     let mut plots = Vec::new();
@@ -224,6 +328,16 @@ fn validation_page_is_fresh() {
         d <= l,
         "overall mean CT error: displaced {d} against light {l}"
     );
+    // With the parametric fit, as XROTOR's figures in the data's README were made (its own
+    // fit of the same section at Re 5e4, over these and three more such propellers): the
+    // displaced wake's mean CT error no worse than XROTOR's free wake, 0.0065 at J < 0.3
+    // and 0.0071 overall.
+    let (f_low, f_all) = (
+        mean(&low, &|m| m.fitted_displaced.0 - m.measured.0),
+        mean(&all, &|m| m.fitted_displaced.0 - m.measured.0),
+    );
+    assert!(f_low <= 0.0065, "fit, J < 0.3: mean CT error {f_low}");
+    assert!(f_all <= 0.0071, "fit, overall: mean CT error {f_all}");
     let page = root().join("docs/validation.md");
     if std::env::var("VALIDATION_WRITE").is_ok() {
         let dir = root().join("docs/validation");

@@ -117,10 +117,15 @@ impl Station {
             viscous: true,
         };
         let table = if propeller.sections.is_empty() {
-            propeller
-                .table
-                .as_ref()
-                .map(|t| Box::new(TablePolar::new(t.clone(), reynolds, kc, rise)))
+            propeller.table.as_ref().map(|t| {
+                Box::new(TablePolar::new(
+                    t.clone(),
+                    reynolds,
+                    kc,
+                    rise,
+                    compressibility != Compressibility::None,
+                ))
+            })
         } else {
             Some(Box::new(crate::aero::table::blended_sections(
                 &propeller.sections,
