@@ -206,6 +206,67 @@ fn nothing_the_engine_makes_beats_the_maximum_efficiency() {
     }
 }
 
+/// Issue 22, item 2, the strong post-stall case: the bundled parametric blade with
+/// `lift_slope_stall` at 57% of `lift_slope` (the issue's ratio; its lift rises again past
+/// stall), from near-static to high advance ratio: through the binary, the
+/// maximum-efficiency optimum is at least as efficient as the file's own blade analysed at
+/// the same condition, or its warnings say that the file's blade is more efficient and why.
+#[test]
+fn strong_post_stall_lift_beats_the_optimum_only_where_it_says_so() {
+    let dir = tempfile::tempdir().unwrap();
+    let text =
+        std::fs::read_to_string(root().join("missions/props/beech1900d-parametric.toml")).unwrap();
+    let slope: f64 = text
+        .lines()
+        .find_map(|l| l.strip_prefix("lift_slope = "))
+        .and_then(|v| v.split_whitespace().next())
+        .and_then(|v| v.parse().ok())
+        .expect("the file gives lift_slope");
+    let strong: String = text
+        .lines()
+        .map(|l| {
+            if l.starts_with("lift_slope_stall") {
+                format!("lift_slope_stall = {}", 0.57 * slope)
+            } else {
+                l.to_string()
+            }
+        })
+        .collect::<Vec<_>>()
+        .join("\n");
+    let path = dir.path().join("strong.toml");
+    std::fs::write(&path, strong).unwrap();
+    let path = path.to_str().unwrap();
+    let mut compared = 0;
+    for (j, rpm) in [
+        ("0.1", "1000"),
+        ("0.3", "1725"),
+        ("0.8", "1725"),
+        ("1.2", "1725"),
+        ("2.0", "1725"),
+        ("2.8", "1000"),
+    ] {
+        let condition = ["-J", j, "--rpm", rpm, "--wake", "light", "--format", "json"];
+        let opt = crate::common::run_json(&[&["optimize", path][..], &condition].concat());
+        let own = crate::common::run_json(&[&["analyze", path][..], &condition].concat());
+        let (Some(best), Some(mine)) = (opt["efficiency"].as_f64(), own["efficiency"].as_f64())
+        else {
+            continue;
+        };
+        compared += 1;
+        let said = opt["warnings"].as_array().is_some_and(|w| {
+            w.iter().any(|m| {
+                m.as_str()
+                    .is_some_and(|m| m.contains("the file's own blade is more efficient"))
+            })
+        });
+        assert!(
+            mine <= best + 1e-9 || said,
+            "J {j}, {rpm} rpm: the file's blade {mine} beats the optimum {best} unsaid"
+        );
+    }
+    assert!(compared >= 4, "{compared} conditions compared");
+}
+
 /// Issue 22, item 11: an XFOIL file of two sweeps that meet at 0 deg is read (sorted, the
 /// repeated angle averaged) and every output says so, naming the file and the angle: the
 /// terminal's warnings and JSON `warnings`.
