@@ -526,19 +526,27 @@ fn section_data_out_of_physics_is_refused() {
     // Table sections: a CSV beside a propeller file that uses it.
     let dir = tempfile::tempdir().unwrap();
     let beech = std::fs::read_to_string(beech_path()).unwrap();
-    for (csv, says) in [
+    let good = "alpha_deg,cl,cd\n-2,-0.2,0.01\n0,0.0,0.01\n2,0.2,0.01\n4,0.4,0.012\n";
+    // Each: the CSV, a key added to the polar, what the refusal names. The last three: a
+    // table's critical Mach number (its Mach-reduced stall bound, docs/model.md §4c).
+    for (csv, extra, says) in [
         (
             "alpha_deg,cl,cd\n-2,-0.2,0.01\n0,0.0,0.01\n2,0.2,inf\n4,0.4,0.012\n",
-            "finite Cd",
+            "",
+            ["s.csv", "finite Cd"],
         ),
         (
             "alpha_deg,cl,cd\n-2,0.4,0.01\n0,0.3,0.01\n2,0.2,0.01\n4,0.1,0.012\n",
-            "does not rise",
+            "",
+            ["s.csv", "does not rise"],
         ),
+        (good, "mach_crit = 1.5\n", ["mach_crit", "(0, 1)"]),
+        (good, "mach_crit = 0\n", ["mach_crit", "(0, 1)"]),
+        (good, "mach_crit = -0.2\n", ["mach_crit", "(0, 1)"]),
     ] {
         std::fs::write(dir.path().join("s.csv"), csv).unwrap();
         let prop = format!(
-            "{beech}\n[propeller.polar]\nkind = \"table\"\nfiles = [\"s.csv\"]\nreynolds = [1e6]\n"
+            "{beech}\n[propeller.polar]\nkind = \"table\"\nfiles = [\"s.csv\"]\nreynolds = [1e6]\n{extra}"
         );
         let path = dir.path().join("p.toml");
         std::fs::write(&path, prop).unwrap();
@@ -551,31 +559,7 @@ fn section_data_out_of_physics_is_refused() {
                 "--rpm",
                 "1700",
             ],
-            &["s.csv", says],
-        );
-    }
-    // A table's critical Mach number (its Mach-reduced stall bound, docs/model.md §4c).
-    std::fs::write(
-        dir.path().join("s.csv"),
-        "alpha_deg,cl,cd\n-2,-0.2,0.01\n0,0.0,0.01\n2,0.2,0.01\n4,0.4,0.012\n",
-    )
-    .unwrap();
-    for bad in ["1.5", "0", "-0.2"] {
-        let prop = format!(
-            "{beech}\n[propeller.polar]\nkind = \"table\"\nfiles = [\"s.csv\"]\nreynolds = [1e6]\nmach_crit = {bad}\n"
-        );
-        let path = dir.path().join("p.toml");
-        std::fs::write(&path, prop).unwrap();
-        refused(
-            &[
-                "analyze",
-                path.to_str().unwrap(),
-                "-J",
-                "0.7",
-                "--rpm",
-                "1700",
-            ],
-            &["mach_crit", "(0, 1)"],
+            &says,
         );
     }
 }
