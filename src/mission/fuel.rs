@@ -12,9 +12,10 @@
 use super::flight::{
     CrossValues, SegmentDesign, fly, fly_at_near, lost_power, lost_power_at, pitch_guess,
 };
-use super::point::{optimum_near, segment_point};
+use super::point::{optimum_near_reusing, segment_point};
 use super::{CrossConstraint, CrossFailure, Mission, MissionError};
 use crate::aero::strip::{Blade, PitchTarget};
+use crate::optimize::Optimizer;
 use crate::units::STANDARD_GRAVITY;
 
 /// Which blade a flight flies.
@@ -127,7 +128,7 @@ fn at_weight(e: MissionError) -> CrossFailure {
     }
 }
 
-impl Flights<'_> {
+impl<'a> Flights<'a> {
     /// Flies `blade` (`None`: variable twist) through segment `k` at weight `weight` [N];
     /// within the engine's power when `limited` (a step), or not (the estimate of a
     /// step's power that places its midpoint).
@@ -140,8 +141,10 @@ impl Flights<'_> {
         weight: f64,
         limited: bool,
         previous: Option<&Evaluated>,
+        optimizer: &mut Option<Optimizer<'a>>,
     ) -> Evaluation {
-        let d = &self.designs[k];
+        let designs: &'a [SegmentDesign] = self.designs;
+        let d = &designs[k];
         let segment = &d.segment;
         let values = |v: CrossValues, lost: f64, available: Option<f64>, multiplier| Evaluated {
             power: v.power,
@@ -175,9 +178,14 @@ impl Flights<'_> {
             _ => {
                 let guess = previous.and_then(|p| p.multiplier);
                 Some(
-                    optimum_near(segment, &point, guess.or(Some(d.design.multiplier)))
-                        .map_err(at_weight)?
-                        .1,
+                    optimum_near_reusing(
+                        segment,
+                        &point,
+                        guess.or(Some(d.design.multiplier)),
+                        optimizer,
+                    )
+                    .map_err(at_weight)?
+                    .1,
                 )
             }
         };
@@ -244,7 +252,7 @@ impl Flights<'_> {
         if n == 0 {
             // Untimed: flown once, to know whether the blade can; nothing is burned.
             let e = self
-                .evaluate(k, blade, weight, true, None)
+                .evaluate(k, blade, weight, true, None, &mut None)
                 .map_err(|e| at_step(0, weight, e))?;
             out.step_table.push(record(weight, &e));
             return Ok((out, weight));
@@ -256,11 +264,14 @@ impl Flights<'_> {
         // evaluation at the segment's weight serves them all.
         let by_weight =
             segment.depends_on_weight() && self.mission.aircraft.is_some() && self.sfc > 0.0;
+        // The variable-twist blade's optimiser, kept from step to step where the steps
+        // share their segment's model (`point::optimum_near_reusing`).
+        let mut optimizer = None;
         let fixed = if by_weight {
             None
         } else {
             Some(
-                self.evaluate(k, blade, w, true, None)
+                self.evaluate(k, blade, w, true, None, &mut optimizer)
                     .map_err(|e| at_step(0, w, e))?,
             )
         };
@@ -269,7 +280,7 @@ impl Flights<'_> {
         let mut predictor = match fixed {
             Some(e) => e,
             None => self
-                .evaluate(k, blade, w, false, None)
+                .evaluate(k, blade, w, false, None, &mut optimizer)
                 .map_err(|e| at_step(0, w, e))?,
         };
         for step in 0..n {
@@ -277,7 +288,7 @@ impl Flights<'_> {
             let e = match fixed {
                 Some(e) => e,
                 None => self
-                    .evaluate(k, blade, mid, true, Some(&predictor))
+                    .evaluate(k, blade, mid, true, Some(&predictor), &mut optimizer)
                     .map_err(|e| at_step(step, mid, e))?,
             };
             out.step_table.push(record(mid, &e));

@@ -7,9 +7,9 @@ use super::{
     Aircraft, Airspeed, CrossConstraint, FlightState, Mission, MissionError, PowerSpec, Segment,
     SegmentKind, ThrustSpec,
 };
-use crate::aero::strip::{Condition, PitchTarget, StripModel};
+use crate::aero::strip::{Condition, PitchTarget, StripModel, Wake};
 use crate::atmosphere::Atmosphere;
-use crate::optimize::{self, Objective, Requirement};
+use crate::optimize::{self, Objective, Optimizer, Requirement};
 use std::borrow::Cow;
 
 fn condition(
@@ -119,18 +119,48 @@ pub(super) fn optimum_near(
     point: &SegmentPoint,
     guess: Option<f64>,
 ) -> Result<(Objective, optimize::Design), MissionError> {
+    optimum_near_reusing(segment, point, guess, &mut None)
+}
+
+/// [`optimum_near`] by `optimizer`, kept by the caller from one call to the next: where the
+/// point's model is one it shares with the calls before (a flight's steps at a segment
+/// flown at a set airspeed borrow the segment's model) and the wake is the light one (its
+/// model does not move with the blade), the optimiser of that model is reused, so that its
+/// stations' bracketing searches and lifts carry over from step to step (the same roots, to
+/// the stations' tolerance). Otherwise a fresh one, and the wake settled.
+pub(super) fn optimum_near_reusing<'m>(
+    segment: &Segment,
+    point: &SegmentPoint<'m>,
+    guess: Option<f64>,
+    optimizer: &mut Option<Optimizer<'m>>,
+) -> Result<(Objective, optimize::Design), MissionError> {
     let objective = match (segment.kind, point.requirement) {
         (SegmentKind::MaxEfficiency, _) => Objective::MaxEfficiency,
         (_, Some(r)) => r.objective(&point.model),
         (_, None) => unreachable!("segments are validated when loading"),
     };
-    let (_, design) =
-        optimize::optimize_settled_near(&point.model, objective, guess).map_err(|e| match point
-            .requirement
-        {
-            Some(r) => r.explain(&point.model, e),
-            None => e,
-        })?;
+    let shared = match &point.model {
+        Cow::Borrowed(m) if m.options.wake == Wake::Light => Some(*m),
+        _ => None,
+    };
+    let found = match shared {
+        Some(m) => {
+            if optimizer
+                .as_ref()
+                .is_some_and(|o| !std::ptr::eq(o.model(), m))
+            {
+                *optimizer = None;
+            }
+            optimizer
+                .get_or_insert_with(|| Optimizer::new(m))
+                .optimize_near(objective, guess)
+        }
+        None => optimize::optimize_settled_near(&point.model, objective, guess).map(|(_, d)| d),
+    };
+    let design = found.map_err(|e| match point.requirement {
+        Some(r) => r.explain(&point.model, e),
+        None => e,
+    })?;
     Ok((objective, design))
 }
 

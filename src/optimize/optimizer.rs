@@ -51,6 +51,11 @@ impl<'a> Optimizer<'a> {
         }
     }
 
+    /// The strip model the optimiser is bound to.
+    pub fn model(&self) -> &'a StripModel {
+        self.model
+    }
+
     /// Solves every station at `lambda`; allocation-free. Each station's Newton iteration
     /// starts from the last member's lift moved along its tangent: `R(Cl, lambda) = dTc/dCl
     /// - lambda dPc/dCl = 0` gives `dCl/dlambda = (dPc/dCl) / (dR/dCl)` (implicit
