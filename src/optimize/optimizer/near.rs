@@ -210,7 +210,7 @@ mod tests {
     /// search's optimum, and where it cannot (heavy loading, `lambda J` near 0.13 at J 0.3;
     /// a target out of reach) the family search's answer or its refusal: over J 0.3 to 2.4
     /// and power and thrust targets from light to heavy loading, the same multiplier to
-    /// 1e-9 (as above) or the same error.
+    /// 1e-9 (as above) or the same error message.
     #[test]
     fn the_cold_start_gives_the_family_search_optimum() {
         let base = beech_takeoff_model();
@@ -235,7 +235,13 @@ mod tests {
                             a.multiplier,
                             b.multiplier
                         ),
-                        _ => assert_eq!(cold, full, "J {j} {objective:?}"),
+                        // The same refusal as the user reads it (its figures to six
+                        // digits: the family's ends are solved by differently warmed
+                        // members, equal to the stations' tolerance).
+                        (Err(a), Err(b)) => {
+                            assert_eq!(a.to_string(), b.to_string(), "J {j} {objective:?}")
+                        }
+                        _ => panic!("J {j} {objective:?}: {cold:?} against {full:?}"),
                     }
                 }
             }
