@@ -120,6 +120,7 @@ impl TablePolar {
             .filter(|&x| x >= alpha_min && x <= alpha_max)
             .collect();
         angles.sort_by(f64::total_cmp);
+        angles.dedup();
         let lift = |x: f64| polar.point(x).cl[0];
         let lowest = angles
             .iter()
@@ -132,6 +133,26 @@ impl TablePolar {
             .filter(|&x| x > lowest)
             .max_by(|x, y| lift(*x).total_cmp(&lift(*y)))
             .unwrap_or(alpha_max);
+        // Two files blended at a Reynolds number between them have their extremes between
+        // the files' angles: each is refined between its neighbouring angles by
+        // golden-section search (40 steps: the interval shrinks to 4e-9 of itself).
+        let refine = |at: f64, sign: f64| {
+            let k = angles.partition_point(|&x| x < at);
+            let (a, b) = (
+                angles[k.saturating_sub(1)],
+                angles[(k + 1).min(angles.len() - 1)],
+            );
+            if b <= a {
+                return at;
+            }
+            let (x, v) = numerics::golden_maximum(|x| sign * lift(x), a, b, 40);
+            if v > sign * lift(at) { x } else { at }
+        };
+        let (lowest, highest) = if angles.is_empty() {
+            (lowest, highest)
+        } else {
+            (refine(lowest, -1.0), refine(highest, 1.0))
+        };
         let k = lift_factor;
         let (cl_lowest, cl_highest) = (lift(lowest), lift(highest));
         // The stall bounds: the table's own extremes of lift (a Mach factor steepens the

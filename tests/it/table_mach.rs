@@ -128,3 +128,37 @@ fn the_upper_stall_bound_falls_with_mach_as_xrotor_s() {
     let unreduced = TablePolar::new(naca4412(), 1e6, 1.5, rise(mach), false);
     assert!((unreduced.bounds().1 - cl_max).abs() < 1e-3);
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(64))]
+    /// Over random Mach factors, Mach numbers, critical Mach numbers and Reynolds numbers
+    /// (within the files' range): the lift never passes the table's own greatest lift nor
+    /// the upper stall bound, the bounds are ordered and are the lift at the branch's ends,
+    /// and the lift is continuous (no step between angles 1e-7 rad apart larger than the
+    /// steepest slope allows) and finite from -20 to 30 deg.
+    #[test]
+    fn a_compressible_table_is_physical(
+        k in 1.0f64..1.8,
+        mach in 0.0f64..0.95,
+        mach_crit in 0.5f64..0.95,
+        log_re in 5.31f64..6.47,
+    ) {
+        let mut data = (*naca4412()).clone();
+        data.mach_crit = mach_crit;
+        let t = TablePolar::new(Arc::new(data), 10f64.powf(log_re), k, rise(mach), true);
+        let (lo, hi) = t.bounds();
+        proptest::prop_assert!(lo < hi, "bounds {lo} {hi}");
+        proptest::prop_assert!((t.lift(t.alpha_hi).0 - hi).abs() < 1e-9);
+        proptest::prop_assert!((t.lift(t.alpha_lo).0 - lo).abs() < 1e-9);
+        let plain = TablePolar::new(naca4412(), 10f64.powf(log_re), 1.0, rise(0.0), false);
+        let (_, table_max) = plain.bounds();
+        for i in 0..=500 {
+            let a = (-20.0 + 0.1 * f64::from(i)).to_radians();
+            let (cl, slope) = t.lift(a);
+            proptest::prop_assert!(cl.is_finite() && slope.is_finite(), "at {a}: {cl} {slope}");
+            proptest::prop_assert!(cl <= table_max + 1e-9 && cl <= hi + 1e-9, "at {a}: {cl} above {hi}");
+            let step = (t.lift(a + 1e-7).0 - cl).abs();
+            proptest::prop_assert!(step < 1e-7 * 20.0 * k, "at {a}: a step of {step}");
+        }
+    }
+}
