@@ -172,36 +172,23 @@ impl TablePolar {
             let reach = super::parametric::stall_reach(data.mach_crit, rise.mach);
             top = top.min(reach.max(0.0) + cl_min_drag);
         }
-        // The angle on the attached branch at which the scaled lift is `cl`.
-        let angle = |cl: f64| {
-            let f = |a: f64| {
-                let p = polar.point(a);
-                (k * p.cl[0] - cl, k * p.cl[1])
-            };
-            let bracket = Bracket {
-                a: lowest,
-                fa: k * cl_lowest - cl,
-                b: highest,
-                fb: k * cl_highest - cl,
-            };
-            numerics::safeguarded_newton(f, bracket, None, 1e-14)
-        };
-        let (mut alpha_lo, mut alpha_hi) = (lowest, highest);
-        let (mut cl_lo, mut cl_hi) = (k * cl_lowest, k * cl_highest);
-        if top < cl_hi && top > cl_lo {
-            (alpha_hi, cl_hi) = (angle(top), top);
-        }
-        if bottom > cl_lo && bottom < cl_hi {
-            (alpha_lo, cl_lo) = (angle(bottom), bottom);
-        }
+        // The unreduced branch first; a bound that comes before its end moves the end in,
+        // to the angle on it at which the scaled lift reaches the bound.
         polar.table_lo = lowest;
         polar.table_hi = highest;
         polar.table_cl_lo = cl_lowest;
         polar.table_cl_hi = cl_highest;
-        polar.alpha_lo = alpha_lo;
-        polar.alpha_hi = alpha_hi;
-        polar.cl_lo = cl_lo;
-        polar.cl_hi = cl_hi;
+        polar.alpha_lo = lowest;
+        polar.alpha_hi = highest;
+        polar.cl_lo = k * cl_lowest;
+        polar.cl_hi = k * cl_highest;
+        let (alpha_lo, alpha_hi) = (polar.alpha_at_lift(bottom), polar.alpha_at_lift(top));
+        if top < polar.cl_hi && top > polar.cl_lo {
+            (polar.alpha_hi, polar.cl_hi) = (alpha_hi, top);
+        }
+        if bottom > polar.cl_lo && bottom < polar.cl_hi {
+            (polar.alpha_lo, polar.cl_lo) = (alpha_lo, bottom);
+        }
         polar
     }
 
@@ -312,12 +299,19 @@ impl TablePolar {
     /// Mach-scaled; beyond it the table's stall from its extreme, offset to meet the
     /// branch's end (continuous in `alpha`).
     pub fn lift(&self, alpha: f64) -> (f64, f64) {
+        self.lift_and_point(alpha).0
+    }
+
+    /// [`lift`](Self::lift) with the table's point it comes from (at the angle whose
+    /// stall `alpha` follows).
+    fn lift_and_point(&self, alpha: f64) -> ((f64, f64), Point) {
         let (at, offset) = self.stall_angle(alpha);
         let p = self.point(at);
-        match offset {
+        let lift = match offset {
             None => (self.lift_factor * p.cl[0], self.lift_factor * p.cl[1]),
             Some(o) => (p.cl[0] + o, p.cl[1]),
-        }
+        };
+        (lift, p)
     }
 
     /// Drag coefficient at `alpha` (the table's at the angle whose stall it follows, with
@@ -326,8 +320,8 @@ impl TablePolar {
         if !self.viscous {
             return 0.0;
         }
-        let p = self.point(self.stall_angle(alpha).0);
-        p.cd[0] + self.rise.drag_rise(self.lift(alpha).0).cd
+        let ((cl, _), p) = self.lift_and_point(alpha);
+        p.cd[0] + self.rise.drag_rise(cl).cd
     }
 
     /// The attached branch's lift coefficients, the optimiser's bounds.

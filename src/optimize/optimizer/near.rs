@@ -67,11 +67,11 @@ impl Optimizer<'_> {
     /// (`dCT/dlambda = lambda dCP/dlambda < 0`), so its root is the one a bracket would
     /// hold. Returns the end of the first step below `NEWTON_STEP` of the multiplier, its
     /// member carried there along the family's tangent rather than solved again
-    /// ([`Optimizer::carry`]; off by about that step squared: `1e-12` relative, where `g''/g'` is of
-    /// the order of `1/lambda`, so that the constraint is met as closely as the family
-    /// search meets it: the brute-force tests compare optima to 1e-10); `None` (the caller brackets) when a step leaves
-    /// `(0, inf)`, fails to halve the previous one, a member cannot be optimised, or six
-    /// steps do not converge.
+    /// ([`Optimizer::carry`]; off by about that step squared: `1e-12` relative, where
+    /// `g''/g'` is of the order of `1/lambda`, so that the constraint is met as closely as
+    /// the family search meets it: the brute-force tests compare optima to 1e-10); `None`
+    /// (the caller brackets) when a step leaves `(0, inf)`, fails to halve the previous
+    /// one, a member cannot be optimised, or six steps do not converge.
     fn newton_near(
         &mut self,
         guess: f64,
@@ -103,6 +103,14 @@ impl Optimizer<'_> {
         None
     }
 
+    /// The design at `lambda` where it meets `objective`'s constraint and is propulsive
+    /// (`CT > 0`, `CP > 0`): a root found near a guess that the caller may return.
+    fn propulsive_meeting(&mut self, objective: Objective, lambda: f64) -> Option<Design> {
+        let design = self.design_at(objective, lambda).ok()?;
+        let c = design.coefficients;
+        (Self::meets(objective, &design) && c.ct > 0.0 && c.cp > 0.0).then_some(design)
+    }
+
     /// Optimises for `objective` as [`Optimizer::optimize_by_family`] does, starting from
     /// `guess`, the multiplier of a nearby condition's optimum (the previous step of a
     /// flight), or without one from `lambda J =` [`COLD_START`]: for a power or thrust
@@ -127,11 +135,9 @@ impl Optimizer<'_> {
             let g = move |m: &Member| value(m) - target;
             let slope = move |m: &Member, lambda: f64| if thrust { lambda * m.dcp } else { m.dcp };
             let start = guess.unwrap_or(COLD_START / self.model.advance_ratio());
-            if let Some(lambda) = self.newton_near(start, g, slope)
-                && let Ok(design) = self.design_at(objective, lambda)
-                && Self::meets(objective, &design)
-                && design.coefficients.ct > 0.0
-                && design.coefficients.cp > 0.0
+            if let Some(design) = self
+                .newton_near(start, g, slope)
+                .and_then(|lambda| self.propulsive_meeting(objective, lambda))
             {
                 return Ok(design);
             }
@@ -142,11 +148,9 @@ impl Optimizer<'_> {
                 let root = self.solve_lambda((a, &ma), (b, &mb), None, |m, lambda| {
                     (g(m), slope(m, lambda))
                 });
-                if let Ok(lambda) = root
-                    && let Ok(design) = self.design_at(objective, lambda)
-                    && Self::meets(objective, &design)
-                    && design.coefficients.ct > 0.0
-                    && design.coefficients.cp > 0.0
+                if let Some(design) = root
+                    .ok()
+                    .and_then(|lambda| self.propulsive_meeting(objective, lambda))
                 {
                     return Ok(design);
                 }
