@@ -1,5 +1,8 @@
 //! Small numerical building blocks shared by the solvers: quadrature, bracketing and
-//! bracketed root finding. Nothing here allocates except the quadrature rule.
+//! bracketed root finding (nothing here allocates except the quadrature rule), and
+//! symmetric systems of a diagonal plus low rank (`low_rank`).
+
+pub mod low_rank;
 
 use std::num::NonZeroUsize;
 

@@ -27,7 +27,8 @@
 
 use super::{ConstrainedPoint, point_slopes};
 use crate::aero::strip::Blade;
-use nalgebra::{DMatrix, DVector};
+use crate::numerics::low_rank::LowRank;
+use nalgebra::DMatrix;
 
 /// Most Newton iterations.
 const ITERATIONS: u64 = 30;
@@ -63,41 +64,134 @@ pub(super) fn station_curvatures(
     }
 }
 
-/// Adds point `p`'s term of the Hessian `H` of the module's text, scaled by `f` (its
-/// factor over the normaliser), at `blade` shifted by `shift`, to `hessian` (n x n);
-/// `terms` is per-station scratch.
-pub(super) fn add_point_hessian(
-    p: &ConstrainedPoint<'_>,
-    blade: &Blade,
-    shift: f64,
-    f: f64,
-    terms: &mut [(f64, f64, f64, f64)],
-    hessian: &mut DMatrix<f64>,
-) {
-    let n = blade.beta.len();
-    let m = p.model;
-    let (mut a, mut e) = (DVector::<f64>::zeros(n), DVector::<f64>::zeros(n));
-    station_curvatures(p, blade, shift, terms);
-    let w = |i: usize| m.stations[i].quadrature_weight;
-    let sum_c: f64 = (0..n).map(|i| w(i) * terms[i].1).sum();
-    let sum_l: f64 = (0..n).map(|i| w(i) * terms[i].0).sum();
-    let mu = -f * sum_l / sum_c;
-    let mut g = 0.0;
-    for (i, &(_, c, dl, dc)) in terms.iter().enumerate() {
-        let h = f * dl + mu * dc;
-        e[i] = w(i) * h;
-        a[i] = -w(i) * c / sum_c;
-        g += e[i];
-        hessian[(i, i)] += e[i];
+/// One point's term of the Hessian `H` of the module's text, kept by its factors:
+/// `H_k = diag(e) + e a^T + a e^T + g a a^T`, a diagonal plus rank two (`W N W^T` with
+/// `W = [e a]` and `N = [[0, 1], [1, g]]`), so that it is stored and applied in `O(n)`.
+pub(super) struct PointHessian {
+    pub(super) e: Vec<f64>,
+    pub(super) a: Vec<f64>,
+    pub(super) g: f64,
+}
+
+impl PointHessian {
+    /// Point `p`'s term scaled by `f` (its factor over the normaliser), at `blade` shifted
+    /// by `shift`; `terms` is per-station scratch. All zero when `f` is.
+    pub(super) fn new(
+        p: &ConstrainedPoint<'_>,
+        blade: &Blade,
+        shift: f64,
+        f: f64,
+        terms: &mut [(f64, f64, f64, f64)],
+    ) -> Self {
+        let n = blade.beta.len();
+        let mut h = Self {
+            e: vec![0.0; n],
+            a: vec![0.0; n],
+            g: 0.0,
+        };
+        if f == 0.0 {
+            return h;
+        }
+        let m = p.model;
+        station_curvatures(p, blade, shift, terms);
+        let w = |i: usize| m.stations[i].quadrature_weight;
+        let sum_c: f64 = (0..n).map(|i| w(i) * terms[i].1).sum();
+        let sum_l: f64 = (0..n).map(|i| w(i) * terms[i].0).sum();
+        let mu = -f * sum_l / sum_c;
+        for (i, &(_, c, dl, dc)) in terms.iter().enumerate() {
+            h.e[i] = w(i) * (f * dl + mu * dc);
+            h.a[i] = -w(i) * c / sum_c;
+            h.g += h.e[i];
+        }
+        h
     }
-    // H += e a^T + a e^T + g a a^T, in place (column-major: j outer).
-    for j in 0..n {
-        let (aj, ej) = (a[j], e[j]);
-        let column = hessian.column_mut(j);
-        for (i, h) in column.into_iter().enumerate() {
-            *h += e[i] * aj + a[i] * (ej + g * aj);
+
+    /// Entry `(i, j)`.
+    pub(super) fn at(&self, i: usize, j: usize) -> f64 {
+        let (e, a) = (&self.e, &self.a);
+        let own = if i == j { e[i] } else { 0.0 };
+        own + e[i] * a[j] + a[i] * (e[j] + self.g * a[j])
+    }
+
+    /// `H v` added to `out`.
+    pub(super) fn apply_add(&self, v: &[f64], out: &mut [f64]) {
+        let dot = |x: &[f64]| x.iter().zip(v).map(|(x, v)| x * v).sum::<f64>();
+        let (ev, av) = (dot(&self.e), dot(&self.a));
+        for (((o, e), a), v) in out.iter_mut().zip(&self.e).zip(&self.a).zip(v) {
+            *o += e * v + e * av + a * (ev + self.g * av);
         }
     }
+
+    /// Whether the term is zero (a point that does not count).
+    pub(super) fn is_zero(&self) -> bool {
+        self.g == 0.0 && self.e.iter().chain(&self.a).all(|v| *v == 0.0)
+    }
+
+    /// The term restricted to the stations `keep` (rows and columns).
+    pub(super) fn restricted(&self, keep: &[usize]) -> Self {
+        Self {
+            e: keep.iter().map(|&i| self.e[i]).collect(),
+            a: keep.iter().map(|&i| self.a[i]).collect(),
+            g: self.g,
+        }
+    }
+}
+
+/// `sum_k H_k (+ gamma 1 1^T) + damping I`, with `extra` terms `V E V^T` given as `(V,
+/// E^-1)`, as a diagonal plus low rank (`crate::numerics::low_rank`): `P = sum_k e_k +
+/// damping`, `U = [e_1 a_1 .. e_K a_K (1) V]` and `C^-1 = diag(N_1^-1, .., N_K^-1,
+/// (1/gamma), E^-1)`, `N^-1 = [[-g, 1], [1, 0]]`. Zero terms are left out.
+pub(super) fn low_rank(
+    hessians: &[PointHessian],
+    gamma: Option<f64>,
+    damping: f64,
+    extra: Option<(&DMatrix<f64>, &DMatrix<f64>)>,
+) -> LowRank {
+    let n = hessians.first().map_or(0, |h| h.e.len());
+    let terms: Vec<&PointHessian> = hessians.iter().filter(|h| !h.is_zero()).collect();
+    let (extra_columns, extra_rank) = extra.map_or((0, 0), |(v, e)| (v.ncols(), e.nrows()));
+    debug_assert_eq!(extra_columns, extra_rank);
+    let gauged = usize::from(gamma.is_some());
+    let r = 2 * terms.len() + gauged + extra_columns;
+    let mut diagonal = vec![damping; n];
+    let mut u = DMatrix::<f64>::zeros(n, r);
+    let mut c_inverse = DMatrix::<f64>::zeros(r, r);
+    for (k, h) in terms.iter().enumerate() {
+        for (d, e) in diagonal.iter_mut().zip(&h.e) {
+            *d += e;
+        }
+        u.column_mut(2 * k).copy_from_slice(&h.e);
+        u.column_mut(2 * k + 1).copy_from_slice(&h.a);
+        c_inverse[(2 * k, 2 * k)] = -h.g;
+        c_inverse[(2 * k, 2 * k + 1)] = 1.0;
+        c_inverse[(2 * k + 1, 2 * k)] = 1.0;
+    }
+    let mut next = 2 * terms.len();
+    if let Some(gamma) = gamma {
+        u.column_mut(next).fill(1.0);
+        c_inverse[(next, next)] = 1.0 / gamma;
+        next += 1;
+    }
+    if let Some((v, e)) = extra {
+        u.columns_mut(next, extra_columns).copy_from(v);
+        c_inverse
+            .view_mut((next, next), (extra_rank, extra_rank))
+            .copy_from(e);
+    }
+    LowRank {
+        diagonal,
+        u,
+        c_inverse,
+    }
+}
+
+/// The `gamma` of the gauge: the mean of `|diag sum_k H_k|`.
+pub(super) fn gauge(hessians: &[PointHessian]) -> f64 {
+    let n = hessians.first().map_or(0, |h| h.e.len());
+    (0..n)
+        .map(|i| hessians.iter().map(|h| h.at(i, i)).sum::<f64>().abs())
+        .sum::<f64>()
+        / n.max(1) as f64
 }
 
 /// A point's factor in the normalised loss: `f_k s_k / normaliser` (`s_k` the power
@@ -107,36 +201,29 @@ pub(super) fn point_scale(p: &ConstrainedPoint<'_>, normaliser: f64) -> f64 {
     p.factor * m.condition.power_scale(m.propeller.diameter) / normaliser
 }
 
-/// The Hessian `H` of the module's text at `blade` (collectives `shifts`), normalised by
-/// `normaliser`.
-pub(super) fn hessian(
+/// Each point's term of the Hessian `H` of the module's text at `blade` (collectives
+/// `shifts`), normalised by `normaliser`.
+pub(super) fn hessians(
     points: &[ConstrainedPoint<'_>],
     blade: &Blade,
     shifts: &[f64],
     normaliser: f64,
-) -> DMatrix<f64> {
-    let n = blade.beta.len();
-    let mut hessian = DMatrix::<f64>::zeros(n, n);
-    let mut terms = vec![(0.0, 0.0, 0.0, 0.0); n];
-    for (p, &shift) in points.iter().zip(shifts) {
-        let f = point_scale(p, normaliser);
-        if f != 0.0 {
-            add_point_hessian(p, blade, shift, f, &mut terms, &mut hessian);
-        }
-    }
-    hessian
+) -> Vec<PointHessian> {
+    let mut terms = vec![(0.0, 0.0, 0.0, 0.0); blade.beta.len()];
+    points
+        .iter()
+        .zip(shifts)
+        .map(|(p, &shift)| {
+            let f = point_scale(p, normaliser);
+            PointHessian::new(p, blade, shift, f, &mut terms)
+        })
+        .collect()
 }
 
 /// `H + gamma 1 1^T` with `gamma` the mean of `|diag H|`: the common shift's null direction
 /// of `H` fixed at a step of zero (see the module's text).
-pub(super) fn gauged(mut h: DMatrix<f64>) -> DMatrix<f64> {
-    h.add_scalar_mut(gauge(&h));
-    h
-}
-
-/// The `gamma` of [`gauged`]: the mean of `|diag H|`.
-pub(super) fn gauge(h: &DMatrix<f64>) -> f64 {
-    h.diagonal().iter().map(|d| d.abs()).sum::<f64>() / h.nrows() as f64
+pub(super) fn gauged(hessians: &[PointHessian]) -> LowRank {
+    low_rank(hessians, Some(gauge(hessians)), 0.0, None)
 }
 
 /// `L / normaliser` and its gradient at `beta`, the shifts warm-started and updated.
@@ -160,14 +247,15 @@ pub(super) fn minimise(
     normaliser: f64,
 ) -> Option<(Vec<f64>, u64)> {
     let mut blade = start.clone();
+    let n = blade.beta.len();
     let (mut loss, mut gradient) = loss_and_gradient(points, &blade, shifts, normaliser)?;
     let mut trial = blade.clone();
     for iteration in 1..=ITERATIONS {
-        let Some(cholesky) = gauged(hessian(points, &blade, shifts, normaliser)).cholesky() else {
+        let h = gauged(&hessians(points, &blade, shifts, normaliser));
+        let Some(step) = h.solve_positive(&-DMatrix::from_column_slice(n, 1, &gradient)) else {
             // Not locally convex: at the start, L-BFGS takes over; later, what was found.
             return (iteration > 1).then(|| (blade.beta.clone(), iteration - 1));
         };
-        let step = cholesky.solve(&-DVector::from_column_slice(&gradient));
         // The decrease the step promises, `-g.d/2` of the normalised loss (about 1): below
         // round-off of the loss, there is nothing left to take (halving would only meet
         // the noise of the pitch solves).

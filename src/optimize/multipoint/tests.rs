@@ -164,7 +164,14 @@ fn newton_hessian_matches_finite_differences_of_the_gradient() {
         .map(|p| p.model.collective_shift(&blade, p.target).unwrap())
         .collect();
     let (loss, _) = loss_and_gradient(&points, &blade, &mut shifts).unwrap();
-    let hessian = newton::hessian(&points, &blade, &shifts, loss);
+    let hessian = newton::low_rank(
+        &newton::hessians(&points, &blade, &shifts, loss),
+        None,
+        0.0,
+        None,
+    )
+    .dense()
+    .unwrap();
     let largest = hessian.iter().fold(0.0f64, |m, h| m.max(h.abs()));
     let h = 1e-6;
     for i in (0..blade.beta.len()).step_by(4) {
@@ -221,7 +228,9 @@ proptest::proptest! {
         // `g H^-1 g / 2` (normalised by the loss), is below 1e-13: round-off of the loss.
         let mut shifts = newton.shifts.clone();
         let (loss, gradient) = loss_and_gradient(&points, &newton.blade, &mut shifts).unwrap();
-        let h = newton::gauged(newton::hessian(&points, &newton.blade, &shifts, loss));
+        let h = newton::gauged(&newton::hessians(&points, &newton.blade, &shifts, loss))
+            .dense()
+            .unwrap();
         let g = nalgebra::DVector::from_iterator(gradient.len(), gradient.iter().map(|g| g / loss));
         let promised = h.cholesky().map_or(0.0, |c| 0.5 * g.dot(&c.solve(&g)));
         proptest::prop_assert!(promised <= 1e-13, "a further step promises {promised:.3e} of the loss");

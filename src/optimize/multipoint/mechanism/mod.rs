@@ -24,6 +24,8 @@
 //! (which lies inside the larger box), never worse than that either.
 
 mod step;
+#[cfg(test)]
+mod step_tests;
 
 use super::{ConstrainedPoint, FixedTwist, point_loss};
 use crate::aero::strip::{Blade, StripModel};
@@ -183,6 +185,37 @@ impl Layout {
             *u = u.clamp(-self.limit, self.limit);
         }
     }
+
+    /// Twist modes and the limited twist: every setting `j` centred in the box, the points'
+    /// `u_j` moved by `-v_j` (the mid-range of their values) and the base by `Phi v`. The
+    /// blades do not change (this is a null direction of `L`), so a setting is at its limit
+    /// only where the authority binds: where the points' settings span the whole box. A
+    /// flap's deflection is not moved (its drag depends on it).
+    pub(super) fn centre(&self, x: &mut [f64]) {
+        if self.drag.is_some() {
+            return;
+        }
+        let (n, m) = (self.n, self.m);
+        let count = (x.len() - n) / m;
+        for j in 0..m {
+            let (low, high) = (0..count)
+                .map(|k| x[n + k * m + j])
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), u| {
+                    (l.min(u), h.max(u))
+                });
+            let mid = 0.5 * (low + high);
+            if !(mid != 0.0 && mid.is_finite()) {
+                continue;
+            }
+            for k in 0..count {
+                let u = &mut x[n + k * m + j];
+                *u = (*u - mid).clamp(-self.limit, self.limit);
+            }
+            for (b, phi) in x[..n].iter_mut().zip(self.basis.column(j).iter()) {
+                *b += phi * mid;
+            }
+        }
+    }
 }
 
 /// `L / normaliser`, its gradient (if asked for) and the points' shaft powers [W]; the
@@ -282,11 +315,20 @@ pub fn best_mechanism(
             extra_drag: Vec::new(),
         });
     }
-    let (start_loss, _, start_powers) = evaluate(points, &layout, &x0, &mut shifts, 1.0, false)
-        .ok_or(crate::optimize::OptimizeError::NoCommonPitch)?;
+    let (start_loss, mut gradient, start_powers) =
+        evaluate(points, &layout, &x0, &mut shifts, 1.0, true)
+            .ok_or(crate::optimize::OptimizeError::NoCommonPitch)?;
     let normaliser = start_loss.abs().max(1e-12);
-    let (mut x, iterations) =
-        minimise(points, &layout, x0.clone(), &mut shifts.clone(), normaliser);
+    gradient.iter_mut().for_each(|g| *g /= normaliser);
+    let begin = State {
+        x: x0.clone(),
+        loss: start_loss / normaliser,
+        gradient,
+        shifts: shifts.clone(),
+        powers: start_powers.clone(),
+    };
+    let (found, iterations) = minimise(points, &layout, begin, normaliser);
+    let mut x = found.x;
     // Engine limits: a mechanism that breaks a bound the start keeps is moved back towards
     // the start (as the fixed twist is, `super::restore`).
     let violations = |powers: &[f64]| -> f64 {
@@ -301,10 +343,11 @@ pub fn best_mechanism(
         evaluate(points, &layout, x, &mut shifts.clone(), normaliser, false)
             .is_some_and(|(_, _, powers)| violations(&powers) <= 0.0)
     };
-    if start_keeps && !keeps(&x) {
+    if start_keeps && violations(&found.powers) > 0.0 {
         let at = |t: f64| -> Vec<f64> { x0.iter().zip(&x).map(|(a, b)| a + t * (b - a)).collect() };
         x = at(super::restore::largest_keeping(|t| keeps(&at(t))));
     }
+    layout.centre(&mut x);
     let blades: Vec<Blade> = (0..count).map(|k| layout.blade(&x, k)).collect();
     let models: Vec<Option<StripModel>> = points
         .iter()
@@ -319,7 +362,7 @@ pub fn best_mechanism(
                 .map_or(*p, |model| ConstrainedPoint { model, ..*p })
         })
         .collect();
-    let mut final_shifts = shifts;
+    let mut final_shifts = found.shifts;
     for ((p, s), blade) in flown.iter().zip(final_shifts.iter_mut()).zip(&blades) {
         *s = p.model.collective_shift_near(blade, p.target, *s)?;
     }
@@ -353,58 +396,69 @@ pub fn best_mechanism(
     })
 }
 
-/// The projected Newton iteration from `x` (collectives `shifts`, updated): the variables
-/// found and the iterations.
+/// The iteration's state: the variables, `L / normaliser` there, its gradient, the
+/// collectives and the points' shaft powers [W].
+struct State {
+    x: Vec<f64>,
+    loss: f64,
+    gradient: Vec<f64>,
+    shifts: Vec<f64>,
+    powers: Vec<f64>,
+}
+
+/// The projected Newton iteration from `state`: the state reached and the iterations.
 fn minimise(
     points: &[ConstrainedPoint<'_>],
     layout: &Layout,
-    mut x: Vec<f64>,
-    shifts: &mut [f64],
+    mut state: State,
     normaliser: f64,
-) -> (Vec<f64>, u64) {
-    let Some((mut loss, mut gradient, _)) = evaluate(points, layout, &x, shifts, normaliser, true)
-    else {
-        return (x, 0);
-    };
-    let mut trial = x.clone();
+) -> (State, u64) {
+    let mut trial = state.x.clone();
     for iteration in 1..=ITERATIONS {
-        let h = hessian(points, layout, &x, shifts, normaliser);
-        let Some(d) = step(layout, &h, &x, &gradient) else {
-            return (x, iteration - 1);
+        let (x, gradient) = (&state.x, &state.gradient);
+        let h = hessian(points, layout, x, &state.shifts, normaliser);
+        let Some(d) = step(layout, &h, x, gradient) else {
+            return (state, iteration - 1);
         };
-        let promised = -0.5 * d.iter().zip(&gradient).map(|(d, g)| d * g).sum::<f64>();
-        if promised <= ROUND_OFF * loss.abs() {
-            return (x, iteration - 1);
+        let promised = -0.5 * d.iter().zip(gradient).map(|(d, g)| d * g).sum::<f64>();
+        if promised <= ROUND_OFF * state.loss.abs() {
+            return (state, iteration - 1);
         }
         let mut t = 1.0;
         let mut accepted = None;
         for _ in 0..=HALVINGS {
-            for ((v, s), d) in trial.iter_mut().zip(&x).zip(&d) {
+            for ((v, s), d) in trial.iter_mut().zip(x).zip(&d) {
                 *v = s + t * d;
             }
             layout.project(&mut trial);
-            let mut tried = shifts.to_vec();
-            if let Some((l, g, _)) = evaluate(points, layout, &trial, &mut tried, normaliser, true)
-                && l <= loss
+            let mut tried = state.shifts.clone();
+            if let Some((l, g, powers)) =
+                evaluate(points, layout, &trial, &mut tried, normaliser, true)
+                && l <= state.loss
             {
-                accepted = Some((l, g, tried));
+                accepted = Some((l, g, tried, powers));
                 break;
             }
             t *= 0.5;
         }
-        let Some((l, g, tried)) = accepted else {
-            return (x, iteration);
+        let Some((loss, gradient, shifts, powers)) = accepted else {
+            return (state, iteration);
         };
         let largest = trial
             .iter()
-            .zip(&x)
+            .zip(x)
             .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
-        std::mem::swap(&mut x, &mut trial);
-        (loss, gradient) = (l, g);
-        shifts.copy_from_slice(&tried);
+        std::mem::swap(&mut state.x, &mut trial);
+        state = State {
+            loss,
+            gradient,
+            shifts,
+            powers,
+            ..state
+        };
         if largest < STEP_TOL {
-            return (x, iteration);
+            return (state, iteration);
         }
     }
-    (x, ITERATIONS)
+    (state, ITERATIONS)
 }

@@ -1,0 +1,239 @@
+//! Symmetric systems whose matrix is a diagonal plus a term of low rank,
+//! `A = P + U C U^T` (`P` diagonal, `U` of `r` columns, `r` much less than `n`), solved by
+//! the Sherman-Morrison-Woodbury identity (Golub & Van Loan, *Matrix Computations*, 4th ed.,
+//! §2.1.4),
+//!
+//! `A^-1 = P^-1 - P^-1 U K^-1 U^T P^-1`, `K = C^-1 + U^T P^-1 U` (`r x r`),
+//!
+//! in `O(n r^2)` instead of a Cholesky factor's `n^3 / 3`. Whether `A` is positive definite
+//! follows from the inertia of the block matrix `[[P, U], [U^T, -C^-1]]`, whose Schur
+//! complements are `-K` (of `P`) and `A` (of `-C^-1`) (Haynsworth's inertia additivity):
+//! with `P > 0`, `A` is positive definite exactly when `K` has as many positive
+//! eigenvalues as `C^-1` and none zero. The inertias are counted from `LDL^T` factors
+//! without pivoting.
+//!
+//! The identity loses accuracy where `P` has entries of very different size or `K` is
+//! nearly singular, so every solve is checked: where `P` is not positive, a pivot is small
+//! (below 1e-10 of the largest entry), or the residual `A y - b` exceeds 1e-10 of `b` (or of
+//! `P y`), the matrix is formed and factored by Cholesky instead, which then also decides
+//! whether it is positive definite.
+
+use nalgebra::DMatrix;
+
+/// `P + U C U^T`, with `C` given by its inverse (which is what the callers know in closed
+/// form).
+#[derive(Debug, Clone)]
+pub struct LowRank {
+    /// The diagonal of `P`.
+    pub diagonal: Vec<f64>,
+    /// `U` (n x r).
+    pub u: DMatrix<f64>,
+    /// `C^-1` (r x r, symmetric).
+    pub c_inverse: DMatrix<f64>,
+}
+
+/// A pivot below this fraction of the largest entry ends an `LDL^T` factorisation.
+const PIVOT: f64 = 1e-10;
+/// The largest residual accepted, relative to the right-hand side (or to `P y`).
+const RESIDUAL: f64 = 1e-10;
+
+impl LowRank {
+    /// `Y` with `A Y = R`, or `None` when `A` is not positive definite.
+    pub fn solve_positive(&self, rhs: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+        let (n, r) = (self.diagonal.len(), self.u.ncols());
+        if 3 * r <= n
+            && let Some(y) = self.woodbury(rhs)
+        {
+            return Some(y);
+        }
+        Some(self.dense()?.cholesky()?.solve(rhs))
+    }
+
+    /// `A` formed (`None` when `C^-1` is singular).
+    pub fn dense(&self) -> Option<DMatrix<f64>> {
+        let c = self.c_inverse.clone().try_inverse()?;
+        let mut a = &self.u * c * self.u.transpose();
+        for (i, p) in self.diagonal.iter().enumerate() {
+            a[(i, i)] += p;
+        }
+        Some(a)
+    }
+
+    /// The Woodbury solve, or `None` where it does not apply or may not be accurate.
+    fn woodbury(&self, rhs: &DMatrix<f64>) -> Option<DMatrix<f64>> {
+        if self.diagonal.iter().any(|p| !(p.is_finite() && *p > 0.0)) {
+            return None;
+        }
+        let u = &self.u;
+        let pu = DMatrix::from_fn(u.nrows(), u.ncols(), |i, j| u[(i, j)] / self.diagonal[i]);
+        let mut k = u.tr_mul(&pu);
+        k += &self.c_inverse;
+        let (k_factor, c_factor) = (Ldl::new(&k)?, Ldl::new(&self.c_inverse)?);
+        if k_factor.positive() != c_factor.positive() {
+            return None;
+        }
+        let mut y = DMatrix::from_fn(rhs.nrows(), rhs.ncols(), |i, j| {
+            rhs[(i, j)] / self.diagonal[i]
+        });
+        y -= &pu * k_factor.solve(pu.tr_mul(rhs));
+        // The residual P y + U C U^T y - R.
+        let low = u * c_factor.solve(u.tr_mul(&y));
+        for j in 0..rhs.ncols() {
+            let (mut largest, mut scale) = (0.0f64, rhs.column(j).amax());
+            for i in 0..rhs.nrows() {
+                let py = self.diagonal[i] * y[(i, j)];
+                scale = scale.max(py.abs());
+                let residual = (py + low[(i, j)] - rhs[(i, j)]).abs();
+                // (`f64::max` would pass over a NaN.)
+                largest = if residual.is_nan() {
+                    f64::INFINITY
+                } else {
+                    largest.max(residual)
+                };
+            }
+            if largest > RESIDUAL * scale {
+                return None;
+            }
+        }
+        Some(y)
+    }
+}
+
+/// `P A P^T = L D L^T` of a small symmetric matrix, with symmetric pivoting on the
+/// largest remaining diagonal entry (the multi-point Hessians' `K` has a zero first
+/// entry: `-g + sum_i e_i^2 / e_i`).
+struct Ldl {
+    l: DMatrix<f64>,
+    d: Vec<f64>,
+    /// Row `j` of `P A P^T` is row `order[j]` of `A`.
+    order: Vec<usize>,
+}
+
+impl Ldl {
+    /// `None` when a pivot falls below [`PIVOT`] of the largest entry (a symmetric
+    /// permutation cannot find a safe one: the matrix is singular or needs `2 x 2` pivots).
+    fn new(a: &DMatrix<f64>) -> Option<Self> {
+        let r = a.nrows();
+        let tiny = PIVOT * a.amax();
+        let mut a = a.clone();
+        let mut l = DMatrix::<f64>::identity(r, r);
+        let mut d = vec![0.0; r];
+        let mut order: Vec<usize> = (0..r).collect();
+        for j in 0..r {
+            let p = (j..r).fold(j, |p, i| {
+                if a[(i, i)].abs() > a[(p, p)].abs() {
+                    i
+                } else {
+                    p
+                }
+            });
+            if p != j {
+                a.swap_rows(j, p);
+                a.swap_columns(j, p);
+                order.swap(j, p);
+                for k in 0..j {
+                    l.swap((j, k), (p, k));
+                }
+            }
+            let dj = a[(j, j)];
+            if dj.is_nan() || dj.abs() <= tiny {
+                return None;
+            }
+            d[j] = dj;
+            for i in j + 1..r {
+                l[(i, j)] = a[(i, j)] / dj;
+            }
+            for k in j + 1..r {
+                for i in j + 1..r {
+                    a[(i, k)] -= l[(i, j)] * dj * l[(k, j)];
+                }
+            }
+        }
+        Some(Self { l, d, order })
+    }
+
+    /// The number of positive eigenvalues (Sylvester's law of inertia: those of `D`).
+    fn positive(&self) -> usize {
+        self.d.iter().filter(|&&d| d > 0.0).count()
+    }
+
+    /// `A^-1 B`.
+    fn solve(&self, b: DMatrix<f64>) -> DMatrix<f64> {
+        let r = self.d.len();
+        let mut x = b.clone();
+        for c in 0..b.ncols() {
+            let mut z: Vec<f64> = self.order.iter().map(|&i| b[(i, c)]).collect();
+            for i in 0..r {
+                z[i] -= (0..i).map(|k| self.l[(i, k)] * z[k]).sum::<f64>();
+            }
+            for (z, d) in z.iter_mut().zip(&self.d) {
+                *z /= d;
+            }
+            for i in (0..r).rev() {
+                z[i] -= (i + 1..r).map(|k| self.l[(k, i)] * z[k]).sum::<f64>();
+            }
+            for (j, &i) in self.order.iter().enumerate() {
+                x[(i, c)] = z[j];
+            }
+        }
+        x
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A diagonal plus rank two of one positive and one negative eigenvalue (the shape of
+    /// a multi-point Hessian's term), with and without a rank-one gauge.
+    fn example(gauge: bool, shift: f64) -> LowRank {
+        let n = 12;
+        let e: Vec<f64> = (0..n).map(|i| 1.0 + 0.3 * i as f64).collect();
+        let a: Vec<f64> = (0..n).map(|i| -0.05 + 0.01 * (i as f64).sin()).collect();
+        let g: f64 = e.iter().sum::<f64>() * shift;
+        let r = if gauge { 3 } else { 2 };
+        let u = DMatrix::from_fn(n, r, |i, j| [e[i], a[i], 1.0][j]);
+        let mut c_inverse = DMatrix::zeros(r, r);
+        c_inverse[(0, 0)] = -g;
+        c_inverse[(0, 1)] = 1.0;
+        c_inverse[(1, 0)] = 1.0;
+        if gauge {
+            c_inverse[(2, 2)] = 0.5;
+        }
+        LowRank {
+            diagonal: e,
+            u,
+            c_inverse,
+        }
+    }
+
+    /// The Woodbury solve against a Cholesky solve of the formed matrix: they agree to
+    /// 1e-12 (both are backward stable at these condition numbers, below 1e3).
+    #[test]
+    fn woodbury_matches_the_dense_solve() {
+        for (gauge, shift) in [(false, 1.0), (true, 1.0), (true, 0.2)] {
+            let m = example(gauge, shift);
+            let rhs = DMatrix::from_fn(12, 2, |i, j| (i as f64 + 1.0).cos() + j as f64);
+            let y = m.woodbury(&rhs).expect("the Woodbury route applies");
+            let dense = m.dense().unwrap().cholesky().unwrap().solve(&rhs);
+            assert!(
+                (&y - &dense).amax() <= 1e-12 * dense.amax(),
+                "{y} vs {dense}"
+            );
+        }
+    }
+
+    /// An indefinite matrix is refused by both routes: the inertia test agrees with the
+    /// Cholesky factor.
+    #[test]
+    fn an_indefinite_matrix_is_refused() {
+        let mut m = example(false, 1.0);
+        // A large negative rank-one part: C^-1 = diag(-1/50, 1/1) in the basis (1, e).
+        m.u = DMatrix::from_fn(12, 2, |i, j| [1.0, m.diagonal[i]][j]);
+        m.c_inverse = DMatrix::from_row_slice(2, 2, &[-1.0 / 50.0, 0.0, 0.0, 1.0]);
+        assert!(m.dense().unwrap().cholesky().is_none());
+        let rhs = DMatrix::from_element(12, 1, 1.0);
+        assert!(m.woodbury(&rhs).is_none());
+        assert!(m.solve_positive(&rhs).is_none());
+    }
+}
