@@ -4,8 +4,9 @@
 # Whole process, one thread (RAYON_NUM_THREADS=1), release build.
 #
 #   scripts/instructions.sh            # every command
-#   scripts/instructions.sh tbm isr    # some of them (tbm, tbm-fixed, isr, isr-fixed, sweep, map,
-#                                      # isr-displaced, isr-fixed-displaced, map-displaced)
+#   scripts/instructions.sh tbm isr    # some of them (tbm, tbm-fixed, tbm-mechanism-1..3, isr,
+#                                      # isr-fixed, sweep, map, isr-displaced,
+#                                      # isr-fixed-displaced, map-displaced)
 # The ISR patrol and the map choose no wake: they are measured in both (the light
 # figures are the ones issue 19's targets were set on).
 set -euo pipefail
@@ -21,14 +22,23 @@ out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 
 # The bundled TBM missions carry mechanisms (issue 20); tbm-fixed and isr-fixed are the
-# same missions without them (issue 19's targets were set on those), written beside them.
+# same missions without them (issue 19's targets were set on those), and tbm-mechanism-K
+# the TBM mission with only its K-th mechanism (issue 20 asks that one cost no more than
+# the best fixed blade's optimisation), written beside them.
+trap 'rm -rf "$out" missions/.tbm850-*-fixed.toml missions/.tbm850-loiter-dash-mechanism-*.toml' EXIT
 for m in tbm850-loiter-dash tbm850-isr-patrol; do
     sed '/^\[\[mechanism\]\]/,$d' "missions/$m.toml" > "missions/.$m-fixed.toml"
 done
-trap 'rm -rf "$out" missions/.tbm850-loiter-dash-fixed.toml missions/.tbm850-isr-patrol-fixed.toml' EXIT
+for k in 1 2 3; do
+    awk -v k="$k" '/^\[\[mechanism\]\]/ { n++ } n == 0 || n == k' \
+        missions/tbm850-loiter-dash.toml > "missions/.tbm850-loiter-dash-mechanism-$k.toml"
+done
 declare -A commands=(
     [tbm]="mission missions/tbm850-loiter-dash.toml --format json"
     [tbm-fixed]="mission missions/.tbm850-loiter-dash-fixed.toml --format json"
+    [tbm-mechanism-1]="mission missions/.tbm850-loiter-dash-mechanism-1.toml --format json"
+    [tbm-mechanism-2]="mission missions/.tbm850-loiter-dash-mechanism-2.toml --format json"
+    [tbm-mechanism-3]="mission missions/.tbm850-loiter-dash-mechanism-3.toml --format json"
     [isr]="mission missions/tbm850-isr-patrol.toml --wake light --format json"
     [isr-fixed]="mission missions/.tbm850-isr-patrol-fixed.toml --wake light --format json"
     [isr-displaced]="mission missions/tbm850-isr-patrol.toml --wake displaced --format json"
@@ -37,15 +47,31 @@ declare -A commands=(
     [map]="map missions/props/beech1900d.toml -J 0.2..2.2:401 --pitch 26deg --rpm 1725 --wake light --format csv"
     [map-displaced]="map missions/props/beech1900d.toml -J 0.2..2.2:401 --pitch 26deg --rpm 1725 --wake displaced --format csv"
 )
-order=(tbm tbm-fixed isr isr-fixed sweep map isr-displaced isr-fixed-displaced map-displaced)
+order=(tbm tbm-fixed tbm-mechanism-1 tbm-mechanism-2 tbm-mechanism-3 isr isr-fixed sweep map
+    isr-displaced isr-fixed-displaced map-displaced)
 [ "$#" -gt 0 ] && order=("$@")
 
-printf '%-10s %15s  %s\n' name instructions command
+# Inclusive instructions of one function in a callgrind profile (0 when it is not there).
+inclusive() {
+    local count
+    count="$(callgrind_annotate --inclusive=yes "$1" 2>/dev/null |
+        awk -v f="$2" '!found && (index($0, f " ") || index($0, f "[")) { gsub(",", "", $1); print $1; found = 1 }')"
+    echo "${count:-0}"
+}
+
+printf '%-16s %15s  %s\n' name instructions command
 for name in "${order[@]}"; do
-    args="${commands[$name]:?unknown command $name (tbm, tbm-fixed, isr, isr-fixed, sweep, map, isr-displaced, isr-fixed-displaced, map-displaced)}"
+    args="${commands[$name]:?unknown command $name (tbm, tbm-fixed, tbm-mechanism-1..3, isr, isr-fixed, sweep, map, isr-displaced, isr-fixed-displaced, map-displaced)}"
     # shellcheck disable=SC2086
     RAYON_NUM_THREADS=1 valgrind --tool=callgrind --callgrind-out-file="$out/$name.out" \
         "$bin" $args >/dev/null 2>"$out/$name.log"
     total="$(sed -nE 's/.*Collected : ([0-9]+).*/\1/p' "$out/$name.log")"
-    printf '%-10s %15s  proptrade %s\n' "$name" "$(printf "%'d" "$total")" "$args"
+    printf '%-16s %15s  proptrade %s\n' "$name" "$(printf "%'d" "$total")" "$args"
+    if [[ "$name" == tbm-mechanism-* ]]; then
+        # The mechanism's design against the best fixed blade's, in the same process.
+        fixed="$(inclusive "$out/$name.out" 'multipoint::best_fixed_twist_from')"
+        mechanism="$(inclusive "$out/$name.out" 'mechanism::best_mechanism')"
+        printf '%-16s %15s  of it the mechanism (best_mechanism), against %s for the best fixed blade\n' \
+            "" "$(printf "%'d" "$mechanism")" "$(printf "%'d" "$fixed")"
+    fi
 done
