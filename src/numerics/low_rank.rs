@@ -10,10 +10,12 @@
 //! complements are `-K` (of `P`) and `A` (of `-C^-1`) (Haynsworth's inertia additivity):
 //! with `P > 0`, `A` is positive definite exactly when `K` has as many positive
 //! eigenvalues as `C^-1` and none zero. The inertias are counted from `LDL^T` factors
-//! without pivoting.
+//! with diagonal pivoting, or from the eigenvalues where no diagonal pivot is safe.
 //!
 //! The identity loses accuracy where `P` has entries of very different size or `K` is
-//! nearly singular, so every solve is checked: where `P` is not positive, a pivot is small
+//! nearly singular (as it is where two points' terms are proportional: `U`'s columns are
+//! then dependent), so every solve is checked: where `P` is not positive, `K` is singular
+//! to 1e-10, a pivot is small
 //! (below 1e-10 of the largest entry), or the residual `A y - b` exceeds 1e-10 of `b` (or of
 //! `P y`), the matrix is formed and factored by Cholesky instead, which then also decides
 //! whether it is positive definite.
@@ -68,7 +70,7 @@ impl LowRank {
         let pu = DMatrix::from_fn(u.nrows(), u.ncols(), |i, j| u[(i, j)] / self.diagonal[i]);
         let mut k = u.tr_mul(&pu);
         k += &self.c_inverse;
-        let (k_factor, c_factor) = (Ldl::new(&k)?, Ldl::new(&self.c_inverse)?);
+        let (k_factor, c_factor) = (Factor::new(&k)?, Factor::new(&self.c_inverse)?);
         if k_factor.positive() != c_factor.positive() {
             return None;
         }
@@ -96,6 +98,51 @@ impl LowRank {
             }
         }
         Some(y)
+    }
+}
+
+/// A small symmetric matrix factored: by `LDL^T` where diagonal pivots suffice, else by
+/// its eigenvalues (a block such as `[[0, 1], [1, 0]]` needs a `2 x 2` pivot).
+enum Factor {
+    Ldl(Ldl),
+    Eigen(nalgebra::SymmetricEigen<f64, nalgebra::Dyn>),
+}
+
+impl Factor {
+    /// `None` when the matrix is singular to 1e-10 of its largest eigenvalue.
+    fn new(a: &DMatrix<f64>) -> Option<Self> {
+        if let Some(f) = Ldl::new(a) {
+            return Some(Self::Ldl(f));
+        }
+        let eigen = a.clone().symmetric_eigen();
+        let largest = eigen.eigenvalues.amax();
+        let singular = eigen
+            .eigenvalues
+            .iter()
+            .any(|l| l.is_nan() || l.abs() <= PIVOT * largest);
+        (!singular).then_some(Self::Eigen(eigen))
+    }
+
+    /// The number of positive eigenvalues.
+    fn positive(&self) -> usize {
+        match self {
+            Self::Ldl(f) => f.positive(),
+            Self::Eigen(e) => e.eigenvalues.iter().filter(|&&l| l > 0.0).count(),
+        }
+    }
+
+    /// `A^-1 B`.
+    fn solve(&self, b: DMatrix<f64>) -> DMatrix<f64> {
+        match self {
+            Self::Ldl(f) => f.solve(b),
+            Self::Eigen(e) => {
+                let mut projected = e.eigenvectors.tr_mul(&b);
+                for (mut row, l) in projected.row_iter_mut().zip(e.eigenvalues.iter()) {
+                    row /= *l;
+                }
+                &e.eigenvectors * projected
+            }
+        }
     }
 }
 
@@ -221,6 +268,43 @@ mod tests {
                 "{y} vs {dense}"
             );
         }
+    }
+
+    /// A matrix that no diagonal pivot can start (`[[0, 1], [1, 0]]` to round-off) is
+    /// factored by its eigenvalues; the capacitance matrix met in the TBM loiter-dash
+    /// mission's mechanism design (two points of proportional curvature: its first and
+    /// third rows opposite to 1e-10) is singular, refused, and the solve then forms the
+    /// matrix.
+    #[test]
+    fn a_block_that_diagonal_pivots_cannot_start_is_factored_by_its_eigenvalues() {
+        let swap = DMatrix::from_row_slice(2, 2, &[1e-14, 1.0, 1.0, -1e-14]);
+        assert!(
+            Ldl::new(&swap).is_none(),
+            "diagonal pivots do not start this matrix"
+        );
+        let factor = Factor::new(&swap).expect("nonsingular");
+        assert!(matches!(factor, Factor::Eigen(_)));
+        assert_eq!(factor.positive(), 1);
+        let identity = factor.solve(swap.clone());
+        assert!((&identity - DMatrix::<f64>::identity(2, 2)).amax() <= 1e-12);
+        #[rustfmt::skip]
+        let k = DMatrix::from_row_slice(7, 7, &[
+            -97.94299585357066, 0.43516858255071145, 97.94299583014721, -0.5633680868158331,
+                24.07872849637535, 0.7504886075763322, 0.13019649927788288,
+            0.43516858255071134, 0.002627105940252982, -0.4351685824455386, 0.002543588673999142,
+                -0.10811505852020126, -0.031310375907203356, -0.023309573960727997,
+            97.94299583014723, -0.43516858244553863, -97.94299584563512, 0.5633680869079496,
+                15.92127148302952, -0.7504886130825861, -0.13019650118834608,
+            -0.5633680868158331, 0.002543588673999142, 0.5633680869079496, 0.002520637658388224,
+                -0.0946937186781227, -0.009229669386904678, -0.008946381891385151,
+            24.07872849637535, -0.10811505852020126, 15.921271483029521, -0.0946937186781227,
+                21.274904719741706, 5.6603102493532305, 1.9639079781378082,
+            0.750488607576332, -0.03131037590720335, -0.7504886130825861, -0.009229669386904678,
+                5.6603102493532305, -5.0239963604963105, 5.380909572264845,
+            0.13019649927788254, -0.023309573960727997, -0.13019650118834597, -0.008946381891385153,
+                1.9639079781378082, 5.380909572264845, -5.091785428246582,
+        ]);
+        assert!(Ldl::new(&k).is_none() && Factor::new(&k).is_none());
     }
 
     /// An indefinite matrix is refused by both routes: the inertia test agrees with the

@@ -125,33 +125,58 @@ fn point_slopes(
 /// the gradient of the lost power in the station angles written into `gradient` when
 /// given (`scratch` holds `w_i l_i` and `w_i c'_i`); `None` when no pitch meets the
 /// constraint. `shift` is the warm start and the result.
+///
+/// With the gradient and `drag` weights `d_i`, also `sum_i (dP_lost/dCd_i) d_i` [W], the
+/// lost power's slope in the stations' drag coefficients weighted by `d` with the
+/// collective re-pitched (a camber flap's drag, `mechanism`; else 0). At a fixed blade
+/// angle the lift does not depend on the drag, so `dTc/dCd = -tau sin(phi)` and
+/// `dPc/dCd = xi cos(phi)` (Eqs. 2, 5), and the collective's response is that of the
+/// blade-angle gradient: `sum_i w_i d_i (dl_i - (sum_j w_j l_j / sum_j w_j c'_j) dc_i)`.
 fn point_loss(
     p: &ConstrainedPoint<'_>,
     blade: &Blade,
     shift: &mut f64,
     gradient: GradientOut<'_>,
-) -> Option<(f64, f64)> {
+    drag: Option<&[f64]>,
+) -> Option<(f64, f64, f64)> {
     let m = p.model;
     *shift = m.collective_shift_near(blade, p.target, *shift).ok()?;
     let j = m.advance_ratio();
     let scale = m.condition.power_scale(m.propeller.diameter);
     let Some((gradient, scratch)) = gradient else {
         let c = m.coefficients(&blade.beta, *shift);
-        return Some((scale * c.lost_power(j), scale * c.cp));
+        return Some((scale * c.lost_power(j), scale * c.cp, 0.0));
     };
     let (mut cpl, mut cp, mut sum_l, mut sum_c) = (0.0, 0.0, 0.0, 0.0);
-    for ((s, b), slot) in m.stations.iter().zip(&blade.beta).zip(scratch.iter_mut()) {
+    let (mut drag_l, mut drag_c) = (0.0, 0.0);
+    for (i, ((s, b), slot)) in m
+        .stations
+        .iter()
+        .zip(&blade.beta)
+        .zip(scratch.iter_mut())
+        .enumerate()
+    {
         let (sens, l, constrained) = point_slopes(p, s, b + *shift);
         *slot = (s.quadrature_weight * l, s.quadrature_weight * constrained);
         cpl += s.quadrature_weight * (sens.pc - j * sens.tc);
         cp += s.quadrature_weight * sens.pc;
         sum_l += slot.0;
         sum_c += slot.1;
+        if let Some(d) = drag {
+            let (dtc, dpc) = (-s.tau * sens.sin_phi, s.xi * sens.cos_phi);
+            let held = match p.target {
+                PitchTarget::PowerCoefficient(_) => dpc,
+                _ => dtc,
+            };
+            drag_l += s.quadrature_weight * d[i] * (dpc - j * dtc);
+            drag_c += s.quadrature_weight * d[i] * held;
+        }
     }
     for (g, (l, c)) in gradient.iter_mut().zip(scratch.iter()) {
         *g = scale * (l - sum_l * c / sum_c);
     }
-    Some((scale * cpl, scale * cp))
+    let drag_slope = scale * (drag_l - sum_l / sum_c * drag_c);
+    Some((scale * cpl, scale * cp, drag_slope))
 }
 
 /// The L-BFGS problem: cost and gradient of `L / L0`.
@@ -188,7 +213,7 @@ impl Problem<'_, '_> {
         let (mut total, mut penalty) = (0.0, 0.0);
         for (c, (p, shift)) in self.points.iter().zip(trial.iter_mut()).enumerate() {
             let g = want_gradient.then_some((&mut own[..], &mut scratch[..]));
-            let (lost, power) = point_loss(p, &blade, shift, g)?;
+            let (lost, power, _) = point_loss(p, &blade, shift, g, None)?;
             total += p.factor * lost;
             // (rho/2) max(0, g + lambda/rho)^2 - lambda^2/(2 rho), g = P/P_max - 1; its
             // gradient rho max(0, g + lambda/rho) dP/dbeta / P_max, dP/dbeta = dL/dbeta.
@@ -305,7 +330,7 @@ fn loss_and_violations(
     let mut loss = 0.0;
     let mut violations = Vec::with_capacity(points.len());
     for (p, shift) in points.iter().zip(shifts.iter_mut()) {
-        let (lost, power) = point_loss(p, blade, shift, None)?;
+        let (lost, power, _) = point_loss(p, blade, shift, None, None)?;
         loss += p.factor * lost;
         violations.push(p.power_bound().map_or(0.0, |max| power / max - 1.0));
     }

@@ -30,7 +30,7 @@ mod step_tests;
 use super::{ConstrainedPoint, FixedTwist, point_loss};
 use crate::aero::strip::{Blade, StripModel};
 use nalgebra::{DMatrix, DVector};
-use step::{drag_slope, hessian, step};
+use step::{hessian, step};
 
 /// How a mechanism changes the blade angles from one point to another.
 #[derive(Debug, Clone, PartialEq)]
@@ -218,6 +218,19 @@ impl Layout {
     }
 }
 
+/// What [`evaluate`] finds at a point of the iteration.
+struct Evaluation {
+    /// `L / normaliser`.
+    loss: f64,
+    /// Its gradient in `x` (zero unless asked for).
+    gradient: Vec<f64>,
+    /// The points' shaft powers [W].
+    powers: Vec<f64>,
+    /// A flap's `sum_i (dL_k/dCd_i) drag_i` [W] per point, without the point's factor
+    /// (`super::point_loss`; zero for other mechanisms or without the gradient).
+    drag_slopes: Vec<f64>,
+}
+
 /// `L / normaliser`, its gradient (if asked for) and the points' shaft powers [W]; the
 /// collectives warm-started from `shifts` and updated. `None` when some point cannot be met.
 fn evaluate(
@@ -227,12 +240,13 @@ fn evaluate(
     shifts: &mut [f64],
     normaliser: f64,
     want_gradient: bool,
-) -> Option<(f64, Vec<f64>, Vec<f64>)> {
+) -> Option<Evaluation> {
     let n = layout.n;
     let mut gradient = vec![0.0; x.len()];
     let mut own = vec![0.0; n];
     let mut scratch = vec![(0.0, 0.0); n];
     let mut powers = Vec::with_capacity(points.len());
+    let mut drag_slopes = Vec::with_capacity(points.len());
     let mut total = 0.0;
     for (k, (p, shift)) in points.iter().zip(shifts.iter_mut()).enumerate() {
         let blade = layout.blade(x, k);
@@ -241,9 +255,10 @@ fn evaluate(
             .as_ref()
             .map_or(*p, |model| ConstrainedPoint { model, ..*p });
         let g = want_gradient.then_some((&mut own[..], &mut scratch[..]));
-        let (lost, power) = point_loss(p, &blade, shift, g)?;
+        let (lost, power, drag_slope) = point_loss(p, &blade, shift, g, layout.drag.as_deref())?;
         total += p.factor * lost;
         powers.push(power);
+        drag_slopes.push(drag_slope);
         if want_gradient {
             let f = p.factor / normaliser;
             for (g, o) in gradient[..n].iter_mut().zip(&own) {
@@ -261,14 +276,19 @@ fn evaluate(
             {
                 *g += f * s;
             }
-            if let Some(drag) = &layout.drag {
+            if layout.drag.is_some() {
                 // The flap's drag: dL/d delta += 2 delta sum_i (dL/dCd_i) drag_i.
                 let delta = layout.settings(x, k)[0];
-                gradient[offset] += f * 2.0 * delta * drag_slope(p, &blade, *shift, drag);
+                gradient[offset] += f * 2.0 * delta * drag_slope;
             }
         }
     }
-    Some((total / normaliser, gradient, powers))
+    Some(Evaluation {
+        loss: total / normaliser,
+        gradient,
+        powers,
+        drag_slopes,
+    })
 }
 
 /// The best design of `mechanism` for `points`, started from `start` (the best fixed
@@ -315,17 +335,18 @@ pub fn best_mechanism(
             extra_drag: Vec::new(),
         });
     }
-    let (start_loss, mut gradient, start_powers) =
-        evaluate(points, &layout, &x0, &mut shifts, 1.0, true)
-            .ok_or(crate::optimize::OptimizeError::NoCommonPitch)?;
+    let first = evaluate(points, &layout, &x0, &mut shifts, 1.0, true)
+        .ok_or(crate::optimize::OptimizeError::NoCommonPitch)?;
+    let (start_loss, start_powers) = (first.loss, first.powers.clone());
     let normaliser = start_loss.abs().max(1e-12);
-    gradient.iter_mut().for_each(|g| *g /= normaliser);
     let begin = State {
         x: x0.clone(),
-        loss: start_loss / normaliser,
-        gradient,
         shifts: shifts.clone(),
-        powers: start_powers.clone(),
+        at: Evaluation {
+            loss: first.loss / normaliser,
+            gradient: first.gradient.iter().map(|g| g / normaliser).collect(),
+            ..first
+        },
     };
     let (found, iterations) = minimise(points, &layout, begin, normaliser);
     let mut x = found.x;
@@ -341,9 +362,9 @@ pub fn best_mechanism(
     let start_keeps = violations(&start_powers) <= 0.0;
     let keeps = |x: &[f64]| {
         evaluate(points, &layout, x, &mut shifts.clone(), normaliser, false)
-            .is_some_and(|(_, _, powers)| violations(&powers) <= 0.0)
+            .is_some_and(|e| violations(&e.powers) <= 0.0)
     };
-    if start_keeps && violations(&found.powers) > 0.0 {
+    if start_keeps && violations(&found.at.powers) > 0.0 {
         let at = |t: f64| -> Vec<f64> { x0.iter().zip(&x).map(|(a, b)| a + t * (b - a)).collect() };
         x = at(super::restore::largest_keeping(|t| keeps(&at(t))));
     }
@@ -396,14 +417,11 @@ pub fn best_mechanism(
     })
 }
 
-/// The iteration's state: the variables, `L / normaliser` there, its gradient, the
-/// collectives and the points' shaft powers [W].
+/// The iteration's state: the variables, the collectives and what was found there.
 struct State {
     x: Vec<f64>,
-    loss: f64,
-    gradient: Vec<f64>,
     shifts: Vec<f64>,
-    powers: Vec<f64>,
+    at: Evaluation,
 }
 
 /// The projected Newton iteration from `state`: the state reached and the iterations.
@@ -415,13 +433,20 @@ fn minimise(
 ) -> (State, u64) {
     let mut trial = state.x.clone();
     for iteration in 1..=ITERATIONS {
-        let (x, gradient) = (&state.x, &state.gradient);
-        let h = hessian(points, layout, x, &state.shifts, normaliser);
+        let (x, gradient) = (&state.x, &state.at.gradient);
+        let h = hessian(
+            points,
+            layout,
+            x,
+            &state.shifts,
+            &state.at.drag_slopes,
+            normaliser,
+        );
         let Some(d) = step(layout, &h, x, gradient) else {
             return (state, iteration - 1);
         };
         let promised = -0.5 * d.iter().zip(gradient).map(|(d, g)| d * g).sum::<f64>();
-        if promised <= ROUND_OFF * state.loss.abs() {
+        if promised <= ROUND_OFF * state.at.loss.abs() {
             return (state, iteration - 1);
         }
         let mut t = 1.0;
@@ -432,16 +457,15 @@ fn minimise(
             }
             layout.project(&mut trial);
             let mut tried = state.shifts.clone();
-            if let Some((l, g, powers)) =
-                evaluate(points, layout, &trial, &mut tried, normaliser, true)
-                && l <= state.loss
+            if let Some(e) = evaluate(points, layout, &trial, &mut tried, normaliser, true)
+                && e.loss <= state.at.loss
             {
-                accepted = Some((l, g, tried, powers));
+                accepted = Some((e, tried));
                 break;
             }
             t *= 0.5;
         }
-        let Some((loss, gradient, shifts, powers)) = accepted else {
+        let Some((at, shifts)) = accepted else {
             return (state, iteration);
         };
         let largest = trial
@@ -449,13 +473,8 @@ fn minimise(
             .zip(x)
             .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
         std::mem::swap(&mut state.x, &mut trial);
-        state = State {
-            loss,
-            gradient,
-            shifts,
-            powers,
-            ..state
-        };
+        state.shifts = shifts;
+        state.at = at;
         if largest < STEP_TOL {
             return (state, iteration);
         }

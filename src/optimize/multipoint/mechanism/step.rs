@@ -1,36 +1,11 @@
-//! The mechanisms' Newton step (`super::mechanism`): the Newton matrix by blocks, the
-//! flap's drag slope, and the step on the free settings by the Schur complement.
+//! The mechanisms' Newton step (`super::mechanism`): the Newton matrix by blocks (modes and
+//! flaps) or by points (the limited twist), and the step on the free settings by Schur
+//! complements solved as a diagonal plus low rank (`crate::numerics::low_rank`).
 
+use super::super::ConstrainedPoint;
 use super::super::newton::{self, PointHessian, point_scale};
-use super::super::{ConstrainedPoint, point_slopes};
 use super::{DAMPING, Layout};
-use crate::aero::strip::{Blade, PitchTarget};
 use nalgebra::{DMatrix, DVector};
-
-/// `sum_i (d lost/d Cd_i) drag_i` [W] of point `p` at `blade` shifted by `shift`: the
-/// lost power's slope in the drag coefficients weighted by `drag`, the collective
-/// re-pitched to the constraint. At a fixed blade angle the lift does not depend on the
-/// drag, so `dTc/dCd = -tau sin(phi)` and `dPc/dCd = xi cos(phi)` (Eqs. 2, 5), and the
-/// collective's response is that of the blade-angle gradient (`super::point_loss`):
-/// `w_i (dl_i - (sum_j w_j l_j / sum_j w_j c'_j) dc_i)`.
-pub(super) fn drag_slope(p: &ConstrainedPoint<'_>, blade: &Blade, shift: f64, drag: &[f64]) -> f64 {
-    let m = p.model;
-    let j = m.advance_ratio();
-    let (mut sum_l, mut sum_c, mut dl, mut dc) = (0.0, 0.0, 0.0, 0.0);
-    for ((s, b), d) in m.stations.iter().zip(&blade.beta).zip(drag) {
-        let (sens, l, c) = point_slopes(p, s, b + shift);
-        let (dtc, dpc) = (-s.tau * sens.sin_phi, s.xi * sens.cos_phi);
-        let constrained = match p.target {
-            PitchTarget::PowerCoefficient(_) => dpc,
-            _ => dtc,
-        };
-        sum_l += s.quadrature_weight * l;
-        sum_c += s.quadrature_weight * c;
-        dl += s.quadrature_weight * d * (dpc - j * dtc);
-        dc += s.quadrature_weight * d * constrained;
-    }
-    m.condition.power_scale(m.propeller.diameter) * (dl - sum_l / sum_c * dc)
-}
 
 /// The Newton matrix of `L / normaliser` in `(beta_base, u)` (the module's text).
 pub(super) enum Curvature {
@@ -49,11 +24,14 @@ pub(super) struct Blocks {
     settings: Vec<DMatrix<f64>>,
 }
 
+/// The Newton matrix at `x` (collectives `shifts`); `drag_slopes` are a flap's
+/// `sum_i (dL_k/dCd_i) drag_i` there (`super::Evaluation`).
 pub(super) fn hessian(
     points: &[ConstrainedPoint<'_>],
     layout: &Layout,
     x: &[f64],
     shifts: &[f64],
+    drag_slopes: &[f64],
     normaliser: f64,
 ) -> Curvature {
     let (n, m) = (layout.n, layout.m);
@@ -71,15 +49,11 @@ pub(super) fn hessian(
         // A flap's drag: its curvature in the deflection, to first order,
         // 2 sum_i (dL/dCd_i) drag_i (its second-order part and its coupling with the
         // angles are left to the line search).
-        drag_curvature.push(
-            layout
-                .drag
-                .as_ref()
-                .filter(|_| f != 0.0)
-                .map_or(0.0, |drag| {
-                    2.0 * p.factor / normaliser * drag_slope(p, &blade, shift, drag)
-                }),
-        );
+        drag_curvature.push(if layout.drag.is_some() && f != 0.0 {
+            2.0 * p.factor / normaliser * drag_slopes[k]
+        } else {
+            0.0
+        });
     }
     if layout.stations {
         return Curvature::Stations(own);
@@ -159,19 +133,31 @@ fn modal_step(layout: &Layout, h: &Blocks, x: &[f64], gradient: &[f64]) -> Optio
         .map(|(k, f)| DVector::from_iterator(f.len(), f.iter().map(|&j| gradient[n + k * m + j])))
         .collect();
     // The Schur complement's low-rank part `-B D^-1 B^T`: `V = [B_1 .. B_K]`, `E^-1 =
-    // -diag(D_1, .., D_K)`.
+    // -diag(D_1, .., D_K)`. A twist mode free at every point has the null direction of the
+    // module's text (the base by `phi_j`, every point's amplitude by -1): `S phi_j` is
+    // only the damping, so it is gauged as the common shift is, `+ gamma phi_j phi_j^T`
+    // (the gradient has no component along it; the result is centred afterwards).
     let columns: usize = free.iter().map(Vec::len).sum();
-    let mut v = DMatrix::<f64>::zeros(n, columns);
+    let gauged: Vec<usize> = (0..m)
+        .filter(|&j| layout.drag.is_none() && free.iter().all(|f| f.contains(&j)))
+        .collect();
+    let mut v = DMatrix::<f64>::zeros(n, columns + gauged.len());
     let mut next = 0;
     for (b, _) in &reduced {
         v.columns_mut(next, b.ncols()).copy_from(b);
         next += b.ncols();
     }
+    for (c, &j) in gauged.iter().enumerate() {
+        v.column_mut(columns + c).copy_from(&layout.basis.column(j));
+    }
     let mut damping = DAMPING * mean;
     'damping: while damping <= 1e2 * mean {
         let mut rhs = -&g_base;
         let mut factors = Vec::with_capacity(reduced.len());
-        let mut e_inverse = DMatrix::<f64>::zeros(columns, columns);
+        let mut e_inverse = DMatrix::<f64>::zeros(columns + gauged.len(), columns + gauged.len());
+        for c in columns..columns + gauged.len() {
+            e_inverse[(c, c)] = 1.0 / gamma;
+        }
         let mut next = 0;
         for ((b, d), g) in reduced.iter().zip(&g_settings) {
             let mut d = d.clone();

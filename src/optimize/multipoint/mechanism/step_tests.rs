@@ -29,14 +29,16 @@ fn station_step_solves_the_dense_newton_system() {
         x.extend((0..n).map(|i| 0.3 * limit * ((i + 7 * k) as f64).sin()));
     }
     let mut shifts = fixed.shifts.clone();
-    let (_, pushed, _) = evaluate(&points, &layout, &x, &mut shifts, 1.0, true).unwrap();
+    let pushed = evaluate(&points, &layout, &x, &mut shifts, 1.0, true)
+        .unwrap()
+        .gradient;
     for k in 0..count {
         for i in (0..n).filter(|i| i * 3 / n == k) {
             x[n + k * n + i] = -limit * pushed[n + k * n + i].signum();
         }
     }
-    let (loss, gradient, _) = evaluate(&points, &layout, &x, &mut shifts, 1.0, true).unwrap();
-    let normaliser = loss.abs();
+    let at = evaluate(&points, &layout, &x, &mut shifts, 1.0, true).unwrap();
+    let (normaliser, gradient) = (at.loss.abs(), at.gradient);
     let gradient: Vec<f64> = gradient.iter().map(|g| g / normaliser).collect();
     let held: Vec<bool> = (0..x.len())
         .map(|i| layout.held(&x, &gradient, i))
@@ -46,7 +48,7 @@ fn station_step_solves_the_dense_newton_system() {
         "the test state holds {} settings at their bounds",
         held.iter().filter(|h| **h).count()
     );
-    let h = hessian(&points, &layout, &x, &shifts, normaliser);
+    let h = hessian(&points, &layout, &x, &shifts, &at.drag_slopes, normaliser);
     let d = step(&layout, &h, &x, &gradient).expect("a step");
     // The dense matrix of `L` in `(beta_base, u_1, u_2)`: blocks `sum H_k`, `H_k`, `H_k`.
     let own: Vec<DMatrix<f64>> = (0..count)
