@@ -124,7 +124,11 @@ fn point_slopes(
 /// Lost power `P - T V` [W] and shaft power `P` [W] of one point (without its factor);
 /// the gradient of the lost power in the station angles written into `gradient` when
 /// given (`scratch` holds `w_i l_i` and `w_i c'_i`); `None` when no pitch meets the
-/// constraint. `shift` is the warm start and the result.
+/// constraint, or the pitch that does puts a station's blade angle beyond the +-90 deg a
+/// blade can hold (`propeller::holds_blade_angle`: a reversed, wrapped section whose
+/// periodic trigonometry the strip model would still evaluate, with nonsense such as a
+/// point of positive thrust and negative power, which L-BFGS had found at a tip station
+/// turned to -507 deg). `shift` is the warm start and the result.
 ///
 /// With the gradient and `drag` weights `d_i`, also `sum_i (dP_lost/dCd_i) d_i` [W], the
 /// lost power's slope in the stations' drag coefficients weighted by `d` with the
@@ -141,6 +145,13 @@ fn point_loss(
 ) -> Option<(f64, f64, f64)> {
     let m = p.model;
     *shift = m.collective_shift_near(blade, p.target, *shift).ok()?;
+    if !blade
+        .beta
+        .iter()
+        .all(|b| crate::propeller::holds_blade_angle(b + *shift))
+    {
+        return None;
+    }
     let j = m.advance_ratio();
     let scale = m.condition.power_scale(m.propeller.diameter);
     let Some((gradient, scratch)) = gradient else {
