@@ -6,6 +6,50 @@ pub mod low_rank;
 
 use std::num::NonZeroUsize;
 
+/// The sine's Taylor coefficients `-1/3!, 1/5!, ..`: `sin a / a = 1 - a^2/3! + a^4/5! - ..`.
+const SIN_SERIES: [f64; 7] = [
+    -1.0 / 6.0,
+    1.0 / 120.0,
+    -1.0 / 5040.0,
+    1.0 / 362_880.0,
+    -1.0 / 39_916_800.0,
+    1.0 / 6_227_020_800.0,
+    -1.0 / 1_307_674_368_000.0,
+];
+/// The cosine's, `-1/2!, 1/4!, ..`: `cos a = 1 - a^2/2! + a^4/4! - ..`.
+const COS_SERIES: [f64; 8] = [
+    -0.5,
+    1.0 / 24.0,
+    -1.0 / 720.0,
+    1.0 / 40_320.0,
+    -1.0 / 3_628_800.0,
+    1.0 / 479_001_600.0,
+    -1.0 / 87_178_291_200.0,
+    1.0 / 20_922_789_888_000.0,
+];
+/// Largest angle [rad] of [`small_angle_sin_cos`]'s short series, and of its long one.
+const SHORT_REACH: f64 = 0.25;
+const SERIES_REACH: f64 = 0.5;
+
+/// `(sin a, cos a)` for `|a| <= 0.5` by their Taylor series in Horner's form in `a^2`
+/// (multiplications and additions only), `None` beyond. For `|a| <= 0.25` the series end
+/// at the `a^11` and `a^12` terms, else at `a^15` and `a^16`: the first term left out is
+/// below 1e-17 of the sine and 5e-20 of the cosine, so the values are the library's to
+/// a few units of the last digit. Used for the helix angle `phi0 + a` of a station, whose
+/// induced angle `a` is small (`aero::strip::Station::helix_sin_cos`).
+#[inline]
+pub fn small_angle_sin_cos(a: f64) -> Option<(f64, f64)> {
+    let z = a * a;
+    let horner = |c: &[f64]| c.iter().rev().fold(0.0, |acc, c| (acc + c) * z) + 1.0;
+    if a.abs() <= SHORT_REACH {
+        Some((a * horner(&SIN_SERIES[..5]), horner(&COS_SERIES[..6])))
+    } else if a.abs() <= SERIES_REACH {
+        Some((a * horner(&SIN_SERIES), horner(&COS_SERIES)))
+    } else {
+        None
+    }
+}
+
 /// Gauss-Legendre nodes and weights on `[a, b]`, increasing nodes (Bogaert's method via
 /// the `gauss-quad` crate). The rule has no node at either end, which suits the
 /// `sqrt(1 - x)` behaviour of the circulation at the tip (`docs/model.md` §5).

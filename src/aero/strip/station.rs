@@ -52,10 +52,6 @@ pub struct Station {
     pub displaced: Option<Box<Triangle>>,
 }
 
-/// Largest induced angle [rad] whose sine and cosine come from the series of
-/// `Station::helix_sin_cos`.
-const SERIES_REACH: f64 = 0.5;
-
 /// Integrands and their lift derivatives at one lift coefficient.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LiftSensitivities {
@@ -245,27 +241,15 @@ impl Station {
 
     /// `(sin phi, cos phi)` of the helix angle `phi = phi0 + a`, `a = b Cl` the induced
     /// angle: `sin(phi0 + a) = sin phi0 cos a + cos phi0 sin a` (and the cosine likewise)
-    /// with `sin phi0`, `cos phi0` kept and, for `|a| <= 0.5`, `sin a` and `cos a` from their
-    /// Taylor series to the `a^15` and `a^16` terms (the first term left out is below 3e-20):
-    /// the same values as `phi.sin_cos()` to a few units of the last digit, for a fifth of
-    /// the cost of the library's (which was a third of a station evaluation).
+    /// with `sin phi0`, `cos phi0` kept and `sin a`, `cos a` from their Taylor series
+    /// (`numerics::small_angle_sin_cos`, `|a| <= 0.5`): the same values as
+    /// `phi.sin_cos()` to a few units of the last digit, for a fraction of the library's
+    /// cost (which was a third of a station evaluation). Beyond, the library's.
     #[inline]
     pub fn helix_sin_cos(&self, induced: f64) -> (f64, f64) {
-        if induced.abs() > SERIES_REACH {
+        let Some((sin, cos)) = crate::numerics::small_angle_sin_cos(induced) else {
             return (self.advance_angle + induced).sin_cos();
-        }
-        let a2 = induced * induced;
-        // sin a = a (1 - a^2/(2 3) (1 - a^2/(4 5) (... (1 - a^2/(14 15))))).
-        let mut sin = 1.0;
-        for d in [210.0, 156.0, 110.0, 72.0, 42.0, 20.0, 6.0] {
-            sin = 1.0 - a2 / d * sin;
-        }
-        let sin = induced * sin;
-        // cos a = 1 - a^2/(1 2) (1 - a^2/(3 4) (... (1 - a^2/(15 16)))).
-        let mut cos = 1.0;
-        for d in [240.0, 182.0, 132.0, 90.0, 56.0, 30.0, 12.0, 2.0] {
-            cos = 1.0 - a2 / d * cos;
-        }
+        };
         let (s0, c0) = self.advance_sin_cos;
         (s0 * cos + c0 * sin, c0 * cos - s0 * sin)
     }
@@ -452,7 +436,7 @@ mod tests {
     /// The helix angle's sine and cosine from the kept advance angle's and the series
     /// against the library's, over induced angles inside and outside the series' reach
     /// and advance angles from 1 to 85 deg: within 4 units of the last digit (the series
-    /// truncation is below 3e-20; the rest is the rounding of a dozen operations).
+    /// truncation is below 1e-17; the rest is the rounding of a dozen operations).
     #[test]
     fn helix_sine_and_cosine_agree_with_the_library() {
         let model = crate::aero::strip::beech_takeoff_model();
