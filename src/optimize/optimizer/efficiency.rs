@@ -12,9 +12,16 @@ impl Optimizer<'_> {
     /// has at most one root. Several maxima (strong drag rise near the tip, very low J)
     /// come only from jumps of the family, where a station's optimum changes branch. The
     /// scan therefore starts coarse (8 intervals over `[0, hi]`) and halves an interval
-    /// (down to 1/256 of the range) wherever its members disagree with the family's own
-    /// derivative (the trapezoid rule on `CP'` and `CT' = lambda CP'` off by more than 5% of
-    /// the change): a jump, or a curve the coarse step does not resolve. Each smooth
+    /// (down to 1/256 of the range) wherever its end members are not those of one smooth
+    /// family: a jump, or a curve the coarse step does not resolve. The test is `CT`'s
+    /// change against `CP` by parts, `CT_b - CT_a = [lambda CP]_a^b - int CP dlambda`, with
+    /// the integral by the trapezoid rule corrected by the end slopes
+    /// (`h/2 (CP_a + CP_b) + h^2/12 (CP'_a - CP'_b)`, fourth order: it is exact for the
+    /// cubic that the two members' `CP` and `CP'` define), within 5% of the change; and,
+    /// against gross jumps of `CP` alone, `CP`'s change against the trapezoid rule on its
+    /// slope within 25%. (The trapezoid rule on both, within 5%, had halved two to five
+    /// intervals of ordinary curvature on the Beech blade; the by-parts test is off by 1e-5
+    /// to 4e-3 there.) Each smooth
     /// interval with a rising sign change of `g` is solved by safeguarded Newton (`g' =
     /// CP`), and the most efficient root with `CT > 0` and `CP > 0` is taken (the family's
     /// first member counts too when the efficiency falls from it).
@@ -35,15 +42,17 @@ impl Optimizer<'_> {
         let boundary = (g(zero, zero.lambda).0 >= 0.0 && zero.ct > 0.0 && zero.cp > 0.0)
             .then(|| (j * zero.ct / zero.cp, zero.lambda));
         let mut best: Option<(f64, f64)> = boundary;
-        // Whether the members at both ends of an interval agree with the derivative.
+        // Whether the members at both ends of an interval are those of one smooth family:
+        // `CT` against `CP` by parts (`dCT = lambda dCP`), and `CP` against its derivative.
         let smooth = |a: &Member, b: &Member| {
-            let dl = b.lambda - a.lambda;
+            let h = b.lambda - a.lambda;
             let dcp = b.cp - a.cp;
             let dct = b.ct - a.ct;
-            let cp_rule = 0.5 * (a.dcp + b.dcp) * dl;
-            let ct_rule = 0.5 * (a.lambda * a.dcp + b.lambda * b.dcp) * dl;
-            (dcp - cp_rule).abs() <= 0.05 * dcp.abs() + 1e-12
-                && (dct - ct_rule).abs() <= 0.05 * dct.abs() + 1e-12
+            let cp_rule = 0.5 * (a.dcp + b.dcp) * h;
+            let integral_cp = 0.5 * h * (a.cp + b.cp) + h * h / 12.0 * (a.dcp - b.dcp);
+            let by_parts = b.lambda * b.cp - a.lambda * a.cp - integral_cp;
+            (dct - by_parts).abs() <= 0.05 * dct.abs() + 1e-12
+                && (dcp - cp_rule).abs() <= 0.25 * dcp.abs() + 1e-12
         };
         // The coarse members (those without an optimum at every station are not part of
         // the family the scan compares).
