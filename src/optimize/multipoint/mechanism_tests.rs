@@ -108,6 +108,37 @@ fn no_authority_is_the_best_fixed_twist() {
     }
 }
 
+/// A point that only bounds the power (factor 0, no curvature) beside two that count:
+/// every mechanism still finds its design (the zero term is left out of the Newton
+/// matrix, and no gauge of zero is taken), the same as without that point, since the
+/// bound is not reached.
+#[test]
+fn a_point_of_factor_zero_changes_no_design() {
+    let models = beech_models();
+    let (points, fixed) = two_points(&models);
+    let mut with_zero = points.clone();
+    with_zero.push(ConstrainedPoint {
+        factor: 0.0,
+        ..points[1]
+    });
+    let mut fixed_zero = fixed.clone();
+    fixed_zero.shifts.push(fixed.shifts[1]);
+    for actuation in [
+        Actuation::Modes(vec![linear_mode(&models[0])]),
+        Actuation::Stations,
+    ] {
+        let m = Mechanism {
+            actuation,
+            limit: 1.0 * DEG,
+        };
+        let d = best_mechanism(&points, &fixed, &m, None).unwrap();
+        let z = best_mechanism(&with_zero, &fixed_zero, &m, None).unwrap();
+        // The same problem, solved with one more (empty) term: the losses agree to the
+        // iteration's tolerance (1e-12 of the loss; seen: to round-off).
+        assert!(z.loss < fixed.loss && (z.loss - d.loss).abs() <= 1e-12 * d.loss.abs());
+    }
+}
+
 /// An unlimited twist is the ideal variable twist: each point's own optimum (the
 /// single-condition optimiser, an independent route). Its saving over the best fixed twist
 /// is reproduced to 0.1% of it (the bound; seen: within 1e-6 of it).

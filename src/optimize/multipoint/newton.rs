@@ -140,7 +140,8 @@ impl PointHessian {
 /// `sum_k H_k (+ gamma 1 1^T) + damping I`, with `extra` terms `V E V^T` given as `(V,
 /// E^-1)`, as a diagonal plus low rank (`crate::numerics::low_rank`): `P = sum_k e_k +
 /// damping`, `U = [e_1 a_1 .. e_K a_K (1) V]` and `C^-1 = diag(N_1^-1, .., N_K^-1,
-/// (1/gamma), E^-1)`, `N^-1 = [[-g, 1], [1, 0]]`. Zero terms are left out.
+/// (1/gamma), E^-1)`, `N^-1 = [[-g, 1], [1, 0]]`. Zero terms are left out, and so is a
+/// gauge of zero.
 pub(super) fn low_rank(
     hessians: &[PointHessian],
     gamma: Option<f64>,
@@ -149,6 +150,8 @@ pub(super) fn low_rank(
 ) -> LowRank {
     let n = hessians.first().map_or(0, |h| h.e.len());
     let terms: Vec<&PointHessian> = hessians.iter().filter(|h| !h.is_zero()).collect();
+    // No curvature at all (every point's factor zero): nothing to gauge.
+    let gamma = gamma.filter(|g| *g > 0.0);
     let (extra_columns, extra_rank) = extra.map_or((0, 0), |(v, e)| (v.ncols(), e.nrows()));
     debug_assert_eq!(extra_columns, extra_rank);
     let gauged = usize::from(gamma.is_some());

@@ -139,7 +139,7 @@ fn modal_step(layout: &Layout, h: &Blocks, x: &[f64], gradient: &[f64]) -> Optio
     // (the gradient has no component along it; the result is centred afterwards).
     let columns: usize = free.iter().map(Vec::len).sum();
     let gauged: Vec<usize> = (0..m)
-        .filter(|&j| layout.drag.is_none() && free.iter().all(|f| f.contains(&j)))
+        .filter(|&j| gamma > 0.0 && layout.drag.is_none() && free.iter().all(|f| f.contains(&j)))
         .collect();
     let mut v = DMatrix::<f64>::zeros(n, columns + gauged.len());
     let mut next = 0;
