@@ -18,7 +18,8 @@
 //! does not change under a common shift of every angle (the collectives absorb it), so `H`
 //! has the null direction `1`; the step solves `(H + gamma 1 1^T) dbeta = -grad L` (the
 //! gradient is orthogonal to `1`, so the added term only fixes the step's common shift at
-//! zero). The stations' curvatures are central differences of the analytic slopes (step
+//! zero), a diagonal plus `2K + 1` rank-one terms, by the Woodbury identity
+//! (`crate::numerics::low_rank`, [`low_rank`]). The stations' curvatures are central differences of the analytic slopes (step
 //! 1e-5 rad: relative error about 1e-10, so the iteration converges as fast as Newton's
 //! does until round-off). A step is taken whole when it lowers `L`, else halved (at most
 //! [`HALVINGS`] times); the iteration stops after a step below [`STEP_TOL`] or when `L`

@@ -207,8 +207,9 @@ fn modal_step(layout: &Layout, h: &Blocks, x: &[f64], gradient: &[f64]) -> Optio
 ///
 /// and since `H_TF = W_T N W_F^T` (off the diagonal `H_k` is its rank-two part), each
 /// point's term needs `H_FF^-1` applied to three vectors only (`W_F` and `g_F`). Then
-/// `z_F = -H_FF^-1 (g_F + W_F N W_T^T t)`. The cost is one Cholesky factor per point and one
-/// of `S` (a dense elimination of the settings needed a factor, `n` solves and an
+/// `z_F = -H_FF^-1 (g_F + W_F N W_T^T t)`. `H_FF` is a diagonal plus rank two, so each
+/// point's solves are `O(n)` by the Woodbury identity ([`free_solve`]), and only `S` is
+/// factored densely (a dense elimination of the settings needed a factor, `n` solves and an
 /// `n x n x n` product per point).
 ///
 /// `H_k` is singular along `1` (a common shift of a point's blade is taken up by its
