@@ -1,7 +1,7 @@
 //! Helpers shared by the integration tests.
 
 use proptrade::aero::strip::{Condition, ModelOptions, StripModel};
-use proptrade::propeller::Propeller;
+use proptrade::propeller::{Propeller, TableCurve, TableData};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -155,4 +155,19 @@ pub fn analyze_at_segment(
     ];
     args.extend_from_slice(extra);
     run_json(&args)
+}
+
+/// A section table's curve at Reynolds number `reynolds` (one of its files, to within 1).
+pub fn curve_at(data: &TableData, reynolds: f64) -> &TableCurve {
+    let k = data
+        .reynolds
+        .iter()
+        .position(|&r| (r - reynolds).abs() < 1.0)
+        .unwrap_or_else(|| panic!("a file at Re {reynolds:e}"));
+    &data.curves[k]
+}
+
+/// The index of a curve's least drag among `range`.
+pub fn least_drag(c: &TableCurve, range: std::ops::RangeInclusive<usize>) -> usize {
+    range.min_by(|&a, &b| c.cd[a].total_cmp(&c.cd[b])).unwrap()
 }

@@ -3,6 +3,7 @@
 //! falls with Mach as XROTOR's `CLMAX'` does. Checked on the bundled NACA 4412 (XFOIL,
 //! Mach 0) at Re 1e6, against the table's own rows and XROTOR's closed form.
 
+use crate::common::{curve_at, least_drag};
 use proptrade::aero::section::DragPolar;
 use proptrade::aero::table::TablePolar;
 use proptrade::propeller::{Propeller, TableData};
@@ -41,22 +42,14 @@ fn highest(t: &TablePolar) -> (f64, f64) {
 /// The file's row nearest Re 1e6: its greatest lift and the lift at its least drag among
 /// the rows between its least and greatest lift (the attached branch).
 fn rows(data: &TableData) -> (f64, f64) {
-    let k = data
-        .reynolds
-        .iter()
-        .position(|&r| (r - 1e6).abs() < 1.0)
-        .expect("a file at Re 1e6");
-    let c = &data.curves[k];
+    let c = curve_at(data, 1e6);
     let top = (0..c.cl.len())
         .max_by(|&a, &b| c.cl[a].total_cmp(&c.cl[b]))
         .unwrap();
     let low = (0..c.cl.len())
         .min_by(|&a, &b| c.cl[a].total_cmp(&c.cl[b]))
         .unwrap();
-    let least = (low..=top)
-        .min_by(|&a, &b| c.cd[a].total_cmp(&c.cd[b]))
-        .unwrap();
-    (c.cl[top], c.cl[least])
+    (c.cl[top], c.cl[least_drag(c, low..=top)])
 }
 
 /// At Mach 0 with no factor the polar is the table: its greatest lift is the file's

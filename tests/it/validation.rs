@@ -3,10 +3,10 @@
 //! regenerates the page and fails when the committed one is stale; `scripts/validation.sh`
 //! (`VALIDATION_WRITE=1`) writes it and its plots.
 
-use crate::common::{read_csv, root};
+use crate::common::{curve_at, least_drag, read_csv, root};
 use crate::displaced::{BANDS, apc_propeller, band_of, free_wake_points};
 use proptrade::aero::strip::{Condition, ModelOptions, StripModel, Wake};
-use proptrade::propeller::{ParametricSection, Propeller, TableData};
+use proptrade::propeller::{ParametricSection, Propeller, TableCurve, TableData};
 use proptrade::report::plot::{Legend, Mark, Series, line_chart_marked};
 
 /// The measured sets: propeller, diameter [in], rpm, performance file.
@@ -43,19 +43,11 @@ struct Measured {
 /// by least squares of `ln CDMIN` against `ln Re` over the four files; the stall slope and
 /// width and `MCRIT` XROTOR's defaults (those of `ParametricSection::default`).
 fn naca4412_fit(table: &TableData) -> ParametricSection {
-    let least = |k: usize| {
-        let c = &table.curves[k];
-        let i = (0..c.cd.len())
-            .min_by(|&a, &b| c.cd[a].total_cmp(&c.cd[b]))
-            .unwrap();
+    let least = |c: &TableCurve| {
+        let i = least_drag(c, 0..=c.cd.len() - 1);
         (c.cd[i], c.cl[i])
     };
-    let k = table
-        .reynolds
-        .iter()
-        .position(|&r| (r - 5e4).abs() < 1.0)
-        .expect("a polar at Re 5e4");
-    let c = &table.curves[k];
+    let c = curve_at(table, 5e4);
     let linear: Vec<(f64, f64)> = c
         .alpha
         .iter()
@@ -70,13 +62,13 @@ fn naca4412_fit(table: &TableData) -> ParametricSection {
     let (ma, ml) = (sa / n, sl / n);
     let slope = linear.iter().map(|(a, l)| (a - ma) * (l - ml)).sum::<f64>()
         / linear.iter().map(|(a, _)| (a - ma) * (a - ma)).sum::<f64>();
-    let (cd_min, cl_at_min_drag) = least(k);
+    let (cd_min, cl_at_min_drag) = least(c);
     let (num, den) = c.cl.iter().zip(&c.cd).fold((0.0, 0.0), |(p, q), (l, d)| {
         let x = (l - cl_at_min_drag) * (l - cl_at_min_drag);
         (p + (d - cd_min) * x, q + x * x)
     });
     let logs: Vec<(f64, f64)> = (0..table.reynolds.len())
-        .map(|i| (table.reynolds[i].ln(), least(i).0.ln()))
+        .map(|i| (table.reynolds[i].ln(), least(&table.curves[i]).0.ln()))
         .collect();
     let m = logs.len() as f64;
     let (mx, my) = (

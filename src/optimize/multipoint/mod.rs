@@ -68,6 +68,16 @@ pub struct ConstrainedPoint<'a> {
 }
 
 impl ConstrainedPoint<'_> {
+    /// Of a station's slopes of thrust and power (`dtc`, `dpc`, in any one variable),
+    /// the one of the quantity the point is held to: the power's at a power target, else
+    /// the thrust's.
+    fn held_slope(&self, dtc: f64, dpc: f64) -> f64 {
+        match self.target {
+            PitchTarget::PowerCoefficient(_) => dpc,
+            _ => dtc,
+        }
+    }
+
     /// The power bound that a blade's shape can break: at a thrust target (at a power
     /// target the power is the target, the same for every blade).
     fn power_bound(&self) -> Option<f64> {
@@ -114,11 +124,11 @@ fn point_slopes(
 ) -> (LiftSensitivities, f64, f64) {
     let (sens, dcl) = blade_angle_slopes(s, angle);
     let (dtc, dpc) = (sens.dtc * dcl, sens.dpc * dcl);
-    let constrained = match p.target {
-        PitchTarget::PowerCoefficient(_) => dpc,
-        _ => dtc,
-    };
-    (sens, dpc - p.model.advance_ratio() * dtc, constrained)
+    (
+        sens,
+        dpc - p.model.advance_ratio() * dtc,
+        p.held_slope(dtc, dpc),
+    )
 }
 
 /// Lost power `P - T V` [W] and shaft power `P` [W] of one point (without its factor);
@@ -175,12 +185,8 @@ fn point_loss(
         sum_c += slot.1;
         if let Some(d) = drag {
             let (dtc, dpc) = (-s.tau * sens.sin_phi, s.xi * sens.cos_phi);
-            let held = match p.target {
-                PitchTarget::PowerCoefficient(_) => dpc,
-                _ => dtc,
-            };
             drag_l += s.quadrature_weight * d[i] * (dpc - j * dtc);
-            drag_c += s.quadrature_weight * d[i] * held;
+            drag_c += s.quadrature_weight * d[i] * p.held_slope(dtc, dpc);
         }
     }
     for (g, (l, c)) in gradient.iter_mut().zip(scratch.iter()) {

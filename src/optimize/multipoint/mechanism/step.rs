@@ -109,16 +109,15 @@ fn modal_step(layout: &Layout, h: &Blocks, x: &[f64], gradient: &[f64]) -> Optio
         })
         .collect();
     let size = n + free.iter().map(Vec::len).sum::<usize>();
-    let diagonal = (0..n)
-        .map(|i| h.points.iter().map(|p| p.at(i, i)).sum::<f64>().abs())
-        .sum::<f64>()
+    // The base block's share is `n gamma` (`gamma` the mean of `|diag sum_k H_k|`).
+    let gamma = newton::gauge(&h.points);
+    let diagonal = n as f64 * gamma
         + h.settings
             .iter()
             .zip(&free)
             .map(|(d, f)| f.iter().map(|&j| d[(j, j)].abs()).sum::<f64>())
             .sum::<f64>();
     let mean = diagonal / size as f64;
-    let gamma = newton::gauge(&h.points);
     let reduced: Vec<(DMatrix<f64>, DMatrix<f64>)> = h
         .coupling
         .iter()
