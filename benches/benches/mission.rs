@@ -10,15 +10,12 @@ use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use proptrade::aero::strip::Wake;
 use proptrade::mission::{file, study};
 use proptrade::sweep;
+use proptrade_bench::{sweep_40_points, tbm_mission_path};
 use std::hint::black_box;
 use std::path::Path;
 
-fn mission_path() -> std::path::PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../missions/tbm850-loiter-dash.toml")
-}
-
 fn mission(c: &mut Criterion) {
-    let m = file::load(&mission_path()).unwrap();
+    let m = file::load(&tbm_mission_path()).unwrap();
     // With its two mechanisms (issue 20), and without them (as issue 19 measured it).
     c.bench_function("mission_study_tbm850", |b| {
         b.iter(|| study::run(black_box(&m)).unwrap())
@@ -65,12 +62,7 @@ fn mission(c: &mut Criterion) {
         |b| b.iter(|| one.install(|| study::run(black_box(&isr_displaced_fixed)).unwrap())),
     );
 
-    let template = sweep::Template::load(&mission_path()).unwrap();
-    let names = template.segment_names();
-    let varies = vec![
-        sweep::parse_vary("dash.speed=220kt..320kt:10", &names, &[]).unwrap(),
-        sweep::parse_vary("loiter.duration=1h..6h:4", &names, &[]).unwrap(),
-    ];
+    let (template, varies) = sweep_40_points();
     let points = sweep::grid_size(&varies) as u64;
     let mut group = c.benchmark_group("sweep_40_points");
     group.throughput(Throughput::Elements(points));
