@@ -36,6 +36,7 @@ pub mod names;
 pub mod numerics;
 pub mod optimize;
 pub mod paper;
+pub mod parallel;
 pub mod propeller;
 pub mod report;
 pub mod sweep;

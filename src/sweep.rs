@@ -369,8 +369,13 @@ pub fn run(
     let points: Vec<usize> = (0..grid_size(varies))
         .filter(|i| shard.is_none_or(|(k, n)| i % n == k - 1))
         .collect();
+    // One job per point: a point is costly enough (about 0.3 ms) that rayon's job
+    // overhead does not count, and a thread that runs out of work can then take any
+    // single point left, where leaves of several points would leave it idle while the
+    // other finishes a whole leaf.
     points
         .par_iter()
+        .with_max_len(1)
         .map(|&i| {
             let p = run_point(template, varies, i, &point_at(varies, i));
             tick();

@@ -68,10 +68,8 @@ fn mission(c: &mut Criterion) {
     group.throughput(Throughput::Elements(points));
     group.sample_size(20);
     for threads in [1, 2] {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads)
-            .build()
-            .unwrap();
+        // As the program builds it: two threads on two cores are pinned (`parallel`).
+        let pool = proptrade::parallel::pool(threads).unwrap();
         group.bench_function(format!("{threads}_threads"), |b| {
             b.iter(|| pool.install(|| sweep::run(&template, &varies, None, &|| {})))
         });

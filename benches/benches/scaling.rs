@@ -4,11 +4,13 @@
 //! Criterion times the one-thread and the two-thread sweep one after the other, some
 //! seconds apart; on a shared machine whose load changes from minute to minute, their ratio
 //! then measures the neighbours as much as the code. Here the runs are interleaved instead:
-//! each round runs the 40-point sweep on one thread, on a two-thread pool, and on two
-//! independent threads (each with its own one-thread pool, the points dealt out alternately:
-//! what the machine gives for this work with nothing shared between the threads), in an
-//! order that alternates from round to round. The speed-up is the median over rounds of
-//! each round's own ratio, whose runs are milliseconds apart.
+//! each round runs the 40-point sweep on one thread, on the program's two-thread pool
+//! (`proptrade::parallel::pool`, its workers pinned one to a core), on a two-thread pool
+//! left to the kernel's placement (rayon's default, as the program had it before), and on
+//! two independent threads (each with its own one-thread pool, the points dealt out
+//! alternately: what the machine gives for this work with nothing shared between the
+//! threads), in an order that alternates from round to round. The speed-up is the median
+//! over rounds of each round's own ratio, whose runs are milliseconds apart.
 //!
 //! The CPU time of each run (summed over the process's threads, from Linux's
 //! `/proc/self/task/*/schedstat`) shows whether the second thread adds work: a two-thread
@@ -16,12 +18,13 @@
 //! scheduling work of its own or cores that run slower side by side.
 //!
 //! Run: `cargo bench -p proptrade-bench --bench scaling [-- ROUNDS]` (default 150 rounds,
-//! about 5 s on an idle machine).
+//! about 7 s on an idle machine).
 
 use proptrade::sweep;
 use proptrade_bench::sweep_40_points;
 use rayon::ThreadPool;
 use std::hint::black_box;
+use std::sync::Mutex;
 use std::time::Instant;
 
 /// The CPU time the process has used so far, summed over its threads (ns); `None` where
@@ -38,6 +41,19 @@ fn process_cpu_ns() -> Option<f64> {
     Some(total)
 }
 
+/// How long the first of two threads to run out of points waits for the other to finish
+/// its last one [s], from each point's `(thread, finish time)`; a thread that finished no
+/// point waited from the start.
+fn tail(ends: &[(usize, f64)]) -> f64 {
+    let last = |thread: usize| {
+        ends.iter()
+            .filter(|e| e.0 == thread)
+            .map(|e| e.1)
+            .fold(0.0, f64::max)
+    };
+    (last(0) - last(1)).abs()
+}
+
 /// The median and the quartiles of `values` (sorted in place).
 fn quartiles(values: &mut [f64]) -> [f64; 3] {
     values.sort_by(f64::total_cmp);
@@ -45,7 +61,13 @@ fn quartiles(values: &mut [f64]) -> [f64; 3] {
     [at(0.25), at(0.5), at(0.75)]
 }
 
+/// A pool of `threads` workers as the program builds it (pinned when it takes every core).
 fn pool(threads: usize) -> ThreadPool {
+    proptrade::parallel::pool(threads).expect("a thread pool")
+}
+
+/// A pool of `threads` workers left to the kernel's placement.
+fn unpinned_pool(threads: usize) -> ThreadPool {
     rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
@@ -57,16 +79,23 @@ fn pool(threads: usize) -> ThreadPool {
 enum Run {
     OneThread,
     TwoThreads,
+    Unpinned,
     Independent,
 }
 
-const RUNS: [Run; 3] = [Run::OneThread, Run::TwoThreads, Run::Independent];
+const RUNS: [Run; 4] = [
+    Run::OneThread,
+    Run::TwoThreads,
+    Run::Unpinned,
+    Run::Independent,
+];
 
 impl Run {
     fn label(self) -> &'static str {
         match self {
             Run::OneThread => "one thread",
-            Run::TwoThreads => "two threads (one pool)",
+            Run::TwoThreads => "two threads (pinned pool)",
+            Run::Unpinned => "two threads (unpinned)",
             Run::Independent => "two independent threads",
         }
     }
@@ -83,8 +112,21 @@ fn main() {
     let (template, varies) = sweep_40_points();
     let (template, varies) = (&template, varies.as_slice());
     let points = sweep::grid_size(varies);
-    let (one, two, lone) = (pool(1), pool(2), [pool(1), pool(1)]);
-    let sweep_on = |p: &ThreadPool| p.install(|| sweep::run(template, varies, None, &|| {}));
+    let (one, two, unpinned) = (pool(1), pool(2), unpinned_pool(2));
+    let lone = [unpinned_pool(1), unpinned_pool(1)];
+    // The pool's sweep records when each of its threads finishes a point (the progress
+    // callback runs on the thread that finished it): the gap between the two threads'
+    // last points is time one of them waits with nothing left to take.
+    let finished = Mutex::new(Vec::with_capacity(points));
+    let sweep_on = |p: &ThreadPool, start: Instant| {
+        p.install(|| {
+            sweep::run(template, varies, None, &|| {
+                let at = start.elapsed().as_secs_f64();
+                let thread = rayon::current_thread_index().unwrap_or(0);
+                finished.lock().expect("finish times").push((thread, at));
+            })
+        })
+    };
     // The points dealt out alternately to two threads with nothing shared between them:
     // each installs its own one-thread pool, whose worker runs its points.
     let independent = || {
@@ -106,8 +148,9 @@ fn main() {
     let run = |r: Run| {
         let (cpu, start) = (process_cpu_ns(), Instant::now());
         match r {
-            Run::OneThread => drop(black_box(sweep_on(&one))),
-            Run::TwoThreads => drop(black_box(sweep_on(&two))),
+            Run::OneThread => drop(black_box(sweep_on(&one, start))),
+            Run::TwoThreads => drop(black_box(sweep_on(&two, start))),
+            Run::Unpinned => drop(black_box(sweep_on(&unpinned, start))),
             Run::Independent => independent(),
         }
         let wall = start.elapsed().as_secs_f64();
@@ -118,8 +161,9 @@ fn main() {
             run(r);
         }
     }
-    let mut wall = [const { Vec::new() }; 3];
-    let mut cpu = [const { Vec::new() }; 3];
+    let mut wall = [const { Vec::new() }; 4];
+    let mut cpu = [const { Vec::new() }; 4];
+    let mut tails = Vec::with_capacity(rounds);
     for round in 0..rounds {
         let mut order = RUNS;
         if round % 2 == 1 {
@@ -127,6 +171,10 @@ fn main() {
         }
         for r in order {
             let (w, c) = run(r);
+            let ends = std::mem::take(&mut *finished.lock().expect("finish times"));
+            if r == Run::TwoThreads {
+                tails.push(tail(&ends));
+            }
             let k = RUNS.iter().position(|&x| x == r).expect("a run");
             wall[k].push(w);
             cpu[k].extend(c);
@@ -135,13 +183,13 @@ fn main() {
     let ratio = |a: usize, b: usize| -> Vec<f64> {
         wall[a].iter().zip(&wall[b]).map(|(x, y)| x / y).collect()
     };
-    let (mut speed_up, mut ceiling) = (ratio(0, 1), ratio(0, 2));
+    let (mut speed_up, mut left, mut ceiling) = (ratio(0, 1), ratio(0, 2), ratio(0, 3));
 
     println!(
         "sweep of {points} points (the TBM mission), {rounds} rounds, each round every run once"
     );
     println!(
-        "{:<26} {:>12} {:>22} {:>14} {:>10}",
+        "{:<27} {:>12} {:>22} {:>14} {:>10}",
         "run", "median", "quartiles", "points/s", "CPU time"
     );
     for (k, r) in RUNS.iter().enumerate() {
@@ -152,7 +200,7 @@ fn main() {
             "-".into()
         };
         println!(
-            "{:<26} {:>9.2} ms {:>10.2}-{:.2} ms {:>14.0} {:>10}",
+            "{:<27} {:>9.2} ms {:>10.2}-{:.2} ms {:>14.0} {:>10}",
             r.label(),
             m * 1e3,
             q1 * 1e3,
@@ -162,9 +210,18 @@ fn main() {
         );
     }
     let [s1, s, s3] = quartiles(&mut speed_up);
+    let [u1, u, u3] = quartiles(&mut left);
     let [c1, c, c3] = quartiles(&mut ceiling);
     println!(
         "two-thread speed-up, the median of each round's ratio: {s:.3}x (quartiles {s1:.3}-{s3:.3})"
+    );
+    println!("left to the kernel's placement: {u:.3}x (quartiles {u1:.3}-{u3:.3})");
+    let [t1, t, t3] = quartiles(&mut tails);
+    println!(
+        "two threads: the first to run out of points waits {:.3} ms for the other (quartiles {:.3}-{:.3})",
+        t * 1e3,
+        t1 * 1e3,
+        t3 * 1e3
     );
     println!(
         "the machine's ceiling, one thread / two independent threads: {c:.3}x (quartiles {c1:.3}-{c3:.3})"

@@ -188,9 +188,7 @@ impl SweepRun {
     /// Runs every point of the sweep (or of its part) on the threads asked for, calling
     /// `tick` after each.
     pub fn run(&mut self, tick: &(dyn Fn() + Sync)) -> Result<()> {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(self.threads)
-            .build()
+        let pool = crate::parallel::pool(self.threads)
             .map_err(|e| report::ReportError::output("starting worker threads", e))?;
         self.points = pool.install(|| sweep::run(&self.template, &self.varies, self.shard, tick));
         let counts = report::sweep::Counts::of(self.template.base());
