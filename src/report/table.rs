@@ -306,11 +306,16 @@ pub fn to_csv(df: &DataFrame) -> crate::report::ReportResult<String> {
 /// the oldest-compatible one: strings as plain UTF-8 (large_string), not polars' newer
 /// string views, which older readers (pyarrow before 16, Spark, DuckDB before 1.1) reject.
 /// The Parquet columns themselves are the same UTF-8 byte arrays either way.
+///
+/// The file is written in one piece from memory: polars' writer makes a system call for
+/// every page header and column chunk it emits (about 1,700 for a 200-row table, 20,000
+/// for the TBM mission's files, half of that command's time), and the tables here are
+/// small.
 pub fn write_parquet(df: &DataFrame, path: &Path) -> crate::report::ReportResult<()> {
     let context = || format!("writing {}", path.display());
-    let file = std::fs::File::create(path)
-        .map_err(|e| crate::report::ReportError::output(context(), e))?;
-    parquet_to(df, file).map_err(|e| crate::report::ReportError::output(context(), e))
+    let mut bytes = Vec::new();
+    parquet_to(df, &mut bytes).map_err(|e| crate::report::ReportError::output(context(), e))?;
+    std::fs::write(path, bytes).map_err(|e| crate::report::ReportError::output(context(), e))
 }
 
 /// `df` as the bytes of a Parquet file, written as [`write_parquet`] writes it (for the
