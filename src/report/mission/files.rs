@@ -12,6 +12,7 @@ use crate::report::plot::{self, Series};
 use crate::report::table::{format_number, to_markdown};
 use crate::report::{ReportResult, twist_points};
 use crate::units::UnitSystem;
+use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
 /// Writes tables, plots and `report.md` for `study` into `out` (atomically).
@@ -22,9 +23,25 @@ pub fn write(
     out: &Path,
 ) -> ReportResult<PathBuf> {
     let dir = OutputDir::create(out)?;
-    for (stem, title, df) in tables.named() {
-        dir.write_table(stem, title, df)?;
-    }
+    // The tables (CSV, Markdown, Parquet) and the plots, blades and maps are independent
+    // files: written side by side on the worker threads.
+    let (written, drawn) = rayon::join(
+        || {
+            tables
+                .named()
+                .par_iter()
+                .try_for_each(|(stem, title, df)| dir.write_table(stem, title, df))
+        },
+        || plots_blades_and_maps(&dir, study),
+    );
+    written?;
+    drawn?;
+    dir.write("report.md", &markdown(study, tables, units)?)?;
+    dir.commit()
+}
+
+/// The SVG plots, the blades' propeller files and the off-design maps of `study`.
+fn plots_blades_and_maps(dir: &OutputDir, study: &Study) -> ReportResult<()> {
     if let Some(svg) = super::mechanisms::authority_plot(study)? {
         dir.write("authority.svg", &svg)?;
     }
@@ -113,10 +130,8 @@ pub fn write(
             empty: "cannot fly",
         })?,
     )?;
-    write_blades(&dir, study)?;
-    super::maps::write_maps(&dir, study, &file_stem)?;
-    dir.write("report.md", &markdown(study, tables, units)?)?;
-    dir.commit()
+    write_blades(dir, study)?;
+    super::maps::write_maps(dir, study, &file_stem)
 }
 
 /// A file name from a segment name (letters, digits, `-` and `_` kept).
