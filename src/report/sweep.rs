@@ -447,21 +447,30 @@ pub(super) fn write_tables(
     lost: &[f64],
     fuel: Option<&[f64]>,
 ) -> crate::report::ReportResult<()> {
-    dir.write("sweep.csv", &super::table::to_csv(df)?)?;
-    write_parquet(df, &dir.staging().join("sweep.parquet"))?;
-    dir.write(
-        "sweep.md",
-        &format!("# Sweep\n\n{}", super::table::to_markdown(df)),
-    )?;
-    let lost_plot = saving_plot(axes, coords, lost, SavingPlot::LostEnergy)?;
-    match fuel {
-        Some(fuel) => {
+    // The table's three files and the plots, side by side on the worker threads.
+    let (table, plots) = rayon::join(
+        || -> crate::report::ReportResult<()> {
+            dir.write("sweep.csv", &super::table::to_csv(df)?)?;
+            write_parquet(df, &dir.staging().join("sweep.parquet"))
+        },
+        || -> crate::report::ReportResult<()> {
             dir.write(
-                "saving.svg",
-                &saving_plot(axes, coords, fuel, SavingPlot::Fuel)?,
+                "sweep.md",
+                &format!("# Sweep\n\n{}", super::table::to_markdown(df)),
             )?;
-            dir.write("lost_energy_saving.svg", &lost_plot)
-        }
-        None => dir.write("saving.svg", &lost_plot),
-    }
+            let lost_plot = saving_plot(axes, coords, lost, SavingPlot::LostEnergy)?;
+            match fuel {
+                Some(fuel) => {
+                    dir.write(
+                        "saving.svg",
+                        &saving_plot(axes, coords, fuel, SavingPlot::Fuel)?,
+                    )?;
+                    dir.write("lost_energy_saving.svg", &lost_plot)
+                }
+                None => dir.write("saving.svg", &lost_plot),
+            }
+        },
+    );
+    table?;
+    plots
 }
