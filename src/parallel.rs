@@ -9,7 +9,8 @@
 //! on a two-thread pool left to the kernel, with a quarter of its runs above 9.6-11.1 ms,
 //! against 6.6-6.8 ms pinned (`cargo bench -p proptrade-bench --bench scaling`,
 //! `docs/performance.md`). Since the sweep's points are one job each (`sweep::run`), a
-//! worker that starts late loses less, and the difference is 0-4% in the medians.
+//! worker that starts late loses less, and the difference is within the noise (-0.8% to
+//! 4% in the medians of eight runs).
 //!
 //! A pool of fewer threads than the process's cores is not pinned: it leaves cores to
 //! other work, and a pinned thread could not move away from a core that other work takes.
