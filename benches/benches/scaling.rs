@@ -74,7 +74,8 @@ fn unpinned_pool(threads: usize) -> ThreadPool {
         .expect("a thread pool")
 }
 
-/// One way of running the sweep, timed in every round.
+/// One way of running the sweep, timed in every round (its index in [`RUNS`] is its
+/// discriminant).
 #[derive(Clone, Copy, PartialEq)]
 enum Run {
     OneThread,
@@ -175,15 +176,19 @@ fn main() {
             if r == Run::TwoThreads {
                 tails.push(tail(&ends));
             }
-            let k = RUNS.iter().position(|&x| x == r).expect("a run");
-            wall[k].push(w);
-            cpu[k].extend(c);
+            wall[r as usize].push(w);
+            cpu[r as usize].extend(c);
         }
     }
     let ratio = |a: usize, b: usize| -> Vec<f64> {
         wall[a].iter().zip(&wall[b]).map(|(x, y)| x / y).collect()
     };
-    let (mut speed_up, mut left, mut ceiling) = (ratio(0, 1), ratio(0, 2), ratio(0, 3));
+    let one_thread = Run::OneThread as usize;
+    let (mut speed_up, mut left, mut independent_ratio) = (
+        ratio(one_thread, Run::TwoThreads as usize),
+        ratio(one_thread, Run::Unpinned as usize),
+        ratio(one_thread, Run::Independent as usize),
+    );
 
     println!(
         "sweep of {points} points (the TBM mission), {rounds} rounds, each round every run once"
@@ -211,7 +216,7 @@ fn main() {
     }
     let [s1, s, s3] = quartiles(&mut speed_up);
     let [u1, u, u3] = quartiles(&mut left);
-    let [c1, c, c3] = quartiles(&mut ceiling);
+    let [c1, c, c3] = quartiles(&mut independent_ratio);
     println!(
         "two-thread speed-up, the median of each round's ratio: {s:.3}x (quartiles {s1:.3}-{s3:.3})"
     );
@@ -224,6 +229,6 @@ fn main() {
         t3 * 1e3
     );
     println!(
-        "the machine's ceiling, one thread / two independent threads: {c:.3}x (quartiles {c1:.3}-{c3:.3})"
+        "two independent threads (a static split, nothing shared): {c:.3}x (quartiles {c1:.3}-{c3:.3})"
     );
 }

@@ -2,7 +2,7 @@
 
 use super::output::OutputDir;
 use super::plot::{self, Series};
-use super::table::{float_column, frame, write_parquet};
+use super::table::{float_column, frame};
 use crate::sweep::{Axis, PartManifest, SweepPoint, Vary};
 use polars::prelude::*;
 use std::path::{Path, PathBuf};
@@ -449,15 +449,8 @@ pub(super) fn write_tables(
 ) -> crate::report::ReportResult<()> {
     // The table's three files and the plots, side by side on the worker threads.
     let (table, plots) = rayon::join(
+        || dir.write_table("sweep", "Sweep", df),
         || -> crate::report::ReportResult<()> {
-            dir.write("sweep.csv", &super::table::to_csv(df)?)?;
-            write_parquet(df, &dir.staging().join("sweep.parquet"))
-        },
-        || -> crate::report::ReportResult<()> {
-            dir.write(
-                "sweep.md",
-                &format!("# Sweep\n\n{}", super::table::to_markdown(df)),
-            )?;
             let lost_plot = saving_plot(axes, coords, lost, SavingPlot::LostEnergy)?;
             match fuel {
                 Some(fuel) => {

@@ -313,18 +313,21 @@ pub fn to_csv(df: &DataFrame) -> crate::report::ReportResult<String> {
 /// small.
 pub fn write_parquet(df: &DataFrame, path: &Path) -> crate::report::ReportResult<()> {
     let context = || format!("writing {}", path.display());
-    let mut bytes = Vec::new();
-    parquet_to(df, &mut bytes).map_err(|e| crate::report::ReportError::output(context(), e))?;
+    let bytes = encoded(df).map_err(|e| crate::report::ReportError::output(context(), e))?;
     std::fs::write(path, bytes).map_err(|e| crate::report::ReportError::output(context(), e))
 }
 
 /// `df` as the bytes of a Parquet file, written as [`write_parquet`] writes it (for the
 /// Python package, whose DataFrames are read from them).
 pub fn parquet_bytes(df: &DataFrame) -> crate::report::ReportResult<Vec<u8>> {
-    let mut buf = Vec::new();
-    parquet_to(df, &mut buf)
-        .map_err(|e| crate::report::ReportError::output("writing Parquet", e))?;
-    Ok(buf)
+    encoded(df).map_err(|e| crate::report::ReportError::output("writing Parquet", e))
+}
+
+/// `df` encoded as a Parquet file in memory (see [`write_parquet`]).
+fn encoded(df: &DataFrame) -> PolarsResult<Vec<u8>> {
+    let mut bytes = Vec::new();
+    parquet_to(df, &mut bytes)?;
+    Ok(bytes)
 }
 
 fn parquet_to(df: &DataFrame, sink: impl std::io::Write) -> PolarsResult<()> {
