@@ -81,7 +81,7 @@ fn mission(c: &mut Criterion) {
 /// designs them (the same points, start blade and known shifts), on one thread: issue 20
 /// asks that a mechanism cost no more than the best fixed blade.
 fn designs(c: &mut Criterion, m: &proptrade::mission::Mission) {
-    use proptrade::mission::{mechanisms, verdict};
+    use proptrade::mission::verdict;
     use proptrade::optimize::multipoint::{
         Mechanism, best_fixed_twist_settled, best_mechanism_settled,
     };
@@ -112,7 +112,7 @@ fn designs(c: &mut Criterion, m: &proptrade::mission::Mission) {
     });
     for spec in &m.mechanisms {
         let mechanism = Mechanism {
-            actuation: mechanisms::actuation(spec, &s.designs),
+            actuation: proptrade::mission::mechanism_file::actuation(spec, &s.designs),
             limit: spec.limit,
         };
         group.bench_function(format!("mechanism {}", spec.name), |b| {

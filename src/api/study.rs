@@ -68,7 +68,7 @@ impl MissionRun {
 pub fn mission(source: &Source, request: &MissionRequest) -> Result<MissionRun> {
     let mut mission = source.mission()?;
     request.model.apply(&mut mission.options)?;
-    mission.authority = crate::mission::mechanisms::authority_limits(&request.authority)?;
+    mission.authority = crate::mission::authority::authority_limits(&request.authority)?;
     if !mission.authority.is_empty() && mission.mechanisms.is_empty() {
         return Err(InputError::field(
             "--authority",

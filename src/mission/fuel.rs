@@ -9,12 +9,10 @@
 //! blade re-pitches to the thrust. Any other segment asks the same of every step, so it is
 //! evaluated once. A blade that cannot fly a step ends its flight there.
 
-use super::flight::{
-    CrossValues, SegmentDesign, fly, fly_at_near, lost_power, lost_power_at, pitch_guess,
-};
+use super::flight::{CrossValues, SegmentDesign, fly_at_near, lost_power_at, pitch_guess};
 use super::point::{optimum_near_reusing, segment_point};
 use super::{CrossConstraint, CrossFailure, Mission, MissionError};
-use crate::aero::strip::{Blade, PitchTarget};
+use crate::aero::strip::{Blade, PitchTarget, StripModel};
 use crate::optimize::Optimizer;
 use crate::units::STANDARD_GRAVITY;
 
@@ -27,6 +25,48 @@ pub enum FlownBlade {
     Designed(usize),
     /// The best fixed blade of the verdict.
     BestFixed,
+    /// The blade the propeller file carries (`beta` in `[propeller.span]`).
+    Given,
+    /// A mechanism of the file (index in `[[mechanism]]`), at its settings of each segment.
+    Mechanism(usize),
+}
+
+/// What a flight flies at each segment.
+#[derive(Debug, Clone, Copy)]
+pub enum Flown<'b> {
+    /// Each step's own optimum (the variable-twist blade).
+    Optimum,
+    /// One blade at every segment, re-pitched at every step.
+    Fixed(&'b Blade),
+    /// A mechanism: its blade at each segment (the shared shape with that segment's
+    /// settings), re-pitched at every step, with its flap's drag increment at each station
+    /// where it has one (`extra_drag[k]`, empty or absent without a flap).
+    Settings {
+        blades: &'b [Blade],
+        extra_drag: &'b [Vec<f64>],
+    },
+}
+
+impl<'b> Flown<'b> {
+    /// The blade flown at segment `k` (`None`: the step's own optimum).
+    fn blade(&self, k: usize) -> Option<&'b Blade> {
+        match *self {
+            Self::Optimum => None,
+            Self::Fixed(b) => Some(b),
+            Self::Settings { blades, .. } => blades.get(k),
+        }
+    }
+
+    /// The drag increment at segment `k`'s stations, if any.
+    fn extra_drag(&self, k: usize) -> Option<&'b [f64]> {
+        match *self {
+            Self::Settings { extra_drag, .. } => extra_drag
+                .get(k)
+                .map(Vec::as_slice)
+                .filter(|e| e.iter().any(|&c| c != 0.0)),
+            _ => None,
+        }
+    }
 }
 
 /// One integration step of a blade's flight: the point it is evaluated at (the step's
@@ -134,15 +174,21 @@ impl<'a> Flights<'a> {
     /// step's power that places its midpoint).
     /// `previous` is the blade's evaluation at a nearby weight (the previous step), a warm
     /// start for its shift and its optimum's multiplier.
-    fn evaluate(
+    #[allow(clippy::too_many_arguments)]
+    fn evaluate<'m>(
         &self,
         k: usize,
         blade: Option<&Blade>,
+        base: &'m StripModel,
+        extra_drag: Option<&[f64]>,
         weight: f64,
         limited: bool,
         previous: Option<&Evaluated>,
-        optimizer: &mut Option<Optimizer<'a>>,
-    ) -> Evaluation {
+        optimizer: &mut Option<Optimizer<'m>>,
+    ) -> Evaluation
+    where
+        'a: 'm,
+    {
         let designs: &'a [SegmentDesign] = self.designs;
         let d = &designs[k];
         let segment = &d.segment;
@@ -156,18 +202,33 @@ impl<'a> Flights<'a> {
         };
         let aircraft = self.mission.aircraft.map(|a| a.with_weight(weight));
         if !segment.depends_on_weight() || aircraft.is_none() {
-            let v = fly(d, blade.unwrap_or(&d.design.blade))?;
-            let lost = lost_power(d, &v);
+            let b = blade.unwrap_or(&d.design.blade);
+            let v = fly_at_near(
+                base,
+                d.target,
+                d.flight,
+                d.available_power,
+                b,
+                Some(pitch_guess(d, b)),
+            )?;
+            let lost = lost_power_at(base, &v);
             return Ok(values(v, lost, d.available_power, None));
         }
-        let point = segment_point(
+        let mut point = segment_point(
             self.mission,
             segment,
             self.cd0,
             aircraft.as_ref(),
-            Some(&d.model),
+            Some(base),
         )
         .map_err(at_weight)?;
+        // A model built afresh for the step (its condition moved with the weight) takes
+        // the flap's drag too.
+        if let (Some(extra), std::borrow::Cow::Owned(m)) = (extra_drag, &mut point.model) {
+            for (s, e) in m.stations.iter_mut().zip(extra) {
+                s.extra_drag = *e;
+            }
+        }
         let requirement = point
             .requirement
             .expect("a weight-dependent segment has a thrust requirement");
@@ -222,10 +283,16 @@ impl<'a> Flights<'a> {
     fn segment(
         &self,
         k: usize,
-        blade: Option<&Blade>,
+        flown: &Flown<'_>,
         weight: f64,
     ) -> Result<(SegmentFuel, f64), CrossFailure> {
-        let segment = &self.designs[k].segment;
+        let designs: &'a [SegmentDesign] = self.designs;
+        let segment = &designs[k].segment;
+        let blade = flown.blade(k);
+        let extra_drag = flown.extra_drag(k);
+        // A flap's drag on the segment's model, built once for all its steps.
+        let with_flap = extra_drag.map(|e| designs[k].model.with_extra_drag(e));
+        let base: &StripModel = with_flap.as_ref().unwrap_or(&designs[k].model);
         let n = segment.step_count();
         let mass = |w: f64| self.mission.aircraft.map(|_| w / STANDARD_GRAVITY);
         let mut out = SegmentFuel {
@@ -252,7 +319,7 @@ impl<'a> Flights<'a> {
         if n == 0 {
             // Untimed: flown once, to know whether the blade can; nothing is burned.
             let e = self
-                .evaluate(k, blade, weight, true, None, &mut None)
+                .evaluate(k, blade, base, extra_drag, weight, true, None, &mut None)
                 .map_err(|e| at_step(0, weight, e))?;
             out.step_table.push(record(weight, &e));
             return Ok((out, weight));
@@ -271,7 +338,7 @@ impl<'a> Flights<'a> {
             None
         } else {
             Some(
-                self.evaluate(k, blade, w, true, None, &mut optimizer)
+                self.evaluate(k, blade, base, extra_drag, w, true, None, &mut optimizer)
                     .map_err(|e| at_step(0, w, e))?,
             )
         };
@@ -280,7 +347,7 @@ impl<'a> Flights<'a> {
         let mut predictor = match fixed {
             Some(e) => e,
             None => self
-                .evaluate(k, blade, w, false, None, &mut optimizer)
+                .evaluate(k, blade, base, extra_drag, w, false, None, &mut optimizer)
                 .map_err(|e| at_step(0, w, e))?,
         };
         for step in 0..n {
@@ -288,7 +355,16 @@ impl<'a> Flights<'a> {
             let e = match fixed {
                 Some(e) => e,
                 None => self
-                    .evaluate(k, blade, mid, true, Some(&predictor), &mut optimizer)
+                    .evaluate(
+                        k,
+                        blade,
+                        base,
+                        extra_drag,
+                        mid,
+                        true,
+                        Some(&predictor),
+                        &mut optimizer,
+                    )
                     .map_err(|e| at_step(step, mid, e))?,
             };
             out.step_table.push(record(mid, &e));
@@ -314,6 +390,11 @@ impl<'a> Flights<'a> {
         self.fly_with_mass(which, blade, 0.0)
     }
 
+    /// The flown blade of `blade` (`None`: the variable-twist blade).
+    fn flown(blade: Option<&Blade>) -> Flown<'_> {
+        blade.map_or(Flown::Optimum, Flown::Fixed)
+    }
+
     /// As [`Flights::fly`], the aircraft heavier by `extra_mass` [kg] from take-off (a
     /// variable-twist mechanism's mass).
     pub fn fly_with_mass(
@@ -322,6 +403,13 @@ impl<'a> Flights<'a> {
         blade: Option<&Blade>,
         extra_mass: f64,
     ) -> FuelFlight {
+        self.fly_flown(which, &Self::flown(blade), extra_mass)
+    }
+
+    /// Flies `flown` through the whole mission, the aircraft heavier by `extra_mass` [kg]
+    /// from take-off: every candidate (variable twist, a fixed blade, a mechanism at its
+    /// settings) goes through the same steps, weights and engine limits.
+    pub fn fly_flown(&self, which: FlownBlade, flown: &Flown<'_>, extra_mass: f64) -> FuelFlight {
         let mut weight = self
             .mission
             .aircraft
@@ -335,7 +423,7 @@ impl<'a> Flights<'a> {
                 }));
                 continue;
             }
-            match self.segment(k, blade, weight) {
+            match self.segment(k, flown, weight) {
                 Ok((s, w)) => {
                     weight = w;
                     segments.push(Ok(s));

@@ -333,3 +333,53 @@ fn mode_table(t: &Value, prefix: &str, hub: f64) -> Result<ModeShape, InputError
     let shape = shape.iter().map(|v| v / largest).collect();
     Ok(ModeShape::Table { x, shape })
 }
+/// The mechanism as the optimiser takes it (`crate::optimize::multipoint::Actuation`), on `designs`' stations.
+pub fn actuation(
+    spec: &MechanismSpec,
+    designs: &[super::flight::SegmentDesign],
+) -> crate::optimize::multipoint::Actuation {
+    match &spec.kind {
+        MechanismKind::TwistLimited => crate::optimize::multipoint::Actuation::Stations,
+        MechanismKind::CamberFlap {
+            chord_fraction,
+            x_start,
+            x_end,
+            effectiveness,
+            drag_factor,
+        } => {
+            let flap = crate::aero::flap::Flap {
+                chord_fraction: *chord_fraction,
+                effectiveness: *effectiveness,
+                drag_factor: *drag_factor,
+            };
+            let on = |x: f64, v: f64| {
+                if (*x_start..=*x_end).contains(&x) {
+                    v
+                } else {
+                    0.0
+                }
+            };
+            let stations = &designs[0].model.stations;
+            crate::optimize::multipoint::Actuation::Flap {
+                shape: stations
+                    .iter()
+                    .map(|s| on(s.x, flap.angle_per_deflection()))
+                    .collect(),
+                drag: stations
+                    .iter()
+                    .map(|s| on(s.x, flap.drag_per_deflection_squared()))
+                    .collect(),
+            }
+        }
+        MechanismKind::TwistModes(shapes) => {
+            let model = &designs[0].model;
+            let hub = model.propeller.hub_ratio;
+            crate::optimize::multipoint::Actuation::Modes(
+                shapes
+                    .iter()
+                    .map(|m| model.stations.iter().map(|s| m.at(s.x, hub)).collect())
+                    .collect(),
+            )
+        }
+    }
+}

@@ -10,13 +10,13 @@
 //! energy, or (objective "fuel") shaft energy, which the fuel follows at a fixed sfc.
 
 use super::flight::{CrossValues, SegmentDesign, fly_near, lost_power};
+use super::fuel::{Flights, Flown, FlownBlade, FuelFlight};
 use super::mechanism_file::{MechanismKind, MechanismSpec};
+use super::payoff::{Candidate, Measure, Payback, Payoff, Totals};
 use super::verdict::{Verdict, design_points};
 use super::{Mission, MissionObjective};
 use crate::aero::strip::Blade;
-use crate::optimize::multipoint::{
-    AT_LIMIT, Actuation, Mechanism, MechanismDesign, best_mechanism_settled,
-};
+use crate::optimize::multipoint::{AT_LIMIT, Mechanism, MechanismDesign, best_mechanism_settled};
 use rayon::prelude::*;
 
 /// What a row of the mechanism table is.
@@ -87,95 +87,68 @@ pub struct MechanismRow {
     pub net_saving: Option<f64>,
 }
 
-/// The mechanism as the optimiser takes it, on `designs`' stations.
-pub fn actuation(spec: &MechanismSpec, designs: &[SegmentDesign]) -> Actuation {
-    match &spec.kind {
-        MechanismKind::TwistLimited => Actuation::Stations,
-        MechanismKind::CamberFlap {
-            chord_fraction,
-            x_start,
-            x_end,
-            effectiveness,
-            drag_factor,
-        } => {
-            let flap = crate::aero::flap::Flap {
-                chord_fraction: *chord_fraction,
-                effectiveness: *effectiveness,
-                drag_factor: *drag_factor,
-            };
-            let on = |x: f64, v: f64| {
-                if (*x_start..=*x_end).contains(&x) {
-                    v
-                } else {
-                    0.0
-                }
-            };
-            let stations = &designs[0].model.stations;
-            Actuation::Flap {
-                shape: stations
-                    .iter()
-                    .map(|s| on(s.x, flap.angle_per_deflection()))
-                    .collect(),
-                drag: stations
-                    .iter()
-                    .map(|s| on(s.x, flap.drag_per_deflection_squared()))
-                    .collect(),
-            }
-        }
-        MechanismKind::TwistModes(shapes) => {
-            let model = &designs[0].model;
-            let hub = model.propeller.hub_ratio;
-            Actuation::Modes(
-                shapes
-                    .iter()
-                    .map(|m| model.stations.iter().map(|s| m.at(s.x, hub)).collect())
-                    .collect(),
-            )
-        }
-    }
+/// How the table scores its rows. With a payoff (some segment timed and flown at a
+/// thrust), as the headline does: every row flown through the mission's steps
+/// (`fuel::Flights`, with the engine's limits), in the payoff's measure (fuel with an sfc,
+/// else shaft energy), the best fixed and ideal rows being the headline's own flights, and
+/// each row's break-even mass the root of its full flights made heavier. Without one, in
+/// the verdict's lost energy at the design points, which is then the headline's measure.
+pub struct Scoring<'a> {
+    pub flights: Flights<'a>,
+    pub payoff: &'a Payoff,
+    /// The energy table's totals of the best fixed and the variable-twist blade (the
+    /// headline's).
+    pub best_fixed: Totals,
+    pub variable_twist: Totals,
 }
 
 /// The table: the best fixed blade, each mechanism of `mission` at its own limit and the
-/// ideal, each with its break-even mass at `cost_per_kg` (the cost of take-off mass as
-/// flown, [kg/kg] with an sfc or [J/kg]) and its net saving with its own mass.
+/// ideal, scored by `scoring` (see [`Scoring`]), each with its break-even mass and its net
+/// saving with its own mass.
 pub fn table(
     mission: &Mission,
     designs: &[SegmentDesign],
     verdict: &Verdict,
-    cost_per_kg: Option<f64>,
+    scoring: Option<&Scoring<'_>>,
 ) -> Result<Vec<MechanismRow>, String> {
     let specs: Vec<(MechanismSpec, f64)> = mission
         .mechanisms
         .iter()
         .map(|s| (s.clone(), s.limit))
         .collect();
-    let mut out = rows(
+    rows(
         mission,
         designs,
         verdict,
         &specs,
         &mut vec![None; specs.len()],
-    )?;
-    let total = |r: &MechanismRow| r.fuel.unwrap_or(r.shaft_energy);
-    let fixed = total(&out[0]);
-    for r in &mut out {
-        let saving = fixed - total(r);
-        if let Some(cost) = cost_per_kg.filter(|c| *c > 0.0) {
-            r.break_even_mass = (saving > 0.0).then(|| saving / cost);
-            r.net_saving = r.mass.map(|m| saving - m * cost);
-        }
-    }
-    Ok(out)
+        scoring,
+        true,
+    )
+}
+
+/// A row's figures: lost energy at the design points [J] (the paper's measure), and, as
+/// scored, its shaft energy [J], fuel [kg] and total in the scoring's measure.
+#[derive(Debug, Clone, Copy)]
+struct Figures {
+    lost: f64,
+    shaft: f64,
+    fuel: Option<f64>,
+    total: f64,
 }
 
 /// The rows for `specs` (each at the limit beside it), started from `warm[i]` where given
-/// (a design at a smaller limit) and updated with the designs found.
+/// (a design at a smaller limit) and updated with the designs found; with `break_even`,
+/// each row's break-even mass and net saving (full flights; the authority curve does
+/// without them).
 pub fn rows(
     mission: &Mission,
     designs: &[SegmentDesign],
     verdict: &Verdict,
     specs: &[(MechanismSpec, f64)],
     warm: &mut [Option<MechanismDesign>],
+    scoring: Option<&Scoring<'_>>,
+    break_even: bool,
 ) -> Result<Vec<MechanismRow>, String> {
     let factors = &verdict.factors;
     let design_factors = super::verdict::design_factors(designs, factors, mission.objective);
@@ -200,7 +173,9 @@ pub fn rows(
             1.0
         }
     };
-    let score = |flown: &[Option<CrossValues>]| -> Option<(f64, f64)> {
+    // At the design points: the lost energy (always reported) and, without a scoring,
+    // every figure.
+    let at_design_points = |flown: &[Option<CrossValues>]| -> Option<Figures> {
         let mut lost = 0.0;
         let mut shaft = 0.0;
         for ((d, f), v) in designs.iter().zip(factors).zip(flown) {
@@ -208,40 +183,87 @@ pub fn rows(
             lost += f * lost_power(d, v);
             shaft += time(d) * v.power;
         }
-        Some((lost, shaft))
+        let total = match mission.objective {
+            MissionObjective::LostEnergy => lost,
+            MissionObjective::Fuel => shaft,
+        };
+        Some(Figures {
+            lost,
+            shaft,
+            fuel: sfc.map(|s| s * shaft),
+            total,
+        })
     };
-    let (fixed_lost, fixed_shaft) =
-        score(&fixed_flown).ok_or("the best fixed blade does not fly every segment")?;
-    let (ideal_lost, ideal_shaft) =
-        score(&ideal_flown).ok_or("a segment's own blade does not fly it")?;
-    let figure = |lost: f64, shaft: f64| match mission.objective {
-        MissionObjective::LostEnergy => lost,
-        MissionObjective::Fuel => shaft,
+    // As flown (with a scoring): the flight's totals.
+    let as_flown = |flight: &FuelFlight, lost: f64| -> Result<Figures, String> {
+        let p = scoring
+            .map(|s| s.payoff)
+            .expect("flown only with a scoring");
+        let shaft = flight.total(|s| s.shaft_energy);
+        let fuel = flight.fuel();
+        let total = match p.measure {
+            Measure::Fuel => fuel,
+            Measure::ShaftEnergy => shaft,
+        };
+        match (total, shaft, flight.first_failure()) {
+            (Some(total), Some(shaft), _) => Ok(Figures {
+                lost,
+                shaft,
+                fuel: sfc.and(fuel),
+                total,
+            }),
+            (_, _, Some((k, e))) => Err(format!(
+                "cannot fly the mission: at segment '{}', {e}",
+                designs[k].segment.name
+            )),
+            _ => Err("cannot fly the mission".into()),
+        }
     };
-    let (fixed_figure, ideal_figure) = (
-        figure(fixed_lost, fixed_shaft),
-        figure(ideal_lost, ideal_shaft),
-    );
+    let fixed_points =
+        at_design_points(&fixed_flown).ok_or("the best fixed blade does not fly every segment")?;
+    let ideal_points =
+        at_design_points(&ideal_flown).ok_or("a segment's own blade does not fly it")?;
+    // The bounds: with a scoring, the headline's own totals.
+    let (fixed_figures, ideal_figures) = match scoring {
+        Some(s) => {
+            let headline = |t: Totals, lost: f64| Figures {
+                lost,
+                shaft: t.shaft,
+                fuel: sfc.map(|_| t.total),
+                total: t.total,
+            };
+            (
+                headline(s.best_fixed, fixed_points.lost),
+                headline(s.variable_twist, ideal_points.lost),
+            )
+        }
+        None => (fixed_points, ideal_points),
+    };
+    let (fixed_total, ideal_total) = (fixed_figures.total, ideal_figures.total);
     let row = |name: String,
                kind: RowKind,
                limit: Option<f64>,
                mass: Option<f64>,
+               figures: Figures,
                flown: &[Option<CrossValues>],
                blades: &[Blade],
                settings: &[Vec<f64>],
                iterations: u64|
-     -> Result<MechanismRow, String> {
-        let (lost, shaft) =
-            score(flown).ok_or_else(|| format!("mechanism '{name}' does not fly every segment"))?;
-        let saved = fixed_figure - figure(lost, shaft);
+     -> MechanismRow {
+        // A row flown as the best fixed blade (no authority) differs from it by the pitch
+        // solves' round-off only, which is no saving.
+        let saved = match fixed_total - figures.total {
+            d if d.abs() <= ROUND_OFF * fixed_total.abs() => 0.0,
+            d => d,
+        };
         let segments = designs
             .iter()
             .zip(flown)
             .enumerate()
-            .map(|(k, (d, v))| {
-                let v = v.as_ref().expect("scored above");
+            .filter_map(|(k, (d, v))| {
+                let v = v.as_ref()?;
                 let u = settings.get(k).cloned().unwrap_or_default();
-                RowSegment {
+                Some(RowSegment {
                     segment: d.segment.name.clone(),
                     beta_75: v.beta_75,
                     at_limit: limit
@@ -250,29 +272,29 @@ pub fn rows(
                     thrust: v.thrust,
                     power: v.power,
                     blade: blades[k].shifted(v.shift),
-                }
+                })
             })
             .collect();
-        Ok(MechanismRow {
+        MechanismRow {
             name,
             kind,
             limit,
             mass,
-            lost_energy: lost,
-            shaft_energy: shaft,
-            fuel: sfc.map(|s| s * shaft),
-            saving_percent: if fixed_figure != 0.0 {
-                100.0 * saved / fixed_figure
+            lost_energy: figures.lost,
+            shaft_energy: figures.shaft,
+            fuel: figures.fuel,
+            saving_percent: if fixed_total != 0.0 {
+                100.0 * saved / fixed_total
             } else {
                 0.0
             },
-            fraction_of_ideal: (fixed_figure - ideal_figure > 0.0)
-                .then(|| kept_of_ideal(saved, fixed_figure, ideal_figure)),
+            fraction_of_ideal: (fixed_total - ideal_total > 0.0)
+                .then(|| kept_of_ideal(saved, fixed_total, ideal_total)),
             segments,
             iterations,
             break_even_mass: None,
             net_saving: None,
-        })
+        }
     };
     let fixed_blades = vec![fixed.blade.clone(); n];
     let mut out = vec![row(
@@ -280,191 +302,126 @@ pub fn rows(
         RowKind::BestFixed,
         Some(0.0),
         None,
+        fixed_figures,
         &fixed_flown,
         &fixed_blades,
         &[],
         fixed.iterations,
-    )?];
-    let found: Vec<Result<MechanismDesign, String>> = specs
+    )];
+    // Each mechanism designed at the design points, then (with a scoring) flown through
+    // the mission as the headline's candidates are, with its break-even mass.
+    type Found = Result<(MechanismDesign, Vec<Option<CrossValues>>, Figures, Payback), String>;
+    let found: Vec<Found> = specs
         .par_iter()
+        .enumerate()
         .zip(warm.par_iter())
-        .map(|((spec, limit), warm)| {
+        .map(|((i, (spec, limit)), warm)| {
             let mechanism = Mechanism {
-                actuation: actuation(spec, designs),
+                actuation: super::mechanism_file::actuation(spec, designs),
                 limit: *limit,
             };
-            best_mechanism_settled(&points, fixed, &mechanism, warm.as_ref())
-                .map_err(|e| format!("mechanism '{}': {e}", spec.name))
+            let design = best_mechanism_settled(&points, fixed, &mechanism, warm.as_ref())
+                .map_err(|e| format!("mechanism '{}': {e}", spec.name))?;
+            let flown = at_design_points_of(designs, &design);
+            let lost = at_design_points(&flown)
+                .ok_or_else(|| format!("mechanism '{}' does not fly every segment", spec.name))?
+                .lost;
+            let (figures, payback) = match scoring {
+                None => (
+                    at_design_points(&flown).expect("flies every segment (checked above)"),
+                    Payback::default(),
+                ),
+                Some(s) => {
+                    let which = FlownBlade::Mechanism(i);
+                    let flown_settings = Flown::Settings {
+                        blades: &design.blades,
+                        extra_drag: &design.extra_drag,
+                    };
+                    let flight = s.flights.fly_flown(which, &flown_settings, 0.0);
+                    let figures = as_flown(&flight, lost)
+                        .map_err(|e| format!("mechanism '{}' {e}", spec.name))?;
+                    let payback = if break_even {
+                        Payback::of(
+                            &s.flights,
+                            s.payoff.measure,
+                            s.payoff.best_fixed,
+                            Candidate {
+                                which,
+                                flown: flown_settings,
+                                total: figures.total,
+                            },
+                            spec.mass,
+                        )
+                    } else {
+                        Payback::default()
+                    };
+                    (figures, payback)
+                }
+            };
+            Ok((design, flown, figures, payback))
         })
         .collect();
-    for (((spec, limit), design), slot) in specs.iter().zip(found).zip(warm.iter_mut()) {
-        let design = design?;
-        let flown: Vec<Option<CrossValues>> = designs
-            .iter()
-            .enumerate()
-            .zip(&design.blades)
-            .zip(&design.shifts)
-            .map(|(((k, d), b), &s)| match design.extra_drag.get(k) {
-                // A flap: flown with its drag at that segment.
-                Some(extra) => super::flight::fly_at_near(
-                    &d.model.with_extra_drag(extra),
-                    d.target,
-                    d.flight,
-                    d.available_power,
-                    b,
-                    Some(s),
-                )
-                .ok(),
-                None => fly_near(d, b, Some(s)).ok(),
-            })
-            .collect();
-        out.push(row(
+    for (((spec, limit), found), slot) in specs.iter().zip(found).zip(warm.iter_mut()) {
+        let (design, flown, figures, payback) = found?;
+        let mut r = row(
             spec.name.clone(),
             RowKind::Mechanism(spec.kind.clone()),
             Some(*limit),
             spec.mass,
+            figures,
             &flown,
             &design.blades,
             &design.settings,
             design.iterations,
-        )?);
+        );
+        (r.break_even_mass, r.net_saving) = (payback.break_even, payback.net_saving);
+        out.push(r);
         *slot = Some(design);
     }
     let own: Vec<Blade> = designs.iter().map(|d| d.design.blade.clone()).collect();
-    out.push(row(
+    let mut ideal = row(
         "ideal variable twist".into(),
         RowKind::Ideal,
         None,
         mission.variable_twist_mass,
+        ideal_figures,
         &ideal_flown,
         &own,
         &[],
         0,
-    )?);
+    );
+    // The headline's own break-even mass and net saving.
+    if let Some(s) = scoring.filter(|_| break_even) {
+        ideal.break_even_mass = s.payoff.break_even.as_ref().ok().map(|b| b.mass);
+        ideal.net_saving = s.payoff.mechanism.map(|m| m.net_saving);
+    }
+    out.push(ideal);
     Ok(out)
 }
 
-/// A study's mechanism table and authority curve, each when the mission asks for it.
-pub type OfStudy = (
-    Option<Result<Vec<MechanismRow>, String>>,
-    Option<Result<Vec<AuthorityPoint>, String>>,
-);
-
-/// The mechanism table (with `[[mechanism]]`) and the authority curve (with
-/// `--authority` too) of a study with a verdict.
-pub fn of_study(
-    mission: &Mission,
+/// A mechanism's design flown at each design point (`None` where it cannot be), its flap's
+/// drag included.
+fn at_design_points_of(
     designs: &[SegmentDesign],
-    verdict: &Verdict,
-    payoff: Option<&super::payoff::Payoff>,
-) -> OfStudy {
-    if mission.mechanisms.is_empty() {
-        return (None, None);
-    }
-    let curve = (!mission.authority.is_empty()).then(|| authority_curve(mission, designs, verdict));
-    let cost = payoff
-        .and_then(|p| p.break_even.as_ref().ok())
-        .map(|b| b.cost_per_kg);
-    (Some(table(mission, designs, verdict, cost)), curve)
-}
-
-/// One point of an authority curve: a mechanism at one limit.
-#[derive(Debug, Clone, PartialEq)]
-pub struct AuthorityPoint {
-    pub mechanism: String,
-    /// [rad]
-    pub limit: f64,
-    pub saving_percent: f64,
-    pub fraction_of_ideal: Option<f64>,
-}
-
-/// Each mechanism of `mission` at each of `mission.authority`'s limits (rising), each
-/// design started from the one at the limit before (which lies inside the larger box), so
-/// that the saving kept never falls as the authority grows.
-pub fn authority_curve(
-    mission: &Mission,
-    designs: &[SegmentDesign],
-    verdict: &Verdict,
-) -> Result<Vec<AuthorityPoint>, String> {
-    let mut warm = vec![None; mission.mechanisms.len()];
-    let mut out = Vec::new();
-    for &limit in &mission.authority {
-        let specs: Vec<(MechanismSpec, f64)> = mission
-            .mechanisms
-            .iter()
-            .map(|s| (s.clone(), limit))
-            .collect();
-        for r in rows(mission, designs, verdict, &specs, &mut warm)? {
-            if let RowKind::Mechanism(_) = r.kind {
-                out.push(AuthorityPoint {
-                    mechanism: r.name,
-                    limit,
-                    saving_percent: r.saving_percent,
-                    fraction_of_ideal: r.fraction_of_ideal,
-                });
-            }
-        }
-    }
-    Ok(out)
-}
-
-/// Checks `--authority`'s limits [deg]: each from 0 to the file's largest; returned in
-/// radians, rising, without repeats.
-pub fn authority_limits(degrees: &[f64]) -> Result<Vec<f64>, crate::input::InputError> {
-    use super::mechanism_file::MAX_LIMIT_DEG;
-    if let Some(d) = degrees.iter().find(|d| !(0.0..=MAX_LIMIT_DEG).contains(*d)) {
-        return Err(crate::input::InputError::field(
-            "--authority",
-            format!("{d} deg must be from 0 to {MAX_LIMIT_DEG} deg"),
-        ));
-    }
-    let mut limits: Vec<f64> = degrees.iter().map(|d| d.to_radians()).collect();
-    limits.sort_by(f64::total_cmp);
-    limits.dedup();
-    Ok(limits)
-}
-
-/// What the ideal variable twist asks a mechanism for at one segment: its optimum's twist
-/// minus the best fixed blade's at the stations, less the collective that centres the
-/// difference (`(max + min)/2`), so that `largest` is the authority a limited twist about
-/// the best fixed blade would need there.
-#[derive(Debug, Clone, PartialEq)]
-pub struct IdealActuation {
-    pub segment: String,
-    /// Stations `x`.
-    pub x: Vec<f64>,
-    /// The change at each station [rad].
-    pub change: Vec<f64>,
-    /// `max |change|` [rad].
-    pub largest: f64,
-}
-
-/// The actuation of every segment (see [`IdealActuation`]).
-pub fn ideal_actuation(designs: &[SegmentDesign], verdict: &Verdict) -> Vec<IdealActuation> {
-    let fixed = &verdict.fixed.blade;
+    design: &MechanismDesign,
+) -> Vec<Option<CrossValues>> {
     designs
         .iter()
-        .map(|d| {
-            let own = &d.design.blade;
-            let raw: Vec<f64> = own
-                .beta
-                .iter()
-                .zip(&fixed.beta)
-                .map(|(a, b)| a - b)
-                .collect();
-            let (lo, hi) = raw
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
-                    (l.min(*v), h.max(*v))
-                });
-            let centre = 0.5 * (lo + hi);
-            let change: Vec<f64> = raw.iter().map(|v| v - centre).collect();
-            IdealActuation {
-                segment: d.segment.name.clone(),
-                x: own.x.clone(),
-                largest: 0.5 * (hi - lo),
-                change,
-            }
+        .enumerate()
+        .zip(&design.blades)
+        .zip(&design.shifts)
+        .map(|(((k, d), b), &s)| match design.extra_drag.get(k) {
+            // A flap: flown with its drag at that segment.
+            Some(extra) => super::flight::fly_at_near(
+                &d.model.with_extra_drag(extra),
+                d.target,
+                d.flight,
+                d.available_power,
+                b,
+                Some(s),
+            )
+            .ok(),
+            None => fly_near(d, b, Some(s)).ok(),
         })
         .collect()
 }

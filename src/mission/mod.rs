@@ -14,6 +14,8 @@
 //! - [`verdict`]: the best fixed blade against variable twist.
 
 pub mod aircraft;
+pub mod authority;
+pub mod energy;
 mod error;
 pub mod fields;
 pub mod file;

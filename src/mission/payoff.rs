@@ -13,7 +13,7 @@
 
 use super::Mission;
 use super::flight::SegmentDesign;
-use super::fuel::{Flights, FlownBlade, FuelFlight};
+use super::fuel::{Flights, Flown, FlownBlade, FuelFlight};
 use crate::numerics::{Bracket, brent};
 
 /// What a saving is counted in.
@@ -107,6 +107,71 @@ pub struct Totals {
     pub shaft: f64,
 }
 
+/// A candidate blade as the payoff flies it again heavier: which it is, what it flies and
+/// its mission total at the take-off mass [kg or J].
+#[derive(Debug, Clone, Copy)]
+pub struct Candidate<'b> {
+    pub which: FlownBlade,
+    pub flown: Flown<'b>,
+    pub total: f64,
+}
+
+impl Candidate<'_> {
+    /// Its mission total flown `mass` [kg] heavier from take-off, or why it cannot fly so.
+    fn heavier(&self, flights: &Flights<'_>, measure: Measure, mass: f64) -> Result<f64, String> {
+        let flight = flights.fly_flown(self.which, &self.flown, mass);
+        match (total(&flight, measure), flight.first_failure()) {
+            (Some(t), _) => Ok(t),
+            (None, Some((k, e))) => Err(format!("{}: {e}", flights.designs[k].segment.name)),
+            (None, None) => Err("no total".into()),
+        }
+    }
+
+    /// The mass [kg] that cancels its saving against `fixed_total`: the root of full
+    /// flights of the candidate made heavier (one definition for every candidate).
+    pub fn break_even(
+        &self,
+        flights: &Flights<'_>,
+        measure: Measure,
+        fixed_total: f64,
+    ) -> Result<BreakEven, NoBreakEven> {
+        let mass_enters = flights.mission.aircraft.is_some()
+            && flights
+                .designs
+                .iter()
+                .any(|d| d.segment.depends_on_weight());
+        if !mass_enters {
+            Err(NoBreakEven::MassDoesNotEnter)
+        } else if fixed_total - self.total <= 0.0 {
+            Err(NoBreakEven::NoSaving)
+        } else {
+            let heavier = |m: f64| self.heavier(flights, measure, m);
+            break_even(fixed_total, self.total, flights, &heavier)
+        }
+    }
+
+    /// Flown with a mechanism of `mass` [kg]: its total and the saving left against
+    /// `fixed_total`, or why it cannot fly the mission so heavy.
+    pub fn with_mass(
+        &self,
+        flights: &Flights<'_>,
+        measure: Measure,
+        fixed_total: f64,
+        mass: f64,
+    ) -> Result<WithMechanism, String> {
+        let with = if mass == 0.0 {
+            self.total
+        } else {
+            self.heavier(flights, measure, mass)?
+        };
+        Ok(WithMechanism {
+            mass,
+            variable_twist: with,
+            net_saving: fixed_total - with,
+        })
+    }
+}
+
 impl Payoff {
     /// The payoff of the variable-twist blade (`variable`, flown again heavier by
     /// `flights` for the break-even mass) against the best fixed blade (`fixed`).
@@ -118,37 +183,16 @@ impl Payoff {
         mechanism_mass: Option<f64>,
     ) -> Self {
         let saving = fixed.total - variable.total;
-        let mass_enters = flights.mission.aircraft.is_some()
-            && flights
-                .designs
-                .iter()
-                .any(|d| d.segment.depends_on_weight());
-        let heavier = |mass: f64| -> Result<f64, String> {
-            let flight = flights.fly_with_mass(FlownBlade::VariableTwist, None, mass);
-            match (total(&flight, measure), flight.first_failure()) {
-                (Some(t), _) => Ok(t),
-                (None, Some((k, e))) => Err(format!("{}: {e}", flights.designs[k].segment.name)),
-                (None, None) => Err("no total".into()),
-            }
+        let candidate = Candidate {
+            which: FlownBlade::VariableTwist,
+            flown: Flown::Optimum,
+            total: variable.total,
         };
-        let break_even = if !mass_enters {
-            Err(NoBreakEven::MassDoesNotEnter)
-        } else if saving <= 0.0 {
-            Err(NoBreakEven::NoSaving)
-        } else {
-            break_even(fixed.total, variable.total, flights, &heavier)
-        };
+        let break_even = candidate.break_even(flights, measure, fixed.total);
         let mechanism = mechanism_mass.and_then(|mass| {
-            let with = if mass == 0.0 {
-                Ok(variable.total)
-            } else {
-                heavier(mass)
-            };
-            with.ok().map(|t| WithMechanism {
-                mass,
-                variable_twist: t,
-                net_saving: fixed.total - t,
-            })
+            candidate
+                .with_mass(flights, measure, fixed.total, mass)
+                .ok()
         });
         Self {
             measure,
@@ -160,6 +204,38 @@ impl Payoff {
             shaft_energy_saving_percent: percent(fixed.shaft - variable.shaft, fixed.shaft),
             break_even,
             mechanism,
+        }
+    }
+}
+
+/// A row's break-even mass and its net saving with its own mass, from full flights.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Payback {
+    pub break_even: Option<f64>,
+    pub net_saving: Option<f64>,
+}
+
+impl Payback {
+    /// For `candidate` flown by `flights` against the best fixed blade's `fixed_total` (in
+    /// `measure`), with its own `mass` [kg] where the file gives one.
+    pub fn of(
+        flights: &Flights<'_>,
+        measure: Measure,
+        fixed_total: f64,
+        candidate: Candidate<'_>,
+        mass: Option<f64>,
+    ) -> Self {
+        Self {
+            break_even: candidate
+                .break_even(flights, measure, fixed_total)
+                .ok()
+                .map(|b| b.mass),
+            net_saving: mass.and_then(|m| {
+                candidate
+                    .with_mass(flights, measure, fixed_total, m)
+                    .ok()
+                    .map(|w| w.net_saving)
+            }),
         }
     }
 }

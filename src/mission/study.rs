@@ -1,7 +1,9 @@
 //! The mission study: one optimum blade per segment, then every blade flown at every
 //! segment, re-pitched to meet that segment's constraint (`docs/model.md` §§7-8).
 
-use super::flight::{CrossValues, SegmentDesign, fly, lost_power};
+use super::energy::energy_table;
+pub use super::energy::{Energy, energy_of};
+use super::flight::{CrossValues, SegmentDesign, fly};
 use super::fuel::{Flights, FlownBlade, FuelFlight};
 use super::payoff::{Payoff, Totals};
 use super::point::design_segment;
@@ -29,22 +31,6 @@ pub struct CrossPoint {
     pub result: Result<CrossValues, CrossFailure>,
 }
 
-/// Mission energy of one blade (or of the variable-twist blade).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Energy {
-    /// The blade: variable twist (each segment's own optimum), a segment's fixed blade, or
-    /// the best fixed blade.
-    pub blade: FlownBlade,
-    /// `sum t_k P_k` [J] (`None` when the blade cannot fly the mission).
-    pub shaft_energy: Option<f64>,
-    /// Lost energy `sum t_k (P_k - T_k V_k)` [J] (Lock's power loss, Eq. 33, times time).
-    pub lost_energy: Option<f64>,
-    /// False when the blade cannot fly some segment (timed or not).
-    pub feasible: bool,
-    /// Mission fuel [kg], when the engine has an `sfc`.
-    pub fuel: Option<f64>,
-}
-
 /// The mission flown in fuel: every blade's own flight (`mission::fuel`).
 #[derive(Debug, Clone)]
 pub struct FuelStudy {
@@ -56,6 +42,8 @@ pub struct FuelStudy {
     pub designed: Vec<FuelFlight>,
     /// The best fixed blade, when there is a verdict.
     pub best_fixed: Option<FuelFlight>,
+    /// The propeller file's own blade, when it carries one.
+    pub given: Option<FuelFlight>,
 }
 
 /// Everything a mission study computes.
@@ -87,13 +75,22 @@ pub struct Study {
     /// cannot be designed.
     pub mechanisms: Option<Result<Vec<super::mechanisms::MechanismRow>, String>>,
     /// Every mechanism at each `--authority` limit, when asked for.
-    pub authority: Option<Result<Vec<super::mechanisms::AuthorityPoint>, String>>,
+    pub authority: Option<Result<Vec<super::authority::AuthorityPoint>, String>>,
 }
 
 impl Study {
     /// Whether the mission's energy is counted in time (some segment has a duration).
     pub fn is_timed(&self) -> bool {
         super::is_timed(self.designs.iter().map(|d| &d.segment))
+    }
+
+    /// The name of mechanism `i` of the file (`[[mechanism]]`).
+    pub fn mechanism_name(&self, i: usize) -> String {
+        self.mechanisms
+            .as_ref()
+            .and_then(|m| m.as_ref().ok())
+            .and_then(|rows| rows.get(i + 1))
+            .map_or_else(|| format!("mechanism {}", i + 1), |r| r.name.clone())
     }
 
     /// The cross point of `blade` at `segment`.
@@ -136,30 +133,6 @@ fn segment_warnings(d: &SegmentDesign) -> Vec<Warning> {
         }
     }
     out
-}
-
-/// Mission energy of flying `values[k]` (one per segment) over the timed segments; a
-/// blade that cannot fly some segment, timed or not, has none.
-pub fn energy_of(
-    designs: &[SegmentDesign],
-    values: &[Option<&CrossValues>],
-    blade: FlownBlade,
-) -> Energy {
-    let (mut shaft, mut lost) = (0.0, 0.0);
-    let feasible = values.iter().all(Option::is_some);
-    for (d, v) in designs.iter().zip(values) {
-        if let (Some(t), Some(v)) = (d.segment.duration, v) {
-            shaft += t * v.power;
-            lost += t * lost_power(d, v);
-        }
-    }
-    Energy {
-        blade,
-        shaft_energy: feasible.then_some(shaft),
-        lost_energy: feasible.then_some(lost),
-        feasible,
-        fuel: None,
-    }
 }
 
 /// Runs the study: designs (dash segments first, since they fix CD0), then the
@@ -244,6 +217,12 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         }
     };
 
+    // The blade the propeller file carries, flown as a candidate beside the designs.
+    let given = mission
+        .propeller
+        .beta
+        .as_ref()
+        .and_then(|_| designs.first()?.model.table_blade().ok());
     let n = designs.len();
     let cross: Vec<CrossPoint> = (0..n * n)
         .into_par_iter()
@@ -321,11 +300,31 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
     let flown = candidates.into_inner().unwrap_or_default();
     let fuel = match (&flights, variable) {
         (Some(flights), Some(variable)) => {
-            Some(fuel_study(flights, variable, designed, flown, &verdict))
+            let mut f = fuel_study(flights, variable, designed, flown, &verdict);
+            f.given = given
+                .as_ref()
+                .map(|b| flights.fly(FlownBlade::Given, Some(b)));
+            Some(f)
         }
         _ => None,
     };
-    let energy = energy_table(&designs, &cross, &verdict, fuel.as_ref());
+    let given_at: Option<Vec<Result<CrossValues, CrossFailure>>> = given
+        .as_ref()
+        .map(|b| designs.par_iter().map(|d| fly(d, b)).collect());
+    let flown_in_fuel: Option<Vec<&FuelFlight>> = fuel.as_ref().map(|f| {
+        std::iter::once(&f.variable)
+            .chain(&f.designed)
+            .chain(&f.best_fixed)
+            .chain(&f.given)
+            .collect()
+    });
+    let energy = energy_table(
+        &designs,
+        &results,
+        &verdict,
+        flown_in_fuel.as_deref(),
+        given_at.as_deref(),
+    );
     // The payoff from the energy table's totals: one definition of each figure.
     let totals = |blade: FlownBlade| {
         let e = energy.iter().find(|e| e.blade == blade)?;
@@ -343,8 +342,23 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         .zip(totals(FlownBlade::BestFixed))
         .and_then(|(v, f)| super::payoff::of_mission(mission, cd0_value, &designs, v, f));
     let warnings = designs.iter().flat_map(segment_warnings).collect();
+    // The mechanisms scored as the headline: flown through the mission like its
+    // candidates, against its best fixed and variable-twist totals.
+    let scoring = payoff.as_ref().and_then(|p| {
+        Some(super::mechanisms::Scoring {
+            flights: Flights {
+                mission,
+                cd0: cd0_value,
+                designs: &designs,
+                sfc: sfc.unwrap_or(0.0),
+            },
+            payoff: p,
+            best_fixed: totals(FlownBlade::BestFixed)?,
+            variable_twist: totals(FlownBlade::VariableTwist)?,
+        })
+    });
     let (mechanisms, authority) = match &verdict {
-        Ok(v) => super::mechanisms::of_study(mission, &designs, v, payoff.as_ref()),
+        Ok(v) => mechanisms_of_study(mission, &designs, v, scoring.as_ref()),
         Err(_) => (None, None),
     };
     Ok(Study {
@@ -364,6 +378,32 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         objective: mission.objective,
         references: mission.references.clone(),
     })
+}
+
+/// A study's mechanism table and authority curve, each when the mission asks for it.
+type OfStudy = (
+    Option<Result<Vec<super::mechanisms::MechanismRow>, String>>,
+    Option<Result<Vec<super::authority::AuthorityPoint>, String>>,
+);
+
+/// The mechanism table (with `[[mechanism]]`) and the authority curve (with
+/// `--authority` too) of a study with a verdict, scored as the headline is (`scoring`,
+/// when the study has a payoff).
+fn mechanisms_of_study(
+    mission: &Mission,
+    designs: &[SegmentDesign],
+    verdict: &Verdict,
+    scoring: Option<&super::mechanisms::Scoring<'_>>,
+) -> OfStudy {
+    if mission.mechanisms.is_empty() {
+        return (None, None);
+    }
+    let curve = (!mission.authority.is_empty())
+        .then(|| super::authority::authority_curve(mission, designs, verdict, scoring));
+    (
+        Some(super::mechanisms::table(mission, designs, verdict, scoring)),
+        curve,
+    )
 }
 
 /// The weight-dependent segments designed again at the weight the variable-twist blade
@@ -441,60 +481,6 @@ fn fuel_study(
         variable,
         designed,
         best_fixed,
+        given: None,
     }
-}
-
-/// The energy table: variable twist, each segment's blade, the best fixed blade; from the
-/// fuel flights when there are any, else from the cross-evaluation (one point per
-/// segment). Empty when no segment is timed.
-fn energy_table(
-    designs: &[SegmentDesign],
-    cross: &[CrossPoint],
-    verdict: &Result<Verdict, NoVerdict>,
-    fuel: Option<&FuelStudy>,
-) -> Vec<Energy> {
-    if !super::is_timed(designs.iter().map(|d| &d.segment)) {
-        return Vec::new();
-    }
-    let n = designs.len();
-    if let Some(f) = fuel {
-        // A segment's blade flies the mission when it flies its own flight and every
-        // segment's design point (the cross-evaluation, at the variable-twist blade's
-        // weights); the best fixed blade does both by construction.
-        let at_design_points = |b: FlownBlade| match b {
-            FlownBlade::Designed(b) => (0..n).all(|k| cross[b * n + k].result.is_ok()),
-            _ => true,
-        };
-        let of = |flight: &FuelFlight| {
-            let feasible = flight.feasible() && at_design_points(flight.blade);
-            let total =
-                |g: &dyn Fn(&super::fuel::SegmentFuel) -> f64| flight.total(g).filter(|_| feasible);
-            Energy {
-                blade: flight.blade,
-                shaft_energy: total(&|s| s.shaft_energy),
-                lost_energy: total(&|s| s.lost_energy),
-                feasible,
-                fuel: total(&|s| s.fuel),
-            }
-        };
-        return std::iter::once(&f.variable)
-            .chain(&f.designed)
-            .chain(&f.best_fixed)
-            .map(of)
-            .collect();
-    }
-    let at = |b: usize, s: usize| cross[b * n + s].result.as_ref().ok();
-    let own: Vec<Option<&CrossValues>> = (0..n).map(|s| at(s, s)).collect();
-    let mut rows: Vec<Energy> =
-        std::iter::once(energy_of(designs, &own, FlownBlade::VariableTwist))
-            .chain((0..n).map(|b| {
-                let flown: Vec<Option<&CrossValues>> = (0..n).map(|s| at(b, s)).collect();
-                energy_of(designs, &flown, FlownBlade::Designed(b))
-            }))
-            .collect();
-    if let Ok(v) = verdict {
-        let flown: Vec<Option<&CrossValues>> = v.fixed_at.iter().map(|r| r.as_ref().ok()).collect();
-        rows.push(energy_of(designs, &flown, FlownBlade::BestFixed));
-    }
-    rows
 }

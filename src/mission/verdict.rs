@@ -36,6 +36,9 @@ pub struct Verdict {
     pub fixed_at: Vec<Result<CrossValues, CrossFailure>>,
     /// The single-segment blade the optimisation started from.
     pub start_blade: usize,
+    /// Why the best fixed blade is its start blade, not an optimised one, when it is (the
+    /// optimiser failed, or its blade did not fly the mission, or it found nothing better).
+    pub fallback: Option<String>,
 }
 
 /// Segment time factors: `w_k t_k`, or `w_k` (one second each) when no segment is timed.
@@ -271,28 +274,52 @@ pub fn verdict(
         let known: Vec<Option<f64>> = (0..n)
             .map(|k| cross[start_blade * n + k].as_ref().ok().map(|v| v.shift))
             .collect();
-        multipoint::best_fixed_twist_settled(&points, start, &known)
-            .ok()
-            .map(|f| {
-                let at = designs
-                    .iter()
-                    .enumerate()
-                    .map(|(k, d)| fly_near(d, &f.blade, f.shifts.get(k).copied()))
-                    .collect::<Vec<_>>();
-                (f, at)
-            })
-            .filter(|(f, at)| at.iter().all(Result::is_ok) && (flown.fly)(&f.blade).is_none())
+        let f = multipoint::best_fixed_twist_settled(&points, start, &known)
+            .map_err(|e| format!("its optimiser failed ({e})"))?;
+        let at = designs
+            .iter()
+            .enumerate()
+            .map(|(k, d)| fly_near(d, &f.blade, f.shifts.get(k).copied()))
+            .collect::<Vec<_>>();
+        if let Some((k, e)) = at
+            .iter()
+            .enumerate()
+            .find_map(|(k, r)| r.as_ref().err().map(|e| (k, e)))
+        {
+            return Err(format!(
+                "the optimised blade cannot fly segment '{}' ({e})",
+                designs[k].segment.name
+            ));
+        }
+        if let Some((k, e)) = (flown.fly)(&f.blade) {
+            return Err(format!(
+                "the optimised blade cannot fly the mission as flown: segment '{}' ({e})",
+                designs[k].segment.name
+            ));
+        }
+        Ok((f, at))
     };
     // Bounded at the design points; if that blade fails as flown, bounded where it is
     // flown too; else the start blade, which flies (that is how it was chosen), so that a
-    // verdict is never lost to the optimiser.
-    let optimised = optimise(&[]).or_else(|| {
+    // verdict is never lost to the optimiser: the verdict then says why.
+    let optimised = optimise(&[]).or_else(|first| {
         let bounds = (flown.bounds)();
-        (!bounds.is_empty()).then(|| optimise(&bounds)).flatten()
+        if bounds.is_empty() {
+            Err(first)
+        } else {
+            optimise(&bounds).map_err(|e| format!("{first}; bounded where it is flown, {e}"))
+        }
     });
+    let mut fallback = None;
     let (fixed, fixed_at) = match optimised {
-        Some(found) => found,
-        None => {
+        Ok(found) => {
+            if found.0.method == multipoint::Method::Start {
+                fallback = Some("its optimiser found no blade that beats it".to_string());
+            }
+            found
+        }
+        Err(why) => {
+            fallback = Some(why);
             let loss = blade_losses[start_blade].unwrap_or(0.0);
             let fixed = FixedTwist {
                 blade: start.clone(),
@@ -322,5 +349,6 @@ pub fn verdict(
         fixed,
         fixed_at,
         start_blade,
+        fallback,
     })
 }

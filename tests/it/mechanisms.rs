@@ -31,9 +31,10 @@ fn row<'a>(rows: &'a [Value], name: &str) -> &'a Value {
 }
 
 /// The bundled mission: the best fixed row is the verdict's best fixed blade and the ideal
-/// row its variable-twist blade (the same lost energy, to the last digits: the same
-/// blades flown at the same points), the mechanisms lie between them, and every setting
-/// is inside its limit.
+/// row its variable-twist blade. Their lost energy at the design points is the verdict's
+/// (the same blades flown at the same points, to the last digits); their shaft energy, the
+/// measure of the headline of a mission without an sfc, is the energy table's, and the
+/// ideal's saving and break-even mass are the headline's (issue 35: one definition).
 #[test]
 fn the_bundled_mission_sets_its_mechanisms_between_the_bounds() {
     let json = run_json(&["mission", &tbm_mission(), "--format", "json"]);
@@ -52,9 +53,23 @@ fn the_bundled_mission_sets_its_mechanisms_between_the_bounds() {
         num(ideal, "lost_energy_j"),
         num(v, "variable_twist_loss_j")
     ));
+    let energy = json["energy"].as_array().unwrap();
+    let shaft = |blade: &str| {
+        num(
+            energy.iter().find(|e| e["blade"] == blade).unwrap(),
+            "shaft_energy_j",
+        )
+    };
+    assert!(close(num(fixed, "shaft_energy_j"), shaft("best fixed")));
+    assert!(close(num(ideal, "shaft_energy_j"), shaft("variable twist")));
+    assert_eq!(v["measure"], "shaft-energy");
     assert!(close(
         num(ideal, "saving_percent"),
-        num(v, "lost_energy_saving_percent")
+        num(v, "shaft_energy_saving_percent")
+    ));
+    assert!(close(
+        num(ideal, "break_even_mass_kg"),
+        num(v, "break_even_mass_kg")
     ));
     assert_eq!(num(fixed, "fraction_of_ideal"), 0.0);
     for name in ["root torsion", "limited twist", "camber flap"] {
@@ -393,38 +408,53 @@ fn a_limited_twist_with_the_ideal_actuation_keeps_the_ideal_saving() {
     assert!(f >= 1.0 - 1e-6, "keeps {f}");
 }
 
-/// The break-even mass of a mechanism: its fuel saving at the design points over the cost
-/// of take-off mass of the variable-twist blade's flights (the verdict's); with a `mass`,
-/// the net saving is the saving less that mass at that cost (the ISR patrol, in fuel).
+/// The break-even mass of a mechanism is the root of its own flights made heavier (issue
+/// 35): the ideal's is the headline's, and a mechanism given its own break-even mass as its
+/// `mass` nets nothing (checked by a second study, which flies it that heavy: the root's
+/// tolerance is 1e-12 of the mission's fuel, the net saving here is held to 1e-6 kg). A
+/// mass below it nets a saving that falls with the mass (the ISR patrol, in fuel).
 #[test]
 fn a_mechanism_mass_enters_its_net_saving_and_break_even() {
-    let text = std::fs::read_to_string(root().join("missions/tbm850-isr-patrol.toml")).unwrap();
-    let text = text.replace(
-        "name = \"root torsion\"\nkind = \"twist-modes\"",
-        "name = \"root torsion\"\nmass = \"4 kg\"\nkind = \"twist-modes\"",
-    );
-    assert!(text.contains("mass = \"4 kg\""));
-    let (_dir, path) = mission_in_tempdir(&text);
-    let json = run_json(&["mission", path.to_str().unwrap(), "--format", "json"]);
-    let cost = num(&json["verdict"], "fuel_per_kg_of_mass");
+    let isr = std::fs::read_to_string(root().join("missions/tbm850-isr-patrol.toml")).unwrap();
+    let with_mass = |mass_kg: f64| {
+        let text = isr.replace(
+            "name = \"root torsion\"\nkind = \"twist-modes\"",
+            &format!("name = \"root torsion\"\nmass = \"{mass_kg} kg\"\nkind = \"twist-modes\""),
+        );
+        assert!(text.contains(&format!("mass = \"{mass_kg} kg\"")));
+        let (_dir, path) = mission_in_tempdir(&text);
+        run_json(&["mission", path.to_str().unwrap(), "--format", "json"])
+    };
+    let json = with_mass(4.0);
     let rows = json["mechanisms"].as_array().unwrap();
     let fixed = num(row(rows, "best fixed blade"), "fuel_kg");
-    for name in ["root torsion", "limited twist", "ideal variable twist"] {
-        let r = row(rows, name);
-        let saving = fixed - num(r, "fuel_kg");
-        let be = num(r, "break_even_mass_kg");
-        assert!(
-            (be * cost - saving).abs() <= 1e-9 * saving,
-            "{name}: {be} kg"
-        );
-    }
-    let r = row(rows, "root torsion");
-    let net = num(r, "net_fuel_saving_kg");
-    let saving = fixed - num(r, "fuel_kg");
     assert!(
-        (net - (saving - 4.0 * cost)).abs() <= 1e-9 * saving,
-        "{net}"
+        (fixed - num(&json["verdict"], "best_fixed_fuel_kg")).abs() <= 1e-9 * fixed,
+        "the best fixed row is the headline's"
     );
+    let ideal = row(rows, "ideal variable twist");
+    assert!(
+        (num(ideal, "break_even_mass_kg") - num(&json["verdict"], "break_even_mass_kg")).abs()
+            <= 1e-9 * num(ideal, "break_even_mass_kg")
+    );
+    let r = row(rows, "root torsion");
+    let saving = fixed - num(r, "fuel_kg");
+    let be = num(r, "break_even_mass_kg");
+    let net4 = num(r, "net_fuel_saving_kg");
+    assert!(
+        saving > 0.0 && be > 4.0,
+        "{saving} kg saved, break-even {be} kg"
+    );
+    assert!(0.0 < net4 && net4 < saving, "net {net4} of {saving} kg");
+    // The net saving is nearly linear in the mass: 4 kg of `be` costs about 4/be of it.
+    let linear = saving * (1.0 - 4.0 / be);
+    assert!((net4 - linear).abs() <= 0.01 * saving, "{net4} vs {linear}");
+    let at_root = with_mass(be);
+    let net = num(
+        row(at_root["mechanisms"].as_array().unwrap(), "root torsion"),
+        "net_fuel_saving_kg",
+    );
+    assert!(net.abs() <= 1e-6, "{be} kg nets {net} kg");
 }
 
 /// A section at a flap deflection through `polar`: its zero-lift angle moves by

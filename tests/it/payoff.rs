@@ -427,3 +427,53 @@ fn the_allowed_speed_and_climb_rate_use_exactly_the_engine_power() {
         "{p} vs {available} at {rate} m/s"
     );
 }
+
+/// Issue 35: the propeller file's own blade is flown through the mission as the candidate
+/// `given`. The ISR patrol's file carries a blade, so its energy table has the row; a
+/// mission whose propeller file is the best fixed blade that `--out` wrote flies `given`
+/// to the best fixed blade's fuel. The written blade holds the angles at every station of
+/// the model, so it is the same blade to round-off; 2e-5 of the fuel (the issue's bound)
+/// is far above the flights' re-pitch tolerance and far below what a different blade costs
+/// (the loiter's own blade burns 0.7% more).
+#[test]
+fn the_given_blade_is_flown_as_a_candidate() {
+    let isr = root().join("missions/tbm850-isr-patrol.toml");
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let json = run_json(&[
+        "mission",
+        isr.to_str().unwrap(),
+        "--format",
+        "json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let fuel_of = |json: &serde_json::Value, blade: &str| {
+        let row = json["energy"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|e| e["blade"] == blade)
+            .unwrap_or_else(|| panic!("no energy row {blade}"))
+            .clone();
+        num(&row, "fuel_kg")
+    };
+    let best = fuel_of(&json, "best fixed");
+    let given = fuel_of(&json, "given");
+    assert!(given > best, "the file's blade {given} kg, best fixed {best} kg");
+
+    let text = std::fs::read_to_string(&isr).unwrap().replace(
+        "propeller = \"props/tbm850.toml\"",
+        &format!(
+            "propeller = \"{}\"",
+            out.join("blades/best-fixed.toml").display()
+        ),
+    );
+    let (_d, path) = mission_in_tempdir(&text);
+    let again = run_json(&["mission", path.to_str().unwrap(), "--format", "json"]);
+    let flown = fuel_of(&again, "given");
+    assert!(
+        (flown - best).abs() <= 2e-5 * best,
+        "the best fixed blade as a file flies {flown} kg against {best} kg"
+    );
+}

@@ -333,7 +333,8 @@ fn check_fuel_mission(
             .iter()
             .filter(|c| c.blade == e.blade)
             .all(|c| c.feasible);
-        if e.blade != "variable twist" {
+        // The file's own blade is flown beside the cross-evaluation, not in it.
+        if e.blade != "variable twist" && e.blade != "given" {
             prop_assert_eq!(e.feasible, cross_ok, "{}", e.blade);
         }
         if !e.feasible {

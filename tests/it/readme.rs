@@ -80,11 +80,33 @@ fn readme_mechanism_table_is_current() {
     let lines: Vec<&str> = out.lines().collect();
     let start = lines
         .iter()
-        .position(|l| l.starts_with("Mechanisms at"))
+        .position(|l| l.starts_with("Mechanisms,"))
         .expect("the mission prints its mechanisms");
     let block = lines[start..start + 8].join("\n");
     assert!(
         text.contains(&block),
         "README's mechanism table is stale; the mission prints:\n{block}"
+    );
+}
+
+/// The README's answer of the ISR patrol is what the bundled mission prints now: its first
+/// lines, to the letter (issue 40: no figure in the README that is not the program's).
+#[test]
+fn readme_isr_answer_is_current() {
+    let text = std::fs::read_to_string(root().join("README.md")).unwrap();
+    let m = root().join("missions/tbm850-isr-patrol.toml");
+    let o = run(&["mission", m.to_str().unwrap()]);
+    assert!(o.status.success());
+    let out = String::from_utf8_lossy(&o.stdout).to_string();
+    let block: Vec<&str> = out
+        .lines()
+        .take_while(|l| !l.starts_with("warning"))
+        .collect();
+    let block = block.join("\n");
+    let block = block.trim_end();
+    assert!(block.lines().count() >= 5, "{block}");
+    assert!(
+        text.contains(&format!("```\n{block}\n```")),
+        "README's ISR patrol answer is stale; the mission prints:\n{block}"
     );
 }

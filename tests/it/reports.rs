@@ -66,6 +66,15 @@ fn assert_fresh(args: &[&str], committed: &str) {
         compared += 1;
     }
     assert!(compared >= 5);
+    // Both ways: a committed output the fresh run no longer writes has vanished.
+    for entry in std::fs::read_dir(&committed).unwrap() {
+        let name = entry.unwrap().file_name().to_string_lossy().to_string();
+        assert!(
+            out.join(&name).exists(),
+            "{}/{name} is committed but no longer written: run scripts/reproduce.sh",
+            committed.display()
+        );
+    }
     assert!(
         Path::new(&committed)
             .join(if committed.ends_with("paper") {

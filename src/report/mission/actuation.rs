@@ -2,7 +2,7 @@
 //! segment's optimum twist minus the best fixed blade's, collective removed, as a table
 //! (`actuation`), a plot (`actuation.svg`), a line of the terminal and JSON `actuation`.
 
-use crate::mission::mechanisms::{IdealActuation, ideal_actuation};
+use crate::mission::authority::{IdealActuation, ideal_actuation};
 use crate::mission::study::Study;
 use crate::report::ReportResult;
 use crate::report::plot::{Legend, Series, line_chart_marked};

@@ -152,5 +152,11 @@ pub fn answer_lines(study: &Study, units: UnitSystem) -> Vec<String> {
             ));
         }
     }
+    if let Some(why) = &v.fallback {
+        lines.push(format!(
+            "Best fixed blade: fell back to the {} blade because {why}.",
+            study.designs[v.start_blade].segment.name
+        ));
+    }
     lines
 }

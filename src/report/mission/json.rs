@@ -82,6 +82,8 @@ pub struct JsonVerdict {
     pub best_fixed_loss_j: f64,
     pub lost_energy_saving_percent: f64,
     pub start_blade: String,
+    /// Why the best fixed blade is the start blade itself, when it is (null: optimised).
+    pub best_fixed_fallback: Option<String>,
     pub best_fixed_beta75_deg: f64,
     pub best_fixed_twist_deg: Vec<(f64, f64)>,
     pub blades: Vec<JsonBladeLoss>,
@@ -154,6 +156,7 @@ pub fn json_summary(study: &Study, rows: &Rows) -> JsonSummary {
             best_fixed_loss_j: v.best_fixed_loss,
             lost_energy_saving_percent: v.saving_percent,
             start_blade: names[v.start_blade].clone(),
+            best_fixed_fallback: v.fallback.clone(),
             best_fixed_beta75_deg: v.fixed.blade.beta_75.to_degrees(),
             best_fixed_twist_deg: twist_points(&v.fixed.blade, study.propeller.hub_ratio),
             blades: v

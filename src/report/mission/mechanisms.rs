@@ -2,7 +2,8 @@
 //! (`mechanisms`, one row per mechanism and bound; `mechanism_segments`, one row per
 //! mechanism and segment) and its text for the terminal and `report.md`.
 
-use crate::mission::mechanisms::{AuthorityPoint, MechanismRow, RowKind};
+use crate::mission::authority::AuthorityPoint;
+use crate::mission::mechanisms::{MechanismRow, RowKind};
 use crate::mission::study::Study;
 use crate::report::ReportResult;
 use crate::report::table::{TextTable, float_column, frame, text_column};
@@ -25,8 +26,8 @@ pub struct JsonMechanism {
     /// The fraction of the ideal variable twist's saving kept (null: the ideal saves
     /// nothing).
     pub fraction_of_ideal: Option<f64>,
-    /// The mechanism mass that cancels its saving at the design points, at the cost of
-    /// take-off mass of the variable-twist blade's flights [kg].
+    /// The mechanism mass that cancels its saving [kg]: the root of its full flights made
+    /// heavier, as the headline's break-even mass is (null without a payoff).
     pub break_even_mass_kg: Option<f64>,
     /// The saving less what its `mass` costs: fuel [kg] with an sfc, else shaft energy [J].
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -191,24 +192,29 @@ pub fn table(study: &Study, units: crate::units::UnitSystem) -> Option<TextTable
                 Some(l) => format!("{:.2} deg", l.to_degrees()),
                 None => "none".into(),
             }),
-        )
-        .number(
-            "lost energy",
-            "kWh",
-            rows.iter().map(|r| Some(r.lost_energy / 3.6e6)),
-            5,
         );
     let sets = super::units::shown(units);
-    if rows.iter().any(|r| r.fuel.is_some()) {
-        for set in &sets {
-            let m = &set.mass;
+    match study.payoff.as_ref().map(|p| p.measure) {
+        Some(crate::mission::payoff::Measure::Fuel) => {
+            for set in &sets {
+                let m = &set.mass;
+                t = t.number(
+                    "fuel",
+                    m.name,
+                    rows.iter().map(|r| r.fuel.map(|f| f / m.per)),
+                    5,
+                );
+            }
+        }
+        Some(crate::mission::payoff::Measure::ShaftEnergy) => {
             t = t.number(
-                "fuel",
-                m.name,
-                rows.iter().map(|r| r.fuel.map(|f| f / m.per)),
+                "shaft energy",
+                "kWh",
+                rows.iter().map(|r| Some(r.shaft_energy / 3.6e6)),
                 5,
             );
         }
+        None => {}
     }
     t = t
         .number(
@@ -230,6 +236,12 @@ pub fn table(study: &Study, units: crate::units::UnitSystem) -> Option<TextTable
             t = t.number("break-even", m.name, values, 4);
         }
     }
+    let t = t.number(
+        "lost at design pts",
+        "kWh",
+        rows.iter().map(|r| Some(r.lost_energy / 3.6e6)),
+        5,
+    );
     Some(t.text(
         "largest settings",
         rows.iter().map(|r| {
@@ -252,14 +264,20 @@ pub fn table(study: &Study, units: crate::units::UnitSystem) -> Option<TextTable
     ))
 }
 
-/// What the table's saving is counted in.
+/// What the table's saving is counted in: the headline's measure (fuel, else shaft
+/// energy, every row flown through the mission as the headline's blades are), or, where the
+/// study has no payoff, the verdict's lost energy at the design points.
 pub fn saving_of(study: &Study) -> &'static str {
-    match study.objective {
-        crate::mission::MissionObjective::LostEnergy => {
-            "the saving of lost energy against the best fixed blade, and the fraction of the ideal's kept"
+    use crate::mission::payoff::Measure;
+    match study.payoff.as_ref().map(|p| p.measure) {
+        Some(Measure::Fuel) => {
+            "every row flown through the mission as the headline's blades are; the saving of fuel against the best fixed blade, the fraction of the ideal's kept, and the break-even mass from full flights"
         }
-        crate::mission::MissionObjective::Fuel => {
-            "the saving of fuel against the best fixed blade, and the fraction of the ideal's kept"
+        Some(Measure::ShaftEnergy) => {
+            "every row flown through the mission as the headline's blades are; the saving of shaft energy against the best fixed blade, the fraction of the ideal's kept, and the break-even mass from full flights"
+        }
+        None => {
+            "the saving of lost energy at the design points against the best fixed blade, and the fraction of the ideal's kept"
         }
     }
 }
@@ -286,7 +304,7 @@ pub fn text(study: &Study, units: crate::units::UnitSystem) -> String {
         return String::new();
     };
     format!(
-        "\nMechanisms at the design points: {}\n{}{}\n  (every setting per segment: mechanism_segments.csv of --out, or --format json)\n",
+        "\nMechanisms, designed at the design points: {} (lost at design pts: the paper's lost energy there)\n{}{}\n  (every setting per segment: mechanism_segments.csv of --out, or --format json)\n",
         saving_of(study),
         t.render(),
         settings_note(study)

@@ -321,6 +321,13 @@ impl Rows {
                             let name = &study.designs[b].segment.name;
                             (name.clone(), format!("fixed: {name}"))
                         }
+                        FlownBlade::Given => {
+                            ("given".to_string(), "given (the file's blade)".to_string())
+                        }
+                        FlownBlade::Mechanism(i) => {
+                            let name = study.mechanism_name(i);
+                            (name.clone(), format!("mechanism: {name}"))
+                        }
                     };
                     EnergyRow {
                         blade,
