@@ -460,7 +460,10 @@ fn the_given_blade_is_flown_as_a_candidate() {
     };
     let best = fuel_of(&json, "best fixed");
     let given = fuel_of(&json, "given");
-    assert!(given > best, "the file's blade {given} kg, best fixed {best} kg");
+    assert!(
+        given > best,
+        "the file's blade {given} kg, best fixed {best} kg"
+    );
 
     let text = std::fs::read_to_string(&isr).unwrap().replace(
         "propeller = \"props/tbm850.toml\"",
@@ -476,4 +479,60 @@ fn the_given_blade_is_flown_as_a_candidate() {
         (flown - best).abs() <= 2e-5 * best,
         "the best fixed blade as a file flies {flown} kg against {best} kg"
     );
+}
+
+/// Issue 35: a best fixed blade that falls back to its start blade says so and why, in the
+/// answer and in JSON, never silently. The optimised blade is made to fail the mission as
+/// flown (the verdict's flight of every candidate other than the start reports the climb's
+/// engine limit), so the verdict can only keep its start blade.
+#[test]
+fn a_best_fixed_blade_that_falls_back_says_why() {
+    use proptrade::mission::verdict::{self, AsFlown};
+    use proptrade::mission::{CrossFailure, MissionObjective};
+    let mut s = isr(290.0);
+    let v = s.verdict.as_ref().expect("the ISR patrol has a verdict");
+    assert!(v.fallback.is_none(), "the bundled patrol is optimised");
+    let start = s.designs[v.start_blade].design.blade.beta.clone();
+    let results: Vec<_> = s.cross.iter().map(|p| p.result.clone()).collect();
+    let designed = vec![None; s.designs.len()];
+    let refuse = |b: &proptrade::aero::strip::Blade| {
+        (b.beta != start).then(|| {
+            (
+                0,
+                CrossFailure::AtWeight {
+                    message: "a test's refusal".into(),
+                },
+            )
+        })
+    };
+    let none = Vec::new;
+    let fell = verdict::verdict(
+        &s.designs,
+        &results,
+        MissionObjective::Fuel,
+        &AsFlown {
+            bounds: &none,
+            designed: &designed,
+            fly: &refuse,
+        },
+    )
+    .expect("the start blade flies, so there is a verdict");
+    let why = fell.fallback.clone().expect("the fallback is recorded");
+    assert!(
+        why.contains("a test's refusal") && why.contains("climb"),
+        "{why}"
+    );
+    assert_eq!(fell.fixed.blade.beta, start);
+    s.verdict = Ok(fell);
+    let lines =
+        proptrade::report::mission::answer::answer_lines(&s, proptrade::units::UnitSystem::Si);
+    let line = lines
+        .iter()
+        .find(|l| l.starts_with("Best fixed blade: fell back to the"))
+        .unwrap_or_else(|| panic!("{lines:?}"));
+    assert!(line.contains(&why), "{line}");
+    let rows = proptrade::report::mission::rows::Rows::of(&s);
+    let json =
+        serde_json::to_value(proptrade::report::mission::json::json_summary(&s, &rows)).unwrap();
+    assert_eq!(json["verdict"]["best_fixed_fallback"], why.as_str());
 }
