@@ -103,6 +103,8 @@ pub enum OptimizeError {
         "the maximum-efficiency solve did not converge to a thrusting blade (CT = {ct:.6}, CP = {cp:.6})"
     )]
     NoEfficiencyOptimum { ct: f64, cp: f64 },
+    #[error("the design within the engine's power did not converge: {0}")]
+    EngineBound(String),
     #[error(transparent)]
     Strip(#[from] StripError),
 }

@@ -520,3 +520,77 @@ fn polar_shows_a_deflected_flap() {
     ]);
     assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("--flap-chord"));
 }
+
+/// Issue 35 on the ISR patrol, in fuel, with its own 850 hp engine and with a 652 hp one
+/// that binds the climb: the mechanism table's best fixed and ideal rows are the energy
+/// table's best fixed and variable-twist rows (fuel, 1e-9: the same flights), the ideal's
+/// saving and break-even mass the headline's; every mechanism flies the mission (its row is
+/// there: its flight failed nowhere) and needs no more power than the engine gives at any
+/// segment's design point; with `--authority 30` the limited twist keeps the whole ideal
+/// (at least 0.999 of it: it holds its settings through a segment where the ideal
+/// re-optimises at every step, measured 0.9998).
+#[test]
+fn mechanism_rows_are_the_headlines_even_where_the_engine_binds() {
+    let isr = std::fs::read_to_string(root().join("missions/tbm850-isr-patrol.toml")).unwrap();
+    for hp in [850.0, 652.0] {
+        let text = isr.replace(
+            "max_power = \"850 hp\"",
+            &format!("max_power = \"{hp} hp\""),
+        );
+        assert!(text.contains(&format!("\"{hp} hp\"")));
+        let (_dir, path) = mission_in_tempdir(&text);
+        let json = run_json(&[
+            "mission",
+            path.to_str().unwrap(),
+            "--authority",
+            "30",
+            "--format",
+            "json",
+        ]);
+        let rows = json["mechanisms"].as_array().expect("the mechanism table");
+        let energy = json["energy"].as_array().unwrap();
+        let fuel = |blade: &str| {
+            num(
+                energy.iter().find(|e| e["blade"] == blade).unwrap(),
+                "fuel_kg",
+            )
+        };
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs();
+        let (fixed, ideal) = (
+            row(rows, "best fixed blade"),
+            row(rows, "ideal variable twist"),
+        );
+        assert!(close(num(fixed, "fuel_kg"), fuel("best fixed")), "{hp} hp");
+        assert!(
+            close(num(ideal, "fuel_kg"), fuel("variable twist")),
+            "{hp} hp"
+        );
+        let v = &json["verdict"];
+        assert!(close(
+            num(ideal, "saving_percent"),
+            num(v, "fuel_saving_percent")
+        ));
+        if let Some(be) = v["break_even_mass_kg"].as_f64() {
+            assert!(close(num(ideal, "break_even_mass_kg"), be));
+        }
+        for name in ["root torsion", "limited twist", "camber flap"] {
+            for s in row(rows, name)["segments"].as_array().unwrap() {
+                assert!(
+                    num(s, "power_hp") <= hp * (1.0 + 1e-9),
+                    "{hp} hp: {name} at {s}"
+                );
+            }
+        }
+        let limited = json["authority"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|a| a["mechanism"] == "limited twist")
+            .unwrap()
+            .clone();
+        assert!(
+            num(&limited, "fraction_of_ideal") >= 0.999,
+            "{hp} hp: {limited}"
+        );
+    }
+}

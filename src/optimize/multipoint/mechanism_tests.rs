@@ -361,3 +361,99 @@ fn brute_force_scan_does_not_beat_a_flap() {
         d.loss
     );
 }
+
+/// Issue 35: a mechanism optimised with an engine limit that binds at a thrust-held point.
+/// The unbounded design of a linear mode is found first; where it needs more power than
+/// the best fixed blade at a thrust-held point, the engine's power there is set between the
+/// two, so that the bound binds. The bounded design keeps the bound; and with its base held,
+/// a grid of 321 amplitudes per point (0.0125 deg apart; each blade re-pitched through the
+/// public analysis, only amplitudes within the engine's power counted) never beats it by
+/// more than the grid's resolution (the largest change of a point's loss between two
+/// neighbouring amplitudes next to the grid's best, summed over the points). Measured: the
+/// grid's best lies 1e-12 above the optimiser's loss, where the design pulled back along the
+/// line to the best fixed blade (before issue 35) was 0.34% above it, 170 resolutions.
+#[test]
+fn brute_force_grid_near_a_binding_engine_limit() {
+    let models = models(&[
+        (1.0, 1700.0, 0.0),
+        (2.0, 1600.0, 3000.0),
+        (1.5, 1600.0, 0.0),
+    ])
+    .unwrap();
+    let (mut points, designs) =
+        points(&models, &[1.0, 1.0, 1.15], &[3600.0, 7200.0, 900.0]).unwrap();
+    let fixed = best_fixed_twist(&points, &designs[0].blade).unwrap();
+    let mode = linear_mode(&models[0]);
+    let limit = 2.0 * DEG;
+    let m = Mechanism {
+        actuation: Actuation::Modes(vec![mode.clone()]),
+        limit,
+    };
+    let free = best_mechanism(&points, &fixed, &m, None).unwrap();
+    let power = |p: &ConstrainedPoint<'_>, b: &Blade, shift: f64| {
+        let c = p.model.coefficients(&b.beta, shift);
+        c.cp * p.model.condition.power_scale(p.model.propeller.diameter)
+    };
+    let (k, bound) = (1..points.len())
+        .filter_map(|k| {
+            let mech = power(&points[k], &free.blades[k], free.shifts[k]);
+            let fix = power(&points[k], &fixed.blade, fixed.shifts[k]);
+            (mech > fix).then_some((k, 0.5 * (mech + fix)))
+        })
+        .next()
+        .expect("the unbounded mechanism needs more power than the fixed blade at a thrust point");
+    points[k].max_power = Some(bound);
+    let d = best_mechanism(&points, &fixed, &m, None).unwrap();
+    let flown = power(&points[k], &d.blades[k], d.shifts[k]);
+    // On the bound: kept, and met (a design pulled back inside it would sit below).
+    assert!(
+        flown <= bound * (1.0 + 1e-9),
+        "{flown} W over the engine's {bound} W"
+    );
+    assert!(
+        flown >= bound * (1.0 - 1e-5),
+        "{flown} W well inside {bound} W"
+    );
+    assert!(d.loss > free.loss, "the bound costs loss");
+    let hub = models[0].propeller.hub_ratio;
+    let count = 320;
+    let mut grid = 0.0;
+    let mut resolution = 0.0;
+    for p in &points {
+        let losses: Vec<Option<f64>> = (0..=count)
+            .map(|i| {
+                let u = -limit + i as f64 * (2.0 * limit / count as f64);
+                let blade = moved(&d.base, &mode, u, hub);
+                let shift = p.model.collective_shift(&blade, p.target).ok()?;
+                if p.power_bound()
+                    .is_some_and(|max| power(p, &blade, shift) > max)
+                {
+                    return None;
+                }
+                let c = p.model.coefficients(&blade.beta, shift);
+                Some(
+                    p.factor
+                        * p.model.condition.power_scale(p.model.propeller.diameter)
+                        * c.lost_power(p.model.advance_ratio()),
+                )
+            })
+            .collect();
+        let (best, at) = losses
+            .iter()
+            .enumerate()
+            .filter_map(|(i, l)| l.map(|l| (l, i)))
+            .fold((f64::INFINITY, 0), |a, b| if b.0 < a.0 { b } else { a });
+        let step = [at.wrapping_sub(1), at + 1]
+            .iter()
+            .filter_map(|&j| losses.get(j).copied().flatten())
+            .map(|l| (l - best).abs())
+            .fold(0.0, f64::max);
+        grid += best;
+        resolution += step;
+    }
+    assert!(
+        d.loss <= grid + resolution,
+        "optimiser {} J, grid {grid} J (resolution {resolution} J)",
+        d.loss
+    );
+}

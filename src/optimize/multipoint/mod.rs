@@ -37,6 +37,7 @@
 
 mod mechanism;
 
+mod engine_bounds;
 mod method;
 mod newton;
 mod point_loss;
@@ -413,6 +414,49 @@ fn flown_loss(
         })
         .collect();
     (loss, powers)
+}
+
+/// `L` [J] of `blades[k]` flown at point `k` with collective `shifts[k]` and the drag
+/// increment `extra_drag[k]` at its stations where given (a flap's).
+fn flown_loss_with_drag(
+    points: &[ConstrainedPoint<'_>],
+    blades: &[Blade],
+    shifts: &[f64],
+    extra_drag: &[Vec<f64>],
+) -> f64 {
+    points
+        .iter()
+        .enumerate()
+        .map(|(k, p)| {
+            let model = match extra_drag.get(k) {
+                Some(extra) => std::borrow::Cow::Owned(p.model.with_extra_drag(extra)),
+                None => std::borrow::Cow::Borrowed(p.model),
+            };
+            let c = model.coefficients(&blades[k].beta, shifts[k]);
+            p.factor
+                * model.condition.power_scale(model.propeller.diameter)
+                * c.lost_power(model.advance_ratio())
+        })
+        .sum()
+}
+
+/// Whether `blades[k]`, re-pitched to point `k`'s constraint from the shift `shifts[k]`,
+/// keeps every point's power bound (the shifts may be another model's: a frozen wake's).
+fn keeps_bounds(points: &[ConstrainedPoint<'_>], blades: &[Blade], shifts: &[f64]) -> bool {
+    let repitched: Option<Vec<f64>> = points
+        .iter()
+        .zip(blades)
+        .zip(shifts)
+        .map(|((p, b), &s)| p.model.collective_shift_near(b, p.target, s).ok())
+        .collect();
+    let Some(repitched) = repitched else {
+        return false;
+    };
+    let (_, powers) = flown_loss(points, blades, &repitched);
+    points
+        .iter()
+        .zip(&powers)
+        .all(|(p, &power)| p.power_bound().is_none_or(|max| power <= max))
 }
 
 #[cfg(test)]

@@ -53,9 +53,15 @@ pub fn best_mechanism_settled(
     mechanism: &super::Mechanism,
     warm: Option<&super::MechanismDesign>,
 ) -> Result<super::MechanismDesign, OptimizeError> {
-    settled(
-        points,
-        |at| super::best_mechanism(at, start, mechanism, warm),
-        |d: &super::MechanismDesign, k, m| m.lifts(&d.blades[k].beta, d.shifts[k]),
-    )
+    let with = |bounds| {
+        settled(
+            points,
+            |at| super::mechanism::best_mechanism_with(at, start, mechanism, warm, bounds),
+            |d: &super::MechanismDesign, k, m| m.lifts(&d.blades[k].beta, d.shifts[k]),
+        )
+    };
+    // Where the wakes do not settle with the design on its bounds (each wake iteration's
+    // multipliers move its blades), the design pulled back inside them.
+    with(super::mechanism::Bounds::Multipliers)
+        .or_else(|_| with(super::mechanism::Bounds::PullBack))
 }

@@ -5,12 +5,11 @@ use crate::aero::strip::{Blade, StripModel};
 use crate::optimize::multipoint::ConstrainedPoint;
 use crate::optimize::multipoint::point_loss::repitch;
 
-/// A design flown: its variables (centred, `Layout::centre`, and as given), each point's
+/// A design flown: its variables (centred, `Layout::centre`), each point's
 /// blade re-pitched to its constraint from `shifts` (`predicted` or found before, as for
 /// `super::evaluate`), `L` [J] and the shaft powers [W].
 pub(super) struct Flight {
     pub(super) x: Vec<f64>,
-    pub(super) uncentred: Vec<f64>,
     pub(super) blades: Vec<Blade>,
     pub(super) shifts: Vec<f64>,
     pub(super) loss: f64,
@@ -25,7 +24,6 @@ pub(super) fn fly(
     shifts: &[f64],
     predicted: bool,
 ) -> Result<Flight, crate::optimize::OptimizeError> {
-    let uncentred = x.to_vec();
     let mut x = x.to_vec();
     layout.centre(&mut x);
     let blades: Vec<Blade> = (0..points.len()).map(|k| layout.blade(&x, k)).collect();
@@ -49,7 +47,6 @@ pub(super) fn fly(
     let (loss, powers) = super::super::flown_loss(&flown, &blades, &shifts);
     Ok(Flight {
         x,
-        uncentred,
         blades,
         shifts,
         loss,

@@ -23,6 +23,7 @@
 //! never worse than the best fixed twist and, started from a smaller authority's design
 //! (which lies inside the larger box), never worse than that either.
 
+mod bounds;
 mod flight;
 mod iteration;
 #[cfg(test)]
@@ -34,6 +35,7 @@ mod step_tests;
 
 use super::{ConstrainedPoint, FixedTwist, point_loss};
 use crate::aero::strip::{Blade, StripModel};
+pub use bounds::Bounds;
 use flight::{Flight, fly};
 use iteration::{ROUND_OFF, State};
 use nalgebra::{DMatrix, DVector};
@@ -80,6 +82,8 @@ pub struct MechanismDesign {
     /// The drag coefficient added at each station of each point (a flap's; empty
     /// otherwise).
     pub extra_drag: Vec<Vec<f64>>,
+    /// The shaft power at each point [W].
+    pub powers: Vec<f64>,
 }
 
 /// The damping of the singular directions, relative to the mean curvature.
@@ -228,8 +232,6 @@ struct Evaluation {
     loss: f64,
     /// Its gradient in `x` (zero unless asked for).
     gradient: Vec<f64>,
-    /// The points' shaft powers [W].
-    powers: Vec<f64>,
     /// A flap's `sum_i (dL_k/dCd_i) drag_i` [W] per point, without the point's factor
     /// (`super::point_loss`; zero for other mechanisms or without the gradient).
     drag_slopes: Vec<f64>,
@@ -238,7 +240,7 @@ struct Evaluation {
     slopes: Vec<Vec<(f64, f64)>>,
 }
 
-/// `L / normaliser`, its gradient (if asked for) and the points' shaft powers [W]; the
+/// `L / normaliser` and its gradient (if asked for); the
 /// collectives warm-started from `shifts` (`predicted` to first order, or found before:
 /// `super::point_loss`) and updated. `None` when some point cannot be met.
 fn evaluate(
@@ -254,7 +256,6 @@ fn evaluate(
     let mut gradient = vec![0.0; x.len()];
     let mut own = vec![0.0; n];
     let mut scratch = vec![(0.0, 0.0); n];
-    let mut powers = Vec::with_capacity(points.len());
     let mut drag_slopes = Vec::with_capacity(points.len());
     let mut slopes = Vec::with_capacity(if want_gradient { points.len() } else { 0 });
     let mut total = 0.0;
@@ -265,10 +266,9 @@ fn evaluate(
             .as_ref()
             .map_or(*p, |model| ConstrainedPoint { model, ..*p });
         let g = want_gradient.then_some((&mut own[..], &mut scratch[..]));
-        let (lost, power, drag_slope) =
+        let (lost, _, drag_slope) =
             point_loss(p, &blade, shift, g, layout.drag.as_deref(), predicted)?;
         total += p.factor * lost;
-        powers.push(power);
         drag_slopes.push(drag_slope);
         if want_gradient {
             slopes.push(scratch.clone());
@@ -298,7 +298,6 @@ fn evaluate(
     Some(Evaluation {
         loss: total / normaliser,
         gradient,
-        powers,
         drag_slopes,
         slopes,
     })
@@ -307,11 +306,61 @@ fn evaluate(
 /// The best design of `mechanism` for `points`, started from `start` (the best fixed
 /// twist, every setting zero) or from `warm` (a design of the same mechanism at a smaller
 /// authority) when given and inside the box. A zero authority gives the start itself.
+/// Where the engine's power bounds a point and the design without the bound breaks it
+/// (and the start keeps it), the design is optimised on the bound (`Bounds::Multipliers`).
 pub fn best_mechanism(
     points: &[ConstrainedPoint<'_>],
     start: &FixedTwist,
     mechanism: &Mechanism,
     warm: Option<&MechanismDesign>,
+) -> Result<MechanismDesign, crate::optimize::OptimizeError> {
+    best_mechanism_with(points, start, mechanism, warm, Bounds::Multipliers)
+}
+
+/// [`best_mechanism`], the engine's bounds met as `bounds` says.
+pub fn best_mechanism_with(
+    points: &[ConstrainedPoint<'_>],
+    start: &FixedTwist,
+    mechanism: &Mechanism,
+    warm: Option<&MechanismDesign>,
+    bounds: Bounds,
+) -> Result<MechanismDesign, crate::optimize::OptimizeError> {
+    let free = unbounded(points, start, mechanism, warm, true)?;
+    let start_keeps = start.shifts.len() == points.len()
+        && super::keeps_bounds(
+            points,
+            &vec![start.blade.clone(); points.len()],
+            &start.shifts,
+        );
+    let on = |free: MechanismDesign| {
+        super::engine_bounds::on_bounds(
+            points,
+            free,
+            &|_: &ConstrainedPoint<'_>, k: usize, d: &MechanismDesign| d.powers[k],
+            &|weighted: &[ConstrainedPoint<'_>], from: &MechanismDesign| {
+                let mut d = unbounded(weighted, start, mechanism, Some(from), false)?;
+                // The loss of the original factors.
+                d.loss = super::flown_loss_with_drag(points, &d.blades, &d.shifts, &d.extra_drag);
+                Ok(d)
+            },
+            start_keeps,
+        )
+    };
+    match bounds {
+        Bounds::Multipliers => on(free),
+        Bounds::PullBack => bounds::pull_back(points, start, mechanism, free, start_keeps),
+    }
+}
+
+/// [`best_mechanism`] without the engine's power bounds; with `warm_may_win`, the warm
+/// start itself where the design found flies worse (an authority curve never falls; not for
+/// a warm start of other factors, whose loss is not comparable).
+fn unbounded(
+    points: &[ConstrainedPoint<'_>],
+    start: &FixedTwist,
+    mechanism: &Mechanism,
+    warm: Option<&MechanismDesign>,
+    warm_may_win: bool,
 ) -> Result<MechanismDesign, crate::optimize::OptimizeError> {
     let hub = points[0].model.propeller.hub_ratio;
     let layout = Layout::new(mechanism, &start.blade, hub);
@@ -337,20 +386,23 @@ pub fn best_mechanism(
     }
     if mechanism.limit == 0.0 {
         // No authority: the best fixed twist itself, with its own collectives.
+        let blades = vec![start.blade.clone(); count];
+        let (_, powers) = super::flown_loss(points, &blades, &shifts);
         return Ok(MechanismDesign {
             base: start.blade.clone(),
             settings: vec![vec![0.0; layout.m]; count],
-            blades: vec![start.blade.clone(); count],
+            blades,
             shifts,
             loss: start.loss,
             start_loss: start.loss,
             iterations: 0,
             extra_drag: Vec::new(),
+            powers,
         });
     }
     let first = evaluate(points, &layout, &x0, &mut shifts, 1.0, true, false)
         .ok_or(crate::optimize::OptimizeError::NoCommonPitch)?;
-    let (start_loss, start_powers) = (first.loss, first.powers.clone());
+    let start_loss = first.loss;
     let normaliser = start_loss.abs().max(1e-12);
     let begin = State {
         x: x0.clone(),
@@ -370,51 +422,18 @@ pub fn best_mechanism(
             .ok()
             .filter(|f| f.loss <= normaliser * (state.at.loss + ROUND_OFF * state.at.loss.abs()))
     });
-    let mut flight = match last {
+    let flight = match last {
         Some(f) => f,
         None => fly(points, &layout, &state.x, &state.shifts, false)?,
     };
-    // Engine limits: a mechanism that breaks a bound the start keeps is moved back towards
-    // the start (as the fixed twist is, `super::restore`).
-    let violations = |powers: &[f64]| -> f64 {
-        points
-            .iter()
-            .zip(powers)
-            .map(|(p, &power)| p.power_bound().map_or(0.0, |max| power / max - 1.0))
-            .fold(0.0, f64::max)
-    };
-    let start_keeps = violations(&start_powers) <= 0.0;
-    let keeps = |x: &[f64]| {
-        evaluate(
-            points,
-            &layout,
-            x,
-            &mut shifts.clone(),
-            normaliser,
-            false,
-            false,
-        )
-        .is_some_and(|e| violations(&e.powers) <= 0.0)
-    };
-    if start_keeps && violations(&flight.powers) > 0.0 {
-        let found = flight.uncentred;
-        let at = |t: f64| -> Vec<f64> {
-            x0.iter()
-                .zip(&found)
-                .map(|(a, b)| a + t * (b - a))
-                .collect()
-        };
-        let x = at(super::restore::largest_keeping(|t| keeps(&at(t))));
-        flight = fly(points, &layout, &x, &state.shifts, false)?;
-    }
     let Flight {
         x,
         blades,
         shifts: final_shifts,
         loss,
-        ..
+        powers,
     } = flight;
-    if let Some(w) = warm.filter(|w| w.loss < loss) {
+    if let Some(w) = warm.filter(|w| warm_may_win && w.loss < loss) {
         // Round-off of the flights (their pitch solved again) may leave a design that the
         // iteration could not improve a few ulp above the warm start it began from: the
         // warm start is then the answer (an authority curve never falls).
@@ -440,5 +459,6 @@ pub fn best_mechanism(
         start_loss,
         iterations,
         extra_drag,
+        powers,
     })
 }
