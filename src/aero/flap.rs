@@ -32,15 +32,32 @@ impl Flap {
     }
 }
 
-/// The empirical factor `eta` of a plain flap's effectiveness by default (thin-airfoil
-/// theory overpredicts it: viscous corrections lie below 1 and fall with the deflection).
-/// Assumed, not calibrated against measured flap data in this version.
-pub const DEFAULT_EFFECTIVENESS: f64 = 0.8;
+pub use crate::propeller::flap::{DEFAULT_DRAG_FACTOR, DEFAULT_EFFECTIVENESS};
 
-/// The default coefficient `k` of the flap's drag increment `Delta Cd = k e delta^2`
-/// (`delta` in radians). Assumed, not calibrated against measured flap data in this
-/// version: `drag_factor` in the mission file sets it from a section's data.
-pub const DEFAULT_DRAG_FACTOR: f64 = 0.5;
+impl Flap {
+    /// The section flap of a blade's flap geometry.
+    pub fn of(g: &crate::propeller::flap::FlapGeometry) -> Self {
+        Self {
+            chord_fraction: g.chord_fraction,
+            effectiveness: g.effectiveness,
+            drag_factor: g.drag_factor,
+        }
+    }
+}
+
+/// What a blade's flap, as set, does at the station at `x`: the blade angle it adds
+/// `tau eta delta` [rad] and the drag coefficient `k E delta^2` (both 0 off the flap).
+pub fn at_station(flap: &crate::propeller::flap::BladeFlap, x: f64) -> (f64, f64) {
+    if !flap.geometry.covers(x) {
+        return (0.0, 0.0);
+    }
+    let f = Flap::of(&flap.geometry);
+    let d = flap.deflection;
+    (
+        f.angle_per_deflection() * d,
+        f.drag_per_deflection_squared() * d * d,
+    )
+}
 
 #[cfg(test)]
 mod tests {

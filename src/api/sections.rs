@@ -263,7 +263,10 @@ pub fn polar(propeller: &Propeller, request: &PolarRequest) -> Result<PolarRun> 
             station.extra_drag = flap.drag_per_deflection_squared() * delta * delta;
             flap.angle_per_deflection() * delta
         }
-        (None, None) => 0.0,
+        // The propeller file's own flap, where it sets one (its drag is the station's).
+        (None, None) => propeller
+            .flap
+            .map_or(0.0, |f| flap::at_station(&f, station.x).0),
         (Some(_), None) => {
             return Err(InputError::field(
                 "--flap-deflection",

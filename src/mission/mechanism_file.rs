@@ -200,56 +200,15 @@ pub fn checked_mass(w: f64) -> Result<f64, String> {
     }
 }
 
-/// A camber flap's geometry and factors.
+/// A camber flap's geometry and factors (read as a propeller file's flap is).
 fn flap(r: &TableReader<'_>, hub: f64) -> Result<MechanismKind, InputError> {
-    let number = |key: &str, default: Option<f64>, range: (f64, f64), what: &str| {
-        let v = match r.number(key)? {
-            Some(v) => v,
-            None => default.ok_or_else(|| r.missing(key))?,
-        };
-        if !(range.0..=range.1).contains(&v) {
-            return Err(r.invalid(key, format!("{v} must be {what}")));
-        }
-        Ok(v)
-    };
-    let chord_fraction = number(
-        "chord_fraction",
-        None,
-        (0.05, 0.5),
-        "from 0.05 to 0.5 (the flap's share of the chord)",
-    )?;
-    let x_start = number("x_start", None, (0.0, 1.0), "from the hub ratio to 1")?;
-    if x_start < hub {
-        return Err(r.invalid(
-            "x_start",
-            format!("{x_start} is inside the hub (hub ratio {hub}): give x_start from {hub} to 1"),
-        ));
-    }
-    let x_end = number("x_end", Some(1.0), (0.0, 1.0), "from the hub ratio to 1")?;
-    if x_end <= x_start {
-        return Err(r.invalid(
-            "x_end",
-            format!("{x_end} must be above x_start = {x_start}"),
-        ));
-    }
-    let effectiveness = number(
-        "effectiveness",
-        Some(crate::aero::flap::DEFAULT_EFFECTIVENESS),
-        (0.01, 1.0),
-        "from 0.01 to 1 (the share of thin-airfoil theory's flap effectiveness)",
-    )?;
-    let drag_factor = number(
-        "drag_factor",
-        Some(crate::aero::flap::DEFAULT_DRAG_FACTOR),
-        (0.0, 10.0),
-        "from 0 to 10 (Delta Cd = drag_factor chord_fraction delta^2, delta in rad)",
-    )?;
+    let g = crate::propeller::flap::read_geometry(r, hub)?;
     Ok(MechanismKind::CamberFlap {
-        chord_fraction,
-        x_start,
-        x_end,
-        effectiveness,
-        drag_factor,
+        chord_fraction: g.chord_fraction,
+        x_start: g.x_start,
+        x_end: g.x_end,
+        effectiveness: g.effectiveness,
+        drag_factor: g.drag_factor,
     })
 }
 

@@ -19,9 +19,11 @@
 //! beta = ["60 deg", "20 deg"]    # optional: blade angles, needed by `analyze`
 //! ```
 
+pub mod flap;
 mod interpolate;
 mod polar;
 mod span;
+mod toml_text;
 /// The Reynolds numbers a section's polar may be given at or asked for: from 1e3 (far below
 /// any propeller's) to 1e9 (far above).
 pub const REYNOLDS_RANGE: (f64, f64) = (1e3, 1e9);
@@ -96,6 +98,10 @@ pub struct Propeller {
     /// Sections along the span (`[[propeller.section]]`), in increasing `x`; between two,
     /// the coefficients are blended linearly in `x`.
     pub sections: Vec<SpanSection>,
+    /// A trailing-edge camber flap on the blade, as set (`[propeller.flap]`): the blade
+    /// angles of `beta` are the unflapped blade's, the flap's angle and drag are added at
+    /// the stations it covers (`crate::aero::flap::at_station`).
+    pub flap: Option<flap::BladeFlap>,
 }
 
 impl Propeller {
@@ -176,6 +182,7 @@ impl Propeller {
             "span",
             "polar",
             "section",
+            "flap",
             "notes",
         ])?;
         let name = reader
@@ -278,7 +285,16 @@ impl Propeller {
             }
         };
         let table = table_polar;
+        let flap = match crate::input::as_table(value, prefix)?.get("flap") {
+            Some(v) => Some(flap::read_blade_flap(
+                v,
+                &format!("{prefix}.flap"),
+                hub_ratio,
+            )?),
+            None => None,
+        };
         Ok(Self {
+            flap,
             parametric,
             table,
             sections,
@@ -325,69 +341,6 @@ impl Propeller {
             x,
             ..self.clone()
         }
-    }
-
-    /// The propeller as a TOML document in the input format (angles in degrees, full
-    /// precision so that a round trip reproduces the analysis).
-    pub fn to_toml(&self) -> String {
-        let fmt_array = |v: &[f64]| {
-            let items: Vec<String> = v.iter().map(|a| format!("{a:?}")).collect();
-            format!("[{}]", items.join(", "))
-        };
-        let mut out = String::new();
-        out.push_str("[propeller]\n");
-        out.push_str(&format!("name = {}\n", Value::String(self.name.clone())));
-        if let Some(n) = &self.notes {
-            out.push_str(&format!("notes = {}\n", Value::String(n.clone())));
-        }
-        out.push_str(&format!("blades = {}\n", self.blades));
-        match &self.diameter_text {
-            Some(t) => out.push_str(&format!("diameter = {}\n", Value::String(t.clone()))),
-            None => out.push_str(&format!("diameter = \"{:?} m\"\n", self.diameter)),
-        }
-        out.push_str(&format!("hub_ratio = {:?}\n", self.hub_ratio));
-        out.push_str(&format!("lift_slope = {:?}\n", self.lift_slope));
-        out.push_str(&format!(
-            "zero_lift_angle = \"{:?} deg\"\n",
-            self.zero_lift_angle.to_degrees()
-        ));
-        out.push_str(&format!("korn_factor = {:?}\n", self.korn_factor));
-        out.push_str("\n[propeller.span]\n");
-        out.push_str(&format!("x = {}\n", fmt_array(&self.x)));
-        out.push_str(&format!(
-            "chord_over_radius = {}\n",
-            fmt_array(&self.chord_over_radius)
-        ));
-        out.push_str(&format!(
-            "thickness_ratio = {}\n",
-            fmt_array(&self.thickness_ratio)
-        ));
-        out.push_str(&format!("cd_min = {}\n", fmt_array(&self.cd_min)));
-        out.push_str(&format!(
-            "cl_at_min_drag = {}\n",
-            fmt_array(&self.cl_min_drag)
-        ));
-        if let Some(beta) = &self.beta {
-            let items: Vec<String> = beta
-                .iter()
-                .map(|b| format!("\"{:?} deg\"", b.to_degrees()))
-                .collect();
-            out.push_str(&format!("beta = [{}]\n", items.join(", ")));
-        }
-        if let Some(p) = &self.parametric {
-            out.push_str(&p.to_toml());
-        }
-        if let Some(t) = &self.table {
-            out.push_str(&format!("\n[propeller.polar]\n{}", t.toml_keys()));
-        }
-        for s in &self.sections {
-            out.push_str(&format!(
-                "\n[[propeller.section]]\nx = {:?}\n{}",
-                s.x,
-                s.polar.toml_keys()
-            ));
-        }
-        out
     }
 }
 

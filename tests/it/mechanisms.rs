@@ -594,3 +594,119 @@ fn mechanism_rows_are_the_headlines_even_where_the_engine_binds() {
         );
     }
 }
+
+/// Issue 35: a camber flap's blades round-trip. `mission --out` writes
+/// `blades/camber-flap-SEGMENT.toml` with the flap as set there (`[propeller.flap]`), and
+/// each, analysed at its segment's condition and re-pitched to the thrust the mechanism
+/// gives there, needs the mechanism's own power (1e-9: the same blade, flap angle and drag
+/// at the same stations, one pitch solve apart). The flap file's polar at a flapped station
+/// is the unflapped file's with the same flap given by `polar`'s flags (the same lift and
+/// drag, 1e-12), and off the flap it is the plain section's. A bad flap names its field.
+#[test]
+fn camber_flap_blades_round_trip() {
+    let isr = root().join("missions/tbm850-isr-patrol.toml");
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let json = run_json(&[
+        "mission",
+        isr.to_str().unwrap(),
+        "--format",
+        "json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let rows = json["mechanisms"].as_array().unwrap();
+    let flap = row(rows, "camber flap");
+    let segments = json["segments"].as_array().unwrap();
+    let mut checked = 0;
+    for s in flap["segments"].as_array().unwrap() {
+        let name = s["segment"].as_str().unwrap();
+        let at = segments.iter().find(|d| d["name"] == name).unwrap();
+        let file = out.join(format!("blades/camber-flap-{name}.toml"));
+        let text = std::fs::read_to_string(&file).unwrap();
+        assert!(text.contains("[propeller.flap]"), "{}", file.display());
+        let analysed = run_json(&[
+            "analyze",
+            file.to_str().unwrap(),
+            "-J",
+            &format!("{}", num(at, "advance_ratio")),
+            "--rpm",
+            &format!("{}", num(at, "rpm")),
+            "--altitude",
+            &format!("{} m", num(at, "altitude_m")),
+            "--thrust",
+            &format!("{} N", num(s, "thrust_n")),
+            "--format",
+            "json",
+        ]);
+        let (p, own) = (num(&analysed, "power_hp"), num(s, "power_hp"));
+        assert!(
+            (p - own).abs() <= 1e-9 * own,
+            "{name}: {p} hp against {own} hp"
+        );
+        checked += 1;
+    }
+    assert_eq!(checked, segments.len());
+
+    // polar: the file's flap against the flags' on the unflapped blade.
+    let base = out.join("blades/best-fixed.toml");
+    let flapped = out.join("blades/camber-flap-dash.toml");
+    let csv = |args: &[&str]| -> Vec<Vec<f64>> {
+        let o = run(args);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8_lossy(&o.stdout)
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+            .collect()
+    };
+    let deflection = {
+        let text = std::fs::read_to_string(&flapped).unwrap();
+        let line = text
+            .lines()
+            .find(|l| l.starts_with("deflection = "))
+            .unwrap()
+            .to_string();
+        line.trim_start_matches("deflection = ")
+            .trim_matches('"')
+            .to_string()
+    };
+    for (x, on) in [("0.5", true), ("0.9", false)] {
+        let from_file = csv(&[
+            "polar",
+            flapped.to_str().unwrap(),
+            "--x",
+            x,
+            "--format",
+            "csv",
+        ]);
+        let mut args = vec!["polar", base.to_str().unwrap(), "--x", x, "--format", "csv"];
+        if on {
+            args.extend_from_slice(&["--flap-chord", "0.2", "--flap-deflection", &deflection]);
+        }
+        let from_flags = csv(&args);
+        assert_eq!(from_file.len(), from_flags.len());
+        for (a, b) in from_file.iter().zip(&from_flags) {
+            for (u, v) in a.iter().zip(b) {
+                assert!(
+                    (u - v).abs() <= 1e-12 * v.abs().max(1.0),
+                    "x = {x}: {a:?} against {b:?}"
+                );
+            }
+        }
+    }
+
+    let text = std::fs::read_to_string(&flapped).unwrap().replace(
+        &format!("deflection = \"{deflection}\""),
+        "deflection = \"40 deg\"",
+    );
+    let bad = dir.path().join("bad.toml");
+    std::fs::write(&bad, text).unwrap();
+    let o = run(&["analyze", bad.to_str().unwrap(), "-J", "1", "--rpm", "2000"]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("propeller.flap.deflection") && err.contains("30 deg"),
+        "{err}"
+    );
+}

@@ -114,7 +114,8 @@ impl Blade {
     }
 
     /// `propeller` with this blade's angles (at the hub, the stations, x = 0.75 and the tip)
-    /// in its span tables, named `name`: a propeller file that `analyze` reads back.
+    /// in its span tables, named `name`: a propeller file that `analyze` reads back (with
+    /// its flap, if it has one, which the angles then include).
     pub fn as_propeller(
         &self,
         propeller: &crate::propeller::Propeller,
@@ -124,6 +125,13 @@ impl Blade {
         stations.extend(&self.x);
         let mut beta = vec![self.beta_hub, self.beta_75, self.beta_tip];
         beta.extend(&self.beta);
+        // Where the propeller sets a flap, the file holds the unflapped angles: the flap
+        // adds its own where it is read back.
+        if let Some(f) = &propeller.flap {
+            for (b, &x) in beta.iter_mut().zip(&stations) {
+                *b -= crate::aero::flap::at_station(f, x).0;
+            }
+        }
         let mut p = propeller.with_blade_angles(&stations, &beta);
         p.name = name;
         p

@@ -247,7 +247,16 @@ impl StripModel {
     /// The propeller file's blade, sampled at the stations.
     pub fn table_blade(&self) -> Result<Blade, StripError> {
         let p = &self.propeller;
-        let beta_at = |x: f64| p.blade_angle(x).ok_or(StripError::NoBladeAngles);
+        // The file's angles, and where it sets a flap, the angle the flap adds.
+        let flap = |x: f64| {
+            p.flap
+                .map_or(0.0, |f| crate::aero::flap::at_station(&f, x).0)
+        };
+        let beta_at = |x: f64| {
+            p.blade_angle(x)
+                .map(|b| b + flap(x))
+                .ok_or(StripError::NoBladeAngles)
+        };
         Ok(Blade {
             x: self.nodes(),
             beta: self

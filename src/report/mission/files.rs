@@ -150,14 +150,21 @@ fn file_stem(name: &str) -> String {
 /// Every designed blade and the best fixed blade as propeller files `blades/NAME.toml`
 /// that `analyze` reads back.
 fn write_blades(dir: &OutputDir, study: &Study) -> ReportResult<()> {
-    let p = &study.propeller;
-    let write = |stem: &str, blade: &crate::aero::strip::Blade, name: String, about: String| {
-        let file = blade.as_propeller(p, name).to_toml();
+    let write_with = |propeller: &crate::propeller::Propeller,
+                      stem: &str,
+                      blade: &crate::aero::strip::Blade,
+                      name: String,
+                      about: String| {
+        let file = blade.as_propeller(propeller, name).to_toml();
         let header = format!(
             "# Written by proptrade mission ({}): {about}.\n",
             study.name
         );
         dir.write(&format!("blades/{stem}.toml"), &(header + &file))
+    };
+    let p = &study.propeller;
+    let write = |stem: &str, blade: &crate::aero::strip::Blade, name: String, about: String| {
+        write_with(p, stem, blade, name, about)
     };
     for d in &study.designs {
         let name = &d.segment.name;
@@ -173,19 +180,38 @@ fn write_blades(dir: &OutputDir, study: &Study) -> ReportResult<()> {
             ),
         )?;
     }
+    use crate::mission::mechanism_file::MechanismKind;
     for r in study.mechanisms.iter().flatten().flatten() {
-        // A flap's drag has no place in a propeller file: only twist mechanisms are written.
-        if !matches!(
-            r.kind,
-            crate::mission::mechanisms::RowKind::Mechanism(
-                crate::mission::mechanism_file::MechanismKind::TwistModes(_)
-                    | crate::mission::mechanism_file::MechanismKind::TwistLimited
-            )
-        ) {
+        let crate::mission::mechanisms::RowKind::Mechanism(kind) = &r.kind else {
             continue;
-        }
+        };
         for s in &r.segments {
-            write(
+            // A flap's blade carries its flap as set there (`[propeller.flap]`): the file's
+            // angles are the unflapped blade's, and its drag is the flap's.
+            let flapped = match kind {
+                MechanismKind::CamberFlap {
+                    chord_fraction,
+                    x_start,
+                    x_end,
+                    effectiveness,
+                    drag_factor,
+                } => Some(crate::propeller::Propeller {
+                    flap: Some(crate::propeller::flap::BladeFlap {
+                        geometry: crate::propeller::flap::FlapGeometry {
+                            chord_fraction: *chord_fraction,
+                            x_start: *x_start,
+                            x_end: *x_end,
+                            effectiveness: *effectiveness,
+                            drag_factor: *drag_factor,
+                        },
+                        deflection: s.settings.first().copied().unwrap_or(0.0),
+                    }),
+                    ..p.clone()
+                }),
+                _ => None,
+            };
+            write_with(
+                flapped.as_ref().unwrap_or(p),
                 &format!("{}-{}", file_stem(&r.name), file_stem(&s.segment)),
                 &s.blade,
                 format!("{}, mechanism {} at segment {}", p.name, r.name, s.segment),

@@ -145,7 +145,10 @@ impl Station {
             quadrature_weight,
             advance_angle,
             advance_sin_cos,
-            extra_drag: 0.0,
+            // A flap the propeller file sets (`[propeller.flap]`): its drag here.
+            extra_drag: propeller
+                .flap
+                .map_or(0.0, |f| crate::aero::flap::at_station(&f, x).1),
             displaced: None,
             tau,
             xi: PI * x * tau,
