@@ -55,16 +55,9 @@ pub enum MechanismKind {
     TwistModes(Vec<ModeShape>),
     /// Any twist change within the limit at every station.
     TwistLimited,
-    /// A trailing-edge camber flap over `x_start..x_end` of chord fraction
-    /// `chord_fraction`, its effectiveness factor `effectiveness` and drag factor
-    /// `drag_factor` (`crate::aero::flap`).
-    CamberFlap {
-        chord_fraction: f64,
-        x_start: f64,
-        x_end: f64,
-        effectiveness: f64,
-        drag_factor: f64,
-    },
+    /// A trailing-edge camber flap (its geometry as a propeller file's flap has it;
+    /// `crate::aero::flap`).
+    CamberFlap(crate::propeller::flap::FlapGeometry),
 }
 
 impl MechanismKind {
@@ -73,7 +66,7 @@ impl MechanismKind {
         match self {
             Self::TwistModes(_) => "twist-modes",
             Self::TwistLimited => "twist-limited",
-            Self::CamberFlap { .. } => "camber-flap",
+            Self::CamberFlap(_) => "camber-flap",
         }
     }
 }
@@ -202,14 +195,9 @@ pub fn checked_mass(w: f64) -> Result<f64, String> {
 
 /// A camber flap's geometry and factors (read as a propeller file's flap is).
 fn flap(r: &TableReader<'_>, hub: f64) -> Result<MechanismKind, InputError> {
-    let g = crate::propeller::flap::read_geometry(r, hub)?;
-    Ok(MechanismKind::CamberFlap {
-        chord_fraction: g.chord_fraction,
-        x_start: g.x_start,
-        x_end: g.x_end,
-        effectiveness: g.effectiveness,
-        drag_factor: g.drag_factor,
-    })
+    Ok(MechanismKind::CamberFlap(
+        crate::propeller::flap::read_geometry(r, hub)?,
+    ))
 }
 
 /// A twist-modes mechanism's shapes: `modes = [...]` names and `[[mechanism.mode]]` tables.
@@ -299,35 +287,18 @@ pub fn actuation(
 ) -> crate::optimize::multipoint::Actuation {
     match &spec.kind {
         MechanismKind::TwistLimited => crate::optimize::multipoint::Actuation::Stations,
-        MechanismKind::CamberFlap {
-            chord_fraction,
-            x_start,
-            x_end,
-            effectiveness,
-            drag_factor,
-        } => {
-            let flap = crate::aero::flap::Flap {
-                chord_fraction: *chord_fraction,
-                effectiveness: *effectiveness,
-                drag_factor: *drag_factor,
-            };
-            let on = |x: f64, v: f64| {
-                if (*x_start..=*x_end).contains(&x) {
-                    v
-                } else {
-                    0.0
-                }
+        MechanismKind::CamberFlap(g) => {
+            // The flap at one radian: its angle and drag per deflection (squared) at each
+            // station it covers.
+            let unit = crate::propeller::flap::BladeFlap {
+                geometry: *g,
+                deflection: 1.0,
             };
             let stations = &designs[0].model.stations;
+            let at = |x: f64| crate::aero::flap::at_station(&unit, x);
             crate::optimize::multipoint::Actuation::Flap {
-                shape: stations
-                    .iter()
-                    .map(|s| on(s.x, flap.angle_per_deflection()))
-                    .collect(),
-                drag: stations
-                    .iter()
-                    .map(|s| on(s.x, flap.drag_per_deflection_squared()))
-                    .collect(),
+                shape: stations.iter().map(|s| at(s.x).0).collect(),
+                drag: stations.iter().map(|s| at(s.x).1).collect(),
             }
         }
         MechanismKind::TwistModes(shapes) => {

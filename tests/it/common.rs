@@ -171,3 +171,19 @@ pub fn curve_at(data: &TableData, reynolds: f64) -> &TableCurve {
 pub fn least_drag(c: &TableCurve, range: std::ops::RangeInclusive<usize>) -> usize {
     range.min_by(|&a, &b| c.cd[a].total_cmp(&c.cd[b])).unwrap()
 }
+
+/// `mission MISSION --format json --out DIR` into a fresh temporary folder: the folder (kept
+/// alive by the first value), `DIR` and the JSON.
+pub fn mission_with_out(mission: &Path) -> (tempfile::TempDir, PathBuf, serde_json::Value) {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let json = run_json(&[
+        "mission",
+        mission.to_str().unwrap(),
+        "--format",
+        "json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    (dir, out, json)
+}

@@ -605,16 +605,7 @@ fn mechanism_rows_are_the_headlines_even_where_the_engine_binds() {
 #[test]
 fn camber_flap_blades_round_trip() {
     let isr = root().join("missions/tbm850-isr-patrol.toml");
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("out");
-    let json = run_json(&[
-        "mission",
-        isr.to_str().unwrap(),
-        "--format",
-        "json",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (dir, out, json) = mission_with_out(&isr);
     let rows = json["mechanisms"].as_array().unwrap();
     let flap = row(rows, "camber flap");
     let segments = json["segments"].as_array().unwrap();

@@ -438,16 +438,7 @@ fn the_allowed_speed_and_climb_rate_use_exactly_the_engine_power() {
 #[test]
 fn the_given_blade_is_flown_as_a_candidate() {
     let isr = root().join("missions/tbm850-isr-patrol.toml");
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("out");
-    let json = run_json(&[
-        "mission",
-        isr.to_str().unwrap(),
-        "--format",
-        "json",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (_dir, out, json) = mission_with_out(&isr);
     let fuel_of = |json: &serde_json::Value, blade: &str| {
         let row = json["energy"]
             .as_array()

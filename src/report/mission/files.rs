@@ -189,21 +189,9 @@ fn write_blades(dir: &OutputDir, study: &Study) -> ReportResult<()> {
             // A flap's blade carries its flap as set there (`[propeller.flap]`): the file's
             // angles are the unflapped blade's, and its drag is the flap's.
             let flapped = match kind {
-                MechanismKind::CamberFlap {
-                    chord_fraction,
-                    x_start,
-                    x_end,
-                    effectiveness,
-                    drag_factor,
-                } => Some(crate::propeller::Propeller {
+                MechanismKind::CamberFlap(geometry) => Some(crate::propeller::Propeller {
                     flap: Some(crate::propeller::flap::BladeFlap {
-                        geometry: crate::propeller::flap::FlapGeometry {
-                            chord_fraction: *chord_fraction,
-                            x_start: *x_start,
-                            x_end: *x_end,
-                            effectiveness: *effectiveness,
-                            drag_factor: *drag_factor,
-                        },
+                        geometry: *geometry,
                         deflection: s.settings.first().copied().unwrap_or(0.0),
                     }),
                     ..p.clone()
