@@ -15,9 +15,14 @@ command -v valgrind >/dev/null || {
     echo "valgrind is missing (Debian: apt-get install valgrind)" >&2
     exit 2
 }
+# PROPTRADE_BIN=path measures that binary instead (another commit's, for a comparison).
 target="${CARGO_TARGET_DIR:-target}"
-cargo build --release --quiet
-bin="$target/release/proptrade"
+if [ -n "${PROPTRADE_BIN:-}" ]; then
+    bin="$PROPTRADE_BIN"
+else
+    cargo build --release --quiet
+    bin="$target/release/proptrade"
+fi
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
 

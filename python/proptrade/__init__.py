@@ -484,11 +484,15 @@ class Mission:
         compressibility: Optional[str] = None,
         stations: Optional[int] = None,
         wake: Optional[str] = None,
+        maps: bool = False,
     ) -> Study:
         """Runs the study, as ``proptrade mission``: model options over the file's
-        ``[model]``; ``authority``: limits [deg] at which every mechanism is also flown."""
+        ``[model]``; ``authority``: limits [deg] at which every mechanism is also flown;
+        ``maps``: the blades' off-design maps too (``tables["blade_maps"]``; ``write``
+        draws them either way)."""
         request = _kwargs(
             authority=list(authority) if authority is not None else None,
+            maps=maps or None,
             **_model(tip_loss, compressibility, stations, wake),
         )
         return Study(_native.mission(self._source, request))

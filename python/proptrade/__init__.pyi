@@ -175,6 +175,7 @@ class Mission:
         compressibility: Optional[str] = ...,
         stations: Optional[int] = ...,
         wake: Optional[str] = ...,
+        maps: bool = ...,
     ) -> Study: ...
     def sweep(self, vary: Mapping[str, str], **kwargs: Any) -> pl.DataFrame: ...
 

@@ -114,3 +114,21 @@ def test_the_engine_runs_without_the_gil():
     # millisecond or so of it (a tenth of them is ample against a busy machine).
     assert took > 0.05
     assert len(steps) > took / 0.001 / 10
+
+
+def test_maps_are_a_stage_of_the_study(tmp_path):
+    """Issue 35: the blades' maps are computed by the study (``maps=True``), not by the
+    report: the study's ``blade_maps`` table holds, for each blade, the rows that
+    ``mission --out`` draws in ``maps/BLADE.csv``, value for value."""
+    study = proptrade.Mission.from_toml(TBM_MISSION).run(maps=True)
+    maps = study.tables["blade_maps"]
+    out = tmp_path / "tbm"
+    run_cli("mission", TBM_MISSION, "--out", out)
+    blades = sorted(maps["blade"].unique().to_list())
+    assert blades == sorted(p.stem for p in (out / "maps").glob("*.csv"))
+    for blade in blades:
+        csv = pl.read_csv(out / "maps" / f"{blade}.csv", infer_schema_length=None)
+        mine = maps.filter(pl.col("blade") == blade).drop("blade")
+        assert_frame_equal(mine, csv, check_dtypes=False, check_exact=True), blade
+    # Without maps=True the study has none (they cost a map per blade).
+    assert "blade_maps" not in proptrade.Mission.from_toml(TBM_MISSION).run().tables

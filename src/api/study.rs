@@ -20,6 +20,9 @@ pub struct MissionRequest {
     #[serde(flatten)]
     pub model: ModelRequest,
     pub authority: Vec<f64>,
+    /// Whether the study maps its blades off-design (`mission::maps`; `--out` draws them
+    /// either way): the maps then come with the study's tables (`blade_maps`).
+    pub maps: bool,
     #[serde(flatten)]
     pub unknown: Unknown,
 }
@@ -53,14 +56,17 @@ impl MissionRun {
         )?)
     }
 
-    /// Writes the tables, plots and `report.md` into `out` (atomically), in `units`.
+    /// Writes the tables, plots and `report.md` into `out` (atomically), in `units`; the
+    /// maps are the study's, computed here if the study was run without them.
     pub fn write(&self, out: &Path, units: UnitSystem) -> Result<PathBuf> {
-        Ok(report::mission::write(
-            &self.study,
-            &self.tables,
-            units,
-            out,
-        )?)
+        let mapped;
+        let study = if self.study.maps.is_some() {
+            &self.study
+        } else {
+            mapped = self.study.clone().with_maps();
+            &mapped
+        };
+        Ok(report::mission::write(study, &self.tables, units, out)?)
     }
 }
 
@@ -77,6 +83,11 @@ pub fn mission(source: &Source, request: &MissionRequest) -> Result<MissionRun> 
         .into());
     }
     let study = study::run(&mission)?;
+    let study = if request.maps {
+        study.with_maps()
+    } else {
+        study
+    };
     let tables = Tables::build(&study)?;
     Ok(MissionRun {
         study,

@@ -190,6 +190,8 @@ pub fn mission(args: &MissionArgs) -> Result<String> {
     let request = api::MissionRequest {
         model: overrides(&args.model),
         authority: args.authority.clone(),
+        // `--out` draws the maps (`MissionRun::write` computes them for it).
+        maps: false,
         unknown: Default::default(),
     };
     let run = api::mission(&Source::File(args.mission.clone()), &request)?;

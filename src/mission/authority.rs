@@ -109,3 +109,29 @@ pub fn ideal_actuation(designs: &[SegmentDesign], verdict: &Verdict) -> Vec<Idea
         })
         .collect()
 }
+
+/// A study's mechanism table and authority curve, each when the mission asks for it.
+pub type OfStudy = (
+    Option<Result<Vec<super::mechanisms::MechanismRow>, String>>,
+    Option<Result<Vec<super::authority::AuthorityPoint>, String>>,
+);
+
+/// The mechanism table (with `[[mechanism]]`) and the authority curve (with
+/// `--authority` too) of a study with a verdict, scored as the headline is (`scoring`,
+/// when the study has a payoff).
+pub fn mechanisms_of_study(
+    mission: &Mission,
+    designs: &[SegmentDesign],
+    verdict: &Verdict,
+    scoring: Option<&super::mechanisms::Scoring<'_>>,
+) -> OfStudy {
+    if mission.mechanisms.is_empty() {
+        return (None, None);
+    }
+    let curve = (!mission.authority.is_empty())
+        .then(|| authority_curve(mission, designs, verdict, scoring));
+    (
+        Some(super::mechanisms::table(mission, designs, verdict, scoring)),
+        curve,
+    )
+}

@@ -15,6 +15,7 @@ use super::{CrossConstraint, CrossFailure, Mission, MissionError};
 use crate::aero::strip::{Blade, PitchTarget, StripModel};
 use crate::optimize::Optimizer;
 use crate::units::STANDARD_GRAVITY;
+use rayon::prelude::*;
 
 /// Which blade a flight flies.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -439,4 +440,49 @@ impl<'a> Flights<'a> {
             segments,
         }
     }
+}
+
+/// The weight-dependent segments designed again at the weight the variable-twist blade
+/// has at their midpoint (the mean of its start and end weights there); a segment it cannot
+/// fly, at the weight of the step where it fails (so that the design, the cross-evaluation
+/// and the flight give the same figure for it).
+pub(super) fn redesign_as_flown(
+    mission: &Mission,
+    cd0: Option<f64>,
+    designs: Vec<SegmentDesign>,
+    variable: &FuelFlight,
+) -> Result<Vec<SegmentDesign>, MissionError> {
+    let Some(aircraft) = mission.aircraft else {
+        return Ok(designs);
+    };
+    let g = crate::units::STANDARD_GRAVITY;
+    designs
+        .into_par_iter()
+        .zip(variable.segments.par_iter())
+        .map(|(d, flown)| {
+            if !d.segment.depends_on_weight() {
+                return Ok(d);
+            }
+            let mass = match flown {
+                Ok(f) => 0.5 * (f.start_mass.unwrap_or(0.0) + f.end_mass.unwrap_or(0.0)),
+                Err(e) => match e.failed_at_mass() {
+                    Some(m) => m,
+                    None => return Ok(d),
+                },
+            };
+            let redesigned = super::point::design_segment(
+                mission,
+                &d.segment,
+                cd0,
+                Some(&aircraft.with_weight(mass * g)),
+            )
+            .map_err(|e| e.in_segment(&d.segment.name));
+            match (redesigned, flown) {
+                (Ok(r), _) => Ok(r),
+                (Err(e), Ok(_)) => Err(e),
+                // Where even the failing weight has no design, the flight's reason stands.
+                (Err(_), Err(_)) => Ok(d),
+            }
+        })
+        .collect()
 }

@@ -22,6 +22,7 @@ pub mod file;
 pub mod flight;
 pub mod fuel;
 pub mod limit;
+pub mod maps;
 pub mod mechanism_file;
 pub mod mechanisms;
 pub mod payoff;

@@ -76,12 +76,64 @@ pub struct Study {
     pub mechanisms: Option<Result<Vec<super::mechanisms::MechanismRow>, String>>,
     /// Every mechanism at each `--authority` limit, when asked for.
     pub authority: Option<Result<Vec<super::authority::AuthorityPoint>, String>>,
+    /// The blades' off-design maps, when asked for (`mission::maps`).
+    pub maps: Option<Vec<super::maps::BladeMap>>,
 }
 
 impl Study {
     /// Whether the mission's energy is counted in time (some segment has a duration).
     pub fn is_timed(&self) -> bool {
         super::is_timed(self.designs.iter().map(|d| &d.segment))
+    }
+
+    /// The study with its maps (`mission::maps`: each designed blade and the best fixed
+    /// blade), computed if it has none yet.
+    pub fn with_maps(mut self) -> Self {
+        if self.maps.is_some() {
+            return self;
+        }
+        let mut blades: Vec<super::maps::ToMap<'_>> = self
+            .designs
+            .iter()
+            .enumerate()
+            .map(|(b, d)| super::maps::ToMap {
+                name: d.segment.name.clone(),
+                blade: FlownBlade::Designed(b),
+                angles: &d.design.blade,
+                pitches: self
+                    .flown_at(FlownBlade::Designed(b))
+                    .map(|v| v.map(|v| v.beta_75))
+                    .collect(),
+            })
+            .collect();
+        if let Ok(v) = &self.verdict {
+            blades.push(super::maps::ToMap {
+                name: "best-fixed".into(),
+                blade: FlownBlade::BestFixed,
+                angles: &v.fixed.blade,
+                pitches: self
+                    .flown_at(FlownBlade::BestFixed)
+                    .map(|v| v.map(|v| v.beta_75))
+                    .collect(),
+            });
+        }
+        let maps = super::maps::of_blades(&self.propeller, &self.options, &self.designs, blades);
+        self.maps = Some(maps);
+        self
+    }
+
+    /// A designed blade or the best fixed blade flown at each segment, where it flies it
+    /// (the cross-evaluation; `None` for other blades).
+    pub fn flown_at(&self, blade: FlownBlade) -> impl Iterator<Item = Option<&CrossValues>> + '_ {
+        (0..self.designs.len()).map(move |k| match blade {
+            FlownBlade::Designed(b) => self.at(b, k).result.as_ref().ok(),
+            FlownBlade::BestFixed => self
+                .verdict
+                .as_ref()
+                .ok()
+                .and_then(|v| v.fixed_at[k].as_ref().ok()),
+            _ => None,
+        })
     }
 
     /// The name of mechanism `i` of the file (`[[mechanism]]`).
@@ -212,7 +264,7 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
                 sfc,
             }
             .fly(FlownBlade::VariableTwist, None);
-            let designs = redesign_as_flown(mission, cd0_value, designs, &variable)?;
+            let designs = super::fuel::redesign_as_flown(mission, cd0_value, designs, &variable)?;
             (designs, Some(variable))
         }
     };
@@ -358,12 +410,13 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         })
     });
     let (mechanisms, authority) = match &verdict {
-        Ok(v) => mechanisms_of_study(mission, &designs, v, scoring.as_ref()),
+        Ok(v) => super::authority::mechanisms_of_study(mission, &designs, v, scoring.as_ref()),
         Err(_) => (None, None),
     };
     Ok(Study {
         mechanisms,
         authority,
+        maps: None,
         warnings,
         name: mission.name.clone(),
         propeller: mission.propeller.clone(),
@@ -378,77 +431,6 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         objective: mission.objective,
         references: mission.references.clone(),
     })
-}
-
-/// A study's mechanism table and authority curve, each when the mission asks for it.
-type OfStudy = (
-    Option<Result<Vec<super::mechanisms::MechanismRow>, String>>,
-    Option<Result<Vec<super::authority::AuthorityPoint>, String>>,
-);
-
-/// The mechanism table (with `[[mechanism]]`) and the authority curve (with
-/// `--authority` too) of a study with a verdict, scored as the headline is (`scoring`,
-/// when the study has a payoff).
-fn mechanisms_of_study(
-    mission: &Mission,
-    designs: &[SegmentDesign],
-    verdict: &Verdict,
-    scoring: Option<&super::mechanisms::Scoring<'_>>,
-) -> OfStudy {
-    if mission.mechanisms.is_empty() {
-        return (None, None);
-    }
-    let curve = (!mission.authority.is_empty())
-        .then(|| super::authority::authority_curve(mission, designs, verdict, scoring));
-    (
-        Some(super::mechanisms::table(mission, designs, verdict, scoring)),
-        curve,
-    )
-}
-
-/// The weight-dependent segments designed again at the weight the variable-twist blade
-/// has at their midpoint (the mean of its start and end weights there); a segment it cannot
-/// fly, at the weight of the step where it fails (so that the design, the cross-evaluation
-/// and the flight give the same figure for it).
-fn redesign_as_flown(
-    mission: &Mission,
-    cd0: Option<f64>,
-    designs: Vec<SegmentDesign>,
-    variable: &FuelFlight,
-) -> Result<Vec<SegmentDesign>, MissionError> {
-    let Some(aircraft) = mission.aircraft else {
-        return Ok(designs);
-    };
-    let g = crate::units::STANDARD_GRAVITY;
-    designs
-        .into_par_iter()
-        .zip(variable.segments.par_iter())
-        .map(|(d, flown)| {
-            if !d.segment.depends_on_weight() {
-                return Ok(d);
-            }
-            let mass = match flown {
-                Ok(f) => 0.5 * (f.start_mass.unwrap_or(0.0) + f.end_mass.unwrap_or(0.0)),
-                Err(e) => match e.failed_at_mass() {
-                    Some(m) => m,
-                    None => return Ok(d),
-                },
-            };
-            let redesigned = design_segment(
-                mission,
-                &d.segment,
-                cd0,
-                Some(&aircraft.with_weight(mass * g)),
-            )
-            .map_err(|e| e.in_segment(&d.segment.name));
-            match (redesigned, flown) {
-                (Ok(r), _) => Ok(r),
-                (Err(e), Ok(_)) => Err(e),
-                // Where even the failing weight has no design, the flight's reason stands.
-                (Err(_), Err(_)) => Ok(d),
-            }
-        })
-        .collect()
 }
 
 /// The flights in fuel: the variable-twist blade's, each segment's blade's and the best

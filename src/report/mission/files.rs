@@ -131,7 +131,10 @@ fn plots_blades_and_maps(dir: &OutputDir, study: &Study) -> ReportResult<()> {
         })?,
     )?;
     write_blades(dir, study)?;
-    super::maps::write_maps(dir, study, &file_stem)
+    if let Some(maps) = &study.maps {
+        super::maps::write_maps(dir, study, maps, &file_stem)?;
+    }
+    Ok(())
 }
 
 /// A file name from a segment name (letters, digits, `-` and `_` kept).
@@ -390,5 +393,10 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
     s.push_str(
         " as CSV, Parquet and Markdown; `twist.svg`, `efficiency_matrix.svg`, `beta75.svg`; `blades/`: every designed blade and the best fixed blade as propeller files that `analyze` reads, and each mechanism's blade as set and pitched for each segment (`MECHANISM-SEGMENT.toml`); `maps/`: the off-design map of each of those blades (efficiency, CT and CP against J, a line per pitch it takes in the mission, propulsive points only, each segment's operating point marked) as tables and SVG.\n",
     );
+    if let Some(maps) = &study.maps {
+        for f in super::maps::failures(maps) {
+            s.push_str(&format!("\nNot drawn: {f}.\n"));
+        }
+    }
     Ok(s)
 }

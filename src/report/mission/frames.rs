@@ -385,6 +385,9 @@ pub struct Tables {
     pub authority: Option<DataFrame>,
     /// What the ideal variable twist asks for, per segment.
     pub actuation: Option<DataFrame>,
+    /// The blades' off-design maps, when the study has them (`mission::maps`): the map's
+    /// columns after `blade`.
+    pub blade_maps: Option<DataFrame>,
 }
 
 impl Tables {
@@ -457,6 +460,11 @@ impl Tables {
                 "Fixed against variable twist",
                 self.verdict.as_ref(),
             ),
+            (
+                "blade_maps",
+                "The blades' off-design maps (a row per blade, condition, pitch and J)",
+                self.blade_maps.as_ref(),
+            ),
         ];
         list.extend(
             optional
@@ -482,6 +490,7 @@ impl Tables {
             mechanisms: super::mechanisms::frames(study)?,
             authority: super::mechanisms::authority_frame(study)?,
             actuation: super::actuation::frame_of(study)?,
+            blade_maps: super::maps::frame(study)?,
             cross,
             rows,
         })
