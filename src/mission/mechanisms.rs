@@ -351,6 +351,7 @@ pub fn rows(
                                 total: figures.total,
                             },
                             spec.mass,
+                            s.payoff.break_even.as_ref().ok().map(|b| b.cost_per_kg),
                         )
                     } else {
                         Payback::default()

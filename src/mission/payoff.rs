@@ -128,12 +128,15 @@ impl Candidate<'_> {
     }
 
     /// The mass [kg] that cancels its saving against `fixed_total`: the root of full
-    /// flights of the candidate made heavier (one definition for every candidate).
+    /// flights of the candidate made heavier (one definition for every candidate), from
+    /// the first estimate `saving / cost_per_kg` where a cost of mass is known (another
+    /// candidate's, near this one's), else the mission's mean cost of mass.
     pub fn break_even(
         &self,
         flights: &Flights<'_>,
         measure: Measure,
         fixed_total: f64,
+        cost_per_kg: Option<f64>,
     ) -> Result<BreakEven, NoBreakEven> {
         let mass_enters = flights.mission.aircraft.is_some()
             && flights
@@ -146,7 +149,7 @@ impl Candidate<'_> {
             Err(NoBreakEven::NoSaving)
         } else {
             let heavier = |m: f64| self.heavier(flights, measure, m);
-            break_even(fixed_total, self.total, flights, &heavier)
+            break_even(fixed_total, self.total, flights, &heavier, cost_per_kg)
         }
     }
 
@@ -188,7 +191,7 @@ impl Payoff {
             flown: Flown::Optimum,
             total: variable.total,
         };
-        let break_even = candidate.break_even(flights, measure, fixed.total);
+        let break_even = candidate.break_even(flights, measure, fixed.total, None);
         let mechanism = mechanism_mass.and_then(|mass| {
             candidate
                 .with_mass(flights, measure, fixed.total, mass)
@@ -217,17 +220,19 @@ pub struct Payback {
 
 impl Payback {
     /// For `candidate` flown by `flights` against the best fixed blade's `fixed_total` (in
-    /// `measure`), with its own `mass` [kg] where the file gives one.
+    /// `measure`), with its own `mass` [kg] where the file gives one; `cost_per_kg` (the
+    /// headline's cost of mass) starts its break-even's root.
     pub fn of(
         flights: &Flights<'_>,
         measure: Measure,
         fixed_total: f64,
         candidate: Candidate<'_>,
         mass: Option<f64>,
+        cost_per_kg: Option<f64>,
     ) -> Self {
         Self {
             break_even: candidate
-                .break_even(flights, measure, fixed_total)
+                .break_even(flights, measure, fixed_total, cost_per_kg)
                 .ok()
                 .map(|b| b.mass),
             net_saving: mass.and_then(|m| {
@@ -283,7 +288,8 @@ fn interpolated_root(
 }
 
 /// The root of `net(M) = fixed_total - heavier(M)`: from `0` and a first estimate (the
-/// saving spent at the mission's mean cost of mass), by the secant step and then inverse
+/// saving spent at `cost_per_kg` where given, else at the mission's mean cost of mass), by
+/// the secant step and then inverse
 /// quadratic interpolation, which the near-linear net saving takes to round-off in three or
 /// four flights; should it fail, by Brent's method on a bracket found by doubling the
 /// estimate. Every flight is kept, so the cost of mass at the root costs no further flight.
@@ -292,6 +298,7 @@ fn break_even(
     variable_total: f64,
     flights: &Flights<'_>,
     heavier: &dyn Fn(f64) -> Result<f64, String>,
+    cost_per_kg: Option<f64>,
 ) -> Result<BreakEven, NoBreakEven> {
     let saving = fixed_total - variable_total;
     let take_off = flights
@@ -311,7 +318,13 @@ fn break_even(
     };
     let net = |m: f64| total(m).map(|t| fixed_total - t);
     let cannot = |mass_kg: f64, reason: String| NoBreakEven::CannotFlyHeavier { mass_kg, reason };
-    let estimate = (saving * take_off / variable_total.max(f64::MIN_POSITIVE)).max(1e-6);
+    let estimate = cost_per_kg
+        .filter(|c| *c > 0.0)
+        .map_or(
+            saving * take_off / variable_total.max(f64::MIN_POSITIVE),
+            |c| saving / c,
+        )
+        .max(1e-6);
     let tol = ROOT_TOLERANCE * estimate.max(1.0);
     let close_enough = ROOT_TOLERANCE * fixed_total;
     // The answer is the flown mass nearest the root (a last step below the tolerance is not

@@ -41,15 +41,19 @@ pub(super) fn segment(
     ])?;
     let name = r.string("name")?.ok_or_else(|| r.missing("name"))?;
     const MAX_NAME_BYTES: usize = 64;
-    // Names become table columns and sweep prefixes beside these words.
-    const RESERVED: [&str; 5] = [
+    // Names become table columns, sweep prefixes and blade files beside these words (the
+    // candidate blades' names in the outputs among them), in any case.
+    const RESERVED: [&str; 8] = [
         "segment",
         "aircraft",
         "mission",
         "best fixed",
+        "best-fixed",
         "variable twist",
+        "ideal variable twist",
+        "given",
     ];
-    if name.trim().is_empty() || RESERVED.contains(&name.as_str()) {
+    if name.trim().is_empty() || RESERVED.contains(&name.to_lowercase().as_str()) {
         return Err(r.invalid(
             "name",
             format!(

@@ -354,6 +354,18 @@ fn bad_mission_files_name_the_segment_and_field() {
         &base.replace("[aircraft]", "[aircraft]\nmin_speed_ratio = 1.3"),
         &["aircraft.min_speed_ratio", "cl_max"],
     );
+    // A segment named as a candidate blade of the outputs (issue 39, item 6): refused
+    // before any work, the reserved names listed.
+    for reserved in ["given", "Best-Fixed", "variable twist"] {
+        mission_fails(
+            &base.replace("name = \"loiter\"", &format!("name = \"{reserved}\"")),
+            &[
+                &format!("segment[{reserved}].name"),
+                "cannot name a segment",
+                "given",
+            ],
+        );
+    }
     // A name that would become a file name longer than file systems allow (issue 22, case
     // 10): refused before any work, the limit named.
     mission_fails(
