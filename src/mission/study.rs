@@ -307,16 +307,12 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
     });
     let designed_failures: Vec<Option<Failure>> =
         designed.iter().map(FuelFlight::first_failure).collect();
-    // The candidates' flights, kept: the chosen one is the best fixed blade's flight.
-    let candidates: std::sync::Mutex<Vec<(Vec<f64>, FuelFlight)>> = Default::default();
+    // A candidate best fixed blade flown through the mission (the verdict keeps the
+    // chosen one's flight).
     let fly_fixed = |blade: &crate::aero::strip::Blade| {
-        let f = flights.as_ref()?;
-        let flight = f.fly(FlownBlade::BestFixed, Some(blade));
-        let failure = flight.first_failure();
-        if let Ok(mut kept) = candidates.lock() {
-            kept.push((blade.beta.clone(), flight));
-        }
-        failure
+        flights
+            .as_ref()
+            .map(|f| f.fly(FlownBlade::BestFixed, Some(blade)))
     };
     let bounds = || {
         variable.as_ref().map_or_else(Vec::new, |v| {
@@ -349,10 +345,9 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
             reason: super::limit::explain(mission, &designs[k].segment, cd0_value, &e),
         });
     }
-    let flown = candidates.into_inner().unwrap_or_default();
     let fuel = match (&flights, variable) {
         (Some(flights), Some(variable)) => {
-            let mut f = fuel_study(flights, variable, designed, flown, &verdict);
+            let mut f = fuel_study(flights, variable, designed, &verdict);
             f.given = given
                 .as_ref()
                 .map(|b| flights.fly(FlownBlade::Given, Some(b)));
@@ -434,21 +429,18 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
 }
 
 /// The flights in fuel: the variable-twist blade's, each segment's blade's and the best
-/// fixed blade's, which the verdict flew already as a candidate (`candidates`, by blade
-/// angles) or, when it fell back to its start blade, is that segment's blade's flight.
+/// fixed blade's, which the verdict flew already (`Verdict::flight`) or, when it fell back
+/// to its start blade, is that segment's blade's flight.
 fn fuel_study(
     flights: &Flights<'_>,
     variable: FuelFlight,
     designed: Vec<FuelFlight>,
-    candidates: Vec<(Vec<f64>, FuelFlight)>,
     verdict: &Result<Verdict, NoVerdict>,
 ) -> FuelStudy {
     let best_fixed = verdict.as_ref().ok().map(|v| {
         let beta = &v.fixed.blade.beta;
-        candidates
-            .into_iter()
-            .find(|(b, _)| b == beta)
-            .map(|(_, f)| f)
+        v.flight
+            .clone()
             .or_else(|| {
                 let start = &designed[v.start_blade];
                 (flights.designs[v.start_blade].design.blade.beta == *beta).then(|| FuelFlight {

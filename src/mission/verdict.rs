@@ -39,6 +39,9 @@ pub struct Verdict {
     /// Why the best fixed blade is its start blade, not an optimised one, when it is (the
     /// optimiser failed, or its blade did not fly the mission, or it found nothing better).
     pub fallback: Option<String>,
+    /// The optimised best fixed blade's flight through the mission in fuel, as the verdict
+    /// flew it to check it (`None` without fuel, or when it fell back to its start blade).
+    pub flight: Option<FuelFlight>,
 }
 
 /// Segment time factors: `w_k t_k`, or `w_k` (one second each) when no segment is timed.
@@ -192,12 +195,13 @@ fn first_failure<'a>(
 
 /// What the verdict needs beyond the designs and the cross-evaluation: each designed
 /// blade's failure in the mission as flown (`None`: it flies), how to fly a candidate
-/// blade through the mission, and the power bounds of the mission as flown (asked for only
-/// when the best fixed blade optimised at the design points fails as flown).
+/// blade through the mission (its flight; `None` where the mission is not flown in
+/// fuel), and the power bounds of the mission as flown (asked for only when the best fixed
+/// blade optimised at the design points fails as flown).
 pub struct AsFlown<'a> {
     pub bounds: &'a (dyn Fn() -> Vec<PowerBound> + Sync),
     pub designed: &'a [Option<Failure>],
-    pub fly: &'a (dyn Fn(&crate::aero::strip::Blade) -> Option<Failure> + Sync),
+    pub fly: &'a (dyn Fn(&crate::aero::strip::Blade) -> Option<FuelFlight> + Sync),
 }
 
 /// Computes the verdict from the designs and the cross-evaluation (`cross[b * n + k]` is
@@ -291,13 +295,14 @@ pub fn verdict(
                 designs[k].segment.name
             ));
         }
-        if let Some((k, e)) = (flown.fly)(&f.blade) {
+        let flight = (flown.fly)(&f.blade);
+        if let Some((k, e)) = flight.as_ref().and_then(FuelFlight::first_failure) {
             return Err(format!(
                 "the optimised blade cannot fly the mission as flown: segment '{}' ({e})",
                 designs[k].segment.name
             ));
         }
-        Ok((f, at))
+        Ok((f, at, flight))
     };
     // Bounded at the design points; if that blade fails as flown, bounded where it is
     // flown too; else the start blade, which flies (that is how it was chosen), so that a
@@ -311,12 +316,14 @@ pub fn verdict(
         }
     });
     let mut fallback = None;
+    let mut fixed_flight = None;
     let (fixed, fixed_at) = match optimised {
-        Ok(found) => {
-            if found.0.method == multipoint::Method::Start {
+        Ok((fixed, at, flight)) => {
+            if fixed.method == multipoint::Method::Start {
                 fallback = Some("its optimiser found no blade that beats it".to_string());
             }
-            found
+            fixed_flight = flight;
+            (fixed, at)
         }
         Err(why) => {
             fallback = Some(why);
@@ -350,5 +357,6 @@ pub fn verdict(
         fixed_at,
         start_blade,
         fallback,
+        flight: fixed_flight,
     })
 }

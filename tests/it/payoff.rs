@@ -486,14 +486,16 @@ fn a_best_fixed_blade_that_falls_back_says_why() {
     let start = s.designs[v.start_blade].design.blade.beta.clone();
     let results: Vec<_> = s.cross.iter().map(|p| p.result.clone()).collect();
     let designed = vec![None; s.designs.len()];
+    let n = s.designs.len();
     let refuse = |b: &proptrade::aero::strip::Blade| {
-        (b.beta != start).then(|| {
-            (
-                0,
-                CrossFailure::AtWeight {
+        (b.beta != start).then(|| proptrade::mission::fuel::FuelFlight {
+            blade: proptrade::mission::fuel::FlownBlade::BestFixed,
+            segments: vec![
+                Err(CrossFailure::AtWeight {
                     message: "a test's refusal".into(),
-                },
-            )
+                });
+                n
+            ],
         })
     };
     let none = Vec::new;
