@@ -5,7 +5,7 @@
 use super::Mission;
 use super::flight::SegmentDesign;
 use super::mechanism_file::MechanismSpec;
-use super::mechanisms::{RowKind, Scoring, rows};
+use super::mechanisms::{MechanismFailure, RowKind, Scoring, rows};
 use super::verdict::Verdict;
 
 /// One point of an authority curve: a mechanism at one limit.
@@ -26,16 +26,18 @@ pub fn authority_curve(
     designs: &[SegmentDesign],
     verdict: &Verdict,
     scoring: Option<&Scoring<'_>>,
-) -> Result<Vec<AuthorityPoint>, String> {
+) -> Result<(Vec<AuthorityPoint>, Vec<MechanismFailure>), String> {
     let mut warm = vec![None; mission.mechanisms.len()];
     let mut out = Vec::new();
+    let mut failures = Vec::new();
     for &limit in &mission.authority {
         let specs: Vec<(MechanismSpec, f64)> = mission
             .mechanisms
             .iter()
             .map(|s| (s.clone(), limit))
             .collect();
-        for r in rows(mission, designs, verdict, &specs, &mut warm, scoring, false)? {
+        let table = rows(mission, designs, verdict, &specs, &mut warm, scoring, false)?;
+        for r in table.rows {
             if let RowKind::Mechanism(_) = r.kind {
                 out.push(AuthorityPoint {
                     mechanism: r.name,
@@ -45,8 +47,9 @@ pub fn authority_curve(
                 });
             }
         }
+        failures.extend(table.failures);
     }
-    Ok(out)
+    Ok((out, failures))
 }
 
 /// Checks `--authority`'s limits [deg]: each from 0 to the file's largest; returned in
@@ -111,10 +114,14 @@ pub fn ideal_actuation(designs: &[SegmentDesign], verdict: &Verdict) -> Vec<Idea
 }
 
 /// A study's mechanism table and authority curve, each when the mission asks for it.
-pub type OfStudy = (
-    Option<Result<Vec<super::mechanisms::MechanismRow>, String>>,
-    Option<Result<Vec<super::authority::AuthorityPoint>, String>>,
-);
+pub struct OfStudy {
+    /// The mechanism table (with `[[mechanism]]`), or why there is none.
+    pub table: Option<Result<Vec<super::mechanisms::MechanismRow>, String>>,
+    /// The authority curve (with `--authority` too), or why there is none.
+    pub authority: Option<Result<Vec<AuthorityPoint>, String>>,
+    /// The mechanisms left out of the table or of a limit of the curve, each with why.
+    pub failures: Vec<MechanismFailure>,
+}
 
 /// The mechanism table (with `[[mechanism]]`) and the authority curve (with
 /// `--authority` too) of a study with a verdict, scored as the headline is (`scoring`,
@@ -125,13 +132,27 @@ pub fn mechanisms_of_study(
     verdict: &Verdict,
     scoring: Option<&super::mechanisms::Scoring<'_>>,
 ) -> OfStudy {
+    let mut out = OfStudy {
+        table: None,
+        authority: None,
+        failures: Vec::new(),
+    };
     if mission.mechanisms.is_empty() {
-        return (None, None);
+        return out;
     }
-    let curve = (!mission.authority.is_empty())
-        .then(|| authority_curve(mission, designs, verdict, scoring));
-    (
-        Some(super::mechanisms::table(mission, designs, verdict, scoring)),
-        curve,
-    )
+    if !mission.authority.is_empty() {
+        out.authority = Some(authority_curve(mission, designs, verdict, scoring).map(
+            |(points, failed)| {
+                out.failures.extend(failed);
+                points
+            },
+        ));
+    }
+    out.table = Some(
+        super::mechanisms::table(mission, designs, verdict, scoring).map(|t| {
+            out.failures.splice(0..0, t.failures);
+            t.rows
+        }),
+    );
+    out
 }

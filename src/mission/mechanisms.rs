@@ -87,6 +87,24 @@ pub struct MechanismRow {
     pub net_saving: Option<f64>,
 }
 
+/// The mechanism table's rows (the best fixed blade, each mechanism that could be designed
+/// and flown, the ideal) and the mechanisms that could not, each with why.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Table {
+    pub rows: Vec<MechanismRow>,
+    pub failures: Vec<MechanismFailure>,
+}
+
+/// A mechanism left out of its table: it could not be designed, or its design cannot fly
+/// the mission.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MechanismFailure {
+    pub name: String,
+    /// Its authority there [rad].
+    pub limit: f64,
+    pub reason: String,
+}
+
 /// How the table scores its rows. With a payoff (some segment timed and flown at a
 /// thrust), as the headline does: every row flown through the mission's steps
 /// (`fuel::Flights`, with the engine's limits), in the payoff's measure (fuel with an sfc,
@@ -110,7 +128,7 @@ pub fn table(
     designs: &[SegmentDesign],
     verdict: &Verdict,
     scoring: Option<&Scoring<'_>>,
-) -> Result<Vec<MechanismRow>, String> {
+) -> Result<Table, String> {
     let specs: Vec<(MechanismSpec, f64)> = mission
         .mechanisms
         .iter()
@@ -149,7 +167,7 @@ pub fn rows(
     warm: &mut [Option<MechanismDesign>],
     scoring: Option<&Scoring<'_>>,
     break_even: bool,
-) -> Result<Vec<MechanismRow>, String> {
+) -> Result<Table, String> {
     let factors = &verdict.factors;
     let design_factors = super::verdict::design_factors(designs, factors, mission.objective);
     let points = design_points(designs, &design_factors);
@@ -322,7 +340,8 @@ pub fn rows(
             };
             let design = best_mechanism_settled(&points, fixed, &mechanism, warm.as_ref())
                 .map_err(|e| format!("mechanism '{}': {e}", spec.name))?;
-            let flown = at_design_points_of(designs, &design);
+            let flown = at_design_points_of(designs, &design)
+                .map_err(|e| format!("mechanism '{}' cannot fly {e}", spec.name))?;
             let lost = at_design_points(&flown)
                 .ok_or_else(|| format!("mechanism '{}' does not fly every segment", spec.name))?
                 .lost;
@@ -362,8 +381,20 @@ pub fn rows(
             Ok((design, flown, figures, payback))
         })
         .collect();
+    let mut failures = Vec::new();
     for (((spec, limit), found), slot) in specs.iter().zip(found).zip(warm.iter_mut()) {
-        let (design, flown, figures, payback) = found?;
+        // A mechanism that cannot be designed or flown is its own row's failure.
+        let (design, flown, figures, payback) = match found {
+            Ok(f) => f,
+            Err(reason) => {
+                failures.push(MechanismFailure {
+                    name: spec.name.clone(),
+                    limit: *limit,
+                    reason,
+                });
+                continue;
+            }
+        };
         let mut r = row(
             spec.name.clone(),
             RowKind::Mechanism(spec.kind.clone()),
@@ -397,32 +428,38 @@ pub fn rows(
         ideal.net_saving = s.payoff.mechanism.map(|m| m.net_saving);
     }
     out.push(ideal);
-    Ok(out)
+    Ok(Table {
+        rows: out,
+        failures,
+    })
 }
 
-/// A mechanism's design flown at each design point (`None` where it cannot be), its flap's
-/// drag included.
+/// A mechanism's design flown at each design point, its flap's drag included; `Err` at the
+/// first segment it cannot fly, naming it and why.
 fn at_design_points_of(
     designs: &[SegmentDesign],
     design: &MechanismDesign,
-) -> Vec<Option<CrossValues>> {
+) -> Result<Vec<Option<CrossValues>>, String> {
     designs
         .iter()
         .enumerate()
         .zip(&design.blades)
         .zip(&design.shifts)
-        .map(|(((k, d), b), &s)| match design.extra_drag.get(k) {
-            // A flap: flown with its drag at that segment.
-            Some(extra) => super::flight::fly_at_near(
-                &d.model.with_extra_drag(extra),
-                d.target,
-                d.flight,
-                d.available_power,
-                b,
-                Some(s),
-            )
-            .ok(),
-            None => fly_near(d, b, Some(s)).ok(),
+        .map(|(((k, d), b), &s)| {
+            match design.extra_drag.get(k) {
+                // A flap: flown with its drag at that segment.
+                Some(extra) => super::flight::fly_at_near(
+                    &d.model.with_extra_drag(extra),
+                    d.target,
+                    d.flight,
+                    d.available_power,
+                    b,
+                    Some(s),
+                ),
+                None => fly_near(d, b, Some(s)),
+            }
+            .map(Some)
+            .map_err(|e| format!("at segment '{}' (its design point): {e}", d.segment.name))
         })
         .collect()
 }

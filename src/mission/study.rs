@@ -76,6 +76,11 @@ pub struct Study {
     pub mechanisms: Option<Result<Vec<super::mechanisms::MechanismRow>, String>>,
     /// Every mechanism at each `--authority` limit, when asked for.
     pub authority: Option<Result<Vec<super::authority::AuthorityPoint>, String>>,
+    /// The mechanisms left out of the mechanism table or of a limit of the authority
+    /// curve: they could not be designed, or cannot fly the mission; each with why.
+    pub mechanism_failures: Vec<super::mechanisms::MechanismFailure>,
+    /// The file's mechanisms' names, in order.
+    pub mechanism_names: Vec<String>,
     /// The blades' off-design maps, when asked for (`mission::maps`).
     pub maps: Option<Vec<super::maps::BladeMap>>,
 }
@@ -138,11 +143,10 @@ impl Study {
 
     /// The name of mechanism `i` of the file (`[[mechanism]]`).
     pub fn mechanism_name(&self, i: usize) -> String {
-        self.mechanisms
-            .as_ref()
-            .and_then(|m| m.as_ref().ok())
-            .and_then(|rows| rows.get(i + 1))
-            .map_or_else(|| format!("mechanism {}", i + 1), |r| r.name.clone())
+        self.mechanism_names
+            .get(i)
+            .cloned()
+            .unwrap_or_else(|| format!("mechanism {}", i + 1))
     }
 
     /// The cross point of `blade` at `segment`.
@@ -404,13 +408,19 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
             variable_twist: totals(FlownBlade::VariableTwist)?,
         })
     });
-    let (mechanisms, authority) = match &verdict {
+    let of = match &verdict {
         Ok(v) => super::authority::mechanisms_of_study(mission, &designs, v, scoring.as_ref()),
-        Err(_) => (None, None),
+        Err(_) => super::authority::OfStudy {
+            table: None,
+            authority: None,
+            failures: Vec::new(),
+        },
     };
     Ok(Study {
-        mechanisms,
-        authority,
+        mechanisms: of.table,
+        authority: of.authority,
+        mechanism_failures: of.failures,
+        mechanism_names: mission.mechanisms.iter().map(|m| m.name.clone()).collect(),
         maps: None,
         warnings,
         name: mission.name.clone(),

@@ -701,3 +701,40 @@ fn camber_flap_blades_round_trip() {
         "{err}"
     );
 }
+
+/// A mechanism that cannot fly the mission is its own row's failure, not the table's
+/// (issue 39, item 4): on the ISR patrol with a 650 hp engine every mechanism's design
+/// needs a little more than the engine at the climb, so each is left out with the segment
+/// and the engine's power named, while the bounds stay and are the headline's.
+#[test]
+fn a_mechanism_that_cannot_fly_is_its_own_rows_failure() {
+    let isr = std::fs::read_to_string(root().join("missions/tbm850-isr-patrol.toml")).unwrap();
+    let text = isr.replace("max_power = \"850 hp\"", "max_power = \"650 hp\"");
+    let (_dir, path) = mission_in_tempdir(&text);
+    let json = run_json(&["mission", path.to_str().unwrap(), "--format", "json"]);
+    let failures = json["mechanism_failures"].as_array().unwrap();
+    assert!(!failures.is_empty(), "{json}");
+    for f in failures {
+        let why = f["reason"].as_str().unwrap();
+        assert!(why.contains("'climb'") && why.contains("650.0"), "{why}");
+    }
+    let rows = json["mechanisms"].as_array().unwrap();
+    let energy = json["energy"].as_array().unwrap();
+    let fuel = |blade: &str| {
+        num(
+            energy.iter().find(|e| e["blade"] == blade).unwrap(),
+            "fuel_kg",
+        )
+    };
+    let fixed = num(row(rows, "best fixed blade"), "fuel_kg");
+    assert!((fixed - fuel("best fixed")).abs() <= 1e-9 * fixed);
+    let ideal = num(row(rows, "ideal variable twist"), "fuel_kg");
+    assert!((ideal - fuel("variable twist")).abs() <= 1e-9 * ideal);
+    assert_eq!(
+        rows.len() + failures.len(),
+        5,
+        "every mechanism is a row or a failure"
+    );
+    let o = run(&["mission", path.to_str().unwrap()]);
+    assert!(String::from_utf8_lossy(&o.stdout).contains("left out: root torsion"));
+}

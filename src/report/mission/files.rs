@@ -367,6 +367,10 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
             "\n{}.\n",
             super::mechanisms::settings_note(study).trim()
         ));
+        let left_out = super::mechanisms::failures_text(study);
+        if !left_out.is_empty() {
+            s.push_str(&format!("\n```\n{left_out}```\n"));
+        }
         s.push_str("\nEvery setting per segment, with its pitch, thrust and power there: `mechanism_segments.csv`.\n");
     }
     if let Some(a) = super::mechanisms::authority_table(study) {

@@ -27,6 +27,8 @@ pub struct JsonSummary {
     /// The mechanisms (`[[mechanism]]`) against the best fixed blade and the ideal.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub mechanisms: Vec<super::mechanisms::JsonMechanism>,
+    /// The mechanisms left out of `mechanisms` or of a limit of `authority`, each with why.
+    pub mechanism_failures: Vec<super::mechanisms::JsonMechanismFailure>,
     /// Why the mechanisms could not be designed, if so.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub no_mechanisms: Option<String>,
@@ -128,6 +130,7 @@ pub fn json_summary(study: &Study, rows: &Rows) -> JsonSummary {
         no_verdict: study.verdict.as_ref().err().map(ToString::to_string),
         warnings: study.warnings.iter().map(ToString::to_string).collect(),
         mechanisms: super::mechanisms::json(study),
+        mechanism_failures: super::mechanisms::failures_json(study),
         no_mechanisms: super::mechanisms::failure(study),
         authority: super::mechanisms::authority_json(study),
         actuation: super::actuation::json(study),

@@ -89,6 +89,44 @@ pub fn json(study: &Study) -> Vec<JsonMechanism> {
     })
 }
 
+/// A mechanism left out of the table, as JSON `mechanism_failures` gives it.
+#[derive(Debug, Clone, Serialize)]
+pub struct JsonMechanismFailure {
+    pub name: String,
+    pub limit_deg: f64,
+    pub reason: String,
+}
+
+/// JSON `mechanism_failures`: the mechanisms left out of the table or of a limit of the
+/// authority curve, each with why.
+pub fn failures_json(study: &Study) -> Vec<JsonMechanismFailure> {
+    study
+        .mechanism_failures
+        .iter()
+        .map(|f| JsonMechanismFailure {
+            name: f.name.clone(),
+            limit_deg: f.limit.to_degrees(),
+            reason: f.reason.clone(),
+        })
+        .collect()
+}
+
+/// The lines that say which mechanisms are left out and why (empty when none is).
+pub fn failures_text(study: &Study) -> String {
+    study
+        .mechanism_failures
+        .iter()
+        .map(|f| {
+            format!(
+                "  left out: {} at {:.2} deg: {}\n",
+                f.name,
+                f.limit.to_degrees(),
+                f.reason
+            )
+        })
+        .collect()
+}
+
 /// Why the mechanisms could not be designed, if so.
 pub fn failure(study: &Study) -> Option<String> {
     study.mechanisms.as_ref()?.as_ref().err().cloned()
@@ -304,10 +342,11 @@ pub fn text(study: &Study, units: crate::units::UnitSystem) -> String {
         return String::new();
     };
     format!(
-        "\nMechanisms, designed at the design points: {} (lost at design pts: the paper's lost energy there)\n{}{}\n  (every setting per segment: mechanism_segments.csv of --out, or --format json)\n",
+        "\nMechanisms, designed at the design points: {} (lost at design pts: the paper's lost energy there)\n{}{}\n{}  (every setting per segment: mechanism_segments.csv of --out, or --format json)\n",
         saving_of(study),
         t.render(),
-        settings_note(study)
+        settings_note(study),
+        failures_text(study)
     ) + &authority_text(study)
 }
 
