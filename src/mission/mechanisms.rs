@@ -85,6 +85,8 @@ pub struct MechanismRow {
     pub break_even_mass: Option<f64>,
     /// The saving [kg of fuel, or J] less what the file's `mass` costs, when given.
     pub net_saving: Option<f64>,
+    /// Why the row cannot fly the mission with the file's `mass`, when it cannot.
+    pub net_saving_failure: Option<String>,
 }
 
 /// The mechanism table's rows (the best fixed blade, each mechanism that could be designed
@@ -312,6 +314,7 @@ pub fn rows(
             iterations,
             break_even_mass: None,
             net_saving: None,
+            net_saving_failure: None,
         }
     };
     let fixed_blades = vec![fixed.blade.clone(); n];
@@ -407,6 +410,7 @@ pub fn rows(
             design.iterations,
         );
         (r.break_even_mass, r.net_saving) = (payback.break_even, payback.net_saving);
+        r.net_saving_failure = payback.net_saving_failure;
         out.push(r);
         *slot = Some(design);
     }
@@ -426,6 +430,7 @@ pub fn rows(
     if let Some(s) = scoring.filter(|_| break_even) {
         ideal.break_even_mass = s.payoff.break_even.as_ref().ok().map(|b| b.mass);
         ideal.net_saving = s.payoff.mechanism.map(|m| m.net_saving);
+        ideal.net_saving_failure = s.payoff.mechanism_failure.clone();
     }
     out.push(ideal);
     Ok(Table {

@@ -79,6 +79,8 @@ pub struct Payoff {
     pub break_even: Result<BreakEven, NoBreakEven>,
     /// With the mechanism mass the file gives (`[variable_twist] mass`).
     pub mechanism: Option<WithMechanism>,
+    /// Why the variable-twist blade cannot fly the mission with that mass, when it cannot.
+    pub mechanism_failure: Option<String>,
 }
 
 /// Percent of `of`; 0 when `of` is not positive.
@@ -165,7 +167,9 @@ impl Candidate<'_> {
         let with = if mass == 0.0 {
             self.total
         } else {
-            self.heavier(flights, measure, mass)?
+            self.heavier(flights, measure, mass).map_err(|e| {
+                format!("it cannot fly the mission {mass:.1} kg heavier: at segment {e}")
+            })?
         };
         Ok(WithMechanism {
             mass,
@@ -192,11 +196,10 @@ impl Payoff {
             total: variable.total,
         };
         let break_even = candidate.break_even(flights, measure, fixed.total, None);
-        let mechanism = mechanism_mass.and_then(|mass| {
-            candidate
-                .with_mass(flights, measure, fixed.total, mass)
-                .ok()
-        });
+        let with_mass =
+            mechanism_mass.map(|mass| candidate.with_mass(flights, measure, fixed.total, mass));
+        let mechanism = with_mass.clone().and_then(Result::ok);
+        let mechanism_failure = with_mass.and_then(Result::err);
         Self {
             measure,
             best_fixed: fixed.total,
@@ -207,15 +210,18 @@ impl Payoff {
             shaft_energy_saving_percent: percent(fixed.shaft - variable.shaft, fixed.shaft),
             break_even,
             mechanism,
+            mechanism_failure,
         }
     }
 }
 
 /// A row's break-even mass and its net saving with its own mass, from full flights.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Default)]
 pub struct Payback {
     pub break_even: Option<f64>,
     pub net_saving: Option<f64>,
+    /// Why the candidate cannot fly the mission with its own mass, when it cannot.
+    pub net_saving_failure: Option<String>,
 }
 
 impl Payback {
@@ -230,17 +236,17 @@ impl Payback {
         mass: Option<f64>,
         cost_per_kg: Option<f64>,
     ) -> Self {
+        let with = mass.map(|m| candidate.with_mass(flights, measure, fixed_total, m));
         Self {
             break_even: candidate
                 .break_even(flights, measure, fixed_total, cost_per_kg)
                 .ok()
                 .map(|b| b.mass),
-            net_saving: mass.and_then(|m| {
-                candidate
-                    .with_mass(flights, measure, fixed_total, m)
-                    .ok()
-                    .map(|w| w.net_saving)
-            }),
+            net_saving: with
+                .as_ref()
+                .and_then(|w| w.as_ref().ok())
+                .map(|w| w.net_saving),
+            net_saving_failure: with.and_then(Result::err),
         }
     }
 }

@@ -81,6 +81,8 @@ pub struct Study {
     pub mechanism_failures: Vec<super::mechanisms::MechanismFailure>,
     /// The file's mechanisms' names, in order.
     pub mechanism_names: Vec<String>,
+    /// The variable-twist mechanism's mass the file gives (`[variable_twist] mass`) [kg].
+    pub variable_twist_mass: Option<f64>,
     /// The blades' off-design maps, when asked for (`mission::maps`).
     pub maps: Option<Vec<super::maps::BladeMap>>,
 }
@@ -421,6 +423,7 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         authority: of.authority,
         mechanism_failures: of.failures,
         mechanism_names: mission.mechanisms.iter().map(|m| m.name.clone()).collect(),
+        variable_twist_mass: mission.variable_twist_mass,
         maps: None,
         warnings,
         name: mission.name.clone(),

@@ -529,3 +529,36 @@ fn a_best_fixed_blade_that_falls_back_says_why() {
         serde_json::to_value(proptrade::report::mission::json::json_summary(&s, &rows)).unwrap();
     assert_eq!(json["verdict"]["best_fixed_fallback"], why.as_str());
 }
+
+/// Issue 39, item 2: a variable-twist mechanism heavier than the engine can lift is said,
+/// not dropped. On the ISR patrol with a 652 hp engine, variable twist 16.5 kg heavier needs
+/// more than the engine at the climb: the answer says that it does not pay off and why (the
+/// segment and the engine's power), JSON gives the reason, and the ideal row of the
+/// mechanism table says the same.
+#[test]
+fn a_mechanism_too_heavy_for_the_engine_is_said() {
+    let text = std::fs::read_to_string(root().join("missions/tbm850-isr-patrol.toml"))
+        .unwrap()
+        .replace("max_power = \"850 hp\"", "max_power = \"652 hp\"")
+        + "\n[variable_twist]\nmass = \"16.5 kg\"\n";
+    let (_dir, path) = mission_in_tempdir(&text);
+    let o = run(&["mission", path.to_str().unwrap()]);
+    assert!(o.status.success());
+    let out = String::from_utf8_lossy(&o.stdout);
+    let answer: String = out.lines().take(10).collect::<Vec<_>>().join(" ");
+    assert!(
+        answer.contains("variable twist does not pay off") && answer.contains("climb"),
+        "{answer}"
+    );
+    assert!(
+        out.contains("ideal variable twist with its 16.5 kg: no net saving"),
+        "{out}"
+    );
+    let json = run_json(&["mission", path.to_str().unwrap(), "--format", "json"]);
+    let why = json["verdict"]["mechanism_failure"].as_str().unwrap();
+    assert!(
+        why.contains("16.5 kg heavier") && why.contains("652.0 hp"),
+        "{why}"
+    );
+    assert!(json["verdict"]["net_fuel_saving_kg"].is_null());
+}

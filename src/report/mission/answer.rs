@@ -135,6 +135,12 @@ pub fn answer_lines(study: &Study, units: UnitSystem) -> Vec<String> {
                     mass(m.mass, units)
                 ));
             }
+            if let (Some(why), Some(m)) = (&p.mechanism_failure, study.variable_twist_mass) {
+                lines.push(format!(
+                    "With the mission's {} mechanism ([variable_twist] mass), variable twist does not pay off: {why}.",
+                    mass(m, units)
+                ));
+            }
             lines.push(format!(
                 "Lost energy, the paper's measure (each segment at its design point's fixed weight): variable twist saves {}.",
                 lost

@@ -75,6 +75,9 @@ pub struct JsonVerdict {
     /// The mission file's mechanism mass and the net saving with it.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub mechanism_mass_kg: Option<f64>,
+    /// Why variable twist cannot fly the mission with that mechanism's mass, when it cannot.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mechanism_failure: Option<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub net_fuel_saving_kg: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -153,6 +156,7 @@ pub fn json_summary(study: &Study, rows: &Rows) -> JsonSummary {
                 .and_then(|p| p.break_even.as_ref().err())
                 .map(ToString::to_string),
             mechanism_mass_kg: payoff.and_then(|p| p.mechanism).map(|m| m.mass),
+            mechanism_failure: payoff.and_then(|p| p.mechanism_failure.clone()),
             net_fuel_saving_kg: in_fuel.and_then(|p| p.mechanism).map(|m| m.net_saving),
             net_shaft_energy_saving_j: in_energy.and_then(|p| p.mechanism).map(|m| m.net_saving),
             variable_twist_loss_j: v.variable_twist_loss,

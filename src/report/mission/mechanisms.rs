@@ -111,20 +111,26 @@ pub fn failures_json(study: &Study) -> Vec<JsonMechanismFailure> {
         .collect()
 }
 
-/// The lines that say which mechanisms are left out and why (empty when none is).
+/// The lines that say which mechanisms are left out and why, and which cannot fly the
+/// mission with their own mass (empty when none is).
 pub fn failures_text(study: &Study) -> String {
-    study
-        .mechanism_failures
-        .iter()
-        .map(|f| {
-            format!(
-                "  left out: {} at {:.2} deg: {}\n",
-                f.name,
-                f.limit.to_degrees(),
-                f.reason
-            )
-        })
-        .collect()
+    let left_out = study.mechanism_failures.iter().map(|f| {
+        format!(
+            "  left out: {} at {:.2} deg: {}\n",
+            f.name,
+            f.limit.to_degrees(),
+            f.reason
+        )
+    });
+    let too_heavy = rows(study).into_iter().flatten().filter_map(|r| {
+        let why = r.net_saving_failure.as_ref()?;
+        Some(format!(
+            "  {} with its {:.1} kg: no net saving, {why}\n",
+            r.name,
+            r.mass.unwrap_or(0.0)
+        ))
+    });
+    left_out.chain(too_heavy).collect()
 }
 
 /// Why the mechanisms could not be designed, if so.
