@@ -233,7 +233,72 @@ fn modes(r: &TableReader<'_>, hub: f64) -> Result<Vec<ModeShape>, InputError> {
     if shapes.is_empty() {
         return Err(r.missing("modes (or [[mechanism.mode]] tables)"));
     }
+    // Each mode is a field of its own, named as the file gives it.
+    let mut labels: Vec<String> = match r.value("modes") {
+        Some(Value::Array(names)) => (0..names.len()).map(|k| format!("modes[{k}]")).collect(),
+        _ => Vec::new(),
+    };
+    let tables = shapes.len() - labels.len();
+    labels.extend((0..tables).map(|k| format!("mode[{k}]")));
+    if let Some((k, before)) = first_dependent(&shapes, hub) {
+        return Err(r.invalid(
+            &labels[k],
+            format!(
+                "is a combination of {} (the modes must be linearly independent: a dependent mode adds no way to move the blade, and its own limit would add authority the mechanism does not have)",
+                before
+                    .iter()
+                    .map(|&j| labels[j].as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        ));
+    }
     Ok(shapes)
+}
+
+/// The first mode that is a linear combination of the modes before it, with the modes it
+/// depends on: the modes sampled at 201 points over the blade, mode `k` dependent where
+/// its part orthogonal to the modes before it (Gram-Schmidt, twice for round-off) is below
+/// 1e-9 of its own size.
+fn first_dependent(shapes: &[ModeShape], hub: f64) -> Option<(usize, Vec<usize>)> {
+    let n = 201;
+    let sample = |m: &ModeShape| -> Vec<f64> {
+        (0..n)
+            .map(|i| m.at(hub + (1.0 - hub) * i as f64 / (n - 1) as f64, hub))
+            .collect()
+    };
+    let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+    let mut basis: Vec<Vec<f64>> = Vec::new();
+    for (k, m) in shapes.iter().enumerate() {
+        let v = sample(m);
+        let size = dot(&v, &v).sqrt();
+        let mut rest = v.clone();
+        for _ in 0..2 {
+            for b in &basis {
+                let c = dot(&rest, b);
+                for (r, bi) in rest.iter_mut().zip(b) {
+                    *r -= c * bi;
+                }
+            }
+        }
+        let left = dot(&rest, &rest).sqrt();
+        if left <= 1e-9 * size.max(f64::MIN_POSITIVE) {
+            // The modes before it that it leans on.
+            let before: Vec<usize> = (0..k)
+                .filter(|&j| dot(&sample(&shapes[j]), &v).abs() > 1e-12 * size)
+                .collect();
+            return Some((
+                k,
+                if before.is_empty() {
+                    (0..k).collect()
+                } else {
+                    before
+                },
+            ));
+        }
+        basis.push(rest.iter().map(|r| r / left).collect());
+    }
+    None
 }
 
 /// A tabulated mode, scaled so that its largest magnitude on the blade (`hub <= x <= 1`)

@@ -738,3 +738,36 @@ fn a_mechanism_that_cannot_fly_is_its_own_rows_failure() {
     let o = run(&["mission", path.to_str().unwrap()]);
     assert!(String::from_utf8_lossy(&o.stdout).contains("left out: root torsion"));
 }
+
+/// Issue 39, item 5: linearly dependent twist modes are refused, naming them (two linear
+/// modes with a 2 deg limit would move the blade by 4 deg); a linear and a quadratic mode,
+/// and a tabulated mode that is not a multiple of them, are independent and accepted.
+#[test]
+fn dependent_twist_modes_are_refused() {
+    let refused = |modes: &str, extra: &str| {
+        let text = tbm_with(&format!(
+            "[[mechanism]]\nname = \"m\"\nkind = \"twist-modes\"\nmodes = {modes}\nlimit = \"2 deg\"\n{extra}"
+        ));
+        let (_dir, path) = mission_in_tempdir(&text);
+        let o = run(&["mission", path.to_str().unwrap()]);
+        (
+            o.status.code(),
+            String::from_utf8_lossy(&o.stderr).to_string(),
+        )
+    };
+    let (code, err) = refused("[\"linear\", \"linear\"]", "");
+    assert_eq!(code, Some(2), "{err}");
+    assert!(
+        err.contains("modes[1]") && err.contains("combination of modes[0]"),
+        "{err}"
+    );
+    // A table that is the linear mode scaled (it is scaled to 1 anyway) depends on it too.
+    let (code, err) = refused(
+        "[\"linear\"]",
+        "[[mechanism.mode]]\nx = [0.2, 1.0]\nshape = [2.0, 0.0]\n",
+    );
+    assert_eq!(code, Some(2), "{err}");
+    assert!(err.contains("mode[0]") && err.contains("modes[0]"), "{err}");
+    let (code, err) = refused("[\"linear\", \"quadratic\"]", "");
+    assert_eq!(code, Some(0), "{err}");
+}

@@ -228,17 +228,8 @@ fn cross_evaluation_does_not_depend_on_the_thread_count() {
 
 #[test]
 fn mission_command_writes_tables_plots_and_json() {
-    let dir = tempfile::tempdir().unwrap();
-    let out = dir.path().join("study");
     let mission = root().join("missions/tbm850-loiter-dash.toml");
-    let v = run_json(&[
-        "mission",
-        mission.to_str().unwrap(),
-        "--format",
-        "json",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let (_dir, out, v) = crate::common::mission_with_out(&mission);
     for s in v["segments"].as_array().unwrap() {
         for key in [
             "name",
