@@ -203,6 +203,22 @@ pub fn from_table(
         &segments.iter().map(|s| s.name.clone()).collect::<Vec<_>>(),
     )?;
     let mechanisms = super::mechanism_file::read(table.get("mechanism"), propeller.hub_ratio)?;
+    // A mechanism's mass enters the mission through the aircraft's weight only: without an
+    // aircraft it would be ignored, so it is refused.
+    if aircraft.is_none() {
+        let needs = |field: String| {
+            InputError::field(
+                &field,
+                "a mass needs an [aircraft] (its weight carries it through the mission); add one, or remove the mass".into(),
+            )
+        };
+        if variable_twist_mass.is_some() {
+            return Err(needs("variable_twist.mass".into()));
+        }
+        if let Some(i) = mechanisms.iter().position(|m| m.mass.is_some()) {
+            return Err(needs(format!("mechanism[{i}].mass")));
+        }
+    }
     Ok(Mission {
         name,
         mechanisms,

@@ -345,6 +345,22 @@ fn bad_mission_files_name_the_segment_and_field() {
         &base.replace("[aircraft]", "[aircraft]\nmin_speed_ratio = 1.3"),
         &["aircraft.min_speed_ratio", "cl_max"],
     );
+    // A mechanism mass without an aircraft to carry it (issue 39, item 7): refused, not
+    // ignored. The bundled Beech mission has no [aircraft]; its propeller path is made
+    // absolute, since the file is copied elsewhere.
+    let without_aircraft =
+        std::fs::read_to_string(root().join("missions/beech1900d-takeoff-climb-cruise.toml"))
+            .unwrap();
+    assert!(!without_aircraft.contains("[aircraft]"));
+    let beech_props = root().join("missions/props");
+    let with_mass = format!(
+        "{}\n[variable_twist]\nmass = \"10 kg\"\n",
+        without_aircraft.replace(
+            "propeller = \"props/",
+            &format!("propeller = \"{}/", beech_props.display())
+        )
+    );
+    mission_fails(&with_mass, &["variable_twist.mass", "[aircraft]"]);
     // A segment named as a candidate blade of the outputs (issue 39, item 6): refused
     // before any work, the reserved names listed.
     for reserved in ["given", "Best-Fixed", "variable twist"] {
