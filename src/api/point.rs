@@ -210,6 +210,28 @@ pub fn analyze(propeller: &Propeller, request: &AnalyzeRequest) -> Result<Analys
         }
         None => (model.settled_for(&blade.beta, 0.0)?, blade),
     };
+    // Re-pitched, every station must still hold a blade angle (as files and optima do).
+    let limit = propeller::MAX_BLADE_ANGLE_DEG.to_radians();
+    if let Some((x, b)) = std::iter::once((propeller.hub_ratio, blade.beta_hub))
+        .chain(blade.x.iter().copied().zip(blade.beta.iter().copied()))
+        .find(|(_, b)| b.abs() > limit)
+    {
+        let field = if request.pitch.pitch.is_some() {
+            "--pitch"
+        } else {
+            "pitch"
+        };
+        return Err(InputError::field(
+            field,
+            format!(
+                "turns the blade to {:.1} deg at x = {x:.4}: blade angles must be within +-{} deg at every station (the blade's twist is {:.1} deg from hub to tip)",
+                b.to_degrees(),
+                propeller::MAX_BLADE_ANGLE_DEG,
+                blade.total_twist().to_degrees()
+            ),
+        )
+        .into());
+    }
     Ok(Analysis {
         propeller: propeller.name.clone(),
         performance: BladePerformance::evaluate(&model, &blade),

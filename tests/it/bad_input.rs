@@ -1,7 +1,7 @@
 //! Bad input through the binary: exit code 2, a one-line message that names the problem,
 //! no panic, and nothing on stdout that looks like a result.
 
-use crate::common::{beech_path, run};
+use crate::common::{beech_path, root, run};
 
 /// The bundled Beech blade: every case below edits one line of it.
 fn prop() -> String {
@@ -282,4 +282,32 @@ fn an_optimum_beyond_ninety_degrees_is_refused() {
             "{prop}: {stderr}"
         );
     }
+}
+
+/// Issue 39, item 8: a pitch that turns some station beyond 90 deg is refused, as files and
+/// optima refuse such angles: the TBM blade at `--pitch "80 deg"` would hold 111 deg at its
+/// hub (41 deg of twist above the 0.75 station's 80). At 40 deg every station holds.
+#[test]
+fn a_pitch_beyond_a_blade_angle_is_refused() {
+    let prop = root().join("missions/props/tbm850.toml");
+    let at = |pitch: &str| {
+        run(&[
+            "analyze",
+            prop.to_str().unwrap(),
+            "-J",
+            "1",
+            "--rpm",
+            "1500",
+            "--pitch",
+            pitch,
+        ])
+    };
+    let o = at("80 deg");
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("--pitch") && err.contains("111.1 deg") && err.contains("90 deg"),
+        "{err}"
+    );
+    assert!(at("40 deg").status.success());
 }
