@@ -12,7 +12,7 @@
 use super::flight::{CrossValues, SegmentDesign, fly_near, lost_power};
 use super::fuel::{Flights, Flown, FlownBlade, FuelFlight};
 use super::mechanism_file::{MechanismKind, MechanismSpec};
-use super::payoff::{Candidate, Measure, Payback, Payoff, Totals};
+use super::payoff::{Candidate, Payback, Payoff, Totals};
 use super::verdict::{Verdict, design_points};
 use super::{Mission, MissionObjective};
 use crate::aero::strip::Blade;
@@ -214,18 +214,16 @@ pub fn rows(
             total,
         })
     };
-    // As flown (with a scoring): the flight's totals.
-    let as_flown = |flight: &FuelFlight, lost: f64| -> Result<Figures, String> {
-        let p = scoring
-            .map(|s| s.payoff)
-            .expect("flown only with a scoring");
+    // As flown (with a scoring `s`): the flight's totals.
+    let as_flown = |s: &Scoring<'_>, flight: &FuelFlight, lost: f64| -> Result<Figures, String> {
+        let p = s.payoff;
         let shaft = flight.total(|s| s.shaft_energy);
         let fuel = flight.fuel();
-        let total = match p.measure {
-            Measure::Fuel => fuel,
-            Measure::ShaftEnergy => shaft,
-        };
-        match (total, shaft, flight.first_failure()) {
+        match (
+            super::payoff::total(flight, p.measure),
+            shaft,
+            flight.first_failure(),
+        ) {
             (Some(total), Some(shaft), _) => Ok(Figures {
                 lost,
                 shaft,
@@ -345,14 +343,11 @@ pub fn rows(
                 .map_err(|e| format!("mechanism '{}': {e}", spec.name))?;
             let flown = at_design_points_of(designs, &design)
                 .map_err(|e| format!("mechanism '{}' cannot fly {e}", spec.name))?;
-            let lost = at_design_points(&flown)
-                .ok_or_else(|| format!("mechanism '{}' does not fly every segment", spec.name))?
-                .lost;
+            let at_points = at_design_points(&flown)
+                .ok_or_else(|| format!("mechanism '{}' does not fly every segment", spec.name))?;
+            let lost = at_points.lost;
             let (figures, payback) = match scoring {
-                None => (
-                    at_design_points(&flown).expect("flies every segment (checked above)"),
-                    Payback::default(),
-                ),
+                None => (at_points, Payback::default()),
                 Some(s) => {
                     let which = FlownBlade::Mechanism(i);
                     let flown_settings = Flown::Settings {
@@ -360,7 +355,7 @@ pub fn rows(
                         extra_drag: &design.extra_drag,
                     };
                     let flight = s.flights.fly_flown(which, &flown_settings, 0.0);
-                    let figures = as_flown(&flight, lost)
+                    let figures = as_flown(s, &flight, lost)
                         .map_err(|e| format!("mechanism '{}' {e}", spec.name))?;
                     let payback = if break_even {
                         Payback::of(

@@ -89,7 +89,7 @@ fn percent(part: f64, of: f64) -> f64 {
 }
 
 /// The mission total of a flight in `measure` (`None` if it cannot fly the mission).
-fn total(flight: &FuelFlight, measure: Measure) -> Option<f64> {
+pub(super) fn total(flight: &FuelFlight, measure: Measure) -> Option<f64> {
     match measure {
         Measure::Fuel => flight.fuel(),
         Measure::ShaftEnergy => flight.total(|s| s.shaft_energy),
