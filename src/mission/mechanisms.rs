@@ -16,7 +16,9 @@ use super::payoff::{Candidate, Payback, Payoff, Totals};
 use super::verdict::{Verdict, design_points};
 use super::{Mission, MissionObjective};
 use crate::aero::strip::Blade;
-use crate::optimize::multipoint::{AT_LIMIT, Mechanism, MechanismDesign, best_mechanism_settled};
+use crate::optimize::multipoint::{
+    AT_LIMIT, Mechanism, MechanismDesign, ProjectedNewton, best_mechanism_settled,
+};
 use rayon::prelude::*;
 
 /// What a row of the mechanism table is.
@@ -339,7 +341,13 @@ pub fn rows(
                 actuation: super::mechanism_file::actuation(spec, designs),
                 limit: *limit,
             };
-            let design = best_mechanism_settled(&points, fixed, &mechanism, warm.as_ref())
+            let design = best_mechanism_settled(
+                &points,
+                fixed,
+                &mechanism,
+                warm.as_ref(),
+                &ProjectedNewton::default(),
+            )
                 .map_err(|e| format!("mechanism '{}': {e}", spec.name))?;
             let flown = at_design_points_of(designs, &design)
                 .map_err(|e| format!("mechanism '{}' cannot fly {e}", spec.name))?;

@@ -326,6 +326,7 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         })
     };
     let as_flown = AsFlown {
+        solver: &crate::optimize::multipoint::ProjectedNewton::default(),
         bounds: &bounds,
         designed: &designed_failures,
         fly: &fly_fixed,

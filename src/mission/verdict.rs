@@ -199,6 +199,8 @@ fn first_failure<'a>(
 /// fuel), and the power bounds of the mission as flown (asked for only when the best fixed
 /// blade optimised at the design points fails as flown).
 pub struct AsFlown<'a> {
+    /// The best fixed blade's solver (`multipoint::ProjectedNewton::default()`).
+    pub solver: &'a dyn multipoint::Solver,
     pub bounds: &'a (dyn Fn() -> Vec<PowerBound> + Sync),
     pub designed: &'a [Option<Failure>],
     pub fly: &'a (dyn Fn(&crate::aero::strip::Blade) -> Option<FuelFlight> + Sync),
@@ -278,8 +280,16 @@ pub fn verdict(
         let known: Vec<Option<f64>> = (0..n)
             .map(|k| cross[start_blade * n + k].as_ref().ok().map(|v| v.shift))
             .collect();
-        let f = multipoint::best_fixed_twist_settled(&points, start, &known)
+        let f = multipoint::best_fixed_twist_settled(&points, start, &known, flown.solver)
             .map_err(|e| format!("its optimiser failed ({e})"))?;
+        if !f.termination.converged() {
+            return Err(format!(
+                "its optimiser {} after {} iteration{}",
+                f.termination,
+                f.iterations,
+                if f.iterations == 1 { "" } else { "s" }
+            ));
+        }
         let at = designs
             .iter()
             .enumerate()
@@ -326,7 +336,7 @@ pub fn verdict(
             (fixed, at)
         }
         Err(why) => {
-            fallback = Some(why);
+            fallback = Some(why.clone());
             let loss = blade_losses[start_blade].unwrap_or(0.0);
             let fixed = FixedTwist {
                 blade: start.clone(),
@@ -335,6 +345,7 @@ pub fn verdict(
                 start_loss: loss,
                 iterations: 0,
                 method: multipoint::Method::Start,
+                termination: multipoint::Termination::FellBack(why.clone()),
             };
             (fixed, fly_all(start))
         }

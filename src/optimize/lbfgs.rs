@@ -1,13 +1,14 @@
 //! L-BFGS (the `argmin` crate, More-Thuente line search) on diagonally scaled variables:
-//! the minimiser of the multi-point fixed twist (`docs/model.md` §8).
+//! one of the multi-point problem's solvers (`multipoint::solver`, `docs/model.md` §8).
 
-use argmin::core::{CostFunction, Executor, Gradient, State};
+use argmin::core::{CostFunction, Executor, Gradient, State, TerminationReason};
 use argmin::solver::linesearch::MoreThuenteLineSearch;
 use argmin::solver::quasinewton::LBFGS;
 
-/// L-BFGS on `problem` from `start`, in the variables `y_i = scale_i x_i`; the best angles found and the iterations (the start
-/// and 0 when the line search fails at once).
-pub fn minimise<P>(problem: P, start: &[f64], scale: &[f64]) -> (Vec<f64>, u64)
+/// L-BFGS on `problem` from `start`, in the variables `y_i = scale_i x_i`, at most
+/// `iterations` steps: the best variables found, the iterations, and whether the budget ran
+/// out (the start, 0 and `false` when the line search fails at once).
+pub fn minimise<P>(problem: P, start: &[f64], scale: &[f64], iterations: u64) -> (Vec<f64>, u64, bool)
 where
     P: CostFunction<Param = Vec<f64>, Output = f64>
         + Gradient<Param = Vec<f64>, Gradient = Vec<f64>>,
@@ -22,7 +23,7 @@ where
     };
     let y0: Vec<f64> = start.iter().zip(scale).map(|(b, d)| b * d).collect();
     match Executor::new(scaled, solver)
-        .configure(|state| state.param(y0).max_iters(300))
+        .configure(|state| state.param(y0).max_iters(iterations))
         .run()
     {
         Ok(res) => {
@@ -31,10 +32,12 @@ where
                 || start.to_vec(),
                 |y| y.iter().zip(scale).map(|(y, d)| y / d).collect(),
             );
-            (beta, state.get_iter())
+            let exhausted =
+                state.get_termination_reason() == Some(&TerminationReason::MaxItersReached);
+            (beta, state.get_iter(), exhausted)
         }
         // A failed line search leaves the start, which is feasible.
-        Err(_) => (start.to_vec(), 0),
+        Err(_) => (start.to_vec(), 0, false),
     }
 }
 

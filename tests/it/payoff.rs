@@ -504,6 +504,7 @@ fn a_best_fixed_blade_that_falls_back_says_why() {
         &results,
         MissionObjective::Fuel,
         &AsFlown {
+            solver: &proptrade::optimize::multipoint::ProjectedNewton::default(),
             bounds: &none,
             designed: &designed,
             fly: &refuse,
@@ -524,6 +525,60 @@ fn a_best_fixed_blade_that_falls_back_says_why() {
         .find(|l| l.starts_with("Best fixed blade: fell back to the"))
         .unwrap_or_else(|| panic!("{lines:?}"));
     assert!(line.contains(&why), "{line}");
+    let rows = proptrade::report::mission::rows::Rows::of(&s);
+    let json =
+        serde_json::to_value(proptrade::report::mission::json::json_summary(&s, &rows)).unwrap();
+    assert_eq!(json["verdict"]["best_fixed_fallback"], why.as_str());
+}
+
+/// Issue 35: a best fixed blade whose optimiser runs out of its iteration budget (one
+/// Newton step: the patrol's optimum takes several) is not reported as the optimum: the
+/// verdict falls back to its start blade, and the answer and JSON say that the budget ran
+/// out. With the default budget the same verdict converges (so the test can fail). In the
+/// light wake, one solve (the displaced wake's iterations each start from the last one's
+/// design, so that a budget of one step per wake iteration may well converge).
+#[test]
+fn a_best_fixed_blade_whose_optimiser_gives_up_falls_back() {
+    use proptrade::mission::verdict::{self, AsFlown};
+    use proptrade::mission::MissionObjective;
+    use proptrade::optimize::multipoint::ProjectedNewton;
+    let mut s = study::run(&load(&isr_text(290.0, "[model]\nwake = \"light\"\n"))).unwrap();
+    let results: Vec<_> = s.cross.iter().map(|p| p.result.clone()).collect();
+    let designed = vec![None; s.designs.len()];
+    let none = Vec::new;
+    let unflown = |_: &proptrade::aero::strip::Blade| None;
+    let with = |iterations| {
+        verdict::verdict(
+            &s.designs,
+            &results,
+            MissionObjective::Fuel,
+            &AsFlown {
+                solver: &ProjectedNewton { iterations },
+                bounds: &none,
+                designed: &designed,
+                fly: &unflown,
+            },
+        )
+        .expect("the start blade flies, so there is a verdict")
+    };
+    let full = with(ProjectedNewton::default().iterations);
+    assert!(full.fallback.is_none(), "{:?}", full.fallback);
+    assert!(full.fixed.termination.converged(), "{}", full.fixed.termination);
+    assert!(full.fixed.iterations > 1, "the optimum takes more than one step");
+    let fell = with(1);
+    let why = fell.fallback.clone().expect("the fallback is recorded");
+    assert!(why.contains("iteration budget ran out after 1 iteration"), "{why}");
+    let start = &s.designs[fell.start_blade].design.blade.beta;
+    assert_eq!(&fell.fixed.blade.beta, start);
+    s.verdict = Ok(fell);
+    let lines =
+        proptrade::report::mission::answer::answer_lines(&s, proptrade::units::UnitSystem::Si);
+    assert!(
+        lines
+            .iter()
+            .any(|l| l.starts_with("Best fixed blade: fell back to the") && l.contains(&why)),
+        "{lines:?}"
+    );
     let rows = proptrade::report::mission::rows::Rows::of(&s);
     let json =
         serde_json::to_value(proptrade::report::mission::json::json_summary(&s, &rows)).unwrap();

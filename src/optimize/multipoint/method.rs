@@ -1,15 +1,17 @@
-//! How the best fixed twist was found, for the reports.
+//! How a candidate's design was found, for the reports.
 
-/// How the best fixed twist was found.
+/// How a candidate's design was found (its solver's own ending is its `Termination`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Method {
-    /// Newton's method on the stationarity condition (`newton`).
+    /// Newton's method (projected on the settings' box, where there are settings).
     Newton,
-    /// L-BFGS, where the problem is not locally convex at the start.
+    /// L-BFGS, where Newton's matrix is not positive definite at the start.
     Lbfgs,
-    /// The augmented Lagrangian of the engine's power bounds (on L-BFGS).
+    /// On the engine's power bounds, by their multipliers (`engine_bounds`).
     PowerBounds,
-    /// Not optimised: the start blade itself.
+    /// Pulled back inside the engine's power bounds along the line to the start.
+    PulledBack,
+    /// Not optimised: the start itself.
     Start,
 }
 
@@ -17,8 +19,8 @@ impl Method {
     /// A word for the terminal: "Newton", "L-BFGS".
     pub fn short(&self) -> &'static str {
         match self {
-            Self::Newton => "Newton",
-            Self::Lbfgs | Self::PowerBounds => "L-BFGS",
+            Self::Newton | Self::PowerBounds | Self::PulledBack => "Newton",
+            Self::Lbfgs => "L-BFGS",
             Self::Start => "no",
         }
     }
@@ -29,7 +31,8 @@ impl std::fmt::Display for Method {
         f.write_str(match self {
             Self::Newton => "Newton's method on its stationarity condition",
             Self::Lbfgs => "L-BFGS",
-            Self::PowerBounds => "L-BFGS on an augmented Lagrangian of the engine's power",
+            Self::PowerBounds => "Newton's method on the engine's power bounds (their multipliers)",
+            Self::PulledBack => "Newton's method, pulled back inside the engine's power bounds",
             Self::Start => "nothing (no blade found beats the start)",
         })
     }

@@ -15,25 +15,28 @@
 //! `dL/dbeta_i = sum_k f_k rho n^3 D^5 [w_i l_i + (sum_j w_j l_j) d delta_k/d beta_i]`.
 //!
 //! The objective is invariant under a common shift of all `beta_i` (the collectives absorb
-//! it), and the gradient is orthogonal to that direction. It is minimised by Newton's
-//! method on its stationarity condition (`newton`), started from a given blade; where that
-//! is not locally convex at the start, by L-BFGS (the `argmin` crate, More-Thuente line
-//! search) on preconditioned angles. Both only accept decreases, so the result is never
-//! worse than the start.
+//! it), and the gradient is orthogonal to that direction.
 //!
-//! Engine limits (`docs/model.md` §8c): a point may bound the shaft power,
-//! `g_c = P_c(beta)/P_max,c - 1 <= 0` (only points flown at a thrust can break it: at a
-//! power target every blade takes the same power). When the unconstrained optimum keeps
-//! every bound it is the answer (an inactive constraint changes nothing). Otherwise the
-//! bounds enter an augmented Lagrangian (Powell-Hestenes-Rockafellar),
-//! `L/L0 + sum_c (rho/2) [max(0, g_c + lambda_c/rho)^2 - (lambda_c/rho)^2]`, minimised by
-//! the same L-BFGS from the unconstrained optimum, with `lambda_c <- max(0, lambda_c +
-//! rho g_c)` after each minimisation and `rho` raised tenfold while the largest violation
-//! does not fall fourfold. At a thrust target `T V` is fixed, so `dP_c/dbeta =
-//! dL_c/dbeta` and the bounds' gradients cost nothing more. What violation is left at the
-//! end (round-off) is removed by moving back towards the start blade, which keeps every
-//! bound: the largest step `t` of `beta_start + t (beta - beta_start)` that keeps them,
-//! by bisection. The result keeps every bound.
+//! **One problem for every candidate.** The best fixed blade is the mechanism with no
+//! settings ([`no_settings`]): one design problem (`mechanism::Problem`: a shared blade
+//! shape plus each point's settings through a linear map `Phi`) serves the best fixed blade,
+//! twist modes, the limited twist and the camber flap, with one evaluation, gradient and
+//! Hessian (`mechanism`, `newton`), one handler of the engine's limits (`engine_bounds`:
+//! every candidate optimised on a binding bound by its multiplier), and the solvers behind
+//! one trait (`solver`: projected Newton, which without settings is Newton's method on the
+//! stationarity condition; L-BFGS where Newton's matrix is not positive definite at the
+//! start), each ending with a typed [`Termination`]. Every solver only accepts decreases,
+//! so the result is never worse than the start.
+//!
+//! Engine limits (`docs/model.md` §8c): a point may bound the shaft power, `P_c(beta) <=
+//! P_max,c` (only points flown at a thrust can break it: at a power target every blade
+//! takes the same power). When the unconstrained optimum keeps every bound it is the answer
+//! (an inactive constraint changes nothing). Otherwise each binding bound's multiplier is
+//! the root of its power's excess (`engine_bounds`), and the design is the unconstrained
+//! optimum of the points with their factors raised by the multipliers: it meets every
+//! binding bound from inside, within 1e-6 of the engine's power. Where a displaced wake
+//! does not settle with the design on its bounds, the design is pulled back along the line
+//! to its start until every bound holds (`Bounds::PullBack`, `settled`).
 
 mod mechanism;
 
@@ -41,20 +44,19 @@ mod engine_bounds;
 mod method;
 mod newton;
 mod point_loss;
-mod restore;
 mod settled;
+pub mod solver;
 
 use point_loss::{point_loss, point_slopes};
-use restore::restore;
 
-pub use mechanism::{AT_LIMIT, Actuation, Mechanism, MechanismDesign, best_mechanism};
+pub use mechanism::{
+    AT_LIMIT, Actuation, Bounds, Mechanism, MechanismDesign, best_mechanism, best_mechanism_with,
+};
 pub use method::Method;
 pub use settled::{best_fixed_twist_settled, best_mechanism_settled};
+pub use solver::{Lbfgs, ProjectedNewton, Solver, Termination};
 
-use super::lbfgs;
 use crate::aero::strip::{Blade, PitchTarget, StripModel};
-use argmin::core::{CostFunction, Gradient};
-use std::sync::Mutex;
 
 /// One term of a multi-point objective: a condition (the model), the constraint the blade
 /// meets there, and the term's factor (time times weighting).
@@ -104,86 +106,16 @@ pub struct FixedTwist {
     pub iterations: u64,
     /// How it was found.
     pub method: Method,
+    /// How its solver ended.
+    pub termination: Termination,
 }
 
-/// The L-BFGS problem: cost and gradient of `L / L0`.
-struct Problem<'a, 'b> {
-    points: &'b [ConstrainedPoint<'a>],
-    template: Blade,
-    shifts: Mutex<Vec<f64>>,
-    normaliser: f64,
-    /// The power bounds' augmented Lagrangian, when they are part of the cost.
-    bounds: Option<Lagrangian>,
-}
-
-/// The augmented Lagrangian's state: the penalty `rho` and a multiplier per point (0 where
-/// a point has no bound).
-#[derive(Debug, Clone)]
-struct Lagrangian {
-    rho: f64,
-    lambda: Vec<f64>,
-}
-
-impl Problem<'_, '_> {
-    /// Cost and (optionally) gradient; `None` when some point cannot be met.
-    fn evaluate(&self, beta: &[f64], want_gradient: bool) -> Option<(f64, Vec<f64>)> {
-        let n = beta.len();
-        let blade = Blade {
-            beta: beta.to_vec(),
-            ..self.template.clone()
-        };
-        let mut gradient = vec![0.0; n];
-        let mut own = vec![0.0; n];
-        let mut scratch = vec![(0.0, 0.0); n];
-        let mut shifts = self.shifts.lock().expect("shift lock");
-        let mut trial = shifts.clone();
-        let (mut total, mut penalty) = (0.0, 0.0);
-        for (c, (p, shift)) in self.points.iter().zip(trial.iter_mut()).enumerate() {
-            let g = want_gradient.then_some((&mut own[..], &mut scratch[..]));
-            let (lost, power, _) = point_loss(p, &blade, shift, g, None, false)?;
-            total += p.factor * lost;
-            // (rho/2) max(0, g + lambda/rho)^2 - lambda^2/(2 rho), g = P/P_max - 1; its
-            // gradient rho max(0, g + lambda/rho) dP/dbeta / P_max, dP/dbeta = dL/dbeta.
-            let weight = match (p.power_bound(), &self.bounds) {
-                (Some(max), Some(al)) => {
-                    let shifted = (power / max - 1.0 + al.lambda[c] / al.rho).max(0.0);
-                    penalty += 0.5 * al.rho * (shifted * shifted)
-                        - 0.5 * al.lambda[c] * al.lambda[c] / al.rho;
-                    al.rho * shifted / max
-                }
-                _ => 0.0,
-            };
-            if want_gradient {
-                let f = p.factor / self.normaliser + weight;
-                for (g, o) in gradient.iter_mut().zip(&own) {
-                    *g += f * o;
-                }
-            }
-        }
-        *shifts = trial;
-        Some((total / self.normaliser + penalty, gradient))
-    }
-}
-
-/// An infeasible shape costs 1e3 times the start with a zero gradient, which the line
-/// search rejects (the start is feasible).
-const INFEASIBLE: f64 = 1e3;
-
-impl CostFunction for Problem<'_, '_> {
-    type Param = Vec<f64>;
-    type Output = f64;
-    fn cost(&self, beta: &Vec<f64>) -> Result<f64, argmin::core::Error> {
-        Ok(self.evaluate(beta, false).map_or(INFEASIBLE, |r| r.0))
-    }
-}
-
-impl Gradient for Problem<'_, '_> {
-    type Param = Vec<f64>;
-    type Gradient = Vec<f64>;
-    fn gradient(&self, beta: &Vec<f64>) -> Result<Vec<f64>, argmin::core::Error> {
-        Ok(self
-            .evaluate(beta, true)
-            .map_or_else(|| vec![0.0; beta.len()], |r| r.1))
+/// The best fixed blade as the one problem sees it: the mechanism with no settings
+/// (`Phi` of no columns), whose authority therefore never binds.
+pub fn no_settings() -> Mechanism {
+    Mechanism {
+        actuation: Actuation::Modes(Vec::new()),
+        limit: f64::INFINITY,
     }
 }
 
@@ -194,86 +126,19 @@ fn loss_and_gradient(
     blade: &Blade,
     shifts: &mut [f64],
 ) -> Option<(f64, Vec<f64>)> {
-    let problem = Problem {
-        points,
-        template: blade.clone(),
-        shifts: Mutex::new(shifts.to_vec()),
-        normaliser: 1.0,
-        bounds: None,
-    };
-    let result = problem.evaluate(&blade.beta, true)?;
-    shifts.copy_from_slice(&problem.shifts.lock().expect("shift lock"));
-    Some(result)
-}
-
-/// The diagonal preconditioner of [`lbfgs::minimise`] at `blade` (collective shifts `shifts`):
-/// `d_i = sqrt(|sum_k f_k s_k w_i dl_ik/dbeta|)` from the station's own curvature (central
-/// differences of `l_ik = dPc/dbeta - J dTc/dbeta`, step 1e-5 rad; the coupling through the
-/// collectives is of rank one per point and left to L-BFGS), floored at 1e-6 of the largest
-/// so that no angle is scaled away.
-fn preconditioner(
-    points: &[ConstrainedPoint<'_>],
-    blade: &Blade,
-    shifts: &[f64],
-    normaliser: f64,
-) -> Vec<f64> {
     let n = blade.beta.len();
-    let mut curvature = vec![0.0; n];
-    let mut terms = vec![(0.0, 0.0, 0.0, 0.0); n];
-    for (p, &shift) in points.iter().zip(shifts) {
-        let f = newton::point_scale(p, normaliser);
-        if f == 0.0 {
-            continue;
-        }
-        newton::station_curvatures(p, blade, shift, None, &mut terms);
-        for ((s, c), &(_, _, dl, _)) in p
-            .model
-            .stations
-            .iter()
-            .zip(curvature.iter_mut())
-            .zip(&terms)
-        {
-            *c += f * s.quadrature_weight * dl;
-        }
-    }
-    let largest = curvature.iter().fold(0.0f64, |m, c| m.max(c.abs()));
-    if !(largest > 0.0 && largest.is_finite()) {
-        return vec![1.0; curvature.len()];
-    }
-    curvature
-        .iter()
-        .map(|c| c.abs().max(1e-6 * largest).sqrt())
-        .collect()
-}
-
-/// The lost energy `L` [J] of `blade` and its power bounds' violations
-/// `g_c = P_c/P_max,c - 1` (0 where a point has no bound); `None` when some point cannot be met. `shifts`
-/// warm-start the pitch solves and are updated.
-fn loss_and_violations(
-    points: &[ConstrainedPoint<'_>],
-    blade: &Blade,
-    shifts: &mut [f64],
-) -> Option<(f64, Vec<f64>)> {
-    let mut loss = 0.0;
-    let mut violations = Vec::with_capacity(points.len());
+    let (mut own, mut scratch) = (vec![0.0; n], vec![(0.0, 0.0); n]);
+    let mut gradient = vec![0.0; n];
+    let mut total = 0.0;
     for (p, shift) in points.iter().zip(shifts.iter_mut()) {
-        let (lost, power, _) = point_loss(p, blade, shift, None, None, false)?;
-        loss += p.factor * lost;
-        violations.push(p.power_bound().map_or(0.0, |max| power / max - 1.0));
+        let (lost, _, _) = point_loss(p, blade, shift, Some((&mut own, &mut scratch)), None, false)?;
+        total += p.factor * lost;
+        for (g, o) in gradient.iter_mut().zip(&own) {
+            *g += p.factor * o;
+        }
     }
-    Some((loss, violations))
+    Some((total, gradient))
 }
-
-/// The largest violation (0 when every bound is kept).
-fn worst(violations: &[f64]) -> f64 {
-    violations.iter().fold(0.0, |m, &g| m.max(g))
-}
-
-/// Outer iterations of the augmented Lagrangian, its first penalty and the violation
-/// (relative power) it aims at.
-const AUGMENTED_ITERATIONS: usize = 12;
-const FIRST_PENALTY: f64 = 1e3;
-const VIOLATION_TOLERANCE: f64 = 1e-10;
 
 /// Minimises the lost energy over one twist shape, starting from `start`, keeping every
 /// point's power bound when the start keeps them (see the module's text). The result is
@@ -293,6 +158,24 @@ pub fn best_fixed_twist_from(
     start: &Blade,
     known: &[Option<f64>],
 ) -> Result<FixedTwist, super::OptimizeError> {
+    best_fixed_twist_with(
+        points,
+        start,
+        known,
+        Bounds::Multipliers,
+        &ProjectedNewton::default(),
+    )
+}
+
+/// [`best_fixed_twist_from`] as the one problem with no settings
+/// ([`best_mechanism_with`]), the engine's bounds met as `bounds` says, by `solver`.
+pub fn best_fixed_twist_with(
+    points: &[ConstrainedPoint<'_>],
+    start: &Blade,
+    known: &[Option<f64>],
+    bounds: Bounds,
+    solver: &dyn Solver,
+) -> Result<FixedTwist, super::OptimizeError> {
     let mut shifts = vec![0.0; points.len()];
     for (k, (p, s)) in points.iter().zip(shifts.iter_mut()).enumerate() {
         *s = match known.get(k).copied().flatten() {
@@ -302,94 +185,24 @@ pub fn best_fixed_twist_from(
     }
     let (start_loss, _) =
         loss_and_gradient(points, start, &mut shifts).ok_or(super::OptimizeError::NoCommonPitch)?;
-    let normaliser = start_loss.abs().max(1e-12);
-    let problem = |bounds: Option<Lagrangian>, shifts: &[f64]| Problem {
-        points,
-        template: start.clone(),
-        shifts: Mutex::new(shifts.to_vec()),
-        normaliser,
-        bounds,
-    };
-    let hub = points[0].model.propeller.hub_ratio;
-    let blade_of = |beta: Vec<f64>| Blade::from_stations(start.x.clone(), beta, hub);
-    let scale = || preconditioner(points, start, &shifts, normaliser);
-    let (beta, mut iterations, mut method) =
-        match newton::minimise(points, start, &mut shifts.clone(), normaliser) {
-            Some((beta, k)) => (beta, k, Method::Newton),
-            None => {
-                let (beta, k) = lbfgs::minimise(problem(None, &shifts), &start.beta, &scale());
-                (beta, k, Method::Lbfgs)
-            }
-        };
-    let mut blade = start.clone();
-    let mut warm = shifts.clone();
-    let start_keeps = loss_and_violations(points, start, &mut shifts.clone())
-        .is_some_and(|(_, g)| worst(&g) <= 0.0);
-    match loss_and_violations(points, &blade_of(beta.clone()), &mut warm) {
-        Some((loss, g)) if worst(&g) <= 0.0 && loss <= start_loss => blade = blade_of(beta),
-        // Every bound kept, but worse than the start: the start.
-        Some((_, g)) if worst(&g) <= 0.0 => {}
-        // A bound is broken (and the start keeps them all): the augmented Lagrangian.
-        Some((_, mut g)) if start_keeps => {
-            let mut al = Lagrangian {
-                rho: FIRST_PENALTY,
-                lambda: vec![0.0; points.len()],
-            };
-            let mut beta = beta;
-            let mut last = worst(&g);
-            let scale = scale();
-            for _ in 0..AUGMENTED_ITERATIONS {
-                let (next, k) = lbfgs::minimise(problem(Some(al.clone()), &warm), &beta, &scale);
-                iterations += k;
-                let Some((_, now)) =
-                    loss_and_violations(points, &blade_of(next.clone()), &mut warm)
-                else {
-                    break;
-                };
-                beta = next;
-                g = now;
-                for (l, gc) in al.lambda.iter_mut().zip(&g) {
-                    *l = (*l + al.rho * gc).max(0.0);
-                }
-                let violation = worst(&g);
-                if violation <= VIOLATION_TOLERANCE {
-                    break;
-                }
-                if violation > 0.25 * last {
-                    al.rho *= 10.0;
-                }
-                last = violation;
-            }
-            let candidate = restore(points, start, &blade_of(beta), &shifts, &blade_of);
-            if let Some((loss, g)) = loss_and_violations(points, &candidate, &mut shifts.clone())
-                && worst(&g) <= 0.0
-                && loss <= start_loss
-            {
-                blade = candidate;
-                method = Method::PowerBounds;
-            }
-        }
-        _ => {}
-    }
-    // The optimised blade's collectives continue the start's (the iterations tracked them
-    // from there): Newton's method from the last ones found.
-    let mut final_shifts = if blade.beta == start.beta {
-        method = Method::Start;
-        shifts
-    } else {
-        warm
-    };
-    for (p, s) in points.iter().zip(final_shifts.iter_mut()) {
-        *s = p.model.collective_shift_near(&blade, p.target, *s)?;
-    }
-    let (loss, _) = flown_loss(points, &vec![blade.clone(); points.len()], &final_shifts);
-    Ok(FixedTwist {
-        blade,
-        shifts: final_shifts,
-        loss,
+    let begin = FixedTwist {
+        blade: start.clone(),
+        shifts,
+        loss: start_loss,
         start_loss,
-        iterations,
-        method,
+        iterations: 0,
+        method: Method::Start,
+        termination: Termination::Start,
+    };
+    let d = best_mechanism_with(points, &begin, &no_settings(), None, bounds, solver)?;
+    Ok(FixedTwist {
+        blade: d.base,
+        shifts: d.shifts,
+        loss: d.loss,
+        start_loss,
+        iterations: d.iterations,
+        method: d.method,
+        termination: d.termination,
     })
 }
 

@@ -1,5 +1,5 @@
-//! Newton's method on the stationarity condition of the multi-point problem
-//! (`docs/model.md` §8).
+//! The Hessian of the multi-point problem's stationarity condition (`docs/model.md` §8),
+//! which Newton's method (`super::solver::ProjectedNewton`) solves.
 //!
 //! With the collective shifts `delta_k(beta)` that meet every point's constraint, the lost
 //! energy `L(beta)` is stationary where its Lagrangian
@@ -19,31 +19,16 @@
 //! has the null direction `1`; the step solves `(H + gamma 1 1^T) dbeta = -grad L` (the
 //! gradient is orthogonal to `1`, so the added term only fixes the step's common shift at
 //! zero), a diagonal plus `2K + 1` rank-one terms, by the Woodbury identity
-//! (`crate::numerics::low_rank`, [`low_rank`]). The stations' curvatures are central differences of the analytic slopes (step
-//! 1e-5 rad: relative error about 1e-10, so the iteration converges as fast as Newton's
-//! does until round-off). A step is taken whole when it lowers `L`, else halved (at most
-//! [`HALVINGS`] times); the iteration stops after a step below [`STEP_TOL`] or when `L`
-//! stops falling. `None` when `H` is not positive definite at the start (the problem is not
-//! locally convex there: L-BFGS takes over) or a point cannot be met.
+//! (`crate::numerics::low_rank`, [`low_rank`]). The stations' curvatures are differences of
+//! the analytic slopes: central (step 1e-5 rad, relative error about 1e-10) or, where the
+//! slopes at the centre are known, forward (step 1e-6 rad, relative error about 1e-6). With
+//! settings, the matrix gains their blocks (`super::mechanism::step`).
 
 use super::{ConstrainedPoint, point_slopes};
 use crate::aero::strip::Blade;
 use crate::numerics::low_rank::LowRank;
 use nalgebra::DMatrix;
 
-/// Most Newton iterations.
-const ITERATIONS: u64 = 30;
-/// Most halvings of a step that does not lower `L`.
-const HALVINGS: usize = 12;
-/// The largest angle change [rad] below which the iteration has converged: the next step
-/// would be of the order of its square (times the Hessian's relative curvature, of order
-/// one) plus 1e-10 of it (the differenced curvatures), so the angles returned are within
-/// about 1e-12 rad of the stationary point and the loss within round-off of its value
-/// there (its error is quadratic in the angles'). Stopping here saves the iteration that
-/// would only confirm it.
-const STEP_TOL: f64 = 1e-6;
-/// The loss's relative round-off (of its pitch solves' sums).
-const ROUND_OFF: f64 = 1e-14;
 /// Central-difference step of the stations' curvatures [rad].
 const CURVATURE_STEP: f64 = 1e-5;
 /// Forward-difference step of the stations' curvatures [rad], where the slopes at the
@@ -226,6 +211,7 @@ pub(super) fn point_scale(p: &ConstrainedPoint<'_>, normaliser: f64) -> f64 {
 
 /// Each point's term of the Hessian `H` of the module's text at `blade` (collectives
 /// `shifts`), normalised by `normaliser`.
+#[cfg(test)]
 pub(super) fn hessians(
     points: &[ConstrainedPoint<'_>],
     blade: &Blade,
@@ -245,73 +231,7 @@ pub(super) fn hessians(
 
 /// `H + gamma 1 1^T` with `gamma` the mean of `|diag H|`: the common shift's null direction
 /// of `H` fixed at a step of zero (see the module's text).
+#[cfg(test)]
 pub(super) fn gauged(hessians: &[PointHessian]) -> LowRank {
     low_rank(hessians, Some(gauge(hessians)), 0.0, None)
-}
-
-/// `L / normaliser` and its gradient at `beta`, the shifts warm-started and updated.
-fn loss_and_gradient(
-    points: &[ConstrainedPoint<'_>],
-    blade: &Blade,
-    shifts: &mut [f64],
-    normaliser: f64,
-) -> Option<(f64, Vec<f64>)> {
-    let (loss, mut gradient) = super::loss_and_gradient(points, blade, shifts)?;
-    gradient.iter_mut().for_each(|g| *g /= normaliser);
-    Some((loss / normaliser, gradient))
-}
-
-/// Newton's method from `start` (collectives `shifts`, updated): the angles found and the
-/// iterations, or `None` (see the module's text).
-pub(super) fn minimise(
-    points: &[ConstrainedPoint<'_>],
-    start: &Blade,
-    shifts: &mut [f64],
-    normaliser: f64,
-) -> Option<(Vec<f64>, u64)> {
-    let mut blade = start.clone();
-    let n = blade.beta.len();
-    let (mut loss, mut gradient) = loss_and_gradient(points, &blade, shifts, normaliser)?;
-    let mut trial = blade.clone();
-    for iteration in 1..=ITERATIONS {
-        let h = gauged(&hessians(points, &blade, shifts, normaliser));
-        let Some(step) = h.solve_positive(&-DMatrix::from_column_slice(n, 1, &gradient)) else {
-            // Not locally convex: at the start, L-BFGS takes over; later, what was found.
-            return (iteration > 1).then(|| (blade.beta.clone(), iteration - 1));
-        };
-        // The decrease the step promises, `-g.d/2` of the normalised loss (about 1): below
-        // round-off of the loss, there is nothing left to take (halving would only meet
-        // the noise of the pitch solves).
-        let promised = -0.5 * step.iter().zip(&gradient).map(|(d, g)| d * g).sum::<f64>();
-        if promised <= ROUND_OFF * loss.abs() {
-            return Some((blade.beta, iteration - 1));
-        }
-        let mut t = 1.0;
-        let mut accepted = None;
-        for _ in 0..=HALVINGS {
-            for ((b, s), d) in trial.beta.iter_mut().zip(&blade.beta).zip(step.iter()) {
-                *b = s + t * d;
-            }
-            let mut tried = shifts.to_vec();
-            if let Some((l, g)) = loss_and_gradient(points, &trial, &mut tried, normaliser)
-                && l <= loss
-            {
-                accepted = Some((l, g, tried));
-                break;
-            }
-            t *= 0.5;
-        }
-        let Some((l, g, tried)) = accepted else {
-            // No step lowers L: converged to round-off.
-            return Some((blade.beta, iteration));
-        };
-        let largest = step.iter().fold(0.0f64, |m, d| m.max((t * d).abs()));
-        std::mem::swap(&mut blade, &mut trial);
-        (loss, gradient) = (l, g);
-        shifts.copy_from_slice(&tried);
-        if largest < STEP_TOL {
-            return Some((blade.beta, iteration));
-        }
-    }
-    Some((blade.beta, ITERATIONS))
 }

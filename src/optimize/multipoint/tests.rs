@@ -125,28 +125,13 @@ pub(super) fn problems() -> impl proptest::strategy::Strategy<Value = RandomProb
         })
 }
 
-/// The L-BFGS blade's lost energy [J] from `start` (what the best fixed blade was before
-/// Newton's method), no worse than the start.
+/// The lost energy [J] of the blade that L-BFGS finds from `start`, through the one
+/// problem with no settings (what the best fixed blade was before Newton's method), no
+/// worse than the start.
 fn lbfgs_loss(points: &[ConstrainedPoint<'_>], start: &Blade) -> Option<f64> {
-    let mut shifts: Vec<f64> = points
-        .iter()
-        .map(|p| p.model.collective_shift(start, p.target).ok())
-        .collect::<Option<_>>()?;
-    let (start_loss, _) = loss_and_gradient(points, start, &mut shifts)?;
-    let normaliser = start_loss.abs();
-    let scale = preconditioner(points, start, &shifts, normaliser);
-    let problem = Problem {
-        points,
-        template: start.clone(),
-        shifts: Mutex::new(shifts.clone()),
-        normaliser,
-        bounds: None,
-    };
-    let (beta, _) = lbfgs::minimise(problem, &start.beta, &scale);
-    let hub = points[0].model.propeller.hub_ratio;
-    let blade = Blade::from_stations(start.x.clone(), beta, hub);
-    let (loss, _) = loss_and_violations(points, &blade, &mut shifts)?;
-    Some(loss.min(start_loss))
+    let f =
+        best_fixed_twist_with(points, start, &[], Bounds::Multipliers, &Lbfgs::default()).ok()?;
+    Some(f.loss.min(f.start_loss))
 }
 
 /// Newton's Hessian against central differences of the analytic gradient (the collectives

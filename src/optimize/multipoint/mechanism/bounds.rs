@@ -19,7 +19,7 @@ pub enum Bounds {
 
 /// `design` moved back along the line to the start (every setting zero, the start's base)
 /// to the largest step that keeps every power bound, where it breaks one that the start
-/// keeps (`super::super::restore::largest_keeping`, bisection).
+/// keeps ([`largest_keeping`], bisection).
 pub(super) fn pull_back(
     points: &[ConstrainedPoint<'_>],
     start: &FixedTwist,
@@ -61,7 +61,7 @@ pub(super) fn pull_back(
                     .all(|(p, &power)| p.power_bound().is_none_or(|max| power <= max))
             })
     };
-    let x = at(super::super::restore::largest_keeping(flies));
+    let x = at(largest_keeping(flies));
     let Flight {
         x,
         blades,
@@ -83,4 +83,19 @@ pub(super) fn pull_back(
         powers,
         ..design
     })
+}
+
+/// The largest `t` in `[0, 1]` for which `keeps(t)` holds, given that `keeps(0)` does:
+/// bisection, 50 halvings (`t` to 1e-15).
+fn largest_keeping(keeps: impl Fn(f64) -> bool) -> f64 {
+    let (mut lo, mut hi) = (0.0, 1.0);
+    for _ in 0..50 {
+        let mid = 0.5 * (lo + hi);
+        if keeps(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    lo
 }

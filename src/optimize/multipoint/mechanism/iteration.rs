@@ -15,11 +15,11 @@
 //!   last state evaluated should it be worse.
 
 use super::step::{Curvature, hessian, step};
-use super::{Evaluation, Layout, evaluate};
-use crate::optimize::multipoint::ConstrainedPoint;
+use super::{Evaluation, Layout, Problem};
+use crate::optimize::multipoint::solver::{Outcome, Termination};
 
-/// Most projected Newton iterations.
-const ITERATIONS: u64 = 60;
+/// Most projected Newton iterations, by default.
+pub(crate) const ITERATIONS: u64 = 60;
 /// Most halvings of a step that does not lower `L`.
 const HALVINGS: usize = 30;
 /// The largest change of a variable [rad] below which the iteration has converged: as
@@ -33,39 +33,27 @@ const HESSIAN_LAG: f64 = 1e-3;
 /// The loss's relative round-off (as `newton`'s).
 pub(super) const ROUND_OFF: f64 = 1e-14;
 
-/// The iteration's state: the variables, the collectives and what was found there.
-pub(super) struct State {
-    pub(super) x: Vec<f64>,
-    pub(super) shifts: Vec<f64>,
-    pub(super) at: Evaluation,
+/// A solver's state: the variables, the collectives and what was found there.
+pub struct State {
+    pub(crate) x: Vec<f64>,
+    pub(crate) shifts: Vec<f64>,
+    pub(crate) at: Evaluation,
 }
 
-/// Where the iteration ended.
-pub(super) struct Outcome {
-    /// The last state evaluated.
-    pub(super) state: State,
-    /// The last step's variables and predicted collectives when that step was below
-    /// [`STEP_TOL`] and left unevaluated (see the module's text).
-    pub(super) last: Option<(Vec<f64>, Vec<f64>)>,
-    pub(super) iterations: u64,
-}
-
-/// The projected Newton iteration from `state`.
-pub(super) fn minimise(
-    points: &[ConstrainedPoint<'_>],
-    layout: &Layout,
-    mut state: State,
-    normaliser: f64,
-) -> Outcome {
+/// The projected Newton iteration from `state`, at most `budget` steps. A last step below
+/// [`STEP_TOL`] is left unevaluated (`Outcome::last`, see the module's text).
+pub(crate) fn minimise(problem: &Problem<'_, '_>, mut state: State, budget: u64) -> Outcome {
+    let (points, layout, normaliser) = (problem.points, problem.layout, problem.normaliser);
     let mut trial = state.x.clone();
     let mut curvature: Option<Curvature> = None;
     let mut last_step = f64::INFINITY;
-    let end = |state, last, iterations| Outcome {
+    let end = |state, last, iterations, termination| Outcome {
         state,
         last,
         iterations,
+        termination,
     };
-    for iteration in 1..=ITERATIONS {
+    for iteration in 1..=budget {
         let (x, gradient) = (&state.x, &state.at.gradient);
         let fresh = |state: &State| {
             hessian(
@@ -92,11 +80,11 @@ pub(super) fn minimise(
                 .and_then(|h| step(layout, h, x, gradient));
         }
         let (Some(d), Some(h)) = (d, curvature.as_ref()) else {
-            return end(state, None, iteration - 1);
+            return end(state, None, iteration - 1, Termination::NotConvex);
         };
         let promised = -0.5 * d.iter().zip(gradient).map(|(d, g)| d * g).sum::<f64>();
         if promised <= ROUND_OFF * state.at.loss.abs() {
-            return end(state, None, iteration - 1);
+            return end(state, None, iteration - 1, Termination::Converged);
         }
         let mut t = 1.0;
         let mut accepted = None;
@@ -107,9 +95,14 @@ pub(super) fn minimise(
             layout.project(&mut trial);
             let mut tried = predicted_shifts(layout, h, x, &trial, &state.shifts);
             if halving == 0 && largest_change(&trial, x) < STEP_TOL {
-                return end(state, Some((trial, tried)), iteration);
+                return end(
+                    state,
+                    Some((trial, tried)),
+                    iteration,
+                    Termination::StepTolerance,
+                );
             }
-            if let Some(e) = evaluate(points, layout, &trial, &mut tried, normaliser, true, true)
+            if let Some(e) = problem.evaluate(&trial, &mut tried, true, true)
                 && e.loss <= state.at.loss
             {
                 accepted = Some((e, tried));
@@ -118,17 +111,17 @@ pub(super) fn minimise(
             t *= 0.5;
         }
         let Some((at, shifts)) = accepted else {
-            return end(state, None, iteration);
+            return end(state, None, iteration, Termination::NoDescent);
         };
         last_step = largest_change(&trial, x);
         std::mem::swap(&mut state.x, &mut trial);
         state.shifts = shifts;
         state.at = at;
         if last_step < STEP_TOL {
-            return end(state, None, iteration);
+            return end(state, None, iteration, Termination::StepTolerance);
         }
     }
-    end(state, None, ITERATIONS)
+    end(state, None, budget, Termination::IterationsExhausted)
 }
 
 /// The largest change of a variable from `x` to `y`.

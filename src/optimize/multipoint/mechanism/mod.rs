@@ -25,7 +25,7 @@
 
 mod bounds;
 mod flight;
-mod iteration;
+pub(super) mod iteration;
 #[cfg(test)]
 mod optimality_tests;
 mod station_step;
@@ -33,11 +33,13 @@ mod step;
 #[cfg(test)]
 mod step_tests;
 
-use super::{ConstrainedPoint, FixedTwist, point_loss};
+use super::solver::{Lbfgs, ProjectedNewton, Solver, Termination};
+use super::{ConstrainedPoint, FixedTwist, Method, point_loss};
 use crate::aero::strip::{Blade, StripModel};
 pub use bounds::Bounds;
 use flight::{Flight, fly};
-use iteration::{ROUND_OFF, State};
+use iteration::ROUND_OFF;
+pub use iteration::State;
 use nalgebra::{DMatrix, DVector};
 
 /// How a mechanism changes the blade angles from one point to another.
@@ -84,6 +86,10 @@ pub struct MechanismDesign {
     pub extra_drag: Vec<Vec<f64>>,
     /// The shaft power at each point [W].
     pub powers: Vec<f64>,
+    /// How its solver ended.
+    pub termination: Termination,
+    /// How it was found.
+    pub method: Method,
 }
 
 /// The damping of the singular directions, relative to the mean curvature.
@@ -92,7 +98,7 @@ pub(super) const DAMPING: f64 = 1e-10;
 pub const AT_LIMIT: f64 = 1e-9;
 
 /// The variables `(beta_base, u_1, .., u_K)` and their mode shapes.
-pub(super) struct Layout {
+pub struct Layout {
     /// Stations.
     pub(super) n: usize,
     /// Settings per point.
@@ -167,10 +173,9 @@ impl Layout {
 
     /// Point `k`'s added drag at each station (a flap's), if any.
     pub(super) fn extra_drag(&self, x: &[f64], k: usize) -> Option<Vec<f64>> {
+        let drag = self.drag.as_ref()?;
         let delta = self.settings(x, k)[0];
-        self.drag
-            .as_ref()
-            .map(|d| d.iter().map(|c| c * delta * delta).collect())
+        Some(drag.iter().map(|c| c * delta * delta).collect())
     }
 
     /// Point `k`'s model with its flap's drag, if the mechanism is a flap.
@@ -196,7 +201,7 @@ impl Layout {
     /// only where the authority binds: where the points' settings span the whole box. A
     /// flap's deflection is not moved (its drag depends on it).
     pub(super) fn centre(&self, x: &mut [f64]) {
-        if self.drag.is_some() {
+        if self.drag.is_some() || self.m == 0 {
             return;
         }
         let (n, m) = (self.n, self.m);
@@ -226,18 +231,97 @@ impl Layout {
     }
 }
 
-/// What [`evaluate`] finds at a point of the iteration.
-struct Evaluation {
+/// What [`Problem::evaluate`] finds at a point of the iteration.
+pub struct Evaluation {
     /// `L / normaliser`.
-    loss: f64,
+    pub(crate) loss: f64,
     /// Its gradient in `x` (zero unless asked for).
-    gradient: Vec<f64>,
+    pub(crate) gradient: Vec<f64>,
     /// A flap's `sum_i (dL_k/dCd_i) drag_i` [W] per point, without the point's factor
     /// (`super::point_loss`; zero for other mechanisms or without the gradient).
-    drag_slopes: Vec<f64>,
+    pub(crate) drag_slopes: Vec<f64>,
     /// Each point's stations' `(l, c')` (`super::point_loss`; empty without the gradient),
     /// which the Hessian there reuses.
-    slopes: Vec<Vec<(f64, f64)>>,
+    pub(crate) slopes: Vec<Vec<(f64, f64)>>,
+}
+
+/// The one multi-point design problem (`docs/model.md` §8): the points, the variables'
+/// layout (a shared blade shape and each point's settings through `Phi`; none for the best
+/// fixed blade) and the normaliser of the loss (the start's `L`).
+pub struct Problem<'p, 'a> {
+    pub(crate) points: &'p [ConstrainedPoint<'a>],
+    pub(crate) layout: &'p Layout,
+    pub(crate) normaliser: f64,
+}
+
+impl Problem<'_, '_> {
+    /// Whether the settings are bounded (a finite authority).
+    pub(crate) fn has_box(&self) -> bool {
+        self.layout.m > 0 && self.layout.limit.is_finite()
+    }
+
+    /// `L / normaliser` at `x` and its gradient (if asked for); the collectives
+    /// warm-started from `shifts` (`predicted` to first order, or found before:
+    /// `super::point_loss`) and updated. `None` when some point cannot be met.
+    pub(crate) fn evaluate(
+        &self,
+        x: &[f64],
+        shifts: &mut [f64],
+        want_gradient: bool,
+        predicted: bool,
+    ) -> Option<Evaluation> {
+        evaluate(
+            self.points,
+            self.layout,
+            x,
+            shifts,
+            self.normaliser,
+            want_gradient,
+            predicted,
+        )
+    }
+
+    /// The diagonal scaling of L-BFGS at `state` (`super::super::lbfgs`): `d_i =
+    /// sqrt(|sum_k f_k s_k w_i dl_ik/dbeta|)` from each station's own curvature (the
+    /// coupling through the collectives is of rank one per point and left to L-BFGS),
+    /// floored at 1e-6 of the largest so that no variable is scaled away; a setting takes
+    /// its station's (a limited twist) or the stations' root mean square (a mode).
+    pub(crate) fn preconditioner(&self, state: &State) -> Vec<f64> {
+        let (n, m) = (self.layout.n, self.layout.m);
+        let mut curvature = vec![0.0; n];
+        let mut terms = vec![(0.0, 0.0, 0.0, 0.0); n];
+        for (k, (p, &shift)) in self.points.iter().zip(&state.shifts).enumerate() {
+            let f = super::newton::point_scale(p, self.normaliser);
+            if f == 0.0 {
+                continue;
+            }
+            let blade = self.layout.blade(&state.x, k);
+            super::newton::station_curvatures(p, &blade, shift, None, &mut terms);
+            for ((s, c), &(_, _, dl, _)) in p.model.stations.iter().zip(&mut curvature).zip(&terms)
+            {
+                *c += f * s.quadrature_weight * dl;
+            }
+        }
+        let largest = curvature.iter().fold(0.0f64, |m, c| m.max(c.abs()));
+        let base: Vec<f64> = if largest > 0.0 && largest.is_finite() {
+            curvature
+                .iter()
+                .map(|c| c.abs().max(1e-6 * largest).sqrt())
+                .collect()
+        } else {
+            vec![1.0; n]
+        };
+        let mode = (base.iter().map(|d| d * d).sum::<f64>() / n.max(1) as f64).sqrt();
+        let mut scale = base.clone();
+        for _ in 0..self.points.len() {
+            if self.layout.stations {
+                scale.extend_from_slice(&base);
+            } else {
+                scale.extend(std::iter::repeat_n(mode, m));
+            }
+        }
+        scale
+    }
 }
 
 /// `L / normaliser` and its gradient (if asked for); the
@@ -314,41 +398,82 @@ pub fn best_mechanism(
     mechanism: &Mechanism,
     warm: Option<&MechanismDesign>,
 ) -> Result<MechanismDesign, crate::optimize::OptimizeError> {
-    best_mechanism_with(points, start, mechanism, warm, Bounds::Multipliers)
+    best_mechanism_with(
+        points,
+        start,
+        mechanism,
+        warm,
+        Bounds::Multipliers,
+        &ProjectedNewton::default(),
+    )
 }
 
-/// [`best_mechanism`], the engine's bounds met as `bounds` says.
+/// [`best_mechanism`], the engine's bounds met as `bounds` says, minimised by `solver`
+/// (L-BFGS taking over, where there is no box, if Newton's matrix is not positive definite
+/// at the start).
 pub fn best_mechanism_with(
     points: &[ConstrainedPoint<'_>],
     start: &FixedTwist,
     mechanism: &Mechanism,
     warm: Option<&MechanismDesign>,
     bounds: Bounds,
+    solver: &dyn Solver,
 ) -> Result<MechanismDesign, crate::optimize::OptimizeError> {
-    let free = unbounded(points, start, mechanism, warm, true)?;
+    best_mechanism_within(points, start, mechanism, (warm, true), bounds, solver)
+}
+
+/// [`best_mechanism_with`] from `warm.0` (if any), which is itself the answer where the
+/// design found flies worse only when `warm.1` (a design at the same points: not a wake
+/// iteration's, whose loss is at another wake).
+pub(super) fn best_mechanism_within(
+    points: &[ConstrainedPoint<'_>],
+    start: &FixedTwist,
+    mechanism: &Mechanism,
+    (warm, warm_may_win): (Option<&MechanismDesign>, bool),
+    bounds: Bounds,
+    solver: &dyn Solver,
+) -> Result<MechanismDesign, crate::optimize::OptimizeError> {
+    let free = unbounded(points, start, mechanism, warm, warm_may_win, solver)?;
     let start_keeps = start.shifts.len() == points.len()
         && super::keeps_bounds(
             points,
             &vec![start.blade.clone(); points.len()],
             &start.shifts,
         );
-    let on = |free: MechanismDesign| {
-        super::engine_bounds::on_bounds(
-            points,
-            free,
-            &|_: &ConstrainedPoint<'_>, k: usize, d: &MechanismDesign| d.powers[k],
-            &|weighted: &[ConstrainedPoint<'_>], from: &MechanismDesign| {
-                let mut d = unbounded(weighted, start, mechanism, Some(from), false)?;
-                // The loss of the original factors.
-                d.loss = super::flown_loss_with_drag(points, &d.blades, &d.shifts, &d.extra_drag);
-                Ok(d)
-            },
-            start_keeps,
-        )
-    };
+    let free_keeps = points.iter().zip(&free.powers).all(|(p, &power)| {
+        p.power_bound()
+            .is_none_or(|max| power / max - 1.0 <= super::engine_bounds::BOUND_TOL)
+    });
+    if free_keeps || !start_keeps {
+        return Ok(free);
+    }
     match bounds {
-        Bounds::Multipliers => on(free),
-        Bounds::PullBack => bounds::pull_back(points, start, mechanism, free, start_keeps),
+        Bounds::Multipliers => {
+            let on = super::engine_bounds::on_bounds(
+                points,
+                free,
+                &|_: &ConstrainedPoint<'_>, k: usize, d: &MechanismDesign| d.powers[k],
+                &|weighted: &[ConstrainedPoint<'_>], from: &MechanismDesign| {
+                    let mut d = unbounded(weighted, start, mechanism, Some(from), false, solver)?;
+                    // The loss of the original factors.
+                    d.loss =
+                        super::flown_loss_with_drag(points, &d.blades, &d.shifts, &d.extra_drag);
+                    Ok(d)
+                },
+                start_keeps,
+            )?;
+            Ok(MechanismDesign {
+                method: Method::PowerBounds,
+                ..on
+            })
+        }
+        Bounds::PullBack => {
+            let back = bounds::pull_back(points, start, mechanism, free, start_keeps)?;
+            Ok(MechanismDesign {
+                method: Method::PulledBack,
+                ..back
+            })
+        }
     }
 }
 
@@ -361,6 +486,7 @@ fn unbounded(
     mechanism: &Mechanism,
     warm: Option<&MechanismDesign>,
     warm_may_win: bool,
+    solver: &dyn Solver,
 ) -> Result<MechanismDesign, crate::optimize::OptimizeError> {
     let hub = points[0].model.propeller.hub_ratio;
     let layout = Layout::new(mechanism, &start.blade, hub);
@@ -398,23 +524,38 @@ fn unbounded(
             iterations: 0,
             extra_drag: Vec::new(),
             powers,
+            termination: Termination::Start,
+            method: Method::Start,
         });
     }
     let first = evaluate(points, &layout, &x0, &mut shifts, 1.0, true, false)
         .ok_or(crate::optimize::OptimizeError::NoCommonPitch)?;
     let start_loss = first.loss;
     let normaliser = start_loss.abs().max(1e-12);
-    let begin = State {
+    let problem = Problem {
+        points,
+        layout: &layout,
+        normaliser,
+    };
+    let begin = || State {
         x: x0.clone(),
         shifts: shifts.clone(),
         at: Evaluation {
             loss: first.loss / normaliser,
             gradient: first.gradient.iter().map(|g| g / normaliser).collect(),
-            ..first
+            drag_slopes: first.drag_slopes.clone(),
+            slopes: first.slopes.clone(),
         },
     };
-    let outcome = iteration::minimise(points, &layout, begin, normaliser);
-    let (state, iterations) = (outcome.state, outcome.iterations);
+    let mut outcome = solver.minimise(&problem, begin());
+    let mut method = Method::Newton;
+    if outcome.termination == Termination::NotConvex && outcome.iterations == 0 && !problem.has_box()
+    {
+        // Not locally convex at the start: L-BFGS takes over.
+        outcome = Lbfgs::default().minimise(&problem, begin());
+        method = Method::Lbfgs;
+    }
+    let (state, iterations, termination) = (outcome.state, outcome.iterations, outcome.termination);
     // The last step, left unevaluated by the iteration, is taken unless it flies worse
     // than the last state (beyond the loss's round-off).
     let last = outcome.last.and_then(|(x, shifts)| {
@@ -440,8 +581,12 @@ fn unbounded(
         return Ok(MechanismDesign {
             start_loss,
             iterations,
+            termination,
             ..w.clone()
         });
+    }
+    if x[..n] == start.blade.beta[..] && x[n..].iter().all(|u| *u == 0.0) {
+        method = Method::Start;
     }
     let extra_drag = (0..count)
         .filter_map(|k| layout.extra_drag(&x, k))
@@ -460,5 +605,7 @@ fn unbounded(
         iterations,
         extra_drag,
         powers,
+        termination,
+        method,
     })
 }

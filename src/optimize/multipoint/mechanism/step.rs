@@ -83,7 +83,9 @@ pub(super) fn hessian(
             );
         }
         let mut settings = layout.basis.tr_mul(&coupling);
-        settings[(0, 0)] += curvature.max(0.0);
+        if m > 0 {
+            settings[(0, 0)] += curvature.max(0.0);
+        }
         blocks.settings.push(settings);
         blocks.coupling.push(coupling);
     }
