@@ -113,6 +113,9 @@ pub struct Layout {
     /// The stations' `x`.
     pub(super) x: Vec<f64>,
     pub(super) hub: f64,
+    /// A flap's workspace: each point's model (by the address of the point's own) with
+    /// the flap's drag of the last evaluation (`Layout::with_point`).
+    flapped: std::cell::RefCell<Vec<Option<(usize, StripModel)>>>,
 }
 
 impl Layout {
@@ -140,6 +143,7 @@ impl Layout {
             limit: mechanism.limit,
             x: template.x.clone(),
             hub,
+            flapped: std::cell::RefCell::new(Vec::new()),
         }
     }
 
@@ -178,7 +182,8 @@ impl Layout {
         Some(drag.iter().map(|c| c * delta * delta).collect())
     }
 
-    /// Point `k`'s model with its flap's drag, if the mechanism is a flap.
+    /// Point `k`'s model with its flap's drag, if the mechanism is a flap (a copy: for a
+    /// design's closing flight).
     pub(super) fn model(
         &self,
         p: &ConstrainedPoint<'_>,
@@ -186,6 +191,37 @@ impl Layout {
         k: usize,
     ) -> Option<StripModel> {
         Some(p.model.with_extra_drag(&self.extra_drag(x, k)?))
+    }
+
+    /// `f` of point `k` as the mechanism flies it at `x`: for a flap, with its drag
+    /// `drag_i delta^2` at every station, in point `k`'s own copy of its model in the
+    /// layout's workspace (copied once per design, the drag then set in place: no model is
+    /// copied per evaluation); else the point itself.
+    pub(super) fn with_point<R>(
+        &self,
+        p: &ConstrainedPoint<'_>,
+        x: &[f64],
+        k: usize,
+        f: impl FnOnce(&ConstrainedPoint<'_>) -> R,
+    ) -> R {
+        let Some(drag) = &self.drag else {
+            return f(p);
+        };
+        let delta = self.settings(x, k)[0];
+        let mut flapped = self.flapped.borrow_mut();
+        if flapped.len() <= k {
+            flapped.resize_with(k + 1, || None);
+        }
+        let address = std::ptr::from_ref(p.model) as usize;
+        let slot = &mut flapped[k];
+        let model = match slot {
+            Some((a, model)) if *a == address => model,
+            _ => &mut slot.insert((address, p.model.clone())).1,
+        };
+        for (s, d) in model.stations.iter_mut().zip(drag) {
+            s.extra_drag = d * delta * delta;
+        }
+        f(&ConstrainedPoint { model, ..*p })
     }
 
     /// `x` with every setting clamped into the box.
@@ -345,13 +381,10 @@ fn evaluate(
     let mut total = 0.0;
     for (k, (p, shift)) in points.iter().zip(shifts.iter_mut()).enumerate() {
         let blade = layout.blade(x, k);
-        let flapped = layout.model(p, x, k);
-        let p = &flapped
-            .as_ref()
-            .map_or(*p, |model| ConstrainedPoint { model, ..*p });
         let g = want_gradient.then_some((&mut own[..], &mut scratch[..]));
-        let (lost, _, drag_slope) =
-            point_loss(p, &blade, shift, g, layout.drag.as_deref(), predicted)?;
+        let (lost, _, drag_slope) = layout.with_point(p, x, k, |p| {
+            point_loss(p, &blade, shift, g, layout.drag.as_deref(), predicted)
+        })?;
         total += p.factor * lost;
         drag_slopes.push(drag_slope);
         if want_gradient {
