@@ -464,7 +464,11 @@ pub(super) fn redesign_as_flown(
                 return Ok(d);
             }
             let mass = match flown {
-                Ok(f) => 0.5 * (f.start_mass.unwrap_or(0.0) + f.end_mass.unwrap_or(0.0)),
+                Ok(f) => match (f.start_mass, f.end_mass) {
+                    (Some(start), Some(end)) => 0.5 * (start + end),
+                    // A segment flown without masses keeps its design point's weight.
+                    _ => return Ok(d),
+                },
                 Err(e) => match e.failed_at_mass() {
                     Some(m) => m,
                     None => return Ok(d),

@@ -348,7 +348,7 @@ pub fn rows(
                 warm.as_ref(),
                 &ProjectedNewton::default(),
             )
-                .map_err(|e| format!("mechanism '{}': {e}", spec.name))?;
+            .map_err(|e| format!("mechanism '{}': {e}", spec.name))?;
             let flown = at_design_points_of(designs, &design)
                 .map_err(|e| format!("mechanism '{}' cannot fly {e}", spec.name))?;
             let at_points = at_design_points(&flown)

@@ -313,23 +313,11 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
     });
     let designed_failures: Vec<Option<Failure>> =
         designed.iter().map(FuelFlight::first_failure).collect();
-    // A candidate best fixed blade flown through the mission (the verdict keeps the
-    // chosen one's flight).
-    let fly_fixed = |blade: &crate::aero::strip::Blade| {
-        flights
-            .as_ref()
-            .map(|f| f.fly(FlownBlade::BestFixed, Some(blade)))
-    };
-    let bounds = || {
-        variable.as_ref().map_or_else(Vec::new, |v| {
-            verdict::power_bounds(mission, cd0_value, &designs, v)
-        })
-    };
     let as_flown = AsFlown {
         solver: &crate::optimize::multipoint::ProjectedNewton::default(),
-        bounds: &bounds,
         designed: &designed_failures,
-        fly: &fly_fixed,
+        flights: flights.as_ref(),
+        variable: variable.as_ref(),
     };
     let mut verdict = verdict::verdict(&designs, &results, mission.objective, &as_flown);
     // The variable-twist blade must fly the mission as flown too; where the engine stops

@@ -11,7 +11,7 @@
 //! saving as flown, in fuel or shaft energy, is `super::payoff`'s.
 
 use super::flight::{CrossValues, SegmentDesign, fly, fly_near, lost_power};
-use super::fuel::FuelFlight;
+use super::fuel::{Flights, FlownBlade, FuelFlight};
 use super::point::segment_point;
 use super::{CrossConstraint, CrossFailure, Mission, MissionObjective, NoVerdict};
 use crate::optimize::multipoint::{self, ConstrainedPoint, FixedTwist};
@@ -193,17 +193,43 @@ fn first_failure<'a>(
         .find_map(|(k, r)| r.as_ref().err().map(|e| (k, *e)))
 }
 
-/// What the verdict needs beyond the designs and the cross-evaluation: each designed
-/// blade's failure in the mission as flown (`None`: it flies), how to fly a candidate
-/// blade through the mission (its flight; `None` where the mission is not flown in
-/// fuel), and the power bounds of the mission as flown (asked for only when the best fixed
-/// blade optimised at the design points fails as flown).
+/// What the verdict needs beyond the designs and the cross-evaluation, as data: the best
+/// fixed blade's solver, each designed blade's failure in the mission as flown (`None`: it
+/// flies), the mission in fuel (`None` where it is not flown in fuel), whose flight every
+/// candidate best fixed blade must survive, and the variable-twist blade's flight, whose
+/// heaviest steps bound the best fixed blade's power when the blade optimised at the
+/// design points fails as flown ([`power_bounds`]).
 pub struct AsFlown<'a> {
     /// The best fixed blade's solver (`multipoint::ProjectedNewton::default()`).
     pub solver: &'a dyn multipoint::Solver,
-    pub bounds: &'a (dyn Fn() -> Vec<PowerBound> + Sync),
     pub designed: &'a [Option<Failure>],
-    pub fly: &'a (dyn Fn(&crate::aero::strip::Blade) -> Option<FuelFlight> + Sync),
+    pub flights: Option<&'a Flights<'a>>,
+    pub variable: Option<&'a FuelFlight>,
+}
+
+impl AsFlown<'_> {
+    /// The power bounds of the mission as flown (none without fuel).
+    fn bounds(&self, designs: &[SegmentDesign]) -> Vec<PowerBound> {
+        match (self.flights, self.variable) {
+            (Some(f), Some(v)) => power_bounds(f.mission, f.cd0, designs, v),
+            _ => Vec::new(),
+        }
+    }
+}
+
+/// `flight`, a candidate best fixed blade's flight through the mission in fuel, if it
+/// flies every step; else why not (the segment and the reason).
+pub fn flies_as_flown(
+    designs: &[SegmentDesign],
+    flight: Option<FuelFlight>,
+) -> Result<Option<FuelFlight>, String> {
+    match flight.as_ref().and_then(FuelFlight::first_failure) {
+        Some((k, e)) => Err(format!(
+            "the optimised blade cannot fly the mission as flown: segment '{}' ({e})",
+            designs[k].segment.name
+        )),
+        None => Ok(flight),
+    }
 }
 
 /// Computes the verdict from the designs and the cross-evaluation (`cross[b * n + k]` is
@@ -305,20 +331,17 @@ pub fn verdict(
                 designs[k].segment.name
             ));
         }
-        let flight = (flown.fly)(&f.blade);
-        if let Some((k, e)) = flight.as_ref().and_then(FuelFlight::first_failure) {
-            return Err(format!(
-                "the optimised blade cannot fly the mission as flown: segment '{}' ({e})",
-                designs[k].segment.name
-            ));
-        }
+        let flight = flown
+            .flights
+            .map(|fl| fl.fly(FlownBlade::BestFixed, Some(&f.blade)));
+        let flight = flies_as_flown(designs, flight)?;
         Ok((f, at, flight))
     };
     // Bounded at the design points; if that blade fails as flown, bounded where it is
     // flown too; else the start blade, which flies (that is how it was chosen), so that a
     // verdict is never lost to the optimiser: the verdict then says why.
     let optimised = optimise(&[]).or_else(|first| {
-        let bounds = (flown.bounds)();
+        let bounds = flown.bounds(designs);
         if bounds.is_empty() {
             Err(first)
         } else {

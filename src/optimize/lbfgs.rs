@@ -8,7 +8,12 @@ use argmin::solver::quasinewton::LBFGS;
 /// L-BFGS on `problem` from `start`, in the variables `y_i = scale_i x_i`, at most
 /// `iterations` steps: the best variables found, the iterations, and whether the budget ran
 /// out (the start, 0 and `false` when the line search fails at once).
-pub fn minimise<P>(problem: P, start: &[f64], scale: &[f64], iterations: u64) -> (Vec<f64>, u64, bool)
+pub fn minimise<P>(
+    problem: P,
+    start: &[f64],
+    scale: &[f64],
+    iterations: u64,
+) -> (Vec<f64>, u64, bool)
 where
     P: CostFunction<Param = Vec<f64>, Output = f64>
         + Gradient<Param = Vec<f64>, Gradient = Vec<f64>>,

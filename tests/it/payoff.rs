@@ -472,63 +472,31 @@ fn the_given_blade_is_flown_as_a_candidate() {
     );
 }
 
-/// Issue 35: a best fixed blade that falls back to its start blade says so and why, in the
-/// answer and in JSON, never silently. The optimised blade is made to fail the mission as
-/// flown (the verdict's flight of every candidate other than the start reports the climb's
-/// engine limit), so the verdict can only keep its start blade.
+/// Issue 35: a candidate best fixed blade that cannot fly the mission as flown is refused
+/// with the segment and the reason (the verdict then falls back to its start blade, as the
+/// next test shows for a solver that gives up); one that flies is kept with its flight.
 #[test]
-fn a_best_fixed_blade_that_falls_back_says_why() {
-    use proptrade::mission::verdict::{self, AsFlown};
-    use proptrade::mission::{CrossFailure, MissionObjective};
-    let mut s = isr(290.0);
+fn a_best_fixed_blade_that_cannot_fly_as_flown_is_refused_with_why() {
+    use proptrade::mission::CrossFailure;
+    use proptrade::mission::fuel::{FlownBlade, FuelFlight};
+    use proptrade::mission::verdict::flies_as_flown;
+    let s = isr(290.0);
     let v = s.verdict.as_ref().expect("the ISR patrol has a verdict");
     assert!(v.fallback.is_none(), "the bundled patrol is optimised");
-    let start = s.designs[v.start_blade].design.blade.beta.clone();
-    let results: Vec<_> = s.cross.iter().map(|p| p.result.clone()).collect();
-    let designed = vec![None; s.designs.len()];
-    let n = s.designs.len();
-    let refuse = |b: &proptrade::aero::strip::Blade| {
-        (b.beta != start).then(|| proptrade::mission::fuel::FuelFlight {
-            blade: proptrade::mission::fuel::FlownBlade::BestFixed,
-            segments: vec![
-                Err(CrossFailure::AtWeight {
-                    message: "a test's refusal".into(),
-                });
-                n
-            ],
-        })
-    };
-    let none = Vec::new;
-    let fell = verdict::verdict(
-        &s.designs,
-        &results,
-        MissionObjective::Fuel,
-        &AsFlown {
-            solver: &proptrade::optimize::multipoint::ProjectedNewton::default(),
-            bounds: &none,
-            designed: &designed,
-            fly: &refuse,
-        },
-    )
-    .expect("the start blade flies, so there is a verdict");
-    let why = fell.fallback.clone().expect("the fallback is recorded");
+    let flight = v.flight.clone().expect("the patrol is flown in fuel");
+    let mut refused = flight.clone();
+    refused.blade = FlownBlade::BestFixed;
+    refused.segments[0] = Err(CrossFailure::AtWeight {
+        message: "a test's refusal".into(),
+    });
+    let why = flies_as_flown(&s.designs, Some(refused)).expect_err("a failed step is refused");
     assert!(
-        why.contains("a test's refusal") && why.contains("climb"),
+        why.contains("a test's refusal") && why.contains("'climb'"),
         "{why}"
     );
-    assert_eq!(fell.fixed.blade.beta, start);
-    s.verdict = Ok(fell);
-    let lines =
-        proptrade::report::mission::answer::answer_lines(&s, proptrade::units::UnitSystem::Si);
-    let line = lines
-        .iter()
-        .find(|l| l.starts_with("Best fixed blade: fell back to the"))
-        .unwrap_or_else(|| panic!("{lines:?}"));
-    assert!(line.contains(&why), "{line}");
-    let rows = proptrade::report::mission::rows::Rows::of(&s);
-    let json =
-        serde_json::to_value(proptrade::report::mission::json::json_summary(&s, &rows)).unwrap();
-    assert_eq!(json["verdict"]["best_fixed_fallback"], why.as_str());
+    let kept: Option<FuelFlight> =
+        flies_as_flown(&s.designs, Some(flight.clone())).expect("the verdict's own flight flies");
+    assert_eq!(kept, Some(flight));
 }
 
 /// Issue 35: a best fixed blade whose optimiser runs out of its iteration budget (one
@@ -539,14 +507,12 @@ fn a_best_fixed_blade_that_falls_back_says_why() {
 /// design, so that a budget of one step per wake iteration may well converge).
 #[test]
 fn a_best_fixed_blade_whose_optimiser_gives_up_falls_back() {
-    use proptrade::mission::verdict::{self, AsFlown};
     use proptrade::mission::MissionObjective;
+    use proptrade::mission::verdict::{self, AsFlown};
     use proptrade::optimize::multipoint::ProjectedNewton;
     let mut s = study::run(&load(&isr_text(290.0, "[model]\nwake = \"light\"\n"))).unwrap();
     let results: Vec<_> = s.cross.iter().map(|p| p.result.clone()).collect();
     let designed = vec![None; s.designs.len()];
-    let none = Vec::new;
-    let unflown = |_: &proptrade::aero::strip::Blade| None;
     let with = |iterations| {
         verdict::verdict(
             &s.designs,
@@ -554,20 +520,30 @@ fn a_best_fixed_blade_whose_optimiser_gives_up_falls_back() {
             MissionObjective::Fuel,
             &AsFlown {
                 solver: &ProjectedNewton { iterations },
-                bounds: &none,
                 designed: &designed,
-                fly: &unflown,
+                flights: None,
+                variable: None,
             },
         )
         .expect("the start blade flies, so there is a verdict")
     };
     let full = with(ProjectedNewton::default().iterations);
     assert!(full.fallback.is_none(), "{:?}", full.fallback);
-    assert!(full.fixed.termination.converged(), "{}", full.fixed.termination);
-    assert!(full.fixed.iterations > 1, "the optimum takes more than one step");
+    assert!(
+        full.fixed.termination.converged(),
+        "{}",
+        full.fixed.termination
+    );
+    assert!(
+        full.fixed.iterations > 1,
+        "the optimum takes more than one step"
+    );
     let fell = with(1);
     let why = fell.fallback.clone().expect("the fallback is recorded");
-    assert!(why.contains("iteration budget ran out after 1 iteration"), "{why}");
+    assert!(
+        why.contains("iteration budget ran out after 1 iteration"),
+        "{why}"
+    );
     let start = &s.designs[fell.start_blade].design.blade.beta;
     assert_eq!(&fell.fixed.blade.beta, start);
     s.verdict = Ok(fell);

@@ -131,7 +131,8 @@ fn loss_and_gradient(
     let mut gradient = vec![0.0; n];
     let mut total = 0.0;
     for (p, shift) in points.iter().zip(shifts.iter_mut()) {
-        let (lost, _, _) = point_loss(p, blade, shift, Some((&mut own, &mut scratch)), None, false)?;
+        let (lost, _, _) =
+            point_loss(p, blade, shift, Some((&mut own, &mut scratch)), None, false)?;
         total += p.factor * lost;
         for (g, o) in gradient.iter_mut().zip(&own) {
             *g += p.factor * o;

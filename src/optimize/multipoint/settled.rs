@@ -55,8 +55,8 @@ pub fn best_fixed_twist_settled(
         settled(
             points,
             |at, last: Option<&FixedTwist>| {
-                let warm = last
-                    .filter(|l| keeps_bounds(at, &vec![l.blade.clone(); at.len()], &l.shifts));
+                let warm =
+                    last.filter(|l| keeps_bounds(at, &vec![l.blade.clone(); at.len()], &l.shifts));
                 match warm {
                     Some(l) => {
                         let shifts: Vec<Option<f64>> = l.shifts.iter().map(|&s| Some(s)).collect();
@@ -97,9 +97,17 @@ pub fn best_mechanism_settled(
             points,
             |at, last: Option<&MechanismDesign>| {
                 let Some(l) = last else {
-                    return best_mechanism_within(at, start, mechanism, (warm, true), bounds, solver);
+                    return best_mechanism_within(
+                        at,
+                        start,
+                        mechanism,
+                        (warm, true),
+                        bounds,
+                        solver,
+                    );
                 };
-                let d = best_mechanism_within(at, start, mechanism, (Some(l), false), bounds, solver)?;
+                let d =
+                    best_mechanism_within(at, start, mechanism, (Some(l), false), bounds, solver)?;
                 Ok(MechanismDesign {
                     method: continued(d.method, l.method),
                     iterations: l.iterations + d.iterations,
@@ -117,5 +125,9 @@ pub fn best_mechanism_settled(
 /// How a design started from the last wake iteration's was found: as that one was, where
 /// it only confirmed it (`Method::Start`).
 fn continued(method: Method, last: Method) -> Method {
-    if method == Method::Start { last } else { method }
+    if method == Method::Start {
+        last
+    } else {
+        method
+    }
 }

@@ -582,7 +582,9 @@ fn unbounded(
     };
     let mut outcome = solver.minimise(&problem, begin());
     let mut method = Method::Newton;
-    if outcome.termination == Termination::NotConvex && outcome.iterations == 0 && !problem.has_box()
+    if outcome.termination == Termination::NotConvex
+        && outcome.iterations == 0
+        && !problem.has_box()
     {
         // Not locally convex at the start: L-BFGS takes over.
         outcome = Lbfgs::default().minimise(&problem, begin());
