@@ -44,6 +44,7 @@ mod engine_bounds;
 mod method;
 mod newton;
 mod point_loss;
+mod problem;
 mod settled;
 pub mod solver;
 

@@ -4,7 +4,7 @@
 
 use super::super::ConstrainedPoint;
 use super::super::newton::{self, PointHessian, point_scale};
-use super::{DAMPING, Evaluation, Layout};
+use super::super::problem::{DAMPING, Evaluation, Layout};
 use nalgebra::{DMatrix, DVector};
 
 /// The Newton matrix of `L / normaliser` in `(beta_base, u)` (the module's text).

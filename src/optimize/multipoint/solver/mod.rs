@@ -10,7 +10,14 @@
 //!   variables; for problems without a box (the best fixed blade, unlimited modes), the
 //!   fallback where Newton's matrix cannot be made positive definite at the start.
 
-use super::mechanism::{Evaluation, Problem, State, iteration};
+mod projected;
+mod station_step;
+mod step;
+#[cfg(test)]
+mod step_tests;
+
+use super::problem::{Evaluation, Problem, State};
+pub(super) use projected::ROUND_OFF;
 use std::cell::RefCell;
 
 /// How a solver ended.
@@ -85,14 +92,14 @@ pub struct ProjectedNewton {
 impl Default for ProjectedNewton {
     fn default() -> Self {
         Self {
-            iterations: iteration::ITERATIONS,
+            iterations: projected::ITERATIONS,
         }
     }
 }
 
 impl Solver for ProjectedNewton {
     fn minimise(&self, problem: &Problem<'_, '_>, state: State) -> Outcome {
-        iteration::minimise(problem, state, self.iterations)
+        projected::minimise(problem, state, self.iterations)
     }
 }
 

@@ -1,7 +1,7 @@
 //! The limited twist's Newton step (`super::step`).
 
 use super::super::newton::PointHessian;
-use super::{DAMPING, Layout};
+use super::super::problem::{DAMPING, Layout};
 use crate::numerics::low_rank::LowRank;
 use nalgebra::DMatrix;
 

@@ -1,4 +1,5 @@
-//! The mechanisms' projected Newton iteration (`super`'s text), with three savings that
+//! The projected Newton iteration (`super::super::mechanism`'s text; without settings,
+//! Newton's method on the stationarity condition), with three savings that
 //! leave its answer unchanged to well below its tolerance (`docs/model.md` §8e):
 //!
 //! - **Predicted collectives.** A trial's pitch solves start from the collectives
@@ -15,8 +16,8 @@
 //!   last state evaluated should it be worse.
 
 use super::step::{Curvature, hessian, step};
-use super::{Evaluation, Layout, Problem};
-use crate::optimize::multipoint::solver::{Outcome, Termination};
+use super::{Outcome, Termination};
+use crate::optimize::multipoint::problem::{Layout, Problem, State};
 
 /// Most projected Newton iterations, by default.
 pub(crate) const ITERATIONS: u64 = 60;
@@ -31,14 +32,7 @@ pub(super) const STEP_TOL: f64 = 1e-6;
 /// uses the last Hessian again (see the module's text).
 const HESSIAN_LAG: f64 = 1e-3;
 /// The loss's relative round-off (as `newton`'s).
-pub(super) const ROUND_OFF: f64 = 1e-14;
-
-/// A solver's state: the variables, the collectives and what was found there.
-pub struct State {
-    pub(crate) x: Vec<f64>,
-    pub(crate) shifts: Vec<f64>,
-    pub(crate) at: Evaluation,
-}
+pub(crate) const ROUND_OFF: f64 = 1e-14;
 
 /// The projected Newton iteration from `state`, at most `budget` steps. A last step below
 /// [`STEP_TOL`] is left unevaluated (`Outcome::last`, see the module's text).

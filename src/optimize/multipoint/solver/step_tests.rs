@@ -3,9 +3,9 @@
 //! replaces, at a state with settings held at both bounds.
 
 use super::super::newton;
+use super::super::problem::*;
 use super::super::tests::{models, points};
 use super::step::{hessian, step};
-use super::*;
 use nalgebra::DMatrix;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
