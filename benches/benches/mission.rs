@@ -83,7 +83,7 @@ fn mission(c: &mut Criterion) {
 fn designs(c: &mut Criterion, m: &proptrade::mission::Mission) {
     use proptrade::mission::verdict;
     use proptrade::optimize::multipoint::{
-        Mechanism, best_fixed_twist_settled, best_mechanism_settled,
+        Mechanism, ProjectedNewton, best_fixed_twist_settled, best_mechanism_settled,
     };
     let s = study::run(m).unwrap();
     let v = s.verdict.as_ref().unwrap();
@@ -107,7 +107,15 @@ fn designs(c: &mut Criterion, m: &proptrade::mission::Mission) {
     let mut group = c.benchmark_group("tbm850_design");
     group.bench_function("best_fixed_blade", |b| {
         b.iter(|| {
-            one.install(|| best_fixed_twist_settled(black_box(&points), start, &known).unwrap())
+            one.install(|| {
+                best_fixed_twist_settled(
+                    black_box(&points),
+                    start,
+                    &known,
+                    &ProjectedNewton::default(),
+                )
+                .unwrap()
+            })
         })
     });
     for spec in &m.mechanisms {
@@ -118,7 +126,14 @@ fn designs(c: &mut Criterion, m: &proptrade::mission::Mission) {
         group.bench_function(format!("mechanism {}", spec.name), |b| {
             b.iter(|| {
                 one.install(|| {
-                    best_mechanism_settled(black_box(&points), &v.fixed, &mechanism, None).unwrap()
+                    best_mechanism_settled(
+                        black_box(&points),
+                        &v.fixed,
+                        &mechanism,
+                        None,
+                        &ProjectedNewton::default(),
+                    )
+                    .unwrap()
                 })
             })
         });

@@ -90,22 +90,32 @@ impl Blade {
     /// multi-point optimisation): `beta_75` interpolated, `beta_hub` and `beta_tip`
     /// extrapolated linearly from the two nearest stations.
     pub fn from_stations(x: Vec<f64>, beta: Vec<f64>, hub_ratio: f64) -> Self {
+        let mut blade = Self {
+            x,
+            beta,
+            beta_hub: 0.0,
+            beta_75: 0.0,
+            beta_tip: 0.0,
+        };
+        blade.update_summary(hub_ratio);
+        blade
+    }
+
+    /// The angles at the hub, x = 0.75 and the tip recomputed from the stations' (after
+    /// `beta` was written in place): the hub's and tip's extrapolated linearly from the
+    /// two nearest stations, x = 0.75 interpolated.
+    pub fn update_summary(&mut self, hub_ratio: f64) {
+        let (x, beta) = (&self.x, &self.beta);
         let n = x.len();
         let line = |i: usize, j: usize, at: f64| {
             beta[i] + (beta[j] - beta[i]) * (at - x[i]) / (x[j] - x[i])
         };
-        let (beta_hub, beta_tip) = if n >= 2 {
+        (self.beta_hub, self.beta_tip) = if n >= 2 {
             (line(0, 1, hub_ratio), line(n - 2, n - 1, 1.0))
         } else {
             (beta[0], beta[0])
         };
-        Self {
-            beta_75: crate::propeller::interpolate(&x, &beta, 0.75),
-            beta_hub,
-            beta_tip,
-            x,
-            beta,
-        }
+        self.beta_75 = crate::propeller::interpolate(x, beta, 0.75);
     }
 
     /// Total twist `beta(x_hub) - beta(1)` [rad].

@@ -8,7 +8,7 @@
 
 use super::{ConstrainedPoint, point_loss};
 use crate::aero::strip::{Blade, StripModel};
-use nalgebra::{DMatrix, DVector};
+use nalgebra::DMatrix;
 
 /// How a mechanism changes the blade angles from one point to another.
 #[derive(Debug, Clone, PartialEq)]
@@ -57,6 +57,16 @@ pub struct Layout {
     /// A flap's workspace: each point's model (by the address of the point's own) with
     /// the flap's drag of the last evaluation (`Layout::with_point`).
     flapped: std::cell::RefCell<Vec<Option<(usize, StripModel)>>>,
+    /// The evaluation's workspace, reused by every evaluation of the design.
+    scratch: std::cell::RefCell<Scratch>,
+}
+
+/// The per-point workspace of an evaluation: the blade flown there, its gradient in the
+/// station angles and each station's `(l, c')` (`super::point_loss`).
+struct Scratch {
+    blade: Blade,
+    own: Vec<f64>,
+    stations: Vec<(f64, f64)>,
 }
 
 impl Layout {
@@ -85,6 +95,11 @@ impl Layout {
             x: template.x.clone(),
             hub,
             flapped: std::cell::RefCell::new(Vec::new()),
+            scratch: std::cell::RefCell::new(Scratch {
+                blade: template.clone(),
+                own: vec![0.0; n],
+                stations: vec![(0.0, 0.0); n],
+            }),
         }
     }
 
@@ -95,18 +110,28 @@ impl Layout {
 
     /// The blade flown at point `k`: `beta_base + Phi u_k`.
     pub(super) fn blade(&self, x: &[f64], k: usize) -> Blade {
+        let mut blade = Blade::from_stations(self.x.clone(), x[..self.n].to_vec(), self.hub);
+        self.blade_into(x, k, &mut blade);
+        blade
+    }
+
+    /// [`Layout::blade`] written into `blade` (of this layout's stations), allocating
+    /// nothing.
+    pub(super) fn blade_into(&self, x: &[f64], k: usize, blade: &mut Blade) {
         let u = self.settings(x, k);
-        let beta = if self.stations {
-            x[..self.n].iter().zip(u).map(|(b, c)| b + c).collect()
+        blade.beta.copy_from_slice(&x[..self.n]);
+        if self.stations {
+            for (b, c) in blade.beta.iter_mut().zip(u) {
+                *b += c;
+            }
         } else {
-            let change = &self.basis * DVector::from_column_slice(u);
-            x[..self.n]
-                .iter()
-                .zip(change.iter())
-                .map(|(b, c)| b + c)
-                .collect()
-        };
-        Blade::from_stations(self.x.clone(), beta, self.hub)
+            for (j, &uj) in u.iter().enumerate() {
+                for (b, phi) in blade.beta.iter_mut().zip(self.basis.column(j).iter()) {
+                    *b += phi * uj;
+                }
+            }
+        }
+        blade.update_summary(self.hub);
     }
 
     /// Whether variable `i` is a setting at a bound that `gradient` pushes out of the box.
@@ -315,36 +340,47 @@ pub(super) fn evaluate(
 ) -> Option<Evaluation> {
     let n = layout.n;
     let mut gradient = vec![0.0; x.len()];
-    let mut own = vec![0.0; n];
-    let mut scratch = vec![(0.0, 0.0); n];
     let mut drag_slopes = Vec::with_capacity(points.len());
     let mut slopes = Vec::with_capacity(if want_gradient { points.len() } else { 0 });
     let mut total = 0.0;
+    let mut work = layout.scratch.borrow_mut();
+    let Scratch {
+        blade,
+        own,
+        stations,
+    } = &mut *work;
     for (k, (p, shift)) in points.iter().zip(shifts.iter_mut()).enumerate() {
-        let blade = layout.blade(x, k);
-        let g = want_gradient.then_some((&mut own[..], &mut scratch[..]));
+        layout.blade_into(x, k, blade);
+        let g = want_gradient.then_some((&mut own[..], &mut stations[..]));
         let (lost, _, drag_slope) = layout.with_point(p, x, k, |p| {
-            point_loss(p, &blade, shift, g, layout.drag.as_deref(), predicted)
+            point_loss(p, blade, shift, g, layout.drag.as_deref(), predicted)
         })?;
         total += p.factor * lost;
         drag_slopes.push(drag_slope);
         if want_gradient {
-            slopes.push(scratch.clone());
+            slopes.push(stations.clone());
             let f = p.factor / normaliser;
-            for (g, o) in gradient[..n].iter_mut().zip(&own) {
+            for (g, o) in gradient[..n].iter_mut().zip(own.iter()) {
                 *g += f * o;
             }
-            let settings = if layout.stations {
-                DVector::from_column_slice(&own)
-            } else {
-                layout.basis.tr_mul(&DVector::from_column_slice(&own))
-            };
+            // dL/du_k = Phi^T g_k (Phi = I for the limited twist).
             let offset = n + k * layout.m;
-            for (g, s) in gradient[offset..offset + layout.m]
-                .iter_mut()
-                .zip(settings.iter())
-            {
-                *g += f * s;
+            let settings = &mut gradient[offset..offset + layout.m];
+            if layout.stations {
+                for (g, o) in settings.iter_mut().zip(own.iter()) {
+                    *g += f * o;
+                }
+            } else {
+                for (j, g) in settings.iter_mut().enumerate() {
+                    let dot: f64 = layout
+                        .basis
+                        .column(j)
+                        .iter()
+                        .zip(own.iter())
+                        .map(|(a, b)| a * b)
+                        .sum();
+                    *g += f * dot;
+                }
             }
             if layout.drag.is_some() {
                 // The flap's drag: dL/d delta += 2 delta sum_i (dL/dCd_i) drag_i.
