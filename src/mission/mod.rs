@@ -15,6 +15,7 @@
 
 pub mod aircraft;
 pub mod authority;
+pub mod designs;
 pub mod energy;
 mod error;
 pub mod fields;

@@ -1,35 +1,18 @@
 //! The mission study: one optimum blade per segment, then every blade flown at every
-//! segment, re-pitched to meet that segment's constraint (`docs/model.md` §§7-8).
+//! segment, re-pitched to meet that segment's constraint (`docs/model.md` §§7-8), the
+//! verdict, every candidate scored as flown, and the mechanisms: a pipeline of stages
+//! ([`run`]; the first two in `super::designs`).
 
+pub use super::designs::{Cd0Source, CrossPoint, Designed, cross_evaluation, designs};
 use super::energy::energy_table;
 pub use super::energy::{Energy, energy_of};
 use super::flight::{CrossValues, SegmentDesign, fly};
 use super::fuel::{Flights, FlownBlade, FuelFlight};
 use super::payoff::{Payoff, Totals};
-use super::point::design_segment;
 use super::verdict::{self, AsFlown, Failure, Verdict};
-use super::{
-    CrossFailure, Mission, MissionError, MissionObjective, NoVerdict, Segment, SegmentKind,
-};
+use super::{CrossFailure, Mission, MissionError, MissionObjective, NoVerdict};
 use crate::aero::warning::{HIGH_AIRCRAFT_LIFT, Warning};
 use rayon::prelude::*;
-
-/// Where the aircraft's zero-lift drag coefficient came from.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Cd0Source {
-    Given,
-    /// Derived from the thrust of the named dash segment.
-    Dash(String),
-}
-
-/// The cross-evaluation of blade `blade` (designed at that segment index) at segment
-/// `segment`; `Err` holds why no pitch meets the constraint.
-#[derive(Debug, Clone, PartialEq)]
-pub struct CrossPoint {
-    pub blade: usize,
-    pub segment: usize,
-    pub result: Result<CrossValues, CrossFailure>,
-}
 
 /// The mission flown in fuel: every blade's own flight (`mission::fuel`).
 #[derive(Debug, Clone)]
@@ -193,206 +176,60 @@ fn segment_warnings(d: &SegmentDesign) -> Vec<Warning> {
     out
 }
 
-/// Runs the study: designs (dash segments first, since they fix CD0), then the
-/// cross-evaluation of every (blade, segment) pair in parallel. Results do not depend on
-/// the number of threads: every pair is computed independently and collected in order.
+/// Runs the study as a pipeline of stages, each with a typed output and no call-backs:
+/// designs ([`designs`]: dashes first, since they fix CD0; with fuel, the variable-twist
+/// blade's flight and the weight-dependent segments redesigned at its weights) -> the
+/// cross-evaluation ([`cross_evaluation`]) -> every designed blade's flight -> the verdict
+/// ([`verdict_of`]) -> the scoring as flown ([`scored`]: fuel, energy table, payoff) -> the
+/// mechanisms (`authority::mechanisms_of_study`). Maps are the last stage, on demand
+/// (`Study::with_maps`). Results do not depend on the number of threads: every pair and
+/// flight is computed independently and collected in order.
 pub fn run(mission: &Mission) -> Result<Study, MissionError> {
-    let given = mission.aircraft.as_ref().and_then(|a| a.cd0);
-    let is_dash = |s: &Segment| s.kind == SegmentKind::Dash;
-    let dashes: Vec<SegmentDesign> = mission
-        .segments
-        .par_iter()
-        .filter(|s| is_dash(s))
-        .map(|s| {
-            design_segment(mission, s, given, mission.aircraft.as_ref())
-                .map_err(|e| e.in_segment(&s.name))
-        })
-        .collect::<Result<_, MissionError>>()?;
-    let cd0 = match (given, dashes.first()) {
-        (Some(c), _) => Some((c, Cd0Source::Given)),
-        (None, Some(d)) => d
-            .flight
-            .map(|f| (f.cd0, Cd0Source::Dash(d.segment.name.clone()))),
-        (None, None) => None,
-    };
-    // Every dash's thrust must exceed the induced drag (the first dash fixes CD0).
-    for d in &dashes {
-        if let Some(f) = d.flight
-            && f.cd0 <= 0.0
-        {
-            return Err(MissionError::NonPositiveCd0 {
-                segment: d.segment.name.clone(),
-                cd0: f.cd0,
-            });
-        }
-    }
-    let others: Vec<SegmentDesign> = mission
-        .segments
-        .par_iter()
-        .filter(|s| !is_dash(s))
-        .map(|s| {
-            design_segment(
-                mission,
-                s,
-                cd0.as_ref().map(|c| c.0),
-                mission.aircraft.as_ref(),
-            )
-            .map_err(|e| e.in_segment(&s.name))
-        })
-        .collect::<Result<_, MissionError>>()?;
-    // Back into file order.
-    let (mut dash_iter, mut other_iter) = (dashes.into_iter(), others.into_iter());
-    let designs: Vec<SegmentDesign> = mission
-        .segments
-        .iter()
-        .map(|s| {
-            if is_dash(s) {
-                dash_iter.next()
-            } else {
-                other_iter.next()
-            }
-            .expect("one design per segment")
-        })
-        .collect();
-
-    let sfc = mission.sfc();
+    let Designed {
+        designs,
+        cd0,
+        variable,
+    } = designs(mission)?;
     let cd0_value = cd0.as_ref().map(|c| c.0);
-    // With fuel, the variable-twist blade flies first; the weight-dependent segments are
-    // then designed at the weight it has at their midpoint (or, where it cannot fly, at
-    // the step where it fails).
-    let (designs, variable) = match sfc {
-        None => (designs, None),
-        Some(sfc) => {
-            let variable = Flights {
-                mission,
-                cd0: cd0_value,
-                designs: &designs,
-                sfc,
-            }
-            .fly(FlownBlade::VariableTwist, None);
-            let designs = super::fuel::redesign_as_flown(mission, cd0_value, designs, &variable)?;
-            (designs, Some(variable))
-        }
-    };
-
-    // The blade the propeller file carries, flown as a candidate beside the designs.
-    let given = mission
-        .propeller
-        .beta
-        .as_ref()
-        .and_then(|_| designs.first()?.model.table_blade().ok());
-    let n = designs.len();
-    let cross: Vec<CrossPoint> = (0..n * n)
-        .into_par_iter()
-        .map(|k| {
-            let (blade, segment) = (k / n, k % n);
-            CrossPoint {
-                blade,
-                segment,
-                result: fly(&designs[segment], &designs[blade].design.blade),
-            }
-        })
-        .collect();
-
+    let cross = cross_evaluation(&designs);
     let results: Vec<Result<CrossValues, CrossFailure>> =
         cross.iter().map(|p| p.result.clone()).collect();
-    let flights = sfc.map(|sfc| Flights {
+    let stage = Stage {
         mission,
-        cd0: cd0_value,
         designs: &designs,
-        sfc,
-    });
+        cd0: cd0_value,
+        flights: mission.sfc().map(|sfc| Flights {
+            mission,
+            cd0: cd0_value,
+            designs: &designs,
+            sfc,
+        }),
+    };
     // Each segment's blade flown through the mission (fuel), before the verdict: only a
     // blade that flies it as flown may be the best fixed blade's start.
-    let designed: Vec<FuelFlight> = flights.as_ref().map_or_else(Vec::new, |f| {
+    let designed: Vec<FuelFlight> = stage.flights.as_ref().map_or_else(Vec::new, |f| {
         designs
             .par_iter()
             .enumerate()
             .map(|(b, d)| f.fly(FlownBlade::Designed(b), Some(&d.design.blade)))
             .collect()
     });
-    let designed_failures: Vec<Option<Failure>> =
-        designed.iter().map(FuelFlight::first_failure).collect();
-    let as_flown = AsFlown {
-        solver: &crate::optimize::multipoint::ProjectedNewton::default(),
-        designed: &designed_failures,
-        flights: flights.as_ref(),
-        variable: variable.as_ref(),
-    };
-    let mut verdict = verdict::verdict(&designs, &results, mission.objective, &as_flown);
-    // The variable-twist blade must fly the mission as flown too; where the engine stops
-    // it, the answer says how far the engine's power goes.
-    let own_failure = variable
-        .as_ref()
-        .and_then(FuelFlight::first_failure)
-        .or_else(|| {
-            (0..n).find_map(|k| {
-                cross[k * n + k]
-                    .result
-                    .as_ref()
-                    .err()
-                    .map(|e| (k, e.clone()))
-            })
-        });
-    if let Some((k, e)) = own_failure {
-        verdict = Err(NoVerdict::OwnBladeCannotFly {
-            segment: designs[k].segment.name.clone(),
-            reason: super::limit::explain(mission, &designs[k].segment, cd0_value, &e),
-        });
-    }
-    let fuel = match (&flights, variable) {
-        (Some(flights), Some(variable)) => {
-            let mut f = fuel_study(flights, variable, designed, &verdict);
-            f.given = given
-                .as_ref()
-                .map(|b| flights.fly(FlownBlade::Given, Some(b)));
-            Some(f)
-        }
-        _ => None,
-    };
-    let given_at: Option<Vec<Result<CrossValues, CrossFailure>>> = given
-        .as_ref()
-        .map(|b| designs.par_iter().map(|d| fly(d, b)).collect());
-    let flown_in_fuel: Option<Vec<&FuelFlight>> = fuel.as_ref().map(|f| {
-        std::iter::once(&f.variable)
-            .chain(&f.designed)
-            .chain(&f.best_fixed)
-            .chain(&f.given)
-            .collect()
-    });
-    let energy = energy_table(
-        &designs,
-        &results,
-        &verdict,
-        flown_in_fuel.as_deref(),
-        given_at.as_deref(),
-    );
-    // The payoff from the energy table's totals: one definition of each figure.
-    let totals = |blade: FlownBlade| {
-        let e = energy.iter().find(|e| e.blade == blade)?;
-        let total = if sfc.is_some() {
-            e.fuel?
-        } else {
-            e.shaft_energy?
-        };
-        Some(Totals {
-            total,
-            shaft: e.shaft_energy?,
-        })
-    };
-    let payoff = totals(FlownBlade::VariableTwist)
-        .zip(totals(FlownBlade::BestFixed))
-        .and_then(|(v, f)| super::payoff::of_mission(mission, cd0_value, &designs, v, f));
-    let warnings = designs.iter().flat_map(segment_warnings).collect();
+    let verdict = verdict_of(&stage, &results, variable.as_ref(), &designed);
+    let Scored {
+        fuel,
+        energy,
+        payoff,
+    } = scored(&stage, &results, &verdict, variable, designed);
     // The mechanisms scored as the headline: flown through the mission like its
     // candidates, against its best fixed and variable-twist totals.
+    let totals = |blade| totals_of(&energy, blade, mission.sfc().is_some());
     let scoring = payoff.as_ref().and_then(|p| {
         Some(super::mechanisms::Scoring {
             flights: Flights {
                 mission,
                 cd0: cd0_value,
                 designs: &designs,
-                sfc: sfc.unwrap_or(0.0),
+                sfc: mission.sfc().unwrap_or(0.0),
             },
             payoff: p,
             best_fixed: totals(FlownBlade::BestFixed)?,
@@ -414,7 +251,7 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         mechanism_names: mission.mechanisms.iter().map(|m| m.name.clone()).collect(),
         variable_twist_mass: mission.variable_twist_mass,
         maps: None,
-        warnings,
+        warnings: designs.iter().flat_map(segment_warnings).collect(),
         name: mission.name.clone(),
         propeller: mission.propeller.clone(),
         options: mission.options,
@@ -428,6 +265,119 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
         objective: mission.objective,
         references: mission.references.clone(),
     })
+}
+
+/// The verdict (`verdict::verdict`) from the designs, their cross-evaluation and, with
+/// fuel, the flights; none where the variable-twist blade cannot fly the mission as flown
+/// (the answer then says how far the engine's power goes).
+fn verdict_of(
+    stage: &Stage<'_>,
+    results: &[Result<CrossValues, CrossFailure>],
+    variable: Option<&FuelFlight>,
+    designed: &[FuelFlight],
+) -> Result<Verdict, NoVerdict> {
+    let (mission, designs) = (stage.mission, stage.designs);
+    let n = designs.len();
+    let designed_failures: Vec<Option<Failure>> =
+        designed.iter().map(FuelFlight::first_failure).collect();
+    let as_flown = AsFlown {
+        solver: &crate::optimize::multipoint::ProjectedNewton::default(),
+        designed: &designed_failures,
+        flights: stage.flights.as_ref(),
+        variable,
+    };
+    let verdict = verdict::verdict(designs, results, mission.objective, &as_flown);
+    let own_failure = variable
+        .and_then(FuelFlight::first_failure)
+        .or_else(|| (0..n).find_map(|k| results[k * n + k].as_ref().err().map(|e| (k, e.clone()))));
+    match own_failure {
+        Some((k, e)) => Err(NoVerdict::OwnBladeCannotFly {
+            segment: designs[k].segment.name.clone(),
+            reason: super::limit::explain(mission, &designs[k].segment, stage.cd0, &e),
+        }),
+        None => verdict,
+    }
+}
+
+/// What the stages after the designs share: the mission, its designs, the aircraft's CD0
+/// and, with fuel, the mission's flights.
+struct Stage<'a> {
+    mission: &'a Mission,
+    designs: &'a [SegmentDesign],
+    cd0: Option<f64>,
+    flights: Option<Flights<'a>>,
+}
+
+/// The scoring stage's output: the flights in fuel, the energy table and the payoff.
+struct Scored {
+    fuel: Option<FuelStudy>,
+    energy: Vec<Energy>,
+    payoff: Option<Payoff>,
+}
+
+/// A candidate's total in the headline's measure (fuel with an `sfc`, else shaft energy)
+/// and its shaft energy, from the energy table.
+fn totals_of(energy: &[Energy], blade: FlownBlade, in_fuel: bool) -> Option<Totals> {
+    let e = energy.iter().find(|e| e.blade == blade)?;
+    Some(Totals {
+        total: if in_fuel { e.fuel? } else { e.shaft_energy? },
+        shaft: e.shaft_energy?,
+    })
+}
+
+/// Every candidate scored as flown: the flights in fuel (with the propeller file's own
+/// blade, `given`, when it carries one), the energy table, and the payoff from the energy
+/// table's totals (one definition of each figure).
+fn scored(
+    stage: &Stage<'_>,
+    results: &[Result<CrossValues, CrossFailure>],
+    verdict: &Result<Verdict, NoVerdict>,
+    variable: Option<FuelFlight>,
+    designed: Vec<FuelFlight>,
+) -> Scored {
+    let (mission, designs) = (stage.mission, stage.designs);
+    let given = mission
+        .propeller
+        .beta
+        .as_ref()
+        .and_then(|_| designs.first()?.model.table_blade().ok());
+    let fuel = stage
+        .flights
+        .as_ref()
+        .zip(variable)
+        .map(|(flights, variable)| {
+            let mut f = fuel_study(flights, variable, designed, verdict);
+            f.given = given
+                .as_ref()
+                .map(|b| flights.fly(FlownBlade::Given, Some(b)));
+            f
+        });
+    let given_at: Option<Vec<Result<CrossValues, CrossFailure>>> = given
+        .as_ref()
+        .map(|b| designs.par_iter().map(|d| fly(d, b)).collect());
+    let flown_in_fuel: Option<Vec<&FuelFlight>> = fuel.as_ref().map(|f| {
+        std::iter::once(&f.variable)
+            .chain(&f.designed)
+            .chain(&f.best_fixed)
+            .chain(&f.given)
+            .collect()
+    });
+    let energy = energy_table(
+        designs,
+        results,
+        verdict,
+        flown_in_fuel.as_deref(),
+        given_at.as_deref(),
+    );
+    let in_fuel = mission.sfc().is_some();
+    let payoff = totals_of(&energy, FlownBlade::VariableTwist, in_fuel)
+        .zip(totals_of(&energy, FlownBlade::BestFixed, in_fuel))
+        .and_then(|(v, f)| super::payoff::of_mission(mission, stage.cd0, designs, v, f));
+    Scored {
+        fuel,
+        energy,
+        payoff,
+    }
 }
 
 /// The flights in fuel: the variable-twist blade's, each segment's blade's and the best
