@@ -221,3 +221,107 @@ proptest::proptest! {
         proptest::prop_assert!(promised <= 1e-13, "a further step promises {promised:.3e} of the loss");
     }
 }
+
+/// Issue 35: the best fixed blade on an engine limit that binds at a thrust-held point,
+/// met by the one handler that every mechanism's bounds use (`engine_bounds`). The power
+/// there is set between the start blade's and the unbounded optimum's, so that the bound
+/// binds (the start is point `k`'s own optimum, the blade of least power there, so the
+/// unbounded optimum needs more). The bounded blade keeps the bound and meets it; it satisfies the
+/// Karush-Kuhn-Tucker condition (the loss's gradient is the bound's times `-nu`, `nu > 0`:
+/// their cosine within 1e-4 of -1: measured -1.000000, where the blade pulled back inside
+/// the bound along the line to the start has -0.99595); and neither that pulled-back blade
+/// nor any blade of the line from the start to the unbounded optimum (a grid of 200, only
+/// blades within the bound counted) beats it (measured 5.2e-6 and 1.3e-5 of the loss above
+/// it).
+#[test]
+fn the_best_fixed_blade_on_a_binding_engine_limit() {
+    let models = models(&[
+        (1.0, 1700.0, 0.0),
+        (2.0, 1600.0, 3000.0),
+        (1.5, 1600.0, 0.0),
+    ])
+    .unwrap();
+    let (mut points, designs) =
+        points(&models, &[1.0, 1.0, 1.15], &[3600.0, 7200.0, 900.0]).unwrap();
+    let k = 2;
+    let start = &designs[k].blade;
+    let free = best_fixed_twist(&points, start).unwrap();
+    let power = |p: &ConstrainedPoint<'_>, b: &Blade| {
+        let shift = p.model.collective_shift(b, p.target).ok()?;
+        let c = p.model.coefficients(&b.beta, shift);
+        Some(c.cp * p.model.condition.power_scale(p.model.propeller.diameter))
+    };
+    let (opt, begin) = (
+        power(&points[k], &free.blade).unwrap(),
+        power(&points[k], start).unwrap(),
+    );
+    assert!(
+        opt > begin * 1.0005,
+        "{opt} W against the start's {begin} W"
+    );
+    let bound = 0.5 * (opt + begin);
+    points[k].max_power = Some(bound);
+    let fixed = best_fixed_twist(&points, start).unwrap();
+    assert_eq!(fixed.method, Method::PowerBounds);
+    assert!(fixed.termination.converged(), "{}", fixed.termination);
+    let flown = power(&points[k], &fixed.blade).unwrap();
+    assert!(flown <= bound * (1.0 + 1e-9), "{flown} W over {bound} W");
+    assert!(
+        flown >= bound * (1.0 - 1e-5),
+        "{flown} W well inside {bound} W"
+    );
+    assert!(fixed.loss > free.loss, "the bound costs loss");
+    // KKT: grad L = -nu grad P_k (at a thrust target, dP_k/dbeta = dL_k/dbeta).
+    let cosine = |blade: &Blade| {
+        let mut shifts: Vec<f64> = points
+            .iter()
+            .map(|p| p.model.collective_shift(blade, p.target).unwrap())
+            .collect();
+        let (_, g) = loss_and_gradient(&points, blade, &mut shifts).unwrap();
+        let one = [ConstrainedPoint {
+            factor: 1.0,
+            ..points[k]
+        }];
+        let (_, gk) = loss_and_gradient(&one, blade, &mut shifts[k..=k].to_vec()).unwrap();
+        let dot: f64 = g.iter().zip(&gk).map(|(a, b)| a * b).sum();
+        let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        dot / (norm(&g) * norm(&gk))
+    };
+    let c = cosine(&fixed.blade);
+    assert!(c <= -0.9999, "cos(grad L, grad P) = {c} on the bound");
+    // The line from the start to the unbounded optimum, within the bound.
+    let hub = models[0].propeller.hub_ratio;
+    let line = (0..=200).filter_map(|i| {
+        let t = i as f64 / 200.0;
+        let beta = start
+            .beta
+            .iter()
+            .zip(&free.blade.beta)
+            .map(|(a, b)| a + t * (b - a))
+            .collect();
+        let blade = Blade::from_stations(start.x.clone(), beta, hub);
+        (power(&points[k], &blade)? <= bound).then_some(blade)
+    });
+    let mut best_on_line = f64::INFINITY;
+    for blade in line {
+        let mut shifts: Vec<f64> = points
+            .iter()
+            .map(|p| p.model.collective_shift(&blade, p.target).unwrap())
+            .collect();
+        best_on_line = best_on_line.min(loss_and_gradient(&points, &blade, &mut shifts).unwrap().0);
+    }
+    assert!(
+        fixed.loss <= best_on_line,
+        "on the bound {} J, the line's best {best_on_line} J",
+        fixed.loss
+    );
+    let pulled = best_fixed_twist_with(
+        &points,
+        start,
+        &[],
+        Bounds::PullBack,
+        &ProjectedNewton::default(),
+    )
+    .unwrap();
+    assert!(fixed.loss <= pulled.loss);
+}
