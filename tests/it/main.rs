@@ -25,3 +25,4 @@ mod shards;
 mod sweep;
 mod table_mach;
 mod validation;
+mod wake_closure;

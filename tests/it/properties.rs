@@ -538,8 +538,9 @@ fn soak() {
 }
 
 /// The displaced wake on a drawn blade and condition: the analysis at its settled wake is
-/// finite, physical (efficiency in (0, 1) where propulsive) and its wake no closer than
-/// `J/pi`; the maximum-efficiency optimum, where there is one, is physical and at least as
+/// finite, physical (efficiency in (0, 1) where propulsive), its wake advance ratio positive
+/// and, where every station thrusts, no closer than `J/pi` (the inviscid efficiency is at
+/// most 1; a braking station may draw the wake in); the maximum-efficiency optimum, where there is one, is physical and at least as
 /// efficient as its own re-pitches (each at its own settled wake). Or a typed error.
 fn check_displaced(p: &Propeller, j: f64, rpm: f64, altitude: f64) -> Result<(), TestCaseError> {
     use proptrade::aero::strip::Wake;
@@ -551,7 +552,16 @@ fn check_displaced(p: &Propeller, j: f64, rpm: f64, altitude: f64) -> Result<(),
     if let Ok(s) = m.settled_for(&blade.beta, 0.0) {
         let c = s.coefficients(&blade.beta, 0.0);
         prop_assert!(c.ct.is_finite() && c.cp.is_finite());
-        prop_assert!(s.wake_advance >= j / std::f64::consts::PI * (1.0 - 1e-12));
+        prop_assert!(s.wake_advance > 0.0);
+        let lifts = s.lifts(&blade.beta, 0.0);
+        let thrusting = s
+            .stations
+            .iter()
+            .zip(&lifts)
+            .all(|(st, &cl)| st.inviscid_loading(cl).0 >= 0.0);
+        if thrusting {
+            prop_assert!(s.wake_advance >= j / std::f64::consts::PI * (1.0 - 1e-12));
+        }
         if let Some(eta) = c.propulsive_efficiency(j) {
             prop_assert!(eta > 0.0 && eta < 1.0, "propulsive efficiency {}", eta);
         }

@@ -68,12 +68,13 @@ pub enum StripError {
         reach: f64,
     },
     #[error(
-        "the displaced wake did not settle at J = {advance_ratio:.4}: its advance ratio went from {first:.6} to {last:.6} in {iterations} iterations; try wake = \"light\" (--wake light)"
+        "the displaced wake did not settle at J = {advance_ratio:.4}: its advance ratio went from {first:.6} to {last:.6} in {iterations} iterations, the last {residual:.1e} (relative) from the advance its loading sheds; try wake = \"light\" (--wake light)"
     )]
     WakeNotSettled {
         advance_ratio: f64,
         first: f64,
         last: f64,
+        residual: f64,
         iterations: usize,
     },
     #[error(transparent)]

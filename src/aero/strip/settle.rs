@@ -1,20 +1,25 @@
 //! The displaced wake settled for one solve (`docs/model.md` §4d): the wake's advance ratio
-//! `l_w` with `l_w eta_i = J/pi`, `eta_i = J CT_i/CP_i` the inviscid efficiency of the
-//! loading that the solve finds at that `l_w`, by a secant iteration started at `J/pi`
-//! (the plain fixed point `l_w = (J/pi)/eta_i` oscillates at high loading); the sections'
-//! Mach and Reynolds numbers follow the local speed `W` of the last solve. A loading with
-//! no positive inviscid thrust or power keeps the undisplaced wake and the speed `V0`.
+//! `l_w` equal to the advance `L(l_w)` that the loading the solve finds at `l_w` sheds
+//! ([`shed_advance`]: where every station thrusts, `l_w eta_i = J/pi`), by a secant
+//! iteration on the residual started at `J/pi`; the sections' Mach and Reynolds numbers
+//! follow the local speed `W` of the last solve. Settled means the residual, the step and
+//! the section speeds all below 1e-10; otherwise the wake is refused with its last residual.
 
 use super::{Station, StripError, StripModel, Wake};
 use std::borrow::Cow;
 use std::f64::consts::PI;
 
-/// Iterations of the wake's advance ratio before it is refused as unsettled.
-const MAX_ITERATIONS: usize = 40;
+/// Iterations of the wake's advance ratio before it is refused as unsettled: ordinary
+/// loadings settle in 4 to 8; a deeply braking blade, whose section speeds couple strongly
+/// with the wake, converges linearly (measured: the TBM blade at 20 deg and J = 2.9 halves
+/// its residual every two iterations and settles in about 70).
+const MAX_ITERATIONS: usize = 120;
 /// Relative change of `l_w` and of every station's `W/V0` below which the wake has
 /// settled: the solve at the last `l_w` is then consistent with its own loading to that
 /// fraction (far below the 0.5% between peers; 1e-10 is reached in 4-8 iterations).
 const SETTLED: f64 = 1e-10;
+/// The Mach number below which an iterate's section speeds are held (`Settling::subsonic_speeds`).
+const TRANSIENT_MACH: f64 = 0.999;
 
 impl StripModel {
     /// The model with its wake displaced to advance ratio `wake_advance` (`l_w`) and the
@@ -104,56 +109,104 @@ impl StripModel {
 }
 
 /// One model's settling wake: its advance ratio, the secant's last point, the section
-/// speeds, and whether it fell back to `J/pi`.
+/// speeds and the last residual of the closure.
 struct Settling {
     l0: f64,
-    /// The largest wake advance ratio the tip-loss model takes.
-    reach: f64,
+    /// The wake advance ratios the tip-loss model takes (Goldstein's pitch table).
+    range: (f64, f64),
     l: f64,
     last: Option<(f64, f64)>,
     speeds: Vec<f64>,
-    undisplaced: bool,
+    /// `L(l)/l - 1` at the last solve: how far the wake is from its own loading's.
+    residual: f64,
+    /// Whether the last frozen model held a section below its speed.
+    held: bool,
+}
+
+/// The wake advance ratio that a loading sheds (`docs/model.md` §4d): the mean of every
+/// station's local advance `x tan(phi)` (at its induced helix angle `phi`), weighted by
+/// the magnitude of the station's inviscid thrust,
+///
+/// `L = sum_i w_i |Tc_i| x_i tan(phi_i) / sum_i w_i |Tc_i| = sum_i w_i sgn(Tc_i) Pc_i / (pi sum_i w_i |Tc_i|)`
+///
+/// (an inviscid element has `Pc/Tc = pi x tan(phi)`). Where every station thrusts, this is
+/// `CP_i/(pi CT_i)`, i.e. `l_w eta_i = J/pi` (XROTOR's theory notes, after Theodorsen); it
+/// does not contain `J`, so it holds at zero speed (the hover limit: the wake carried by
+/// the induced velocity alone); and as the loading goes to zero, from either side, every
+/// `phi_i` goes to the undisturbed `phi0_i` and `L` to the light wake's `J/pi`, where
+/// `CP_i/(pi CT_i)` grows without bound as the thrust goes to zero. With no thrust at any
+/// station, `J/pi`.
+fn shed_advance(model: &StripModel, lifts: &[f64], speeds: &mut [f64]) -> (f64, f64) {
+    let (mut thrust, mut power) = (0.0, 0.0);
+    let mut moved: f64 = 0.0;
+    for ((s, &cl), r) in model.stations.iter().zip(lifts).zip(speeds.iter_mut()) {
+        let (tc, pc, w) = s.inviscid_loading(cl);
+        thrust += s.quadrature_weight * tc.abs();
+        power += s.quadrature_weight * tc.signum() * pc;
+        moved = moved.max((w / *r - 1.0).abs());
+        *r = w;
+    }
+    let shed = if thrust > 0.0 {
+        power / (PI * thrust)
+    } else {
+        model.condition.advance_ratio / PI
+    };
+    (shed, moved)
 }
 
 impl Settling {
     /// The next advance ratio and how far the section speeds moved, from the solve's lifts
-    /// at `model` (this wake's frozen model).
+    /// at `model` (this wake's frozen model): a secant step on the closure's residual
+    /// `f(l) = L(l) - l` (the first step the fixed point `l = L(l)`; repeated, the fixed
+    /// point oscillates at high loading). The iterate is kept within the tip-loss model's
+    /// pitches; one held there is not settled unless the residual itself vanishes
+    /// ([`Settling::settled`]).
     fn step(&mut self, model: &StripModel, lifts: &[f64]) -> (f64, f64) {
-        let j = model.condition.advance_ratio;
-        let (mut cti, mut cpi) = (0.0, 0.0);
-        let mut ratios = Vec::with_capacity(lifts.len());
-        for (s, &cl) in model.stations.iter().zip(lifts) {
-            let (tc, pc, w) = s.inviscid_loading(cl);
-            cti += s.quadrature_weight * tc;
-            cpi += s.quadrature_weight * pc;
-            ratios.push(w);
-        }
-        let propulsive = cti > 0.0 && cpi > 0.0 && !self.undisplaced;
-        let mut moved: f64 = 0.0;
-        for (&w, r) in ratios.iter().zip(&mut self.speeds) {
-            // A loading that gives no inviscid thrust or takes no inviscid power (a braking
-            // or windmilling blade): the wake undisplaced and the sections at V0.
-            let w = if propulsive { w } else { 1.0 };
-            moved = moved.max((w / *r - 1.0).abs());
-            *r = w;
-        }
-        let (l, l0) = (self.l, self.l0);
-        let next = if propulsive {
-            let eta = j * cti / cpi;
-            let f = l * eta - l0;
-            let step = match self.last {
-                Some((lp, fp)) if f != fp => -f * (l - lp) / (f - fp),
-                _ => l0 / eta - l,
-            };
-            self.last = Some((l, f));
-            // The inviscid efficiency is at most 1, so l_w >= J/pi; at most 20 J/pi (an
-            // inviscid efficiency of 5%) and within Goldstein's pitches.
-            (l + step).clamp(l0, (20.0 * l0).min(self.reach).max(l0))
-        } else {
-            self.undisplaced = true;
-            l0
+        let (shed, moved) = shed_advance(model, lifts, &mut self.speeds);
+        let l = self.l;
+        let f = shed - l;
+        self.residual = f / l;
+        let step = match self.last {
+            Some((lp, fp)) if f != fp => -f * (l - lp) / (f - fp),
+            _ => f,
         };
-        (next, moved)
+        self.last = Some((l, f));
+        ((l + step).clamp(self.range.0, self.range.1), moved)
+    }
+
+    /// Whether the wake has settled: the closure met (`|L(l)/l - 1|`), the step and every
+    /// section speed's change all below [`SETTLED`], and no section held below its speed
+    /// ([`Settling::subsonic_speeds`]).
+    fn settled(&self, next: f64, moved: f64) -> bool {
+        !self.held
+            && self.residual.abs() <= SETTLED
+            && (next / self.l - 1.0).abs() <= SETTLED
+            && moved <= SETTLED
+    }
+
+    /// The section speeds `W/V0` of the next frozen model: the last solve's, each held
+    /// below Mach [`TRANSIENT_MACH`] (the model takes subsonic sections) where an iterate
+    /// far from the settled wake took them past it (at the undisplaced first iterate a braking tip's induced angle of -28 deg
+    /// gives `W/V0 = 1/cos(alpha_i) = 1.13`, the settled wake 0.98). A wake whose settled
+    /// speeds need the hold does not settle (`Settling::settled`), so the hold only
+    /// carries the iteration past such an iterate; a settled section past Mach 1 is still
+    /// refused.
+    fn subsonic_speeds(&mut self, model: &StripModel) -> Vec<f64> {
+        self.held = false;
+        model
+            .stations
+            .iter()
+            .zip(&self.speeds)
+            .map(|(s, &r)| {
+                let most = TRANSIENT_MACH / s.polar.mach;
+                if s.polar.mach > 0.0 && r > most {
+                    self.held = true;
+                    most
+                } else {
+                    r
+                }
+            })
+            .collect()
     }
 }
 
@@ -177,28 +230,28 @@ pub fn settle_wakes<'a, T, E: From<StripError>>(
             let l0 = m.condition.advance_ratio / PI;
             Settling {
                 l0,
-                reach: match m.options.tip_loss {
-                    crate::aero::tiploss::TipLoss::Goldstein => {
-                        crate::aero::goldstein::PITCH_RANGE.1
-                    }
-                    _ => f64::INFINITY,
+                range: match m.options.tip_loss {
+                    crate::aero::tiploss::TipLoss::Goldstein => crate::aero::goldstein::PITCH_RANGE,
+                    _ => (1e-3 * l0, f64::INFINITY),
                 },
                 l: l0,
                 last: None,
                 speeds: vec![1.0; m.stations.len()],
-                undisplaced: false,
+                residual: f64::INFINITY,
+                held: false,
             }
         })
         .collect();
     for _ in 0..MAX_ITERATIONS {
         let frozen = models
             .iter()
-            .zip(&states)
+            .zip(&mut states)
             .map(|(m, st)| {
                 if m.options.wake == Wake::Light {
                     Ok((*m).clone())
                 } else {
-                    m.displaced_at(st.l, &st.speeds)
+                    let speeds = st.subsonic_speeds(m);
+                    m.displaced_at(st.l, &speeds)
                 }
             })
             .collect::<Result<Vec<_>, StripError>>()?;
@@ -210,7 +263,7 @@ pub fn settle_wakes<'a, T, E: From<StripError>>(
                 continue;
             }
             let (next, moved) = st.step(m, &lifts(&t, k, m));
-            settled &= (next / st.l - 1.0).abs() <= SETTLED && moved <= SETTLED;
+            settled &= st.settled(next, moved);
             st.l = next;
         }
         if settled {
@@ -226,6 +279,7 @@ pub fn settle_wakes<'a, T, E: From<StripError>>(
         advance_ratio: m.condition.advance_ratio,
         first: st.l0,
         last: st.l,
+        residual: st.residual,
         iterations: MAX_ITERATIONS,
     }
     .into())

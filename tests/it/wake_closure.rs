@@ -1,0 +1,121 @@
+//! The displaced wake's closure (`docs/model.md` §4d, issue 36): the wake advance ratio is
+//! the thrust-magnitude-weighted mean of the stations' local advance `x tan(phi)`. These are
+//! the failures of the former closure `l_w eta_i = J/pi`, each a command a user could type.
+
+use crate::common::{num, root, run_json};
+
+fn analyze(file: &str, args: &[&str]) -> serde_json::Value {
+    let path = root().join("missions/props").join(file);
+    let mut all = vec!["analyze", path.to_str().unwrap()];
+    all.extend_from_slice(args);
+    all.extend_from_slice(&["--format", "json"]);
+    run_json(&all)
+}
+
+/// At light loading the displaced wake meets the light one. The Beech blade at 1700 rpm
+/// re-pitched to 1-800 N of thrust (a few percent of its take-off thrust at most) at 150 to
+/// 300 kt: the two wakes' shaft powers agree within 1% (measured 0.3% at most; the former
+/// closure took 8-31% more power displaced, its wake advance ratio up to 10.8 times `J/pi`
+/// as the thrust went to zero, because `CP_i/CT_i` grows without bound there while the
+/// blade's lift, of both signs, does not vanish).
+#[test]
+fn at_light_loading_the_displaced_wake_meets_the_light_one() {
+    for speed in ["150 kt", "200 kt", "250 kt", "300 kt"] {
+        for thrust in ["1 N", "10 N", "100 N", "300 N", "800 N"] {
+            let at = |wake| {
+                analyze(
+                    "beech1900d.toml",
+                    &[
+                        "--speed", speed, "--rpm", "1700", "--thrust", thrust, "--wake", wake,
+                    ],
+                )
+            };
+            let (light, displaced) = (at("light"), at("displaced"));
+            let (pl, pd) = (num(&light, "power_w"), num(&displaced, "power_w"));
+            assert!(
+                (pd / pl - 1.0).abs() < 0.01,
+                "{speed}, {thrust}: displaced {pd} W against light {pl} W"
+            );
+            let ratio = num(&displaced, "wake_advance_ratio")
+                / (num(&displaced, "advance_ratio") / std::f64::consts::PI);
+            assert!(
+                (ratio - 1.0).abs() < 0.06,
+                "{speed}, {thrust}: l_w/(J/pi) = {ratio}"
+            );
+        }
+    }
+}
+
+/// No silent fallback to the undisplaced helix: the NACA 4412 blade at 55 deg without tip
+/// loss at J = 0.07 to 0.13. The former closure reported `l_w = J/pi` exactly at J <= 0.105
+/// (a braking root made the net inviscid power look non-propulsive during the iteration),
+/// with CT 0.38 where J = 0.11 gives 0.18 and 7,315 hp where it gives 3,292. Now CT and
+/// the power change smoothly with J (within 1% of J = 0.11's over the range; measured
+/// 0.9%) and the wake is displaced at every J.
+#[test]
+fn the_wake_is_displaced_down_to_the_smallest_advance_ratio() {
+    let at = |j: &str| {
+        analyze(
+            "beech1900d-naca4412.toml",
+            &[
+                "-J",
+                j,
+                "--rpm",
+                "1700",
+                "--pitch",
+                "55deg",
+                "--tip-loss",
+                "none",
+                "--wake",
+                "displaced",
+            ],
+        )
+    };
+    let reference = at("0.11");
+    let (ct0, p0) = (num(&reference, "ct"), num(&reference, "power_w"));
+    for j in ["0.07", "0.08", "0.09", "0.1", "0.105", "0.12", "0.13"] {
+        let v = at(j);
+        let (ct, p) = (num(&v, "ct"), num(&v, "power_w"));
+        assert!(
+            (ct / ct0 - 1.0).abs() < 0.01,
+            "J = {j}: CT {ct} against {ct0}"
+        );
+        assert!((p / p0 - 1.0).abs() < 0.01, "J = {j}: {p} W against {p0} W");
+        let ratio =
+            num(&v, "wake_advance_ratio") / (j.parse::<f64>().unwrap() / std::f64::consts::PI);
+        assert!(
+            ratio > 2.0,
+            "J = {j}: l_w/(J/pi) = {ratio}: the wake is not displaced"
+        );
+    }
+}
+
+/// A deeply braking blade settles (the TBM blade at 20 deg, J 2.2 to 3.0): the first
+/// iterate, at the undisplaced helix, takes the braking tip to `W/V0 = 1.13`, past Mach 1
+/// at 2000 rpm, which refused the whole analysis ("section at Mach 1.011") though the
+/// settled wake's sections stay below Mach 1; and the residual converges only linearly
+/// there (about 70 wake iterations at J = 2.9). Each settles braking, with a wake drawn in
+/// below `J/pi` (the local advance of a braking section is below the undisturbed one).
+#[test]
+fn a_deeply_braking_blade_settles() {
+    for j in ["2.2", "2.5", "2.9", "3.0"] {
+        let v = analyze(
+            "tbm850.toml",
+            &[
+                "-J",
+                j,
+                "--rpm",
+                "2000",
+                "--pitch",
+                "20deg",
+                "--wake",
+                "displaced",
+            ],
+        );
+        assert_eq!(v["regime"], "braking", "J = {j}");
+        assert!(num(&v, "ct") < 0.0, "J = {j}");
+        let ratio =
+            num(&v, "wake_advance_ratio") / (j.parse::<f64>().unwrap() / std::f64::consts::PI);
+        assert!(ratio > 0.0 && ratio < 1.0, "J = {j}: l_w/(J/pi) = {ratio}");
+    }
+}
