@@ -15,7 +15,7 @@ pub struct MapPoint {
     /// The collective setting: blade angle at x = 0.75 [deg].
     pub beta75_deg: f64,
     /// `None` where the condition cannot be analysed (a supersonic tip: regime
-    /// `supersonic-tip`).
+    /// `supersonic-tip`; a displaced wake that does not settle: `unsettled-wake`).
     pub ct: Option<f64>,
     pub cp: Option<f64>,
     /// `J CT/CP`; `None` unless propulsive.
@@ -43,6 +43,9 @@ pub struct MapCondition {
 
 /// The regime of a map point whose helical tip is supersonic: not analysed.
 pub const SUPERSONIC_TIP: &str = "supersonic-tip";
+/// The regime of a map point whose displaced wake does not settle, or settles beyond the
+/// tip-loss model's pitches: not analysed, that row only (`docs/model.md` §4d).
+pub const UNSETTLED_WAKE: &str = "unsettled-wake";
 
 /// Why a map cannot be computed: the condition at one advance ratio.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -76,14 +79,15 @@ pub fn map(
             let cond = Condition::new(j, at.rpm, at.altitude).map_err(fail)?;
             let d = propeller.diameter;
             let tip_mach = cond.tip_mach(d);
-            // A row that cannot be flown: a section past Mach 1.
-            let unflown = |pitch: f64| MapPoint {
+            // A row that cannot be flown: a section past Mach 1, or a wake that does not
+            // settle.
+            let unflown_as = |pitch: f64, regime: &'static str| MapPoint {
                 advance_ratio: j,
                 beta75_deg: pitch.to_degrees(),
                 ct: None,
                 cp: None,
                 efficiency: None,
-                regime: SUPERSONIC_TIP,
+                regime,
                 tip_mach,
                 rpm: at.rpm,
                 altitude: at.altitude,
@@ -91,6 +95,7 @@ pub fn map(
                 thrust: None,
                 power: None,
             };
+            let unflown = |pitch: f64| unflown_as(pitch, SUPERSONIC_TIP);
             let model = match StripModel::new(propeller, &cond, options) {
                 Ok(m) => m,
                 // A supersonic tip at this J only: rows that say so, not the end of the map.
@@ -126,6 +131,10 @@ pub fn map(
                         // this setting only: a supersonic row, as for a supersonic tip.
                         Err(StripError::Supersonic { .. }) => {
                             return Ok(unflown(pitch));
+                        }
+                        // A wake that does not settle at this setting: that row's failure.
+                        Err(StripError::WakeNotSettled { .. } | StripError::Goldstein(_)) => {
+                            return Ok(unflown_as(pitch, UNSETTLED_WAKE));
                         }
                         Err(e) => return Err(fail(e)),
                     };

@@ -76,8 +76,12 @@ impl TablePolar {
     ) -> Self {
         let re = &data.reynolds;
         let n = re.len();
+        // (A Reynolds number that is not a number is the lowest table's, marked clamped:
+        // the strip model refuses such a station before it is evaluated.)
         let (lo, hi, weight, clamped) = if n == 1 {
             (0, 0, 0.0, false)
+        } else if reynolds.is_nan() {
+            (0, 1, 0.0, true)
         } else if reynolds <= re[0] {
             (0, 1, 0.0, reynolds < re[0])
         } else if reynolds >= re[n - 1] {

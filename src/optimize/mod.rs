@@ -27,6 +27,14 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum OptimizeError {
     #[error(
+        "the optimum blade's {quantity} is {got:.9}, not the {target:.9} asked for (beyond 1e-9 relative): its optimum family does not meet the target at this condition (a stalled station's optimum moves with the wake); refused rather than reported"
+    )]
+    TargetMissed {
+        quantity: &'static str,
+        target: f64,
+        got: f64,
+    },
+    #[error(
         "no optimum lift coefficient at station x = {x:.4} for multiplier lambda = {lambda:.6}: dh/dCl keeps its sign for |Cl| < 3 (the small-angle model has no physical optimum there)"
     )]
     NoStationOptimum { x: f64, lambda: f64 },
@@ -192,7 +200,22 @@ pub fn optimize_settled_near(
     {
         return Ok(most_efficient_settled(model, first));
     }
+    meets_target(objective, &first.1)?;
     Ok(first)
+}
+
+/// `Ok` if `design` meets `objective`'s power or thrust coefficient within 1e-9
+/// (relative, `optimizer::constraint::TARGET_TOL`) at the wake it settled; else why not: a
+/// design is never reported off its target.
+pub fn meets_target(objective: Objective, design: &Design) -> Result<(), OptimizeError> {
+    match optimizer::target_miss(objective, design) {
+        None => Ok(()),
+        Some((quantity, target, got)) => Err(OptimizeError::TargetMissed {
+            quantity,
+            target,
+            got,
+        }),
+    }
 }
 
 /// The displaced wake's maximum-efficiency blade: the most efficient of the family's

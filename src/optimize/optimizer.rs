@@ -3,6 +3,7 @@
 //! (`docs/model.md` §6).
 
 mod constraint;
+pub(crate) use constraint::target_miss;
 mod efficiency;
 mod near;
 

@@ -119,3 +119,43 @@ fn a_deeply_braking_blade_settles() {
         assert!(ratio > 0.0 && ratio < 1.0, "J = {j}: l_w/(J/pi) = {ratio}");
     }
 }
+
+/// Optimiser targets are met to 1e-9 or refused (issue 36, item 2): the bundled Beech
+/// mission flown with the parametric-section and the XFOIL-table propellers, in both wakes:
+/// every segment's design meets its power or thrust coefficient within 1e-9 (relative).
+/// Before, a target was accepted within 1e-7; the parametric propeller's cruise design missed
+/// its CP by 1.3e-8.
+#[test]
+fn every_design_meets_its_target_to_1e_9() {
+    use proptrade::aero::strip::PitchTarget;
+    use proptrade::mission::{file, study};
+    let text =
+        std::fs::read_to_string(root().join("missions/beech1900d-takeoff-climb-cruise.toml"))
+            .unwrap();
+    for prop in [
+        "props/beech1900d-parametric.toml",
+        "props/beech1900d-naca4412.toml",
+    ] {
+        for wake in ["light", "displaced"] {
+            let edited = text
+                .replace("props/beech1900d.toml", prop)
+                .replace("wake = \"light\"", &format!("wake = \"{wake}\""));
+            let table: toml::Table = edited.parse().unwrap();
+            let mission = file::from_table(&table, &root().join("missions"), "m").unwrap();
+            let s = study::run(&mission).unwrap_or_else(|e| panic!("{prop}, {wake}: {e}"));
+            for d in &s.designs {
+                let c = d.design.coefficients;
+                let (target, got) = match d.target {
+                    PitchTarget::PowerCoefficient(cp) => (cp, c.cp),
+                    PitchTarget::ThrustCoefficient(ct) => (ct, c.ct),
+                    PitchTarget::BladeAngle75(_) => continue,
+                };
+                assert!(
+                    (got / target - 1.0).abs() <= 1e-9,
+                    "{prop}, {wake}, {}: {got} against {target}",
+                    d.segment.name
+                );
+            }
+        }
+    }
+}

@@ -174,6 +174,17 @@ impl Settling {
         ((l + step).clamp(self.range.0, self.range.1), moved)
     }
 
+    /// The error of a wake that did not settle after `iterations`.
+    fn not_settled(&self, model: &StripModel, iterations: usize) -> StripError {
+        StripError::WakeNotSettled {
+            advance_ratio: model.condition.advance_ratio,
+            first: self.l0,
+            last: self.l,
+            residual: self.residual,
+            iterations,
+        }
+    }
+
     /// Whether the wake has settled: the closure met (`|L(l)/l - 1|`), the step and every
     /// section speed's change all below [`SETTLED`], and no section held below its speed
     /// ([`Settling::subsonic_speeds`]).
@@ -242,7 +253,7 @@ pub fn settle_wakes<'a, T, E: From<StripError>>(
             }
         })
         .collect();
-    for _ in 0..MAX_ITERATIONS {
+    for iteration in 1..=MAX_ITERATIONS {
         let frozen = models
             .iter()
             .zip(&mut states)
@@ -263,6 +274,13 @@ pub fn settle_wakes<'a, T, E: From<StripError>>(
                 continue;
             }
             let (next, moved) = st.step(m, &lifts(&t, k, m));
+            // A loading past the velocity triangle's reach (a local speed that is not a
+            // positive number): no wake settles it.
+            if !(next.is_finite() && moved.is_finite())
+                || st.speeds.iter().any(|r| !(r.is_finite() && *r > 0.0))
+            {
+                return Err(st.not_settled(m, iteration).into());
+            }
             settled &= st.settled(next, moved);
             st.l = next;
         }
@@ -270,17 +288,19 @@ pub fn settle_wakes<'a, T, E: From<StripError>>(
             return Ok((frozen.into_iter().map(Cow::Owned).collect(), t));
         }
     }
-    let (m, st) = models
+    let unsettled = models
         .iter()
         .zip(&states)
-        .find(|(m, _)| m.options.wake == Wake::Displaced)
-        .expect("a displaced model");
-    Err(StripError::WakeNotSettled {
-        advance_ratio: m.condition.advance_ratio,
-        first: st.l0,
-        last: st.l,
-        residual: st.residual,
-        iterations: MAX_ITERATIONS,
+        .find(|(m, _)| m.options.wake == Wake::Displaced);
+    Err(match unsettled {
+        Some((m, st)) => st.not_settled(m, MAX_ITERATIONS),
+        None => StripError::WakeNotSettled {
+            advance_ratio: f64::NAN,
+            first: f64::NAN,
+            last: f64::NAN,
+            residual: f64::NAN,
+            iterations: MAX_ITERATIONS,
+        },
     }
     .into())
 }

@@ -6,8 +6,9 @@ use crate::aero::strip::Coefficients;
 use crate::optimize::{Design, Objective, OptimizeError};
 
 /// A constrained optimum meets its target to this fraction of it (a continuous family
-/// meets it to about 1e-10: the multiplier's last Newton step squared); more is a jump.
-const TARGET_TOL: f64 = 1e-7;
+/// meets it to about 1e-10: the multiplier's last Newton step squared, else the bisection
+/// of [`Optimizer::settled`] to 1e-13 of the multiplier); more is a jump.
+pub(crate) const TARGET_TOL: f64 = 1e-9;
 
 /// The constraint of a constrained objective: what it fixes and to what.
 #[derive(Clone, Copy)]
@@ -116,6 +117,22 @@ impl Optimizer<'_> {
 
     /// Whether a constrained `design` meets its target (see [`Optimizer::check_met`]).
     pub(super) fn meets(objective: Objective, design: &Design) -> bool {
-        Constraint::of(objective).is_none_or(|c| c.met_by(&design.coefficients))
+        target_miss(objective, design).is_none()
     }
+}
+
+/// Where a constrained `design` misses its target by more than [`TARGET_TOL`]: the
+/// quantity, the target and the design's value.
+pub(crate) fn target_miss(
+    objective: Objective,
+    design: &Design,
+) -> Option<(&'static str, f64, f64)> {
+    let c = Constraint::of(objective)?;
+    (!c.met_by(&design.coefficients)).then(|| {
+        (
+            c.quantity,
+            c.target,
+            c.value(design.coefficients.ct, design.coefficients.cp),
+        )
+    })
 }
