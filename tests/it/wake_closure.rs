@@ -159,3 +159,51 @@ fn every_design_meets_its_target_to_1e_9() {
         }
     }
 }
+
+/// No map is lost to one point (issue 36, item 2): the XFOIL-table and parametric Beech
+/// blades mapped over J 0.1-3.0 and 10-60 deg in the displaced wake. Both maps failed whole
+/// before ("the displaced wake did not settle at J = 0.1000", "at J = 1.6263"); now every
+/// point is a row, those whose wake does not settle marked `unsettled-wake` with no
+/// figures, and most of the map (at least three quarters) analysed.
+#[test]
+fn no_map_is_lost_to_one_point() {
+    for file in ["beech1900d-naca4412.toml", "beech1900d-parametric.toml"] {
+        let path = root().join("missions/props").join(file);
+        let v = run_json(&[
+            "map",
+            path.to_str().unwrap(),
+            "-J",
+            "0.1..3.0:20",
+            "--pitch-range",
+            "10deg..60deg:11",
+            "--rpm",
+            "1700",
+            "--wake",
+            "displaced",
+            "--format",
+            "json",
+        ]);
+        let points = v["points"].as_array().unwrap();
+        assert_eq!(points.len(), 20 * 11, "{file}");
+        let mut analysed = 0;
+        for p in points {
+            match p["regime"].as_str().unwrap() {
+                "unsettled-wake" | "supersonic-tip" => {
+                    assert!(p["ct"].is_null() && p["cp"].is_null(), "{file}: {p}")
+                }
+                _ => {
+                    assert!(
+                        num(p, "ct").is_finite() && num(p, "cp").is_finite(),
+                        "{file}: {p}"
+                    );
+                    analysed += 1;
+                }
+            }
+        }
+        assert!(
+            4 * analysed >= 3 * points.len(),
+            "{file}: {analysed} of {} analysed",
+            points.len()
+        );
+    }
+}
