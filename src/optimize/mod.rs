@@ -27,6 +27,10 @@ use thiserror::Error;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum OptimizeError {
     #[error(
+        "at zero speed (J = 0) every blade's efficiency J CT/CP is zero, so maximum efficiency has no optimum; ask for the most thrust at a power (--power, --power-coefficient) or the least power at a thrust (--thrust, --thrust-coefficient)"
+    )]
+    StaticEfficiency,
+    #[error(
         "the optimum blade's {quantity} is {got:.9}, not the {target:.9} asked for (beyond 1e-9 relative): its optimum family does not meet the target at this condition (a stalled station's optimum moves with the wake); refused rather than reported"
     )]
     TargetMissed {
@@ -165,7 +169,17 @@ pub struct Design {
 
 /// Optimises the blade of `model` for `objective`.
 pub fn optimize(model: &StripModel, objective: Objective) -> Result<Design, OptimizeError> {
+    static_refusal(model, objective)?;
     Optimizer::new(model).optimize(objective)
+}
+
+/// At zero speed every blade's efficiency `J CT/CP` is zero: maximum efficiency is refused
+/// there (the constrained optima are not).
+fn static_refusal(model: &StripModel, objective: Objective) -> Result<(), OptimizeError> {
+    if objective == Objective::MaxEfficiency && model.advance_ratio() == 0.0 {
+        return Err(OptimizeError::StaticEfficiency);
+    }
+    Ok(())
 }
 
 /// Optimises the blade of `model` for `objective` at the wake the optimum sheds: for the
@@ -186,6 +200,7 @@ pub fn optimize_settled_near(
     objective: Objective,
     guess: Option<f64>,
 ) -> Result<(std::borrow::Cow<'_, StripModel>, Design), OptimizeError> {
+    static_refusal(model, objective)?;
     let mut guess = guess;
     let first = model.settle_wake(
         |m| {

@@ -182,7 +182,7 @@ impl<'a> Optimizer<'a> {
             Ok(m) => return Ok(m),
             Err(e) => e,
         };
-        let j = self.model.advance_ratio();
+        let j = self.multiplier_scale();
         for k in 1..=100 {
             let lambda = 0.01 * f64::from(k) / j;
             if let Ok(found) = self.member(lambda) {
@@ -217,7 +217,7 @@ impl<'a> Optimizer<'a> {
                 lambda: zero.lambda,
             });
         }
-        let mut hi = (1.0 / self.model.advance_ratio()).max(1.5 * zero.lambda);
+        let mut hi = (1.0 / self.multiplier_scale()).max(1.5 * zero.lambda);
         let mut last = *zero;
         for _ in 0..40 {
             let m = self.member(hi)?;
@@ -241,6 +241,19 @@ impl<'a> Optimizer<'a> {
                 (m.ct, lambda * m.dcp)
             })?;
         self.member(lambda)
+    }
+
+    /// The advance ratio whose inverse scales the multiplier's search (`lambda` is about
+    /// `CT/CP`, at most `1/J` where the wake is the helix of pitch `J/pi`): `J`, or near
+    /// static, where `1/J` has no bound, `pi l_w` of the model's (displaced) wake, the
+    /// advance of the flow through the disk (`docs/model.md` §4d).
+    pub(super) fn multiplier_scale(&self) -> f64 {
+        let j = self.model.advance_ratio();
+        if j >= crate::aero::strip::condition::MIN_ADVANCE_RATIO {
+            j
+        } else {
+            std::f64::consts::PI * self.model.wake_advance
+        }
     }
 
     /// Optimises for `objective`: a constrained objective by Newton's iteration on the

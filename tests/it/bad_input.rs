@@ -93,8 +93,14 @@ fn condition_and_target_errors() {
     fails(
         &prop(),
         "analyze",
+        &["-J", "0", "--rpm", "1725", "--wake", "light"],
+        &["advance ratio", "light wake", "displaced"],
+    );
+    fails(
+        &prop(),
+        "optimize",
         &["-J", "0", "--rpm", "1725"],
-        &["advance ratio"],
+        &["zero speed", "maximum efficiency", "--power"],
     );
     fails(
         &prop(),
@@ -216,17 +222,33 @@ fn missing_file_and_unknown_flag() {
     assert!(out.stdout.is_empty());
 }
 
-/// One lower bound of the advance ratio for every tip-loss model (issue 22, item 5): a
-/// near-static J is refused by `analyze` and `optimize` with Goldstein's, Prandtl's or no
-/// tip loss alike, naming the bound; just above it every model flies, with thrust.
+/// One lower bound of the light wake's advance ratio for every tip-loss model (issue 22,
+/// item 5; issue 36): a near-static J is refused by `analyze` and `optimize` in the light
+/// wake with Goldstein's, Prandtl's or no tip loss alike, naming the bound, the light wake
+/// and the displaced one, which flies there (`static_thrust.rs`); just above it every model
+/// flies, with thrust.
 #[test]
 fn a_near_static_advance_ratio_is_refused_by_every_model() {
     let bound = proptrade::aero::strip::condition::MIN_ADVANCE_RATIO;
     assert!((bound - 0.02 * std::f64::consts::PI).abs() < 1e-15);
     for tip_loss in ["goldstein", "prandtl", "none"] {
         for command in ["analyze", "optimize"] {
-            let extra = ["-J", "1e-6", "--rpm", "1700", "--tip-loss", tip_loss];
-            fails(&prop(), command, &extra, &["advance ratio", "0.0628"]);
+            let extra = [
+                "-J",
+                "1e-6",
+                "--rpm",
+                "1700",
+                "--tip-loss",
+                tip_loss,
+                "--wake",
+                "light",
+            ];
+            fails(
+                &prop(),
+                command,
+                &extra,
+                &["advance ratio", "0.0628", "light wake", "displaced"],
+            );
         }
         let beech = beech_path();
         let above = format!("{}", bound * 1.001);
@@ -239,6 +261,8 @@ fn a_near_static_advance_ratio_is_refused_by_every_model() {
             "1700",
             "--tip-loss",
             tip_loss,
+            "--wake",
+            "light",
             "--format",
             "json",
         ]);

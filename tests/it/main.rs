@@ -22,6 +22,7 @@ mod properties;
 mod readme;
 mod reports;
 mod shards;
+mod static_thrust;
 mod sweep;
 mod table_mach;
 mod validation;

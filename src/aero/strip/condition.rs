@@ -14,24 +14,19 @@ pub struct Condition {
     pub atmosphere: Atmosphere,
 }
 
-/// The lowest advance ratio flown, whatever the tip loss: `pi` times the smallest wake pitch
-/// of Goldstein's solution (0.02), so that every model has one lower bound. Below it the
-/// propeller is near static: the light-loading rigid wake of pitch `J/pi` (the paper's, §2)
-/// no longer describes its slipstream, and with Prandtl's or no tip loss the model returns
-/// a braking blade absorbing power (CT < 0 at J = 1e-6).
+/// The lowest advance ratio the light wake flies, whatever the tip loss: `pi` times the
+/// smallest wake pitch of Goldstein's solution (0.02). Below it the propeller is near
+/// static: the light-loading rigid wake of pitch `J/pi` (the paper's, §2) no longer
+/// describes its slipstream, and with Prandtl's or no tip loss the model returns a braking
+/// blade absorbing power (CT < 0 at J = 1e-6). The displaced wake, whose pitch its own
+/// loading sets, flies down to zero speed (`StripModel::new`).
 pub const MIN_ADVANCE_RATIO: f64 = std::f64::consts::PI * crate::aero::goldstein::PITCH_RANGE.0;
 
 impl Condition {
     /// A condition at advance ratio `advance_ratio`, `rpm` rev/min, geometric altitude [m].
     pub fn new(advance_ratio: f64, rpm: f64, altitude: f64) -> Result<Self, StripError> {
-        if !(advance_ratio > 0.0 && advance_ratio.is_finite()) {
+        if !(advance_ratio >= 0.0 && advance_ratio.is_finite()) {
             return Err(StripError::AdvanceRatio(advance_ratio));
-        }
-        if advance_ratio < MIN_ADVANCE_RATIO {
-            return Err(StripError::NearStatic {
-                advance_ratio,
-                min: MIN_ADVANCE_RATIO,
-            });
         }
         if !(rpm > 0.0 && rpm.is_finite()) {
             return Err(StripError::Rpm(rpm));

@@ -44,7 +44,7 @@ pub enum StripError {
     #[error("advance ratio J = {0} must be positive (J = V/(n D))")]
     AdvanceRatio(f64),
     #[error(
-        "advance ratio J = {advance_ratio:.4e} is below {min:.4}, the lowest this light-loading model flies (a near-static propeller: its wake is no longer a helix of pitch J/pi); give a higher airspeed or a lower rpm"
+        "advance ratio J = {advance_ratio:.4} is below {min:.4}, the lowest the light wake flies (a near-static propeller: its wake is no longer a helix of pitch J/pi); the displaced wake (wake = \"displaced\", --wake displaced) flies down to zero speed"
     )]
     NearStatic { advance_ratio: f64, min: f64 },
     #[error("rpm = {0} must be positive")]
@@ -150,10 +150,25 @@ impl StripModel {
                 mach: tip_mach,
             });
         }
-        let tip_loss = options
-            .tip_loss
-            .at_condition(propeller.blades, condition.advance_ratio)
-            .map_err(StripError::from)?;
+        let j = condition.advance_ratio;
+        let near_static = j < condition::MIN_ADVANCE_RATIO;
+        if near_static && options.wake == Wake::Light {
+            return Err(StripError::NearStatic {
+                advance_ratio: j,
+                min: condition::MIN_ADVANCE_RATIO,
+            });
+        }
+        // Near static, the displaced wake's own model is built at its first wake pitch
+        // (`settle::START_NEAR_STATIC`): the undisplaced helix of pitch J/pi, which it
+        // replaces, is outside Goldstein's table and, at zero speed, flat.
+        let tip_loss = if near_static {
+            options
+                .tip_loss
+                .at_wake_pitch(propeller.blades, settle::START_NEAR_STATIC)
+        } else {
+            options.tip_loss.at_condition(propeller.blades, j)
+        }
+        .map_err(StripError::from)?;
         let (xs, ws) = numerics::gauss_legendre(options.stations, propeller.hub_ratio, 1.0);
         // Filled in place: a `Result` collect does not know its length and would move
         // the stations as it grows.

@@ -18,6 +18,10 @@ const MAX_ITERATIONS: usize = 120;
 /// settled: the solve at the last `l_w` is then consistent with its own loading to that
 /// fraction (far below the 0.5% between peers; 1e-10 is reached in 4-8 iterations).
 const SETTLED: f64 = 1e-10;
+/// The first wake advance ratio of an advance ratio below the light wake's range
+/// (`condition::MIN_ADVANCE_RATIO`, `J/pi < 0.02`): a propeller near static settles its
+/// wake from the induced velocity alone, some 0.03 to 0.1 (`docs/model.md` §4d).
+pub const START_NEAR_STATIC: f64 = 0.05;
 /// The Mach number below which an iterate's section speeds are held (`Settling::subsonic_speeds`).
 const TRANSIENT_MACH: f64 = 0.999;
 
@@ -243,9 +247,13 @@ pub fn settle_wakes<'a, T, E: From<StripError>>(
                 l0,
                 range: match m.options.tip_loss {
                     crate::aero::tiploss::TipLoss::Goldstein => crate::aero::goldstein::PITCH_RANGE,
-                    _ => (1e-3 * l0, f64::INFINITY),
+                    _ => (1e-4, f64::INFINITY),
                 },
-                l: l0,
+                l: if l0 < crate::aero::goldstein::PITCH_RANGE.0 {
+                    START_NEAR_STATIC
+                } else {
+                    l0
+                },
                 last: None,
                 speeds: vec![1.0; m.stations.len()],
                 residual: f64::INFINITY,

@@ -25,6 +25,10 @@ pub struct Station {
     pub xi: f64,
     /// `b = sigma / (8 x G0 sin(phi0))`: induced angle per unit lift coefficient (Eq. 8).
     pub induced_angle_per_lift: f64,
+    /// `sigma / (8 x G0)`: the induced angle per lift times the wake's `sin(phi)`, which
+    /// the displaced wake divides by its own helix's (finite at zero speed, where `b` is
+    /// not).
+    pub circulation_factor: f64,
     /// Compressible lift slope `Cl_alpha Kc` [1/rad].
     pub lift_slope: f64,
     /// Zero-lift angle [rad].

@@ -134,7 +134,7 @@ impl Optimizer<'_> {
             let value = move |m: &Member| if thrust { m.ct } else { m.cp };
             let g = move |m: &Member| value(m) - target;
             let slope = move |m: &Member, lambda: f64| if thrust { lambda * m.dcp } else { m.dcp };
-            let start = guess.unwrap_or(COLD_START / self.model.advance_ratio());
+            let start = guess.unwrap_or(COLD_START / self.multiplier_scale());
             if let Some(design) = self
                 .newton_near(start, g, slope)
                 .and_then(|lambda| self.propulsive_meeting(objective, lambda))

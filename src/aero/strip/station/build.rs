@@ -26,7 +26,7 @@ impl Station {
         debug_assert!(self.displaced.is_none(), "a station is displaced once");
         let phi_w = (wake_advance / self.x).atan();
         let eps = phi_w - self.advance_angle;
-        let b = self.induced_angle_per_lift * eps.cos() * self.advance_sin_cos.0 / phi_w.sin();
+        let b = self.circulation_factor * eps.cos() / phi_w.sin();
         self.induced_angle_per_lift = b;
         self.displaced = Some(Box::new(crate::aero::strip::wake::Triangle::new(eps, b)));
     }
@@ -153,6 +153,7 @@ impl Station {
             tau,
             xi: PI * x * tau,
             induced_angle_per_lift: sigma / (8.0 * x * g0 * advance_sin_cos.0),
+            circulation_factor: sigma / (8.0 * x * g0),
             lift_slope: propeller.lift_slope * kc,
             zero_lift_angle: propeller.zero_lift_angle,
             tip_loss: g0,

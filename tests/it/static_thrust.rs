@@ -1,0 +1,115 @@
+//! Near static and static (issue 36, item 3): the displaced wake down to J = 0 against
+//! XROTOR 7.55's free wake at J 0.02-0.3 (`data/xrotor/lowj_runs.csv`).
+
+use crate::common::{read_csv, reference_data};
+use crate::parametric::xrotor_blade;
+use proptrade::aero::strip::{Condition, ModelOptions, StripModel, Wake};
+
+/// proptrade's displaced wake at one XROTOR condition: CT and CP, or why not.
+fn displaced_at(
+    blades: u32,
+    aero: u32,
+    offset: f64,
+    j: f64,
+    rpm: f64,
+) -> Result<(f64, f64), String> {
+    let p = xrotor_blade(blades, aero, offset).map_err(|e| e.to_string())?;
+    let cond = Condition::new(j, rpm, 0.0).map_err(|e| e.to_string())?;
+    let options = ModelOptions {
+        stations: 80,
+        wake: Wake::Displaced,
+        ..ModelOptions::default()
+    };
+    let base = StripModel::new(&p, &cond, &options).map_err(|e| e.to_string())?;
+    let blade = base.table_blade().map_err(|e| e.to_string())?;
+    let m = base
+        .settled_for(&blade.beta, 0.0)
+        .map_err(|e| e.to_string())?;
+    let c = m.coefficients(&blade.beta, 0.0);
+    Ok((c.ct, c.cp))
+}
+
+/// Every run of the low-J set: `(blades, aero, rpm, offset, J, CT, CP)`.
+fn runs() -> Vec<(u32, u32, f64, f64, f64, f64, f64)> {
+    let (header, rows) = read_csv(&reference_data("xrotor/lowj_runs.csv"));
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    rows.iter()
+        .map(|r| {
+            let num = |name: &str| r[col(name)].parse::<f64>().unwrap();
+            (
+                num("blades") as u32,
+                num("aero_set") as u32,
+                num("rpm"),
+                num("pitch_offset_deg"),
+                num("J"),
+                num("CT"),
+                num("CP"),
+            )
+        })
+        .collect()
+}
+
+/// XROTOR free wake at J 0.02-0.3 on 288 runs (B 2 and 4, aero sets 1 and 2, pitch offsets
+/// -16 to +4 deg, up to 10 of 30 stations stalled): proptrade's displaced wake, none refused,
+/// CT within 1% and CP within 2% of every run (the issue's bars; measured 0.55% and 1.85%,
+/// mean 0.17% and 0.47%). Before issue 36 none of the runs below J = 0.0628 was flown.
+#[test]
+fn near_static_matches_xrotor_free_wake() {
+    let mut worst = (0.0f64, 0.0f64);
+    let mut refused = Vec::new();
+    let (mut sum_ct, mut sum_cp, mut n) = (0.0, 0.0, 0);
+    for (b, aero, rpm, offset, j, ct_x, cp_x) in runs() {
+        match displaced_at(b, aero, offset, j, rpm) {
+            Ok((ct, cp)) => {
+                let (dct, dcp) = (ct / ct_x - 1.0, cp / cp_x - 1.0);
+                eprintln!(
+                    "B {b} aero {aero} {rpm} rpm {offset:+} deg J {j}: CT {ct:.5} ({:+.2}%) CP {cp:.5} ({:+.2}%)",
+                    100.0 * dct,
+                    100.0 * dcp
+                );
+                worst = (worst.0.max(dct.abs()), worst.1.max(dcp.abs()));
+                sum_ct += dct.abs();
+                sum_cp += dcp.abs();
+                n += 1;
+            }
+            Err(e) => refused.push(format!("B {b} aero {aero} {offset:+} deg J {j}: {e}")),
+        }
+    }
+    eprintln!(
+        "{n} compared; worst CT {:.2}%, CP {:.2}%; mean |dCT| {:.3}%, |dCP| {:.3}%; refused {}",
+        100.0 * worst.0,
+        100.0 * worst.1,
+        100.0 * sum_ct / n as f64,
+        100.0 * sum_cp / n as f64,
+        refused.len()
+    );
+    for r in &refused {
+        eprintln!("refused: {r}");
+    }
+    assert!(refused.is_empty(), "{} refused", refused.len());
+    assert!(worst.0 <= 0.01 && worst.1 <= 0.02, "{worst:?}");
+}
+
+/// At zero speed proptrade gives what XROTOR gives at J = 0.02, its lowest converged advance
+/// ratio (XROTOR needs V > 0; its CT and CP change by under 3% from J 0.05 to 0.02): CT and
+/// CP within 3% for every blade, section set and pitch of the low-J set (measured 1.8% and
+/// 2.8%).
+#[test]
+fn static_thrust_is_xrotor_s_at_j_0_02() {
+    let mut worst = (0.0f64, 0.0f64);
+    for (b, aero, rpm, offset, j, ct_x, cp_x) in runs() {
+        if j != 0.02 {
+            continue;
+        }
+        let (ct, cp) = displaced_at(b, aero, offset, 0.0, rpm)
+            .unwrap_or_else(|e| panic!("B {b} aero {aero} {offset:+} deg static: {e}"));
+        let (dct, dcp) = (ct / ct_x - 1.0, cp / cp_x - 1.0);
+        worst = (worst.0.max(dct.abs()), worst.1.max(dcp.abs()));
+    }
+    eprintln!(
+        "static against J = 0.02: worst CT {:.2}%, CP {:.2}%",
+        100.0 * worst.0,
+        100.0 * worst.1
+    );
+    assert!(worst.0 <= 0.03 && worst.1 <= 0.03, "{worst:?}");
+}
