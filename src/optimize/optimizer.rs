@@ -243,10 +243,8 @@ impl<'a> Optimizer<'a> {
         self.member(lambda)
     }
 
-    /// The advance ratio whose inverse scales the multiplier's search (`lambda` is about
-    /// `CT/CP`, at most `1/J` where the wake is the helix of pitch `J/pi`): `J`, or near
-    /// static, where `1/J` has no bound, `pi l_w` of the model's (displaced) wake, the
-    /// advance of the flow through the disk (`docs/model.md` §4d).
+    /// The advance ratio whose inverse scales the multiplier's search (`lambda ~ CT/CP <=
+    /// 1/J`): `J`, or near static, `pi l_w` of the model's displaced wake (§4d).
     pub(super) fn multiplier_scale(&self) -> f64 {
         let j = self.model.advance_ratio();
         if j >= crate::aero::strip::condition::MIN_ADVANCE_RATIO {
