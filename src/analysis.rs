@@ -30,6 +30,9 @@ pub struct StationRow {
     pub dcp_dx: f64,
 }
 
+/// The advance ratio up to which the static figure of merit is reported.
+pub const NEAR_STATIC: f64 = 0.3;
+
 /// A blade at a condition.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct BladePerformance {
@@ -45,6 +48,10 @@ pub struct BladePerformance {
     pub cq: f64,
     /// `J CT/CP`; `None` unless the blade is propulsive (see `regime`).
     pub efficiency: Option<f64>,
+    /// The static figure of merit `CT^1.5/(sqrt(pi/2) CP)` near static (`J <= 0.3`, where
+    /// it rates a take-off or hover propeller); `None` above, or unless CT and CP are
+    /// positive.
+    pub figure_of_merit: Option<f64>,
     /// `propulsive`, `braking` (CT <= 0) or `windmilling` (CP <= 0).
     pub regime: &'static str,
     /// Helical tip Mach number `n D sqrt(J^2 + pi^2)/a`.
@@ -105,6 +112,7 @@ impl BladePerformance {
             cp: c.cp,
             cq: c.cq(),
             efficiency: c.propulsive_efficiency(j),
+            figure_of_merit: c.figure_of_merit().filter(|_| j <= NEAR_STATIC),
             regime: c.regime().name(),
             tip_mach: cond.tip_mach(d),
             thrust_n: c.ct * cond.thrust_scale(d),

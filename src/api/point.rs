@@ -38,10 +38,11 @@ impl ConditionRequest {
         match (&self.speed, self.advance_ratio) {
             (Some(speed), _) => {
                 let v = speed.value("--speed", Kind::Speed)?;
-                if v <= 0.0 {
+                // Zero is the static propeller (the displaced wake flies it).
+                if v < 0.0 {
                     return Err(InputError::field(
                         "--speed",
-                        format!("{} must be positive", speed.text()),
+                        format!("{} must be zero or positive", speed.text()),
                     )
                     .into());
                 }

@@ -107,10 +107,10 @@ pub fn map(propeller: &Propeller, request: &MapRequest) -> Result<MapRun> {
             .into());
         }
     };
-    if let Some(bad) = advance_ratios.iter().find(|&&j| j <= 0.0) {
+    if let Some(bad) = advance_ratios.iter().find(|&&j| !(j >= 0.0)) {
         return Err(InputError::field(
             "--advance-ratio",
-            format!("{bad} must be positive (a static propeller has no advance ratio to map)"),
+            format!("{bad} must be zero (static) or positive"),
         )
         .into());
     }

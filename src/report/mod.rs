@@ -111,6 +111,13 @@ pub fn summary_text(title: &str, op: &BladePerformance) -> String {
             },
             n(op.tip_mach)
         ),
+        match op.figure_of_merit {
+            Some(fm) => format!(
+                "  static figure of merit FM = CT^1.5/(sqrt(pi/2) CP) = {}",
+                n(fm)
+            ),
+            None => String::new(),
+        },
         format!(
             "  thrust {} N ({} lbf)  power {} kW ({} hp)  beta_0.75 = {} deg",
             n(op.thrust_n),
@@ -120,6 +127,7 @@ pub fn summary_text(title: &str, op: &BladePerformance) -> String {
             n(op.beta75_deg)
         ),
     ];
+    let lines: Vec<String> = lines.into_iter().filter(|l| !l.is_empty()).collect();
     lines.join("\n") + "\n"
 }
 

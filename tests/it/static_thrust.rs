@@ -113,3 +113,56 @@ fn static_thrust_is_xrotor_s_at_j_0_02() {
     );
     assert!(worst.0 <= 0.03 && worst.1 <= 0.03, "{worst:?}");
 }
+
+/// The measured static tests (UIUC, zero forward speed; `data/experiments/apce_*_static.csv`)
+/// as proptrade's displaced wake predicts them with the NACA 4412 XFOIL tables, `(rpm,
+/// measured (CT, CP), predicted (CT, CP))` per test point.
+pub(crate) fn static_points() -> Vec<(String, f64, (f64, f64), (f64, f64))> {
+    let dir = crate::common::root().join("data/experiments");
+    let mut out = Vec::new();
+    for (name, d) in [("apce_9x6", 9.0), ("apce_10x5", 10.0)] {
+        let p = crate::displaced::apc_propeller(name, d);
+        let (_, rows) = read_csv(&dir.join(format!("{name}_static.csv")));
+        for r in &rows {
+            let v: Vec<f64> = r.iter().map(|x| x.parse().unwrap()).collect();
+            let (rpm, ct, cp) = (v[0], v[1], v[2]);
+            let cond = Condition::new(0.0, rpm, 0.0).unwrap();
+            let o = ModelOptions {
+                wake: Wake::Displaced,
+                ..ModelOptions::default()
+            };
+            let m = StripModel::new(&p, &cond, &o).unwrap();
+            let b = m.table_blade().unwrap();
+            let s = m
+                .settled_for(&b.beta, 0.0)
+                .unwrap_or_else(|e| panic!("{name} at {rpm} rpm, static: {e}"));
+            let c = s.coefficients(&b.beta, 0.0);
+            out.push((name.to_string(), rpm, (ct, cp), (c.ct, c.cp)));
+        }
+    }
+    out
+}
+
+/// The UIUC static tests of the APC 9x6 and 10x5 (16 rpm each) at zero speed, with the
+/// NACA 4412 tables: mean |dCT| no worse than XROTOR's 0.0090 at J = 0.01 on these
+/// propellers (the data's README), mean |dCP| no worse than 0.0025 (XROTOR's 0.0018).
+/// Measured: 0.0035 and 0.0015.
+#[test]
+fn static_tests_of_measured_propellers() {
+    let points = static_points();
+    assert_eq!(points.len(), 32);
+    let n = points.len() as f64;
+    let dct = points.iter().map(|p| (p.3.0 - p.2.0).abs()).sum::<f64>() / n;
+    let dcp = points.iter().map(|p| (p.3.1 - p.2.1).abs()).sum::<f64>() / n;
+    for p in &points {
+        eprintln!(
+            "{} {} rpm: CT {:.4} measured {:.4}; CP {:.4} measured {:.4}",
+            p.0, p.1, p.3.0, p.2.0, p.3.1, p.2.1
+        );
+    }
+    eprintln!("mean |dCT| {dct:.4}, mean |dCP| {dcp:.4}");
+    assert!(
+        dct <= 0.0090 && dcp <= 0.0025,
+        "mean |dCT| {dct}, |dCP| {dcp}"
+    );
+}

@@ -51,6 +51,14 @@ impl Coefficients {
         (self.regime() == Regime::Propulsive).then(|| self.efficiency(advance_ratio))
     }
 
+    /// The static figure of merit `FM = CT^1.5 / (sqrt(pi/2) CP)`: the ideal (momentum
+    /// theory) power of the thrust over the shaft power, in these `n`-based coefficients
+    /// (XROTOR's, the UIUC static tests'). `None` unless `CT` and `CP` are positive.
+    pub fn figure_of_merit(&self) -> Option<f64> {
+        (self.ct > 0.0 && self.cp > 0.0)
+            .then(|| self.ct.powf(1.5) / ((std::f64::consts::PI / 2.0).sqrt() * self.cp))
+    }
+
     /// Lock's power-loss coefficient `CPL = CP - J CT` (Eq. 33): the shaft power not
     /// turned into thrust power, `P - T V = CPL rho n^3 D^5`.
     pub fn lost_power(&self, advance_ratio: f64) -> f64 {
