@@ -90,6 +90,32 @@ fn near_static_matches_xrotor_free_wake() {
     assert!(worst.0 <= 0.01 && worst.1 <= 0.02, "{worst:?}");
 }
 
+/// Every low-J run's `(J, CT error, CP error)` (relative) against XROTOR, for the
+/// validation page.
+pub(crate) fn low_j_comparison() -> Vec<(f64, f64, f64)> {
+    runs()
+        .into_iter()
+        .filter_map(|(b, aero, rpm, offset, j, ct_x, cp_x)| {
+            let (ct, cp) = displaced_at(b, aero, offset, j, rpm).ok()?;
+            Some((j, ct / ct_x - 1.0, cp / cp_x - 1.0))
+        })
+        .collect()
+}
+
+/// proptrade at J = 0 against XROTOR at J = 0.02 for every blade, section set and pitch:
+/// the relative `(CT, CP)` errors.
+pub(crate) fn static_against_j_0_02() -> Vec<(f64, f64)> {
+    runs()
+        .into_iter()
+        .filter(|r| r.4 == 0.02)
+        .map(|(b, aero, rpm, offset, _, ct_x, cp_x)| {
+            let (ct, cp) = displaced_at(b, aero, offset, 0.0, rpm)
+                .unwrap_or_else(|e| panic!("B {b} aero {aero} {offset:+} deg static: {e}"));
+            (ct / ct_x - 1.0, cp / cp_x - 1.0)
+        })
+        .collect()
+}
+
 /// At zero speed proptrade gives what XROTOR gives at J = 0.02, its lowest converged advance
 /// ratio (XROTOR needs V > 0; its CT and CP change by under 3% from J 0.05 to 0.02): CT and
 /// CP within 3% for every blade, section set and pitch of the low-J set (measured 1.8% and
@@ -97,13 +123,7 @@ fn near_static_matches_xrotor_free_wake() {
 #[test]
 fn static_thrust_is_xrotor_s_at_j_0_02() {
     let mut worst = (0.0f64, 0.0f64);
-    for (b, aero, rpm, offset, j, ct_x, cp_x) in runs() {
-        if j != 0.02 {
-            continue;
-        }
-        let (ct, cp) = displaced_at(b, aero, offset, 0.0, rpm)
-            .unwrap_or_else(|e| panic!("B {b} aero {aero} {offset:+} deg static: {e}"));
-        let (dct, dcp) = (ct / ct_x - 1.0, cp / cp_x - 1.0);
+    for (dct, dcp) in static_against_j_0_02() {
         worst = (worst.0.max(dct.abs()), worst.1.max(dcp.abs()));
     }
     eprintln!(

@@ -11,10 +11,12 @@ use proptrade::report::plot::{Legend, Mark, Series, line_chart_marked};
 
 /// The measured sets: propeller, diameter [in], rpm, performance file.
 const SETS: [(&str, f64, f64, &str); 3] = [
+    // Measured at 5000 rpm: the file's name says 5400 (the data's README: its rows are
+    // UIUC's apce_10x5_kt0821_5000.txt; the name followed a tutorial that ran at 5400).
     (
         "apce_10x5",
         10.0,
-        5400.0,
+        5000.0,
         "apce_10x5_rpm5400_performance.csv",
     ),
     ("apce_9x6", 9.0, 4003.0, "apce_9x6_rpm4003_performance.csv"),
@@ -243,6 +245,7 @@ fn generate() -> (String, Vec<(String, String)>, Vec<Measured>) {
         fitted_ct(true),
         fitted_ct(false)
     ));
+    md.push_str(&near_static_section());
     md.push_str("Where they depart: below J = 0.3 (`CT/J^2` above 1) the light wake's undisplaced helix under-predicts thrust several times more than the displaced wake does; from J = 0.3 up both over-predict CT, the displaced wake a little more. That part is not explained here: the sections work at Re 3e4 to 6e4, below most of the polar files' range near the hub, where laminar separation makes a polar uncertain, and the blade angles are the site's nominal ones.\n\n");
     // Plots.
     let mut plots = Vec::new();
@@ -296,6 +299,70 @@ fn generate() -> (String, Vec<(String, String)>, Vec<Measured>) {
         md.push('\n');
     }
     (md, plots, measured)
+}
+
+/// The near-static and static sections of the page (issue 36): XROTOR's free wake at J
+/// 0.02-0.3 and proptrade at J = 0 against its J = 0.02, and the UIUC static tests.
+fn near_static_section() -> String {
+    let runs = crate::static_thrust::low_j_comparison();
+    let mut md = format!(
+        "## Near static and static
+
+XROTOR 7.55's free wake at J 0.02-0.3 on the same blades (`data/xrotor/lowj_runs.csv`: B 2 and 4, aero sets 1 and 2, pitch offsets -16 to +4 deg, up to 10 of 30 stations stalled; XROTOR needs V > 0), proptrade's displaced wake at 80 stations; relative errors, mean of the absolute values / worst (the light wake is refused below J = 0.0628):
+
+| J | runs | CT | CP |
+|---|---|---|---|
+"
+    );
+    let mut js: Vec<f64> = runs.iter().map(|r| r.0).collect();
+    js.sort_by(f64::total_cmp);
+    js.dedup();
+    for j in js {
+        let here: Vec<_> = runs.iter().filter(|r| r.0 == j).collect();
+        let pct = |f: &dyn Fn(&(f64, f64, f64)) -> f64| {
+            let v: Vec<f64> = here.iter().map(|r| 100.0 * f(r)).collect();
+            format!("{}%", mean_worst(&v, 2).replace(" / ", "% / "))
+        };
+        md.push_str(&format!(
+            "| {j} | {} | {} | {} |\n",
+            here.len(),
+            pct(&|r| r.1),
+            pct(&|r| r.2)
+        ));
+    }
+    let statics = crate::static_thrust::static_against_j_0_02();
+    let pct = |f: &dyn Fn(&(f64, f64)) -> f64| {
+        let v: Vec<f64> = statics.iter().map(|r| 100.0 * f(r)).collect();
+        format!("{}%", mean_worst(&v, 2).replace(" / ", "% / "))
+    };
+    md.push_str(&format!(
+        "\nAt zero speed (J = 0), against XROTOR at J = 0.02, its lowest converged advance ratio (its CT and CP change by under 3% from J 0.05 to 0.02): CT {}, CP {} over the {} blades, section sets and pitches.\n\n",
+        pct(&|r| r.0),
+        pct(&|r| r.1),
+        statics.len()
+    ));
+    let points = crate::static_thrust::static_points();
+    md.push_str("Measured static tests (UIUC, zero forward speed, 16 rpm each; `data/experiments/apce_*_static.csv`), the displaced wake with the NACA 4412 tables; absolute errors, mean / worst, and the figure of merit `FM = CT^1.5/(sqrt(pi/2) CP)`:\n\n| propeller | points | CT | CP | FM measured | FM proptrade |\n|---|---|---|---|---|---|\n");
+    let fm = |ct: f64, cp: f64| ct.powf(1.5) / ((std::f64::consts::PI / 2.0).sqrt() * cp);
+    for name in ["apce_9x6", "apce_10x5"] {
+        let here: Vec<_> = points.iter().filter(|p| p.0 == name).collect();
+        let col = |f: &dyn Fn(&(String, f64, (f64, f64), (f64, f64))) -> f64| {
+            mean_worst(&here.iter().map(|p| f(p)).collect::<Vec<_>>(), 4)
+        };
+        let mean_fm = |f: &dyn Fn(&(String, f64, (f64, f64), (f64, f64))) -> f64| {
+            here.iter().map(|p| f(p)).sum::<f64>() / here.len() as f64
+        };
+        md.push_str(&format!(
+            "| {name} | {} | {} | {} | {:.3} | {:.3} |\n",
+            here.len(),
+            col(&|p| p.3.0 - p.2.0),
+            col(&|p| p.3.1 - p.2.1),
+            mean_fm(&|p| fm(p.2.0, p.2.1)),
+            mean_fm(&|p| fm(p.3.0, p.3.1)),
+        ));
+    }
+    md.push_str("\nFor scale (the data's README): XROTOR at J = 0.01 over-predicts these two propellers' static CT by 0.0090 on average and CP by 0.0018. proptrade's CT error grows with rpm on the 9x6 (-0.002 at 2333 rpm, +0.008 at 6717 rpm), where the measured CT levels off: the sections work at Re 3e4 to 1e5, where the XFOIL polars (free transition, Ncrit 5) are least certain.\n\n");
+    md
 }
 
 /// The page is the one the data and the model give now; with `VALIDATION_WRITE=1` it is
