@@ -107,7 +107,7 @@ pub fn map(propeller: &Propeller, request: &MapRequest) -> Result<MapRun> {
             .into());
         }
     };
-    if let Some(bad) = advance_ratios.iter().find(|&&j| !(j >= 0.0)) {
+    if let Some(bad) = advance_ratios.iter().find(|&&j| j < 0.0 || j.is_nan()) {
         return Err(InputError::field(
             "--advance-ratio",
             format!("{bad} must be zero (static) or positive"),

@@ -134,7 +134,14 @@ fn map_writes_tables_and_plots_and_refuses_bad_input() {
     for (args, field) in [
         (vec!["--rpm", "2000"], "--advance-ratio"),
         (vec!["-J", "0.5..1:0", "--rpm", "2000"], "COUNT"),
-        (vec!["-J", "0..1:3", "--rpm", "2000"], "positive"),
+        (
+            vec!["--advance-ratio=-0.5..1:3", "--rpm", "2000"],
+            "zero (static) or positive",
+        ),
+        (
+            vec!["-J", "0..1:3", "--rpm", "2000", "--wake", "light"],
+            "light wake",
+        ),
         (
             vec!["-J", "0.5..1:3", "--rpm", "2000", "--pitch", "95 deg"],
             "90 deg",

@@ -134,10 +134,19 @@ fn static_thrust_is_xrotor_s_at_j_0_02() {
     assert!(worst.0 <= 0.03 && worst.1 <= 0.03, "{worst:?}");
 }
 
+/// One measured static test point and proptrade's prediction.
+pub(crate) struct StaticPoint {
+    pub name: String,
+    pub rpm: f64,
+    /// Measured `(CT, CP)`.
+    pub measured: (f64, f64),
+    /// Predicted `(CT, CP)`.
+    pub predicted: (f64, f64),
+}
+
 /// The measured static tests (UIUC, zero forward speed; `data/experiments/apce_*_static.csv`)
-/// as proptrade's displaced wake predicts them with the NACA 4412 XFOIL tables, `(rpm,
-/// measured (CT, CP), predicted (CT, CP))` per test point.
-pub(crate) fn static_points() -> Vec<(String, f64, (f64, f64), (f64, f64))> {
+/// as proptrade's displaced wake predicts them with the NACA 4412 XFOIL tables.
+pub(crate) fn static_points() -> Vec<StaticPoint> {
     let dir = crate::common::root().join("data/experiments");
     let mut out = Vec::new();
     for (name, d) in [("apce_9x6", 9.0), ("apce_10x5", 10.0)] {
@@ -157,7 +166,12 @@ pub(crate) fn static_points() -> Vec<(String, f64, (f64, f64), (f64, f64))> {
                 .settled_for(&b.beta, 0.0)
                 .unwrap_or_else(|e| panic!("{name} at {rpm} rpm, static: {e}"));
             let c = s.coefficients(&b.beta, 0.0);
-            out.push((name.to_string(), rpm, (ct, cp), (c.ct, c.cp)));
+            out.push(StaticPoint {
+                name: name.to_string(),
+                rpm,
+                measured: (ct, cp),
+                predicted: (c.ct, c.cp),
+            });
         }
     }
     out
@@ -172,14 +186,16 @@ fn static_tests_of_measured_propellers() {
     let points = static_points();
     assert_eq!(points.len(), 32);
     let n = points.len() as f64;
-    let dct = points.iter().map(|p| (p.3.0 - p.2.0).abs()).sum::<f64>() / n;
-    let dcp = points.iter().map(|p| (p.3.1 - p.2.1).abs()).sum::<f64>() / n;
-    for p in &points {
-        eprintln!(
-            "{} {} rpm: CT {:.4} measured {:.4}; CP {:.4} measured {:.4}",
-            p.0, p.1, p.3.0, p.2.0, p.3.1, p.2.1
-        );
-    }
+    let dct = points
+        .iter()
+        .map(|p| (p.predicted.0 - p.measured.0).abs())
+        .sum::<f64>()
+        / n;
+    let dcp = points
+        .iter()
+        .map(|p| (p.predicted.1 - p.measured.1).abs())
+        .sum::<f64>()
+        / n;
     eprintln!("mean |dCT| {dct:.4}, mean |dCP| {dcp:.4}");
     assert!(
         dct <= 0.0090 && dcp <= 0.0025,

@@ -305,7 +305,7 @@ fn generate() -> (String, Vec<(String, String)>, Vec<Measured>) {
 /// 0.02-0.3 and proptrade at J = 0 against its J = 0.02, and the UIUC static tests.
 fn near_static_section() -> String {
     let runs = crate::static_thrust::low_j_comparison();
-    let mut md = format!(
+    let mut md = String::from(
         "## Near static and static
 
 XROTOR 7.55's free wake at J 0.02-0.3 on the same blades (`data/xrotor/lowj_runs.csv`: B 2 and 4, aero sets 1 and 2, pitch offsets -16 to +4 deg, up to 10 of 30 stations stalled; XROTOR needs V > 0), proptrade's displaced wake at 80 stations; relative errors, mean of the absolute values / worst (the light wake is refused below J = 0.0628):
@@ -343,25 +343,32 @@ XROTOR 7.55's free wake at J 0.02-0.3 on the same blades (`data/xrotor/lowj_runs
     ));
     let points = crate::static_thrust::static_points();
     md.push_str("Measured static tests (UIUC, zero forward speed, 16 rpm each; `data/experiments/apce_*_static.csv`), the displaced wake with the NACA 4412 tables; absolute errors, mean / worst, and the figure of merit `FM = CT^1.5/(sqrt(pi/2) CP)`:\n\n| propeller | points | CT | CP | FM measured | FM proptrade |\n|---|---|---|---|---|---|\n");
-    let fm = |ct: f64, cp: f64| ct.powf(1.5) / ((std::f64::consts::PI / 2.0).sqrt() * cp);
+    fn fm(ct: f64, cp: f64) -> f64 {
+        ct.powf(1.5) / ((std::f64::consts::PI / 2.0).sqrt() * cp)
+    }
     for name in ["apce_9x6", "apce_10x5"] {
-        let here: Vec<_> = points.iter().filter(|p| p.0 == name).collect();
-        let col = |f: &dyn Fn(&(String, f64, (f64, f64), (f64, f64))) -> f64| {
-            mean_worst(&here.iter().map(|p| f(p)).collect::<Vec<_>>(), 4)
-        };
-        let mean_fm = |f: &dyn Fn(&(String, f64, (f64, f64), (f64, f64))) -> f64| {
-            here.iter().map(|p| f(p)).sum::<f64>() / here.len() as f64
-        };
+        let here: Vec<_> = points.iter().filter(|p| p.name == name).collect();
+        type Of = dyn Fn(&crate::static_thrust::StaticPoint) -> f64;
+        let col = |f: &Of| mean_worst(&here.iter().map(|p| f(p)).collect::<Vec<_>>(), 4);
+        let mean_fm = |f: &Of| here.iter().map(|p| f(p)).sum::<f64>() / here.len() as f64;
         md.push_str(&format!(
             "| {name} | {} | {} | {} | {:.3} | {:.3} |\n",
             here.len(),
-            col(&|p| p.3.0 - p.2.0),
-            col(&|p| p.3.1 - p.2.1),
-            mean_fm(&|p| fm(p.2.0, p.2.1)),
-            mean_fm(&|p| fm(p.3.0, p.3.1)),
+            col(&|p| p.predicted.0 - p.measured.0),
+            col(&|p| p.predicted.1 - p.measured.1),
+            mean_fm(&|p| fm(p.measured.0, p.measured.1)),
+            mean_fm(&|p| fm(p.predicted.0, p.predicted.1)),
         ));
     }
-    md.push_str("\nFor scale (the data's README): XROTOR at J = 0.01 over-predicts these two propellers' static CT by 0.0090 on average and CP by 0.0018. proptrade's CT error grows with rpm on the 9x6 (-0.002 at 2333 rpm, +0.008 at 6717 rpm), where the measured CT levels off: the sections work at Re 3e4 to 1e5, where the XFOIL polars (free transition, Ncrit 5) are least certain.\n\n");
+    let nine: Vec<_> = points.iter().filter(|p| p.name == "apce_9x6").collect();
+    let error_at = |p: &crate::static_thrust::StaticPoint| {
+        format!("{:+.4} at {} rpm", p.predicted.0 - p.measured.0, p.rpm)
+    };
+    md.push_str(&format!(
+        "\nFor scale (the data's README): XROTOR at J = 0.01 over-predicts these two propellers' static CT by 0.0090 on average and CP by 0.0018. proptrade's CT error grows with rpm on the 9x6 ({}, {}), where the measured CT levels off: the sections work at Reynolds numbers of a few 1e4 to 1e5, where the XFOIL polars (free transition, Ncrit 5) are least certain.\n\n",
+        error_at(nine[0]),
+        error_at(nine[nine.len() - 1])
+    ));
     md
 }
 
