@@ -207,3 +207,46 @@ fn no_map_is_lost_to_one_point() {
         );
     }
 }
+
+/// Where the joint iteration (the secant on the wake with the section speeds substituted
+/// alongside) stalls, the residual is bracketed with the speeds settled at each wake pitch
+/// (by half steps) and its root found by Brent's method: the parametric Beech blade at
+/// 10 deg, J 1.32 (windmilling), and at 50 deg, J 2.69 (propulsive, the tip at Mach 0.94),
+/// both refused as unsettled by the joint iteration alone. Each settles, and the settled
+/// wake is the one its loading sheds (the closure evaluated afresh on the returned model
+/// and lift, within 1e-9).
+#[test]
+fn a_stalling_joint_iteration_is_bracketed() {
+    use proptrade::aero::strip::{Condition, ModelOptions, StripModel, Wake};
+    let p = proptrade::propeller::Propeller::load(
+        &root().join("missions/props/beech1900d-parametric.toml"),
+    )
+    .unwrap();
+    for (j, pitch) in [(1.3210526315789475, 10.0f64), (2.6947368421052633, 50.0)] {
+        let cond = Condition::new(j, 1700.0, 0.0).unwrap();
+        let o = ModelOptions {
+            wake: Wake::Displaced,
+            ..ModelOptions::default()
+        };
+        let m = StripModel::new(&p, &cond, &o).unwrap();
+        let b = m.table_blade().unwrap();
+        let shift = pitch.to_radians() - b.beta_75;
+        let s = m
+            .settled_for(&b.beta, shift)
+            .unwrap_or_else(|e| panic!("J {j}, {pitch} deg: {e}"));
+        let c = s.coefficients(&b.beta, shift);
+        assert!(c.ct.is_finite() && c.cp.is_finite());
+        let (mut thrust, mut power) = (0.0, 0.0);
+        for (st, cl) in s.stations.iter().zip(s.lifts(&b.beta, shift)) {
+            let (tc, pc, _) = st.inviscid_loading(cl);
+            thrust += st.quadrature_weight * tc.abs();
+            power += st.quadrature_weight * tc.signum() * pc;
+        }
+        let shed = power / (std::f64::consts::PI * thrust);
+        assert!(
+            (shed / s.wake_advance - 1.0).abs() <= 1e-9,
+            "J {j}, {pitch} deg: l_w {} against the shed {shed}",
+            s.wake_advance
+        );
+    }
+}
