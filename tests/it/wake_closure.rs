@@ -222,7 +222,11 @@ fn a_stalling_joint_iteration_is_bracketed() {
         &root().join("missions/props/beech1900d-parametric.toml"),
     )
     .unwrap();
-    for (j, pitch) in [(1.3210526315789475, 10.0f64), (2.6947368421052633, 50.0)] {
+    // The 9th and 18th of the map's 20 advance ratios from 0.1 to 3.0.
+    for (j, pitch) in [
+        (0.1 + 8.0 * 2.9 / 19.0, 10.0f64),
+        (0.1 + 17.0 * 2.9 / 19.0, 50.0),
+    ] {
         let cond = Condition::new(j, 1700.0, 0.0).unwrap();
         let o = ModelOptions {
             wake: Wake::Displaced,
