@@ -20,6 +20,9 @@ pub struct MapPoint {
     pub cp: Option<f64>,
     /// `J CT/CP`; `None` unless propulsive.
     pub efficiency: Option<f64>,
+    /// The static figure of merit `CT^1.5/(sqrt(pi/2) CP)` near static (`J <= 0.3`,
+    /// `analysis::NEAR_STATIC`); `None` above, or unless CT and CP are positive.
+    pub figure_of_merit: Option<f64>,
     /// `propulsive`, `braking` or `windmilling`.
     pub regime: &'static str,
     /// Helical tip Mach number.
@@ -87,6 +90,7 @@ pub fn map(
                 ct: None,
                 cp: None,
                 efficiency: None,
+                figure_of_merit: None,
                 regime,
                 tip_mach,
                 rpm: at.rpm,
@@ -145,6 +149,9 @@ pub fn map(
                         ct: Some(c.ct),
                         cp: Some(c.cp),
                         efficiency: c.propulsive_efficiency(j),
+                        figure_of_merit: c
+                            .figure_of_merit()
+                            .filter(|_| j <= crate::analysis::NEAR_STATIC),
                         regime: c.regime().name(),
                         tip_mach,
                         rpm: at.rpm,

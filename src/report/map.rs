@@ -12,7 +12,7 @@ use polars::prelude::{Column, DataFrame};
 use std::path::{Path, PathBuf};
 
 /// The map as a table: `rpm, altitude_m, advance_ratio, speed_kt, beta75_deg, ct, cp,
-/// efficiency, thrust_n, power_kw, regime, tip_mach`.
+/// efficiency, figure_of_merit (near static), thrust_n, power_kw, regime, tip_mach`.
 pub fn frame_of(points: &[MapPoint]) -> ReportResult<DataFrame> {
     frame(vec![
         float_column("rpm", points.iter().map(|p| p.rpm)),
@@ -29,6 +29,7 @@ pub fn frame_of(points: &[MapPoint]) -> ReportResult<DataFrame> {
             "efficiency".into(),
             points.iter().map(|p| p.efficiency).collect::<Vec<_>>(),
         ),
+        opt_column("figure_of_merit", points.iter().map(|p| p.figure_of_merit)),
         opt_column("thrust_n", points.iter().map(|p| p.thrust)),
         opt_column("power_kw", points.iter().map(|p| p.power.map(|w| w / 1e3))),
         text_column("regime", points.iter().map(|p| p.regime)),

@@ -126,7 +126,7 @@ fn map_writes_tables_and_plots_and_refuses_bad_input() {
     }
     let csv = std::fs::read_to_string(out.join("map.csv")).unwrap();
     assert!(csv.starts_with(
-        "rpm,altitude_m,advance_ratio,speed_kt,beta75_deg,ct,cp,efficiency,thrust_n,power_kw,regime,tip_mach"
+        "rpm,altitude_m,advance_ratio,speed_kt,beta75_deg,ct,cp,efficiency,figure_of_merit,thrust_n,power_kw,regime,tip_mach"
     ));
     assert_eq!(csv.lines().count(), 1 + 10);
     let svg = std::fs::read_to_string(out.join("map_efficiency.svg")).unwrap();
