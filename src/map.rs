@@ -137,7 +137,11 @@ pub fn map(
                             return Ok(unflown(pitch));
                         }
                         // A wake that does not settle at this setting: that row's failure.
-                        Err(StripError::WakeNotSettled { .. } | StripError::Goldstein(_)) => {
+                        Err(
+                            StripError::WakeNotSettled { .. }
+                            | StripError::WakeBeyondRange { .. }
+                            | StripError::Goldstein(_),
+                        ) => {
                             return Ok(unflown_as(pitch, UNSETTLED_WAKE));
                         }
                         Err(e) => return Err(fail(e)),

@@ -254,3 +254,37 @@ fn a_stalling_joint_iteration_is_bracketed() {
         );
     }
 }
+
+/// The iterate's clamp cannot report a wake (issue 36, item 2): the Beech blade braking at
+/// 0 deg and J = 0.07 sheds a wake of negative pitch (its flow reversed through the disk),
+/// below Goldstein's smallest pitch 0.02 where the iterate is held. It is refused, naming
+/// the range, the bound held and the advance shed (exit 2), not reported at the bound; the
+/// same blade at 5 deg, propulsive, settles well inside the range.
+#[test]
+fn a_wake_beyond_the_tip_loss_range_is_refused_not_clamped() {
+    let path = root().join("missions/props/beech1900d.toml");
+    let out = crate::common::run(&[
+        "analyze",
+        path.to_str().unwrap(),
+        "-J",
+        "0.07",
+        "--rpm",
+        "1700",
+        "--pitch=0deg",
+    ]);
+    let e = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{e}");
+    assert!(out.stdout.is_empty());
+    for part in [
+        "beyond the tip-loss model's pitches 0.02..5",
+        "held at 0.0200",
+        "reversed",
+    ] {
+        assert!(e.contains(part), "{e}");
+    }
+    let v = analyze(
+        "beech1900d.toml",
+        &["-J", "0.07", "--rpm", "1700", "--pitch=5deg"],
+    );
+    assert!(num(&v, "wake_advance_ratio") > 0.03, "{v}");
+}

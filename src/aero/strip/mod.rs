@@ -77,6 +77,17 @@ pub enum StripError {
         residual: f64,
         iterations: usize,
     },
+    #[error(
+        "the displaced wake at J = {advance_ratio:.4} sheds an advance ratio beyond the tip-loss model's pitches {lo}..{hi}: held at {bound:.4}, its loading sheds {shed:.4}; {hint}",
+        hint = settle::beyond_hint(*shed)
+    )]
+    WakeBeyondRange {
+        advance_ratio: f64,
+        bound: f64,
+        shed: f64,
+        lo: f64,
+        hi: f64,
+    },
     #[error(transparent)]
     Goldstein(#[from] super::goldstein::GoldsteinError),
     #[error(transparent)]

@@ -158,6 +158,16 @@ fn shed_advance(model: &StripModel, lifts: &[f64], speeds: &mut [f64]) -> (f64, 
     (shed, moved)
 }
 
+/// What to do about a wake beyond the tip-loss model's pitches (`StripError::WakeBeyondRange`)
+/// whose loading sheds `shed`.
+pub fn beyond_hint(shed: f64) -> &'static str {
+    if shed <= 0.0 {
+        "a loading that carries its wake back through the disk (the flow reversed, a braking blade near static) is outside the model"
+    } else {
+        "Prandtl's tip loss (--tip-loss prandtl) takes any wake pitch"
+    }
+}
+
 /// `speeds` (`W/V0` per station) each held below Mach [`TRANSIENT_MACH`], and whether any
 /// was (`Settling::subsonic_speeds`).
 fn subsonic(model: &StripModel, speeds: &[f64]) -> (Vec<f64>, bool) {
@@ -199,8 +209,21 @@ impl Settling {
         ((l + step).clamp(self.range.0, self.range.1), moved)
     }
 
-    /// The error of a wake that did not settle after `iterations`.
+    /// The error of a wake that did not settle after `iterations`: held at a bound of the
+    /// tip-loss model's pitches with its loading shedding beyond it, or unsettled.
     fn not_settled(&self, model: &StripModel, iterations: usize) -> StripError {
+        let (lo, hi) = self.range;
+        let shed = self.l * (1.0 + self.residual);
+        let beyond = (self.l <= lo && shed < lo) || (self.l >= hi && shed > hi);
+        if beyond && shed.is_finite() {
+            return StripError::WakeBeyondRange {
+                advance_ratio: model.condition.advance_ratio,
+                bound: self.l,
+                shed,
+                lo,
+                hi,
+            };
+        }
         StripError::WakeNotSettled {
             advance_ratio: model.condition.advance_ratio,
             first: self.l0,
