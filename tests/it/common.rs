@@ -187,3 +187,18 @@ pub fn mission_with_out(mission: &Path) -> (tempfile::TempDir, PathBuf, serde_js
     ]);
     (dir, out, json)
 }
+
+/// The bundled Beech mission flown with another propeller file (`props/...`), and in the
+/// wake `wake` where given.
+pub fn beech_mission_with(prop: &str, wake: Option<&str>) -> proptrade::mission::Mission {
+    let text =
+        std::fs::read_to_string(root().join("missions/beech1900d-takeoff-climb-cruise.toml"))
+            .unwrap();
+    let mut edited = text.replace("props/beech1900d.toml", prop);
+    assert_ne!(edited, text);
+    if let Some(w) = wake {
+        edited = edited.replace("wake = \"light\"", &format!("wake = \"{w}\""));
+    }
+    let table: toml::Table = edited.parse().unwrap();
+    proptrade::mission::file::from_table(&table, &root().join("missions"), "m").unwrap()
+}

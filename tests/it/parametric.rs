@@ -488,19 +488,12 @@ fn table_sampled_from_a_parametric_section_reproduces_it() {
 /// branch or reported at its bound, a verdict.
 #[test]
 fn bundled_polar_propellers_fly_the_beech_mission() {
-    use crate::common::root;
-    use proptrade::mission::{file, study};
-    let text =
-        std::fs::read_to_string(root().join("missions/beech1900d-takeoff-climb-cruise.toml"))
-            .unwrap();
+    use proptrade::mission::study;
     for prop in [
         "props/beech1900d-parametric.toml",
         "props/beech1900d-naca4412.toml",
     ] {
-        let edited = text.replace("props/beech1900d.toml", prop);
-        assert_ne!(edited, text);
-        let table: toml::Table = edited.parse().unwrap();
-        let mission = file::from_table(&table, &root().join("missions"), "m").unwrap();
+        let mission = crate::common::beech_mission_with(prop, None);
         let s = study::run(&mission).unwrap_or_else(|e| panic!("{prop}: {e}"));
         for d in &s.designs {
             let eta = d.design.coefficients.efficiency(d.model.advance_ratio());

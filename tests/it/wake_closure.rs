@@ -128,20 +128,13 @@ fn a_deeply_braking_blade_settles() {
 #[test]
 fn every_design_meets_its_target_to_1e_9() {
     use proptrade::aero::strip::PitchTarget;
-    use proptrade::mission::{file, study};
-    let text =
-        std::fs::read_to_string(root().join("missions/beech1900d-takeoff-climb-cruise.toml"))
-            .unwrap();
+    use proptrade::mission::study;
     for prop in [
         "props/beech1900d-parametric.toml",
         "props/beech1900d-naca4412.toml",
     ] {
         for wake in ["light", "displaced"] {
-            let edited = text
-                .replace("props/beech1900d.toml", prop)
-                .replace("wake = \"light\"", &format!("wake = \"{wake}\""));
-            let table: toml::Table = edited.parse().unwrap();
-            let mission = file::from_table(&table, &root().join("missions"), "m").unwrap();
+            let mission = crate::common::beech_mission_with(prop, Some(wake));
             let s = study::run(&mission).unwrap_or_else(|e| panic!("{prop}, {wake}: {e}"));
             for d in &s.designs {
                 let c = d.design.coefficients;

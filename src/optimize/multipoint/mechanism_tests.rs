@@ -374,14 +374,8 @@ fn brute_force_scan_does_not_beat_a_flap() {
 /// line to the best fixed blade (before issue 35) was 0.34% above it, 170 resolutions.
 #[test]
 fn brute_force_grid_near_a_binding_engine_limit() {
-    let models = models(&[
-        (1.0, 1700.0, 0.0),
-        (2.0, 1600.0, 3000.0),
-        (1.5, 1600.0, 0.0),
-    ])
-    .unwrap();
-    let (mut points, designs) =
-        points(&models, &[1.0, 1.0, 1.15], &[3600.0, 7200.0, 900.0]).unwrap();
+    let models = super::tests::engine_limit_models();
+    let (mut points, designs) = super::tests::engine_limit_points(&models);
     let fixed = best_fixed_twist(&points, &designs[0].blade).unwrap();
     let mode = linear_mode(&models[0]);
     let limit = 2.0 * DEG;

@@ -106,6 +106,24 @@ pub(super) fn points<'a>(
     Some((points, designs))
 }
 
+/// The three Beech points of the engine-limit tests (take-off, a climb at altitude, a
+/// cruise at 1.15 times its design's thrust).
+pub(super) fn engine_limit_models() -> Vec<StripModel> {
+    models(&[
+        (1.0, 1700.0, 0.0),
+        (2.0, 1600.0, 3000.0),
+        (1.5, 1600.0, 0.0),
+    ])
+    .unwrap()
+}
+
+/// [`engine_limit_models`]' points (factors 3600, 7200 and 900 s) and their designs.
+pub(super) fn engine_limit_points(
+    models: &[StripModel],
+) -> (Vec<ConstrainedPoint<'_>>, Vec<optimize::Design>) {
+    points(models, &[1.0, 1.0, 1.15], &[3600.0, 7200.0, 900.0]).unwrap()
+}
+
 /// A random problem: conditions, loads and factors (see [`problems`]).
 pub(super) type RandomProblem = (Vec<(f64, f64, f64)>, Vec<f64>, Vec<f64>);
 
@@ -235,14 +253,8 @@ proptest::proptest! {
 /// it).
 #[test]
 fn the_best_fixed_blade_on_a_binding_engine_limit() {
-    let models = models(&[
-        (1.0, 1700.0, 0.0),
-        (2.0, 1600.0, 3000.0),
-        (1.5, 1600.0, 0.0),
-    ])
-    .unwrap();
-    let (mut points, designs) =
-        points(&models, &[1.0, 1.0, 1.15], &[3600.0, 7200.0, 900.0]).unwrap();
+    let models = engine_limit_models();
+    let (mut points, designs) = engine_limit_points(&models);
     let k = 2;
     let start = &designs[k].blade;
     let free = best_fixed_twist(&points, start).unwrap();
