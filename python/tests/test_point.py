@@ -12,8 +12,10 @@ import proptrade
 from conftest import BEECH_PROP, TBM_PROP, cli_json, run_cli
 
 
-def csv_frame(text: str) -> pl.DataFrame:
-    return pl.read_csv(io.StringIO(text), infer_schema_length=None)
+def csv_frame(text: str, schema: pl.Schema | None = None) -> pl.DataFrame:
+    """The CSV as a frame; with `schema`, read as those types (a column with no value, such
+    as the figure of merit of a map above J = 0.3, has no type of its own in CSV)."""
+    return pl.read_csv(io.StringIO(text), infer_schema_length=None, schema=schema)
 
 
 @pytest.mark.parametrize(
@@ -83,7 +85,7 @@ def test_map_polar_and_goldstein_equal_the_command_line(tbm):
     assert_frame_equal(
         result.table,
         csv_frame(run_cli("map", BEECH_PROP, "-J", "0.4..2.0:5", "--rpm", "1725", "--pitch", "20 deg",
-                          "--pitch", "26 deg", "--wake", "light", "--format", "csv")),
+                          "--pitch", "26 deg", "--wake", "light", "--format", "csv"), result.table.schema),
     )
     polar = tbm.polar(x=0.6, rpm=2000, advance_ratio=1.2, alpha=[-4, 12, 1])
     assert polar.data == cli_json("polar", TBM_PROP, "--x", "0.6", "--rpm", "2000", "-J", "1.2",

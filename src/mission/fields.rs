@@ -103,13 +103,13 @@ impl Field {
 
 /// The numeric fields of a `[[segment]]`.
 pub const SEGMENT_FIELDS: [Field; 13] = [
-    Field::quantity("speed", Kind::Speed, "m/s", Accepts::Positive),
+    Field::quantity("speed", Kind::Speed, "m/s", Accepts::NonNegative),
     Field::quantity("altitude", Kind::Length, "m", Accepts::Finite),
     Field::quantity("power", Kind::Power, "W", Accepts::Positive),
     Field::quantity("thrust", Kind::Force, "N", Accepts::Positive),
     Field::quantity("duration", Kind::Duration, "s", Accepts::NonNegative),
     Field::number("rpm", Accepts::Positive),
-    Field::number("advance_ratio", Accepts::Positive),
+    Field::number("advance_ratio", Accepts::NonNegative),
     Field::number("power_coefficient", Accepts::Positive),
     Field::number("thrust_coefficient", Accepts::Positive),
     Field::number("weighting", Accepts::NonNegative),

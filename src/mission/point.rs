@@ -75,8 +75,21 @@ pub(super) fn segment_point<'a>(
             &mission.options,
         )?),
     };
+    // At zero speed there is no flight to hold: a static segment gives its power or thrust
+    // (a level flight, a loiter or a climb at zero speed is refused).
+    let needs_flight = matches!(
+        segment.thrust,
+        Some(ThrustSpec::LevelFlight | ThrustSpec::Endurance | ThrustSpec::Climb { .. })
+    );
+    if v <= 0.0 && needs_flight {
+        return Err(crate::input::InputError::field(
+            "speed",
+            "0: a level flight, a loiter or a climb needs an airspeed above zero; a static segment is a power or thrust segment at zero speed".into(),
+        )
+        .into());
+    }
     let level = match (aircraft, cd0) {
-        (Some(a), Some(c)) => Some(a.level_flight(rho, v, c)),
+        (Some(a), Some(c)) if v > 0.0 => Some(a.level_flight(rho, v, c)),
         _ => None,
     };
     let requirement = match (segment.power, segment.thrust) {

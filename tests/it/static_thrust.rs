@@ -202,3 +202,71 @@ fn static_tests_of_measured_propellers() {
         "mean |dCT| {dct}, |dCP| {dcp}"
     );
 }
+
+/// A mission segment at zero speed (issue 36, item 3): the Beech blade's take-off power
+/// flown static (`advance_ratio = 0`) beside a climb. The static segment's own blade is the
+/// most thrust at that power, so no other blade (the climb's, the best fixed) gives more
+/// there; every blade's efficiency there is zero; the study has a verdict.
+#[test]
+fn a_static_segment_flies_in_a_mission() {
+    use proptrade::mission::{file, study};
+    let text = r#"
+name = "Beech static and climb"
+propeller = "props/beech1900d.toml"
+
+[[segment]]
+name = "static"
+kind = "power"
+advance_ratio = 0
+rpm = 1725
+altitude = "0 ft"
+power_coefficient = 0.1729
+duration = "1 min"
+
+[[segment]]
+name = "climb"
+kind = "power"
+advance_ratio = 1.2603
+rpm = 1580
+altitude = "7500 ft"
+power_coefficient = 0.2435
+duration = "15 min"
+"#;
+    let table: toml::Table = text.parse().unwrap();
+    let mission = file::from_table(&table, &crate::common::root().join("missions"), "m").unwrap();
+    let s = study::run(&mission).unwrap();
+    let own = s.at(0, 0).result.as_ref().unwrap();
+    assert!(own.thrust > 0.0, "{own:?}");
+    let other = s.at(1, 0).result.as_ref().unwrap();
+    assert!(
+        other.thrust <= own.thrust,
+        "the climb blade gives {} N against {} N",
+        other.thrust,
+        own.thrust
+    );
+    let v = s.verdict.as_ref().expect("a verdict");
+    let fixed = v.fixed_at[0].as_ref().unwrap();
+    assert!(fixed.thrust <= own.thrust * (1.0 + 1e-9));
+    assert_eq!(s.designs[0].design.coefficients.efficiency(0.0), 0.0);
+}
+
+/// A level flight at zero speed is refused with the field and why (issue 36): the ISR
+/// patrol's dash at 0 kt gave "a thrust of NaN N" before (the drag of an infinite lift
+/// coefficient).
+#[test]
+fn a_level_flight_at_zero_speed_is_refused() {
+    use proptrade::mission::{file, study};
+    let root = crate::common::root();
+    let text = std::fs::read_to_string(root.join("missions/tbm850-isr-patrol.toml"))
+        .unwrap()
+        .replace("speed = \"290 kt\"", "speed = \"0 kt\"");
+    let table: toml::Table = text.parse().unwrap();
+    let mission = file::from_table(&table, &root.join("missions"), "m").unwrap();
+    let e = study::run(&mission)
+        .expect_err("no level flight at zero speed")
+        .to_string();
+    for part in ["segment[dash]", "speed", "above zero"] {
+        assert!(e.contains(part), "{e}");
+    }
+    assert!(!e.contains("NaN"), "{e}");
+}
