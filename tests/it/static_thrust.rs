@@ -270,3 +270,43 @@ fn a_level_flight_at_zero_speed_is_refused() {
     }
     assert!(!e.contains("NaN"), "{e}");
 }
+
+/// The static optimum is the most thrust at its power (issue 36, item 3): the Beech blade's
+/// maximum-thrust design at J = 0 and CP 0.157 (1000 hp at 1700 rpm) against the file's own
+/// blade and the maximum-thrust designs at J = 0.1, 0.3 and 0.7 (same CP), each re-pitched at
+/// J = 0 to that power at its own settled wake: none gives more thrust (measured: the file's
+/// blade 14.6% less, the J = 0.1, 0.3 and 0.7 designs 0.35%, 2.1% and 7.5% less).
+#[test]
+fn the_static_optimum_gives_the_most_thrust_at_its_power() {
+    use proptrade::aero::strip::PitchTarget;
+    use proptrade::optimize::{Objective, optimize_settled};
+    let p = crate::common::beech();
+    let options = ModelOptions {
+        wake: Wake::Displaced,
+        ..ModelOptions::default()
+    };
+    let at =
+        |j: f64| StripModel::new(&p, &Condition::new(j, 1700.0, 0.0).unwrap(), &options).unwrap();
+    let cp = 0.157;
+    let objective = Objective::MaxThrust {
+        power_coefficient: cp,
+    };
+    let statics = at(0.0);
+    let (_, best) = optimize_settled(&statics, objective).unwrap();
+    assert!((best.coefficients.cp / cp - 1.0).abs() <= 1e-9);
+    let mut others = vec![statics.table_blade().unwrap()];
+    for j in [0.1, 0.3, 0.7] {
+        others.push(optimize_settled(&at(j), objective).unwrap().1.blade);
+    }
+    for (k, blade) in others.iter().enumerate() {
+        let (m, shift) = statics
+            .settled_shift(blade, PitchTarget::PowerCoefficient(cp), None)
+            .unwrap();
+        let ct = m.coefficients(&blade.beta, shift).ct;
+        assert!(
+            ct <= best.coefficients.ct * (1.0 + 1e-6),
+            "blade {k}: CT {ct} against the static optimum's {}",
+            best.coefficients.ct
+        );
+    }
+}
