@@ -13,7 +13,7 @@ fn analyze(file: &str, args: &[&str]) -> serde_json::Value {
 }
 
 /// At light loading the displaced wake meets the light one. The Beech blade at 1700 rpm
-/// re-pitched to 1-800 N of thrust (a few percent of its take-off thrust at most) at 150 to
+/// re-pitched to 0-800 N of thrust (up to about 6% of its static thrust) at 150 to
 /// 300 kt: the two wakes' shaft powers agree within 1% (measured 0.3% at most; the former
 /// closure took 8-31% more power displaced, its wake advance ratio up to 10.8 times `J/pi`
 /// as the thrust went to zero, because `CP_i/CT_i` grows without bound there while the
@@ -21,7 +21,7 @@ fn analyze(file: &str, args: &[&str]) -> serde_json::Value {
 #[test]
 fn at_light_loading_the_displaced_wake_meets_the_light_one() {
     for speed in ["150 kt", "200 kt", "250 kt", "300 kt"] {
-        for thrust in ["1 N", "10 N", "100 N", "300 N", "800 N"] {
+        for thrust in ["0 N", "1 N", "10 N", "100 N", "300 N", "800 N"] {
             let at = |wake| {
                 analyze(
                     "beech1900d.toml",

@@ -13,6 +13,12 @@ pub enum PitchTarget {
     BladeAngle75(f64),
 }
 
+/// Whether a pitch that gives `ct` is a propulsive solution for `target`: positive thrust,
+/// or, for a thrust target of zero (the edge of the propulsive range), zero to round-off.
+fn thrusts(target: PitchTarget, ct: f64) -> bool {
+    ct > 0.0 || (target == PitchTarget::ThrustCoefficient(0.0) && ct.abs() <= 1e-15)
+}
+
 /// Largest collective shift tried when solving for a pitch [deg].
 const PITCH_REACH_DEG: f64 = 45.0;
 
@@ -61,8 +67,9 @@ impl StripModel {
             PitchTarget::BladeAngle75(b) => return Ok(b - blade.beta_75),
             PitchTarget::PowerCoefficient(v) | PitchTarget::ThrustCoefficient(v) => v,
         };
-        let met =
-            |c: &Coefficients| c.ct > 0.0 && (pick(c) - goal).abs() <= 1e-12 * goal.abs().max(1e-3);
+        let met = |c: &Coefficients| {
+            thrusts(target, c.ct) && (pick(c) - goal).abs() <= 1e-12 * goal.abs().max(1e-3)
+        };
         let mut shift = guess;
         for k in 0..20 {
             let (c, d) = self.coefficients_and_slopes(&blade.beta, shift);
@@ -126,10 +133,10 @@ impl StripModel {
                 },
                 1e-13,
             )?;
-            (self.coefficients(&blade.beta, root).ct > 0.0).then_some(root)
+            thrusts(target, self.coefficients(&blade.beta, root).ct).then_some(root)
         };
         let f0 = residual(0.0);
-        if f0 == 0.0 && self.coefficients(&blade.beta, 0.0).ct > 0.0 {
+        if f0 == 0.0 && thrusts(target, self.coefficients(&blade.beta, 0.0).ct) {
             return Ok(0.0);
         }
         let step = 0.5f64.to_radians();
