@@ -132,7 +132,9 @@ impl Default for ModelOptions {
 /// analyse any blade or to optimise one.
 #[derive(Debug, Clone)]
 pub struct StripModel {
-    pub propeller: Propeller,
+    /// Shared by the model's wake iterations and copies (`Arc`): a frozen wake's model is
+    /// rebuilt every iteration, the propeller never changes.
+    pub propeller: std::sync::Arc<Propeller>,
     pub condition: Condition,
     pub options: ModelOptions,
     pub stations: Vec<Station>,
@@ -195,7 +197,7 @@ impl StripModel {
             )?);
         }
         Ok(Self {
-            propeller: propeller.clone(),
+            propeller: std::sync::Arc::new(propeller.clone()),
             condition: *condition,
             options: *options,
             stations,
