@@ -26,4 +26,5 @@ pub use sections::{
 pub use source::Source;
 pub use study::{
     MissionRequest, MissionRun, SweepRequest, SweepRun, mission, progress_bar, sweep, threads,
+    working,
 };

@@ -303,6 +303,20 @@ pub fn progress_bar(total: usize) -> indicatif::ProgressBar {
     bar
 }
 
+/// A spinner with `what` and the time elapsed, on stderr when it is a terminal (hidden
+/// otherwise, so nothing reaches a pipe, JSON or files): for a run whose parts are not
+/// counted (a mission study, a map).
+pub fn working(what: &str) -> indicatif::ProgressBar {
+    let spinner = indicatif::ProgressBar::new_spinner();
+    spinner.set_style(
+        indicatif::ProgressStyle::with_template("{spinner} {msg} ({elapsed})")
+            .unwrap_or_else(|_| indicatif::ProgressStyle::default_spinner()),
+    );
+    spinner.set_message(what.to_string());
+    spinner.enable_steady_tick(std::time::Duration::from_millis(120));
+    spinner
+}
+
 /// A sweep serializes as `sweep --format json` prints it: [`SweepRun::json`].
 impl serde::Serialize for SweepRun {
     fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {

@@ -194,12 +194,21 @@ pub fn mission(args: &MissionArgs) -> Result<String> {
         maps: false,
         unknown: Default::default(),
     };
-    let run = api::mission(&Source::File(args.mission.clone()), &request)?;
+    let spinner = api::working(&format!("mission {}", args.mission.display()));
+    let run = api::mission(&Source::File(args.mission.clone()), &request);
+    let run = run.inspect_err(|_| spinner.finish_and_clear())?;
     let units = args.units.unwrap_or(run.units);
+    if args.out.is_some() {
+        spinner.set_message("writing the report (tables, plots, maps)");
+    }
     let written = match &args.out {
-        Some(out) => Some(run.write(out, units)?),
+        Some(out) => Some(
+            run.write(out, units)
+                .inspect_err(|_| spinner.finish_and_clear())?,
+        ),
         None => None,
     };
+    spinner.finish_and_clear();
     let mut text = match args.format {
         // The warnings come after the answer, in the text.
         StudyFormat::Table => run.text(units)?,

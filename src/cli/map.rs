@@ -22,7 +22,10 @@ pub fn map(args: &MapArgs) -> Result<String> {
         model: model(&args.model),
         unknown: Default::default(),
     };
-    let run = api::map(&propeller, &request)?;
+    let spinner = api::working("map");
+    let run = api::map(&propeller, &request);
+    spinner.finish_and_clear();
+    let run = run?;
     let written = (args.out.as_deref())
         .map(|out| run.write(out))
         .transpose()?;
