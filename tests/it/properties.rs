@@ -612,3 +612,49 @@ proptest! {
         check_displaced(&p, j, rpm, alt)?;
     }
 }
+
+/// Near static and static on drawn blades (issue 36): the displaced wake at J from 0 to 0.1
+/// settles or is refused with a typed error; a settled analysis is finite and, where it
+/// thrusts and takes power, its figure of merit lies in (0, 1) (momentum theory: no
+/// propeller beats the ideal actuator disk); and most drawn cases settle (at least half of
+/// 80; 59 to 66 in three runs), so the property is not met by refusing everything.
+#[test]
+fn near_static_analysis_is_physical_or_refused() {
+    use proptrade::aero::strip::Wake;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let settled = AtomicUsize::new(0);
+    let cases = 80;
+    let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig::with_cases(cases));
+    runner
+        .run(
+            &(propeller(), 0.0f64..0.1, 800.0f64..2600.0, 0.0f64..9000.0),
+            |(p, j, rpm, alt)| {
+                let options = ModelOptions {
+                    stations: 24,
+                    wake: Wake::Displaced,
+                    ..ModelOptions::default()
+                };
+                let Ok(cond) = Condition::new(j, rpm, alt) else {
+                    return Ok(());
+                };
+                let Ok(m) = StripModel::new(&p, &cond, &options) else {
+                    return Ok(());
+                };
+                let blade = m.table_blade().unwrap();
+                let Ok(s) = m.settled_for(&blade.beta, 0.0) else {
+                    return Ok(());
+                };
+                settled.fetch_add(1, Ordering::Relaxed);
+                let c = s.coefficients(&blade.beta, 0.0);
+                prop_assert!(c.ct.is_finite() && c.cp.is_finite(), "{c:?}");
+                prop_assert!(s.wake_advance > 0.0 && s.wake_advance.is_finite());
+                if let Some(fm) = c.figure_of_merit() {
+                    prop_assert!(fm > 0.0 && fm < 1.0, "figure of merit {fm} at J = {j}");
+                }
+                Ok(())
+            },
+        )
+        .unwrap();
+    let n = settled.load(Ordering::Relaxed);
+    assert!(2 * n >= cases as usize, "only {n} of {cases} settled");
+}
