@@ -1,7 +1,9 @@
 //! Benchmarks of the engine's hot paths (criterion): one analysis at 40 stations, one
 //! Goldstein solve for a new (B, l), one constrained optimisation at 40 stations with the
 //! tip-loss factor cached; the same analysis and optimisation in the displaced wake (the
-//! wake settled per solve, `docs/model.md` §4d). Run: `cargo bench -p proptrade-bench --bench engine`.
+//! wake settled per solve, `docs/model.md` §4d); a table-section (NACA 4412 XFOIL tables)
+//! optimisation in both wakes; and the static analysis (J = 0, displaced). Run:
+//! `cargo bench -p proptrade-bench --bench engine`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use proptrade::aero::goldstein::{DEFAULT_PANELS, GoldsteinSolution};
@@ -13,9 +15,16 @@ use std::hint::black_box;
 use std::path::Path;
 
 fn beech_takeoff() -> StripModel {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../missions/props/beech1900d.toml");
+    beech_at("beech1900d.toml", 0.7173)
+}
+
+/// A bundled Beech propeller file at advance ratio `j`, 1725 rpm, sea level, light wake.
+fn beech_at(file: &str, j: f64) -> StripModel {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../missions/props")
+        .join(file);
     let propeller = Propeller::load(&path).unwrap();
-    let condition = Condition::new(0.7173, 1725.0, 0.0).unwrap();
+    let condition = Condition::new(j, 1725.0, 0.0).unwrap();
     StripModel::new(&propeller, &condition, &ModelOptions::default()).unwrap()
 }
 
@@ -81,5 +90,42 @@ fn displaced(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, engine, displaced);
+/// The take-off's maximum-thrust optimum with table sections (the NACA 4412 XFOIL tables,
+/// their stall and Reynolds interpolation), light and displaced, beside the paper section's
+/// above; and the blade's static analysis (J = 0, the displaced wake from its first pitch).
+fn tables_and_static(c: &mut Criterion) {
+    let mut model = beech_at("beech1900d-naca4412.toml", 0.7173);
+    let objective = Objective::MaxThrust {
+        power_coefficient: 0.1729,
+    };
+    c.bench_function("optimize_max_thrust_40_stations_tables", |b| {
+        b.iter(|| optimize::optimize(&model, black_box(objective)).unwrap())
+    });
+    model.options.wake = proptrade::aero::strip::Wake::Displaced;
+    c.bench_function(
+        "optimize_max_thrust_40_stations_tables_displaced_wake",
+        |b| b.iter(|| optimize::optimize_settled(&model, black_box(objective)).unwrap()),
+    );
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../missions/props/beech1900d.toml");
+    let propeller = Propeller::load(&path).unwrap();
+    let options = ModelOptions {
+        wake: proptrade::aero::strip::Wake::Displaced,
+        ..ModelOptions::default()
+    };
+    let statics = StripModel::new(
+        &propeller,
+        &Condition::new(0.0, 1725.0, 0.0).unwrap(),
+        &options,
+    )
+    .unwrap();
+    let blade = statics.table_blade().unwrap();
+    c.bench_function("analysis_40_stations_static_displaced_wake", |b| {
+        b.iter(|| {
+            let m = statics.settled_for(black_box(&blade.beta), 0.0).unwrap();
+            m.coefficients(&blade.beta, 0.0)
+        })
+    });
+}
+
+criterion_group!(benches, engine, displaced, tables_and_static);
 criterion_main!(benches);
