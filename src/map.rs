@@ -137,11 +137,7 @@ pub fn map(
                             return Ok(unflown(pitch));
                         }
                         // A wake that does not settle at this setting: that row's failure.
-                        Err(
-                            StripError::WakeNotSettled { .. }
-                            | StripError::WakeBeyondRange { .. }
-                            | StripError::Goldstein(_),
-                        ) => {
+                        Err(e) if e.is_unsettled_wake() => {
                             return Ok(unflown_as(pitch, UNSETTLED_WAKE));
                         }
                         Err(e) => return Err(fail(e)),

@@ -344,7 +344,9 @@ XROTOR 7.55's free wake at J 0.02-0.3 on the same blades (`data/xrotor/lowj_runs
     let points = crate::static_thrust::static_points();
     md.push_str("Measured static tests (UIUC, zero forward speed, 16 rpm each; `data/experiments/apce_*_static.csv`), the displaced wake with the NACA 4412 tables; absolute errors, mean / worst, and the figure of merit `FM = CT^1.5/(sqrt(pi/2) CP)`:\n\n| propeller | points | CT | CP | FM measured | FM proptrade |\n|---|---|---|---|---|---|\n");
     fn fm(ct: f64, cp: f64) -> f64 {
-        ct.powf(1.5) / ((std::f64::consts::PI / 2.0).sqrt() * cp)
+        proptrade::aero::strip::Coefficients { ct, cp }
+            .figure_of_merit()
+            .unwrap_or(f64::NAN)
     }
     for name in ["apce_9x6", "apce_10x5"] {
         let here: Vec<_> = points.iter().filter(|p| p.name == name).collect();

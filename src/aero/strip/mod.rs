@@ -94,6 +94,19 @@ pub enum StripError {
     Altitude(#[from] crate::atmosphere::AltitudeError),
 }
 
+impl StripError {
+    /// Whether the error is a displaced wake that settles nowhere the model reaches (not
+    /// settled, beyond the tip-loss model's pitches, or outside Goldstein's table): a
+    /// condition's own failure, which a map marks as its row's and a multi-point design
+    /// meets by pulling back.
+    pub fn is_unsettled_wake(&self) -> bool {
+        matches!(
+            self,
+            Self::WakeNotSettled { .. } | Self::WakeBeyondRange { .. } | Self::Goldstein(_)
+        )
+    }
+}
+
 /// Options of the model that the user selects (`docs/model.md`: every *option*).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct ModelOptions {

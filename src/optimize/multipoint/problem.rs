@@ -134,6 +134,14 @@ impl Layout {
         blade.update_summary(self.hub);
     }
 
+    /// `f` of the blade flown at point `k` ([`Layout::blade`]), written into the layout's
+    /// workspace (no allocation); not within an evaluation, which holds the workspace.
+    pub(super) fn with_blade<R>(&self, x: &[f64], k: usize, f: impl FnOnce(&Blade) -> R) -> R {
+        let mut work = self.scratch.borrow_mut();
+        self.blade_into(x, k, &mut work.blade);
+        f(&work.blade)
+    }
+
     /// Whether variable `i` is a setting at a bound that `gradient` pushes out of the box.
     pub(super) fn held(&self, x: &[f64], gradient: &[f64], i: usize) -> bool {
         i >= self.n

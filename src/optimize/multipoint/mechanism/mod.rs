@@ -31,7 +31,7 @@ mod flight;
 mod optimality_tests;
 
 pub use super::problem::{AT_LIMIT, Actuation, Mechanism};
-use super::problem::{Evaluation, Layout, Problem, State, evaluate};
+use super::problem::{Evaluation, Layout, Problem, State};
 use super::solver::{Lbfgs, ProjectedNewton, ROUND_OFF, Solver, Termination};
 use super::{ConstrainedPoint, FixedTwist, Method};
 use crate::aero::strip::Blade;
@@ -206,8 +206,13 @@ fn unbounded(
             method: Method::Start,
         });
     }
-    let first = evaluate(points, &layout, &x0, &mut shifts, 1.0, true, false)
-        .ok_or(crate::optimize::OptimizeError::NoCommonPitch)?;
+    let first = Problem {
+        points,
+        layout: &layout,
+        normaliser: 1.0,
+    }
+    .evaluate(&x0, &mut shifts, true, false)
+    .ok_or(crate::optimize::OptimizeError::NoCommonPitch)?;
     let start_loss = first.loss;
     let normaliser = start_loss.abs().max(1e-12);
     let problem = Problem {

@@ -8,6 +8,7 @@
 use super::super::best_fixed_twist;
 use super::super::tests::{models, points};
 use super::*;
+use crate::optimize::multipoint::problem::evaluate;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
 

@@ -50,10 +50,11 @@ pub(super) fn hessian(
     let mut drag_curvature = Vec::with_capacity(points.len());
     for (k, (p, &shift)) in points.iter().zip(shifts).enumerate() {
         let f = point_scale(p, normaliser);
-        let blade = layout.blade(x, k);
         let centre = at.slopes.get(k).map(Vec::as_slice);
-        own.push(layout.with_point(p, x, k, |p| {
-            PointHessian::new(p, &blade, shift, f, centre, &mut terms)
+        own.push(layout.with_blade(x, k, |blade| {
+            layout.with_point(p, x, k, |p| {
+                PointHessian::new(p, blade, shift, f, centre, &mut terms)
+            })
         }));
         // A flap's drag: its curvature in the deflection, to first order,
         // 2 sum_i (dL/dCd_i) drag_i (its second-order part and its coupling with the
