@@ -206,7 +206,7 @@ pub fn analyze(propeller: &Propeller, request: &AnalyzeRequest) -> Result<Analys
     };
     let (model, blade) = match target {
         Some(t) => {
-            let (model, shift) = model.settled_shift(&blade, t, None)?;
+            let (model, shift) = model.settled_shift(&blade, t, None, None)?;
             (model, blade.shifted(shift))
         }
         None => (model.settled_for(&blade.beta, 0.0)?, blade),

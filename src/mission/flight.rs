@@ -2,6 +2,7 @@
 //! re-pitched to the segment's constraint (`docs/model.md` §7).
 
 use super::{CrossFailure, FlightState, Segment};
+use crate::aero::strip::settle::WakeState;
 use crate::aero::strip::{Blade, Coefficients, PitchTarget, StripModel};
 use crate::optimize::{Design, Objective};
 
@@ -18,6 +19,9 @@ pub struct SegmentDesign {
     pub target: PitchTarget,
     /// The engine's power available at the segment [W], when the mission has an engine.
     pub available_power: Option<f64>,
+    /// The displaced wake the segment's optimum sheds (`None` in the light wake): where
+    /// the wake of every blade flown here starts, to the same thrust or power.
+    pub wake: Option<WakeState>,
 }
 
 impl SegmentDesign {
@@ -45,6 +49,9 @@ pub struct CrossValues {
     pub power: f64,
     /// Blade angle at 0.75 after re-pitching [rad].
     pub beta_75: f64,
+    /// The displaced wake the blade sheds there (`None` in the light wake): the start of
+    /// a nearby flight's (the next step's).
+    pub wake: Option<WakeState>,
 }
 
 /// Flies `blade` at the segment of `design`, re-pitched to its target: by Newton's method
@@ -75,6 +82,7 @@ pub fn fly_near(
         design.available_power,
         blade,
         guess,
+        design.wake.as_ref(),
     )
 }
 
@@ -87,11 +95,12 @@ pub fn fly_at(
     available_power: Option<f64>,
     blade: &Blade,
 ) -> Result<CrossValues, CrossFailure> {
-    fly_at_near(model, target, flight, available_power, blade, None)
+    fly_at_near(model, target, flight, available_power, blade, None, None)
 }
 
 /// As [`fly_at`], the pitch found by Newton's method from the shift `guess` where one is
-/// given (a blade designed at the point itself: 0), falling back to the bracketed search.
+/// given (a blade designed at the point itself: 0), falling back to the bracketed search,
+/// and the displaced wake settled from `wake` where one is given (a nearby flight's).
 pub fn fly_at_near(
     model: &StripModel,
     target: PitchTarget,
@@ -99,6 +108,7 @@ pub fn fly_at_near(
     available_power: Option<f64>,
     blade: &Blade,
     guess: Option<f64>,
+    wake: Option<&WakeState>,
 ) -> Result<CrossValues, CrossFailure> {
     if let Some(f) = flight
         && let Some(cl_max) = f.cl_max
@@ -107,7 +117,7 @@ pub fn fly_at_near(
         return Err(CrossFailure::AboveClMax { cl: f.cl, cl_max });
     }
     // At the wake this blade sheds here (the displaced wake; the light one is the model's).
-    let (model, shift) = model.settled_shift(blade, target, guess)?;
+    let (model, shift) = model.settled_shift(blade, target, guess, wake)?;
     let c = model.coefficients(&blade.beta, shift);
     let (cond, d) = (&model.condition, model.propeller.diameter);
     let (thrust, power) = (c.ct * cond.thrust_scale(d), c.cp * cond.power_scale(d));
@@ -128,6 +138,7 @@ pub fn fly_at_near(
         thrust,
         power,
         beta_75: blade.beta_75 + shift,
+        wake: model.wake_state(),
     })
 }
 

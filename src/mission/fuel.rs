@@ -12,6 +12,7 @@
 use super::flight::{CrossValues, SegmentDesign, fly_at_near, lost_power_at, pitch_guess};
 use super::point::{optimum_near_reusing, segment_point};
 use super::{CrossConstraint, CrossFailure, Mission, MissionError};
+use crate::aero::strip::settle::WakeState;
 use crate::aero::strip::{Blade, PitchTarget, StripModel};
 use crate::optimize::Optimizer;
 use crate::units::STANDARD_GRAVITY;
@@ -149,7 +150,7 @@ pub struct Flights<'a> {
 
 /// What one evaluation gives: shaft power [W], lost power `P - T V` [W], thrust [N] and
 /// the engine's available power [W].
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 struct Evaluated {
     power: f64,
     lost: f64,
@@ -159,6 +160,10 @@ struct Evaluated {
     shift: f64,
     /// The multiplier of the step's own optimum (the variable-twist blade's).
     multiplier: Option<f64>,
+    /// The displaced wake the flown blade shed, and the one its optimum shed (the
+    /// variable-twist blade's): where the next step's wakes start.
+    wake: Option<WakeState>,
+    optimum_wake: Option<WakeState>,
 }
 
 type Evaluation = Result<Evaluated, CrossFailure>;
@@ -193,13 +198,21 @@ impl<'a> Flights<'a> {
         let designs: &'a [SegmentDesign] = self.designs;
         let d = &designs[k];
         let segment = &d.segment;
-        let values = |v: CrossValues, lost: f64, available: Option<f64>, multiplier| Evaluated {
-            power: v.power,
-            lost,
-            thrust: v.thrust,
-            available,
-            shift: v.shift,
-            multiplier,
+        let values = |v: CrossValues, lost: f64, available: Option<f64>, optimum| {
+            let (multiplier, optimum_wake) = match optimum {
+                Some((m, w)) => (Some(m), w),
+                None => (None, None),
+            };
+            Evaluated {
+                power: v.power,
+                lost,
+                thrust: v.thrust,
+                available,
+                shift: v.shift,
+                multiplier,
+                wake: v.wake,
+                optimum_wake,
+            }
         };
         let aircraft = self.mission.aircraft.map(|a| a.with_weight(weight));
         if !segment.depends_on_weight() || aircraft.is_none() {
@@ -211,6 +224,7 @@ impl<'a> Flights<'a> {
                 d.available_power,
                 b,
                 Some(pitch_guess(d, b)),
+                previous.and_then(|p| p.wake.as_ref()).or(d.wake.as_ref()),
             )?;
             let lost = lost_power_at(base, &v);
             return Ok(values(v, lost, d.available_power, None));
@@ -239,32 +253,40 @@ impl<'a> Flights<'a> {
             // weight), which is near every step's.
             _ => {
                 let guess = previous.and_then(|p| p.multiplier);
-                Some(
-                    optimum_near_reusing(
-                        segment,
-                        &point,
-                        guess.or(Some(d.design.multiplier)),
-                        optimizer,
-                    )
-                    .map_err(at_weight)?
-                    .1,
+                let wake = previous
+                    .and_then(|p| p.optimum_wake.as_ref())
+                    .or(d.wake.as_ref());
+                let (_, design, wake) = optimum_near_reusing(
+                    segment,
+                    &point,
+                    (guess.or(Some(d.design.multiplier)), wake),
+                    optimizer,
                 )
+                .map_err(at_weight)?;
+                Some((design, wake))
             }
         };
         let target = match (&own, segment.evaluate) {
-            (Some(o), CrossConstraint::Power) => PitchTarget::PowerCoefficient(o.coefficients.cp),
+            (Some((o, _)), CrossConstraint::Power) => {
+                PitchTarget::PowerCoefficient(o.coefficients.cp)
+            }
             _ => requirement.pitch_target(&point.model),
         };
         let flown = match (blade, &own) {
             (Some(b), _) => b,
-            (None, Some(o)) => &o.blade,
+            (None, Some((o, _))) => &o.blade,
             (None, None) => unreachable!("the variable-twist blade has its optimum"),
         };
         // The step's own optimum meets its constraint at its design pitch (shift 0); a
         // fixed blade is re-pitched from its shift at the previous step.
-        let guess = match blade {
-            None => Some(0.0),
-            Some(b) => Some(previous.map_or_else(|| pitch_guess(d, b), |p| p.shift)),
+        // Its wake is the optimum's, a fixed blade's near the one it shed at the step before.
+        let (guess, wake) = match (blade, &own) {
+            (None, Some((_, w))) => (Some(0.0), w.as_ref()),
+            (None, None) => (Some(0.0), None),
+            (Some(b), _) => (
+                Some(previous.map_or_else(|| pitch_guess(d, b), |p| p.shift)),
+                previous.and_then(|p| p.wake.as_ref()).or(d.wake.as_ref()),
+            ),
         };
         let v = fly_at_near(
             &point.model,
@@ -273,10 +295,11 @@ impl<'a> Flights<'a> {
             point.available_power.filter(|_| limited),
             flown,
             guess,
+            wake,
         )?;
         let lost = lost_power_at(&point.model, &v);
-        let multiplier = own.as_ref().map(|o| o.multiplier);
-        Ok(values(v, lost, point.available_power, multiplier))
+        let optimum = own.map(|(o, w)| (o.multiplier, w));
+        Ok(values(v, lost, point.available_power, optimum))
     }
 
     /// Flies segment `k` from weight `weight` [N]; returns the segment and the end weight.
@@ -345,16 +368,16 @@ impl<'a> Flights<'a> {
         };
         // The first step's midpoint from the power at the segment's start (an estimate:
         // the engine's limit applies at the step itself).
-        let mut predictor = match fixed {
-            Some(e) => e,
+        let mut predictor = match &fixed {
+            Some(e) => e.clone(),
             None => self
                 .evaluate(k, blade, base, extra_drag, w, false, None, &mut optimizer)
                 .map_err(|e| at_step(0, w, e))?,
         };
         for step in 0..n {
             let mid = w - 0.5 * STANDARD_GRAVITY * self.sfc * predictor.power * dt;
-            let e = match fixed {
-                Some(e) => e,
+            let e = match &fixed {
+                Some(e) => e.clone(),
                 None => self
                     .evaluate(
                         k,

@@ -463,6 +463,7 @@ fn at_design_points_of(
                     d.available_power,
                     b,
                     Some(s),
+                    d.wake.as_ref(),
                 ),
                 None => fly_near(d, b, Some(s)),
             }

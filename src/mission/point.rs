@@ -7,6 +7,7 @@ use super::{
     Aircraft, Airspeed, CrossConstraint, FlightState, Mission, MissionError, PowerSpec, Segment,
     SegmentKind, ThrustSpec,
 };
+use crate::aero::strip::settle::WakeState;
 use crate::aero::strip::{Condition, PitchTarget, StripModel, Wake};
 use crate::atmosphere::Atmosphere;
 use crate::optimize::{self, Objective, Optimizer, Requirement};
@@ -132,7 +133,7 @@ pub(super) fn optimum_near(
     point: &SegmentPoint,
     guess: Option<f64>,
 ) -> Result<(Objective, optimize::Design), MissionError> {
-    optimum_near_reusing(segment, point, guess, &mut None)
+    optimum_near_reusing(segment, point, (guess, None), &mut None).map(|(o, d, _)| (o, d))
 }
 
 /// [`optimum_near`] by `optimizer`, kept by the caller from one call to the next: where the
@@ -140,13 +141,15 @@ pub(super) fn optimum_near(
 /// flown at a set airspeed borrow the segment's model) and the wake is the light one (its
 /// model does not move with the blade), the optimiser of that model is reused, so that its
 /// stations' bracketing searches and lifts carry over from step to step (the same roots, to
-/// the stations' tolerance). Otherwise a fresh one, and the wake settled.
+/// the stations' tolerance). Otherwise a fresh one, and the wake settled from `wake` (a
+/// nearby optimum's, `near = (multiplier, wake)`); returned with the wake it settled.
 pub(super) fn optimum_near_reusing<'m>(
     segment: &Segment,
     point: &SegmentPoint<'m>,
-    guess: Option<f64>,
+    near: (Option<f64>, Option<&WakeState>),
     optimizer: &mut Option<Optimizer<'m>>,
-) -> Result<(Objective, optimize::Design), MissionError> {
+) -> Result<(Objective, optimize::Design, Option<WakeState>), MissionError> {
+    let (guess, wake) = near;
     let objective = match (segment.kind, point.requirement) {
         (SegmentKind::MaxEfficiency, _) => Objective::MaxEfficiency,
         (_, Some(r)) => r.objective(&point.model),
@@ -156,6 +159,7 @@ pub(super) fn optimum_near_reusing<'m>(
         Cow::Borrowed(m) if m.options.wake == Wake::Light => Some(*m),
         _ => None,
     };
+    let mut settled = None;
     let found = match shared {
         Some(m) => {
             if optimizer
@@ -168,13 +172,18 @@ pub(super) fn optimum_near_reusing<'m>(
                 .get_or_insert_with(|| Optimizer::new(m))
                 .optimize_near(objective, guess)
         }
-        None => optimize::optimize_settled_near(&point.model, objective, guess).map(|(_, d)| d),
+        None => {
+            optimize::optimize_settled_near(&point.model, objective, guess, wake).map(|(m, d)| {
+                settled = m.wake_state();
+                d
+            })
+        }
     };
     let design = found.map_err(|e| match point.requirement {
         Some(r) => r.explain(&point.model, e),
         None => e,
     })?;
-    Ok((objective, design))
+    Ok((objective, design, settled))
 }
 
 /// Designs one segment with the aircraft `aircraft` (at the weight it has there).
@@ -185,7 +194,7 @@ pub(super) fn design_segment(
     aircraft: Option<&Aircraft>,
 ) -> Result<SegmentDesign, MissionError> {
     let point = segment_point(mission, segment, cd0, aircraft, None)?;
-    let (objective, design) = optimum(segment, &point)?;
+    let (objective, design, wake) = optimum_near_reusing(segment, &point, (None, None), &mut None)?;
     let flight = match (segment.kind, aircraft) {
         (SegmentKind::Dash, Some(a)) => {
             let cond = &point.model.condition;
@@ -207,5 +216,6 @@ pub(super) fn design_segment(
         flight,
         target,
         available_power: point.available_power,
+        wake,
     })
 }

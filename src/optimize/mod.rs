@@ -190,19 +190,22 @@ pub fn optimize_settled(
     model: &StripModel,
     objective: Objective,
 ) -> Result<(std::borrow::Cow<'_, StripModel>, Design), OptimizeError> {
-    optimize_settled_near(model, objective, None)
+    optimize_settled_near(model, objective, None, None)
 }
 
 /// [`optimize_settled`] from the multiplier `guess` of a nearby optimum (see
-/// [`optimize_near`]); each solve of the settling wake starts from the last one's.
-pub fn optimize_settled_near(
-    model: &StripModel,
+/// [`optimize_near`]) and the wake `start` it settled (`StripModel::wake_state`); each
+/// solve of the settling wake starts from the last one's.
+pub fn optimize_settled_near<'m>(
+    model: &'m StripModel,
     objective: Objective,
     guess: Option<f64>,
-) -> Result<(std::borrow::Cow<'_, StripModel>, Design), OptimizeError> {
+    start: Option<&crate::aero::strip::settle::WakeState>,
+) -> Result<(std::borrow::Cow<'m, StripModel>, Design), OptimizeError> {
     static_refusal(model, objective)?;
     let mut guess = guess;
     let first = model.settle_wake(
+        start,
         |m| {
             let d = optimize_near(m, objective, guess)?;
             guess = Some(d.multiplier);

@@ -300,7 +300,7 @@ fn the_static_optimum_gives_the_most_thrust_at_its_power() {
     }
     for (k, blade) in others.iter().enumerate() {
         let (m, shift) = statics
-            .settled_shift(blade, PitchTarget::PowerCoefficient(cp), None)
+            .settled_shift(blade, PitchTarget::PowerCoefficient(cp), None, None)
             .unwrap();
         let ct = m.coefficients(&blade.beta, shift).ct;
         assert!(

@@ -156,6 +156,9 @@ pub struct StripModel {
     /// The wake's advance ratio `l_w`: `J/pi` for the light model and before the displaced
     /// wake is settled (`settle_wake`).
     pub wake_advance: f64,
+    /// The displaced wake's section speeds `W/V0` at which the stations' sections are
+    /// taken (`settle`), empty for the light model.
+    section_speeds: Vec<f64>,
 }
 
 impl StripModel {
@@ -217,6 +220,7 @@ impl StripModel {
             tip_loss,
             inviscid: false,
             wake_advance: condition.advance_ratio / std::f64::consts::PI,
+            section_speeds: Vec::new(),
         })
     }
 

@@ -25,7 +25,27 @@ pub const START_NEAR_STATIC: f64 = 0.05;
 /// The Mach number below which an iterate's section speeds are held (`Settling::subsonic_speeds`).
 const TRANSIENT_MACH: f64 = 0.999;
 
+/// Where a displaced wake stands: its advance ratio `l_w` and its stations' section
+/// speeds `W/V0`. A settled wake's is the start of a nearby solve's (the next step of a
+/// mission, a re-pitch): it settles in fewer iterations than from the light wake's `J/pi`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WakeState {
+    pub advance: f64,
+    pub speeds: Vec<f64>,
+}
+
 impl StripModel {
+    /// The wake this model's stations are frozen at, for the displaced model (`None` for
+    /// the light one).
+    pub fn wake_state(&self) -> Option<WakeState> {
+        (self.options.wake == Wake::Displaced && !self.section_speeds.is_empty()).then(|| {
+            WakeState {
+                advance: self.wake_advance,
+                speeds: self.section_speeds.clone(),
+            }
+        })
+    }
+
     /// The model with its wake displaced to advance ratio `wake_advance` (`l_w`) and the
     /// station sections taken at `speeds[i] = W/V0` times the helical speed.
     pub fn displaced_at(&self, wake_advance: f64, speeds: &[f64]) -> Result<Self, StripError> {
@@ -61,7 +81,38 @@ impl StripModel {
             tip_loss,
             inviscid: self.inviscid,
             wake_advance,
+            section_speeds: speeds.to_vec(),
         })
+    }
+
+    /// `frozen` (this model displaced before, by [`displaced_at`](Self::displaced_at))
+    /// moved in place to wake advance ratio `wake_advance` and section speeds `speeds`:
+    /// the same model as `displaced_at(wake_advance, speeds)`, without allocating its
+    /// stations again.
+    fn redisplace(
+        &self,
+        frozen: &mut StripModel,
+        wake_advance: f64,
+        speeds: &[f64],
+    ) -> Result<(), StripError> {
+        let p = &self.propeller;
+        let tip_loss = self
+            .options
+            .tip_loss
+            .at_wake_pitch(p.blades, wake_advance)?;
+        for ((d, s), &r) in frozen.stations.iter_mut().zip(&self.stations).zip(speeds) {
+            d.redisplace(
+                p,
+                &tip_loss,
+                self.options.compressibility,
+                (s.polar.mach * r, s.reynolds * r),
+                wake_advance,
+            )?;
+        }
+        frozen.tip_loss = tip_loss;
+        frozen.wake_advance = wake_advance;
+        frozen.section_speeds.copy_from_slice(speeds);
+        Ok(())
     }
 
     /// `solve` at the settled wake: for the light model `solve(self)` once; for the
@@ -69,12 +120,16 @@ impl StripModel {
     /// the loading taken from `lifts` (the lift coefficient at every station of `solve`'s
     /// result at the frozen model; not asked for the light model). Where the loading's
     /// inviscid thrust or power is not positive, `l_w = J/pi`.
+    /// The iteration starts from `start` where one is given (a nearby solve's settled
+    /// wake, [`wake_state`](Self::wake_state)).
     pub fn settle_wake<T, E: From<StripError>>(
         &self,
+        start: Option<&WakeState>,
         mut solve: impl FnMut(&StripModel) -> Result<T, E>,
         lifts: impl Fn(&T, &StripModel) -> Vec<f64>,
     ) -> Result<(Cow<'_, StripModel>, T), E> {
-        let (mut models, t) = settle_wakes(&[self], |m| solve(m[0]), |t, _, m| lifts(t, m))?;
+        let (mut models, t) =
+            settle_wakes(&[self], &[start], |m| solve(m[0]), |t, _, m| lifts(t, m))?;
         Ok((models.swap_remove(0), t))
     }
 
@@ -91,24 +146,36 @@ impl StripModel {
     /// with the model at that wake: [`collective_shift`](Self::collective_shift) (or, from
     /// `guess`, [`collective_shift_near`](Self::collective_shift_near)) at a frozen wake,
     /// settled (`docs/model.md` §4d).
+    /// The wake's iteration starts from `start` where one is given.
     pub fn settled_shift(
         &self,
         blade: &super::Blade,
         target: super::PitchTarget,
         guess: Option<f64>,
+        start: Option<&WakeState>,
     ) -> Result<(Cow<'_, StripModel>, f64), StripError> {
-        let shift_at = |m: &StripModel| match guess {
-            Some(g) => m.collective_shift_near(blade, target, g),
-            None => m.collective_shift(blade, target),
+        // Each wake iteration's shift from the last one's (the wakes move less each time).
+        let mut guess = guess;
+        let shift_at = |m: &StripModel| {
+            let shift = match guess {
+                Some(g) => m.collective_shift_near(blade, target, g),
+                None => m.collective_shift(blade, target),
+            }?;
+            guess = Some(shift);
+            Ok::<_, StripError>(shift)
         };
-        self.settle_wake(shift_at, |&shift, m| m.lifts(&blade.beta, shift))
+        self.settle_wake(start, shift_at, |&shift, m| m.lifts(&blade.beta, shift))
     }
 
     /// The model at the wake that blade angles `beta` turned by `shift` settle (the
     /// analysis of a given blade).
     pub fn settled_for(&self, beta: &[f64], shift: f64) -> Result<Cow<'_, StripModel>, StripError> {
-        self.settle_wake(|_| Ok::<_, StripError>(()), |(), m| m.lifts(beta, shift))
-            .map(|(m, ())| m)
+        self.settle_wake(
+            None,
+            |_| Ok::<_, StripError>(()),
+            |(), m| m.lifts(beta, shift),
+        )
+        .map(|(m, ())| m)
     }
 }
 
@@ -264,6 +331,7 @@ impl Settling {
 /// together until every wake has settled ([`StripModel::settle_wake`] for one).
 pub fn settle_wakes<'a, T, E: From<StripError>>(
     models: &[&'a StripModel],
+    starts: &[Option<&WakeState>],
     mut solve: impl FnMut(&[&StripModel]) -> Result<T, E>,
     lifts: impl Fn(&T, usize, &StripModel) -> Vec<f64>,
 ) -> Result<(Vec<Cow<'a, StripModel>>, T), E> {
@@ -273,39 +341,54 @@ pub fn settle_wakes<'a, T, E: From<StripError>>(
     }
     let mut states: Vec<Settling> = models
         .iter()
-        .map(|m| {
+        .enumerate()
+        .map(|(k, m)| {
             let l0 = m.condition.advance_ratio / PI;
+            let range = match m.options.tip_loss {
+                crate::aero::tiploss::TipLoss::Goldstein => crate::aero::goldstein::PITCH_RANGE,
+                _ => (1e-4, f64::INFINITY),
+            };
+            let own = if l0 < crate::aero::goldstein::PITCH_RANGE.0 {
+                START_NEAR_STATIC
+            } else {
+                l0
+            };
+            // A nearby wake's start where it fits this model (its stations, a pitch the
+            // tip-loss model takes), else the light wake's.
+            let start = starts.get(k).copied().flatten().filter(|w| {
+                w.speeds.len() == m.stations.len()
+                    && w.advance >= range.0
+                    && w.advance <= range.1
+                    && w.speeds.iter().all(|r| r.is_finite() && *r > 0.0)
+            });
             Settling {
                 l0,
-                range: match m.options.tip_loss {
-                    crate::aero::tiploss::TipLoss::Goldstein => crate::aero::goldstein::PITCH_RANGE,
-                    _ => (1e-4, f64::INFINITY),
-                },
-                l: if l0 < crate::aero::goldstein::PITCH_RANGE.0 {
-                    START_NEAR_STATIC
-                } else {
-                    l0
-                },
+                range,
+                l: start.map_or(own, |w| w.advance),
                 last: None,
-                speeds: vec![1.0; m.stations.len()],
+                speeds: start.map_or_else(|| vec![1.0; m.stations.len()], |w| w.speeds.clone()),
                 residual: f64::INFINITY,
                 held: false,
             }
         })
         .collect();
+    // Each model's frozen wake, built at the first iteration and moved in place after.
+    let mut frozen: Vec<StripModel> = Vec::with_capacity(models.len());
     for iteration in 1..=MAX_ITERATIONS {
-        let frozen = models
-            .iter()
-            .zip(&mut states)
-            .map(|(m, st)| {
-                if m.options.wake == Wake::Light {
-                    Ok((*m).clone())
-                } else {
-                    let speeds = st.subsonic_speeds(m);
-                    m.displaced_at(st.l, &speeds)
+        for (k, (m, st)) in models.iter().zip(&mut states).enumerate() {
+            if m.options.wake == Wake::Light {
+                if iteration == 1 {
+                    frozen.push((*m).clone());
                 }
-            })
-            .collect::<Result<Vec<_>, StripError>>()?;
+                continue;
+            }
+            let speeds = st.subsonic_speeds(m);
+            if iteration == 1 {
+                frozen.push(m.displaced_at(st.l, &speeds)?);
+            } else {
+                m.redisplace(&mut frozen[k], st.l, &speeds)?;
+            }
+        }
         let refs: Vec<&StripModel> = frozen.iter().collect();
         let t = solve(&refs)?;
         let mut settled = true;

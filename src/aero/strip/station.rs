@@ -53,7 +53,9 @@ pub struct Station {
     /// The displaced wake's velocity triangle (`aero::strip::wake`); `None` for the light
     /// model, whose induced angle is `b Cl` at the speed `V0`. With it,
     /// `induced_angle_per_lift` is its `b_w`.
-    pub displaced: Option<Box<Triangle>>,
+    pub displaced: Option<Triangle>,
+    /// Solidity `sigma = B c/(pi R)` at the station.
+    pub solidity: f64,
 }
 
 /// Integrands and their lift derivatives at one lift coefficient.
@@ -229,6 +231,12 @@ impl Station {
             self.extra_drag = 0.0;
         }
         self.polar.viscous = !inviscid;
+        self.make_inviscid_sections(inviscid);
+    }
+
+    /// The parametric or tabulated section made inviscid (or viscous), as the quartic
+    /// polar's `viscous` switch.
+    fn make_inviscid_sections(&mut self, inviscid: bool) {
         if let Some(p) = &mut self.parametric {
             p.viscous = !inviscid;
         }

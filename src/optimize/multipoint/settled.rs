@@ -24,6 +24,7 @@ fn settled<T: Clone>(
     let mut last: Option<T> = None;
     let (_, result) = settle_wakes(
         &models,
+        &[],
         |frozen| {
             let at: Vec<ConstrainedPoint<'_>> = points
                 .iter()

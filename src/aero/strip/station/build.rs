@@ -1,6 +1,7 @@
 //! Building a station: its place, kinematics and section at a condition.
 
 use super::Station;
+use crate::aero::parametric::ParametricPolar;
 use crate::aero::section::{Compressibility, DragPolar};
 use crate::aero::strip::{Condition, StripError};
 use crate::aero::table::TablePolar;
@@ -21,14 +22,58 @@ impl Station {
     /// Puts a station built with the tip loss at wake pitch `wake_advance` (`l_w`) into the
     /// displaced wake (`aero::strip::wake`): `phi_w = atan(l_w/x)`, `eps = phi_w - phi0`,
     /// `b_w = sigma cos(eps)/(8 x G_w sin(phi_w)) = b cos(eps) sin(phi0)/sin(phi_w)`, with
-    /// `b = sigma/(8 x G_w sin(phi0))` the station's own. Once per station.
+    /// `b = sigma/(8 x G_w sin(phi0))` the station's own.
     pub fn displace(&mut self, wake_advance: f64) {
-        debug_assert!(self.displaced.is_none(), "a station is displaced once");
         let phi_w = (wake_advance / self.x).atan();
         let eps = phi_w - self.advance_angle;
         let b = self.circulation_factor * eps.cos() / phi_w.sin();
         self.induced_angle_per_lift = b;
-        self.displaced = Some(Box::new(crate::aero::strip::wake::Triangle::new(eps, b)));
+        self.displaced = Some(crate::aero::strip::wake::Triangle::new(eps, b));
+    }
+
+    /// The station, in place, with its section taken at Mach number `mach` and Reynolds
+    /// number `reynolds`, its tip loss `tip_loss` and its wake displaced to `wake_advance`:
+    /// what [`with_flow`](Self::with_flow) then [`displace`](Self::displace) build, its
+    /// place and kinematics kept and nothing allocated (a settling wake's frozen model,
+    /// once per station and wake iteration). The added drag and the viscous switch stay.
+    pub fn redisplace(
+        &mut self,
+        propeller: &Propeller,
+        tip_loss: &TipLossFactor,
+        compressibility: Compressibility,
+        (mach, reynolds): (f64, f64),
+        wake_advance: f64,
+    ) -> Result<(), StripError> {
+        let x = self.x;
+        if mach >= 1.0 {
+            return Err(StripError::Supersonic { x, mach });
+        }
+        let flow = Flow {
+            tip_loss,
+            compressibility,
+            mach,
+            reynolds,
+        };
+        let thickness = self.polar.thickness;
+        let (kc, parametric, table) = sections_at(propeller, x, thickness, flow);
+        let viscous = self.polar.viscous;
+        match (&mut self.parametric, parametric) {
+            (Some(b), Some(p)) => **b = p,
+            (slot, p) => *slot = p.map(Box::new),
+        }
+        match (&mut self.table, table) {
+            (Some(b), Some(t)) => **b = t,
+            (slot, t) => *slot = t.map(Box::new),
+        }
+        self.make_inviscid_sections(!viscous);
+        self.reynolds = reynolds;
+        self.polar.mach = mach;
+        self.lift_slope = propeller.lift_slope * kc;
+        let g0 = tip_loss.factor(x);
+        self.tip_loss = g0;
+        self.circulation_factor = self.solidity / (8.0 * x * g0);
+        self.displace(wake_advance);
+        Ok(())
     }
 
     /// The station at `x` (`x < 1`) for `propeller` at `condition`.
@@ -102,44 +147,11 @@ impl Station {
         let advance_sin_cos = advance_angle.sin_cos();
         let tau = sigma * PI / 8.0 * helical;
         let g0 = tip_loss.factor(x);
-        let kc = compressibility.lift_factor(mach, section.thickness_ratio);
-        // Boxed: the paper's stations, the hot path, stay small.
-        let parametric = propeller
-            .parametric
-            .map(|p| Box::new(p.at(mach, reynolds, compressibility != Compressibility::None)));
-        let rise = DragPolar {
-            cd_min: 0.0,
-            cl_min_drag: 0.0,
-            thickness: section.thickness_ratio,
-            korn_factor: propeller.korn_factor,
-            mach,
-            drag_rise: compressibility.has_drag_rise(),
-            viscous: true,
-        };
-        let table = if propeller.sections.is_empty() {
-            propeller.table.as_ref().map(|t| {
-                Box::new(TablePolar::new(
-                    t.clone(),
-                    reynolds,
-                    kc,
-                    rise,
-                    compressibility != Compressibility::None,
-                ))
-            })
-        } else {
-            Some(Box::new(crate::aero::table::blended_sections(
-                &propeller.sections,
-                x,
-                mach,
-                reynolds,
-                compressibility != Compressibility::None,
-                kc,
-                rise,
-            )))
-        };
+        let (kc, parametric, table) = sections_at(propeller, x, section.thickness_ratio, flow);
         Ok(Self {
-            parametric,
-            table,
+            parametric: parametric.map(Box::new),
+            table: table.map(Box::new),
+            solidity: sigma,
             reynolds,
             x,
             quadrature_weight,
@@ -168,4 +180,53 @@ impl Station {
             },
         })
     }
+}
+
+/// What a station's section gives at `flow`: the lift factor for Mach `Kc`, and the
+/// parametric (XROTOR) section or the tabulated polars at the station's Mach and Reynolds
+/// numbers, where the propeller has them (`x`: the station's place, for blended sections;
+/// `thickness`: its thickness ratio).
+fn sections_at(
+    propeller: &Propeller,
+    x: f64,
+    thickness: f64,
+    flow: Flow,
+) -> (f64, Option<ParametricPolar>, Option<TablePolar>) {
+    let Flow {
+        compressibility,
+        mach,
+        reynolds,
+        ..
+    } = flow;
+    let kc = compressibility.lift_factor(mach, thickness);
+    let mach_stall = compressibility != Compressibility::None;
+    let parametric = propeller
+        .parametric
+        .map(|p| p.at(mach, reynolds, mach_stall));
+    let rise = DragPolar {
+        cd_min: 0.0,
+        cl_min_drag: 0.0,
+        thickness,
+        korn_factor: propeller.korn_factor,
+        mach,
+        drag_rise: compressibility.has_drag_rise(),
+        viscous: true,
+    };
+    let table = if propeller.sections.is_empty() {
+        propeller
+            .table
+            .as_ref()
+            .map(|t| TablePolar::new(t.clone(), reynolds, kc, rise, mach_stall))
+    } else {
+        Some(crate::aero::table::blended_sections(
+            &propeller.sections,
+            x,
+            mach,
+            reynolds,
+            mach_stall,
+            kc,
+            rise,
+        ))
+    };
+    (kc, parametric, table)
 }
