@@ -2,6 +2,7 @@
 //! bracketed root finding (nothing here allocates except the quadrature rule), and
 //! symmetric systems of a diagonal plus low rank (`low_rank`).
 
+pub mod anderson;
 pub mod low_rank;
 
 use std::num::NonZeroUsize;

@@ -6,6 +6,7 @@
 //! the section speeds all below 1e-10; otherwise the wake is refused with its last residual.
 
 use super::{Station, StripError, StripModel, Wake};
+use crate::numerics::anderson::Anderson;
 use std::borrow::Cow;
 use std::f64::consts::PI;
 
@@ -22,6 +23,14 @@ const SETTLED: f64 = 1e-10;
 /// (`condition::MIN_ADVANCE_RATIO`, `J/pi < 0.02`): a propeller near static settles its
 /// wake from the induced velocity alone, some 0.03 to 0.1 (`docs/model.md` §4d).
 pub const START_NEAR_STATIC: f64 = 0.05;
+/// The differences of iterates that Anderson's acceleration of the settling wake mixes
+/// (`Settling::step`).
+const ANDERSON_DEPTH: usize = 4;
+/// The largest residual (relative in `l`, absolute in `W/V0`) at which Anderson's
+/// acceleration is used: farther from the fixed point, the plain iteration (a deeply
+/// stalled or near-static blade's iterates jump by tens of percent, where an
+/// extrapolation from them may leave the velocity triangle's reach).
+const ANDERSON_FROM: f64 = 0.01;
 /// The Mach number below which an iterate's section speeds are held (`Settling::subsonic_speeds`).
 const TRANSIENT_MACH: f64 = 0.999;
 
@@ -179,14 +188,22 @@ impl StripModel {
     }
 }
 
-/// One model's settling wake: its advance ratio, the secant's last point, the section
-/// speeds and the last residual of the closure.
+/// One model's settling wake: its advance ratio, the history of its iterates, the
+/// section speeds and the last residual of the closure.
 struct Settling {
     l0: f64,
     /// The wake advance ratios the tip-loss model takes (Goldstein's pitch table).
     range: (f64, f64),
     l: f64,
+    /// The joint iteration's history (`Settling::step`) and the advance ratio that scales
+    /// its first component (the first iterate's).
+    anderson: Anderson,
+    scale: f64,
+    /// The largest component of the joint residual `G(z) - z` at the last iterate.
+    norm: f64,
+    /// The secant's last point `(l, L(l) - l)`: its step where Anderson's is no iterate.
     last: Option<(f64, f64)>,
+    /// The last solve's section speeds `W/V0` (the images of the frozen model's).
     speeds: Vec<f64>,
     /// `L(l)/l - 1` at the last solve: how far the wake is from its own loading's.
     residual: f64,
@@ -207,14 +224,24 @@ struct Settling {
 /// `phi_i` goes to the undisturbed `phi0_i` and `L` to the light wake's `J/pi`, where
 /// `CP_i/(pi CT_i)` grows without bound as the thrust goes to zero. With no thrust at any
 /// station, `J/pi`.
+///
+/// Writes each station's local speed `W/V0` into `speeds` and returns, with `L`, the
+/// largest relative difference from the speeds the model's sections were taken at.
 fn shed_advance(model: &StripModel, lifts: &[f64], speeds: &mut [f64]) -> (f64, f64) {
     let (mut thrust, mut power) = (0.0, 0.0);
     let mut moved: f64 = 0.0;
-    for ((s, &cl), r) in model.stations.iter().zip(lifts).zip(speeds.iter_mut()) {
+    let used = &model.section_speeds;
+    for (((s, &cl), r), &u) in model
+        .stations
+        .iter()
+        .zip(lifts)
+        .zip(speeds.iter_mut())
+        .zip(used)
+    {
         let (tc, pc, w) = s.inviscid_loading(cl);
         thrust += s.quadrature_weight * tc.abs();
         power += s.quadrature_weight * tc.signum() * pc;
-        moved = moved.max((w / *r - 1.0).abs());
+        moved = moved.max((w / u - 1.0).abs());
         *r = w;
     }
     let shed = if thrust > 0.0 {
@@ -258,22 +285,66 @@ fn subsonic(model: &StripModel, speeds: &[f64]) -> (Vec<f64>, bool) {
 
 impl Settling {
     /// The next advance ratio and how far the section speeds moved, from the solve's lifts
-    /// at `model` (this wake's frozen model): a secant step on the closure's residual
-    /// `f(l) = L(l) - l` (the first step the fixed point `l = L(l)`; repeated, the fixed
-    /// point oscillates at high loading). The iterate is kept within the tip-loss model's
-    /// pitches; one held there is not settled unless the residual itself vanishes
-    /// ([`Settling::settled`]).
+    /// at `model` (this wake's frozen model). The wake's advance ratio and the section
+    /// speeds are one fixed point `z = G(z)`, `z = (l/l_1, W_1/V0, .., W_n/V0)` and `G`
+    /// the advance the loading sheds and its local speeds ([`shed_advance`]), iterated
+    /// with Anderson's acceleration ([`Anderson`], depth [`ANDERSON_DEPTH`], from a
+    /// residual of [`ANDERSON_FROM`] on, while it falls): plain
+    /// substitution converges linearly, by a factor of 0.03 to 0.25 an iteration where the
+    /// speeds couple with the wake, and a fixed point in `l` alone oscillates at high
+    /// loading (Anderson's first steps are the secant's on `f(l) = L(l) - l`). Where
+    /// Anderson's iterate is not a wake (a speed that is not a positive number), its history
+    /// is dropped and the step is the secant's in `l` with the speeds substituted. The
+    /// iterate is kept within the tip-loss model's pitches; one held there is not settled
+    /// unless the residual itself vanishes ([`Settling::settled`]).
     fn step(&mut self, model: &StripModel, lifts: &[f64]) -> (f64, f64) {
         let (shed, moved) = shed_advance(model, lifts, &mut self.speeds);
         let l = self.l;
         let f = shed - l;
         self.residual = f / l;
-        let step = match self.last {
+        let secant = match self.last {
             Some((lp, fp)) if f != fp => -f * (l - lp) / (f - fp),
             _ => f,
         };
         self.last = Some((l, f));
-        ((l + step).clamp(self.range.0, self.range.1), moved)
+        if !(shed.is_finite() && moved.is_finite()) {
+            return (f64::NAN, moved);
+        }
+        let n = self.speeds.len();
+        let z: Vec<f64> = std::iter::once(l / self.scale)
+            .chain(model.section_speeds.iter().copied())
+            .collect();
+        let g: Vec<f64> = std::iter::once(shed / self.scale)
+            .chain(self.speeds.iter().copied())
+            .collect();
+        // The residual's largest component; where it is not small or it grew, the history
+        // is dropped and the step is the plain one (Anderson's extrapolation is safe only
+        // where the iteration contracts, near its fixed point).
+        let norm = z
+            .iter()
+            .zip(&g)
+            .map(|(z, g)| (g - z).abs())
+            .fold(0.0, f64::max);
+        let mut next = vec![0.0; n + 1];
+        let contracting = norm < self.norm && norm < ANDERSON_FROM;
+        self.norm = norm;
+        if contracting {
+            self.anderson.next(&z, &g, &mut next);
+        } else {
+            self.anderson.restart();
+        }
+        let wake =
+            contracting && next.iter().all(|v| v.is_finite()) && next[1..].iter().all(|&r| r > 0.0);
+        let l_next = if wake {
+            self.speeds.copy_from_slice(&next[1..]);
+            next[0] * self.scale
+        } else {
+            if contracting {
+                self.anderson.restart();
+            }
+            l + secant
+        };
+        (l_next.clamp(self.range.0, self.range.1), moved)
     }
 
     /// The error of a wake that did not settle after `iterations`: held at a bound of the
@@ -365,6 +436,9 @@ pub fn settle_wakes<'a, T, E: From<StripError>>(
                 l0,
                 range,
                 l: start.map_or(own, |w| w.advance),
+                anderson: Anderson::new(ANDERSON_DEPTH),
+                scale: start.map_or(own, |w| w.advance),
+                norm: f64::INFINITY,
                 last: None,
                 speeds: start.map_or_else(|| vec![1.0; m.stations.len()], |w| w.speeds.clone()),
                 residual: f64::INFINITY,

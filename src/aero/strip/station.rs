@@ -53,7 +53,7 @@ pub struct Station {
     /// The displaced wake's velocity triangle (`aero::strip::wake`); `None` for the light
     /// model, whose induced angle is `b Cl` at the speed `V0`. With it,
     /// `induced_angle_per_lift` is its `b_w`.
-    pub displaced: Option<Triangle>,
+    pub displaced: Option<Box<Triangle>>,
     /// Solidity `sigma = B c/(pi R)` at the station.
     pub solidity: f64,
 }

@@ -28,7 +28,12 @@ impl Station {
         let eps = phi_w - self.advance_angle;
         let b = self.circulation_factor * eps.cos() / phi_w.sin();
         self.induced_angle_per_lift = b;
-        self.displaced = Some(crate::aero::strip::wake::Triangle::new(eps, b));
+        // Boxed, as the sections: the light model's stations, the hot path, stay small.
+        let triangle = crate::aero::strip::wake::Triangle::new(eps, b);
+        match &mut self.displaced {
+            Some(t) => **t = triangle,
+            None => self.displaced = Some(Box::new(triangle)),
+        }
     }
 
     /// The station, in place, with its section taken at Mach number `mach` and Reynolds
@@ -55,17 +60,9 @@ impl Station {
             reynolds,
         };
         let thickness = self.polar.thickness;
-        let (kc, parametric, table) = sections_at(propeller, x, thickness, flow);
-        let viscous = self.polar.viscous;
-        match (&mut self.parametric, parametric) {
-            (Some(b), Some(p)) => **b = p,
-            (slot, p) => *slot = p.map(Box::new),
-        }
-        match (&mut self.table, table) {
-            (Some(b), Some(t)) => **b = t,
-            (slot, t) => *slot = t.map(Box::new),
-        }
-        self.make_inviscid_sections(!viscous);
+        let sections = (&mut self.parametric, &mut self.table);
+        let kc = sections_at(propeller, x, thickness, flow, sections);
+        self.make_inviscid_sections(!self.polar.viscous);
         self.reynolds = reynolds;
         self.polar.mach = mach;
         self.lift_slope = propeller.lift_slope * kc;
@@ -147,10 +144,12 @@ impl Station {
         let advance_sin_cos = advance_angle.sin_cos();
         let tau = sigma * PI / 8.0 * helical;
         let g0 = tip_loss.factor(x);
-        let (kc, parametric, table) = sections_at(propeller, x, section.thickness_ratio, flow);
+        let (mut parametric, mut table) = (None, None);
+        let sections = (&mut parametric, &mut table);
+        let kc = sections_at(propeller, x, section.thickness_ratio, flow, sections);
         Ok(Self {
-            parametric: parametric.map(Box::new),
-            table: table.map(Box::new),
+            parametric,
+            table,
             solidity: sigma,
             reynolds,
             x,
@@ -182,16 +181,22 @@ impl Station {
     }
 }
 
-/// What a station's section gives at `flow`: the lift factor for Mach `Kc`, and the
-/// parametric (XROTOR) section or the tabulated polars at the station's Mach and Reynolds
-/// numbers, where the propeller has them (`x`: the station's place, for blended sections;
-/// `thickness`: its thickness ratio).
+/// What a station's section gives at `flow`: the lift factor for Mach `Kc` (returned), and
+/// the parametric (XROTOR) section or the tabulated polars at the station's Mach and
+/// Reynolds numbers where the propeller has them, written into `slots` (in place where
+/// they hold one already). `x`: the station's place, for blended sections; `thickness`:
+/// its thickness ratio.
+#[inline(always)]
 fn sections_at(
     propeller: &Propeller,
     x: f64,
     thickness: f64,
     flow: Flow,
-) -> (f64, Option<ParametricPolar>, Option<TablePolar>) {
+    slots: (
+        &mut Option<Box<ParametricPolar>>,
+        &mut Option<Box<TablePolar>>,
+    ),
+) -> f64 {
     let Flow {
         compressibility,
         mach,
@@ -200,9 +205,15 @@ fn sections_at(
     } = flow;
     let kc = compressibility.lift_factor(mach, thickness);
     let mach_stall = compressibility != Compressibility::None;
-    let parametric = propeller
-        .parametric
-        .map(|p| p.at(mach, reynolds, mach_stall));
+    let (parametric, table) = slots;
+    match (propeller.parametric, parametric.as_mut()) {
+        (Some(p), Some(b)) => **b = p.at(mach, reynolds, mach_stall),
+        (p, _) => *parametric = p.map(|p| Box::new(p.at(mach, reynolds, mach_stall))),
+    }
+    if propeller.table.is_none() && propeller.sections.is_empty() {
+        *table = None;
+        return kc;
+    }
     let rise = DragPolar {
         cd_min: 0.0,
         cl_min_drag: 0.0,
@@ -212,13 +223,11 @@ fn sections_at(
         drag_rise: compressibility.has_drag_rise(),
         viscous: true,
     };
-    let table = if propeller.sections.is_empty() {
-        propeller
-            .table
-            .as_ref()
-            .map(|t| TablePolar::new(t.clone(), reynolds, kc, rise, mach_stall))
-    } else {
-        Some(crate::aero::table::blended_sections(
+    let polar = match &propeller.table {
+        Some(t) if propeller.sections.is_empty() => {
+            TablePolar::new(t.clone(), reynolds, kc, rise, mach_stall)
+        }
+        _ => crate::aero::table::blended_sections(
             &propeller.sections,
             x,
             mach,
@@ -226,7 +235,11 @@ fn sections_at(
             mach_stall,
             kc,
             rise,
-        ))
+        ),
     };
-    (kc, parametric, table)
+    match table.as_mut() {
+        Some(b) => **b = polar,
+        None => *table = Some(Box::new(polar)),
+    }
+    kc
 }
