@@ -6,7 +6,9 @@
 #   scripts/instructions.sh            # every command
 #   scripts/instructions.sh tbm isr    # some of them (tbm, tbm-fixed, tbm-mechanism-1..3, isr,
 #                                      # isr-fixed, sweep, map, isr-displaced,
-#                                      # isr-fixed-displaced, map-displaced)
+#                                      # isr-fixed-displaced, map-displaced,
+#                                      # beech-parametric[-displaced],
+#                                      # beech-tables[-displaced], isr-sweep)
 # The ISR patrol and the map choose no wake: they are measured in both (the light
 # figures are the ones issue 19's targets were set on).
 set -euo pipefail
@@ -30,13 +32,19 @@ trap 'rm -rf "$out"' EXIT
 # same missions without them (issue 19's targets were set on those), and tbm-mechanism-K
 # the TBM mission with only its K-th mechanism (issue 20 asks that one cost no more than
 # the best fixed blade's optimisation), written beside them.
-trap 'rm -rf "$out" missions/.tbm850-*-fixed.toml missions/.tbm850-loiter-dash-mechanism-*.toml' EXIT
+trap 'rm -rf "$out" missions/.tbm850-*-fixed.toml missions/.tbm850-loiter-dash-mechanism-*.toml missions/.beech1900d-*.toml' EXIT
 for m in tbm850-loiter-dash tbm850-isr-patrol; do
     sed '/^\[\[mechanism\]\]/,$d' "missions/$m.toml" > "missions/.$m-fixed.toml"
 done
 for k in 1 2 3; do
     awk -v k="$k" '/^\[\[mechanism\]\]/ { n++ } n == 0 || n == k' \
         missions/tbm850-loiter-dash.toml > "missions/.tbm850-loiter-dash-mechanism-$k.toml"
+done
+# The bundled Beech mission with the blade's parametric (XROTOR) section and with its NACA
+# 4412 tables (issue 37: table sections at most 3x their parametric twin).
+for section in parametric naca4412; do
+    sed "s#props/beech1900d.toml#props/beech1900d-$section.toml#" \
+        missions/beech1900d-takeoff-climb-cruise.toml > "missions/.beech1900d-$section.toml"
 done
 declare -A commands=(
     [tbm]="mission missions/tbm850-loiter-dash.toml --format json"
@@ -50,10 +58,16 @@ declare -A commands=(
     [isr-fixed-displaced]="mission missions/.tbm850-isr-patrol-fixed.toml --wake displaced --format json"
     [sweep]="sweep missions/tbm850-loiter-dash.toml --vary dash.speed=220kt..320kt:8 --vary loiter.duration=1h..6h:5 --threads 1 --format csv"
     [map]="map missions/props/beech1900d.toml -J 0.2..2.2:401 --pitch 26deg --rpm 1725 --wake light --format csv"
+    [isr-sweep]="sweep missions/.tbm850-isr-patrol-fixed.toml --vary dash.speed=250kt..300kt:6 --vary loiter.duration=1h..4h:4 --threads 1 --format csv"
+    [beech-parametric]="mission missions/.beech1900d-parametric.toml --format json"
+    [beech-tables]="mission missions/.beech1900d-naca4412.toml --format json"
+    [beech-parametric-displaced]="mission missions/.beech1900d-parametric.toml --wake displaced --format json"
+    [beech-tables-displaced]="mission missions/.beech1900d-naca4412.toml --wake displaced --format json"
     [map-displaced]="map missions/props/beech1900d.toml -J 0.2..2.2:401 --pitch 26deg --rpm 1725 --wake displaced --format csv"
 )
 order=(tbm tbm-fixed tbm-mechanism-1 tbm-mechanism-2 tbm-mechanism-3 isr isr-fixed sweep map
-    isr-displaced isr-fixed-displaced map-displaced)
+    isr-displaced isr-fixed-displaced map-displaced beech-parametric beech-tables
+    beech-parametric-displaced beech-tables-displaced isr-sweep)
 [ "$#" -gt 0 ] && order=("$@")
 
 # Inclusive instructions of one function in a callgrind profile (0 when it is not there).
@@ -66,7 +80,7 @@ inclusive() {
 
 printf '%-16s %15s  %s\n' name instructions command
 for name in "${order[@]}"; do
-    args="${commands[$name]:?unknown command $name (tbm, tbm-fixed, tbm-mechanism-1..3, isr, isr-fixed, sweep, map, isr-displaced, isr-fixed-displaced, map-displaced)}"
+    args="${commands[$name]:?unknown command $name (tbm, tbm-fixed, tbm-mechanism-1..3, isr, isr-fixed, sweep, map, isr-displaced, isr-fixed-displaced, map-displaced, beech-parametric, beech-tables, beech-parametric-displaced, beech-tables-displaced, isr-sweep)}"
     # shellcheck disable=SC2086
     RAYON_NUM_THREADS=1 valgrind --tool=callgrind --callgrind-out-file="$out/$name.out" \
         "$bin" $args >/dev/null 2>"$out/$name.log"
@@ -74,9 +88,9 @@ for name in "${order[@]}"; do
     printf '%-16s %15s  proptrade %s\n' "$name" "$(printf "%'d" "$total")" "$args"
     if [[ "$name" == tbm-mechanism-* ]]; then
         # The mechanism's design against the best fixed blade's, in the same process.
-        fixed="$(inclusive "$out/$name.out" 'multipoint::best_fixed_twist_from')"
-        mechanism="$(inclusive "$out/$name.out" 'mechanism::best_mechanism')"
-        printf '%-16s %15s  of it the mechanism (best_mechanism), against %s for the best fixed blade\n' \
+        fixed="$(inclusive "$out/$name.out" 'settled::best_fixed_twist_settled::{{closure}}')"
+        mechanism="$(inclusive "$out/$name.out" 'settled::best_mechanism_settled::{{closure}}')"
+        printf '%-16s %15s  of it the mechanism (best_mechanism_settled), against %s for the best fixed blade\n' \
             "" "$(printf "%'d" "$mechanism")" "$(printf "%'d" "$fixed")"
     fi
 done

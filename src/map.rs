@@ -70,6 +70,27 @@ pub fn map(
     at: MapCondition,
     options: &ModelOptions,
 ) -> Result<Vec<MapPoint>, MapError> {
+    map_with_progress(
+        propeller,
+        blade,
+        advance_ratios,
+        pitches,
+        at,
+        options,
+        &|| {},
+    )
+}
+
+/// [`map`], calling `done` as each advance ratio's column is finished (a progress bar).
+pub fn map_with_progress(
+    propeller: &Propeller,
+    blade: Option<&Blade>,
+    advance_ratios: &[f64],
+    pitches: &[f64],
+    at: MapCondition,
+    options: &ModelOptions,
+    done: &(dyn Fn() + Sync),
+) -> Result<Vec<MapPoint>, MapError> {
     // The lowest supersonic advance ratio, refused when no advance ratio can be analysed.
     let supersonic: std::sync::Mutex<Option<MapError>> = std::sync::Mutex::new(None);
     let columns: Vec<Vec<MapPoint>> = advance_ratios
@@ -125,7 +146,7 @@ pub fn map(
                     &own
                 }
             };
-            pitches
+            let column = pitches
                 .iter()
                 .map(|&pitch| {
                     let shift = pitch - blade.beta_75;
@@ -161,7 +182,9 @@ pub fn map(
                         power: Some(c.cp * cond.power_scale(d)),
                     })
                 })
-                .collect()
+                .collect::<Result<Vec<MapPoint>, MapError>>();
+            done();
+            column
         })
         .collect::<Result<_, MapError>>()?;
     if columns.iter().flatten().all(|p| p.regime == SUPERSONIC_TIP)

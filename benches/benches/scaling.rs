@@ -12,6 +12,9 @@
 //! threads), in an order that alternates from round to round. The speed-up is the median
 //! over rounds of each round's own ratio, whose runs are milliseconds apart.
 //!
+//! The two-thread run's CPU time over its wall time, from the process's own accounting
+//! (`getrusage`), says how many of the two cores it kept busy, beside the wall ratio.
+//!
 //! The CPU time of each run (summed over the process's threads, from Linux's
 //! `/proc/self/task/*/schedstat`) shows whether the second thread adds work: a two-thread
 //! run that takes more CPU time than a one-thread run of the same points has either
@@ -39,6 +42,21 @@ fn process_cpu_ns() -> Option<f64> {
         total += stat.split_whitespace().next()?.parse::<f64>().ok()?;
     }
     Some(total)
+}
+
+/// The CPU time the process has used so far, user and system, over all its threads [s]:
+/// its own accounting, `getrusage(RUSAGE_SELF)` (POSIX).
+fn rusage_cpu_s() -> f64 {
+    // SAFETY: `getrusage` only writes the `rusage` it is given, which is zeroed and ours.
+    let usage = unsafe {
+        let mut usage: libc::rusage = std::mem::zeroed();
+        if libc::getrusage(libc::RUSAGE_SELF, &mut usage) != 0 {
+            return f64::NAN;
+        }
+        usage
+    };
+    let seconds = |t: libc::timeval| t.tv_sec as f64 + t.tv_usec as f64 * 1e-6;
+    seconds(usage.ru_utime) + seconds(usage.ru_stime)
 }
 
 /// How long the first of two threads to run out of points waits for the other to finish
@@ -147,7 +165,7 @@ fn main() {
     // Every pool's workers outlive the run, so the process's CPU time after it (read while
     // they sleep) holds all of the run's.
     let run = |r: Run| {
-        let (cpu, start) = (process_cpu_ns(), Instant::now());
+        let (cpu, used, start) = (process_cpu_ns(), rusage_cpu_s(), Instant::now());
         match r {
             Run::OneThread => drop(black_box(sweep_on(&one, start))),
             Run::TwoThreads => drop(black_box(sweep_on(&two, start))),
@@ -155,7 +173,8 @@ fn main() {
             Run::Independent => independent(),
         }
         let wall = start.elapsed().as_secs_f64();
-        (wall, cpu.zip(process_cpu_ns()).map(|(a, b)| (b - a) * 1e-9))
+        let cpu = cpu.zip(process_cpu_ns()).map(|(a, b)| (b - a) * 1e-9);
+        (wall, cpu, rusage_cpu_s() - used)
     };
     for r in RUNS {
         for _ in 0..10 {
@@ -165,16 +184,22 @@ fn main() {
     let mut wall = [const { Vec::new() }; 4];
     let mut cpu = [const { Vec::new() }; 4];
     let mut tails = Vec::with_capacity(rounds);
+    // The two-thread runs' CPU time over their wall time (getrusage): how many of the two
+    // cores the run kept busy.
+    let mut busy = Vec::with_capacity(rounds);
     for round in 0..rounds {
         let mut order = RUNS;
         if round % 2 == 1 {
             order.reverse();
         }
         for r in order {
-            let (w, c) = run(r);
+            let (w, c, used) = run(r);
             let ends = std::mem::take(&mut *finished.lock().expect("finish times"));
             if r == Run::TwoThreads {
                 tails.push(tail(&ends));
+                if used.is_finite() {
+                    busy.push(used / w);
+                }
             }
             wall[r as usize].push(w);
             cpu[r as usize].extend(c);
@@ -221,6 +246,12 @@ fn main() {
         "two-thread speed-up, the median of each round's ratio: {s:.3}x (quartiles {s1:.3}-{s3:.3})"
     );
     println!("left to the kernel's placement: {u:.3}x (quartiles {u1:.3}-{u3:.3})");
+    if busy.len() == rounds {
+        let [b1, b, b3] = quartiles(&mut busy);
+        println!(
+            "two threads: CPU time over wall time (getrusage, the process's own accounting): {b:.3} (quartiles {b1:.3}-{b3:.3}; 2 is both cores busy throughout)"
+        );
+    }
     let [t1, t, t3] = quartiles(&mut tails);
     println!(
         "two threads: the first to run out of points waits {:.3} ms for the other (quartiles {:.3}-{:.3})",

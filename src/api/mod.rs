@@ -21,10 +21,10 @@ pub use point::{
 pub use request::{HasUnknown, Quantity, from_json};
 pub use sections::{
     GoldsteinRequest, GoldsteinTable, MapRequest, MapRun, PolarRequest, PolarRun, goldstein, map,
-    polar,
+    map_with_progress, polar,
 };
 pub use source::Source;
 pub use study::{
-    MissionRequest, MissionRun, SweepRequest, SweepRun, mission, progress_bar, sweep, threads,
-    working,
+    MissionRequest, MissionRun, SweepRequest, SweepRun, mission, mission_with_progress,
+    progress_bar, sweep, threads, working,
 };

@@ -76,6 +76,16 @@ fn range(flag: &str, text: &str, kind: Option<Kind>) -> Result<Vec<f64>> {
 
 /// `map`.
 pub fn map(propeller: &Propeller, request: &MapRequest) -> Result<MapRun> {
+    map_with_progress(propeller, request, false)
+}
+
+/// [`map`]; with `progress`, a progress bar of its advance ratios on stderr while it runs
+/// (hidden where stderr is not a terminal).
+pub fn map_with_progress(
+    propeller: &Propeller,
+    request: &MapRequest,
+    progress: bool,
+) -> Result<MapRun> {
     let r = request;
     let altitude = super::point::altitude(r.altitude.as_ref())?;
     let rpm = r
@@ -139,7 +149,19 @@ pub fn map(propeller: &Propeller, request: &MapRequest) -> Result<MapRun> {
     }
     let options = r.model.options()?;
     let at = MapCondition { rpm, altitude };
-    let points = crate::map::map(propeller, None, &advance_ratios, &pitches, at, &options)?;
+    let bar = super::study::progress_bar(if progress { advance_ratios.len() } else { 0 });
+    bar.set_message("advance ratios");
+    let points = crate::map::map_with_progress(
+        propeller,
+        None,
+        &advance_ratios,
+        &pitches,
+        at,
+        &options,
+        &|| bar.inc(1),
+    );
+    bar.finish_and_clear();
+    let points = points?;
     Ok(MapRun {
         title: format!(
             "{}: off-design map at {} rpm, {} m ({} wake)",

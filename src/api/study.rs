@@ -5,7 +5,7 @@ use super::request::{HasUnknown, Unknown};
 use super::source::Source;
 use crate::Result;
 use crate::input::InputError;
-use crate::mission::study::{self, Study};
+use crate::mission::study::{self, Study, StudyStage};
 use crate::report::{self, mission::Tables, table};
 use crate::sweep::{self, PartManifest, SweepPoint, Template, Vary};
 use crate::units::UnitSystem;
@@ -72,6 +72,28 @@ impl MissionRun {
 
 /// `mission`: the study and every table of it.
 pub fn mission(source: &Source, request: &MissionRequest) -> Result<MissionRun> {
+    mission_with_progress(source, request, false)
+}
+
+/// What a study's stage is doing, in a progress bar's words.
+fn stage_words(stage: StudyStage) -> &'static str {
+    match stage {
+        StudyStage::Designs => "designing each segment's blade",
+        StudyStage::CrossEvaluation => "flying every blade at every segment",
+        StudyStage::Flights => "flying each blade through the mission",
+        StudyStage::Verdict => "designing the best fixed blade",
+        StudyStage::Scoring => "scoring the blades as flown",
+        StudyStage::Mechanisms => "designing the mechanisms",
+    }
+}
+
+/// [`mission`]; with `progress`, a progress bar of the study's stages on stderr while it
+/// runs (hidden where stderr is not a terminal; nothing in JSON or files).
+pub fn mission_with_progress(
+    source: &Source,
+    request: &MissionRequest,
+    progress: bool,
+) -> Result<MissionRun> {
     let mut mission = source.mission()?;
     request.model.apply(&mut mission.options)?;
     mission.authority = crate::mission::authority::authority_limits(&request.authority)?;
@@ -82,12 +104,25 @@ pub fn mission(source: &Source, request: &MissionRequest) -> Result<MissionRun> 
         )
         .into());
     }
-    let study = study::run(&mission)?;
+    let stages = StudyStage::ALL.len() + usize::from(request.maps);
+    let bar = progress_bar(if progress { stages } else { 0 });
+    let study = study::run_with_progress(&mission, &|stage| {
+        let done = StudyStage::ALL
+            .iter()
+            .position(|&s| s == stage)
+            .unwrap_or(0);
+        bar.set_position(done as u64);
+        bar.set_message(stage_words(stage));
+    });
+    let study = study.inspect_err(|_| bar.finish_and_clear())?;
+    bar.set_position(StudyStage::ALL.len() as u64);
+    bar.set_message("drawing the maps");
     let study = if request.maps {
         study.with_maps()
     } else {
         study
     };
+    bar.finish_and_clear();
     let tables = Tables::build(&study)?;
     Ok(MissionRun {
         study,
@@ -294,9 +329,10 @@ pub fn progress_bar(total: usize) -> indicatif::ProgressBar {
         return indicatif::ProgressBar::hidden();
     }
     let bar = indicatif::ProgressBar::new(total as u64);
+    bar.set_message("points");
     bar.set_style(
         indicatif::ProgressStyle::with_template(
-            "{bar:40} {pos}/{len} points  {elapsed} elapsed, {eta} left",
+            "{bar:40} {pos}/{len} {msg}  {elapsed} elapsed, {eta} left",
         )
         .unwrap_or_else(|_| indicatif::ProgressStyle::default_bar()),
     );

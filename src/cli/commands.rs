@@ -194,13 +194,12 @@ pub fn mission(args: &MissionArgs) -> Result<String> {
         maps: false,
         unknown: Default::default(),
     };
-    let spinner = api::working(&format!("mission {}", args.mission.display()));
-    let run = api::mission(&Source::File(args.mission.clone()), &request);
-    let run = run.inspect_err(|_| spinner.finish_and_clear())?;
+    let run = api::mission_with_progress(&Source::File(args.mission.clone()), &request, true)?;
     let units = args.units.unwrap_or(run.units);
-    if args.out.is_some() {
-        spinner.set_message("writing the report (tables, plots, maps)");
-    }
+    let spinner = match &args.out {
+        Some(_) => api::working("writing the report (tables, plots, maps)"),
+        None => indicatif::ProgressBar::hidden(),
+    };
     let written = match &args.out {
         Some(out) => Some(
             run.write(out, units)

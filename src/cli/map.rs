@@ -22,10 +22,7 @@ pub fn map(args: &MapArgs) -> Result<String> {
         model: model(&args.model),
         unknown: Default::default(),
     };
-    let spinner = api::working("map");
-    let run = api::map(&propeller, &request);
-    spinner.finish_and_clear();
-    let run = run?;
+    let run = api::map_with_progress(&propeller, &request, true)?;
     let written = (args.out.as_deref())
         .map(|out| run.write(out))
         .transpose()?;

@@ -185,12 +185,51 @@ fn segment_warnings(d: &SegmentDesign) -> Vec<Warning> {
 /// (`Study::with_maps`). Results do not depend on the number of threads: every pair and
 /// flight is computed independently and collected in order.
 pub fn run(mission: &Mission) -> Result<Study, MissionError> {
+    run_with_progress(mission, &|_| {})
+}
+
+/// The stages of a study ([`run`]), in order, as it reports them to a progress bar.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StudyStage {
+    /// Each segment's optimum blade (and with fuel, the variable-twist blade's flight).
+    Designs,
+    /// Every designed blade flown at every segment.
+    CrossEvaluation,
+    /// Each designed blade flown through the mission.
+    Flights,
+    /// The best fixed blade and the verdict.
+    Verdict,
+    /// The candidates scored as flown (fuel, energy, the break-even mass).
+    Scoring,
+    /// The mechanisms, and their authority curves where asked.
+    Mechanisms,
+}
+
+impl StudyStage {
+    /// Every stage, in the order a study runs them.
+    pub const ALL: [StudyStage; 6] = [
+        StudyStage::Designs,
+        StudyStage::CrossEvaluation,
+        StudyStage::Flights,
+        StudyStage::Verdict,
+        StudyStage::Scoring,
+        StudyStage::Mechanisms,
+    ];
+}
+
+/// [`run`], calling `starting(stage)` as each stage begins.
+pub fn run_with_progress(
+    mission: &Mission,
+    starting: &(dyn Fn(StudyStage) + Sync),
+) -> Result<Study, MissionError> {
+    starting(StudyStage::Designs);
     let Designed {
         designs,
         cd0,
         variable,
     } = designs(mission)?;
     let cd0_value = cd0.as_ref().map(|c| c.0);
+    starting(StudyStage::CrossEvaluation);
     let cross = cross_evaluation(&designs);
     let results: Vec<Result<CrossValues, CrossFailure>> =
         cross.iter().map(|p| p.result.clone()).collect();
@@ -207,6 +246,7 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
     };
     // Each segment's blade flown through the mission (fuel), before the verdict: only a
     // blade that flies it as flown may be the best fixed blade's start.
+    starting(StudyStage::Flights);
     let designed: Vec<FuelFlight> = stage.flights.as_ref().map_or_else(Vec::new, |f| {
         designs
             .par_iter()
@@ -214,7 +254,9 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
             .map(|(b, d)| f.fly(FlownBlade::Designed(b), Some(&d.design.blade)))
             .collect()
     });
+    starting(StudyStage::Verdict);
     let verdict = verdict_of(&stage, &results, variable.as_ref(), &designed);
+    starting(StudyStage::Scoring);
     let Scored {
         fuel,
         energy,
@@ -236,6 +278,7 @@ pub fn run(mission: &Mission) -> Result<Study, MissionError> {
             variable_twist: totals(FlownBlade::VariableTwist)?,
         })
     });
+    starting(StudyStage::Mechanisms);
     let of = match &verdict {
         Ok(v) => super::authority::mechanisms_of_study(mission, &designs, v, scoring.as_ref()),
         Err(_) => super::authority::OfStudy {

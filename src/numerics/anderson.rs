@@ -15,12 +15,19 @@
 use nalgebra::{DMatrix, DVector};
 use std::collections::VecDeque;
 
-/// The history of an Anderson-accelerated iteration: at most `depth + 1` pairs of an
-/// image `g_j` and a residual `f_j`, the newest last.
+/// The history of an Anderson-accelerated iteration: at most `depth + 1` iterates, the
+/// newest last.
 #[derive(Debug, Clone)]
 pub struct Anderson {
     depth: usize,
-    history: VecDeque<(Vec<f64>, Vec<f64>)>,
+    history: VecDeque<Iterate>,
+}
+
+/// One iterate's image `g_j = g(x_j)` and residual `f_j = g_j - x_j`.
+#[derive(Debug, Clone)]
+struct Iterate {
+    image: Vec<f64>,
+    residual: Vec<f64>,
 }
 
 /// The ridge added to the least-squares problem's normal equations, relative to their trace.
@@ -48,24 +55,27 @@ impl Anderson {
         if self.history.len() > self.depth {
             self.history.pop_front();
         }
-        self.history.push_back((g.to_vec(), f));
+        self.history.push_back(Iterate {
+            image: g.to_vec(),
+            residual: f,
+        });
         next.copy_from_slice(g);
         let m = self.history.len() - 1;
         if m == 0 {
             return;
         }
         let n = x.len();
-        let column = |j: usize, of: fn(&(Vec<f64>, Vec<f64>)) -> &Vec<f64>, i: usize| {
-            of(&self.history[j + 1])[i] - of(&self.history[j])[i]
-        };
+        let h = &self.history;
+        let d_residual = |i: usize, j: usize| h[j + 1].residual[i] - h[j].residual[i];
+        let d_image = |i: usize, j: usize| h[j + 1].image[i] - h[j].image[i];
         // The normal equations `(dF' dF + delta I) gamma = dF' f_k`, `delta` a relative
         // [`RIDGE`] of their trace (columns that become dependent as the iteration
         // converges), solved by Cholesky's factorisation.
-        let df = DMatrix::from_fn(n, m, |i, j| column(j, |h| &h.1, i));
-        let fk = DVector::from_column_slice(&self.history[m].1);
+        let df = DMatrix::from_fn(n, m, d_residual);
+        let fk = DVector::from_column_slice(&h[m].residual);
         let mut gram = df.tr_mul(&df);
         let trace = gram.trace();
-        if !(trace.is_finite() && trace > 0.0) || !fk.iter().all(|v| v.is_finite()) {
+        if !(trace.is_finite() && trace > 0.0 && fk.iter().all(|v| v.is_finite())) {
             self.restart();
             return;
         }
@@ -77,9 +87,7 @@ impl Anderson {
             return;
         };
         for (i, out) in next.iter_mut().enumerate() {
-            *out -= (0..m)
-                .map(|j| column(j, |h| &h.0, i) * gamma[j])
-                .sum::<f64>();
+            *out -= (0..m).map(|j| d_image(i, j) * gamma[j]).sum::<f64>();
         }
     }
 }
