@@ -55,12 +55,18 @@ fn mission(c: &mut Criterion) {
     });
     let isr_displaced_fixed = proptrade::mission::Mission {
         mechanisms: Vec::new(),
-        ..isr_displaced
+        ..isr_displaced.clone()
     };
-    c.bench_function(
-        "mission_study_isr_fuel_1_thread_without_mechanisms_displaced_wake",
-        |b| b.iter(|| one.install(|| study::run(black_box(&isr_displaced_fixed)).unwrap())),
-    );
+    // The default wake's studies take a few tenths of a second: ten samples each.
+    let mut displaced = c.benchmark_group("isr_displaced_wake");
+    displaced.sample_size(10);
+    displaced.bench_function("mission_study_isr_fuel_1_thread_without_mechanisms", |b| {
+        b.iter(|| one.install(|| study::run(black_box(&isr_displaced_fixed)).unwrap()))
+    });
+    displaced.bench_function("mission_study_isr_fuel_1_thread", |b| {
+        b.iter(|| one.install(|| study::run(black_box(&isr_displaced)).unwrap()))
+    });
+    displaced.finish();
 
     let (template, varies) = sweep_40_points();
     let points = sweep::grid_size(&varies) as u64;

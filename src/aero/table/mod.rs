@@ -9,6 +9,8 @@ use crate::numerics::{self, Bracket};
 use crate::propeller::{TableCurve, TableData};
 use std::sync::Arc;
 
+mod branch;
+
 /// Blade aspect ratio of the Viterna-Corrigan extrapolation, `Cd_max = 1.11 + 0.018 AR`
 /// (AR = 10, as CCBlade's examples; the deep-stall drag is not sensitive to it).
 const VITERNA_ASPECT_RATIO: f64 = 10.0;
@@ -115,48 +117,10 @@ impl TablePolar {
             viscous: true,
         };
         // The attached branch: from the minimum to the maximum of the blended lift over the
-        // table's own angles (both files'), the maximum taken above the minimum.
-        let mut angles: Vec<f64> = a
-            .alpha
-            .iter()
-            .chain(&b.alpha)
-            .copied()
-            .filter(|&x| x >= alpha_min && x <= alpha_max)
-            .collect();
-        angles.sort_by(f64::total_cmp);
-        angles.dedup();
-        let lift = |x: f64| polar.point(x).cl[0];
-        let lowest = angles
-            .iter()
-            .copied()
-            .min_by(|x, y| lift(*x).total_cmp(&lift(*y)))
-            .unwrap_or(alpha_min);
-        let highest = angles
-            .iter()
-            .copied()
-            .filter(|&x| x > lowest)
-            .max_by(|x, y| lift(*x).total_cmp(&lift(*y)))
-            .unwrap_or(alpha_max);
-        // Two files blended at a Reynolds number between them have their extremes between
-        // the files' angles: each is refined between its neighbouring angles by
-        // golden-section search (40 steps: the interval shrinks to 4e-9 of itself).
-        let refine = |at: f64, sign: f64| {
-            let k = angles.partition_point(|&x| x < at);
-            let (a, b) = (
-                angles[k.saturating_sub(1)],
-                angles[(k + 1).min(angles.len() - 1)],
-            );
-            if b <= a {
-                return at;
-            }
-            let (x, v) = numerics::golden_maximum(|x| sign * lift(x), a, b, 40);
-            if v > sign * lift(at) { x } else { at }
-        };
-        let (lowest, highest) = if angles.is_empty() {
-            (lowest, highest)
-        } else {
-            (refine(lowest, -1.0), refine(highest, 1.0))
-        };
+        // table's own angles (both files'), the maximum taken above the minimum, each
+        // refined between its neighbouring angles (`branch`).
+        let branch::Extremes { lowest, highest } = polar.lift_extremes();
+        let lift = |x: f64| polar.table_lift_value(x);
         let k = lift_factor;
         let (cl_lowest, cl_highest) = (lift(lowest), lift(highest));
         // The stall bounds: the table's own extremes of lift (a Mach factor steepens the
@@ -165,14 +129,7 @@ impl TablePolar {
         let (mut top, bottom) = (cl_highest, cl_lowest);
         if mach_stall {
             // CLDMIN: the table's lift at the attached branch's least drag.
-            let drag = |x: f64| polar.point(x).cd[0];
-            let least = angles
-                .iter()
-                .copied()
-                .filter(|&x| x >= lowest && x <= highest)
-                .min_by(|x, y| drag(*x).total_cmp(&drag(*y)))
-                .unwrap_or(lowest);
-            let cl_min_drag = lift(least);
+            let cl_min_drag = polar.lift_at_least_drag(lowest, highest);
             let reach = super::parametric::stall_reach(data.mach_crit, rise.mach);
             top = top.min(reach.max(0.0) + cl_min_drag);
         }
