@@ -8,21 +8,20 @@
 //! piece of code. Requests deserialize from JSON (the Python package's keyword arguments);
 //! a field that the command does not take is refused by name.
 
+mod map;
 mod point;
 mod request;
 mod sections;
 mod source;
 mod study;
 
+pub use map::{MapRequest, MapRun, map, map_with_progress};
 pub use point::{
     Analysis, AnalyzeRequest, ConditionRequest, ModelRequest, ObjectiveRequest, OptimizeRequest,
     Optimum, PitchRequest, analyze, optimize,
 };
 pub use request::{HasUnknown, Quantity, from_json};
-pub use sections::{
-    GoldsteinRequest, GoldsteinTable, MapRequest, MapRun, PolarRequest, PolarRun, goldstein, map,
-    map_with_progress, polar,
-};
+pub use sections::{GoldsteinRequest, GoldsteinTable, PolarRequest, PolarRun, goldstein, polar};
 pub use source::Source;
 pub use study::{
     MissionRequest, MissionRun, SweepRequest, SweepRun, mission, mission_with_progress,

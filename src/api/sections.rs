@@ -1,8 +1,8 @@
 //! `map` (a blade's off-design map), `polar` (the section a station uses) and `goldstein`
 //! (the tip-loss factor).
 
+use super::ConditionRequest;
 use super::request::{HasUnknown, Quantity, Unknown, at_most_one};
-use super::{ConditionRequest, ModelRequest};
 use crate::Result;
 use crate::aero::flap::{self, Flap};
 use crate::aero::goldstein_table;
@@ -10,173 +10,11 @@ use crate::aero::section::Compressibility;
 use crate::aero::strip::{Condition, ModelOptions, Station, StripModel};
 use crate::aero::tiploss;
 use crate::input::InputError;
-use crate::map::{MapCondition, MapPoint};
 use crate::propeller::{Propeller, REYNOLDS_RANGE};
 use crate::report::{self, table};
-use crate::units::{self, Kind};
+use crate::units::Kind;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
-
-/// The most points along one axis of a map.
-const MAX_COUNT: usize = 10_000;
-
-/// `map`: the advance ratios or airspeeds (`START..END:COUNT`), the rpm, the altitude and
-/// the collective settings (blade angles at x = 0.75; default: the file's own).
-#[derive(Debug, Clone, Default, Deserialize)]
-#[serde(default)]
-pub struct MapRequest {
-    pub advance_ratio: Option<String>,
-    pub speed: Option<String>,
-    pub rpm: Option<f64>,
-    pub altitude: Option<Quantity>,
-    pub pitch: Vec<Quantity>,
-    pub pitch_range: Option<String>,
-    #[serde(flatten)]
-    pub model: ModelRequest,
-    #[serde(flatten)]
-    pub unknown: Unknown,
-}
-
-impl HasUnknown for MapRequest {
-    fn unknown(&self) -> &Unknown {
-        &self.unknown
-    }
-}
-
-/// A map, as `map --format json` prints it.
-#[derive(Debug, Serialize)]
-pub struct MapRun {
-    pub propeller: String,
-    pub rpm: f64,
-    pub altitude_m: f64,
-    pub wake: &'static str,
-    pub points: Vec<MapPoint>,
-    /// The title of its table and plots.
-    #[serde(skip)]
-    pub title: String,
-}
-
-impl MapRun {
-    /// The map's table.
-    pub fn frame(&self) -> Result<table::Frame> {
-        Ok(report::map::frame_of(&self.points)?)
-    }
-
-    /// Writes the table and the plots into `out` (atomically).
-    pub fn write(&self, out: &Path) -> Result<PathBuf> {
-        Ok(report::map::write(&self.points, &self.title, out)?)
-    }
-}
-
-fn range(flag: &str, text: &str, kind: Option<Kind>) -> Result<Vec<f64>> {
-    Ok(units::parse_range(flag, text, kind, MAX_COUNT)
-        .map_err(|m| InputError::field(flag, format!("'{text}': {m}")))?
-        .values)
-}
-
-/// `map`.
-pub fn map(propeller: &Propeller, request: &MapRequest) -> Result<MapRun> {
-    map_with_progress(propeller, request, false)
-}
-
-/// [`map`]; with `progress`, a progress bar of its advance ratios on stderr while it runs
-/// (hidden where stderr is not a terminal).
-pub fn map_with_progress(
-    propeller: &Propeller,
-    request: &MapRequest,
-    progress: bool,
-) -> Result<MapRun> {
-    let r = request;
-    let altitude = super::point::altitude(r.altitude.as_ref())?;
-    let rpm = r
-        .rpm
-        .ok_or_else(|| InputError::field("--rpm", "give the rotational speed [rev/min]".into()))?;
-    if !(rpm > 0.0 && rpm.is_finite()) {
-        return Err(InputError::field("--rpm", format!("{rpm} must be positive")).into());
-    }
-    at_most_one(&[
-        ("--advance-ratio", r.advance_ratio.is_some()),
-        ("--speed", r.speed.is_some()),
-    ])?;
-    at_most_one(&[
-        ("--pitch", !r.pitch.is_empty()),
-        ("--pitch-range", r.pitch_range.is_some()),
-    ])?;
-    let n_d = rpm / 60.0 * propeller.diameter;
-    let advance_ratios = match (&r.advance_ratio, &r.speed) {
-        (Some(j), _) => range("--advance-ratio", j, None)?,
-        (None, Some(v)) => range("--speed", v, Some(Kind::Speed))?
-            .into_iter()
-            .map(|v| v / n_d)
-            .collect(),
-        (None, None) => {
-            return Err(InputError::field(
-                "--advance-ratio",
-                "give the advance ratios (e.g. --advance-ratio 0.2..2.4:23) or the airspeeds (--speed 60kt..320kt:27)".into(),
-            )
-            .into());
-        }
-    };
-    if let Some(bad) = advance_ratios.iter().find(|&&j| j < 0.0 || j.is_nan()) {
-        return Err(InputError::field(
-            "--advance-ratio",
-            format!("{bad} must be zero (static) or positive"),
-        )
-        .into());
-    }
-    let pitches = match (&r.pitch_range, r.pitch.as_slice()) {
-        (Some(range_text), _) => range("--pitch-range", range_text, Some(Kind::Angle))?,
-        (None, []) => vec![propeller.blade_angle(0.75).ok_or_else(|| {
-            InputError::field(
-                "propeller.span.beta",
-                "the map flies the file's blade: give its blade angles".into(),
-            )
-        })?],
-        (None, given) => given
-            .iter()
-            .map(|p| Ok(p.value("--pitch", Kind::Angle)?))
-            .collect::<Result<_>>()?,
-    };
-    if let Some(bad) = pitches
-        .iter()
-        .find(|p| p.abs() >= std::f64::consts::FRAC_PI_2)
-    {
-        return Err(InputError::field(
-            "--pitch",
-            format!("{} deg must be within +-90 deg", bad.to_degrees()),
-        )
-        .into());
-    }
-    let options = r.model.options()?;
-    let at = MapCondition { rpm, altitude };
-    let bar = super::study::progress_bar(if progress { advance_ratios.len() } else { 0 });
-    bar.set_message("advance ratios");
-    let points = crate::map::map_with_progress(
-        propeller,
-        None,
-        &advance_ratios,
-        &pitches,
-        at,
-        &options,
-        &|| bar.inc(1),
-    );
-    bar.finish_and_clear();
-    let points = points?;
-    Ok(MapRun {
-        title: format!(
-            "{}: off-design map at {} rpm, {} m ({} wake)",
-            propeller.name,
-            table::short_number(rpm, 6),
-            table::short_number(altitude, 6),
-            options.wake
-        ),
-        propeller: propeller.name.clone(),
-        rpm,
-        altitude_m: altitude,
-        wake: options.wake.name(),
-        points,
-    })
-}
 
 /// `polar`: the station, where the section is taken (a condition, or a Reynolds and Mach
 /// number; with neither, the section's reference Reynolds number at Mach 0), the angles of
