@@ -29,7 +29,7 @@ pub mod wake;
 
 pub use blade::{Blade, Coefficients, Regime};
 pub use condition::Condition;
-pub use pitch::PitchTarget;
+pub use pitch::{PitchStep, PitchTarget};
 pub use station::{LiftSensitivities, Station, StationState};
 pub use wake::Wake;
 
@@ -341,12 +341,26 @@ impl StripModel {
         beta: &[f64],
         shift: f64,
     ) -> (Coefficients, Coefficients) {
+        self.coefficients_slopes_lifts(beta, shift, None)
+    }
+
+    /// [`coefficients_and_slopes`](Self::coefficients_and_slopes), writing each
+    /// station's lift coefficient into `lifts` where given.
+    pub fn coefficients_slopes_lifts(
+        &self,
+        beta: &[f64],
+        shift: f64,
+        mut lifts: Option<&mut [f64]>,
+    ) -> (Coefficients, Coefficients) {
         let (mut c, mut d) = (
             Coefficients { ct: 0.0, cp: 0.0 },
             Coefficients { ct: 0.0, cp: 0.0 },
         );
-        for (s, b) in self.stations.iter().zip(beta) {
+        for (i, (s, b)) in self.stations.iter().zip(beta).enumerate() {
             let cl = s.lift_at_blade_angle(b + shift);
+            if let Some(out) = lifts.as_deref_mut() {
+                out[i] = cl;
+            }
             let l = s.lift_sensitivities(cl);
             let k = s.quadrature_weight * s.lift_per_blade_angle(cl);
             c.ct += s.quadrature_weight * l.tc;

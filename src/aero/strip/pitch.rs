@@ -19,6 +19,14 @@ fn thrusts(target: PitchTarget, ct: f64) -> bool {
     ct > 0.0 || (target == PitchTarget::ThrustCoefficient(0.0) && ct.abs() <= 1e-15)
 }
 
+/// One Newton step on the collective (`StripModel::collective_step`): whether the shift it
+/// was taken from meets the target, and the shift to try next.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PitchStep {
+    pub met: bool,
+    pub next: f64,
+}
+
 /// Largest collective shift tried when solving for a pitch [deg].
 const PITCH_REACH_DEG: f64 = 45.0;
 
@@ -52,6 +60,43 @@ impl StripModel {
 
     /// Newton's method from `guess`, which is the answer as it stands when
     /// `accept_guess` and it meets the target.
+    /// One step of Newton's method on the collective, for a solve joined with an outer
+    /// iteration (a settling wake, `settle::settled_shift`): `blade` evaluated at `shift`,
+    /// its stations' lift coefficients written into `lifts`, and whether `shift` meets
+    /// `target` there to the tolerance of
+    /// [`collective_shift_near`](Self::collective_shift_near) (1e-12 relative, with
+    /// positive thrust), with the next shift to try (`shift` itself where it meets it; else
+    /// a Newton step of at most 0.05 rad). `None` where the slope is not positive (the
+    /// caller then solves the pitch in full).
+    pub fn collective_step(
+        &self,
+        blade: &Blade,
+        target: PitchTarget,
+        shift: f64,
+        lifts: &mut [f64],
+    ) -> Option<PitchStep> {
+        let goal = match target {
+            PitchTarget::BladeAngle75(_) => return None,
+            PitchTarget::PowerCoefficient(v) | PitchTarget::ThrustCoefficient(v) => v,
+        };
+        let pick = |c: &Coefficients| match target {
+            PitchTarget::PowerCoefficient(_) => c.cp,
+            _ => c.ct,
+        };
+        let (c, d) = self.coefficients_slopes_lifts(&blade.beta, shift, Some(lifts));
+        let (f, df) = (pick(&c) - goal, pick(&d));
+        if thrusts(target, c.ct) && f.abs() <= 1e-12 * goal.abs().max(1e-3) {
+            return Some(PitchStep {
+                met: true,
+                next: shift,
+            });
+        }
+        (df > 0.0).then(|| PitchStep {
+            met: false,
+            next: shift - (f / df).clamp(-0.05, 0.05),
+        })
+    }
+
     fn newton_shift(
         &self,
         blade: &Blade,

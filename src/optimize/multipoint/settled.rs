@@ -36,6 +36,7 @@ fn settled<T: Clone>(
             Ok::<T, OptimizeError>(t)
         },
         lifts,
+        |_| true,
     )?;
     Ok(result)
 }

@@ -28,6 +28,7 @@ pub(super) fn bracketed<T, E: From<StripError>>(
     st: &mut Settling,
     solve: &mut impl FnMut(&[&StripModel]) -> Result<T, E>,
     lifts: &impl Fn(&T, usize, &StripModel) -> Vec<f64>,
+    done: &impl Fn(&T) -> bool,
 ) -> Result<Option<(StripModel, T)>, E> {
     let mut speeds = st.speeds.clone();
     let mut failure: Option<E> = None;
@@ -65,7 +66,7 @@ pub(super) fn bracketed<T, E: From<StripError>>(
             for (r, b) in speeds.iter_mut().zip(&before) {
                 *r = b + RELAXATION * (*r - b);
             }
-            if moved <= SETTLED && !held {
+            if moved <= SETTLED && !held && done(&t) {
                 let r = shed - l;
                 if best.as_ref().is_none_or(|b| r.abs() < b.1.abs()) {
                     best = Some((l, r, frozen, t));

@@ -28,6 +28,12 @@ const SETTLED: f64 = 1e-10;
 /// (`condition::MIN_ADVANCE_RATIO`, `J/pi < 0.02`): a propeller near static settles its
 /// wake from the induced velocity alone, some 0.03 to 0.1 (`docs/model.md` §4d).
 pub const START_NEAR_STATIC: f64 = 0.05;
+/// Newton steps on the collective per wake iteration of `StripModel::settled_shift`, after
+/// the first frozen wake's full solve: the shift is then within the square of the wake's
+/// last move of its own solution, and the two converge together (measured on the ISR
+/// patrol: one step 911 M instructions, two 885 M, against 969 M solving the pitch in full
+/// at every wake iteration).
+const JOINED_STEPS: usize = 2;
 
 /// Where a displaced wake stands: its advance ratio `l_w` and its stations' section
 /// speeds `W/V0`. A settled wake's is the start of a nearby solve's (the next step of a
@@ -129,11 +135,29 @@ impl StripModel {
     pub fn settle_wake<T, E: From<StripError>>(
         &self,
         start: Option<&WakeState>,
-        mut solve: impl FnMut(&StripModel) -> Result<T, E>,
+        solve: impl FnMut(&StripModel) -> Result<T, E>,
         lifts: impl Fn(&T, &StripModel) -> Vec<f64>,
     ) -> Result<(Cow<'_, StripModel>, T), E> {
-        let (mut models, t) =
-            settle_wakes(&[self], &[start], |m| solve(m[0]), |t, _, m| lifts(t, m))?;
+        self.settle_wake_until(start, solve, lifts, |_| true)
+    }
+
+    /// [`settle_wake`](Self::settle_wake) whose solve is itself iterated alongside the
+    /// wake: settled only where `done(result)` too (the solve converged at the last
+    /// frozen model).
+    pub fn settle_wake_until<T, E: From<StripError>>(
+        &self,
+        start: Option<&WakeState>,
+        mut solve: impl FnMut(&StripModel) -> Result<T, E>,
+        lifts: impl Fn(&T, &StripModel) -> Vec<f64>,
+        done: impl Fn(&T) -> bool,
+    ) -> Result<(Cow<'_, StripModel>, T), E> {
+        let (mut models, t) = settle_wakes(
+            &[self],
+            &[start],
+            |m| solve(m[0]),
+            |t, _, m| lifts(t, m),
+            done,
+        )?;
         Ok((models.swap_remove(0), t))
     }
 
@@ -158,17 +182,51 @@ impl StripModel {
         guess: Option<f64>,
         start: Option<&WakeState>,
     ) -> Result<(Cow<'_, StripModel>, f64), StripError> {
-        // Each wake iteration's shift from the last one's (the wakes move less each time).
-        let mut guess = guess;
+        // The first frozen wake's shift solved; after it, the shift and the wake iterated
+        // together, one Newton step on the shift per wake iteration from the last one's
+        // (`collective_step`): settled where the wake has and the shift meets the target at
+        // the last frozen model.
+        // The last frozen wake's shift.
+        let mut next: Option<f64> = None;
         let shift_at = |m: &StripModel| {
-            let shift = match guess {
-                Some(g) => m.collective_shift_near(blade, target, g),
-                None => m.collective_shift(blade, target),
-            }?;
-            guess = Some(shift);
-            Ok::<_, StripError>(shift)
+            let mut lifts = vec![0.0; m.stations.len()];
+            // At most JOINED_STEPS Newton steps at each later frozen wake: the wake
+            // follows the shift they reach (its lifts solved again) or the shift that met
+            // the target (the step's own lifts).
+            if let Some(mut shift) = next {
+                let mut stepped = true;
+                for _ in 0..JOINED_STEPS {
+                    match m.collective_step(blade, target, shift, &mut lifts) {
+                        Some(step) if step.met => {
+                            next = Some(shift);
+                            return Ok((shift, true, lifts));
+                        }
+                        Some(step) => shift = step.next,
+                        None => {
+                            stepped = false;
+                            break;
+                        }
+                    }
+                }
+                if stepped {
+                    next = Some(shift);
+                    return Ok((shift, false, m.lifts(&blade.beta, shift)));
+                }
+            }
+            let shift = match next.or(guess) {
+                Some(g) => m.collective_shift_near(blade, target, g)?,
+                None => m.collective_shift(blade, target)?,
+            };
+            next = Some(shift);
+            Ok::<_, StripError>((shift, true, m.lifts(&blade.beta, shift)))
         };
-        self.settle_wake(start, shift_at, |&shift, m| m.lifts(&blade.beta, shift))
+        self.settle_wake_until(
+            start,
+            shift_at,
+            |(_, _, lifts), _| lifts.clone(),
+            |&(_, met, _)| met,
+        )
+        .map(|(m, (shift, _, _))| (m, shift))
     }
 
     /// The model at the wake that blade angles `beta` turned by `shift` settle (the
@@ -187,12 +245,14 @@ impl StripModel {
 /// model's wake settled by its own loading: `lifts(t, k, model)` gives the lift
 /// coefficient at every station of model `k` in `solve`'s result `t`. For light models,
 /// `solve` once on them as they are (`lifts` is not called); displaced ones are iterated
-/// together until every wake has settled ([`StripModel::settle_wake`] for one).
+/// together until every wake has settled and `done(t)` ([`StripModel::settle_wake`] for
+/// one).
 pub fn settle_wakes<'a, T, E: From<StripError>>(
     models: &[&'a StripModel],
     starts: &[Option<&WakeState>],
     mut solve: impl FnMut(&[&StripModel]) -> Result<T, E>,
     lifts: impl Fn(&T, usize, &StripModel) -> Vec<f64>,
+    done: impl Fn(&T) -> bool,
 ) -> Result<(Vec<Cow<'a, StripModel>>, T), E> {
     if models.iter().all(|m| m.options.wake == Wake::Light) {
         let t = solve(models)?;
@@ -238,14 +298,14 @@ pub fn settle_wakes<'a, T, E: From<StripError>>(
             settled &= st.settled(next, moved);
             st.l = next;
         }
-        if settled {
+        if settled && done(&t) {
             return Ok((frozen.into_iter().map(Cow::Owned).collect(), t));
         }
     }
     // One displaced wake whose joint iteration did not settle: its root bracketed.
     if let ([m], [st]) = (models, states.as_mut_slice())
         && m.options.wake == Wake::Displaced
-        && let Some((frozen, t)) = bracketed(m, st, &mut solve, &lifts)?
+        && let Some((frozen, t)) = bracketed(m, st, &mut solve, &lifts, &done)?
     {
         return Ok((vec![Cow::Owned(frozen)], t));
     }
