@@ -62,27 +62,8 @@ pub struct MapError {
 /// file's blade) over `advance_ratios` at each collective `pitches` [rad, beta_0.75], rows
 /// ordered by pitch, then advance ratio. Advance ratios are computed in parallel, each with
 /// its own strip model (the tip-loss factors depend on J).
+/// `done` is called as each advance ratio's column is finished (a progress bar).
 pub fn map(
-    propeller: &Propeller,
-    blade: Option<&Blade>,
-    advance_ratios: &[f64],
-    pitches: &[f64],
-    at: MapCondition,
-    options: &ModelOptions,
-) -> Result<Vec<MapPoint>, MapError> {
-    map_with_progress(
-        propeller,
-        blade,
-        advance_ratios,
-        pitches,
-        at,
-        options,
-        &|| {},
-    )
-}
-
-/// [`map`], calling `done` as each advance ratio's column is finished (a progress bar).
-pub fn map_with_progress(
     propeller: &Propeller,
     blade: Option<&Blade>,
     advance_ratios: &[f64],

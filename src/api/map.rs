@@ -146,7 +146,7 @@ pub fn map_with_progress(
     let at = MapCondition { rpm, altitude };
     let bar = super::study::progress_bar(if progress { advance_ratios.len() } else { 0 });
     bar.set_message("advance ratios");
-    let points = crate::map::map_with_progress(
+    let points = crate::map::map(
         propeller,
         None,
         &advance_ratios,

@@ -96,8 +96,16 @@ pub fn of_blades(
                         .collect();
                     js.sort_by(f64::total_cmp);
                     js.dedup();
-                    map::map(propeller, Some(blade), &js, &at_pitches, *at, options)
-                        .map_err(|e| e.to_string())
+                    map::map(
+                        propeller,
+                        Some(blade),
+                        &js,
+                        &at_pitches,
+                        *at,
+                        options,
+                        &|| {},
+                    )
+                    .map_err(|e| e.to_string())
                 })
                 .collect::<Result<Vec<Vec<MapPoint>>, String>>()
                 .map(|sets| sets.concat());

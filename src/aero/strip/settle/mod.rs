@@ -186,14 +186,21 @@ impl StripModel {
         // together, one Newton step on the shift per wake iteration from the last one's
         // (`collective_step`): settled where the wake has and the shift meets the target at
         // the last frozen model.
+        if self.options.wake == Wake::Light {
+            let shift = match guess {
+                Some(g) => self.collective_shift_near(blade, target, g)?,
+                None => self.collective_shift(blade, target)?,
+            };
+            return Ok((Cow::Borrowed(self), shift));
+        }
         // The last frozen wake's shift.
         let mut next: Option<f64> = None;
         let shift_at = |m: &StripModel| {
-            let mut lifts = vec![0.0; m.stations.len()];
             // At most JOINED_STEPS Newton steps at each later frozen wake: the wake
             // follows the shift they reach (its lifts solved again) or the shift that met
             // the target (the step's own lifts).
             if let Some(mut shift) = next {
+                let mut lifts = vec![0.0; m.stations.len()];
                 let mut stepped = true;
                 for _ in 0..JOINED_STEPS {
                     match m.collective_step(blade, target, shift, &mut lifts) {
