@@ -29,14 +29,60 @@ pub enum Error {
     Report(#[from] crate::report::ReportError),
 }
 
-impl Error {
-    /// The process exit code: 1 for an I/O fault while writing results, 2 for anything
-    /// that the user's input or the physics of the case causes.
-    pub fn exit_code(&self) -> i32 {
+/// What an error means, whichever layer raised it: each front end takes its exit code and
+/// its exception class from it (issue 38, item 4).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ErrorKind {
+    /// A missing, malformed or out-of-range field or value.
+    BadInput,
+    /// A well-formed case the model or the aircraft cannot fly (a supersonic section, an
+    /// unreachable target, more power than the engine gives).
+    Infeasible,
+    /// An iteration that did not settle (a displaced wake), refused rather than reported.
+    NotConverged,
+    /// Writing the results failed.
+    Io,
+    /// A fault of the program itself.
+    Internal,
+}
+
+impl ErrorKind {
+    /// The process exit code: 2 for bad input and infeasible cases (and an iteration that
+    /// did not settle: the case's own), 1 for I/O and internal faults.
+    pub fn exit_code(self) -> i32 {
         match self {
-            Error::Report(e) if e.is_io_fault() => 1,
-            _ => 2,
+            ErrorKind::BadInput | ErrorKind::Infeasible | ErrorKind::NotConverged => 2,
+            ErrorKind::Io | ErrorKind::Internal => 1,
         }
+    }
+}
+
+impl Error {
+    /// What the error means ([`ErrorKind`]).
+    pub fn kind(&self) -> ErrorKind {
+        match self {
+            Error::Input(_) | Error::Altitude(_) => ErrorKind::BadInput,
+            Error::Goldstein(e) => crate::aero::goldstein::kind(e),
+            Error::Strip(e) => e.kind(),
+            Error::Optimize(e) => e.kind(),
+            Error::Mission(e) => e.kind(),
+            Error::Sweep(_) => ErrorKind::BadInput,
+            Error::Paper(e) => match e {
+                crate::paper::PaperError::Data(_) => ErrorKind::BadInput,
+                crate::paper::PaperError::Strip { source, .. } => source.kind(),
+                crate::paper::PaperError::Optimize { source, .. } => source.kind(),
+            },
+            Error::Map(e) => e.source.kind(),
+            Error::Report(e) if e.is_io_fault() => ErrorKind::Io,
+            // A request the report layer refuses (`--out` naming a folder proptrade did
+            // not write).
+            Error::Report(_) => ErrorKind::BadInput,
+        }
+    }
+
+    /// The process exit code, from the error's kind ([`ErrorKind::exit_code`]).
+    pub fn exit_code(&self) -> i32 {
+        self.kind().exit_code()
     }
 }
 

@@ -42,5 +42,5 @@ pub mod report;
 pub mod sweep;
 pub mod units;
 
-pub use error::{Error, Result};
+pub use error::{Error, ErrorKind, Result};
 pub use input::InputError;

@@ -8,8 +8,11 @@ that ``--format json`` prints (``result.data``) beside its tables as polars Data
 Quantities are unit strings as in the input files (``"300 kt"``, ``"850 hp"``,
 ``"15000 ft"``, ``"26 deg"``) or plain numbers in SI units (m, m/s, W, N, rad). Options are
 their words (``tip_loss="prandtl"``, ``wake="light"``). A keyword left out takes the
-command line's default. Errors raise :class:`InputError` (bad input; the message names
-the field) or :class:`Error` (anything else the engine refuses).
+command line's default. Errors raise by their kind, each a :class:`Error`:
+:class:`InputError` (bad input, also a ``ValueError``; the message names the field, as the
+keyword it is given by), :class:`InfeasibleError` (a case the model or the aircraft cannot
+fly) and :class:`ConvergenceError` (an iteration that did not settle); :class:`Error`
+itself for a file that cannot be written.
 
 >>> import proptrade
 >>> study = proptrade.Mission.from_toml("missions/tbm850-loiter-dash.toml").run()
@@ -27,11 +30,13 @@ from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
 import polars as pl
 
 from . import _native
-from ._native import Error, InputError
+from ._native import ConvergenceError, Error, InfeasibleError, InputError
 
 __all__ = [
     "Error",
     "InputError",
+    "InfeasibleError",
+    "ConvergenceError",
     "Propeller",
     "Mission",
     "Study",
@@ -68,6 +73,20 @@ def _model(tip_loss, compressibility, stations, wake) -> Dict[str, Any]:
 
 def _source_of_file(path: PathLike) -> tuple:
     return ("file", os.fspath(path), "", "")
+
+
+def _source_of(value: Any, argument: str, kind: type) -> tuple:
+    """The source of a ``Propeller`` or ``Mission`` argument: the object's own, or the
+    file at a path (``str`` or ``os.PathLike``); anything else is a ``TypeError`` that
+    names the argument."""
+    if isinstance(value, kind):
+        return value._source
+    if isinstance(value, (str, os.PathLike)):
+        return _source_of_file(value)
+    raise TypeError(
+        f"{argument} must be a proptrade.{kind.__name__} or the path of its file, "
+        f"not {type(value).__name__}"
+    )
 
 
 def _source_of_table(table: Mapping[str, Any], base: PathLike, name: str) -> tuple:
@@ -218,7 +237,7 @@ class Propeller:
 
 
 def analyze(
-    propeller: Propeller,
+    propeller: Union["Propeller", PathLike],
     *,
     rpm: float,
     advance_ratio: Optional[float] = None,
@@ -255,12 +274,12 @@ def analyze(
         thrust_coefficient=thrust_coefficient,
         **_model(tip_loss, compressibility, stations, wake),
     )
-    data, table = _native.analyze(propeller._source, request)
+    data, table = _native.analyze(_source_of(propeller, "propeller", Propeller), request)
     return Analysis(json.loads(data), _frame(table))
 
 
 def optimize(
-    propeller: Propeller,
+    propeller: Union["Propeller", PathLike],
     *,
     rpm: float,
     advance_ratio: Optional[float] = None,
@@ -298,12 +317,12 @@ def optimize(
         lock_multiplier=lock_multiplier,
         **_model(tip_loss, compressibility, stations, wake),
     )
-    data, table, blade = _native.optimize(propeller._source, request)
+    data, table, blade = _native.optimize(_source_of(propeller, "propeller", Propeller), request)
     return Optimum(json.loads(data), _frame(table), blade)
 
 
 def map(
-    propeller: Propeller,
+    propeller: Union["Propeller", PathLike],
     *,
     rpm: float,
     advance_ratio: Optional[str] = None,
@@ -336,13 +355,15 @@ def map(
         **_model(tip_loss, compressibility, stations, wake),
     )
     data, table, _ = _native.map(
-        propeller._source, request, os.fspath(out) if out is not None else None
+        _source_of(propeller, "propeller", Propeller),
+        request,
+        os.fspath(out) if out is not None else None,
     )
     return Result(json.loads(data), _frame(table))
 
 
 def polar(
-    propeller: Propeller,
+    propeller: Union["Propeller", PathLike],
     *,
     x: float = 0.75,
     rpm: Optional[float] = None,
@@ -381,7 +402,9 @@ def polar(
         flap_drag_factor=flap_drag_factor,
     )
     data, table, _ = _native.polar(
-        propeller._source, request, os.fspath(out) if out is not None else None
+        _source_of(propeller, "propeller", Propeller),
+        request,
+        os.fspath(out) if out is not None else None,
     )
     return Result(json.loads(data), _frame(table))
 
@@ -503,7 +526,7 @@ class Mission:
 
 
 def sweep(
-    mission: Mission,
+    mission: Union["Mission", PathLike],
     vary: Mapping[str, str],
     *,
     threads: Optional[int] = None,
@@ -529,7 +552,10 @@ def sweep(
         **_model(tip_loss, compressibility, stations, wake),
     )
     _, table, _ = _native.sweep(
-        mission._source, request, os.fspath(out) if out is not None else None, progress
+        _source_of(mission, "mission", Mission),
+        request,
+        os.fspath(out) if out is not None else None,
+        progress,
     )
     return _frame(table)
 

@@ -13,6 +13,8 @@ import polars as pl
 
 from ._native import Error as Error
 from ._native import InputError as InputError
+from ._native import InfeasibleError as InfeasibleError
+from ._native import ConvergenceError as ConvergenceError
 
 Quantity = Union[str, float, int]
 PathLike = Union[str, os.PathLike[str]]
@@ -71,7 +73,7 @@ class Propeller:
     def polar(self, **kwargs: Any) -> Result: ...
 
 def analyze(
-    propeller: Propeller,
+    propeller: Union[Propeller, PathLike],
     *,
     rpm: float,
     advance_ratio: Optional[float] = ...,
@@ -88,7 +90,7 @@ def analyze(
     wake: Optional[str] = ...,
 ) -> Analysis: ...
 def optimize(
-    propeller: Propeller,
+    propeller: Union[Propeller, PathLike],
     *,
     rpm: float,
     advance_ratio: Optional[float] = ...,
@@ -107,7 +109,7 @@ def optimize(
     wake: Optional[str] = ...,
 ) -> Optimum: ...
 def map(
-    propeller: Propeller,
+    propeller: Union[Propeller, PathLike],
     *,
     rpm: float,
     advance_ratio: Optional[str] = ...,
@@ -122,7 +124,7 @@ def map(
     out: Optional[PathLike] = ...,
 ) -> Result: ...
 def polar(
-    propeller: Propeller,
+    propeller: Union[Propeller, PathLike],
     *,
     x: float = ...,
     rpm: Optional[float] = ...,
@@ -180,7 +182,7 @@ class Mission:
     def sweep(self, vary: Mapping[str, str], **kwargs: Any) -> pl.DataFrame: ...
 
 def sweep(
-    mission: Mission,
+    mission: Union[Mission, PathLike],
     vary: Mapping[str, str],
     *,
     threads: Optional[int] = ...,

@@ -11,9 +11,15 @@ class Error(Exception):
     """An error of proptrade: an infeasible target, a case the model cannot fly, a file
     that cannot be written."""
 
-class InputError(Error):
+class InputError(Error, ValueError):
     """Bad input: a missing or malformed field, a value out of range; the message names
-    the field."""
+    the field (as the keyword it is given by)."""
+
+class InfeasibleError(Error):
+    """A well-formed case the model or the aircraft cannot fly."""
+
+class ConvergenceError(Error):
+    """An iteration that did not settle (a displaced wake), refused rather than reported."""
 
 class Study:
     def json(self) -> str: ...

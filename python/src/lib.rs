@@ -21,20 +21,95 @@ create_exception!(
     PyException,
     "An error of proptrade: an infeasible target, a case the model cannot fly, a file that cannot be written."
 );
-create_exception!(
-    _native,
-    InputError,
-    Error,
-    "Bad input: a missing or malformed field, a value out of range; the message names the field."
-);
 
-/// A library error as a Python exception.
-fn raise(e: proptrade::Error) -> PyErr {
-    let message = e.to_string();
-    match e {
-        proptrade::Error::Input(_) | proptrade::Error::Altitude(_) => InputError::new_err(message),
-        _ => Error::new_err(message),
+/// The exception classes under `Error`, one per kind of error (`proptrade::ErrorKind`),
+/// defined in Python at the module's start so that `InputError` is also a `ValueError`.
+static KINDS: pyo3::sync::PyOnceLock<[Py<pyo3::types::PyType>; 3]> = pyo3::sync::PyOnceLock::new();
+
+/// The Python source of the kinds' classes (`Error` given).
+const KIND_CLASSES: &std::ffi::CStr = c"
+class InputError(Error, ValueError):
+    'Bad input: a missing or malformed field, a value out of range; the message names the field (as the keyword it is given by).'
+
+class InfeasibleError(Error):
+    'A well-formed case the model or the aircraft cannot fly: a supersonic section, a target no blade reaches, more power than the engine gives.'
+
+class ConvergenceError(Error):
+    'An iteration that did not settle (a displaced wake), refused rather than reported.'
+";
+
+/// Defines the kinds' classes (once) and returns them: input, infeasible, convergence.
+fn kinds(py: Python<'_>) -> PyResult<&[Py<pyo3::types::PyType>; 3]> {
+    KINDS.get_or_try_init(py, || {
+        let ns = pyo3::types::PyDict::new(py);
+        ns.set_item("Error", py.get_type::<Error>())?;
+        ns.set_item("__name__", "proptrade._native")?;
+        py.run(KIND_CLASSES, Some(&ns), Some(&ns))?;
+        let class = |name: &str| -> PyResult<Py<pyo3::types::PyType>> {
+            Ok(ns
+                .get_item(name)?
+                .ok_or_else(|| PyException::new_err(format!("{name} not defined")))?
+                .cast_into::<pyo3::types::PyType>()?
+                .unbind())
+        };
+        Ok([
+            class("InputError")?,
+            class("InfeasibleError")?,
+            class("ConvergenceError")?,
+        ])
+    })
+}
+
+/// The library's messages name a request's options as the command line spells them; in
+/// Python, as the keywords: `--some-flag: ...` (the field of an input error) becomes
+/// `some_flag: ...`, and `--some-flag value` in a hint `some_flag=value`.
+fn as_keywords(message: &str) -> String {
+    let mut out = String::with_capacity(message.len());
+    let mut rest = message;
+    while let Some(at) = rest.find("--") {
+        let (before, flag) = rest.split_at(at);
+        out.push_str(before);
+        let name_len = flag[2..]
+            .find(|c: char| !(c.is_ascii_alphanumeric() || c == '-'))
+            .unwrap_or(flag.len() - 2);
+        let name = &flag[2..2 + name_len];
+        if name.is_empty() || !name.starts_with(|c: char| c.is_ascii_lowercase()) {
+            out.push_str("--");
+            rest = &flag[2..];
+            continue;
+        }
+        out.push_str(&name.replace('-', "_"));
+        rest = &flag[2 + name_len..];
+        if let Some(value) = rest.strip_prefix(' ')
+            && value.starts_with(|c: char| c.is_ascii_alphanumeric())
+        {
+            out.push('=');
+            rest = value;
+        } else if !rest.starts_with(':') {
+            out.push('=');
+        }
     }
+    out.push_str(rest);
+    out
+}
+
+/// A library error as a Python exception of its kind, its message in Python's terms.
+fn raise(e: proptrade::Error) -> PyErr {
+    use proptrade::ErrorKind;
+    let message = as_keywords(&e.to_string());
+    let kind = e.kind();
+    Python::attach(|py| {
+        let Ok([input, infeasible, convergence]) = kinds(py) else {
+            return Error::new_err(message);
+        };
+        let class = match kind {
+            ErrorKind::BadInput => input,
+            ErrorKind::Infeasible => infeasible,
+            ErrorKind::NotConverged => convergence,
+            ErrorKind::Io | ErrorKind::Internal => return Error::new_err(message),
+        };
+        PyErr::from_type(class.bind(py).clone(), message)
+    })
 }
 
 fn input(e: proptrade::InputError) -> PyErr {
@@ -293,7 +368,10 @@ fn merge(py: Python<'_>, out: PathBuf, parts: Vec<PathBuf>) -> PyResult<PathBuf>
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("Error", m.py().get_type::<Error>())?;
-    m.add("InputError", m.py().get_type::<InputError>())?;
+    let [input, infeasible, convergence] = kinds(m.py())?;
+    m.add("InputError", input.bind(m.py()))?;
+    m.add("InfeasibleError", infeasible.bind(m.py()))?;
+    m.add("ConvergenceError", convergence.bind(m.py()))?;
     m.add_class::<Study>()?;
     for f in [
         wrap_pyfunction!(propeller_info, m)?,
@@ -310,4 +388,29 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
         m.add_function(f)?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::as_keywords;
+
+    #[test]
+    fn flags_become_keywords() {
+        assert_eq!(
+            as_keywords("--rpm: -5 must be positive"),
+            "rpm: -5 must be positive"
+        );
+        assert_eq!(
+            as_keywords("try wake = \"light\" (--wake light)"),
+            "try wake = \"light\" (wake=light)"
+        );
+        assert_eq!(
+            as_keywords("ask for (--power, --power-coefficient)"),
+            "ask for (power=, power_coefficient=)"
+        );
+        assert_eq!(
+            as_keywords("a range -- not a flag"),
+            "a range -- not a flag"
+        );
+    }
 }

@@ -49,6 +49,17 @@ pub enum GoldsteinError {
     Singular(u32, f64),
 }
 
+/// What a Goldstein error means: too few blades is bad input; a wake pitch beyond the
+/// table is a condition the model does not fly; a singular system is the program's.
+pub fn kind(e: &GoldsteinError) -> crate::error::ErrorKind {
+    use crate::error::ErrorKind;
+    match e {
+        GoldsteinError::TooFewBlades(_) => ErrorKind::BadInput,
+        GoldsteinError::PitchOutOfRange(_) => ErrorKind::Infeasible,
+        GoldsteinError::Singular(..) => ErrorKind::Internal,
+    }
+}
+
 /// Goldstein's circulation for one `(B, l)`, sampled at the control points.
 #[derive(Debug, Clone)]
 pub struct GoldsteinSolution {

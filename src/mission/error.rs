@@ -29,6 +29,19 @@ pub enum MissionError {
 }
 
 impl MissionError {
+    /// What the error means (the kind of its source; a dash thrust below the induced
+    /// drag is infeasible).
+    pub fn kind(&self) -> crate::error::ErrorKind {
+        use crate::error::ErrorKind;
+        match self {
+            Self::Input(_) | Self::Altitude(_) => ErrorKind::BadInput,
+            Self::Strip(e) => e.kind(),
+            Self::Optimize(e) => e.kind(),
+            Self::NonPositiveCd0 { .. } => ErrorKind::Infeasible,
+            Self::Segment { source, .. } => source.kind(),
+        }
+    }
+
     /// This error, said of segment `segment`.
     pub fn in_segment(self, segment: &str) -> Self {
         MissionError::Segment {

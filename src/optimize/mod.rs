@@ -121,6 +121,31 @@ pub enum OptimizeError {
     Strip(#[from] StripError),
 }
 
+impl OptimizeError {
+    /// What the error means: a multiplier out of range is bad input; a target no
+    /// optimum reaches, infeasible; a solve that did not settle, not converged.
+    pub fn kind(&self) -> crate::error::ErrorKind {
+        use crate::error::ErrorKind;
+        match self {
+            Self::Multiplier(_) | Self::LockMultiplier(_) | Self::StaticEfficiency => {
+                ErrorKind::BadInput
+            }
+            Self::TargetMissed { .. }
+            | Self::NoStationOptimum { .. }
+            | Self::BladeAngleBeyond { .. }
+            | Self::Unreachable { .. }
+            | Self::FamilyJumps { .. }
+            | Self::UnreachableRequirement { .. }
+            | Self::NoThrust { .. }
+            | Self::NotPropulsive { .. }
+            | Self::EfficiencyBeyondFamily { .. }
+            | Self::NoCommonPitch => ErrorKind::Infeasible,
+            Self::NoEfficiencyOptimum { .. } | Self::EngineBound(_) => ErrorKind::NotConverged,
+            Self::Strip(e) => e.kind(),
+        }
+    }
+}
+
 /// What the twist is optimised for.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(tag = "mode", rename_all = "kebab-case")]

@@ -95,6 +95,25 @@ pub enum StripError {
 }
 
 impl StripError {
+    /// What the error means: a condition or a blade that is not valid input, one the
+    /// model cannot fly, or a wake that did not settle.
+    pub fn kind(&self) -> crate::error::ErrorKind {
+        use crate::error::ErrorKind;
+        match self {
+            Self::AdvanceRatio(_)
+            | Self::NearStatic { .. }
+            | Self::Rpm(_)
+            | Self::Stations(_)
+            | Self::NoBladeAngles
+            | Self::Altitude(_) => ErrorKind::BadInput,
+            Self::Supersonic { .. } | Self::Unreachable { .. } | Self::WakeBeyondRange { .. } => {
+                ErrorKind::Infeasible
+            }
+            Self::WakeNotSettled { .. } => ErrorKind::NotConverged,
+            Self::Goldstein(e) => super::goldstein::kind(e),
+        }
+    }
+
     /// Whether the error is a displaced wake that settles nowhere the model reaches (not
     /// settled, beyond the tip-loss model's pitches, or outside Goldstein's table): a
     /// condition's own failure, which a map marks as its row's and a multi-point design
