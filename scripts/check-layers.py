@@ -19,7 +19,7 @@ MAX_LINES = 500
 
 # Each top-level module's layer: a module may use only modules of its own or a lower layer.
 LAYERS = [
-    ["units", "numerics", "names", "parallel"],
+    ["units", "numerics", "names", "parallel", "error_kind"],
     ["atmosphere"],
     ["input"],
     ["propeller"],

@@ -28,6 +28,7 @@ pub mod analysis;
 pub mod api;
 pub mod atmosphere;
 pub mod error;
+pub mod error_kind;
 pub mod input;
 pub mod map;
 mod memo;

@@ -51,8 +51,8 @@ pub enum GoldsteinError {
 
 /// What a Goldstein error means: too few blades is bad input; a wake pitch beyond the
 /// table is a condition the model does not fly; a singular system is the program's.
-pub fn kind(e: &GoldsteinError) -> crate::error::ErrorKind {
-    use crate::error::ErrorKind;
+pub fn kind(e: &GoldsteinError) -> crate::error_kind::ErrorKind {
+    use crate::error_kind::ErrorKind;
     match e {
         GoldsteinError::TooFewBlades(_) => ErrorKind::BadInput,
         GoldsteinError::PitchOutOfRange(_) => ErrorKind::Infeasible,

@@ -31,8 +31,8 @@ pub enum MissionError {
 impl MissionError {
     /// What the error means (the kind of its source; a dash thrust below the induced
     /// drag is infeasible).
-    pub fn kind(&self) -> crate::error::ErrorKind {
-        use crate::error::ErrorKind;
+    pub fn kind(&self) -> crate::error_kind::ErrorKind {
+        use crate::error_kind::ErrorKind;
         match self {
             Self::Input(_) | Self::Altitude(_) => ErrorKind::BadInput,
             Self::Strip(e) => e.kind(),

@@ -124,8 +124,8 @@ pub enum OptimizeError {
 impl OptimizeError {
     /// What the error means: a multiplier out of range is bad input; a target no
     /// optimum reaches, infeasible; a solve that did not settle, not converged.
-    pub fn kind(&self) -> crate::error::ErrorKind {
-        use crate::error::ErrorKind;
+    pub fn kind(&self) -> crate::error_kind::ErrorKind {
+        use crate::error_kind::ErrorKind;
         match self {
             Self::Multiplier(_) | Self::LockMultiplier(_) | Self::StaticEfficiency => {
                 ErrorKind::BadInput

@@ -97,8 +97,8 @@ pub enum StripError {
 impl StripError {
     /// What the error means: a condition or a blade that is not valid input, one the
     /// model cannot fly, or a wake that did not settle.
-    pub fn kind(&self) -> crate::error::ErrorKind {
-        use crate::error::ErrorKind;
+    pub fn kind(&self) -> crate::error_kind::ErrorKind {
+        use crate::error_kind::ErrorKind;
         match self {
             Self::AdvanceRatio(_)
             | Self::NearStatic { .. }
