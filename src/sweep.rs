@@ -36,6 +36,22 @@ pub enum PointFailure {
     /// The mechanisms that the sweep varies could not be designed at the point.
     #[error("the mechanisms: {0}")]
     Mechanisms(String),
+    /// The engine failed at the point (a fault of the program, caught so that the sweep's
+    /// other points go on).
+    #[error("proptrade failed at this point (an internal fault; please report it): {0}")]
+    Internal(String),
+}
+
+/// `work`, a panic in it caught and returned as its message (a fault of the program at
+/// one point of a sweep is that point's failure, not the whole sweep's).
+pub fn guarded<T>(work: impl FnOnce() -> T) -> Result<T, String> {
+    std::panic::catch_unwind(std::panic::AssertUnwindSafe(work)).map_err(|payload| {
+        payload
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| payload.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "a panic without a message".into())
+    })
 }
 
 /// A shard `I/N` (1-based `I`).
@@ -305,8 +321,23 @@ pub struct SweepPoint {
 pub fn run_point(template: &Template, varies: &[Vary], index: usize, at: &[usize]) -> SweepPoint {
     let values: Vec<f64> = varies.iter().zip(at).map(|(v, &k)| v.values[k]).collect();
     let shown = varies.iter().zip(at).map(|(v, &k)| v.shown[k]).collect();
-    let result = template
-        .mission(varies, &values)
+    let result = guarded(|| point_result(template, varies, &values))
+        .unwrap_or_else(|message| Err(PointFailure::Internal(message)));
+    SweepPoint {
+        index,
+        shown,
+        result,
+    }
+}
+
+/// The study of one point with the varied fields at `values`.
+fn point_result(
+    template: &Template,
+    varies: &[Vary],
+    values: &[f64],
+) -> Result<PointResult, PointFailure> {
+    template
+        .mission(varies, values)
         .map_err(MissionError::from)
         .and_then(|m| study::run(&m))
         .map_err(PointFailure::from)
@@ -350,12 +381,7 @@ pub fn run_point(template: &Template, varies: &[Vary], index: usize, at: &[usize
                     .and_then(|p| p.break_even.as_ref().ok().map(|b| b.mass)),
                 mechanisms,
             })
-        });
-    SweepPoint {
-        index,
-        shown,
-        result,
-    }
+        })
 }
 
 /// Runs the points of `shard` (all points without one) in parallel on the current rayon
@@ -382,4 +408,23 @@ pub fn run(
             p
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::guarded;
+
+    /// A panic inside the guarded work comes back as its message, with either payload
+    /// type `panic!` makes (a literal, a formatted string); work that returns is returned.
+    #[test]
+    fn a_panic_becomes_its_message() {
+        let quiet = std::panic::take_hook();
+        std::panic::set_hook(Box::new(|_| {}));
+        let literal = guarded(|| -> u8 { panic!("a literal") });
+        let formatted = guarded(|| -> u8 { panic!("point {}", 7) });
+        std::panic::set_hook(quiet);
+        assert_eq!(literal, Err("a literal".to_string()));
+        assert_eq!(formatted, Err("point 7".to_string()));
+        assert_eq!(guarded(|| 3), Ok(3));
+    }
 }

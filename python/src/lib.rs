@@ -149,7 +149,14 @@ fn detached<T: Send>(
     py: Python<'_>,
     work: impl FnOnce() -> proptrade::Result<T> + Send,
 ) -> PyResult<T> {
-    py.detach(work).map_err(raise)
+    // A panic of the engine is an internal fault, raised as `proptrade.Error` (never
+    // pyo3's `PanicException`, which `except proptrade.Error` would not catch).
+    match py.detach(|| proptrade::sweep::guarded(work)) {
+        Ok(result) => result.map_err(raise),
+        Err(message) => Err(Error::new_err(format!(
+            "proptrade failed (an internal fault; please report it): {message}"
+        ))),
+    }
 }
 
 /// The propeller's name, blade count, diameter [m] and hub ratio, as JSON.
