@@ -9,6 +9,30 @@ use proptrade::mission::{file, study};
 use proptrade::optimize::{self, Objective};
 use proptrade::propeller::Propeller;
 
+/// The cases that reached a property's checks, per property, on this thread: a property
+/// that passes because the engine refused every case is a defect (`properties_reach_their_cases`).
+#[derive(Debug, Default, Clone, Copy)]
+struct Reached {
+    analysed: usize,
+    optimised: usize,
+    studied: usize,
+}
+
+thread_local! {
+    static REACHED: std::cell::Cell<Reached> = const {
+        std::cell::Cell::new(Reached { analysed: 0, optimised: 0, studied: 0 })
+    };
+}
+
+/// Counts one case that reached a property's checks.
+fn reached(which: fn(&mut Reached) -> &mut usize) {
+    REACHED.with(|r| {
+        let mut v = r.get();
+        *which(&mut v) += 1;
+        r.set(v);
+    });
+}
+
 /// A propeller file's text from drawn parameters (within the ranges the reader accepts).
 #[allow(clippy::too_many_arguments)]
 fn propeller_text(
@@ -91,6 +115,7 @@ fn check_analysis(p: &Propeller, j: f64, rpm: f64, altitude: f64) -> Result<(), 
     };
     let blade = m.table_blade().unwrap();
     let c = m.coefficients(&blade.beta, 0.0);
+    reached(|r| &mut r.analysed);
     prop_assert!(c.ct.is_finite() && c.cp.is_finite());
     if let Some(eta) = c.propulsive_efficiency(j) {
         prop_assert!(eta > 0.0 && eta < 1.0, "propulsive efficiency {}", eta);
@@ -107,6 +132,7 @@ fn check_optimum(p: &Propeller, j: f64, rpm: f64, altitude: f64) -> Result<(), T
     let Ok(d) = optimize::optimize(&m, Objective::MaxEfficiency) else {
         return Ok(());
     };
+    reached(|r| &mut r.optimised);
     let eta = d.coefficients.efficiency(j);
     prop_assert!(eta > 0.0 && eta < 1.0, "optimum efficiency {}", eta);
     for (st, (&cl, &beta)) in m.stations.iter().zip(d.lift.iter().zip(&d.blade.beta)) {
@@ -243,6 +269,7 @@ fn check_mission(
     let Ok(s) = study::run(&mission) else {
         return Ok(());
     };
+    reached(|r| &mut r.studied);
     for r in s.mechanisms.iter().flatten().flatten() {
         let limit = r.limit.unwrap_or(f64::INFINITY);
         for seg in &r.segments {
@@ -487,6 +514,61 @@ proptest! {
     ) {
         check_command_line(j, rpm, pitch, alt)?;
     }
+}
+
+/// The properties above reach most of their cases: over fixed-seed samples of the same
+/// draws, at least half of the random blades and conditions are analysed, a fifth
+/// optimised (the maximum-efficiency optimum exists and the optimiser finds it), and a third
+/// of the random missions studied to the end. A property passes vacuously where the
+/// engine refuses everything; these floors make that fail (issue 38, item 5).
+#[test]
+fn properties_reach_their_cases() {
+    use proptest::test_runner::{Config, RngAlgorithm, TestRng, TestRunner};
+    let runner = |cases: u32| {
+        TestRunner::new_with_rng(
+            Config::with_cases(cases),
+            TestRng::from_seed(RngAlgorithm::ChaCha, &[7; 32]),
+        )
+    };
+    REACHED.with(|r| r.set(Reached::default()));
+    let blades = 120;
+    runner(blades)
+        .run(
+            &(
+                propeller(),
+                0.05f64..4.0,
+                500.0f64..3000.0,
+                -1000.0f64..15000.0,
+            ),
+            |(p, j, rpm, alt)| {
+                check_analysis(&p, j, rpm, alt)?;
+                check_optimum(&p, j, rpm, alt)
+            },
+        )
+        .unwrap();
+    let missions = 24;
+    runner(missions)
+        .run(
+            &(
+                3000.0f64..12000.0,
+                100.0f64..400.0,
+                100.0f64..1500.0,
+                0.0f64..8.0,
+                0.0f64..25000.0,
+                0.0f64..12.0,
+            ),
+            |(w, v, hp, h, alt, limit)| check_mission(w, v, hp, h, alt, limit),
+        )
+        .unwrap();
+    let r = REACHED.with(|r| r.get());
+    let blades = blades as usize;
+    assert!(2 * r.analysed >= blades, "{r:?} of {blades} blades");
+    assert!(5 * r.optimised >= blades, "{r:?} of {blades} blades");
+    assert!(
+        3 * r.studied >= missions as usize,
+        "{r:?} of {missions} missions"
+    );
+    eprintln!("reached: {r:?} of {blades} blades and {missions} missions");
 }
 
 /// The larger sample (40,000 blades and conditions, 2,000 missions; about 20 seconds):
