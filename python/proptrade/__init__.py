@@ -48,6 +48,7 @@ __all__ = [
     "map",
     "polar",
     "goldstein",
+    "paper",
     "sweep",
     "merge",
 ]
@@ -558,6 +559,30 @@ def sweep(
         progress,
     )
     return _frame(table)
+
+
+def paper(
+    propeller: Union["Propeller", PathLike],
+    *,
+    data: Optional[PathLike] = None,
+    out: PathLike = "out/paper",
+    tip_loss: Optional[str] = None,
+    compressibility: Optional[str] = None,
+    stations: Optional[int] = None,
+    wake: Optional[str] = None,
+) -> Path:
+    """The paper's Table 2 conditions and Table 3 optima reproduced with ``propeller``, as
+    ``proptrade paper``: writes the report into ``out`` (a folder proptrade did not write
+    is refused) and returns the path of its ``paper.md``. ``data``: a folder with the
+    paper's tables (default: the copies built into proptrade). The paper's cases are
+    light-loading ones: ``wake`` may only be ``"light"``."""
+    request = _kwargs(
+        data=os.fspath(data) if data is not None else None,
+        out=os.fspath(out),
+        **_model(tip_loss, compressibility, stations, wake),
+    )
+    _summary, report = _native.paper(_source_of(propeller, "propeller", Propeller), request)
+    return Path(report)
 
 
 def merge(out: PathLike, parts: Sequence[PathLike]) -> Path:

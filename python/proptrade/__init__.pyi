@@ -194,4 +194,14 @@ def sweep(
     stations: Optional[int] = ...,
     wake: Optional[str] = ...,
 ) -> pl.DataFrame: ...
+def paper(
+    propeller: Union[Propeller, PathLike],
+    *,
+    data: Optional[PathLike] = ...,
+    out: PathLike = ...,
+    tip_loss: Optional[str] = ...,
+    compressibility: Optional[str] = ...,
+    stations: Optional[int] = ...,
+    wake: Optional[str] = ...,
+) -> Path: ...
 def merge(out: PathLike, parts: Sequence[PathLike]) -> Path: ...

@@ -268,6 +268,15 @@ fn polar<'py>(
     )
 }
 
+/// `paper`: (the summary, the path of the report's paper.md).
+#[pyfunction]
+fn paper(py: Python<'_>, src: SourceArg, kwargs: &str) -> PyResult<(String, PathBuf)> {
+    let src = source(&src)?;
+    let req: api::PaperRequest = request("paper", kwargs)?;
+    let run = detached(py, || api::paper(&src.propeller()?, &req))?;
+    Ok((run.summary, run.report))
+}
+
 /// `goldstein`: (JSON, table).
 #[pyfunction]
 fn goldstein<'py>(py: Python<'py>, kwargs: &str) -> PyResult<(String, Bound<'py, PyBytes>)> {
@@ -366,10 +375,7 @@ fn sweep<'py>(
 /// `merge`: the parts of a sharded sweep joined into `out`; the path of its sweep.csv.
 #[pyfunction]
 fn merge(py: Python<'_>, out: PathBuf, parts: Vec<PathBuf>) -> PyResult<PathBuf> {
-    detached(py, || {
-        let dir = proptrade::report::sweep_merge::merge(&parts, &out)?;
-        Ok(dir.join("sweep.csv"))
-    })
+    detached(py, || api::merge(&parts, &out))
 }
 
 #[pymodule]
@@ -388,6 +394,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(map, m)?,
         wrap_pyfunction!(polar, m)?,
         wrap_pyfunction!(goldstein, m)?,
+        wrap_pyfunction!(paper, m)?,
         wrap_pyfunction!(mission, m)?,
         wrap_pyfunction!(sweep, m)?,
         wrap_pyfunction!(merge, m)?,

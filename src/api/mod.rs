@@ -9,6 +9,7 @@
 //! a field that the command does not take is refused by name.
 
 mod map;
+mod paper;
 mod point;
 mod request;
 mod sections;
@@ -16,6 +17,7 @@ mod source;
 mod study;
 
 pub use map::{MapRequest, MapRun, map, map_with_progress};
+pub use paper::{PAPER_OUT, PaperRequest, PaperRun, merge, paper};
 pub use point::{
     Analysis, AnalyzeRequest, ConditionRequest, ModelRequest, ObjectiveRequest, OptimizeRequest,
     Optimum, PitchRequest, analyze, optimize,

@@ -20,8 +20,10 @@ pub fn run(cli: Cli) -> proptrade::Result<()> {
         args::Command::Mission(a) => commands::mission(&a)?,
         args::Command::Sweep(a) => commands::sweep(&a)?,
         args::Command::Merge(a) => {
-            let dir = proptrade::report::sweep_merge::merge(&a.parts, &a.out)?;
-            format!("wrote {}\n", dir.join("sweep.csv").display())
+            format!(
+                "wrote {}\n",
+                proptrade::api::merge(&a.parts, &a.out)?.display()
+            )
         }
     };
     emit(&text);
