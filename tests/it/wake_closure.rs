@@ -281,3 +281,55 @@ fn a_wake_beyond_the_tip_loss_range_is_refused_not_clamped() {
     );
     assert!(num(&v, "wake_advance_ratio") > 0.03, "{v}");
 }
+
+/// A settling wake started from a nearby settled one (the next fuel step's, a blade flown
+/// where another was designed) settles where it does from the light wake's `J/pi`: the
+/// same fixed point, reached another way (issue 37). The Beech blade re-pitched to a
+/// power at J = 0.9, from its own wake at J = 0.8 and 1.0 and from `J/pi`: the shifts agree
+/// to 1e-9 rad and the wake advance ratios to 1e-9 (the settling's 1e-10 on the residual
+/// and the pitch's 1e-12 on the target leave both far below that), and each start meets
+/// the target at the wake it returns to 1e-12, checked by its own evaluation.
+#[test]
+fn a_wake_started_nearby_settles_where_it_does_from_the_light_one() {
+    use proptrade::aero::strip::{Condition, ModelOptions, PitchTarget, StripModel, Wake};
+    use proptrade::propeller::Propeller;
+    let propeller = Propeller::load(&root().join("missions/props/beech1900d.toml")).unwrap();
+    let options = ModelOptions {
+        wake: Wake::Displaced,
+        ..ModelOptions::default()
+    };
+    let at = |j: f64| {
+        StripModel::new(
+            &propeller,
+            &Condition::new(j, 1700.0, 0.0).unwrap(),
+            &options,
+        )
+        .unwrap()
+    };
+    let model = at(0.9);
+    let blade = model.table_blade().unwrap();
+    let target = PitchTarget::PowerCoefficient(0.2);
+    let (cold, cold_shift) = model.settled_shift(&blade, target, None, None).unwrap();
+    for j in [0.8, 1.0] {
+        let near = at(j);
+        let (settled, _) = near.settled_shift(&blade, target, None, None).unwrap();
+        let start = settled.wake_state().expect("a displaced wake has a state");
+        let (warm, shift) = model
+            .settled_shift(&blade, target, Some(cold_shift + 0.01), Some(&start))
+            .unwrap();
+        assert!(
+            (shift - cold_shift).abs() < 1e-9,
+            "J = {j}: {shift} against {cold_shift}"
+        );
+        assert!(
+            (warm.wake_advance / cold.wake_advance - 1.0).abs() < 1e-9,
+            "J = {j}: {} against {}",
+            warm.wake_advance,
+            cold.wake_advance
+        );
+        let cp = warm.coefficients(&blade.beta, shift).cp;
+        assert!((cp / 0.2 - 1.0).abs() < 1e-12, "J = {j}: CP {cp}");
+    }
+    let cp = cold.coefficients(&blade.beta, cold_shift).cp;
+    assert!((cp / 0.2 - 1.0).abs() < 1e-12, "from J/pi: CP {cp}");
+}
