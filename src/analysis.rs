@@ -2,7 +2,9 @@
 //! `analyze` and `optimize` print (`docs/model.md` §5: `eta = J CT/CP`, `CQ = CP/(2 pi)`,
 //! `T = CT rho n^2 D^4`, `P = CP rho n^3 D^5`).
 
-use crate::aero::strip::{Blade, StripModel};
+use crate::aero::section::Compressibility;
+use crate::aero::strip::{Blade, Regime, StripModel, Wake};
+use crate::aero::tiploss::TipLoss;
 use crate::units::{HORSEPOWER, KNOT};
 use serde::Serialize;
 
@@ -53,17 +55,17 @@ pub struct BladePerformance {
     /// positive.
     pub figure_of_merit: Option<f64>,
     /// `propulsive`, `braking` (CT <= 0) or `windmilling` (CP <= 0).
-    pub regime: &'static str,
+    pub regime: Regime,
     /// Helical tip Mach number `n D sqrt(J^2 + pi^2)/a`.
     pub tip_mach: f64,
     pub thrust_n: f64,
     pub power_w: f64,
     pub power_hp: f64,
     pub beta75_deg: f64,
-    pub tip_loss: &'static str,
-    pub compressibility: &'static str,
+    pub tip_loss: TipLoss,
+    pub compressibility: Compressibility,
     /// `light` or `displaced` (`docs/model.md` §4d).
-    pub wake: &'static str,
+    pub wake: Wake,
     /// The wake's advance ratio `l_w` (`J/pi` for the light wake).
     pub wake_advance_ratio: f64,
     /// Where the result lies outside the model's comfort (see `aero::warning`).
@@ -113,15 +115,15 @@ impl BladePerformance {
             cq: c.cq(),
             efficiency: c.propulsive_efficiency(j),
             figure_of_merit: c.figure_of_merit().filter(|_| j <= NEAR_STATIC),
-            regime: c.regime().name(),
+            regime: c.regime(),
             tip_mach: cond.tip_mach(d),
             thrust_n: c.ct * cond.thrust_scale(d),
             power_w,
             power_hp: power_w / HORSEPOWER,
             beta75_deg: blade.beta_75.to_degrees(),
-            tip_loss: model.options.tip_loss.name(),
-            compressibility: model.options.compressibility.name(),
-            wake: model.options.wake.name(),
+            tip_loss: model.options.tip_loss,
+            compressibility: model.options.compressibility,
+            wake: model.options.wake,
             wake_advance_ratio: model.wake_advance,
             warnings: model
                 .warnings(&blade.beta, 0.0)

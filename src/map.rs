@@ -23,8 +23,8 @@ pub struct MapPoint {
     /// The static figure of merit `CT^1.5/(sqrt(pi/2) CP)` near static (`J <= 0.3`,
     /// `analysis::NEAR_STATIC`); `None` above, or unless CT and CP are positive.
     pub figure_of_merit: Option<f64>,
-    /// `propulsive`, `braking` or `windmilling`.
-    pub regime: &'static str,
+    /// The flown blade's regime, or why the point was not flown.
+    pub regime: PointRegime,
     /// Helical tip Mach number.
     pub tip_mach: f64,
     /// The condition: rotational speed [rev/min], geometric altitude [m], airspeed [m/s].
@@ -44,11 +44,39 @@ pub struct MapCondition {
     pub altitude: f64,
 }
 
-/// The regime of a map point whose helical tip is supersonic: not analysed.
-pub const SUPERSONIC_TIP: &str = "supersonic-tip";
-/// The regime of a map point whose displaced wake does not settle, or settles beyond the
-/// tip-loss model's pitches: not analysed, that row only (`docs/model.md` §4d).
-pub const UNSETTLED_WAKE: &str = "unsettled-wake";
+/// What a map point is: the regime of the blade flown there, or why it was not flown.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PointRegime {
+    /// Flown: `CT > 0`, `CP > 0`.
+    Propulsive,
+    /// Flown: `CT <= 0`, `CP > 0`.
+    Braking,
+    /// Flown: `CP <= 0`.
+    Windmilling,
+    /// Not analysed: the helical tip is supersonic.
+    SupersonicTip,
+    /// Not analysed, that row only: the displaced wake does not settle, or settles beyond
+    /// the tip-loss model's pitches (`docs/model.md` §4d).
+    UnsettledWake,
+}
+
+crate::named!(PointRegime {
+    Propulsive => "propulsive",
+    Braking => "braking",
+    Windmilling => "windmilling",
+    SupersonicTip => "supersonic-tip",
+    UnsettledWake => "unsettled-wake",
+});
+
+impl From<Regime> for PointRegime {
+    fn from(r: Regime) -> Self {
+        match r {
+            Regime::Propulsive => PointRegime::Propulsive,
+            Regime::Braking => PointRegime::Braking,
+            Regime::Windmilling => PointRegime::Windmilling,
+        }
+    }
+}
 
 /// Why a map cannot be computed: the condition at one advance ratio.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -86,7 +114,7 @@ pub fn map(
             let tip_mach = cond.tip_mach(d);
             // A row that cannot be flown: a section past Mach 1, or a wake that does not
             // settle.
-            let unflown_as = |pitch: f64, regime: &'static str| MapPoint {
+            let unflown_as = |pitch: f64, regime: PointRegime| MapPoint {
                 advance_ratio: j,
                 beta75_deg: pitch.to_degrees(),
                 ct: None,
@@ -101,7 +129,7 @@ pub fn map(
                 thrust: None,
                 power: None,
             };
-            let unflown = |pitch: f64| unflown_as(pitch, SUPERSONIC_TIP);
+            let unflown = |pitch: f64| unflown_as(pitch, PointRegime::SupersonicTip);
             let model = match StripModel::new(propeller, &cond, options) {
                 Ok(m) => m,
                 // A supersonic tip at this J only: rows that say so, not the end of the map.
@@ -140,7 +168,7 @@ pub fn map(
                         }
                         // A wake that does not settle at this setting: that row's failure.
                         Err(e) if e.is_unsettled_wake() => {
-                            return Ok(unflown_as(pitch, UNSETTLED_WAKE));
+                            return Ok(unflown_as(pitch, PointRegime::UnsettledWake));
                         }
                         Err(e) => return Err(fail(e)),
                     };
@@ -154,7 +182,7 @@ pub fn map(
                         figure_of_merit: c
                             .figure_of_merit()
                             .filter(|_| j <= crate::analysis::NEAR_STATIC),
-                        regime: c.regime().name(),
+                        regime: c.regime().into(),
                         tip_mach,
                         rpm: at.rpm,
                         altitude: at.altitude,
@@ -168,7 +196,10 @@ pub fn map(
             column
         })
         .collect::<Result<_, MapError>>()?;
-    if columns.iter().flatten().all(|p| p.regime == SUPERSONIC_TIP)
+    if columns
+        .iter()
+        .flatten()
+        .all(|p| p.regime == PointRegime::SupersonicTip)
         && let Ok(Some(e)) = supersonic.into_inner()
     {
         return Err(e);
@@ -182,5 +213,5 @@ pub fn map(
 /// quartic polar's drag at large negative incidence, would swamp the scale; windmilling
 /// ones have no efficiency). The table keeps every point.
 pub fn is_drawn(p: &MapPoint) -> bool {
-    p.regime == Regime::Propulsive.name()
+    p.regime == PointRegime::Propulsive
 }

@@ -44,7 +44,7 @@ pub struct MapRun {
     pub propeller: String,
     pub rpm: f64,
     pub altitude_m: f64,
-    pub wake: &'static str,
+    pub wake: crate::aero::strip::Wake,
     pub points: Vec<MapPoint>,
     /// The title of its table and plots.
     #[serde(skip)]
@@ -168,7 +168,7 @@ pub fn map_with_progress(
         propeller: propeller.name.clone(),
         rpm,
         altitude_m: altitude,
-        wake: options.wake.name(),
+        wake: options.wake,
         points,
     })
 }

@@ -32,7 +32,7 @@ pub fn frame_of(points: &[MapPoint]) -> ReportResult<DataFrame> {
         opt_column("figure_of_merit", points.iter().map(|p| p.figure_of_merit)),
         opt_column("thrust_n", points.iter().map(|p| p.thrust)),
         opt_column("power_kw", points.iter().map(|p| p.power.map(|w| w / 1e3))),
-        text_column("regime", points.iter().map(|p| p.regime)),
+        text_column("regime", points.iter().map(|p| p.regime.name())),
         float_column("tip_mach", points.iter().map(|p| p.tip_mach)),
     ])
 }

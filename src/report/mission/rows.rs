@@ -46,7 +46,7 @@ pub struct DesignRow {
     /// Helical tip Mach number.
     pub tip_mach: f64,
     /// The wake model the segment is computed in (`light` or `displaced`).
-    pub wake: &'static str,
+    pub wake: crate::aero::strip::Wake,
     pub ct: f64,
     pub cp: f64,
     pub efficiency: f64,
@@ -112,7 +112,7 @@ impl DesignRow {
             altitude_m: d.segment.altitude,
             speed_kt: d.airspeed() / KNOT,
             tip_mach: d.model.condition.tip_mach(d.model.propeller.diameter),
-            wake: d.model.options.wake.name(),
+            wake: d.model.options.wake,
             ct: c.ct,
             cp: c.cp,
             efficiency: c.efficiency(j),
