@@ -150,15 +150,7 @@ class Optimum(Analysis):
 def _write_new(path: PathLike, text: str, force: bool) -> Path:
     """Writes ``text`` to ``path`` whole or not at all; refuses to replace a file unless
     ``force``."""
-    path = Path(path)
-    if path.is_dir():
-        raise InputError(f"{path} is a folder; give a file name such as blade.toml")
-    if path.exists() and not force:
-        raise InputError(f"{path} exists; pass force=True to replace it")
-    partial = path.with_name(f".{path.name}.partial")
-    partial.write_text(text)
-    os.replace(partial, path)
-    return path
+    return Path(_native.write_new_file(os.fspath(path), text, force))
 
 
 class Propeller:

@@ -61,8 +61,8 @@ fn kinds(py: Python<'_>) -> PyResult<&[Py<pyo3::types::PyType>; 3]> {
 }
 
 /// The library's messages name a request's options as the command line spells them; in
-/// Python, as the keywords: `--some-flag: ...` (the field of an input error) becomes
-/// `some_flag: ...`, and `--some-flag value` in a hint `some_flag=value`.
+/// Python, as the keywords: `--some-flag` becomes `some_flag` (the field of an input
+/// error, `rpm: -5 must be positive`, and an option a hint names, `(wake light)`).
 fn as_keywords(message: &str) -> String {
     let mut out = String::with_capacity(message.len());
     let mut rest = message;
@@ -80,14 +80,6 @@ fn as_keywords(message: &str) -> String {
         }
         out.push_str(&name.replace('-', "_"));
         rest = &flag[2 + name_len..];
-        if let Some(value) = rest.strip_prefix(' ')
-            && value.starts_with(|c: char| c.is_ascii_alphanumeric())
-        {
-            out.push('=');
-            rest = value;
-        } else if !rest.starts_with(':') {
-            out.push('=');
-        }
     }
     out.push_str(rest);
     out
@@ -268,6 +260,13 @@ fn polar<'py>(
     )
 }
 
+/// A propeller or blade file written whole or not at all (`api::write_new_file`):
+/// refused where `path` is a folder, or exists and not `force`.
+#[pyfunction]
+fn write_new_file(py: Python<'_>, path: PathBuf, text: String, force: bool) -> PyResult<PathBuf> {
+    detached(py, || api::write_new_file(&path, &text, force, "--path"))
+}
+
 /// `paper`: (the summary, the path of the report's paper.md).
 #[pyfunction]
 fn paper(py: Python<'_>, src: SourceArg, kwargs: &str) -> PyResult<(String, PathBuf)> {
@@ -395,6 +394,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(polar, m)?,
         wrap_pyfunction!(goldstein, m)?,
         wrap_pyfunction!(paper, m)?,
+        wrap_pyfunction!(write_new_file, m)?,
         wrap_pyfunction!(mission, m)?,
         wrap_pyfunction!(sweep, m)?,
         wrap_pyfunction!(merge, m)?,
@@ -416,11 +416,15 @@ mod tests {
         );
         assert_eq!(
             as_keywords("try wake = \"light\" (--wake light)"),
-            "try wake = \"light\" (wake=light)"
+            "try wake = \"light\" (wake light)"
         );
         assert_eq!(
             as_keywords("ask for (--power, --power-coefficient)"),
-            "ask for (power=, power_coefficient=)"
+            "ask for (power, power_coefficient)"
+        );
+        assert_eq!(
+            as_keywords("add --force to replace it"),
+            "add force to replace it"
         );
         assert_eq!(
             as_keywords("a range -- not a flag"),

@@ -72,8 +72,12 @@ def test_written_optimum_analyses_back_to_its_figures(tbm, tmp_path):
     # the solver's tolerance, far below any figure printed.
     assert again.ct == pytest.approx(optimum.ct, rel=1e-6)
     assert again.cp == pytest.approx(optimum.cp, rel=1e-6)
-    with pytest.raises(proptrade.InputError, match="exists"):
+    # The command line's policy (api::write_new_file), in Python's terms.
+    with pytest.raises(proptrade.InputError, match=r"^path: .*exists; add force to replace it"):
         optimum.write(path)
+    with pytest.raises(proptrade.InputError, match="is a folder"):
+        optimum.write(tmp_path)
+    assert optimum.write(path, force=True) == path
 
 
 def test_map_polar_and_goldstein_equal_the_command_line(tbm):

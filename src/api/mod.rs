@@ -8,6 +8,7 @@
 //! piece of code. Requests deserialize from JSON (the Python package's keyword arguments);
 //! a field that the command does not take is refused by name.
 
+mod files;
 mod map;
 mod paper;
 mod point;
@@ -16,6 +17,7 @@ mod sections;
 mod source;
 mod study;
 
+pub use files::{check_new_file, write_new_file};
 pub use map::{MapRequest, MapRun, map, map_with_progress};
 pub use paper::{PAPER_OUT, PaperRequest, PaperRun, merge, paper};
 pub use point::{

@@ -129,26 +129,9 @@ pub fn analyze(args: &AnalyzeArgs) -> Result<String> {
 
 /// `proptrade optimize`.
 pub fn optimize(args: &OptimizeArgs) -> Result<String> {
-    use proptrade::InputError;
     let propeller = Source::File(args.propeller.clone()).propeller()?;
     if let Some(path) = &args.write_blade {
-        if path.is_dir() {
-            return Err(InputError::field(
-                "--write-blade",
-                format!(
-                    "{} is a folder; give a file name such as blade.toml",
-                    path.display()
-                ),
-            )
-            .into());
-        }
-        if path.exists() && !args.force {
-            return Err(InputError::field(
-                "--write-blade",
-                format!("{} exists; add --force to replace it", path.display()),
-            )
-            .into());
-        }
+        api::check_new_file(path, args.force, "--write-blade")?;
     }
     let o = &args.objective;
     let request = api::OptimizeRequest {
@@ -167,7 +150,7 @@ pub fn optimize(args: &OptimizeArgs) -> Result<String> {
     };
     let optimum = api::optimize(&propeller, &request)?;
     if let Some(path) = &args.write_blade {
-        report::write_atomic(path, &optimum.blade.to_toml())?;
+        api::write_new_file(path, &optimum.blade.to_toml(), args.force, "--write-blade")?;
     }
     print_point(
         &format!(
