@@ -61,6 +61,20 @@ def test_errors_have_kinds_and_python_terms(tbm):
     assert "--" not in str(caught.value), str(caught.value)
 
 
+def test_a_malformed_keyword_is_named_without_json_positions(tbm):
+    for kwargs, field in [
+        (dict(rpm="abc", advance_ratio=1), "rpm"),
+        (dict(rpm=2000, advance_ratio="x"), "advance_ratio"),
+        (dict(rpm=2000, advance_ratio=1, stations=2.5), "stations"),
+        (dict(rpm=2000, advance_ratio=1, wake="heavy"), "wake"),
+    ]:
+        with pytest.raises(proptrade.InputError) as caught:
+            proptrade.analyze(tbm, **kwargs)
+        message = str(caught.value)
+        assert message.startswith(f"{field}: "), message
+        assert "line 1" not in message and "column" not in message, message
+
+
 def test_a_propeller_is_an_object_or_a_path(tbm):
     by_path = proptrade.analyze(str(TBM_PROP), rpm=2000, advance_ratio=1.0)
     by_object = proptrade.analyze(tbm, rpm=2000, advance_ratio=1.0)

@@ -59,8 +59,7 @@ pub fn from_json<T: DeserializeOwned + HasUnknown>(
     command: &str,
     json: &str,
 ) -> Result<T, InputError> {
-    let request: T =
-        serde_json::from_str(json).map_err(|e| InputError::field(command, format!("{e}")))?;
+    let request: T = serde_json::from_str(json).map_err(|e| malformed::<T>(command, json, &e))?;
     if let Some(name) = request.unknown().keys().next() {
         return Err(InputError::field(
             name,
@@ -68,6 +67,33 @@ pub fn from_json<T: DeserializeOwned + HasUnknown>(
         ));
     }
     Ok(request)
+}
+
+/// The error of a request that does not deserialize, naming the field at fault: the one
+/// whose removal lets the rest deserialize (the fields are optional, so a request without
+/// the bad one is a valid one), else `command`. The message is serde's without its JSON
+/// position (a Python caller wrote no JSON).
+fn malformed<T: DeserializeOwned>(command: &str, json: &str, e: &serde_json::Error) -> InputError {
+    let text = e.to_string();
+    let message = match text.rfind(" at line ") {
+        Some(at) => text[..at].to_string(),
+        None => text,
+    };
+    let object: Option<serde_json::Map<String, serde_json::Value>> =
+        serde_json::from_str(json).ok();
+    let culprit = object.and_then(|object| {
+        object.keys().find_map(|key| {
+            let mut without = object.clone();
+            without.remove(key);
+            serde_json::from_value::<T>(serde_json::Value::Object(without))
+                .is_ok()
+                .then(|| key.clone())
+        })
+    });
+    match culprit {
+        Some(key) => InputError::field(&format!("--{}", key.replace('_', "-")), message),
+        None => InputError::field(command, message),
+    }
 }
 
 /// A request with a catch-all for the fields it does not take.
