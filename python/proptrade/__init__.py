@@ -49,6 +49,7 @@ __all__ = [
     "polar",
     "goldstein",
     "paper",
+    "mission",
     "sweep",
     "merge",
 ]
@@ -289,13 +290,20 @@ def optimize(
     compressibility: Optional[str] = None,
     stations: Optional[int] = None,
     wake: Optional[str] = None,
+    write_blade: Optional[PathLike] = None,
+    force: bool = False,
 ) -> Optimum:
     """The optimum twist at one condition by the Euler-Lagrange equation, as
     ``proptrade optimize``: maximum efficiency (the default), maximum thrust at a
     ``power``/``power_coefficient``, minimum power at a ``thrust``/``thrust_coefficient``,
     or the family member at a Lagrange ``multiplier`` or Lock's ``lock_multiplier`` (at
-    most one). The condition and the model as for :func:`analyze`.
+    most one). The condition and the model as for :func:`analyze`. ``write_blade``: also
+    writes the optimum blade's propeller file there (``force``: replacing a file; the
+    policy is checked before the optimisation, as the command's ``--write-blade``).
     """
+    if write_blade is not None and (Path(write_blade).is_dir() or (Path(write_blade).exists() and not force)):
+        # The policy's own message (refused before any work).
+        _native.write_new_file(os.fspath(write_blade), "", force)
     request = _kwargs(
         rpm=rpm,
         advance_ratio=advance_ratio,
@@ -311,7 +319,10 @@ def optimize(
         **_model(tip_loss, compressibility, stations, wake),
     )
     data, table, blade = _native.optimize(_source_of(propeller, "propeller", Propeller), request)
-    return Optimum(json.loads(data), _frame(table), blade)
+    optimum = Optimum(json.loads(data), _frame(table), blade)
+    if write_blade is not None:
+        optimum.write(write_blade, force=force)
+    return optimum
 
 
 def map(
@@ -516,6 +527,39 @@ class Mission:
     def sweep(self, vary: Mapping[str, str], **kwargs: Any) -> pl.DataFrame:
         """See :func:`sweep`."""
         return sweep(self, vary, **kwargs)
+
+
+def mission(
+    mission: Union["Mission", PathLike],
+    *,
+    authority: Optional[Sequence[float]] = None,
+    tip_loss: Optional[str] = None,
+    compressibility: Optional[str] = None,
+    stations: Optional[int] = None,
+    wake: Optional[str] = None,
+    out: Optional[PathLike] = None,
+    units: Optional[str] = None,
+) -> Study:
+    """The study of a mission (a :class:`Mission` or the path of its file), as
+    ``proptrade mission``: see :meth:`Mission.run`; with ``out``, its report written there
+    too, in ``units`` (si, us, both; default the file's), as ``--out``."""
+    if not isinstance(mission, Mission):
+        if not isinstance(mission, (str, os.PathLike)):
+            raise TypeError(
+                "mission must be a proptrade.Mission or the path of its file, "
+                f"not {type(mission).__name__}"
+            )
+        mission = Mission.from_toml(mission)
+    study = mission.run(
+        authority=authority,
+        tip_loss=tip_loss,
+        compressibility=compressibility,
+        stations=stations,
+        wake=wake,
+    )
+    if out is not None:
+        study.write(out, units=units)
+    return study
 
 
 def sweep(

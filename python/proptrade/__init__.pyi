@@ -107,6 +107,8 @@ def optimize(
     compressibility: Optional[str] = ...,
     stations: Optional[int] = ...,
     wake: Optional[str] = ...,
+    write_blade: Optional[PathLike] = ...,
+    force: bool = ...,
 ) -> Optimum: ...
 def map(
     propeller: Union[Propeller, PathLike],
@@ -181,6 +183,17 @@ class Mission:
     ) -> Study: ...
     def sweep(self, vary: Mapping[str, str], **kwargs: Any) -> pl.DataFrame: ...
 
+def mission(
+    mission: Union[Mission, PathLike],
+    *,
+    authority: Optional[Sequence[float]] = ...,
+    tip_loss: Optional[str] = ...,
+    compressibility: Optional[str] = ...,
+    stations: Optional[int] = ...,
+    wake: Optional[str] = ...,
+    out: Optional[PathLike] = ...,
+    units: Optional[str] = ...,
+) -> Study: ...
 def sweep(
     mission: Union[Mission, PathLike],
     vary: Mapping[str, str],

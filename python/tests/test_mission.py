@@ -132,3 +132,11 @@ def test_maps_are_a_stage_of_the_study(tmp_path):
         assert_frame_equal(mine, csv, check_dtypes=False, check_exact=True), blade
     # Without maps=True the study has none (they cost a map per blade).
     assert "blade_maps" not in proptrade.Mission.from_toml(TBM_MISSION).run().tables
+
+
+def test_mission_function_is_the_command(tmp_path):
+    study = proptrade.mission(TBM_MISSION, out=tmp_path / "report")
+    assert study.summary == cli_json("mission", TBM_MISSION)
+    assert (tmp_path / "report" / "report.md").exists()
+    with pytest.raises(TypeError, match="mission must be a proptrade.Mission"):
+        proptrade.mission(3)

@@ -113,3 +113,15 @@ def test_from_dict_is_the_file(tbm):
     # The [propeller] table alone is the same propeller.
     alone = proptrade.Propeller.from_dict(table["propeller"])
     assert alone.diameter == tbm.diameter
+
+
+def test_optimize_writes_the_blade_as_the_command_does(tmp_path):
+    flags = dict(advance_ratio=1.0, rpm=2000, thrust="3000 N")
+    proptrade.optimize(TBM_PROP, **flags, write_blade=tmp_path / "py.toml")
+    run_cli("optimize", TBM_PROP, "-J", "1.0", "--rpm", "2000", "--thrust", "3000 N",
+            "--write-blade", tmp_path / "cli.toml")
+    assert (tmp_path / "py.toml").read_text() == (tmp_path / "cli.toml").read_text()
+    # Refused before the optimisation, as the command refuses it.
+    with pytest.raises(proptrade.InputError, match="exists; add force"):
+        proptrade.optimize(TBM_PROP, **flags, write_blade=tmp_path / "py.toml")
+    proptrade.optimize(TBM_PROP, **flags, write_blade=tmp_path / "py.toml", force=True)
