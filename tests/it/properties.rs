@@ -516,6 +516,41 @@ proptest! {
     }
 }
 
+/// Random blades and conditions drawn by `blades` (each analysed, and its optimum checked),
+/// then random missions drawn by `missions` (each studied).
+fn blades_and_missions(
+    blades: &mut proptest::test_runner::TestRunner,
+    missions: &mut proptest::test_runner::TestRunner,
+) {
+    blades
+        .run(
+            &(
+                propeller(),
+                0.05f64..4.0,
+                500.0f64..3000.0,
+                -1000.0f64..15000.0,
+            ),
+            |(p, j, rpm, alt)| {
+                check_analysis(&p, j, rpm, alt)?;
+                check_optimum(&p, j, rpm, alt)
+            },
+        )
+        .unwrap();
+    missions
+        .run(
+            &(
+                3000.0f64..12000.0,
+                100.0f64..400.0,
+                100.0f64..1500.0,
+                0.0f64..8.0,
+                0.0f64..25000.0,
+                0.0f64..12.0,
+            ),
+            |(w, v, hp, h, alt, limit)| check_mission(w, v, hp, h, alt, limit),
+        )
+        .unwrap();
+}
+
 /// The properties above reach most of their cases: over fixed-seed samples of the same
 /// draws, at least half of the random blades and conditions are analysed, a fifth
 /// optimised (the maximum-efficiency optimum exists and the optimiser finds it), and a third
@@ -531,35 +566,8 @@ fn properties_reach_their_cases() {
         )
     };
     REACHED.with(|r| r.set(Reached::default()));
-    let blades = 120;
-    runner(blades)
-        .run(
-            &(
-                propeller(),
-                0.05f64..4.0,
-                500.0f64..3000.0,
-                -1000.0f64..15000.0,
-            ),
-            |(p, j, rpm, alt)| {
-                check_analysis(&p, j, rpm, alt)?;
-                check_optimum(&p, j, rpm, alt)
-            },
-        )
-        .unwrap();
-    let missions = 24;
-    runner(missions)
-        .run(
-            &(
-                3000.0f64..12000.0,
-                100.0f64..400.0,
-                100.0f64..1500.0,
-                0.0f64..8.0,
-                0.0f64..25000.0,
-                0.0f64..12.0,
-            ),
-            |(w, v, hp, h, alt, limit)| check_mission(w, v, hp, h, alt, limit),
-        )
-        .unwrap();
+    let (blades, missions) = (120, 24);
+    blades_and_missions(&mut runner(blades), &mut runner(missions));
     let r = REACHED.with(|r| r.get());
     let blades = blades as usize;
     assert!(2 * r.analysed >= blades, "{r:?} of {blades} blades");
@@ -576,38 +584,9 @@ fn properties_reach_their_cases() {
 #[test]
 #[ignore]
 fn soak() {
-    let config = ProptestConfig::with_cases(40_000);
-    let mut runner = proptest::test_runner::TestRunner::new(config.clone());
-    runner
-        .run(
-            &(
-                propeller(),
-                0.05f64..4.0,
-                500.0f64..3000.0,
-                -1000.0f64..15000.0,
-            ),
-            |(p, j, rpm, alt)| {
-                check_analysis(&p, j, rpm, alt)?;
-                check_optimum(&p, j, rpm, alt)
-            },
-        )
-        .unwrap();
-    let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig::with_cases(2_000));
-    runner
-        .run(
-            &(
-                3000.0f64..12000.0,
-                100.0f64..400.0,
-                100.0f64..1500.0,
-                0.0f64..8.0,
-                0.0f64..25000.0,
-                0.0f64..12.0,
-            ),
-            |(w, v, hp, h, alt, limit)| check_mission(w, v, hp, h, alt, limit),
-        )
-        .unwrap();
-    let mut runner = proptest::test_runner::TestRunner::new(ProptestConfig::with_cases(100));
-    runner
+    let runner = |cases| proptest::test_runner::TestRunner::new(ProptestConfig::with_cases(cases));
+    blades_and_missions(&mut runner(40_000), &mut runner(2_000));
+    runner(100)
         .run(
             &(
                 4000.0f64..9000.0,
