@@ -301,9 +301,9 @@ def optimize(
     writes the optimum blade's propeller file there (``force``: replacing a file; the
     policy is checked before the optimisation, as the command's ``--write-blade``).
     """
-    if write_blade is not None and (Path(write_blade).is_dir() or (Path(write_blade).exists() and not force)):
-        # The policy's own message (refused before any work).
-        _native.write_new_file(os.fspath(write_blade), "", force)
+    if write_blade is not None:
+        # Refused before any work, as the command refuses it.
+        _native.check_new_file(os.fspath(write_blade), force)
     request = _kwargs(
         rpm=rpm,
         advance_ratio=advance_ratio,

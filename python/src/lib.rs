@@ -267,6 +267,12 @@ fn write_new_file(py: Python<'_>, path: PathBuf, text: String, force: bool) -> P
     detached(py, || api::write_new_file(&path, &text, force, "--path"))
 }
 
+/// Refuses a file `write_new_file` would refuse, before any work (`api::check_new_file`).
+#[pyfunction]
+fn check_new_file(py: Python<'_>, path: PathBuf, force: bool) -> PyResult<()> {
+    detached(py, || api::check_new_file(&path, force, "--write-blade"))
+}
+
 /// `paper`: (the summary, the path of the report's paper.md).
 #[pyfunction]
 fn paper(py: Python<'_>, src: SourceArg, kwargs: &str) -> PyResult<(String, PathBuf)> {
@@ -395,6 +401,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(goldstein, m)?,
         wrap_pyfunction!(paper, m)?,
         wrap_pyfunction!(write_new_file, m)?,
+        wrap_pyfunction!(check_new_file, m)?,
         wrap_pyfunction!(mission, m)?,
         wrap_pyfunction!(sweep, m)?,
         wrap_pyfunction!(merge, m)?,

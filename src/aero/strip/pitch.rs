@@ -13,6 +13,26 @@ pub enum PitchTarget {
     BladeAngle75(f64),
 }
 
+impl PitchTarget {
+    /// The coefficient held (`CP` at a power target, else `CT`) and its goal; `None` for a
+    /// blade angle, which is no coefficient.
+    fn held(self, c: &Coefficients) -> Option<(f64, f64)> {
+        match self {
+            PitchTarget::PowerCoefficient(v) => Some((c.cp, v)),
+            PitchTarget::ThrustCoefficient(v) => Some((c.ct, v)),
+            PitchTarget::BladeAngle75(_) => None,
+        }
+    }
+
+    /// Whether coefficients `c` meet the target: the held coefficient within 1e-12 of its
+    /// goal (relative, or of 1e-3 for a goal near zero), with positive thrust.
+    fn is_met(self, c: &Coefficients) -> bool {
+        self.held(c).is_some_and(|(v, goal)| {
+            thrusts(self, c.ct) && (v - goal).abs() <= 1e-12 * goal.abs().max(1e-3)
+        })
+    }
+}
+
 /// Whether a pitch that gives `ct` is a propulsive solution for `target`: positive thrust,
 /// or, for a thrust target of zero (the edge of the propulsive range), zero to round-off.
 fn thrusts(target: PitchTarget, ct: f64) -> bool {
@@ -75,17 +95,13 @@ impl StripModel {
         shift: f64,
         lifts: &mut [f64],
     ) -> Option<PitchStep> {
-        let goal = match target {
-            PitchTarget::BladeAngle75(_) => return None,
-            PitchTarget::PowerCoefficient(v) | PitchTarget::ThrustCoefficient(v) => v,
-        };
-        let pick = |c: &Coefficients| match target {
-            PitchTarget::PowerCoefficient(_) => c.cp,
-            _ => c.ct,
-        };
+        if matches!(target, PitchTarget::BladeAngle75(_)) {
+            return None;
+        }
         let (c, d) = self.coefficients_slopes_lifts(&blade.beta, shift, Some(lifts));
-        let (f, df) = (pick(&c) - goal, pick(&d));
-        if thrusts(target, c.ct) && f.abs() <= 1e-12 * goal.abs().max(1e-3) {
+        let (value, goal) = target.held(&c)?;
+        let (f, df) = (value - goal, target.held(&d)?.0);
+        if target.is_met(&c) {
             return Some(PitchStep {
                 met: true,
                 next: shift,
@@ -104,21 +120,17 @@ impl StripModel {
         guess: f64,
         accept_guess: bool,
     ) -> Result<f64, StripError> {
-        let pick = |c: &Coefficients| match target {
-            PitchTarget::PowerCoefficient(_) => c.cp,
-            _ => c.ct,
-        };
-        let goal = match target {
-            PitchTarget::BladeAngle75(b) => return Ok(b - blade.beta_75),
-            PitchTarget::PowerCoefficient(v) | PitchTarget::ThrustCoefficient(v) => v,
-        };
-        let met = |c: &Coefficients| {
-            thrusts(target, c.ct) && (pick(c) - goal).abs() <= 1e-12 * goal.abs().max(1e-3)
-        };
+        if let PitchTarget::BladeAngle75(b) = target {
+            return Ok(b - blade.beta_75);
+        }
+        let met = |c: &Coefficients| target.is_met(c);
         let mut shift = guess;
         for k in 0..20 {
             let (c, d) = self.coefficients_and_slopes(&blade.beta, shift);
-            let (f, df) = (pick(&c) - goal, pick(&d));
+            let (Some((value, goal)), Some((slope, _))) = (target.held(&c), target.held(&d)) else {
+                break;
+            };
+            let (f, df) = (value - goal, slope);
             // A guess that meets the target already (a blade at its own design point) is
             // the answer as it stands, not moved by round-off.
             if k == 0 && accept_guess && met(&c) {

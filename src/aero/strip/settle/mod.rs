@@ -5,7 +5,7 @@
 //! follow the local speed `W` of the last solve. Settled means the residual, the step and
 //! the section speeds all below 1e-10; otherwise the wake is refused with its last residual.
 
-use super::{Station, StripError, StripModel, Wake};
+use super::{StripError, StripModel, Wake};
 use std::borrow::Cow;
 
 mod bracketed;
@@ -59,44 +59,19 @@ impl StripModel {
     /// The model with its wake displaced to advance ratio `wake_advance` (`l_w`) and the
     /// station sections taken at `speeds[i] = W/V0` times the helical speed.
     pub fn displaced_at(&self, wake_advance: f64, speeds: &[f64]) -> Result<Self, StripError> {
-        let p = &self.propeller;
-        let tip_loss = self
-            .options
-            .tip_loss
-            .at_wake_pitch(p.blades, wake_advance)?;
-        let mut stations = Vec::with_capacity(self.stations.len());
-        for (s, &r) in self.stations.iter().zip(speeds) {
-            let mut d = Station::with_flow(
-                p,
-                &self.condition,
-                &tip_loss,
-                self.options.compressibility,
-                (s.x, s.quadrature_weight),
-                s.polar.mach * r,
-                s.reynolds * r,
-            )?;
-            d.extra_drag = s.extra_drag;
-            d.make_inviscid(self.inviscid);
-            d.displace(wake_advance);
-            stations.push(d);
-        }
-        Ok(Self {
-            propeller: self.propeller.clone(),
-            condition: self.condition,
+        let mut frozen = Self {
             options: super::ModelOptions {
                 wake: Wake::Displaced,
                 ..self.options
             },
-            stations,
-            tip_loss,
-            inviscid: self.inviscid,
-            wake_advance,
             section_speeds: speeds.to_vec(),
-        })
+            ..self.clone()
+        };
+        self.redisplace(&mut frozen, wake_advance, speeds)?;
+        Ok(frozen)
     }
 
-    /// `frozen` (this model displaced before, by [`displaced_at`](Self::displaced_at))
-    /// moved in place to wake advance ratio `wake_advance` and section speeds `speeds`:
+    /// `frozen` (a copy of this model, displaced or not) moved in place to wake advance ratio `wake_advance` and section speeds `speeds`:
     /// the same model as `displaced_at(wake_advance, speeds)`, without allocating its
     /// stations again.
     fn redisplace(
