@@ -29,7 +29,7 @@ pub const BUILT_IN_BLADES: RangeInclusive<u32> = 2..=6;
 /// The built-in nodes: the header [`NODES_MAGIC`], then the panels, the node count and the
 /// first and last blade count (`u32` little-endian each), then for every blade count and
 /// node the control-point factors (`f64` little-endian, hub to tip).
-static BUILT_IN: &[u8] = include_bytes!("../../data/goldstein/nodes.bin");
+static BUILT_IN: &[u8] = include_bytes!("../../../../data/goldstein/nodes.bin");
 const NODES_MAGIC: &[u8; 8] = b"PTGOLDN1";
 const HEADER_BYTES: usize = 8 + 4 * 4;
 

@@ -400,10 +400,11 @@ impl StripModel {
     }
 }
 
-/// The bundled Beech 1900D blade at the paper's take-off condition, for unit tests.
-#[cfg(test)]
-pub(crate) fn beech_takeoff_model() -> StripModel {
-    let table: toml::Table = include_str!("../../../missions/props/beech1900d.toml")
+/// The bundled Beech 1900D blade at the paper's take-off condition, for unit tests (of this
+/// crate, and of the crates above it through the `fixtures` feature).
+#[cfg(any(test, feature = "fixtures"))]
+pub fn beech_takeoff_model() -> StripModel {
+    let table: toml::Table = include_str!("../../../../../missions/props/beech1900d.toml")
         .parse()
         .expect("bundled propeller is TOML");
     let propeller = Propeller::from_toml(&table["propeller"], "propeller", "beech")

@@ -62,15 +62,15 @@ pub enum DataSource<'a> {
 const BUNDLED: [(&str, &str); 3] = [
     (
         "table1_lock_comparison.csv",
-        include_str!("../data/paper/table1_lock_comparison.csv"),
+        include_str!("../../../data/paper/table1_lock_comparison.csv"),
     ),
     (
         "table2_beech1900d_conditions.csv",
-        include_str!("../data/paper/table2_beech1900d_conditions.csv"),
+        include_str!("../../../data/paper/table2_beech1900d_conditions.csv"),
     ),
     (
         "table3_unconstrained.csv",
-        include_str!("../data/paper/table3_unconstrained.csv"),
+        include_str!("../../../data/paper/table3_unconstrained.csv"),
     ),
 ];
 

@@ -173,14 +173,14 @@ mod tests {
 
     #[test]
     fn reads_xfoil_699_files_with_their_reynolds_number() {
-        let text = include_str!("../../missions/props/polars/naca4412_re1e6.pol");
+        let text = include_str!("../../../../missions/props/polars/naca4412_re1e6.pol");
         let p = parse(text).unwrap();
         assert_eq!(p.reynolds, Some(1.0e6));
         // Spot values, as XFOIL printed them.
         assert_eq!(p.rows[0], (-6.0, -0.1912, 0.00941));
         assert_eq!(*p.rows.last().unwrap(), (16.0, 1.6246, 0.05291));
         let p = parse(include_str!(
-            "../../missions/props/polars/naca0012_re2e5.pol"
+            "../../../../missions/props/polars/naca0012_re2e5.pol"
         ))
         .unwrap();
         assert_eq!(p.reynolds, Some(2.0e5));
