@@ -5,7 +5,8 @@ The crates of the workspace are the layers, and the compiler keeps them one-way.
 checks what the compiler does not:
 
 - the dependencies that only one crate may have: polars and plotters only in
-  `proptrade-report`, clap only in the `proptrade` binary, pyo3 only in `python/`
+  `proptrade-report`, clap only in the `proptrade` binary (and as the optional `cli`
+  feature of `proptrade-api`, which derives the flags from the requests), pyo3 only in `python/`
   (read from every Cargo.toml's normal dependencies);
 - inside a crate, the order of its modules (below) and no import cycle between its files
   (from `use crate::...`, inline `crate::...` paths and `super::...`).
@@ -45,7 +46,8 @@ CONFINED = {
     "polars-io": {"crates/report"},
     "polars-parquet": {"crates/report"},
     "plotters": {"crates/report"},
-    "clap": {"."},
+    # and proptrade-api's optional `cli` feature, which only the binary turns on
+    "clap": {".", "crates/api?"},
     "pyo3": {"python"},
 }
 # Reported (never failed) above these lengths.
@@ -175,9 +177,10 @@ def confined_dependencies() -> list:
     for manifest in [ROOT / "Cargo.toml", *ROOT.glob("crates/*/Cargo.toml"), ROOT / "python/Cargo.toml", ROOT / "benches/Cargo.toml"]:
         folder = str(manifest.parent.relative_to(ROOT))
         deps = tomllib.loads(manifest.read_text()).get("dependencies", {})
-        for name in deps:
+        for name, spec in deps.items():
             allowed = CONFINED.get(name)
-            if allowed is not None and folder not in allowed:
+            optional = isinstance(spec, dict) and spec.get("optional", False)
+            if allowed is not None and folder not in allowed and not (optional and folder + "?" in allowed):
                 problems.append(f"{folder}/Cargo.toml depends on {name} (only {', '.join(sorted(allowed))} may)")
     return problems
 

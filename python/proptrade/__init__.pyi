@@ -7,7 +7,7 @@ kaplan | prandtl-glauert | none; wake: displaced | light).
 
 import os
 from pathlib import Path
-from typing import Any, Dict, List, Mapping, Optional, Sequence, Union
+from typing import Any, Dict, List, Mapping, Optional, Sequence, Tuple, Union
 
 import polars as pl
 
@@ -16,12 +16,35 @@ from ._native import InputError as InputError
 from ._native import InfeasibleError as InfeasibleError
 from ._native import ConvergenceError as ConvergenceError
 
+__all__ = [
+    "Error",
+    "InputError",
+    "InfeasibleError",
+    "ConvergenceError",
+    "Propeller",
+    "Mission",
+    "Study",
+    "Result",
+    "Analysis",
+    "Optimum",
+    "analyze",
+    "optimize",
+    "map",
+    "polar",
+    "goldstein",
+    "paper",
+    "mission",
+    "sweep",
+    "merge",
+]
+
 Quantity = Union[str, float, int]
 PathLike = Union[str, os.PathLike[str]]
 
 class Result:
     data: Dict[str, Any]
     table: pl.DataFrame
+    def __init__(self, data: Dict[str, Any], table: pl.DataFrame) -> None: ...
     @property
     def warnings(self) -> List[str]: ...
     def __getattr__(self, name: str) -> Any: ...
@@ -48,9 +71,12 @@ class Optimum(Analysis):
     total_twist_deg: float
     blade_toml: str
     propeller: Propeller
+    def __init__(self, data: Dict[str, Any], table: pl.DataFrame, blade_toml: str) -> None: ...
     def write(self, path: PathLike, force: bool = ...) -> Path: ...
 
 class Propeller:
+    # Built by from_toml / from_dict (the source is the native module's).
+    def __init__(self, source: Tuple[str, str, str, str]) -> None: ...
     @classmethod
     def from_toml(cls, path: PathLike) -> Propeller: ...
     @classmethod
@@ -155,6 +181,8 @@ def goldstein(
 class Study:
     summary: Dict[str, Any]
     tables: Dict[str, pl.DataFrame]
+    # Built by proptrade.mission / Mission.run from the native study.
+    def __init__(self, native: Any) -> None: ...
     designs: pl.DataFrame
     cross: pl.DataFrame
     twist: pl.DataFrame
@@ -167,6 +195,8 @@ class Study:
     def __getattr__(self, name: str) -> pl.DataFrame: ...
 
 class Mission:
+    # Built by from_toml / from_dict (the source is the native module's).
+    def __init__(self, source: Tuple[str, str, str, str]) -> None: ...
     @classmethod
     def from_toml(cls, path: PathLike) -> Mission: ...
     @classmethod

@@ -1,3 +1,5 @@
+from typing import Any
+
 import openmdao.api as om
 
 class PropellerAnalysis(om.ExplicitComponent):
@@ -5,6 +7,14 @@ class PropellerAnalysis(om.ExplicitComponent):
     blade_angle [deg]. Outputs: ct, cp, efficiency, thrust [N], power [W]. Options:
     propeller, tip_loss, compressibility, stations, wake, use_speed."""
 
+    def initialize(self) -> None: ...
+    def setup(self) -> None: ...
+    def compute(self, inputs: Any, outputs: Any) -> None: ...
+
 class TwistDesign(om.ExplicitComponent):
     """Inputs: advance_ratio, rpm, altitude [m], and thrust [N] (mode="thrust") or power
     [W] (mode="power"). Outputs: cp or ct, efficiency, beta [deg] at the stations."""
+
+    def initialize(self) -> None: ...
+    def setup(self) -> None: ...
+    def compute(self, inputs: Any, outputs: Any) -> None: ...

@@ -1,23 +1,11 @@
 //! One function per command: read the inputs, call the library, print.
 
-use super::args::{
-    AnalyzeArgs, ConditionArgs, Format, MissionArgs, ModelArgs, ModelOverrides, OptimizeArgs,
-    PitchArgs, StudyFormat, SweepArgs,
-};
+use super::args::{AnalyzeArgs, Format, MissionArgs, OptimizeArgs, StudyFormat, SweepArgs};
 use proptrade::Result;
 use proptrade::analysis::BladePerformance;
-use proptrade::api::{self, Quantity, Source};
+use proptrade::api::{self, Source};
 use proptrade::report::{self, table};
 use serde::Serialize;
-
-pub(super) fn condition(args: &ConditionArgs) -> api::ConditionRequest {
-    api::ConditionRequest {
-        advance_ratio: args.advance_ratio,
-        speed: args.speed.clone().map(Quantity::from),
-        rpm: Some(args.rpm),
-        altitude: Some(args.altitude.clone().into()),
-    }
-}
 
 /// The output of a command whose result is one table: the titled text table, the CSV
 /// (`table = (text, csv)`) or the JSON, and a note of the folder `written`, after the
@@ -44,24 +32,6 @@ pub(super) fn table_output(
         }
     }
     Ok(text)
-}
-
-pub(super) fn model(args: &ModelArgs) -> api::ModelRequest {
-    api::ModelRequest {
-        tip_loss: Some(args.tip_loss),
-        compressibility: Some(args.compressibility),
-        stations: Some(args.stations),
-        wake: args.wake,
-    }
-}
-
-fn overrides(args: &ModelOverrides) -> api::ModelRequest {
-    api::ModelRequest {
-        tip_loss: args.tip_loss,
-        compressibility: args.compressibility,
-        stations: args.stations,
-        wake: args.wake,
-    }
 }
 
 fn print_point(
@@ -99,26 +69,10 @@ pub(super) fn to_json(value: &impl Serialize) -> Result<String> {
         .map_err(|e| proptrade::report::ReportError::output("JSON", e).into())
 }
 
-fn pitch(args: &PitchArgs) -> api::PitchRequest {
-    api::PitchRequest {
-        pitch: args.pitch.clone().map(Quantity::from),
-        power_coefficient: args.power_coefficient,
-        thrust_coefficient: args.thrust_coefficient,
-        power: args.power.clone().map(Quantity::from),
-        thrust: args.thrust.clone().map(Quantity::from),
-    }
-}
-
 /// `proptrade analyze`.
 pub fn analyze(args: &AnalyzeArgs) -> Result<String> {
     let propeller = Source::File(args.propeller.clone()).propeller()?;
-    let request = api::AnalyzeRequest {
-        condition: condition(&args.condition),
-        pitch: pitch(&args.pitch),
-        model: model(&args.model),
-        unknown: Default::default(),
-    };
-    let analysis = api::analyze(&propeller, &request)?;
+    let analysis = api::analyze(&propeller, &args.request)?;
     print_point(
         &format!("{} — analysis", propeller.name),
         &analysis.performance,
@@ -133,22 +87,7 @@ pub fn optimize(args: &OptimizeArgs) -> Result<String> {
     if let Some(path) = &args.write_blade {
         api::check_new_file(path, args.force, "--write-blade")?;
     }
-    let o = &args.objective;
-    let request = api::OptimizeRequest {
-        condition: condition(&args.condition),
-        objective: api::ObjectiveRequest {
-            max_efficiency: o.max_efficiency,
-            power_coefficient: o.power_coefficient,
-            power: o.power.clone().map(Quantity::from),
-            thrust_coefficient: o.thrust_coefficient,
-            thrust: o.thrust.clone().map(Quantity::from),
-            multiplier: o.multiplier,
-            lock_multiplier: o.lock_multiplier,
-        },
-        model: model(&args.model),
-        unknown: Default::default(),
-    };
-    let optimum = api::optimize(&propeller, &request)?;
+    let optimum = api::optimize(&propeller, &args.request)?;
     if let Some(path) = &args.write_blade {
         api::write_new_file(path, &optimum.blade.to_toml(), args.force, "--write-blade")?;
     }
@@ -170,14 +109,9 @@ pub fn mission(args: &MissionArgs) -> Result<String> {
     if let Some(out) = &args.out {
         report::output::check(out)?;
     }
-    let request = api::MissionRequest {
-        model: overrides(&args.model),
-        authority: args.authority.clone(),
-        // `--out` draws the maps (`MissionRun::write` computes them for it).
-        maps: false,
-        unknown: Default::default(),
-    };
-    let run = api::mission_with_progress(&Source::File(args.mission.clone()), &request, true)?;
+    // `--out` draws the maps (`MissionRun::write` computes them for it): the request's
+    // `maps` stays false.
+    let run = api::mission_with_progress(&Source::File(args.mission.clone()), &args.request, true)?;
     let units = args.units.unwrap_or(run.units);
     let spinner = match &args.out {
         Some(_) => api::working("writing the report (tables, plots, maps)"),
@@ -211,14 +145,7 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
     if let Some(out) = &args.out {
         report::output::check(out)?;
     }
-    let request = api::SweepRequest {
-        vary: args.vary.clone(),
-        threads: args.threads,
-        shard: args.shard.clone(),
-        model: overrides(&args.model),
-        unknown: Default::default(),
-    };
-    let mut run = api::SweepRun::new(&Source::File(args.mission.clone()), &request)?;
+    let mut run = api::SweepRun::new(&Source::File(args.mission.clone()), &args.request)?;
     if let Some(note) = &run.note {
         eprintln!("{note}");
     }

@@ -2,7 +2,6 @@
 //! (`api::paper`).
 
 use super::args::PaperArgs;
-use super::commands::model;
 use proptrade::Result;
 use proptrade::api;
 use proptrade::propeller::Propeller;
@@ -10,12 +9,6 @@ use proptrade::propeller::Propeller;
 /// `proptrade paper`.
 pub fn paper(args: &PaperArgs) -> Result<String> {
     let propeller = Propeller::load(&args.propeller)?;
-    let request = api::PaperRequest {
-        data: args.data.clone(),
-        out: Some(args.out.clone()),
-        model: model(&args.model),
-        unknown: Default::default(),
-    };
-    let run = api::paper(&propeller, &request)?;
+    let run = api::paper(&propeller, &args.request)?;
     Ok(format!("{}wrote {}\n", run.summary, run.report.display()))
 }

@@ -18,17 +18,49 @@ const MAX_COUNT: usize = 10_000;
 /// `map`: the advance ratios or airspeeds (`START..END:COUNT`), the rpm, the altitude and
 /// the collective settings (blade angles at x = 0.75; default: the file's own).
 #[derive(Debug, Clone, Default, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::Args))]
 #[serde(default)]
 pub struct MapRequest {
+    /// Advance ratios START..END:COUNT (e.g. 0.2..2.4:23).
+    #[cfg_attr(
+        feature = "cli",
+        arg(
+            long,
+            short = 'J',
+            value_name = "START..END:COUNT",
+            conflicts_with = "speed"
+        )
+    )]
     pub advance_ratio: Option<String>,
+    /// Airspeeds START..END:COUNT (e.g. "60kt..320kt:27"), instead of advance ratios.
+    #[cfg_attr(feature = "cli", arg(long, value_name = "START..END:COUNT"))]
     pub speed: Option<String>,
+    /// Rotational speed [rev/min] (constant-speed propeller).
+    #[cfg_attr(feature = "cli", arg(long, required = true))]
     pub rpm: Option<f64>,
+    /// Geometric altitude, ISA 1976 (e.g. "15000 ft"; default sea level).
+    #[cfg_attr(feature = "cli", arg(long, allow_hyphen_values = true))]
     pub altitude: Option<Quantity>,
+    /// A collective setting: the blade angle at x = 0.75 (e.g. "25 deg"); repeat for
+    /// several. Default: the file's own pitch.
+    #[cfg_attr(feature = "cli", arg(long, allow_hyphen_values = true))]
     pub pitch: Vec<Quantity>,
+    /// Collective settings START..END:COUNT (e.g. "15deg..45deg:7"), instead of --pitch.
+    #[cfg_attr(
+        feature = "cli",
+        arg(
+            long,
+            value_name = "START..END:COUNT",
+            conflicts_with = "pitch",
+            allow_hyphen_values = true
+        )
+    )]
     pub pitch_range: Option<String>,
     #[serde(flatten)]
+    #[cfg_attr(feature = "cli", command(flatten))]
     pub model: ModelRequest,
     #[serde(flatten)]
+    #[cfg_attr(feature = "cli", arg(skip))]
     pub unknown: Unknown,
 }
 

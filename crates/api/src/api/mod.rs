@@ -24,6 +24,8 @@ pub use point::{
     Analysis, AnalyzeRequest, ConditionRequest, ModelRequest, ObjectiveRequest, OptimizeRequest,
     Optimum, PitchRequest, analyze, optimize,
 };
+#[cfg(feature = "cli")]
+pub use request::named;
 pub use request::{HasUnknown, Quantity, from_json};
 pub use sections::{GoldsteinRequest, GoldsteinTable, PolarRequest, PolarRun, goldstein, polar};
 pub use source::Source;

@@ -16,13 +16,21 @@ use std::path::{Path, PathBuf};
 /// proptrade), the report's folder (default `out/paper`) and the model options (the
 /// paper's light wake only).
 #[derive(Debug, Clone, Default, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::Args))]
 #[serde(default)]
 pub struct PaperRequest {
+    /// Folder with the paper's tables (table1/2/3 CSV files, as in the repository's
+    /// data/paper/); default: the copies compiled into proptrade.
+    #[cfg_attr(feature = "cli", arg(long))]
     pub data: Option<PathBuf>,
+    /// Output folder for the report (replaced atomically; default out/paper).
+    #[cfg_attr(feature = "cli", arg(long))]
     pub out: Option<PathBuf>,
     #[serde(flatten)]
+    #[cfg_attr(feature = "cli", command(flatten))]
     pub model: ModelRequest,
     #[serde(flatten)]
+    #[cfg_attr(feature = "cli", arg(skip))]
     pub unknown: Unknown,
 }
 

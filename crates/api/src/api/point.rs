@@ -15,12 +15,21 @@ use serde::{Deserialize, Serialize};
 /// The operating condition: the advance ratio or the airspeed, the rotational speed and
 /// the altitude (ISA 1976; default sea level).
 #[derive(Debug, Clone, Default, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::Args))]
 #[serde(default)]
 pub struct ConditionRequest {
+    /// Advance ratio J = V/(n D).
+    #[cfg_attr(feature = "cli", arg(long, short = 'J', conflicts_with = "speed"))]
     pub advance_ratio: Option<f64>,
+    /// Airspeed, instead of the advance ratio (e.g. "300 kt"); one of the two is needed.
+    #[cfg_attr(feature = "cli", arg(long))]
     pub speed: Option<Quantity>,
-    /// [rev/min]
+    /// Rotational speed [rev/min].
+    #[cfg_attr(feature = "cli", arg(long, required = true))]
     pub rpm: Option<f64>,
+    /// Geometric altitude, ISA 1976, -2 km to 20 km (e.g. "15000 ft", "-500 m"; default
+    /// sea level).
+    #[cfg_attr(feature = "cli", arg(long, allow_hyphen_values = true))]
     pub altitude: Option<Quantity>,
 }
 
@@ -74,11 +83,28 @@ pub(super) fn altitude(given: Option<&Quantity>) -> Result<f64> {
 /// Model options; a field left out takes the default of an input that does not choose
 /// (Goldstein, Kaplan, 40 stations, the displaced wake), or the mission file's own.
 #[derive(Debug, Clone, Copy, Default, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::Args))]
 #[serde(default)]
 pub struct ModelRequest {
+    /// Tip-loss model of the induced angle: goldstein (the paper's: Goldstein's factor for
+    /// a rigid helical wake), prandtl (Prandtl's approximation), none. Default: a mission
+    /// file's [model], else goldstein.
+    #[cfg_attr(feature = "cli", arg(long, value_parser = super::request::named::<TipLoss>()))]
     pub tip_loss: Option<TipLoss>,
+    /// Compressibility correction of the lift slope: kaplan (the paper's), prandtl-glauert,
+    /// none (which also drops Korn's drag rise). Default: a mission file's [model], else
+    /// kaplan.
+    #[cfg_attr(feature = "cli", arg(long, value_parser = super::request::named::<Compressibility>()))]
     pub compressibility: Option<Compressibility>,
+    /// Number of Gauss-Legendre stations on [x_hub, 1] over which the thrust and power
+    /// integrals are taken (4 to 2000). Default: a mission file's [model], else 40.
+    #[cfg_attr(feature = "cli", arg(long))]
     pub stations: Option<usize>,
+    /// Wake model: displaced (the helix displaced by the induced velocity, l_w eta_i =
+    /// J/pi, and the full velocity triangle; XROTOR's and QPROP's physics) or light (the
+    /// paper's: a rigid helix of pitch J/pi, small induced angles). Default: a mission
+    /// file's [model], else displaced; `paper`'s is light.
+    #[cfg_attr(feature = "cli", arg(long, value_parser = super::request::named::<Wake>()))]
     pub wake: Option<Wake>,
 }
 
@@ -115,13 +141,24 @@ impl ModelRequest {
 
 /// A power or thrust, as a coefficient or a quantity: at most one of the four.
 #[derive(Debug, Clone, Default, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::Args))]
+#[cfg_attr(feature = "cli", group(id = "pitch_target", multiple = false))]
 #[serde(default)]
 pub struct PitchRequest {
-    /// The blade angle at x = 0.75.
+    /// Set the blade angle at x = 0.75 (e.g. "26 deg", "-5 deg").
+    #[cfg_attr(feature = "cli", arg(long, allow_hyphen_values = true))]
     pub pitch: Option<Quantity>,
+    /// Re-pitch to this power coefficient CP.
+    #[cfg_attr(feature = "cli", arg(long))]
     pub power_coefficient: Option<f64>,
+    /// Re-pitch to this thrust coefficient CT.
+    #[cfg_attr(feature = "cli", arg(long))]
     pub thrust_coefficient: Option<f64>,
+    /// Re-pitch to this shaft power (e.g. "850 hp").
+    #[cfg_attr(feature = "cli", arg(long))]
     pub power: Option<Quantity>,
+    /// Re-pitch to this thrust (e.g. "800 lbf").
+    #[cfg_attr(feature = "cli", arg(long))]
     pub thrust: Option<Quantity>,
 }
 
@@ -154,15 +191,20 @@ impl PitchRequest {
 
 /// `analyze`: the file's blade at a condition, optionally re-pitched.
 #[derive(Debug, Clone, Default, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::Args))]
 #[serde(default)]
 pub struct AnalyzeRequest {
     #[serde(flatten)]
+    #[cfg_attr(feature = "cli", command(flatten))]
     pub condition: ConditionRequest,
     #[serde(flatten)]
+    #[cfg_attr(feature = "cli", command(flatten))]
     pub pitch: PitchRequest,
     #[serde(flatten)]
+    #[cfg_attr(feature = "cli", command(flatten))]
     pub model: ModelRequest,
     #[serde(flatten)]
+    #[cfg_attr(feature = "cli", arg(skip))]
     pub unknown: Unknown,
 }
 
@@ -241,30 +283,49 @@ pub fn analyze(propeller: &Propeller, request: &AnalyzeRequest) -> Result<Analys
 
 /// The objective of `optimize`: at most one; maximum efficiency when none is given.
 #[derive(Debug, Clone, Default, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::Args))]
+#[cfg_attr(feature = "cli", group(id = "objective", multiple = false))]
 #[serde(default)]
 pub struct ObjectiveRequest {
+    /// Maximum efficiency, unconstrained (the default).
+    #[cfg_attr(feature = "cli", arg(long))]
     pub max_efficiency: bool,
+    /// Maximum thrust at this power coefficient CP.
+    #[cfg_attr(feature = "cli", arg(long))]
     pub power_coefficient: Option<f64>,
+    /// Maximum thrust at this shaft power (e.g. "850 hp").
+    #[cfg_attr(feature = "cli", arg(long))]
     pub power: Option<Quantity>,
+    /// Minimum power at this thrust coefficient CT.
+    #[cfg_attr(feature = "cli", arg(long))]
     pub thrust_coefficient: Option<f64>,
+    /// Minimum power at this thrust (e.g. "800 lbf").
+    #[cfg_attr(feature = "cli", arg(long))]
     pub thrust: Option<Quantity>,
     /// The family member at this Lagrange multiplier lambda (> 0).
+    #[cfg_attr(feature = "cli", arg(long))]
     pub multiplier: Option<f64>,
-    /// The family member at Lock's multiplier: lambda = 1/(J + 2 pi lambda_L).
+    /// The family member at Lock's multiplier lambda_L: lambda = 1/(J + 2 pi lambda_L).
+    #[cfg_attr(feature = "cli", arg(long))]
     pub lock_multiplier: Option<f64>,
 }
 
 /// `optimize`: the optimum twist at a condition.
 #[derive(Debug, Clone, Default, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::Args))]
 #[serde(default)]
 pub struct OptimizeRequest {
     #[serde(flatten)]
+    #[cfg_attr(feature = "cli", command(flatten))]
     pub condition: ConditionRequest,
     #[serde(flatten)]
+    #[cfg_attr(feature = "cli", command(flatten))]
     pub objective: ObjectiveRequest,
     #[serde(flatten)]
+    #[cfg_attr(feature = "cli", command(flatten))]
     pub model: ModelRequest,
     #[serde(flatten)]
+    #[cfg_attr(feature = "cli", arg(skip))]
     pub unknown: Unknown,
 }
 

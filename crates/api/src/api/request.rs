@@ -28,6 +28,25 @@ impl From<String> for Quantity {
     }
 }
 
+/// A quantity from the command line is its text (parsed with its unit by [`Quantity::value`]).
+impl std::str::FromStr for Quantity {
+    type Err = std::convert::Infallible;
+
+    fn from_str(text: &str) -> Result<Self, Self::Err> {
+        Ok(Quantity::Text(text.to_string()))
+    }
+}
+
+/// A clap parser for a library option written as a word: the valid names (listed by
+/// `--help`) come from the option's own table of names.
+#[cfg(feature = "cli")]
+pub fn named<T: crate::names::Named + Clone + Send + Sync + 'static>()
+-> impl clap::builder::TypedValueParser<Value = T> {
+    use clap::builder::TypedValueParser;
+    clap::builder::PossibleValuesParser::new(T::names())
+        .map(|s| T::from_name(&s).expect("clap accepted one of the names"))
+}
+
 impl Quantity {
     /// The value in SI units; `field` names the flag in an error.
     pub fn value(&self, field: &str, kind: Kind) -> Result<f64, InputError> {

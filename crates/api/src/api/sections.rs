@@ -20,23 +20,59 @@ use std::path::{Path, PathBuf};
 /// number; with neither, the section's reference Reynolds number at Mach 0), the angles of
 /// attack, and optionally a trailing-edge flap.
 #[derive(Debug, Clone, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::Args))]
 #[serde(default)]
 pub struct PolarRequest {
+    /// Station x = r/R (between the hub ratio and 1).
+    #[cfg_attr(feature = "cli", arg(long, default_value_t = 0.75))]
     pub x: f64,
+    /// Advance ratio J = V/(n D) of an operating condition (needs --rpm).
+    #[cfg_attr(
+        feature = "cli",
+        arg(long, short = 'J', conflicts_with = "speed", requires = "rpm")
+    )]
     pub advance_ratio: Option<f64>,
+    /// Airspeed of an operating condition (e.g. "300 kt"; needs --rpm).
+    #[cfg_attr(feature = "cli", arg(long, requires = "rpm"))]
     pub speed: Option<Quantity>,
+    /// Rotational speed [rev/min] of an operating condition.
+    #[cfg_attr(feature = "cli", arg(long))]
     pub rpm: Option<f64>,
+    /// Geometric altitude of an operating condition (ISA 1976; default sea level).
+    #[cfg_attr(feature = "cli", arg(long, allow_hyphen_values = true))]
     pub altitude: Option<Quantity>,
+    /// Reynolds number, instead of a condition (default: the section's reference).
+    #[cfg_attr(feature = "cli", arg(long, conflicts_with_all = ["rpm", "speed", "advance_ratio"]))]
     pub reynolds: Option<f64>,
+    /// Mach number, instead of a condition (default 0).
+    #[cfg_attr(feature = "cli", arg(long, conflicts_with_all = ["rpm", "speed", "advance_ratio"]))]
     pub mach: Option<f64>,
+    /// Compressibility correction of the section's lift slope at the condition's Mach
+    /// number (none also drops the drag rise). A section's polar depends on no other model
+    /// option (tip loss and stations shape a blade's integrals, not a section).
+    #[cfg_attr(feature = "cli", arg(long, value_parser = super::request::named::<Compressibility>(), default_value_t = Compressibility::Kaplan))]
     pub compressibility: Compressibility,
-    /// From, to and step [deg].
-    pub alpha: [f64; 3],
+    /// Angles of attack: from, to and step [deg].
+    #[cfg_attr(feature = "cli", arg(long, num_args = 3, value_names = ["FROM", "TO", "STEP"], default_values_t = [-10.0, 25.0, 0.5], allow_hyphen_values = true))]
+    pub alpha: Vec<f64>,
+    /// A trailing-edge camber flap of this chord fraction (0.05 to 0.5) on the section,
+    /// deflected by --flap-deflection (docs/model.md §8e).
+    #[cfg_attr(feature = "cli", arg(long, requires = "flap_deflection"))]
     pub flap_chord: Option<f64>,
+    /// The flap's deflection, trailing edge down positive (e.g. "5 deg").
+    #[cfg_attr(
+        feature = "cli",
+        arg(long, requires = "flap_chord", allow_hyphen_values = true)
+    )]
     pub flap_deflection: Option<Quantity>,
+    /// The share of thin-airfoil theory's flap effectiveness (default 0.8, assumed).
+    #[cfg_attr(feature = "cli", arg(long, default_value_t = flap::DEFAULT_EFFECTIVENESS))]
     pub flap_effectiveness: f64,
+    /// The flap's drag factor k of Delta Cd = k c_f/c delta^2 (default 0.5, assumed).
+    #[cfg_attr(feature = "cli", arg(long, default_value_t = flap::DEFAULT_DRAG_FACTOR))]
     pub flap_drag_factor: f64,
     #[serde(flatten)]
+    #[cfg_attr(feature = "cli", arg(skip))]
     pub unknown: Unknown,
 }
 
@@ -51,7 +87,7 @@ impl Default for PolarRequest {
             reynolds: None,
             mach: None,
             compressibility: Compressibility::Kaplan,
-            alpha: [-10.0, 25.0, 0.5],
+            alpha: vec![-10.0, 25.0, 0.5],
             flap_chord: None,
             flap_deflection: None,
             flap_effectiveness: flap::DEFAULT_EFFECTIVENESS,
@@ -107,7 +143,16 @@ pub fn polar(propeller: &Propeller, request: &PolarRequest) -> Result<PolarRun> 
         )
         .into());
     }
-    let [from, to, step] = r.alpha;
+    let &[from, to, step] = r.alpha.as_slice() else {
+        return Err(InputError::field(
+            "--alpha",
+            format!(
+                "give three angles, FROM TO STEP in deg, not {}",
+                r.alpha.len()
+            ),
+        )
+        .into());
+    };
     if !(from < to && step > 0.0 && (to - from) / step <= 10_000.0 && from >= -90.0 && to <= 90.0) {
         return Err(InputError::field(
             "--alpha",
@@ -251,14 +296,30 @@ fn polar_station(r: &PolarRequest, propeller: &Propeller) -> Result<Station> {
 /// `goldstein`: the blade count, the wake pitch (as 1/l, l or J = pi l; one of them) and
 /// the stations (default 0.1, 0.2, ..., 0.9, 0.95, 0.975, 1).
 #[derive(Debug, Clone, Default, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::Args))]
+#[cfg_attr(
+    feature = "cli",
+    command(group(clap::ArgGroup::new("wake").required(true).args(["inv_pitch", "pitch", "advance_ratio"])))
+)]
 #[serde(default)]
 pub struct GoldsteinRequest {
+    /// Number of blades B (>= 2).
+    #[cfg_attr(feature = "cli", arg(long, required = true))]
     pub blades: Option<u32>,
+    /// Inverse wake pitch 1/l, as in Tibery & Wrench's tables.
+    #[cfg_attr(feature = "cli", arg(long))]
     pub inv_pitch: Option<f64>,
+    /// Wake pitch l = J/pi (pitch of the helical sheets over 2 pi R; not a blade angle).
+    #[cfg_attr(feature = "cli", arg(long = "wake-pitch", alias = "pitch"))]
     pub pitch: Option<f64>,
+    /// Advance ratio J (l = J/pi).
+    #[cfg_attr(feature = "cli", arg(long, short = 'J'))]
     pub advance_ratio: Option<f64>,
+    /// Stations x to print; default 0.1, 0.2, ..., 0.9, 0.95, 0.975, 1.
+    #[cfg_attr(feature = "cli", arg(long, value_delimiter = ','))]
     pub x: Option<Vec<f64>>,
     #[serde(flatten)]
+    #[cfg_attr(feature = "cli", arg(skip))]
     pub unknown: Unknown,
 }
 

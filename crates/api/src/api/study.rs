@@ -15,15 +15,26 @@ use std::path::{Path, PathBuf};
 /// `mission`: model options over the file's `[model]`, and the authorities [deg] at which
 /// every mechanism of the file is also evaluated.
 #[derive(Debug, Clone, Default, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::Args))]
 #[serde(default)]
 pub struct MissionRequest {
     #[serde(flatten)]
+    #[cfg_attr(feature = "cli", command(flatten))]
     pub model: ModelRequest,
+    /// Authorities [deg] at which to evaluate every mechanism of the file besides its own
+    /// limit, e.g. 0.5,1,2,4,8: the saving each keeps against its authority
+    /// (authority.svg and the authority table with --out).
+    #[cfg_attr(
+        feature = "cli",
+        arg(long, value_delimiter = ',', allow_hyphen_values = true)
+    )]
     pub authority: Vec<f64>,
     /// Whether the study maps its blades off-design (`mission::maps`; `--out` draws them
     /// either way): the maps then come with the study's tables (`blade_maps`).
+    #[cfg_attr(feature = "cli", arg(skip))]
     pub maps: bool,
     #[serde(flatten)]
+    #[cfg_attr(feature = "cli", arg(skip))]
     pub unknown: Unknown,
 }
 
@@ -135,14 +146,27 @@ pub fn mission_with_progress(
 /// (default: every core), the part of a sharded sweep (`I/N`, or `auto` in a Slurm job
 /// array) and model options over the file's.
 #[derive(Debug, Clone, Default, Deserialize)]
+#[cfg_attr(feature = "cli", derive(clap::Args))]
 #[serde(default)]
 pub struct SweepRequest {
+    /// A field to vary: SEGMENT.FIELD=START..END:COUNT (or aircraft.FIELD=...), e.g.
+    /// dash.speed=220kt..320kt:11, loiter.duration=1h..6h:6, dash.altitude=0ft..25000ft:6.
+    /// Repeat for a grid over several fields.
+    #[cfg_attr(feature = "cli", arg(long, required = true))]
     pub vary: Vec<String>,
+    /// Worker threads (default: every core).
+    #[cfg_attr(feature = "cli", arg(long))]
     pub threads: Option<usize>,
+    /// Run only every N-th point, starting at point I-1: I/N with 1 <= I <= N, or `auto`
+    /// for the part of a Slurm job array (SLURM_ARRAY_TASK_ID of its MIN..MAX or COUNT).
+    /// With --out, the part also writes part.json, which `proptrade merge` reads.
+    #[cfg_attr(feature = "cli", arg(long, value_name = "I/N|auto"))]
     pub shard: Option<String>,
     #[serde(flatten)]
+    #[cfg_attr(feature = "cli", command(flatten))]
     pub model: ModelRequest,
     #[serde(flatten)]
+    #[cfg_attr(feature = "cli", arg(skip))]
     pub unknown: Unknown,
 }
 
