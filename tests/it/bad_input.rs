@@ -131,7 +131,7 @@ fn condition_and_target_errors() {
         &prop(),
         "analyze",
         &["-J", "0.7173", "--rpm", "1725", "--power-coefficient", "50"],
-        &["power coefficient", "ranges from"],
+        &["power coefficient", "where the blade thrusts", "takes from"],
     );
     fails(
         &prop(),
@@ -165,7 +165,7 @@ fn optimizer_errors() {
         &prop(),
         "optimize",
         &["-J", "0.7173", "--rpm", "1725", "--thrust-coefficient=-0.1"],
-        &["thrust coefficient"],
+        &["--thrust-coefficient", "zero or positive"],
     );
     fails(
         &prop(),
@@ -334,4 +334,67 @@ fn a_pitch_beyond_a_blade_angle_is_refused() {
         "{err}"
     );
     assert!(at("40 deg").status.success());
+}
+
+/// Issue 39, item 8: a negative thrust or power reaches the field's own message (it was
+/// taken for a flag: "unexpected argument '-1'"), and a power too small to thrust with says
+/// the least propulsive power instead of a range that contains the target. The least is
+/// checked against the blade's own CP at the pitch of zero thrust, found from the command
+/// line by a brute-force scan of `--pitch` (0.1 deg steps): it lies between the CP of the
+/// last braking and the first thrusting pitch.
+#[test]
+fn a_target_that_is_not_propulsive_is_refused_as_such() {
+    let prop = root().join("missions/props/tbm850.toml");
+    let p = prop.to_str().unwrap();
+    let base = ["analyze", p, "--speed", "150 kt", "--rpm", "2000"];
+    let with = |extra: &[&str]| {
+        let mut args = base.to_vec();
+        args.extend_from_slice(extra);
+        run(&args)
+    };
+    for (flag, value, bound) in [
+        ("--thrust", "-100 N", "zero or positive"),
+        ("--power", "-5 hp", "positive"),
+        ("--thrust-coefficient", "-0.01", "zero or positive"),
+    ] {
+        let o = with(&[flag, value]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{flag} {value}: {err}");
+        assert!(
+            err.contains(&format!("{flag}: {value} must be {bound}")),
+            "{flag} {value}: {err}"
+        );
+    }
+    let o = with(&["--power", "20 hp"]);
+    let err = String::from_utf8_lossy(&o.stderr).to_string();
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("brake or windmill"), "{err}");
+    let least: f64 = err
+        .split("below ")
+        .nth(1)
+        .and_then(|t| t.split_whitespace().next())
+        .and_then(|t| t.parse().ok())
+        .unwrap_or_else(|| panic!("no least power in: {err}"));
+    let at = |pitch: f64| {
+        let o = with(&["--pitch", &format!("{pitch} deg"), "--format", "json"]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        (v["ct"].as_f64().unwrap(), v["cp"].as_f64().unwrap())
+    };
+    let (mut pitch, mut last) = (10.0, at(10.0));
+    assert!(last.0 < 0.0, "the scan starts braking: {last:?}");
+    loop {
+        let next = at(pitch + 0.1);
+        if next.0 > 0.0 {
+            assert!(
+                last.1 <= least && least <= next.1,
+                "least {least} outside {} .. {} at {pitch} deg",
+                last.1,
+                next.1
+            );
+            break;
+        }
+        (pitch, last) = (pitch + 0.1, next);
+        assert!(pitch < 60.0, "no thrust up to 60 deg");
+    }
 }

@@ -6,6 +6,7 @@ mod bad_input;
 mod common;
 mod convergence;
 mod displaced;
+mod drawn_blades;
 mod family;
 mod fixed_twist;
 mod fuel;

@@ -149,16 +149,16 @@ pub struct PitchRequest {
     #[cfg_attr(feature = "cli", arg(long, allow_hyphen_values = true))]
     pub pitch: Option<Quantity>,
     /// Re-pitch to this power coefficient CP.
-    #[cfg_attr(feature = "cli", arg(long))]
+    #[cfg_attr(feature = "cli", arg(long, allow_hyphen_values = true))]
     pub power_coefficient: Option<f64>,
     /// Re-pitch to this thrust coefficient CT.
-    #[cfg_attr(feature = "cli", arg(long))]
+    #[cfg_attr(feature = "cli", arg(long, allow_hyphen_values = true))]
     pub thrust_coefficient: Option<f64>,
     /// Re-pitch to this shaft power (e.g. "850 hp").
-    #[cfg_attr(feature = "cli", arg(long))]
+    #[cfg_attr(feature = "cli", arg(long, allow_hyphen_values = true))]
     pub power: Option<Quantity>,
     /// Re-pitch to this thrust (e.g. "800 lbf").
-    #[cfg_attr(feature = "cli", arg(long))]
+    #[cfg_attr(feature = "cli", arg(long, allow_hyphen_values = true))]
     pub thrust: Option<Quantity>,
 }
 
@@ -172,21 +172,65 @@ impl PitchRequest {
             ("--thrust", self.thrust.is_some()),
             ("--thrust-coefficient", self.thrust_coefficient.is_some()),
         ])?;
-        Ok(
-            match (
-                &self.power,
-                self.power_coefficient,
-                &self.thrust,
-                self.thrust_coefficient,
-            ) {
-                (Some(p), ..) => Some(Requirement::Power(p.value("--power", Kind::Power)?)),
-                (_, Some(cp), ..) => Some(Requirement::PowerCoefficient(cp)),
-                (_, _, Some(t), _) => Some(Requirement::Thrust(t.value("--thrust", Kind::Force)?)),
-                (.., Some(ct)) => Some(Requirement::ThrustCoefficient(ct)),
-                _ => None,
-            },
-        )
+        let required = match (
+            &self.power,
+            self.power_coefficient,
+            &self.thrust,
+            self.thrust_coefficient,
+        ) {
+            (Some(p), ..) => Some((
+                "--power",
+                p.text(),
+                Requirement::Power(p.value("--power", Kind::Power)?),
+            )),
+            (_, Some(cp), ..) => Some((
+                "--power-coefficient",
+                cp.to_string(),
+                Requirement::PowerCoefficient(cp),
+            )),
+            (_, _, Some(t), _) => Some((
+                "--thrust",
+                t.text(),
+                Requirement::Thrust(t.value("--thrust", Kind::Force)?),
+            )),
+            (.., Some(ct)) => Some((
+                "--thrust-coefficient",
+                ct.to_string(),
+                Requirement::ThrustCoefficient(ct),
+            )),
+            _ => None,
+        };
+        let Some((field, text, requirement)) = required else {
+            return Ok(None);
+        };
+        propulsive(field, &text, requirement)?;
+        Ok(Some(requirement))
     }
+}
+
+/// A power or thrust to re-pitch or design to must be propulsive: a power above zero, a
+/// thrust from zero up (the edge of the propulsive range). A braking or windmilling blade
+/// is analysed at a blade angle (`--pitch`) instead.
+fn propulsive(field: &str, text: &str, requirement: Requirement) -> Result<()> {
+    let (value, zero_allowed) = match requirement {
+        Requirement::Power(v) | Requirement::PowerCoefficient(v) => (v, false),
+        Requirement::Thrust(v) | Requirement::ThrustCoefficient(v) => (v, true),
+    };
+    if value > 0.0 || (zero_allowed && value == 0.0) {
+        return Ok(());
+    }
+    let bound = if zero_allowed {
+        "zero or positive"
+    } else {
+        "positive"
+    };
+    Err(InputError::field(
+        field,
+        format!(
+            "{text} must be {bound}: the pitch is solved for a propulsive blade; analyse a braking or windmilling blade at a blade angle (--pitch)"
+        ),
+    )
+    .into())
 }
 
 /// `analyze`: the file's blade at a condition, optionally re-pitched.
@@ -291,16 +335,16 @@ pub struct ObjectiveRequest {
     #[cfg_attr(feature = "cli", arg(long))]
     pub max_efficiency: bool,
     /// Maximum thrust at this power coefficient CP.
-    #[cfg_attr(feature = "cli", arg(long))]
+    #[cfg_attr(feature = "cli", arg(long, allow_hyphen_values = true))]
     pub power_coefficient: Option<f64>,
     /// Maximum thrust at this shaft power (e.g. "850 hp").
-    #[cfg_attr(feature = "cli", arg(long))]
+    #[cfg_attr(feature = "cli", arg(long, allow_hyphen_values = true))]
     pub power: Option<Quantity>,
     /// Minimum power at this thrust coefficient CT.
-    #[cfg_attr(feature = "cli", arg(long))]
+    #[cfg_attr(feature = "cli", arg(long, allow_hyphen_values = true))]
     pub thrust_coefficient: Option<f64>,
     /// Minimum power at this thrust (e.g. "800 lbf").
-    #[cfg_attr(feature = "cli", arg(long))]
+    #[cfg_attr(feature = "cli", arg(long, allow_hyphen_values = true))]
     pub thrust: Option<Quantity>,
     /// The family member at this Lagrange multiplier lambda (> 0).
     #[cfg_attr(feature = "cli", arg(long))]

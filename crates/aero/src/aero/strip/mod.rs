@@ -57,14 +57,14 @@ pub enum StripError {
     Supersonic { x: f64, mach: f64 },
     #[error("the blade has no blade angles: add `beta` to [propeller.span]")]
     NoBladeAngles,
-    #[error(
-        "no collective pitch meets {quantity} = {target:.6}: between blade-angle shifts of -{reach} and +{reach} deg it ranges from {min:.6} to {max:.6}"
-    )]
+    /// No pitch within the reach gives the target with positive thrust. `propulsive` is the
+    /// range of the quantity over the pitches at which the blade thrusts (sampled every
+    /// 0.25 deg, and solved at each pitch of zero thrust), `None` where it thrusts at none.
+    #[error("{}", unreachable_message(quantity, *target, *propulsive, *reach))]
     Unreachable {
         quantity: &'static str,
         target: f64,
-        min: f64,
-        max: f64,
+        propulsive: Option<(f64, f64)>,
         reach: f64,
     },
     #[error(
@@ -92,6 +92,29 @@ pub enum StripError {
     Goldstein(#[from] super::goldstein::GoldsteinError),
     #[error(transparent)]
     Altitude(#[from] crate::atmosphere::AltitudeError),
+}
+
+/// The refusal of a pitch target: what the target asks, and the propulsive range (the
+/// least and the most the blade gives where it still thrusts), so that a target below the
+/// least reads as one at which the blade would brake or windmill.
+fn unreachable_message(
+    quantity: &str,
+    target: f64,
+    propulsive: Option<(f64, f64)>,
+    reach: f64,
+) -> String {
+    let ask = format!("no collective pitch gives {quantity} = {target:.6} with positive thrust");
+    match propulsive {
+        None => format!(
+            "{ask}: the blade gives no thrust at any pitch between blade-angle shifts of -{reach} and +{reach} deg"
+        ),
+        Some((min, max)) if target < min => format!(
+            "{ask}: where the blade thrusts (blade-angle shifts of -{reach} to +{reach} deg) it takes from {min:.6} to {max:.6}; below {min:.6} it would brake or windmill"
+        ),
+        Some((min, max)) => format!(
+            "{ask}: where the blade thrusts (blade-angle shifts of -{reach} to +{reach} deg) it takes from {min:.6} to {max:.6}"
+        ),
+    }
 }
 
 impl StripError {

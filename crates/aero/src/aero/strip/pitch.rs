@@ -207,15 +207,51 @@ impl StripModel {
             }
             (up, down) = ((a, fa), (b, fb));
         }
-        let samples = (0..=180).map(|k| value(-reach + 2.0 * reach * k as f64 / 180.0));
-        let (min, max) = samples.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-            (lo.min(v), hi.max(v))
-        });
+        // The propulsive range, for the message: the quantity where the blade thrusts, over
+        // samples every 0.25 deg and at each pitch of zero thrust between two of them
+        // (Brent's method on CT), where the least propulsive power lies.
+        let at = |shift: f64| {
+            let c = self.coefficients(&blade.beta, shift);
+            let v = match target {
+                PitchTarget::PowerCoefficient(_) => c.cp,
+                _ => c.ct,
+            };
+            (v, c.ct)
+        };
+        let mut propulsive: Option<(f64, f64)> = None;
+        let mut include = |v: f64| {
+            if v.is_finite() {
+                propulsive = Some(propulsive.map_or((v, v), |(lo, hi)| (lo.min(v), hi.max(v))));
+            }
+        };
+        let mut last: Option<(f64, f64)> = None;
+        for k in 0..=360 {
+            let shift = -reach + 2.0 * reach * k as f64 / 360.0;
+            let (v, ct) = at(shift);
+            if thrusts(target, ct) {
+                include(v);
+            }
+            if let Some((a, ct_a)) = last
+                && (ct_a < 0.0) != (ct < 0.0)
+                && let Some(edge) = numerics::brent(
+                    |s| self.coefficients(&blade.beta, s).ct,
+                    Bracket {
+                        a,
+                        fa: ct_a,
+                        b: shift,
+                        fb: ct,
+                    },
+                    1e-13,
+                )
+            {
+                include(at(edge).0);
+            }
+            last = Some((shift, ct));
+        }
         Err(StripError::Unreachable {
             quantity,
             target: goal,
-            min,
-            max,
+            propulsive,
             reach: PITCH_REACH_DEG,
         })
     }
@@ -299,8 +335,48 @@ mod tests {
         let model = beech_takeoff_model();
         let blade = model.table_blade().unwrap();
         match model.collective_shift(&blade, PitchTarget::PowerCoefficient(50.0)) {
-            Err(StripError::Unreachable { min, max, .. }) => assert!(min < max && max < 50.0),
+            Err(StripError::Unreachable {
+                propulsive: Some((min, max)),
+                ..
+            }) => assert!(min < max && max < 50.0),
             other => panic!("expected Unreachable, got {other:?}"),
         }
+    }
+
+    /// A power too small to thrust with (issue 39, item 8: "20 hp" refused with a range that
+    /// contained it) is refused with the propulsive range, whose least is the power at the
+    /// pitch of zero thrust: found here independently, by bisection on CT, to within the
+    /// range's own solve of zero thrust (1e-13 rad).
+    #[test]
+    fn a_power_too_small_to_thrust_states_the_least_propulsive_one() {
+        let model = beech_takeoff_model();
+        let blade = model.table_blade().unwrap();
+        let err = model
+            .collective_shift(&blade, PitchTarget::PowerCoefficient(1e-4))
+            .unwrap_err();
+        let StripError::Unreachable {
+            propulsive: Some((min, _)),
+            ..
+        } = err
+        else {
+            panic!("expected Unreachable with a range, got {err:?}");
+        };
+        assert!(err.to_string().contains("brake or windmill"), "{err}");
+        let ct = |shift: f64| model.coefficients(&blade.beta, shift).ct;
+        let (mut lo, mut hi) = (-45f64.to_radians(), 0.0);
+        assert!(ct(lo) < 0.0 && ct(hi) > 0.0);
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if ct(mid) > 0.0 { hi = mid } else { lo = mid }
+        }
+        let at_zero_thrust = model.coefficients(&blade.beta, hi).cp;
+        assert!(
+            min >= at_zero_thrust * (1.0 - 1e-9),
+            "{min} < {at_zero_thrust}"
+        );
+        assert!(
+            min <= at_zero_thrust * 1.03 + 1e-6,
+            "{min} against {at_zero_thrust}"
+        );
     }
 }
