@@ -313,3 +313,42 @@ fn steps_beyond_where_they_matter_are_refused() {
         "{f250} {f1000}"
     );
 }
+
+/// Issue 39, item 3: a cruise of 1e9 nmi allocated 23 million steps (1.1 GB; SIGABRT under a
+/// 2 GiB limit) and, without a limit, reported "mass -7802.8 kg" and blamed the engine.
+/// Now a segment takes at most 1000 steps (`Segment::step_count`), and the flight stops at
+/// the step whose fuel would exceed the aircraft's mass, saying so; no mass in the output
+/// is negative. Hand check: at 260 kt, 1e9 nmi is 3.85e6 h, so one step of 1000 is 3846 h,
+/// which burns more than the TBM's 3323 kg at any power the engine gives.
+#[test]
+fn a_cruise_longer_than_the_fuel_is_refused_at_its_step() {
+    let text = std::fs::read_to_string(root().join("missions/tbm850-isr-patrol.toml"))
+        .unwrap()
+        .replacen("distance = \"200 nmi\"", "distance = \"1e9 nmi\"", 1);
+    let (_dir, path) = mission_in_tempdir(&text);
+    let mission = file::load(&path).unwrap();
+    let outbound = mission
+        .segments
+        .iter()
+        .find(|s| s.name == "outbound")
+        .unwrap();
+    assert_eq!(outbound.step_count(), 1000);
+    let out = run(&[
+        "mission",
+        path.to_str().unwrap(),
+        "--wake",
+        "light",
+        "--format",
+        "json",
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{stderr}");
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let why = v["no_verdict"].to_string();
+    assert!(
+        why.contains("burns more fuel than it weighs") && why.contains("step 1 of 1000"),
+        "{why}"
+    );
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(!text.contains("mass_kg\": -"), "a negative mass in: {text}");
+}

@@ -771,3 +771,66 @@ fn dependent_twist_modes_are_refused() {
     let (code, err) = refused("[\"linear\", \"quadratic\"]", "");
     assert_eq!(code, Some(0), "{err}");
 }
+
+/// Issue 39, item 6: names that collide as file names (`root torsion` and `root-torsion`
+/// both give `root-torsion-dash.toml`) overwrote each other's blade files, and a
+/// 200-character name failed with "File name too long" after the whole study. Now each
+/// blade gets a file of its own (the later one numbered, a long name cut to 80
+/// characters): every mechanism's blade at every segment is a file whose header names its
+/// own mechanism, and each reads back with `analyze`.
+#[test]
+fn mechanism_blade_files_never_overwrite_each_other() {
+    let long = "l".repeat(200);
+    let text = tbm_with(&format!(
+        "[[mechanism]]\nname = \"root torsion\"\nkind = \"twist-modes\"\nmodes = [\"linear\"]\nlimit = \"2 deg\"\n\n\
+         [[mechanism]]\nname = \"root-torsion\"\nkind = \"twist-limited\"\nlimit = \"1 deg\"\n\n\
+         [[mechanism]]\nname = \"{long}\"\nkind = \"twist-limited\"\nlimit = \"0.5 deg\"\n"
+    ));
+    let (_dir, path) = mission_in_tempdir(&text);
+    let out = path.parent().unwrap().join("out");
+    let o = run(&[
+        "mission",
+        path.to_str().unwrap(),
+        "--wake",
+        "light",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let blades = out.join("blades");
+    for (file, mechanism) in [
+        ("root-torsion-dash.toml", "mechanism root torsion at"),
+        ("root-torsion-dash-2.toml", "mechanism root-torsion at"),
+        ("root-torsion-loiter.toml", "mechanism root torsion at"),
+        ("root-torsion-loiter-2.toml", "mechanism root-torsion at"),
+        (
+            &format!("{}.toml", "l".repeat(80)),
+            &format!("mechanism {long} at segment dash"),
+        ),
+        (
+            &format!("{}-2.toml", "l".repeat(80)),
+            &format!("mechanism {long} at segment loiter"),
+        ),
+    ] {
+        let path = blades.join(file);
+        let text =
+            std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        assert!(
+            text.contains(mechanism),
+            "{file} is not {mechanism}'s: {text}"
+        );
+        let a = run(&[
+            "analyze",
+            path.to_str().unwrap(),
+            "-J",
+            "1",
+            "--rpm",
+            "2000",
+        ]);
+        assert!(
+            a.status.success(),
+            "{file}: {}",
+            String::from_utf8_lossy(&a.stderr)
+        );
+    }
+}

@@ -3,7 +3,9 @@
 //! `mission::fields`.
 
 use super::fields::segment_field;
-use super::{Aircraft, Airspeed, CrossConstraint, PowerSpec, Segment, SegmentKind, ThrustSpec};
+use super::{
+    Aircraft, Airspeed, CrossConstraint, MAX_STEPS, PowerSpec, Segment, SegmentKind, ThrustSpec,
+};
 use crate::input::{InputError, TableReader};
 use crate::names::Named;
 use toml::Value;
@@ -125,12 +127,6 @@ pub(super) fn segment(
         steps,
     })
 }
-
-/// The most fuel-integration steps a segment may have. The midpoint rule's error falls as
-/// `1/steps^2`: on the ISR patrol's 3-hour loiter, 1000 steps give the mission fuel within
-/// 1e-8 of 10000 steps' (and the saving within 1e-9 kg), while each step costs an optimum
-/// and a re-pitch of every blade in every flight (10000 steps took 4 s).
-const MAX_STEPS: usize = 1000;
 
 /// The number of fuel-integration steps, when given: a whole number from 1 to
 /// [`MAX_STEPS`].

@@ -222,8 +222,22 @@ impl<'a> Flights<'a> {
                 .evaluate(k, blade, base, extra_drag, w, false, None, &mut optimizer)
                 .map_err(|e| at_step(0, w, e))?,
         };
+        // A segment that would burn the aircraft's whole mass stops at the step where it
+        // would (its weight is then no weight the blade can be flown at).
+        let burns_all = |step: usize| CrossFailure::AtWeight {
+            message: format!(
+                "the aircraft burns more fuel than it weighs: by step {} of {n} ({:.1} h into the segment) it would have burned its {:.1} kg",
+                step + 1,
+                (step + 1) as f64 * dt / 3600.0,
+                weight / STANDARD_GRAVITY
+            ),
+        };
+        let weighed = self.mission.aircraft.is_some();
         for step in 0..n {
             let mid = w - 0.5 * STANDARD_GRAVITY * self.sfc * predictor.power * dt;
+            if weighed && mid <= 0.0 {
+                return Err(burns_all(step));
+            }
             let e = match &fixed {
                 Some(e) => e.clone(),
                 None => self
@@ -245,12 +259,10 @@ impl<'a> Flights<'a> {
             out.shaft_energy += e.power * dt;
             out.lost_energy += e.lost * dt;
             w -= STANDARD_GRAVITY * burned;
+            if weighed && w <= 0.0 {
+                return Err(burns_all(step));
+            }
             predictor = e;
-        }
-        if self.mission.aircraft.is_some() && w <= 0.0 {
-            return Err(CrossFailure::AtWeight {
-                message: "the aircraft burns more fuel than it weighs".into(),
-            });
         }
         out.end_mass = mass(w);
         Ok((out, w))

@@ -132,7 +132,8 @@ fn plots_blades_and_maps(dir: &OutputDir, study: &Study) -> ReportResult<()> {
     )?;
     write_blades(dir, study)?;
     if let Some(maps) = &study.maps {
-        super::maps::write_maps(dir, study, maps, &file_stem)?;
+        let stems = Stems::default();
+        super::maps::write_maps(dir, study, maps, &|name| stems.of(name))?;
     }
     Ok(())
 }
@@ -150,9 +151,39 @@ fn file_stem(name: &str) -> String {
         .collect()
 }
 
+/// The longest file stem written [characters]: file systems refuse names over 255 bytes,
+/// and a name this long is already past reading.
+const MAX_STEM: usize = 80;
+
+/// The file stems of one folder, each unique: a name's [`file_stem`], cut to
+/// [`MAX_STEM`], and where two names come to the same stem (`a` + `b-dash` and `a-b` +
+/// `dash`; `climb!` and `climb?`; two long names alike in their first 80 characters) the
+/// later one numbered (`-2`, `-3`, ...). Compared without case, as macOS and Windows
+/// file systems do.
+#[derive(Default)]
+pub(super) struct Stems(std::sync::Mutex<std::collections::HashSet<String>>);
+
+impl Stems {
+    /// The stem of `name` in this folder.
+    pub(super) fn of(&self, name: &str) -> String {
+        let base: String = file_stem(name).chars().take(MAX_STEM).collect();
+        let mut taken = self.0.lock().unwrap_or_else(|e| e.into_inner());
+        let mut stem = base.clone();
+        let mut n = 1;
+        while !taken.insert(stem.to_lowercase()) {
+            n += 1;
+            stem = format!("{base}-{n}");
+        }
+        stem
+    }
+}
+
 /// Every designed blade and the best fixed blade as propeller files `blades/NAME.toml`
 /// that `analyze` reads back.
 fn write_blades(dir: &OutputDir, study: &Study) -> ReportResult<()> {
+    // The best fixed blade's name first: a segment or mechanism cannot take it.
+    let stems = Stems::default();
+    let best_fixed = stems.of("best-fixed");
     let write_with = |propeller: &crate::propeller::Propeller,
                       stem: &str,
                       blade: &crate::aero::strip::Blade,
@@ -172,7 +203,7 @@ fn write_blades(dir: &OutputDir, study: &Study) -> ReportResult<()> {
     for d in &study.designs {
         let name = &d.segment.name;
         write(
-            &file_stem(name),
+            &stems.of(name),
             &d.design.blade,
             format!("{}, blade for segment {name}", p.name),
             format!(
@@ -203,7 +234,7 @@ fn write_blades(dir: &OutputDir, study: &Study) -> ReportResult<()> {
             };
             write_with(
                 flapped.as_ref().unwrap_or(p),
-                &format!("{}-{}", file_stem(&r.name), file_stem(&s.segment)),
+                &stems.of(&format!("{}-{}", r.name, s.segment)),
                 &s.blade,
                 format!("{}, mechanism {} at segment {}", p.name, r.name, s.segment),
                 format!(
@@ -223,7 +254,7 @@ fn write_blades(dir: &OutputDir, study: &Study) -> ReportResult<()> {
     }
     if let Ok(v) = &study.verdict {
         write(
-            "best-fixed",
+            &best_fixed,
             &v.fixed.blade,
             format!("{}, best fixed blade", p.name),
             "the best single fixed-twist blade for the whole\n# mission (re-pitched in every segment); angles in degrees at its start pitch".into(),
@@ -395,7 +426,7 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
         s.push_str(", `actuation` (and `actuation.svg`)");
     }
     s.push_str(
-        " as CSV, Parquet and Markdown; `twist.svg`, `efficiency_matrix.svg`, `beta75.svg`; `blades/`: every designed blade and the best fixed blade as propeller files that `analyze` reads, and each mechanism's blade as set and pitched for each segment (`MECHANISM-SEGMENT.toml`); `maps/`: the off-design map of each of those blades (efficiency, CT and CP against J, a line per pitch it takes in the mission, propulsive points only, each segment's operating point marked) as tables and SVG.\n",
+        " as CSV, Parquet and Markdown; `twist.svg`, `efficiency_matrix.svg`, `beta75.svg`; `blades/`: every designed blade and the best fixed blade as propeller files that `analyze` reads, and each mechanism's blade as set and pitched for each segment (`MECHANISM-SEGMENT.toml`; a name cut to 80 characters, and numbered where two names give one file name); `maps/`: the off-design map of each of those blades (efficiency, CT and CP against J, a line per pitch it takes in the mission, propulsive points only, each segment's operating point marked) as tables and SVG.\n",
     );
     if let Some(maps) = &study.maps {
         for f in super::maps::failures(maps) {
