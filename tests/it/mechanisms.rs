@@ -834,3 +834,23 @@ fn mechanism_blade_files_never_overwrite_each_other() {
         );
     }
 }
+
+/// Issue 39, item 6: a mechanism named as a row the mechanism table has of its own ("best
+/// fixed blade", in any case) gave two rows of that name; it is refused before any work.
+#[test]
+fn a_mechanism_named_as_a_table_row_is_refused() {
+    for name in ["best fixed blade", "Ideal Variable Twist", " given "] {
+        let text = tbm_with(&format!(
+            "[[mechanism]]\nname = \"{name}\"\nkind = \"twist-limited\"\nlimit = \"1 deg\"\n"
+        ));
+        let (_dir, path) = mission_in_tempdir(&text);
+        let o = run(&["mission", path.to_str().unwrap(), "--wake", "light"]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{name}: {err}");
+        assert!(o.stdout.is_empty(), "{name}");
+        assert!(
+            err.contains("mechanism[0].name") && err.contains("names a row"),
+            "{name}: {err}"
+        );
+    }
+}

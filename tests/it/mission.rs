@@ -414,13 +414,26 @@ fn bad_mission_files_name_the_segment_and_field() {
         &base.replace("wing_area = \"193.75 ft2\"\n", ""),
         &["aircraft.wing_area", "missing"],
     );
-    mission_fails(
-        &base.replace(
-            "duration = \"3 h\"",
-            "duration = \"3 h\"\nweighting = 2.0\nweight = 2.0",
-        ),
-        &["segment[loiter].weighting", "not both"],
-    );
+    // Issue 39, item 7: `weight` in a segment was the weighting's older spelling, so
+    // `weight = 7000` multiplied the segment's lost energy by 7000 (the answer moved from
+    // 14.19 kWh / 187 lb to 33.07 kWh / 432.5 lb); the word is the aircraft's mass.
+    for weight in [
+        "weight = 7000",
+        "weight = \"7000 lb\"",
+        "weight = 2.0\nweighting = 2.0",
+    ] {
+        mission_fails(
+            &base.replace(
+                "duration = \"3 h\"",
+                &format!("duration = \"3 h\"\n{weight}"),
+            ),
+            &[
+                "segment[loiter].weight",
+                "no weight of its own",
+                "weighting",
+            ],
+        );
+    }
     mission_fails(
         &base.replace("duration = \"3 h\"", "duration = \"3 h\"\nweighting = -1.0"),
         &["segment[loiter].weighting", "negative"],

@@ -294,3 +294,43 @@ fn mechanism_varies_are_checked() {
         assert!(err.contains(says), "{spec}: {err}");
     }
 }
+
+/// Issue 39, item 7: a sweep whose later values the reader refuses (a mechanism's limit up
+/// to 40 deg, beyond its 30 deg range) was checked point by point, each such point a
+/// failure after the study; now every value of every vary is checked before any work:
+/// exit 2, nothing on stdout, the vary and the range named.
+#[test]
+fn a_sweep_value_out_of_range_is_refused_before_any_work() {
+    let out = run(&[
+        "sweep",
+        &tbm_mission(),
+        "--vary",
+        "dash.speed=250kt..300kt:2",
+        "--vary",
+        "limited twist.limit=1deg..40deg:5",
+        "--wake",
+        "light",
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(out.stdout.is_empty());
+    assert!(
+        err.contains("--vary limited twist.limit")
+            && err.contains("30.250 deg must be from 0 to 30 deg"),
+        "{err}"
+    );
+    // The same vary within the range runs.
+    let ok = run(&[
+        "sweep",
+        &tbm_mission(),
+        "--vary",
+        "limited twist.limit=1deg..30deg:2",
+        "--wake",
+        "light",
+    ]);
+    assert!(
+        ok.status.success(),
+        "{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+}

@@ -237,10 +237,19 @@ impl SweepRun {
             Some(text) => Some(sweep::parse_shard(text)?),
             None => None,
         };
-        // The first point must make a valid mission: a vary of a field the segment cannot
-        // take is an input error, not a failed point.
+        // Every value of every vary must make a valid mission with the others at their
+        // first values: a value the reader refuses (a vary of a field the segment cannot
+        // take, a mechanism's limit beyond its range) is an input error before any work,
+        // not a failed point (issue 39, item 7).
         let first: Vec<f64> = varies.iter().map(|v| v.values[0]).collect();
         template.mission(&varies, &first)?;
+        for (k, v) in varies.iter().enumerate() {
+            for &x in &v.values[1..] {
+                let mut values = first.clone();
+                values[k] = x;
+                template.mission(&varies, &values)?;
+            }
+        }
         Ok(Self {
             note: sweep::cd0_note(&template, &varies),
             total: grid_size.div_ceil(shard.map_or(1, |s| s.1)),

@@ -147,6 +147,15 @@ fn one(item: &Value, prefix: &str, hub: f64) -> Result<MechanismSpec, InputError
             format!("'{name}' must be a non-empty name without '/' or '\\' (it names files)"),
         ));
     }
+    if super::is_reserved_name(&name) {
+        return Err(r.invalid(
+            "name",
+            format!(
+                "'{name}' names a row of the mechanism table or a candidate blade; use a word other than {}",
+                super::RESERVED_NAMES.join(", ")
+            ),
+        ));
+    }
     let limit = r
         .quantity("limit", Kind::Angle)?
         .ok_or_else(|| r.missing("limit"))?;

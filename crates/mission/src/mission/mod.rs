@@ -141,6 +141,26 @@ pub struct Segment {
     pub steps: Option<usize>,
 }
 
+/// Words that segments and mechanisms may not be named, in any case: names become table
+/// columns, rows, sweep prefixes and blade files beside these (the candidate blades' and
+/// the mechanism table's own rows among them; issue 39, item 6).
+pub const RESERVED_NAMES: [&str; 9] = [
+    "segment",
+    "aircraft",
+    "mission",
+    "best fixed",
+    "best-fixed",
+    "best fixed blade",
+    "variable twist",
+    "ideal variable twist",
+    "given",
+];
+
+/// Whether `name` is one of [`RESERVED_NAMES`] (without case or surrounding blanks).
+pub fn is_reserved_name(name: &str) -> bool {
+    RESERVED_NAMES.contains(&name.trim().to_lowercase().as_str())
+}
+
 /// The longest default integration step of a timed segment [s] when fuel is burned.
 pub const DEFAULT_STEP: f64 = 600.0;
 

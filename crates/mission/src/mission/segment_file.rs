@@ -43,24 +43,12 @@ pub(super) fn segment(
     ])?;
     let name = r.string("name")?.ok_or_else(|| r.missing("name"))?;
     const MAX_NAME_BYTES: usize = 64;
-    // Names become table columns, sweep prefixes and blade files beside these words (the
-    // candidate blades' names in the outputs among them), in any case.
-    const RESERVED: [&str; 8] = [
-        "segment",
-        "aircraft",
-        "mission",
-        "best fixed",
-        "best-fixed",
-        "variable twist",
-        "ideal variable twist",
-        "given",
-    ];
-    if name.trim().is_empty() || RESERVED.contains(&name.to_lowercase().as_str()) {
+    if name.trim().is_empty() || super::is_reserved_name(&name) {
         return Err(r.invalid(
             "name",
             format!(
                 "'{name}' cannot name a segment: use a word other than {} (and not empty)",
-                RESERVED.join(", ")
+                super::RESERVED_NAMES.join(", ")
             ),
         ));
     }
@@ -332,15 +320,15 @@ fn duration(
     }
 }
 
-/// The segment's weighting (default 1); `weight` is its older spelling.
+/// The segment's weighting (default 1). `weight`, its older spelling, is refused: in
+/// `[aircraft]` the same word is a mass with units, and `weight = 7000` in a segment was
+/// taken as a factor of 7000 on its lost energy (issue 39, item 7).
 fn weighting(r: &TableReader) -> Result<f64, InputError> {
-    let field = segment_field("weighting");
-    match (field.read(r)?, field.read_as(r, "weight")?) {
-        (Some(_), Some(_)) => Err(r.invalid(
-            "weighting",
-            "give weighting or its older spelling weight, not both".into(),
-        )),
-        (Some(w), None) | (None, Some(w)) => Ok(w),
-        (None, None) => Ok(1.0),
+    if r.value("weight").is_some() {
+        return Err(r.invalid(
+            "weight",
+            "a segment has no weight of its own (the aircraft's is [aircraft] weight, a mass with units, and fuel burned changes it); a segment's factor in the mission's lost energy is `weighting` (a number, default 1)".into(),
+        ));
     }
+    Ok(segment_field("weighting").read(r)?.unwrap_or(1.0))
 }
