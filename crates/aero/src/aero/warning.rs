@@ -15,6 +15,14 @@ pub const HEAVY_LOADING: f64 = 0.1;
 /// Aircraft lift coefficient above which a loiter or level-flight segment is flagged
 /// (near stall for an unflapped wing).
 pub const HIGH_AIRCRAFT_LIFT: f64 = 1.5;
+/// A kink of the blade this large [deg] is flagged (`twist_kink`: one station's angle
+/// off by this much, or a step of the outer blade of twice it). A smooth twist, even the
+/// hub's `atan(J/(pi x))` at 8 stations, measures under 0.1 deg; a station whose optimum
+/// sits on another branch of its polar (a stalled table section) measures its step.
+pub const TWIST_KINK_DEG: f64 = 1.0;
+/// The fewest stations on which kinks are looked for (each kink is measured against two
+/// stations on either side).
+pub const KINK_MIN_STATIONS: usize = 8;
 
 /// One warning.
 #[derive(Debug, Clone, PartialEq)]
@@ -40,6 +48,9 @@ pub enum Warning {
     LightWakeLoaded { loading: f64 },
     /// A helical tip Mach number beyond [`HIGH_TIP_MACH`].
     TipMach { mach: f64 },
+    /// A kink of the blade at the station `x`, of about `size_deg` (beyond
+    /// [`TWIST_KINK_DEG`]).
+    TwistKink { x: f64, size_deg: f64 },
     /// A polar file that held some angles twice or more (two sweeps of one XFOIL run
     /// meeting at their start): their rows were averaged.
     AveragedAngles { file: String, angles: Vec<f64> },
@@ -72,7 +83,8 @@ impl Warning {
     /// A short code of the warning's kind, `SEGMENT:` before it for a segment's, for the
     /// columns of a sweep (whose summary gives each code's text once): `drag-divergence`,
     /// `high-lift`, `stalled`, `at-lift-bound`, `reynolds-outside-polars`,
-    /// `beyond-polar-table`, `tip-mach`, `light-wake-loaded`, `aircraft-cl`, `loiter-speed-limited`.
+    /// `beyond-polar-table`, `tip-mach`, `twist-kink`, `light-wake-loaded`, `aircraft-cl`,
+    /// `loiter-speed-limited`.
     pub fn code(&self) -> String {
         match self {
             Warning::DragDivergence { .. } => "drag-divergence".into(),
@@ -82,6 +94,7 @@ impl Warning {
             Warning::ReynoldsOutsideTable { .. } => "reynolds-outside-polars".into(),
             Warning::BeyondTable { .. } => "beyond-polar-table".into(),
             Warning::TipMach { .. } => "tip-mach".into(),
+            Warning::TwistKink { .. } => "twist-kink".into(),
             Warning::LightWakeLoaded { .. } => "light-wake-loaded".into(),
             Warning::AveragedAngles { .. } => "polar-angles-averaged".into(),
             Warning::AircraftLift { segment, .. } => format!("{segment}:aircraft-cl"),
@@ -159,6 +172,10 @@ impl std::fmt::Display for Warning {
                 f,
                 "helical tip Mach {mach:.3} is above {HIGH_TIP_MACH}: expect shocks and noise the model does not capture"
             ),
+            Warning::TwistKink { x, size_deg } => write!(
+                f,
+                "the blade angle has a kink of about {size_deg:.1} deg at x = {x:.3} (a station's optimum on another branch of its polar, as a stalled table section gives); a blade to be built wants it smoothed"
+            ),
             Warning::AircraftLift { segment, cl } => write!(
                 f,
                 "segment {segment}: the aircraft flies at CL = {cl:.2}, above {HIGH_AIRCRAFT_LIFT}, near stall"
@@ -184,6 +201,41 @@ impl std::fmt::Display for Warning {
             Warning::InSegment { segment, warning } => write!(f, "segment {segment}: {warning}"),
         }
     }
+}
+
+/// The largest kink of blade angles `beta` at stations `xs`, where it exceeds
+/// [`TWIST_KINK_DEG`]. Each interior station's angle departs from the straight line
+/// through its two neighbours' by `d_i` (a smooth blade's curvature gives a `d` that varies
+/// slowly along the span); a kink is a `d` unlike its neighbours':
+/// `k_i = d_i - (d_{i-1} + d_{i+1})/2`. One station raised by `s` gives `d_i = s`,
+/// `d_{i±1} = -s/2`, so `k_i = 1.5 s`: the kink's size is `2 k_i / 3` (the whole step
+/// for one station off, half of it where the outer blade steps). A collective shift moves
+/// every angle alike and leaves it unchanged.
+fn twist_kink(xs: &[f64], beta: &[f64]) -> Option<Warning> {
+    if xs.len() < KINK_MIN_STATIONS {
+        return None;
+    }
+    let d: Vec<f64> = (1..xs.len() - 1)
+        .map(|i| {
+            let t = (xs[i] - xs[i - 1]) / (xs[i + 1] - xs[i - 1]);
+            beta[i] - (beta[i - 1] + t * (beta[i + 1] - beta[i - 1]))
+        })
+        .collect();
+    let worst = (1..d.len().saturating_sub(1))
+        .map(|k| {
+            (
+                xs[k + 1],
+                (2.0 / 3.0 * (d[k] - 0.5 * (d[k - 1] + d[k + 1])))
+                    .abs()
+                    .to_degrees(),
+            )
+        })
+        .filter(|(_, size)| size.is_finite())
+        .max_by(|a, b| a.1.total_cmp(&b.1))?;
+    (worst.1 > TWIST_KINK_DEG).then_some(Warning::TwistKink {
+        x: worst.0,
+        size_deg: worst.1,
+    })
 }
 
 /// The stations that show one kind of warning: the first one's warning, how many, and the
@@ -292,6 +344,8 @@ impl StripModel {
         for tally in [clamped, beyond, stalled, divergence, lift] {
             out.extend(tally.warning(n));
         }
+        let xs: Vec<f64> = self.stations.iter().map(|s| s.x).collect();
+        out.extend(twist_kink(&xs, beta));
         out.extend(
             self.propeller
                 .averaged_angles()
@@ -306,6 +360,73 @@ impl StripModel {
 mod tests {
     use super::*;
     use crate::aero::strip::beech_takeoff_model;
+
+    /// Issue 39, item 9: a 5 deg step of one station's angle (a stalled station's optimum
+    /// on another branch) is said, naming the station, and so is a 4 deg step of the outer
+    /// blade (measured as half of it); the smooth twist `atan(J/(pi x))` plus a constant
+    /// angle of attack at J from 0.3 to 3, on 8 to 200 stations, is not.
+    #[test]
+    fn a_kinked_blade_is_flagged_at_its_station_and_a_smooth_one_is_not() {
+        for stations in [8, 16, 40, 200] {
+            for j in [0.3, 0.7173, 1.5, 3.0] {
+                let model = crate::aero::strip::StripModel::new(
+                    &beech_takeoff_model().propeller,
+                    &crate::aero::strip::Condition::new(j, 600.0, 0.0).unwrap(),
+                    &crate::aero::strip::ModelOptions {
+                        stations,
+                        ..Default::default()
+                    },
+                )
+                .unwrap();
+                let xs: Vec<f64> = model.stations.iter().map(|s| s.x).collect();
+                let smooth: Vec<f64> = xs
+                    .iter()
+                    .map(|&x| (j / (std::f64::consts::PI * x)).atan() + 4f64.to_radians())
+                    .collect();
+                assert_eq!(
+                    twist_kink(&xs, &smooth),
+                    None,
+                    "{stations} stations, J = {j}"
+                );
+            }
+        }
+        let model = beech_takeoff_model();
+        let xs: Vec<f64> = model.stations.iter().map(|s| s.x).collect();
+        let j = model.condition.advance_ratio;
+        let smooth: Vec<f64> = xs
+            .iter()
+            .map(|&x| (j / (std::f64::consts::PI * x)).atan() + 4f64.to_radians())
+            .collect();
+        let at = xs.iter().position(|&x| x > 0.35).unwrap();
+        let mut spike = smooth.clone();
+        spike[at] += 5f64.to_radians();
+        match twist_kink(&xs, &spike) {
+            Some(Warning::TwistKink { x, size_deg }) => {
+                assert_eq!(x, xs[at]);
+                // 0.05 deg: the smooth curve's share, O(h^4).
+                assert!((size_deg - 5.0).abs() < 0.05, "{size_deg}");
+            }
+            other => panic!("expected a kink at x = {}, got {other:?}", xs[at]),
+        }
+        let mut step = smooth.clone();
+        step[at..].iter_mut().for_each(|b| *b += 4f64.to_radians());
+        match twist_kink(&xs, &step) {
+            Some(Warning::TwistKink { size_deg, .. }) => {
+                assert!((size_deg - 2.0).abs() < 0.05, "{size_deg}");
+            }
+            other => panic!("expected a kink, got {other:?}"),
+        }
+        let text = model
+            .warnings(&spike, 0.0)
+            .iter()
+            .map(|w| w.to_string())
+            .collect::<Vec<_>>()
+            .join("; ");
+        assert!(
+            text.contains(&format!("kink of about 5.0 deg at x = {:.3}", xs[at])),
+            "{text}"
+        );
+    }
 
     /// "Mach 0.604, above its drag-divergence Mach 0.604" read as a contradiction: the
     /// figures get the decimals that tell them apart.
