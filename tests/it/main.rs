@@ -7,6 +7,7 @@ mod common;
 mod convergence;
 mod displaced;
 mod drawn_blades;
+mod drawn_missions;
 mod family;
 mod fixed_twist;
 mod fuel;
