@@ -7,6 +7,11 @@ use super::strip::StripModel;
 /// Largest `|Cl|` before a station is flagged: beyond it real sections approach stall,
 /// which the quartic polar does not model.
 pub const HIGH_LIFT: f64 = 1.5;
+/// Korn's drag rise at a station below this, in `Cd`, is not worth a line: 5% of a
+/// typical section's minimum drag (0.01). The rise is `1.1 u^3`, `u = (M - M_DD)/(1 -
+/// M_DD)` (`docs/model.md` §3): at `M_DD = 0.6` it reaches this 0.031 above `M_DD`, while
+/// 0.0003 above (as the ISR patrol's cruise sections were flagged) it adds `5e-10`.
+pub const DRAG_RISE_WORTH: f64 = 5e-4;
 /// Helical tip Mach number above which the tip is flagged (strong drag rise, shocks).
 pub const HIGH_TIP_MACH: f64 = 0.9;
 /// Loading `CT/J^2 = T/(rho V^2 D^2)` above which a result of the light-loading wake is
@@ -27,8 +32,14 @@ pub const KINK_MIN_STATIONS: usize = 8;
 /// One warning.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Warning {
-    /// A section above Korn's drag-divergence Mach number.
-    DragDivergence { x: f64, mach: f64, mdd: f64 },
+    /// A section above Korn's drag-divergence Mach number, whose drag rise `rise` (in
+    /// `Cd`) is at least [`DRAG_RISE_WORTH`].
+    DragDivergence {
+        x: f64,
+        mach: f64,
+        mdd: f64,
+        rise: f64,
+    },
     /// A section lift coefficient beyond [`HIGH_LIFT`].
     HighLift { x: f64, cl: f64 },
     /// A section beyond its stall bounds (parametric sections).
@@ -63,8 +74,9 @@ pub enum Warning {
         speed_kt: f64,
         stall_kt: f64,
     },
-    /// A station warning that holds at `count` of the blade's `stations` stations, from the
-    /// first one's `x` (whose figures `first` gives) out to `last_x`.
+    /// A station warning that holds at `count` of the blade's `stations` stations, from
+    /// `first_x` out to `last_x`; `first` gives the worst station's figures (the first
+    /// station's where the kind has no measure of how bad).
     Stations {
         first: Box<Warning>,
         count: usize,
@@ -110,14 +122,14 @@ impl Warning {
 impl std::fmt::Display for Warning {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Warning::DragDivergence { x, mach, mdd } => {
+            Warning::DragDivergence { x, mach, mdd, rise } => {
                 // As many decimals (3 to 6) as it takes for the two Mach numbers to differ.
                 let d = (3..=6)
                     .find(|&d| format!("{mach:.d$}") != format!("{mdd:.d$}"))
                     .unwrap_or(6);
                 write!(
                     f,
-                    "section at x = {x:.3} is at Mach {mach:.d$}, above its drag-divergence Mach {mdd:.d$}: Korn's drag rise applies there"
+                    "section at x = {x:.3} is at Mach {mach:.d$}, above its drag-divergence Mach {mdd:.d$}: Korn's drag rise adds {rise:.4} to its Cd"
                 )
             }
             Warning::HighLift { x, cl } => write!(
@@ -238,39 +250,47 @@ fn twist_kink(xs: &[f64], beta: &[f64]) -> Option<Warning> {
     })
 }
 
-/// The stations that show one kind of warning: the first one's warning, how many, and the
+/// The stations that show one kind of warning: the worst one's warning (the first where
+/// the kind has no measure of how bad), how many, and the span from the first to the
 /// outermost one's `x`.
 #[derive(Default)]
 struct Tally {
-    first: Option<(Warning, f64)>,
+    worst: Option<(Warning, f64)>,
+    first_x: f64,
     count: usize,
     last_x: f64,
 }
 
 impl Tally {
-    /// Counts station `x`; `warning` (built only for the first) gives its figures.
-    fn add(&mut self, x: f64, warning: impl FnOnce() -> Warning) {
-        if self.first.is_none() {
-            self.first = Some((warning(), x));
+    /// Counts station `x`, of badness `severity` (0 where the kind has none); `warning`
+    /// (built only when it is the worst so far) gives its figures.
+    fn add(&mut self, x: f64, severity: f64, warning: impl FnOnce() -> Warning) {
+        match &self.worst {
+            None => {
+                self.worst = Some((warning(), severity));
+                self.first_x = x;
+            }
+            Some((_, worst)) if severity > *worst => self.worst = Some((warning(), severity)),
+            Some(_) => {}
         }
         self.count += 1;
         self.last_x = x;
     }
 
-    /// One line for the kind: the first station's warning, with the count and span when
+    /// One line for the kind: the worst station's warning, with the count and span when
     /// more than one station shows it.
     fn warning(self, stations: usize) -> Option<Warning> {
-        let (first, first_x) = self.first?;
+        let (worst, _) = self.worst?;
         Some(if self.count > 1 {
             Warning::Stations {
-                first: Box::new(first),
+                first: Box::new(worst),
                 count: self.count,
                 stations,
-                first_x,
+                first_x: self.first_x,
                 last_x: self.last_x,
             }
         } else {
-            first
+            worst
         })
     }
 }
@@ -302,7 +322,7 @@ impl StripModel {
             if let Some(t) = &s.table {
                 if t.reynolds_clamped {
                     let (lo, hi) = t.reynolds_range();
-                    clamped.add(s.x, || Warning::ReynoldsOutsideTable {
+                    clamped.add(s.x, 0.0, || Warning::ReynoldsOutsideTable {
                         x: s.x,
                         reynolds: s.reynolds,
                         lo,
@@ -310,34 +330,36 @@ impl StripModel {
                     });
                 }
                 if t.is_extrapolated(alpha) {
-                    beyond.add(s.x, || Warning::BeyondTable {
+                    beyond.add(s.x, 0.0, || Warning::BeyondTable {
                         x: s.x,
                         alpha_deg: alpha.to_degrees(),
                     });
                 }
                 if t.is_stalled_at(alpha) {
-                    stalled.add(s.x, || Warning::Stalled { x: s.x, cl });
+                    stalled.add(s.x, 0.0, || Warning::Stalled { x: s.x, cl });
                     station_stalled = true;
                 }
             }
             let mdd = s.polar.drag_divergence_mach(cl);
-            if s.parametric.is_none() && s.polar.drag_rise && s.polar.mach > mdd {
-                divergence.add(s.x, || Warning::DragDivergence {
+            let rise = s.polar.drag_rise(cl).cd;
+            if s.parametric.is_none() && s.polar.mach > mdd && rise >= DRAG_RISE_WORTH {
+                divergence.add(s.x, rise, || Warning::DragDivergence {
                     x: s.x,
                     mach: s.polar.mach,
                     mdd,
+                    rise,
                 });
             }
             if !station_stalled {
                 if s.is_stalled(cl) {
-                    stalled.add(s.x, || Warning::Stalled { x: s.x, cl });
+                    stalled.add(s.x, 0.0, || Warning::Stalled { x: s.x, cl });
                 } else if s.is_at_lift_bound(cl) {
-                    stalled.add(s.x, || Warning::AtLiftBound { x: s.x, cl });
+                    stalled.add(s.x, 0.0, || Warning::AtLiftBound { x: s.x, cl });
                 }
             }
             let quartic = s.parametric.is_none() && s.table.is_none();
             if quartic && cl.abs() > HIGH_LIFT {
-                lift.add(s.x, || Warning::HighLift { x: s.x, cl });
+                lift.add(s.x, 0.0, || Warning::HighLift { x: s.x, cl });
             }
         }
         let n = self.stations.len();

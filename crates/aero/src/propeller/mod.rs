@@ -105,6 +105,27 @@ pub struct Propeller {
 }
 
 impl Propeller {
+    /// The section model in words, for the statement of what a result was computed with:
+    /// the paper's quartic polar, XROTOR's parametric section, tabulated polars, or
+    /// sections that change along the span.
+    pub fn section_model(&self) -> String {
+        if !self.sections.is_empty() {
+            return format!(
+                "{} sections along the span, blended between them",
+                self.sections.len()
+            );
+        }
+        match (&self.parametric, &self.table) {
+            (Some(_), _) => "XROTOR's parametric section".into(),
+            (None, Some(t)) => format!(
+                "tabulated section polars ({} file{})",
+                t.files.len(),
+                if t.files.len() == 1 { "" } else { "s" }
+            ),
+            (None, None) => "the paper's quartic section polar".into(),
+        }
+    }
+
     /// Tip radius `R` [m].
     pub fn radius(&self) -> f64 {
         0.5 * self.diameter

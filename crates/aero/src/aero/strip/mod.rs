@@ -159,6 +159,28 @@ pub struct ModelOptions {
 }
 
 impl ModelOptions {
+    /// The options in words: `the displaced wake, Goldstein's tip loss, Kaplan's
+    /// compressibility, 40 stations`.
+    pub fn statement(&self) -> String {
+        use crate::aero::section::Compressibility;
+        use crate::aero::tiploss::TipLoss;
+        let tip_loss = match self.tip_loss {
+            TipLoss::Goldstein => "Goldstein's tip loss",
+            TipLoss::Prandtl => "Prandtl's tip loss",
+            TipLoss::None => "no tip loss",
+        };
+        let compressibility = match self.compressibility {
+            Compressibility::Kaplan => "Kaplan's compressibility",
+            Compressibility::PrandtlGlauert => "Prandtl-Glauert compressibility",
+            Compressibility::None => "no compressibility",
+        };
+        format!(
+            "the {} wake, {tip_loss}, {compressibility}, {} stations",
+            self.wake.name(),
+            self.stations
+        )
+    }
+
     /// What an input that does not choose gets (a mission file without `[model]`, the
     /// command line without flags): the library's defaults with the displaced wake, the
     /// physics a design tool is expected to have (`docs/model.md` §4d).

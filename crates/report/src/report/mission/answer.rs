@@ -94,10 +94,15 @@ pub fn answer_lines(study: &Study, units: UnitSystem) -> Vec<String> {
                 .next()
                 .map(|c| c.to_uppercase().chain(first).collect())
                 .unwrap_or_default();
-            return vec![match e {
-                crate::mission::NoVerdict::OnlyVariableTwistFlies { .. } => format!("{capital}."),
-                _ => format!("No verdict: {text}."),
-            }];
+            return vec![
+                match e {
+                    crate::mission::NoVerdict::OnlyVariableTwistFlies { .. } => {
+                        format!("{capital}.")
+                    }
+                    _ => format!("No verdict: {text}."),
+                },
+                model_line(study),
+            ];
         }
     };
     let loss = LossUnit::of(study);
@@ -164,5 +169,16 @@ pub fn answer_lines(study: &Study, units: UnitSystem) -> Vec<String> {
             study.designs[v.start_blade].segment.name
         ));
     }
+    lines.push(model_line(study));
     lines
+}
+
+/// What the answer was computed with: the section model and the model options (the
+/// section model can decide the verdict: the ISR patrol's saving halves with tables).
+pub fn model_line(study: &Study) -> String {
+    format!(
+        "Computed with {}, {}.",
+        study.propeller.section_model(),
+        study.options.statement()
+    )
 }
