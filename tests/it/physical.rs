@@ -563,3 +563,50 @@ fn section_data_out_of_physics_is_refused() {
         );
     }
 }
+
+/// Issue 40, item 3: the ISR patrol printed drag-divergence warnings 0.0003 Mach above
+/// divergence, where Korn's rise adds 5e-10 to Cd. Every drag-divergence warning of its
+/// study now names a station whose rise is at least the documented 5e-4, and its figure is
+/// Korn's `1.1 u^3`, `u = (M - M_DD)/(1 - M_DD)`, recomputed here from the Mach numbers the
+/// warning prints (to their 3 decimals: the margin to +-0.001, 5% of the rise at the
+/// dash tip's 0.062; 6% allowed).
+#[test]
+fn drag_divergence_warnings_are_worth_their_line() {
+    let v = run_json(&[
+        "mission",
+        root()
+            .join("missions/tbm850-isr-patrol.toml")
+            .to_str()
+            .unwrap(),
+        "--format",
+        "json",
+    ]);
+    let warnings: Vec<String> = v["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|w| w.as_str().unwrap().to_string())
+        .filter(|w| w.contains("drag-divergence"))
+        .collect();
+    assert!(!warnings.is_empty(), "the dash's tips are past divergence");
+    let number_after = |w: &str, key: &str| -> f64 {
+        let at = w.find(key).unwrap_or_else(|| panic!("{key} in {w}")) + key.len();
+        let t: String = w[at..]
+            .chars()
+            .take_while(|c| c.is_ascii_digit() || *c == '.')
+            .collect();
+        t.parse().unwrap()
+    };
+    for w in &warnings {
+        let mach = number_after(w, "is at Mach ");
+        let mdd = number_after(w, "drag-divergence Mach ");
+        let rise = number_after(w, "adds ");
+        assert!(rise >= 5e-4, "{w}");
+        let u = (mach - mdd) / (1.0 - mdd);
+        let korn = 1.1 * u * u * u;
+        assert!(
+            (rise - korn).abs() <= 0.06 * korn + 5e-5,
+            "{w}: Korn gives {korn}"
+        );
+    }
+}

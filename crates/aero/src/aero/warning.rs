@@ -466,7 +466,13 @@ mod tests {
                 "Mach 0.487, above its drag-divergence Mach 0.446",
             ),
         ] {
-            let w = Warning::DragDivergence { x: 0.5, mach, mdd }.to_string();
+            let w = Warning::DragDivergence {
+                x: 0.5,
+                mach,
+                mdd,
+                rise: 1e-3,
+            }
+            .to_string();
             assert!(w.contains(reads), "{w}");
         }
     }
