@@ -4,9 +4,12 @@
 
 use super::strip::StripModel;
 
-/// Largest `|Cl|` before a station is flagged: beyond it real sections approach stall,
-/// which the quartic polar does not model.
-pub const HIGH_LIFT: f64 = 1.5;
+/// The quartic polar's range, `Cl_md +- QUARTIC_RANGE`, outside which a station is flagged.
+/// The paper's polar (Eq. 10) has no stated range; at this edge its quartic term alone is
+/// `0.1 x 0.6^4 = 0.013`, twice the NACA 4412's whole drag at `Cl = 0.8` (0.0067, XFOIL at
+/// Re 1e6, `missions/props/polars/naca4412_re1e6.pol`), and beyond it grows as the fourth
+/// power (0.29 at `Cl = 1.3` where the NACA 4412 has 0.012); nor does it stall.
+pub const QUARTIC_RANGE: f64 = 0.6;
 /// Korn's drag rise at a station below this, in `Cd`, is not worth a line: 5% of a
 /// typical section's minimum drag (0.01). The rise is `1.1 u^3`, `u = (M - M_DD)/(1 -
 /// M_DD)` (`docs/model.md` §3): at `M_DD = 0.6` it reaches this 0.031 above `M_DD`, while
@@ -40,8 +43,14 @@ pub enum Warning {
         mdd: f64,
         rise: f64,
     },
-    /// A section lift coefficient beyond [`HIGH_LIFT`].
-    HighLift { x: f64, cl: f64 },
+    /// A station of the quartic polar at a lift coefficient outside its range
+    /// (`cl_md +- QUARTIC_RANGE`), where its drag is `cd`.
+    QuarticRange {
+        x: f64,
+        cl: f64,
+        cl_md: f64,
+        cd: f64,
+    },
     /// A section beyond its stall bounds (parametric sections).
     Stalled { x: f64, cl: f64 },
     /// A section at a stall bound (the optimiser's limit; parametric sections).
@@ -94,13 +103,13 @@ pub enum Warning {
 impl Warning {
     /// A short code of the warning's kind, `SEGMENT:` before it for a segment's, for the
     /// columns of a sweep (whose summary gives each code's text once): `drag-divergence`,
-    /// `high-lift`, `stalled`, `at-lift-bound`, `reynolds-outside-polars`,
+    /// `quartic-range`, `stalled`, `at-lift-bound`, `reynolds-outside-polars`,
     /// `beyond-polar-table`, `tip-mach`, `twist-kink`, `light-wake-loaded`, `aircraft-cl`,
     /// `loiter-speed-limited`.
     pub fn code(&self) -> String {
         match self {
             Warning::DragDivergence { .. } => "drag-divergence".into(),
-            Warning::HighLift { .. } => "high-lift".into(),
+            Warning::QuarticRange { .. } => "quartic-range".into(),
             Warning::Stalled { .. } => "stalled".into(),
             Warning::AtLiftBound { .. } => "at-lift-bound".into(),
             Warning::ReynoldsOutsideTable { .. } => "reynolds-outside-polars".into(),
@@ -132,9 +141,11 @@ impl std::fmt::Display for Warning {
                     "section at x = {x:.3} is at Mach {mach:.d$}, above its drag-divergence Mach {mdd:.d$}: Korn's drag rise adds {rise:.4} to its Cd"
                 )
             }
-            Warning::HighLift { x, cl } => write!(
+            Warning::QuarticRange { x, cl, cl_md, cd } => write!(
                 f,
-                "section at x = {x:.3} works at Cl = {cl:.2}, beyond {HIGH_LIFT}: real sections stall there, the quartic polar does not"
+                "section at x = {x:.3} works at Cl = {cl:.2}, outside the quartic polar's range ({:.1} to {:.1}): its drag there, Cd = {cd:.4}, grows as (Cl - Cl_md)^4, far above a real section's, and it does not stall; tabulated polars or XROTOR's parametric section model that lift",
+                cl_md - QUARTIC_RANGE,
+                cl_md + QUARTIC_RANGE
             ),
             Warning::Stalled { x, cl } => write!(
                 f,
@@ -358,8 +369,14 @@ impl StripModel {
                 }
             }
             let quartic = s.parametric.is_none() && s.table.is_none();
-            if quartic && cl.abs() > HIGH_LIFT {
-                lift.add(s.x, 0.0, || Warning::HighLift { x: s.x, cl });
+            let cl_md = s.polar.cl_min_drag;
+            if quartic && (cl - cl_md).abs() > QUARTIC_RANGE {
+                lift.add(s.x, (cl - cl_md).abs(), || Warning::QuarticRange {
+                    x: s.x,
+                    cl,
+                    cl_md,
+                    cd: s.polar.eval(cl).cd,
+                });
             }
         }
         let n = self.stations.len();
@@ -481,16 +498,22 @@ mod tests {
     fn a_blade_pitched_far_up_warns_of_high_lift() {
         let model = beech_takeoff_model();
         let blade = model.table_blade().unwrap();
-        // At take-off the loading is high: the light wake says so, and nothing else.
+        // At take-off the loading is high: the light wake says so; and the paper's own
+        // take-off works its stations beyond the quartic polar's range (Cl up to 1.3 at
+        // Cl_md = 0), which is said too. Nothing else.
         let own = model.warnings(&blade.beta, 0.0);
         assert!(
-            matches!(own[..], [Warning::LightWakeLoaded { .. }]),
+            matches!(
+                &own[..],
+                [Warning::LightWakeLoaded { .. }, Warning::Stations { first, .. }]
+                    if matches!(**first, Warning::QuarticRange { .. })
+            ),
             "{own:?}"
         );
         let w = model.warnings(&blade.beta, 0.4);
         let high = w.iter().find(|w| match w {
-            Warning::Stations { first, .. } => matches!(**first, Warning::HighLift { .. }),
-            w => matches!(w, Warning::HighLift { .. }),
+            Warning::Stations { first, .. } => matches!(**first, Warning::QuarticRange { .. }),
+            w => matches!(w, Warning::QuarticRange { .. }),
         });
         assert!(
             high.is_some_and(|h| h.to_string().contains("Cl =")),
