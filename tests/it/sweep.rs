@@ -334,3 +334,98 @@ fn a_sweep_value_out_of_range_is_refused_before_any_work() {
         String::from_utf8_lossy(&ok.stderr)
     );
 }
+
+/// Issue 40, item 2: a sweep answers in the headline's measure. Each point carries every
+/// candidate's total (fuel with an `sfc`, else shaft energy), the saving in that measure and
+/// the break-even mass, and its `saving.svg` shows that saving (the lost energy of the paper
+/// is `lost_energy_saving.svg`). At the bundled missions' own points the sweep's figures are
+/// the `mission` command's (a different path through the program: its JSON verdict), and
+/// each row's totals, saving and percent agree with each other.
+#[test]
+fn a_sweep_answers_in_the_headline_measure() {
+    let value = |header: &[String], row: &[String], key: &str| -> f64 {
+        let k = header
+            .iter()
+            .position(|h| h == key)
+            .unwrap_or_else(|| panic!("no column {key} in {header:?}"));
+        row[k].parse().unwrap()
+    };
+    for (mission, vary, unit, kg_or_kwh) in [
+        (
+            "missions/tbm850-isr-patrol.toml",
+            "dash.speed=290kt..290kt:1",
+            "fuel_kg",
+            1.0,
+        ),
+        (
+            "missions/tbm850-loiter-dash.toml",
+            "dash.speed=300kt..300kt:1",
+            "shaft_energy_kwh",
+            3.6e6,
+        ),
+    ] {
+        let m = root().join(mission);
+        let dir = tempfile::tempdir().unwrap();
+        let out = dir.path().join("s");
+        let o = run(&[
+            "sweep",
+            m.to_str().unwrap(),
+            "--vary",
+            vary,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        let (header, rows) = read_csv(&out.join("sweep.csv"));
+        let row = &rows[0];
+        let measure = unit.trim_end_matches("_kg").trim_end_matches("_kwh");
+        let best = value(&header, row, &format!("best_fixed_{unit}"));
+        let vt = value(&header, row, &format!("variable_twist_{unit}"));
+        let saving_key = if measure == "fuel" {
+            "fuel_saving_kg"
+        } else {
+            "shaft_energy_saving_kwh"
+        };
+        let saving = value(&header, row, saving_key);
+        let percent = value(&header, row, &format!("{measure}_saving_percent"));
+        assert!(
+            (best - vt - saving).abs() <= 1e-9 * best,
+            "{mission}: {best} - {vt} != {saving}"
+        );
+        assert!(
+            (100.0 * saving / best - percent).abs() <= 1e-9 * percent,
+            "{mission}"
+        );
+        assert!(value(&header, row, "break_even_mass_kg") > 0.0);
+        // The mission's own answer at the same point.
+        let v = crate::common::run_json(&["mission", m.to_str().unwrap(), "--format", "json"]);
+        let verdict = &v["verdict"];
+        let mission_saving = if measure == "fuel" {
+            verdict["fuel_saving_kg"].as_f64().unwrap()
+        } else {
+            verdict["shaft_energy_saving_j"].as_f64().unwrap()
+        };
+        assert!(
+            (saving * kg_or_kwh - mission_saving).abs() <= 1e-9 * mission_saving,
+            "{mission}: sweep {saving} against mission {mission_saving}"
+        );
+        if measure == "fuel" {
+            let b = verdict["best_fixed_fuel_kg"].as_f64().unwrap();
+            assert!(
+                (best - b).abs() <= 1e-9 * b,
+                "{mission}: {best} against {b}"
+            );
+        }
+        let svg = std::fs::read_to_string(out.join("saving.svg")).unwrap();
+        let shown = if measure == "fuel" {
+            "fuel saved as flown"
+        } else {
+            "shaft energy saved as flown"
+        };
+        assert!(
+            svg.contains(shown),
+            "{mission}: saving.svg shows another measure"
+        );
+        assert!(out.join("lost_energy_saving.svg").exists());
+    }
+}

@@ -280,8 +280,14 @@ pub struct PointResult {
     /// fuel.
     pub fuel_saving_kg: Option<f64>,
     pub fuel_saving_percent: Option<f64>,
-    /// Shaft energy saved as flown [%], when the mission is timed.
+    /// Shaft energy saved as flown [J] and in percent, when the mission is timed.
+    pub shaft_energy_saving_j: Option<f64>,
     pub shaft_energy_saving_percent: Option<f64>,
+    /// Each candidate's mission total in the headline's measure (`headline`): the best
+    /// fixed blade's and the variable-twist blade's fuel [kg], or shaft energy [J].
+    pub headline: Option<crate::mission::payoff::Measure>,
+    pub best_fixed_total: Option<f64>,
+    pub variable_twist_total: Option<f64>,
     /// The break-even mechanism mass [kg], when there is one.
     pub break_even_mass_kg: Option<f64>,
     /// Each mechanism that a vary names, as designed at the point (in the file's order).
@@ -375,7 +381,11 @@ fn point_result(
                 warning_codes,
                 fuel_saving_kg: fuel.map(|f| f.saving),
                 fuel_saving_percent: fuel.map(|f| f.saving_percent),
+                shaft_energy_saving_j: payoff.as_ref().map(|p| p.shaft_energy_saving),
                 shaft_energy_saving_percent: payoff.as_ref().map(|p| p.shaft_energy_saving_percent),
+                headline: payoff.as_ref().map(|p| p.measure),
+                best_fixed_total: payoff.as_ref().map(|p| p.best_fixed),
+                variable_twist_total: payoff.as_ref().map(|p| p.variable_twist),
                 break_even_mass_kg: payoff
                     .as_ref()
                     .and_then(|p| p.break_even.as_ref().ok().map(|b| b.mass)),

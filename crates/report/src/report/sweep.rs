@@ -85,13 +85,45 @@ pub fn frame_of(
         }));
     }
     columns.push(opt("cd0".into(), &|r| r.cd0));
+    // The headline's measure (fuel, else shaft energy): each candidate's total, the saving
+    // and the break-even mass; the lost energy above is the paper's extra.
+    use crate::mission::payoff::Measure;
+    let total = |measure: Measure, g: fn(&crate::sweep::PointResult) -> Option<f64>| {
+        move |r: &crate::sweep::PointResult| r.headline.filter(|&m| m == measure).and(g(r))
+    };
     if counts.fuel {
+        columns.push(opt(
+            "best_fixed_fuel_kg".into(),
+            &total(Measure::Fuel, |r| r.best_fixed_total),
+        ));
+        columns.push(opt(
+            "variable_twist_fuel_kg".into(),
+            &total(Measure::Fuel, |r| r.variable_twist_total),
+        ));
         columns.push(opt("fuel_saving_kg".into(), &|r| r.fuel_saving_kg));
         columns.push(opt("fuel_saving_percent".into(), &|r| {
             r.fuel_saving_percent
         }));
     }
     if timed {
+        if !counts.fuel {
+            let kwh = |g: fn(&crate::sweep::PointResult) -> Option<f64>| {
+                move |r: &crate::sweep::PointResult| {
+                    total(Measure::ShaftEnergy, g)(r).map(|e| e / per)
+                }
+            };
+            columns.push(opt(
+                "best_fixed_shaft_energy_kwh".into(),
+                &kwh(|r| r.best_fixed_total),
+            ));
+            columns.push(opt(
+                "variable_twist_shaft_energy_kwh".into(),
+                &kwh(|r| r.variable_twist_total),
+            ));
+        }
+        columns.push(opt("shaft_energy_saving_kwh".into(), &|r| {
+            r.shaft_energy_saving_j.map(|e| e / per)
+        }));
         columns.push(opt("shaft_energy_saving_percent".into(), &|r| {
             r.shaft_energy_saving_percent
         }));
@@ -130,11 +162,12 @@ pub fn frame_of(
     frame(columns)
 }
 
-/// What a sweep's plot shows: the fuel saved as flown, or the lost energy saved at the
-/// design points.
+/// What a sweep's plot shows: the headline's saving as flown (fuel, else shaft energy), or
+/// the paper's lost energy saved at the design points.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SavingPlot {
     Fuel,
+    ShaftEnergy,
     LostEnergy,
 }
 
@@ -145,6 +178,11 @@ impl SavingPlot {
             SavingPlot::Fuel => (
                 "fuel saved as flown [kg]",
                 "fuel saved as flown [kg] (higher: variable twist pays more)",
+                3,
+            ),
+            SavingPlot::ShaftEnergy => (
+                "shaft energy saved as flown [%]",
+                "shaft energy saved as flown [%] (higher: variable twist pays more)",
                 3,
             ),
             SavingPlot::LostEnergy => (
@@ -421,13 +459,17 @@ pub fn write(
             .collect()
     };
     let lost = of(&|r| Some(r.lost_energy_saving_percent));
-    // The fuel map where the table has the fuel column (as the merge decides it).
-    let fuel = df
-        .column("fuel_saving_kg")
-        .is_ok()
-        .then(|| of(&|r| r.fuel_saving_kg));
+    // The headline's map where the table has its column (as the merge decides it).
+    let headline = match headline_of(df) {
+        Some(SavingPlot::Fuel) => Some((SavingPlot::Fuel, of(&|r| r.fuel_saving_kg))),
+        Some(SavingPlot::ShaftEnergy) => Some((
+            SavingPlot::ShaftEnergy,
+            of(&|r| r.shaft_energy_saving_percent),
+        )),
+        _ => None,
+    };
     let dir = OutputDir::create(out)?;
-    write_tables(&dir, df, &axes, &coords, &lost, fuel.as_deref())?;
+    write_tables(&dir, df, &axes, &coords, &lost, headline)?;
     if let Some(m) = part {
         let json = serde_json::to_string_pretty(m)
             .map_err(|e| crate::report::ReportError::output("writing part.json", e))?;
@@ -436,28 +478,38 @@ pub fn write(
     dir.commit()
 }
 
-/// The files of a sweep: the table (CSV, Parquet, Markdown) and `saving.svg`, the fuel
-/// saved as flown when the mission burns fuel (`fuel`), else the lost energy saved; with
-/// fuel, the lost energy saved also as `lost_energy_saving.svg`.
+/// The headline's measure of a sweep table, from its columns: fuel where it has the fuel
+/// saving, else shaft energy where it has that saving, else none (an untimed mission).
+pub(super) fn headline_of(df: &DataFrame) -> Option<SavingPlot> {
+    if df.column("fuel_saving_kg").is_ok() {
+        Some(SavingPlot::Fuel)
+    } else if df.column("shaft_energy_saving_percent").is_ok() {
+        Some(SavingPlot::ShaftEnergy)
+    } else {
+        None
+    }
+}
+
+/// The files of a sweep: the table (CSV, Parquet, Markdown) and `saving.svg`, the
+/// headline's saving as flown (`headline`: fuel, else shaft energy) with the lost energy
+/// saved also as `lost_energy_saving.svg`; an untimed mission's `saving.svg` is the lost
+/// energy saved.
 pub(super) fn write_tables(
     dir: &OutputDir,
     df: &DataFrame,
     axes: &[Axis],
     coords: &[Vec<f64>],
     lost: &[f64],
-    fuel: Option<&[f64]>,
+    headline: Option<(SavingPlot, Vec<f64>)>,
 ) -> crate::report::ReportResult<()> {
     // The table's three files and the plots, side by side on the worker threads.
     let (table, plots) = rayon::join(
         || dir.write_table("sweep", "Sweep", df),
         || -> crate::report::ReportResult<()> {
             let lost_plot = saving_plot(axes, coords, lost, SavingPlot::LostEnergy)?;
-            match fuel {
-                Some(fuel) => {
-                    dir.write(
-                        "saving.svg",
-                        &saving_plot(axes, coords, fuel, SavingPlot::Fuel)?,
-                    )?;
+            match headline {
+                Some((what, saving)) => {
+                    dir.write("saving.svg", &saving_plot(axes, coords, &saving, what)?)?;
                     dir.write("lost_energy_saving.svg", &lost_plot)
                 }
                 None => dir.write("saving.svg", &lost_plot),

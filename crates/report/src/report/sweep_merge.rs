@@ -159,12 +159,14 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> ReportResult<PathBuf> {
         .map(|k| by_axis.iter().map(|c| c[k]).collect())
         .collect();
     let lost = column("lost_energy_saving_percent")?;
-    let fuel = all
-        .column("fuel_saving_kg")
-        .is_ok()
-        .then(|| column("fuel_saving_kg"))
-        .transpose()?;
+    let headline = match super::sweep::headline_of(&all) {
+        Some(what @ super::sweep::SavingPlot::Fuel) => Some((what, column("fuel_saving_kg")?)),
+        Some(what @ super::sweep::SavingPlot::ShaftEnergy) => {
+            Some((what, column("shaft_energy_saving_percent")?))
+        }
+        _ => None,
+    };
     let dir = OutputDir::create(out)?;
-    write_tables(&dir, &all, axes, &coords, &lost, fuel.as_deref())?;
+    write_tables(&dir, &all, axes, &coords, &lost, headline)?;
     dir.commit()
 }
