@@ -154,8 +154,8 @@ pub fn sweep(args: &SweepArgs) -> Result<String> {
     bar.finish_and_clear();
     let mut text = match args.format {
         Format::Table => {
-            // Each distinct warning once on stderr, as for the other commands.
-            warn(&run.warnings());
+            // The warnings after the summary or the table, each kind once with the number
+            // of points that have it (the table counts them per point).
             if args.out.is_some() {
                 run.summary()
             } else {

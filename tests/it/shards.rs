@@ -208,7 +208,24 @@ fn sweep_prints_csv_and_notes_a_rederived_cd0() {
         table.starts_with("point  dash speed [kt]  loiter duration [h]  shaft energy saving"),
         "{table}"
     );
-    assert!(table.lines().all(|l| l.chars().count() <= 120), "{table}");
+    // The table narrow (the warnings' texts after it are prose, one per kind).
+    assert!(
+        table
+            .lines()
+            .take_while(|l| !l.starts_with("(every column"))
+            .all(|l| l.chars().count() <= 120),
+        "{table}"
+    );
+    // Issue 40, item 3: each point's warnings counted in the table, their texts once after
+    // it, none printed before the answer on stderr.
+    assert!(table.contains("warnings  status"), "{table}");
+    let after = table.split("(every column").nth(1).unwrap_or_default();
+    assert!(
+        after.contains("Warnings (the codes") && after.contains(" at "),
+        "{table}"
+    );
+    let err = String::from_utf8_lossy(&run(&args).stderr).to_string();
+    assert!(!err.contains("warning:"), "{err}");
     assert!(
         // The durations 1, 2.5, 4 h read so (not 1, 2, 4: rounded to the fewest digits).
         table.contains("\n    0              250                  1.0"),

@@ -341,6 +341,15 @@ pub fn terminal_table(points: &[SweepPoint], varies: &[Vary]) -> String {
         });
         t = t.number(&format!("{name} keeps"), "% of ideal", kept, 4);
     }
+    // How many warnings each point has; their texts once each, after the table.
+    t = t.text(
+        "warnings",
+        points.iter().map(|p| {
+            p.result
+                .as_ref()
+                .map_or(String::new(), |r| r.warnings.len().to_string())
+        }),
+    );
     t = t.text(
         "status",
         points.iter().map(|p| match &p.result {
@@ -348,7 +357,9 @@ pub fn terminal_table(points: &[SweepPoint], varies: &[Vary]) -> String {
             Err(e) => e.to_string(),
         }),
     );
-    t.render() + "(every column: --format csv, --format json or --out DIR)\n"
+    t.render()
+        + "(every column: --format csv, --format json or --out DIR)\n"
+        + &warning_legend(points)
 }
 
 /// The terminal's summary of a sweep written to files: the grid, how many points have a
@@ -362,25 +373,30 @@ pub fn summary(points: &[SweepPoint], varies: &[Vary], grid_size: usize) -> Stri
     if points.len() != grid_size {
         s.push_str(&format!("This part: {} of them\n", points.len()));
     }
-    let in_fuel = points
-        .iter()
-        .any(|p| p.result.as_ref().is_ok_and(|r| r.fuel_saving_kg.is_some()));
-    let (measure, unit) = if in_fuel {
-        ("Fuel saved as flown by variable twist", " kg")
+    // The headline's measure: fuel, else shaft energy (timed missions), else the paper's
+    // lost energy (a mission without durations).
+    let any = |g: fn(&crate::sweep::PointResult) -> Option<f64>| {
+        points
+            .iter()
+            .any(|p| p.result.as_ref().ok().and_then(g).is_some())
+    };
+    type Saving = fn(&crate::sweep::PointResult) -> Option<f64>;
+    let (measure, unit, saving): (&str, &str, Saving) = if any(|r| r.fuel_saving_kg) {
+        ("Fuel saved as flown by variable twist", " kg", |r| {
+            r.fuel_saving_kg
+        })
+    } else if any(|r| r.shaft_energy_saving_percent) {
+        ("Shaft energy saved as flown by variable twist", "%", |r| {
+            r.shaft_energy_saving_percent
+        })
     } else {
-        ("Saving of lost energy by variable twist", "%")
+        ("Saving of lost energy by variable twist", "%", |r| {
+            Some(r.lost_energy_saving_percent)
+        })
     };
     let ok: Vec<(&SweepPoint, f64)> = points
         .iter()
-        .filter_map(|p| {
-            let r = p.result.as_ref().ok()?;
-            let v = if in_fuel {
-                r.fuel_saving_kg?
-            } else {
-                r.lost_energy_saving_percent
-            };
-            Some((p, v))
-        })
+        .filter_map(|p| Some((p, saving(p.result.as_ref().ok()?)?)))
         .collect();
     s.push_str(&format!(
         "Points with a verdict: {}; without: {} (the reason is in the status column)\n",
@@ -434,9 +450,11 @@ fn warning_legend(points: &[SweepPoint]) -> String {
     if seen.is_empty() {
         return String::new();
     }
-    let mut s = String::from("Warnings (the codes of the warnings column):\n");
+    let mut s =
+        String::from("Warnings (the codes of the CSV's warnings column; each point's in JSON):\n");
     for (code, text, n) in seen {
-        s.push_str(&format!("  {code} at {n} points, e.g. {text}\n"));
+        let points = if n == 1 { "point" } else { "points" };
+        s.push_str(&format!("  {code} at {n} {points}, e.g. {text}\n"));
     }
     s
 }
