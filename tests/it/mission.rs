@@ -1,7 +1,7 @@
 //! The mission layer: Table 5, the aircraft arithmetic by hand, the structure of Figs. 7
 //! and 8, the cross-evaluation's invariants, and bad mission files through the binary.
 
-use crate::common::{num, read_csv, reference_data, root, run, run_json};
+use crate::common::{mission_with_out, num, read_csv, reference_data, root, run, run_json};
 use approx::assert_relative_eq;
 use proptrade::mission::{Aircraft, file, study};
 
@@ -900,5 +900,73 @@ fn bundled_missions_warn_once_per_kind_and_segment() {
         for w in warnings.iter().filter(|w| w.contains("drag-divergence")) {
             assert!(w.contains(" of 40 stations, x = "), "{name}: {w}");
         }
+    }
+}
+
+/// Issue 40, item 4: each design carries its stations (Cl, angle of attack, Mach, Reynolds
+/// number) in JSON `design_stations`, in the `design_stations` table and in `lift.svg`. The
+/// rows are checked against another command: the blade file the study writes, analysed by
+/// `analyze` at the segment's condition in the same wake, gives every station's Cl, angle
+/// of attack, Mach and Reynolds number again (to 1e-6: the blade file's angles carry 12
+/// significant digits).
+#[test]
+fn designs_carry_their_stations_and_analyze_agrees() {
+    let m = root().join("missions/tbm850-isr-patrol.toml");
+    let (_dir, out, json) = mission_with_out(&m);
+    let rows = json["design_stations"].as_array().unwrap();
+    let climb = json["segments"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|s| s["name"] == "climb")
+        .unwrap();
+    let ours: Vec<&serde_json::Value> = rows.iter().filter(|r| r["segment"] == "climb").collect();
+    assert_eq!(ours.len(), 40);
+    let (header, csv) = read_csv(&out.join("design_stations.csv"));
+    assert_eq!(csv.len(), rows.len());
+    assert!(
+        header.starts_with(&["segment".to_string(), "x".to_string()])
+            && header.contains(&"cl".to_string())
+    );
+    assert!(
+        std::fs::read_to_string(out.join("lift.svg"))
+            .unwrap()
+            .contains("climb blade")
+    );
+    let blade = out.join("blades/climb.toml");
+    let analysed = run_json(&[
+        "analyze",
+        blade.to_str().unwrap(),
+        "-J",
+        &format!("{}", climb["advance_ratio"].as_f64().unwrap()),
+        "--rpm",
+        &format!("{}", climb["rpm"].as_f64().unwrap()),
+        "--altitude",
+        &format!("{} m", climb["altitude_m"].as_f64().unwrap()),
+        "--wake",
+        "displaced",
+        "--format",
+        "json",
+    ]);
+    let stations = analysed["stations"].as_array().unwrap();
+    assert_eq!(stations.len(), ours.len());
+    for (a, d) in stations.iter().zip(&ours) {
+        for key in ["x", "cl", "alpha_deg", "mach"] {
+            let (u, v) = (a[key].as_f64().unwrap(), d[key].as_f64().unwrap());
+            assert!(
+                (u - v).abs() <= 1e-6,
+                "{key} at x = {}: analyze {u}, design {v}",
+                d["x"]
+            );
+        }
+        let (u, v) = (
+            a["reynolds"].as_f64().unwrap(),
+            d["reynolds"].as_f64().unwrap(),
+        );
+        assert!(
+            (u - v).abs() <= 1e-6 * v,
+            "Re at x = {}: {u} against {v}",
+            d["x"]
+        );
     }
 }

@@ -25,6 +25,19 @@ pub struct SegmentDesign {
 }
 
 impl SegmentDesign {
+    /// The model at the wake the optimum sheds (`model` itself in the light wake): where the
+    /// design's own stations are read.
+    pub fn design_model(
+        &self,
+    ) -> Result<std::borrow::Cow<'_, StripModel>, crate::aero::strip::StripError> {
+        match &self.wake {
+            Some(w) => Ok(std::borrow::Cow::Owned(
+                self.model.displaced_at(w.advance, &w.speeds)?,
+            )),
+            None => Ok(std::borrow::Cow::Borrowed(&self.model)),
+        }
+    }
+
     /// Airspeed [m/s].
     pub fn airspeed(&self) -> f64 {
         self.model.condition.airspeed(self.model.propeller.diameter)

@@ -57,11 +57,18 @@ pub fn station_text(op: &BladePerformance) -> String {
 
 /// The station table of an operating point, one row per quadrature station.
 pub fn station_frame(op: &BladePerformance) -> crate::report::ReportResult<DataFrame> {
-    let s = &op.stations;
+    frame(station_columns(op.stations.iter()))
+}
+
+/// The columns of station rows (`station_frame`, and after the segment in a study's
+/// `design_stations`).
+pub fn station_columns<'a>(
+    rows: impl Iterator<Item = &'a crate::analysis::StationRow> + Clone,
+) -> Vec<polars::prelude::Column> {
     let col = |name: &str, f: fn(&crate::analysis::StationRow) -> f64| {
-        float_column(name, s.iter().map(f))
+        float_column(name, rows.clone().map(f))
     };
-    frame(vec![
+    vec![
         col("x", |r| r.x),
         col("beta_deg", |r| r.beta_deg),
         col("twist_deg", |r| r.twist_deg),
@@ -75,7 +82,7 @@ pub fn station_frame(op: &BladePerformance) -> crate::report::ReportResult<DataF
         col("cd", |r| r.cd),
         col("dct_dx", |r| r.dct_dx),
         col("dcp_dx", |r| r.dcp_dx),
-    ])
+    ]
 }
 
 /// A readable summary of an operating point: condition, coefficients, dimensional results.

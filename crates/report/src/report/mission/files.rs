@@ -32,7 +32,7 @@ pub fn write(
                 .par_iter()
                 .try_for_each(|(stem, title, df)| dir.write_table(stem, title, df))
         },
-        || plots_blades_and_maps(&dir, study),
+        || plots_blades_and_maps(&dir, study, tables),
     );
     written?;
     drawn?;
@@ -41,7 +41,7 @@ pub fn write(
 }
 
 /// The SVG plots, the blades' propeller files and the off-design maps of `study`.
-fn plots_blades_and_maps(dir: &OutputDir, study: &Study) -> ReportResult<()> {
+fn plots_blades_and_maps(dir: &OutputDir, study: &Study, tables: &Tables) -> ReportResult<()> {
     if let Some(svg) = super::mechanisms::authority_plot(study)? {
         dir.write("authority.svg", &svg)?;
     }
@@ -76,6 +76,34 @@ fn plots_blades_and_maps(dir: &OutputDir, study: &Study) -> ReportResult<()> {
             "x = r/R",
             "twist [deg]",
             &series,
+        )?,
+    )?;
+    // What each design's sections work at along the span: the lift coefficient a blade
+    // designer hands on with the twist.
+    let lift: Vec<Series> = study
+        .designs
+        .iter()
+        .map(|d| Series {
+            name: format!("{} blade", d.segment.name),
+            points: tables
+                .rows
+                .design_stations
+                .iter()
+                .filter(|r| r.segment == d.segment.name)
+                .map(|r| (r.station.x, r.station.cl))
+                .collect(),
+        })
+        .collect();
+    dir.write(
+        "lift.svg",
+        &plot::line_chart(
+            &format!(
+                "{}: section lift coefficient of each segment's optimum blade",
+                study.name
+            ),
+            "x = r/R",
+            "section lift coefficient Cl",
+            &lift,
         )?,
     )?;
     let blades = blade_labels(study);
@@ -304,7 +332,7 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
             s.push_str(&format!("\n- {note}\n"));
         }
     }
-    s.push_str("\n![twist](twist.svg)\n\n");
+    s.push_str("\n![twist](twist.svg)\n\n![lift coefficient along the span](lift.svg)\n\n");
     if let Some((a, b, diff, x)) = largest_twist_difference(study) {
         s.push_str(&format!(
             "Largest twist difference between two designed blades: {:.2} deg, between the {a} and {b} blades at x = {:.3}.\n\n",
@@ -426,7 +454,7 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
         s.push_str(", `actuation` (and `actuation.svg`)");
     }
     s.push_str(
-        " as CSV, Parquet and Markdown; `twist.svg`, `efficiency_matrix.svg`, `beta75.svg`; `blades/`: every designed blade and the best fixed blade as propeller files that `analyze` reads, and each mechanism's blade as set and pitched for each segment (`MECHANISM-SEGMENT.toml`; a name cut to 80 characters, and numbered where two names give one file name); `maps/`: the off-design map of each of those blades (efficiency, CT and CP against J, a line per pitch it takes in the mission, propulsive points only, each segment's operating point marked) as tables and SVG.\n",
+        " as CSV, Parquet and Markdown; `design_stations` (each optimum blade along the span at its design condition: blade angle, angle of attack, Mach and Reynolds numbers, Cl, Cd, loading); `twist.svg`, `lift.svg` (each optimum's Cl along the span), `efficiency_matrix.svg`, `beta75.svg`; `blades/`: every designed blade and the best fixed blade as propeller files that `analyze` reads, and each mechanism's blade as set and pitched for each segment (`MECHANISM-SEGMENT.toml`; a name cut to 80 characters, and numbered where two names give one file name); `maps/`: the off-design map of each of those blades (efficiency, CT and CP against J, a line per pitch it takes in the mission, propulsive points only, each segment's operating point marked) as tables and SVG.\n",
     );
     if let Some(maps) = &study.maps {
         for f in super::maps::failures(maps) {

@@ -67,6 +67,18 @@ fn designs_frame(rows: &[DesignRow]) -> ReportResult<DataFrame> {
     frame(columns)
 }
 
+/// Each design's stations: the segment, then the station table's columns.
+fn design_stations_frame(rows: &[super::rows::DesignStationRow]) -> ReportResult<DataFrame> {
+    let mut columns = vec![text_column(
+        "segment",
+        rows.iter().map(|r| r.segment.as_str()),
+    )];
+    columns.extend(crate::report::station_columns(
+        rows.iter().map(|r| &r.station),
+    ));
+    frame(columns)
+}
+
 /// The long cross-evaluation table: one row per (blade, segment).
 fn cross_frame(rows: &[CrossRow]) -> ReportResult<DataFrame> {
     let val = |name: &str, g: &dyn Fn(&CrossRow) -> Option<f64>| {
@@ -369,6 +381,8 @@ pub fn blade_labels(study: &Study) -> Vec<String> {
 pub struct Tables {
     pub rows: Rows,
     pub designs: DataFrame,
+    /// Each design's stations at its design condition.
+    pub design_stations: DataFrame,
     pub cross: DataFrame,
     pub efficiency: DataFrame,
     pub power_hp: DataFrame,
@@ -400,6 +414,11 @@ impl Tables {
                 "designs",
                 "Designs: one optimum blade per segment",
                 &self.designs,
+            ),
+            (
+                "design_stations",
+                "Each segment's optimum blade along the span, at its design condition",
+                &self.design_stations,
             ),
             (
                 "cross",
@@ -479,6 +498,7 @@ impl Tables {
         let cross = cross_frame(&rows.cross)?;
         Ok(Self {
             designs: designs_frame(&rows.designs)?,
+            design_stations: design_stations_frame(&rows.design_stations)?,
             efficiency: matrix(study, &cross, "efficiency")?,
             power_hp: matrix(study, &cross, "power_hp")?,
             thrust_n: matrix(study, &cross, "thrust_n")?,

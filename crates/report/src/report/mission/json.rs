@@ -14,6 +14,9 @@ pub struct JsonSummary {
     pub name: String,
     pub cd0: Option<f64>,
     pub segments: Vec<DesignRow>,
+    /// Each segment's optimum blade along the span at its design condition (the rows of
+    /// the `design_stations` table).
+    pub design_stations: Vec<super::rows::DesignStationRow>,
     pub cross: Vec<CrossRow>,
     pub energy: Vec<EnergyRow>,
     /// Published values beside proptrade's, when the mission file gives some.
@@ -127,6 +130,7 @@ pub fn json_summary(study: &Study, rows: &Rows) -> JsonSummary {
         name: study.name.clone(),
         cd0: study.cd0.as_ref().map(|c| c.0),
         segments: rows.designs.clone(),
+        design_stations: rows.design_stations.clone(),
         cross: rows.cross.clone(),
         energy: rows.energy.clone(),
         references: rows.references.clone(),

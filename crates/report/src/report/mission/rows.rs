@@ -283,10 +283,43 @@ pub struct EnergyRow {
     pub fuel_kg: Option<Option<f64>>,
 }
 
+/// One station of one segment's optimum blade, at its design condition (the blade a
+/// designer hands on: its spanwise lift coefficient, angle of attack, Mach and Reynolds
+/// numbers): the rows of the `design_stations` table and of JSON `design_stations`.
+#[derive(Debug, Clone, Serialize)]
+pub struct DesignStationRow {
+    pub segment: String,
+    #[serde(flatten)]
+    pub station: crate::analysis::StationRow,
+}
+
+impl DesignStationRow {
+    /// Every station of every segment's design, in segment order, each design at the wake
+    /// it sheds (a design whose wake cannot be rebuilt, which the study's own flights have
+    /// already rebuilt, has no rows).
+    fn all(study: &Study) -> Vec<Self> {
+        study
+            .designs
+            .iter()
+            .flat_map(|d| {
+                let stations = d.design_model().map_or(Vec::new(), |model| {
+                    crate::analysis::BladePerformance::evaluate(&model, &d.design.blade).stations
+                });
+                stations.into_iter().map(|station| Self {
+                    segment: d.segment.name.clone(),
+                    station,
+                })
+            })
+            .collect()
+    }
+}
+
 /// Every row of a study.
 #[derive(Debug, Clone)]
 pub struct Rows {
     pub designs: Vec<DesignRow>,
+    /// Each design's stations (`DesignStationRow`).
+    pub design_stations: Vec<DesignStationRow>,
     pub cross: Vec<CrossRow>,
     pub energy: Vec<EnergyRow>,
     /// Published values beside the study's (`[[reference]]`).
@@ -307,6 +340,7 @@ impl Rows {
                 })
                 .collect(),
             cross: CrossRow::all(study),
+            design_stations: DesignStationRow::all(study),
             references: super::references::rows(study),
             energy: study
                 .energy
