@@ -970,3 +970,55 @@ fn designs_carry_their_stations_and_analyze_agrees() {
         );
     }
 }
+
+/// Issue 40, item 4: a blade file records the model it was designed with
+/// (`[propeller.model]`), and `analyze` uses it unless told otherwise: the light-wake TBM
+/// loiter-dash study's dash blade, re-analysed without options at the dash's condition,
+/// gives the study's CT and CP (to 1e-9: the file's angles carry 17 digits), where the
+/// default displaced wake would give other numbers; asked for the displaced wake, it says
+/// the blade was designed in the light one.
+#[test]
+fn a_blade_file_is_analysed_in_the_model_it_was_designed_with() {
+    let m = root().join("missions/tbm850-loiter-dash.toml");
+    let (_dir, out, json) = mission_with_out(&m);
+    let dash = json["segments"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|s| s["name"] == "dash")
+        .unwrap();
+    let blade = out.join("blades/dash.toml");
+    let text = std::fs::read_to_string(&blade).unwrap();
+    assert!(
+        text.contains("[propeller.model]\nwake = \"light\""),
+        "{text}"
+    );
+    let analyse = |extra: &[&str]| {
+        let j = format!("{}", dash["advance_ratio"].as_f64().unwrap());
+        let rpm = format!("{}", dash["rpm"].as_f64().unwrap());
+        let alt = format!("{} m", dash["altitude_m"].as_f64().unwrap());
+        let mut args = vec!["analyze", blade.to_str().unwrap(), "-J", &j, "--rpm", &rpm];
+        args.extend_from_slice(&["--altitude", &alt, "--format", "json"]);
+        args.extend_from_slice(extra);
+        run_json(&args)
+    };
+    let plain = analyse(&[]);
+    for key in ["ct", "cp"] {
+        let (a, d) = (plain[key].as_f64().unwrap(), dash[key].as_f64().unwrap());
+        assert!(
+            (a - d).abs() <= 1e-9 * d,
+            "{key}: analyze {a}, the study's {d}"
+        );
+    }
+    assert_eq!(plain["wake"], "light");
+    let displaced = analyse(&["--wake", "displaced"]);
+    assert!(
+        (displaced["ct"].as_f64().unwrap() - plain["ct"].as_f64().unwrap()).abs() > 1e-4,
+        "the wakes agree: the check above could not fail"
+    );
+    let warned = displaced["warnings"].as_array().unwrap().iter().any(|w| {
+        let w = w.as_str().unwrap();
+        w.contains("designed with the light wake") && w.contains("analysed with the displaced wake")
+    });
+    assert!(warned, "{}", displaced["warnings"]);
+}

@@ -17,6 +17,9 @@
 //! thickness_ratio = [0.40, 0.05]
 //! cd_min = [0.012, 0.006]
 //! beta = ["60 deg", "20 deg"]    # optional: blade angles, needed by `analyze`
+//! [propeller.model]          # optional: the model the blade was designed with (written
+//! wake = "light"             # by proptrade with every blade; `analyze` and `map` use it
+//! stations = 40              # unless told otherwise)
 //! ```
 
 pub mod flap;
@@ -102,6 +105,57 @@ pub struct Propeller {
     /// angles of `beta` are the unflapped blade's, the flap's angle and drag are added at
     /// the stations it covers (`crate::aero::flap::at_station`).
     pub flap: Option<flap::BladeFlap>,
+    /// The model the blade was designed with (`[propeller.model]`), which the commands
+    /// that analyse the file's own blade use unless told otherwise.
+    pub designed_with: Option<DesignedWith>,
+}
+
+/// The model a blade was designed with, as its file records it (`[propeller.model]`): the
+/// words of the model options (checked where they are used, by the options' own names,
+/// `aero::strip::ModelOptions::recorded`) and the number of stations.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct DesignedWith {
+    pub wake: Option<String>,
+    pub tip_loss: Option<String>,
+    pub compressibility: Option<String>,
+    pub stations: Option<usize>,
+}
+
+impl DesignedWith {
+    /// Reads `[propeller.model]`.
+    fn read(value: &Value, prefix: &str) -> Result<Self, InputError> {
+        let r = TableReader::of(value, prefix)?;
+        r.only(&["wake", "tip_loss", "compressibility", "stations"])?;
+        let stations = match r.integer("stations")? {
+            None => None,
+            Some(n) if n > 0 => Some(n as usize),
+            Some(n) => return Err(r.invalid("stations", format!("{n} must be positive"))),
+        };
+        Ok(Self {
+            wake: r.string("wake")?,
+            tip_loss: r.string("tip_loss")?,
+            compressibility: r.string("compressibility")?,
+            stations,
+        })
+    }
+
+    /// `[propeller.model]` as the file writes it.
+    fn to_toml(&self) -> String {
+        let mut out = String::from("\n[propeller.model]\n");
+        for (key, word) in [
+            ("wake", &self.wake),
+            ("tip_loss", &self.tip_loss),
+            ("compressibility", &self.compressibility),
+        ] {
+            if let Some(w) = word {
+                out.push_str(&format!("{key} = {}\n", Value::String(w.clone())));
+            }
+        }
+        if let Some(n) = self.stations {
+            out.push_str(&format!("stations = {n}\n"));
+        }
+        out
+    }
 }
 
 impl Propeller {
@@ -204,6 +258,7 @@ impl Propeller {
             "polar",
             "section",
             "flap",
+            "model",
             "notes",
         ])?;
         let name = reader
@@ -314,8 +369,13 @@ impl Propeller {
             )?),
             None => None,
         };
+        let designed_with = match crate::input::as_table(value, prefix)?.get("model") {
+            Some(v) => Some(DesignedWith::read(v, &format!("{prefix}.model"))?),
+            None => None,
+        };
         Ok(Self {
             flap,
+            designed_with,
             parametric,
             table,
             sections,

@@ -68,6 +68,9 @@ impl Propeller {
         if let Some(f) = &self.flap {
             out.push_str(&f.to_toml());
         }
+        if let Some(m) = &self.designed_with {
+            out.push_str(&m.to_toml());
+        }
         out
     }
 }

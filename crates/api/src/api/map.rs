@@ -174,7 +174,9 @@ pub fn map_with_progress(
         )
         .into());
     }
-    let options = r.model.options()?;
+    // The model a designed blade's file records, under the options given (the map's
+    // title states the wake it was drawn in).
+    let (options, _) = r.model.options_for(propeller)?;
     let at = MapCondition { rpm, altitude };
     let bar = super::study::progress_bar(if progress { advance_ratios.len() } else { 0 });
     bar.set_message("advance ratios");

@@ -116,6 +116,53 @@ impl ModelRequest {
         Ok(options)
     }
 
+    /// The options for analysing `propeller`'s own blade: the model its file records
+    /// (`[propeller.model]`: a blade proptrade designed), over the defaults of an input that
+    /// does not choose, then the options given; and a note for each given option that
+    /// differs from the recorded one (a blade designed in the light wake, analysed in the
+    /// displaced one, gives other numbers than its design's).
+    pub fn options_for(&self, propeller: &Propeller) -> Result<(ModelOptions, Vec<String>)> {
+        let Some(record) = &propeller.designed_with else {
+            return Ok((self.options()?, Vec::new()));
+        };
+        let recorded = ModelOptions::for_inputs().recorded(record)?;
+        let mut options = recorded;
+        self.apply(&mut options)?;
+        let mut notes = Vec::new();
+        let mut differs = |given: bool, flag: &str, was: String, now: String| {
+            if given && was != now {
+                notes.push(format!(
+                    "the blade was designed with {was} (its file's [propeller.model]); analysed with {now}, as asked ({flag})"
+                ));
+            }
+        };
+        differs(
+            self.wake.is_some(),
+            "--wake",
+            format!("the {} wake", recorded.wake),
+            format!("the {} wake", options.wake),
+        );
+        differs(
+            self.tip_loss.is_some(),
+            "--tip-loss",
+            format!("tip loss {}", recorded.tip_loss),
+            format!("tip loss {}", options.tip_loss),
+        );
+        differs(
+            self.compressibility.is_some(),
+            "--compressibility",
+            format!("compressibility {}", recorded.compressibility),
+            format!("compressibility {}", options.compressibility),
+        );
+        differs(
+            self.stations.is_some(),
+            "--stations",
+            format!("{} stations", recorded.stations),
+            format!("{} stations", options.stations),
+        );
+        Ok((options, notes))
+    }
+
     /// Sets the options given over `options` (a mission file's `[model]`).
     pub fn apply(&self, options: &mut ModelOptions) -> Result<()> {
         if let Some(n) = self.stations {
@@ -269,7 +316,8 @@ pub struct Analysis {
 /// `analyze`.
 pub fn analyze(propeller: &Propeller, request: &AnalyzeRequest) -> Result<Analysis> {
     let cond = request.condition.condition(propeller)?;
-    let model = StripModel::new(propeller, &cond, &request.model.options()?)?;
+    let (options, notes) = request.model.options_for(propeller)?;
+    let model = StripModel::new(propeller, &cond, &options)?;
     let blade = model.table_blade()?;
     let target = match &request.pitch.pitch {
         Some(pitch) => {
@@ -319,9 +367,11 @@ pub fn analyze(propeller: &Propeller, request: &AnalyzeRequest) -> Result<Analys
         )
         .into());
     }
+    let mut performance = BladePerformance::evaluate(&model, &blade);
+    performance.warnings.extend(notes);
     Ok(Analysis {
         propeller: propeller.name.clone(),
-        performance: BladePerformance::evaluate(&model, &blade),
+        performance,
     })
 }
 
@@ -444,15 +494,20 @@ pub fn optimize(propeller: &Propeller, request: &OptimizeRequest) -> Result<Opti
         beta_hub_deg: blade.beta_hub.to_degrees(),
         beta_tip_deg: blade.beta_tip.to_degrees(),
         total_twist_deg: blade.total_twist().to_degrees(),
-        blade: blade.as_propeller(
-            propeller,
-            format!(
-                "{} (optimised: {}, J = {:.4})",
-                propeller.name,
-                objective.mode(),
-                cond.advance_ratio
-            ),
-        ),
+        blade: Propeller {
+            // The file records the model the blade was designed with, which `analyze`
+            // then uses unless told otherwise.
+            designed_with: Some(model.options.record()),
+            ..blade.as_propeller(
+                propeller,
+                format!(
+                    "{} (optimised: {}, J = {:.4})",
+                    propeller.name,
+                    objective.mode(),
+                    cond.advance_ratio
+                ),
+            )
+        },
         performance,
     })
 }

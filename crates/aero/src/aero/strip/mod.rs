@@ -159,6 +159,56 @@ pub struct ModelOptions {
 }
 
 impl ModelOptions {
+    /// The options as a blade file records them (`[propeller.model]`).
+    pub fn record(&self) -> crate::propeller::DesignedWith {
+        crate::propeller::DesignedWith {
+            wake: Some(self.wake.name().to_string()),
+            tip_loss: Some(self.tip_loss.name().to_string()),
+            compressibility: Some(self.compressibility.name().to_string()),
+            stations: Some(self.stations),
+        }
+    }
+
+    /// The options a blade file records (`[propeller.model]`), over `self` where it
+    /// records some; a word that is not an option's names the field.
+    pub fn recorded(
+        mut self,
+        record: &crate::propeller::DesignedWith,
+    ) -> Result<Self, crate::input::InputError> {
+        use crate::names::Named;
+        fn word(field: &str, text: &str, m: String) -> crate::input::InputError {
+            crate::input::InputError::field(
+                &format!("propeller.model.{field}"),
+                format!("'{text}': {m}"),
+            )
+        }
+        if let Some(w) = &record.wake {
+            self.wake = Wake::from_name(w).map_err(|m| word("wake", w, m))?;
+        }
+        if let Some(t) = &record.tip_loss {
+            self.tip_loss =
+                crate::aero::tiploss::TipLoss::from_name(t).map_err(|m| word("tip_loss", t, m))?;
+        }
+        if let Some(c) = &record.compressibility {
+            self.compressibility = crate::aero::section::Compressibility::from_name(c)
+                .map_err(|m| word("compressibility", c, m))?;
+        }
+        if let Some(n) = record.stations {
+            if !STATION_RANGE.contains(&n) {
+                return Err(crate::input::InputError::field(
+                    "propeller.model.stations",
+                    format!(
+                        "{n} must be from {} to {}",
+                        STATION_RANGE.start(),
+                        STATION_RANGE.end()
+                    ),
+                ));
+            }
+            self.stations = n;
+        }
+        Ok(self)
+    }
+
     /// The options in words: `the displaced wake, Goldstein's tip loss, Kaplan's
     /// compressibility, 40 stations`.
     pub fn statement(&self) -> String {

@@ -217,7 +217,12 @@ fn write_blades(dir: &OutputDir, study: &Study) -> ReportResult<()> {
                       blade: &crate::aero::strip::Blade,
                       name: String,
                       about: String| {
-        let file = blade.as_propeller(propeller, name).to_toml();
+        // The file records the study's model, which `analyze` then uses by default.
+        let file = crate::propeller::Propeller {
+            designed_with: Some(study.options.record()),
+            ..blade.as_propeller(propeller, name)
+        }
+        .to_toml();
         let header = format!(
             "# Written by proptrade mission ({}): {about}.\n",
             study.name
