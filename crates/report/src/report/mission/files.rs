@@ -323,6 +323,46 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
             describe_cd0(source)
         ));
     }
+    // The plots after the answer, the tables behind them (issue 40, item 6).
+    s.push_str("## At a glance\n\n");
+    let actuation = study.verdict.is_ok() && super::actuation::summary(study).is_some();
+    let authority = super::mechanisms::authority_table(study).is_some();
+    for (shown, caption, file) in [
+        (
+            true,
+            "The optimum twist of each segment and the best fixed blade's, tips at zero",
+            "twist.svg",
+        ),
+        (
+            true,
+            "The section lift coefficient of each segment's optimum along the span",
+            "lift.svg",
+        ),
+        (
+            true,
+            "Each blade's efficiency at each segment, against the row's best",
+            "efficiency_matrix.svg",
+        ),
+        (
+            true,
+            "Each blade's pitch at each segment, against the segment's own blade",
+            "beta75.svg",
+        ),
+        (
+            actuation,
+            "What the ideal variable twist asks of a mechanism",
+            "actuation.svg",
+        ),
+        (
+            authority,
+            "The saving each mechanism keeps against its authority",
+            "authority.svg",
+        ),
+    ] {
+        if shown {
+            s.push_str(&format!("{caption}:\n\n![{caption}]({file})\n\n"));
+        }
+    }
     s.push_str("## Designs\n\nOne blade per segment, optimised for the segment's own constraint (`design`); other blades are flown there under `evaluate`.\n\n");
     s.push_str(&super::text::designs_table(&t.rows.designs, units).markdown());
     s.push_str("\nEvery column, in both unit sets and with the aircraft's state: `designs.csv`.\n");
@@ -337,7 +377,7 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
             s.push_str(&format!("\n- {note}\n"));
         }
     }
-    s.push_str("\n![twist](twist.svg)\n\n![lift coefficient along the span](lift.svg)\n\n");
+    s.push('\n');
     if let Some((a, b, diff, x)) = largest_twist_difference(study) {
         s.push_str(&format!(
             "Largest twist difference between two designed blades: {:.2} deg, between the {a} and {b} blades at x = {:.3}.\n\n",
@@ -348,7 +388,7 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
     for (title, table) in super::text::matrices(study, units) {
         s.push_str(&format!("### {title}\n\n{}\n", table.markdown()));
     }
-    s.push_str("\n![efficiency](efficiency_matrix.svg)\n\n![pitch](beta75.svg)\n\n");
+    s.push('\n');
     let n = study.designs.len();
     for k in 0..n {
         let row: Vec<(usize, f64)> = (0..n)
@@ -413,9 +453,9 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
                 v.saving_percent
             ));
             s.push_str(&super::text::verdict_table(study, v).markdown());
-            s.push_str("\nEvery single-segment blade's loss and efficiency, and with fuel each blade's fuel per segment: `verdict.csv`. The twist plot above includes the best fixed blade.\n");
+            s.push_str("\nEvery single-segment blade's loss and efficiency, and with fuel each blade's fuel per segment: `verdict.csv`. The twist plot at the top includes the best fixed blade.\n");
             if let Some(line) = super::actuation::summary(study) {
-                s.push_str(&format!("\n### What the ideal asks for\n\n{line} That is the authority a twist that may change by a limited amount at every station, about the best fixed blade, would need to reach the ideal (the collective centres each change between its extremes; the constant-speed hub gives the collective anyway). Per station: `actuation.csv`.\n\n![actuation](actuation.svg)\n"));
+                s.push_str(&format!("\n### What the ideal asks for\n\n{line} That is the authority a twist that may change by a limited amount at every station, about the best fixed blade, would need to reach the ideal (the collective centres each change between its extremes; the constant-speed hub gives the collective anyway). Per station: `actuation.csv`; the plot is at the top.\n"));
             }
         }
         (Err(e), _) => s.push_str(&format!("No verdict: {e}\n")),
@@ -440,7 +480,7 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
     if let Some(a) = super::mechanisms::authority_table(study) {
         s.push_str("\n### The saving kept against the authority\n\nEvery mechanism at each limit of `--authority`, each design started from the one at the limit before (inside the larger box), so that the saving kept never falls as the authority grows.\n\n");
         s.push_str(&a.markdown());
-        s.push_str("\n![authority](authority.svg)\n");
+        s.push_str("\nThe curves are plotted at the top (`authority.svg`).\n");
     }
     s.push_str("\n## Files\n\n`designs`, `cross` (long form), `efficiency_matrix`, `power_hp_matrix`, `thrust_n_matrix`, `beta75_matrix`, `twist`, `verdict`");
     if energy.is_some() {
