@@ -215,68 +215,70 @@ fn check_settled_optimum(
     Ok(())
 }
 
+/// Runs `cases` drawn blades and conditions (`blades`, J, rpm, altitude) at the default
+/// model through the settled analysis and, with `optimise`, the settled optimum; returns
+/// what the cases reached.
+fn reach(
+    label: &str,
+    cases: u32,
+    blades: impl Strategy<Value = Propeller>,
+    j: std::ops::Range<f64>,
+    rpm: std::ops::Range<f64>,
+    altitude: std::ops::Range<f64>,
+    optimise: bool,
+) -> Reached {
+    let reached = std::cell::RefCell::new(Reached::default());
+    runner(cases)
+        .run(&(blades, j, rpm, altitude), |(p, j, rpm, alt)| {
+            let Some(m) = default_model(&p, j, rpm, alt) else {
+                return Ok(());
+            };
+            check_settled(&m, j, &mut reached.borrow_mut())?;
+            if optimise {
+                check_settled_optimum(&m, j, &mut reached.borrow_mut())?;
+            }
+            Ok(())
+        })
+        .unwrap();
+    let reached = reached.into_inner();
+    eprintln!("{label}: {reached:?} of {cases}");
+    reached
+}
+
 /// Tabulated sections on multi-station blades, propulsive conditions: at least half of 40
 /// cases analysed at their settled wake and a fifth optimised.
 #[test]
 fn tabulated_multi_station_blades_are_physical_or_refused() {
-    let reached = std::cell::RefCell::new(Reached::default());
     let cases = 40;
-    runner(cases)
-        .run(
-            &(tabulated(), 0.3f64..2.5, 800.0f64..2400.0, 0.0f64..6000.0),
-            |(p, j, rpm, alt)| {
-                let Some(m) = default_model(&p, j, rpm, alt) else {
-                    return Ok(());
-                };
-                check_settled(&m, j, &mut reached.borrow_mut())?;
-                check_settled_optimum(&m, j, &mut reached.borrow_mut())
-            },
-        )
-        .unwrap();
-    let reached = reached.into_inner();
-    eprintln!("tabulated: {reached:?} of {cases}");
-    assert!(
-        2 * reached.analysed >= cases as usize,
-        "{reached:?} of {cases}"
+    let r = reach(
+        "tabulated",
+        cases,
+        tabulated(),
+        0.3..2.5,
+        800.0..2400.0,
+        0.0..6000.0,
+        true,
     );
-    assert!(
-        5 * reached.optimised >= cases as usize,
-        "{reached:?} of {cases}"
-    );
+    assert!(2 * r.analysed >= cases as usize, "{r:?} of {cases}");
+    assert!(5 * r.optimised >= cases as usize, "{r:?} of {cases}");
 }
 
 /// Multi-station blades with the quartic polar: the same floors over 60 cases.
 #[test]
 fn multi_station_blades_are_physical_or_refused() {
-    let reached = std::cell::RefCell::new(Reached::default());
     let cases = 60;
-    runner(cases)
-        .run(
-            &(
-                multi_station(10.0..40.0),
-                0.2f64..3.0,
-                800.0f64..2600.0,
-                0.0f64..9000.0,
-            ),
-            |(p, j, rpm, alt)| {
-                let Some(m) = default_model(&p, j, rpm, alt) else {
-                    return Ok(());
-                };
-                check_settled(&m, j, &mut reached.borrow_mut())?;
-                check_settled_optimum(&m, j, &mut reached.borrow_mut())
-            },
-        )
-        .unwrap();
-    let reached = reached.into_inner();
-    eprintln!("multi-station: {reached:?} of {cases}");
-    assert!(
-        2 * reached.analysed >= cases as usize,
-        "{reached:?} of {cases}"
+    let blades = multi_station(10.0..40.0);
+    let r = reach(
+        "multi-station",
+        cases,
+        blades,
+        0.2..3.0,
+        800.0..2600.0,
+        0.0..9000.0,
+        true,
     );
-    assert!(
-        5 * reached.optimised >= cases as usize,
-        "{reached:?} of {cases}"
-    );
+    assert!(2 * r.analysed >= cases as usize, "{r:?} of {cases}");
+    assert!(5 * r.optimised >= cases as usize, "{r:?} of {cases}");
 }
 
 /// Blades pitched low for their advance ratio (tip angle 0 to 20 deg at J from 1 to 3.5):
@@ -285,32 +287,17 @@ fn multi_station_blades_are_physical_or_refused() {
 /// reached, not refused.
 #[test]
 fn braking_and_windmilling_blades_are_physical_or_refused() {
-    let reached = std::cell::RefCell::new(Reached::default());
     let cases = 60;
-    runner(cases)
-        .run(
-            &(
-                multi_station(0.0..20.0),
-                1.0f64..3.5,
-                800.0f64..2400.0,
-                0.0f64..6000.0,
-            ),
-            |(p, j, rpm, alt)| {
-                let Some(m) = default_model(&p, j, rpm, alt) else {
-                    return Ok(());
-                };
-                check_settled(&m, j, &mut reached.borrow_mut())
-            },
-        )
-        .unwrap();
-    let reached = reached.into_inner();
-    eprintln!("braking and windmilling: {reached:?} of {cases}");
-    assert!(
-        5 * reached.braking >= cases as usize,
-        "{reached:?} of {cases}"
+    let blades = multi_station(0.0..20.0);
+    let r = reach(
+        "braking and windmilling",
+        cases,
+        blades,
+        1.0..3.5,
+        800.0..2400.0,
+        0.0..6000.0,
+        false,
     );
-    assert!(
-        10 * reached.windmilling >= cases as usize,
-        "{reached:?} of {cases}"
-    );
+    assert!(5 * r.braking >= cases as usize, "{r:?} of {cases}");
+    assert!(10 * r.windmilling >= cases as usize, "{r:?} of {cases}");
 }

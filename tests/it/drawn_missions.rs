@@ -18,6 +18,32 @@ fn runner(cases: u32) -> TestRunner {
     )
 }
 
+/// Runs `cases` drawn cases of `strategy` through `case` (which says whether the case was
+/// answered), and asserts that at least a third were: a property is not met by refusing
+/// everything.
+fn a_third_answered<S: Strategy>(
+    label: &str,
+    cases: u32,
+    strategy: S,
+    case: impl Fn(S::Value) -> Result<bool, TestCaseError>,
+) {
+    let answered = Cell::new(0usize);
+    runner(cases)
+        .run(&strategy, |value| {
+            if case(value)? {
+                answered.set(answered.get() + 1);
+            }
+            Ok(())
+        })
+        .unwrap();
+    let n = answered.get();
+    eprintln!("{label}: {n} of {cases} answered");
+    assert!(
+        3 * n >= cases as usize,
+        "{label}: only {n} of {cases} answered"
+    );
+}
+
 /// What a run gave: answered (exit 0, its JSON checked) or refused (exit 2, its message
 /// checked). Anything else fails the property.
 fn outcome(args: &[&str]) -> Result<Option<serde_json::Value>, TestCaseError> {
@@ -105,79 +131,22 @@ fn tbm_with_mechanisms(
 /// front. At least a third of 30 cases answered.
 #[test]
 fn drawn_mechanisms_are_answered_or_refused_up_front() {
-    let answered = Cell::new(0usize);
-    let cases = 30;
-    runner(cases)
-        .run(
-            &(
-                (mechanism_name(), mechanism_name()),
-                prop_oneof![
-                    3 => prop::collection::vec(prop_oneof![Just("linear"), Just("quadratic")], 1..2),
-                    1 => prop::collection::vec(prop_oneof![Just("linear"), Just("quadratic")], 2..3),
-                ],
-                0.0f64..36.0,
-                prop::option::of(0.0f64..400.0),
-            ),
-            |((a, b), modes, limit, mass)| {
-                let text = tbm_with_mechanisms((&a, &b), &modes, limit, mass);
-                let (dir, path) = mission_in_tempdir(&text);
-                let out = dir.path().join("out");
-                let args = [
-                    "mission",
-                    path.to_str().unwrap(),
-                    "--wake",
-                    "light",
-                    "--format",
-                    "json",
-                    "--out",
-                    out.to_str().unwrap(),
-                ];
-                if let Some(v) = outcome(&args)? {
-                    answered.set(answered.get() + 1);
-                    // A blade file for every segment's design, the best fixed blade, and
-                    // every mechanism row at every segment: none lost to another's name.
-                    let files = std::fs::read_dir(out.join("blades")).unwrap().count();
-                    let segments = v["segments"].as_array().map_or(0, |r| r.len());
-                    let best_fixed = usize::from(v["verdict"].is_object());
-                    let mechanism_blades: usize = v["mechanisms"].as_array().map_or(0, |rows| {
-                        rows.iter()
-                            .filter(|r| r["kind"] == "twist-modes" || r["kind"] == "twist-limited")
-                            .map(|r| r["segments"].as_array().map_or(0, |s| s.len()))
-                            .sum()
-                    });
-                    prop_assert_eq!(
-                        files,
-                        segments + best_fixed + mechanism_blades,
-                        "{}",
-                        v["mechanisms"]
-                    );
-                }
-                Ok(())
-            },
-        )
-        .unwrap();
-    let n = answered.get();
-    eprintln!("drawn mechanisms: {n} of {cases} answered");
-    assert!(3 * n >= cases as usize, "only {n} of {cases} answered");
-}
-
-/// Cruise lengths from 1 to 1e12 nmi (log-uniform) on the ISR patrol with fuel: answered
-/// with no negative mass (a cruise longer than the fuel says so in its verdict), or
-/// refused up front. At least a third of 24 cases answered.
-#[test]
-fn cruises_of_any_length_are_answered_or_refused() {
-    let answered = Cell::new(0usize);
-    let cases = 24;
-    let isr = std::fs::read_to_string(root().join("missions/tbm850-isr-patrol.toml")).unwrap();
-    runner(cases)
-        .run(&(0.0f64..12.0), |decades| {
-            let nmi = 10f64.powf(decades);
-            let text = isr.replacen(
-                "distance = \"200 nmi\"",
-                &format!("distance = \"{nmi:e} nmi\""),
-                1,
-            );
-            let (_dir, path) = mission_in_tempdir(&text);
+    a_third_answered(
+        "drawn mechanisms",
+        30,
+        (
+            (mechanism_name(), mechanism_name()),
+            prop_oneof![
+                3 => prop::collection::vec(prop_oneof![Just("linear"), Just("quadratic")], 1..2),
+                1 => prop::collection::vec(prop_oneof![Just("linear"), Just("quadratic")], 2..3),
+            ],
+            0.0f64..36.0,
+            prop::option::of(0.0f64..400.0),
+        ),
+        |((a, b), modes, limit, mass)| {
+            let text = tbm_with_mechanisms((&a, &b), &modes, limit, mass);
+            let (dir, path) = mission_in_tempdir(&text);
+            let out = dir.path().join("out");
             let args = [
                 "mission",
                 path.to_str().unwrap(),
@@ -185,16 +154,60 @@ fn cruises_of_any_length_are_answered_or_refused() {
                 "light",
                 "--format",
                 "json",
+                "--out",
+                out.to_str().unwrap(),
             ];
-            if outcome(&args)?.is_some() {
-                answered.set(answered.get() + 1);
+            let Some(v) = outcome(&args)? else {
+                return Ok(false);
+            };
+            {
+                // A blade file for every segment's design, the best fixed blade, and
+                // every mechanism row at every segment: none lost to another's name.
+                let files = std::fs::read_dir(out.join("blades")).unwrap().count();
+                let segments = v["segments"].as_array().map_or(0, |r| r.len());
+                let best_fixed = usize::from(v["verdict"].is_object());
+                let mechanism_blades: usize = v["mechanisms"].as_array().map_or(0, |rows| {
+                    rows.iter()
+                        .filter(|r| r["kind"] == "twist-modes" || r["kind"] == "twist-limited")
+                        .map(|r| r["segments"].as_array().map_or(0, |s| s.len()))
+                        .sum()
+                });
+                prop_assert_eq!(
+                    files,
+                    segments + best_fixed + mechanism_blades,
+                    "{}",
+                    v["mechanisms"]
+                );
             }
-            Ok(())
-        })
-        .unwrap();
-    let n = answered.get();
-    eprintln!("cruise lengths: {n} of {cases} answered");
-    assert!(3 * n >= cases as usize, "only {n} of {cases} answered");
+            Ok(true)
+        },
+    );
+}
+
+/// Cruise lengths from 1 to 1e12 nmi (log-uniform) on the ISR patrol with fuel: answered
+/// with no negative mass (a cruise longer than the fuel says so in its verdict), or
+/// refused up front. At least a third of 24 cases answered.
+#[test]
+fn cruises_of_any_length_are_answered_or_refused() {
+    let isr = std::fs::read_to_string(root().join("missions/tbm850-isr-patrol.toml")).unwrap();
+    a_third_answered("cruise lengths", 24, 0.0f64..12.0, |decades| {
+        let nmi = 10f64.powf(decades);
+        let text = isr.replacen(
+            "distance = \"200 nmi\"",
+            &format!("distance = \"{nmi:e} nmi\""),
+            1,
+        );
+        let (_dir, path) = mission_in_tempdir(&text);
+        let args = [
+            "mission",
+            path.to_str().unwrap(),
+            "--wake",
+            "light",
+            "--format",
+            "json",
+        ];
+        Ok(outcome(&args)?.is_some())
+    });
 }
 
 /// The TBM blade at pitch settings from -90 to 90 deg and advance ratios up to 4 in both
@@ -202,42 +215,37 @@ fn cruises_of_any_length_are_answered_or_refused() {
 /// tip, a wake that does not settle). At least a third of 60 cases answered.
 #[test]
 fn pitch_settings_up_to_ninety_degrees_are_answered_or_refused() {
-    let answered = Cell::new(0usize);
-    let cases = 60;
     let prop = root().join("missions/props/tbm850.toml");
-    runner(cases)
-        .run(
-            &(
-                -90.0f64..90.0,
-                0.0f64..4.0,
-                prop_oneof![Just("light"), Just("displaced")],
-            ),
-            |(pitch, j, wake)| {
-                let args = [
-                    "analyze",
-                    prop.to_str().unwrap(),
-                    "-J",
-                    &format!("{j}"),
-                    "--rpm",
-                    "1500",
-                    "--pitch",
-                    &format!("{pitch} deg"),
-                    "--wake",
-                    wake,
-                    "--format",
-                    "json",
-                ];
-                if let Some(v) = outcome(&args)? {
-                    answered.set(answered.get() + 1);
-                    for key in ["ct", "cp"] {
-                        prop_assert!(v[key].as_f64().is_some_and(f64::is_finite), "{key}: {v}");
-                    }
-                }
-                Ok(())
-            },
-        )
-        .unwrap();
-    let n = answered.get();
-    eprintln!("pitch settings: {n} of {cases} answered");
-    assert!(3 * n >= cases as usize, "only {n} of {cases} answered");
+    a_third_answered(
+        "pitch settings",
+        60,
+        (
+            -90.0f64..90.0,
+            0.0f64..4.0,
+            prop_oneof![Just("light"), Just("displaced")],
+        ),
+        |(pitch, j, wake)| {
+            let args = [
+                "analyze",
+                prop.to_str().unwrap(),
+                "-J",
+                &format!("{j}"),
+                "--rpm",
+                "1500",
+                "--pitch",
+                &format!("{pitch} deg"),
+                "--wake",
+                wake,
+                "--format",
+                "json",
+            ];
+            let Some(v) = outcome(&args)? else {
+                return Ok(false);
+            };
+            for key in ["ct", "cp"] {
+                prop_assert!(v[key].as_f64().is_some_and(f64::is_finite), "{key}: {v}");
+            }
+            Ok(true)
+        },
+    );
 }
