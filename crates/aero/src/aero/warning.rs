@@ -333,21 +333,24 @@ impl StripModel {
             if let Some(t) = &s.table {
                 if t.reynolds_clamped {
                     let (lo, hi) = t.reynolds_range();
-                    clamped.add(s.x, 0.0, || Warning::ReynoldsOutsideTable {
+                    // The worst: the furthest outside, as a factor.
+                    let off = (lo / s.reynolds).max(s.reynolds / hi).ln();
+                    clamped.add(s.x, off, || Warning::ReynoldsOutsideTable {
                         x: s.x,
                         reynolds: s.reynolds,
                         lo,
                         hi,
                     });
                 }
+                // The worst: the largest angle of attack (the furthest beyond the table).
                 if t.is_extrapolated(alpha) {
-                    beyond.add(s.x, 0.0, || Warning::BeyondTable {
+                    beyond.add(s.x, alpha.abs(), || Warning::BeyondTable {
                         x: s.x,
                         alpha_deg: alpha.to_degrees(),
                     });
                 }
                 if t.is_stalled_at(alpha) {
-                    stalled.add(s.x, 0.0, || Warning::Stalled { x: s.x, cl });
+                    stalled.add(s.x, alpha.abs(), || Warning::Stalled { x: s.x, cl });
                     station_stalled = true;
                 }
             }
@@ -362,10 +365,15 @@ impl StripModel {
                 });
             }
             if !station_stalled {
+                // The worst: the largest angle of attack; a station at its bound only
+                // where none is past it.
                 if s.is_stalled(cl) {
-                    stalled.add(s.x, 0.0, || Warning::Stalled { x: s.x, cl });
+                    stalled.add(s.x, 1.0 + alpha.abs(), || Warning::Stalled { x: s.x, cl });
                 } else if s.is_at_lift_bound(cl) {
-                    stalled.add(s.x, 0.0, || Warning::AtLiftBound { x: s.x, cl });
+                    stalled.add(s.x, alpha.abs().min(1.0), || Warning::AtLiftBound {
+                        x: s.x,
+                        cl,
+                    });
                 }
             }
             let quartic = s.parametric.is_none() && s.table.is_none();
