@@ -610,3 +610,51 @@ fn drag_divergence_warnings_are_worth_their_line() {
         );
     }
 }
+
+/// XROTOR's parametric section above its effective critical Mach number is warned by the
+/// same measure, its figure XROTOR's `10 (M - M_crit,eff)^3` from the printed Mach numbers
+/// (to their 3 decimals: +-0.001 on a margin of 0.31, 1% of the drag; 2% allowed).
+#[test]
+fn a_parametric_section_past_its_critical_mach_is_warned_with_its_drag() {
+    let p = root().join("missions/props/beech1900d-parametric.toml");
+    let v = run_json(&[
+        "analyze",
+        p.to_str().unwrap(),
+        "--speed",
+        "300 kt",
+        "--rpm",
+        "1700",
+        "--altitude",
+        "20000 ft",
+        "--power",
+        "1000 hp",
+        "--format",
+        "json",
+    ]);
+    let w = v["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter_map(|w| w.as_str())
+        .find(|w| w.contains("critical Mach"))
+        .unwrap_or_else(|| panic!("no critical-Mach warning in {}", v["warnings"]))
+        .to_string();
+    let number_after = |key: &str| -> f64 {
+        let at = w.find(key).unwrap() + key.len();
+        let t: String = w[at..]
+            .chars()
+            .take_while(|c| c.is_ascii_digit() || *c == '.')
+            .collect();
+        t.parse().unwrap()
+    };
+    let (mach, crit, rise) = (
+        number_after("is at Mach "),
+        number_after("critical Mach "),
+        number_after("adds "),
+    );
+    let xrotor = 10.0 * (mach - crit).powi(3);
+    assert!(
+        (rise - xrotor).abs() <= 0.02 * xrotor,
+        "{w}: XROTOR's gives {xrotor}"
+    );
+}

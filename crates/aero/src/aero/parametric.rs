@@ -170,6 +170,16 @@ impl ParametricPolar {
         cl > self.cl_max_eff || cl < self.cl_min_eff
     }
 
+    /// The compressibility drag alone at lift coefficient `cl`, with the effective critical
+    /// Mach number it rises from: `(M_crit,eff, 10 (M - M_crit,eff)^3)` above it (as in
+    /// [`ParametricPolar::drag`]), `None` below.
+    pub fn compressibility_drag(&self, cl: f64) -> Option<(f64, f64)> {
+        let s = &self.section;
+        let crit = s.mach_crit - CLM_FACTOR * (cl - s.cl_at_min_drag).abs() - DM_DD;
+        let u = self.mach - crit;
+        (self.viscous && self.mach > 0.0 && u > 0.0).then_some((crit, CDM_FACTOR * u * u * u))
+    }
+
     /// `Cd`, `dCd/dCl` and `d2Cd/dCl2` at lift coefficient `cl`: profile drag scaled with
     /// the Reynolds number, post-stall drag `2 ((1 - f) CLLIM/(PG a))^2` and
     /// compressibility drag `10 (M - M_crit,eff)^3` above

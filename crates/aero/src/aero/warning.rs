@@ -42,6 +42,9 @@ pub enum Warning {
         mach: f64,
         mdd: f64,
         rise: f64,
+        /// XROTOR's parametric section (its effective critical Mach number and `10 u^3`),
+        /// else Korn's drag divergence of the paper's polar.
+        parametric: bool,
     },
     /// A station of the quartic polar at a lift coefficient outside its range
     /// (`cl_md +- QUARTIC_RANGE`), where its drag is `cd`.
@@ -131,14 +134,30 @@ impl Warning {
 impl std::fmt::Display for Warning {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Warning::DragDivergence { x, mach, mdd, rise } => {
+            Warning::DragDivergence {
+                x,
+                mach,
+                mdd,
+                rise,
+                parametric,
+            } => {
                 // As many decimals (3 to 6) as it takes for the two Mach numbers to differ.
                 let d = (3..=6)
                     .find(|&d| format!("{mach:.d$}") != format!("{mdd:.d$}"))
                     .unwrap_or(6);
                 write!(
                     f,
-                    "section at x = {x:.3} is at Mach {mach:.d$}, above its drag-divergence Mach {mdd:.d$}: Korn's drag rise adds {rise:.4} to its Cd"
+                    "section at x = {x:.3} is at Mach {mach:.d$}, above its {} Mach {mdd:.d$}: {} adds {rise:.4} to its Cd",
+                    if *parametric {
+                        "critical"
+                    } else {
+                        "drag-divergence"
+                    },
+                    if *parametric {
+                        "XROTOR's compressibility drag"
+                    } else {
+                        "Korn's drag rise"
+                    }
                 )
             }
             Warning::QuarticRange { x, cl, cl_md, cd } => write!(
@@ -362,6 +381,23 @@ impl StripModel {
                     mach: s.polar.mach,
                     mdd,
                     rise,
+                    parametric: false,
+                });
+            }
+            // XROTOR's parametric section: its compressibility drag above its effective
+            // critical Mach number, by the same measure.
+            if let Some((crit, rise)) = s
+                .parametric
+                .as_ref()
+                .and_then(|p| p.compressibility_drag(cl))
+                && rise >= DRAG_RISE_WORTH
+            {
+                divergence.add(s.x, rise, || Warning::DragDivergence {
+                    x: s.x,
+                    mach: s.polar.mach,
+                    mdd: crit,
+                    rise,
+                    parametric: true,
                 });
             }
             if !station_stalled {
@@ -496,6 +532,7 @@ mod tests {
                 mach,
                 mdd,
                 rise: 1e-3,
+                parametric: false,
             }
             .to_string();
             assert!(w.contains(reads), "{w}");
