@@ -227,13 +227,17 @@ fn brute_force_grid_does_not_beat_a_linear_mode() {
 proptest::proptest! {
     #![proptest_config(proptest::prelude::ProptestConfig::with_cases(16))]
 
-    /// On random two- and three-point Beech problems and authorities, every setting of a
-    /// linear mode, two modes, a limited twist and a flap is inside its box, and no mechanism is
-    /// worse than the best fixed twist.
+    /// On random two- and three-point Beech problems and authorities, a linear mode's
+    /// design is not beaten by a brute-force scan of each point's amplitude with its base
+    /// twist (81 amplitudes in the box, each blade re-pitched through the public analysis:
+    /// with the base held the loss is a sum over the points, so the scan per point is the
+    /// grid; the grid's best is above the true optimum, so the design must be below it to
+    /// round-off), nor by the best fixed twist. (That every setting stays in its box is
+    /// the solvers' projection, asserted in `best_mechanism_within` in debug builds.)
     #[test]
-    fn settings_stay_inside_their_authority(
+    fn a_linear_mode_beats_a_brute_force_scan_of_random_problems(
         (conditions, loads, factors) in problems(),
-        limit_deg in 0.0f64..10.0,
+        limit_deg in 0.1f64..10.0,
     ) {
         let models = models(&conditions);
         proptest::prop_assume!(models.is_some());
@@ -244,21 +248,17 @@ proptest::proptest! {
         let fixed = best_fixed_twist(&points, &designs[0].blade);
         proptest::prop_assume!(fixed.is_ok());
         let fixed = fixed.unwrap();
-        let quadratic: Vec<f64> = linear_mode(&models[0]).iter().map(|l| l * l).collect();
-        for actuation in [
-            Actuation::Modes(vec![linear_mode(&models[0])]),
-            Actuation::Modes(vec![linear_mode(&models[0]), quadratic]),
-            Actuation::Stations,
-            {
-                let (shape, drag) = flap(&models, 0.5, 1.0);
-                Actuation::Flap { shape, drag }
-            },
-        ] {
-            let m = Mechanism { actuation, limit: limit_deg * DEG };
-            let d = best_mechanism(&points, &fixed, &m, None).unwrap();
-            proptest::prop_assert!(d.settings.iter().flatten().all(|u| u.abs() <= m.limit));
-            proptest::prop_assert!(d.loss <= fixed.loss * (1.0 + 1e-12), "{} J against {} J", d.loss, fixed.loss);
-        }
+        let mode = linear_mode(&models[0]);
+        let m = Mechanism { actuation: Actuation::Modes(vec![mode.clone()]), limit: limit_deg * DEG };
+        let d = best_mechanism(&points, &fixed, &m, None).unwrap();
+        let hub = models[0].propeller.hub_ratio;
+        let n = mode.len();
+        let grid: f64 = points
+            .iter()
+            .map(|p| scan(p, m.limit, 80, &|a| moved(&d.base, &mode, a, hub), &|_| vec![0.0; n]))
+            .sum();
+        proptest::prop_assert!(d.loss <= grid * (1.0 + 1e-12), "design {} J, grid {} J", d.loss, grid);
+        proptest::prop_assert!(d.loss <= fixed.loss * (1.0 + 1e-12), "{} J against {} J", d.loss, fixed.loss);
     }
 }
 

@@ -111,6 +111,39 @@ pub(super) fn best_mechanism_within(
     bounds: Bounds,
     solver: &dyn Solver,
 ) -> Result<MechanismDesign, crate::optimize::OptimizeError> {
+    let design = within_bounds(
+        points,
+        start,
+        mechanism,
+        (warm, warm_may_win),
+        bounds,
+        solver,
+    )?;
+    // The settings are projected into the mechanism's box by every solver: a guarantee of
+    // the code, checked here in debug builds (the tests check the design independently,
+    // by brute force over the settings).
+    debug_assert!(
+        design
+            .settings
+            .iter()
+            .flatten()
+            .all(|u| u.abs() <= mechanism.limit * (1.0 + 1e-12)),
+        "a setting outside its box of {} rad: {:?}",
+        mechanism.limit,
+        design.settings
+    );
+    Ok(design)
+}
+
+/// [`best_mechanism_within`] before its settings are checked.
+fn within_bounds(
+    points: &[ConstrainedPoint<'_>],
+    start: &FixedTwist,
+    mechanism: &Mechanism,
+    (warm, warm_may_win): (Option<&MechanismDesign>, bool),
+    bounds: Bounds,
+    solver: &dyn Solver,
+) -> Result<MechanismDesign, crate::optimize::OptimizeError> {
     let free = unbounded(points, start, mechanism, warm, warm_may_win, solver)?;
     let start_keeps = start.shifts.len() == points.len()
         && super::keeps_bounds(
