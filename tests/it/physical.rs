@@ -658,3 +658,54 @@ fn a_parametric_section_past_its_critical_mach_is_warned_with_its_drag() {
         "{w}: XROTOR's gives {xrotor}"
     );
 }
+
+/// Issue 40, item 1: XROTOR's parametric section used more than a decade from its
+/// reference Reynolds number (1e6 in the bundled file) is warned once, naming the station
+/// furthest from it: at 20 rpm every station is below 1e5 and the hub's is the lowest (read
+/// from the station table the same run prints); at the paper's take-off (1725 rpm, Re from
+/// about 1e6 to 3e6) nothing is said.
+#[test]
+fn a_parametric_section_far_from_its_reynolds_number_is_warned() {
+    let p = root().join("missions/props/beech1900d-parametric.toml");
+    let at = |rpm: &str| {
+        run_json(&[
+            "analyze",
+            p.to_str().unwrap(),
+            "-J",
+            "0.7173",
+            "--rpm",
+            rpm,
+            "--wake",
+            "light",
+            "--format",
+            "json",
+        ])
+    };
+    let far = |v: &serde_json::Value| -> Vec<String> {
+        v["warnings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .filter_map(|w| w.as_str())
+            .filter(|w| w.contains("more than a decade"))
+            .map(String::from)
+            .collect()
+    };
+    let slow = at("20");
+    let lines = far(&slow);
+    assert_eq!(lines.len(), 1, "{lines:?}");
+    let lowest = slow["stations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .min_by(|a, b| {
+            a["reynolds"]
+                .as_f64()
+                .unwrap()
+                .total_cmp(&b["reynolds"].as_f64().unwrap())
+        })
+        .unwrap();
+    let x = format!("x = {:.3} is at Re", lowest["x"].as_f64().unwrap());
+    assert!(lines[0].contains(&x), "{} should name {x}", lines[0]);
+    assert!(far(&at("1725")).is_empty());
+}

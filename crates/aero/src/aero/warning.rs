@@ -65,6 +65,14 @@ pub enum Warning {
         lo: f64,
         hi: f64,
     },
+    /// A station of XROTOR's parametric section more than a decade (in Reynolds number)
+    /// from the section's reference `reference`: its profile-drag scaling
+    /// `(Re/Re_ref)^f` is extrapolated there.
+    SectionReynolds {
+        x: f64,
+        reynolds: f64,
+        reference: f64,
+    },
     /// A station beyond its table's angles (Viterna-Corrigan extrapolation).
     BeyondTable { x: f64, alpha_deg: f64 },
     /// The light-loading wake at a loading `CT/J^2` above [`HEAVY_LOADING`].
@@ -106,7 +114,7 @@ pub enum Warning {
 impl Warning {
     /// A short code of the warning's kind, `SEGMENT:` before it for a segment's, for the
     /// columns of a sweep (whose summary gives each code's text once): `drag-divergence`,
-    /// `quartic-range`, `stalled`, `at-lift-bound`, `reynolds-outside-polars`,
+    /// `quartic-range`, `stalled`, `at-lift-bound`, `reynolds-outside-polars`, `reynolds-far-from-section`,
     /// `beyond-polar-table`, `tip-mach`, `twist-kink`, `light-wake-loaded`, `aircraft-cl`,
     /// `loiter-speed-limited`.
     pub fn code(&self) -> String {
@@ -116,6 +124,7 @@ impl Warning {
             Warning::Stalled { .. } => "stalled".into(),
             Warning::AtLiftBound { .. } => "at-lift-bound".into(),
             Warning::ReynoldsOutsideTable { .. } => "reynolds-outside-polars".into(),
+            Warning::SectionReynolds { .. } => "reynolds-far-from-section".into(),
             Warning::BeyondTable { .. } => "beyond-polar-table".into(),
             Warning::TipMach { .. } => "tip-mach".into(),
             Warning::TwistKink { .. } => "twist-kink".into(),
@@ -182,6 +191,14 @@ impl std::fmt::Display for Warning {
             } => write!(
                 f,
                 "section at x = {x:.3} is at Re {reynolds:.3e}, outside its polar files ({lo:.3e} to {hi:.3e}): the nearest file is used"
+            ),
+            Warning::SectionReynolds {
+                x,
+                reynolds,
+                reference,
+            } => write!(
+                f,
+                "section at x = {x:.3} is at Re {reynolds:.3e}, more than a decade from its reference Re {reference:.3e}: XROTOR's profile-drag scaling (Re/Re_ref)^f is extrapolated there"
             ),
             Warning::BeyondTable { x, alpha_deg } => write!(
                 f,
@@ -346,6 +363,7 @@ impl StripModel {
         let (mut divergence, mut lift, mut stalled) =
             (Tally::default(), Tally::default(), Tally::default());
         let (mut clamped, mut beyond) = (Tally::default(), Tally::default());
+        let mut section_reynolds = Tally::default();
         for (s, b) in self.stations.iter().zip(beta) {
             let (cl, _, alpha) = s.lift_and_drag_at_blade_angle(b + shift);
             let mut station_stalled = false;
@@ -383,6 +401,19 @@ impl StripModel {
                     rise,
                     parametric: false,
                 });
+            }
+            // XROTOR's parametric section a decade or more from its reference Reynolds
+            // number (its stated point): the worst, the furthest.
+            if let Some(p) = &s.parametric {
+                let reference = p.section.reynolds_ref;
+                let decades = (s.reynolds / reference).log10().abs();
+                if s.reynolds > 0.0 && decades > 1.0 {
+                    section_reynolds.add(s.x, decades, || Warning::SectionReynolds {
+                        x: s.x,
+                        reynolds: s.reynolds,
+                        reference,
+                    });
+                }
             }
             // XROTOR's parametric section: its compressibility drag above its effective
             // critical Mach number, by the same measure.
@@ -424,7 +455,7 @@ impl StripModel {
             }
         }
         let n = self.stations.len();
-        for tally in [clamped, beyond, stalled, divergence, lift] {
+        for tally in [clamped, section_reynolds, beyond, stalled, divergence, lift] {
             out.extend(tally.warning(n));
         }
         let xs: Vec<f64> = self.stations.iter().map(|s| s.x).collect();
