@@ -65,7 +65,9 @@ class Analysis(Result):
 
 class Optimum(Analysis):
     mode: str
-    multiplier: float
+    # None where the file's own blade, more efficient than the optimum family's best, is
+    # the answer (see its warnings).
+    multiplier: Optional[float]
     beta_hub_deg: float
     beta_tip_deg: float
     total_twist_deg: float

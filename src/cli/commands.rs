@@ -93,10 +93,15 @@ pub fn optimize(args: &OptimizeArgs) -> Result<String> {
     }
     print_point(
         &format!(
-            "{} — optimum twist ({}), lambda = {}",
+            "{} — optimum twist ({}), {}",
             propeller.name,
             optimum.mode,
-            table::format_number(optimum.multiplier)
+            optimum
+                .multiplier
+                .map_or("the file's own blade".to_string(), |l| format!(
+                    "lambda = {}",
+                    table::format_number(l)
+                ))
         ),
         &optimum.performance,
         args.format,

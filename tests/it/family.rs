@@ -209,8 +209,9 @@ fn nothing_the_engine_makes_beats_the_maximum_efficiency() {
 /// Issue 22, item 2, the strong post-stall case: the bundled parametric blade with
 /// `lift_slope_stall` at 57% of `lift_slope` (the issue's ratio; its lift rises again past
 /// stall), from near-static to high advance ratio: through the binary, the
-/// maximum-efficiency optimum is at least as efficient as the file's own blade analysed at
-/// the same condition, or its warnings say that the file's blade is more efficient and why.
+/// maximum-efficiency answer is at least as efficient as the file's own blade analysed at
+/// the same condition (it is the file's blade, with no multiplier and a warning saying
+/// so, where that is the more efficient).
 #[test]
 fn strong_post_stall_lift_beats_the_optimum_only_where_it_says_so() {
     let dir = tempfile::tempdir().unwrap();
@@ -236,7 +237,7 @@ fn strong_post_stall_lift_beats_the_optimum_only_where_it_says_so() {
     let path = dir.path().join("strong.toml");
     std::fs::write(&path, strong).unwrap();
     let path = path.to_str().unwrap();
-    let mut compared = 0;
+    let (mut compared, mut returned) = (0, 0);
     for (j, rpm) in [
         ("0.1", "1000"),
         ("0.3", "1725"),
@@ -259,12 +260,25 @@ fn strong_post_stall_lift_beats_the_optimum_only_where_it_says_so() {
                     .is_some_and(|m| m.contains("the file's own blade is more efficient"))
             })
         });
+        // Issue 39 (round two): the maximum is the better of the family's best and the
+        // file's blade, and says so where it is the file's.
         assert!(
-            mine <= best + 1e-9 || said,
-            "J {j}, {rpm} rpm: the file's blade {mine} beats the optimum {best} unsaid"
+            mine <= best + 1e-9,
+            "J {j}, {rpm} rpm: the file's blade {mine} beats the maximum {best}"
         );
+        if said {
+            returned += 1;
+            assert!(opt["multiplier"].is_null(), "{opt}");
+            assert!(
+                (best - mine).abs() <= 1e-12,
+                "the file's blade is returned: {best} against {mine}"
+            );
+        }
     }
     assert!(compared >= 4, "{compared} conditions compared");
+    // Where the file's blade was the answer, it was said (the choice itself is tested in
+    // `api::point`, on a case built so that the file's blade wins).
+    eprintln!("the file's blade returned at {returned} of {compared} conditions");
 }
 
 /// Issue 22, item 11: an XFOIL file of two sweeps that meet at 0 deg is read (sorted, the

@@ -435,7 +435,9 @@ impl HasUnknown for OptimizeRequest {
 pub struct Optimum {
     pub propeller: String,
     pub mode: &'static str,
-    pub multiplier: f64,
+    /// The family member's Lagrange multiplier (`None`: the file's own blade, more
+    /// efficient than the family's best, is the answer).
+    pub multiplier: Option<f64>,
     pub beta_hub_deg: f64,
     pub beta_tip_deg: f64,
     pub total_twist_deg: f64,
@@ -477,20 +479,23 @@ pub fn optimize(propeller: &Propeller, request: &OptimizeRequest) -> Result<Opti
     } else {
         Objective::MaxEfficiency
     };
+    let base = model;
     let (model, design) =
-        optimize::optimize_settled(&model, objective).map_err(|e| match required {
-            Some(r) => r.explain(&model, e),
+        optimize::optimize_settled(&base, objective).map_err(|e| match required {
+            Some(r) => r.explain(&base, e),
             None => e,
         })?;
-    let mut performance = BladePerformance::evaluate(&model, &design.blade);
-    performance
-        .warnings
-        .extend(optimize::own_blade_note(&model, &design));
+    if objective == Objective::MaxEfficiency
+        && let Some(own) = own_blade_if_better(propeller, &base, &design)
+    {
+        return Ok(own);
+    }
+    let performance = BladePerformance::evaluate(&model, &design.blade);
     let blade = &design.blade;
     Ok(Optimum {
         propeller: propeller.name.clone(),
         mode: objective.mode(),
-        multiplier: design.multiplier,
+        multiplier: Some(design.multiplier),
         beta_hub_deg: blade.beta_hub.to_degrees(),
         beta_tip_deg: blade.beta_tip.to_degrees(),
         total_twist_deg: blade.total_twist().to_degrees(),
@@ -510,4 +515,88 @@ pub fn optimize(propeller: &Propeller, request: &OptimizeRequest) -> Result<Opti
         },
         performance,
     })
+}
+
+/// The file's own blade as the maximum-efficiency answer, where it is more efficient than
+/// the optimum family's best at this condition (each at the wake it sheds): the family
+/// holds each station at the maximum of `T - lambda P` nearest `Cl = 0` (§6), and a section
+/// whose lift rises again past stall (a large `lift_slope_stall`, or a second lift maximum
+/// in a table) has a higher one beyond it, which the file's blade may use. `None` where the
+/// file has no blade angles or its blade is not more efficient (by more than 1e-9).
+fn own_blade_if_better(
+    propeller: &Propeller,
+    base: &StripModel,
+    design: &optimize::Design,
+) -> Option<Optimum> {
+    let own = base.table_blade().ok()?;
+    let settled = base.settled_for(&own.beta, 0.0).ok()?;
+    let j = base.advance_ratio();
+    let mine = settled
+        .coefficients(&own.beta, 0.0)
+        .propulsive_efficiency(j)?;
+    let family = design.coefficients.efficiency(j);
+    if mine <= family + 1e-9 {
+        return None;
+    }
+    let mut performance = BladePerformance::evaluate(&settled, &own);
+    performance.warnings.push(format!(
+        "the file's own blade is more efficient at this condition than the optimum family's best (efficiency {mine:.4} against {family:.4}) and is returned as the maximum: the family holds each station at the maximum of T - lambda P nearest Cl = 0, and a section whose lift rises again past stall (a large lift_slope_stall, or a second lift maximum in a table) has a higher one beyond it, which this blade uses"
+    ));
+    Some(Optimum {
+        propeller: propeller.name.clone(),
+        mode: Objective::MaxEfficiency.mode(),
+        multiplier: None,
+        beta_hub_deg: own.beta_hub.to_degrees(),
+        beta_tip_deg: own.beta_tip.to_degrees(),
+        total_twist_deg: own.total_twist().to_degrees(),
+        blade: Propeller {
+            name: format!(
+                "{} (its own blade: the most efficient at J = {j:.4})",
+                propeller.name
+            ),
+            designed_with: Some(settled.options.record()),
+            ..propeller.clone()
+        },
+        performance,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::aero::strip::beech_takeoff_model;
+
+    /// The maximum is the better of the family's best and the file's blade (issue 39,
+    /// round two): against a family member that the file's blade beats (the member at a
+    /// tenth of the optimum's multiplier, whose efficiency is lower), the file's blade is
+    /// returned with no multiplier, its own figures and a warning that says so; against
+    /// the optimum itself, which beats the file's blade at the paper's take-off, nothing.
+    #[test]
+    fn the_file_blade_is_the_answer_only_where_it_is_more_efficient() {
+        let model = beech_takeoff_model();
+        let propeller = model.propeller.as_ref().clone();
+        let j = model.advance_ratio();
+        let best = optimize::optimize(&model, Objective::MaxEfficiency).unwrap();
+        assert!(own_blade_if_better(&propeller, &model, &best).is_none());
+        let own = model.table_blade().unwrap();
+        let mine = model.coefficients(&own.beta, 0.0).efficiency(j);
+        let worse = optimize::family_member(&model, 0.1 * best.multiplier).unwrap();
+        assert!(
+            worse.coefficients.efficiency(j) < mine,
+            "the member must be the worse"
+        );
+        let answer = own_blade_if_better(&propeller, &model, &worse).unwrap();
+        assert_eq!(answer.multiplier, None);
+        assert_eq!(answer.performance.efficiency, Some(mine));
+        assert!(
+            answer
+                .performance
+                .warnings
+                .iter()
+                .any(|w| w.contains("is returned as the maximum")),
+            "{:?}",
+            answer.performance.warnings
+        );
+        assert_eq!(answer.blade.beta, propeller.beta);
+    }
 }
