@@ -187,16 +187,11 @@ fn check_settled(m: &StripModel, j: f64, reached: &mut Reached) -> Result<(), Te
 
 /// The maximum-efficiency optimum at the settled wake, where there is one: efficiency in
 /// (0, 1), finite blade angles, and at least as efficient as its own re-pitches by 2 deg
-/// (each at its own settled wake; 1e-6: the settled criterion).
-fn check_settled_optimum(
-    m: &StripModel,
-    j: f64,
-    reached: &mut Reached,
-) -> Result<(), TestCaseError> {
+/// (each at its own settled wake; 1e-6: the settled criterion). Whether there was one.
+pub(crate) fn settled_optimum_is_physical(m: &StripModel, j: f64) -> Result<bool, TestCaseError> {
     let Ok((_, d)) = optimize::optimize_settled(m, Objective::MaxEfficiency) else {
-        return Ok(());
+        return Ok(false);
     };
-    reached.optimised += 1;
     let eta = d.coefficients.efficiency(j);
     prop_assert!(eta > 0.0 && eta < 1.0, "optimum efficiency {eta}");
     prop_assert!(d.blade.beta.iter().all(|b| b.is_finite()));
@@ -211,6 +206,18 @@ fn check_settled_optimum(
         {
             prop_assert!(e <= eta + 1e-6, "re-pitch {shift_deg} deg: {e} > {eta}");
         }
+    }
+    Ok(true)
+}
+
+/// [`settled_optimum_is_physical`], counted.
+fn check_settled_optimum(
+    m: &StripModel,
+    j: f64,
+    reached: &mut Reached,
+) -> Result<(), TestCaseError> {
+    if settled_optimum_is_physical(m, j)? {
+        reached.optimised += 1;
     }
     Ok(())
 }

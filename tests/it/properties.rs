@@ -629,29 +629,7 @@ fn check_displaced(p: &Propeller, j: f64, rpm: f64, altitude: f64) -> Result<(),
             prop_assert!(eta > 0.0 && eta < 1.0, "propulsive efficiency {}", eta);
         }
     }
-    let Ok((_, d)) = optimize::optimize_settled(&m, Objective::MaxEfficiency) else {
-        return Ok(());
-    };
-    let eta = d.coefficients.efficiency(j);
-    prop_assert!(eta > 0.0 && eta < 1.0, "optimum efficiency {}", eta);
-    for shift_deg in [-2.0f64, 2.0] {
-        let shift = shift_deg.to_radians();
-        let Ok(s) = m.settled_for(&d.blade.beta, shift) else {
-            continue;
-        };
-        if let Some(e) = s
-            .coefficients(&d.blade.beta, shift)
-            .propulsive_efficiency(j)
-        {
-            prop_assert!(
-                e <= eta + 1e-6,
-                "re-pitch {} deg: {} > {}",
-                shift_deg,
-                e,
-                eta
-            );
-        }
-    }
+    crate::drawn_blades::settled_optimum_is_physical(&m, j)?;
     Ok(())
 }
 
