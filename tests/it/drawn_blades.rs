@@ -20,7 +20,7 @@ fn runner(cases: u32) -> TestRunner {
 
 /// The model of `p` at a condition on the default options of an input (the displaced
 /// wake) with 24 stations, or `None` where the condition is refused.
-fn default_model(p: &Propeller, j: f64, rpm: f64, altitude: f64) -> Option<StripModel> {
+pub(crate) fn default_model(p: &Propeller, j: f64, rpm: f64, altitude: f64) -> Option<StripModel> {
     let options = ModelOptions {
         stations: 24,
         ..ModelOptions::for_inputs()
@@ -149,8 +149,8 @@ fn tabulated() -> impl Strategy<Value = Propeller> {
 
 /// What one drawn case reached: analysed at its settled wake, optimised.
 #[derive(Debug, Default)]
-struct Reached {
-    analysed: usize,
+pub(crate) struct Reached {
+    pub(crate) analysed: usize,
     optimised: usize,
     braking: usize,
     windmilling: usize,
@@ -160,7 +160,11 @@ struct Reached {
 /// efficiency in (0, 1) where it thrusts; where it brakes and gives power back (a windmill),
 /// it gives back at most the work its drag does on the air (`-CP <= -CT J`: energy is
 /// conserved, the difference is the wake's loss). Counts what it reached.
-fn check_settled(m: &StripModel, j: f64, reached: &mut Reached) -> Result<(), TestCaseError> {
+pub(crate) fn check_settled(
+    m: &StripModel,
+    j: f64,
+    reached: &mut Reached,
+) -> Result<(), TestCaseError> {
     let blade = m.table_blade().unwrap();
     let Ok(s) = m.settled_for(&blade.beta, 0.0) else {
         return Ok(());

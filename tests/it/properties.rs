@@ -516,8 +516,9 @@ proptest! {
     }
 }
 
-/// Random blades and conditions drawn by `blades` (each analysed, and its optimum checked),
-/// then random missions drawn by `missions` (each studied).
+/// Random blades and conditions drawn by `blades` (each analysed at its settled wake in the
+/// default, displaced, model, and its settled optimum checked), then random missions drawn
+/// by `missions` (each studied).
 fn blades_and_missions(
     blades: &mut proptest::test_runner::TestRunner,
     missions: &mut proptest::test_runner::TestRunner,
@@ -531,8 +532,20 @@ fn blades_and_missions(
                 -1000.0f64..15000.0,
             ),
             |(p, j, rpm, alt)| {
-                check_analysis(&p, j, rpm, alt)?;
-                check_optimum(&p, j, rpm, alt)
+                // On the default (displaced) wake, as users run: the blade at its settled
+                // wake, and the settled optimum.
+                let Some(m) = crate::drawn_blades::default_model(&p, j, rpm, alt) else {
+                    return Ok(());
+                };
+                let mut settled = crate::drawn_blades::Reached::default();
+                crate::drawn_blades::check_settled(&m, j, &mut settled)?;
+                if settled.analysed > 0 {
+                    reached(|r| &mut r.analysed);
+                }
+                if crate::drawn_blades::settled_optimum_is_physical(&m, j)? {
+                    reached(|r| &mut r.optimised);
+                }
+                Ok(())
             },
         )
         .unwrap();
