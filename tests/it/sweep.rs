@@ -397,6 +397,14 @@ fn a_sweep_answers_in_the_headline_measure() {
             "{mission}"
         );
         assert!(value(&header, row, "break_even_mass_kg") > 0.0);
+        // Each point's warnings counted in a column (issue 40, item 3), as many as its codes.
+        let codes = &row[header.iter().position(|h| h == "warnings").unwrap()];
+        let count = codes.split("; ").filter(|c| !c.is_empty()).count();
+        assert_eq!(
+            value(&header, row, "warning_count") as usize,
+            count,
+            "{codes}"
+        );
         // The mission's own answer at the same point.
         let v = crate::common::run_json(&["mission", m.to_str().unwrap(), "--format", "json"]);
         let verdict = &v["verdict"];

@@ -142,7 +142,15 @@ pub fn frame_of(
             }));
         }
     }
-    // Codes, not texts: the summary gives each code's text once.
+    // How many warnings each point has, then their codes, not texts: the summary gives
+    // each code's text once, and JSON each point's texts.
+    columns.push(Column::new(
+        "warning_count".into(),
+        points
+            .iter()
+            .map(|p| p.result.as_ref().ok().map(|r| r.warnings.len() as u64))
+            .collect::<Vec<Option<u64>>>(),
+    ));
     columns.push(super::table::text_column(
         "warnings",
         points.iter().map(|p| {
