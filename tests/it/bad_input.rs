@@ -398,3 +398,34 @@ fn a_target_that_is_not_propulsive_is_refused_as_such() {
         assert!(pitch < 60.0, "no thrust up to 60 deg");
     }
 }
+
+/// Issue 40, item 4: a blade file's record of its design model (`[propeller.model]`) is
+/// checked where it is used, naming the field: a word that is not an option's, stations out
+/// of range, a key the record does not have.
+#[test]
+fn a_blade_files_model_record_names_its_field() {
+    for (record, expect) in [
+        ("wake = \"heavy\"", vec!["propeller.model.wake", "'heavy'"]),
+        (
+            "tip_loss = \"betz\"",
+            vec!["propeller.model.tip_loss", "'betz'"],
+        ),
+        (
+            "stations = 3",
+            vec!["propeller.model.stations", "3 must be from 4 to 2000"],
+        ),
+        (
+            "stations = 0",
+            vec!["propeller.model.stations", "must be positive"],
+        ),
+        ("wakes = \"light\"", vec!["propeller.model", "wakes"]),
+    ] {
+        let text = format!("{}\n[propeller.model]\n{record}\n", prop());
+        fails(
+            &text,
+            "analyze",
+            &["-J", "0.7173", "--rpm", "1725"],
+            &expect,
+        );
+    }
+}
