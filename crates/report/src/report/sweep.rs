@@ -88,39 +88,35 @@ pub fn frame_of(
     // The headline's measure (fuel, else shaft energy): each candidate's total, the saving
     // and the break-even mass; the lost energy above is the paper's extra.
     use crate::mission::payoff::Measure;
-    let total = |measure: Measure, g: fn(&crate::sweep::PointResult) -> Option<f64>| {
-        move |r: &crate::sweep::PointResult| r.headline.filter(|&m| m == measure).and(g(r))
+    let headline = if counts.fuel {
+        Some((Measure::Fuel, "fuel_kg", 1.0))
+    } else if timed {
+        Some((Measure::ShaftEnergy, "shaft_energy_kwh", per))
+    } else {
+        None
     };
+    type Total = fn(&crate::sweep::PointResult) -> Option<f64>;
+    let candidates: [(&str, Total); 2] = [
+        ("best_fixed", |r| r.best_fixed_total),
+        ("variable_twist", |r| r.variable_twist_total),
+    ];
+    if let Some((measure, unit, scale)) = headline {
+        for (who, total) in candidates {
+            columns.push(opt(format!("{who}_{unit}"), &|r| {
+                r.headline
+                    .filter(|&m| m == measure)
+                    .and(total(r))
+                    .map(|v| v / scale)
+            }));
+        }
+    }
     if counts.fuel {
-        columns.push(opt(
-            "best_fixed_fuel_kg".into(),
-            &total(Measure::Fuel, |r| r.best_fixed_total),
-        ));
-        columns.push(opt(
-            "variable_twist_fuel_kg".into(),
-            &total(Measure::Fuel, |r| r.variable_twist_total),
-        ));
         columns.push(opt("fuel_saving_kg".into(), &|r| r.fuel_saving_kg));
         columns.push(opt("fuel_saving_percent".into(), &|r| {
             r.fuel_saving_percent
         }));
     }
     if timed {
-        if !counts.fuel {
-            let kwh = |g: fn(&crate::sweep::PointResult) -> Option<f64>| {
-                move |r: &crate::sweep::PointResult| {
-                    total(Measure::ShaftEnergy, g)(r).map(|e| e / per)
-                }
-            };
-            columns.push(opt(
-                "best_fixed_shaft_energy_kwh".into(),
-                &kwh(|r| r.best_fixed_total),
-            ));
-            columns.push(opt(
-                "variable_twist_shaft_energy_kwh".into(),
-                &kwh(|r| r.variable_twist_total),
-            ));
-        }
         columns.push(opt("shaft_energy_saving_kwh".into(), &|r| {
             r.shaft_energy_saving_j.map(|e| e / per)
         }));

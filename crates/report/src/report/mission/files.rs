@@ -189,13 +189,13 @@ const MAX_STEM: usize = 80;
 /// later one numbered (`-2`, `-3`, ...). Compared without case, as macOS and Windows
 /// file systems do.
 #[derive(Default)]
-pub(super) struct Stems(std::sync::Mutex<std::collections::HashSet<String>>);
+pub(super) struct Stems(std::cell::RefCell<std::collections::HashSet<String>>);
 
 impl Stems {
     /// The stem of `name` in this folder.
     pub(super) fn of(&self, name: &str) -> String {
         let base: String = file_stem(name).chars().take(MAX_STEM).collect();
-        let mut taken = self.0.lock().unwrap_or_else(|e| e.into_inner());
+        let mut taken = self.0.borrow_mut();
         let mut stem = base.clone();
         let mut n = 1;
         while !taken.insert(stem.to_lowercase()) {
@@ -325,8 +325,13 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
     }
     // The plots after the answer, the tables behind them (issue 40, item 6).
     s.push_str("## At a glance\n\n");
-    let actuation = study.verdict.is_ok() && super::actuation::summary(study).is_some();
-    let authority = super::mechanisms::authority_table(study).is_some();
+    // Computed once: their plots are linked here, their text and table are further down.
+    let actuation = study
+        .verdict
+        .as_ref()
+        .ok()
+        .and_then(|_| super::actuation::summary(study));
+    let authority = super::mechanisms::authority_table(study);
     for (shown, caption, file) in [
         (
             true,
@@ -349,12 +354,12 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
             "beta75.svg",
         ),
         (
-            actuation,
+            actuation.is_some(),
             "What the ideal variable twist asks of a mechanism",
             "actuation.svg",
         ),
         (
-            authority,
+            authority.is_some(),
             "The saving each mechanism keeps against its authority",
             "authority.svg",
         ),
@@ -454,7 +459,7 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
             ));
             s.push_str(&super::text::verdict_table(study, v).markdown());
             s.push_str("\nEvery single-segment blade's loss and efficiency, and with fuel each blade's fuel per segment: `verdict.csv`. The twist plot at the top includes the best fixed blade.\n");
-            if let Some(line) = super::actuation::summary(study) {
+            if let Some(line) = &actuation {
                 s.push_str(&format!("\n### What the ideal asks for\n\n{line} That is the authority a twist that may change by a limited amount at every station, about the best fixed blade, would need to reach the ideal (the collective centres each change between its extremes; the constant-speed hub gives the collective anyway). Per station: `actuation.csv`; the plot is at the top.\n"));
             }
         }
@@ -477,7 +482,7 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
         }
         s.push_str("\nEvery setting per segment, with its pitch, thrust and power there: `mechanism_segments.csv`.\n");
     }
-    if let Some(a) = super::mechanisms::authority_table(study) {
+    if let Some(a) = &authority {
         s.push_str("\n### The saving kept against the authority\n\nEvery mechanism at each limit of `--authority`, each design started from the one at the limit before (inside the larger box), so that the saving kept never falls as the authority grows.\n\n");
         s.push_str(&a.markdown());
         s.push_str("\nThe curves are plotted at the top (`authority.svg`).\n");
