@@ -31,6 +31,7 @@ mod point;
 pub mod reference;
 mod segment_file;
 pub mod study;
+pub mod takeoff;
 pub mod verdict;
 
 pub use aircraft::{Aircraft, FlightState};
