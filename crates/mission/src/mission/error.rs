@@ -21,6 +21,9 @@ pub enum MissionError {
         "segment[{segment}]: the dash thrust is less than the induced drag alone (CD0 = {cd0:.5}); raise the dash power or lower the speed"
     )]
     NonPositiveCd0 { segment: String, cd0: f64 },
+    /// The take-off segment's own blade cannot take the aircraft off.
+    #[error("its own blade cannot take the aircraft off: {0}")]
+    Takeoff(CrossFailure),
     #[error("segment[{segment}]: {source}")]
     Segment {
         segment: String,
@@ -37,7 +40,7 @@ impl MissionError {
             Self::Input(_) | Self::Altitude(_) => ErrorKind::BadInput,
             Self::Strip(e) => e.kind(),
             Self::Optimize(e) => e.kind(),
-            Self::NonPositiveCd0 { .. } => ErrorKind::Infeasible,
+            Self::NonPositiveCd0 { .. } | Self::Takeoff(_) => ErrorKind::Infeasible,
             Self::Segment { source, .. } => source.kind(),
         }
     }
@@ -76,6 +79,9 @@ pub enum CrossFailure {
     /// The segment cannot be flown at the weight the aircraft has there (fuel burned).
     #[error("at the weight the aircraft has there: {message}")]
     AtWeight { message: String },
+    /// The blade cannot take the aircraft off (or not to the screen height).
+    #[error(transparent)]
+    Takeoff(#[from] super::takeoff::TakeoffFailure),
     /// The blade could not fly an earlier segment, so it never gets here.
     #[error("not flown: the blade cannot fly the earlier segment {segment}")]
     NotReached { segment: String },

@@ -102,7 +102,7 @@ impl Field {
 }
 
 /// The numeric fields of a `[[segment]]`.
-pub const SEGMENT_FIELDS: [Field; 13] = [
+pub const SEGMENT_FIELDS: [Field; 20] = [
     Field::quantity("speed", Kind::Speed, "m/s", Accepts::NonNegative),
     Field::quantity("altitude", Kind::Length, "m", Accepts::Finite),
     Field::quantity("power", Kind::Power, "W", Accepts::Positive),
@@ -116,6 +116,13 @@ pub const SEGMENT_FIELDS: [Field; 13] = [
     Field::quantity("distance", Kind::Length, "m", Accepts::Positive),
     Field::quantity("climb_rate", Kind::Speed, "m/s", Accepts::Positive),
     Field::number("climb_gradient", Accepts::Positive),
+    Field::number("friction", Accepts::NonNegative),
+    Field::number("cl_ground", Accepts::NonNegative),
+    Field::number("delta_cd", Accepts::NonNegative),
+    Field::number("cl_max", Accepts::Positive),
+    Field::number("liftoff_factor", Accepts::Positive),
+    Field::quantity("screen_height", Kind::Length, "m", Accepts::Positive),
+    Field::quantity("max_takeoff_distance", Kind::Length, "m", Accepts::Positive),
 ];
 
 /// The numeric fields of `[aircraft]`.
@@ -180,6 +187,7 @@ pub fn set_segment(segment: &mut Segment, name: &str, v: f64) -> Result<(), Stri
             (Airspeed::Speed(_), _) => return uses("is given a speed"),
             (Airspeed::AdvanceRatio(_), _) => return uses("is given an advance_ratio"),
             (Airspeed::Endurance, _) => return uses("flies at its maximum-endurance speed"),
+            (Airspeed::Takeoff, _) => return uses("is a take-off run, from rest to lift-off"),
         },
         "power" | "power_coefficient" => match (&mut segment.power, name) {
             (Some(PowerSpec::Power(p)), "power")
@@ -216,6 +224,27 @@ pub fn set_segment(segment: &mut Segment, name: &str, v: f64) -> Result<(), Stri
             }
             _ => return uses("is not a climb given a speed"),
         },
+        "friction"
+        | "cl_ground"
+        | "delta_cd"
+        | "cl_max"
+        | "liftoff_factor"
+        | "screen_height"
+        | "max_takeoff_distance" => {
+            let Some(spec) = segment.takeoff.as_mut() else {
+                return uses("is not a takeoff");
+            };
+            match name {
+                "friction" => spec.friction = v,
+                "cl_ground" => spec.cl_ground = v,
+                "delta_cd" => spec.delta_cd = v,
+                "cl_max" => spec.cl_max = v,
+                "liftoff_factor" => spec.liftoff_factor = v,
+                "screen_height" => spec.screen_height = v,
+                _ => spec.max_distance = Some(v),
+            }
+            spec.check().map_err(|(key, m)| format!("{key}: {m}"))?;
+        }
         _ => return Err(format!("'{name}' cannot be varied by a sweep")),
     }
     Ok(())

@@ -140,18 +140,43 @@ pub fn from_table(
     for s in &segments {
         let needs_cd0 = s.kind == SegmentKind::Loiter
             || s.kind == SegmentKind::Climb
+            || s.kind == SegmentKind::Takeoff
             || s.thrust == Some(ThrustSpec::LevelFlight);
         if needs_cd0 && !has_cd0 && !has_dash {
             return Err(InputError::field(
                 &format!("segment[{}]", s.name),
                 format!(
                     "a {} segment needs the aircraft's CD0: give aircraft.cd0, or add a dash segment that derives it",
-                    if s.kind == SegmentKind::Loiter {
-                        "loiter"
-                    } else {
-                        "level-flight"
+                    match s.kind {
+                        SegmentKind::Loiter => "loiter",
+                        SegmentKind::Takeoff => "takeoff",
+                        _ => "level-flight",
                     }
                 ),
+            ));
+        }
+    }
+    // A take-off starts the mission from brake release at the aircraft's weight, with the
+    // engine's power.
+    for (i, s) in segments.iter().enumerate() {
+        if s.kind != SegmentKind::Takeoff {
+            continue;
+        }
+        let at = format!("segment[{}]", s.name);
+        if i > 0 {
+            return Err(InputError::field(
+                &format!("{at}.kind"),
+                format!(
+                    "a take-off starts the mission from brake release at the aircraft's weight: make it the first segment (it is number {})",
+                    i + 1
+                ),
+            ));
+        }
+        if engine.is_none() {
+            return Err(InputError::field(
+                &format!("{at}.kind"),
+                "a take-off is flown at the engine's power: give an [engine] table with max_power"
+                    .into(),
             ));
         }
     }

@@ -22,6 +22,8 @@ pub struct SegmentDesign {
     /// The displaced wake the segment's optimum sheds (`None` in the light wake): where
     /// the wake of every blade flown here starts, to the same thrust or power.
     pub wake: Option<WakeState>,
+    /// A take-off segment's own blade through its run (`mission::takeoff`).
+    pub takeoff: Option<super::takeoff::TakeoffRun>,
 }
 
 impl SegmentDesign {
@@ -36,6 +38,12 @@ impl SegmentDesign {
             )),
             None => Ok(std::borrow::Cow::Borrowed(&self.model)),
         }
+    }
+
+    /// The mass [kg] of the aircraft at the run of a take-off segment (`None` for other
+    /// segments): its weight over `g` with the run's forces, recovered from the run.
+    pub fn flight_mass(&self) -> Option<f64> {
+        self.takeoff.map(|r| r.mass)
     }
 
     /// Airspeed [m/s].

@@ -60,6 +60,10 @@ pub enum SegmentKind {
     /// Level flight at an airspeed (thrust = drag), minimum power; a `distance` may give
     /// the duration.
     Cruise,
+    /// The take-off run from brake release to the screen height (`takeoff`): maximum
+    /// thrust at the engine's power at the ground roll's mean-acceleration speed, and every
+    /// blade flown through the run.
+    Takeoff,
 }
 
 crate::named!(SegmentKind {
@@ -70,6 +74,7 @@ crate::named!(SegmentKind {
     MaxEfficiency => "max-efficiency",
     Climb => "climb",
     Cruise => "cruise",
+    Takeoff => "takeoff",
 });
 
 /// The constraint under which other blades are flown at a segment.
@@ -94,6 +99,9 @@ pub enum Airspeed {
     AdvanceRatio(f64),
     /// The maximum-endurance airspeed (loiter).
     Endurance,
+    /// The take-off's design speed, `V_LOF/sqrt(2)` of the aircraft at its weight
+    /// (`takeoff::Field::design_speed`).
+    Takeoff,
 }
 
 /// A power requirement.
@@ -102,6 +110,8 @@ pub enum PowerSpec {
     /// Shaft power [W].
     Power(f64),
     Coefficient(f64),
+    /// The engine's power available at the segment's altitude (a take-off).
+    Available,
 }
 
 /// A thrust requirement.
@@ -140,6 +150,8 @@ pub struct Segment {
     pub weighting: f64,
     /// Integration steps when fuel is burned (`None`: steps of at most 10 minutes).
     pub steps: Option<usize>,
+    /// A take-off's run (`kind = "takeoff"`), with `cl_max` resolved.
+    pub takeoff: Option<takeoff::TakeoffSpec>,
 }
 
 /// Words that segments and mechanisms may not be named, in any case: names become table
@@ -193,6 +205,16 @@ impl Segment {
             self.thrust,
             Some(ThrustSpec::LevelFlight | ThrustSpec::Endurance | ThrustSpec::Climb { .. })
         ) || self.airspeed == Airspeed::Endurance
+    }
+
+    /// The take-off's field for `aircraft` (at the weight it has there) with zero-lift
+    /// drag `cd0` (`None`: not a take-off segment).
+    pub fn takeoff_field(&self, aircraft: &Aircraft, cd0: f64) -> Option<takeoff::Field> {
+        let spec = self.takeoff?;
+        let density = crate::atmosphere::Atmosphere::at(self.altitude)
+            .ok()?
+            .density;
+        Some(takeoff::Field::new(aircraft, cd0, density, spec))
     }
 }
 

@@ -66,6 +66,14 @@ pub(super) fn segment_point<'a>(
             let state = endurance.expect("loiter has an aircraft and a CD0 (checked when loading)");
             condition(mission, segment, state.airspeed)?
         }
+        Airspeed::Takeoff => {
+            let (a, spec) = aircraft
+                .zip(segment.takeoff)
+                .expect("a take-off has an aircraft and its run (checked when loading)");
+            // The design speed follows from the weight and the wing alone (no drag).
+            let field = super::takeoff::Field::new(a, 0.0, rho, spec);
+            condition(mission, segment, field.design_speed())?
+        }
     };
     let v = cond.airspeed(d);
     let model = match built {
@@ -96,6 +104,9 @@ pub(super) fn segment_point<'a>(
     let requirement = match (segment.power, segment.thrust) {
         (Some(PowerSpec::Power(p)), _) => Some(Requirement::Power(p)),
         (Some(PowerSpec::Coefficient(c)), _) => Some(Requirement::PowerCoefficient(c)),
+        (Some(PowerSpec::Available), _) => mission
+            .engine
+            .map(|e| Requirement::Power(e.available_power(rho))),
         (_, Some(ThrustSpec::Thrust(t))) => Some(Requirement::Thrust(t)),
         (_, Some(ThrustSpec::Coefficient(c))) => Some(Requirement::ThrustCoefficient(c)),
         (_, Some(ThrustSpec::LevelFlight)) => level.map(|f| Requirement::Thrust(f.drag)),
@@ -108,10 +119,11 @@ pub(super) fn segment_point<'a>(
     Ok(SegmentPoint {
         model,
         requirement,
-        flight: if segment.kind == SegmentKind::Loiter {
-            endurance
-        } else {
-            level
+        // A take-off's design point is on the ground: no flight to hold there.
+        flight: match segment.kind {
+            SegmentKind::Loiter => endurance,
+            SegmentKind::Takeoff => None,
+            _ => level,
         },
         available_power: mission.engine.map(|e| e.available_power(rho)),
         density: rho,
@@ -208,7 +220,7 @@ pub(super) fn design_segment(
         CrossConstraint::Thrust => PitchTarget::ThrustCoefficient(design.coefficients.ct),
         CrossConstraint::Power => PitchTarget::PowerCoefficient(design.coefficients.cp),
     };
-    Ok(SegmentDesign {
+    let mut out = SegmentDesign {
         segment: segment.clone(),
         model: point.model.into_owned(),
         objective,
@@ -217,5 +229,18 @@ pub(super) fn design_segment(
         target,
         available_power: point.available_power,
         wake,
-    })
+        takeoff: None,
+    };
+    // A take-off's own blade flown through its run: its time is the segment's, and the
+    // blade that cannot take the aircraft off leaves no mission to study.
+    if let Some(field) = aircraft
+        .zip(cd0)
+        .and_then(|(a, c)| segment.takeoff_field(a, c))
+    {
+        out.takeoff = Some(
+            super::takeoff::fly(&out, &field, &out.design.blade, None)
+                .map_err(MissionError::Takeoff)?,
+        );
+    }
+    Ok(out)
 }

@@ -3,6 +3,7 @@
 //! `mission::fields`.
 
 use super::fields::segment_field;
+use super::takeoff::TakeoffSpec;
 use super::{
     Aircraft, Airspeed, CrossConstraint, MAX_STEPS, PowerSpec, Segment, SegmentKind, ThrustSpec,
 };
@@ -40,6 +41,13 @@ pub(super) fn segment(
         "weighting",
         "weight",
         "steps",
+        "friction",
+        "cl_ground",
+        "delta_cd",
+        "cl_max",
+        "liftoff_factor",
+        "screen_height",
+        "max_takeoff_distance",
     ])?;
     let name = r.string("name")?.ok_or_else(|| r.missing("name"))?;
     const MAX_NAME_BYTES: usize = 64;
@@ -77,6 +85,41 @@ pub(super) fn segment(
             ));
         }
     }
+    // A take-off's fields on another kind would be ignored, and what a take-off computes
+    // (its speed, power, time) cannot be given.
+    if kind == SegmentKind::Takeoff {
+        for key in [
+            "speed",
+            "advance_ratio",
+            "power",
+            "power_coefficient",
+            "thrust",
+            "thrust_coefficient",
+            "level_flight",
+            "duration",
+            "distance",
+            "steps",
+        ] {
+            if r.value(key).is_some() {
+                return Err(r.invalid(
+                    key,
+                    "a take-off run is flown at the engine's power from brake release to the screen height: its speeds, power and time are computed; remove it".into(),
+                ));
+            }
+        }
+    } else {
+        for key in TAKEOFF_KEYS {
+            if r.value(key).is_some() {
+                return Err(r.invalid(
+                    key,
+                    format!(
+                        "applies to takeoff segments only; this is a {} segment",
+                        kind.name()
+                    ),
+                ));
+            }
+        }
+    }
     let field = |name: &str| segment_field(name).read(&r);
     let rpm = field("rpm")?.ok_or_else(|| r.missing("rpm"))?;
     let altitude = field("altitude")?.ok_or_else(|| r.missing("altitude"))?;
@@ -90,8 +133,20 @@ pub(super) fn segment(
             | SegmentKind::Thrust
             | SegmentKind::Climb
             | SegmentKind::Cruise => CrossConstraint::Thrust,
-            SegmentKind::Power | SegmentKind::MaxEfficiency => CrossConstraint::Power,
+            SegmentKind::Power | SegmentKind::MaxEfficiency | SegmentKind::Takeoff => {
+                CrossConstraint::Power
+            }
         },
+    };
+    if kind == SegmentKind::Takeoff && evaluate != CrossConstraint::Power {
+        return Err(r.invalid(
+            "evaluate",
+            "every blade is flown through a take-off at the engine's power (the constant-speed hub); remove evaluate".into(),
+        ));
+    }
+    let takeoff = match kind {
+        SegmentKind::Takeoff => Some(takeoff_spec(&r, aircraft)?),
+        _ => None,
     };
     let duration = duration(&r, kind, airspeed)?;
     let steps = steps(&r)?;
@@ -113,7 +168,48 @@ pub(super) fn segment(
         evaluate,
         weighting: weighting(&r)?,
         steps,
+        takeoff,
     })
+}
+
+/// The fields of a take-off segment only.
+const TAKEOFF_KEYS: [&str; 7] = [
+    "friction",
+    "cl_ground",
+    "delta_cd",
+    "cl_max",
+    "liftoff_factor",
+    "screen_height",
+    "max_takeoff_distance",
+];
+
+/// A take-off's run: its fields with their defaults, `cl_max` from the segment or else the
+/// aircraft's, each checked ([`TakeoffSpec::check`]).
+fn takeoff_spec(r: &TableReader, aircraft: Option<&Aircraft>) -> Result<TakeoffSpec, InputError> {
+    let field = |name: &str| segment_field(name).read(r);
+    let cl_max = match (field("cl_max")?, aircraft.and_then(|a| a.cl_max)) {
+        (Some(c), _) | (None, Some(c)) => c,
+        (None, None) => {
+            return Err(r.missing(
+                "cl_max (the take-off configuration's maximum lift coefficient: here, or [aircraft] cl_max)",
+            ));
+        }
+    };
+    let spec = TakeoffSpec {
+        friction: field("friction")?.unwrap_or(TakeoffSpec::DEFAULT_FRICTION),
+        cl_ground: field("cl_ground")?.ok_or_else(|| {
+            r.missing(
+                "cl_ground (the aircraft's lift coefficient in its rolling attitude, e.g. 0.3)",
+            )
+        })?,
+        delta_cd: field("delta_cd")?.unwrap_or(0.0),
+        cl_max,
+        liftoff_factor: field("liftoff_factor")?.unwrap_or(TakeoffSpec::DEFAULT_LIFTOFF_FACTOR),
+        screen_height: field("screen_height")?.unwrap_or(TakeoffSpec::DEFAULT_SCREEN_HEIGHT),
+        max_distance: field("max_takeoff_distance")?,
+    };
+    spec.check().map_err(|(key, m)| r.invalid(key, m))?;
+    Ok(spec)
 }
 
 /// The number of fuel-integration steps, when given: a whole number from 1 to
@@ -140,6 +236,7 @@ fn airspeed(r: &TableReader, kind: SegmentKind) -> Result<Airspeed, InputError> 
     let speed = segment_field("speed").read(r)?;
     let advance_ratio = segment_field("advance_ratio").read(r)?;
     Ok(match (kind, speed, advance_ratio) {
+        (SegmentKind::Takeoff, _, _) => Airspeed::Takeoff,
         (SegmentKind::Loiter, None, None) => Airspeed::Endurance,
         (SegmentKind::Loiter, _, _) => {
             return Err(r.invalid(
@@ -190,6 +287,15 @@ fn constraint(
     };
     let kind_text = kind.name();
     Ok(match kind {
+        SegmentKind::Takeoff => {
+            if aircraft.is_none() {
+                return Err(r.invalid(
+                    "kind",
+                    "a takeoff segment needs an [aircraft] table (its weight, wing and drag set the run)".into(),
+                ));
+            }
+            (Some(PowerSpec::Available), None)
+        }
         SegmentKind::Dash | SegmentKind::Power => {
             let p = power.ok_or_else(|| r.missing("power (or power_coefficient)"))?;
             if thrust.is_some() {

@@ -68,6 +68,10 @@ pub struct Study {
     pub variable_twist_mass: Option<f64>,
     /// The blades' off-design maps, when asked for (`mission::maps`).
     pub maps: Option<Vec<super::maps::BladeMap>>,
+    /// Every candidate through each take-off segment (`mission::takeoff`): variable twist
+    /// (the segment's own blade), each segment's blade, the best fixed blade and the file's
+    /// own; empty without a take-off.
+    pub takeoff: Vec<super::takeoff::TakeoffRow>,
 }
 
 impl Study {
@@ -262,6 +266,7 @@ pub fn run_with_progress(
         energy,
         payoff,
     } = scored(&stage, &results, &verdict, variable, designed);
+    let takeoff = takeoff_table(mission, &designs, cd0_value, &verdict);
     // The mechanisms scored as the headline: flown through the mission like its
     // candidates, against its best fixed and variable-twist totals.
     let totals = |blade| totals_of(&energy, blade, mission.sfc().is_some());
@@ -294,6 +299,7 @@ pub fn run_with_progress(
         mechanism_names: mission.mechanisms.iter().map(|m| m.name.clone()).collect(),
         variable_twist_mass: mission.variable_twist_mass,
         maps: None,
+        takeoff,
         warnings: designs.iter().flat_map(segment_warnings).collect(),
         name: mission.name.clone(),
         propeller: mission.propeller.clone(),
@@ -308,6 +314,40 @@ pub fn run_with_progress(
         objective: mission.objective,
         references: mission.references.clone(),
     })
+}
+
+/// Every candidate through the take-off segments (`takeoff::table`): the variable-twist
+/// blade (each take-off's own optimum), each segment's blade, the best fixed blade and the
+/// propeller file's own blade, at the aircraft's take-off weight.
+fn takeoff_table(
+    mission: &Mission,
+    designs: &[SegmentDesign],
+    cd0: Option<f64>,
+    verdict: &Result<Verdict, NoVerdict>,
+) -> Vec<super::takeoff::TakeoffRow> {
+    let Some(own) = designs.iter().find(|d| d.takeoff.is_some()) else {
+        return Vec::new();
+    };
+    let given = mission
+        .propeller
+        .beta
+        .as_ref()
+        .and_then(|_| own.model.table_blade().ok());
+    let mut candidates: Vec<(FlownBlade, &crate::aero::strip::Blade)> =
+        vec![(FlownBlade::VariableTwist, &own.design.blade)];
+    candidates.extend(
+        designs
+            .iter()
+            .enumerate()
+            .map(|(b, d)| (FlownBlade::Designed(b), &d.design.blade)),
+    );
+    if let Ok(v) = verdict {
+        candidates.push((FlownBlade::BestFixed, &v.fixed.blade));
+    }
+    if let Some(g) = &given {
+        candidates.push((FlownBlade::Given, g));
+    }
+    super::takeoff::table(mission, designs, cd0, &candidates)
 }
 
 /// The verdict (`verdict::verdict`) from the designs, their cross-evaluation and, with

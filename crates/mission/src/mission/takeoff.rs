@@ -32,7 +32,10 @@
 //! optimum there is the segment's blade, and the run credits the mission's fuel with the
 //! time it takes ([`TakeoffRun::credit_factor`]).
 
-use super::Aircraft;
+use super::flight::{SegmentDesign, fly_at_near};
+use super::fuel::FlownBlade;
+use super::{Aircraft, CrossFailure};
+use crate::aero::strip::{Blade, Condition, PitchTarget, StripModel};
 use crate::units::STANDARD_GRAVITY;
 
 /// Two successive quadrature rules of the ground roll agree to this (relative) in distance
@@ -69,6 +72,41 @@ impl TakeoffSpec {
     pub const DEFAULT_FRICTION: f64 = 0.03;
     pub const DEFAULT_LIFTOFF_FACTOR: f64 = 1.1;
     pub const DEFAULT_SCREEN_HEIGHT: f64 = 50.0 * crate::units::FOOT;
+
+    /// `Ok` if the run is one the model can fly, else the field and what would be valid:
+    /// friction below 1, a lift-off factor from 1 to 2, and a rolling lift below the
+    /// lift at lift-off (else the wing would lift the aircraft before its lift-off speed).
+    pub fn check(&self) -> Result<(), (&'static str, String)> {
+        if self.friction >= 1.0 {
+            return Err((
+                "friction",
+                format!(
+                    "{} is a braking, not a rolling, coefficient: a runway's rolling friction is 0.02 (concrete) to 0.1 (grass)",
+                    self.friction
+                ),
+            ));
+        }
+        if !(1.0..=2.0).contains(&self.liftoff_factor) {
+            return Err((
+                "liftoff_factor",
+                format!(
+                    "{} must be from 1 to 2 (the lift-off speed over the stall speed; 1.1 is usual)",
+                    self.liftoff_factor
+                ),
+            ));
+        }
+        let lift_at_liftoff = self.cl_max / (self.liftoff_factor * self.liftoff_factor);
+        if self.cl_ground >= lift_at_liftoff {
+            return Err((
+                "cl_ground",
+                format!(
+                    "{} must be below cl_max/liftoff_factor^2 = {lift_at_liftoff:.3}: at a larger one the wing lifts the aircraft off before its lift-off speed",
+                    self.cl_ground
+                ),
+            ));
+        }
+        Ok(())
+    }
 }
 
 /// The aircraft on the field: what the run's forces need.
@@ -201,6 +239,8 @@ pub struct TakeoffRun {
     pub design_speed: f64,
     /// Thrust evaluations the run took.
     pub evaluations: usize,
+    /// The aircraft's mass on the run [kg].
+    pub mass: f64,
 }
 
 impl TakeoffRun {
@@ -301,7 +341,98 @@ pub fn run<E>(
         useful_energy: ground_energy + t_tr * v_tr * air.time,
         design_speed: field.design_speed(),
         evaluations,
+        mass,
     }))
+}
+
+/// The run of `blade` through the take-off segment of `design` on `field` (the aircraft at
+/// the weight it has there): at every speed the run asks for, the blade (with a flap's
+/// drag increment `extra_drag` at its stations, if any) re-pitched to the engine's power
+/// at the field, warm-started from the speed before.
+pub fn fly(
+    design: &SegmentDesign,
+    field: &Field,
+    blade: &Blade,
+    extra_drag: Option<&[f64]>,
+) -> Result<TakeoffRun, CrossFailure> {
+    let at_design = &design.model;
+    let d = at_design.propeller.diameter;
+    let power = design
+        .available_power
+        .expect("a take-off has an engine (checked when loading)");
+    let (rpm, altitude) = (design.segment.rpm, design.segment.altitude);
+    let mut guess = None;
+    let mut wake = None;
+    let flown = run(field, |v| -> Result<f64, CrossFailure> {
+        let condition = Condition::from_speed(v, rpm, altitude, d)?;
+        let mut model = StripModel::new(&at_design.propeller, &condition, &at_design.options)?;
+        if let Some(e) = extra_drag {
+            model = model.with_extra_drag(e);
+        }
+        let target = PitchTarget::PowerCoefficient(power / condition.power_scale(d));
+        let values = fly_at_near(&model, target, None, None, blade, guess, wake.as_ref())?;
+        guess = Some(values.shift);
+        wake = values.wake;
+        Ok(values.thrust)
+    })?;
+    Ok(flown?)
+}
+
+/// One candidate blade through one take-off segment (a row of the `takeoff` table).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TakeoffRow {
+    pub blade: FlownBlade,
+    /// The take-off segment (index).
+    pub segment: usize,
+    /// The run, or why the blade cannot take the aircraft off.
+    pub run: Result<TakeoffRun, CrossFailure>,
+    /// Whether the run is no longer than the segment's `max_takeoff_distance` (`None`:
+    /// the segment gives none, or the blade does not take off).
+    pub meets_field: Option<bool>,
+}
+
+/// Every candidate (`candidates`: each blade and what it is) through every take-off segment
+/// of `designs`, the aircraft at its take-off weight, in parallel; empty without a take-off.
+pub(super) fn table(
+    mission: &super::Mission,
+    designs: &[SegmentDesign],
+    cd0: Option<f64>,
+    candidates: &[(FlownBlade, &Blade)],
+) -> Vec<TakeoffRow> {
+    use rayon::prelude::*;
+    let (Some(aircraft), Some(cd0)) = (mission.aircraft.as_ref(), cd0) else {
+        return Vec::new();
+    };
+    let pairs: Vec<(usize, FlownBlade, &Blade)> = designs
+        .iter()
+        .enumerate()
+        .filter(|(_, d)| d.takeoff.is_some())
+        .flat_map(|(k, _)| candidates.iter().map(move |&(b, blade)| (k, b, blade)))
+        .collect();
+    pairs
+        .into_par_iter()
+        .map(|(k, blade, angles)| {
+            let design = &designs[k];
+            // The segment's own blade has flown its run already.
+            let run = match (design.takeoff, angles.beta == design.design.blade.beta) {
+                (Some(own), true) => Ok(own),
+                _ => {
+                    let field = design
+                        .segment
+                        .takeoff_field(aircraft, cd0)
+                        .expect("a take-off's field altitude is checked when it is designed");
+                    fly(design, &field, angles, None)
+                }
+            };
+            let limit = design.segment.takeoff.and_then(|s| s.max_distance);
+            TakeoffRow {
+                blade,
+                segment: k,
+                meets_field: limit.zip(run.as_ref().ok()).map(|(l, r)| r.distance() <= l),
+                run,
+            }
+        })
+        .collect()
 }
 
 /// The airborne part of the run (Raymer §17.8).

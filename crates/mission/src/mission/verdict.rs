@@ -51,10 +51,11 @@ pub fn factors(designs: &[SegmentDesign]) -> Vec<f64> {
         .iter()
         .map(|d| {
             d.segment.weighting
-                * if timed {
-                    d.segment.duration.unwrap_or(0.0)
-                } else {
-                    1.0
+                * match (&d.takeoff, timed) {
+                    // A take-off lasts its own blade's run.
+                    (Some(run), _) => run.time,
+                    (None, true) => d.segment.duration.unwrap_or(0.0),
+                    (None, false) => 1.0,
                 }
         })
         .collect()
@@ -77,7 +78,8 @@ pub fn mission_loss(
 /// The factors the best fixed blade is designed on. For the lost energy, [`factors`]. For
 /// fuel, each segment's duration where the blades meet its thrust (there the fuel is
 /// `sfc t P` and `P - T V` differs from `P` by the same `T V` for every blade) and 0 where
-/// they meet its power (every blade burns the same fuel there); when no segment is
+/// they meet its power (every blade burns the same fuel there), but a take-off, whose time
+/// and so fuel fall as its thrust rises (`TakeoffRun::credit_factor`); when no segment is
 /// flown at a thrust, fuel cannot tell the blades apart and the lost energy decides.
 pub fn design_factors(
     designs: &[SegmentDesign],
@@ -89,9 +91,14 @@ pub fn design_factors(
     }
     let fuel: Vec<f64> = designs
         .iter()
-        .map(|d| match d.segment.evaluate {
-            CrossConstraint::Thrust => d.segment.duration.unwrap_or(0.0),
-            CrossConstraint::Power => 0.0,
+        .map(|d| match (d.segment.evaluate, &d.takeoff) {
+            // A take-off burns `sfc P t` over a run whose time falls as the thrust rises.
+            (_, Some(run)) => match (d.available_power, d.flight_mass()) {
+                (Some(p), Some(m)) => run.credit_factor(p, m),
+                _ => 0.0,
+            },
+            (CrossConstraint::Thrust, None) => d.segment.duration.unwrap_or(0.0),
+            (CrossConstraint::Power, None) => 0.0,
         })
         .collect();
     if fuel.iter().all(|&f| f == 0.0) {

@@ -103,6 +103,8 @@ pub struct SegmentFuel {
     pub shaft_energy: f64,
     /// `sum (P - T V) dt` [J].
     pub lost_energy: f64,
+    /// A take-off segment's run, flown by this blade (its time is the segment's).
+    pub takeoff: Option<super::takeoff::TakeoffRun>,
 }
 
 /// One blade's flight through the mission.
@@ -162,6 +164,9 @@ impl<'a> Flights<'a> {
         let segment = &designs[k].segment;
         let blade = flown.blade(k);
         let extra_drag = flown.extra_drag(k);
+        if segment.takeoff.is_some() {
+            return self.takeoff(k, blade, extra_drag, weight);
+        }
         // A flap's drag on the segment's model, built once for all its steps.
         let with_flap = extra_drag.map(|e| designs[k].model.with_extra_drag(e));
         let base: &StripModel = with_flap.as_ref().unwrap_or(&designs[k].model);
@@ -175,6 +180,7 @@ impl<'a> Flights<'a> {
             end_mass: mass(weight),
             shaft_energy: 0.0,
             lost_energy: 0.0,
+            takeoff: None,
         };
         let at_step = |step: usize, w: f64, e: CrossFailure| CrossFailure::AtStep {
             step: step + 1,
@@ -266,6 +272,62 @@ impl<'a> Flights<'a> {
         }
         out.end_mass = mass(w);
         Ok((out, w))
+    }
+
+    /// Flies take-off segment `k` from weight `weight` [N] with `blade` (`None`: the
+    /// variable-twist blade, which is the segment's own optimum) and a flap's drag
+    /// increment `extra_drag`: the run (`mission::takeoff`) at the engine's power, its time
+    /// the segment's, burning `sfc P t`. One step, recorded at the run's distance-weighted
+    /// mean thrust `int T V dt / S`.
+    fn takeoff(
+        &self,
+        k: usize,
+        blade: Option<&Blade>,
+        extra_drag: Option<&[f64]>,
+        weight: f64,
+    ) -> Result<(SegmentFuel, f64), CrossFailure> {
+        let design = &self.designs[k];
+        let aircraft = self
+            .mission
+            .aircraft
+            .expect("a take-off has an aircraft (checked when loading)");
+        let cd0 = self
+            .cd0
+            .expect("a take-off has the aircraft's CD0 (checked when loading)");
+        let field = design
+            .segment
+            .takeoff_field(&aircraft.with_weight(weight), cd0)
+            .expect("a take-off's field altitude is checked when loading");
+        let run = super::takeoff::fly(
+            design,
+            &field,
+            blade.unwrap_or(&design.design.blade),
+            extra_drag,
+        )?;
+        let power = design
+            .available_power
+            .expect("a take-off has an engine (checked when loading)");
+        let burned = self.sfc * power * run.time;
+        let end = weight - STANDARD_GRAVITY * burned;
+        let mass = |w: f64| w / STANDARD_GRAVITY;
+        Ok((
+            SegmentFuel {
+                steps: 1,
+                step_table: vec![Step {
+                    mass: Some(mass(weight - 0.5 * STANDARD_GRAVITY * burned)),
+                    power,
+                    thrust: run.useful_energy / run.distance(),
+                    available_power: Some(power),
+                }],
+                fuel: burned,
+                start_mass: Some(mass(weight)),
+                end_mass: Some(mass(end)),
+                shaft_energy: power * run.time,
+                lost_energy: power * run.time - run.useful_energy,
+                takeoff: Some(run),
+            },
+            end,
+        ))
     }
 
     /// Flies `blade` (`None`: the variable-twist blade) through the whole mission from the

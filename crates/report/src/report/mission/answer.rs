@@ -163,6 +163,9 @@ pub fn answer_lines(study: &Study, units: UnitSystem) -> Vec<String> {
             ));
         }
     }
+    if let Some(line) = takeoff_line(study, units) {
+        lines.insert(1.min(lines.len()), line);
+    }
     if let Some(why) = &v.fallback {
         lines.push(format!(
             "Best fixed blade: fell back to the {} blade because {why}.",
@@ -171,6 +174,45 @@ pub fn answer_lines(study: &Study, units: UnitSystem) -> Vec<String> {
     }
     lines.push(model_line(study));
     lines
+}
+
+/// The take-off distances of variable twist and of the best fixed blade, when the mission
+/// has a take-off: "Take-off to 50 ft: variable twist 812 m, the best fixed blade 840 m".
+fn takeoff_line(study: &Study, units: UnitSystem) -> Option<String> {
+    use crate::mission::fuel::FlownBlade;
+    let of = |blade: FlownBlade| {
+        study
+            .takeoff
+            .iter()
+            .find(|t| t.blade == blade)
+            .map(|t| t.run.as_ref())
+    };
+    let length = |m: f64| {
+        let parts: Vec<String> = shown(units)
+            .iter()
+            .map(|u| format!("{:.0} {}", m / u.length.per, u.length.name))
+            .collect();
+        match parts.as_slice() {
+            [a, b] => format!("{a} ({b})"),
+            _ => parts.concat(),
+        }
+    };
+    let said =
+        |r: Result<&crate::mission::takeoff::TakeoffRun, &crate::mission::CrossFailure>| match r {
+            Ok(r) => length(r.distance()),
+            Err(e) => format!("none ({e})"),
+        };
+    let variable = of(FlownBlade::VariableTwist)?;
+    let segment = study.takeoff.first()?.segment;
+    let screen = study.designs[segment].segment.takeoff?.screen_height;
+    let fixed = of(FlownBlade::BestFixed).map_or(String::new(), |r| {
+        format!(", the best fixed blade {}", said(r))
+    });
+    Some(format!(
+        "Take-off distance to {}: variable twist {}{fixed}.",
+        length(screen),
+        said(variable)
+    ))
 }
 
 /// What the answer was computed with: the section model and the model options (the

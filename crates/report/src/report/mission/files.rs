@@ -434,6 +434,10 @@ fn markdown(study: &Study, t: &Tables, units: UnitSystem) -> ReportResult<String
         }
         s.push_str(&to_markdown(e));
     }
+    if let Some(t) = &t.takeoff {
+        s.push_str("\n## Take-off\n\nEvery candidate blade through the take-off run, from brake release to the screen height at the engine's power (the propeller re-pitched at each speed, the constant-speed hub): the ground roll integrated in speed, `m dV/dt = T - D - mu (W - L)`, to the lift-off speed, then Raymer's transition arc and climb (docs/model.md §8f). The run's time and fuel count in each blade's mission.\n\n");
+        s.push_str(&to_markdown(t));
+    }
     s.push_str("\n## Fixed or variable twist: the lost energy at the design points\n\n");
     match (&study.verdict, verdict) {
         (Ok(v), Some(_)) => {

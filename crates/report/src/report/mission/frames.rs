@@ -79,6 +79,46 @@ fn design_stations_frame(rows: &[super::rows::DesignStationRow]) -> ReportResult
     frame(columns)
 }
 
+/// Every candidate through each take-off (`takeoff`), when the mission has one.
+fn takeoff_frame(rows: &[super::rows::TakeoffRow]) -> ReportResult<Option<DataFrame>> {
+    if rows.is_empty() {
+        return Ok(None);
+    }
+    type Value = fn(&super::rows::TakeoffRow) -> Option<f64>;
+    let values: [(&str, Value); 7] = [
+        ("static_thrust_n", |r| r.static_thrust_n),
+        ("ground_roll_m", |r| r.ground_roll_m),
+        ("air_distance_m", |r| r.air_distance_m),
+        ("takeoff_distance_m", |r| r.takeoff_distance_m),
+        ("liftoff_speed_kt", |r| r.liftoff_speed_kt),
+        ("time_s", |r| r.time_s),
+        ("fuel_kg", |r| r.fuel_kg),
+    ];
+    let mut columns = vec![
+        text_column("blade", rows.iter().map(|r| r.blade.as_str())),
+        text_column("segment", rows.iter().map(|r| r.segment.as_str())),
+    ];
+    // Fuel only where it is burned.
+    let fuel = rows.iter().any(|r| r.fuel_kg.is_some());
+    columns.extend(
+        values
+            .into_iter()
+            .filter(|(name, _)| fuel || *name != "fuel_kg")
+            .map(|(name, f)| Column::new(name.into(), rows.iter().map(f).collect::<Vec<_>>())),
+    );
+    columns.push(Column::new(
+        "meets_max_distance".into(),
+        rows.iter()
+            .map(|r| r.meets_max_distance)
+            .collect::<Vec<_>>(),
+    ));
+    columns.push(text_column(
+        "note",
+        rows.iter().map(|r| r.note.as_deref().unwrap_or("")),
+    ));
+    frame(columns).map(Some)
+}
+
 /// The long cross-evaluation table: one row per (blade, segment).
 fn cross_frame(rows: &[CrossRow]) -> ReportResult<DataFrame> {
     let val = |name: &str, g: &dyn Fn(&CrossRow) -> Option<f64>| {
@@ -390,6 +430,8 @@ pub struct Tables {
     pub beta75: DataFrame,
     pub twist: DataFrame,
     pub energy: Option<DataFrame>,
+    /// Every candidate through each take-off, when the mission has one.
+    pub takeoff: Option<DataFrame>,
     pub verdict: Option<DataFrame>,
     /// Published values beside the study's, when the mission gives some.
     pub references: Option<DataFrame>,
@@ -455,6 +497,11 @@ impl Tables {
             ),
             ("energy", "Mission energy", self.energy.as_ref()),
             (
+                "takeoff",
+                "The take-off run of every candidate blade, brake release to the screen height",
+                self.takeoff.as_ref(),
+            ),
+            (
                 "mechanisms",
                 "Mechanisms against the best fixed blade and the ideal variable twist",
                 self.mechanisms.as_ref().map(|m| &m.0),
@@ -505,6 +552,7 @@ impl Tables {
             beta75: matrix(study, &cross, "beta75_deg")?,
             twist: twist_frame(study)?,
             energy: energy_frame(&rows.energy)?,
+            takeoff: takeoff_frame(&rows.takeoff)?,
             references: references_frame(&rows.references)?,
             verdict: verdict_frame(study)?,
             mechanisms: super::mechanisms::frames(study)?,

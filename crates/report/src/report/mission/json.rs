@@ -19,6 +19,9 @@ pub struct JsonSummary {
     pub design_stations: Vec<super::rows::DesignStationRow>,
     pub cross: Vec<CrossRow>,
     pub energy: Vec<EnergyRow>,
+    /// Every candidate blade through each take-off segment, brake release to the screen
+    /// height (empty without a take-off).
+    pub takeoff: Vec<super::rows::TakeoffRow>,
     /// Published values beside proptrade's, when the mission file gives some.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub references: Vec<super::references::ReferenceRow>,
@@ -133,6 +136,7 @@ pub fn json_summary(study: &Study, rows: &Rows) -> JsonSummary {
         design_stations: rows.design_stations.clone(),
         cross: rows.cross.clone(),
         energy: rows.energy.clone(),
+        takeoff: rows.takeoff.clone(),
         references: rows.references.clone(),
         no_verdict: study.verdict.as_ref().err().map(ToString::to_string),
         warnings: study.warnings.iter().map(ToString::to_string).collect(),

@@ -314,6 +314,85 @@ impl DesignStationRow {
     }
 }
 
+/// A candidate blade's name in the tables and JSON (`variable twist`, a segment's name,
+/// `best fixed`, `given`, a mechanism's name) and its label in the energy table
+/// (`fixed: dash`).
+pub fn blade_names(study: &Study, blade: FlownBlade) -> (String, String) {
+    match blade {
+        FlownBlade::VariableTwist => ("variable twist".to_string(), "variable twist".to_string()),
+        FlownBlade::BestFixed => (BEST_FIXED.to_string(), BEST_FIXED.to_string()),
+        FlownBlade::Designed(b) => {
+            let name = &study.designs[b].segment.name;
+            (name.clone(), format!("fixed: {name}"))
+        }
+        FlownBlade::Given => ("given".to_string(), "given (the file's blade)".to_string()),
+        FlownBlade::Mechanism(i) => {
+            let name = study.mechanism_name(i);
+            (name.clone(), format!("mechanism: {name}"))
+        }
+    }
+}
+
+/// One candidate blade through one take-off segment (the `takeoff` table, JSON `takeoff`),
+/// brake release to the screen height; every figure null where the blade cannot take the
+/// aircraft off (`note` says why).
+#[derive(Debug, Clone, Serialize)]
+pub struct TakeoffRow {
+    /// Named as in `energy`.
+    pub blade: String,
+    /// As the energy table labels it.
+    #[serde(skip)]
+    pub label: String,
+    pub segment: String,
+    /// Thrust at brake release [N].
+    pub static_thrust_n: Option<f64>,
+    pub ground_roll_m: Option<f64>,
+    /// Lift-off to the screen height.
+    pub air_distance_m: Option<f64>,
+    /// Ground roll plus air distance.
+    pub takeoff_distance_m: Option<f64>,
+    pub liftoff_speed_kt: Option<f64>,
+    /// Brake release to the screen height [s].
+    pub time_s: Option<f64>,
+    /// `sfc P t` [kg], when fuel is burned.
+    pub fuel_kg: Option<f64>,
+    /// No longer than the segment's `max_takeoff_distance` (null: none given, or no run).
+    pub meets_max_distance: Option<bool>,
+    pub note: Option<String>,
+}
+
+impl TakeoffRow {
+    fn all(study: &Study) -> Vec<Self> {
+        let sfc = study.fuel.as_ref().map(|f| f.sfc);
+        study
+            .takeoff
+            .iter()
+            .map(|t| {
+                let (blade, label) = blade_names(study, t.blade);
+                let design = &study.designs[t.segment];
+                let run = t.run.as_ref().ok();
+                let of = |f: &dyn Fn(&crate::mission::takeoff::TakeoffRun) -> f64| run.map(f);
+                Self {
+                    blade,
+                    label,
+                    segment: design.segment.name.clone(),
+                    static_thrust_n: of(&|r| r.static_thrust),
+                    ground_roll_m: of(&|r| r.ground_roll),
+                    air_distance_m: of(&|r| r.air_distance),
+                    takeoff_distance_m: of(&|r| r.distance()),
+                    liftoff_speed_kt: of(&|r| r.liftoff_speed / crate::units::KNOT),
+                    time_s: of(&|r| r.time),
+                    fuel_kg: sfc
+                        .zip(design.available_power)
+                        .and_then(|(sfc, p)| of(&|r| sfc * p * r.time)),
+                    meets_max_distance: t.meets_field,
+                    note: t.run.as_ref().err().map(|e| e.to_string()),
+                }
+            })
+            .collect()
+    }
+}
+
 /// Every row of a study.
 #[derive(Debug, Clone)]
 pub struct Rows {
@@ -324,6 +403,8 @@ pub struct Rows {
     pub energy: Vec<EnergyRow>,
     /// Published values beside the study's (`[[reference]]`).
     pub references: Vec<super::references::ReferenceRow>,
+    /// Every candidate through each take-off.
+    pub takeoff: Vec<TakeoffRow>,
 }
 
 impl Rows {
@@ -342,27 +423,12 @@ impl Rows {
             cross: CrossRow::all(study),
             design_stations: DesignStationRow::all(study),
             references: super::references::rows(study),
+            takeoff: TakeoffRow::all(study),
             energy: study
                 .energy
                 .iter()
                 .map(|e| {
-                    let (blade, label) = match e.blade {
-                        FlownBlade::VariableTwist => {
-                            ("variable twist".to_string(), "variable twist".to_string())
-                        }
-                        FlownBlade::BestFixed => (BEST_FIXED.to_string(), BEST_FIXED.to_string()),
-                        FlownBlade::Designed(b) => {
-                            let name = &study.designs[b].segment.name;
-                            (name.clone(), format!("fixed: {name}"))
-                        }
-                        FlownBlade::Given => {
-                            ("given".to_string(), "given (the file's blade)".to_string())
-                        }
-                        FlownBlade::Mechanism(i) => {
-                            let name = study.mechanism_name(i);
-                            (name.clone(), format!("mechanism: {name}"))
-                        }
-                    };
+                    let (blade, label) = blade_names(study, e.blade);
                     EnergyRow {
                         blade,
                         label,

@@ -1,7 +1,7 @@
 //! The terminal text of a mission study (`proptrade mission`, format table).
 
 use super::frames::{Tables, blade_labels, values_grid_with};
-use super::rows::{DesignRow, LossUnit};
+use super::rows::{DesignRow, LossUnit, TakeoffRow};
 use super::units::{UnitSet, shown};
 use crate::mission::CrossConstraint;
 use crate::mission::flight::CrossValues;
@@ -107,6 +107,12 @@ pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> Report
         }
         s.push_str(&t.render());
     }
+    if let Some(t) = takeoff_table(&tables.rows.takeoff, units) {
+        s.push_str(&format!("\n{TAKEOFF_TITLE}\n{}", t.render()));
+        for note in takeoff_notes(&tables.rows.takeoff) {
+            s.push_str(&format!("  {note}\n"));
+        }
+    }
     s.push_str(&verdict_text(study));
     s.push_str(&super::mechanisms::text(study, units));
     let refs = &tables.rows.references;
@@ -198,6 +204,74 @@ pub(super) fn aircraft_table(
         a = a.number("V/V_stall", "", rows.iter().map(|r| r.stall_margin), 4);
     }
     Some(a)
+}
+
+/// The title of the take-off table on the terminal.
+pub(super) const TAKEOFF_TITLE: &str =
+    "Take-off (brake release to the screen height, at the engine's power)";
+
+/// Every candidate through each take-off, in the chosen units, when the mission has one.
+pub(super) fn takeoff_table(rows: &[TakeoffRow], units: UnitSystem) -> Option<TextTable> {
+    if rows.is_empty() {
+        return None;
+    }
+    let mut t = TextTable::default()
+        .text("blade", rows.iter().map(|r| r.label.as_str()))
+        .text("segment", rows.iter().map(|r| r.segment.as_str()));
+    for UnitSet {
+        thrust,
+        length,
+        mass,
+        ..
+    } in shown(units)
+    {
+        let per = length.per;
+        let l = |f: fn(&TakeoffRow) -> Option<f64>| rows.iter().map(move |r| f(r).map(|v| v / per));
+        t = t
+            .number(
+                "static thrust",
+                thrust.name,
+                rows.iter()
+                    .map(|r| r.static_thrust_n.map(|v| v / thrust.per)),
+                5,
+            )
+            .number("ground roll", length.name, l(|r| r.ground_roll_m), 5)
+            .number("air", length.name, l(|r| r.air_distance_m), 4)
+            .number("distance", length.name, l(|r| r.takeoff_distance_m), 5);
+        if rows.iter().any(|r| r.fuel_kg.is_some()) {
+            t = t.number(
+                "fuel",
+                mass.name,
+                rows.iter().map(|r| r.fuel_kg.map(|m| m / mass.per)),
+                4,
+            );
+        }
+    }
+    t = t
+        .number("lift-off", "kt", rows.iter().map(|r| r.liftoff_speed_kt), 4)
+        .number("time", "s", rows.iter().map(|r| r.time_s), 4);
+    if rows.iter().any(|r| r.meets_max_distance.is_some()) {
+        t = t.text(
+            "field",
+            rows.iter().map(|r| match r.meets_max_distance {
+                Some(true) => "meets",
+                Some(false) => "too long",
+                None => "",
+            }),
+        );
+    }
+    Some(t)
+}
+
+/// Why a candidate cannot take off, one line each.
+pub(super) fn takeoff_notes(rows: &[TakeoffRow]) -> Vec<String> {
+    rows.iter()
+        .filter_map(|r| {
+            r.note
+                .as_ref()
+                .map(|n| format!("{} cannot take off at {}: {n}", r.label, r.segment))
+        })
+        .collect()
 }
 
 /// The variable-twist blade's fuel per segment (duration, steps, fuel, start and end
