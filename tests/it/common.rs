@@ -202,3 +202,17 @@ pub fn beech_mission_with(prop: &str, wake: Option<&str>) -> proptrade::mission:
     let table: toml::Table = edited.parse().unwrap();
     proptrade::mission::file::from_table(&table, &root().join("missions"), "m").unwrap()
 }
+
+/// The bundled ISR patrol's text without its take-off segment: for the tests of what
+/// comes after the run (their figures were set on the patrol before it took off, and they
+/// index its segments from the climb) and of the light wake, which cannot fly from rest.
+pub fn isr_patrol_without_takeoff() -> String {
+    let text = std::fs::read_to_string(root().join("missions/tbm850-isr-patrol.toml")).unwrap();
+    let start = text
+        .find("# Take-off from a sea-level field")
+        .expect("the patrol's take-off");
+    let end = text
+        .find("[[segment]]\nname = \"climb\"")
+        .expect("the patrol's climb");
+    format!("{}{}", &text[..start], &text[end..])
+}

@@ -189,7 +189,7 @@ fn drawn_mechanisms_are_answered_or_refused_up_front() {
 /// refused up front. At least a third of 24 cases answered.
 #[test]
 fn cruises_of_any_length_are_answered_or_refused() {
-    let isr = std::fs::read_to_string(root().join("missions/tbm850-isr-patrol.toml")).unwrap();
+    let isr = crate::common::isr_patrol_without_takeoff();
     a_third_answered("cruise lengths", 24, 0.0f64..12.0, |decades| {
         let nmi = 10f64.powf(decades);
         let text = isr.replacen(

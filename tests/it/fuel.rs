@@ -322,9 +322,11 @@ fn steps_beyond_where_they_matter_are_refused() {
 /// which burns more than the TBM's 3323 kg at any power the engine gives.
 #[test]
 fn a_cruise_longer_than_the_fuel_is_refused_at_its_step() {
-    let text = std::fs::read_to_string(root().join("missions/tbm850-isr-patrol.toml"))
-        .unwrap()
-        .replacen("distance = \"200 nmi\"", "distance = \"1e9 nmi\"", 1);
+    let text = crate::common::isr_patrol_without_takeoff().replacen(
+        "distance = \"200 nmi\"",
+        "distance = \"1e9 nmi\"",
+        1,
+    );
     let (_dir, path) = mission_in_tempdir(&text);
     let mission = file::load(&path).unwrap();
     let outbound = mission

@@ -708,7 +708,7 @@ fn camber_flap_blades_round_trip() {
 /// and the engine's power named, while the bounds stay and are the headline's.
 #[test]
 fn a_mechanism_that_cannot_fly_is_its_own_rows_failure() {
-    let isr = std::fs::read_to_string(root().join("missions/tbm850-isr-patrol.toml")).unwrap();
+    let isr = crate::common::isr_patrol_without_takeoff();
     let text = isr.replace("max_power = \"850 hp\"", "max_power = \"650 hp\"");
     let (_dir, path) = mission_in_tempdir(&text);
     let json = run_json(&["mission", path.to_str().unwrap(), "--format", "json"]);

@@ -11,7 +11,7 @@ use proptrade::mission::{Mission, file};
 /// The bundled ISR patrol with its dash at `dash_kt` (and, when given, the loiter
 /// duration and extra file text).
 fn isr_text(dash_kt: f64, extra: &str) -> String {
-    let text = std::fs::read_to_string(root().join("missions/tbm850-isr-patrol.toml")).unwrap();
+    let text = crate::common::isr_patrol_without_takeoff();
     let text = text.replace("speed = \"290 kt\"", &format!("speed = \"{dash_kt} kt\""));
     assert!(text.contains(&format!("{dash_kt} kt")));
     format!("{text}\n{extra}")

@@ -295,7 +295,7 @@ pub fn table(study: &Study, units: crate::units::UnitSystem) -> Option<TextTable
                     .iter()
                     .map(|s| {
                         format!(
-                            "{:.2}{}",
+                            "{:.1}{}",
                             largest(&s.settings),
                             if s.at_limit { "*" } else { "" }
                         )

@@ -108,7 +108,11 @@ pub fn text_summary(study: &Study, tables: &Tables, units: UnitSystem) -> Report
         s.push_str(&t.render());
     }
     if let Some(t) = takeoff_table(&tables.rows.takeoff, units) {
-        s.push_str(&format!("\n{TAKEOFF_TITLE}\n{}", t.render()));
+        let segment = &tables.rows.takeoff[0].segment;
+        s.push_str(&format!(
+            "\nTake-off ({segment}): each blade from brake release to the screen height, at the engine's power\n{}",
+            t.render()
+        ));
         for note in takeoff_notes(&tables.rows.takeoff) {
             s.push_str(&format!("  {note}\n"));
         }
@@ -206,18 +210,13 @@ pub(super) fn aircraft_table(
     Some(a)
 }
 
-/// The title of the take-off table on the terminal.
-pub(super) const TAKEOFF_TITLE: &str =
-    "Take-off (brake release to the screen height, at the engine's power)";
-
 /// Every candidate through each take-off, in the chosen units, when the mission has one.
 pub(super) fn takeoff_table(rows: &[TakeoffRow], units: UnitSystem) -> Option<TextTable> {
     if rows.is_empty() {
         return None;
     }
-    let mut t = TextTable::default()
-        .text("blade", rows.iter().map(|r| r.label.as_str()))
-        .text("segment", rows.iter().map(|r| r.segment.as_str()));
+    // A mission takes off once (its first segment): the title names it.
+    let mut t = TextTable::default().text("blade", rows.iter().map(|r| r.label.as_str()));
     for UnitSet {
         thrust,
         length,
@@ -269,7 +268,7 @@ pub(super) fn takeoff_notes(rows: &[TakeoffRow]) -> Vec<String> {
         .filter_map(|r| {
             r.note
                 .as_ref()
-                .map(|n| format!("{} cannot take off at {}: {n}", r.label, r.segment))
+                .map(|n| format!("{} cannot take off: {n}", r.label))
         })
         .collect()
 }
