@@ -27,5 +27,6 @@ mod shards;
 mod static_thrust;
 mod sweep;
 mod table_mach;
+mod takeoff;
 mod validation;
 mod wake_closure;

@@ -1,0 +1,190 @@
+//! The take-off run (issue 41): the ground roll against an independent integration of the
+//! public analysis, the distances' order, and the segment's refusals.
+
+use crate::common::{mission_in_tempdir, num, root, run, run_json};
+use proptrade::units::{FOOT, KNOT, POUND_FORCE, STANDARD_GRAVITY};
+use std::f64::consts::PI;
+
+/// The bundled ISR patrol's `takeoff` rows (JSON), by blade name.
+fn patrol_takeoff() -> Vec<serde_json::Value> {
+    let m = root().join("missions/tbm850-isr-patrol.toml");
+    let json = run_json(&["mission", m.to_str().unwrap(), "--format", "json"]);
+    json["takeoff"]
+        .as_array()
+        .expect("a take-off table")
+        .clone()
+}
+
+fn row<'a>(rows: &'a [serde_json::Value], blade: &str) -> &'a serde_json::Value {
+    rows.iter()
+        .find(|r| r["blade"] == blade)
+        .unwrap_or_else(|| panic!("no take-off row {blade}"))
+}
+
+/// The thrust [N] of the propeller file's own blade at airspeed `v` [m/s], re-pitched to
+/// the patrol's 850 hp at 2000 rpm at sea level: `proptrade analyze`, the public analysis.
+fn analysed_thrust(v: f64) -> f64 {
+    let prop = root().join("missions/props/tbm850.toml");
+    let speed = format!("{v} m/s");
+    let json = run_json(&[
+        "analyze",
+        prop.to_str().unwrap(),
+        "--speed",
+        &speed,
+        "--rpm",
+        "2000",
+        "--power",
+        "850 hp",
+        "--format",
+        "json",
+    ]);
+    num(&json, "thrust_n")
+}
+
+/// The ground roll of the file's blade on the bundled patrol against an independent
+/// integration of the same equation: the thrust from `analyze` at 41 speeds, the forces
+/// written out here from the patrol's figures, and Simpson's rule in speed (the library
+/// uses Gauss-Legendre). Simpson's error with 40 intervals on this smooth integrand is far
+/// below the 0.5% the issue asks; the two differ in method only.
+#[test]
+fn the_ground_roll_agrees_with_simpsons_rule_over_the_public_analysis() {
+    let rows = patrol_takeoff();
+    let given = row(&rows, "given");
+    // The patrol's aircraft and take-off fields (missions/tbm850-isr-patrol.toml).
+    let weight = 7394.0 * POUND_FORCE;
+    let mass = weight / STANDARD_GRAVITY;
+    let wing = 193.75 * FOOT * FOOT;
+    let k = 1.0 / (PI * 0.8 * 8.216);
+    let (cd0, delta_cd, cl_ground, cl_max, mu) = (0.0129, 0.02, 0.4, 1.7, 0.03);
+    let rho = 1.225;
+    let v_lof = 1.1 * (2.0 * weight / (rho * wing * cl_max)).sqrt();
+    // ISA's sea-level density from its own constants is 1.2249992 kg/m3: 3.5e-7 of the speed.
+    assert!((num(given, "liftoff_speed_kt") / (v_lof / KNOT) - 1.0).abs() < 1e-6);
+    let resistance = |v: f64| {
+        let qs = 0.5 * rho * v * v * wing;
+        qs * (cd0 + delta_cd + k * cl_ground * cl_ground) + mu * (weight - qs * cl_ground)
+    };
+    let n = 40;
+    let h = v_lof / n as f64;
+    let (mut roll, mut time) = (0.0, 0.0);
+    for i in 0..=n {
+        let v = i as f64 * h;
+        let force = analysed_thrust(v) - resistance(v);
+        assert!(force > 0.0, "{v} m/s: {force} N");
+        let w = if i == 0 || i == n {
+            1.0
+        } else if i % 2 == 1 {
+            4.0
+        } else {
+            2.0
+        };
+        roll += w * mass * v / force;
+        time += w * mass / force;
+    }
+    roll *= h / 3.0;
+    time *= h / 3.0;
+    let library = num(given, "ground_roll_m");
+    assert!(
+        (library / roll - 1.0).abs() < 5e-3,
+        "ground roll {library} m against Simpson's {roll} m"
+    );
+    // The run's time includes the air phase: at least the ground's.
+    assert!(num(given, "time_s") > time * (1.0 - 5e-3));
+    // The static thrust is the analysis at zero speed.
+    assert!((num(given, "static_thrust_n") / analysed_thrust(0.0) - 1.0).abs() < 1e-6);
+}
+
+/// Every candidate's take-off distance is longer than its ground roll, and the variable
+/// twist's (the take-off's own blade) is no longer than any fixed candidate's.
+#[test]
+fn the_take_off_distance_exceeds_the_roll_and_variable_twist_is_shortest() {
+    let rows = patrol_takeoff();
+    assert!(rows.len() >= 8, "every candidate: {rows:?}");
+    let variable = num(row(&rows, "variable twist"), "takeoff_distance_m");
+    for r in &rows {
+        let (roll, air, total) = (
+            num(r, "ground_roll_m"),
+            num(r, "air_distance_m"),
+            num(r, "takeoff_distance_m"),
+        );
+        assert!(roll > 0.0 && air > 0.0 && (total - roll - air).abs() < 1e-9 * total);
+        assert!(variable <= total * (1.0 + 1e-9), "{r}");
+        assert!(num(r, "fuel_kg") > 0.0 && num(r, "time_s") > 0.0);
+    }
+}
+
+/// A take-off segment's inputs are checked when the file is read, each refusal naming the
+/// field; what a take-off cannot compute (the light wake from rest) is refused with why.
+#[test]
+fn take_off_inputs_are_refused_with_the_field() {
+    let base = std::fs::read_to_string(root().join("missions/tbm850-isr-patrol.toml")).unwrap();
+    let cases: Vec<(String, Vec<&str>)> = vec![
+        (
+            base.replace("cl_ground = 0.4\ndelta", "cl_ground = 1.5\ndelta"),
+            vec!["segment[takeoff].cl_ground", "cl_max/liftoff_factor^2"],
+        ),
+        (
+            base.replace("cl_ground = 0.4\ndelta", "delta"),
+            vec!["segment[takeoff].cl_ground", "missing"],
+        ),
+        (
+            base.replace("cl_ground = 0.4\ndelta", "cl_ground = 0.4\nliftoff_factor = 0.9\ndelta"),
+            vec!["segment[takeoff].liftoff_factor", "from 1 to 2"],
+        ),
+        (
+            base.replace("cl_ground = 0.4\ndelta", "cl_ground = 0.4\nfriction = 1.2\ndelta"),
+            vec!["segment[takeoff].friction", "rolling"],
+        ),
+        (
+            base.replace("cl_ground = 0.4\ndelta", "cl_ground = 0.4\nspeed = \"80 kt\"\ndelta"),
+            vec!["segment[takeoff].speed", "computed"],
+        ),
+        (
+            base.replace("cl_ground = 0.4\ndelta", "cl_ground = 0.4\nduration = \"1 min\"\ndelta"),
+            vec!["segment[takeoff].duration", "computed"],
+        ),
+        (
+            base.replace("climb_rate = \"1500 ft/min\"", "climb_rate = \"1500 ft/min\"\nfriction = 0.02"),
+            vec!["segment[climb].friction", "takeoff segments only"],
+        ),
+        (
+            base.replace(
+                "[[segment]]\nname = \"takeoff\"\nkind = \"takeoff\"\nrpm = 2000\naltitude = \"0 ft\"\ncl_max = 1.7\ncl_ground = 0.4\ndelta_cd = 0.02\n",
+                "",
+            )
+            .replacen(
+                "[[mechanism]]",
+                "[[segment]]\nname = \"late\"\nkind = \"takeoff\"\nrpm = 2000\naltitude = \"0 ft\"\ncl_ground = 0.4\n\n[[mechanism]]",
+                1,
+            ),
+            vec!["segment[late].kind", "first segment"],
+        ),
+        (
+            base.replace(
+                "[engine]\nmax_power = \"850 hp\"\nlapse_exponent = 0.0\nsfc = \"0.62 lb/hp/h\"\n",
+                "",
+            )
+            .replace("objective = \"fuel\"\n", ""),
+            vec!["segment[takeoff].kind", "[engine]"],
+        ),
+    ];
+    for (text, expect) in cases {
+        let (_dir, path) = mission_in_tempdir(&text);
+        let out = run(&["mission", path.to_str().unwrap()]);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{expect:?}: {stderr}");
+        assert!(!stderr.contains("panicked"), "{stderr}");
+        for e in &expect {
+            assert!(stderr.contains(e), "'{stderr}' should mention '{e}'");
+        }
+    }
+    // The light wake has no static limit: refused, naming the displaced wake.
+    let path = root().join("missions/tbm850-isr-patrol.toml");
+    let out = run(&["mission", path.to_str().unwrap(), "--wake", "light"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("segment[takeoff]") && stderr.contains("displaced wake"),
+        "{stderr}"
+    );
+}
