@@ -523,6 +523,7 @@ fn a_best_fixed_blade_whose_optimiser_gives_up_falls_back() {
                 designed: &designed,
                 flights: None,
                 variable: None,
+                field_length: None,
             },
         )
         .expect("the start blade flies, so there is a verdict")

@@ -188,3 +188,69 @@ fn take_off_inputs_are_refused_with_the_field() {
         "{stderr}"
     );
 }
+
+/// The bundled patrol with `max_takeoff_distance` [m] on its take-off, as JSON.
+fn patrol_with_field(limit_m: f64) -> serde_json::Value {
+    let text = std::fs::read_to_string(root().join("missions/tbm850-isr-patrol.toml"))
+        .unwrap()
+        .replace(
+            "delta_cd = 0.02\n\n[[segment]]",
+            &format!("delta_cd = 0.02\nmax_takeoff_distance = \"{limit_m} m\"\n\n[[segment]]"),
+        );
+    let (_dir, path) = mission_in_tempdir(&text);
+    run_json(&["mission", path.to_str().unwrap(), "--format", "json"])
+}
+
+fn best_fixed_fuel(json: &serde_json::Value) -> f64 {
+    num(&json["verdict"], "best_fixed_fuel_kg")
+}
+
+/// A field length between the variable twist's and the best fixed blade's distances (both
+/// from the patrol without one) binds the best fixed blade: it then meets it, from inside
+/// within the bound's tolerance (1e-4 of the limit, so 1e-3 is a safe floor), and burns no
+/// less fuel than without it (it is the optimum of a smaller set of blades). A field longer
+/// than the best fixed blade's run changes nothing; one shorter than variable twist's is
+/// met by no fixed blade, and the verdict is the one without it.
+#[test]
+fn a_field_length_binds_the_best_fixed_blade_and_costs_it_fuel() {
+    let m = root().join("missions/tbm850-isr-patrol.toml");
+    let free = run_json(&["mission", m.to_str().unwrap(), "--format", "json"]);
+    let rows = free["takeoff"].as_array().unwrap();
+    let variable = num(row(rows, "variable twist"), "takeoff_distance_m");
+    let fixed = num(row(rows, "best fixed"), "takeoff_distance_m");
+    assert!(variable < fixed, "{variable} m against {fixed} m");
+    let limit = 0.5 * (variable + fixed);
+    let bound = patrol_with_field(limit);
+    let field = &bound["verdict"]["field_length"];
+    assert_eq!(field["status"], "binding", "{field}");
+    let met = num(
+        row(bound["takeoff"].as_array().unwrap(), "best fixed"),
+        "takeoff_distance_m",
+    );
+    assert!(
+        met <= limit && met >= limit * (1.0 - 1e-3),
+        "{met} m on a {limit} m field"
+    );
+    assert_eq!(
+        row(bound["takeoff"].as_array().unwrap(), "best fixed")["meets_max_distance"],
+        true
+    );
+    assert!(
+        best_fixed_fuel(&bound) >= best_fixed_fuel(&free),
+        "held to the field: {} kg, free {} kg",
+        best_fixed_fuel(&bound),
+        best_fixed_fuel(&free)
+    );
+
+    let loose = patrol_with_field(fixed * 1.1);
+    assert_eq!(loose["verdict"]["field_length"]["status"], "inactive");
+    assert!((best_fixed_fuel(&loose) / best_fixed_fuel(&free) - 1.0).abs() < 1e-12);
+
+    let short = patrol_with_field(variable * 0.9);
+    assert_eq!(short["verdict"]["field_length"]["status"], "unmet");
+    assert!((best_fixed_fuel(&short) / best_fixed_fuel(&free) - 1.0).abs() < 1e-12);
+    assert!(
+        rows.iter().all(|r| r["meets_max_distance"].is_null()),
+        "no field, no verdict on it"
+    );
+}

@@ -368,6 +368,7 @@ fn verdict_of(
         designed: &designed_failures,
         flights: stage.flights.as_ref(),
         variable,
+        field_length: field_length(mission, designs, stage.cd0),
     };
     let verdict = verdict::verdict(designs, results, mission.objective, &as_flown);
     let own_failure = variable
@@ -380,6 +381,23 @@ fn verdict_of(
         }),
         None => verdict,
     }
+}
+
+/// The field length a take-off sets (`max_takeoff_distance`), with the aircraft on its
+/// field at the take-off weight.
+fn field_length(
+    mission: &Mission,
+    designs: &[SegmentDesign],
+    cd0: Option<f64>,
+) -> Option<verdict::FieldLength> {
+    let (aircraft, cd0) = (mission.aircraft.as_ref()?, cd0?);
+    designs.iter().enumerate().find_map(|(k, d)| {
+        Some(verdict::FieldLength {
+            segment: k,
+            limit: d.segment.takeoff?.max_distance?,
+            field: d.segment.takeoff_field(aircraft, cd0)?,
+        })
+    })
 }
 
 /// What the stages after the designs share: the mission, its designs, the aircraft's CD0

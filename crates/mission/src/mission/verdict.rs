@@ -42,7 +42,48 @@ pub struct Verdict {
     /// The optimised best fixed blade's flight through the mission in fuel, as the verdict
     /// flew it to check it (`None` without fuel, or when it fell back to its start blade).
     pub flight: Option<FuelFlight>,
+    /// How the best fixed blade meets a take-off's `max_takeoff_distance`, when the
+    /// mission sets one.
+    pub field_length: Option<FieldLengthOutcome>,
 }
+
+/// The field length a take-off asks of the best fixed blade: the take-off segment, the
+/// aircraft on its field at the take-off weight, and the longest take-off distance [m].
+#[derive(Debug, Clone, Copy)]
+pub struct FieldLength {
+    pub segment: usize,
+    pub field: super::takeoff::Field,
+    pub limit: f64,
+}
+
+/// How the best fixed blade meets the field length (`FieldLength`), with its take-off
+/// distance [m].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FieldLengthOutcome {
+    /// The best fixed blade without the bound meets it: the bound does not bind.
+    Inactive { distance: f64 },
+    /// The bound binds: the best fixed blade is the optimum with the take-off's factor
+    /// raised by `raised` [s] (its multiplier), which meets the bound from inside.
+    Binding { distance: f64, raised: f64 },
+    /// No fixed blade proptrade finds meets it: the shortest distance found (at most the
+    /// take-off weighted a thousand times the rest of the mission); the verdict's best
+    /// fixed blade is then the one without the bound.
+    Unmet { distance: f64 },
+}
+
+impl FieldLengthOutcome {
+    /// The best fixed blade's take-off distance [m].
+    pub fn distance(&self) -> f64 {
+        match *self {
+            Self::Inactive { distance }
+            | Self::Binding { distance, .. }
+            | Self::Unmet { distance } => distance,
+        }
+    }
+}
+
+/// The field-length bound is met to this fraction of the limit, from inside.
+pub const FIELD_LENGTH_TOLERANCE: f64 = 1e-4;
 
 /// Segment time factors: `w_k t_k`, or `w_k` (one second each) when no segment is timed.
 pub fn factors(designs: &[SegmentDesign]) -> Vec<f64> {
@@ -212,6 +253,8 @@ pub struct AsFlown<'a> {
     pub designed: &'a [Option<Failure>],
     pub flights: Option<&'a Flights<'a>>,
     pub variable: Option<&'a FuelFlight>,
+    /// A take-off's field length, which the best fixed blade must meet.
+    pub field_length: Option<FieldLength>,
 }
 
 impl AsFlown<'_> {
@@ -298,8 +341,8 @@ pub fn verdict(
         designs.iter().map(|d| fly(d, blade)).collect()
     };
     // The optimised blade, if it flies every segment at fixed weight and as flown.
-    let optimise = |extra: &[PowerBound]| {
-        let points: Vec<ConstrainedPoint<'_>> = design_points(designs, &design_factors)
+    let optimise = |extra: &[PowerBound], factors: &[f64]| {
+        let points: Vec<ConstrainedPoint<'_>> = design_points(designs, factors)
             .into_iter()
             .chain(extra.iter().map(|b| ConstrainedPoint {
                 model: &b.model,
@@ -347,14 +390,28 @@ pub fn verdict(
     // Bounded at the design points; if that blade fails as flown, bounded where it is
     // flown too; else the start blade, which flies (that is how it was chosen), so that a
     // verdict is never lost to the optimiser: the verdict then says why.
-    let optimised = optimise(&[]).or_else(|first| {
-        let bounds = flown.bounds(designs);
-        if bounds.is_empty() {
+    let mut bounded: Vec<PowerBound> = Vec::new();
+    let optimised = optimise(&[], &design_factors).or_else(|first| {
+        bounded = flown.bounds(designs);
+        if bounded.is_empty() {
             Err(first)
         } else {
-            optimise(&bounds).map_err(|e| format!("{first}; bounded where it is flown, {e}"))
+            optimise(&bounded, &design_factors)
+                .map_err(|e| format!("{first}; bounded where it is flown, {e}"))
         }
     });
+    // A field length: the blade raised at the take-off until it meets it.
+    let mut field_length = None;
+    let optimised = match (flown.field_length, optimised) {
+        (Some(fl), Ok(found)) => {
+            let (outcome, met) = meet_field_length(designs, &fl, &design_factors, found, |f| {
+                optimise(&bounded, f)
+            });
+            field_length = Some(outcome);
+            Ok(met)
+        }
+        (_, other) => other,
+    };
     let mut fallback = None;
     let mut fixed_flight = None;
     let (fixed, fixed_at) = match optimised {
@@ -399,5 +456,93 @@ pub fn verdict(
         start_blade,
         fallback,
         flight: fixed_flight,
+        field_length,
     })
+}
+
+/// One optimised best fixed blade: its record, its flights at the design points and, with
+/// fuel, through the mission.
+type Optimised = (
+    FixedTwist,
+    Vec<Result<CrossValues, CrossFailure>>,
+    Option<FuelFlight>,
+);
+
+/// The best fixed blade that meets the field length `fl`, from the one without the bound,
+/// `unbounded`, and `optimise` (the best fixed blade for given design factors): like the
+/// engine's power bound, the bound's multiplier raises the take-off's factor by
+/// `r = t/(1 - t) F` (`F` the sum of the factors, `t` in [0, 1)) until the distance
+/// meets the limit, the root in `t` by Brent's method; the answer is the evaluated design
+/// nearest the root on the feasible side. Where even `t` = 0.999 (the take-off weighted a
+/// thousand times the rest of the mission) misses, the bound is unmet and the blade without
+/// it stands.
+fn meet_field_length(
+    designs: &[SegmentDesign],
+    fl: &FieldLength,
+    factors: &[f64],
+    unbounded: Optimised,
+    optimise: impl Fn(&[f64]) -> Result<Optimised, String>,
+) -> (FieldLengthOutcome, Optimised) {
+    let distance = |blade: &crate::aero::strip::Blade| {
+        super::takeoff::fly(&designs[fl.segment], &fl.field, blade, None)
+            .map_or(f64::INFINITY, |r| r.distance())
+    };
+    let free = distance(&unbounded.0.blade);
+    if free <= fl.limit {
+        return (FieldLengthOutcome::Inactive { distance: free }, unbounded);
+    }
+    let scale: f64 = factors.iter().sum::<f64>().max(1.0);
+    let raised = |t: f64| t / (1.0 - t) * scale;
+    let with = |t: f64| {
+        let mut f = factors.to_vec();
+        f[fl.segment] += raised(t);
+        f
+    };
+    // Every design evaluated, with its distance.
+    let evaluated = std::cell::RefCell::new(vec![(0.0, free, unbounded)]);
+    let aim = fl.limit * (1.0 - 0.5 * FIELD_LENGTH_TOLERANCE);
+    let excess = |t: f64| -> f64 {
+        match optimise(&with(t)) {
+            Ok(found) => {
+                let d = distance(&found.0.blade);
+                evaluated.borrow_mut().push((t, d, found));
+                (d - aim) / fl.limit
+            }
+            Err(_) => f64::NAN,
+        }
+    };
+    let top = [0.5, 0.9, 0.99, 0.999]
+        .into_iter()
+        .find(|&t| excess(t) <= 0.0);
+    let Some(top) = top else {
+        let mut all = evaluated.into_inner();
+        let nearest = all.iter().map(|e| e.1).fold(f64::INFINITY, f64::min);
+        let (_, _, free) = all.swap_remove(0);
+        return (FieldLengthOutcome::Unmet { distance: nearest }, free);
+    };
+    let bottom = evaluated
+        .borrow()
+        .iter()
+        .filter(|e| e.0 < top && e.1 > fl.limit)
+        .map(|e| e.0)
+        .fold(0.0, f64::max);
+    let mut convergency = roots::SimpleConvergency {
+        eps: 0.25 * FIELD_LENGTH_TOLERANCE,
+        max_iter: 30,
+    };
+    let _ = roots::find_root_brent(bottom, top, &excess, &mut convergency);
+    // The least raised design that meets the bound (the top of the bracket does).
+    let (t, d, found) = evaluated
+        .into_inner()
+        .into_iter()
+        .filter(|e| e.1 <= fl.limit)
+        .min_by(|a, b| a.0.total_cmp(&b.0))
+        .expect("the top of the bracket meets the bound");
+    (
+        FieldLengthOutcome::Binding {
+            distance: d,
+            raised: raised(t),
+        },
+        found,
+    )
 }

@@ -204,13 +204,51 @@ fn takeoff_line(study: &Study, units: UnitSystem) -> Option<String> {
         };
     let variable = of(FlownBlade::VariableTwist)?;
     let segment = study.takeoff.first()?.segment;
-    let screen = study.designs[segment].segment.takeoff?.screen_height;
-    let fixed = of(FlownBlade::BestFixed).map_or(String::new(), |r| {
-        format!(", the best fixed blade {}", said(r))
+    let spec = study.designs[segment].segment.takeoff?;
+    let fixed = of(FlownBlade::BestFixed);
+    let outcome = study.verdict.as_ref().ok().and_then(|v| v.field_length);
+    let Some(limit) = spec.max_distance else {
+        let fixed = fixed.map_or(String::new(), |r| {
+            format!(", the best fixed blade {}", said(r))
+        });
+        return Some(format!(
+            "Take-off distance to {}: variable twist {}{fixed}.",
+            length(spec.screen_height),
+            said(variable)
+        ));
+    };
+    use crate::mission::verdict::FieldLengthOutcome;
+    let fixed = match (outcome, fixed) {
+        (Some(FieldLengthOutcome::Binding { .. }), Some(r)) => format!(
+            "the best fixed blade that meets it {} (the field length binds it: the verdict is against it)",
+            said(r)
+        ),
+        (Some(FieldLengthOutcome::Inactive { .. }), Some(r)) => {
+            format!("the best fixed blade {} (within it unbounded)", said(r))
+        }
+        (Some(FieldLengthOutcome::Unmet { distance }), _) => format!(
+            "no fixed blade proptrade finds meets it (the nearest needs {}; the verdict is against the best fixed blade without it)",
+            length(distance)
+        ),
+        (_, _) => "no best fixed blade".to_string(),
+    };
+    let others = study
+        .takeoff
+        .iter()
+        .filter(|t| !matches!(t.blade, FlownBlade::VariableTwist | FlownBlade::BestFixed));
+    let (meet, total) = others.fold((0, 0), |(m, n), t| {
+        (m + usize::from(t.meets_field == Some(true)), n + 1)
     });
+    let variable_meets = if variable.is_ok_and(|r| r.distance() <= limit) {
+        ""
+    } else {
+        ", which does not meet it"
+    };
+    let verb = if meet == 1 { "meets" } else { "meet" };
     Some(format!(
-        "Take-off distance to {}: variable twist {}{fixed}.",
-        length(screen),
+        "Take-off distance to {} on a field of {}: variable twist {}{variable_meets}; {fixed}; {meet} of the {total} other candidates {verb} it.",
+        length(spec.screen_height),
+        length(limit),
         said(variable)
     ))
 }

@@ -101,6 +101,20 @@ pub struct JsonVerdict {
     pub segments: Vec<JsonVerdictSegment>,
     /// What the best fixed blade is designed for (`lost-energy` or `fuel`).
     pub objective: &'static str,
+    /// How the best fixed blade meets a take-off's `max_takeoff_distance` (null: none).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub field_length: Option<JsonFieldLength>,
+}
+
+/// The best fixed blade against a field length.
+#[derive(Serialize)]
+pub struct JsonFieldLength {
+    pub max_takeoff_distance_m: f64,
+    /// `inactive` (met without the bound), `binding` (the blade is held to it) or `unmet`
+    /// (no fixed blade proptrade finds meets it; the verdict's is the one without it).
+    pub status: &'static str,
+    /// The best fixed blade's take-off distance, or (unmet) the shortest found [m].
+    pub best_fixed_takeoff_distance_m: f64,
 }
 
 #[derive(Serialize)]
@@ -170,6 +184,22 @@ pub fn json_summary(study: &Study, rows: &Rows) -> JsonSummary {
             variable_twist_loss_j: v.variable_twist_loss,
             best_fixed_loss_j: v.best_fixed_loss,
             lost_energy_saving_percent: v.saving_percent,
+            field_length: v.field_length.and_then(|o| {
+                use crate::mission::verdict::FieldLengthOutcome;
+                let limit = study
+                    .designs
+                    .iter()
+                    .find_map(|d| d.segment.takeoff?.max_distance)?;
+                Some(JsonFieldLength {
+                    max_takeoff_distance_m: limit,
+                    status: match o {
+                        FieldLengthOutcome::Inactive { .. } => "inactive",
+                        FieldLengthOutcome::Binding { .. } => "binding",
+                        FieldLengthOutcome::Unmet { .. } => "unmet",
+                    },
+                    best_fixed_takeoff_distance_m: o.distance(),
+                })
+            }),
             start_blade: names[v.start_blade].clone(),
             best_fixed_fallback: v.fallback.clone(),
             best_fixed_beta75_deg: v.fixed.blade.beta_75.to_degrees(),
