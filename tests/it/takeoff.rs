@@ -6,7 +6,7 @@ use proptrade::units::{FOOT, KNOT, POUND_FORCE, STANDARD_GRAVITY};
 use std::f64::consts::PI;
 
 /// The bundled ISR patrol's `takeoff` rows (JSON), by blade name.
-fn patrol_takeoff() -> Vec<serde_json::Value> {
+pub fn patrol_takeoff() -> Vec<serde_json::Value> {
     let m = root().join("missions/tbm850-isr-patrol.toml");
     let json = run_json(&["mission", m.to_str().unwrap(), "--format", "json"]);
     json["takeoff"]
@@ -15,7 +15,7 @@ fn patrol_takeoff() -> Vec<serde_json::Value> {
         .clone()
 }
 
-fn row<'a>(rows: &'a [serde_json::Value], blade: &str) -> &'a serde_json::Value {
+pub fn row<'a>(rows: &'a [serde_json::Value], blade: &str) -> &'a serde_json::Value {
     rows.iter()
         .find(|r| r["blade"] == blade)
         .unwrap_or_else(|| panic!("no take-off row {blade}"))
@@ -41,16 +41,14 @@ fn analysed_thrust(v: f64) -> f64 {
     num(&json, "thrust_n")
 }
 
-/// The ground roll of the file's blade on the bundled patrol against an independent
-/// integration of the same equation: the thrust from `analyze` at 41 speeds, the forces
-/// written out here from the patrol's figures, and Simpson's rule in speed (the library
-/// uses Gauss-Legendre). Simpson's error with 40 intervals on this smooth integrand is far
-/// below the 0.5% the issue asks; the two differ in method only.
-#[test]
-fn the_ground_roll_agrees_with_simpsons_rule_over_the_public_analysis() {
+/// The patrol's take-off of the propeller file's own blade, integrated independently: the
+/// thrust from `analyze` at 41 speeds, the forces written out here from the patrol's
+/// figures (missions/tbm850-isr-patrol.toml), and Simpson's rule in speed (the library
+/// uses Gauss-Legendre). Returns the library's row (JSON) and Simpson's ground roll [m]
+/// and ground time [s].
+pub fn simpson_roll_of_the_given_blade() -> (serde_json::Value, f64, f64) {
     let rows = patrol_takeoff();
-    let given = row(&rows, "given");
-    // The patrol's aircraft and take-off fields (missions/tbm850-isr-patrol.toml).
+    let given = row(&rows, "given").clone();
     let weight = 7394.0 * POUND_FORCE;
     let mass = weight / STANDARD_GRAVITY;
     let wing = 193.75 * FOOT * FOOT;
@@ -59,7 +57,7 @@ fn the_ground_roll_agrees_with_simpsons_rule_over_the_public_analysis() {
     let rho = 1.225;
     let v_lof = 1.1 * (2.0 * weight / (rho * wing * cl_max)).sqrt();
     // ISA's sea-level density from its own constants is 1.2249992 kg/m3: 3.5e-7 of the speed.
-    assert!((num(given, "liftoff_speed_kt") / (v_lof / KNOT) - 1.0).abs() < 1e-6);
+    assert!((num(&given, "liftoff_speed_kt") / (v_lof / KNOT) - 1.0).abs() < 1e-6);
     let resistance = |v: f64| {
         let qs = 0.5 * rho * v * v * wing;
         qs * (cd0 + delta_cd + k * cl_ground * cl_ground) + mu * (weight - qs * cl_ground)
@@ -81,17 +79,28 @@ fn the_ground_roll_agrees_with_simpsons_rule_over_the_public_analysis() {
         roll += w * mass * v / force;
         time += w * mass / force;
     }
-    roll *= h / 3.0;
-    time *= h / 3.0;
-    let library = num(given, "ground_roll_m");
+    (given, roll * h / 3.0, time * h / 3.0)
+}
+
+/// The ground roll of the file's blade on the bundled patrol against the independent
+/// integration above. Simpson's error with 40 intervals on this smooth integrand is far
+/// below the 0.5% the issue asks; the two differ in method only.
+#[test]
+fn the_ground_roll_agrees_with_simpsons_rule_over_the_public_analysis() {
+    let (given, roll, time) = simpson_roll_of_the_given_blade();
+    let library = num(&given, "ground_roll_m");
     assert!(
         (library / roll - 1.0).abs() < 5e-3,
         "ground roll {library} m against Simpson's {roll} m"
     );
-    // The run's time includes the air phase: at least the ground's.
-    assert!(num(given, "time_s") > time * (1.0 - 5e-3));
+    let ground = num(&given, "ground_time_s");
+    assert!(
+        (ground / time - 1.0).abs() < 5e-3,
+        "{ground} s against {time} s"
+    );
+    assert!(num(&given, "time_s") > ground);
     // The static thrust is the analysis at zero speed.
-    assert!((num(given, "static_thrust_n") / analysed_thrust(0.0) - 1.0).abs() < 1e-6);
+    assert!((num(&given, "static_thrust_n") / analysed_thrust(0.0) - 1.0).abs() < 1e-6);
 }
 
 /// Every candidate's take-off distance is longer than its ground roll, and the variable

@@ -298,6 +298,7 @@ fn generate() -> (String, Vec<(String, String)>, Vec<Measured>) {
         }
         md.push('\n');
     }
+    md.push_str(&takeoff_section());
     (md, plots, measured)
 }
 
@@ -371,6 +372,73 @@ XROTOR 7.55's free wake at J 0.02-0.3 on the same blades (`data/xrotor/lowj_runs
         error_at(nine[0]),
         error_at(nine[nine.len() - 1])
     ));
+    md
+}
+
+/// The take-off run's section (issue 41): the integration against Raymer's closed form at a
+/// constant thrust and against Simpson's rule over the public analysis, and the bundled
+/// patrol's candidates.
+fn takeoff_section() -> String {
+    use proptrade::mission::takeoff::{Field, TakeoffSpec, run};
+    use proptrade::units::{FOOT, POUND_FORCE, STANDARD_GRAVITY};
+    let field = Field {
+        weight: 7394.0 * POUND_FORCE,
+        density: 1.225,
+        wing_area: 193.75 * FOOT * FOOT,
+        cd0: 0.0129,
+        induced_factor: 1.0 / (std::f64::consts::PI * 0.8 * 8.216),
+        spec: TakeoffSpec {
+            friction: 0.03,
+            cl_ground: 0.4,
+            delta_cd: 0.02,
+            cl_max: 1.7,
+            liftoff_factor: 1.1,
+            screen_height: 50.0 * FOOT,
+            max_distance: None,
+        },
+    };
+    let mut md = String::from(
+        "\n## The take-off run\n\nNo measured take-off is on the shelf: these check the integration (docs/model.md §8f), not the static thrust it is fed. The ground roll `S_G = m int V/F dV` against Raymer's closed form for a constant thrust (Aircraft Design, §17.8, Eqs. 17.102-17.104), on the ISR patrol's aircraft and field:\n\n| thrust [N] | proptrade [m] | Raymer [m] | difference | thrust evaluations |\n|---|---|---|---|---|\n",
+    );
+    for t in [6000.0, 9000.0, 14000.0] {
+        let r = run(&field, |_| Ok::<f64, ()>(t)).unwrap().unwrap();
+        let s = &field.spec;
+        let k_t = t / field.weight - s.friction;
+        let k_a = field.density / (2.0 * field.weight / field.wing_area)
+            * (s.friction * s.cl_ground
+                - (field.cd0 + s.delta_cd)
+                - field.induced_factor * s.cl_ground * s.cl_ground);
+        let v = field.liftoff_speed();
+        let exact = ((k_t + k_a * v * v) / k_t).ln() / (2.0 * STANDARD_GRAVITY * k_a);
+        md.push_str(&format!(
+            "| {t:.0} | {:.3} | {exact:.3} | {:.1e} | {} |\n",
+            r.ground_roll,
+            r.ground_roll / exact - 1.0,
+            r.evaluations
+        ));
+    }
+    let (given, roll, time) = crate::takeoff::simpson_roll_of_the_given_blade();
+    let num = |k: &str| given[k].as_f64().unwrap();
+    md.push_str(&format!(
+        "\nThe bundled patrol's own propeller file blade, re-pitched to 850 hp at every speed: proptrade's ground roll {:.3} m against {roll:.3} m by Simpson's rule over `proptrade analyze` at 41 speeds ({:+.1e}), its time on the ground {:.3} s against {time:.3} s ({:+.1e}). Every candidate of the bundled patrol (`reports/tbm850-isr-patrol/takeoff.md`):\n\n| blade | static thrust [N] | ground roll [m] | air [m] | take-off distance [m] | time [s] |\n|---|---|---|---|---|---|\n",
+        num("ground_roll_m"),
+        num("ground_roll_m") / roll - 1.0,
+        num("ground_time_s"),
+        num("ground_time_s") / time - 1.0,
+    ));
+    for r in crate::takeoff::patrol_takeoff() {
+        let n = |k: &str| r[k].as_f64().unwrap();
+        md.push_str(&format!(
+            "| {} | {:.0} | {:.1} | {:.1} | {:.1} | {:.2} |\n",
+            r["blade"].as_str().unwrap(),
+            n("static_thrust_n"),
+            n("ground_roll_m"),
+            n("air_distance_m"),
+            n("takeoff_distance_m"),
+            n("time_s")
+        ));
+    }
+    md.push_str("\nThe paper's quartic polar is far outside its range on the ground (Cl about 1 over most of the blade at the take-off's design point, where its drag grows as `(Cl - Cl_md)^4`): the run's static thrust, and so its distance, is the model's, not a real section's; with tabulated polars or the parametric section (docs/model.md §§4b-4c) the static thrust is that of §4d's static checks above.\n");
     md
 }
 

@@ -1,4 +1,4 @@
-//! The take-off run from brake release to the screen height (`docs/model.md` §8e).
+//! The take-off run from brake release to the screen height (`docs/model.md` §8f).
 //!
 //! **Ground roll.** With the propeller re-pitched at every speed to the engine's power at
 //! the field (the constant-speed hub), the aircraft accelerates as

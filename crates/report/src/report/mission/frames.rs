@@ -85,12 +85,13 @@ fn takeoff_frame(rows: &[super::rows::TakeoffRow]) -> ReportResult<Option<DataFr
         return Ok(None);
     }
     type Value = fn(&super::rows::TakeoffRow) -> Option<f64>;
-    let values: [(&str, Value); 7] = [
+    let values: [(&str, Value); 8] = [
         ("static_thrust_n", |r| r.static_thrust_n),
         ("ground_roll_m", |r| r.ground_roll_m),
         ("air_distance_m", |r| r.air_distance_m),
         ("takeoff_distance_m", |r| r.takeoff_distance_m),
         ("liftoff_speed_kt", |r| r.liftoff_speed_kt),
+        ("ground_time_s", |r| r.ground_time_s),
         ("time_s", |r| r.time_s),
         ("fuel_kg", |r| r.fuel_kg),
     ];

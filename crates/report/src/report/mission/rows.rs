@@ -352,6 +352,8 @@ pub struct TakeoffRow {
     /// Ground roll plus air distance.
     pub takeoff_distance_m: Option<f64>,
     pub liftoff_speed_kt: Option<f64>,
+    /// Brake release to lift-off [s].
+    pub ground_time_s: Option<f64>,
     /// Brake release to the screen height [s].
     pub time_s: Option<f64>,
     /// `sfc P t` [kg], when fuel is burned.
@@ -381,6 +383,7 @@ impl TakeoffRow {
                     air_distance_m: of(&|r| r.air_distance),
                     takeoff_distance_m: of(&|r| r.distance()),
                     liftoff_speed_kt: of(&|r| r.liftoff_speed / crate::units::KNOT),
+                    ground_time_s: of(&|r| r.ground_time),
                     time_s: of(&|r| r.time),
                     fuel_kg: sfc
                         .zip(design.available_power)
