@@ -11,6 +11,8 @@
 //!   mechanism mass.
 //! - `point`: a segment's operating point at one weight, and its optimum there.
 //! - [`study`]: designs, cross-evaluation and mission energy.
+//! - [`takeoff`]: the take-off run, brake release to the screen height, and every
+//!   candidate through it.
 //! - [`verdict`]: the best fixed blade against variable twist.
 
 pub mod aircraft;

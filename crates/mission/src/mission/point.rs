@@ -238,7 +238,7 @@ pub(super) fn design_segment(
         .and_then(|(a, c)| segment.takeoff_field(a, c))
     {
         out.takeoff = Some(
-            super::takeoff::fly(&out, &field, &out.design.blade, None)
+            super::takeoff::flown::fly(&out, &field, &out.design.blade, None)
                 .map_err(MissionError::Takeoff)?,
         );
     }

@@ -71,7 +71,7 @@ pub struct Study {
     /// Every candidate through each take-off segment (`mission::takeoff`): variable twist
     /// (the segment's own blade), each segment's blade, the best fixed blade and the file's
     /// own; empty without a take-off.
-    pub takeoff: Vec<super::takeoff::TakeoffRow>,
+    pub takeoff: Vec<super::takeoff::candidates::TakeoffRow>,
 }
 
 impl Study {
@@ -316,7 +316,7 @@ pub fn run_with_progress(
     })
 }
 
-/// Every candidate through the take-off segments (`takeoff::table`): the variable-twist
+/// Every candidate through the take-off segments (`takeoff::candidates::table`): the variable-twist
 /// blade (each take-off's own optimum), each segment's blade, the best fixed blade and the
 /// propeller file's own blade, at the aircraft's take-off weight.
 fn takeoff_table(
@@ -324,7 +324,7 @@ fn takeoff_table(
     designs: &[SegmentDesign],
     cd0: Option<f64>,
     verdict: &Result<Verdict, NoVerdict>,
-) -> Vec<super::takeoff::TakeoffRow> {
+) -> Vec<super::takeoff::candidates::TakeoffRow> {
     let Some(own) = designs.iter().find(|d| d.takeoff.is_some()) else {
         return Vec::new();
     };
@@ -347,7 +347,7 @@ fn takeoff_table(
     if let Some(g) = &given {
         candidates.push((FlownBlade::Given, g));
     }
-    super::takeoff::table(mission, designs, cd0, &candidates)
+    super::takeoff::candidates::table(mission, designs, cd0, &candidates)
 }
 
 /// The verdict (`verdict::verdict`) from the designs, their cross-evaluation and, with

@@ -484,7 +484,7 @@ fn meet_field_length(
     optimise: impl Fn(&[f64]) -> Result<Optimised, String>,
 ) -> (FieldLengthOutcome, Optimised) {
     let distance = |blade: &crate::aero::strip::Blade| {
-        super::takeoff::fly(&designs[fl.segment], &fl.field, blade, None)
+        super::takeoff::flown::fly(&designs[fl.segment], &fl.field, blade, None)
             .map_or(f64::INFINITY, |r| r.distance())
     };
     let free = distance(&unbounded.0.blade);

@@ -298,7 +298,7 @@ impl<'a> Flights<'a> {
             .segment
             .takeoff_field(&aircraft.with_weight(weight), cd0)
             .expect("a take-off's field altitude is checked when loading");
-        let run = super::takeoff::fly(
+        let run = super::takeoff::flown::fly(
             design,
             &field,
             blade.unwrap_or(&design.design.blade),

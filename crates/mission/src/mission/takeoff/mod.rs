@@ -32,10 +32,10 @@
 //! optimum there is the segment's blade, and the run credits the mission's fuel with the
 //! time it takes ([`TakeoffRun::credit_factor`]).
 
-use super::flight::{SegmentDesign, fly_at_near};
-use super::fuel::FlownBlade;
-use super::{Aircraft, CrossFailure};
-use crate::aero::strip::{Blade, Condition, PitchTarget, StripModel};
+pub mod candidates;
+pub mod flown;
+
+use super::Aircraft;
 use crate::units::STANDARD_GRAVITY;
 
 /// Two successive quadrature rules of the ground roll agree to this (relative) in distance
@@ -343,96 +343,6 @@ pub fn run<E>(
         evaluations,
         mass,
     }))
-}
-
-/// The run of `blade` through the take-off segment of `design` on `field` (the aircraft at
-/// the weight it has there): at every speed the run asks for, the blade (with a flap's
-/// drag increment `extra_drag` at its stations, if any) re-pitched to the engine's power
-/// at the field, warm-started from the speed before.
-pub fn fly(
-    design: &SegmentDesign,
-    field: &Field,
-    blade: &Blade,
-    extra_drag: Option<&[f64]>,
-) -> Result<TakeoffRun, CrossFailure> {
-    let at_design = &design.model;
-    let d = at_design.propeller.diameter;
-    let power = design
-        .available_power
-        .expect("a take-off has an engine (checked when loading)");
-    let (rpm, altitude) = (design.segment.rpm, design.segment.altitude);
-    let mut guess = None;
-    let mut wake = None;
-    let flown = run(field, |v| -> Result<f64, CrossFailure> {
-        let condition = Condition::from_speed(v, rpm, altitude, d)?;
-        let mut model = StripModel::new(&at_design.propeller, &condition, &at_design.options)?;
-        if let Some(e) = extra_drag {
-            model = model.with_extra_drag(e);
-        }
-        let target = PitchTarget::PowerCoefficient(power / condition.power_scale(d));
-        let values = fly_at_near(&model, target, None, None, blade, guess, wake.as_ref())?;
-        guess = Some(values.shift);
-        wake = values.wake;
-        Ok(values.thrust)
-    })?;
-    Ok(flown?)
-}
-
-/// One candidate blade through one take-off segment (a row of the `takeoff` table).
-#[derive(Debug, Clone, PartialEq)]
-pub struct TakeoffRow {
-    pub blade: FlownBlade,
-    /// The take-off segment (index).
-    pub segment: usize,
-    /// The run, or why the blade cannot take the aircraft off.
-    pub run: Result<TakeoffRun, CrossFailure>,
-    /// Whether the run is no longer than the segment's `max_takeoff_distance` (`None`:
-    /// the segment gives none, or the blade does not take off).
-    pub meets_field: Option<bool>,
-}
-
-/// Every candidate (`candidates`: each blade and what it is) through every take-off segment
-/// of `designs`, the aircraft at its take-off weight, in parallel; empty without a take-off.
-pub(super) fn table(
-    mission: &super::Mission,
-    designs: &[SegmentDesign],
-    cd0: Option<f64>,
-    candidates: &[(FlownBlade, &Blade)],
-) -> Vec<TakeoffRow> {
-    use rayon::prelude::*;
-    let (Some(aircraft), Some(cd0)) = (mission.aircraft.as_ref(), cd0) else {
-        return Vec::new();
-    };
-    let pairs: Vec<(usize, FlownBlade, &Blade)> = designs
-        .iter()
-        .enumerate()
-        .filter(|(_, d)| d.takeoff.is_some())
-        .flat_map(|(k, _)| candidates.iter().map(move |&(b, blade)| (k, b, blade)))
-        .collect();
-    pairs
-        .into_par_iter()
-        .map(|(k, blade, angles)| {
-            let design = &designs[k];
-            // The segment's own blade has flown its run already.
-            let run = match (design.takeoff, angles.beta == design.design.blade.beta) {
-                (Some(own), true) => Ok(own),
-                _ => {
-                    let field = design
-                        .segment
-                        .takeoff_field(aircraft, cd0)
-                        .expect("a take-off's field altitude is checked when it is designed");
-                    fly(design, &field, angles, None)
-                }
-            };
-            let limit = design.segment.takeoff.and_then(|s| s.max_distance);
-            TakeoffRow {
-                blade,
-                segment: k,
-                meets_field: limit.zip(run.as_ref().ok()).map(|(l, r)| r.distance() <= l),
-                run,
-            }
-        })
-        .collect()
 }
 
 /// The airborne part of the run (Raymer §17.8).
