@@ -443,7 +443,7 @@ class Study:
     ``summary`` is the JSON of ``proptrade mission --format json`` as a dict and
     ``verdict`` its verdict; ``tables`` holds every table that ``mission --out`` writes
     (``designs``, ``design_stations``, ``cross``, ``energy``, ``verdict``, the matrices, ``twist``, and
-    ``mechanisms``, ``mechanism_segments``, ``authority``, ``actuation``, ``references``
+    ``takeoff``, ``mechanisms``, ``mechanism_segments``, ``authority``, ``actuation``, ``references``
     where the study has them), each also an attribute (``study.designs``).
     """
 

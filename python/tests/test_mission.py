@@ -33,19 +33,21 @@ def test_tables_equal_the_files_of_mission_out(tbm_study, tmp_path):
 
 
 def test_a_fuel_mission_with_mechanisms_equals_the_command_line(tmp_path):
-    # The ISR patrol: climb, cruise and loiter legs in fuel, engine limits, mechanisms
-    # (light wake here, to keep the test short; the wake is the same keyword either way).
+    # The ISR patrol: a take-off run, climb, cruise and loiter legs in fuel, engine limits,
+    # mechanisms (the displaced wake: a take-off starts from rest, which the light wake
+    # cannot fly).
     from conftest import REPO
 
     isr = REPO / "missions/tbm850-isr-patrol.toml"
-    study = proptrade.Mission.from_toml(isr).run(wake="light")
-    run_cli("mission", isr, "--wake", "light", "--out", tmp_path / "isr")
+    study = proptrade.Mission.from_toml(isr).run()
+    run_cli("mission", isr, "--out", tmp_path / "isr")
+    assert "takeoff" in study.tables
     assert sorted(study.tables) == sorted(p.stem for p in (tmp_path / "isr").glob("*.csv"))
     for name, table in study.tables.items():
         csv = pl.read_csv(tmp_path / "isr" / f"{name}.csv", infer_schema_length=None)
         assert_frame_equal(table, csv, check_dtypes=False, check_exact=True)
     assert study.verdict["measure"] == "fuel"
-    assert study.summary == cli_json("mission", isr, "--wake", "light")
+    assert study.summary == cli_json("mission", isr)
 
 
 def test_summary_and_verdict_equal_the_command_line(tbm_study):
