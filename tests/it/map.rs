@@ -268,6 +268,7 @@ fn every_marked_point_lies_on_its_curve() {
     let mut checked = 0;
     for report in [
         "beech1900d-takeoff-climb-cruise",
+        "beech1900d-field",
         "tbm850-loiter-dash",
         "tbm850-isr-patrol",
     ] {

@@ -620,6 +620,7 @@ fn terminal_tables_are_narrow_and_in_the_units_asked_for() {
     for m in [
         "missions/tbm850-loiter-dash.toml",
         "missions/beech1900d-takeoff-climb-cruise.toml",
+        "missions/beech1900d-field.toml",
         "missions/tbm850-isr-patrol.toml",
     ] {
         let path = root().join(m);

@@ -341,6 +341,7 @@ fn bundled_verdicts_are_against_blades_that_fly() {
         "tbm850-loiter-dash",
         "tbm850-isr-patrol",
         "beech1900d-takeoff-climb-cruise",
+        "beech1900d-field",
     ] {
         let s =
             study::run(&file::load(&root().join(format!("missions/{m}.toml"))).unwrap()).unwrap();

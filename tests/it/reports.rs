@@ -108,6 +108,15 @@ fn beech_report_is_fresh() {
 }
 
 #[test]
+fn beech_field_report_is_fresh() {
+    let m = root().join("missions/beech1900d-field.toml");
+    assert_fresh(
+        &["mission", m.to_str().unwrap()],
+        "reports/beech1900d-field",
+    );
+}
+
+#[test]
 fn isr_patrol_report_is_fresh() {
     let m = root().join("missions/tbm850-isr-patrol.toml");
     assert_fresh(
