@@ -263,3 +263,81 @@ fn a_field_length_binds_the_best_fixed_blade_and_costs_it_fuel() {
         "no field, no verdict on it"
     );
 }
+
+/// The take-off's own blade, the maximum-thrust blade at the engine's power at
+/// `V_LOF/sqrt(2)` alone, is the run's optimum: the multi-point problem over the run (3, 4
+/// or 6 Gauss-Legendre speeds from 0 to lift-off, each at the engine's power, weighted by
+/// `w_i m/F_i^2`, the ground roll's first-order sensitivity to the thrust there, from the
+/// blade before, three rounds) does not shorten the run by more than 1e-4 (measured: it is
+/// 2e-5 longer on both bundled take-offs, the first-order weights' own error).
+#[test]
+fn the_own_blade_is_the_runs_multi_point_optimum() {
+    use proptrade::aero::strip::{Condition, PitchTarget, StripModel};
+    use proptrade::mission::flight::fly_at;
+    use proptrade::mission::takeoff::flown::fly;
+    use proptrade::mission::{file, study};
+    use proptrade::optimize::multipoint::{self, ConstrainedPoint, ProjectedNewton};
+    for m in [
+        "missions/tbm850-isr-patrol.toml",
+        "missions/beech1900d-field.toml",
+    ] {
+        let mission = file::load(&root().join(m)).unwrap();
+        let s = study::run(&mission).unwrap();
+        let d = &s.designs[0];
+        let own = d.takeoff.expect("the first segment is the take-off");
+        let cd0 = s.cd0.as_ref().unwrap().0;
+        let field = d
+            .segment
+            .takeoff_field(&mission.aircraft.unwrap(), cd0)
+            .unwrap();
+        let (p, dia) = (d.available_power.unwrap(), mission.propeller.diameter);
+        for n in [3, 4, 6] {
+            let (speeds, weights) =
+                proptrade::numerics::gauss_legendre(n, 0.0, field.liftoff_speed());
+            let models: Vec<StripModel> = speeds
+                .iter()
+                .map(|&v| {
+                    let c =
+                        Condition::from_speed(v, d.segment.rpm, d.segment.altitude, dia).unwrap();
+                    StripModel::new(&mission.propeller, &c, &mission.options).unwrap()
+                })
+                .collect();
+            let mut blade = d.design.blade.clone();
+            for _ in 0..3 {
+                let points: Vec<ConstrainedPoint> = models
+                    .iter()
+                    .zip(&weights)
+                    .zip(&speeds)
+                    .map(|((model, &w), &v)| {
+                        let target =
+                            PitchTarget::PowerCoefficient(p / model.condition.power_scale(dia));
+                        let force = fly_at(model, target, None, None, &blade).unwrap().thrust
+                            - field.ground_resistance(v);
+                        ConstrainedPoint {
+                            model,
+                            target,
+                            factor: w * field.mass() / (force * force),
+                            max_power: None,
+                        }
+                    })
+                    .collect();
+                let known = vec![None; points.len()];
+                blade = multipoint::best_fixed_twist_settled(
+                    &points,
+                    &blade,
+                    &known,
+                    &ProjectedNewton::default(),
+                )
+                .unwrap()
+                .blade;
+            }
+            let run = fly(d, &field, &blade, None).unwrap();
+            assert!(
+                run.distance() >= own.distance() * (1.0 - 1e-4),
+                "{m}, {n} speeds: the run's optimum {} m against the own blade's {} m",
+                run.distance(),
+                own.distance()
+            );
+        }
+    }
+}
