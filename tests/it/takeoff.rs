@@ -251,6 +251,28 @@ fn a_field_length_binds_the_best_fixed_blade_and_costs_it_fuel() {
         best_fixed_fuel(&free)
     );
 
+    // Every mechanism is held to the field too, and one it binds burns no less fuel.
+    let mechanisms = |json: &serde_json::Value| json["mechanisms"].as_array().unwrap().clone();
+    let mut held = 0;
+    for m in mechanisms(&bound) {
+        if m["kind"] != "twist-modes" && m["kind"] != "twist-limited" && m["kind"] != "camber-flap"
+        {
+            continue;
+        }
+        let status = m["field_length"].as_str().unwrap();
+        assert_ne!(status, "unmet", "{m}");
+        assert!(num(&m, "takeoff_distance_m") <= limit, "{m}");
+        if status == "binding" {
+            held += 1;
+            let free_row = mechanisms(&free)
+                .into_iter()
+                .find(|f| f["name"] == m["name"])
+                .unwrap();
+            assert!(num(&m, "fuel_kg") >= num(&free_row, "fuel_kg"), "{m}");
+        }
+    }
+    assert!(held > 0, "the field binds some mechanism");
+
     let loose = patrol_with_field(fixed * 1.1);
     assert_eq!(loose["verdict"]["field_length"]["status"], "inactive");
     assert!((best_fixed_fuel(&loose) / best_fixed_fuel(&free) - 1.0).abs() < 1e-12);

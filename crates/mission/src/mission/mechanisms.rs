@@ -13,7 +13,7 @@ use super::flight::{CrossValues, SegmentDesign, fly_near, lost_power};
 use super::fuel::{Flights, Flown, FlownBlade, FuelFlight};
 use super::mechanism_file::{MechanismKind, MechanismSpec};
 use super::payoff::{Candidate, Payback, Payoff, Totals};
-use super::verdict::{Verdict, design_points};
+use super::verdict::{FieldLengthOutcome, Verdict, design_points, meet_field_length};
 use super::{Mission, MissionObjective};
 use crate::aero::strip::Blade;
 use crate::optimize::multipoint::{
@@ -89,6 +89,10 @@ pub struct MechanismRow {
     pub net_saving: Option<f64>,
     /// Why the row cannot fly the mission with the file's `mass`, when it cannot.
     pub net_saving_failure: Option<String>,
+    /// How a mechanism meets the take-off's field length, when the mission sets one (the
+    /// best fixed blade's is the verdict's; the ideal variable twist's own run is the
+    /// `takeoff` table's).
+    pub field_length: Option<FieldLengthOutcome>,
 }
 
 /// The mechanism table's rows (the best fixed blade, each mechanism that could be designed
@@ -315,6 +319,7 @@ pub fn rows(
             break_even_mass: None,
             net_saving: None,
             net_saving_failure: None,
+            field_length: None,
         }
     };
     let fixed_blades = vec![fixed.blade.clone(); n];
@@ -331,7 +336,16 @@ pub fn rows(
     )];
     // Each mechanism designed at the design points, then (with a scoring) flown through
     // the mission as the headline's candidates are, with its break-even mass.
-    type Found = Result<(MechanismDesign, Vec<Option<CrossValues>>, Figures, Payback), String>;
+    type Found = Result<
+        (
+            MechanismDesign,
+            Vec<Option<CrossValues>>,
+            Figures,
+            Payback,
+            Option<FieldLengthOutcome>,
+        ),
+        String,
+    >;
     let found: Vec<Found> = specs
         .par_iter()
         .enumerate()
@@ -349,6 +363,33 @@ pub fn rows(
                 &ProjectedNewton::default(),
             )
             .map_err(|e| format!("mechanism '{}': {e}", spec.name))?;
+            // A field length holds the mechanism as it holds the best fixed blade.
+            let (design, field_length) = match verdict.field {
+                Some(fl) => {
+                    let k = fl.segment;
+                    let (outcome, met) = meet_field_length(
+                        &fl,
+                        &design_factors,
+                        design,
+                        |f| {
+                            best_mechanism_settled(
+                                &design_points(designs, f),
+                                fixed,
+                                &mechanism,
+                                warm.as_ref(),
+                                &ProjectedNewton::default(),
+                            )
+                            .map_err(|e| e.to_string())
+                        },
+                        |d: &MechanismDesign| {
+                            let drag = d.extra_drag.get(k).map(Vec::as_slice);
+                            fl.distance(designs, &d.blades[k], drag)
+                        },
+                    );
+                    (met, Some(outcome))
+                }
+                None => (design, None),
+            };
             let flown = at_design_points_of(designs, &design)
                 .map_err(|e| format!("mechanism '{}' cannot fly {e}", spec.name))?;
             let at_points = at_design_points(&flown)
@@ -384,13 +425,13 @@ pub fn rows(
                     (figures, payback)
                 }
             };
-            Ok((design, flown, figures, payback))
+            Ok((design, flown, figures, payback, field_length))
         })
         .collect();
     let mut failures = Vec::new();
     for (((spec, limit), found), slot) in specs.iter().zip(found).zip(warm.iter_mut()) {
         // A mechanism that cannot be designed or flown is its own row's failure.
-        let (design, flown, figures, payback) = match found {
+        let (design, flown, figures, payback, field_length) = match found {
             Ok(f) => f,
             Err(reason) => {
                 failures.push(MechanismFailure {
@@ -414,6 +455,7 @@ pub fn rows(
         );
         (r.break_even_mass, r.net_saving) = (payback.break_even, payback.net_saving);
         r.net_saving_failure = payback.net_saving_failure;
+        r.field_length = field_length;
         out.push(r);
         *slot = Some(design);
     }

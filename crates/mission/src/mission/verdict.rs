@@ -45,11 +45,13 @@ pub struct Verdict {
     /// How the best fixed blade meets a take-off's `max_takeoff_distance`, when the
     /// mission sets one.
     pub field_length: Option<FieldLengthOutcome>,
+    /// That field length, which the mechanisms are held to as well.
+    pub field: Option<FieldLength>,
 }
 
 /// The field length a take-off asks of the best fixed blade: the take-off segment, the
 /// aircraft on its field at the take-off weight, and the longest take-off distance [m].
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct FieldLength {
     pub segment: usize,
     pub field: super::takeoff::Field,
@@ -79,6 +81,20 @@ impl FieldLengthOutcome {
             | Self::Binding { distance, .. }
             | Self::Unmet { distance } => distance,
         }
+    }
+}
+
+impl FieldLength {
+    /// The take-off distance [m] of `blade` (with a flap's drag increment `extra_drag`) on
+    /// this field; infinite where it cannot take off.
+    pub fn distance(
+        &self,
+        designs: &[SegmentDesign],
+        blade: &crate::aero::strip::Blade,
+        extra_drag: Option<&[f64]>,
+    ) -> f64 {
+        super::takeoff::flown::fly(&designs[self.segment], &self.field, blade, extra_drag)
+            .map_or(f64::INFINITY, |r| r.distance())
     }
 }
 
@@ -404,9 +420,13 @@ pub fn verdict(
     let mut field_length = None;
     let optimised = match (flown.field_length, optimised) {
         (Some(fl), Ok(found)) => {
-            let (outcome, met) = meet_field_length(designs, &fl, &design_factors, found, |f| {
-                optimise(&bounded, f)
-            });
+            let (outcome, met) = meet_field_length(
+                &fl,
+                &design_factors,
+                found,
+                |f| optimise(&bounded, f),
+                |found: &Optimised| fl.distance(designs, &found.0.blade, None),
+            );
             field_length = Some(outcome);
             Ok(met)
         }
@@ -457,6 +477,7 @@ pub fn verdict(
         fallback,
         flight: fixed_flight,
         field_length,
+        field: flown.field_length,
     })
 }
 
@@ -468,26 +489,23 @@ type Optimised = (
     Option<FuelFlight>,
 );
 
-/// The best fixed blade that meets the field length `fl`, from the one without the bound,
-/// `unbounded`, and `optimise` (the best fixed blade for given design factors): like the
-/// engine's power bound, the bound's multiplier raises the take-off's factor by
-/// `r = t/(1 - t) F` (`F` the sum of the factors, `t` in [0, 1)) until the distance
-/// meets the limit, the root in `t` by Brent's method; the answer is the evaluated design
-/// nearest the root on the feasible side. Where even `t` = 0.999 (the take-off weighted a
-/// thousand times the rest of the mission) misses, the bound is unmet and the blade without
-/// it stands.
-fn meet_field_length(
-    designs: &[SegmentDesign],
+/// The design that meets the field length `fl` (the best fixed blade, or a mechanism),
+/// from the one without the bound, `unbounded`, `optimise` (the design for given design
+/// factors) and `distance` (a design's take-off distance [m]; infinite where it cannot
+/// take off): like the engine's power bound, the bound's multiplier raises the take-off's
+/// factor by `r = t/(1 - t) F` (`F` the sum of the factors, `t` in [0, 1)) until the
+/// distance meets the limit, the root in `t` by Brent's method; the answer is the evaluated
+/// design nearest the root on the feasible side. Where even `t` = 0.999 (the take-off
+/// weighted a thousand times the rest of the mission) misses, the bound is unmet and the
+/// design without it stands.
+pub fn meet_field_length<T>(
     fl: &FieldLength,
     factors: &[f64],
-    unbounded: Optimised,
-    optimise: impl Fn(&[f64]) -> Result<Optimised, String>,
-) -> (FieldLengthOutcome, Optimised) {
-    let distance = |blade: &crate::aero::strip::Blade| {
-        super::takeoff::flown::fly(&designs[fl.segment], &fl.field, blade, None)
-            .map_or(f64::INFINITY, |r| r.distance())
-    };
-    let free = distance(&unbounded.0.blade);
+    unbounded: T,
+    optimise: impl Fn(&[f64]) -> Result<T, String>,
+    distance: impl Fn(&T) -> f64,
+) -> (FieldLengthOutcome, T) {
+    let free = distance(&unbounded);
     if free <= fl.limit {
         return (FieldLengthOutcome::Inactive { distance: free }, unbounded);
     }
@@ -504,7 +522,7 @@ fn meet_field_length(
     let excess = |t: f64| -> f64 {
         match optimise(&with(t)) {
             Ok(found) => {
-                let d = distance(&found.0.blade);
+                let d = distance(&found);
                 evaluated.borrow_mut().push((t, d, found));
                 (d - aim) / fl.limit
             }

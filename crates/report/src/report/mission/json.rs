@@ -185,18 +185,13 @@ pub fn json_summary(study: &Study, rows: &Rows) -> JsonSummary {
             best_fixed_loss_j: v.best_fixed_loss,
             lost_energy_saving_percent: v.saving_percent,
             field_length: v.field_length.and_then(|o| {
-                use crate::mission::verdict::FieldLengthOutcome;
                 let limit = study
                     .designs
                     .iter()
                     .find_map(|d| d.segment.takeoff?.max_distance)?;
                 Some(JsonFieldLength {
                     max_takeoff_distance_m: limit,
-                    status: match o {
-                        FieldLengthOutcome::Inactive { .. } => "inactive",
-                        FieldLengthOutcome::Binding { .. } => "binding",
-                        FieldLengthOutcome::Unmet { .. } => "unmet",
-                    },
+                    status: super::mechanisms::field_length_status(o),
                     best_fixed_takeoff_distance_m: o.distance(),
                 })
             }),

@@ -34,6 +34,13 @@ pub struct JsonMechanism {
     pub net_fuel_saving_kg: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub net_shaft_energy_saving_j: Option<f64>,
+    /// How a mechanism meets the take-off's `max_takeoff_distance`: `inactive`, `binding`
+    /// or `unmet` (absent without one; the best fixed blade's is the verdict's).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub field_length: Option<&'static str>,
+    /// Its take-off distance [m] (or, unmet, the shortest found), with a field length.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub takeoff_distance_m: Option<f64>,
     pub segments: Vec<JsonMechanismSegment>,
 }
 
@@ -72,6 +79,8 @@ pub fn json(study: &Study) -> Vec<JsonMechanism> {
                 break_even_mass_kg: r.break_even_mass,
                 net_fuel_saving_kg: r.fuel.and(r.net_saving),
                 net_shaft_energy_saving_j: if r.fuel.is_none() { r.net_saving } else { None },
+                field_length: r.field_length.map(field_length_status),
+                takeoff_distance_m: r.field_length.map(|o| o.distance()),
                 segments: r
                     .segments
                     .iter()
@@ -339,6 +348,47 @@ pub fn settings_note(study: &Study) -> String {
     )
 }
 
+/// A field-length outcome's word (`inactive`, `binding`, `unmet`).
+pub fn field_length_status(o: crate::mission::verdict::FieldLengthOutcome) -> &'static str {
+    use crate::mission::verdict::FieldLengthOutcome;
+    match o {
+        FieldLengthOutcome::Inactive { .. } => "inactive",
+        FieldLengthOutcome::Binding { .. } => "binding",
+        FieldLengthOutcome::Unmet { .. } => "unmet",
+    }
+}
+
+/// Which mechanisms the take-off's field length holds, and which no design meets, when the
+/// mission sets one.
+fn field_length_note(study: &Study) -> String {
+    use crate::mission::verdict::FieldLengthOutcome;
+    let Some(rows) = rows(study) else {
+        return String::new();
+    };
+    let named = |f: fn(&FieldLengthOutcome) -> bool| {
+        rows.iter()
+            .filter(|r| r.field_length.as_ref().is_some_and(f))
+            .map(|r| r.name.as_str())
+            .collect::<Vec<_>>()
+    };
+    let held = named(|o| matches!(o, FieldLengthOutcome::Binding { .. }));
+    let unmet = named(|o| matches!(o, FieldLengthOutcome::Unmet { .. }));
+    let mut out = String::new();
+    if !held.is_empty() {
+        out.push_str(&format!(
+            "  held to the take-off's field length: {}\n",
+            held.join(", ")
+        ));
+    }
+    if !unmet.is_empty() {
+        out.push_str(&format!(
+            "  no design meets the take-off's field length (shown without it): {}\n",
+            unmet.join(", ")
+        ));
+    }
+    out
+}
+
 /// The section of the terminal (after the verdict).
 pub fn text(study: &Study, units: crate::units::UnitSystem) -> String {
     if let Some(e) = failure(study) {
@@ -348,10 +398,11 @@ pub fn text(study: &Study, units: crate::units::UnitSystem) -> String {
         return String::new();
     };
     format!(
-        "\nMechanisms, designed at the design points: {} (lost at design pts: the paper's lost energy there)\n{}{}\n{}  (every setting per segment: mechanism_segments.csv of --out, or --format json)\n",
+        "\nMechanisms, designed at the design points: {} (lost at design pts: the paper's lost energy there)\n{}{}\n{}{}  (every setting per segment: mechanism_segments.csv of --out, or --format json)\n",
         saving_of(study),
         t.render(),
         settings_note(study),
+        field_length_note(study),
         failures_text(study)
     ) + &authority_text(study)
 }
