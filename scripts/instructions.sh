@@ -8,7 +8,8 @@
 #                                      # isr-fixed, sweep, map, isr-displaced,
 #                                      # isr-fixed-displaced, map-displaced,
 #                                      # beech-parametric[-displaced],
-#                                      # beech-tables[-displaced], isr-sweep)
+#                                      # beech-tables[-displaced], isr-sweep,
+#                                      # isr-takeoff)
 # The ISR patrol and the map choose no wake: they are measured in both (the light
 # figures are the ones issue 19's targets were set on).
 set -euo pipefail
@@ -32,10 +33,15 @@ trap 'rm -rf "$out"' EXIT
 # same missions without them (issue 19's targets were set on those), and tbm-mechanism-K
 # the TBM mission with only its K-th mechanism (issue 20 asks that one cost no more than
 # the best fixed blade's optimisation), written beside them.
-trap 'rm -rf "$out" missions/.tbm850-*-fixed.toml missions/.tbm850-loiter-dash-mechanism-*.toml missions/.beech1900d-*.toml' EXIT
-for m in tbm850-loiter-dash tbm850-isr-patrol; do
-    sed '/^\[\[mechanism\]\]/,$d' "missions/$m.toml" > "missions/.$m-fixed.toml"
-done
+trap 'rm -rf "$out" missions/.tbm850-*-fixed.toml missions/.tbm850-isr-patrol-landed.toml missions/.tbm850-loiter-dash-mechanism-*.toml missions/.beech1900d-*.toml' EXIT
+# The ISR patrol is measured as it was before it took off (issue 41), so that its counts
+# compare across sessions (and the light wake can fly it); isr-takeoff is the bundled
+# patrol with its take-off run.
+awk '/^# Take-off from a sea-level field/ { skip = 1 }
+     skip && /^name = "climb"/ { skip = 0; print "[[segment]]" }
+     !skip' missions/tbm850-isr-patrol.toml > missions/.tbm850-isr-patrol-landed.toml
+sed '/^\[\[mechanism\]\]/,$d' missions/tbm850-loiter-dash.toml > missions/.tbm850-loiter-dash-fixed.toml
+sed '/^\[\[mechanism\]\]/,$d' missions/.tbm850-isr-patrol-landed.toml > missions/.tbm850-isr-patrol-fixed.toml
 for k in 1 2 3; do
     awk -v k="$k" '/^\[\[mechanism\]\]/ { n++ } n == 0 || n == k' \
         missions/tbm850-loiter-dash.toml > "missions/.tbm850-loiter-dash-mechanism-$k.toml"
@@ -52,9 +58,10 @@ declare -A commands=(
     [tbm-mechanism-1]="mission missions/.tbm850-loiter-dash-mechanism-1.toml --format json"
     [tbm-mechanism-2]="mission missions/.tbm850-loiter-dash-mechanism-2.toml --format json"
     [tbm-mechanism-3]="mission missions/.tbm850-loiter-dash-mechanism-3.toml --format json"
-    [isr]="mission missions/tbm850-isr-patrol.toml --wake light --format json"
+    [isr]="mission missions/.tbm850-isr-patrol-landed.toml --wake light --format json"
     [isr-fixed]="mission missions/.tbm850-isr-patrol-fixed.toml --wake light --format json"
-    [isr-displaced]="mission missions/tbm850-isr-patrol.toml --wake displaced --format json"
+    [isr-displaced]="mission missions/.tbm850-isr-patrol-landed.toml --wake displaced --format json"
+    [isr-takeoff]="mission missions/tbm850-isr-patrol.toml --format json"
     [isr-fixed-displaced]="mission missions/.tbm850-isr-patrol-fixed.toml --wake displaced --format json"
     [sweep]="sweep missions/tbm850-loiter-dash.toml --vary dash.speed=220kt..320kt:8 --vary loiter.duration=1h..6h:5 --threads 1 --format csv"
     [map]="map missions/props/beech1900d.toml -J 0.2..2.2:401 --pitch 26deg --rpm 1725 --wake light --format csv"
@@ -67,7 +74,7 @@ declare -A commands=(
 )
 order=(tbm tbm-fixed tbm-mechanism-1 tbm-mechanism-2 tbm-mechanism-3 isr isr-fixed sweep map
     isr-displaced isr-fixed-displaced map-displaced beech-parametric beech-tables
-    beech-parametric-displaced beech-tables-displaced isr-sweep)
+    beech-parametric-displaced beech-tables-displaced isr-sweep isr-takeoff)
 [ "$#" -gt 0 ] && order=("$@")
 
 # Inclusive instructions of one function in a callgrind profile (0 when it is not there).

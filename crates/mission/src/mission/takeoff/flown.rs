@@ -21,8 +21,9 @@ pub fn fly(
         .available_power
         .expect("a take-off has an engine (checked when loading)");
     let (rpm, altitude) = (design.segment.rpm, design.segment.altitude);
-    let mut guess = None;
-    let mut wake = None;
+    // Each speed's pitch and wake start from those of the nearest speed flown before.
+    let mut flown_at: Vec<(f64, f64, Option<crate::aero::strip::settle::WakeState>)> =
+        Vec::with_capacity(24);
     let flown = run(field, |v| -> Result<f64, CrossFailure> {
         let condition = Condition::from_speed(v, rpm, altitude, d)?;
         let mut model = StripModel::new(&at_design.propeller, &condition, &at_design.options)?;
@@ -30,9 +31,12 @@ pub fn fly(
             model = model.with_extra_drag(e);
         }
         let target = PitchTarget::PowerCoefficient(power / condition.power_scale(d));
-        let values = fly_at_near(&model, target, None, None, blade, guess, wake.as_ref())?;
-        guess = Some(values.shift);
-        wake = values.wake;
+        let near = flown_at
+            .iter()
+            .min_by(|a, b| (a.0 - v).abs().total_cmp(&(b.0 - v).abs()));
+        let (guess, wake) = (near.map(|n| n.1), near.and_then(|n| n.2.as_ref()));
+        let values = fly_at_near(&model, target, None, None, blade, guess, wake)?;
+        flown_at.push((v, values.shift, values.wake));
         Ok(values.thrust)
     })?;
     Ok(flown?)

@@ -11,9 +11,11 @@
 //!
 //! `S_G = m int_0^V_LOF V/F(V) dV`, `t_G = m int_0^V_LOF dV/F(V)`,
 //!
-//! taken by Gauss-Legendre quadrature in `V` (no node at either end) of 8, 16, 32 and 64
+//! taken by Gauss-Legendre quadrature in `V` (no node at either end) of 4, 8, 16, 32 and 64
 //! nodes until two successive rules agree to [`ROLL_TOLERANCE`] in both (the integrands
-//! are smooth where `F > 0`: a blade that stalls as it re-pitches may need the finer rules).
+//! are smooth where `F > 0`: on the bundled take-offs the 4- and 8-node rules agree to
+//! 1e-9, and the 8-node rule's roll is Simpson's over 41 speeds to 1e-6; a blade that
+//! stalls as it re-pitches may need the finer rules).
 //! With a constant thrust this is Raymer's closed form (Aircraft Design: A Conceptual
 //! Approach, §17.8, Eqs. 17.102-17.104), which the tests check it against.
 //!
@@ -301,11 +303,11 @@ pub fn run<E>(
         }
         Ok(Ok((s, t, e)))
     };
-    let mut coarse = match rule(8)? {
+    let mut coarse = match rule(4)? {
         Ok(r) => r,
         Err(f) => return Ok(Err(f)),
     };
-    let mut n = 16;
+    let mut n = 8;
     let (roll, ground_time, ground_energy) = loop {
         let fine = match rule(n)? {
             Ok(r) => r,
