@@ -26,6 +26,8 @@ pub enum Command {
     Analyze(AnalyzeArgs),
     /// Optimise the twist at one condition by the Euler-Lagrange equation.
     Optimize(OptimizeArgs),
+    /// Design the blade, chord and twist, at one condition from a design lift coefficient.
+    Design(DesignArgs),
     /// Print Goldstein's tip-loss factor G0 = K/K_Betz over the span.
     Goldstein(GoldsteinArgs),
     /// Print and plot the section polar the engine uses at one station and condition.
@@ -81,6 +83,28 @@ pub struct OptimizeArgs {
     pub write_blade: Option<PathBuf>,
     /// Let --write-blade replace an existing file.
     #[arg(long, requires = "write_blade")]
+    pub force: bool,
+}
+
+/// `design`: the blade's chord and twist at a condition from a design lift coefficient.
+#[derive(Debug, Args)]
+pub struct DesignArgs {
+    /// Propeller file (TOML): its blade count, diameter, hub and sections; its chord and
+    /// blade angles are ignored.
+    pub propeller: PathBuf,
+    #[command(flatten)]
+    pub request: api::DesignRequest,
+    /// Output: a readable table, JSON for other tools, or the station table as CSV.
+    #[arg(long, value_enum, default_value_t = Format::Table)]
+    pub format: Format,
+    /// Write the designed blade as a propeller file that `analyze` reads back.
+    #[arg(long, value_name = "OUT.toml")]
+    pub write_blade: Option<PathBuf>,
+    /// Write the chord and blade angle along the span as an SVG plot.
+    #[arg(long, value_name = "OUT.svg")]
+    pub plot: Option<PathBuf>,
+    /// Let --write-blade and --plot replace existing files.
+    #[arg(long)]
     pub force: bool,
 }
 

@@ -1,6 +1,8 @@
 //! One function per command: read the inputs, call the library, print.
 
-use super::args::{AnalyzeArgs, Format, MissionArgs, OptimizeArgs, StudyFormat, SweepArgs};
+use super::args::{
+    AnalyzeArgs, DesignArgs, Format, MissionArgs, OptimizeArgs, StudyFormat, SweepArgs,
+};
 use proptrade::Result;
 use proptrade::analysis::BladePerformance;
 use proptrade::api::{self, Source};
@@ -107,6 +109,46 @@ pub fn optimize(args: &OptimizeArgs) -> Result<String> {
         args.format,
         &optimum,
     )
+}
+
+/// `proptrade design`.
+pub fn design(args: &DesignArgs) -> Result<String> {
+    let propeller = Source::File(args.propeller.clone()).propeller()?;
+    for (path, flag) in [(&args.write_blade, "--write-blade"), (&args.plot, "--plot")] {
+        if let Some(path) = path {
+            api::check_new_file(path, args.force, flag)?;
+        }
+    }
+    let designed = api::design(&propeller, &args.request)?;
+    if let Some(path) = &args.write_blade {
+        api::write_new_file(path, &designed.blade.to_toml(), args.force, "--write-blade")?;
+    }
+    if let Some(path) = &args.plot {
+        let svg = report::design_plot(&designed.blade.name, &designed.stations)?;
+        api::write_new_file(path, &svg, args.force, "--plot")?;
+    }
+    if args.format != Format::Json {
+        warn(&designed.warnings);
+    }
+    Ok(match args.format {
+        Format::Json => to_json(&designed)?,
+        Format::Csv => report::design_csv(&designed.stations)?,
+        Format::Table => format!(
+            "{}\n  activity factor {} per blade, solidity {}, {} chord updates ({})\n\n{}",
+            report::summary_text(
+                &format!(
+                    "{} — designed blade ({}, {})",
+                    propeller.name, designed.mode, designed.design_cl
+                ),
+                &designed.performance
+            ),
+            table::format_number(designed.activity_factor),
+            table::format_number(designed.solidity),
+            designed.iterations,
+            designed.design_cl,
+            report::design_text(&designed.stations)
+        ),
+    })
 }
 
 /// `proptrade mission`.

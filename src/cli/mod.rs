@@ -13,6 +13,7 @@ pub fn run(cli: Cli) -> proptrade::Result<()> {
     let text = match cli.command {
         args::Command::Analyze(a) => commands::analyze(&a)?,
         args::Command::Optimize(a) => commands::optimize(&a)?,
+        args::Command::Design(a) => commands::design(&a)?,
         args::Command::Goldstein(a) => sections::goldstein(&a)?,
         args::Command::Polar(a) => sections::polar(&a)?,
         args::Command::Map(a) => map::map(&a)?,

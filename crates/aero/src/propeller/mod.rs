@@ -397,6 +397,30 @@ impl Propeller {
         })
     }
 
+    /// This propeller with the chord `chord_over_radius` at stations `stations` (increasing,
+    /// inside `[x_hub, 1]`) in place of its own: the span tables are re-sampled at the
+    /// union of the old and new stations, the chord interpolated between the new stations
+    /// and held at the nearest one beyond them (to the hub and the tip); blade angles, if
+    /// any, are dropped (a new chord needs its own).
+    pub fn with_chord(&self, stations: &[f64], chord_over_radius: &[f64]) -> Self {
+        let mut x: Vec<f64> = self.x.iter().chain(stations.iter()).copied().collect();
+        x.sort_by(f64::total_cmp);
+        x.dedup_by(|a, b| (*a - *b).abs() < 1e-14);
+        let sample = |table: &[f64]| x.iter().map(|&v| interpolate(&self.x, table, v)).collect();
+        Self {
+            chord_over_radius: x
+                .iter()
+                .map(|&v| interpolate(stations, chord_over_radius, v))
+                .collect(),
+            thickness_ratio: sample(&self.thickness_ratio),
+            cd_min: sample(&self.cd_min),
+            cl_min_drag: sample(&self.cl_min_drag),
+            beta: None,
+            x,
+            ..self.clone()
+        }
+    }
+
     /// This propeller with blade angles `beta` [rad] at stations `stations` merged into
     /// its span tables. The other tables are re-sampled at the union of the old and new
     /// stations, which reproduces them exactly (every old break point is kept).

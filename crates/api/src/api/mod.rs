@@ -8,6 +8,7 @@
 //! piece of code. Requests deserialize from JSON (the Python package's keyword arguments);
 //! a field that the command does not take is refused by name.
 
+mod design;
 mod files;
 mod map;
 mod paper;
@@ -17,6 +18,7 @@ mod sections;
 mod source;
 mod study;
 
+pub use design::{BladeDesign, DesignLift, DesignRequest, design};
 pub use files::{check_new_file, write_new_file};
 pub use map::{MapRequest, MapRun, map, map_with_progress};
 pub use paper::{PAPER_OUT, PaperRequest, PaperRun, merge, paper};

@@ -404,6 +404,42 @@ pub struct ObjectiveRequest {
     pub lock_multiplier: Option<f64>,
 }
 
+impl ObjectiveRequest {
+    /// The objective asked for at `model`'s condition, with the requirement behind it (a
+    /// power or thrust, or their coefficients; `None` for the unconstrained objectives);
+    /// at most one may be given (default: maximum efficiency).
+    pub fn resolve(&self, model: &StripModel) -> Result<(Objective, Option<Requirement>)> {
+        let o = self;
+        at_most_one(&[
+            ("--max-efficiency", o.max_efficiency),
+            ("--power", o.power.is_some()),
+            ("--power-coefficient", o.power_coefficient.is_some()),
+            ("--thrust", o.thrust.is_some()),
+            ("--thrust-coefficient", o.thrust_coefficient.is_some()),
+            ("--multiplier", o.multiplier.is_some()),
+            ("--lock-multiplier", o.lock_multiplier.is_some()),
+        ])?;
+        let required = PitchRequest {
+            pitch: None,
+            power_coefficient: o.power_coefficient,
+            thrust_coefficient: o.thrust_coefficient,
+            power: o.power.clone(),
+            thrust: o.thrust.clone(),
+        }
+        .requirement()?;
+        let objective = if let Some(r) = required {
+            r.objective(model)
+        } else if let Some(lambda) = o.multiplier {
+            Objective::Multiplier { lambda }
+        } else if let Some(lambda_lock) = o.lock_multiplier {
+            Objective::LockMultiplier { lambda_lock }
+        } else {
+            Objective::MaxEfficiency
+        };
+        Ok((objective, required))
+    }
+}
+
 /// `optimize`: the optimum twist at a condition.
 #[derive(Debug, Clone, Default, Deserialize)]
 #[cfg_attr(feature = "cli", derive(clap::Args))]
@@ -452,33 +488,7 @@ pub struct Optimum {
 pub fn optimize(propeller: &Propeller, request: &OptimizeRequest) -> Result<Optimum> {
     let cond = request.condition.condition(propeller)?;
     let model = StripModel::new(propeller, &cond, &request.model.options()?)?;
-    let o = &request.objective;
-    at_most_one(&[
-        ("--max-efficiency", o.max_efficiency),
-        ("--power", o.power.is_some()),
-        ("--power-coefficient", o.power_coefficient.is_some()),
-        ("--thrust", o.thrust.is_some()),
-        ("--thrust-coefficient", o.thrust_coefficient.is_some()),
-        ("--multiplier", o.multiplier.is_some()),
-        ("--lock-multiplier", o.lock_multiplier.is_some()),
-    ])?;
-    let required = PitchRequest {
-        pitch: None,
-        power_coefficient: o.power_coefficient,
-        thrust_coefficient: o.thrust_coefficient,
-        power: o.power.clone(),
-        thrust: o.thrust.clone(),
-    }
-    .requirement()?;
-    let objective = if let Some(r) = required {
-        r.objective(&model)
-    } else if let Some(lambda) = o.multiplier {
-        Objective::Multiplier { lambda }
-    } else if let Some(lambda_lock) = o.lock_multiplier {
-        Objective::LockMultiplier { lambda_lock }
-    } else {
-        Objective::MaxEfficiency
-    };
+    let (objective, required) = request.objective.resolve(&model)?;
     let base = model;
     let (model, design) =
         optimize::optimize_settled(&base, objective).map_err(|e| match required {

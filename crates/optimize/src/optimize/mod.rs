@@ -9,6 +9,7 @@
 //! at every station, `dCT/dlambda = lambda dCP/dlambda`. The outer equations are solved by
 //! safeguarded Newton with these exact derivatives inside a bracket in `lambda`.
 
+pub mod chord;
 pub mod euler_lagrange;
 mod lbfgs;
 pub mod multipoint;
@@ -117,6 +118,15 @@ pub enum OptimizeError {
     NoEfficiencyOptimum { ct: f64, cp: f64 },
     #[error("the design within the engine's power did not converge: {0}")]
     EngineBound(String),
+    #[error(
+        "the optimum loads station x = {x:.4} at Cl = {cl:.4}, not positively: no chord gives it a positive design lift there (raise the thrust or power, or lower the rpm)"
+    )]
+    ChordWithoutLift { x: f64, cl: f64 },
+    #[error(
+        "the chord did not settle in {iterations} updates: the optimum's lift is still {:.2e} from the design lift somewhere",
+        worst
+    )]
+    ChordNotSettled { iterations: usize, worst: f64 },
     #[error(transparent)]
     Strip(#[from] StripError),
 }
@@ -139,8 +149,11 @@ impl OptimizeError {
             | Self::NoThrust { .. }
             | Self::NotPropulsive { .. }
             | Self::EfficiencyBeyondFamily { .. }
-            | Self::NoCommonPitch => ErrorKind::Infeasible,
-            Self::NoEfficiencyOptimum { .. } | Self::EngineBound(_) => ErrorKind::NotConverged,
+            | Self::NoCommonPitch
+            | Self::ChordWithoutLift { .. } => ErrorKind::Infeasible,
+            Self::NoEfficiencyOptimum { .. }
+            | Self::EngineBound(_)
+            | Self::ChordNotSettled { .. } => ErrorKind::NotConverged,
             Self::Strip(e) => e.kind(),
         }
     }

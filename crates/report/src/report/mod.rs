@@ -1,6 +1,7 @@
 //! Everything that turns results into tables, text, files and plots. Only this layer knows
 //! about DataFrames and the file system.
 
+pub mod design;
 mod error;
 pub mod heatmap;
 pub mod map;
@@ -13,6 +14,7 @@ pub mod sweep;
 pub mod sweep_merge;
 pub mod table;
 
+pub use design::{design_csv, design_plot, design_text};
 pub use error::{ReportError, ReportResult};
 
 use crate::analysis::BladePerformance;

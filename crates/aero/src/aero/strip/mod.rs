@@ -338,6 +338,16 @@ impl StripModel {
         })
     }
 
+    /// This model with each station's drag `Cd = eps_i Cl` (`ratio[i]`) in place of its
+    /// section's polar: a chord design's fixed drag-lift ratio (`optimize::chord`).
+    pub fn with_drag_lift_ratio(&self, ratio: &[f64]) -> Self {
+        let mut model = self.clone();
+        for (s, e) in model.stations.iter_mut().zip(ratio) {
+            s.drag_lift_ratio = Some(*e);
+        }
+        model
+    }
+
     /// The same model with the drag coefficient `extra[i]` added at station `i` (a deflected
     /// camber flap's increment; `Station::extra_drag`).
     pub fn with_extra_drag(&self, extra: &[f64]) -> Self {

@@ -175,7 +175,11 @@ impl Station {
     /// engine uses them at this station (its Mach and Reynolds numbers).
     pub fn section_at_alpha(&self, alpha: f64) -> (f64, f64) {
         if let Some(t) = &self.table {
-            return (t.lift(alpha).0, t.drag_at_alpha(alpha) + self.extra_drag);
+            let cl = t.lift(alpha).0;
+            return match self.drag_lift_ratio {
+                Some(eps) => (cl, eps * cl + self.extra_drag),
+                None => (cl, t.drag_at_alpha(alpha) + self.extra_drag),
+            };
         }
         let cl = match &self.parametric {
             None => self.lift_slope * (alpha - self.zero_lift_angle),

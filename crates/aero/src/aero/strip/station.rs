@@ -50,6 +50,10 @@ pub struct Station {
     /// A drag coefficient added to the section's (a deflected camber flap's increment;
     /// 0 otherwise).
     pub extra_drag: f64,
+    /// A drag coefficient proportional to the lift, `Cd = eps Cl`, in place of the
+    /// section's polar (a chord design's fixed drag-lift ratio at its design lift,
+    /// `optimize::chord`); `None` otherwise.
+    pub drag_lift_ratio: Option<f64>,
     /// The displaced wake's velocity triangle (`aero::strip::wake`); `None` for the light
     /// model, whose induced angle is `b Cl` at the speed `V0`. With it,
     /// `induced_angle_per_lift` is its `b_w`.
@@ -119,7 +123,11 @@ impl Station {
     pub fn lift_and_drag_at_blade_angle(&self, beta: f64) -> (f64, f64, f64) {
         if let Some(t) = &self.table {
             let (cl, alpha) = self.table_lift(t, beta);
-            return (cl, t.drag_at_alpha(alpha) + self.extra_drag, alpha);
+            let cd = match self.drag_lift_ratio {
+                Some(eps) => eps * cl + self.extra_drag,
+                None => t.drag_at_alpha(alpha) + self.extra_drag,
+            };
+            return (cl, cd, alpha);
         }
         let cl = self.lift_at_blade_angle(beta);
         (cl, self.drag(cl).cd, self.alpha_at_lift(cl))
@@ -184,6 +192,20 @@ impl Station {
     /// The section's drag and its derivatives in `Cl`.
     #[inline]
     pub fn drag(&self, cl: f64) -> DragValue {
+        if let Some(eps) = self.drag_lift_ratio {
+            return DragValue {
+                cd: eps * cl + self.extra_drag,
+                slope: eps,
+                curvature: 0.0,
+            };
+        }
+        self.polar_drag(cl)
+    }
+
+    /// The section's own drag and its derivatives in `Cl` (its polar, with a flap's
+    /// increment), whatever drag-lift ratio the station is given.
+    #[inline]
+    pub fn polar_drag(&self, cl: f64) -> DragValue {
         let mut d = if self.parametric.is_none() && self.table.is_none() {
             self.polar.eval(cl)
         } else {

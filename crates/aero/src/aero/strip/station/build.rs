@@ -157,6 +157,7 @@ impl Station {
             advance_angle,
             advance_sin_cos,
             // A flap the propeller file sets (`[propeller.flap]`): its drag here.
+            drag_lift_ratio: None,
             extra_drag: propeller
                 .flap
                 .map_or(0.0, |f| crate::aero::flap::at_station(&f, x).1),
