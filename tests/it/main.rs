@@ -3,6 +3,7 @@
 
 mod analyze;
 mod bad_input;
+mod chord_design;
 mod common;
 mod convergence;
 mod displaced;
