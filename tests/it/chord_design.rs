@@ -85,7 +85,7 @@ fn cl_law(name: &str) -> fn(f64) -> f64 {
 
 /// proptrade's design at an XROTOR design's inputs: the light wake for XROTOR's rigid
 /// wake, the displaced wake for its free wake.
-fn design_like(e: &serde_json::Value) -> Result<ChordDesign, String> {
+pub fn design_like(e: &serde_json::Value) -> Result<ChordDesign, String> {
     let num = |k: &str| e[k].as_f64().unwrap();
     let inviscid = e["polar"] == "inviscid";
     let p = xrotor_propeller(e["B"].as_u64().unwrap(), num("D_m"), inviscid);
@@ -148,7 +148,7 @@ fn compared(e: &serde_json::Value, d: &ChordDesign, x_max: f64) -> Vec<(f64, f64
 
 /// The worst chord difference (relative), blade-angle difference [deg] and efficiency
 /// difference [points, against XROTOR's blade-element efficiency] of design `e`.
-fn differences(e: &serde_json::Value, d: &ChordDesign, x_max: f64) -> (f64, f64, f64) {
+pub fn differences(e: &serde_json::Value, d: &ChordDesign, x_max: f64) -> (f64, f64, f64) {
     let rows = compared(e, d, x_max);
     assert!(
         rows.len() >= 15,

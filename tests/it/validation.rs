@@ -299,6 +299,7 @@ fn generate() -> (String, Vec<(String, String)>, Vec<Measured>) {
         md.push('\n');
     }
     md.push_str(&takeoff_section());
+    md.push_str(&chord_design_section(&mut plots));
     (md, plots, measured)
 }
 
@@ -372,6 +373,105 @@ XROTOR 7.55's free wake at J 0.02-0.3 on the same blades (`data/xrotor/lowj_runs
         error_at(nine[0]),
         error_at(nine[nine.len() - 1])
     ));
+    md
+}
+
+/// The chord design's section (issue 43): `design` against XROTOR 7.55's DESI designs, by
+/// section, wake and blade count, and the chord and blade angle of two of them plotted.
+fn chord_design_section(plots: &mut Vec<(String, String)>) -> String {
+    use crate::chord_design::{design_like, differences, xrotor_designs};
+    let designs = xrotor_designs();
+    let mut md = String::from(
+        "\n## Chord design against XROTOR 7.55\n\n`proptrade design` (docs/model.md §6c) at the inputs of XROTOR's DESI designs at a prescribed lift coefficient (`data/xrotor/chord_designs.json`: the TBM 850 and Beech 1900D propellers, hub 0.2, at climb, cruise, dash and take-off, for a power or a thrust, CL 0.5, 0.7 or 0.8 to 0.4), proptrade's light wake against XROTOR's rigid wake and its displaced wake against XROTOR's free wake. Worst differences from x = 0.4 to 0.95 (chord relative; efficiency against XROTOR's blade-element efficiency, in points), and the designs proptrade refuses (a transonic tip its optimum unloads):\n\n| section | wake | B | designs | chord | blade angle [deg] | efficiency [points] | refused |\n|---|---|---|---|---|---|---|---|\n",
+    );
+    for polar in ["inviscid", "aero1"] {
+        for (wake, formulation) in [("light", "pot_rigid"), ("displaced", "pot_free")] {
+            for b in [2, 4] {
+                let (mut n, mut refused) = (0, 0);
+                let (mut chord, mut beta, mut eta) = (0.0f64, 0.0f64, 0.0f64);
+                for e in designs.iter().filter(|e| {
+                    e["polar"] == polar && e["formulation"] == formulation && e["B"] == b
+                }) {
+                    match design_like(e) {
+                        Ok(d) => {
+                            let (c, a, h) = differences(e, &d, 0.95);
+                            chord = chord.max(c);
+                            beta = beta.max(a);
+                            eta = if h.abs() > eta.abs() { h } else { eta };
+                            n += 1;
+                        }
+                        Err(_) => refused += 1,
+                    }
+                }
+                md.push_str(&format!(
+                    "| {} | {wake} | {b} | {n} | {:.1}% | {beta:.2} | {eta:+.2} | {refused} |\n",
+                    if polar == "aero1" {
+                        "aero set 1"
+                    } else {
+                        "inviscid"
+                    },
+                    100.0 * chord
+                ));
+            }
+        }
+    }
+    md.push_str("\nThe inviscid designs are the same minimum-induced-loss blade; B = 2 departs more because XROTOR carries the circulation to a finite hub (its B = 2 blades read 2-3% lower in CP inboard of x = 0.4 when proptrade analyses them): at the same power it loads the blade less inboard and more outboard. With aero set 1 proptrade's optimum weighs each station's drag, XROTOR's keeps the inviscid loading: proptrade's blade is wider at mid-span and narrower at the tip. Beyond x = 0.95 (not in the table) the tips part as the chord goes to zero.\n\n");
+    for id in [
+        "tbm850_climb_B4_cl0.5_pot_free_inviscid",
+        "tbm850_climb_B4_cl0.5_pot_free_aero1",
+    ] {
+        let e = designs.iter().find(|e| e["id"] == id).unwrap();
+        let d = design_like(e).unwrap();
+        let st = &e["stations"];
+        let xs: Vec<f64> = st["r_R"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        let last = d.model.stations.last().unwrap().x;
+        for (quantity, key, label) in [
+            ("chord", "c_R", "chord over tip radius c/R"),
+            ("beta", "beta_deg", "blade angle [deg]"),
+        ] {
+            let ours: Vec<(f64, f64)> = d
+                .model
+                .stations
+                .iter()
+                .map(|s| {
+                    let v = if quantity == "chord" {
+                        d.chord_at(s.x)
+                    } else {
+                        d.propeller.blade_angle(s.x).unwrap().to_degrees()
+                    };
+                    (s.x, v)
+                })
+                .collect();
+            let theirs: Vec<(f64, f64)> = xs
+                .iter()
+                .enumerate()
+                .filter(|(_, x)| **x <= last)
+                .map(|(i, &x)| (x, st[key][i].as_f64().unwrap()))
+                .collect();
+            let series = [
+                Series {
+                    name: "proptrade (displaced wake)".into(),
+                    points: ours,
+                },
+                Series {
+                    name: "XROTOR 7.55 (free wake)".into(),
+                    points: theirs,
+                },
+            ];
+            let title = format!("{id}: {quantity}");
+            let svg =
+                line_chart_marked(&title, "x = r/R", label, &series, &[], Legend::Above).unwrap();
+            let file = format!("design_{id}_{quantity}.svg");
+            md.push_str(&format!("![{title}](validation/{file})\n"));
+            plots.push((file, svg));
+        }
+        md.push('\n');
+    }
     md
 }
 
