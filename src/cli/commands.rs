@@ -134,7 +134,7 @@ pub fn design(args: &DesignArgs) -> Result<String> {
         Format::Json => to_json(&designed)?,
         Format::Csv => report::design_csv(&designed.stations)?,
         Format::Table => format!(
-            "{}\n  activity factor {} per blade, solidity {}, {} chord updates ({})\n\n{}",
+            "{}  design      {}, {} chord updates\n\n{}",
             report::summary_text(
                 &format!(
                     "{} — designed blade ({}, {})",
@@ -142,10 +142,8 @@ pub fn design(args: &DesignArgs) -> Result<String> {
                 ),
                 &designed.performance
             ),
-            table::format_number(designed.activity_factor),
-            table::format_number(designed.solidity),
-            designed.iterations,
             designed.design_cl,
+            designed.iterations,
             report::design_text(&designed.stations)
         ),
     })

@@ -354,3 +354,36 @@ fn the_design_command_writes_a_blade_that_analyze_reads_back() {
         assert!(stderr.contains("--design-cl"), "{bad}: {stderr}");
     }
 }
+
+/// The activity factor and solidity `analyze` reports, against their closed forms for the
+/// bundled Beech blade's constant 9 in chord on 110 in, hub 0.2, 4 blades:
+/// `AF = (10^5/16) (c/D) (1 - x_h^4)/4` and `sigma = (B/pi) (c/R) (1 - x_h)` (the stations'
+/// Gauss-Legendre rule integrates both exactly).
+#[test]
+fn activity_factor_and_solidity_are_their_closed_forms() {
+    let prop = crate::common::beech_path();
+    let json = crate::common::run_json(&[
+        "analyze",
+        prop.to_str().unwrap(),
+        "-J",
+        "0.7173",
+        "--rpm",
+        "1725",
+        "--pitch",
+        "26 deg",
+        "--format",
+        "json",
+    ]);
+    let c_over_d = 9.0 / 110.0;
+    let af = 1e5 / 16.0 * c_over_d * (1.0 - 0.2f64.powi(4)) / 4.0;
+    let sigma = 4.0 / std::f64::consts::PI * 2.0 * c_over_d * 0.8;
+    let (got_af, got_sigma) = (
+        crate::common::num(&json, "activity_factor"),
+        crate::common::num(&json, "solidity"),
+    );
+    assert!((got_af / af - 1.0).abs() < 1e-12, "{got_af} against {af}");
+    assert!(
+        (got_sigma / sigma - 1.0).abs() < 1e-12,
+        "{got_sigma} against {sigma}"
+    );
+}

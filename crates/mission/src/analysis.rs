@@ -62,6 +62,10 @@ pub struct BladePerformance {
     pub power_w: f64,
     pub power_hp: f64,
     pub beta75_deg: f64,
+    /// Activity factor per blade, `(10^5/16) int (c/D) x^3 dx` (`docs/model.md` §6c).
+    pub activity_factor: f64,
+    /// Solidity of the disc, `(B/pi) int (c/R) dx`.
+    pub solidity: f64,
     pub tip_loss: TipLoss,
     pub compressibility: Compressibility,
     /// `light` or `displaced` (`docs/model.md` §4d).
@@ -121,6 +125,8 @@ impl BladePerformance {
             power_w,
             power_hp: power_w / HORSEPOWER,
             beta75_deg: blade.beta_75.to_degrees(),
+            activity_factor: crate::optimize::chord::activity_factor(model),
+            solidity: crate::optimize::chord::solidity(model),
             tip_loss: model.options.tip_loss,
             compressibility: model.options.compressibility,
             wake: model.options.wake,

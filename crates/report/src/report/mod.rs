@@ -135,6 +135,11 @@ pub fn summary_text(title: &str, op: &BladePerformance) -> String {
             n(op.power_hp),
             n(op.beta75_deg)
         ),
+        format!(
+            "  blade       activity factor {} per blade, solidity {}",
+            n(op.activity_factor),
+            n(op.solidity)
+        ),
     ];
     let lines: Vec<String> = lines.into_iter().filter(|l| !l.is_empty()).collect();
     lines.join("\n") + "\n"

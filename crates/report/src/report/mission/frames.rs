@@ -31,6 +31,8 @@ fn designs_frame(rows: &[DesignRow]) -> ReportResult<DataFrame> {
         f("efficiency", &|r| r.efficiency),
         f("beta75_deg", &|r| r.beta75_deg),
         f("total_twist_deg", &|r| r.total_twist_deg),
+        f("activity_factor", &|r| r.activity_factor),
+        f("solidity", &|r| r.solidity),
         f("thrust_n", &|r| r.thrust_n),
         f("thrust_lbf", &|r| r.thrust_lbf),
         f("power_kw", &|r| r.power_kw),

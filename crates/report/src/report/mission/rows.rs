@@ -53,6 +53,10 @@ pub struct DesignRow {
     pub multiplier: f64,
     pub beta75_deg: f64,
     pub total_twist_deg: f64,
+    /// The blade's activity factor per blade and the disc's solidity (the file's chord:
+    /// the same for every design of a study).
+    pub activity_factor: f64,
+    pub solidity: f64,
     pub thrust_n: f64,
     #[serde(skip)]
     pub thrust_lbf: f64,
@@ -119,6 +123,8 @@ impl DesignRow {
             multiplier: d.design.multiplier,
             beta75_deg: d.design.blade.beta_75.to_degrees(),
             total_twist_deg: d.design.blade.total_twist().to_degrees(),
+            activity_factor: crate::optimize::chord::activity_factor(&d.model),
+            solidity: crate::optimize::chord::solidity(&d.model),
             thrust_n: thrust,
             thrust_lbf: thrust / POUND_FORCE,
             power_hp: power / HORSEPOWER,
