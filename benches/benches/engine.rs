@@ -127,5 +127,37 @@ fn tables_and_static(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, engine, displaced, tables_and_static);
+/// `design` (issue 43): the Beech blade's chord and twist with its parametric section at
+/// its climb condition and power, design lift 0.8 at the hub to 0.4 at the tip, in the
+/// displaced wake (the chord updates, each an optimum settled at its wake).
+fn chord_design(c: &mut Criterion) {
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../missions/props/beech1900d-parametric.toml");
+    let propeller = Propeller::load(&path).unwrap();
+    let condition = Condition::new(1.2603, 1580.0, 2286.0).unwrap();
+    let options = ModelOptions {
+        wake: proptrade::aero::strip::Wake::Displaced,
+        ..ModelOptions::default()
+    };
+    let objective = Objective::MaxThrust {
+        power_coefficient: 0.2435,
+    };
+    let mut group = c.benchmark_group("design");
+    group.sample_size(20);
+    group.bench_function("chord_40_stations_displaced_wake", |b| {
+        b.iter(|| {
+            proptrade::optimize::chord::design_chord(
+                black_box(&propeller),
+                &condition,
+                &options,
+                |_| objective,
+                |x| 0.8 - 0.5 * (x - 0.2),
+            )
+            .unwrap()
+        })
+    });
+    group.finish();
+}
+
+criterion_group!(benches, engine, displaced, tables_and_static, chord_design);
 criterion_main!(benches);

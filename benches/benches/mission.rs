@@ -3,7 +3,8 @@
 //! study's best fixed blade and each of its mechanisms designed on their own (one thread,
 //! the multi-point optimisations alone, as the study calls them), the ISR
 //! patrol in fuel on one thread (every blade flown through its steps; light-loading wake,
-//! and without mechanisms also displaced), and sweep throughput with 1 and 2 threads.
+//! and without mechanisms also displaced; without its take-off run, and in the displaced
+//! wake with it), and sweep throughput with 1 and 2 threads.
 //! Run: `cargo bench -p proptrade-bench --bench mission`.
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
@@ -33,10 +34,17 @@ fn mission(c: &mut Criterion) {
     // The ISR patrol chooses no wake, so it flies the default (displaced) one; issue 19's
     // targets were set on the paper's light-loading wake, measured here, with the
     // displaced wake's cost beside it.
-    let isr_displaced = file::load(
+    // Measured without its take-off run (issue 41), as before it had one, so that the
+    // figures compare across sessions (and the light wake, which cannot fly from rest,
+    // flies it); `..._with_takeoff` is the bundled patrol.
+    let isr_with_takeoff = file::load(
         &Path::new(env!("CARGO_MANIFEST_DIR")).join("../missions/tbm850-isr-patrol.toml"),
     )
     .unwrap();
+    let mut isr_displaced = isr_with_takeoff.clone();
+    isr_displaced
+        .segments
+        .retain(|s| s.kind != proptrade::mission::SegmentKind::Takeoff);
     let mut isr = isr_displaced.clone();
     isr.options.wake = Wake::Light;
     let one = rayon::ThreadPoolBuilder::new()
@@ -65,6 +73,9 @@ fn mission(c: &mut Criterion) {
     });
     displaced.bench_function("mission_study_isr_fuel_1_thread", |b| {
         b.iter(|| one.install(|| study::run(black_box(&isr_displaced)).unwrap()))
+    });
+    displaced.bench_function("mission_study_isr_fuel_1_thread_with_takeoff", |b| {
+        b.iter(|| one.install(|| study::run(black_box(&isr_with_takeoff)).unwrap()))
     });
     displaced.finish();
 
