@@ -31,6 +31,10 @@ fn xrotor_propeller(blades: u64, d: f64, inviscid: bool) -> Propeller {
     } else {
         ParametricSection::default()
     };
+    let s = ParametricSection {
+        zero_lift_angle: (-2.0f64).to_radians(),
+        ..s
+    };
     let text = format!(
         r#"
 [propeller]
@@ -42,32 +46,8 @@ x = [0.2, 1.0]
 chord_over_radius = 0.1
 thickness_ratio = 0.1
 cd_min = 0.01
-[propeller.polar]
-kind = "parametric"
-zero_lift_angle = "-2 deg"
-lift_slope = {:?}
-lift_slope_stall = {:?}
-stall_width = {:?}
-cl_max = {:?}
-cl_min = {:?}
-cd_min = {:?}
-cl_at_min_drag = {:?}
-drag_curvature = {:?}
-mach_crit = {:?}
-reynolds_ref = {:?}
-reynolds_exponent = {:?}
-"#,
-        s.lift_slope,
-        s.lift_slope_stall,
-        s.stall_width,
-        s.cl_max,
-        s.cl_min,
-        s.cd_min,
-        s.cl_at_min_drag,
-        s.drag_curvature,
-        s.mach_crit,
-        s.reynolds_ref,
-        s.reynolds_exponent
+{}"#,
+        s.to_toml()
     );
     let table: toml::Table = text.parse().unwrap();
     Propeller::from_toml(&table["propeller"], "propeller", "xrotor").unwrap()

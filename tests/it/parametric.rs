@@ -106,7 +106,10 @@ pub(crate) fn xrotor_blade(
         .map(|b| format!("\"{:?} deg\"", b + offset_deg))
         .collect::<Vec<_>>()
         .join(", ");
-    let s = aero_set(aero);
+    let s = ParametricSection {
+        zero_lift_angle: (-2.0f64).to_radians(),
+        ..aero_set(aero)
+    };
     let text = format!(
         r#"
 [propeller]
@@ -119,34 +122,10 @@ chord_over_radius = [{}]
 thickness_ratio = 0.1
 cd_min = 0.01
 beta = [{angles}]
-[propeller.polar]
-kind = "parametric"
-zero_lift_angle = "-2 deg"
-lift_slope = {:?}
-lift_slope_stall = {:?}
-stall_width = {:?}
-cl_max = {:?}
-cl_min = {:?}
-cd_min = {:?}
-cl_at_min_drag = {:?}
-drag_curvature = {:?}
-mach_crit = {:?}
-reynolds_ref = {:?}
-reynolds_exponent = {:?}
-"#,
+{}"#,
         list(&x),
         list(&c),
-        s.lift_slope,
-        s.lift_slope_stall,
-        s.stall_width,
-        s.cl_max,
-        s.cl_min,
-        s.cd_min,
-        s.cl_at_min_drag,
-        s.drag_curvature,
-        s.mach_crit,
-        s.reynolds_ref,
-        s.reynolds_exponent
+        s.to_toml()
     );
     let table: toml::Table = text.parse().unwrap();
     proptrade::propeller::Propeller::from_toml(&table["propeller"], "propeller", "xrotor")

@@ -479,24 +479,15 @@ fn chord_design_section(plots: &mut Vec<(String, String)>) -> String {
 /// constant thrust and against Simpson's rule over the public analysis, and the bundled
 /// patrol's candidates.
 fn takeoff_section() -> String {
-    use proptrade::mission::takeoff::{Field, TakeoffSpec, run};
-    use proptrade::units::{FOOT, POUND_FORCE, STANDARD_GRAVITY};
-    let field = Field {
-        weight: 7394.0 * POUND_FORCE,
-        density: 1.225,
-        wing_area: 193.75 * FOOT * FOOT,
-        cd0: 0.0129,
-        induced_factor: 1.0 / (std::f64::consts::PI * 0.8 * 8.216),
-        spec: TakeoffSpec {
-            friction: 0.03,
-            cl_ground: 0.4,
-            delta_cd: 0.02,
-            cl_max: 1.7,
-            liftoff_factor: 1.1,
-            screen_height: 50.0 * FOOT,
-            max_distance: None,
-        },
-    };
+    use proptrade::mission::takeoff::run;
+    use proptrade::units::STANDARD_GRAVITY;
+    // The bundled patrol's aircraft on its field.
+    let patrol =
+        proptrade::mission::file::load(&root().join("missions/tbm850-isr-patrol.toml")).unwrap();
+    let aircraft = patrol.aircraft.unwrap();
+    let field = patrol.segments[0]
+        .takeoff_field(&aircraft, aircraft.cd0.unwrap())
+        .expect("the patrol takes off");
     let mut md = String::from(
         "\n## The take-off run\n\nNo measured take-off is on the shelf: these check the integration (docs/model.md §8f), not the static thrust it is fed. The ground roll `S_G = m int V/F dV` against Raymer's closed form for a constant thrust (Aircraft Design, §17.8, Eqs. 17.102-17.104), on the ISR patrol's aircraft and field:\n\n| thrust [N] | proptrade [m] | Raymer [m] | difference | thrust evaluations |\n|---|---|---|---|---|\n",
     );

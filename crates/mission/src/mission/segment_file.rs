@@ -21,34 +21,33 @@ pub(super) fn segment(
         _ => index.to_string(),
     };
     let r = TableReader::new(t, &format!("segment[{label}]"));
-    r.only(&[
-        "name",
-        "kind",
-        "speed",
-        "advance_ratio",
-        "rpm",
-        "altitude",
-        "power",
-        "power_coefficient",
-        "thrust",
-        "thrust_coefficient",
-        "level_flight",
-        "duration",
-        "distance",
-        "climb_rate",
-        "climb_gradient",
-        "evaluate",
-        "weighting",
-        "weight",
-        "steps",
-        "friction",
-        "cl_ground",
-        "delta_cd",
-        "cl_max",
-        "liftoff_factor",
-        "screen_height",
-        "max_takeoff_distance",
-    ])?;
+    r.only(
+        &[
+            "name",
+            "kind",
+            "speed",
+            "advance_ratio",
+            "rpm",
+            "altitude",
+            "power",
+            "power_coefficient",
+            "thrust",
+            "thrust_coefficient",
+            "level_flight",
+            "duration",
+            "distance",
+            "climb_rate",
+            "climb_gradient",
+            "evaluate",
+            "weighting",
+            "weight",
+            "steps",
+        ]
+        .iter()
+        .chain(&TAKEOFF_KEYS)
+        .copied()
+        .collect::<Vec<_>>(),
+    )?;
     let name = r.string("name")?.ok_or_else(|| r.missing("name"))?;
     const MAX_NAME_BYTES: usize = 64;
     if name.trim().is_empty() || super::is_reserved_name(&name) {
