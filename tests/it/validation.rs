@@ -480,7 +480,6 @@ fn chord_design_section(plots: &mut Vec<(String, String)>) -> String {
 /// patrol's candidates.
 fn takeoff_section() -> String {
     use proptrade::mission::takeoff::run;
-    use proptrade::units::STANDARD_GRAVITY;
     // The bundled patrol's aircraft on its field.
     let patrol =
         proptrade::mission::file::load(&root().join("missions/tbm850-isr-patrol.toml")).unwrap();
@@ -493,14 +492,7 @@ fn takeoff_section() -> String {
     );
     for t in [6000.0, 9000.0, 14000.0] {
         let r = run(&field, |_| Ok::<f64, ()>(t)).unwrap().unwrap();
-        let s = &field.spec;
-        let k_t = t / field.weight - s.friction;
-        let k_a = field.density / (2.0 * field.weight / field.wing_area)
-            * (s.friction * s.cl_ground
-                - (field.cd0 + s.delta_cd)
-                - field.induced_factor * s.cl_ground * s.cl_ground);
-        let v = field.liftoff_speed();
-        let exact = ((k_t + k_a * v * v) / k_t).ln() / (2.0 * STANDARD_GRAVITY * k_a);
+        let exact = field.constant_thrust_roll(t);
         md.push_str(&format!(
             "| {t:.0} | {:.3} | {exact:.3} | {:.1e} | {} |\n",
             r.ground_roll,

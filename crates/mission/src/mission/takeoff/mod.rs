@@ -182,6 +182,21 @@ impl Field {
         self.qs(v) * cd + s.friction * (self.weight - self.qs(v) * s.cl_ground)
     }
 
+    /// The ground roll [m] at a constant thrust `thrust` [N], in Raymer's closed form
+    /// (Aircraft Design, §17.8, Eqs. 17.102-17.104): `S_G = ln((K_T + K_A V_LOF^2)/K_T)/
+    /// (2 g K_A)`, `K_T = T/W - mu`, `K_A = rho/(2 W/S) (mu CL_g - CD0 - delta_cd - k CL_g^2)`:
+    /// the reference that [`run`]'s quadrature is checked against (`docs/validation.md`).
+    pub fn constant_thrust_roll(&self, thrust: f64) -> f64 {
+        let s = &self.spec;
+        let k_t = thrust / self.weight - s.friction;
+        let k_a = self.density / (2.0 * self.weight / self.wing_area)
+            * (s.friction * s.cl_ground
+                - (self.cd0 + s.delta_cd)
+                - self.induced_factor * s.cl_ground * s.cl_ground);
+        let v = self.liftoff_speed();
+        ((k_t + k_a * v * v) / k_t).ln() / (2.0 * STANDARD_GRAVITY * k_a)
+    }
+
     /// Drag in the air at `v` in 1 g flight [N]: `CL = W/(q S)`, `CD0 + delta_cd + k CL^2`.
     pub fn air_drag(&self, v: f64) -> f64 {
         let cl = self.weight / self.qs(v);
@@ -414,26 +429,12 @@ mod tests {
         }
     }
 
-    /// Raymer's closed form (Eqs. 17.102-17.104) for a constant thrust `t`:
-    /// `S_G = ln((K_T + K_A V^2)/K_T)/(2 g K_A)`, `K_T = T/W - mu`,
-    /// `K_A = rho/(2 W/S) (mu CL - CD0 - k CL^2)`.
-    fn raymer_roll(f: &Field, t: f64) -> f64 {
-        let s = &f.spec;
-        let k_t = t / f.weight - s.friction;
-        let k_a = f.density / (2.0 * f.weight / f.wing_area)
-            * (s.friction * s.cl_ground
-                - (f.cd0 + s.delta_cd)
-                - f.induced_factor * s.cl_ground * s.cl_ground);
-        let v = f.liftoff_speed();
-        ((k_t + k_a * v * v) / k_t).ln() / (2.0 * STANDARD_GRAVITY * k_a)
-    }
-
     #[test]
     fn a_constant_thrust_rolls_raymers_closed_form() {
         let f = field();
         for t in [6000.0, 9000.0, 14000.0] {
             let r = run(&f, |_| Ok::<f64, ()>(t)).unwrap().unwrap();
-            let exact = raymer_roll(&f, t);
+            let exact = f.constant_thrust_roll(t);
             // Gauss-Legendre of a smooth integrand: within 0.1% (the bound), far
             // tighter in fact.
             assert!(
