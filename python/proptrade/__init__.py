@@ -43,8 +43,10 @@ __all__ = [
     "Result",
     "Analysis",
     "Optimum",
+    "Design",
     "analyze",
     "optimize",
+    "design",
     "map",
     "polar",
     "goldstein",
@@ -148,6 +150,33 @@ class Optimum(Analysis):
         return _write_new(path, self.blade_toml, force)
 
 
+class Design(Result):
+    """A designed blade (chord and twist) at one condition: CT, CP, efficiency, activity
+    factor and solidity (``data``), the stations (``stations``: x, chord over the tip
+    radius, blade angle, Cl), the blade as a propeller (``propeller``; ``write(path)``
+    writes its file, which ``analyze`` reads back) and the plot of its chord and blade
+    angle (``svg``; ``write_plot(path)``)."""
+
+    def __init__(self, data: Dict[str, Any], table: pl.DataFrame, blade_toml: str, svg: str):
+        super().__init__(data, table)
+        self.blade_toml = blade_toml
+        self.svg = svg
+        self.propeller = Propeller.from_toml_text(blade_toml)
+
+    @property
+    def stations(self) -> pl.DataFrame:
+        return self.table
+
+    def write(self, path: PathLike, force: bool = False) -> Path:
+        """Writes the designed blade as a propeller file, the one that
+        ``design --write-blade`` writes."""
+        return _write_new(path, self.blade_toml, force)
+
+    def write_plot(self, path: PathLike, force: bool = False) -> Path:
+        """Writes the plot of chord and blade angle, the one that ``design --plot`` writes."""
+        return _write_new(path, self.svg, force)
+
+
 def _write_new(path: PathLike, text: str, force: bool) -> Path:
     """Writes ``text`` to ``path`` whole or not at all; refuses to replace a file unless
     ``force``."""
@@ -214,6 +243,10 @@ class Propeller:
     def optimize(self, **kwargs: Any) -> Optimum:
         """See :func:`optimize`."""
         return optimize(self, **kwargs)
+
+    def design(self, **kwargs: Any) -> "Design":
+        """See :func:`design`."""
+        return design(self, **kwargs)
 
     def map(self, **kwargs: Any) -> Result:
         """See :func:`map`."""
@@ -323,6 +356,64 @@ def optimize(
     if write_blade is not None:
         optimum.write(write_blade, force=force)
     return optimum
+
+
+def design(
+    propeller: Union["Propeller", PathLike],
+    *,
+    rpm: float,
+    design_cl: str,
+    advance_ratio: Optional[float] = None,
+    speed: Optional[Quantity] = None,
+    altitude: Optional[Quantity] = None,
+    max_efficiency: bool = False,
+    power: Optional[Quantity] = None,
+    power_coefficient: Optional[float] = None,
+    thrust: Optional[Quantity] = None,
+    thrust_coefficient: Optional[float] = None,
+    multiplier: Optional[float] = None,
+    lock_multiplier: Optional[float] = None,
+    tip_loss: Optional[str] = None,
+    compressibility: Optional[str] = None,
+    stations: Optional[int] = None,
+    wake: Optional[str] = None,
+    write_blade: Optional[PathLike] = None,
+    plot: Optional[PathLike] = None,
+    force: bool = False,
+) -> Design:
+    """The blade itself, chord and twist, at one condition and requirement, as
+    ``proptrade design``: the Euler-Lagrange optimum (the objectives of :func:`optimize`)
+    with every station at the design lift coefficient ``design_cl`` (``"0.5"``, or
+    ``"0.8,0.4"`` linear from the hub to the tip); the propeller gives the blade count,
+    diameter, hub and sections. ``write_blade`` and ``plot``: also write the blade's file
+    and the plot there (``force``: replacing files; checked before the design)."""
+    for path in (write_blade, plot):
+        if path is not None:
+            _native.check_new_file(os.fspath(path), force)
+    request = _kwargs(
+        rpm=rpm,
+        design_cl=design_cl,
+        advance_ratio=advance_ratio,
+        speed=speed,
+        altitude=altitude,
+        max_efficiency=max_efficiency or None,
+        power=power,
+        power_coefficient=power_coefficient,
+        thrust=thrust,
+        thrust_coefficient=thrust_coefficient,
+        multiplier=multiplier,
+        lock_multiplier=lock_multiplier,
+        **_model(tip_loss, compressibility, stations, wake),
+    )
+    data, table, blade, svg = _native.design(
+        _source_of(propeller, "propeller", Propeller), request
+    )
+    designed = Design(json.loads(data), _frame(table), blade, svg)
+    if write_blade is not None:
+        designed.write(write_blade, force=force)
+    if plot is not None:
+        designed.write_plot(plot, force=force)
+    return designed
 
 
 def map(

@@ -27,8 +27,10 @@ __all__ = [
     "Result",
     "Analysis",
     "Optimum",
+    "Design",
     "analyze",
     "optimize",
+    "design",
     "map",
     "polar",
     "goldstein",
@@ -76,6 +78,18 @@ class Optimum(Analysis):
     def __init__(self, data: Dict[str, Any], table: pl.DataFrame, blade_toml: str) -> None: ...
     def write(self, path: PathLike, force: bool = ...) -> Path: ...
 
+class Design(Result):
+    blade_toml: str
+    svg: str
+    propeller: Propeller
+    def __init__(
+        self, data: Dict[str, Any], table: pl.DataFrame, blade_toml: str, svg: str
+    ) -> None: ...
+    @property
+    def stations(self) -> pl.DataFrame: ...
+    def write(self, path: PathLike, force: bool = ...) -> Path: ...
+    def write_plot(self, path: PathLike, force: bool = ...) -> Path: ...
+
 class Propeller:
     # Built by from_toml / from_dict (the source is the native module's).
     def __init__(self, source: Tuple[str, str, str, str]) -> None: ...
@@ -97,6 +111,7 @@ class Propeller:
     def write(self, path: PathLike, force: bool = ...) -> Path: ...
     def analyze(self, **kwargs: Any) -> Analysis: ...
     def optimize(self, **kwargs: Any) -> Optimum: ...
+    def design(self, **kwargs: Any) -> Design: ...
     def map(self, **kwargs: Any) -> Result: ...
     def polar(self, **kwargs: Any) -> Result: ...
 
@@ -138,6 +153,29 @@ def optimize(
     write_blade: Optional[PathLike] = ...,
     force: bool = ...,
 ) -> Optimum: ...
+def design(
+    propeller: Union[Propeller, PathLike],
+    *,
+    rpm: float,
+    design_cl: str,
+    advance_ratio: Optional[float] = ...,
+    speed: Optional[Quantity] = ...,
+    altitude: Optional[Quantity] = ...,
+    max_efficiency: bool = ...,
+    power: Optional[Quantity] = ...,
+    power_coefficient: Optional[float] = ...,
+    thrust: Optional[Quantity] = ...,
+    thrust_coefficient: Optional[float] = ...,
+    multiplier: Optional[float] = ...,
+    lock_multiplier: Optional[float] = ...,
+    tip_loss: Optional[str] = ...,
+    compressibility: Optional[str] = ...,
+    stations: Optional[int] = ...,
+    wake: Optional[str] = ...,
+    write_blade: Optional[PathLike] = ...,
+    plot: Optional[PathLike] = ...,
+    force: bool = ...,
+) -> Design: ...
 def map(
     propeller: Union[Propeller, PathLike],
     *,

@@ -199,6 +199,22 @@ fn optimize<'py>(
     Ok((json(&out)?, bytes(py, &frame)?, out.blade.to_toml()))
 }
 
+/// `design`: (JSON, station table, the designed blade's propeller file, its plot as SVG).
+#[pyfunction]
+fn design<'py>(
+    py: Python<'py>,
+    src: SourceArg,
+    kwargs: &str,
+) -> PyResult<(String, Bound<'py, PyBytes>, String, String)> {
+    let src = source(&src)?;
+    let req: api::DesignRequest = request("design", kwargs)?;
+    let out = detached(py, || api::design(&src.propeller()?, &req))?;
+    let frame = proptrade::report::design_frame(&out.stations).map_err(|e| raise(e.into()))?;
+    let svg = proptrade::report::design_plot(&out.blade.name, &out.stations)
+        .map_err(|e| raise(e.into()))?;
+    Ok((json(&out)?, bytes(py, &frame)?, out.blade.to_toml(), svg))
+}
+
 /// A command with a table that may also write its files: (JSON, table, the folder written
 /// when `out` is given; checked before the work starts).
 fn with_files<'py, R: serde::Serialize + Send>(
@@ -396,6 +412,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
         wrap_pyfunction!(propeller_toml, m)?,
         wrap_pyfunction!(analyze, m)?,
         wrap_pyfunction!(optimize, m)?,
+        wrap_pyfunction!(design, m)?,
         wrap_pyfunction!(map, m)?,
         wrap_pyfunction!(polar, m)?,
         wrap_pyfunction!(goldstein, m)?,

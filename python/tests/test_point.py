@@ -125,3 +125,22 @@ def test_optimize_writes_the_blade_as_the_command_does(tmp_path):
     with pytest.raises(proptrade.InputError, match="exists; add force"):
         proptrade.optimize(TBM_PROP, **flags, write_blade=tmp_path / "py.toml")
     proptrade.optimize(TBM_PROP, **flags, write_blade=tmp_path / "py.toml", force=True)
+
+
+def test_design_equals_the_command_line_and_analyses_back(tmp_path):
+    from conftest import REPO
+
+    prop = REPO / "missions/props/beech1900d-parametric.toml"
+    flags = ["--speed", "180 kt", "--rpm", "1580", "--altitude", "7500 ft", "--power", "1000 hp",
+             "--design-cl", "0.8,0.4"]
+    designed = proptrade.design(prop, speed="180 kt", rpm=1580, altitude="7500 ft",
+                                power="1000 hp", design_cl="0.8,0.4",
+                                write_blade=tmp_path / "blade.toml", plot=tmp_path / "blade.svg")
+    assert designed.data == cli_json("design", prop, *flags)
+    assert_frame_equal(designed.stations, csv_frame(run_cli("design", prop, *flags, "--format", "csv")))
+    assert (tmp_path / "blade.svg").read_text().startswith("<svg")
+    again = proptrade.Propeller.from_toml(tmp_path / "blade.toml").analyze(
+        speed="180 kt", rpm=1580, altitude="7500 ft", power="1000 hp")
+    assert again.ct == pytest.approx(designed.data["ct"], rel=1e-6)
+    with pytest.raises(proptrade.InputError, match="design-cl|design_cl"):
+        proptrade.design(prop, speed="180 kt", rpm=1580, power="1000 hp", design_cl="9")

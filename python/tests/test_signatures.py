@@ -12,7 +12,7 @@ import pytest
 import proptrade
 from conftest import run_cli
 
-COMMANDS = ["analyze", "optimize", "map", "polar", "goldstein", "mission", "sweep", "paper"]
+COMMANDS = ["analyze", "optimize", "design", "map", "polar", "goldstein", "mission", "sweep", "paper"]
 
 
 @pytest.mark.parametrize("command", COMMANDS)

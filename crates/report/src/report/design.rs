@@ -21,9 +21,9 @@ pub fn design_text(stations: &[DesignStation]) -> String {
         .render()
 }
 
-/// The stations as CSV: `x, chord_over_radius, beta_deg, cl`.
-pub fn design_csv(stations: &[DesignStation]) -> ReportResult<String> {
-    let df = frame(vec![
+/// The stations as a table: `x, chord_over_radius, beta_deg, cl`.
+pub fn design_frame(stations: &[DesignStation]) -> ReportResult<polars::prelude::DataFrame> {
+    frame(vec![
         float_column("x", stations.iter().map(|s| s.x)),
         float_column(
             "chord_over_radius",
@@ -31,8 +31,12 @@ pub fn design_csv(stations: &[DesignStation]) -> ReportResult<String> {
         ),
         float_column("beta_deg", stations.iter().map(|s| s.beta_deg)),
         float_column("cl", stations.iter().map(|s| s.cl)),
-    ])?;
-    to_csv(&df)
+    ])
+}
+
+/// The stations as CSV ([`design_frame`]).
+pub fn design_csv(stations: &[DesignStation]) -> ReportResult<String> {
+    to_csv(&design_frame(stations)?)
 }
 
 /// The chord (above) and the blade angle (below) along the span, one SVG of two charts.

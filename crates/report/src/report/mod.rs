@@ -14,7 +14,7 @@ pub mod sweep;
 pub mod sweep_merge;
 pub mod table;
 
-pub use design::{design_csv, design_plot, design_text};
+pub use design::{design_csv, design_frame, design_plot, design_text};
 pub use error::{ReportError, ReportResult};
 
 use crate::analysis::BladePerformance;
