@@ -367,3 +367,56 @@ fn activity_factor_and_solidity_are_their_closed_forms() {
         "{got_sigma} against {sigma}"
     );
 }
+
+/// A design lift from a file (`x = [...]`, `cl = [...]`, linear between its points) is the
+/// law it writes: the linear law from 0.8 at the hub to 0.4 at the tip as a two-point table
+/// gives the same blade; a table that does not increase names its file.
+#[test]
+fn a_design_lift_table_from_a_file_is_its_law() {
+    use crate::common::{num, run, run_json};
+    let prop = root().join("missions/props/beech1900d-parametric.toml");
+    let dir = tempfile::tempdir().unwrap();
+    let table = dir.path().join("cl.toml");
+    std::fs::write(&table, "x = [0.2, 1.0]\ncl = [0.8, 0.4]\n").unwrap();
+    let condition = [
+        "--speed",
+        "180 kt",
+        "--rpm",
+        "1580",
+        "--altitude",
+        "7500 ft",
+        "--power",
+        "1000 hp",
+    ];
+    let with = |law: &str| {
+        let mut args = vec!["design", prop.to_str().unwrap()];
+        args.extend(condition);
+        args.extend(["--design-cl", law, "--format", "json"]);
+        run_json(&args)
+    };
+    let (from_file, from_flag) = (with(table.to_str().unwrap()), with("0.8,0.4"));
+    for (a, b) in from_file["stations"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .zip(from_flag["stations"].as_array().unwrap())
+    {
+        for key in ["chord_over_radius", "beta_deg", "cl"] {
+            assert!(
+                (num(a, key) - num(b, key)).abs() < 1e-9,
+                "{key}: {a} against {b}"
+            );
+        }
+    }
+    std::fs::write(&table, "x = [0.5, 0.2]\ncl = [0.8, 0.4]\n").unwrap();
+    let mut args = vec!["design", prop.to_str().unwrap()];
+    args.extend(condition);
+    args.extend(["--design-cl", table.to_str().unwrap()]);
+    let out = run(&args);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("cl.toml") && stderr.contains("must increase"),
+        "{stderr}"
+    );
+}

@@ -26,8 +26,9 @@ pub struct DesignRequest {
     #[serde(flatten)]
     #[cfg_attr(feature = "cli", command(flatten))]
     pub model: ModelRequest,
-    /// The design lift coefficient of every station: one number (`0.5`), or two (`0.8,0.4`)
-    /// for a law linear in x from the hub to the tip.
+    /// The design lift coefficient of every station: one number (`0.5`), two (`0.8,0.4`)
+    /// for a law linear in x from the hub to the tip, or a TOML file with `x = [...]` and
+    /// `cl = [...]` (linear between its points).
     #[cfg_attr(
         feature = "cli",
         arg(long, required = true, allow_hyphen_values = true)
@@ -45,7 +46,7 @@ impl HasUnknown for DesignRequest {
 }
 
 /// The design lift coefficient of every station.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub enum DesignLift {
     Constant(f64),
     /// Linear in `x` from the hub's to the tip's.
@@ -53,12 +54,22 @@ pub enum DesignLift {
         hub: f64,
         tip: f64,
     },
+    /// Linear between the points of a table (`x` increasing), from a file.
+    Table {
+        x: Vec<f64>,
+        cl: Vec<f64>,
+    },
 }
 
 impl DesignLift {
-    /// `0.5` or `0.8,0.4`; each between 0.05 and 2 (a section's working lift).
+    /// `0.5`, `0.8,0.4` or a file's table; each lift between 0.05 and 2 (a section's
+    /// working lift).
     pub fn parse(text: &str) -> std::result::Result<Self, InputError> {
         let bad = |why: String| InputError::field("--design-cl", why);
+        let path = std::path::Path::new(text.trim());
+        if text.trim().ends_with(".toml") || path.is_file() {
+            return Self::table(path);
+        }
         let values: Vec<f64> = text
             .split(',')
             .map(|v| {
@@ -87,21 +98,74 @@ impl DesignLift {
         }
     }
 
-    /// The design lift at `x` of a blade whose hub is at `x_hub`.
+    /// The table of a design-lift file: `x = [...]` and `cl = [...]`, as many of each, `x`
+    /// increasing within 0 to 1, each lift from 0.05 to 2.
+    fn table(path: &std::path::Path) -> std::result::Result<Self, InputError> {
+        let at = format!("--design-cl {}", path.display());
+        let bad = |why: String| InputError::field(&at, why);
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            bad(format!(
+                "cannot be read ({e}): give a TOML file with x = [...] and cl = [...]"
+            ))
+        })?;
+        let table: toml::Table = text
+            .parse()
+            .map_err(|e| bad(format!("is not TOML ({e}): give x = [...] and cl = [...]")))?;
+        let numbers = |key: &str| -> std::result::Result<Vec<f64>, InputError> {
+            let items = table
+                .get(key)
+                .and_then(toml::Value::as_array)
+                .ok_or_else(|| {
+                    bad(format!(
+                        "has no array {key} (give x = [...] and cl = [...])"
+                    ))
+                })?;
+            items
+                .iter()
+                .map(|v| {
+                    v.as_float()
+                        .or_else(|| v.as_integer().map(|i| i as f64))
+                        .ok_or_else(|| bad(format!("{key}: {v} is not a number")))
+                })
+                .collect()
+        };
+        let (x, cl) = (numbers("x")?, numbers("cl")?);
+        if x.len() != cl.len() || x.len() < 2 {
+            return Err(bad(format!(
+                "x has {} values and cl {}: give two or more of each, as many",
+                x.len(),
+                cl.len()
+            )));
+        }
+        if x.windows(2).any(|w| w[1] <= w[0]) || x[0] < 0.0 || x[x.len() - 1] > 1.0 {
+            return Err(bad("x must increase, within 0 to 1 (r/R)".into()));
+        }
+        if let Some(v) = cl.iter().find(|v| !(0.05..=2.0).contains(*v)) {
+            return Err(bad(format!(
+                "{v} is not a design lift coefficient: give values from 0.05 to 2"
+            )));
+        }
+        Ok(Self::Table { x, cl })
+    }
+
+    /// The design lift at `x` of a blade whose hub is at `x_hub` (a table's held at its
+    /// ends beyond them).
     pub fn at(&self, x: f64, x_hub: f64) -> f64 {
-        match *self {
-            Self::Constant(c) => c,
+        match self {
+            Self::Constant(c) => *c,
             Self::Linear { hub, tip } => hub + (tip - hub) * (x - x_hub) / (1.0 - x_hub),
+            Self::Table { x: xs, cl } => crate::propeller::interpolate(xs, cl, x),
         }
     }
 
     /// As the request wrote it.
     pub fn statement(&self) -> String {
-        match *self {
+        match self {
             Self::Constant(c) => format!("CL = {c} at every station"),
             Self::Linear { hub, tip } => {
                 format!("CL linear from {hub} at the hub to {tip} at the tip")
             }
+            Self::Table { x, .. } => format!("CL from a table of {} points", x.len()),
         }
     }
 }
