@@ -232,21 +232,49 @@ fn takeoff_line(study: &Study, units: UnitSystem) -> Option<String> {
         ),
         (_, _) => "no best fixed blade".to_string(),
     };
-    let others = study
+    // The other candidates by name (the segments' blades, the file's), as the takeoff
+    // table labels them.
+    let (meet, miss): (Vec<_>, Vec<_>) = study
         .takeoff
         .iter()
-        .filter(|t| !matches!(t.blade, FlownBlade::VariableTwist | FlownBlade::BestFixed));
-    let (meet, total) = others.fold((0, 0), |(m, n), t| {
-        (m + usize::from(t.meets_field == Some(true)), n + 1)
-    });
+        .filter(|t| !matches!(t.blade, FlownBlade::VariableTwist | FlownBlade::BestFixed))
+        .partition(|t| t.meets_field == Some(true));
+    let named = |rows: &[&crate::mission::takeoff::candidates::TakeoffRow]| {
+        let names: Vec<String> = rows
+            .iter()
+            .map(|t| match t.blade {
+                FlownBlade::Designed(b) => format!("the {} blade", study.designs[b].segment.name),
+                FlownBlade::Given => "the file's blade".to_string(),
+                other => super::rows::blade_names(study, other).1,
+            })
+            .collect();
+        names.join(", ")
+    };
+    let (meets, misses) = (
+        if meet.len() == 1 { "meets" } else { "meet" },
+        if miss.len() == 1 {
+            "does not"
+        } else {
+            "do not"
+        },
+    );
+    let others = match (meet.is_empty(), miss.is_empty()) {
+        (true, true) => String::new(),
+        (false, true) => format!("; every other candidate meets it ({})", named(&meet)),
+        (true, false) => format!("; no other candidate meets it ({})", named(&miss)),
+        (false, false) => format!(
+            "; of the other candidates {} {meets} it, {} {misses}",
+            named(&meet),
+            named(&miss)
+        ),
+    };
     let variable_meets = if variable.is_ok_and(|r| r.distance() <= limit) {
         ""
     } else {
         ", which does not meet it"
     };
-    let verb = if meet == 1 { "meets" } else { "meet" };
     Some(format!(
-        "Take-off distance to {} on a field of {}: variable twist {}{variable_meets}; {fixed}; {meet} of the {total} other candidates {verb} it.",
+        "Take-off distance to {} on a field of {}: variable twist {}{variable_meets}; {fixed}{others}.",
         length(spec.screen_height),
         length(limit),
         said(variable)
