@@ -363,3 +363,30 @@ fn the_own_blade_is_the_runs_multi_point_optimum() {
         }
     }
 }
+
+/// A sweep of the patrol's runway friction carries the take-off distances: they grow with
+/// the friction (a rolling resistance `mu (W - L)` more at every speed), and variable
+/// twist's stays the shorter at every point.
+#[test]
+fn a_sweep_carries_the_take_off_distances() {
+    let m = root().join("missions/tbm850-isr-patrol.toml");
+    let json = run_json(&[
+        "sweep",
+        m.to_str().unwrap(),
+        "--vary",
+        "takeoff.friction=0.02..0.1:3",
+        "--format",
+        "json",
+    ]);
+    let points = json.as_array().unwrap();
+    assert_eq!(points.len(), 3);
+    let mut last = (0.0, 0.0);
+    for p in points {
+        let (v, f) = (
+            num(p, "variable_twist_takeoff_distance_m"),
+            num(p, "best_fixed_takeoff_distance_m"),
+        );
+        assert!(v < f && v > last.0 && f > last.1, "{p}");
+        last = (v, f);
+    }
+}

@@ -290,6 +290,10 @@ pub struct PointResult {
     pub variable_twist_total: Option<f64>,
     /// The break-even mechanism mass [kg], when there is one.
     pub break_even_mass_kg: Option<f64>,
+    /// The take-off distances [m] of variable twist and of the best fixed blade, when the
+    /// mission takes off (and they take off).
+    pub variable_twist_takeoff_distance_m: Option<f64>,
+    pub best_fixed_takeoff_distance_m: Option<f64>,
     /// Each mechanism that a vary names, as designed at the point (in the file's order).
     pub mechanisms: Vec<MechanismPoint>,
 }
@@ -349,6 +353,10 @@ fn point_result(
         .map_err(PointFailure::from)
         .and_then(|s| {
             let timed = s.is_timed();
+            let distances = (
+                takeoff_distance(&s, crate::mission::fuel::FlownBlade::VariableTwist),
+                takeoff_distance(&s, crate::mission::fuel::FlownBlade::BestFixed),
+            );
             let warnings = s.warnings.iter().map(ToString::to_string).collect();
             let warning_codes = s.warnings.iter().map(|w| w.code()).collect();
             let payoff = s.payoff;
@@ -389,9 +397,23 @@ fn point_result(
                 break_even_mass_kg: payoff
                     .as_ref()
                     .and_then(|p| p.break_even.as_ref().ok().map(|b| b.mass)),
+                variable_twist_takeoff_distance_m: distances.0,
+                best_fixed_takeoff_distance_m: distances.1,
                 mechanisms,
             })
         })
+}
+
+/// The take-off distance [m] of `blade` in study `s`, when it takes off.
+fn takeoff_distance(
+    s: &crate::mission::study::Study,
+    blade: crate::mission::fuel::FlownBlade,
+) -> Option<f64> {
+    s.takeoff
+        .iter()
+        .find(|t| t.blade == blade)
+        .and_then(|t| t.run.as_ref().ok())
+        .map(|r| r.distance())
 }
 
 /// Runs the points of `shard` (all points without one) in parallel on the current rayon

@@ -16,6 +16,8 @@ pub struct Counts {
     pub timed: bool,
     /// The engine has an sfc: the fuel saving exists.
     pub fuel: bool,
+    /// The mission takes off: the take-off distances exist.
+    pub takeoff: bool,
 }
 
 impl Counts {
@@ -24,6 +26,7 @@ impl Counts {
         Self {
             timed: crate::mission::is_timed(&mission.segments),
             fuel: mission.sfc().is_some(),
+            takeoff: mission.segments.iter().any(|s| s.takeoff.is_some()),
         }
     }
 }
@@ -124,6 +127,14 @@ pub fn frame_of(
             r.shaft_energy_saving_percent
         }));
         columns.push(opt("break_even_mass_kg".into(), &|r| r.break_even_mass_kg));
+    }
+    if counts.takeoff {
+        columns.push(opt("variable_twist_takeoff_distance_m".into(), &|r| {
+            r.variable_twist_takeoff_distance_m
+        }));
+        columns.push(opt("best_fixed_takeoff_distance_m".into(), &|r| {
+            r.best_fixed_takeoff_distance_m
+        }));
     }
     for name in varied_mechanisms(varies) {
         columns.push(opt(format!("mechanism_{name}_saving_percent"), &|r| {
