@@ -373,6 +373,7 @@ def design(
     thrust_coefficient: Optional[float] = None,
     multiplier: Optional[float] = None,
     lock_multiplier: Optional[float] = None,
+    loading: Optional[str] = None,
     tip_loss: Optional[str] = None,
     compressibility: Optional[str] = None,
     stations: Optional[int] = None,
@@ -385,14 +386,18 @@ def design(
     ``proptrade design``: the Euler-Lagrange optimum (the objectives of :func:`optimize`)
     with every station at the design lift coefficient ``design_cl`` (``"0.5"``, or
     ``"0.8,0.4"`` linear from the hub to the tip); the propeller gives the blade count,
-    diameter, hub and sections. ``write_blade`` and ``plot``: also write the blade's file
-    and the plot there (``force``: replacing files; checked before the design)."""
+    diameter, hub and sections. ``loading``: ``"viscous"`` (the default: the optimum at each
+    station's drag-lift ratio) or ``"inviscid"`` (the minimum-induced-loss loading with the
+    drag added to the totals, as XROTOR's DESI). ``write_blade`` and ``plot``: also write the
+    blade's file and the plot there (``force``: replacing files; checked before the
+    design)."""
     for path in (write_blade, plot):
         if path is not None:
             _native.check_new_file(os.fspath(path), force)
     request = _kwargs(
         rpm=rpm,
         design_cl=design_cl,
+        loading=loading,
         advance_ratio=advance_ratio,
         speed=speed,
         altitude=altitude,

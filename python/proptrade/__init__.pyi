@@ -168,6 +168,7 @@ def design(
     thrust_coefficient: Optional[float] = ...,
     multiplier: Optional[float] = ...,
     lock_multiplier: Optional[float] = ...,
+    loading: Optional[str] = ...,
     tip_loss: Optional[str] = ...,
     compressibility: Optional[str] = ...,
     stations: Optional[int] = ...,

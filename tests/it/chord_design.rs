@@ -4,7 +4,7 @@
 use crate::common::root;
 use proptrade::aero::strip::{Condition, ModelOptions, Wake};
 use proptrade::optimize::Objective;
-use proptrade::optimize::chord::{ChordDesign, design_chord};
+use proptrade::optimize::chord::{ChordDesign, Loading, design_chord_with};
 use proptrade::propeller::{ParametricSection, Propeller};
 
 /// The designs of the data file.
@@ -66,6 +66,11 @@ fn cl_law(name: &str) -> fn(f64) -> f64 {
 /// proptrade's design at an XROTOR design's inputs: the light wake for XROTOR's rigid
 /// wake, the displaced wake for its free wake.
 pub fn design_like(e: &serde_json::Value) -> Result<ChordDesign, String> {
+    design_with(e, Loading::Viscous)
+}
+
+/// [`design_like`] with the loading `loading`.
+pub fn design_with(e: &serde_json::Value, loading: Loading) -> Result<ChordDesign, String> {
     let num = |k: &str| e[k].as_f64().unwrap();
     let inviscid = e["polar"] == "inviscid";
     let p = xrotor_propeller(e["B"].as_u64().unwrap(), num("D_m"), inviscid);
@@ -93,14 +98,8 @@ pub fn design_like(e: &serde_json::Value) -> Result<ChordDesign, String> {
             thrust_coefficient: num("CT_target"),
         },
     };
-    design_chord(
-        &p,
-        &cond,
-        &options,
-        |_| objective,
-        cl_law(e["cl_name"].as_str().unwrap()),
-    )
-    .map_err(|e| e.to_string())
+    let law = cl_law(e["cl_name"].as_str().unwrap());
+    design_chord_with(&p, &cond, &options, &|_| objective, &law, loading).map_err(|e| e.to_string())
 }
 
 /// XROTOR's stations of design `e` from x = 0.4 to `x_max` that lie within proptrade's
@@ -419,4 +418,42 @@ fn a_design_lift_table_from_a_file_is_its_law() {
         stderr.contains("cl.toml") && stderr.contains("must increase"),
         "{stderr}"
     );
+}
+
+/// With XROTOR's own formulation, `--loading inviscid` (the minimum-induced-loss loading,
+/// the drag added to the totals), proptrade designs every aero set 1 case XROTOR designed,
+/// and from x = 0.4 to 0.95 it is XROTOR's blade: B = 4 within 2.2% in chord, 0.71 deg in
+/// blade angle (0.44 but at the 0.93-Mach dash tip at CL 0.7, where the two compressible lift
+/// slopes differ: Kaplan's against XROTOR's Prandtl-Glauert) and 0.25 points of efficiency;
+/// B = 2 within 6.9%, 0.59 deg and 0.96 points (XROTOR's hub circulation, as inviscid).
+/// With its sections' drag each designed blade meets the requirement to 1e-9.
+#[test]
+fn inviscid_loading_is_xrotors_design_with_its_drag() {
+    let mut n = 0;
+    for e in xrotor_designs().iter().filter(|e| e["polar"] == "aero1") {
+        let d = design_with(e, Loading::Inviscid).unwrap_or_else(|w| panic!("{}: {w}", e["id"]));
+        let (chord, beta, eta) = differences(e, &d, 0.95);
+        // With its own drag the blade meets the requirement XROTOR's design meets.
+        let (met, asked) = match e["design_for"].as_str().unwrap() {
+            "power" => (d.design.coefficients.cp, e["CP_target"].as_f64().unwrap()),
+            _ => (d.design.coefficients.ct, e["CT_target"].as_f64().unwrap()),
+        };
+        assert!(
+            (met / asked - 1.0).abs() < 1e-9,
+            "{}: {met} against {asked}",
+            e["id"]
+        );
+        let (c, b, h) = if e["B"] == 4 {
+            (0.025, 0.75, 0.3)
+        } else {
+            (0.07, 0.6, 1.0)
+        };
+        assert!(
+            chord <= c && beta <= b && eta.abs() <= h,
+            "{}: chord {chord:.4}, beta {beta:.3} deg, efficiency {eta:+.3} points",
+            e["id"]
+        );
+        n += 1;
+    }
+    assert!(n >= 60, "{n} designs");
 }

@@ -382,9 +382,15 @@ fn chord_design_section(plots: &mut Vec<(String, String)>) -> String {
     use crate::chord_design::{design_like, differences, xrotor_designs};
     let designs = xrotor_designs();
     let mut md = String::from(
-        "\n## Chord design against XROTOR 7.55\n\n`proptrade design` (docs/model.md §6c) at the inputs of XROTOR's DESI designs at a prescribed lift coefficient (`data/xrotor/chord_designs.json`: the TBM 850 and Beech 1900D propellers, hub 0.2, at climb, cruise, dash and take-off, for a power or a thrust, CL 0.5, 0.7 or 0.8 to 0.4), proptrade's light wake against XROTOR's rigid wake and its displaced wake against XROTOR's free wake. Worst differences from x = 0.4 to 0.95 (chord relative; efficiency against XROTOR's blade-element efficiency, in points), and the designs proptrade refuses (a transonic tip its optimum unloads):\n\n| section | wake | B | designs | chord | blade angle [deg] | efficiency [points] | refused |\n|---|---|---|---|---|---|---|---|\n",
+        "\n## Chord design against XROTOR 7.55\n\n`proptrade design` (docs/model.md §6c) at the inputs of XROTOR's DESI designs at a prescribed lift coefficient (`data/xrotor/chord_designs.json`: the TBM 850 and Beech 1900D propellers, hub 0.2, at climb, cruise, dash and take-off, for a power or a thrust, CL 0.5, 0.7 or 0.8 to 0.4), proptrade's light wake against XROTOR's rigid wake and its displaced wake against XROTOR's free wake. Worst differences from x = 0.4 to 0.95 (chord relative; efficiency against XROTOR's blade-element efficiency, in points), and the designs proptrade refuses (a transonic tip its optimum unloads):\n\n| section | loading | wake | B | designs | chord | blade angle [deg] | efficiency [points] | refused |\n|---|---|---|---|---|---|---|---|---|\n",
     );
-    for polar in ["inviscid", "aero1"] {
+    use crate::chord_design::design_with;
+    use proptrade::optimize::chord::Loading;
+    for (polar, loading) in [
+        ("inviscid", Loading::Viscous),
+        ("aero1", Loading::Viscous),
+        ("aero1", Loading::Inviscid),
+    ] {
         for (wake, formulation) in [("light", "pot_rigid"), ("displaced", "pot_free")] {
             for b in [2, 4] {
                 let (mut n, mut refused) = (0, 0);
@@ -392,7 +398,7 @@ fn chord_design_section(plots: &mut Vec<(String, String)>) -> String {
                 for e in designs.iter().filter(|e| {
                     e["polar"] == polar && e["formulation"] == formulation && e["B"] == b
                 }) {
-                    match design_like(e) {
+                    match design_with(e, loading) {
                         Ok(d) => {
                             let (c, a, h) = differences(e, &d, 0.95);
                             chord = chord.max(c);
@@ -404,18 +410,23 @@ fn chord_design_section(plots: &mut Vec<(String, String)>) -> String {
                     }
                 }
                 md.push_str(&format!(
-                    "| {} | {wake} | {b} | {n} | {:.1}% | {beta:.2} | {eta:+.2} | {refused} |\n",
+                    "| {} | {} | {wake} | {b} | {n} | {:.1}% | {beta:.2} | {eta:+.2} | {refused} |\n",
                     if polar == "aero1" {
                         "aero set 1"
                     } else {
                         "inviscid"
+                    },
+                    if loading == Loading::Inviscid {
+                        "inviscid (XROTOR's)"
+                    } else {
+                        "viscous"
                     },
                     100.0 * chord
                 ));
             }
         }
     }
-    md.push_str("\nThe inviscid designs are the same minimum-induced-loss blade; B = 2 departs more because XROTOR carries the circulation to a finite hub (its B = 2 blades read 2-3% lower in CP inboard of x = 0.4 when proptrade analyses them): at the same power it loads the blade less inboard and more outboard. With aero set 1 proptrade's optimum weighs each station's drag, XROTOR's keeps the inviscid loading: proptrade's blade is wider at mid-span and narrower at the tip. Beyond x = 0.95 (not in the table) the tips part as the chord goes to zero.\n\n");
+    md.push_str("\nThe inviscid designs are the same minimum-induced-loss blade; B = 2 departs more because XROTOR carries the circulation to a finite hub (its B = 2 blades read 2-3% lower in CP inboard of x = 0.4 when proptrade analyses them): at the same power it loads the blade less inboard and more outboard. With aero set 1 proptrade's optimum (viscous loading, the default) weighs each station's drag, XROTOR's keeps the inviscid loading: proptrade's blade is wider at mid-span and narrower at the tip; with XROTOR's formulation (`--loading inviscid`) the two agree as the inviscid designs do. Beyond x = 0.95 (not in the table) the tips part as the chord goes to zero.\n\n");
     for id in [
         "tbm850_climb_B4_cl0.5_pot_free_inviscid",
         "tbm850_climb_B4_cl0.5_pot_free_aero1",

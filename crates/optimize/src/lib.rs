@@ -6,6 +6,6 @@
 //! without polars, plotters, clap or pyo3.
 
 // The layers below, under the names the modules use (`crate::aero::...`).
-use proptrade_aero::{aero, error_kind, numerics, propeller, units};
+use proptrade_aero::{aero, error_kind, named, numerics, propeller, units};
 
 pub mod optimize;

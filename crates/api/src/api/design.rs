@@ -7,7 +7,7 @@ use crate::Result;
 use crate::aero::strip::StripModel;
 use crate::analysis::BladePerformance;
 use crate::input::InputError;
-use crate::optimize::chord::{self, DesignStation, design_chord};
+use crate::optimize::chord::{self, DesignStation, Loading, design_chord_with};
 use crate::propeller::Propeller;
 use serde::{Deserialize, Serialize};
 
@@ -34,6 +34,11 @@ pub struct DesignRequest {
         arg(long, required = true, allow_hyphen_values = true)
     )]
     pub design_cl: Option<String>,
+    /// How the loading takes the sections' drag: viscous (proptrade's optimum at the design
+    /// lift's drag-lift ratio, the default) or inviscid (the minimum-induced-loss loading
+    /// with the drag added to the totals, as XROTOR's DESI).
+    #[cfg_attr(feature = "cli", arg(long, value_parser = super::request::named::<Loading>()))]
+    pub loading: Option<Loading>,
     #[serde(flatten)]
     #[cfg_attr(feature = "cli", arg(skip))]
     pub unknown: Unknown,
@@ -215,12 +220,13 @@ pub fn design(propeller: &Propeller, request: &DesignRequest) -> Result<BladeDes
     let hub = propeller.hub_ratio;
     let probe = StripModel::new(propeller, &cond, &options)?;
     let (objective, required) = request.objective.resolve(&probe)?;
-    let designed = design_chord(
+    let designed = design_chord_with(
         propeller,
         &cond,
         &options,
-        |_| objective,
-        |x| lift.at(x, hub),
+        &|_| objective,
+        &|x| lift.at(x, hub),
+        request.loading.unwrap_or_default(),
     )
     .map_err(|e| match required {
         Some(r) => r.explain(&probe, e),

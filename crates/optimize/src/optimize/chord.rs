@@ -131,6 +131,128 @@ pub fn design_chord(
     objective: impl Fn(&StripModel) -> Objective,
     design_cl: impl Fn(f64) -> f64,
 ) -> Result<ChordDesign, OptimizeError> {
+    design_chord_with(
+        propeller,
+        condition,
+        options,
+        &objective,
+        &design_cl,
+        Loading::Viscous,
+    )
+}
+
+/// How a design's loading takes the sections' drag.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Loading {
+    /// The optimum at the design lift's drag-lift ratio at every station (the module's
+    /// text): the drag shapes the loading.
+    #[default]
+    Viscous,
+    /// The inviscid minimum-induced-loss loading (no drag in the optimum), scaled so that
+    /// the blade with its drag meets the requirement: XROTOR's DESI.
+    Inviscid,
+}
+
+crate::named!(Loading {
+    Viscous => "viscous",
+    Inviscid => "inviscid",
+});
+
+/// [`design_chord`] with the loading `loading`. With [`Loading::Inviscid`] the design is
+/// the inviscid one (every drag-lift ratio 0) for a requirement `t`, and `t` is the root,
+/// by Brent's method, of the designed blade's requirement with its sections' drag (its
+/// power rises by its profile power, its thrust falls) minus the one asked; the
+/// unconstrained objectives (maximum efficiency, a multiplier) keep their inviscid loading.
+pub fn design_chord_with(
+    propeller: &Propeller,
+    condition: &Condition,
+    options: &ModelOptions,
+    objective: &dyn Fn(&StripModel) -> Objective,
+    design_cl: &dyn Fn(f64) -> f64,
+    loading: Loading,
+) -> Result<ChordDesign, OptimizeError> {
+    if loading == Loading::Viscous {
+        return design_at(propeller, condition, options, objective, design_cl, true);
+    }
+    let probe = StripModel::new(propeller, condition, options)?;
+    let asked = objective(&probe);
+    let with_target = |t: f64| match asked {
+        Objective::MaxThrust { .. } => Objective::MaxThrust {
+            power_coefficient: t,
+        },
+        Objective::MinPower { .. } => Objective::MinPower {
+            thrust_coefficient: t,
+        },
+        other => other,
+    };
+    let (target, of_power) = match asked {
+        Objective::MaxThrust { power_coefficient } => (power_coefficient, true),
+        Objective::MinPower { thrust_coefficient } => (thrust_coefficient, false),
+        _ => return design_at(propeller, condition, options, objective, design_cl, false),
+    };
+    let viscous = |t: f64| -> Result<(ChordDesign, f64), OptimizeError> {
+        let d = design_at(
+            propeller,
+            condition,
+            options,
+            &|_| with_target(t),
+            design_cl,
+            false,
+        )?;
+        let c = with_own_drag(&d, condition, options)?.design.coefficients;
+        Ok((d, if of_power { c.cp } else { c.ct }))
+    };
+    let excess = |t: f64| viscous(t).map_or(f64::NAN, |(_, v)| v / target - 1.0);
+    // The drag adds power and takes thrust: the inviscid requirement lies below the one
+    // asked for a power, above it for a thrust.
+    let (a, b) = if of_power {
+        (0.5 * target, target)
+    } else {
+        (target, 1.5 * target)
+    };
+    let (fa, fb) = (excess(a), excess(b));
+    let bracket = crate::numerics::Bracket { a, fa, b, fb };
+    if fa.is_nan() || fb.is_nan() || fa * fb > 0.0 {
+        return Err(OptimizeError::ChordNotSettled {
+            iterations: 2,
+            worst: fa.abs().min(fb.abs()),
+        });
+    }
+    let root = crate::numerics::brent(excess, bracket, 1e-12 * target).ok_or(
+        OptimizeError::ChordNotSettled {
+            iterations: 200,
+            worst: f64::NAN,
+        },
+    )?;
+    let (design, _) = viscous(root)?;
+    with_own_drag(&design, condition, options)
+}
+
+/// `design`, its coefficients those of its blade with its sections' own drag at the
+/// wake it sheds (re-pitched to nothing: its design pitch).
+fn with_own_drag(
+    design: &ChordDesign,
+    condition: &Condition,
+    options: &ModelOptions,
+) -> Result<ChordDesign, OptimizeError> {
+    let own = StripModel::new(&design.propeller, condition, options)?;
+    let blade = own.table_blade()?;
+    let settled = own.settled_for(&blade.beta, 0.0)?.into_owned();
+    let mut out = design.clone();
+    out.design.coefficients = settled.coefficients(&blade.beta, 0.0);
+    out.model = settled;
+    Ok(out)
+}
+
+/// The design at the drag-lift ratios of the design lift (`viscous`) or none.
+fn design_at(
+    propeller: &Propeller,
+    condition: &Condition,
+    options: &ModelOptions,
+    objective: &dyn Fn(&StripModel) -> Objective,
+    design_cl: &dyn Fn(f64) -> f64,
+    viscous: bool,
+) -> Result<ChordDesign, OptimizeError> {
     let ends = [propeller.hub_ratio, 1.0];
     let mut current = propeller.with_chord(&ends, &[START_CHORD; 2]);
     // The drag-lift ratios' stations: the last optimum's (its wake's Reynolds and Mach).
@@ -145,7 +267,11 @@ pub fn design_chord(
             .iter()
             .map(|s| {
                 let cl = design_cl(s.x);
-                s.polar_drag(cl).cd / cl
+                if viscous {
+                    s.polar_drag(cl).cd / cl
+                } else {
+                    0.0
+                }
             })
             .collect();
         let fixed = base.with_drag_lift_ratio(&ratios);
