@@ -145,6 +145,25 @@ pub fn differences(e: &serde_json::Value, d: &ChordDesign, x_max: f64) -> (f64, 
     (chord, beta, 100.0 * (eta - eta_x))
 }
 
+/// Asserts that design `d` is XROTOR's `e` from x = 0.4 to `x_max` within the bounds
+/// `(chord, blade angle [deg], efficiency [points])` of its blade count: `four` for B = 4,
+/// `two` for B = 2.
+fn assert_within(
+    e: &serde_json::Value,
+    d: &ChordDesign,
+    x_max: f64,
+    four: (f64, f64, f64),
+    two: (f64, f64, f64),
+) {
+    let (chord, beta, eta) = differences(e, d, x_max);
+    let (c, b, h) = if e["B"] == 4 { four } else { two };
+    assert!(
+        chord <= c && beta <= b && eta.abs() <= h,
+        "{}: chord {chord:.4}, beta {beta:.3} deg, efficiency {eta:+.3} points",
+        e["id"]
+    );
+}
+
 /// Against XROTOR's inviscid designs (no drag: both are then the minimum-induced-loss
 /// blade of their vortex model), the light wake against its rigid wake and the displaced
 /// wake against its free wake, every condition, law and requirement. Measured, from x = 0.4
@@ -160,17 +179,7 @@ fn inviscid_designs_are_xrotors() {
     let mut compared_designs = 0;
     for e in xrotor_designs().iter().filter(|e| e["polar"] == "inviscid") {
         let d = design_like(e).unwrap_or_else(|why| panic!("{}: {why}", e["id"]));
-        let (chord, beta, eta) = differences(e, &d, 0.95);
-        let (chord_max, eta_max) = if e["B"] == 4 {
-            (0.025, 0.3)
-        } else {
-            (0.07, 1.0)
-        };
-        assert!(
-            chord <= chord_max && beta <= 0.35 && eta.abs() <= eta_max,
-            "{}: chord {chord:.4}, beta {beta:.3} deg, efficiency {eta:+.3} points",
-            e["id"]
-        );
+        assert_within(e, &d, 0.95, (0.025, 0.35, 0.3), (0.07, 0.35, 1.0));
         compared_designs += 1;
     }
     assert!(compared_designs >= 70, "{compared_designs} designs");
@@ -190,12 +199,7 @@ fn viscous_designs_depart_from_xrotors_as_their_drag_says() {
     for e in xrotor_designs().iter().filter(|e| e["polar"] == "aero1") {
         match design_like(e) {
             Ok(d) => {
-                let (chord, beta, eta) = differences(e, &d, 0.9);
-                assert!(
-                    chord <= 0.08 && beta <= 0.5 && eta.abs() <= 1.0,
-                    "{}: chord {chord:.4}, beta {beta:.3} deg, efficiency {eta:+.3} points",
-                    e["id"]
-                );
+                assert_within(e, &d, 0.9, (0.08, 0.5, 1.0), (0.08, 0.5, 1.0));
                 designed += 1;
             }
             Err(why) => {
@@ -432,7 +436,6 @@ fn inviscid_loading_is_xrotors_design_with_its_drag() {
     let mut n = 0;
     for e in xrotor_designs().iter().filter(|e| e["polar"] == "aero1") {
         let d = design_with(e, Loading::Inviscid).unwrap_or_else(|w| panic!("{}: {w}", e["id"]));
-        let (chord, beta, eta) = differences(e, &d, 0.95);
         // With its own drag the blade meets the requirement XROTOR's design meets.
         let (met, asked) = match e["design_for"].as_str().unwrap() {
             "power" => (d.design.coefficients.cp, e["CP_target"].as_f64().unwrap()),
@@ -443,16 +446,7 @@ fn inviscid_loading_is_xrotors_design_with_its_drag() {
             "{}: {met} against {asked}",
             e["id"]
         );
-        let (c, b, h) = if e["B"] == 4 {
-            (0.025, 0.75, 0.3)
-        } else {
-            (0.07, 0.6, 1.0)
-        };
-        assert!(
-            chord <= c && beta <= b && eta.abs() <= h,
-            "{}: chord {chord:.4}, beta {beta:.3} deg, efficiency {eta:+.3} points",
-            e["id"]
-        );
+        assert_within(e, &d, 0.95, (0.025, 0.75, 0.3), (0.07, 0.6, 1.0));
         n += 1;
     }
     assert!(n >= 60, "{n} designs");
