@@ -22,6 +22,10 @@
 //! chord) has no solution where the drag dominates: near a transonic tip the optimum sits at
 //! the least-drag lift whatever the chord, and the chord update runs away there. In the
 //! displaced wake each optimum is settled at the wake it sheds (§4d).
+//!
+//! [`Loading::Inviscid`] is XROTOR's DESI instead: the inviscid minimum-induced-loss loading
+//! (every drag-lift ratio 0), scaled until the blade with its own drag meets the
+//! requirement ([`design_chord_with`]).
 
 use super::{Design, Objective, OptimizeError, optimize_settled};
 use crate::aero::strip::{Condition, ModelOptions, StripModel};
