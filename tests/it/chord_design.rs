@@ -327,6 +327,17 @@ fn the_design_command_writes_a_blade_that_analyze_reads_back() {
         num(&analysed, "ct"),
         num(&json, "ct")
     );
+    // Without a requirement there is no design: refused, naming the flag.
+    let mut args = vec!["design", prop.to_str().unwrap()];
+    args.extend(&condition[..6]);
+    args.extend(["--design-cl", "0.6"]);
+    let out = run(&args);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("--max-efficiency") && stderr.contains("--power"),
+        "{stderr}"
+    );
     for bad in ["abc", "0.5,0.4,0.3", "3"] {
         let mut args = vec!["design", prop.to_str().unwrap()];
         args.extend(condition);

@@ -220,6 +220,15 @@ pub fn design(propeller: &Propeller, request: &DesignRequest) -> Result<BladeDes
     let hub = propeller.hub_ratio;
     let probe = StripModel::new(propeller, &cond, &options)?;
     let (objective, required) = request.objective.resolve(&probe)?;
+    // At a fixed design lift the drag grows with the loading as the lift does, so the
+    // efficiency rises as the loading falls: no blade is the most efficient.
+    if objective == crate::optimize::Objective::MaxEfficiency {
+        return Err(InputError::field(
+            "--max-efficiency",
+            "has no design: at a fixed design lift the efficiency rises as the loading falls (the chord to zero); give the requirement, --power or --thrust (or their coefficients), or a --multiplier".into(),
+        )
+        .into());
+    }
     let designed = design_chord_with(
         propeller,
         &cond,
