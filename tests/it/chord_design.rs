@@ -272,6 +272,18 @@ fn a_designed_blade_meets_its_requirement_and_is_its_chords_optimum() {
     assert!(checked >= 40, "{checked}");
 }
 
+/// The Beech blade's climb condition and power, as the command's flags (the CLI tests').
+const CLIMB: [&str; 8] = [
+    "--speed",
+    "180 kt",
+    "--rpm",
+    "1580",
+    "--altitude",
+    "7500 ft",
+    "--power",
+    "1000 hp",
+];
+
 /// `proptrade design` through the binary: its JSON carries the stations and totals, its
 /// written blade, read back by `analyze` and re-pitched to the same power, gives the
 /// design's thrust (to 1e-6), and a bad design lift names its flag.
@@ -282,16 +294,7 @@ fn the_design_command_writes_a_blade_that_analyze_reads_back() {
     let dir = tempfile::tempdir().unwrap();
     let written = dir.path().join("designed.toml");
     let plot = dir.path().join("designed.svg");
-    let condition = [
-        "--speed",
-        "180 kt",
-        "--rpm",
-        "1580",
-        "--altitude",
-        "7500 ft",
-        "--power",
-        "1000 hp",
-    ];
+    let condition = CLIMB;
     let mut args = vec!["design", prop.to_str().unwrap()];
     args.extend(condition);
     args.extend([
@@ -392,16 +395,7 @@ fn a_design_lift_table_from_a_file_is_its_law() {
     let dir = tempfile::tempdir().unwrap();
     let table = dir.path().join("cl.toml");
     std::fs::write(&table, "x = [0.2, 1.0]\ncl = [0.8, 0.4]\n").unwrap();
-    let condition = [
-        "--speed",
-        "180 kt",
-        "--rpm",
-        "1580",
-        "--altitude",
-        "7500 ft",
-        "--power",
-        "1000 hp",
-    ];
+    let condition = CLIMB;
     let with = |law: &str| {
         let mut args = vec!["design", prop.to_str().unwrap()];
         args.extend(condition);

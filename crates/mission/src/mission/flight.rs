@@ -40,12 +40,6 @@ impl SegmentDesign {
         }
     }
 
-    /// The mass [kg] of the aircraft at the run of a take-off segment (`None` for other
-    /// segments): its weight over `g` with the run's forces, recovered from the run.
-    pub fn flight_mass(&self) -> Option<f64> {
-        self.takeoff.map(|r| r.mass)
-    }
-
     /// Airspeed [m/s].
     pub fn airspeed(&self) -> f64 {
         self.model.condition.airspeed(self.model.propeller.diameter)

@@ -29,6 +29,18 @@ pub struct FuelStudy {
     pub given: Option<FuelFlight>,
 }
 
+impl FuelStudy {
+    /// Every candidate's flight: variable twist, each segment's blade, the best fixed blade
+    /// and the file's own, in that order.
+    pub fn flights(&self) -> Vec<&FuelFlight> {
+        std::iter::once(&self.variable)
+            .chain(&self.designed)
+            .chain(&self.best_fixed)
+            .chain(&self.given)
+            .collect()
+    }
+}
+
 /// Everything a mission study computes.
 #[derive(Debug, Clone)]
 pub struct Study {
@@ -266,7 +278,7 @@ pub fn run_with_progress(
         energy,
         payoff,
     } = scored(&stage, &results, &verdict, variable, designed);
-    let takeoff = takeoff_table(mission, &designs, cd0_value, &verdict);
+    let takeoff = takeoff_table(mission, &designs, cd0_value, &verdict, fuel.as_ref());
     // The mechanisms scored as the headline: flown through the mission like its
     // candidates, against its best fixed and variable-twist totals.
     let totals = |blade| totals_of(&energy, blade, mission.sfc().is_some());
@@ -324,6 +336,7 @@ fn takeoff_table(
     designs: &[SegmentDesign],
     cd0: Option<f64>,
     verdict: &Result<Verdict, NoVerdict>,
+    fuel: Option<&FuelStudy>,
 ) -> Vec<super::takeoff::candidates::TakeoffRow> {
     let Some(own) = designs.iter().find(|d| d.takeoff.is_some()) else {
         return Vec::new();
@@ -347,7 +360,9 @@ fn takeoff_table(
     if let Some(g) = &given {
         candidates.push((FlownBlade::Given, g));
     }
-    super::takeoff::candidates::table(mission, designs, cd0, &candidates)
+    // With fuel every candidate flew its run in its own flight, from the take-off weight.
+    let flights: Vec<&FuelFlight> = fuel.map_or_else(Vec::new, FuelStudy::flights);
+    super::takeoff::candidates::table(mission, designs, cd0, &candidates, &flights)
 }
 
 /// The verdict (`verdict::verdict`) from the designs, their cross-evaluation and, with
@@ -456,13 +471,7 @@ fn scored(
     let given_at: Option<Vec<Result<CrossValues, CrossFailure>>> = given
         .as_ref()
         .map(|b| designs.par_iter().map(|d| fly(d, b)).collect());
-    let flown_in_fuel: Option<Vec<&FuelFlight>> = fuel.as_ref().map(|f| {
-        std::iter::once(&f.variable)
-            .chain(&f.designed)
-            .chain(&f.best_fixed)
-            .chain(&f.given)
-            .collect()
-    });
+    let flown_in_fuel: Option<Vec<&FuelFlight>> = fuel.as_ref().map(FuelStudy::flights);
     let energy = energy_table(
         designs,
         results,

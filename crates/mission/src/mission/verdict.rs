@@ -150,10 +150,7 @@ pub fn design_factors(
         .iter()
         .map(|d| match (d.segment.evaluate, &d.takeoff) {
             // A take-off burns `sfc P t` over a run whose time falls as the thrust rises.
-            (_, Some(run)) => match (d.available_power, d.flight_mass()) {
-                (Some(p), Some(m)) => run.credit_factor(p, m),
-                _ => 0.0,
-            },
+            (_, Some(run)) => d.available_power.map_or(0.0, |p| run.credit_factor(p)),
             (CrossConstraint::Thrust, None) => d.segment.duration.unwrap_or(0.0),
             (CrossConstraint::Power, None) => 0.0,
         })

@@ -176,10 +176,7 @@ impl Station {
     pub fn section_at_alpha(&self, alpha: f64) -> (f64, f64) {
         if let Some(t) = &self.table {
             let cl = t.lift(alpha).0;
-            return match self.drag_lift_ratio {
-                Some(eps) => (cl, eps * cl + self.extra_drag),
-                None => (cl, t.drag_at_alpha(alpha) + self.extra_drag),
-            };
+            return (cl, self.table_drag(t, cl, alpha));
         }
         let cl = match &self.parametric {
             None => self.lift_slope * (alpha - self.zero_lift_angle),

@@ -123,11 +123,7 @@ impl Station {
     pub fn lift_and_drag_at_blade_angle(&self, beta: f64) -> (f64, f64, f64) {
         if let Some(t) = &self.table {
             let (cl, alpha) = self.table_lift(t, beta);
-            let cd = match self.drag_lift_ratio {
-                Some(eps) => eps * cl + self.extra_drag,
-                None => t.drag_at_alpha(alpha) + self.extra_drag,
-            };
-            return (cl, cd, alpha);
+            return (cl, self.table_drag(t, cl, alpha), alpha);
         }
         let cl = self.lift_at_blade_angle(beta);
         (cl, self.drag(cl).cd, self.alpha_at_lift(cl))
@@ -200,6 +196,16 @@ impl Station {
             };
         }
         self.polar_drag(cl)
+    }
+
+    /// A table section's drag at lift `cl` and angle of attack `alpha` (off the attached
+    /// branch in stall), or the station's drag-lift ratio's; with a flap's increment.
+    pub(super) fn table_drag(&self, t: &TablePolar, cl: f64, alpha: f64) -> f64 {
+        self.extra_drag
+            + match self.drag_lift_ratio {
+                Some(eps) => eps * cl,
+                None => t.drag_at_alpha(alpha),
+            }
     }
 
     /// The section's own drag and its derivatives in `Cl` (its polar, with a flap's

@@ -4,7 +4,7 @@ use super::TakeoffRun;
 use super::flown::fly;
 use crate::aero::strip::Blade;
 use crate::mission::flight::SegmentDesign;
-use crate::mission::fuel::FlownBlade;
+use crate::mission::fuel::{FlownBlade, FuelFlight};
 use crate::mission::{CrossFailure, Mission};
 
 /// One candidate blade through one take-off segment (a row of the `takeoff` table).
@@ -22,11 +22,15 @@ pub struct TakeoffRow {
 
 /// Every candidate (`candidates`: each blade and what it is) through every take-off segment
 /// of `designs`, the aircraft at its take-off weight, in parallel; empty without a take-off.
+/// A candidate's run is taken from its flight in fuel (`flights`, from the take-off weight:
+/// the same run) where it has one, and from the segment's design for its own blade; the
+/// others are flown here.
 pub fn table(
     mission: &Mission,
     designs: &[SegmentDesign],
     cd0: Option<f64>,
     candidates: &[(FlownBlade, &Blade)],
+    flights: &[&FuelFlight],
 ) -> Vec<TakeoffRow> {
     use rayon::prelude::*;
     let (Some(aircraft), Some(cd0)) = (mission.aircraft.as_ref(), cd0) else {
@@ -42,9 +46,22 @@ pub fn table(
         .into_par_iter()
         .map(|(k, blade, angles)| {
             let design = &designs[k];
-            // The segment's own blade has flown its run already.
-            let run = match (design.takeoff, angles.beta == design.design.blade.beta) {
-                (Some(own), true) => Ok(own),
+            // A run flown already: in the candidate's flight, or the segment's own blade's.
+            let flown =
+                flights
+                    .iter()
+                    .find(|f| f.blade == blade)
+                    .and_then(|f| match &f.segments[k] {
+                        Ok(s) => s.takeoff.map(Ok),
+                        Err(e) => Some(Err(e.clone())),
+                    });
+            let run = match (
+                flown,
+                design.takeoff,
+                angles.beta == design.design.blade.beta,
+            ) {
+                (Some(run), _, _) => run,
+                (None, Some(own), true) => Ok(own),
                 _ => {
                     let field = design
                         .segment

@@ -271,9 +271,9 @@ impl TakeoffRun {
     /// takes `t ~ m V_LOF / F` with `F` the mean accelerating force, which moves with the
     /// thrust there, so `d(P t) = -P t^2 dT/(m V_LOF)`, and `f (P - T V)` moves by
     /// `-f V dT`: `f = P t^2 / (m V_LOF V)`.
-    pub fn credit_factor(&self, power: f64, mass: f64) -> f64 {
+    pub fn credit_factor(&self, power: f64) -> f64 {
         power * self.ground_time * self.ground_time
-            / (mass * self.liftoff_speed * self.design_speed)
+            / (self.mass * self.liftoff_speed * self.design_speed)
     }
 }
 
